@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(wmr VERSION 0.1.0 LANGUAGES CXX DESCRIPTION "Differential-drive tracking simulator")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WMR_WERROR "Treat compiler warnings as errors" OFF)
+option(WMR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WMR_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+
+# Warnings apply to our own targets only; third-party headers come in as SYSTEM.
+add_library(wmr_warnings INTERFACE)
+target_compile_options(wmr_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                              -Wno-sign-conversion)
+if(WMR_WERROR)
+  target_compile_options(wmr_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(src)
+
+if(WMR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(WMR_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped")
+  endif()
+endif()

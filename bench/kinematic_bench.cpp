@@ -1,0 +1,84 @@
+// Benchmarks of the kinematic core. Each measured piece sits beside a baseline from the same
+// run, so that ratios, not absolute times, carry the claims on a shared, noisy machine.
+#include <benchmark/benchmark.h>
+
+#include "control/carrot_iol.hpp"
+#include "core/diff_drive.hpp"
+#include "experiment/run.hpp"
+#include "io/log_csv.hpp"
+#include "plant/kinematic_plant.hpp"
+#include "scenario/load.hpp"
+#include "sim/simulation.hpp"
+
+namespace wmr {
+namespace {
+
+const Scenario& mixed() {
+  static const Scenario s = load_scenario(std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml");
+  return s;
+}
+
+const Pose2 kPose{0.3, -0.2, 0.4};
+const ReferenceSample kReference{{1.2, 0.5}, {0.2, -0.1}};
+
+// One control step in closed form (what the loop runs).
+void BM_ControllerStep(benchmark::State& state) {
+  const CarrotIolParams params = mixed().controller;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(carrot_iol_step(params, mixed().robot, kPose, kReference));
+  }
+}
+BENCHMARK(BM_ControllerStep);
+
+// Baseline: the same law solved as eq. (10) with Eigen's LU.
+void BM_ControllerStepMatrixForm(benchmark::State& state) {
+  const CarrotIolParams params = mixed().controller;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(carrot_iol_matrix_form(params, mixed().robot, kPose, kReference));
+  }
+}
+BENCHMARK(BM_ControllerStepMatrixForm);
+
+// Baseline: 800 exact arc steps of the plant alone, with no controller or log.
+void BM_PlantOnly40s(benchmark::State& state) {
+  KinematicPlant plant(mixed().robot);
+  for (auto _ : state) {
+    plant.reset(mixed().initial_pose);
+    plant.apply({2.6, 2.4});
+    for (int k = 0; k < 800; ++k) plant.advance(0.05);
+    benchmark::DoNotOptimize(plant.pose());
+  }
+}
+BENCHMARK(BM_PlantOnly40s)->Unit(benchmark::kMicrosecond);
+
+// The whole 40 s mixed scenario (801 rows): reference, controller, plant and in-memory log.
+void BM_KinematicRun40s(benchmark::State& state) {
+  const auto trajectory = make_trajectory(mixed().trajectory);
+  const CarrotIolController controller(mixed().controller, mixed().robot);
+  KinematicPlant plant(mixed().robot);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        simulate(*trajectory, controller, plant, mixed().initial_pose, mixed().timing));
+  }
+}
+BENCHMARK(BM_KinematicRun40s)->Unit(benchmark::kMicrosecond);
+
+// What `wmr run` adds before writing: the cross-track distances and the metrics.
+void BM_KinematicRunWithMetrics40s(benchmark::State& state) {
+  for (auto _ : state) {
+    KinematicPlant plant(mixed().robot);
+    benchmark::DoNotOptimize(run_plant(mixed(), plant));
+  }
+}
+BENCHMARK(BM_KinematicRunWithMetrics40s)->Unit(benchmark::kMicrosecond);
+
+// Formatting the 801-row CSV in memory (the sweep's per-run output cost, less the disk).
+void BM_FormatCsv40s(benchmark::State& state) {
+  KinematicPlant plant(mixed().robot);
+  const PlantRun run = run_plant(mixed(), plant);
+  for (auto _ : state) benchmark::DoNotOptimize(log_to_csv(run.log, run.cross_track));
+}
+BENCHMARK(BM_FormatCsv40s)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace wmr

@@ -1,0 +1,209 @@
+#include "apps/cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iomanip>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "experiment/run.hpp"
+#include "experiment/sweep.hpp"
+#include "io/output_dir.hpp"
+#include "scenario/load.hpp"
+#include "version.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+struct CommonArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string out;
+  std::vector<std::string> plants{"kinematic"};
+  bool quiet = false;
+};
+
+std::vector<Override> overrides_of(const CommonArgs& args) {
+  std::vector<Override> overrides;
+  for (const std::string& s : args.sets) overrides.push_back(parse_override(s));
+  return overrides;
+}
+
+std::vector<PlantKind> plants_of(const CommonArgs& args) {
+  std::vector<PlantKind> kinds;
+  for (const std::string& name : args.plants) kinds.push_back(parse_plant_kind(name));
+  return kinds;
+}
+
+void add_scenario_options(CLI::App& command, CommonArgs& args) {
+  command.add_option("scenario", args.scenario, "Scenario file (YAML)")->required();
+  command.add_option("--set", args.sets, "Override a scenario key, e.g. controller.k_theta=-35")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+void add_plant_option(CLI::App& command, CommonArgs& args) {
+  command.add_option("--plant", args.plants, "Plant to simulate")
+      ->delimiter(',')
+      ->check(CLI::IsMember(plant_names()))
+      ->capture_default_str();
+}
+
+void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRun& run,
+                   const fs::path& dir) {
+  out << scenario.name << ": " << step_count(scenario.timing) + 1
+      << " rows at dt = " << format_number(scenario.timing.dt) << " s, K = diag("
+      << format_number(scenario.controller.k_l) << ", "
+      << format_number(scenario.controller.k_theta) << ")\n";
+  out << std::left << std::setw(32) << "metric";
+  for (const PlantRun& p : run.plants) out << std::setw(16) << p.log.plant;
+  out << '\n';
+  const std::size_t count = run.plants.front().metrics.fields().size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const MetricField head = run.plants.front().metrics.fields()[i];
+    const std::string label = head.unit.empty() ? head.name : head.name + " [" + head.unit + "]";
+    out << std::setw(32) << label;
+    for (const PlantRun& p : run.plants) {
+      std::ostringstream cell;
+      const double v = p.metrics.fields()[i].value;
+      if (std::isfinite(v)) {
+        cell << std::setprecision(4) << v;
+      } else {
+        cell << "-";
+      }
+      out << std::setw(16) << cell.str();
+    }
+    out << '\n';
+  }
+  for (const PlantRun& p : run.plants) {
+    if (p.log.failure) out << p.log.plant << " FAILED: " << *p.log.failure << '\n';
+  }
+  out << "outputs: " << dir.string() << "/\n";
+}
+
+int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
+  const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
+  const std::vector<PlantKind> plants = plants_of(args);
+  const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
+  StagedDirectory staged(dir);
+  const ScenarioRun run = run_scenario(scenario, plants);
+  write_run_files(staged.path(), scenario, run);
+  staged.commit();
+  if (!args.quiet) print_summary(out, scenario, run, dir);
+  if (run.failed()) {
+    err << "wmr: " << scenario.source.string() << ": the run stopped on a numerical fault\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int command_validate(const CommonArgs& args, std::ostream& out) {
+  const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
+  if (!args.quiet) {
+    out << args.scenario << ": ok (" << scenario.name << ", " << step_count(scenario.timing)
+        << " steps, trajectory " << trajectory_type_name(scenario.trajectory) << ")\n";
+  }
+  return kExitOk;
+}
+
+int command_sweep(const CommonArgs& args, SweepOptions options, const std::string& shard,
+                  std::ostream& out, std::ostream& err) {
+  if (!shard.empty()) parse_shard(shard, options);
+  options.plants = plants_of(args);
+  const std::vector<SweepPoint> points = prepare_sweep(args.scenario, overrides_of(args), options);
+  fs::path dir = args.out;
+  if (dir.empty()) {
+    // The base scenario's name; the swept key cannot change it and keep one folder.
+    const Scenario base = load_scenario(args.scenario, overrides_of(args));
+    const std::size_t dot = options.param.rfind('.');
+    dir = fs::path("renders") /
+          (base.name + "_sweep_" +
+           (dot == std::string::npos ? options.param : options.param.substr(dot + 1)));
+    if (options.shard_count > 1) {
+      dir /= "shard-" + std::to_string(options.shard_index) + "-of-" +
+             std::to_string(options.shard_count);
+    }
+  }
+  StagedDirectory staged(dir);
+  const std::size_t failed = run_sweep(points, options, staged.path());
+  staged.commit();
+  if (!args.quiet) {
+    out << "sweep of " << options.param << ": " << points.size() << " runs";
+    if (options.shard_count > 1) {
+      out << " (shard " << options.shard_index << " of " << options.shard_count << ")";
+    }
+    out << ", " << failed << " failed\noutputs: " << dir.string() << "/sweep.csv\n";
+  }
+  if (failed) {
+    err << "wmr: " << failed << " sweep runs stopped on a numerical fault\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{
+      "wmr: a differential-drive robot tracking a trajectory with the "
+      "Follow-the-Carrot input-output linearising controller"};
+  app.name("wmr");
+  app.set_version_flag("--version", std::string("wmr ") + kWmrVersion);
+  app.require_subcommand(1);
+
+  CommonArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its logs and summary");
+  add_scenario_options(*run, run_args);
+  run->add_option("--out", run_args.out, "Output directory (default renders/<name>/)");
+  add_plant_option(*run, run_args);
+  run->add_flag("--quiet,-q", run_args.quiet, "Print nothing on success");
+
+  CommonArgs sweep_args;
+  SweepOptions sweep_options;
+  std::string shard;
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Run a scenario once per value of one key, on all cores");
+  add_scenario_options(*sweep, sweep_args);
+  sweep->add_option("--param", sweep_options.param, "Dotted scenario key to vary")->required();
+  sweep->add_option("--values", sweep_options.values, "Comma-separated values")
+      ->required()
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  sweep->add_option("--out", sweep_args.out,
+                    "Output directory (default renders/<name>_sweep_<key>/)");
+  sweep->add_option("--shard", shard, "Run only values i with i % N == K (0 <= K < N)")
+      ->type_name("K/N");
+  sweep->add_option("--jobs,-j", sweep_options.jobs, "Worker threads (default: one per core)");
+  add_plant_option(*sweep, sweep_args);
+  sweep->add_flag("--quiet,-q", sweep_args.quiet, "Print nothing on success");
+
+  CommonArgs validate_args;
+  CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
+  add_scenario_options(*validate, validate_args);
+  validate->add_flag("--quiet,-q", validate_args.quiet, "Print nothing on success");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e, out, err);
+    err << "wmr: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+
+  try {
+    if (*run) return command_run(run_args, out, err);
+    if (*sweep) return command_sweep(sweep_args, sweep_options, shard, out, err);
+    return command_validate(validate_args, out);
+  } catch (const InputError& e) {
+    err << "wmr: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "wmr: internal error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+}
+
+}  // namespace wmr

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <iosfwd>
+
+namespace wmr {
+
+/// Exit codes of the wmr command.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   // an internal fault, or a run stopped on a numerical fault
+inline constexpr int kExitBadInput = 2;  // a bad scenario, file or argument
+
+/// The wmr command line: `wmr run|sweep|validate ...`. Writes results to `out`, messages to
+/// `err`, and returns the exit code. `main` only forwards to this, so tests can call it.
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+}  // namespace wmr

@@ -1,0 +1,26 @@
+#include "core/format.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace wmr {
+
+void append_number(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+    return;
+  }
+  // Shortest round-trip form; 32 chars hold any double.
+  value += 0.0;  // -0 prints as 0
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+std::string format_number(double value) {
+  std::string out;
+  append_number(out, value);
+  return out;
+}
+
+}  // namespace wmr

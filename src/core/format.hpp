@@ -1,0 +1,13 @@
+#pragma once
+
+#include <string>
+
+namespace wmr {
+
+/// The shortest decimal text that reads back as exactly `value` ("nan"/"inf" for those).
+std::string format_number(double value);
+
+/// Appends format_number(value) to `out` without a temporary string.
+void append_number(std::string& out, double value);
+
+}  // namespace wmr

@@ -1,0 +1,149 @@
+#include "experiment/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <exception>
+#include <set>
+#include <thread>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "io/output_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+std::string folder_name(const std::string& param, const std::string& value) {
+  const std::size_t dot = param.rfind('.');
+  std::string name = (dot == std::string::npos ? param : param.substr(dot + 1)) + "=";
+  for (const char c : value) {
+    const bool safe =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == '_';
+    name += safe ? c : '_';
+  }
+  return name;
+}
+
+std::size_t parse_count(const std::string& text, const std::string& whole) {
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || text.empty()) {
+    throw InputError("--shard " + whole + ": expected K/N with whole numbers, 0 <= K < N");
+  }
+  return value;
+}
+
+// What the sweep table keeps of a run once its files are written: the logs can be large,
+// and a sweep of thousands of values must not hold them all.
+struct SweepResult {
+  std::vector<std::pair<std::string, RunMetrics>> plants;  // plant name, metrics
+  bool failed = false;
+};
+
+SweepResult summarise(const ScenarioRun& run) {
+  SweepResult result;
+  for (const PlantRun& p : run.plants) result.plants.emplace_back(p.log.plant, p.metrics);
+  result.failed = run.failed();
+  return result;
+}
+
+std::string sweep_csv(const std::vector<SweepPoint>& points,
+                      const std::vector<SweepResult>& results, const SweepOptions& options) {
+  std::string out = "index," + options.param;
+  if (!results.empty()) {
+    for (const auto& [plant, metrics] : results.front().plants) {
+      for (const MetricField& f : metrics.fields()) out += "," + plant + "." + f.name;
+    }
+  }
+  out += ",status\n";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out += std::to_string(points[i].index) + "," + points[i].value;
+    for (const auto& entry : results[i].plants) {
+      for (const MetricField& f : entry.second.fields()) {
+        out += ',';
+        if (std::isfinite(f.value)) append_number(out, f.value);
+      }
+    }
+    out += results[i].failed ? ",failed\n" : ",ok\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+void parse_shard(const std::string& text, SweepOptions& options) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw InputError("--shard " + text + ": expected K/N with whole numbers, 0 <= K < N");
+  }
+  const std::size_t index = parse_count(text.substr(0, slash), text);
+  const std::size_t count = parse_count(text.substr(slash + 1), text);
+  if (count == 0 || index >= count) {
+    throw InputError("--shard " + text + ": expected K/N with whole numbers, 0 <= K < N");
+  }
+  options.shard_index = index;
+  options.shard_count = count;
+}
+
+std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options) {
+  if (options.values.empty()) throw InputError("--values: give at least one value");
+  std::vector<SweepPoint> points;
+  std::set<std::string> folders;
+  for (std::size_t i = 0; i < options.values.size(); ++i) {
+    SweepPoint point;
+    point.index = i;
+    point.value = options.values[i];
+    point.folder = folder_name(options.param, point.value);
+    if (!folders.insert(point.folder).second) {
+      throw InputError("--values: \"" + point.value + "\" is given twice");
+    }
+    // Every shard validates every value, so that all shards of a sweep fail alike.
+    std::vector<Override> all = overrides;
+    all.push_back({options.param, point.value});
+    point.scenario = load_scenario(scenario_file, all);
+    if (i % options.shard_count == options.shard_index) points.push_back(std::move(point));
+  }
+  return points;
+}
+
+std::size_t run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
+                      const fs::path& dir) {
+  std::vector<SweepResult> results(points.size());
+  std::vector<std::exception_ptr> errors(points.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < points.size(); i = next++) {
+      try {
+        const ScenarioRun run = run_scenario(points[i].scenario, options.plants);
+        const fs::path folder = dir / points[i].folder;
+        fs::create_directory(folder);
+        write_run_files(folder, points[i].scenario, run);
+        results[i] = summarise(run);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads =
+      std::min<std::size_t>(points.size(), options.jobs ? options.jobs : cores);
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  write_file(dir / "sweep.csv", sweep_csv(points, results, options));
+  return static_cast<std::size_t>(
+      std::count_if(results.begin(), results.end(), [](const SweepResult& r) { return r.failed; }));
+}
+
+}  // namespace wmr

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment/run.hpp"
+#include "scenario/load.hpp"
+#include "scenario/scenario.hpp"
+
+namespace wmr {
+
+/// What `wmr sweep` varies and how it spreads the work.
+struct SweepOptions {
+  std::string param;                // dotted scenario key, e.g. controller.k_theta
+  std::vector<std::string> values;  // one run per value, in this order
+  std::size_t shard_index = 0;      // run only values whose index i has i % count == index
+  std::size_t shard_count = 1;
+  unsigned jobs = 0;  // worker threads; 0 means one per core
+  std::vector<PlantKind> plants{PlantKind::kKinematic};
+};
+
+/// One value of the sweep, validated and ready to run.
+struct SweepPoint {
+  std::size_t index = 0;  // position in the full list of values
+  std::string value;
+  std::string folder;  // subfolder name, e.g. "k_theta=-35"
+  Scenario scenario;
+};
+
+/// Parses `K/N` for --shard. Throws InputError.
+void parse_shard(const std::string& text, SweepOptions& options);
+
+/// Loads and validates the scenario for every value, before anything runs, so that one bad
+/// value fails the whole sweep (every shard of it) with exit code 2 and no output. Returns
+/// the points of this shard.
+std::vector<SweepPoint> prepare_sweep(const std::filesystem::path& scenario_file,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options);
+
+/// Runs the points on worker threads. Each writes its run files into `dir/<folder>/`; then
+/// `dir/sweep.csv` gets one row of metrics per value. Returns the number of failed runs.
+std::size_t run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
+                      const std::filesystem::path& dir);
+
+}  // namespace wmr

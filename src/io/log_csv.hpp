@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/run_log.hpp"
+
+namespace wmr {
+
+/// The leading columns every plant's log shares, in order.
+const std::vector<std::string>& common_log_columns();
+
+/// The log as CSV text: the common columns, then the plant's extra channels. `cross_track`
+/// holds one distance [m] per row. Numbers are shortest round-trip doubles; flags are 0 or 1.
+std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track);
+
+}  // namespace wmr

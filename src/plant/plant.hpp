@@ -1,0 +1,43 @@
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace wmr {
+
+/// A robot that the simulation loop drives. The loop sees only this interface.
+///
+/// Each controller period the loop reads `pose()`, computes wheel-speed targets, calls
+/// `apply()` once and `advance(dt)` once. A plant may take any number of internal steps
+/// inside `advance`.
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  /// Short name used in file names and logs ("kinematic", "bullet").
+  virtual std::string_view name() const = 0;
+
+  /// Puts the robot at rest at `pose` [m, m, rad] and restarts its clock.
+  virtual void reset(const Pose2& pose) = 0;
+
+  /// Sets the wheel-speed targets [rad/s] held until the next call (zero-order hold).
+  virtual void apply(const WheelSpeeds& target) = 0;
+
+  /// Advances the plant by `dt` [s].
+  virtual void advance(double dt) = 0;
+
+  /// The pose of R, the midpoint of the wheel axle, as the controller's feedback sees it.
+  virtual Pose2 pose() const = 0;
+
+  /// Names of the plant-specific log columns that follow the common ones (may be empty).
+  virtual std::vector<std::string> extra_channel_names() const { return {}; }
+
+  /// Writes the current values of the extra channels; `out` has one slot per name.
+  virtual void extra_channels(std::span<double> out) const { (void)out; }
+};
+
+}  // namespace wmr

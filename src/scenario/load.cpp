@@ -1,0 +1,291 @@
+#include "scenario/load.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "io/read_file.hpp"
+#include "scenario/samples_csv.hpp"
+#include "scenario/yaml_fields.hpp"
+
+namespace wmr {
+
+namespace {
+
+// Scenario files are small; anything bigger is a mistake, not a scenario.
+constexpr std::uintmax_t kMaxScenarioBytes = 1u << 20;
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
+  const std::string where = source.file() + ": --set " + o.key + ": ";
+  const std::vector<std::string> parts = split_key(o.key);
+  for (const std::string& part : parts) {
+    if (part.empty()) throw InputError(where + "empty part in the key path");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where + "YAML syntax error in the value: " + e.msg);
+  }
+  if (value.IsMap()) throw InputError(where + "the value must be a scalar or a sequence");
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw InputError(where + "the scenario is not a map of keys");
+  // reset() rebinds the handle; operator= would overwrite the node it points to.
+  YAML::Node current;
+  current.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child = current[parts[i]];
+    if (!child.IsDefined() || child.IsNull()) {
+      current[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      child.reset(current[parts[i]]);
+    }
+    if (!child.IsMap()) throw InputError(where + parts[i] + " is not a map");
+    current.reset(child);
+  }
+  const YAML::Node existing = current[parts.back()];
+  if (existing.IsDefined() && existing.IsMap()) {
+    throw InputError(where + "cannot replace a whole map; set one of its keys");
+  }
+  current[parts.back()] = value;
+  source.mark_overridden(o.key);
+}
+
+void require_positive(YamlFields& fields, std::string_view key, double value) {
+  if (!(value > 0.0)) fields.fail(key, "must be positive, got " + format_number(value));
+}
+
+void require_negative_gain(YamlFields& fields, std::string_view key, double value,
+                           bool allow_unstable) {
+  if (!allow_unstable && !(value < 0.0)) {
+    fields.fail(key, "must be negative for the error dynamics de/dt = K e to converge (got " +
+                         format_number(value) +
+                         "); set controller.allow_unstable_gains: true to allow it");
+  }
+}
+
+DiffDriveGeometry read_robot(YamlFields fields) {
+  DiffDriveGeometry robot;
+  robot.wheel_radius = fields.number("wheel_radius", robot.wheel_radius);
+  require_positive(fields, "wheel_radius", robot.wheel_radius);
+  robot.track_width = fields.number("track_width", robot.track_width);
+  require_positive(fields, "track_width", robot.track_width);
+  fields.finish();
+  return robot;
+}
+
+void read_controller(YamlFields fields, Scenario& scenario) {
+  CarrotIolParams& c = scenario.controller;
+  c.dt = fields.number("dt", c.dt);
+  require_positive(fields, "dt", c.dt);
+  c.rho = fields.number("rho", c.rho);
+  require_positive(fields, "rho", c.rho);
+  scenario.allow_unstable_gains = fields.boolean("allow_unstable_gains", false);
+  c.k_l = fields.number("k_l", c.k_l);
+  require_negative_gain(fields, "k_l", c.k_l, scenario.allow_unstable_gains);
+  c.k_theta = fields.number("k_theta", c.k_theta);
+  require_negative_gain(fields, "k_theta", c.k_theta, scenario.allow_unstable_gains);
+  c.max_wheel_speed = fields.optional_number("max_wheel_speed");
+  if (c.max_wheel_speed) require_positive(fields, "max_wheel_speed", *c.max_wheel_speed);
+  c.derivative_form = fields.choice("derivative_form", "exact", {"exact", "paper"}) == "paper"
+                          ? DerivativeForm::kPaper
+                          : DerivativeForm::kExact;
+  c.guard_min_cos = fields.number("guard_min_cos", c.guard_min_cos);
+  if (!(c.guard_min_cos > 0.0 && c.guard_min_cos < 1.0)) {
+    fields.fail("guard_min_cos", "must lie in (0, 1)");
+  }
+  c.guard_min_distance = fields.number("guard_min_distance", c.guard_min_distance);
+  require_positive(fields, "guard_min_distance", c.guard_min_distance);
+  fields.finish();
+  scenario.timing.dt = c.dt;
+}
+
+std::vector<MixedSegment> read_segments(const YamlSource& source, const YAML::Node& list,
+                                        const std::string& path) {
+  std::vector<MixedSegment> segments;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    YamlFields fields(source, list[i], path + "[" + std::to_string(i) + "]");
+    MixedSegment segment;
+    if (!fields.has("type")) fields.fail("type", "required key is missing");
+    const std::string kind = fields.choice("type", "", {"straight", "arc", "corner"});
+    if (kind == "corner") {
+      segment.kind = MixedSegment::Kind::kCorner;
+      segment.angle = fields.required_number("angle");
+    } else {
+      segment.kind = kind == "arc" ? MixedSegment::Kind::kArc : MixedSegment::Kind::kStraight;
+      segment.duration = fields.required_number("duration");
+      require_positive(fields, "duration", segment.duration);
+      if (segment.kind == MixedSegment::Kind::kArc) {
+        segment.turn_rate = fields.required_number("turn_rate");
+      }
+    }
+    fields.finish();
+    segments.push_back(segment);
+  }
+  return segments;
+}
+
+TrajectoryParams read_trajectory(YamlFields fields, const std::filesystem::path& base_dir) {
+  if (!fields.has("type")) fields.fail("type", "required key is missing");
+  const std::string type =
+      fields.choice("type", "", {"line", "circle", "sinusoid", "spiral", "mixed", "samples"});
+  TrajectoryParams params;
+  if (type == "line") {
+    LineParams p;
+    p.start = fields.vec2("start", p.start);
+    p.velocity = fields.vec2("velocity", p.velocity);
+    params = p;
+  } else if (type == "circle") {
+    CircleParams p;
+    p.center = fields.vec2("center", p.center);
+    p.radius = fields.required_number("radius");
+    require_positive(fields, "radius", p.radius);
+    p.angular_speed = fields.required_number("angular_speed");
+    p.phase = fields.number("phase", 0.0);
+    params = p;
+  } else if (type == "sinusoid") {
+    SinusoidParams p;
+    p.origin = fields.vec2("origin", p.origin);
+    p.amplitude = fields.required_number("amplitude");
+    p.angular_frequency = fields.required_number("angular_frequency");
+    p.speed_y = fields.required_number("speed_y");
+    params = p;
+  } else if (type == "spiral") {
+    SpiralParams p;
+    p.scale = fields.required_number("scale");
+    require_positive(fields, "scale", p.scale);
+    p.growth = fields.required_number("growth");
+    p.angular_speed = fields.required_number("angular_speed");
+    params = p;
+  } else if (type == "mixed") {
+    MixedParams p;
+    p.start = fields.vec2("start", p.start);
+    p.heading = fields.number("heading", p.heading);
+    p.speed = fields.required_number("speed");
+    require_positive(fields, "speed", p.speed);
+    p.segments =
+        read_segments(fields.source(), fields.sequence("segments"), fields.path() + ".segments");
+    params = p;
+  } else {
+    const std::string file = fields.required_text("file");
+    std::filesystem::path resolved = file;
+    if (resolved.is_relative()) resolved = base_dir / resolved;
+    try {
+      params = read_samples_csv(resolved);
+    } catch (const InputError& e) {
+      fields.fail("file", e.what());
+    }
+  }
+  fields.finish();
+  return params;
+}
+
+MetricsParams read_metrics(YamlFields fields) {
+  MetricsParams m;
+  m.transient = fields.number("transient", m.transient);
+  if (fields.has("transient") && m.transient < 0.0)
+    fields.fail("transient", "must not be negative");
+  m.settle_band = fields.number("settle_band", m.settle_band);
+  require_positive(fields, "settle_band", m.settle_band);
+  fields.finish();
+  return m;
+}
+
+bool valid_name(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name[0] == '.') return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// The reference must be finite over the whole run; a spiral that overflows is caught here,
+// where it enters, rather than as NaN in a log.
+void check_reference_finite(YamlFields& top, const Scenario& scenario) {
+  const auto trajectory = make_trajectory(scenario.trajectory);
+  const std::size_t steps = step_count(scenario.timing);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * scenario.timing.dt;
+    const ReferenceSample s = trajectory->at(t);
+    if (!s.position.allFinite() || !s.velocity.allFinite()) {
+      top.fail("trajectory", "the reference is not finite at t = " + format_number(t) +
+                                 " s; shorten the duration or change the parameters");
+    }
+  }
+}
+
+}  // namespace
+
+Override parse_override(std::string_view assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string_view::npos || equals == 0) {
+    throw InputError("--set " + std::string(assignment) + ": expected KEY=VALUE");
+  }
+  return {std::string(assignment.substr(0, equals)), std::string(assignment.substr(equals + 1))};
+}
+
+Scenario parse_scenario(std::string_view yaml_text, const std::string& display_name,
+                        const std::filesystem::path& base_dir,
+                        const std::vector<Override>& overrides) {
+  YamlSource source(display_name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::ParserException& e) {
+    source.fail(e.mark, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    source.fail(e.mark, "", "YAML error: " + e.msg);
+  }
+  for (const Override& o : overrides) apply_override(root, o, source);
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(display_name + ": the scenario is empty");
+
+  Scenario scenario;
+  scenario.source = display_name;
+  YamlFields top(source, root, "");
+  scenario.name = top.text("name", std::filesystem::path(display_name).stem().string());
+  if (!valid_name(scenario.name)) {
+    top.fail("name", "must be 1-100 letters, digits, '_', '-' or '.', not starting with '.'");
+  }
+  scenario.timing.duration = top.required_number("duration");
+  require_positive(top, "duration", scenario.timing.duration);
+  const std::vector<double> pose = top.numbers("initial_pose", 3);
+  scenario.initial_pose = {pose[0], pose[1], pose[2]};
+  scenario.robot = read_robot(top.map("robot"));
+  read_controller(top.map("controller"), scenario);
+  if (!top.has("trajectory")) top.fail("trajectory", "required key is missing");
+  scenario.trajectory = read_trajectory(top.map("trajectory"), base_dir);
+  scenario.metrics = read_metrics(top.map("metrics"));
+  top.finish();
+
+  const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
+  if (steps < 1.0) top.fail("duration", "is shorter than one controller period (controller.dt)");
+  if (steps > static_cast<double>(kMaxSteps)) {
+    top.fail("duration", "needs " + std::to_string(static_cast<long long>(steps)) +
+                             " controller steps; the limit is " + std::to_string(kMaxSteps));
+  }
+  check_reference_finite(top, scenario);
+  return scenario;
+}
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+  const std::string text = read_text_file(file, kMaxScenarioBytes);
+  return parse_scenario(text, file.string(), file.parent_path(), overrides);
+}
+
+}  // namespace wmr

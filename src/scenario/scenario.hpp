@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "control/carrot_iol.hpp"
+#include "core/types.hpp"
+#include "sim/metrics.hpp"
+#include "sim/simulation.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace wmr {
+
+/// A validated scenario: everything a run needs, fixed before the run starts.
+struct Scenario {
+  std::string name;              // used for the default output folder
+  std::filesystem::path source;  // the file it was read from
+  SimulationTiming timing;       // duration and controller dt
+  Pose2 initial_pose;            // [m, m, rad]
+  DiffDriveGeometry robot;       // r and b
+  CarrotIolParams controller;
+  bool allow_unstable_gains = false;  // lets gains be zero or positive
+  TrajectoryParams trajectory;
+  MetricsParams metrics;
+};
+
+/// The largest number of controller steps a scenario may ask for.
+inline constexpr std::size_t kMaxSteps = 1'000'000;
+
+}  // namespace wmr

@@ -1,0 +1,115 @@
+#include "sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wmr {
+
+namespace {
+
+constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
+
+// Running RMS and maximum of |x|.
+struct Accumulator {
+  double sum_sq = 0.0;
+  double max_abs = 0.0;
+  std::size_t count = 0;
+  void add(double x) {
+    sum_sq += x * x;
+    max_abs = std::max(max_abs, std::abs(x));
+    ++count;
+  }
+  double rms() const { return count ? std::sqrt(sum_sq / static_cast<double>(count)) : kAbsent; }
+  double max() const { return count ? max_abs : kAbsent; }
+};
+
+}  // namespace
+
+std::vector<MetricField> RunMetrics::fields() const {
+  return {
+      {"transient", "s", transient},
+      {"rms_e_l", "m", rms_e_l},
+      {"max_abs_e_l", "m", max_abs_e_l},
+      {"rms_e_theta", "rad", rms_e_theta},
+      {"max_abs_e_theta", "rad", max_abs_e_theta},
+      {"rms_e_l_settled", "m", rms_e_l_settled},
+      {"max_abs_e_l_settled", "m", max_abs_e_l_settled},
+      {"rms_e_theta_settled", "rad", rms_e_theta_settled},
+      {"max_abs_e_theta_settled", "rad", max_abs_e_theta_settled},
+      {"final_e_l", "m", final_e_l},
+      {"final_e_theta", "rad", final_e_theta},
+      {"settling_time_e_l", "s", settling_time_e_l},
+      {"rms_cross_track", "m", rms_cross_track},
+      {"max_cross_track", "m", max_cross_track},
+      {"rms_cross_track_settled", "m", rms_cross_track_settled},
+      {"peak_wheel_speed", "rad/s", peak_wheel_speed},
+      {"limited_fraction", "", limited_fraction},
+      {"guarded_fraction", "", guarded_fraction},
+  };
+}
+
+std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path) {
+  std::vector<double> distances;
+  distances.reserve(log.rows.size());
+  for (const LogRow& row : log.rows) distances.push_back(path.distance(row.pose.position()));
+  return distances;
+}
+
+RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
+                           double duration, const MetricsParams& params) {
+  RunMetrics m;
+  m.transient = params.transient >= 0.0 ? params.transient : 0.25 * duration;
+  Accumulator e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled;
+  std::size_t limited = 0;
+  std::size_t guarded = 0;
+  // Scanning backwards finds the last row outside the settling band.
+  double settled_since = 0.0;
+  bool settled_found = false;
+  for (std::size_t i = log.rows.size(); i-- > 0;) {
+    if (std::abs(log.rows[i].command.errors.e_l) > params.settle_band) {
+      settled_since = i + 1 < log.rows.size() ? log.rows[i + 1].t : kAbsent;
+      settled_found = true;
+      break;
+    }
+  }
+  m.settling_time_e_l = settled_found ? settled_since : 0.0;
+
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    const LogRow& row = log.rows[i];
+    const CarrotCommand& c = row.command;
+    e_l.add(c.errors.e_l);
+    e_theta.add(c.errors.e_theta);
+    track.add(cross_track[i]);
+    if (row.t >= m.transient) {
+      e_l_settled.add(c.errors.e_l);
+      e_theta_settled.add(c.errors.e_theta);
+      track_settled.add(cross_track[i]);
+    }
+    m.peak_wheel_speed =
+        std::max({m.peak_wheel_speed, std::abs(c.wheels.right), std::abs(c.wheels.left)});
+    limited += c.limited();
+    guarded += c.guard_cos || c.guard_distance;
+  }
+  m.rms_e_l = e_l.rms();
+  m.max_abs_e_l = e_l.max();
+  m.rms_e_theta = e_theta.rms();
+  m.max_abs_e_theta = e_theta.max();
+  m.rms_e_l_settled = e_l_settled.rms();
+  m.max_abs_e_l_settled = e_l_settled.max();
+  m.rms_e_theta_settled = e_theta_settled.rms();
+  m.max_abs_e_theta_settled = e_theta_settled.max();
+  m.rms_cross_track = track.rms();
+  m.max_cross_track = track.max();
+  m.rms_cross_track_settled = track_settled.rms();
+  const double rows = static_cast<double>(std::max<std::size_t>(1, log.rows.size()));
+  m.limited_fraction = static_cast<double>(limited) / rows;
+  m.guarded_fraction = static_cast<double>(guarded) / rows;
+  if (!log.rows.empty()) {
+    m.final_e_l = log.rows.back().command.errors.e_l;
+    m.final_e_theta = log.rows.back().command.errors.e_theta;
+  }
+  return m;
+}
+
+}  // namespace wmr

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/run_log.hpp"
+#include "trajectory/polyline.hpp"
+
+namespace wmr {
+
+/// How the metrics read a run.
+struct MetricsParams {
+  // Rows before this time [s] are the start-up transient, left out of the `*_settled` metrics.
+  // A negative value means a quarter of the duration.
+  double transient = -1.0;
+  // e_l has settled once it stays within this band [m] until the end.
+  double settle_band = 0.02;
+};
+
+/// One named metric; NaN when absent.
+struct MetricField {
+  std::string name;
+  std::string unit;  // "m", "rad", "s", "rad/s" or "" for a fraction
+  double value = 0.0;
+};
+
+/// The figures that summarise one plant's run. Absent values (an e_l that never settles, a
+/// window with no rows) are NaN and written as null / empty.
+struct RunMetrics {
+  double transient = 0.0;                // [s], the window actually used
+  double rms_e_l = 0.0;                  // [m]
+  double max_abs_e_l = 0.0;              // [m]
+  double rms_e_theta = 0.0;              // [rad]
+  double max_abs_e_theta = 0.0;          // [rad]
+  double rms_e_l_settled = 0.0;          // [m], t >= transient
+  double max_abs_e_l_settled = 0.0;      // [m]
+  double rms_e_theta_settled = 0.0;      // [rad]
+  double max_abs_e_theta_settled = 0.0;  // [rad]
+  double final_e_l = 0.0;                // [m]
+  double final_e_theta = 0.0;            // [rad]
+  double settling_time_e_l = 0.0;        // [s], NaN if |e_l| ends outside the band
+  double rms_cross_track = 0.0;          // [m], distance from R to the geometric reference path
+  double max_cross_track = 0.0;          // [m]
+  double rms_cross_track_settled = 0.0;  // [m]
+  double peak_wheel_speed = 0.0;         // [rad/s], largest |omega| applied
+  double limited_fraction = 0.0;         // share of steps where the wheel-speed limit acted
+  double guarded_fraction = 0.0;         // share of steps where a singularity guard acted
+
+  /// Every metric with its name and unit, in a fixed order, for tables and JSON.
+  std::vector<MetricField> fields() const;
+};
+
+/// Per-row distance [m] from R to the reference path.
+std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path);
+
+/// The metrics of a run. `cross_track` holds one distance per row.
+RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
+                           double duration, const MetricsParams& params);
+
+}  // namespace wmr

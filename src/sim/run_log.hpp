@@ -1,0 +1,37 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "control/carrot_iol.hpp"
+#include "core/types.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace wmr {
+
+/// One controller period: the state measured at t_k and the command held over [t_k, t_k + dt).
+struct LogRow {
+  double t = 0.0;  // [s]
+  Pose2 pose;
+  ReferenceSample reference;
+  CarrotCommand command;
+};
+
+/// Everything one run of one plant produced.
+struct RunLog {
+  std::string plant;  // the plant's name()
+  std::vector<LogRow> rows;
+  std::vector<std::string> extra_names;  // plant-specific channels, one column each
+  std::vector<double> extras;            // rows.size() * extra_names.size(), row-major
+  // Set when the run stopped early on a numerical fault; `rows` ends at the last good step.
+  std::optional<std::string> failure;
+
+  std::span<const double> extras_of(std::size_t row) const {
+    const std::size_t width = extra_names.size();
+    return {extras.data() + row * width, width};
+  }
+};
+
+}  // namespace wmr

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstddef>
+
+#include "control/carrot_iol.hpp"
+#include "plant/plant.hpp"
+#include "sim/run_log.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace wmr {
+
+/// The fixed-step timing of a run.
+struct SimulationTiming {
+  double duration = 40.0;  // [s]
+  double dt = 0.05;        // [s], the controller period
+};
+
+/// N in the discrete-time contract: rows are at t_k = k dt for k = 0..N.
+std::size_t step_count(const SimulationTiming& timing);
+
+/// Runs the closed loop of the discrete-time contract. At each t_k = k dt, k = 0..N: measure
+/// the pose, evaluate the reference at t_k, compute and limit the wheel speeds, log the row,
+/// then (for k < N) hold the wheel speeds and advance the plant by dt.
+///
+/// A non-finite pose or command stops the run at that step; the log keeps the rows before it
+/// and records the failure.
+RunLog simulate(const Trajectory& trajectory, const CarrotIolController& controller, Plant& plant,
+                const Pose2& initial_pose, const SimulationTiming& timing);
+
+}  // namespace wmr

@@ -1,0 +1,36 @@
+#include "trajectory/analytic.hpp"
+
+#include <cmath>
+
+namespace wmr {
+
+ReferenceSample LineTrajectory::at(double t) const {
+  return {params_.start + params_.velocity * t, params_.velocity};
+}
+
+ReferenceSample CircleTrajectory::at(double t) const {
+  const double w = params_.angular_speed;
+  const double angle = w * t + params_.phase;
+  const Vec2 radial{std::cos(angle), std::sin(angle)};
+  const Vec2 tangent{-radial.y(), radial.x()};
+  return {params_.center + params_.radius * radial, params_.radius * w * tangent};
+}
+
+ReferenceSample SinusoidTrajectory::at(double t) const {
+  const double w = params_.angular_frequency;
+  const double a = params_.amplitude;
+  return {params_.origin + Vec2{a * std::sin(w * t), params_.speed_y * t},
+          Vec2{a * w * std::cos(w * t), params_.speed_y}};
+}
+
+ReferenceSample SpiralTrajectory::at(double t) const {
+  const double g = params_.growth;
+  const double w = params_.angular_speed;
+  const double radius = params_.scale * std::exp(g * t);
+  const double c = std::cos(w * t);
+  const double s = std::sin(w * t);
+  // d/dt [R(t) (c, s)] = R (g c - w s, g s + w c)
+  return {radius * Vec2{c, s}, radius * Vec2{g * c - w * s, g * s + w * c}};
+}
+
+}  // namespace wmr

@@ -1,0 +1,47 @@
+#include "trajectory/trajectory.hpp"
+
+#include "trajectory/analytic.hpp"
+#include "trajectory/mixed.hpp"
+#include "trajectory/samples.hpp"
+
+namespace wmr {
+
+namespace {
+
+template <class... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+
+}  // namespace
+
+std::unique_ptr<Trajectory> make_trajectory(const TrajectoryParams& params) {
+  return std::visit(Overloaded{
+                        [](const LineParams& p) -> std::unique_ptr<Trajectory> {
+                          return std::make_unique<LineTrajectory>(p);
+                        },
+                        [](const CircleParams& p) -> std::unique_ptr<Trajectory> {
+                          return std::make_unique<CircleTrajectory>(p);
+                        },
+                        [](const SinusoidParams& p) -> std::unique_ptr<Trajectory> {
+                          return std::make_unique<SinusoidTrajectory>(p);
+                        },
+                        [](const SpiralParams& p) -> std::unique_ptr<Trajectory> {
+                          return std::make_unique<SpiralTrajectory>(p);
+                        },
+                        [](const MixedParams& p) -> std::unique_ptr<Trajectory> {
+                          return std::make_unique<MixedTrajectory>(p);
+                        },
+                        [](const SamplesParams& p) -> std::unique_ptr<Trajectory> {
+                          return std::make_unique<SamplesTrajectory>(p);
+                        },
+                    },
+                    params);
+}
+
+const char* trajectory_type_name(const TrajectoryParams& params) {
+  constexpr const char* kNames[] = {"line", "circle", "sinusoid", "spiral", "mixed", "samples"};
+  return kNames[params.index()];
+}
+
+}  // namespace wmr

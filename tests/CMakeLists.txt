@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(wmr_tests
+  core/angles_test.cpp
+  core/diff_drive_test.cpp
+  core/format_test.cpp
+  trajectory/trajectory_test.cpp
+  trajectory/mixed_test.cpp
+  trajectory/samples_test.cpp
+  trajectory/polyline_test.cpp
+  control/carrot_iol_test.cpp
+  plant/kinematic_plant_test.cpp
+  sim/simulation_test.cpp
+  sim/metrics_test.cpp
+  scenario/load_test.cpp
+  scenario/samples_csv_test.cpp
+  io/json_writer_test.cpp
+  io/log_csv_test.cpp
+  io/output_dir_test.cpp
+  experiment/run_test.cpp
+  experiment/sweep_test.cpp
+  apps/cli_test.cpp
+)
+target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wmr_tests PRIVATE wmr_cli GTest::gtest GTest::gtest_main wmr_warnings)
+gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The real executable, as a user runs it: version, help, and a bad scenario's exit code.
+add_test(NAME wmr_cli.version COMMAND wmr --version)
+set_tests_properties(wmr_cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^wmr [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME wmr_cli.help COMMAND wmr run --help)
+set_tests_properties(wmr_cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--set")
+add_test(NAME wmr_cli.bad_input_exits_2
+         COMMAND ${CMAKE_COMMAND} -DWMR=$<TARGET_FILE:wmr> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/mixed.yaml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit_2.cmake)

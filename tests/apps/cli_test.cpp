@@ -1,0 +1,167 @@
+#include "apps/cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+namespace {
+
+struct CliResult {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+CliResult cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "wmr");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string scenario(const char* name) {
+  return (test::source_dir() / "scenarios" / (std::string(name) + ".yaml")).string();
+}
+
+TEST(CliRun, WritesTheLogAndSummaryByTheContract) {
+  test::TempDir tmp;
+  const CliResult r = cli({"run", scenario("circle"), "--out", (tmp / "out").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("rms_e_l [m]"), std::string::npos);
+  const auto lines = test::lines_of(test::read_file(tmp / "out/kinematic.csv"));
+  // N = round(40 / 0.05) = 800, so 801 rows after the header.
+  ASSERT_EQ(lines.size(), 802u);
+  EXPECT_EQ(lines[0].rfind("t,x,y,theta,x_ref,y_ref,e_l,e_theta,omega_r,omega_l", 0), 0u);
+  EXPECT_EQ(test::cells_of(lines[1])[0], "0");
+  EXPECT_EQ(test::cells_of(lines[801])[0], "40");
+  EXPECT_TRUE(fs::exists(tmp / "out/summary.json"));
+}
+
+TEST(CliRun, TwoRunsGiveIdenticalBytes) {
+  test::TempDir tmp;
+  ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "a").string(), "-q"}).code, 0);
+  ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "b").string(), "-q"}).code, 0);
+  for (const char* file : {"kinematic.csv", "summary.json"}) {
+    EXPECT_EQ(test::read_file(tmp / "a" / file), test::read_file(tmp / "b" / file)) << file;
+  }
+}
+
+TEST(CliRun, SetOverridesAKey) {
+  test::TempDir tmp;
+  ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "o").string(), "-q", "--set",
+                 "controller.k_theta=-35"})
+                .code,
+            0);
+  EXPECT_NE(test::read_file(tmp / "o/summary.json").find("\"k_theta\": -35"), std::string::npos);
+}
+
+TEST(CliSweep, WritesOneRowPerValue) {
+  test::TempDir tmp;
+  const CliResult r = cli({"sweep", scenario("mixed"), "--param", "controller.k_l", "--values",
+                           "-0.1,-0.2,-0.5,-1.0", "--out", (tmp / "s").string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 5u);
+}
+
+TEST(CliValidate, ReportsOk) {
+  const CliResult r = cli({"validate", scenario("spiral")});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find(": ok (spiral, 800 steps, trajectory spiral)"), std::string::npos);
+}
+
+TEST(CliHelp, ExitsZero) {
+  EXPECT_EQ(cli({"--help"}).code, 0);
+  EXPECT_EQ(cli({"sweep", "--help"}).code, 0);
+  EXPECT_NE(cli({"sweep", "--help"}).out.find("--shard"), std::string::npos);
+}
+
+// Each class of bad input: exit code 2, one line on stderr naming the problem, and nothing
+// written to the output side.
+struct BadCall {
+  const char* label;
+  std::vector<std::string> args;  // "@in" and "@out" stand for the two temporary folders
+  std::string message;
+};
+
+void PrintTo(const BadCall& c, std::ostream* os) { *os << c.label; }
+
+class CliBadInput : public ::testing::TestWithParam<BadCall> {};
+
+TEST_P(CliBadInput, ExitsTwoWithOneLineAndWritesNothing) {
+  test::TempDir in, out;
+  test::write_text(in / "typo.yaml",
+                   "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n"
+                   "controller: { k_thetta: -2 }\n");
+  test::write_text(in / "file.txt", "x");
+  fs::create_directories(in / "occupied");
+  test::write_text(in / "occupied/mine.txt", "keep");
+  std::vector<std::string> args;
+  for (std::string a : GetParam().args) {
+    if (a.rfind("@in", 0) == 0) a = in.path().string() + a.substr(3);
+    if (a.rfind("@out", 0) == 0) a = out.path().string() + a.substr(4);
+    args.push_back(a);
+  }
+  const CliResult r = cli(args);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
+  EXPECT_TRUE(fs::is_empty(out.path()));
+  EXPECT_EQ(test::read_file(in / "occupied/mine.txt"), "keep");
+  EXPECT_EQ(std::distance(fs::directory_iterator(in.path()), fs::directory_iterator()), 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllClasses, CliBadInput,
+    ::testing::Values(
+        BadCall{"unknown_key",
+                {"run", "@in/typo.yaml", "--out", "@out/r"},
+                "typo.yaml:4:15: controller.k_thetta: unknown key; did you mean \"k_theta\"?"},
+        BadCall{
+            "missing_file", {"run", "@in/none.yaml", "--out", "@out/r"}, "none.yaml: no such file"},
+        BadCall{"directory_as_scenario",
+                {"run", "@in", "--out", "@out/r"},
+                "is a directory, expected a file"},
+        BadCall{"bad_set_value",
+                {"run", scenario("line"), "--out", "@out/r", "--set", "controller.rho=-1"},
+                "line.yaml: --set controller.rho: must be positive, got -1"},
+        BadCall{"set_without_equals",
+                {"run", scenario("line"), "--out", "@out/r", "--set", "rho"},
+                "--set rho: expected KEY=VALUE"},
+        BadCall{"unknown_option",
+                {"run", scenario("line"), "--out", "@out/r", "--fast"},
+                "wmr: The following argument was not expected: --fast"},
+        BadCall{"unknown_plant",
+                {"run", scenario("line"), "--out", "@out/r", "--plant", "mujoco"},
+                "--plant"},
+        BadCall{"unknown_subcommand", {"simulate", scenario("line")}, "wmr: "},
+        BadCall{"output_under_a_file",
+                {"run", scenario("line"), "--out", "@in/file.txt/r"},
+                "cannot create the output directory"},
+        BadCall{"output_not_ours",
+                {"run", scenario("line"), "--out", "@in/occupied"},
+                "refusing to replace it"},
+        BadCall{"sweep_bad_value",
+                {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-0.1,x",
+                 "--out", "@out/s"},
+                "line.yaml: --set controller.k_l: expected a number, got \"x\""},
+        BadCall{"sweep_bad_shard",
+                {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-0.1",
+                 "--shard", "3/2", "--out", "@out/s"},
+                "--shard 3/2: expected K/N"},
+        BadCall{"sweep_unknown_param",
+                {"sweep", scenario("line"), "--param", "controller.gain", "--values", "-1", "--out",
+                 "@out/s"},
+                "--set controller.gain: unknown key"}),
+    [](const ::testing::TestParamInfo<BadCall>& param_info) {
+      return std::string(param_info.param.label);
+    });
+
+}  // namespace
+}  // namespace wmr

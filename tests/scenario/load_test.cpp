@@ -1,0 +1,201 @@
+#include "scenario/load.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "test_support.hpp"
+
+namespace wmr {
+namespace {
+
+const std::string kValid =
+    "duration: 10\n"
+    "initial_pose: [0, 0, 0]\n"
+    "trajectory: { type: line, start: [0, 0], velocity: [0.2, 0] }\n";
+
+Scenario parse(const std::string& text, const std::vector<Override>& overrides = {}) {
+  return parse_scenario(text, "x.yaml", test::source_dir(), overrides);
+}
+
+std::string error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
+  try {
+    parse(text, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(LoadScenario, AppliesThePapersDefaults) {
+  const Scenario s = parse(kValid);
+  EXPECT_EQ(s.name, "x");
+  EXPECT_DOUBLE_EQ(s.timing.duration, 10.0);
+  EXPECT_DOUBLE_EQ(s.timing.dt, 0.05);
+  EXPECT_DOUBLE_EQ(s.controller.rho, 0.05);
+  EXPECT_DOUBLE_EQ(s.controller.k_l, -0.1);
+  EXPECT_DOUBLE_EQ(s.controller.k_theta, -2.0);
+  EXPECT_EQ(s.controller.derivative_form, DerivativeForm::kExact);
+  EXPECT_FALSE(s.controller.max_wheel_speed);
+  EXPECT_DOUBLE_EQ(s.robot.wheel_radius, 0.1);
+  EXPECT_DOUBLE_EQ(s.robot.track_width, 0.3);
+  EXPECT_EQ(std::get<LineParams>(s.trajectory).velocity, Vec2(0.2, 0.0));
+}
+
+TEST(LoadScenario, ShippedScenariosAreValid) {
+  for (const char* name : {"line", "circle", "sinusoid", "spiral", "mixed"}) {
+    const Scenario s =
+        load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml"));
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(trajectory_type_name(s.trajectory), std::string(name));  // named after it
+  }
+}
+
+TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
+  const Scenario s = parse(kValid, {{"controller.k_theta", "-35"},
+                                    {"controller.max_wheel_speed", "20"},
+                                    {"initial_pose", "[1, 2, 0.5]"},
+                                    {"controller.derivative_form", "paper"}});
+  EXPECT_DOUBLE_EQ(s.controller.k_theta, -35.0);
+  EXPECT_DOUBLE_EQ(*s.controller.max_wheel_speed, 20.0);
+  EXPECT_DOUBLE_EQ(s.initial_pose.y, 2.0);
+  EXPECT_EQ(s.controller.derivative_form, DerivativeForm::kPaper);
+}
+
+TEST(LoadScenario, UnstableGainsNeedTheExplicitSwitch) {
+  EXPECT_NE(error_of(kValid + "controller: { k_theta: 2 }\n").find("must be negative"),
+            std::string::npos);
+  const Scenario s = parse(kValid + "controller: { k_theta: 2, allow_unstable_gains: true }\n");
+  EXPECT_DOUBLE_EQ(s.controller.k_theta, 2.0);
+}
+
+TEST(LoadScenario, SamplesFileResolvesFromTheScenarioFolder) {
+  test::TempDir dir;
+  test::write_text(dir / "path.csv", "t,x,y\n0,0,0\n1,0.1,0\n2,0.2,0.1\n");
+  test::write_text(dir / "s.yaml",
+                   "duration: 2\ninitial_pose: [0, 0, 0]\n"
+                   "trajectory: { type: samples, file: path.csv }\n");
+  const Scenario s = load_scenario(dir / "s.yaml");
+  EXPECT_EQ(std::get<SamplesParams>(s.trajectory).t.size(), 3u);
+}
+
+// Every class of bad input, with the exact message: file, line and column (1-based), key.
+struct BadCase {
+  const char* label;
+  std::string text;
+  std::string message;
+  std::vector<Override> overrides = {};
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
+
+class BadScenario : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScenario, IsRejectedWithItsLocationAndKey) {
+  EXPECT_EQ(error_of(GetParam().text, GetParam().overrides), GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllClasses, BadScenario,
+    ::testing::Values(
+        BadCase{"unknown_key_with_suggestion", kValid + "durations: 5\n",
+                "x.yaml:4:1: durations: unknown key; did you mean \"duration\"?"},
+        BadCase{"unknown_nested_key", kValid + "controller:\n  k_thetta: -2\n",
+                "x.yaml:5:3: controller.k_thetta: unknown key; did you mean \"k_theta\"?"},
+        BadCase{"unknown_key_far_from_any", kValid + "colour: red\n",
+                "x.yaml:4:1: colour: unknown key"},
+        BadCase{"missing_required", "initial_pose: [0, 0, 0]\ntrajectory: { type: line }\n",
+                "x.yaml:1:1: duration: required key is missing"},
+        BadCase{"missing_trajectory", "duration: 1\ninitial_pose: [0, 0, 0]\n",
+                "x.yaml:1:1: trajectory: required key is missing"},
+        BadCase{"wrong_type_string", kValid + "controller:\n  k_theta: abc\n",
+                "x.yaml:5:12: controller.k_theta: expected a number, got \"abc\""},
+        BadCase{"wrong_type_sequence", "duration: [1, 2]\n" + kValid.substr(13),
+                "x.yaml:1:11: duration: expected a number, got a sequence"},
+        BadCase{"wrong_length", "duration: 1\ninitial_pose: [0, 0]\ntrajectory: { type: line }\n",
+                "x.yaml:2:15: initial_pose: expected a sequence of 3 numbers, got 2 items"},
+        BadCase{"not_a_map", kValid + "controller: 5\n",
+                "x.yaml:4:13: controller: expected a map of keys, got \"5\""},
+        BadCase{
+            "boolean", kValid + "controller: { allow_unstable_gains: yes }\n",
+            "x.yaml:4:37: controller.allow_unstable_gains: expected true or false, got \"yes\""},
+        BadCase{"nan", kValid + "controller: { k_l: .nan }\n",
+                "x.yaml:4:20: controller.k_l: expected a finite number, got \".nan\""},
+        BadCase{"infinity", kValid + "controller: { rho: -.inf }\n",
+                "x.yaml:4:20: controller.rho: expected a finite number, got \"-.inf\""},
+        BadCase{"nan_as_string", kValid + "controller: { k_l: \"nan\" }\n",
+                "x.yaml:4:20: controller.k_l: expected a number, got the quoted string \"nan\""},
+        BadCase{"huge_number", kValid + "controller: { dt: 1e400 }\n",
+                "x.yaml:4:19: controller.dt: number out of range: \"1e400\""},
+        BadCase{"zero_dt", kValid + "controller: { dt: 0 }\n",
+                "x.yaml:4:19: controller.dt: must be positive, got 0"},
+        BadCase{"negative_rho", kValid + "controller: { rho: -0.1 }\n",
+                "x.yaml:4:20: controller.rho: must be positive, got -0.1"},
+        BadCase{"negative_duration", "duration: -4\n" + kValid.substr(13),
+                "x.yaml:1:11: duration: must be positive, got -4"},
+        BadCase{"too_many_steps", "duration: 1e12\n" + kValid.substr(13),
+                "x.yaml:1:11: duration: needs 20000000000000 controller steps; the limit is "
+                "1000000"},
+        BadCase{"positive_gain", kValid + "controller: { k_l: 0 }\n",
+                "x.yaml:4:20: controller.k_l: must be negative for the error dynamics de/dt = K e "
+                "to converge (got 0); set controller.allow_unstable_gains: true to allow it"},
+        BadCase{"bad_choice", kValid + "controller: { derivative_form: papr }\n",
+                "x.yaml:4:32: controller.derivative_form: expected one of exact, paper; got "
+                "\"papr\""},
+        BadCase{"bad_trajectory_type",
+                "duration: 1\ninitial_pose: [0, 0, 0]\ntrajectory: { type: square }\n",
+                "x.yaml:3:21: trajectory.type: expected one of line, circle, sinusoid, spiral, "
+                "mixed, samples; got \"square\""},
+        BadCase{"duplicate_key", kValid + "duration: 3\n", "x.yaml:4:1: duration: duplicate key"},
+        BadCase{"syntax_error", "duration: [1, 2\n",
+                "x.yaml:2:1: YAML syntax error: end of sequence flow not found"},
+        BadCase{"empty", "", "x.yaml: the scenario is empty"},
+        BadCase{"segment_field_missing",
+                "duration: 1\ninitial_pose: [0, 0, 0]\ntrajectory:\n  type: mixed\n  speed: 1\n"
+                "  segments:\n    - { type: straight, duration: 1 }\n    - { type: arc, duration: "
+                "2 }\n",
+                "x.yaml:8:7: trajectory.segments[1].turn_rate: required key is missing"},
+        BadCase{"overflowing_spiral",
+                "duration: 40\ninitial_pose: [0, 0, 0]\n"
+                "trajectory: { type: spiral, scale: 1, growth: 30, angular_speed: 1 }\n",
+                // The velocity a e^(g t) sqrt(g^2 + w^2) overflows once 30 t > ln(1.8e308 / 30),
+                // at t > 23.547 s: the first row after that is t = 23.55 s.
+                "x.yaml:3:13: trajectory: the reference is not finite at t = 23.55 s; shorten the "
+                "duration or change the parameters"},
+        BadCase{"bad_name", "name: ../up\n" + kValid,
+                "x.yaml:1:7: name: must be 1-100 letters, digits, '_', '-' or '.', not starting "
+                "with '.'"},
+        BadCase{
+            "missing_samples_file",
+            "duration: 1\ninitial_pose: [0, 0, 0]\ntrajectory: { type: samples, file: nope.csv }\n",
+            "x.yaml:3:36: trajectory.file: " + (test::source_dir() / "nope.csv").string() +
+                ": no such file"},
+        BadCase{"override_bad_value",
+                kValid,
+                "x.yaml: --set controller.k_theta: expected a number, "
+                "got \"abc\"",
+                {{"controller.k_theta", "abc"}}},
+        BadCase{"override_unknown_key",
+                kValid,
+                "x.yaml: --set controller.k_tehta: unknown key; did you mean \"k_theta\"?",
+                {{"controller.k_tehta", "-3"}}},
+        BadCase{"override_replaces_a_map",
+                kValid,
+                "x.yaml: --set trajectory: cannot replace a whole map; set one of its keys",
+                {{"trajectory", "5"}}},
+        BadCase{"override_through_a_scalar",
+                kValid,
+                "x.yaml: --set duration.x: duration is not a map",
+                {{"duration.x", "5"}}}),
+    [](const ::testing::TestParamInfo<BadCase>& param_info) {
+      return std::string(param_info.param.label);
+    });
+
+TEST(ParseOverride, NeedsKeyAndEquals) {
+  EXPECT_EQ(parse_override("controller.k_l=-0.2").key, "controller.k_l");
+  EXPECT_EQ(parse_override("controller.k_l=-0.2").value, "-0.2");
+  EXPECT_THROW(parse_override("controller.k_l"), InputError);
+  EXPECT_THROW(parse_override("=3"), InputError);
+}
+
+}  // namespace
+}  // namespace wmr
