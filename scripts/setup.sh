@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the robot model (URDF) and the physics plant (Bullet, float64 build)
+  liburdfdom-dev libbullet-dev
 )
 
 missing=()

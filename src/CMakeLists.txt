@@ -1,6 +1,6 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
 
-# The kinematic core: no Bullet, no GL. Everything the loop, the scenarios and the outputs need.
+# The kinematic core: no Bullet, no GL. The loop, the scenarios, the robot model and the outputs.
 add_library(wmr_core STATIC
   core/diff_drive.cpp
   core/format.cpp
@@ -10,6 +10,7 @@ add_library(wmr_core STATIC
   trajectory/samples.cpp
   trajectory/trajectory.cpp
   control/carrot_iol.cpp
+  model/urdf_loader.cpp
   plant/kinematic_plant.cpp
   sim/metrics.cpp
   sim/simulation.cpp
@@ -20,15 +21,23 @@ add_library(wmr_core STATIC
   scenario/load.cpp
   scenario/samples_csv.cpp
   scenario/yaml_fields.cpp
-  experiment/run.cpp
-  experiment/sweep.cpp
 )
 target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE wmr_warnings)
+target_compile_definitions(wmr_core PRIVATE WMR_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
+                               PRIVATE PkgConfig::urdfdom wmr_warnings)
+
+# The physics plant: the only code that includes Bullet (float64 build).
+add_library(wmr_bullet STATIC plant/bullet_plant.cpp)
+target_link_libraries(wmr_bullet PUBLIC wmr_core PRIVATE PkgConfig::bullet wmr_warnings)
+
+# Runs of scenarios on the plants, and sweeps.
+add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp)
+target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_bullet wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp)
-target_link_libraries(wmr_cli PUBLIC wmr_core PRIVATE CLI11::CLI11 wmr_warnings)
+target_link_libraries(wmr_cli PUBLIC wmr_experiment PRIVATE CLI11::CLI11 wmr_warnings)
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)

@@ -11,6 +11,7 @@ add_executable(wmr_tests
   trajectory/polyline_test.cpp
   control/carrot_iol_test.cpp
   plant/kinematic_plant_test.cpp
+  plant/bullet_plant_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   scenario/load_test.cpp
@@ -24,7 +25,7 @@ add_executable(wmr_tests
 )
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(wmr_tests PRIVATE wmr_cli GTest::gtest GTest::gtest_main wmr_warnings)
+target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet GTest::gtest GTest::gtest_main wmr_warnings)
 gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The real executable, as a user runs it: version, help, and a bad scenario's exit code.

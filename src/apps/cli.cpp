@@ -22,7 +22,7 @@ struct CommonArgs {
   std::string scenario;
   std::vector<std::string> sets;
   std::string out;
-  std::vector<std::string> plants{"kinematic"};
+  std::vector<std::string> plants{"both"};
   bool quiet = false;
 };
 
@@ -32,11 +32,7 @@ std::vector<Override> overrides_of(const CommonArgs& args) {
   return overrides;
 }
 
-std::vector<PlantKind> plants_of(const CommonArgs& args) {
-  std::vector<PlantKind> kinds;
-  for (const std::string& name : args.plants) kinds.push_back(parse_plant_kind(name));
-  return kinds;
-}
+std::vector<PlantKind> plants_of(const CommonArgs& args) { return parse_plant_kinds(args.plants); }
 
 void add_scenario_options(CLI::App& command, CommonArgs& args) {
   command.add_option("scenario", args.scenario, "Scenario file (YAML)")->required();
@@ -46,7 +42,7 @@ void add_scenario_options(CLI::App& command, CommonArgs& args) {
 }
 
 void add_plant_option(CLI::App& command, CommonArgs& args) {
-  command.add_option("--plant", args.plants, "Plant to simulate")
+  command.add_option("--plant", args.plants, "Plants to simulate: kinematic, bullet or both")
       ->delimiter(',')
       ->check(CLI::IsMember(plant_names()))
       ->capture_default_str();
@@ -77,6 +73,14 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
       out << std::setw(16) << cell.str();
     }
     out << '\n';
+  }
+  if (run.gap) {
+    out << "gap between " << run.plants[0].log.plant << " and " << run.plants[1].log.plant << ":\n";
+    for (const MetricField& f : run.gap->fields()) {
+      std::ostringstream cell;
+      cell << std::setprecision(4) << f.value;
+      out << "  " << std::setw(30) << (f.name + " [" + f.unit + "]") << cell.str() << '\n';
+    }
   }
   for (const PlantRun& p : run.plants) {
     if (p.log.failure) out << p.log.plant << " FAILED: " << *p.log.failure << '\n';

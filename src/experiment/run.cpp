@@ -1,9 +1,15 @@
 #include "experiment/run.hpp"
 
+#include <cmath>
+#include <limits>
+
+#include "core/angles.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/json_writer.hpp"
 #include "io/log_csv.hpp"
 #include "io/output_dir.hpp"
+#include "plant/bullet_plant.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
@@ -20,19 +26,75 @@ constexpr int kPathSamplesPerStep = 4;
 
 }  // namespace
 
-std::vector<std::string> plant_names() { return {"kinematic"}; }
+std::vector<std::string> plant_names() { return {"kinematic", "bullet", "both"}; }
 
-PlantKind parse_plant_kind(const std::string& name) {
-  if (name == "kinematic") return PlantKind::kKinematic;
-  throw InputError("--plant: unknown plant \"" + name + "\"; expected kinematic");
+std::vector<PlantKind> parse_plant_kinds(const std::vector<std::string>& names) {
+  bool kinematic = false;
+  bool bullet = false;
+  for (const std::string& name : names) {
+    if (name == "kinematic" || name == "both") kinematic = true;
+    if (name == "bullet" || name == "both") bullet = true;
+    if (name != "kinematic" && name != "bullet" && name != "both") {
+      throw InputError("--plant: unknown plant \"" + name +
+                       "\"; expected kinematic, bullet or both");
+    }
+  }
+  std::vector<PlantKind> kinds;
+  if (kinematic) kinds.push_back(PlantKind::kKinematic);
+  if (bullet) kinds.push_back(PlantKind::kBullet);
+  return kinds;
 }
 
 std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario) {
   switch (kind) {
     case PlantKind::kKinematic:
+      // The ideal robot has the model's true geometry; the controller may believe otherwise.
       return std::make_unique<KinematicPlant>(scenario.robot);
+    case PlantKind::kBullet:
+      return std::make_unique<BulletPlant>(*scenario.model, scenario.physics,
+                                           scenario.controller_geometry);
   }
   throw std::logic_error("unhandled plant kind");
+}
+
+std::vector<MetricField> PlantGap::fields() const {
+  double position_sq = 0.0, heading_sq = 0.0, position_max = 0.0, heading_max = 0.0;
+  double settled_sq = 0.0, settled_max = 0.0;
+  std::size_t settled = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    position_sq += position[i] * position[i];
+    heading_sq += heading[i] * heading[i];
+    position_max = std::max(position_max, position[i]);
+    heading_max = std::max(heading_max, std::abs(heading[i]));
+    if (t[i] >= transient) {
+      settled_sq += position[i] * position[i];
+      settled_max = std::max(settled_max, position[i]);
+      ++settled;
+    }
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, t.size()));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {{"rms_position_gap", "m", t.empty() ? nan : std::sqrt(position_sq / n)},
+          {"max_position_gap", "m", t.empty() ? nan : position_max},
+          {"rms_heading_gap", "rad", t.empty() ? nan : std::sqrt(heading_sq / n)},
+          {"max_heading_gap", "rad", t.empty() ? nan : heading_max},
+          {"rms_position_gap_settled", "m",
+           settled ? std::sqrt(settled_sq / static_cast<double>(settled)) : nan},
+          {"max_position_gap_settled", "m", settled ? settled_max : nan}};
+}
+
+PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient) {
+  PlantGap gap;
+  gap.transient = transient;
+  const std::size_t rows = std::min(a.log.rows.size(), b.log.rows.size());
+  for (std::size_t i = 0; i < rows; ++i) {
+    const Pose2& pa = a.log.rows[i].pose;
+    const Pose2& pb = b.log.rows[i].pose;
+    gap.t.push_back(a.log.rows[i].t);
+    gap.position.push_back(std::hypot(pb.x - pa.x, pb.y - pa.y));
+    gap.heading.push_back(wrap_angle(pb.theta - pa.theta));
+  }
+  return gap;
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant) {
@@ -45,6 +107,7 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant) {
   run.cross_track = cross_track_distances(run.log, path);
   run.metrics =
       compute_metrics(run.log, run.cross_track, scenario.timing.duration, scenario.metrics);
+  run.channels = summarise_channels(run.log);
   return run;
 }
 
@@ -61,6 +124,9 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>&
     const auto plant = make_plant(kind, scenario);
     run.plants.push_back(run_plant(scenario, *plant));
   }
+  if (run.plants.size() == 2) {
+    run.gap = compare_runs(run.plants[0], run.plants[1], run.plants[0].metrics.transient);
+  }
   return run;
 }
 
@@ -76,8 +142,11 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   json.integer("steps", static_cast<long long>(step_count(scenario.timing)));
   json.text("trajectory", trajectory_type_name(scenario.trajectory));
   json.begin_object("robot")
+      .text("model", scenario.model->source.string())
       .number("wheel_radius", scenario.robot.wheel_radius)
       .number("track_width", scenario.robot.track_width)
+      .number("controller_wheel_radius", scenario.controller_geometry.wheel_radius)
+      .number("controller_track_width", scenario.controller_geometry.track_width)
       .end_object();
   const CarrotIolParams& c = scenario.controller;
   json.begin_object("controller")
@@ -97,9 +166,26 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
     json.integer("rows", static_cast<long long>(p.log.rows.size()));
     if (p.log.failure) json.text("failure", *p.log.failure);
     for (const MetricField& f : p.metrics.fields()) json.number(f.name, f.value);
+    if (!p.channels.empty()) {
+      json.begin_object("channels");
+      for (const ChannelSummary& channel : p.channels) {
+        json.begin_object(channel.name)
+            .number("max_abs", channel.max_abs)
+            .number("mean", channel.mean)
+            .number("final", channel.final)
+            .end_object();
+      }
+      json.end_object();
+    }
     json.end_object();
   }
   json.end_object();
+  if (run.gap) {
+    json.begin_object("comparison");
+    json.text("between", run.plants[0].log.plant + " and " + run.plants[1].log.plant);
+    for (const MetricField& f : run.gap->fields()) json.number(f.name, f.value);
+    json.end_object();
+  }
   json.end_object();
   return json.str();
 }
@@ -108,6 +194,18 @@ void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
                      const ScenarioRun& run) {
   for (const PlantRun& p : run.plants) {
     write_file(dir / (p.log.plant + ".csv"), log_to_csv(p.log, p.cross_track));
+  }
+  if (run.gap) {
+    std::string csv = "t,position_gap,heading_gap\n";
+    for (std::size_t i = 0; i < run.gap->t.size(); ++i) {
+      append_number(csv, run.gap->t[i]);
+      csv += ',';
+      append_number(csv, run.gap->position[i]);
+      csv += ',';
+      append_number(csv, run.gap->heading[i]);
+      csv += '\n';
+    }
+    write_file(dir / "comparison.csv", csv);
   }
   write_file(dir / "summary.json", summary_json(scenario, run));
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,16 @@ struct PlantRun {
   RunLog log;
   std::vector<double> cross_track;  // [m], one per row
   RunMetrics metrics;
+  std::vector<ChannelSummary> channels;  // the plant's extra channels
 };
 
 /// The plants a run can use.
-enum class PlantKind { kKinematic };
+enum class PlantKind { kKinematic, kBullet };
 
-/// The plant names accepted on the command line, in order.
+/// The plant names accepted on the command line: kinematic, bullet, and both.
 std::vector<std::string> plant_names();
-PlantKind parse_plant_kind(const std::string& name);
+/// The plants a --plant value names, in a fixed order (kinematic first) without repeats.
+std::vector<PlantKind> parse_plant_kinds(const std::vector<std::string>& names);
 
 /// A fresh plant of that kind for the scenario's robot.
 std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario);
@@ -32,15 +35,29 @@ std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario);
 /// Runs the scenario's closed loop on `plant` and computes its metrics.
 PlantRun run_plant(const Scenario& scenario, Plant& plant);
 
-/// All the plants' runs of one scenario.
+/// How far two plants' runs of one scenario are apart, row by row (at equal t_k).
+struct PlantGap {
+  std::vector<double> t;         // [s]
+  std::vector<double> position;  // [m], distance between the two poses of R
+  std::vector<double> heading;   // [rad], wrapped difference of the headings
+  double transient = 0.0;        // [s], rows before it are left out of the *_settled figures
+  std::vector<MetricField> fields() const;
+};
+
+/// The gap of `b` from `a` over their common rows.
+PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient);
+
+/// All the plants' runs of one scenario; with two plants, their gap.
 struct ScenarioRun {
   std::vector<PlantRun> plants;
+  std::optional<PlantGap> gap;
   bool failed() const;
 };
 
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants);
 
-/// Writes `<plant>.csv` per plant and `summary.json` into `dir`, which must exist.
+/// Writes `<plant>.csv` per plant, `comparison.csv` when there are two plants, and
+/// `summary.json` into `dir`, which must exist.
 void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
                      const ScenarioRun& run);
 

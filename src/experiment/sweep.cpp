@@ -41,12 +41,14 @@ std::size_t parse_count(const std::string& text, const std::string& whole) {
 // and a sweep of thousands of values must not hold them all.
 struct SweepResult {
   std::vector<std::pair<std::string, RunMetrics>> plants;  // plant name, metrics
+  std::vector<MetricField> gap;                            // empty with one plant
   bool failed = false;
 };
 
 SweepResult summarise(const ScenarioRun& run) {
   SweepResult result;
   for (const PlantRun& p : run.plants) result.plants.emplace_back(p.log.plant, p.metrics);
+  if (run.gap) result.gap = run.gap->fields();
   result.failed = run.failed();
   return result;
 }
@@ -58,16 +60,19 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
     for (const auto& [plant, metrics] : results.front().plants) {
       for (const MetricField& f : metrics.fields()) out += "," + plant + "." + f.name;
     }
+    for (const MetricField& f : results.front().gap) out += ",gap." + f.name;
   }
   out += ",status\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     out += std::to_string(points[i].index) + "," + points[i].value;
+    auto cell = [&](double value) {
+      out += ',';
+      if (std::isfinite(value)) append_number(out, value);
+    };
     for (const auto& entry : results[i].plants) {
-      for (const MetricField& f : entry.second.fields()) {
-        out += ',';
-        if (std::isfinite(f.value)) append_number(out, f.value);
-      }
+      for (const MetricField& f : entry.second.fields()) cell(f.value);
     }
+    for (const MetricField& f : results[i].gap) cell(f.value);
     out += results[i].failed ? ",failed\n" : ",ok\n";
   }
   return out;

@@ -30,8 +30,11 @@ class Plant {
   /// Advances the plant by `dt` [s].
   virtual void advance(double dt) = 0;
 
-  /// The pose of R, the midpoint of the wheel axle, as the controller's feedback sees it.
+  /// The true pose of R, the midpoint of the wheel axle, reduced to x, y and yaw.
   virtual Pose2 pose() const = 0;
+
+  /// The pose the controller is fed: the true pose, unless the plant estimates it (odometry).
+  virtual Pose2 feedback_pose() const { return pose(); }
 
   /// Names of the plant-specific log columns that follow the common ones (may be empty).
   virtual std::vector<std::string> extra_channel_names() const { return {}; }

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "io/read_file.hpp"
+#include "model/robot_description.hpp"
 #include "scenario/samples_csv.hpp"
 #include "scenario/yaml_fields.hpp"
 
@@ -77,14 +78,84 @@ void require_negative_gain(YamlFields& fields, std::string_view key, double valu
   }
 }
 
-DiffDriveGeometry read_robot(YamlFields fields) {
-  DiffDriveGeometry robot;
-  robot.wheel_radius = fields.number("wheel_radius", robot.wheel_radius);
-  require_positive(fields, "wheel_radius", robot.wheel_radius);
-  robot.track_width = fields.number("track_width", robot.track_width);
-  require_positive(fields, "track_width", robot.track_width);
+// A relative model path is looked up beside the scenario, then from the working folder,
+// then from the project root, so that `models/diff_drive.urdf` works from anywhere.
+std::filesystem::path resolve_model(const std::string& model,
+                                    const std::filesystem::path& base_dir) {
+  const std::filesystem::path path = model;
+  if (path.is_absolute()) return path;
+  for (const std::filesystem::path& root :
+       {base_dir, std::filesystem::current_path(), std::filesystem::path(WMR_PROJECT_DIR)}) {
+    std::error_code ec;
+    if (std::filesystem::exists(root / path, ec)) return root / path;
+  }
+  return base_dir / path;
+}
+
+void read_robot(YamlFields fields, const std::filesystem::path& base_dir, Scenario& scenario) {
+  const std::string model = fields.text("model", "models/diff_drive.urdf");
+  DriveJointNames joints;
+  joints.left = fields.text("left_wheel_joint", joints.left);
+  joints.right = fields.text("right_wheel_joint", joints.right);
+  try {
+    scenario.model = std::make_shared<const RobotDescription>(
+        load_robot_description(resolve_model(model, base_dir), joints));
+  } catch (const InputError& e) {
+    if (!fields.has("model")) throw;  // the default model: its own message says it all
+    fields.fail("model", e.what());
+  }
+  const DriveDescription& drive = scenario.model->drive;
+  scenario.robot = {drive.wheel_radius, drive.track_width};
+  // r and b have one source, the model; a scenario may restate them but not contradict it.
+  auto check_agrees = [&](const char* key, double model_value) {
+    const auto stated = fields.optional_number(key);
+    if (stated && std::abs(*stated - model_value) > 1e-9 * model_value) {
+      fields.fail(key, format_number(*stated) + " disagrees with the model's " +
+                           format_number(model_value) + " (" + scenario.model->source.string() +
+                           "); for a deliberately miscalibrated controller set "
+                           "robot.calibration instead");
+    }
+  };
+  check_agrees("wheel_radius", drive.wheel_radius);
+  check_agrees("track_width", drive.track_width);
+  YamlFields calibration = fields.map("calibration");
+  const double r_scale = calibration.number("wheel_radius_scale", 1.0);
+  require_positive(calibration, "wheel_radius_scale", r_scale);
+  const double b_scale = calibration.number("track_width_scale", 1.0);
+  require_positive(calibration, "track_width_scale", b_scale);
+  calibration.finish();
+  scenario.controller_geometry = {drive.wheel_radius * r_scale, drive.track_width * b_scale};
   fields.finish();
-  return robot;
+}
+
+PhysicsParams read_physics(YamlFields fields) {
+  PhysicsParams p;
+  p.dt = fields.number("dt", p.dt);
+  require_positive(fields, "dt", p.dt);
+  p.gravity = fields.number("gravity", p.gravity);
+  require_positive(fields, "gravity", p.gravity);
+  auto non_negative = [&](const char* key, double fallback) {
+    const double value = fields.number(key, fallback);
+    if (value < 0.0) fields.fail(key, "must not be negative, got " + format_number(value));
+    return value;
+  };
+  p.friction = non_negative("friction", p.friction);
+  p.rolling_friction = non_negative("rolling_friction", p.rolling_friction);
+  p.spinning_friction = non_negative("spinning_friction", p.spinning_friction);
+  p.caster_friction = non_negative("caster_friction", p.caster_friction);
+  const double iterations = fields.number("solver_iterations", p.solver_iterations);
+  if (iterations != std::floor(iterations) || iterations < 1 || iterations > 10000) {
+    fields.fail("solver_iterations", "must be a whole number from 1 to 10000");
+  }
+  p.solver_iterations = static_cast<int>(iterations);
+  p.settle_time = non_negative("settle_time", p.settle_time);
+  p.wheel_effort = fields.optional_number("wheel_effort");
+  if (p.wheel_effort) require_positive(fields, "wheel_effort", *p.wheel_effort);
+  p.feedback = fields.choice("feedback", "ground_truth", {"ground_truth", "odometry"}) == "odometry"
+                   ? Feedback::kOdometry
+                   : Feedback::kGroundTruth;
+  fields.finish();
+  return p;
 }
 
 void read_controller(YamlFields fields, Scenario& scenario) {
@@ -266,8 +337,9 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   require_positive(top, "duration", scenario.timing.duration);
   const std::vector<double> pose = top.numbers("initial_pose", 3);
   scenario.initial_pose = {pose[0], pose[1], pose[2]};
-  scenario.robot = read_robot(top.map("robot"));
+  read_robot(top.map("robot"), base_dir, scenario);
   read_controller(top.map("controller"), scenario);
+  scenario.physics = read_physics(top.map("physics"));
   if (!top.has("trajectory")) top.fail("trajectory", "required key is missing");
   scenario.trajectory = read_trajectory(top.map("trajectory"), base_dir);
   scenario.metrics = read_metrics(top.map("metrics"));
@@ -280,6 +352,13 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
                              " controller steps; the limit is " + std::to_string(kMaxSteps));
   }
   check_reference_finite(top, scenario);
+  // The controller periods must hold a whole number of physics steps.
+  const double ratio = scenario.timing.dt / scenario.physics.dt;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0) {
+    top.fail("physics", "physics.dt (" + format_number(scenario.physics.dt) +
+                            " s) must divide controller.dt (" + format_number(scenario.timing.dt) +
+                            " s) a whole number of times");
+  }
   return scenario;
 }
 

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "control/carrot_iol.hpp"
 #include "core/types.hpp"
+#include "model/robot_description.hpp"
+#include "plant/physics_params.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/trajectory.hpp"
@@ -13,11 +16,14 @@ namespace wmr {
 
 /// A validated scenario: everything a run needs, fixed before the run starts.
 struct Scenario {
-  std::string name;              // used for the default output folder
-  std::filesystem::path source;  // the file it was read from
-  SimulationTiming timing;       // duration and controller dt
-  Pose2 initial_pose;            // [m, m, rad]
-  DiffDriveGeometry robot;       // r and b
+  std::string name;                               // used for the default output folder
+  std::filesystem::path source;                   // the file it was read from
+  SimulationTiming timing;                        // duration and controller dt
+  Pose2 initial_pose;                             // [m, m, rad]
+  std::shared_ptr<const RobotDescription> model;  // the URDF robot: the one source of r and b
+  DiffDriveGeometry robot;                        // the true r and b, from the model
+  DiffDriveGeometry controller_geometry;          // what the controller (and odometry) believe
+  PhysicsParams physics;                          // the Bullet plant's settings
   CarrotIolParams controller;
   bool allow_unstable_gains = false;  // lets gains be zero or positive
   TrajectoryParams trajectory;

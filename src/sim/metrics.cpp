@@ -49,6 +49,27 @@ std::vector<MetricField> RunMetrics::fields() const {
   };
 }
 
+std::vector<ChannelSummary> summarise_channels(const RunLog& log) {
+  std::vector<ChannelSummary> out;
+  const std::size_t rows = log.rows.size();
+  for (std::size_t c = 0; c < log.extra_names.size(); ++c) {
+    ChannelSummary s{log.extra_names[c], kAbsent, kAbsent, kAbsent};
+    if (rows > 0) {
+      double sum = 0.0;
+      s.max_abs = 0.0;
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double v = log.extras_of(i)[c];
+        sum += v;
+        s.max_abs = std::max(s.max_abs, std::abs(v));
+      }
+      s.mean = sum / static_cast<double>(rows);
+      s.final = log.extras_of(rows - 1)[c];
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
 std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path) {
   std::vector<double> distances;
   distances.reserve(log.rows.size());

@@ -50,6 +50,17 @@ struct RunMetrics {
   std::vector<MetricField> fields() const;
 };
 
+/// Summary of one plant-specific log channel: max |x|, mean and final value.
+struct ChannelSummary {
+  std::string name;
+  double max_abs = 0.0;
+  double mean = 0.0;
+  double final = 0.0;
+};
+
+/// One summary per extra channel of the log, in channel order.
+std::vector<ChannelSummary> summarise_channels(const RunLog& log);
+
 /// Per-row distance [m] from R to the reference path.
 std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path);
 

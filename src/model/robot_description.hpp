@@ -1,0 +1,93 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wmr {
+
+/// A primitive shape of a link, placed in the link's frame.
+struct ShapeDescription {
+  enum class Kind { kBox, kCylinder, kSphere };
+  Kind kind = Kind::kBox;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // link frame to shape frame
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();        // [m], full edge lengths
+  double radius = 0.0;                                       // [m], cylinder and sphere
+  double length = 0.0;                                       // [m], cylinder, along its z
+  Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};                  // visual colour
+};
+
+/// One rigid link: mass properties and shapes, all in the link frame.
+struct LinkDescription {
+  std::string name;
+  double mass = 0.0;                                                  // [kg]
+  Eigen::Isometry3d inertial_origin = Eigen::Isometry3d::Identity();  // link frame to COM frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();                  // [kg m^2], about the COM
+  std::vector<ShapeDescription> visuals;
+  std::vector<ShapeDescription> collisions;
+};
+
+/// One joint between two links.
+struct JointDescription {
+  enum class Type { kRevolute, kContinuous, kFixed };
+  std::string name;
+  Type type = Type::kFixed;
+  std::string parent;
+  std::string child;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent frame to joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
+  double effort = 0.0;                                       // [N m], 0 when not given
+  double max_velocity = 0.0;                                 // [rad/s], 0 when not given
+  double damping = 0.0;                                      // [N m s/rad]
+  double friction = 0.0;                                     // [N m]
+};
+
+/// The two motorised wheels and what the controller needs of them.
+struct DriveDescription {
+  std::size_t left_joint = 0;  // index into RobotDescription::joints
+  std::size_t right_joint = 0;
+  double wheel_radius = 0.0;  // r [m], of the wheels' collision shapes
+  double track_width = 0.0;   // b [m], distance between the wheel centres
+  // R, the midpoint of the wheel axle, in the root link's frame [m].
+  Eigen::Vector3d axle_midpoint = Eigen::Vector3d::Zero();
+};
+
+/// A robot read from a URDF, with no dependency on a physics engine. Links are ordered so
+/// that every parent comes before its children; links[0] is the root (the chassis).
+struct RobotDescription {
+  std::string name;
+  std::filesystem::path source;
+  std::vector<LinkDescription> links;
+  std::vector<JointDescription> joints;  // joints[i] has links[i + 1] as its child
+  DriveDescription drive;
+
+  /// Index of the link called `name`, if there is one.
+  std::optional<std::size_t> link_index(const std::string& name) const;
+  /// Index of the parent link of links[i], for i > 0.
+  std::size_t parent_of(std::size_t link) const;
+  /// Pose of links[i] in the root frame with every joint at zero.
+  Eigen::Isometry3d rest_pose(std::size_t link) const;
+  double total_mass() const;
+};
+
+/// The names of the two driven wheel joints.
+struct DriveJointNames {
+  std::string left = "left_wheel_joint";
+  std::string right = "right_wheel_joint";
+};
+
+/// Reads a URDF file into a RobotDescription and checks it can be driven as a differential
+/// drive: a tree of revolute, continuous and fixed joints; positive masses and inertias; two
+/// wheel joints on the root link turning about its y axis, with effort limits and round
+/// collision shapes of one radius. Throws InputError naming the file, the line and the element.
+RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
+                                        const DriveJointNames& drive = {});
+
+/// The same for URDF text in memory; `display_name` names it in messages.
+RobotDescription parse_robot_description(const std::string& urdf_text,
+                                         const std::string& display_name,
+                                         const DriveJointNames& drive = {});
+
+}  // namespace wmr

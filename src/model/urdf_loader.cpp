@@ -1,0 +1,360 @@
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "io/read_file.hpp"
+#include "model/robot_description.hpp"
+
+namespace wmr {
+
+namespace {
+
+// URDF files of real robots are small; a larger one is a mistake.
+constexpr std::uintmax_t kMaxUrdfBytes = 8u << 20;
+
+// urdfdom reports its errors through console_bridge's global handler. While a file is parsed
+// the handler is swapped for one that keeps the first error, so the message can be reported
+// on one line instead of being printed; the lock keeps concurrent loads apart.
+class ConsoleCapture final : public console_bridge::OutputHandler {
+ public:
+  ConsoleCapture() : lock_(mutex()) { console_bridge::useOutputHandler(this); }
+  ~ConsoleCapture() override { console_bridge::restorePreviousOutputHandler(); }
+  ConsoleCapture(const ConsoleCapture&) = delete;
+  ConsoleCapture& operator=(const ConsoleCapture&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
+      first_error_ = text;
+    }
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::string first_error_;
+};
+
+// Line numbers of the <link> and <joint> elements, for messages.
+class ElementLines {
+ public:
+  ElementLines(const TiXmlDocument& doc) {
+    const TiXmlElement* robot = doc.RootElement();
+    for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const char* name = e->Attribute("name");
+      if (name) lines_[std::string(e->Value()) + ":" + name] = e->Row();
+    }
+  }
+  int line(const std::string& kind, const std::string& name) const {
+    const auto it = lines_.find(kind + ":" + name);
+    return it == lines_.end() ? 0 : it->second;
+  }
+
+ private:
+  std::map<std::string, int> lines_;
+};
+
+class Checker {
+ public:
+  Checker(std::string file, const ElementLines& lines) : file_(std::move(file)), lines_(lines) {}
+
+  [[noreturn]] void fail(const std::string& kind, const std::string& name,
+                         const std::string& problem) const {
+    std::string message = file_;
+    if (const int line = lines_.line(kind, name)) message += ":" + std::to_string(line);
+    throw InputError(message + ": " + kind + " \"" + name + "\": " + problem);
+  }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw InputError(file_ + ": " + problem);
+  }
+
+ private:
+  std::string file_;
+  const ElementLines& lines_;
+};
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  return t;
+}
+
+ShapeDescription to_shape(const urdf::GeometrySharedPtr& geometry, const urdf::Pose& origin,
+                          const std::string& link, const char* role, const Checker& check) {
+  if (!geometry) check.fail("link", link, std::string(role) + " has no geometry");
+  ShapeDescription shape;
+  shape.origin = to_isometry(origin);
+  switch (geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(*geometry);
+      shape.kind = ShapeDescription::Kind::kBox;
+      shape.box_size = {box.dim.x, box.dim.y, box.dim.z};
+      if (!(shape.box_size.minCoeff() > 0.0)) {
+        check.fail("link", link, std::string(role) + " box sizes must be positive");
+      }
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(*geometry);
+      shape.kind = ShapeDescription::Kind::kCylinder;
+      shape.radius = cylinder.radius;
+      shape.length = cylinder.length;
+      if (!(shape.radius > 0.0 && shape.length > 0.0)) {
+        check.fail("link", link,
+                   std::string(role) + " cylinder radius and length must be positive");
+      }
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      shape.kind = ShapeDescription::Kind::kSphere;
+      shape.radius = static_cast<const urdf::Sphere&>(*geometry).radius;
+      if (!(shape.radius > 0.0)) {
+        check.fail("link", link, std::string(role) + " sphere radius must be positive");
+      }
+      break;
+    }
+    default:
+      check.fail("link", link,
+                 std::string(role) + " meshes are not supported; use box, cylinder or sphere");
+  }
+  return shape;
+}
+
+void check_inertia(const LinkDescription& link, const Checker& check) {
+  if (!(link.mass > 0.0) || !std::isfinite(link.mass)) {
+    check.fail("link", link.name, "mass must be positive, got " + format_number(link.mass));
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(link.inertia);
+  const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
+  // Principal moments of a real body are positive and obey the triangle inequality.
+  const double tolerance = 1e-9 * moments.cwiseAbs().maxCoeff();
+  if (!(moments.minCoeff() > 0.0) || moments(0) + moments(1) < moments(2) - tolerance) {
+    check.fail("link", link.name,
+               "inertia is not that of a real body (principal moments " +
+                   format_number(moments(0)) + ", " + format_number(moments(1)) + ", " +
+                   format_number(moments(2)) + ")");
+  }
+}
+
+// Appends `link` and, depth first, everything below it.
+void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
+                 const Checker& check) {
+  LinkDescription out;
+  out.name = link->name;
+  if (link->inertial) {
+    out.mass = link->inertial->mass;
+    out.inertial_origin = to_isometry(link->inertial->origin);
+    const urdf::Inertial& i = *link->inertial;
+    out.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+  }
+  check_inertia(out, check);
+  for (const auto& visual : link->visual_array) {
+    ShapeDescription shape =
+        to_shape(visual->geometry, visual->origin, link->name, "visual", check);
+    if (visual->material) {
+      const urdf::Color& c = visual->material->color;
+      shape.rgba = {c.r, c.g, c.b, c.a};
+    }
+    out.visuals.push_back(shape);
+  }
+  for (const auto& collision : link->collision_array) {
+    out.collisions.push_back(
+        to_shape(collision->geometry, collision->origin, link->name, "collision", check));
+  }
+  robot.links.push_back(std::move(out));
+
+  for (const auto& joint : link->child_joints) {
+    JointDescription j;
+    j.name = joint->name;
+    switch (joint->type) {
+      case urdf::Joint::REVOLUTE:
+        j.type = JointDescription::Type::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointDescription::Type::kContinuous;
+        break;
+      case urdf::Joint::FIXED:
+        j.type = JointDescription::Type::kFixed;
+        break;
+      default:
+        check.fail("joint", joint->name, "type not supported; use revolute, continuous or fixed");
+    }
+    j.parent = joint->parent_link_name;
+    j.child = joint->child_link_name;
+    j.origin = to_isometry(joint->parent_to_joint_origin_transform);
+    j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (j.type != JointDescription::Type::kFixed) {
+      if (!(j.axis.norm() > 0.0)) check.fail("joint", j.name, "axis must not be zero");
+      j.axis.normalize();
+    }
+    if (joint->limits) {
+      j.effort = joint->limits->effort;
+      j.max_velocity = joint->limits->velocity;
+    }
+    if (joint->dynamics) {
+      j.damping = joint->dynamics->damping;
+      j.friction = joint->dynamics->friction;
+    }
+    if (j.effort < 0.0 || j.max_velocity < 0.0 || j.damping < 0.0 || j.friction < 0.0) {
+      check.fail("joint", j.name, "limits and dynamics must not be negative");
+    }
+    robot.joints.push_back(j);
+    const auto child =
+        std::find_if(link->child_links.begin(), link->child_links.end(),
+                     [&](const auto& l) { return l->name == joint->child_link_name; });
+    add_subtree(*child, robot, check);
+  }
+}
+
+// The radius of a wheel: its collision shape must be a sphere, or a cylinder whose axis is
+// the joint axis.
+double wheel_radius(const RobotDescription& robot, const JointDescription& joint,
+                    const Checker& check) {
+  const LinkDescription& wheel = robot.links[*robot.link_index(joint.child)];
+  if (wheel.collisions.empty())
+    check.fail("link", wheel.name, "a driven wheel needs a collision shape");
+  const ShapeDescription& shape = wheel.collisions.front();
+  if (shape.kind == ShapeDescription::Kind::kSphere) return shape.radius;
+  if (shape.kind == ShapeDescription::Kind::kCylinder) {
+    const Eigen::Vector3d cylinder_axis = shape.origin.linear() * Eigen::Vector3d::UnitZ();
+    if (std::abs(std::abs(cylinder_axis.dot(joint.axis)) - 1.0) > 1e-6) {
+      check.fail("link", wheel.name, "the wheel cylinder's axis is not the joint axis");
+    }
+    return shape.radius;
+  }
+  check.fail("link", wheel.name, "a driven wheel's collision shape must be a sphere or a cylinder");
+}
+
+void describe_drive(RobotDescription& robot, const DriveJointNames& names, const Checker& check) {
+  auto find_wheel = [&](const std::string& name, const char* side) {
+    const auto it = std::find_if(robot.joints.begin(), robot.joints.end(),
+                                 [&](const JointDescription& j) { return j.name == name; });
+    if (it == robot.joints.end()) {
+      check.fail(std::string("no ") + side + " wheel joint \"" + name + "\" (name it with robot." +
+                 side + "_wheel_joint)");
+    }
+    const JointDescription& j = *it;
+    if (j.type == JointDescription::Type::kFixed) {
+      check.fail("joint", j.name, "a driven wheel must be a continuous or revolute joint");
+    }
+    if (j.parent != robot.links.front().name) {
+      check.fail(
+          "joint", j.name,
+          "a driven wheel must hang from the root link \"" + robot.links.front().name + "\"");
+    }
+    const Eigen::Vector3d axis_in_root = j.origin.linear() * j.axis;
+    if (std::abs(std::abs(axis_in_root.y()) - 1.0) > 1e-6) {
+      check.fail("joint", j.name, "a driven wheel must turn about the chassis y axis");
+    }
+    if (!(j.effort > 0.0)) {
+      check.fail("joint", j.name, "a driven wheel needs <limit effort=...> greater than zero");
+    }
+    return static_cast<std::size_t>(it - robot.joints.begin());
+  };
+  DriveDescription& drive = robot.drive;
+  drive.left_joint = find_wheel(names.left, "left");
+  drive.right_joint = find_wheel(names.right, "right");
+  const JointDescription& left = robot.joints[drive.left_joint];
+  const JointDescription& right = robot.joints[drive.right_joint];
+  if (drive.left_joint == drive.right_joint)
+    check.fail("the left and right wheel joints are the same");
+  const Eigen::Vector3d left_centre = left.origin.translation();
+  const Eigen::Vector3d right_centre = right.origin.translation();
+  if (!(left_centre.y() > right_centre.y())) {
+    check.fail("joint", left.name, "the left wheel must be on the +y side of the right one");
+  }
+  if (std::abs(left_centre.x() - right_centre.x()) > 1e-6 ||
+      std::abs(left_centre.z() - right_centre.z()) > 1e-6) {
+    check.fail("joint", left.name, "the two wheel centres must lie on one axle along y");
+  }
+  const double r_left = wheel_radius(robot, left, check);
+  const double r_right = wheel_radius(robot, right, check);
+  if (std::abs(r_left - r_right) > 1e-9 * r_left) {
+    check.fail("link", left.child, "the two driven wheels must have the same radius");
+  }
+  drive.wheel_radius = r_left;
+  drive.track_width = left_centre.y() - right_centre.y();
+  drive.axle_midpoint = 0.5 * (left_centre + right_centre);
+}
+
+}  // namespace
+
+std::optional<std::size_t> RobotDescription::link_index(const std::string& link_name) const {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == link_name) return i;
+  }
+  return std::nullopt;
+}
+
+std::size_t RobotDescription::parent_of(std::size_t link) const {
+  return *link_index(joints[link - 1].parent);
+}
+
+Eigen::Isometry3d RobotDescription::rest_pose(std::size_t link) const {
+  if (link == 0) return Eigen::Isometry3d::Identity();
+  return rest_pose(parent_of(link)) * joints[link - 1].origin;
+}
+
+double RobotDescription::total_mass() const {
+  double mass = 0.0;
+  for (const LinkDescription& l : links) mass += l.mass;
+  return mass;
+}
+
+RobotDescription parse_robot_description(const std::string& urdf_text,
+                                         const std::string& display_name,
+                                         const DriveJointNames& drive) {
+  TiXmlDocument doc;
+  doc.Parse(urdf_text.c_str());
+  if (doc.Error()) {
+    throw InputError(display_name + ":" + std::to_string(std::max(1, doc.ErrorRow())) +
+                     ": XML error: " + doc.ErrorDesc());
+  }
+  if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
+    throw InputError(display_name + ": expected a <robot> element at the top");
+  }
+  const ElementLines lines(doc);
+  const Checker check(display_name, lines);
+
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    ConsoleCapture capture;
+    model = urdf::parseURDF(urdf_text);
+    if (!model) {
+      check.fail("URDF error: " + (capture.first_error().empty() ? std::string("not a valid URDF")
+                                                                 : capture.first_error()));
+    }
+  }
+  if (!model->getRoot()) check.fail("URDF error: no root link");
+
+  RobotDescription robot;
+  robot.name = model->getName();
+  robot.source = display_name;
+  add_subtree(model->getRoot(), robot, check);
+  describe_drive(robot, drive, check);
+  return robot;
+}
+
+RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
+                                        const DriveJointNames& drive) {
+  return parse_robot_description(read_text_file(urdf_file, kMaxUrdfBytes), urdf_file.string(),
+                                 drive);
+}
+
+}  // namespace wmr

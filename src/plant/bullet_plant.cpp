@@ -1,0 +1,453 @@
+#include "plant/bullet_plant.hpp"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "core/angles.hpp"
+#include "core/diff_drive.hpp"
+
+static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
+
+namespace wmr {
+
+namespace {
+
+btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+btQuaternion to_bt_rotation(const Eigen::Matrix3d& m) {
+  const Eigen::Quaterniond q(m);
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+btTransform to_bt(const Eigen::Isometry3d& t) {
+  return btTransform(to_bt_rotation(t.linear()), to_bt(t.translation()));
+}
+
+Eigen::Isometry3d to_eigen(const btTransform& t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = to_eigen(t.getOrigin());
+  return out;
+}
+
+// Bullet wants each body's frame at its centre of mass along its principal axes.
+struct MassFrame {
+  Eigen::Isometry3d com = Eigen::Isometry3d::Identity();  // link frame to COM frame
+  Eigen::Vector3d moments = Eigen::Vector3d::Zero();      // principal moments [kg m^2]
+};
+
+MassFrame principal_frame(const LinkDescription& link) {
+  MassFrame frame;
+  frame.com = link.inertial_origin;
+  const Eigen::Matrix3d& inertia = link.inertia;
+  const bool diagonal = inertia(0, 1) == 0.0 && inertia(0, 2) == 0.0 && inertia(1, 2) == 0.0;
+  if (diagonal) {
+    frame.moments = inertia.diagonal();
+    return frame;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+  Eigen::Matrix3d axes = solver.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(0) = -axes.col(0);
+  frame.com.linear() = link.inertial_origin.linear() * axes;
+  frame.moments = solver.eigenvalues();
+  return frame;
+}
+
+// Height [m] of the lowest point of a shape placed by `pose` in the root frame.
+double lowest_point(const ShapeDescription& shape, const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d centre = pose.translation();
+  switch (shape.kind) {
+    case ShapeDescription::Kind::kSphere:
+      return centre.z() - shape.radius;
+    case ShapeDescription::Kind::kCylinder: {
+      const double axis_z = std::abs((pose.linear() * Eigen::Vector3d::UnitZ()).z());
+      return centre.z() - 0.5 * shape.length * axis_z -
+             shape.radius * std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z));
+    }
+    case ShapeDescription::Kind::kBox: {
+      double low = centre.z();
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d offset{(corner & 1 ? 0.5 : -0.5) * shape.box_size.x(),
+                                     (corner & 2 ? 0.5 : -0.5) * shape.box_size.y(),
+                                     (corner & 4 ? 0.5 : -0.5) * shape.box_size.z()};
+        low = std::min(low, (pose * offset).z());
+      }
+      return low;
+    }
+  }
+  return centre.z();
+}
+
+// A margin far below the robot's sizes: Bullet's default 0.04 m is wider than a small wheel.
+constexpr double kCollisionMargin = 0.001;  // [m]
+
+}  // namespace
+
+// Everything Bullet owns for one run; rebuilt by every reset() so that runs repeat exactly.
+struct BulletPlant::World {
+  struct Motor {
+    std::unique_ptr<btMultiBodyJointMotor> motor;
+    int link = 0;                 // Bullet link index of the wheel
+    double sign = 1.0;            // +1 when positive joint speed drives the robot forward
+    double max_speed = 0.0;       // [rad/s], the joint's velocity limit (0: none)
+    double max_impulse = 0.0;     // [N m s], effort * dt
+    double torque_sum = 0.0;      // [N m s], over the current controller period
+    double previous_angle = 0.0;  // [rad], forward-positive, for odometry
+  };
+  struct PassiveJoint {
+    int link = 0;
+    double damping = 0.0;                             // [N m s/rad]
+    std::unique_ptr<btMultiBodyJointMotor> friction;  // a zero-speed motor capped at friction
+  };
+
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btCollisionObject> ground;
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<MassFrame> mass_frames;
+  Motor left, right;
+  std::vector<PassiveJoint> passive;
+  long long steps = 0;
+  int period_steps = 0;
+  int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
+  Pose2 odometry;
+
+  ~World() {
+    for (Motor* m : {&left, &right}) {
+      if (m->motor) world.removeMultiBodyConstraint(m->motor.get());
+    }
+    for (PassiveJoint& p : passive) {
+      if (p.friction) world.removeMultiBodyConstraint(p.friction.get());
+    }
+    if (body) world.removeMultiBody(body.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (ground) world.removeCollisionObject(ground.get());
+  }
+
+  Eigen::Isometry3d root_pose() const {
+    return to_eigen(body->getBaseWorldTransform()) * mass_frames[0].com.inverse();
+  }
+};
+
+BulletPlant::BulletPlant(const RobotDescription& robot, const PhysicsParams& physics,
+                         const DiffDriveGeometry& odometry_geometry)
+    : robot_(robot), physics_(physics), odometry_geometry_(odometry_geometry) {
+  reset({});
+}
+
+BulletPlant::~BulletPlant() = default;
+
+void BulletPlant::reset(const Pose2& pose) {
+  world_ = std::make_unique<World>();
+  World& w = *world_;
+  const std::size_t link_count = robot_.links.size();
+  for (const LinkDescription& link : robot_.links) w.mass_frames.push_back(principal_frame(link));
+
+  // Stand the robot on the ground: R over (x, y), heading theta, the lowest collision point
+  // at z = 0, so that nothing drops.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < link_count; ++i) {
+    for (const ShapeDescription& s : robot_.links[i].collisions) {
+      lowest = std::min(lowest, lowest_point(s, robot_.rest_pose(i) * s.origin));
+    }
+  }
+  const Eigen::Vector3d axle = robot_.drive.axle_midpoint;
+  const Eigen::Isometry3d world_from_root =
+      Eigen::Translation3d(pose.x, pose.y, -lowest) *
+      Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()) *
+      Eigen::Translation3d(-axle.x(), -axle.y(), 0.0);
+
+  const LinkDescription& root = robot_.links[0];
+  w.body = std::make_unique<btMultiBody>(static_cast<int>(link_count - 1), root.mass,
+                                         to_bt(w.mass_frames[0].moments), false, false);
+  btMultiBody& body = *w.body;
+  for (std::size_t i = 1; i < link_count; ++i) {
+    const JointDescription& joint = robot_.joints[i - 1];
+    const std::size_t parent = robot_.parent_of(i);
+    const MassFrame& parent_frame = w.mass_frames[parent];
+    const MassFrame& frame = w.mass_frames[i];
+    const Eigen::Matrix3d parent_axes = parent_frame.com.linear();
+    const Eigen::Isometry3d com_in_parent = joint.origin * frame.com;
+    const btQuaternion parent_to_this =
+        to_bt_rotation(com_in_parent.linear().transpose() * parent_axes);
+    const btVector3 parent_com_to_pivot = to_bt(
+        parent_axes.transpose() * (joint.origin.translation() - parent_frame.com.translation()));
+    const btVector3 pivot_to_com = to_bt(frame.com.linear().transpose() * frame.com.translation());
+    const int index = static_cast<int>(i - 1);
+    const int parent_index = static_cast<int>(parent) - 1;
+    const LinkDescription& link = robot_.links[i];
+    if (joint.type == JointDescription::Type::kFixed) {
+      body.setupFixed(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
+                      parent_com_to_pivot, pivot_to_com);
+    } else {
+      body.setupRevolute(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
+                         to_bt(frame.com.linear().transpose() * joint.axis), parent_com_to_pivot,
+                         pivot_to_com, true);
+    }
+  }
+  body.setBaseWorldTransform(to_bt(world_from_root * w.mass_frames[0].com));
+  body.finalizeMultiDof();
+  // Bullet's defaults slow a rolling robot (0.04 damping) and cap joint speeds at 100 rad/s.
+  body.setLinearDamping(0.0);
+  body.setAngularDamping(0.0);
+  body.setMaxCoordinateVelocity(1e4);
+  body.setCanSleep(false);
+  body.setHasSelfCollision(false);
+  w.world.addMultiBody(&body);
+  w.world.setGravity(btVector3(0.0, 0.0, -physics_.gravity));
+  w.world.getSolverInfo().m_numIterations = physics_.solver_iterations;
+
+  const std::size_t left_link = *robot_.link_index(robot_.joints[robot_.drive.left_joint].child);
+  const std::size_t right_link = *robot_.link_index(robot_.joints[robot_.drive.right_joint].child);
+  for (std::size_t i = 0; i < link_count; ++i) {
+    const LinkDescription& link = robot_.links[i];
+    if (link.collisions.empty()) continue;
+    const Eigen::Isometry3d com_from_link = w.mass_frames[i].com.inverse();
+    auto make_shape = [&](const ShapeDescription& s) -> btCollisionShape* {
+      std::unique_ptr<btCollisionShape> shape;
+      switch (s.kind) {
+        case ShapeDescription::Kind::kBox:
+          shape = std::make_unique<btBoxShape>(to_bt(0.5 * s.box_size));
+          shape->setMargin(kCollisionMargin);
+          break;
+        case ShapeDescription::Kind::kCylinder:
+          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
+          shape->setMargin(kCollisionMargin);
+          break;
+        case ShapeDescription::Kind::kSphere:
+          shape = std::make_unique<btSphereShape>(s.radius);
+          break;
+      }
+      w.shapes.push_back(std::move(shape));
+      return w.shapes.back().get();
+    };
+    btCollisionShape* shape = nullptr;
+    const Eigen::Isometry3d first = com_from_link * link.collisions.front().origin;
+    if (link.collisions.size() == 1 && first.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) {
+      shape = make_shape(link.collisions.front());
+    } else {
+      auto compound = std::make_unique<btCompoundShape>();
+      for (const ShapeDescription& s : link.collisions) {
+        compound->addChildShape(to_bt(com_from_link * s.origin), make_shape(s));
+      }
+      w.shapes.push_back(std::move(compound));
+      shape = w.shapes.back().get();
+    }
+    const int index = static_cast<int>(i) - 1;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&body, index);
+    collider->setCollisionShape(shape);
+    collider->setWorldTransform(
+        to_bt(world_from_root * robot_.rest_pose(i) * w.mass_frames[i].com));
+    // The drive wheels and the chassis take the wheel friction; every other link (the
+    // caster) takes the caster's.
+    const bool drive_or_chassis = i == 0 || i == left_link || i == right_link;
+    collider->setFriction(drive_or_chassis ? physics_.friction : physics_.caster_friction);
+    collider->setRollingFriction(physics_.rolling_friction);
+    collider->setSpinningFriction(physics_.spinning_friction);
+    w.world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
+                               btBroadphaseProxy::AllFilter);
+    if (index < 0) {
+      body.setBaseCollider(collider.get());
+    } else {
+      body.getLink(index).m_collider = collider.get();
+    }
+    w.colliders.push_back(std::move(collider));
+  }
+
+  // Bullet multiplies the two bodies' coefficients; the ground's are 1 for sliding and 0 for
+  // rolling and spinning, so each link's own settings apply as they are.
+  auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0);
+  w.ground = std::make_unique<btCollisionObject>();
+  w.ground->setCollisionShape(plane.get());
+  w.ground->setFriction(1.0);
+  w.ground->setRollingFriction(0.0);
+  w.ground->setSpinningFriction(0.0);
+  w.shapes.push_back(std::move(plane));
+  w.world.addCollisionObject(w.ground.get());
+
+  auto setup_motor = [&](World::Motor& m, std::size_t joint_index, std::size_t link) {
+    const JointDescription& joint = robot_.joints[joint_index];
+    m.link = static_cast<int>(link) - 1;
+    m.sign = (joint.origin.linear() * joint.axis).y() > 0.0 ? 1.0 : -1.0;
+    m.max_speed = joint.max_velocity;
+    // The motor's impulse limit is per step: torque times the step.
+    m.max_impulse = physics_.wheel_effort.value_or(joint.effort) * physics_.dt;
+    m.motor = std::make_unique<btMultiBodyJointMotor>(&body, m.link, 0, 0.0, m.max_impulse);
+    w.world.addMultiBodyConstraint(m.motor.get());
+  };
+  setup_motor(w.left, robot_.drive.left_joint, left_link);
+  setup_motor(w.right, robot_.drive.right_joint, right_link);
+  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+    const JointDescription& joint = robot_.joints[j];
+    if (joint.type == JointDescription::Type::kFixed || j == robot_.drive.left_joint ||
+        j == robot_.drive.right_joint) {
+      continue;
+    }
+    World::PassiveJoint p;
+    p.link = static_cast<int>(j);  // joints[j] has links[j + 1] as its child
+    p.damping = joint.damping;
+    if (joint.friction > 0.0) {
+      p.friction = std::make_unique<btMultiBodyJointMotor>(&body, p.link, 0, 0.0,
+                                                           joint.friction * physics_.dt);
+      w.world.addMultiBodyConstraint(p.friction.get());
+    }
+    if (p.damping > 0.0 || p.friction) w.passive.push_back(std::move(p));
+  }
+
+  // Settle on the wheels with the motors holding still, then start the clock and odometry.
+  const auto settle_steps =
+      static_cast<long long>(std::llround(physics_.settle_time / physics_.dt));
+  step_physics(settle_steps);
+  w.odometry = this->pose();
+  for (World::Motor* m : {&w.left, &w.right}) {
+    m->previous_angle = m->sign * body.getJointPos(m->link);
+    m->torque_sum = 0.0;
+  }
+  w.period_steps = 0;
+  w.saturated_steps = 0;
+}
+
+void BulletPlant::apply(const WheelSpeeds& target) {
+  World& w = *world_;
+  auto set = [](World::Motor& m, double speed) {
+    if (m.max_speed > 0.0) speed = std::clamp(speed, -m.max_speed, m.max_speed);
+    m.motor->setVelocityTarget(m.sign * speed);
+  };
+  set(w.left, target.left);
+  set(w.right, target.right);
+  w.period_steps = 0;
+  w.saturated_steps = 0;
+  w.left.torque_sum = 0.0;
+  w.right.torque_sum = 0.0;
+}
+
+void BulletPlant::step_physics(long long steps) {
+  World& w = *world_;
+  btMultiBody& body = *w.body;
+  const double dt = physics_.dt;
+  for (long long s = 0; s < steps; ++s) {
+    for (const World::PassiveJoint& p : w.passive) {
+      if (p.damping > 0.0) body.addJointTorque(p.link, -p.damping * body.getJointVel(p.link));
+    }
+    // maxSubSteps = 0: exactly one step of dt, with no interpolation or accumulated time.
+    w.world.stepSimulation(dt, 0, dt);
+    ++w.steps;
+    ++w.period_steps;
+    double travel[2];  // forward wheel travel over the step [rad]
+    int side = 0;
+    bool saturated = false;
+    for (World::Motor* m : {&w.left, &w.right}) {
+      const double impulse = m->motor->getAppliedImpulse(0);
+      m->torque_sum += m->sign * impulse;
+      saturated |= std::abs(impulse) >= m->max_impulse * (1.0 - 1e-9);
+      const double angle = m->sign * body.getJointPos(m->link);
+      travel[side++] = angle - m->previous_angle;
+      m->previous_angle = angle;
+    }
+    w.saturated_steps += saturated;
+    // Dead reckoning with the robot's believed geometry, at the encoder rate.
+    const double r = odometry_geometry_.wheel_radius;
+    const Twist displacement{r * (travel[0] + travel[1]) / 2.0,
+                             r * (travel[1] - travel[0]) / odometry_geometry_.track_width};
+    w.odometry = integrate_unicycle(w.odometry, displacement, 1.0);
+  }
+}
+
+void BulletPlant::advance(double dt) { step_physics(std::llround(dt / physics_.dt)); }
+
+Pose2 BulletPlant::pose() const {
+  const Eigen::Isometry3d root = world_->root_pose();
+  const Eigen::Vector3d r = root * robot_.drive.axle_midpoint;
+  const Eigen::Matrix3d& rot = root.linear();
+  return {r.x(), r.y(), std::atan2(rot(1, 0), rot(0, 0))};
+}
+
+Pose2 BulletPlant::feedback_pose() const {
+  return physics_.feedback == Feedback::kOdometry ? world_->odometry : pose();
+}
+
+long long BulletPlant::physics_steps() const { return world_->steps; }
+
+std::vector<std::string> BulletPlant::extra_channel_names() const {
+  return {"z",
+          "roll",
+          "pitch",
+          "omega_r_measured",
+          "omega_l_measured",
+          "torque_r",
+          "torque_l",
+          "torque_saturation",
+          "slip_r",
+          "slip_l",
+          "lateral_speed",
+          "x_odom",
+          "y_odom",
+          "theta_odom",
+          "odom_drift"};
+}
+
+void BulletPlant::extra_channels(std::span<double> out) const {
+  const World& w = *world_;
+  const btMultiBody& body = *w.body;
+  const Eigen::Isometry3d root = w.root_pose();
+  const Eigen::Matrix3d& rot = root.linear();
+  const Eigen::Vector3d r = root * robot_.drive.axle_midpoint;
+  const Eigen::Vector3d forward{rot(0, 0), rot(1, 0), 0.0};
+  const Eigen::Vector3d left{-forward.y(), forward.x(), 0.0};
+  const Eigen::Vector3d com = to_eigen(body.getBaseWorldTransform().getOrigin());
+  const Eigen::Vector3d velocity = to_eigen(body.getBaseVel());
+  const Eigen::Vector3d omega = to_eigen(body.getBaseOmega());
+  auto point_velocity = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return velocity + omega.cross(p - com);
+  };
+  auto wheel = [&](const World::Motor& m, std::size_t joint) {
+    const double speed = m.sign * body.getJointVel(m.link);
+    const Eigen::Vector3d centre = root * robot_.joints[joint].origin.translation();
+    // Slip [m/s]: how much faster the tread turns than the wheel centre moves forward.
+    const double slip =
+        robot_.drive.wheel_radius * speed - point_velocity(centre).dot(forward.normalized());
+    const double torque = w.period_steps ? m.torque_sum / (w.period_steps * physics_.dt) : 0.0;
+    return std::array<double, 3>{speed, torque, slip};
+  };
+  const auto right_wheel = wheel(w.right, robot_.drive.right_joint);
+  const auto left_wheel = wheel(w.left, robot_.drive.left_joint);
+  const Pose2 truth = pose();
+  const double values[] = {
+      r.z(),
+      std::atan2(rot(2, 1), rot(2, 2)),
+      std::asin(std::clamp(-rot(2, 0), -1.0, 1.0)),
+      right_wheel[0],
+      left_wheel[0],
+      right_wheel[1],
+      left_wheel[1],
+      w.period_steps ? static_cast<double>(w.saturated_steps) / w.period_steps : 0.0,
+      right_wheel[2],
+      left_wheel[2],
+      point_velocity(r).dot(left.normalized()),
+      w.odometry.x,
+      w.odometry.y,
+      w.odometry.theta,
+      std::hypot(w.odometry.x - truth.x, w.odometry.y - truth.y)};
+  std::copy(std::begin(values), std::end(values), out.begin());
+}
+
+}  // namespace wmr

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <memory>
+
+#include "core/types.hpp"
+#include "model/robot_description.hpp"
+#include "plant/physics_params.hpp"
+#include "plant/plant.hpp"
+
+namespace wmr {
+
+/// The robot of a URDF as a Bullet multibody (float64): a floating chassis, motorised wheel
+/// joints whose btMultiBodyJointMotor tracks the held wheel-speed target with at most the
+/// joint's effort, passive caster joints, and a static ground plane.
+///
+/// The physics steps at PhysicsParams::dt inside each advance(). Extra log channels: the
+/// chassis height and tilt, measured wheel speeds, mean motor torques over the last period,
+/// the share of its physics steps in which a motor was at its torque limit, each wheel's slip,
+/// the sideways speed of R, and the odometry pose with its drift from the truth.
+class BulletPlant final : public Plant {
+ public:
+  /// `odometry_geometry` is what the robot believes its r and b are (the controller's).
+  BulletPlant(const RobotDescription& robot, const PhysicsParams& physics,
+              const DiffDriveGeometry& odometry_geometry);
+  ~BulletPlant() override;
+  BulletPlant(const BulletPlant&) = delete;
+  BulletPlant& operator=(const BulletPlant&) = delete;
+
+  std::string_view name() const override { return "bullet"; }
+  void reset(const Pose2& pose) override;
+  void apply(const WheelSpeeds& target) override;
+  void advance(double dt) override;
+  Pose2 pose() const override;
+  Pose2 feedback_pose() const override;
+  std::vector<std::string> extra_channel_names() const override;
+  void extra_channels(std::span<double> out) const override;
+
+  /// Physics steps taken since reset(), settling included.
+  long long physics_steps() const;
+  /// Advances by exactly `steps` physics steps with the current targets (for benchmarks).
+  void step_physics(long long steps);
+
+ private:
+  struct World;
+  std::unique_ptr<World> world_;
+  RobotDescription robot_;
+  PhysicsParams physics_;
+  DiffDriveGeometry odometry_geometry_;
+};
+
+}  // namespace wmr

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <optional>
+
+namespace wmr {
+
+/// Where the controller's pose feedback comes from on the physics plant.
+enum class Feedback {
+  kGroundTruth,  // the simulated pose of R
+  kOdometry,     // dead reckoning from the wheel joint angles, as encoders would give
+};
+
+/// Settings of the Bullet plant (scenario key `physics`). Defaults are documented in the
+/// README and chosen so that a commanded circle stays a circle (see DESIGN.md section 4).
+struct PhysicsParams {
+  double dt = 0.001;                   // [s], physics step; the controller still runs at its dt
+  double gravity = 9.81;               // [m/s^2]
+  double friction = 1.0;               // wheel-ground Coulomb coefficient
+  double rolling_friction = 0.0;       // [m], Bullet's rolling friction of the wheels
+  double spinning_friction = 0.0;      // [m], torsional friction of the wheel contacts
+  double caster_friction = 0.3;        // coefficient of the caster's contacts
+  int solver_iterations = 50;          // constraint solver iterations per step
+  double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
+  std::optional<double> wheel_effort;  // [N m], overrides the URDF's <limit effort>
+  Feedback feedback = Feedback::kGroundTruth;
+};
+
+}  // namespace wmr

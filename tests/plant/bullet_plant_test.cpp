@@ -1,0 +1,165 @@
+#include "plant/bullet_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+#include "core/angles.hpp"
+#include "model/robot_description.hpp"
+#include "test_support.hpp"
+
+namespace wmr {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+const RobotDescription& model() {
+  static const RobotDescription robot =
+      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
+  return robot;
+}
+
+const DiffDriveGeometry kGeometry{0.1, 0.3};
+
+// Drives the plant open loop with constant wheel speeds, sampling the pose every 0.05 s.
+std::vector<Pose2> drive(BulletPlant& plant, const WheelSpeeds& wheels, double duration) {
+  plant.apply(wheels);
+  std::vector<Pose2> poses{plant.pose()};
+  for (int k = 0; k < std::lround(duration / 0.05); ++k) {
+    plant.advance(0.05);
+    poses.push_back(plant.pose());
+  }
+  return poses;
+}
+
+struct Circle {
+  Vec2 centre;
+  double radius;
+  double residual_rms;  // RMS of |p - centre| - radius
+};
+
+// Algebraic (Kasa) least-squares circle: x^2 + y^2 + D x + E y + F = 0.
+Circle fit_circle(const std::vector<Pose2>& poses) {
+  Eigen::MatrixXd a(poses.size(), 3);
+  Eigen::VectorXd rhs(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    a.row(i) << poses[i].x, poses[i].y, 1.0;
+    rhs(i) = -(poses[i].x * poses[i].x + poses[i].y * poses[i].y);
+  }
+  const Eigen::Vector3d def = a.colPivHouseholderQr().solve(rhs);
+  Circle c;
+  c.centre = {-def(0) / 2, -def(1) / 2};
+  c.radius = std::sqrt(c.centre.squaredNorm() - def(2));
+  double sum = 0.0;
+  for (const Pose2& p : poses) {
+    const double e = (p.position() - c.centre).norm() - c.radius;
+    sum += e * e;
+  }
+  c.residual_rms = std::sqrt(sum / static_cast<double>(poses.size()));
+  return c;
+}
+
+TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
+  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  plant.reset({1.0, -2.0, 0.7});
+  const Pose2 p = plant.pose();
+  // After settling, R has not moved more than a millimetre and the chassis stands level,
+  // with R at the wheel-axis height of 0.1 m (sphere wheels sink < 1 mm into the ground).
+  EXPECT_NEAR(p.x, 1.0, 1e-3);
+  EXPECT_NEAR(p.y, -2.0, 1e-3);
+  EXPECT_NEAR(p.theta, 0.7, 1e-3);
+  std::vector<double> extras(plant.extra_channel_names().size());
+  plant.extra_channels(extras);
+  EXPECT_NEAR(extras[0], 0.1, 1e-3);  // z
+  EXPECT_NEAR(extras[1], 0.0, 1e-3);  // roll
+  EXPECT_NEAR(extras[2], 0.0, 1e-3);  // pitch
+  EXPECT_NEAR(extras[3], 0.0, 1e-3);  // omega_r_measured
+}
+
+// w_r = 5, w_l = 4 rad/s: v = r (wr + wl) / 2 = 0.45 m/s and a circle of radius
+// (b/2)(wr + wl)/(wr - wl) = 1.35 m. A rounded rectangle (friction snapping to the world axes)
+// would leave a residual of centimetres around the best circle.
+TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
+  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  plant.reset({0.0, 0.0, 0.0});
+  const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
+  const std::vector<Pose2> settled(poses.begin() + 40, poses.end());  // after 2 s
+  const Circle c = fit_circle(settled);
+  EXPECT_NEAR(c.radius, 1.35, 0.01 * 1.35);
+  EXPECT_LT(c.residual_rms, 1e-3);
+  double path = 0.0;
+  for (std::size_t i = 1; i < settled.size(); ++i) {
+    path += (settled[i].position() - settled[i - 1].position()).norm();
+  }
+  const double speed = path / (0.05 * static_cast<double>(settled.size() - 1));
+  EXPECT_NEAR(speed, 0.45, 0.01 * 0.45);
+}
+
+// Equal wheel speeds: 5 rad/s is 0.5 m/s, so 20 s cover 10 m along the initial heading.
+TEST(BulletPlantOpenLoop, EqualWheelSpeedsDriveStraight) {
+  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  plant.reset({0.0, 0.0, 0.3});
+  const std::vector<Pose2> poses = drive(plant, {5.0, 5.0}, 20.0);
+  const Vec2 heading{std::cos(0.3), std::sin(0.3)};
+  double max_lateral = 0.0;
+  for (const Pose2& p : poses) {
+    max_lateral = std::max(max_lateral, std::abs(heading.x() * p.y - heading.y() * p.x));
+  }
+  EXPECT_GT(poses.back().position().dot(heading), 9.8);
+  EXPECT_LT(max_lateral, 0.01);
+}
+
+// Opposite wheel speeds of 3 rad/s: w = r (wr - wl) / b = 0.1 * 6 / 0.3 = 2 rad/s in place.
+TEST(BulletPlantOpenLoop, OppositeWheelSpeedsSpinInPlace) {
+  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  plant.reset({0.5, 0.5, 0.0});
+  const std::vector<Pose2> poses = drive(plant, {3.0, -3.0}, 6.0);
+  // The yaw rate after a 1 s spin-up, from the unwrapped heading.
+  double turned = 0.0;
+  for (std::size_t i = 21; i < poses.size(); ++i) {
+    turned += wrap_angle(poses[i].theta - poses[i - 1].theta);
+  }
+  const double rate = turned / (0.05 * static_cast<double>(poses.size() - 21));
+  EXPECT_NEAR(rate, 2.0, 0.03 * 2.0);
+  double drift = 0.0;
+  for (const Pose2& p : poses) drift = std::max(drift, std::hypot(p.x - 0.5, p.y - 0.5));
+  EXPECT_LT(drift, 0.02);
+}
+
+// A known limitation, tested so that it cannot change unnoticed: when the wheels slide (here
+// a 2 N m motor, over the tyres' ~1.8 N m grip, spins them at a step start), Bullet 3.24's
+// multibody friction depends on the heading in the world, because its two friction
+// directions are always the world x and y axes. The same start that keeps straight at
+// heading 0 then veers off at 0.3 rad. The default motor (1 N m) cannot slide the wheels.
+TEST(BulletPlantOpenLoop, SlidingWheelsDependOnTheWorldHeading) {
+  PhysicsParams strong;
+  strong.wheel_effort = 2.0;
+  auto lateral_drift = [&](double heading) {
+    BulletPlant plant(model(), strong, kGeometry);
+    plant.reset({0.0, 0.0, heading});
+    const Pose2 end = drive(plant, {5.0, 5.0}, 10.0).back();
+    return std::abs(std::cos(heading) * end.y - std::sin(heading) * end.x);
+  };
+  EXPECT_LT(lateral_drift(0.0), 0.01);
+  EXPECT_GT(lateral_drift(0.3), 0.05);
+}
+
+TEST(BulletPlant, TwoRunsAreIdentical) {
+  auto run = [] {
+    BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+    plant.reset({0.0, 0.0, 0.0});
+    return drive(plant, {4.0, 2.0}, 2.0);
+  };
+  const auto a = run();
+  const auto b = run();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_EQ(a[i].y, b[i].y);
+    EXPECT_EQ(a[i].theta, b[i].theta);
+  }
+}
+
+}  // namespace
+}  // namespace wmr
