@@ -8,5 +8,6 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 build/release/src/wmr run scenarios/mixed.yaml --out renders/mixed
 echo
-echo "Log:     renders/mixed/kinematic.csv  (one row per controller step)"
-echo "Summary: renders/mixed/summary.json"
+echo "Logs:       renders/mixed/kinematic.csv, renders/mixed/bullet.csv  (one row per controller step)"
+echo "Comparison: renders/mixed/comparison.csv  (gap between the two plants)"
+echo "Summary:    renders/mixed/summary.json"

@@ -11,7 +11,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the robot model (URDF) and the physics plant (Bullet, float64 build)
-  liburdfdom-dev libbullet-dev
+  liburdfdom-dev libtinyxml-dev libbullet-dev
 )
 
 missing=()

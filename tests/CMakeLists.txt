@@ -10,6 +10,7 @@ add_executable(wmr_tests
   trajectory/samples_test.cpp
   trajectory/polyline_test.cpp
   control/carrot_iol_test.cpp
+  model/urdf_loader_test.cpp
   plant/kinematic_plant_test.cpp
   plant/bullet_plant_test.cpp
   sim/simulation_test.cpp
@@ -21,6 +22,7 @@ add_executable(wmr_tests
   io/output_dir_test.cpp
   experiment/run_test.cpp
   experiment/sweep_test.cpp
+  experiment/bullet_run_test.cpp
   apps/cli_test.cpp
 )
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

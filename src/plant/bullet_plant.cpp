@@ -95,6 +95,9 @@ double lowest_point(const ShapeDescription& shape, const Eigen::Isometry3d& pose
 // A margin far below the robot's sizes: Bullet's default 0.04 m is wider than a small wheel.
 constexpr double kCollisionMargin = 0.001;  // [m]
 
+// Contact points farther apart than this are kept by Bullet's manifold but not solved.
+constexpr double kContactProcessing = 0.001;  // [m]
+
 }  // namespace
 
 // Everything Bullet owns for one run; rebuilt by every reset() so that runs repeat exactly.
@@ -263,6 +266,9 @@ void BulletPlant::reset(const Pose2& pose) {
     collider->setFriction(drive_or_chassis ? physics_.friction : physics_.caster_friction);
     collider->setRollingFriction(physics_.rolling_friction);
     collider->setSpinningFriction(physics_.spinning_friction);
+    // A rolling sphere's manifold keeps the points it rolled away from for centimetres, each a
+    // contact of three constraint rows. Only points within the margin take part.
+    collider->setContactProcessingThreshold(kContactProcessing);
     w.world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
                                btBroadphaseProxy::AllFilter);
     if (index < 0) {
@@ -370,6 +376,10 @@ void BulletPlant::step_physics(long long steps) {
                              r * (travel[1] - travel[0]) / odometry_geometry_.track_width};
     w.odometry = integrate_unicycle(w.odometry, displacement, 1.0);
   }
+}
+
+void BulletPlant::step_bullet_only(long long steps) {
+  for (long long s = 0; s < steps; ++s) world_->world.stepSimulation(physics_.dt, 0, physics_.dt);
 }
 
 void BulletPlant::advance(double dt) { step_physics(std::llround(dt / physics_.dt)); }

@@ -37,8 +37,13 @@ class BulletPlant final : public Plant {
 
   /// Physics steps taken since reset(), settling included.
   long long physics_steps() const;
-  /// Advances by exactly `steps` physics steps with the current targets (for benchmarks).
+  /// Advances by exactly `steps` physics steps with the current targets.
   void step_physics(long long steps);
+
+  /// The benchmark baseline: `steps` bare calls of Bullet's stepSimulation on this model,
+  /// without the plant's damping, torque and odometry bookkeeping. Leaves the plant's own
+  /// state (odometry, counters) stale; reset() before using it as a plant again.
+  void step_bullet_only(long long steps);
 
  private:
   struct World;

@@ -19,7 +19,7 @@ struct PhysicsParams {
   double rolling_friction = 0.0;       // [m], Bullet's rolling friction of the wheels
   double spinning_friction = 0.0;      // [m], torsional friction of the wheel contacts
   double caster_friction = 0.3;        // coefficient of the caster's contacts
-  int solver_iterations = 50;          // constraint solver iterations per step
+  int solver_iterations = 30;          // constraint solver iterations per step
   double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
   std::optional<double> wheel_effort;  // [N m], overrides the URDF's <limit effort>
   Feedback feedback = Feedback::kGroundTruth;

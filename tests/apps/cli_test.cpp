@@ -48,7 +48,7 @@ TEST(CliRun, TwoRunsGiveIdenticalBytes) {
   test::TempDir tmp;
   ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "a").string(), "-q"}).code, 0);
   ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "b").string(), "-q"}).code, 0);
-  for (const char* file : {"kinematic.csv", "summary.json"}) {
+  for (const char* file : {"kinematic.csv", "bullet.csv", "comparison.csv", "summary.json"}) {
     EXPECT_EQ(test::read_file(tmp / "a" / file), test::read_file(tmp / "b" / file)) << file;
   }
 }
@@ -100,6 +100,17 @@ TEST_P(CliBadInput, ExitsTwoWithOneLineAndWritesNothing) {
                    "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n"
                    "controller: { k_thetta: -2 }\n");
   test::write_text(in / "file.txt", "x");
+  test::write_text(in / "bad.urdf", "<robot name=\"r\"><link name=\"a\"></robot>");
+  test::write_text(in / "bad_model.yaml",
+                   "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n"
+                   "robot: { model: bad.urdf }\n");
+  test::write_text(in / "no_wheels.urdf",
+                   "<robot name=\"r\"><link name=\"base_link\"><inertial><mass value=\"1\"/>"
+                   "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>"
+                   "</inertial></link></robot>");
+  test::write_text(in / "no_wheels.yaml",
+                   "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n"
+                   "robot: { model: no_wheels.urdf }\n");
   fs::create_directories(in / "occupied");
   test::write_text(in / "occupied/mine.txt", "keep");
   std::vector<std::string> args;
@@ -114,7 +125,7 @@ TEST_P(CliBadInput, ExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
   EXPECT_TRUE(fs::is_empty(out.path()));
   EXPECT_EQ(test::read_file(in / "occupied/mine.txt"), "keep");
-  EXPECT_EQ(std::distance(fs::directory_iterator(in.path()), fs::directory_iterator()), 3);
+  EXPECT_EQ(std::distance(fs::directory_iterator(in.path()), fs::directory_iterator()), 7);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -147,6 +158,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"output_not_ours",
                 {"run", scenario("line"), "--out", "@in/occupied"},
                 "refusing to replace it"},
+        BadCall{"malformed_urdf",
+                {"run", "@in/bad_model.yaml", "--out", "@out/r"},
+                "bad_model.yaml:4:17: robot.model: "},
+        BadCall{"malformed_urdf_names_its_line",
+                {"run", "@in/bad_model.yaml", "--out", "@out/r"},
+                "bad.urdf:1: XML error: Error reading end tag."},
+        BadCall{"urdf_without_wheels",
+                {"validate", "@in/no_wheels.yaml"},
+                "no_wheels.urdf: no left wheel joint \"left_wheel_joint\""},
         BadCall{"sweep_bad_value",
                 {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-0.1,x",
                  "--out", "@out/s"},

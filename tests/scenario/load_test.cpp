@@ -182,6 +182,26 @@ INSTANTIATE_TEST_SUITE_P(
                 kValid,
                 "x.yaml: --set trajectory: cannot replace a whole map; set one of its keys",
                 {{"trajectory", "5"}}},
+        BadCase{"radius_disagrees_with_model", kValid + "robot: { wheel_radius: 0.12 }\n",
+                "x.yaml:4:24: robot.wheel_radius: 0.12 disagrees with the model's 0.1 (" +
+                    (test::source_dir() / "models/diff_drive.urdf").string() +
+                    "); for a deliberately miscalibrated controller set robot.calibration "
+                    "instead"},
+        BadCase{"missing_model", kValid + "robot: { model: nope.urdf }\n",
+                "x.yaml:4:17: robot.model: " + (test::source_dir() / "nope.urdf").string() +
+                    ": no such file"},
+        BadCase{"zero_calibration", kValid + "robot: { calibration: { wheel_radius_scale: 0 } }\n",
+                "x.yaml:4:45: robot.calibration.wheel_radius_scale: must be positive, got 0"},
+        BadCase{"physics_dt_not_dividing", kValid + "physics: { dt: 0.003 }\n",
+                "x.yaml:4:10: physics: physics.dt (0.003 s) must divide controller.dt (0.05 s) a "
+                "whole number of times"},
+        BadCase{
+            "bad_feedback", kValid + "physics: { feedback: gps }\n",
+            "x.yaml:4:22: physics.feedback: expected one of ground_truth, odometry; got \"gps\""},
+        BadCase{"fractional_iterations", kValid + "physics: { solver_iterations: 2.5 }\n",
+                "x.yaml:4:31: physics.solver_iterations: must be a whole number from 1 to 10000"},
+        BadCase{"negative_friction", kValid + "physics: { friction: -1 }\n",
+                "x.yaml:4:22: physics.friction: must not be negative, got -1"},
         BadCase{"override_through_a_scalar",
                 kValid,
                 "x.yaml: --set duration.x: duration is not a map",
@@ -189,6 +209,28 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadCase>& param_info) {
       return std::string(param_info.param.label);
     });
+
+TEST(LoadScenario, RobotGeometryComesFromTheModel) {
+  const Scenario s = parse(kValid +
+                           "robot: { model: models/diff_drive.urdf, wheel_radius: 0.1,"
+                           " calibration: { wheel_radius_scale: 1.02 } }\n");
+  EXPECT_DOUBLE_EQ(s.robot.wheel_radius, 0.1);
+  EXPECT_DOUBLE_EQ(s.robot.track_width, 0.3);
+  EXPECT_DOUBLE_EQ(s.controller_geometry.wheel_radius, 0.102);
+  EXPECT_DOUBLE_EQ(s.controller_geometry.track_width, 0.3);
+  EXPECT_EQ(s.model->links.size(), 5u);
+}
+
+TEST(LoadScenario, PhysicsHasDocumentedDefaults) {
+  const Scenario s = parse(kValid);
+  EXPECT_DOUBLE_EQ(s.physics.dt, 0.001);
+  EXPECT_DOUBLE_EQ(s.physics.gravity, 9.81);
+  EXPECT_DOUBLE_EQ(s.physics.friction, 1.0);
+  EXPECT_DOUBLE_EQ(s.physics.caster_friction, 0.3);
+  EXPECT_EQ(s.physics.solver_iterations, 30);
+  EXPECT_EQ(s.physics.feedback, Feedback::kGroundTruth);
+  EXPECT_FALSE(s.physics.wheel_effort);
+}
 
 TEST(ParseOverride, NeedsKeyAndEquals) {
   EXPECT_EQ(parse_override("controller.k_l=-0.2").key, "controller.k_l");

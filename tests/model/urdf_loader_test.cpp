@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "model/robot_description.hpp"
+#include "test_support.hpp"
+
+namespace wmr {
+namespace {
+
+TEST(UrdfLoader, ShippedModelHasThePapersGeometry) {
+  const RobotDescription robot =
+      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
+  EXPECT_EQ(robot.links.front().name, "base_link");
+  EXPECT_EQ(robot.links.size(), 5u);
+  EXPECT_EQ(robot.joints.size(), 4u);
+  EXPECT_DOUBLE_EQ(robot.drive.wheel_radius, 0.1);
+  EXPECT_DOUBLE_EQ(robot.drive.track_width, 0.3);
+  EXPECT_TRUE(robot.drive.axle_midpoint.isZero());
+  EXPECT_NEAR(robot.total_mass(), 3.9 + 2 * 0.5 + 0.05 + 0.1, 1e-12);
+  // Every joint's child comes right after the joints before it, parents first.
+  for (std::size_t i = 1; i < robot.links.size(); ++i) {
+    EXPECT_EQ(robot.joints[i - 1].child, robot.links[i].name);
+    EXPECT_LT(robot.parent_of(i), i);
+  }
+  // The caster wheel touches the ground plane of the drive wheels: its bottom, 0.1 m below R.
+  const std::size_t caster = *robot.link_index("caster_wheel");
+  EXPECT_NEAR(robot.rest_pose(caster).translation().z() - robot.links[caster].collisions[0].radius,
+              -0.1, 1e-12);
+}
+
+// A minimal valid robot, with holes to break one thing at a time.
+std::string robot_text(const std::string& left_joint_extra = "",
+                       const std::string& wheel_mass = "0.5",
+                       const std::string& wheel_collision = "<sphere radius=\"0.1\"/>",
+                       const std::string& left_axis = "0 1 0",
+                       const std::string& right_name = "right_wheel_joint") {
+  auto wheel = [&](const std::string& name, const std::string& joint, const std::string& y,
+                   const std::string& axis) {
+    return "  <link name=\"" + name +
+           "\">\n"
+           "    <inertial><mass value=\"" +
+           wheel_mass +
+           "\"/>"
+           "<inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" "
+           "izz=\"0.001\"/></inertial>\n"
+           "    <collision><geometry>" +
+           wheel_collision +
+           "</geometry></collision>\n"
+           "  </link>\n"
+           "  <joint name=\"" +
+           joint +
+           "\" type=\"continuous\">\n"
+           "    <parent link=\"base_link\"/><child link=\"" +
+           name +
+           "\"/>\n"
+           "    <origin xyz=\"0 " +
+           y + " 0\"/><axis xyz=\"" + axis +
+           "\"/>\n"
+           "    <limit effort=\"1\" velocity=\"30\"/>" +
+           (name == "left_wheel" ? left_joint_extra : "") +
+           "\n"
+           "  </joint>\n";
+  };
+  return "<?xml version=\"1.0\"?>\n"
+         "<robot name=\"r\">\n"
+         "  <link name=\"base_link\">\n"
+         "    <inertial><mass value=\"4\"/>"
+         "<inertia ixx=\"0.02\" ixy=\"0\" ixz=\"0\" iyy=\"0.06\" iyz=\"0\" "
+         "izz=\"0.07\"/></inertial>\n"
+         "  </link>\n" +
+         wheel("left_wheel", "left_wheel_joint", "0.15", left_axis) +
+         wheel("right_wheel", right_name, "-0.15", "0 1 0") + "</robot>\n";
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_robot_description(text, "m.urdf");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(UrdfLoader, MinimalRobotIsValid) {
+  const RobotDescription robot = parse_robot_description(robot_text(), "m.urdf");
+  EXPECT_DOUBLE_EQ(robot.drive.track_width, 0.3);
+}
+
+TEST(UrdfLoader, BadModelsNameTheFileLineAndElement) {
+  EXPECT_EQ(error_of("<robot name=\"r\"><link name=\"a\"></robot>"),
+            "m.urdf:1: XML error: Error reading end tag.");
+  EXPECT_EQ(error_of("<robt/>"), "m.urdf: expected a <robot> element at the top");
+  EXPECT_EQ(error_of("<robot name=\"r\"/>"),
+            "m.urdf: URDF error: No link elements found in urdf file");
+  EXPECT_EQ(error_of(robot_text("", "0")),
+            "m.urdf:6: link \"left_wheel\": mass must be positive, got 0");
+  EXPECT_EQ(error_of(robot_text("", "-1")),
+            "m.urdf:6: link \"left_wheel\": mass must be positive, got -1");
+  EXPECT_EQ(error_of(robot_text("", "0.5", "<sphere radius=\"0\"/>")),
+            "m.urdf:6: link \"left_wheel\": collision sphere radius must be positive");
+  EXPECT_EQ(error_of(robot_text("", "0.5", "<mesh filename=\"wheel.stl\"/>")),
+            "m.urdf:6: link \"left_wheel\": collision meshes are not supported; use box, "
+            "cylinder or sphere");
+  EXPECT_EQ(error_of(robot_text("", "0.5", "<box size=\"0.1 0.1 0.1\"/>")),
+            "m.urdf:6: link \"left_wheel\": a driven wheel's collision shape must be a sphere or "
+            "a cylinder");
+  EXPECT_EQ(error_of(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "1 0 0")),
+            "m.urdf:10: joint \"left_wheel_joint\": a driven wheel must turn about the chassis y "
+            "axis");
+  EXPECT_EQ(error_of(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "0 1 0", "wheel_2")),
+            "m.urdf: no right wheel joint \"right_wheel_joint\" (name it with "
+            "robot.right_wheel_joint)");
+  EXPECT_EQ(error_of(robot_text("<dynamics damping=\"-1\"/>")),
+            "m.urdf:10: joint \"left_wheel_joint\": limits and dynamics must not be negative");
+}
+
+TEST(UrdfLoader, RejectsCyclesAndUnreadableFiles) {
+  // A joint whose child is the root makes a loop; urdfdom finds no root and says so.
+  std::string cyclic = robot_text();
+  cyclic.replace(cyclic.find("</robot>"), 8,
+                 "  <joint name=\"loop\" type=\"fixed\"><parent link=\"left_wheel\"/>"
+                 "<child link=\"base_link\"/></joint>\n</robot>");
+  EXPECT_NE(error_of(cyclic).find("m.urdf: URDF error: "), std::string::npos) << error_of(cyclic);
+  test::TempDir dir;
+  EXPECT_THROW(load_robot_description(dir / "missing.urdf"), InputError);
+  EXPECT_THROW(load_robot_description(dir.path()), InputError);
+}
+
+}  // namespace
+}  // namespace wmr
