@@ -49,7 +49,7 @@ std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario) {
   switch (kind) {
     case PlantKind::kKinematic:
       // The ideal robot has the model's true geometry; the controller may believe otherwise.
-      return std::make_unique<KinematicPlant>(scenario.robot);
+      return std::make_unique<KinematicPlant>(scenario.robot, scenario.model.get());
     case PlantKind::kBullet:
       return std::make_unique<BulletPlant>(*scenario.model, scenario.physics,
                                            scenario.controller_geometry);

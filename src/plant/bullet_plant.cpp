@@ -395,6 +395,19 @@ Pose2 BulletPlant::feedback_pose() const {
   return physics_.feedback == Feedback::kOdometry ? world_->odometry : pose();
 }
 
+RobotSnapshot BulletPlant::snapshot() const {
+  RobotSnapshot s;
+  s.root = world_->root_pose();
+  s.joints.assign(robot_.joints.size(), 0.0);
+  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+    if (robot_.joints[j].type != JointDescription::Type::kFixed) {
+      // joints[j] has links[j + 1] as its child, Bullet's link j; a wheel's sign is its own.
+      s.joints[j] = world_->body->getJointPos(static_cast<int>(j));
+    }
+  }
+  return s;
+}
+
 long long BulletPlant::physics_steps() const { return world_->steps; }
 
 std::vector<std::string> BulletPlant::extra_channel_names() const {

@@ -32,6 +32,7 @@ class BulletPlant final : public Plant {
   void advance(double dt) override;
   Pose2 pose() const override;
   Pose2 feedback_pose() const override;
+  RobotSnapshot snapshot() const override;
   std::vector<std::string> extra_channel_names() const override;
   void extra_channels(std::span<double> out) const override;
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <span>
 #include <string>
 #include <string_view>
@@ -8,6 +9,13 @@
 #include "core/types.hpp"
 
 namespace wmr {
+
+/// The full configuration of the robot at one instant, for drawing it: where its root link
+/// (the chassis) is, and the angle of every joint.
+struct RobotSnapshot {
+  Eigen::Isometry3d root = Eigen::Isometry3d::Identity();  // root link frame in the world
+  std::vector<double> joints;  // [rad], one per RobotDescription joint (fixed ones 0)
+};
 
 /// A robot that the simulation loop drives. The loop sees only this interface.
 ///
@@ -35,6 +43,9 @@ class Plant {
 
   /// The pose the controller is fed: the true pose, unless the plant estimates it (odometry).
   virtual Pose2 feedback_pose() const { return pose(); }
+
+  /// The configuration of the robot now. Plants that know no URDF leave the joints empty.
+  virtual RobotSnapshot snapshot() const = 0;
 
   /// Names of the plant-specific log columns that follow the common ones (may be empty).
   virtual std::vector<std::string> extra_channel_names() const { return {}; }

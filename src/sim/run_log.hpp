@@ -7,6 +7,7 @@
 
 #include "control/carrot_iol.hpp"
 #include "core/types.hpp"
+#include "plant/plant.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace wmr {
@@ -25,6 +26,7 @@ struct RunLog {
   std::vector<LogRow> rows;
   std::vector<std::string> extra_names;  // plant-specific channels, one column each
   std::vector<double> extras;            // rows.size() * extra_names.size(), row-major
+  std::vector<RobotSnapshot> snapshots;  // one per row when recorded (for rendering), else empty
   // Set when the run stopped early on a numerical fault; `rows` ends at the last good step.
   std::optional<std::string> failure;
 

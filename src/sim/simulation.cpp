@@ -29,7 +29,7 @@ std::size_t step_count(const SimulationTiming& timing) {
 }
 
 RunLog simulate(const Trajectory& trajectory, const CarrotIolController& controller, Plant& plant,
-                const Pose2& initial_pose, const SimulationTiming& timing) {
+                const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots) {
   const std::size_t steps = step_count(timing);
   RunLog log;
   log.plant = std::string(plant.name());
@@ -43,17 +43,19 @@ RunLog simulate(const Trajectory& trajectory, const CarrotIolController& control
     // t_k from k, not by accumulation, so late rows carry no summed rounding error.
     const double t = static_cast<double>(k) * timing.dt;
     const Pose2 pose = plant.pose();
-    if (!finite(pose)) {
+    const Pose2 feedback = plant.feedback_pose();
+    if (!finite(pose) || !finite(feedback)) {
       log.failure = fault_message("the plant's pose became non-finite", k, t);
       break;
     }
     const ReferenceSample reference = trajectory.at(t);
-    const CarrotCommand command = controller.step(pose, reference);
+    const CarrotCommand command = controller.step(feedback, reference);
     if (!finite(command)) {
       log.failure = fault_message("the controller produced a non-finite command", k, t);
       break;
     }
     log.rows.push_back({t, pose, reference, command});
+    if (record_snapshots) log.snapshots.push_back(plant.snapshot());
     if (extra_width > 0) {
       log.extras.resize(log.extras.size() + extra_width);
       plant.extra_channels({log.extras.data() + k * extra_width, extra_width});

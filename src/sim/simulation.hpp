@@ -24,7 +24,9 @@ std::size_t step_count(const SimulationTiming& timing);
 ///
 /// A non-finite pose or command stops the run at that step; the log keeps the rows before it
 /// and records the failure.
+/// With `record_snapshots`, the log also keeps the robot's configuration at every row.
 RunLog simulate(const Trajectory& trajectory, const CarrotIolController& controller, Plant& plant,
-                const Pose2& initial_pose, const SimulationTiming& timing);
+                const Pose2& initial_pose, const SimulationTiming& timing,
+                bool record_snapshots = false);
 
 }  // namespace wmr

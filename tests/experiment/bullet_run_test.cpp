@@ -1,6 +1,7 @@
 // Closed-loop runs on the Bullet plant, compared with the kinematic plant.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "experiment/run.hpp"
@@ -91,6 +92,26 @@ TEST(OdometryOnBullet, TracksAndReportsItsDrift) {
   EXPECT_LT(run.plants[1].metrics.rms_cross_track_settled, 0.02);
   EXPECT_LT(std::abs(run.plants[1].metrics.final_e_l), 0.02);
   EXPECT_LT(channel(run.plants[1], "odom_drift").max_abs, 0.01);
+}
+
+// Fed its own odometry, the controller's errors are those of the odometry pose, row by row;
+// and a robot that believes r 2 % too large then strays from the path, where the same robot
+// fed the true pose stays on it.
+TEST(OdometryOnBullet, FeedbackComesFromTheOdometry) {
+  const ScenarioRun truth = run_both("circle", {{"robot.calibration.wheel_radius_scale", "1.02"}});
+  const ScenarioRun odometry = run_both("circle", {{"robot.calibration.wheel_radius_scale", "1.02"},
+                                                   {"physics.feedback", "odometry"}});
+  const RunLog& log = odometry.plants[1].log;
+  const auto& names = log.extra_names;
+  const std::size_t x_odom = std::find(names.begin(), names.end(), "x_odom") - names.begin();
+  for (std::size_t k = 0; k < log.rows.size(); k += 50) {
+    const Vec2 odom{log.extras_of(k)[x_odom], log.extras_of(k)[x_odom + 1]};
+    const double e_l = (log.rows[k].reference.position - odom).norm() - 0.05;
+    EXPECT_NEAR(log.rows[k].command.errors.e_l, e_l, 1e-12) << "row " << k;
+  }
+  EXPECT_LT(truth.plants[1].metrics.rms_cross_track_settled, 0.02);
+  EXPECT_GT(odometry.plants[1].metrics.rms_cross_track_settled,
+            3.0 * truth.plants[1].metrics.rms_cross_track_settled);
 }
 
 // Believing r 2 % too large, odometry overstates every distance by 2 %; with the true pose

@@ -63,6 +63,7 @@ class FaultyPlant final : public Plant {
     if (++steps_ == 3) pose_.x = std::nan("");
   }
   Pose2 pose() const override { return pose_; }
+  RobotSnapshot snapshot() const override { return {}; }
 
  private:
   Pose2 pose_;
