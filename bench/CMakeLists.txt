@@ -1,4 +1,4 @@
-add_executable(wmr_bench kinematic_bench.cpp bullet_bench.cpp)
+add_executable(wmr_bench kinematic_bench.cpp bullet_bench.cpp render_bench.cpp)
 target_compile_definitions(wmr_bench PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(wmr_bench PRIVATE wmr_experiment wmr_bullet benchmark::benchmark benchmark::benchmark_main
+target_link_libraries(wmr_bench PRIVATE wmr_experiment wmr_bullet wmr_render PkgConfig::stb benchmark::benchmark benchmark::benchmark_main
                                         wmr_warnings)

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Set-up, Release build, and the demo: the paper's mixed trajectory (Fig. 6).
+# Set-up, Release build, and the demo: the paper's mixed trajectory (Fig. 6) on both plants,
+# with its frames (the physics robot solid, the ideal one as a ghost) and plots.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-build/release/src/wmr run scenarios/mixed.yaml --out renders/mixed
+build/release/src/wmr run scenarios/mixed.yaml --out renders/mixed --render
 echo
 echo "Logs:       renders/mixed/kinematic.csv, renders/mixed/bullet.csv  (one row per controller step)"
 echo "Comparison: renders/mixed/comparison.csv  (gap between the two plants)"
 echo "Summary:    renders/mixed/summary.json"
+echo "Plots:      renders/mixed/paths.png, renders/mixed/errors.png"
+echo "Frames:     renders/mixed/both/frame_00000.png ... frame_00800.png"

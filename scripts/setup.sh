@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the robot model (URDF) and the physics plant (Bullet, float64 build)
   liburdfdom-dev libtinyxml-dev libbullet-dev
+  # off-screen frames (OSMesa, stb) and plots (gnuplot with pngcairo)
+  libosmesa6-dev libgl-dev libstb-dev gnuplot-nox
 )
 
 missing=()

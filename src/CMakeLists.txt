@@ -17,6 +17,7 @@ add_library(wmr_core STATIC
   io/json_writer.cpp
   io/log_csv.cpp
   io/output_dir.cpp
+  io/process.cpp
   io/read_file.cpp
   scenario/load.cpp
   scenario/samples_csv.cpp
@@ -32,12 +33,23 @@ target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
 add_library(wmr_bullet STATIC plant/bullet_plant.cpp)
 target_link_libraries(wmr_bullet PUBLIC wmr_core PRIVATE PkgConfig::bullet wmr_warnings)
 
+# Plots through gnuplot (an external program; no GL).
+add_library(wmr_plot STATIC plot/plots.cpp)
+target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
+
+# Off-screen frames: the only code that includes OSMesa, GL and stb.
+add_library(wmr_render STATIC render/camera.cpp render/scene_renderer.cpp render/png.cpp
+                              render/frames.cpp)
+target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgConfig::stb
+                                                         Threads::Threads wmr_warnings)
+
 # Runs of scenarios on the plants, and sweeps.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_bullet wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp)
-target_link_libraries(wmr_cli PUBLIC wmr_experiment PRIVATE CLI11::CLI11 wmr_warnings)
+target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_render wmr_plot
+                        PRIVATE CLI11::CLI11 wmr_warnings)
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)

@@ -24,10 +24,12 @@ add_executable(wmr_tests
   experiment/sweep_test.cpp
   experiment/bullet_run_test.cpp
   apps/cli_test.cpp
+  render/render_test.cpp
+  plot/plots_test.cpp
 )
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet GTest::gtest GTest::gtest_main wmr_warnings)
+target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet wmr_render wmr_plot PkgConfig::stb GTest::gtest GTest::gtest_main wmr_warnings)
 gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The real executable, as a user runs it: version, help, and a bad scenario's exit code.

@@ -1,5 +1,7 @@
 #include "apps/cli.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <ostream>
@@ -9,6 +11,9 @@
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
 #include "io/output_dir.hpp"
+#include "io/process.hpp"
+#include "plot/plots.hpp"
+#include "render/frames.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
 
@@ -24,12 +29,69 @@ struct CommonArgs {
   std::string out;
   std::vector<std::string> plants{"both"};
   bool quiet = false;
+  bool no_plots = false;
+  // Frame options; each is a shorthand for a --set of the scenario's render section.
+  bool render = false;
+  std::string camera;
+  std::string fps;
+  bool video = false;
 };
 
 std::vector<Override> overrides_of(const CommonArgs& args) {
   std::vector<Override> overrides;
   for (const std::string& s : args.sets) overrides.push_back(parse_override(s));
+  if (args.render) overrides.push_back({"render.enabled", "true"});
+  if (!args.camera.empty()) overrides.push_back({"render.camera", args.camera});
+  if (!args.fps.empty()) overrides.push_back({"render.fps", args.fps});
+  if (args.video) overrides.push_back({"render.video", "true"});
   return overrides;
+}
+
+std::vector<std::string> plant_names_of(const std::vector<PlantKind>& kinds) {
+  std::vector<std::string> names;
+  for (const PlantKind k : kinds)
+    names.push_back(k == PlantKind::kKinematic ? "kinematic" : "bullet");
+  return names;
+}
+
+// A bar on a terminal, a few plain lines otherwise, nothing when quiet.
+FrameProgress progress_reporter(std::ostream& err, bool quiet) {
+  if (quiet) return {};
+  const bool terminal = ::isatty(STDERR_FILENO);
+  return
+      [&err, terminal, next_report = std::size_t{0}](std::size_t done, std::size_t total) mutable {
+        if (terminal) {
+          constexpr int kWidth = 40;
+          const int filled = static_cast<int>(kWidth * done / total);
+          err << "\rframes [" << std::string(filled, '#') << std::string(kWidth - filled, ' ')
+              << "] " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+        } else if (done * 4 >= next_report * total || done == total) {
+          err << "frames: " << done << "/" << total << "\n";
+          next_report = done * 4 / total + 1;
+        }
+      };
+}
+
+void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun& run,
+                std::ostream& err, bool quiet) {
+  // With both plants, the physics robot is solid and the ideal one its ghost.
+  std::vector<PlantToDraw> plants;
+  for (std::size_t i = run.plants.size(); i-- > 0;) {
+    plants.push_back({&run.plants[i].log, run.plants.size() == 2 && i == 0});
+  }
+  const std::string folder = run.plants.size() == 2 ? "both" : run.plants.front().log.plant;
+  fs::create_directory(dir / folder);
+  render_frames(dir / folder, scenario, plants, scenario.render, progress_reporter(err, quiet));
+  if (!scenario.render.video) return;
+  if (!find_program("ffmpeg")) {
+    err << "wmr: ffmpeg is not installed; no video\n";
+    return;
+  }
+  const int status = run_program(
+      {"ffmpeg", "-y", "-loglevel", "error", "-framerate", format_number(scenario.render.fps), "-i",
+       "frame_%05d.png", "-pix_fmt", "yuv420p", "video.mp4"},
+      dir / folder, dir / folder / "ffmpeg.log");
+  if (status != 0) err << "wmr: ffmpeg failed (see " << folder << "/ffmpeg.log); no video\n";
 }
 
 std::vector<PlantKind> plants_of(const CommonArgs& args) { return parse_plant_kinds(args.plants); }
@@ -93,8 +155,13 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   const std::vector<PlantKind> plants = plants_of(args);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir);
-  const ScenarioRun run = run_scenario(scenario, plants);
+  const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled);
   write_run_files(staged.path(), scenario, run);
+  if (!args.no_plots) {
+    const std::string problem = write_run_plots(staged.path(), scenario, plant_names_of(plants));
+    if (!problem.empty()) err << "wmr: " << problem << '\n';
+  }
+  if (scenario.render.enabled) render_run(staged.path(), scenario, run, err, args.quiet);
   staged.commit();
   if (!args.quiet) print_summary(out, scenario, run, dir);
   if (run.failed()) {
@@ -133,6 +200,14 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   }
   StagedDirectory staged(dir);
   const std::size_t failed = run_sweep(points, options, staged.path());
+  if (!args.no_plots && !points.empty()) {
+    std::vector<SweepCurve> curves;
+    for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
+    const std::string problem =
+        write_sweep_plots(staged.path(), points.front().scenario, options.param, curves,
+                          plant_names_of(options.plants));
+    if (!problem.empty()) err << "wmr: " << problem << '\n';
+  }
   staged.commit();
   if (!args.quiet) {
     out << "sweep of " << options.param << ": " << points.size() << " runs";
@@ -164,6 +239,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   run->add_option("--out", run_args.out, "Output directory (default renders/<name>/)");
   add_plant_option(*run, run_args);
   run->add_flag("--quiet,-q", run_args.quiet, "Print nothing on success");
+  run->add_flag("--no-plots", run_args.no_plots, "Do not draw plots with gnuplot");
+  run->add_flag("--render", run_args.render, "Render PNG frames (as render.enabled: true)");
+  run->add_option("--camera", run_args.camera, "Frame camera: top or chase (render.camera)");
+  run->add_option("--fps", run_args.fps, "Frames per second of simulated time (render.fps)");
+  run->add_flag("--video", run_args.video, "Also assemble video.mp4 with ffmpeg (render.video)");
 
   CommonArgs sweep_args;
   SweepOptions sweep_options;
@@ -183,6 +263,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   sweep->add_option("--jobs,-j", sweep_options.jobs, "Worker threads (default: one per core)");
   add_plant_option(*sweep, sweep_args);
   sweep->add_flag("--quiet,-q", sweep_args.quiet, "Print nothing on success");
+  sweep->add_flag("--no-plots", sweep_args.no_plots, "Do not draw the overlay plots");
 
   CommonArgs validate_args;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");

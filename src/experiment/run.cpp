@@ -97,11 +97,12 @@ PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient) {
   return gap;
 }
 
-PlantRun run_plant(const Scenario& scenario, Plant& plant) {
+PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots) {
   const auto trajectory = make_trajectory(scenario.trajectory);
-  const CarrotIolController controller(scenario.controller, scenario.robot);
+  const CarrotIolController controller(scenario.controller, scenario.controller_geometry);
   PlantRun run;
-  run.log = simulate(*trajectory, controller, plant, scenario.initial_pose, scenario.timing);
+  run.log = simulate(*trajectory, controller, plant, scenario.initial_pose, scenario.timing,
+                     record_snapshots);
   const Polyline path = Polyline::sample(*trajectory, scenario.timing.duration,
                                          scenario.timing.dt / kPathSamplesPerStep);
   run.cross_track = cross_track_distances(run.log, path);
@@ -118,11 +119,12 @@ bool ScenarioRun::failed() const {
   return false;
 }
 
-ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants) {
+ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants,
+                         bool record_snapshots) {
   ScenarioRun run;
   for (const PlantKind kind : plants) {
     const auto plant = make_plant(kind, scenario);
-    run.plants.push_back(run_plant(scenario, *plant));
+    run.plants.push_back(run_plant(scenario, *plant, record_snapshots));
   }
   if (run.plants.size() == 2) {
     run.gap = compare_runs(run.plants[0], run.plants[1], run.plants[0].metrics.transient);

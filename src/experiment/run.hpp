@@ -32,8 +32,9 @@ std::vector<PlantKind> parse_plant_kinds(const std::vector<std::string>& names);
 /// A fresh plant of that kind for the scenario's robot.
 std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario);
 
-/// Runs the scenario's closed loop on `plant` and computes its metrics.
-PlantRun run_plant(const Scenario& scenario, Plant& plant);
+/// Runs the scenario's closed loop on `plant` and computes its metrics. With
+/// `record_snapshots` the log keeps the robot's configuration per row, for frames.
+PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots = false);
 
 /// How far two plants' runs of one scenario are apart, row by row (at equal t_k).
 struct PlantGap {
@@ -54,7 +55,8 @@ struct ScenarioRun {
   bool failed() const;
 };
 
-ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants);
+ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants,
+                         bool record_snapshots = false);
 
 /// Writes `<plant>.csv` per plant, `comparison.csv` when there are two plants, and
 /// `summary.json` into `dir`, which must exist.

@@ -69,6 +69,10 @@ struct RobotDescription {
   std::size_t parent_of(std::size_t link) const;
   /// Pose of links[i] in the root frame with every joint at zero.
   Eigen::Isometry3d rest_pose(std::size_t link) const;
+  /// Pose of every link in the world, for the root at `root` and the joints at `angles` [rad]
+  /// (one per joint; empty means all zero).
+  std::vector<Eigen::Isometry3d> link_poses(const Eigen::Isometry3d& root,
+                                            const std::vector<double>& angles) const;
   double total_mass() const;
 };
 

@@ -275,6 +275,35 @@ MetricsParams read_metrics(YamlFields fields) {
   return m;
 }
 
+RenderParams read_render(YamlFields fields, bool present) {
+  RenderParams r;
+  r.enabled = fields.boolean("enabled", present);
+  r.fps = fields.number("fps", r.fps);
+  require_positive(fields, "fps", r.fps);
+  auto whole = [&](const char* key, int fallback, int low, int high) {
+    const double value = fields.number(key, fallback);
+    if (value != std::floor(value) || value < low || value > high) {
+      fields.fail(key, "must be a whole number from " + std::to_string(low) + " to " +
+                           std::to_string(high));
+    }
+    return static_cast<int>(value);
+  };
+  r.width = whole("width", r.width, 16, 4096);
+  r.height = whole("height", r.height, 16, 4096);
+  r.supersample = whole("supersample", r.supersample, 1, 4);
+  r.camera = fields.choice("camera", "top", {"top", "chase"}) == "chase" ? CameraKind::kChase
+                                                                         : CameraKind::kTop;
+  r.video = fields.boolean("video", r.video);
+  fields.finish();
+  return r;
+}
+
+constexpr double kMaxFrames = 100'000;
+
+bool frame_count_limit_exceeded(double duration, double fps) {
+  return duration * fps + 1 > kMaxFrames;
+}
+
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (char c : name) {
@@ -343,6 +372,8 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   if (!top.has("trajectory")) top.fail("trajectory", "required key is missing");
   scenario.trajectory = read_trajectory(top.map("trajectory"), base_dir);
   scenario.metrics = read_metrics(top.map("metrics"));
+  const bool has_render = top.has("render");
+  scenario.render = read_render(top.map("render"), has_render);
   top.finish();
 
   const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
@@ -350,6 +381,10 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   if (steps > static_cast<double>(kMaxSteps)) {
     top.fail("duration", "needs " + std::to_string(static_cast<long long>(steps)) +
                              " controller steps; the limit is " + std::to_string(kMaxSteps));
+  }
+  if (scenario.render.enabled &&
+      frame_count_limit_exceeded(scenario.timing.duration, scenario.render.fps)) {
+    top.fail("render", "asks for more than " + format_number(kMaxFrames) + " frames");
   }
   check_reference_finite(top, scenario);
   // The controller periods must hold a whole number of physics steps.

@@ -8,6 +8,7 @@
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/physics_params.hpp"
+#include "render/render_params.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/trajectory.hpp"
@@ -28,6 +29,7 @@ struct Scenario {
   bool allow_unstable_gains = false;  // lets gains be zero or positive
   TrajectoryParams trajectory;
   MetricsParams metrics;
+  RenderParams render;  // frames; enabled by a `render:` section or --render
 };
 
 /// The largest number of controller steps a scenario may ask for.

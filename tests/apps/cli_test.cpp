@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "render/frames.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -68,6 +69,32 @@ TEST(CliSweep, WritesOneRowPerValue) {
                            "-0.1,-0.2,-0.5,-1.0", "--out", (tmp / "s").string(), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 5u);
+}
+
+TEST(CliRun, RenderWritesFramesAndPlots) {
+  test::TempDir tmp;
+  const CliResult r = cli({"run", scenario("circle"), "--out", (tmp / "o").string(), "-q",
+                           "--render", "--set", "duration=1", "--fps", "10"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Both plants in one scene: round(1 s * 10 fps) + 1 = 11 frames in both/.
+  for (int k = 0; k <= 10; ++k) {
+    EXPECT_TRUE(fs::exists(tmp / "o/both" / frame_name(static_cast<std::size_t>(k)))) << k;
+  }
+  EXPECT_FALSE(fs::exists(tmp / "o/both" / frame_name(11)));
+  EXPECT_TRUE(fs::exists(tmp / "o/paths.png"));
+  EXPECT_TRUE(fs::exists(tmp / "o/errors.png"));
+  // Quiet: no progress lines.
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(CliRun, RenderOneFolderPerSinglePlant) {
+  test::TempDir tmp;
+  ASSERT_EQ(cli({"run", scenario("line"), "--out", (tmp / "o").string(), "-q", "--render",
+                 "--plant", "kinematic", "--set", "duration=0.5", "--no-plots"})
+                .code,
+            0);
+  EXPECT_TRUE(fs::exists(tmp / "o/kinematic/frame_00010.png"));
+  EXPECT_FALSE(fs::exists(tmp / "o/paths.png"));
 }
 
 TEST(CliValidate, ReportsOk) {
@@ -167,6 +194,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"urdf_without_wheels",
                 {"validate", "@in/no_wheels.yaml"},
                 "no_wheels.urdf: no left wheel joint \"left_wheel_joint\""},
+        BadCall{"bad_camera",
+                {"run", scenario("line"), "--out", "@out/r", "--camera", "side"},
+                "line.yaml: --set render.camera: expected one of top, chase; got \"side\""},
+        BadCall{"bad_fps",
+                {"run", scenario("line"), "--out", "@out/r", "--fps", "0"},
+                "line.yaml: --set render.fps: must be positive, got 0"},
         BadCall{"sweep_bad_value",
                 {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-0.1,x",
                  "--out", "@out/s"},

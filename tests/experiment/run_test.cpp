@@ -39,6 +39,28 @@ TEST_P(ShippedScenario, ConvergesOnTheKinematicPlant) {
 INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenario,
                          ::testing::Values("line", "circle", "sinusoid", "spiral", "mixed"));
 
+// A controller that believes r is 2 % larger commands 1/1.02 of the wheel speeds for the
+// same twist; the ideal plant, with the true r, then drives 2 % slower than asked at t = 0.
+TEST(Calibration, ReachesTheControllerButNotThePlant) {
+  const auto path = test::source_dir() / "scenarios/line.yaml";
+  const ScenarioRun exact = run_scenario(load_scenario(path), {PlantKind::kKinematic});
+  const ScenarioRun skewed =
+      run_scenario(load_scenario(path, {{"robot.calibration.wheel_radius_scale", "1.02"}}),
+                   {PlantKind::kKinematic});
+  const CarrotCommand& a = exact.plants[0].log.rows[0].command;
+  const CarrotCommand& b = skewed.plants[0].log.rows[0].command;
+  EXPECT_NEAR(b.wheels.right, a.wheels.right / 1.02, 1e-12);
+  EXPECT_NEAR(b.wheels.left, a.wheels.left / 1.02, 1e-12);
+  // The plant turns the wheels with the true r = 0.1 m: v and w are those of b's command
+  // divided by 1.02, and the step moves R along the chord 2 (v/w) sin(w dt / 2).
+  const double v = b.twist.linear / 1.02;
+  const double w = b.twist.angular / 1.02;
+  const double chord = std::abs(2.0 * v / w * std::sin(w * 0.05 / 2.0));
+  const Pose2 start = skewed.plants[0].log.rows[0].pose;
+  const Pose2 next = skewed.plants[0].log.rows[1].pose;
+  EXPECT_NEAR((next.position() - start.position()).norm(), chord, 1e-12);
+}
+
 TEST(SummaryJson, HoldsTheMetricsPerPlant) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml");
   const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wmr {
+
+/// The full path of an executable on PATH, if there is one.
+std::optional<std::filesystem::path> find_program(std::string_view name);
+
+/// Runs `argv` (argv[0] looked up on PATH) in `working_dir`, with its output and errors in
+/// `log_file`, and waits. Returns its exit status, or -1 if it could not start.
+int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
+                const std::filesystem::path& log_file);
+
+}  // namespace wmr

@@ -1,0 +1,393 @@
+#include "render/scene_renderer.hpp"
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stb_easy_font.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace wmr {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void colour(const Eigen::Vector3f& c, float alpha = 1.0f) { glColor4f(c.x(), c.y(), c.z(), alpha); }
+
+void load(GLenum mode, const Eigen::Matrix4d& m) {
+  glMatrixMode(mode);
+  glLoadMatrixd(m.data());  // both are column-major
+}
+
+void multiply(const Eigen::Isometry3d& t) { glMultMatrixd(t.matrix().data()); }
+
+void draw_box(const Eigen::Vector3d& size) {
+  const Eigen::Vector3d h = 0.5 * size;
+  // Each face: its normal axis and sign.
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = sign;
+      const int u = (axis + 1) % 3;
+      const int v = (axis + 2) % 3;
+      glBegin(GL_QUADS);
+      glNormal3d(n.x(), n.y(), n.z());
+      for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+        Eigen::Vector3d p;
+        p[axis] = sign * h[axis];
+        // Counter-clockwise seen from outside.
+        p[u] = a * h[u];
+        p[v] = (sign > 0 ? b : -b) * h[v];
+        glVertex3d(p.x(), p.y(), p.z());
+      }
+      glEnd();
+    }
+  }
+}
+
+// A cylinder along z, with a light radial bar on both ends so that turning shows.
+void draw_cylinder(double radius, double length, bool mark, float alpha) {
+  constexpr int kSides = 32;
+  const double half = 0.5 * length;
+  glBegin(GL_QUAD_STRIP);
+  for (int i = 0; i <= kSides; ++i) {
+    const double a = 2.0 * kPi * i / kSides;
+    glNormal3d(std::cos(a), std::sin(a), 0.0);
+    glVertex3d(radius * std::cos(a), radius * std::sin(a), -half);
+    glVertex3d(radius * std::cos(a), radius * std::sin(a), half);
+  }
+  glEnd();
+  for (const double side : {-1.0, 1.0}) {
+    glBegin(GL_TRIANGLE_FAN);
+    glNormal3d(0.0, 0.0, side);
+    glVertex3d(0.0, 0.0, side * half);
+    for (int i = 0; i <= kSides; ++i) {
+      const double a = side * 2.0 * kPi * i / kSides;
+      glVertex3d(radius * std::cos(a), radius * std::sin(a), side * half);
+    }
+    glEnd();
+  }
+  if (!mark) return;
+  GLfloat current[4];
+  glGetFloatv(GL_CURRENT_COLOR, current);
+  glColor4f(0.95f, 0.85f, 0.2f, alpha);
+  const double bar = 0.12 * radius;
+  for (const double side : {-1.0, 1.0}) {
+    const double z = side * (half + 1e-3);
+    glBegin(GL_QUADS);
+    glNormal3d(0.0, 0.0, side);
+    glVertex3d(0.0, -bar, z);
+    glVertex3d(0.95 * radius, -bar, z);
+    glVertex3d(0.95 * radius, bar, z);
+    glVertex3d(0.0, bar, z);
+    glEnd();
+  }
+  glColor4fv(current);
+}
+
+void draw_sphere(double radius) {
+  constexpr int kRings = 12;
+  constexpr int kSegments = 20;
+  for (int r = 0; r < kRings; ++r) {
+    const double lat0 = kPi * (-0.5 + static_cast<double>(r) / kRings);
+    const double lat1 = kPi * (-0.5 + static_cast<double>(r + 1) / kRings);
+    glBegin(GL_QUAD_STRIP);
+    for (int s = 0; s <= kSegments; ++s) {
+      const double lon = 2.0 * kPi * s / kSegments;
+      for (const double lat : {lat0, lat1}) {
+        const Eigen::Vector3d n{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                                std::sin(lat)};
+        glNormal3d(n.x(), n.y(), n.z());
+        glVertex3d(radius * n.x(), radius * n.y(), radius * n.z());
+      }
+    }
+    glEnd();
+  }
+}
+
+void draw_polyline(const std::vector<Vec2>& points, double z) {
+  glBegin(GL_LINE_STRIP);
+  for (const Vec2& p : points) glVertex3d(p.x(), p.y(), z);
+  glEnd();
+}
+
+void draw_disc(const Vec2& centre, double radius, double z) {
+  constexpr int kSides = 24;
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex3d(centre.x(), centre.y(), z);
+  for (int i = 0; i <= kSides; ++i) {
+    const double a = 2.0 * kPi * i / kSides;
+    glVertex3d(centre.x() + radius * std::cos(a), centre.y() + radius * std::sin(a), z);
+  }
+  glEnd();
+}
+
+void draw_robot(const RobotInScene& robot) {
+  const float alpha = robot.ghost ? 0.35f : 1.0f;
+  const std::vector<Eigen::Isometry3d> poses =
+      robot.model->link_poses(robot.state.root, robot.state.joints);
+  for (std::size_t i = 0; i < robot.model->links.size(); ++i) {
+    for (const ShapeDescription& shape : robot.model->links[i].visuals) {
+      glPushMatrix();
+      multiply(poses[i] * shape.origin);
+      glColor4f(static_cast<float>(shape.rgba[0]), static_cast<float>(shape.rgba[1]),
+                static_cast<float>(shape.rgba[2]), alpha);
+      switch (shape.kind) {
+        case ShapeDescription::Kind::kBox:
+          draw_box(shape.box_size);
+          break;
+        case ShapeDescription::Kind::kCylinder:
+          draw_cylinder(shape.radius, shape.length, true, alpha);
+          break;
+        case ShapeDescription::Kind::kSphere:
+          draw_sphere(shape.radius);
+          break;
+      }
+      glPopMatrix();
+    }
+  }
+}
+
+// Grid lines every metre over the square [low, high].
+void draw_grid(const Vec2& low, const Vec2& high) {
+  glBegin(GL_LINES);
+  for (double x = std::floor(low.x()); x <= high.x(); x += 1.0) {
+    glVertex3d(x, low.y(), 0.0);
+    glVertex3d(x, high.y(), 0.0);
+  }
+  for (double y = std::floor(low.y()); y <= high.y(); y += 1.0) {
+    glVertex3d(low.x(), y, 0.0);
+    glVertex3d(high.x(), y, 0.0);
+  }
+  glEnd();
+}
+
+}  // namespace
+
+// The OSMesa context and the buffer it draws into.
+class SceneRenderer::Context {
+ public:
+  Context(int width, int height) : width_(width), height_(height), buffer_(4u * width * height) {
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!context_) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
+    make_current();
+  }
+  ~Context() { OSMesaDestroyContext(context_); }
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  void make_current() {
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+      throw std::runtime_error("OSMesa: cannot make the off-screen GL context current");
+    }
+  }
+  const std::vector<std::uint8_t>& buffer() const { return buffer_; }  // RGBA, rows bottom-up
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> buffer_;
+  OSMesaContext context_ = nullptr;
+};
+
+SceneRenderer::SceneRenderer(int width, int height, int supersample)
+    : context_(std::make_unique<Context>(width * supersample, height * supersample)),
+      width_(width),
+      height_(height),
+      supersample_(supersample) {}
+
+SceneRenderer::~SceneRenderer() = default;
+
+Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& frame,
+                            const Camera& camera) {
+  context_->make_current();
+  const int ss = supersample_;
+  const auto line = [ss](double px) { glLineWidth(static_cast<float>(px * ss)); };
+  glViewport(0, 0, width_ * ss, height_ * ss);
+  // Looking straight down, the ground fills the view: clearing to its colour draws it. A
+  // perspective view clears to the sky and draws the ground as a quad.
+  const bool from_above = camera.projection(3, 3) == 1.0;  // orthographic
+  const Eigen::Vector3f clear =
+      from_above ? scene_colour::kBackground : Eigen::Vector3f(0.82f, 0.88f, 0.94f);
+  glClearColor(clear.x(), clear.y(), clear.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  load(GL_PROJECTION, camera.projection);
+  load(GL_MODELVIEW, camera.view);
+
+  // The ground and everything lying on it, in painter's order, without depth.
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_BLEND);  // only the ghosts and the text panel blend
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  Vec2 low = frame.carrot.value_or(Vec2::Zero());
+  Vec2 high = low;
+  for (const Vec2& p : backdrop.reference) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  low -= Vec2(30.0, 30.0);
+  high += Vec2(30.0, 30.0);
+  if (!from_above) {
+    colour(scene_colour::kBackground);
+    glBegin(GL_QUADS);
+    glVertex3d(low.x(), low.y(), 0.0);
+    glVertex3d(high.x(), low.y(), 0.0);
+    glVertex3d(high.x(), high.y(), 0.0);
+    glVertex3d(low.x(), high.y(), 0.0);
+    glEnd();
+  }
+  colour(scene_colour::kGrid);
+  line(1.0);
+  draw_grid(low, high);
+  line(2.5);
+  colour({0.95f, 0.6f, 0.1f});  // x axis
+  glBegin(GL_LINES);
+  glVertex3d(0, 0, 0);
+  glVertex3d(1, 0, 0);
+  glEnd();
+  colour({0.15f, 0.6f, 0.2f});  // y axis
+  glBegin(GL_LINES);
+  glVertex3d(0, 0, 0);
+  glVertex3d(0, 1, 0);
+  glEnd();
+  colour(scene_colour::kReference);
+  line(2.5);
+  draw_polyline(backdrop.reference, 0.0);
+  for (const TrailInScene& trail : frame.trails) {
+    colour(trail.colour);
+    line(2.0);
+    if (trail.dashed) {
+      glEnable(GL_LINE_STIPPLE);
+      glLineStipple(3 * ss, 0x0F0F);
+    }
+    draw_polyline(trail.points, 0.0);
+    glDisable(GL_LINE_STIPPLE);
+  }
+  if (frame.carrot) {
+    colour(scene_colour::kCarrot);
+    line(1.5);
+    glBegin(GL_LINES);
+    for (const Vec2& r : frame.carrot_from) {
+      glVertex3d(r.x(), r.y(), 0.0);
+      glVertex3d(frame.carrot->x(), frame.carrot->y(), 0.0);
+    }
+    glEnd();
+    draw_disc(*frame.carrot, 0.035, 0.0);
+  }
+
+  // The robots, lit, with depth; ghosts last, translucent and not hiding what is behind.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  const GLfloat light_direction[] = {0.35f, 0.25f, 1.0f, 0.0f};  // in world coordinates
+  const GLfloat ambient[] = {0.45f, 0.45f, 0.45f, 1.0f};
+  const GLfloat diffuse[] = {0.6f, 0.6f, 0.6f, 1.0f};
+  const GLfloat no_global_ambient[] = {0.0f, 0.0f, 0.0f, 1.0f};  // GL's default adds 0.2
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, no_global_ambient);
+  glLightfv(GL_LIGHT0, GL_POSITION, light_direction);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  for (const bool ghosts : {false, true}) {
+    glDepthMask(ghosts ? GL_FALSE : GL_TRUE);
+    if (ghosts) glEnable(GL_BLEND);
+    for (const RobotInScene& robot : frame.robots) {
+      if (robot.ghost == ghosts) draw_robot(robot);
+    }
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);
+
+  // The text overlay, in pixels from the top left, on a light panel.
+  if (!frame.text.empty()) {
+    const Eigen::Matrix4d flip = [&] {
+      Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+      m(0, 0) = 2.0 / (width_ * ss);
+      m(1, 1) = -2.0 / (height_ * ss);
+      m(0, 3) = -1.0;
+      m(1, 3) = 1.0;
+      return m;
+    }();
+    load(GL_PROJECTION, flip);
+    load(GL_MODELVIEW, Eigen::Matrix4d::Identity());
+    glEnable(GL_BLEND);
+    const double scale = 1.5 * ss;  // stb_easy_font is 7 px high
+    const double line_height = 12.0 * scale;
+    int widest = 0;
+    for (const std::string& text : frame.text) {
+      std::string copy = text;
+      widest = std::max(widest, stb_easy_font_width(copy.data()));
+    }
+    glColor4f(1.0f, 1.0f, 1.0f, 0.75f);
+    glBegin(GL_QUADS);
+    const double panel_w = (widest + 12.0) * scale;
+    const double panel_h = (static_cast<double>(frame.text.size()) * 12.0 + 8.0) * scale;
+    glVertex2d(0, 0);
+    glVertex2d(panel_w, 0);
+    glVertex2d(panel_w, panel_h);
+    glVertex2d(0, panel_h);
+    glEnd();
+    static thread_local char quads[64000];
+    glColor3f(0.1f, 0.1f, 0.1f);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (std::size_t i = 0; i < frame.text.size(); ++i) {
+      std::string text = frame.text[i];
+      const int count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, quads, sizeof quads);
+      glPushMatrix();
+      glTranslated(6.0 * scale, 6.0 * scale + static_cast<double>(i) * line_height, 0.0);
+      glScaled(scale, scale, 1.0);
+      glVertexPointer(2, GL_FLOAT, 16, quads);
+      glDrawArrays(GL_QUADS, 0, count * 4);
+      glPopMatrix();
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+  }
+  glFinish();
+
+  // Average each ss x ss block, turning the bottom-up RGBA buffer into top-down RGB. Rows are
+  // summed into one accumulator row, so every sample is read once, in memory order.
+  Image image;
+  image.width = width_;
+  image.height = height_;
+  image.rgb.resize(3u * width_ * height_);
+  const std::uint8_t* buffer = context_->buffer().data();
+  const std::size_t full_width = static_cast<std::size_t>(width_) * ss;
+  const int samples = ss * ss;
+  std::vector<int> sums(3u * width_);
+  // The rounded average of every possible block sum, so the loop below does no division.
+  static thread_local std::vector<std::uint8_t> average;
+  if (average.size() != 255u * samples + 1) {
+    average.resize(255u * samples + 1);
+    for (std::size_t sum = 0; sum < average.size(); ++sum) {
+      average[sum] = static_cast<std::uint8_t>((sum + samples / 2) / samples);
+    }
+  }
+  for (int y = 0; y < height_; ++y) {
+    std::fill(sums.begin(), sums.end(), 0);
+    const std::size_t first_row = static_cast<std::size_t>(height_ - 1 - y) * ss;
+    for (int dy = 0; dy < ss; ++dy) {
+      const std::uint8_t* sample = buffer + 4 * (first_row + dy) * full_width;
+      int* sum = sums.data();
+      for (int x = 0; x < width_; ++x, sum += 3) {
+        for (int dx = 0; dx < ss; ++dx, sample += 4) {
+          sum[0] += sample[0];
+          sum[1] += sample[1];
+          sum[2] += sample[2];
+        }
+      }
+    }
+    std::uint8_t* out = &image.rgb[3u * y * width_];
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+      out[i] = average[static_cast<std::size_t>(sums[i])];
+    }
+  }
+  return image;
+}
+
+}  // namespace wmr

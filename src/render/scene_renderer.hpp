@@ -1,0 +1,33 @@
+#pragma once
+
+#include <memory>
+
+#include "render/camera.hpp"
+#include "render/image.hpp"
+#include "render/scene.hpp"
+
+namespace wmr {
+
+/// Draws scenes off-screen with OSMesa (Mesa's software rasteriser: no display, no GPU) and
+/// returns them as images. The scene is drawn at `supersample` times the size in each
+/// direction and averaged down, so that lines and edges are smooth. One renderer owns one GL
+/// context; use it from one thread.
+class SceneRenderer {
+ public:
+  SceneRenderer(int width, int height, int supersample);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// The frame, `width` x `height`, rows from the top. `camera` is for the output size.
+  Image render(const SceneBackdrop& backdrop, const FrameContent& frame, const Camera& camera);
+
+ private:
+  class Context;
+  std::unique_ptr<Context> context_;
+  int width_;
+  int height_;
+  int supersample_;
+};
+
+}  // namespace wmr
