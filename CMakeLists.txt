@@ -29,6 +29,11 @@ endif()
 add_library(wmr_warnings INTERFACE)
 target_compile_options(wmr_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                               -Wno-sign-conversion)
+# GCC 12 reports -Wrestrict on std::string concatenation at -O3 where nothing overlaps (GCC
+# bugs 105329 and 105651, fixed in GCC 13).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(wmr_warnings INTERFACE -Wno-restrict)
+endif()
 if(WMR_WERROR)
   target_compile_options(wmr_warnings INTERFACE -Werror)
 endif()

@@ -44,7 +44,7 @@ target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgCo
                                                          Threads::Threads wmr_warnings)
 
 # Runs of scenarios on the plants, and sweeps.
-add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp)
+add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_bullet wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp)
@@ -53,3 +53,7 @@ target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_render wmr_plot
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
+
+# Regenerates docs/reproduction.md (see scripts/reproduce.sh).
+add_executable(wmr_reproduce apps/reproduce.cpp)
+target_link_libraries(wmr_reproduce PRIVATE wmr_experiment wmr_plot wmr_warnings)

@@ -14,8 +14,11 @@ namespace wmr {
 
 namespace {
 
-bool is_previous_output(const fs::path& dir) {
-  return fs::exists(dir / "summary.json") || fs::exists(dir / "sweep.csv");
+bool is_previous_output(const fs::path& dir, const std::vector<std::string>& markers) {
+  for (const std::string& marker : markers) {
+    if (fs::exists(dir / marker)) return true;
+  }
+  return false;
 }
 
 // Unique within the process and across processes, so concurrent runs never share a folder.
@@ -30,7 +33,8 @@ std::string unique_suffix(std::string_view tag) {
 
 }  // namespace
 
-StagedDirectory::StagedDirectory(fs::path final_dir) : final_(std::move(final_dir)) {
+StagedDirectory::StagedDirectory(fs::path final_dir, std::vector<std::string> markers)
+    : final_(std::move(final_dir)) {
   std::error_code ec;
   if (final_.filename().empty()) final_ = final_.parent_path();
   const auto status = fs::status(final_, ec);
@@ -38,7 +42,7 @@ StagedDirectory::StagedDirectory(fs::path final_dir) : final_(std::move(final_di
     if (!fs::is_directory(status)) {
       throw InputError(final_.string() + ": output path exists and is not a directory");
     }
-    if (!fs::is_empty(final_, ec) && !is_previous_output(final_)) {
+    if (!fs::is_empty(final_, ec) && !is_previous_output(final_, markers)) {
       throw InputError(final_.string() +
                        ": output directory is not empty and holds no previous wmr output; "
                        "refusing to replace it");

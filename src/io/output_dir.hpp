@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace wmr {
 
@@ -11,9 +12,11 @@ namespace wmr {
 /// uncommitted removes the temporary folder.
 class StagedDirectory {
  public:
-  /// Throws InputError if `final_dir` exists and is neither empty nor a previous wmr output
-  /// (one holding summary.json or sweep.csv), or if its parent cannot be written.
-  explicit StagedDirectory(std::filesystem::path final_dir);
+  /// Throws InputError if `final_dir` exists and is neither empty nor a previous output (one
+  /// holding one of `markers`: by default a run's summary.json or a sweep's sweep.csv), or if
+  /// its parent cannot be written.
+  explicit StagedDirectory(std::filesystem::path final_dir,
+                           std::vector<std::string> markers = {"summary.json", "sweep.csv"});
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;

@@ -1,0 +1,356 @@
+// wmr_reproduce: regenerates docs/reproduction.md and docs/figures/ from the current code.
+// Every number and figure in the report comes from runs made here; nothing is hand-edited.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "experiment/claims.hpp"
+#include "experiment/run.hpp"
+#include "io/output_dir.hpp"
+#include "io/process.hpp"
+#include "plot/plots.hpp"
+#include "scenario/load.hpp"
+#include "trajectory/mixed.hpp"
+
+namespace fs = std::filesystem;
+using namespace wmr;
+
+namespace {
+
+const std::vector<PlantKind> kBoth{PlantKind::kKinematic, PlantKind::kBullet};
+
+struct Variant {
+  std::string label;  // "k_theta = -35", "circle"
+  std::string folder;
+  Scenario scenario;
+  ScenarioRun run;
+};
+
+// Runs one scenario per override set on both plants, writes each into data/<folder>/.
+std::vector<Variant> run_variants(
+    const fs::path& data, const fs::path& file,
+    const std::vector<std::pair<std::string, std::vector<Override>>>& sets) {
+  std::vector<Variant> out;
+  for (const auto& [label, overrides] : sets) {
+    Variant v;
+    v.label = label;
+    v.scenario = load_scenario(file, overrides);
+    v.folder = v.scenario.name;
+    for (const Override& o : overrides)
+      v.folder += "_" + o.key.substr(o.key.rfind('.') + 1) + "=" + o.value;
+    v.run = run_scenario(v.scenario, kBoth);
+    fs::create_directories(data / v.folder);
+    write_run_files(data / v.folder, v.scenario, v.run);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant) {
+  std::vector<LabelledRun> out;
+  for (const Variant& v : variants) {
+    out.push_back({v.label, &v.run.plants[plant].log, &v.run.plants[plant].metrics});
+  }
+  return out;
+}
+
+std::string fixed(double value, int digits = 4) {
+  if (!std::isfinite(value)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+// Plots a variant's paths and errors and copies them into the figures folder.
+void figure_pair(const fs::path& data, const fs::path& figures, const Variant& v,
+                 const std::string& stem) {
+  const std::string problem = write_run_plots(data / v.folder, v.scenario, {"kinematic", "bullet"});
+  if (!problem.empty()) throw std::runtime_error(problem);
+  fs::copy_file(data / v.folder / "paths.png", figures / (stem + "_paths.png"),
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(data / v.folder / "errors.png", figures / (stem + "_errors.png"),
+                fs::copy_options::overwrite_existing);
+}
+
+void sweep_figure(const fs::path& data, const fs::path& figures, const std::vector<Variant>& vs,
+                  const std::string& param, const std::string& stem) {
+  std::vector<SweepCurve> curves;
+  for (const Variant& v : vs) curves.push_back({v.label.substr(v.label.find('=') + 2), v.folder});
+  const std::string problem =
+      write_sweep_plots(data, vs.front().scenario, param, curves, {"kinematic", "bullet"});
+  if (!problem.empty()) throw std::runtime_error(problem);
+  for (const char* plant : {"kinematic", "bullet"}) {
+    fs::copy_file(data / ("sweep_" + std::string(plant) + ".png"),
+                  figures / (stem + "_" + plant + ".png"), fs::copy_options::overwrite_existing);
+  }
+}
+
+void metrics_table(std::ostream& md, const std::vector<Variant>& vs) {
+  md << "| run | plant | RMS cross-track after 10 s [m] | final e_l [m] | max abs e_theta after 1 "
+        "s [rad] "
+        "| RMS e_theta after 1 s [rad] | longest alternation [steps] | e_l time constant [s] "
+        "| motors saturated |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const Variant& v : vs) {
+    for (const PlantRun& p : v.run.plants) {
+      double saturation = 0.0;
+      for (const ChannelSummary& c : p.channels) {
+        if (c.name == "torque_saturation") saturation = c.mean;
+      }
+      md << "| " << v.label << " | " << p.log.plant << " | "
+         << fixed(p.metrics.rms_cross_track_settled) << " | " << fixed(p.metrics.final_e_l) << " | "
+         << fixed(max_abs_e_theta_from(p.log, 1.0)) << " | " << fixed(rms_e_theta_from(p.log, 1.0))
+         << " | " << longest_alternation(p.log, 1.0) << " | " << fixed(e_l_time_constant(p.log), 2)
+         << " | " << (p.log.plant == "bullet" ? fixed(100 * saturation, 1) + " %" : "-") << " |\n";
+    }
+  }
+  md << "\n";
+}
+
+struct FormResults {
+  std::vector<Variant> fig5, fig6, fig7, fig8;
+};
+
+FormResults run_form(const fs::path& data, const fs::path& scenarios, const std::string& form) {
+  const Override f{"controller.derivative_form", form};
+  FormResults r;
+  std::vector<std::pair<std::string, std::vector<Override>>> fig5;
+  for (const char* name : {"line", "circle", "sinusoid", "spiral"}) {
+    r.fig5.push_back(
+        run_variants(data / form, scenarios / (std::string(name) + ".yaml"), {{name, {f}}})
+            .front());
+  }
+  r.fig6 = run_variants(data / form, scenarios / "mixed.yaml", {{"mixed", {f}}});
+  std::vector<std::pair<std::string, std::vector<Override>>> k_theta, k_l;
+  for (const char* k : {"-1", "-5", "-10", "-35"}) {
+    k_theta.push_back({std::string("k_theta = ") + k,
+                       {f, {"controller.k_l", "-0.1"}, {"controller.k_theta", k}}});
+  }
+  for (const char* k : {"-0.1", "-0.2", "-0.5", "-1.0"}) {
+    k_l.push_back(
+        {std::string("k_l = ") + k, {f, {"controller.k_theta", "-10"}, {"controller.k_l", k}}});
+  }
+  r.fig7 = run_variants(data / form / "fig7", scenarios / "mixed.yaml", k_theta);
+  r.fig8 = run_variants(data / form / "fig8", scenarios / "mixed.yaml", k_l);
+  return r;
+}
+
+void claims_table(std::ostream& md, const FormResults& r, const std::vector<double>& corners,
+                  const ClaimThresholds& th) {
+  const char* statements[] = {
+      "1. All four Fig. 5 trajectories are tracked with K = diag(-0.1, -2).",
+      "2. The mixed trajectory is tracked after a transient.",
+      "3. The e_l curves are nearly the same for every k_theta: e_l is decoupled from e_theta.",
+      "4. abs(e_theta) stays below 0.5 rad, grows with time, and oscillates at the sharp corners.",
+      "5. A larger abs(k_theta) gives a smaller e_theta, but k_theta = -35 chatters.",
+      "6. A larger abs(k_l) gives a faster e_l transient.",
+      "7. A larger abs(k_l) gives a larger, oscillating e_theta, with chattering at k_l = -0.5 and "
+      "-1.0."};
+  for (int c = 0; c < 7; ++c) {
+    md << "**" << statements[c] << "**\n\n";
+    for (std::size_t plant = 0; plant < 2; ++plant) {
+      ClaimResult result;
+      switch (c) {
+        case 0:
+          result = claim_all_tracked(labelled(r.fig5, plant), th);
+          break;
+        case 1:
+          result = claim_mixed_tracked(labelled(r.fig6, plant).front(), th);
+          break;
+        case 2:
+          result = claim_e_l_decoupled(labelled(r.fig7, plant), th);
+          break;
+        case 3:
+          result = claim_e_theta_small_growing_at_corners(labelled(r.fig7, plant), corners, th);
+          break;
+        case 4:
+          result = claim_k_theta_effect(labelled(r.fig7, plant), th);
+          break;
+        case 5:
+          result = claim_k_l_faster(labelled(r.fig8, plant));
+          break;
+        default:
+          result = claim_k_l_e_theta(labelled(r.fig8, plant), th);
+          break;
+      }
+      md << "- " << (plant == 0 ? "kinematic" : "Bullet") << ": **" << verdict_text(result.verdict)
+         << "**. " << result.evidence << "\n";
+    }
+    md << "\n";
+  }
+}
+
+// Max |e_theta| after 5 s on the mixed trajectory over a grid of dt and k_theta (kinematic).
+std::string stability_map(const fs::path& data, const fs::path& figures,
+                          const fs::path& scenarios) {
+  const std::vector<double> dts{0.01, 0.02, 0.025, 0.05, 0.1};
+  const std::vector<double> gains{-2,  -5,  -10, -15, -20,  -30,  -35,  -40,
+                                  -45, -50, -60, -80, -100, -150, -200, -250};
+  std::ostringstream table, points;
+  table << "| dt [s] | bound -2/dt [1/s] | last stable k_theta measured | first unstable |\n"
+           "|---|---|---|---|\n";
+  for (const double dt : dts) {
+    double stable = 0.0, unstable = std::nan("");
+    for (const double k : gains) {
+      const Scenario s = load_scenario(
+          scenarios / "mixed.yaml",
+          {{"controller.dt", format_number(dt)}, {"controller.k_theta", format_number(k)}});
+      const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+      const double worst = max_abs_e_theta_from(run.plants[0].log, 5.0);
+      // Unstable: the one-step map's alternation never dies out (it lasts 5 s or more; a
+      // stable ratio of -0.95 dies out within 80 steps), or e_theta grows past 0.3 rad. The
+      // wheel-speed limit bounds an unstable alternation to about w_max dt / 2, which at small
+      // dt stays below any fixed size, so the alternation is the better sign.
+      const double alternating =
+          dt * static_cast<double>(longest_alternation(run.plants[0].log, 5.0));
+      const bool ok = worst < 0.3 && alternating < 5.0;
+      points << dt << " " << k << " " << std::log10(std::max(worst, 1e-6)) << "\n";
+      if (ok && std::isnan(unstable)) stable = k;
+      if (!ok && std::isnan(unstable)) unstable = k;
+    }
+    table << "| " << format_number(dt) << " | " << format_number(-2.0 / dt) << " | "
+          << format_number(stable) << " | "
+          << (std::isnan(unstable) ? "-" : format_number(unstable)) << " |\n";
+  }
+  write_file(data / "stability.dat", points.str());
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 800,600 font 'Sans,10'\nset output 'stability_map.png'\n"
+     << "set title 'Max |e_theta| after 5 s on the mixed trajectory (log10 rad), kinematic plant' "
+        "noenhanced\n"
+     << "set xlabel 'controller dt [s]'\nset ylabel 'k_theta [1/s]' noenhanced\nset logscale x\n"
+     << "set xrange [0.008:0.12]\nset yrange [-260:0]\nset cblabel 'log10 max |e_theta| [rad]' "
+        "noenhanced\n"
+     << "set palette defined (-4 '#1a9850', -2 '#fee08b', 0 '#d73027')\nset grid\n"
+     << "plot 'stability.dat' using 1:2:3 with points pt 7 ps 2.5 palette title 'runs', \\\n"
+     << "     -2/x with lines lw 2 lc rgb 'black' title 'bound k_theta = -2/dt'\n";
+  write_file(data / "stability.gp", gp.str());
+  if (run_program({"gnuplot", "stability.gp"}, data, data / "stability.log") != 0) {
+    throw std::runtime_error("gnuplot failed on the stability map");
+  }
+  fs::copy_file(data / "stability_map.png", figures / "stability_map.png",
+                fs::copy_options::overwrite_existing);
+  return table.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::current_path();
+    const fs::path scenarios = root / "scenarios";
+    const fs::path data =
+        fs::temp_directory_path() / ("wmr_reproduce_" + std::to_string(::getpid()));
+    fs::create_directories(data);
+    StagedDirectory figures_dir(root / "docs/figures", {"index.txt"});
+    const fs::path figures = figures_dir.path();
+
+    std::cerr << "reproduce: exact form\n";
+    const FormResults exact = run_form(data, scenarios, "exact");
+    std::cerr << "reproduce: the paper's form\n";
+    const FormResults paper = run_form(data, scenarios, "paper");
+    const std::vector<double> corners =
+        MixedTrajectory(std::get<MixedParams>(exact.fig6.front().scenario.trajectory))
+            .corner_times();
+    const ClaimThresholds th;
+
+    for (const Variant& v : exact.fig5) figure_pair(data / "exact", figures, v, "fig5_" + v.label);
+    figure_pair(data / "exact", figures, exact.fig6.front(), "fig6");
+    sweep_figure(data / "exact/fig7", figures, exact.fig7, "controller.k_theta", "fig7");
+    sweep_figure(data / "exact/fig8", figures, exact.fig8, "controller.k_l", "fig8");
+    sweep_figure(data / "paper/fig7", figures, paper.fig7, "controller.k_theta", "fig7_paper_form");
+    sweep_figure(data / "paper/fig8", figures, paper.fig8, "controller.k_l", "fig8_paper_form");
+    std::cerr << "reproduce: stability map\n";
+    const std::string stability = stability_map(data, figures, scenarios);
+
+    std::ostringstream md;
+    md << "# Reproduction of the paper's results on both plants\n\n"
+       << "Generated by `scripts/reproduce.sh` from the current code; every table and figure below "
+          "comes from runs made by it. Do not edit by hand.\n\n"
+       << "Both plants run every scenario: the ideal kinematic unicycle and the Bullet robot of "
+          "`models/diff_drive.urdf` (see the README). The controller is the exact form of "
+          "DESIGN.md unless a section says `derivative_form: paper`.\n\n"
+       << "**Our mixed trajectory is not the paper's.** The paper does not publish the shape of "
+          "its Fig. 6 path, only that it mixes smooth and sharp sections with corners at t = 5, "
+          "15, 25 and 35 s. Ours (`scenarios/mixed.yaml`) has 90-degree corners at those times "
+          "and arcs of radius 0.8 and 1.6 m between them, at 0.25 m/s. Claims 1, 6 and the "
+          "decoupling of claim 3 follow from the error dynamics whatever the path; the sizes of "
+          "the e_theta peaks (claims 4, 5 and 7) scale with how sharp the corners are and how "
+          "fast the carrot moves, so their numbers, and the 0.5 rad bound of claim 4, depend on "
+          "our choice.\n\n";
+    md << "## How the verdicts are decided\n\n"
+       << "- tracked: RMS distance from R to the path after the 10 s transient below "
+       << format_number(th.tracked_cross_track) << " m, and final abs(e_l) below "
+       << format_number(th.tracked_final_e_l) << " m;\n"
+       << "- decoupled: the e_l curves of the four k_theta runs differ by less than "
+       << format_number(100 * th.decoupled_spread) << " % of the largest abs(e_l) (below "
+       << format_number(100 * th.decoupled_qualified) << " %: with qualification);\n"
+       << "- chattering: a run of at least " << th.chatter_run
+       << " consecutive steps in which e_theta's increment changes sign. A one-step error map "
+          "with a negative ratio (1 + k dt < 0) alternates like that after every disturbance; a "
+          "smooth response does not;\n"
+       << "- a claim with several parts holds when all do, holds with qualification when some "
+          "do, and does not hold when none do.\n\n";
+    md << "## The paper's claims, exact form\n\n";
+    claims_table(md, exact, corners, th);
+    md << "## The paper's claims, with the paper's literal form (`derivative_form: paper`)\n\n"
+       << "The paper's eq. (6)-(9) divide by e_l where the derivative of d needs d (DESIGN.md). "
+          "Run that way, the controller no longer imposes de/dt = K e:\n\n";
+    claims_table(md, paper, corners, th);
+
+    md << "## Fig. 5: line, circle, sinusoid, spiral at K = diag(-0.1, -2)\n\n";
+    for (const Variant& v : exact.fig5)
+      md << "![" << v.label << "](figures/fig5_" << v.label << "_paths.png)\n";
+    md << "\n";
+    metrics_table(md, exact.fig5);
+    md << "## Fig. 6: the mixed trajectory at K = diag(-0.1, -10)\n\n"
+       << "![paths](figures/fig6_paths.png)\n![errors](figures/fig6_errors.png)\n\n";
+    metrics_table(md, exact.fig6);
+    md << "## Fig. 7: k_theta in {-1, -5, -10, -35} at k_l = -0.1\n\n"
+       << "![kinematic](figures/fig7_kinematic.png)\n![Bullet](figures/fig7_bullet.png)\n\n";
+    metrics_table(md, exact.fig7);
+    md << "## Fig. 8: k_l in {-0.1, -0.2, -0.5, -1.0} at k_theta = -10\n\n"
+       << "![kinematic](figures/fig8_kinematic.png)\n![Bullet](figures/fig8_bullet.png)\n\n";
+    metrics_table(md, exact.fig8);
+    md << "## Figs. 7 and 8 with the paper's literal form\n\n"
+       << "![Fig. 7, paper's form, kinematic](figures/fig7_paper_form_kinematic.png)\n"
+       << "![Fig. 8, paper's form, kinematic](figures/fig8_paper_form_kinematic.png)\n\n";
+    metrics_table(md, paper.fig7);
+    metrics_table(md, paper.fig8);
+
+    md << "## Past the paper: discrete-time stability\n\n"
+       << "The controller holds its command for dt. With the exact form, one held step maps the "
+          "errors as e[k+1] = (1 + K dt) e[k] to first order (a test checks this exactly for a "
+          "resting carrot). The map is stable for abs(1 + K dt) < 1, that is -2/dt < K < 0; it "
+          "alternates in sign for K < -1/dt. At dt = 0.05 s: stable for k_theta > -40, alternating "
+          "below -20. k_theta = -35 gives 1 + K dt = -0.75, so every disturbance (each corner) "
+          "decays in alternating steps: the paper's bounded chattering is this effect. At -40 the "
+          "ratio is -1 and the alternation never decays; past it, it grows until the cosine guard "
+          "and the angle wrap bound it.\n\n"
+       << "![stability map](figures/stability_map.png)\n\n"
+       << stability << "\n";
+    md << "## Not yet covered\n\n"
+       << "The singularity at abs(e_theta) = pi/2, the internal dynamics with a reversing carrot, "
+          "and the sweeps of speed, effort and friction that find where the kinematic design "
+          "stops predicting the physics robot are not in this report yet.\n";
+
+    write_file(figures / "index.txt",
+               "Figures of docs/reproduction.md, made by scripts/reproduce.sh.\n");
+    figures_dir.commit();
+    const fs::path report = root / "docs/reproduction.md";
+    fs::path partial = report;
+    partial += ".partial";
+    write_file(partial, md.str());
+    fs::rename(partial, report);
+    fs::remove_all(data);
+    std::cerr << "reproduce: wrote " << report.string() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "wmr_reproduce: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/metrics.hpp"
+#include "sim/run_log.hpp"
+
+namespace wmr {
+
+/// Measures for turning the paper's prose claims into numbers. Each reads logs only.
+
+/// The largest spread [m] between the e_l curves of several runs at the same t_k.
+double e_l_spread(const std::vector<const RunLog*>& runs);
+
+/// The largest |e_l| [m] of several runs.
+double max_abs_e_l(const std::vector<const RunLog*>& runs);
+
+/// The share of steps at or after `from` [s] where e_theta's increment changes sign and both
+/// increments exceed `floor` [rad]: near 0 for a smooth error, near 1 for one that alternates
+/// every step (a one-step map with a negative ratio, 1 + k dt < 0).
+double chatter_index(const RunLog& log, double from, double floor = 1e-4);
+
+/// The longest run of consecutive steps at or after `from` [s] in which e_theta's increment
+/// changes sign each step (both increments above `floor` [rad]). A one-step map with a
+/// negative ratio (1 + k dt < 0) makes such runs after every disturbance; a smooth decay makes
+/// none. It is the measure of "chattering" below.
+std::size_t longest_alternation(const RunLog& log, double from, double floor = 1e-4);
+
+/// RMS of e_theta [rad] over t >= from.
+double rms_e_theta_from(const RunLog& log, double from);
+
+/// Largest |e_theta| [rad] over t >= from.
+double max_abs_e_theta_from(const RunLog& log, double from);
+
+/// The first time [s] at which |e_l| falls to |e_l(0)| / e, or NaN if it never does: the time
+/// constant of e_l's start-up transient.
+double e_l_time_constant(const RunLog& log);
+
+/// The times [s] of the largest local peaks of |e_theta| over t >= from, largest first.
+std::vector<double> e_theta_peak_times(const RunLog& log, double from, std::size_t count);
+
+}  // namespace wmr
+
+namespace wmr {
+
+/// A claim's verdict on one plant, with the numbers behind it.
+enum class Verdict { kHolds, kQualified, kDoesNotHold };
+const char* verdict_text(Verdict verdict);
+
+struct ClaimResult {
+  Verdict verdict = Verdict::kDoesNotHold;
+  std::string evidence;  // one sentence of numbers, for the report
+};
+
+/// A run labelled by what differs between the runs of a figure (a trajectory, a gain value).
+struct LabelledRun {
+  std::string label;
+  const RunLog* log = nullptr;
+  const RunMetrics* metrics = nullptr;
+};
+
+/// The thresholds of the verdicts, in one place; the report prints them.
+struct ClaimThresholds {
+  double tracked_cross_track = 0.05;  // [m], RMS distance to the path after the transient
+  double tracked_final_e_l = 0.05;    // [m]
+  double decoupled_spread = 0.10;     // e_l spread over max |e_l|: holds below
+  double decoupled_qualified = 0.30;  //   ... holds with qualification below
+  double small_e_theta = 0.5;         // [rad], the paper's bound, after the first second
+  std::size_t chatter_run = 5;        // steps of alternation that count as chattering
+};
+
+/// Claim 1: every Fig. 5 trajectory is tracked (cross-track and final e_l below thresholds).
+ClaimResult claim_all_tracked(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
+/// Claim 2: the mixed trajectory is tracked after its transient.
+ClaimResult claim_mixed_tracked(const LabelledRun& run, const ClaimThresholds& th);
+/// Claim 3: the e_l curves of the Fig. 7 runs (k_theta varied) nearly coincide.
+ClaimResult claim_e_l_decoupled(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
+/// Claim 4: |e_theta| < 0.5 rad, growing with time, peaking at the sharp corners.
+ClaimResult claim_e_theta_small_growing_at_corners(const std::vector<LabelledRun>& runs,
+                                                   const std::vector<double>& corners,
+                                                   const ClaimThresholds& th);
+/// Claim 5: a larger |k_theta| gives a smaller e_theta, but the largest chatters. `runs` are
+/// ordered by increasing |k_theta|.
+ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
+/// Claim 6: a larger |k_l| gives a faster e_l transient. `runs` by increasing |k_l|.
+ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs);
+/// Claim 7: a larger |k_l| gives a larger e_theta, chattering at the two largest. `runs` by
+/// increasing |k_l|.
+ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
+
+}  // namespace wmr
