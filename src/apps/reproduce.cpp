@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "experiment/claims.hpp"
@@ -24,6 +25,7 @@ using namespace wmr;
 namespace {
 
 const std::vector<PlantKind> kBoth{PlantKind::kKinematic, PlantKind::kBullet};
+constexpr double kPi = 3.141592653589793;
 
 struct Variant {
   std::string label;  // "k_theta = -35", "circle"
@@ -237,6 +239,208 @@ std::string stability_map(const fs::path& data, const fs::path& figures,
   return table.str();
 }
 
+// The first time [s] after which |e_theta| stays below `band` [rad] to the end.
+double heading_settled(const RunLog& log, double band) {
+  for (std::size_t i = log.rows.size(); i-- > 0;) {
+    if (std::abs(log.rows[i].command.errors.e_theta) > band) {
+      return i + 1 < log.rows.size() ? log.rows[i + 1].t : std::nan("");
+    }
+  }
+  return 0.0;
+}
+
+double channel_mean(const PlantRun& p, const std::string& name) {
+  for (const ChannelSummary& c : p.channels) {
+    if (c.name == name) return c.mean;
+  }
+  return std::nan("");
+}
+
+double channel_max(const PlantRun& p, const std::string& name) {
+  for (const ChannelSummary& c : p.channels) {
+    if (c.name == name) return c.max_abs;
+  }
+  return std::nan("");
+}
+
+std::string singularity_section(const fs::path& scenarios) {
+  std::ostringstream md;
+  md << "## Past the paper: the singularity at abs(e_theta) = pi/2\n\n"
+     << "f2 is singular where the carrot is abeam of the robot (det f2 = -(r^2/b) cos e_theta); "
+        "the law's v = (...) / cos(e_theta) grows without bound there. `scenarios/abeam.yaml` "
+        "starts the robot with the carrot exactly abeam (e_theta = -pi/2). The guard holds "
+        "abs(cos e_theta) at `guard_min_cos` or more in the division, and the wheel-speed limit "
+        "scales both wheels down by one factor:\n\n"
+     << "| guard_min_cos | max_wheel_speed [rad/s] | plant | guarded rows | limited rows | peak "
+        "wheel "
+        "speed [rad/s] | e_theta within 0.1 rad from [s] | max cross-track [m] | motors saturated "
+        "|\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (const char* guard : {"0.1", "0.01"}) {
+    for (const char* limit : {"30", "1e9"}) {
+      const Scenario s = load_scenario(
+          scenarios / "abeam.yaml",
+          {{"controller.guard_min_cos", guard}, {"controller.max_wheel_speed", limit}});
+      const ScenarioRun run = run_scenario(s, kBoth);
+      for (const PlantRun& p : run.plants) {
+        md << "| " << guard << " | " << (std::string(limit) == "1e9" ? "none" : limit) << " | "
+           << p.log.plant << " | " << fixed(100 * p.metrics.guarded_fraction, 1) << " % | "
+           << fixed(100 * p.metrics.limited_fraction, 1) << " % | "
+           << fixed(p.metrics.peak_wheel_speed, 1) << " | " << fixed(heading_settled(p.log, 0.1), 2)
+           << " | " << fixed(p.metrics.max_cross_track, 3) << " | "
+           << (p.log.plant == "bullet" ? fixed(100 * channel_mean(p, "torque_saturation"), 1) + " %"
+                                       : "-")
+           << " |\n";
+      }
+    }
+  }
+  md << "\nWithout the limit the ideal robot is asked for the guard's full speed at the start; "
+        "a weaker guard asks for ten times more. The limit caps it while keeping the curvature, "
+        "so the robot turns toward the carrot on the same arc, only slower; on the physics robot "
+        "the motors' torque limit caps it anyway.\n\n";
+  return md.str();
+}
+
+double hitch_offset_from_ahead(const LogRow& row) { return wrap_angle(hitch_angle(row) - kPi); }
+
+std::string internal_dynamics_section(const fs::path& data, const fs::path& figures,
+                                      const fs::path& scenarios) {
+  const Scenario s = load_scenario(scenarios / "reversing.yaml");
+  const ScenarioRun run = run_scenario(s, kBoth);
+  const double speed = std::get<MixedParams>(s.trajectory).speed;
+  std::ostringstream md, dat;
+  md << "## Past the paper: the internal dynamics\n\n"
+     << "Two outputs steer three states; the bearing of R around the carrot (the hitch angle "
+        "phi, 0 when R trails the carrot) is left free. With e_theta ~ 0 the robot drives "
+        "straight at the carrot and holds its distance d, so it moves like a trailer on a hitch "
+        "of length d: while the carrot pulls, phi decays as e^(-v t / d); while it pushes "
+        "(phi ~ pi), the offset from pi grows as e^(+v t / d). `scenarios/reversing.yaml` runs "
+        "the carrot east for 10 s, reverses it at once, and runs it back west.\n\n"
+     << "| plant | pulling: rate of phi [1/s] | v / mean d [1/s] | pushing: rate of phi - pi [1/s] "
+        "| v / rho [1/s] | R trails again from [s] |\n|---|---|---|---|---|---|\n";
+  for (const PlantRun& p : run.plants) {
+    double d_sum = 0.0;
+    int d_n = 0;
+    for (const LogRow& row : p.log.rows) {
+      if (row.t >= 0.5 && row.t <= 5.0) {
+        d_sum += row.command.errors.distance;
+        ++d_n;
+      }
+    }
+    const double pull = exponential_rate(p.log, 0.5, 5.0, 1e-12, 0.3, hitch_angle);
+    const double push = exponential_rate(p.log, 10.0, 25.0, 1e-15, 0.1, hitch_offset_from_ahead);
+    double trails = std::nan("");
+    for (const LogRow& row : p.log.rows) {
+      if (row.t > 10.0 && std::abs(hitch_angle(row)) < 0.1) {
+        trails = row.t;
+        break;
+      }
+    }
+    md << "| " << p.log.plant << " | " << fixed(pull, 2) << " | "
+       << fixed(-speed / (d_sum / d_n), 2) << " | " << fixed(push, 2) << " | "
+       << fixed(speed / s.controller.rho, 2) << " | " << fixed(trails, 2) << " |\n";
+  }
+  for (std::size_t i = 0; i < run.plants[0].log.rows.size(); ++i) {
+    dat << run.plants[0].log.rows[i].t;
+    for (const PlantRun& p : run.plants)
+      dat << " " << hitch_angle(p.log.rows[std::min(i, p.log.rows.size() - 1)]);
+    dat << "\n";
+  }
+  write_file(data / "hitch.dat", dat.str());
+  write_file(data / "hitch.gp",
+             "set terminal pngcairo size 800,400 font 'Sans,10'\nset output 'hitch.png'\n"
+             "set title 'Hitch angle phi of R around the reversing carrot' noenhanced\n"
+             "set xlabel 't [s]'\nset ylabel 'phi [rad]'\nset grid\nset key top left\n"
+             "plot 'hitch.dat' using 1:2 with lines lw 2 dt 2 lc rgb '#9a4dcc' title 'kinematic', "
+             "'' using 1:3 with lines lw 2 lc rgb '#1a40f2' title 'bullet'\n");
+  if (run_program({"gnuplot", "hitch.gp"}, data, data / "hitch.log") != 0) {
+    throw std::runtime_error("gnuplot failed on the hitch plot");
+  }
+  fs::copy_file(data / "hitch.png", figures / "hitch_angle.png",
+                fs::copy_options::overwrite_existing);
+  md << "\n![hitch angle](figures/hitch_angle.png)\n\n"
+     << "The pulled equilibrium is stable and the pushed one unstable, at the trailer's rates. "
+        "On the ideal plant the pushed robot stays ahead for seconds, until the rounding-level "
+        "offset has grown; the physics robot's own small disturbances start the swing sooner. "
+        "Either way it swings round and falls in behind the carrot again: a robot that must "
+        "reverse along a path cannot do it with this controller, it turns round first.\n\n";
+  return md.str();
+}
+
+std::string dynamics_section(const fs::path& data, const fs::path& figures,
+                             const fs::path& scenarios) {
+  struct SweepSpec {
+    std::string key, label;
+    std::vector<std::string> values;
+  };
+  const std::vector<SweepSpec> sweeps{
+      {"trajectory.speed", "carrot speed [m/s]", {"0.1", "0.25", "0.5", "0.75", "1.0"}},
+      {"physics.wheel_effort", "motor effort [N m]", {"0.1", "0.2", "0.35", "0.5", "1.0", "2.0"}},
+      {"physics.friction", "wheel friction", {"0.05", "0.1", "0.2", "0.5", "1.0"}}};
+  constexpr double kGoodEnough = 0.05;  // [m], RMS gap after the transient
+  std::ostringstream md;
+  md << "## Past the paper: where the dynamics matter\n\n"
+     << "The mixed trajectory on both plants, varying one thing at a time from the defaults "
+        "(0.25 m/s, 1 N m motors, friction 1). The kinematic design is taken to stop predicting "
+        "the physics robot when their RMS gap after the 10 s transient passes "
+     << format_number(100 * kGoodEnough)
+     << " cm, a sixth of the track width. Scaling the speed scales the whole path, since the "
+        "segments keep their durations.\n\n";
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,300 font 'Sans,10'\nset output 'dynamics.png'\n"
+     << "set multiplot layout 1,3 title 'RMS gap between the plants after 10 s, mixed trajectory'\n"
+     << "set grid\nset ylabel 'RMS gap [m]'\nset logscale y\nset key off\n";
+  int index = 0;
+  for (const SweepSpec& sweep : sweeps) {
+    md << "| " << sweep.label
+       << " | RMS gap after 10 s [m] | max gap [m] | motors saturated | max "
+          "wheel slip [m/s] |\n|---|---|---|---|---|\n";
+    std::ostringstream dat;
+    std::string within;
+    for (const std::string& value : sweep.values) {
+      const Scenario s = load_scenario(scenarios / "mixed.yaml", {{sweep.key, value}});
+      const ScenarioRun run = run_scenario(s, kBoth);
+      double rms = 0.0, max = 0.0;
+      for (const MetricField& f : run.gap->fields()) {
+        if (f.name == "rms_position_gap_settled") rms = f.value;
+        if (f.name == "max_position_gap") max = f.value;
+      }
+      const PlantRun& bullet = run.plants[1];
+      md << "| " << value << " | " << fixed(rms) << " | " << fixed(max) << " | "
+         << fixed(100 * channel_mean(bullet, "torque_saturation"), 1) << " % | "
+         << fixed(std::max(channel_max(bullet, "slip_r"), channel_max(bullet, "slip_l")), 3)
+         << " |\n";
+      dat << value << " " << rms << "\n";
+      if (rms <= kGoodEnough) within += (within.empty() ? "" : ", ") + value;
+    }
+    const std::string name = "dynamics_" + std::to_string(index++) + ".dat";
+    write_file(data / name, dat.str());
+    gp << "set xlabel '" << sweep.label << "' noenhanced\nplot '" << name
+       << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2', " << kGoodEnough
+       << " with lines dt 2 lc rgb 'black'\n";
+    md << "\nThe RMS gap stays under " << format_number(100 * kGoodEnough) << " cm at "
+       << sweep.label << " = " << (within.empty() ? std::string("none of these values") : within)
+       << ".\n\n";
+  }
+  gp << "unset multiplot\n";
+  write_file(data / "dynamics.gp", gp.str());
+  if (run_program({"gnuplot", "dynamics.gp"}, data, data / "dynamics.log") != 0) {
+    throw std::runtime_error("gnuplot failed on the dynamics plot");
+  }
+  fs::copy_file(data / "dynamics.png", figures / "dynamics.png",
+                fs::copy_options::overwrite_existing);
+  md << "![gap against speed, effort and friction](figures/dynamics.png)\n\n"
+     << "On this path the kinematic design predicts the physics robot well only when the corners "
+        "ask little of the motors: slower than the paper's mixed-path speed, or with stronger "
+        "motors. At 0.25 m/s with 1 N m motors the gap is already past the mark, set by the "
+        "corners (the smooth Fig. 5 paths stay within millimetres, see the README).\n\n"
+     << "Below friction 0.2 the tyres' grip (about 18 N times the friction, times 0.1 m) falls "
+        "under the 1 N m motors, the wheels slide, and Bullet's sliding friction depends on the "
+        "heading in the world (README, Known limitations): read those rows as a qualitative "
+        "warning only.\n\n";
+  return md.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -333,10 +537,9 @@ int main(int argc, char** argv) {
           "and the angle wrap bound it.\n\n"
        << "![stability map](figures/stability_map.png)\n\n"
        << stability << "\n";
-    md << "## Not yet covered\n\n"
-       << "The singularity at abs(e_theta) = pi/2, the internal dynamics with a reversing carrot, "
-          "and the sweeps of speed, effort and friction that find where the kinematic design "
-          "stops predicting the physics robot are not in this report yet.\n";
+    std::cerr << "reproduce: past the paper\n";
+    md << singularity_section(scenarios) << internal_dynamics_section(data, figures, scenarios)
+       << dynamics_section(data, figures, scenarios);
 
     write_file(figures / "index.txt",
                "Figures of docs/reproduction.md, made by scripts/reproduce.sh.\n");

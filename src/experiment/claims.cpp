@@ -266,3 +266,31 @@ ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs, const ClaimT
 }
 
 }  // namespace wmr
+
+namespace wmr {
+
+double hitch_angle(const LogRow& row) {
+  const Vec2 offset = row.pose.position() - row.reference.position;
+  const Vec2 behind = -row.reference.velocity;
+  return std::atan2(behind.x() * offset.y() - behind.y() * offset.x(), behind.dot(offset));
+}
+
+double exponential_rate(const RunLog& log, double from, double to, double lower, double upper,
+                        double (*x)(const LogRow&)) {
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+  for (const LogRow& row : log.rows) {
+    if (row.t < from || row.t > to) continue;
+    const double value = std::abs(x(row));
+    if (!(value > lower && value < upper)) continue;
+    const double y = std::log(value);
+    n += 1;
+    st += row.t;
+    sy += y;
+    stt += row.t * row.t;
+    sty += row.t * y;
+  }
+  if (n < 3) return kNaN;
+  return (n * sty - st * sy) / (n * stt - st * st);
+}
+
+}  // namespace wmr

@@ -90,3 +90,16 @@ ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs);
 ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
 
 }  // namespace wmr
+
+namespace wmr {
+
+/// The hitch angle [rad] of R around the carrot: the angle of (R - carrot) from the direction
+/// opposite to the carrot's motion. 0 when R trails the carrot, +-pi when R is ahead of it.
+double hitch_angle(const LogRow& row);
+
+/// The exponential rate [1/s] at which |x| changes over the rows where lower < |x| < upper
+/// (t in [from, to]), from a least-squares line through ln|x|; `x` gives the value per row.
+double exponential_rate(const RunLog& log, double from, double to, double lower, double upper,
+                        double (*x)(const LogRow&));
+
+}  // namespace wmr

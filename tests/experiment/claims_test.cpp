@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/angles.hpp"
 #include "experiment/run.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -135,6 +136,55 @@ TEST(DiscreteTimeStability, CrossingTheBoundKeepsTheAlternationAlive) {
   const double dt = 0.05;
   EXPECT_LT(dt * static_cast<double>(longest_alternation(runs.runs[0].plants[0].log, 5.0)), 2.0);
   EXPECT_GT(dt * static_cast<double>(longest_alternation(runs.runs[1].plants[0].log, 5.0)), 30.0);
+}
+
+double offset_from_ahead(const LogRow& row) {
+  return wrap_angle(hitch_angle(row) - 3.141592653589793);
+}
+
+// The free bearing behaves like a trailer on a hitch of length d: pulled, the hitch angle
+// decays at v/d; pushed, its offset from pi grows at v/d (here d -> rho = 0.05 m, v = 0.25 m/s,
+// so 5 /s). The hold changes a rate of r over one step of dt by up to r dt / 2 = 12 %, hence
+// the 15 % tolerance.
+TEST(InternalDynamics, PulledIsStableAndPushedUnstableAtTheTrailersRate) {
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/reversing.yaml");
+  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const RunLog& log = run.plants[0].log;
+  double d_sum = 0.0;
+  int d_n = 0;
+  for (const LogRow& row : log.rows) {
+    if (row.t >= 0.5 && row.t <= 5.0) {
+      d_sum += row.command.errors.distance;
+      ++d_n;
+    }
+  }
+  const double pull = exponential_rate(log, 0.5, 5.0, 1e-12, 0.3, hitch_angle);
+  EXPECT_NEAR(pull, -0.25 / (d_sum / d_n), 0.15 * 0.25 / (d_sum / d_n));
+  const double push = exponential_rate(log, 10.0, 25.0, 1e-15, 0.1, offset_from_ahead);
+  EXPECT_NEAR(push, 0.25 / 0.05, 0.15 * 0.25 / 0.05);
+  // It ends trailing the carrot again.
+  EXPECT_LT(std::abs(hitch_angle(log.rows.back())), 0.01);
+}
+
+// At the abeam start the law's v goes as 1 / max(|cos e_theta|, guard): a guard ten times
+// weaker asks for several times the wheel speed (less than ten times, since w's share does
+// not grow), and the limit caps either at 30 rad/s while the run still converges.
+TEST(Singularity, GuardBoundsTheCommandAndTheLimitCapsIt) {
+  auto peak = [](const char* guard, const char* limit) {
+    const Scenario s =
+        load_scenario(test::source_dir() / "scenarios/abeam.yaml",
+                      {{"controller.guard_min_cos", guard}, {"controller.max_wheel_speed", limit}});
+    return run_scenario(s, {PlantKind::kKinematic}).plants[0].metrics;
+  };
+  const RunMetrics free_strong = peak("0.1", "1e9");
+  const RunMetrics free_weak = peak("0.01", "1e9");
+  const RunMetrics capped = peak("0.01", "30");
+  EXPECT_GT(free_strong.guarded_fraction, 0.0);
+  EXPECT_GT(free_weak.peak_wheel_speed, 5.0 * free_strong.peak_wheel_speed);
+  EXPECT_LT(free_weak.peak_wheel_speed, 10.0 * free_strong.peak_wheel_speed);
+  EXPECT_DOUBLE_EQ(capped.peak_wheel_speed, 30.0);
+  EXPECT_GT(capped.limited_fraction, 0.0);
+  EXPECT_LT(std::abs(capped.final_e_l), 0.02);
 }
 
 // On the physics robot claim 6 still holds: the motors follow k_l's slow transient easily.

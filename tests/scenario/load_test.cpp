@@ -50,6 +50,16 @@ TEST(LoadScenario, ShippedScenariosAreValid) {
   }
 }
 
+TEST(LoadScenario, EveryShippedScenarioValidates) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 7);
+}
+
 TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
   const Scenario s = parse(kValid, {{"controller.k_theta", "-35"},
                                     {"controller.max_wheel_speed", "20"},
