@@ -20,30 +20,27 @@ constexpr long long kStepsPer40s = 40'000;  // at the default 1 ms physics step
 // Every benchmark here includes one reset (building the world and settling it for 0.2 s, 200
 // steps), since a closed-loop run starts with one.
 
-// Baseline: 40 s of bare stepSimulation calls on the robot, driving at constant wheel speeds.
-void BM_BulletRawSteps40s(benchmark::State& state) {
+// 40 s of stepping at constant wheel speeds after one reset: Bullet's bare stepSimulation
+// (the baseline), or the plant's own stepping with its damping, torque and odometry work.
+void step_40s(benchmark::State& state, bool bare) {
   BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
   for (auto _ : state) {
     plant.reset(mixed().initial_pose);
     plant.apply({2.6, 2.4});
-    plant.step_bullet_only(kStepsPer40s);
+    if (bare) {
+      plant.step_bullet_only(kStepsPer40s);
+    } else {
+      plant.step_physics(kStepsPer40s);
+    }
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(kStepsPer40s),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
+
+void BM_BulletRawSteps40s(benchmark::State& state) { step_40s(state, true); }
 BENCHMARK(BM_BulletRawSteps40s)->Unit(benchmark::kMillisecond);
 
-// The plant's own stepping: Bullet plus damping, torque and odometry bookkeeping.
-void BM_BulletPlantSteps40s(benchmark::State& state) {
-  BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
-  for (auto _ : state) {
-    plant.reset(mixed().initial_pose);
-    plant.apply({2.6, 2.4});
-    plant.step_physics(kStepsPer40s);
-  }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(kStepsPer40s),
-                                                     benchmark::Counter::kIsIterationInvariantRate);
-}
+void BM_BulletPlantSteps40s(benchmark::State& state) { step_40s(state, false); }
 BENCHMARK(BM_BulletPlantSteps40s)->Unit(benchmark::kMillisecond);
 
 // The whole 40 s mixed scenario in closed loop: reference, controller, 40 000 physics steps

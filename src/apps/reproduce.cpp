@@ -34,6 +34,16 @@ struct Variant {
   ScenarioRun run;
 };
 
+// Runs gnuplot on `script` in `data` and copies the PNG it draws into the figures folder.
+void draw_figure(const fs::path& data, const std::string& name, const std::string& script,
+                 const fs::path& figures, const std::string& figure) {
+  write_file(data / (name + ".gp"), script);
+  if (run_program({"gnuplot", name + ".gp"}, data, data / (name + ".log")) != 0) {
+    throw std::runtime_error("gnuplot failed on " + name + ".gp");
+  }
+  fs::copy_file(data / (name + ".png"), figures / figure, fs::copy_options::overwrite_existing);
+}
+
 // Runs one scenario per override set on both plants, writes each into data/<folder>/.
 std::vector<Variant> run_variants(
     const fs::path& data, const fs::path& file,
@@ -221,7 +231,7 @@ std::string stability_map(const fs::path& data, const fs::path& figures,
   }
   write_file(data / "stability.dat", points.str());
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 800,600 font 'Sans,10'\nset output 'stability_map.png'\n"
+  gp << "set terminal pngcairo size 800,600 font 'Sans,10'\nset output 'stability.png'\n"
      << "set title 'Max |e_theta| after 5 s on the mixed trajectory (log10 rad), kinematic plant' "
         "noenhanced\n"
      << "set xlabel 'controller dt [s]'\nset ylabel 'k_theta [1/s]' noenhanced\nset logscale x\n"
@@ -230,12 +240,7 @@ std::string stability_map(const fs::path& data, const fs::path& figures,
      << "set palette defined (-4 '#1a9850', -2 '#fee08b', 0 '#d73027')\nset grid\n"
      << "plot 'stability.dat' using 1:2:3 with points pt 7 ps 2.5 palette title 'runs', \\\n"
      << "     -2/x with lines lw 2 lc rgb 'black' title 'bound k_theta = -2/dt'\n";
-  write_file(data / "stability.gp", gp.str());
-  if (run_program({"gnuplot", "stability.gp"}, data, data / "stability.log") != 0) {
-    throw std::runtime_error("gnuplot failed on the stability map");
-  }
-  fs::copy_file(data / "stability_map.png", figures / "stability_map.png",
-                fs::copy_options::overwrite_existing);
+  draw_figure(data, "stability", gp.str(), figures, "stability_map.png");
   return table.str();
 }
 
@@ -347,17 +352,13 @@ std::string internal_dynamics_section(const fs::path& data, const fs::path& figu
     dat << "\n";
   }
   write_file(data / "hitch.dat", dat.str());
-  write_file(data / "hitch.gp",
-             "set terminal pngcairo size 800,400 font 'Sans,10'\nset output 'hitch.png'\n"
-             "set title 'Hitch angle phi of R around the reversing carrot' noenhanced\n"
-             "set xlabel 't [s]'\nset ylabel 'phi [rad]'\nset grid\nset key top left\n"
-             "plot 'hitch.dat' using 1:2 with lines lw 2 dt 2 lc rgb '#9a4dcc' title 'kinematic', "
-             "'' using 1:3 with lines lw 2 lc rgb '#1a40f2' title 'bullet'\n");
-  if (run_program({"gnuplot", "hitch.gp"}, data, data / "hitch.log") != 0) {
-    throw std::runtime_error("gnuplot failed on the hitch plot");
-  }
-  fs::copy_file(data / "hitch.png", figures / "hitch_angle.png",
-                fs::copy_options::overwrite_existing);
+  draw_figure(data, "hitch",
+              "set terminal pngcairo size 800,400 font 'Sans,10'\nset output 'hitch.png'\n"
+              "set title 'Hitch angle phi of R around the reversing carrot' noenhanced\n"
+              "set xlabel 't [s]'\nset ylabel 'phi [rad]'\nset grid\nset key top left\n"
+              "plot 'hitch.dat' using 1:2 with lines lw 2 dt 2 lc rgb '#9a4dcc' title 'kinematic', "
+              "'' using 1:3 with lines lw 2 lc rgb '#1a40f2' title 'bullet'\n",
+              figures, "hitch_angle.png");
   md << "\n![hitch angle](figures/hitch_angle.png)\n\n"
      << "The pulled equilibrium is stable and the pushed one unstable, at the trailer's rates. "
         "On the ideal plant the pushed robot stays ahead for seconds, until the rounding-level "
@@ -423,12 +424,7 @@ std::string dynamics_section(const fs::path& data, const fs::path& figures,
        << ".\n\n";
   }
   gp << "unset multiplot\n";
-  write_file(data / "dynamics.gp", gp.str());
-  if (run_program({"gnuplot", "dynamics.gp"}, data, data / "dynamics.log") != 0) {
-    throw std::runtime_error("gnuplot failed on the dynamics plot");
-  }
-  fs::copy_file(data / "dynamics.png", figures / "dynamics.png",
-                fs::copy_options::overwrite_existing);
+  draw_figure(data, "dynamics", gp.str(), figures, "dynamics.png");
   md << "![gap against speed, effort and friction](figures/dynamics.png)\n\n"
      << "On this path the kinematic design predicts the physics robot well only when the corners "
         "ask little of the motors: slower than the paper's mixed-path speed, or with stronger "

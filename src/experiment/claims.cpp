@@ -221,14 +221,25 @@ ClaimResult claim_e_theta_small_growing_at_corners(const std::vector<LabelledRun
                                  evidence};
 }
 
-ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
+namespace {
+
+// RMS e_theta after the first second, per run, with the evidence sentence for claims 5 and 7.
+std::vector<double> heading_rms(const std::vector<LabelledRun>& runs, std::string& evidence) {
   std::vector<double> rms;
-  std::string evidence = "RMS e_theta after 1 s / longest alternation:";
+  evidence = "RMS e_theta after 1 s / longest alternation:";
   for (const LabelledRun& r : runs) {
     rms.push_back(rms_e_theta_from(*r.log, 1.0));
     evidence += " " + r.label + " " + number(rms.back()) + " rad / " +
                 std::to_string(longest_alternation(*r.log, 1.0)) + " steps;";
   }
+  return rms;
+}
+
+}  // namespace
+
+ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
+  std::string evidence;
+  const std::vector<double> rms = heading_rms(runs, evidence);
   const bool smaller = std::is_sorted(rms.rbegin(), rms.rend());
   bool others_smooth = true;
   for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
@@ -251,13 +262,8 @@ ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs) {
 }
 
 ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
-  std::vector<double> rms;
-  std::string evidence = "RMS e_theta after 1 s / longest alternation:";
-  for (const LabelledRun& r : runs) {
-    rms.push_back(rms_e_theta_from(*r.log, 1.0));
-    evidence += " " + r.label + " " + number(rms.back()) + " rad / " +
-                std::to_string(longest_alternation(*r.log, 1.0)) + " steps;";
-  }
+  std::string evidence;
+  const std::vector<double> rms = heading_rms(runs, evidence);
   const bool larger = std::is_sorted(rms.begin(), rms.end());
   const std::size_t n = runs.size();
   const bool chatter = n >= 2 && longest_alternation(*runs[n - 1].log, 1.0) >= th.chatter_run &&
