@@ -37,21 +37,6 @@ double max_abs_e_l(const std::vector<const RunLog*>& runs) {
   return m;
 }
 
-double chatter_index(const RunLog& log, double from, double floor) {
-  std::size_t counted = 0;
-  std::size_t flips = 0;
-  for (std::size_t k = 1; k + 1 < log.rows.size(); ++k) {
-    if (log.rows[k].t < from) continue;
-    const double before =
-        log.rows[k].command.errors.e_theta - log.rows[k - 1].command.errors.e_theta;
-    const double after =
-        log.rows[k + 1].command.errors.e_theta - log.rows[k].command.errors.e_theta;
-    ++counted;
-    flips += std::abs(before) > floor && std::abs(after) > floor && before * after < 0.0;
-  }
-  return counted ? static_cast<double>(flips) / static_cast<double>(counted) : kNaN;
-}
-
 std::size_t longest_alternation(const RunLog& log, double from, double floor) {
   std::size_t longest = 0;
   std::size_t run = 0;

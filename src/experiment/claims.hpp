@@ -16,11 +16,6 @@ double e_l_spread(const std::vector<const RunLog*>& runs);
 /// The largest |e_l| [m] of several runs.
 double max_abs_e_l(const std::vector<const RunLog*>& runs);
 
-/// The share of steps at or after `from` [s] where e_theta's increment changes sign and both
-/// increments exceed `floor` [rad]: near 0 for a smooth error, near 1 for one that alternates
-/// every step (a one-step map with a negative ratio, 1 + k dt < 0).
-double chatter_index(const RunLog& log, double from, double floor = 1e-4);
-
 /// The longest run of consecutive steps at or after `from` [s] in which e_theta's increment
 /// changes sign each step (both increments above `floor` [rad]). A one-step map with a
 /// negative ratio (1 + k dt < 0) makes such runs after every disturbance; a smooth decay makes
