@@ -88,8 +88,6 @@ class CarrotIolController {
   CarrotCommand step(const Pose2& pose, const ReferenceSample& reference) const {
     return carrot_iol_step(params_, geometry_, pose, reference);
   }
-  const CarrotIolParams& params() const { return params_; }
-  const DiffDriveGeometry& geometry() const { return geometry_; }
 
  private:
   CarrotIolParams params_;

@@ -23,7 +23,6 @@ class StagedDirectory {
 
   /// The temporary folder to write into.
   const std::filesystem::path& path() const { return staging_; }
-  const std::filesystem::path& final_path() const { return final_; }
 
   /// Replaces `final_dir` (and any previous output there) with the staged folder.
   void commit();

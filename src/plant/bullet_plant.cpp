@@ -129,7 +129,6 @@ struct BulletPlant::World {
   std::vector<MassFrame> mass_frames;
   Motor left, right;
   std::vector<PassiveJoint> passive;
-  long long steps = 0;
   int period_steps = 0;
   int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
   Pose2 odometry;
@@ -356,7 +355,6 @@ void BulletPlant::step_physics(long long steps) {
     }
     // maxSubSteps = 0: exactly one step of dt, with no interpolation or accumulated time.
     w.world.stepSimulation(dt, 0, dt);
-    ++w.steps;
     ++w.period_steps;
     double travel[2];  // forward wheel travel over the step [rad]
     int side = 0;
@@ -407,8 +405,6 @@ RobotSnapshot BulletPlant::snapshot() const {
   }
   return s;
 }
-
-long long BulletPlant::physics_steps() const { return world_->steps; }
 
 std::vector<std::string> BulletPlant::extra_channel_names() const {
   return {"z",

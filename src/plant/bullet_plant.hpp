@@ -36,8 +36,6 @@ class BulletPlant final : public Plant {
   std::vector<std::string> extra_channel_names() const override;
   void extra_channels(std::span<double> out) const override;
 
-  /// Physics steps taken since reset(), settling included.
-  long long physics_steps() const;
   /// Advances by exactly `steps` physics steps with the current targets.
   void step_physics(long long steps);
 

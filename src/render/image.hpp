@@ -11,7 +11,6 @@ struct Image {
   int height = 0;
   std::vector<std::uint8_t> rgb;  // width * height * 3
 
-  const std::uint8_t* pixel(int x, int y) const { return &rgb[(y * width + x) * 3]; }
 };
 
 }  // namespace wmr

@@ -239,7 +239,6 @@ TEST(Camera, TopCameraKeepsMetresSquareAndFitsThePath) {
     EXPECT_GE(px.y(), 0);
     EXPECT_LE(px.y(), 480);
   }
-  EXPECT_GT(c.project({0, 1, 0}).y(), -1e9);
   EXPECT_LT(c.project({0, 1, 0}).y(), origin.y());  // +y is up in the image
 }
 
