@@ -2,9 +2,11 @@
 // Every number and figure in the report comes from runs made here; nothing is hand-edited.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -128,24 +130,29 @@ struct FormResults {
   std::vector<Variant> fig5, fig6, fig7, fig8;
 };
 
-FormResults run_form(const fs::path& data, const fs::path& scenarios, const std::string& form) {
+FormResults run_form(const fs::path& data, const fs::path& scenarios, const std::string& form,
+                     const std::vector<Override>& extra = {}, bool figures_5_and_6 = true) {
   const Override f{"controller.derivative_form", form};
   FormResults r;
   std::vector<std::pair<std::string, std::vector<Override>>> fig5;
   for (const char* name : {"line", "circle", "sinusoid", "spiral"}) {
+    if (!figures_5_and_6) break;
     r.fig5.push_back(
         run_variants(data / form, scenarios / (std::string(name) + ".yaml"), {{name, {f}}})
             .front());
   }
-  r.fig6 = run_variants(data / form, scenarios / "mixed.yaml", {{"mixed", {f}}});
+  if (figures_5_and_6)
+    r.fig6 = run_variants(data / form, scenarios / "mixed.yaml", {{"mixed", {f}}});
   std::vector<std::pair<std::string, std::vector<Override>>> k_theta, k_l;
   for (const char* k : {"-1", "-5", "-10", "-35"}) {
-    k_theta.push_back({std::string("k_theta = ") + k,
-                       {f, {"controller.k_l", "-0.1"}, {"controller.k_theta", k}}});
+    std::vector<Override> o{f, {"controller.k_l", "-0.1"}, {"controller.k_theta", k}};
+    o.insert(o.end(), extra.begin(), extra.end());
+    k_theta.push_back({std::string("k_theta = ") + k, o});
   }
   for (const char* k : {"-0.1", "-0.2", "-0.5", "-1.0"}) {
-    k_l.push_back(
-        {std::string("k_l = ") + k, {f, {"controller.k_theta", "-10"}, {"controller.k_l", k}}});
+    std::vector<Override> o{f, {"controller.k_theta", "-10"}, {"controller.k_l", k}};
+    o.insert(o.end(), extra.begin(), extra.end());
+    k_l.push_back({std::string("k_l = ") + k, o});
   }
   r.fig7 = run_variants(data / form / "fig7", scenarios / "mixed.yaml", k_theta);
   r.fig8 = run_variants(data / form / "fig8", scenarios / "mixed.yaml", k_l);
@@ -195,6 +202,56 @@ void claims_table(std::ostream& md, const FormResults& r, const std::vector<doub
     }
     md << "\n";
   }
+}
+
+// Claims 3-7 read the mixed trajectory, whose shape is ours; rerun them with the carrot at other
+// speeds (which scales the path and how hard its corners are) and tabulate the verdicts.
+std::string sensitivity_section(const fs::path& data, const fs::path& scenarios,
+                                const std::vector<double>& corners, const ClaimThresholds& th) {
+  std::ostringstream md;
+  md << "## How much the verdicts depend on our mixed trajectory\n\n"
+     << "Claims 3 to 7 are read on our mixed path. Rerun with the carrot at other speeds "
+        "(the path scales with it, and its corners ask more or less of the robot), in the exact "
+        "form, the verdicts are:\n\n"
+     << "| carrot speed [m/s] | plant | claim 3 | claim 4 | claim 5 | claim 6 | claim 7 |\n"
+        "|---|---|---|---|---|---|---|\n";
+  // verdicts[plant][claim] per speed, to say which claims change with the path.
+  std::vector<std::vector<std::vector<Verdict>>> verdicts(2, std::vector<std::vector<Verdict>>(5));
+  for (const char* speed : {"0.15", "0.25", "0.4"}) {
+    const FormResults r = run_form(data / (std::string("speed_") + speed), scenarios, "exact",
+                                   {{"trajectory.speed", speed}}, false);
+    for (std::size_t plant = 0; plant < 2; ++plant) {
+      const Verdict v[5] = {
+          claim_e_l_decoupled(labelled(r.fig7, plant), th).verdict,
+          claim_e_theta_small_growing_at_corners(labelled(r.fig7, plant), corners, th).verdict,
+          claim_k_theta_effect(labelled(r.fig7, plant), th).verdict,
+          claim_k_l_faster(labelled(r.fig8, plant)).verdict,
+          claim_k_l_e_theta(labelled(r.fig8, plant), th).verdict};
+      md << "| " << speed << " | " << (plant == 0 ? "kinematic" : "Bullet");
+      for (int c = 0; c < 5; ++c) {
+        md << " | " << verdict_text(v[c]);
+        verdicts[plant][c].push_back(v[c]);
+      }
+      md << " |\n";
+    }
+  }
+  md << "\n";
+  for (std::size_t plant = 0; plant < 2; ++plant) {
+    std::string changing;
+    for (int c = 0; c < 5; ++c) {
+      const auto& v = verdicts[plant][c];
+      if (std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) != v.end()) {
+        changing += (changing.empty() ? "" : ", ") + std::to_string(c + 3);
+      }
+    }
+    md << "On the " << (plant == 0 ? "kinematic plant" : "Bullet robot") << ", "
+       << (changing.empty() ? std::string("no verdict changes with the speed")
+                            : "the verdicts of claims " + changing + " change with the speed")
+       << ". ";
+  }
+  md << "Claims whose verdicts change rest on the sizes of the corner peaks, which follow from our "
+        "choice of path; the others follow from the error dynamics.\n\n";
+  return md.str();
 }
 
 // Max |e_theta| after 5 s on the mixed trajectory over a grid of dt and k_theta (kinematic).
@@ -533,6 +590,8 @@ int main(int argc, char** argv) {
           "and the angle wrap bound it.\n\n"
        << "![stability map](figures/stability_map.png)\n\n"
        << stability << "\n";
+    std::cerr << "reproduce: sensitivity to the mixed path\n";
+    md << sensitivity_section(data, scenarios, corners, th);
     std::cerr << "reproduce: past the paper\n";
     md << singularity_section(scenarios) << internal_dynamics_section(data, figures, scenarios)
        << dynamics_section(data, figures, scenarios);
