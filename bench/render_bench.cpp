@@ -33,7 +33,7 @@ const Fixture& fixture() {
     x.run = run_scenario(x.scenario, {PlantKind::kKinematic, PlantKind::kBullet}, true);
     const auto trajectory = make_trajectory(x.scenario.trajectory);
     x.backdrop = {Polyline::sample(*trajectory, 40.0, 0.0125).vertices()};
-    x.frame = frame_content(x.scenario,
+    x.frame = frame_content(x.scenario, *trajectory,
                             {{&x.run.plants[1].log, false}, {&x.run.plants[0].log, true}}, 20.0);
     x.camera = top_camera(x.backdrop.reference, 640, 480, 0.5);
     return x;

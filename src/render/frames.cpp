@@ -103,11 +103,11 @@ std::string frame_name(std::size_t index) {
   return name;
 }
 
-FrameContent frame_content(const Scenario& scenario, const std::vector<PlantToDraw>& plants,
-                           double t) {
+FrameContent frame_content(const Scenario& scenario, const Trajectory& trajectory,
+                           const std::vector<PlantToDraw>& plants, double t) {
   FrameContent frame;
   const double dt = scenario.timing.dt;
-  frame.carrot = make_trajectory(scenario.trajectory)->at(t).position;
+  frame.carrot = trajectory.at(t).position;
   frame.text.push_back(format("t = %.2f s", t, 0.0));
   for (const PlantToDraw& plant : plants) {
     const RunLog& log = *plant.log;
@@ -170,7 +170,7 @@ void render_frames(const std::filesystem::path& dir, const Scenario& scenario,
   try {
     for (std::size_t k = 0; k < total; ++k) {
       const double t = static_cast<double>(k) / params.fps;
-      const FrameContent frame = frame_content(scenario, plants, t);
+      const FrameContent frame = frame_content(scenario, *trajectory, plants, t);
       Camera camera = top;
       if (params.camera == CameraKind::kChase && !plants.empty() && !plants[0].log->rows.empty()) {
         const RunLog& lead = *plants[0].log;

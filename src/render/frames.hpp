@@ -24,10 +24,10 @@ std::size_t frame_count(double duration, double fps);
 /// `frame_00000.png` and so on.
 std::string frame_name(std::size_t index);
 
-/// What frame `index` shows: each plant's robot, trail and carrot link at t = index / fps
-/// (interpolated between log rows), and the text overlay.
-FrameContent frame_content(const Scenario& scenario, const std::vector<PlantToDraw>& plants,
-                           double t);
+/// What the frame at time `t` [s] shows: each plant's robot, trail and carrot link
+/// (interpolated between log rows), the carrot on `trajectory`, and the text overlay.
+FrameContent frame_content(const Scenario& scenario, const Trajectory& trajectory,
+                           const std::vector<PlantToDraw>& plants, double t);
 
 /// Reports frames done out of the total.
 using FrameProgress = std::function<void(std::size_t done, std::size_t total)>;

@@ -10,7 +10,6 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;  // width * height * 3
-
 };
 
 }  // namespace wmr
