@@ -91,7 +91,12 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
       {"ffmpeg", "-y", "-loglevel", "error", "-framerate", format_number(scenario.render.fps), "-i",
        "frame_%05d.png", "-pix_fmt", "yuv420p", "video.mp4"},
       dir / folder, dir / folder / "ffmpeg.log");
-  if (status != 0) err << "wmr: ffmpeg failed (see " << folder << "/ffmpeg.log); no video\n";
+  if (status != 0) {
+    err << "wmr: ffmpeg failed (see " << folder << "/ffmpeg.log); no video\n";
+    return;
+  }
+  std::error_code ec;
+  fs::remove(dir / folder / "ffmpeg.log", ec);
 }
 
 std::vector<PlantKind> plants_of(const CommonArgs& args) { return parse_plant_kinds(args.plants); }
