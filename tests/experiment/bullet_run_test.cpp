@@ -109,6 +109,9 @@ TEST(OdometryOnBullet, FeedbackComesFromTheOdometry) {
     const double e_l = (log.rows[k].reference.position - odom).norm() - 0.05;
     EXPECT_NEAR(log.rows[k].command.errors.e_l, e_l, 1e-12) << "row " << k;
   }
+  // Odometry and controller share the believed geometry, so in the odometry's frame the loop
+  // is the ideal one: its e_l converges as on the kinematic plant (1 cm at 40 s).
+  EXPECT_LT(std::abs(odometry.plants[1].metrics.final_e_l), 0.02);
   EXPECT_LT(truth.plants[1].metrics.rms_cross_track_settled, 0.02);
   EXPECT_GT(odometry.plants[1].metrics.rms_cross_track_settled,
             3.0 * truth.plants[1].metrics.rms_cross_track_settled);

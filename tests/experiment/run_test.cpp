@@ -61,6 +61,20 @@ TEST(Calibration, ReachesTheControllerButNotThePlant) {
   EXPECT_NEAR((next.position() - start.position()).norm(), chord, 1e-12);
 }
 
+// On the ideal plant a controller that believes r is 2 % too large drives 1/1.02 of the
+// speed it commands, so de_l/dt = k_l e_l + v (1 - 1/1.02): on the 0.3 m/s circle e_l settles
+// towards v (1 - 1/1.02) / |k_l| = 5.9 cm. At t = 40 s: e_l0 e^(-4) + 5.9 cm (1 - e^(-4)).
+// The commanded v is not exactly 0.3 m/s (it carries -k_l e_l), hence 10 %.
+TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/circle.yaml",
+                                   {{"robot.calibration.wheel_radius_scale", "1.02"}});
+  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const double e_l0 = run.plants[0].log.rows.front().command.errors.e_l;
+  const double offset = 0.3 * (1.0 - 1.0 / 1.02) / 0.1;
+  const double expected = e_l0 * std::exp(-4.0) + offset * (1.0 - std::exp(-4.0));
+  EXPECT_NEAR(run.plants[0].metrics.final_e_l, expected, 0.1 * expected);
+}
+
 TEST(SummaryJson, HoldsTheMetricsPerPlant) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml");
   const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
