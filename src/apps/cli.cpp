@@ -49,8 +49,7 @@ std::vector<Override> overrides_of(const CommonArgs& args) {
 
 std::vector<std::string> plant_names_of(const std::vector<PlantKind>& kinds) {
   std::vector<std::string> names;
-  for (const PlantKind k : kinds)
-    names.push_back(k == PlantKind::kKinematic ? "kinematic" : "bullet");
+  for (const PlantKind k : kinds) names.push_back(plant_name(k));
   return names;
 }
 
@@ -194,10 +193,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   if (dir.empty()) {
     // The base scenario's name; the swept key cannot change it and keep one folder.
     const Scenario base = load_scenario(args.scenario, overrides_of(args));
-    const std::size_t dot = options.param.rfind('.');
-    dir = fs::path("renders") /
-          (base.name + "_sweep_" +
-           (dot == std::string::npos ? options.param : options.param.substr(dot + 1)));
+    dir = fs::path("renders") / (base.name + "_sweep_" + leaf_key(options.param));
     if (options.shard_count > 1) {
       dir /= "shard-" + std::to_string(options.shard_index) + "-of-" +
              std::to_string(options.shard_count);

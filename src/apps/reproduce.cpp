@@ -56,8 +56,7 @@ std::vector<Variant> run_variants(
     v.label = label;
     v.scenario = load_scenario(file, overrides);
     v.folder = v.scenario.name;
-    for (const Override& o : overrides)
-      v.folder += "_" + o.key.substr(o.key.rfind('.') + 1) + "=" + o.value;
+    for (const Override& o : overrides) v.folder += "_" + leaf_key(o.key) + "=" + o.value;
     v.run = run_scenario(v.scenario, kBoth);
     fs::create_directories(data / v.folder);
     write_run_files(data / v.folder, v.scenario, v.run);
@@ -105,6 +104,16 @@ void sweep_figure(const fs::path& data, const fs::path& figures, const std::vect
   }
 }
 
+double channel_mean(const PlantRun& p, std::string_view name) {
+  const ChannelSummary* c = p.channel(name);
+  return c ? c->mean : std::nan("");
+}
+
+double channel_max(const PlantRun& p, std::string_view name) {
+  const ChannelSummary* c = p.channel(name);
+  return c ? c->max_abs : std::nan("");
+}
+
 void metrics_table(std::ostream& md, const std::vector<Variant>& vs) {
   md << "| run | plant | RMS cross-track after 10 s [m] | final e_l [m] | max abs e_theta after 1 "
         "s [rad] "
@@ -112,10 +121,7 @@ void metrics_table(std::ostream& md, const std::vector<Variant>& vs) {
         "| motors saturated |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Variant& v : vs) {
     for (const PlantRun& p : v.run.plants) {
-      double saturation = 0.0;
-      for (const ChannelSummary& c : p.channels) {
-        if (c.name == "torque_saturation") saturation = c.mean;
-      }
+      const double saturation = channel_mean(p, "torque_saturation");
       md << "| " << v.label << " | " << p.log.plant << " | "
          << fixed(p.metrics.rms_cross_track_settled) << " | " << fixed(p.metrics.final_e_l) << " | "
          << fixed(max_abs_e_theta_from(p.log, 1.0)) << " | " << fixed(rms_e_theta_from(p.log, 1.0))
@@ -303,26 +309,7 @@ std::string stability_map(const fs::path& data, const fs::path& figures,
 
 // The first time [s] after which |e_theta| stays below `band` [rad] to the end.
 double heading_settled(const RunLog& log, double band) {
-  for (std::size_t i = log.rows.size(); i-- > 0;) {
-    if (std::abs(log.rows[i].command.errors.e_theta) > band) {
-      return i + 1 < log.rows.size() ? log.rows[i + 1].t : std::nan("");
-    }
-  }
-  return 0.0;
-}
-
-double channel_mean(const PlantRun& p, const std::string& name) {
-  for (const ChannelSummary& c : p.channels) {
-    if (c.name == name) return c.mean;
-  }
-  return std::nan("");
-}
-
-double channel_max(const PlantRun& p, const std::string& name) {
-  for (const ChannelSummary& c : p.channels) {
-    if (c.name == name) return c.max_abs;
-  }
-  return std::nan("");
+  return settling_time(log, band, [](const LogRow& row) { return row.command.errors.e_theta; });
 }
 
 std::string singularity_section(const fs::path& scenarios) {

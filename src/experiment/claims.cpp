@@ -53,23 +53,23 @@ std::size_t longest_alternation(const RunLog& log, double from, double floor) {
   return longest;
 }
 
-double rms_e_theta_from(const RunLog& log, double from) {
-  double sum = 0.0;
-  std::size_t n = 0;
+namespace {
+
+RmsAndMax e_theta_from(const RunLog& log, double from) {
+  RmsAndMax e_theta;
   for (const LogRow& row : log.rows) {
-    if (row.t < from) continue;
-    sum += row.command.errors.e_theta * row.command.errors.e_theta;
-    ++n;
+    if (row.t >= from) e_theta.add(row.command.errors.e_theta);
   }
-  return n ? std::sqrt(sum / static_cast<double>(n)) : kNaN;
+  return e_theta;
 }
 
+}  // namespace
+
+double rms_e_theta_from(const RunLog& log, double from) { return e_theta_from(log, from).rms(); }
+
 double max_abs_e_theta_from(const RunLog& log, double from) {
-  double m = 0.0;
-  for (const LogRow& row : log.rows) {
-    if (row.t >= from) m = std::max(m, std::abs(row.command.errors.e_theta));
-  }
-  return m;
+  const double m = e_theta_from(log, from).max();
+  return std::isnan(m) ? 0.0 : m;
 }
 
 double e_l_time_constant(const RunLog& log) {

@@ -58,29 +58,29 @@ std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario) {
 }
 
 std::vector<MetricField> PlantGap::fields() const {
-  double position_sq = 0.0, heading_sq = 0.0, position_max = 0.0, heading_max = 0.0;
-  double settled_sq = 0.0, settled_max = 0.0;
-  std::size_t settled = 0;
+  RmsAndMax gap, heading_gap, gap_settled;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    position_sq += position[i] * position[i];
-    heading_sq += heading[i] * heading[i];
-    position_max = std::max(position_max, position[i]);
-    heading_max = std::max(heading_max, std::abs(heading[i]));
-    if (t[i] >= transient) {
-      settled_sq += position[i] * position[i];
-      settled_max = std::max(settled_max, position[i]);
-      ++settled;
-    }
+    gap.add(position[i]);
+    heading_gap.add(heading[i]);
+    if (t[i] >= transient) gap_settled.add(position[i]);
   }
-  const double n = static_cast<double>(std::max<std::size_t>(1, t.size()));
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  return {{"rms_position_gap", "m", t.empty() ? nan : std::sqrt(position_sq / n)},
-          {"max_position_gap", "m", t.empty() ? nan : position_max},
-          {"rms_heading_gap", "rad", t.empty() ? nan : std::sqrt(heading_sq / n)},
-          {"max_heading_gap", "rad", t.empty() ? nan : heading_max},
-          {"rms_position_gap_settled", "m",
-           settled ? std::sqrt(settled_sq / static_cast<double>(settled)) : nan},
-          {"max_position_gap_settled", "m", settled ? settled_max : nan}};
+  return {{"rms_position_gap", "m", gap.rms()},
+          {"max_position_gap", "m", gap.max()},
+          {"rms_heading_gap", "rad", heading_gap.rms()},
+          {"max_heading_gap", "rad", heading_gap.max()},
+          {"rms_position_gap_settled", "m", gap_settled.rms()},
+          {"max_position_gap_settled", "m", gap_settled.max()}};
+}
+
+const ChannelSummary* PlantRun::channel(std::string_view name) const {
+  for (const ChannelSummary& c : channels) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+const char* plant_name(PlantKind kind) {
+  return kind == PlantKind::kKinematic ? "kinematic" : "bullet";
 }
 
 PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient) {

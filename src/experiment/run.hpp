@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "plant/plant.hpp"
@@ -19,6 +20,9 @@ struct PlantRun {
   std::vector<double> cross_track;  // [m], one per row
   RunMetrics metrics;
   std::vector<ChannelSummary> channels;  // the plant's extra channels
+
+  /// The summary of the extra channel called `name`, or null if the plant has none.
+  const ChannelSummary* channel(std::string_view name) const;
 };
 
 /// The plants a run can use.
@@ -26,6 +30,9 @@ enum class PlantKind { kKinematic, kBullet };
 
 /// The plant names accepted on the command line: kinematic, bullet, and both.
 std::vector<std::string> plant_names();
+/// The name a plant of that kind gives itself ("kinematic", "bullet").
+const char* plant_name(PlantKind kind);
+
 /// The plants a --plant value names, in a fixed order (kinematic first) without repeats.
 std::vector<PlantKind> parse_plant_kinds(const std::vector<std::string>& names);
 

@@ -18,8 +18,7 @@ namespace wmr {
 namespace {
 
 std::string folder_name(const std::string& param, const std::string& value) {
-  const std::size_t dot = param.rfind('.');
-  std::string name = (dot == std::string::npos ? param : param.substr(dot + 1)) + "=";
+  std::string name = leaf_key(param) + "=";
   for (const char c : value) {
     const bool safe =
         std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == '_';

@@ -7,6 +7,7 @@
 #include "io/log_csv.hpp"
 #include "io/output_dir.hpp"
 #include "io/process.hpp"
+#include "scenario/load.hpp"
 
 namespace wmr {
 
@@ -103,8 +104,7 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& 
       shown.push_back(curves[i * (curves.size() - 1) / (kMaxSweepCurves - 1)]);
     }
   }
-  const std::string leaf =
-      param.substr(param.rfind('.') == std::string::npos ? 0 : param.rfind('.') + 1);
+  const std::string leaf = leaf_key(param);
   std::ostringstream gp;
   gp << header(900, 750) << "set key outside right top\n";
   for (const std::string& plant : plants) {

@@ -331,6 +331,11 @@ void check_reference_finite(YamlFields& top, const Scenario& scenario) {
 
 }  // namespace
 
+std::string leaf_key(std::string_view dotted) {
+  const std::size_t dot = dotted.rfind('.');
+  return std::string(dot == std::string_view::npos ? dotted : dotted.substr(dot + 1));
+}
+
 Override parse_override(std::string_view assignment) {
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {

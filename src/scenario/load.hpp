@@ -15,6 +15,9 @@ struct Override {
   std::string value;
 };
 
+/// The last part of a dotted key: "k_theta" for "controller.k_theta".
+std::string leaf_key(std::string_view dotted);
+
 /// Splits `KEY=VALUE`. Throws InputError on a missing '=' or an empty key.
 Override parse_override(std::string_view assignment);
 

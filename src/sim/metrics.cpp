@@ -10,21 +10,31 @@ namespace {
 
 constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
 
-// Running RMS and maximum of |x|.
-struct Accumulator {
-  double sum_sq = 0.0;
-  double max_abs = 0.0;
-  std::size_t count = 0;
-  void add(double x) {
-    sum_sq += x * x;
-    max_abs = std::max(max_abs, std::abs(x));
-    ++count;
-  }
-  double rms() const { return count ? std::sqrt(sum_sq / static_cast<double>(count)) : kAbsent; }
-  double max() const { return count ? max_abs : kAbsent; }
-};
+double e_l_of(const LogRow& row) { return row.command.errors.e_l; }
 
 }  // namespace
+
+void RmsAndMax::add(double x) {
+  sum_sq_ += x * x;
+  max_abs_ = std::max(max_abs_, std::abs(x));
+  ++count_;
+}
+
+double RmsAndMax::rms() const {
+  return count_ ? std::sqrt(sum_sq_ / static_cast<double>(count_)) : kAbsent;
+}
+
+double RmsAndMax::max() const { return count_ ? max_abs_ : kAbsent; }
+
+double settling_time(const RunLog& log, double band, double (*value)(const LogRow&)) {
+  // Scanning backwards finds the last row outside the band.
+  for (std::size_t i = log.rows.size(); i-- > 0;) {
+    if (std::abs(value(log.rows[i])) > band) {
+      return i + 1 < log.rows.size() ? log.rows[i + 1].t : kAbsent;
+    }
+  }
+  return 0.0;
+}
 
 std::vector<MetricField> RunMetrics::fields() const {
   return {
@@ -81,20 +91,10 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
                            double duration, const MetricsParams& params) {
   RunMetrics m;
   m.transient = params.transient >= 0.0 ? params.transient : 0.25 * duration;
-  Accumulator e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled;
+  RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled;
   std::size_t limited = 0;
   std::size_t guarded = 0;
-  // Scanning backwards finds the last row outside the settling band.
-  double settled_since = 0.0;
-  bool settled_found = false;
-  for (std::size_t i = log.rows.size(); i-- > 0;) {
-    if (std::abs(log.rows[i].command.errors.e_l) > params.settle_band) {
-      settled_since = i + 1 < log.rows.size() ? log.rows[i + 1].t : kAbsent;
-      settled_found = true;
-      break;
-    }
-  }
-  m.settling_time_e_l = settled_found ? settled_since : 0.0;
+  m.settling_time_e_l = settling_time(log, params.settle_band, e_l_of);
 
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     const LogRow& row = log.rows[i];

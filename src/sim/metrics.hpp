@@ -17,6 +17,23 @@ struct MetricsParams {
   double settle_band = 0.02;
 };
 
+/// Running RMS and maximum of |x|; both NaN before the first value.
+class RmsAndMax {
+ public:
+  void add(double x);
+  double rms() const;
+  double max() const;
+
+ private:
+  double sum_sq_ = 0.0;
+  double max_abs_ = 0.0;
+  std::size_t count_ = 0;
+};
+
+/// The time [s] of the first row after which |value(row)| stays within `band` to the end:
+/// 0 if it always did, NaN if the last row is outside.
+double settling_time(const RunLog& log, double band, double (*value)(const LogRow&));
+
 /// One named metric; NaN when absent.
 struct MetricField {
   std::string name;

@@ -26,10 +26,9 @@ double gap_field(const ScenarioRun& run, const std::string& name) {
 }
 
 const ChannelSummary& channel(const PlantRun& run, const std::string& name) {
-  for (const ChannelSummary& c : run.channels) {
-    if (c.name == name) return c;
-  }
-  throw std::runtime_error("no channel " + name);
+  const ChannelSummary* c = run.channel(name);
+  if (!c) throw std::runtime_error("no channel " + name);
+  return *c;
 }
 
 // After the 10 s transient the smooth scenarios ask for no more torque than the motors have,
