@@ -1,7 +1,6 @@
 #include "experiment/run.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
