@@ -23,7 +23,7 @@ const ReferenceSample kReference{{1.2, 0.5}, {0.2, -0.1}};
 
 // One control step in closed form (what the loop runs).
 void BM_ControllerStep(benchmark::State& state) {
-  const CarrotIolParams params = mixed().controller;
+  const CarrotIolParams params = mixed().controller.carrot_iol;
   for (auto _ : state) {
     benchmark::DoNotOptimize(carrot_iol_step(params, mixed().robot, kPose, kReference));
   }
@@ -32,7 +32,7 @@ BENCHMARK(BM_ControllerStep);
 
 // Baseline: the same law solved as eq. (10) with Eigen's LU.
 void BM_ControllerStepMatrixForm(benchmark::State& state) {
-  const CarrotIolParams params = mixed().controller;
+  const CarrotIolParams params = mixed().controller.carrot_iol;
   for (auto _ : state) {
     benchmark::DoNotOptimize(carrot_iol_matrix_form(params, mixed().robot, kPose, kReference));
   }
@@ -54,7 +54,7 @@ BENCHMARK(BM_PlantOnly40s)->Unit(benchmark::kMicrosecond);
 // The whole 40 s mixed scenario (801 rows): reference, controller, plant and in-memory log.
 void BM_KinematicRun40s(benchmark::State& state) {
   const auto trajectory = make_trajectory(mixed().trajectory);
-  const CarrotIolController controller(mixed().controller, mixed().robot);
+  CarrotIolController controller(mixed().controller.carrot_iol, mixed().robot);
   KinematicPlant plant(mixed().robot);
   for (auto _ : state) {
     benchmark::DoNotOptimize(

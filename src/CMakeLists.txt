@@ -10,6 +10,9 @@ add_library(wmr_core STATIC
   trajectory/samples.cpp
   trajectory/trajectory.cpp
   control/carrot_iol.cpp
+  control/classic.cpp
+  control/controller.cpp
+  control/controller_spec.cpp
   model/urdf_loader.cpp
   plant/kinematic_plant.cpp
   sim/metrics.cpp
@@ -44,7 +47,8 @@ target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgCo
                                                          Threads::Threads wmr_warnings)
 
 # Runs of scenarios on the plants, and sweeps.
-add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp)
+add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
+                                   experiment/compare.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_bullet wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp)

@@ -10,6 +10,7 @@ add_executable(wmr_tests
   trajectory/samples_test.cpp
   trajectory/polyline_test.cpp
   control/carrot_iol_test.cpp
+  control/classic_test.cpp
   model/urdf_loader_test.cpp
   plant/kinematic_plant_test.cpp
   plant/bullet_plant_test.cpp

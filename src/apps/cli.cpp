@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "experiment/compare.hpp"
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
 #include "io/output_dir.hpp"
@@ -117,9 +119,8 @@ void add_plant_option(CLI::App& command, CommonArgs& args) {
 void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRun& run,
                    const fs::path& dir) {
   out << scenario.name << ": " << step_count(scenario.timing) + 1
-      << " rows at dt = " << format_number(scenario.timing.dt) << " s, K = diag("
-      << format_number(scenario.controller.k_l) << ", "
-      << format_number(scenario.controller.k_theta) << ")\n";
+      << " rows at dt = " << format_number(scenario.timing.dt) << " s, "
+      << describe_controller(scenario.controller) << "\n";
   out << std::left << std::setw(32) << "metric";
   for (const PlantRun& p : run.plants) out << std::setw(16) << p.log.plant;
   out << '\n';
@@ -224,6 +225,49 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   return kExitOk;
 }
 
+int command_compare(const CommonArgs& args, const std::vector<std::string>& controller_names,
+                    std::ostream& out, std::ostream& err) {
+  const std::vector<ControllerType> types = parse_controller_list(controller_names);
+  const Scenario base = load_scenario(args.scenario, overrides_of(args));
+  const std::vector<PlantKind> plants = plants_of(args);
+  const fs::path dir =
+      args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
+  StagedDirectory staged(dir, {"compare.csv"});
+  const std::vector<ControllerRun> runs = run_comparison(base, types, plants);
+  write_comparison_files(staged.path(), runs);
+  if (!args.no_plots) {
+    std::vector<std::string> folders;
+    for (const ControllerType type : types) folders.emplace_back(controller_type_name(type));
+    const std::string problem =
+        write_compare_plots(staged.path(), base, folders, plant_names_of(plants));
+    if (!problem.empty()) err << "wmr: " << problem << '\n';
+  }
+  staged.commit();
+  const std::vector<CompareRow> rows = compare_rows(runs);
+  if (!args.quiet) {
+    out << base.name << ": " << types.size() << " controllers\n";
+    out << std::left << std::setw(18) << "controller" << std::setw(11) << "plant" << std::setw(22)
+        << "rms cross-track [mm]" << std::setw(22) << "max cross-track [mm]"
+        << "peak wheel [rad/s]\n";
+    for (const CompareRow& r : rows) {
+      std::ostringstream rms, peak, max;
+      rms << std::fixed << std::setprecision(1) << 1e3 * r.rms_cross_track;
+      max << std::fixed << std::setprecision(1) << 1e3 * r.max_cross_track;
+      peak << std::fixed << std::setprecision(2) << r.peak_wheel_speed;
+      out << std::setw(18) << r.controller << std::setw(11) << r.plant << std::setw(22) << rms.str()
+          << std::setw(22) << max.str() << peak.str() << (r.failed ? "  FAILED" : "") << '\n';
+    }
+    out << "outputs: " << dir.string() << "/compare.md\n";
+  }
+  const auto failed =
+      std::count_if(rows.begin(), rows.end(), [](const CompareRow& r) { return r.failed; });
+  if (failed) {
+    err << "wmr: " << failed << " of the compared runs stopped on a numerical fault\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -266,6 +310,26 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   sweep->add_flag("--quiet,-q", sweep_args.quiet, "Print nothing on success");
   sweep->add_flag("--no-plots", sweep_args.no_plots, "Do not draw the overlay plots");
 
+  CommonArgs compare_args;
+  std::vector<std::string> controller_names;
+  for (const ControllerType type : controller_types()) {
+    controller_names.emplace_back(controller_type_name(type));
+  }
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run a scenario once per controller and tabulate them side by side");
+  add_scenario_options(*compare, compare_args);
+  compare
+      ->add_option("--controllers", controller_names,
+                   "Comma-separated controllers (default: all five)")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->capture_default_str();
+  compare->add_option("--out", compare_args.out,
+                      "Output directory (default renders/<name>_compare/)");
+  add_plant_option(*compare, compare_args);
+  compare->add_flag("--quiet,-q", compare_args.quiet, "Print nothing on success");
+  compare->add_flag("--no-plots", compare_args.no_plots, "Do not draw the overlay plots");
+
   CommonArgs validate_args;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
   add_scenario_options(*validate, validate_args);
@@ -282,6 +346,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   try {
     if (*run) return command_run(run_args, out, err);
     if (*sweep) return command_sweep(sweep_args, sweep_options, shard, out, err);
+    if (*compare) return command_compare(compare_args, controller_names, out, err);
     return command_validate(validate_args, out);
   } catch (const InputError& e) {
     err << "wmr: " << e.what() << '\n';

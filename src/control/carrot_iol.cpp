@@ -1,7 +1,6 @@
 #include "control/carrot_iol.hpp"
 
 #include <Eigen/LU>
-#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
@@ -26,19 +25,8 @@ double derivative_divisor(DerivativeForm form, const CarrotErrors& errors) {
 
 }  // namespace
 
-CarrotErrors carrot_errors(const Pose2& pose, const Vec2& carrot, double rho) {
-  CarrotErrors e;
-  e.e_x = carrot.x() - pose.x;
-  e.e_y = carrot.y() - pose.y;
-  // sqrt, not hypot: the squares cannot overflow for any finite scenario, and it is faster.
-  e.distance = std::sqrt(e.e_x * e.e_x + e.e_y * e.e_y);
-  e.e_l = e.distance - rho;
-  e.e_theta = wrap_angle(std::atan2(e.e_y, e.e_x) - pose.theta);
-  return e;
-}
-
 void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
-                       const Vec2& carrot_velocity, CarrotCommand& command) {
+                       const Vec2& carrot_velocity, ControlCommand& command) {
   // With D the divisor of the chosen form, eq. (6)-(9) read
   //   de_l/dt     = (e_x xr' + e_y yr') / D   - v d cos(e_theta) / D
   //   de_theta/dt = (e_x yr' - e_y xr') / D^2 + v d sin(e_theta) / D^2 - w
@@ -60,25 +48,12 @@ void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors
   command.twist = {v, w};
 }
 
-double limit_wheel_speeds(WheelSpeeds& wheels, double max_speed) {
-  const double fastest = std::max(std::abs(wheels.right), std::abs(wheels.left));
-  if (fastest <= max_speed) return 1.0;
-  const double scale = max_speed / fastest;
-  wheels.right *= scale;
-  wheels.left *= scale;
-  return scale;
-}
-
-CarrotCommand carrot_iol_step(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
-                              const Pose2& pose, const ReferenceSample& reference) {
-  CarrotCommand command;
+ControlCommand carrot_iol_step(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
+                               const Pose2& pose, const ReferenceSample& reference) {
+  ControlCommand command;
   command.errors = carrot_errors(pose, reference.position, params.rho);
   linearizing_twist(params, command.errors, reference.velocity, command);
-  command.wheels = twist_to_wheels(geometry, command.twist);
-  if (params.max_wheel_speed) {
-    command.limit_scale = limit_wheel_speeds(command.wheels, *params.max_wheel_speed);
-    if (command.limited()) command.twist = wheels_to_twist(geometry, command.wheels);
-  }
+  command_wheels(geometry, command.twist, params.max_wheel_speed, command);
   return command;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "control/controller.hpp"
 #include "core/types.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -30,41 +31,14 @@ struct CarrotIolParams {
   double guard_min_distance = 1e-3;
 };
 
-/// The paper's tracking errors at one instant (eq. 5), with atan2 and wrapping.
-struct CarrotErrors {
-  double e_x = 0.0;       // [m]
-  double e_y = 0.0;       // [m]
-  double distance = 0.0;  // d [m]
-  double e_l = 0.0;       // d - rho [m]
-  double e_theta = 0.0;   // [rad], in (-pi, pi]
-};
-
-/// Everything the controller decided at one step, for the log.
-struct CarrotCommand {
-  CarrotErrors errors;
-  Twist twist;                  // [m/s, rad/s], after the wheel-speed limit
-  WheelSpeeds wheels;           // [rad/s], after the wheel-speed limit
-  double limit_scale = 1.0;     // factor applied by the wheel-speed limit (1 when inactive)
-  bool guard_cos = false;       // the |cos e_theta| guard acted
-  bool guard_distance = false;  // the distance guard acted
-  bool limited() const { return limit_scale < 1.0; }
-};
-
-/// The errors of R = pose relative to the carrot.
-CarrotErrors carrot_errors(const Pose2& pose, const Vec2& carrot, double rho);
-
 /// The linearising twist in closed form (DESIGN.md section 1), with the two guards.
 /// Sets the guard flags of `command` and its twist; leaves the wheels untouched.
 void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
-                       const Vec2& carrot_velocity, CarrotCommand& command);
-
-/// Scales both wheel speeds by one factor so that neither exceeds `max_speed` [rad/s].
-/// Returns the factor, which is 1 when no wheel was over the limit. Keeps the curvature.
-double limit_wheel_speeds(WheelSpeeds& wheels, double max_speed);
+                       const Vec2& carrot_velocity, ControlCommand& command);
 
 /// The full control step: errors, linearising twist, wheel speeds, limit.
-CarrotCommand carrot_iol_step(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
-                              const Pose2& pose, const ReferenceSample& reference);
+ControlCommand carrot_iol_step(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
+                               const Pose2& pose, const ReferenceSample& reference);
 
 /// The matrices of eq. (7)-(9): de/dt = f1R r_dot + f2 u, with the chosen derivative form.
 struct CarrotMatrices {
@@ -79,13 +53,13 @@ CarrotMatrices carrot_matrices(DerivativeForm form, const DiffDriveGeometry& geo
 WheelSpeeds carrot_iol_matrix_form(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
                                    const Pose2& pose, const ReferenceSample& reference);
 
-/// The controller as an object: fixed parameters and geometry, one call per step.
-class CarrotIolController {
+/// The paper's controller in the loop: fixed parameters and geometry, no state.
+class CarrotIolController final : public Controller {
  public:
   CarrotIolController(const CarrotIolParams& params, const DiffDriveGeometry& geometry)
       : params_(params), geometry_(geometry) {}
 
-  CarrotCommand step(const Pose2& pose, const ReferenceSample& reference) const {
+  ControlCommand step(double /*t*/, const Pose2& pose, const ReferenceSample& reference) override {
     return carrot_iol_step(params_, geometry_, pose, reference);
   }
 

@@ -98,9 +98,10 @@ PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient) {
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots) {
   const auto trajectory = make_trajectory(scenario.trajectory);
-  const CarrotIolController controller(scenario.controller, scenario.controller_geometry);
+  const auto controller =
+      make_controller(scenario.controller, scenario.controller_geometry, *trajectory);
   PlantRun run;
-  run.log = simulate(*trajectory, controller, plant, scenario.initial_pose, scenario.timing,
+  run.log = simulate(*trajectory, *controller, plant, scenario.initial_pose, scenario.timing,
                      record_snapshots);
   const Polyline path = Polyline::sample(*trajectory, scenario.timing.duration,
                                          scenario.timing.dt / kPathSamplesPerStep);
@@ -149,12 +150,37 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
       .number("controller_wheel_radius", scenario.controller_geometry.wheel_radius)
       .number("controller_track_width", scenario.controller_geometry.track_width)
       .end_object();
-  const CarrotIolParams& c = scenario.controller;
-  json.begin_object("controller")
-      .number("k_l", c.k_l)
-      .number("k_theta", c.k_theta)
-      .number("rho", c.rho)
-      .text("derivative_form", c.derivative_form == DerivativeForm::kExact ? "exact" : "paper");
+  const ControllerSpec& spec = scenario.controller;
+  const CarrotIolParams& c = spec.carrot_iol;
+  json.begin_object("controller").text("type", controller_type_name(spec.type));
+  switch (spec.type) {
+    case ControllerType::kCarrotIol:
+      json.number("k_l", c.k_l)
+          .number("k_theta", c.k_theta)
+          .text("derivative_form", c.derivative_form == DerivativeForm::kExact ? "exact" : "paper");
+      break;
+    case ControllerType::kCarrotClassic:
+      json.number("k_heading", spec.carrot_classic.k_heading)
+          .text("speed",
+                spec.carrot_classic.speed == CarrotSpeed::kReference ? "reference" : "distance")
+          .number("k_distance", spec.carrot_classic.k_distance);
+      break;
+    case ControllerType::kPurePursuit:
+      json.number("lookahead", spec.pure_pursuit.lookahead)
+          .number("k_speed", spec.pure_pursuit.k_speed);
+      break;
+    case ControllerType::kPointOffsetIol:
+      json.number("b_offset", spec.point_offset_iol.b_offset)
+          .number("k_x", spec.point_offset_iol.k_x)
+          .number("k_y", spec.point_offset_iol.k_y);
+      break;
+    case ControllerType::kKanayama:
+      json.number("k_x", spec.kanayama.k_x)
+          .number("k_y", spec.kanayama.k_y)
+          .number("k_theta", spec.kanayama.k_theta);
+      break;
+  }
+  json.number("rho", c.rho);
   if (c.max_wheel_speed) {
     json.number("max_wheel_speed", *c.max_wheel_speed);
   } else {

@@ -27,7 +27,7 @@ std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track
   out += '\n';
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     const LogRow& row = log.rows[i];
-    const CarrotCommand& c = row.command;
+    const ControlCommand& c = row.command;
     const double values[] = {row.t,
                              row.pose.x,
                              row.pose.y,

@@ -24,10 +24,7 @@ int column(const std::string& name) {
   return static_cast<int>(std::find(columns.begin(), columns.end(), name) - columns.begin()) + 1;
 }
 
-std::string gains(const Scenario& s) {
-  return "K = diag(" + format_number(s.controller.k_l) + ", " +
-         format_number(s.controller.k_theta) + ")";
-}
+std::string gains(const Scenario& s) { return describe_controller(s.controller); }
 
 std::string header(int width, int height) {
   std::ostringstream gp;
@@ -128,6 +125,48 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& 
     gp << "unset multiplot\n";
   }
   return run_gnuplot(dir, "sweep_plots.gp", gp.str());
+}
+
+std::string write_compare_plots(const std::filesystem::path& dir, const Scenario& base,
+                                const std::vector<std::string>& controllers,
+                                const std::vector<std::string>& plants) {
+  if (controllers.empty()) return "";
+  std::ostringstream gp;
+  gp << header(900, 700) << "set key outside right top\n";
+  const auto curves = [&](const std::string& plant, const std::string& x, const std::string& y) {
+    for (std::size_t i = 0; i < controllers.size(); ++i) {
+      gp << ", \\\n     '" << controllers[i] << "/" << plant << ".csv' skip 1 using " << column(x)
+         << ":" << column(y) << " with lines lw 1.5 lc " << i + 1 << " title '" << controllers[i]
+         << "' noenhanced";
+    }
+  };
+  for (const std::string& plant : plants) {
+    gp << "set output 'paths_" << plant << ".png'\n"
+       << "set title '" << base.name << " on the " << plant << " plant: x-y paths' noenhanced\n"
+       << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
+       << "plot '" << controllers[0] << "/" << plant << ".csv' skip 1 using " << column("x_ref")
+       << ":" << column("y_ref") << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
+    curves(plant, "x", "y");
+    gp << "\nset size noratio\n";
+    gp << "set output 'cross_track_" << plant << ".png'\n"
+       << "set title '" << base.name << " on the " << plant
+       << " plant: distance to the path' noenhanced\n"
+       << "set xlabel 't [s]'\nset ylabel 'cross-track error [m]'\nset logscale y\n"
+       << "set yrange [1e-5:*]\nplot 1/0 notitle";
+    curves(plant, "t", "cross_track");
+    gp << "\nunset logscale y\nset yrange [*:*]\n";
+    gp << "set output 'wheels_" << plant << ".png'\n"
+       << "set multiplot layout 2,1 title '" << base.name << " on the " << plant
+       << " plant: wheel-speed targets' noenhanced\nunset title\n";
+    for (const auto& [name, label] :
+         {std::pair{std::string("omega_r"), std::string("right")}, {"omega_l", "left"}}) {
+      gp << "set xlabel 't [s]'\nset ylabel '" << label << " wheel [rad/s]'\nplot 1/0 notitle";
+      curves(plant, "t", name);
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  return run_gnuplot(dir, "compare_plots.gp", gp.str());
 }
 
 }  // namespace wmr

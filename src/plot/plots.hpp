@@ -29,4 +29,11 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& 
                               const std::string& param, const std::vector<SweepCurve>& curves,
                               const std::vector<std::string>& plants);
 
+/// Overlays of a comparison in `dir`, per plant: `paths_<plant>.png` (x-y paths and the
+/// reference), `cross_track_<plant>.png` and `wheels_<plant>.png` (both wheel speeds over
+/// time), one curve per controller, from `<controller>/<plant>.csv`.
+std::string write_compare_plots(const std::filesystem::path& dir, const Scenario& base,
+                                const std::vector<std::string>& controllers,
+                                const std::vector<std::string>& plants);
+
 }  // namespace wmr

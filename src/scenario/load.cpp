@@ -158,8 +158,76 @@ PhysicsParams read_physics(YamlFields fields) {
   return p;
 }
 
+void require_positive_gain(YamlFields& fields, std::string_view key, double value,
+                           bool allow_unstable) {
+  if (!allow_unstable && !(value > 0.0)) {
+    fields.fail(key, "must be positive for this controller to converge (got " +
+                         format_number(value) +
+                         "); set controller.allow_unstable_gains: true to allow it");
+  }
+}
+
+CarrotClassicParams read_carrot_classic(YamlFields fields, bool allow_unstable) {
+  CarrotClassicParams p;
+  p.k_heading = fields.number("k_heading", p.k_heading);
+  require_positive_gain(fields, "k_heading", p.k_heading, allow_unstable);
+  p.speed = fields.choice("speed", "distance", {"distance", "reference"}) == "reference"
+                ? CarrotSpeed::kReference
+                : CarrotSpeed::kDistance;
+  p.k_distance = fields.number("k_distance", p.k_distance);
+  require_positive_gain(fields, "k_distance", p.k_distance, allow_unstable);
+  fields.finish();
+  return p;
+}
+
+PurePursuitParams read_pure_pursuit(YamlFields fields, bool allow_unstable) {
+  PurePursuitParams p;
+  p.lookahead = fields.number("lookahead", p.lookahead);
+  require_positive(fields, "lookahead", p.lookahead);
+  p.k_speed = fields.number("k_speed", p.k_speed);
+  if (!allow_unstable && p.k_speed < 0.0) {
+    fields.fail("k_speed", "must not be negative (got " + format_number(p.k_speed) +
+                               "); set controller.allow_unstable_gains: true to allow it");
+  }
+  fields.finish();
+  return p;
+}
+
+PointOffsetIolParams read_point_offset_iol(YamlFields fields, bool allow_unstable) {
+  PointOffsetIolParams p;
+  p.b_offset = fields.number("b_offset", p.b_offset);
+  require_positive(fields, "b_offset", p.b_offset);
+  p.k_x = fields.number("k_x", p.k_x);
+  require_positive_gain(fields, "k_x", p.k_x, allow_unstable);
+  p.k_y = fields.number("k_y", p.k_y);
+  require_positive_gain(fields, "k_y", p.k_y, allow_unstable);
+  fields.finish();
+  return p;
+}
+
+KanayamaParams read_kanayama(YamlFields fields, bool allow_unstable) {
+  KanayamaParams p;
+  p.k_x = fields.number("k_x", p.k_x);
+  require_positive_gain(fields, "k_x", p.k_x, allow_unstable);
+  p.k_y = fields.number("k_y", p.k_y);
+  require_positive_gain(fields, "k_y", p.k_y, allow_unstable);
+  p.k_theta = fields.number("k_theta", p.k_theta);
+  require_positive_gain(fields, "k_theta", p.k_theta, allow_unstable);
+  fields.finish();
+  return p;
+}
+
+// The paper's parameters sit directly under `controller:` (they came first, and every sweep
+// and scenario names them so); each other controller has its own section. Every section is
+// validated whatever the type, so that `wmr compare` can run any of them.
 void read_controller(YamlFields fields, Scenario& scenario) {
-  CarrotIolParams& c = scenario.controller;
+  ControllerSpec& spec = scenario.controller;
+  std::vector<std::string_view> type_names;
+  for (const ControllerType type : controller_types()) {
+    type_names.push_back(controller_type_name(type));
+  }
+  spec.type = *parse_controller_type(fields.choice("type", "carrot_iol", type_names));
+  CarrotIolParams& c = spec.carrot_iol;
   c.dt = fields.number("dt", c.dt);
   require_positive(fields, "dt", c.dt);
   c.rho = fields.number("rho", c.rho);
@@ -180,6 +248,11 @@ void read_controller(YamlFields fields, Scenario& scenario) {
   }
   c.guard_min_distance = fields.number("guard_min_distance", c.guard_min_distance);
   require_positive(fields, "guard_min_distance", c.guard_min_distance);
+  const bool allow = scenario.allow_unstable_gains;
+  spec.carrot_classic = read_carrot_classic(fields.map("carrot_classic"), allow);
+  spec.pure_pursuit = read_pure_pursuit(fields.map("pure_pursuit"), allow);
+  spec.point_offset_iol = read_point_offset_iol(fields.map("point_offset_iol"), allow);
+  spec.kanayama = read_kanayama(fields.map("kanayama"), allow);
   fields.finish();
   scenario.timing.dt = c.dt;
 }

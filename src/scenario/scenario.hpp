@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "control/carrot_iol.hpp"
+#include "control/controller_spec.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/physics_params.hpp"
@@ -25,8 +25,8 @@ struct Scenario {
   DiffDriveGeometry robot;                        // the true r and b, from the model
   DiffDriveGeometry controller_geometry;          // what the controller (and odometry) believe
   PhysicsParams physics;                          // the Bullet plant's settings
-  CarrotIolParams controller;
-  bool allow_unstable_gains = false;  // lets gains be zero or positive
+  ControllerSpec controller;          // the type to run, and every controller's parameters
+  bool allow_unstable_gains = false;  // lets gains have the sign that does not converge
   TrajectoryParams trajectory;
   MetricsParams metrics;
   RenderParams render;  // frames; enabled by a `render:` section or --render

@@ -98,7 +98,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
 
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     const LogRow& row = log.rows[i];
-    const CarrotCommand& c = row.command;
+    const ControlCommand& c = row.command;
     e_l.add(c.errors.e_l);
     e_theta.add(c.errors.e_theta);
     track.add(cross_track[i]);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "control/carrot_iol.hpp"
+#include "control/controller.hpp"
 #include "core/types.hpp"
 #include "plant/plant.hpp"
 #include "trajectory/trajectory.hpp"
@@ -17,7 +17,7 @@ struct LogRow {
   double t = 0.0;  // [s]
   Pose2 pose;
   ReferenceSample reference;
-  CarrotCommand command;
+  ControlCommand command;
 };
 
 /// Everything one run of one plant produced.

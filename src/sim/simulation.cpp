@@ -11,7 +11,7 @@ bool finite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
 }
 
-bool finite(const CarrotCommand& c) {
+bool finite(const ControlCommand& c) {
   return std::isfinite(c.wheels.right) && std::isfinite(c.wheels.left) &&
          std::isfinite(c.errors.e_l) && std::isfinite(c.errors.e_theta);
 }
@@ -28,7 +28,7 @@ std::size_t step_count(const SimulationTiming& timing) {
   return static_cast<std::size_t>(std::llround(timing.duration / timing.dt));
 }
 
-RunLog simulate(const Trajectory& trajectory, const CarrotIolController& controller, Plant& plant,
+RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
                 const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots) {
   const std::size_t steps = step_count(timing);
   RunLog log;
@@ -39,6 +39,7 @@ RunLog simulate(const Trajectory& trajectory, const CarrotIolController& control
   log.extras.reserve((steps + 1) * extra_width);
 
   plant.reset(initial_pose);
+  controller.reset();
   for (std::size_t k = 0; k <= steps; ++k) {
     // t_k from k, not by accumulation, so late rows carry no summed rounding error.
     const double t = static_cast<double>(k) * timing.dt;
@@ -49,7 +50,7 @@ RunLog simulate(const Trajectory& trajectory, const CarrotIolController& control
       break;
     }
     const ReferenceSample reference = trajectory.at(t);
-    const CarrotCommand command = controller.step(feedback, reference);
+    const ControlCommand command = controller.step(t, feedback, reference);
     if (!finite(command)) {
       log.failure = fault_message("the controller produced a non-finite command", k, t);
       break;

@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-#include "control/carrot_iol.hpp"
+#include "control/controller.hpp"
 #include "plant/plant.hpp"
 #include "sim/run_log.hpp"
 #include "trajectory/trajectory.hpp"
@@ -22,10 +22,10 @@ std::size_t step_count(const SimulationTiming& timing);
 /// the pose, evaluate the reference at t_k, compute and limit the wheel speeds, log the row,
 /// then (for k < N) hold the wheel speeds and advance the plant by dt.
 ///
-/// A non-finite pose or command stops the run at that step; the log keeps the rows before it
-/// and records the failure.
-/// With `record_snapshots`, the log also keeps the robot's configuration at every row.
-RunLog simulate(const Trajectory& trajectory, const CarrotIolController& controller, Plant& plant,
+/// The controller is reset first. A non-finite pose or command stops the run at that step; the log
+/// keeps the rows before it and records the failure. With `record_snapshots`, the log also keeps
+/// the robot's configuration at every row.
+RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
                 const Pose2& initial_pose, const SimulationTiming& timing,
                 bool record_snapshots = false);
 

@@ -5,7 +5,7 @@
 namespace wmr {
 
 ReferenceSample LineTrajectory::at(double t) const {
-  return {params_.start + params_.velocity * t, params_.velocity};
+  return {params_.start + params_.velocity * t, params_.velocity, Vec2::Zero()};
 }
 
 ReferenceSample CircleTrajectory::at(double t) const {
@@ -13,14 +13,15 @@ ReferenceSample CircleTrajectory::at(double t) const {
   const double angle = w * t + params_.phase;
   const Vec2 radial{std::cos(angle), std::sin(angle)};
   const Vec2 tangent{-radial.y(), radial.x()};
-  return {params_.center + params_.radius * radial, params_.radius * w * tangent};
+  return {params_.center + params_.radius * radial, params_.radius * w * tangent,
+          -params_.radius * w * w * radial};
 }
 
 ReferenceSample SinusoidTrajectory::at(double t) const {
   const double w = params_.angular_frequency;
   const double a = params_.amplitude;
   return {params_.origin + Vec2{a * std::sin(w * t), params_.speed_y * t},
-          Vec2{a * w * std::cos(w * t), params_.speed_y}};
+          Vec2{a * w * std::cos(w * t), params_.speed_y}, Vec2{-a * w * w * std::sin(w * t), 0.0}};
 }
 
 ReferenceSample SpiralTrajectory::at(double t) const {
@@ -29,8 +30,11 @@ ReferenceSample SpiralTrajectory::at(double t) const {
   const double radius = params_.scale * std::exp(g * t);
   const double c = std::cos(w * t);
   const double s = std::sin(w * t);
-  // d/dt [R(t) (c, s)] = R (g c - w s, g s + w c)
-  return {radius * Vec2{c, s}, radius * Vec2{g * c - w * s, g * s + w * c}};
+  // d/dt [R(t) (c, s)] = R (g c - w s, g s + w c), and once more
+  // R ((g^2 - w^2) c - 2 g w s, (g^2 - w^2) s + 2 g w c).
+  const double radial_gain = g * g - w * w;
+  return {radius * Vec2{c, s}, radius * Vec2{g * c - w * s, g * s + w * c},
+          radius * Vec2{radial_gain * c - 2 * g * w * s, radial_gain * s + 2 * g * w * c}};
 }
 
 }  // namespace wmr

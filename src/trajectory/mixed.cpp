@@ -37,12 +37,15 @@ ReferenceSample MixedTrajectory::at(double t) const {
   // (about radius * 1e-16) would matter; the exact unicycle step has no 1/w.
   constexpr double kArcFormulaMinRate = 1e-6;  // [rad/s]
   if (piece.turn_rate == 0.0) {
-    return {piece.start + speed_ * elapsed * piece.direction, speed_ * piece.direction};
+    return {piece.start + speed_ * elapsed * piece.direction, speed_ * piece.direction,
+            Vec2::Zero()};
   }
   if (std::abs(piece.turn_rate) < kArcFormulaMinRate) {
     const Pose2 end = integrate_unicycle({piece.start.x(), piece.start.y(), piece.heading},
                                          {speed_, piece.turn_rate}, elapsed);
-    return {end.position(), speed_ * Vec2{std::cos(end.theta), std::sin(end.theta)}};
+    const Vec2 direction{std::cos(end.theta), std::sin(end.theta)};
+    return {end.position(), speed_ * direction,
+            speed_ * piece.turn_rate * Vec2{-direction.y(), direction.x()}};
   }
   // On a circle of signed radius v/w: p = start + (v/w) (sin h - sin h0, cos h0 - cos h).
   const double heading = piece.heading + piece.turn_rate * elapsed;
@@ -50,7 +53,7 @@ ReferenceSample MixedTrajectory::at(double t) const {
   const double radius = speed_ / piece.turn_rate;
   return {piece.start + radius * Vec2{direction.y() - piece.direction.y(),
                                       piece.direction.x() - direction.x()},
-          speed_ * direction};
+          speed_ * direction, speed_ * piece.turn_rate * Vec2{-direction.y(), direction.x()}};
 }
 
 }  // namespace wmr

@@ -34,11 +34,12 @@ SamplesTrajectory::SamplesTrajectory(const SamplesParams& params) : t_(params.t)
 ReferenceSample SamplesTrajectory::at(double t) const {
   if (t < t_.front()) return {position_.front(), Vec2::Zero()};
   if (t > t_.back()) return {position_.back(), Vec2::Zero()};
-  if (t == t_.back()) return {position_.back(), tangent_.back()};
+  // The last sample's time belongs to the last interval, at s = 1.
   const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+      std::min(static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1,
+               t_.size() - 2);
   const double h = t_[i + 1] - t_[i];
-  const double s = (t - t_[i]) / h;  // in [0, 1)
+  const double s = (t - t_[i]) / h;  // in [0, 1]
   // Cubic Hermite basis functions and their derivatives with respect to s.
   const double h00 = (1 + 2 * s) * (1 - s) * (1 - s);
   const double h10 = s * (1 - s) * (1 - s);
@@ -48,12 +49,17 @@ ReferenceSample SamplesTrajectory::at(double t) const {
   const double d10 = (1 - s) * (1 - 3 * s);
   const double d01 = -d00;
   const double d11 = s * (3 * s - 2);
+  // Their second derivatives.
+  const double a00 = 12 * s - 6;
+  const double a10 = 6 * s - 4;
+  const double a11 = 6 * s - 2;
   const Vec2& p0 = position_[i];
   const Vec2& p1 = position_[i + 1];
   const Vec2& m0 = tangent_[i];
   const Vec2& m1 = tangent_[i + 1];
   return {h00 * p0 + h10 * h * m0 + h01 * p1 + h11 * h * m1,
-          (d00 * p0 + d10 * h * m0 + d01 * p1 + d11 * h * m1) / h};
+          (d00 * p0 + d10 * h * m0 + d01 * p1 + d11 * h * m1) / h,
+          (a00 * p0 + a10 * h * m0 - a00 * p1 + a11 * h * m1) / (h * h)};
 }
 
 }  // namespace wmr

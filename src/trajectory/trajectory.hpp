@@ -10,8 +10,9 @@ namespace wmr {
 
 /// Where the carrot is at one instant, and how fast it moves.
 struct ReferenceSample {
-  Vec2 position = Vec2::Zero();  // [m]
-  Vec2 velocity = Vec2::Zero();  // [m/s]
+  Vec2 position = Vec2::Zero();      // [m]
+  Vec2 velocity = Vec2::Zero();      // [m/s]
+  Vec2 acceleration = Vec2::Zero();  // [m/s^2]; zero at a corner, where the velocity jumps
 };
 
 /// A time-parametrised reference for the carrot point.

@@ -71,6 +71,37 @@ TEST(CliSweep, WritesOneRowPerValue) {
   EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 5u);
 }
 
+TEST(CliCompare, WritesOneRowPerControllerAndPlant) {
+  test::TempDir tmp;
+  const CliResult r =
+      cli({"compare", scenario("circle"), "--controllers", "kanayama,pure_pursuit,kanayama",
+           "--plant", "both", "--set", "duration=2", "--out", (tmp / "c").string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = test::lines_of(test::read_file(tmp / "c/compare.csv"));
+  ASSERT_EQ(lines.size(), 5u);
+  const std::vector<std::pair<std::string, std::string>> expected = {{"kanayama", "kinematic"},
+                                                                     {"kanayama", "bullet"},
+                                                                     {"pure_pursuit", "kinematic"},
+                                                                     {"pure_pursuit", "bullet"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto cells = test::cells_of(lines[i + 1]);
+    EXPECT_EQ(cells[0], expected[i].first);
+    EXPECT_EQ(cells[1], expected[i].second);
+    EXPECT_EQ(cells[2], "ok");
+  }
+  for (const char* controller : {"kanayama", "pure_pursuit"}) {
+    const fs::path folder = tmp / "c" / controller;
+    EXPECT_TRUE(fs::exists(folder / "kinematic.csv")) << controller;
+    EXPECT_TRUE(fs::exists(folder / "bullet.csv")) << controller;
+    EXPECT_NE(test::read_file(folder / "summary.json")
+                  .find("\"type\": \"" + std::string(controller) + "\""),
+              std::string::npos);
+  }
+  const std::string md = test::read_file(tmp / "c/compare.md");
+  EXPECT_NE(md.find("| kanayama | bullet |"), std::string::npos);
+  EXPECT_NE(md.find("| pure_pursuit | kinematic |"), std::string::npos);
+}
+
 TEST(CliRun, RenderWritesFramesAndPlots) {
   test::TempDir tmp;
   const CliResult r = cli({"run", scenario("circle"), "--out", (tmp / "o").string(), "-q",
@@ -194,6 +225,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"urdf_without_wheels",
                 {"validate", "@in/no_wheels.yaml"},
                 "no_wheels.urdf: no left wheel joint \"left_wheel_joint\""},
+        BadCall{"compare_unknown_controller",
+                {"compare", scenario("line"), "--controllers", "carrot_iol,lqr", "--out", "@out/c"},
+                "--controllers: unknown controller \"lqr\""},
+        BadCall{
+            "compare_bad_gain",
+            {"compare", scenario("line"), "--out", "@out/c", "--set", "controller.kanayama.k_y=-1"},
+            "--set controller.kanayama.k_y: must be positive for this controller to converge"},
+        BadCall{"unknown_controller_type",
+                {"run", scenario("line"), "--out", "@out/r", "--set", "controller.type=mpc"},
+                "controller.type: expected one of carrot_iol, carrot_classic, pure_pursuit, "
+                "point_offset_iol, kanayama; got \"mpc\""},
         BadCall{"bad_camera",
                 {"run", scenario("line"), "--out", "@out/r", "--camera", "side"},
                 "line.yaml: --set render.camera: expected one of top, chase; got \"side\""},

@@ -63,7 +63,7 @@ TEST(CarrotIol, ClosedFormEqualsMatrixFormOnRandomStates) {
       const Pose2 pose{2 * unit(rng), 2 * unit(rng), kPi * unit(rng)};
       const State s =
           make_state(pose, 1.6 + 1.4 * unit(rng), 1.3 * unit(rng), {unit(rng), unit(rng)});
-      const CarrotCommand closed = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+      const ControlCommand closed = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
       const WheelSpeeds matrix = carrot_iol_matrix_form(params, kPaperRobot, s.pose, s.reference);
       ASSERT_FALSE(closed.guard_cos || closed.guard_distance);
       const double scale = 1.0 + std::abs(matrix.right) + std::abs(matrix.left);
@@ -80,7 +80,7 @@ TEST(CarrotIol, ExactFormImposesLinearErrorDynamics) {
   params.k_l = -0.4;
   params.k_theta = -2.5;
   const State s = make_state({0.3, -0.2, 0.4}, 1.2, 0.7, {0.2, -0.3});
-  const CarrotCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
   const Eigen::Vector2d rates = true_error_rates(s, c.twist);
   EXPECT_NEAR(rates.x(), params.k_l * c.errors.e_l, 1e-13);
   EXPECT_NEAR(rates.y(), params.k_theta * c.errors.e_theta, 1e-13);
@@ -93,7 +93,7 @@ TEST(CarrotIol, PaperFormDoesNotImposeTheLinearDynamics) {
   params.k_l = -0.4;
   params.k_theta = -2.5;
   const State s = make_state({0.3, -0.2, 0.4}, 1.2, 0.7, {0.2, -0.3});
-  const CarrotCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
   const Eigen::Vector2d rates = true_error_rates(s, c.twist);
   EXPECT_GT(std::abs(rates.x() - params.k_l * c.errors.e_l), 1e-3);
   EXPECT_GT(std::abs(rates.y() - params.k_theta * c.errors.e_theta), 1e-3);
@@ -106,8 +106,8 @@ TEST(CarrotIol, PaperAndExactFormsAgreeWhenRhoIsZero) {
   CarrotIolParams paper = exact;
   paper.derivative_form = DerivativeForm::kPaper;
   const State s = make_state({1.0, 1.0, -0.5}, 0.8, -0.9, {0.4, 0.1});
-  const CarrotCommand a = carrot_iol_step(exact, kPaperRobot, s.pose, s.reference);
-  const CarrotCommand b = carrot_iol_step(paper, kPaperRobot, s.pose, s.reference);
+  const ControlCommand a = carrot_iol_step(exact, kPaperRobot, s.pose, s.reference);
+  const ControlCommand b = carrot_iol_step(paper, kPaperRobot, s.pose, s.reference);
   EXPECT_NEAR(a.wheels.right, b.wheels.right, 1e-12);
   EXPECT_NEAR(a.wheels.left, b.wheels.left, 1e-12);
 }
@@ -131,7 +131,7 @@ TEST(CarrotIol, PaperFormBlowsUpAsTheLinearErrorVanishes) {
 TEST(CarrotIol, CosineGuardActsWhenTheCarrotIsAbeam) {
   CarrotIolParams params;
   const State s = make_state({0.0, 0.0, 0.0}, 1.0, kPi / 2, {0.3, 0.0});
-  const CarrotCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
   EXPECT_TRUE(c.guard_cos);
   EXPECT_FALSE(c.guard_distance);
   // v = (along - k_l e_l d) / (d * guard_min_cos); along = e_x * 0.3 = ~0 here.
@@ -142,7 +142,7 @@ TEST(CarrotIol, CosineGuardActsWhenTheCarrotIsAbeam) {
 TEST(CarrotIol, DistanceGuardActsWhenTheRobotSitsOnTheCarrot) {
   CarrotIolParams params;
   const State s{{1.0, 1.0, 0.2}, {{1.0, 1.0}, {0.3, 0.1}}};
-  const CarrotCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
   EXPECT_TRUE(c.guard_distance);
   EXPECT_TRUE(std::isfinite(c.wheels.right));
   EXPECT_TRUE(std::isfinite(c.wheels.left));
@@ -161,9 +161,9 @@ TEST(LimitWheelSpeeds, ScalesBothWheelsByOneFactor) {
 TEST(LimitWheelSpeeds, KeepsTheCurvatureOfTheCommand) {
   CarrotIolParams params;
   const State s = make_state({0.0, 0.0, 0.0}, 3.0, 0.6, {1.5, 0.5});
-  const CarrotCommand free = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand free = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
   params.max_wheel_speed = 5.0;
-  const CarrotCommand limited = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand limited = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
   ASSERT_TRUE(limited.limited());
   EXPECT_DOUBLE_EQ(std::max(std::abs(limited.wheels.right), std::abs(limited.wheels.left)), 5.0);
   EXPECT_NEAR(limited.twist.angular / limited.twist.linear, free.twist.angular / free.twist.linear,
@@ -178,7 +178,7 @@ TEST(CarrotIolClosedLoop, TinyStepFollowsTheExponential) {
   params.k_l = -0.5;
   params.k_theta = -2.0;
   params.dt = 1e-4;
-  const CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params, kPaperRobot);
   const LineTrajectory line({{1.0, 0.5}, {0.2, 0.1}});
   KinematicPlant plant(kPaperRobot);
   const RunLog log = simulate(line, controller, plant, {0.0, 0.0, -0.2}, {3.0, params.dt});
@@ -198,7 +198,7 @@ TEST(CarrotIolClosedLoop, TinyStepFollowsTheExponential) {
 TEST(CarrotIolClosedLoop, OneStepRatioOfTheLinearErrorIsOnePlusKdt) {
   CarrotIolParams params;
   params.k_l = -4.0;
-  const CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params, kPaperRobot);
   const LineTrajectory resting({{2.0, 0.0}, {0.0, 0.0}});
   KinematicPlant plant(kPaperRobot);
   const RunLog log = simulate(resting, controller, plant, {0.0, 0.0, 0.0}, {0.05, 0.05});
@@ -214,7 +214,7 @@ TEST(CarrotIolClosedLoop, OneStepRatioOfTheHeadingErrorIsOnePlusKdt) {
   for (const double k_theta : {-10.0, -35.0}) {
     CarrotIolParams params;
     params.k_theta = k_theta;
-    const CarrotIolController controller(params, kPaperRobot);
+    CarrotIolController controller(params, kPaperRobot);
     const State s = make_state({0.0, 0.0, 0.0}, params.rho, 0.4, {0.0, 0.0});
     const LineTrajectory resting({s.reference.position, {0.0, 0.0}});
     KinematicPlant plant(kPaperRobot);

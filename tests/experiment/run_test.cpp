@@ -29,7 +29,7 @@ TEST_P(ShippedScenario, ConvergesOnTheKinematicPlant) {
   const RunMetrics& m = run.plants[0].metrics;
   ASSERT_FALSE(run.failed());
   const double e_l0 = run.plants[0].log.rows.front().command.errors.e_l;
-  EXPECT_LE(std::abs(e_l0) * std::exp(s.controller.k_l * s.timing.duration), 0.0125);
+  EXPECT_LE(std::abs(e_l0) * std::exp(s.controller.carrot_iol.k_l * s.timing.duration), 0.0125);
   EXPECT_LT(std::abs(m.final_e_l), 0.02);
   EXPECT_LT(m.max_abs_e_theta_settled, 0.05);
   EXPECT_LT(m.rms_cross_track_settled, 0.02);
@@ -47,8 +47,8 @@ TEST(Calibration, ReachesTheControllerButNotThePlant) {
   const ScenarioRun skewed =
       run_scenario(load_scenario(path, {{"robot.calibration.wheel_radius_scale", "1.02"}}),
                    {PlantKind::kKinematic});
-  const CarrotCommand& a = exact.plants[0].log.rows[0].command;
-  const CarrotCommand& b = skewed.plants[0].log.rows[0].command;
+  const ControlCommand& a = exact.plants[0].log.rows[0].command;
+  const ControlCommand& b = skewed.plants[0].log.rows[0].command;
   EXPECT_NEAR(b.wheels.right, a.wheels.right / 1.02, 1e-12);
   EXPECT_NEAR(b.wheels.left, a.wheels.left / 1.02, 1e-12);
   // The plant turns the wheels with the true r = 0.1 m: v and w are those of b's command

@@ -31,11 +31,11 @@ TEST(LoadScenario, AppliesThePapersDefaults) {
   EXPECT_EQ(s.name, "x");
   EXPECT_DOUBLE_EQ(s.timing.duration, 10.0);
   EXPECT_DOUBLE_EQ(s.timing.dt, 0.05);
-  EXPECT_DOUBLE_EQ(s.controller.rho, 0.05);
-  EXPECT_DOUBLE_EQ(s.controller.k_l, -0.1);
-  EXPECT_DOUBLE_EQ(s.controller.k_theta, -2.0);
-  EXPECT_EQ(s.controller.derivative_form, DerivativeForm::kExact);
-  EXPECT_FALSE(s.controller.max_wheel_speed);
+  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.rho, 0.05);
+  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_l, -0.1);
+  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_theta, -2.0);
+  EXPECT_EQ(s.controller.carrot_iol.derivative_form, DerivativeForm::kExact);
+  EXPECT_FALSE(s.controller.carrot_iol.max_wheel_speed);
   EXPECT_DOUBLE_EQ(s.robot.wheel_radius, 0.1);
   EXPECT_DOUBLE_EQ(s.robot.track_width, 0.3);
   EXPECT_EQ(std::get<LineParams>(s.trajectory).velocity, Vec2(0.2, 0.0));
@@ -65,17 +65,17 @@ TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
                                     {"controller.max_wheel_speed", "20"},
                                     {"initial_pose", "[1, 2, 0.5]"},
                                     {"controller.derivative_form", "paper"}});
-  EXPECT_DOUBLE_EQ(s.controller.k_theta, -35.0);
-  EXPECT_DOUBLE_EQ(*s.controller.max_wheel_speed, 20.0);
+  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_theta, -35.0);
+  EXPECT_DOUBLE_EQ(*s.controller.carrot_iol.max_wheel_speed, 20.0);
   EXPECT_DOUBLE_EQ(s.initial_pose.y, 2.0);
-  EXPECT_EQ(s.controller.derivative_form, DerivativeForm::kPaper);
+  EXPECT_EQ(s.controller.carrot_iol.derivative_form, DerivativeForm::kPaper);
 }
 
 TEST(LoadScenario, UnstableGainsNeedTheExplicitSwitch) {
   EXPECT_NE(error_of(kValid + "controller: { k_theta: 2 }\n").find("must be negative"),
             std::string::npos);
   const Scenario s = parse(kValid + "controller: { k_theta: 2, allow_unstable_gains: true }\n");
-  EXPECT_DOUBLE_EQ(s.controller.k_theta, 2.0);
+  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_theta, 2.0);
 }
 
 TEST(LoadScenario, SamplesFileResolvesFromTheScenarioFolder) {
@@ -247,6 +247,37 @@ TEST(ParseOverride, NeedsKeyAndEquals) {
   EXPECT_EQ(parse_override("controller.k_l=-0.2").value, "-0.2");
   EXPECT_THROW(parse_override("controller.k_l"), InputError);
   EXPECT_THROW(parse_override("=3"), InputError);
+}
+
+TEST(LoadScenario, ReadsEveryControllersSection) {
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml",
+                                   {{"controller.type", "pure_pursuit"},
+                                    {"controller.pure_pursuit.lookahead", "0.45"},
+                                    {"controller.carrot_classic.speed", "reference"},
+                                    {"controller.point_offset_iol.b_offset", "0.2"},
+                                    {"controller.kanayama.k_theta", "3"}});
+  EXPECT_EQ(s.controller.type, ControllerType::kPurePursuit);
+  EXPECT_DOUBLE_EQ(s.controller.pure_pursuit.lookahead, 0.45);
+  EXPECT_DOUBLE_EQ(s.controller.pure_pursuit.k_speed, PurePursuitParams{}.k_speed);
+  EXPECT_EQ(s.controller.carrot_classic.speed, CarrotSpeed::kReference);
+  EXPECT_DOUBLE_EQ(s.controller.point_offset_iol.b_offset, 0.2);
+  EXPECT_DOUBLE_EQ(s.controller.kanayama.k_theta, 3.0);
+  // Unset, the type is the paper's controller.
+  EXPECT_EQ(load_scenario(test::source_dir() / "scenarios/line.yaml").controller.type,
+            ControllerType::kCarrotIol);
+}
+
+TEST(LoadScenario, RejectsAnUnknownKeyInAControllersSection) {
+  try {
+    load_scenario(test::source_dir() / "scenarios/line.yaml",
+                  {{"controller.pure_pursuit.look_ahead", "0.3"}});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.pure_pursuit.look_ahead: unknown key; did "
+                                         "you mean \"lookahead\"?"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "trajectory/analytic.hpp"
@@ -21,7 +22,7 @@ TEST(Simulate, FollowsTheDiscreteTimeContract) {
   const CircleTrajectory circle({{0.0, 0.0}, 2.0, 0.15, 0.0});
   CarrotIolParams params;
   params.max_wheel_speed = 3.0;  // low enough to act in the start-up
-  const CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params, kPaperRobot);
   KinematicPlant plant(kPaperRobot);
   const Pose2 start{1.5, -0.3, 0.0};
   const SimulationTiming timing{2.03, 0.05};  // N = round(40.6) = 41
@@ -41,7 +42,7 @@ TEST(Simulate, FollowsTheDiscreteTimeContract) {
     EXPECT_EQ(row.pose.theta, expected.theta);
     EXPECT_EQ(row.reference.position, circle.at(row.t).position);
     EXPECT_EQ(row.reference.velocity, circle.at(row.t).velocity);
-    const CarrotCommand command = controller.step(expected, circle.at(row.t));
+    const ControlCommand command = controller.step(row.t, expected, circle.at(row.t));
     EXPECT_EQ(row.command.wheels.right, command.wheels.right);
     EXPECT_EQ(row.command.wheels.left, command.wheels.left);
     EXPECT_LE(std::max(std::abs(row.command.wheels.right), std::abs(row.command.wheels.left)),
@@ -72,7 +73,7 @@ class FaultyPlant final : public Plant {
 
 TEST(Simulate, StopsAtTheFirstNonFinitePose) {
   const LineTrajectory line({{1.0, 0.0}, {0.1, 0.0}});
-  const CarrotIolController controller(CarrotIolParams{}, kPaperRobot);
+  CarrotIolController controller(CarrotIolParams{}, kPaperRobot);
   FaultyPlant plant;
   const RunLog log = simulate(line, controller, plant, {}, {1.0, 0.05});
   ASSERT_TRUE(log.failure);

@@ -7,9 +7,11 @@
 namespace wmr {
 namespace {
 
-// Each closed-form velocity must equal the central finite difference of the position.
-// With h = 1e-5 s the difference's truncation error is |p'''| h^2 / 6 < 1e-10 m/s for these
-// paths, and its rounding error is about 1e-16 * |p| / h < 1e-10 m/s.
+// Each closed-form velocity must equal the central finite difference of the position, and
+// each acceleration that of the velocity. With h = 1e-5 s the difference's truncation error
+// is |p'''| h^2 / 6 < 1e-10 m/s for these paths, and its rounding error is about
+// 1e-16 * |p| / h < 1e-10 m/s. The test times stay off the samples' knots and the mixed
+// path's joints, where the acceleration jumps.
 void expect_velocity_is_derivative(const TrajectoryParams& params, double t_end) {
   const auto trajectory = make_trajectory(params);
   constexpr double h = 1e-5;
@@ -19,6 +21,13 @@ void expect_velocity_is_derivative(const TrajectoryParams& params, double t_end)
     const Vec2 velocity = trajectory->at(t).velocity;
     EXPECT_NEAR(velocity.x(), difference.x(), 1e-8) << trajectory_type_name(params) << " t=" << t;
     EXPECT_NEAR(velocity.y(), difference.y(), 1e-8) << trajectory_type_name(params) << " t=" << t;
+    const Vec2 velocity_difference =
+        (trajectory->at(t + h).velocity - trajectory->at(t - h).velocity) / (2 * h);
+    const Vec2 acceleration = trajectory->at(t).acceleration;
+    EXPECT_NEAR(acceleration.x(), velocity_difference.x(), 1e-8)
+        << trajectory_type_name(params) << " t=" << t;
+    EXPECT_NEAR(acceleration.y(), velocity_difference.y(), 1e-8)
+        << trajectory_type_name(params) << " t=" << t;
   }
 }
 

@@ -1,0 +1,146 @@
+#include "experiment/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "io/json_writer.hpp"
+#include "io/output_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+double rms_distance_after(const PlantRun& p) {
+  RmsAndMax distance;
+  for (const LogRow& row : p.log.rows) {
+    if (row.t >= p.metrics.transient) distance.add(row.command.errors.distance);
+  }
+  return distance.rms();
+}
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::vector<ControllerType> parse_controller_list(const std::vector<std::string>& names) {
+  std::vector<ControllerType> types;
+  for (const std::string& name : names) {
+    const auto type = parse_controller_type(name);
+    if (!type) {
+      std::string known;
+      for (const ControllerType t : controller_types()) {
+        known += (known.empty() ? "" : ", ") + std::string(controller_type_name(t));
+      }
+      throw InputError("--controllers: unknown controller \"" + name + "\"; expected " + known);
+    }
+    if (std::find(types.begin(), types.end(), *type) == types.end()) types.push_back(*type);
+  }
+  if (types.empty()) throw InputError("--controllers: give at least one controller");
+  return types;
+}
+
+std::vector<ControllerRun> run_comparison(const Scenario& base,
+                                          const std::vector<ControllerType>& types,
+                                          const std::vector<PlantKind>& plants) {
+  std::vector<ControllerRun> runs;
+  for (const ControllerType type : types) {
+    ControllerRun entry{type, base, {}};
+    entry.scenario.controller.type = type;
+    entry.run = run_scenario(entry.scenario, plants);
+    runs.push_back(std::move(entry));
+  }
+  return runs;
+}
+
+std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs) {
+  std::vector<CompareRow> rows;
+  for (const ControllerRun& entry : runs) {
+    for (const PlantRun& p : entry.run.plants) {
+      CompareRow row;
+      row.controller = controller_type_name(entry.type);
+      row.plant = p.log.plant;
+      row.gains = describe_gains(entry.scenario.controller);
+      row.failed = p.log.failure.has_value();
+      row.rms_cross_track = p.metrics.rms_cross_track;
+      row.max_cross_track = p.metrics.max_cross_track;
+      row.rms_cross_track_settled = p.metrics.rms_cross_track_settled;
+      row.rms_distance_settled = rms_distance_after(p);
+      row.peak_wheel_speed = p.metrics.peak_wheel_speed;
+      row.limited_fraction = p.metrics.limited_fraction;
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::string compare_csv(const std::vector<CompareRow>& rows) {
+  std::string out =
+      "controller,plant,status,rms_cross_track,max_cross_track,rms_cross_track_settled,"
+      "rms_distance_settled,peak_wheel_speed,limited_fraction,gains\n";
+  for (const CompareRow& r : rows) {
+    out += r.controller + "," + r.plant + (r.failed ? ",failed" : ",ok");
+    for (const double v : {r.rms_cross_track, r.max_cross_track, r.rms_cross_track_settled,
+                           r.rms_distance_settled, r.peak_wheel_speed, r.limited_fraction}) {
+      out += ',';
+      if (std::isfinite(v)) append_number(out, v);
+    }
+    // The gains text holds commas; a JSON string literal is also a valid quoted CSV field
+    // here, because it holds no double quotes.
+    out += "," + json_quote(r.gains) + "\n";
+  }
+  return out;
+}
+
+std::string compare_markdown(const std::vector<CompareRow>& rows) {
+  std::ostringstream md;
+  md << "| controller | plant | RMS cross-track [mm] | max cross-track [mm] | "
+        "RMS cross-track, settled [mm] | RMS distance to r(t), settled [mm] | "
+        "peak wheel speed [rad/s] | limited [%] |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const CompareRow& r : rows) {
+    md << "| " << r.controller << " | " << r.plant << (r.failed ? " (failed)" : "") << " | "
+       << fixed(1e3 * r.rms_cross_track, 1) << " | " << fixed(1e3 * r.max_cross_track, 1) << " | "
+       << fixed(1e3 * r.rms_cross_track_settled, 1) << " | "
+       << fixed(1e3 * r.rms_distance_settled, 1) << " | " << fixed(r.peak_wheel_speed, 2) << " | "
+       << fixed(100.0 * r.limited_fraction, 1) << " |\n";
+  }
+  return md.str();
+}
+
+void write_comparison_files(const fs::path& dir, const std::vector<ControllerRun>& runs) {
+  for (const ControllerRun& entry : runs) {
+    const fs::path folder = dir / controller_type_name(entry.type);
+    fs::create_directory(folder);
+    write_run_files(folder, entry.scenario, entry.run);
+  }
+  const std::vector<CompareRow> rows = compare_rows(runs);
+  write_file(dir / "compare.csv", compare_csv(rows));
+  std::ostringstream md;
+  const Scenario& base = runs.front().scenario;
+  md << "# " << base.name << ": controllers compared\n\n"
+     << "Scenario `" << base.source.string() << "`, " << format_number(base.timing.duration)
+     << " s at dt = " << format_number(base.timing.dt)
+     << " s. The cross-track error is the distance from R to the reference's geometric path, "
+        "which every controller can be judged by. The settled columns leave out the first "
+     << format_number(runs.front().run.plants.front().metrics.transient) << " s.\n\n"
+     << compare_markdown(rows) << "\nGains:\n\n";
+  for (const ControllerRun& entry : runs) {
+    md << "- " << controller_type_name(entry.type) << ": "
+       << describe_gains(entry.scenario.controller) << "\n";
+  }
+  write_file(dir / "compare.md", md.str());
+}
+
+}  // namespace wmr

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "control/controller_spec.hpp"
+#include "experiment/run.hpp"
+#include "scenario/scenario.hpp"
+
+namespace wmr {
+
+/// One controller's runs of a scenario in a comparison.
+struct ControllerRun {
+  ControllerType type;
+  Scenario scenario;  // the base scenario with controller.type set to `type`
+  ScenarioRun run;
+};
+
+/// One row of the comparison table: one controller on one plant.
+struct CompareRow {
+  std::string controller;
+  std::string plant;
+  std::string gains;  // describe_gains() of the controller
+  bool failed = false;
+  double rms_cross_track = 0.0;          // [m], to the geometric path
+  double max_cross_track = 0.0;          // [m]
+  double rms_cross_track_settled = 0.0;  // [m], after the transient
+  // [m], RMS of |R - r(t)| after the transient: how far the robot is from where the schedule
+  // puts the reference. The carrot controllers hold rho of it by design; point-offset IOL
+  // about b_offset.
+  double rms_distance_settled = 0.0;
+  double peak_wheel_speed = 0.0;  // [rad/s]
+  double limited_fraction = 0.0;  // share of steps where the wheel-speed limit acted
+};
+
+/// The controllers that a --controllers list names, in the order given, without repeats.
+/// Throws InputError on an unknown name or an empty list.
+std::vector<ControllerType> parse_controller_list(const std::vector<std::string>& names);
+
+/// Runs `base` once per controller type on each plant.
+std::vector<ControllerRun> run_comparison(const Scenario& base,
+                                          const std::vector<ControllerType>& types,
+                                          const std::vector<PlantKind>& plants);
+
+/// The table: for each controller, one row per plant.
+std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs);
+
+std::string compare_csv(const std::vector<CompareRow>& rows);
+/// A Markdown table with lengths in mm.
+std::string compare_markdown(const std::vector<CompareRow>& rows);
+
+/// Writes one subfolder per controller (its run files), compare.csv and compare.md into `dir`.
+void write_comparison_files(const std::filesystem::path& dir,
+                            const std::vector<ControllerRun>& runs);
+
+}  // namespace wmr
