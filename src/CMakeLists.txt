@@ -48,7 +48,7 @@ target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgCo
 
 # Runs of scenarios on the plants, and sweeps.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
-                                   experiment/compare.cpp)
+                                   experiment/compare.cpp experiment/tuning.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_bullet wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp)
@@ -59,5 +59,5 @@ add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
 
 # Regenerates docs/reproduction.md (see scripts/reproduce.sh).
-add_executable(wmr_reproduce apps/reproduce.cpp)
+add_executable(wmr_reproduce apps/reproduce.cpp apps/comparison_report.cpp)
 target_link_libraries(wmr_reproduce PRIVATE wmr_experiment wmr_plot wmr_warnings)

@@ -25,6 +25,7 @@ add_executable(wmr_tests
   experiment/sweep_test.cpp
   experiment/bullet_run_test.cpp
   experiment/claims_test.cpp
+  experiment/tuning_test.cpp
   apps/cli_test.cpp
   render/render_test.cpp
   plot/plots_test.cpp

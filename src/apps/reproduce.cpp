@@ -1,4 +1,5 @@
-// wmr_reproduce: regenerates docs/reproduction.md and docs/figures/ from the current code.
+// wmr_reproduce: regenerates docs/reproduction.md, docs/comparison.md and docs/figures/ from
+// the current code.
 // Every number and figure in the report comes from runs made here; nothing is hand-edited.
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/comparison_report.hpp"
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -73,12 +75,7 @@ std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::siz
   return out;
 }
 
-std::string fixed(double value, int digits = 4) {
-  if (!std::isfinite(value)) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
+std::string fixed(double value, int digits = 4) { return format_fixed(value, digits); }
 
 // Plots a variant's paths and errors and copies them into the figures folder.
 void figure_pair(const fs::path& data, const fs::path& figures, const Variant& v,
@@ -583,16 +580,22 @@ int main(int argc, char** argv) {
     md << singularity_section(scenarios) << internal_dynamics_section(data, figures, scenarios)
        << dynamics_section(data, figures, scenarios);
 
+    const std::string comparison = comparison_report(data, figures, scenarios);
+
     write_file(figures / "index.txt",
-               "Figures of docs/reproduction.md, made by scripts/reproduce.sh.\n");
+               "Figures of docs/reproduction.md and docs/comparison.md, made by "
+               "scripts/reproduce.sh.\n");
     figures_dir.commit();
-    const fs::path report = root / "docs/reproduction.md";
-    fs::path partial = report;
-    partial += ".partial";
-    write_file(partial, md.str());
-    fs::rename(partial, report);
+    for (const auto& [name, text] :
+         {std::pair{"reproduction.md", md.str()}, std::pair{"comparison.md", comparison}}) {
+      const fs::path report = root / "docs" / name;
+      fs::path partial = report;
+      partial += ".partial";
+      write_file(partial, text);
+      fs::rename(partial, report);
+      std::cerr << "reproduce: wrote " << report.string() << "\n";
+    }
     fs::remove_all(data);
-    std::cerr << "reproduce: wrote " << report.string() << "\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "wmr_reproduce: " << e.what() << "\n";

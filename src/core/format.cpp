@@ -23,4 +23,12 @@ std::string format_number(double value) {
   return out;
 }
 
+std::string format_fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value + 0.0, std::chars_format::fixed, digits);
+  return std::string(buffer, result.ptr);
+}
+
 }  // namespace wmr

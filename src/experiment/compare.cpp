@@ -23,15 +23,6 @@ double rms_distance_after(const PlantRun& p) {
   return distance.rms();
 }
 
-std::string fixed(double value, int digits) {
-  if (!std::isfinite(value)) return "-";
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << value;
-  return out.str();
-}
-
 }  // namespace
 
 std::vector<ControllerType> parse_controller_list(const std::vector<std::string>& names) {
@@ -79,6 +70,9 @@ std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs) {
       row.rms_distance_settled = rms_distance_after(p);
       row.peak_wheel_speed = p.metrics.peak_wheel_speed;
       row.limited_fraction = p.metrics.limited_fraction;
+      const ChannelSummary* slip_r = p.channel("slip_r");
+      const ChannelSummary* slip_l = p.channel("slip_l");
+      row.max_slip = slip_r && slip_l ? std::max(slip_r->max_abs, slip_l->max_abs) : std::nan("");
       rows.push_back(row);
     }
   }
@@ -88,11 +82,12 @@ std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs) {
 std::string compare_csv(const std::vector<CompareRow>& rows) {
   std::string out =
       "controller,plant,status,rms_cross_track,max_cross_track,rms_cross_track_settled,"
-      "rms_distance_settled,peak_wheel_speed,limited_fraction,gains\n";
+      "rms_distance_settled,peak_wheel_speed,limited_fraction,max_slip,gains\n";
   for (const CompareRow& r : rows) {
     out += r.controller + "," + r.plant + (r.failed ? ",failed" : ",ok");
-    for (const double v : {r.rms_cross_track, r.max_cross_track, r.rms_cross_track_settled,
-                           r.rms_distance_settled, r.peak_wheel_speed, r.limited_fraction}) {
+    for (const double v :
+         {r.rms_cross_track, r.max_cross_track, r.rms_cross_track_settled, r.rms_distance_settled,
+          r.peak_wheel_speed, r.limited_fraction, r.max_slip}) {
       out += ',';
       if (std::isfinite(v)) append_number(out, v);
     }
@@ -107,14 +102,17 @@ std::string compare_markdown(const std::vector<CompareRow>& rows) {
   std::ostringstream md;
   md << "| controller | plant | RMS cross-track [mm] | max cross-track [mm] | "
         "RMS cross-track, settled [mm] | RMS distance to r(t), settled [mm] | "
-        "peak wheel speed [rad/s] | limited [%] |\n"
-     << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+        "peak wheel speed [rad/s] | limited [%] | max wheel slip [m/s] |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const CompareRow& r : rows) {
     md << "| " << r.controller << " | " << r.plant << (r.failed ? " (failed)" : "") << " | "
-       << fixed(1e3 * r.rms_cross_track, 1) << " | " << fixed(1e3 * r.max_cross_track, 1) << " | "
-       << fixed(1e3 * r.rms_cross_track_settled, 1) << " | "
-       << fixed(1e3 * r.rms_distance_settled, 1) << " | " << fixed(r.peak_wheel_speed, 2) << " | "
-       << fixed(100.0 * r.limited_fraction, 1) << " |\n";
+       << format_fixed(1e3 * r.rms_cross_track, 1) << " | "
+       << format_fixed(1e3 * r.max_cross_track, 1) << " | "
+       << format_fixed(1e3 * r.rms_cross_track_settled, 1) << " | "
+       << format_fixed(1e3 * r.rms_distance_settled, 1) << " | "
+       << format_fixed(r.peak_wheel_speed, 2) << " | "
+       << format_fixed(100.0 * r.limited_fraction, 1) << " | " << format_fixed(r.max_slip, 2)
+       << " |\n";
   }
   return md.str();
 }

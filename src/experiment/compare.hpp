@@ -32,6 +32,7 @@ struct CompareRow {
   double rms_distance_settled = 0.0;
   double peak_wheel_speed = 0.0;  // [rad/s]
   double limited_fraction = 0.0;  // share of steps where the wheel-speed limit acted
+  double max_slip = 0.0;          // [m/s], largest wheel slip; NaN on a plant without wheels
 };
 
 /// The controllers that a --controllers list names, in the order given, without repeats.

@@ -1,0 +1,109 @@
+#include "experiment/tuning.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <thread>
+
+namespace wmr {
+
+std::vector<GridAxis> default_grid(ControllerType type) {
+  switch (type) {
+    case ControllerType::kCarrotIol:
+      return {{{"controller.k_l"}, {"-0.1", "-0.2", "-0.5", "-1", "-2"}},
+              {{"controller.k_theta"}, {"-2", "-5", "-10", "-20"}}};
+    case ControllerType::kCarrotClassic:
+      return {{{"controller.carrot_classic.k_heading"}, {"0.5", "1", "2", "5", "10"}},
+              {{"controller.carrot_classic.k_distance"}, {"0.5", "1", "2", "5"}}};
+    case ControllerType::kPurePursuit:
+      return {{{"controller.pure_pursuit.lookahead"}, {"0.1", "0.2", "0.3", "0.5", "0.8"}},
+              {{"controller.pure_pursuit.k_speed"}, {"0.2", "0.5", "1", "2", "5"}}};
+    case ControllerType::kPointOffsetIol:
+      return {{{"controller.point_offset_iol.b_offset"}, {"0.05", "0.1", "0.2", "0.3"}},
+              {{"controller.point_offset_iol.k_x", "controller.point_offset_iol.k_y"},
+               {"0.2", "0.5", "1", "2", "5"}}};
+    case ControllerType::kKanayama:
+      return {{{"controller.kanayama.k_x"}, {"0.2", "0.5", "1", "2", "5"}},
+              {{"controller.kanayama.k_y"}, {"2", "5", "10", "25", "50"}},
+              {{"controller.kanayama.k_theta"}, {"0.5", "1", "2", "4", "8"}}};
+  }
+  return {};
+}
+
+double tuning_objective(const PlantRun& run) {
+  if (run.log.failure || run.log.rows.empty()) return std::numeric_limits<double>::infinity();
+  RmsAndMax distance;
+  for (const LogRow& row : run.log.rows) distance.add(row.command.errors.distance);
+  const double score = run.metrics.rms_cross_track + distance.rms();
+  return std::isfinite(score) ? score : std::numeric_limits<double>::infinity();
+}
+
+TuningResult tune_controller(const std::filesystem::path& training, ControllerType type,
+                             const std::vector<GridAxis>& grid,
+                             const std::vector<PlantKind>& plants) {
+  // Every grid point's index per axis, last axis fastest.
+  std::vector<std::vector<std::size_t>> points;
+  for (std::vector<std::size_t> index(grid.size(), 0);;) {
+    points.push_back(index);
+    std::size_t a = grid.size();
+    while (a > 0 && ++index[a - 1] == grid[a - 1].values.size()) index[--a] = 0;
+    if (a == 0) break;
+  }
+  const auto settings = [&](const std::vector<std::size_t>& index) {
+    std::vector<Override> candidate{{"controller.type", controller_type_name(type)}};
+    for (std::size_t a = 0; a < grid.size(); ++a) {
+      for (const std::string& key : grid[a].keys) {
+        candidate.push_back({key, grid[a].values[index[a]]});
+      }
+    }
+    return candidate;
+  };
+
+  std::vector<double> scores(points.size());
+  std::vector<std::exception_ptr> errors(points.size());
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < points.size(); i = next++) {
+      try {
+        const Scenario scenario = load_scenario(training, settings(points[i]));
+        const ScenarioRun run = run_scenario(scenario, plants);
+        double worst = 0.0;
+        for (const PlantRun& p : run.plants) worst = std::max(worst, tuning_objective(p));
+        scores[i] = worst;
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned t = 1; t < std::min<std::size_t>(cores, points.size()); ++t) {
+      pool.emplace_back(worker);
+    }
+    worker();
+  }
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+
+  TuningResult result;
+  result.type = type;
+  result.candidates = points.size();
+  // The first lowest score: a strict comparison keeps ties in grid order.
+  const std::size_t best =
+      static_cast<std::size_t>(std::min_element(scores.begin(), scores.end()) - scores.begin());
+  result.best = settings(points[best]);
+  result.best_objective = scores[best];
+  for (std::size_t a = 0; a < grid.size(); ++a) {
+    const std::size_t last = grid[a].values.size() - 1;
+    if (last > 0 && (points[best][a] == 0 || points[best][a] == last)) {
+      for (const std::string& key : grid[a].keys) result.edges.push_back(key);
+    }
+  }
+  return result;
+}
+
+}  // namespace wmr
