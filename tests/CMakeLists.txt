@@ -14,6 +14,7 @@ add_executable(wmr_tests
   model/urdf_loader_test.cpp
   plant/kinematic_plant_test.cpp
   plant/bullet_plant_test.cpp
+  plant/bullet_fault_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   scenario/load_test.cpp

@@ -170,7 +170,13 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   staged.commit();
   if (!args.quiet) print_summary(out, scenario, run, dir);
   if (run.failed()) {
-    err << "wmr: " << scenario.source.string() << ": the run stopped on a numerical fault\n";
+    for (const PlantRun& p : run.plants) {
+      if (p.log.failure) {
+        err << "wmr: " << scenario.source.string() << ": the " << p.log.plant
+            << " run stopped early: " << *p.log.failure << "\n";
+        break;
+      }
+    }
     return kExitFailure;
   }
   return kExitOk;
@@ -219,7 +225,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
     out << ", " << failed << " failed\noutputs: " << dir.string() << "/sweep.csv\n";
   }
   if (failed) {
-    err << "wmr: " << failed << " sweep runs stopped on a numerical fault\n";
+    err << "wmr: " << failed << " sweep runs stopped early on a fault (see sweep.csv)\n";
     return kExitFailure;
   }
   return kExitOk;
@@ -262,7 +268,8 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const auto failed =
       std::count_if(rows.begin(), rows.end(), [](const CompareRow& r) { return r.failed; });
   if (failed) {
-    err << "wmr: " << failed << " of the compared runs stopped on a numerical fault\n";
+    err << "wmr: " << failed
+        << " of the compared runs stopped early on a fault (see compare.csv)\n";
     return kExitFailure;
   }
   return kExitOk;

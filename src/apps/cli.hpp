@@ -6,7 +6,7 @@ namespace wmr {
 
 /// Exit codes of the wmr command.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;   // an internal fault, or a run stopped on a numerical fault
+inline constexpr int kExitFailure = 1;  // an internal fault, or a run that stopped early on a fault
 inline constexpr int kExitBadInput = 2;  // a bad scenario, file or argument
 
 /// The wmr command line: `wmr run|sweep|validate ...`. Writes results to `out`, messages to

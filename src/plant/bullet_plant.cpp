@@ -17,6 +17,7 @@
 
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
+#include "core/format.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
 
@@ -98,6 +99,27 @@ constexpr double kCollisionMargin = 0.001;  // [m]
 // Contact points farther apart than this are kept by Bullet's manifold but not solved.
 constexpr double kContactProcessing = 0.001;  // [m]
 
+// [J], of every link: Bullet gives each link's velocities in its own principal frame, where
+// the inertia is diagonal.
+double kinetic_energy(const btMultiBody& body) {
+  const int links = body.getNumLinks();
+  std::vector<btVector3> omega(static_cast<std::size_t>(links) + 1);
+  std::vector<btVector3> velocity(static_cast<std::size_t>(links) + 1);
+  body.compTreeLinkVelocities(omega.data(), velocity.data());
+  const auto energy = [](double mass, const btVector3& inertia, const btVector3& w,
+                         const btVector3& v) {
+    return 0.5 * mass * v.length2() +
+           0.5 * (inertia.x() * w.x() * w.x() + inertia.y() * w.y() * w.y() +
+                  inertia.z() * w.z() * w.z());
+  };
+  double total = energy(body.getBaseMass(), body.getBaseInertia(), omega[0], velocity[0]);
+  for (int i = 0; i < links; ++i) {
+    const auto k = static_cast<std::size_t>(i) + 1;
+    total += energy(body.getLinkMass(i), body.getLinkInertia(i), omega[k], velocity[k]);
+  }
+  return total;
+}
+
 }  // namespace
 
 // Everything Bullet owns for one run; rebuilt by every reset() so that runs repeat exactly.
@@ -132,6 +154,7 @@ struct BulletPlant::World {
   int period_steps = 0;
   int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
   Pose2 odometry;
+  double rest_height = 0.0;  // [m], R's height once settled
 
   ~World() {
     for (Motor* m : {&left, &right}) {
@@ -323,6 +346,7 @@ void BulletPlant::reset(const Pose2& pose) {
       static_cast<long long>(std::llround(physics_.settle_time / physics_.dt));
   step_physics(settle_steps);
   w.odometry = this->pose();
+  w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
   for (World::Motor* m : {&w.left, &w.right}) {
     m->previous_angle = m->sign * body.getJointPos(m->link);
     m->torque_sum = 0.0;
@@ -406,6 +430,49 @@ RobotSnapshot BulletPlant::snapshot() const {
   return s;
 }
 
+std::optional<std::string> BulletPlant::fault() const {
+  // Default runaway limits: three times what the wheels' velocity limits can drive.
+  constexpr double kRunawayFactor = 3.0;
+  constexpr double kUnlimitedSpeed = 20.0;  // [m/s]
+  constexpr double kUnlimitedSpin = 100.0;  // [rad/s]
+  const World& w = *world_;
+  const btMultiBody& body = *w.body;
+  const Eigen::Isometry3d root = w.root_pose();
+  // The chassis's up axis against the world's: the tilt whatever the heading.
+  const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
+  const auto degrees = [](double radians) {
+    return format_fixed(radians * 180.0 / std::numbers::pi, 0);
+  };
+  if (!(tilt <= physics_.max_tilt)) {
+    return "the robot flipped: the chassis is tilted " + degrees(tilt) + " deg (limit " +
+           degrees(physics_.max_tilt) + " deg)";
+  }
+  const double rise = (root * robot_.drive.axle_midpoint).z() - w.rest_height;
+  if (!(std::abs(rise) <= physics_.max_height_change)) {
+    return std::string(rise > 0.0 ? "the robot left the ground"
+                                  : "the robot sank into the ground") +
+           ": R is " + format_fixed(std::abs(rise), 3) + " m " + (rise > 0.0 ? "above" : "below") +
+           " its resting height (limit " + format_number(physics_.max_height_change) + " m)";
+  }
+  const double top_wheel = std::min(w.left.max_speed, w.right.max_speed);  // [rad/s]
+  const double rim = robot_.drive.wheel_radius * top_wheel;                // [m/s]
+  const double speed_limit =
+      physics_.max_speed.value_or(top_wheel > 0.0 ? kRunawayFactor * rim : kUnlimitedSpeed);
+  const double spin_limit = physics_.max_spin.value_or(
+      top_wheel > 0.0 ? kRunawayFactor * 2.0 * rim / robot_.drive.track_width : kUnlimitedSpin);
+  const double speed = to_eigen(body.getBaseVel()).norm();
+  if (!(speed <= speed_limit)) {
+    return "the robot ran away: the chassis moves at " + format_fixed(speed, 2) + " m/s (limit " +
+           format_number(speed_limit) + " m/s)";
+  }
+  const double spin = to_eigen(body.getBaseOmega()).norm();
+  if (!(spin <= spin_limit)) {
+    return "the robot ran away: the chassis turns at " + format_fixed(spin, 2) + " rad/s (limit " +
+           format_number(spin_limit) + " rad/s)";
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> BulletPlant::extra_channel_names() const {
   return {"z",
           "roll",
@@ -421,7 +488,9 @@ std::vector<std::string> BulletPlant::extra_channel_names() const {
           "x_odom",
           "y_odom",
           "theta_odom",
-          "odom_drift"};
+          "odom_drift",
+          "chassis_speed",
+          "kinetic_energy"};
 }
 
 void BulletPlant::extra_channels(std::span<double> out) const {
@@ -465,7 +534,9 @@ void BulletPlant::extra_channels(std::span<double> out) const {
       w.odometry.x,
       w.odometry.y,
       w.odometry.theta,
-      std::hypot(w.odometry.x - truth.x, w.odometry.y - truth.y)};
+      std::hypot(w.odometry.x - truth.x, w.odometry.y - truth.y),
+      velocity.norm(),
+      kinetic_energy(body)};
   std::copy(std::begin(values), std::end(values), out.begin());
 }
 

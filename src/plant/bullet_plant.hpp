@@ -17,6 +17,9 @@ namespace wmr {
 /// chassis height and tilt, measured wheel speeds, mean motor torques over the last period,
 /// the share of its physics steps in which a motor was at its torque limit, each wheel's slip,
 /// the sideways speed of R, and the odometry pose with its drift from the truth.
+///
+/// fault() reports a robot that has flipped, left the ground or sunk into it, or run away, by
+/// the limits of PhysicsParams.
 class BulletPlant final : public Plant {
  public:
   /// `odometry_geometry` is what the robot believes its r and b are (the controller's).
@@ -33,6 +36,7 @@ class BulletPlant final : public Plant {
   Pose2 pose() const override;
   Pose2 feedback_pose() const override;
   RobotSnapshot snapshot() const override;
+  std::optional<std::string> fault() const override;
   std::vector<std::string> extra_channel_names() const override;
   void extra_channels(std::span<double> out) const override;
 

@@ -23,6 +23,14 @@ struct PhysicsParams {
   double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
   std::optional<double> wheel_effort;  // [N m], overrides the URDF's <limit effort>
   Feedback feedback = Feedback::kGroundTruth;
+  // When the run stops on a physical fault (BulletPlant::fault()).
+  double max_tilt = 1.0471975511965976;  // [rad], 60 deg: past it the robot has flipped
+  double max_height_change = 0.05;       // [m], R off its resting height: left the ground
+  // [m/s] and [rad/s]: a chassis faster than this has run away. Unset, three times the top
+  // rim speed (and spin) that the URDF's wheel velocity limits allow, or 20 m/s (100 rad/s)
+  // when they give none.
+  std::optional<double> max_speed;
+  std::optional<double> max_spin;
 };
 
 }  // namespace wmr

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -46,6 +47,10 @@ class Plant {
 
   /// The configuration of the robot now. Plants that know no URDF leave the joints empty.
   virtual RobotSnapshot snapshot() const = 0;
+
+  /// What is physically wrong with the robot now (flipped, off the ground, running away), in
+  /// one sentence, or nothing. The loop stops the run at the first step that has a fault.
+  virtual std::optional<std::string> fault() const { return std::nullopt; }
 
   /// Names of the plant-specific log columns that follow the common ones (may be empty).
   virtual std::vector<std::string> extra_channel_names() const { return {}; }

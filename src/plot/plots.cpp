@@ -152,9 +152,9 @@ std::string write_compare_plots(const std::filesystem::path& dir, const Scenario
        << "set title '" << base.name << " on the " << plant
        << " plant: distance to the path' noenhanced\n"
        << "set xlabel 't [s]'\nset ylabel 'cross-track error [m]'\nset logscale y\n"
-       << "set yrange [1e-5:*]\nplot 1/0 notitle";
+       << "set yrange [1e-5:*]\nset format y '%g'\nplot 1/0 notitle";
     curves(plant, "t", "cross_track");
-    gp << "\nunset logscale y\nset yrange [*:*]\n";
+    gp << "\nunset logscale y\nset yrange [*:*]\nset format y\n";
     gp << "set output 'wheels_" << plant << ".png'\n"
        << "set multiplot layout 2,1 title '" << base.name << " on the " << plant
        << " plant: wheel-speed targets' noenhanced\nunset title\n";

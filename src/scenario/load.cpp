@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -154,6 +155,16 @@ PhysicsParams read_physics(YamlFields fields) {
   p.feedback = fields.choice("feedback", "ground_truth", {"ground_truth", "odometry"}) == "odometry"
                    ? Feedback::kOdometry
                    : Feedback::kGroundTruth;
+  p.max_tilt = fields.number("max_tilt", p.max_tilt);
+  if (!(p.max_tilt > 0.0 && p.max_tilt <= std::numbers::pi)) {
+    fields.fail("max_tilt", "must lie in (0, pi] rad, got " + format_number(p.max_tilt));
+  }
+  p.max_height_change = fields.number("max_height_change", p.max_height_change);
+  require_positive(fields, "max_height_change", p.max_height_change);
+  p.max_speed = fields.optional_number("max_speed");
+  if (p.max_speed) require_positive(fields, "max_speed", *p.max_speed);
+  p.max_spin = fields.optional_number("max_spin");
+  if (p.max_spin) require_positive(fields, "max_spin", *p.max_spin);
   fields.finish();
   return p;
 }

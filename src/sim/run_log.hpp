@@ -27,7 +27,8 @@ struct RunLog {
   std::vector<std::string> extra_names;  // plant-specific channels, one column each
   std::vector<double> extras;            // rows.size() * extra_names.size(), row-major
   std::vector<RobotSnapshot> snapshots;  // one per row when recorded (for rendering), else empty
-  // Set when the run stopped early on a numerical fault; `rows` ends at the last good step.
+  // Set when the run stopped early on a fault (non-finite state, or a plant's fault()); `rows` ends
+  // at the last good step.
   std::optional<std::string> failure;
 
   std::span<const double> extras_of(std::size_t row) const {

@@ -49,6 +49,10 @@ RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& pla
       log.failure = fault_message("the plant's pose became non-finite", k, t);
       break;
     }
+    if (const std::optional<std::string> fault = plant.fault()) {
+      log.failure = fault_message(fault->c_str(), k, t);
+      break;
+    }
     const ReferenceSample reference = trajectory.at(t);
     const ControlCommand command = controller.step(t, feedback, reference);
     if (!finite(command)) {
