@@ -4,6 +4,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp 
 add_library(wmr_core STATIC
   core/diff_drive.cpp
   core/format.cpp
+  core/interrupt.cpp
   trajectory/analytic.cpp
   trajectory/mixed.cpp
   trajectory/polyline.cpp

@@ -28,11 +28,15 @@ add_executable(wmr_tests
   experiment/claims_test.cpp
   experiment/tuning_test.cpp
   apps/cli_test.cpp
+  apps/interrupt_test.cpp
+  apps/hostile_input_test.cpp
   render/render_test.cpp
   plot/plots_test.cpp
 )
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            WMR_BINARY="$<TARGET_FILE:wmr>")
+add_dependencies(wmr_tests wmr)
 target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet wmr_render wmr_plot PkgConfig::stb GTest::gtest GTest::gtest_main wmr_warnings)
 gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 

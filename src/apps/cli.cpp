@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 #include "experiment/compare.hpp"
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
@@ -207,8 +208,8 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
     }
   }
   StagedDirectory staged(dir);
-  const std::size_t failed = run_sweep(points, options, staged.path());
-  if (!args.no_plots && !points.empty()) {
+  const SweepOutcome outcome = run_sweep(points, options, staged.path());
+  if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
     for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
     const std::string problem =
@@ -216,16 +217,25 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
                           plant_names_of(options.plants));
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
+  // An interrupted sweep keeps what finished: those folders are complete, and sweep.csv
+  // says which values did not run.
   staged.commit();
+  if (outcome.interrupted) {
+    err << "wmr: " << Interrupted(outcome.signal).what() << ": "
+        << points.size() - outcome.interrupted << " of " << points.size()
+        << " sweep runs finished and were kept in " << dir.string()
+        << "/; sweep.csv marks the rest interrupted\n";
+    return 128 + outcome.signal;
+  }
   if (!args.quiet) {
     out << "sweep of " << options.param << ": " << points.size() << " runs";
     if (options.shard_count > 1) {
       out << " (shard " << options.shard_index << " of " << options.shard_count << ")";
     }
-    out << ", " << failed << " failed\noutputs: " << dir.string() << "/sweep.csv\n";
+    out << ", " << outcome.failed << " failed\noutputs: " << dir.string() << "/sweep.csv\n";
   }
-  if (failed) {
-    err << "wmr: " << failed << " sweep runs stopped early on a fault (see sweep.csv)\n";
+  if (outcome.failed) {
+    err << "wmr: " << outcome.failed << " sweep runs stopped early on a fault (see sweep.csv)\n";
     return kExitFailure;
   }
   return kExitOk;
@@ -358,6 +368,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   } catch (const InputError& e) {
     err << "wmr: " << e.what() << '\n';
     return kExitBadInput;
+  } catch (const Interrupted& e) {
+    // Unwinding has removed the staged output: nothing half-written is left.
+    err << "wmr: " << e.what() << "; the unfinished output was removed\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     err << "wmr: internal error: " << e.what() << '\n';
     return kExitFailure;

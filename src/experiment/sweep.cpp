@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 #include "io/output_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -42,6 +43,7 @@ struct SweepResult {
   std::vector<std::pair<std::string, RunMetrics>> plants;  // plant name, metrics
   std::vector<MetricField> gap;                            // empty with one plant
   bool failed = false;
+  bool finished = false;  // false: a signal stopped it or kept it from starting
 };
 
 SweepResult summarise(const ScenarioRun& run) {
@@ -49,21 +51,36 @@ SweepResult summarise(const ScenarioRun& run) {
   for (const PlantRun& p : run.plants) result.plants.emplace_back(p.log.plant, p.metrics);
   if (run.gap) result.gap = run.gap->fields();
   result.failed = run.failed();
+  result.finished = true;
   return result;
 }
 
 std::string sweep_csv(const std::vector<SweepPoint>& points,
                       const std::vector<SweepResult>& results, const SweepOptions& options) {
+  // The columns come from a finished run; every finished run has the same ones.
+  const auto shape =
+      std::find_if(results.begin(), results.end(), [](const SweepResult& r) { return r.finished; });
+  std::size_t metric_cells = 0;
   std::string out = "index," + options.param;
-  if (!results.empty()) {
-    for (const auto& [plant, metrics] : results.front().plants) {
-      for (const MetricField& f : metrics.fields()) out += "," + plant + "." + f.name;
+  if (shape != results.end()) {
+    for (const auto& [plant, metrics] : shape->plants) {
+      for (const MetricField& f : metrics.fields()) {
+        out += "," + plant + "." + f.name;
+        ++metric_cells;
+      }
     }
-    for (const MetricField& f : results.front().gap) out += ",gap." + f.name;
+    for (const MetricField& f : shape->gap) {
+      out += ",gap." + f.name;
+      ++metric_cells;
+    }
   }
   out += ",status\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     out += std::to_string(points[i].index) + "," + points[i].value;
+    if (!results[i].finished) {
+      out += std::string(metric_cells, ',') + ",interrupted\n";
+      continue;
+    }
     auto cell = [&](double value) {
       out += ',';
       if (std::isfinite(value)) append_number(out, value);
@@ -116,19 +133,24 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
   return points;
 }
 
-std::size_t run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                      const fs::path& dir) {
+SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
+                       const fs::path& dir) {
   std::vector<SweepResult> results(points.size());
   std::vector<std::exception_ptr> errors(points.size());
   std::atomic<std::size_t> next{0};
+  std::atomic<int> signal{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < points.size(); i = next++) {
       try {
+        throw_if_interrupted();
         const ScenarioRun run = run_scenario(points[i].scenario, options.plants);
         const fs::path folder = dir / points[i].folder;
         fs::create_directory(folder);
         write_run_files(folder, points[i].scenario, run);
         results[i] = summarise(run);
+      } catch (const Interrupted& e) {
+        signal = e.signal();
+        return;
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -146,8 +168,13 @@ std::size_t run_sweep(const std::vector<SweepPoint>& points, const SweepOptions&
     if (e) std::rethrow_exception(e);
   }
   write_file(dir / "sweep.csv", sweep_csv(points, results, options));
-  return static_cast<std::size_t>(
-      std::count_if(results.begin(), results.end(), [](const SweepResult& r) { return r.failed; }));
+  SweepOutcome outcome;
+  outcome.signal = signal;
+  for (const SweepResult& r : results) {
+    outcome.failed += r.finished && r.failed;
+    outcome.interrupted += !r.finished;
+  }
+  return outcome;
 }
 
 }  // namespace wmr

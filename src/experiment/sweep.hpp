@@ -38,9 +38,18 @@ std::vector<SweepPoint> prepare_sweep(const std::filesystem::path& scenario_file
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options);
 
-/// Runs the points on worker threads. Each writes its run files into `dir/<folder>/`; then
-/// `dir/sweep.csv` gets one row of metrics per value. Returns the number of failed runs.
-std::size_t run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                      const std::filesystem::path& dir);
+/// How a sweep ended.
+struct SweepOutcome {
+  std::size_t failed = 0;       // runs that stopped early on a fault
+  std::size_t interrupted = 0;  // runs that a signal stopped or kept from starting
+  int signal = 0;               // the signal, when interrupted > 0
+};
+
+/// Runs the points on worker threads. Each writes its run files into `dir/<folder>/` once it
+/// has finished; then `dir/sweep.csv` gets one row of metrics per value. After a SIGINT or
+/// SIGTERM the workers start no new run and the one in progress stops: the finished runs'
+/// folders are complete, the others are absent, and sweep.csv marks them `interrupted`.
+SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
+                       const std::filesystem::path& dir);
 
 }  // namespace wmr

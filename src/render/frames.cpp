@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/interrupt.hpp"
 #include "render/camera.hpp"
 #include "render/png.hpp"
 #include "render/scene_renderer.hpp"
@@ -169,6 +170,7 @@ void render_frames(const std::filesystem::path& dir, const Scenario& scenario,
   }
   try {
     for (std::size_t k = 0; k < total; ++k) {
+      throw_if_interrupted();
       const double t = static_cast<double>(k) / params.fps;
       const FrameContent frame = frame_content(scenario, *trajectory, plants, t);
       Camera camera = top;

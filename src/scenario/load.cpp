@@ -420,6 +420,15 @@ std::string leaf_key(std::string_view dotted) {
   return std::string(dot == std::string_view::npos ? dotted : dotted.substr(dot + 1));
 }
 
+namespace {
+
+std::string format_hex_byte(unsigned char byte) {
+  constexpr char kDigits[] = "0123456789abcdef";
+  return {kDigits[byte >> 4], kDigits[byte & 15]};
+}
+
+}  // namespace
+
 Override parse_override(std::string_view assignment) {
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {
@@ -432,6 +441,17 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
                         const std::filesystem::path& base_dir,
                         const std::vector<Override>& overrides) {
   YamlSource source(display_name);
+  // yaml-cpp reads a NUL as the end of a scalar and control bytes as text; either way a
+  // binary file would surface as some odd key. Say what it is instead.
+  for (std::size_t i = 0, line = 1; i < yaml_text.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(yaml_text[i]);
+    if (byte == '\n') ++line;
+    if (byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') {
+      throw InputError(display_name + ":" + std::to_string(line) +
+                       ": binary data (byte 0x" + format_hex_byte(byte) +
+                       "), not a YAML scenario");
+    }
+  }
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));

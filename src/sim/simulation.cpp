@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
+
+#include "core/interrupt.hpp"
 
 namespace wmr {
 
@@ -28,47 +31,68 @@ std::size_t step_count(const SimulationTiming& timing) {
   return static_cast<std::size_t>(std::llround(timing.duration / timing.dt));
 }
 
+std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
+                                    Plant& plant, const Pose2& initial_pose,
+                                    const SimulationTiming& timing, RowSink& sink) {
+  const std::size_t steps = step_count(timing);
+  std::vector<double> extras(plant.extra_channel_names().size());
+  plant.reset(initial_pose);
+  controller.reset();
+  for (std::size_t k = 0; k <= steps; ++k) {
+    // t_k from k, not by accumulation, so late rows carry no summed rounding error.
+    const double t = static_cast<double>(k) * timing.dt;
+    throw_if_interrupted();
+    const Pose2 pose = plant.pose();
+    const Pose2 feedback = plant.feedback_pose();
+    if (!finite(pose) || !finite(feedback)) {
+      return fault_message("the plant's pose became non-finite", k, t);
+    }
+    if (const std::optional<std::string> fault = plant.fault()) {
+      return fault_message(fault->c_str(), k, t);
+    }
+    const ReferenceSample reference = trajectory.at(t);
+    const ControlCommand command = controller.step(t, feedback, reference);
+    if (!finite(command)) {
+      return fault_message("the controller produced a non-finite command", k, t);
+    }
+    if (!extras.empty()) plant.extra_channels(extras);
+    sink.row({t, pose, reference, command}, extras, plant);
+    if (k == steps) break;
+    plant.apply(command.wheels);
+    plant.advance(timing.dt);
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// Keeps every row, as RunLog wants them.
+class LogSink final : public RowSink {
+ public:
+  LogSink(RunLog& log, bool record_snapshots) : log_(log), record_snapshots_(record_snapshots) {}
+  void row(const LogRow& row, std::span<const double> extras, const Plant& plant) override {
+    log_.rows.push_back(row);
+    log_.extras.insert(log_.extras.end(), extras.begin(), extras.end());
+    if (record_snapshots_) log_.snapshots.push_back(plant.snapshot());
+  }
+
+ private:
+  RunLog& log_;
+  bool record_snapshots_;
+};
+
+}  // namespace
+
 RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
                 const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots) {
   const std::size_t steps = step_count(timing);
   RunLog log;
   log.plant = std::string(plant.name());
   log.extra_names = plant.extra_channel_names();
-  const std::size_t extra_width = log.extra_names.size();
   log.rows.reserve(steps + 1);
-  log.extras.reserve((steps + 1) * extra_width);
-
-  plant.reset(initial_pose);
-  controller.reset();
-  for (std::size_t k = 0; k <= steps; ++k) {
-    // t_k from k, not by accumulation, so late rows carry no summed rounding error.
-    const double t = static_cast<double>(k) * timing.dt;
-    const Pose2 pose = plant.pose();
-    const Pose2 feedback = plant.feedback_pose();
-    if (!finite(pose) || !finite(feedback)) {
-      log.failure = fault_message("the plant's pose became non-finite", k, t);
-      break;
-    }
-    if (const std::optional<std::string> fault = plant.fault()) {
-      log.failure = fault_message(fault->c_str(), k, t);
-      break;
-    }
-    const ReferenceSample reference = trajectory.at(t);
-    const ControlCommand command = controller.step(t, feedback, reference);
-    if (!finite(command)) {
-      log.failure = fault_message("the controller produced a non-finite command", k, t);
-      break;
-    }
-    log.rows.push_back({t, pose, reference, command});
-    if (record_snapshots) log.snapshots.push_back(plant.snapshot());
-    if (extra_width > 0) {
-      log.extras.resize(log.extras.size() + extra_width);
-      plant.extra_channels({log.extras.data() + k * extra_width, extra_width});
-    }
-    if (k == steps) break;
-    plant.apply(command.wheels);
-    plant.advance(timing.dt);
-  }
+  log.extras.reserve((steps + 1) * log.extra_names.size());
+  LogSink sink(log, record_snapshots);
+  log.failure = run_loop(trajectory, controller, plant, initial_pose, timing, sink);
   return log;
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
 
 #include "control/controller.hpp"
 #include "plant/plant.hpp"
@@ -17,6 +20,20 @@ struct SimulationTiming {
 
 /// N in the discrete-time contract: rows are at t_k = k dt for k = 0..N.
 std::size_t step_count(const SimulationTiming& timing);
+
+/// Receives the rows of a run one by one, as the loop makes them.
+class RowSink {
+ public:
+  virtual ~RowSink() = default;
+  /// `extras` holds the plant's extra channels for this row; `plant` is in the row's state.
+  virtual void row(const LogRow& row, std::span<const double> extras, const Plant& plant) = 0;
+};
+
+/// The loop of simulate() without the log: every row goes to `sink` and nothing is kept, so
+/// memory stays flat however long the run. Returns why the run stopped early, if it did.
+std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
+                                    Plant& plant, const Pose2& initial_pose,
+                                    const SimulationTiming& timing, RowSink& sink);
 
 /// Runs the closed loop of the discrete-time contract. At each t_k = k dt, k = 0..N: measure
 /// the pose, evaluate the reference at t_k, compute and limit the wheel speeds, log the row,

@@ -17,7 +17,7 @@ TEST(Sweep, WritesOneRowAndOneFolderPerValue) {
   options.jobs = 2;
   const auto points = prepare_sweep(test::source_dir() / "scenarios/mixed.yaml", {}, options);
   ASSERT_EQ(points.size(), 4u);
-  EXPECT_EQ(run_sweep(points, options, tmp.path()), 0u);
+  EXPECT_EQ(run_sweep(points, options, tmp.path()).failed, 0u);
   const auto lines = test::lines_of(test::read_file(tmp / "sweep.csv"));
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0].rfind("index,controller.k_theta,kinematic.transient,", 0), 0u);

@@ -1,0 +1,294 @@
+// Hostile inputs, end to end through the command line: each must exit with code 2, print one
+// line that names the problem, and write nothing, neither to the output folder nor beside
+// the inputs.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <random>
+#include <sstream>
+
+#include "apps/cli.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+namespace {
+
+const std::string kBase = "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n";
+
+std::string with(const std::string& extra) { return kBase + extra; }
+
+// A scenario whose trajectory is `samples` from `csv`.
+std::string samples_scenario(const std::string& csv) {
+  return "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: samples, file: " + csv +
+         " }\n";
+}
+
+std::string model_scenario(const std::string& urdf) {
+  return with("robot: { model: " + urdf + " }\n");
+}
+
+// The shipped model with one piece replaced.
+std::string shipped_model_with(const std::string& from, const std::string& to) {
+  std::string urdf = test::read_file(test::source_dir() / "models/diff_drive.urdf");
+  const std::size_t at = urdf.find(from);
+  if (at == std::string::npos) throw std::logic_error("not in the model: " + from);
+  return urdf.replace(at, from.size(), to);
+}
+
+// Every hostile file, made once per test process.
+class HostileFiles {
+ public:
+  static const HostileFiles& get() {
+    static const HostileFiles files;
+    return files;
+  }
+  const fs::path& dir() const { return dir_.path(); }
+  std::vector<std::string> listing() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir())) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  HostileFiles() {
+    const auto put = [&](const std::string& name, const std::string& text) {
+      test::write_text(dir_ / name, text);
+    };
+    put("empty.yaml", "");
+    put("blank.yaml", "\n   \n\t\n");
+    put("comment.yaml", "# nothing but a comment\n");
+    std::mt19937 bytes(12345);
+    std::string garbage(512, '\0');
+    for (char& c : garbage) c = static_cast<char>(bytes() & 0xff);
+    put("garbage.yaml", garbage);
+    put("list.yaml", "- 1\n- 2\n");
+    put("scalar.yaml", "hello\n");
+    put("syntax.yaml", "duration: [1, 2\n");
+    put("duplicate.yaml", with("duration: 20\n"));
+    put("alias_cycle_map.yaml", with("controller: &c { k_l: *c }\n"));
+    put("alias_cycle_list.yaml",
+        "duration: 10\ninitial_pose: &p [0, 0, *p]\ntrajectory: { type: line }\n");
+    std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i < 9; ++i) {
+      laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+      for (int j = 0; j < 10; ++j) laughs += (j ? ", *a" : "*a") + std::to_string(i - 1);
+      laughs += "]\n";
+    }
+    put("laughs_key.yaml", with(laughs));
+    put("laughs_value.yaml",
+        laughs + "duration: 10\ninitial_pose: *a8\ntrajectory: { type: line }\n");
+    put("huge_number.yaml", with("physics: { dt: 1e400 }\n"));
+    put("nan_word.yaml", with("controller: { k_l: .nan }\n"));
+    put("nan_string.yaml", with("controller: { k_l: \"nan\" }\n"));
+    put("inf_string.yaml", with("controller: { k_theta: \"-inf\" }\n"));
+    put("inf_word.yaml", with("controller: { rho: .inf }\n"));
+    put("hex_number.yaml", with("controller: { rho: 0x10 }\n"));
+    put("negative_duration.yaml",
+        "duration: -5\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
+    put("zero_duration.yaml", "duration: 0\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
+    put("long_duration.yaml",
+        "duration: 1e12\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
+    put("zero_dt.yaml", with("controller: { dt: 0 }\n"));
+    put("negative_rho.yaml", with("controller: { rho: -0.05 }\n"));
+    put("zero_radius.yaml",
+        "duration: 10\ninitial_pose: [0, 0, 0]\n"
+        "trajectory: { type: circle, radius: 0, angular_speed: 0.2 }\n");
+    put("negative_width.yaml", with("render: { width: -640 }\n"));
+    put("zero_fps.yaml", with("render: { fps: 0 }\n"));
+    put("huge_frames.yaml", with("render: { fps: 1e6 }\n"));
+    put("negative_effort.yaml", with("physics: { wheel_effort: -1 }\n"));
+    put("zero_iterations.yaml", with("physics: { solver_iterations: 0 }\n"));
+    put("no_trajectory.yaml", "duration: 10\ninitial_pose: [0, 0, 0]\n");
+    put("short_pose.yaml", "duration: 10\ninitial_pose: [0, 0]\ntrajectory: { type: line }\n");
+    put("too_large.yaml", kBase + "# " + std::string(2u << 20, 'x') + "\n");
+
+    // Trajectory CSVs.
+    std::string million = "t,x,y\n";
+    million.reserve(24'000'000);
+    for (int i = 0; i <= 1'000'000; ++i) {
+      million += std::to_string(i) + ".0,0.1,0\n";
+    }
+    put("million.csv", million);
+    put("million.yaml", samples_scenario("million.csv"));
+    put("repeated.csv", "t,x,y\n0,0,0\n1,1,0\n1,2,0\n");
+    put("repeated.yaml", samples_scenario("repeated.csv"));
+    put("empty.csv", "");
+    put("empty_csv.yaml", samples_scenario("empty.csv"));
+    put("binary.csv", std::string("t,x,y\n0,0,0\n1,\0\0\x01,0\n", 20));
+    put("binary_csv.yaml", samples_scenario("binary.csv"));
+    put("nan.csv", "t,x,y\n0,0,0\n1,nan,0\n");
+    put("nan_csv.yaml", samples_scenario("nan.csv"));
+    put("one_row.csv", "t,x,y\n0,0,0\n");
+    put("one_row.yaml", samples_scenario("one_row.csv"));
+    fs::create_directory(dir_ / "folder.csv");
+    put("folder_csv.yaml", samples_scenario("folder.csv"));
+
+    // Robot models.
+    put("no_links.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"r\"/>\n");
+    put("no_links.yaml", model_scenario("no_links.urdf"));
+    put("cycle.urdf", shipped_model_with("</robot>",
+                                         "  <joint name=\"loop\" type=\"fixed\"><parent "
+                                         "link=\"left_wheel\"/><child link=\"base_link\"/>"
+                                         "</joint>\n</robot>"));
+    put("cycle.yaml", model_scenario("cycle.urdf"));
+    put("mesh.urdf", shipped_model_with("<geometry><box size=\"0.42 0.22 0.10\"/></geometry>",
+                                        "<geometry><mesh filename=\"missing.stl\"/></geometry>"));
+    put("mesh.yaml", model_scenario("mesh.urdf"));
+    put("massless_wheel.urdf", shipped_model_with("<mass value=\"0.5\"/>", "<mass value=\"0\"/>"));
+    put("massless_wheel.yaml", model_scenario("massless_wheel.urdf"));
+    put("wrong_axis.urdf", shipped_model_with("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"1 0 0\"/>"));
+    put("wrong_axis.yaml", model_scenario("wrong_axis.urdf"));
+    put("empty.urdf", "");
+    put("empty_urdf.yaml", model_scenario("empty.urdf"));
+    put("missing_model.yaml", model_scenario("nowhere.urdf"));
+
+    // Paths that are not readable files.
+    fs::create_directory(dir_ / "a_folder.yaml");
+    ::mkfifo((dir_ / "fifo.yaml").c_str(), 0644);
+    fs::create_symlink(dir_ / "gone.yaml", dir_ / "dangling.yaml");
+    put("a_file", "x");
+  }
+
+  test::TempDir dir_;
+};
+
+struct Hostile {
+  const char* label;
+  std::vector<std::string> args;  // "@in/" is the hostile files, "@out/" a fresh folder
+  std::string message;
+};
+
+void PrintTo(const Hostile& h, std::ostream* os) { *os << h.label; }
+
+class HostileInput : public ::testing::TestWithParam<Hostile> {};
+
+TEST_P(HostileInput, ExitsTwoWithOneLineAndWritesNothing) {
+  const HostileFiles& files = HostileFiles::get();
+  const std::vector<std::string> before = files.listing();
+  test::TempDir out;
+  std::vector<std::string> args{"wmr"};
+  for (std::string a : GetParam().args) {
+    if (a.rfind("@in/", 0) == 0) a = (files.dir() / a.substr(4)).string();
+    if (a.rfind("@out/", 0) == 0) a = (out.path() / a.substr(5)).string();
+    args.push_back(a);
+  }
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream stdout_text, stderr_text;
+  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), stdout_text, stderr_text);
+  const std::string err = stderr_text.str();
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_NE(err.find(GetParam().message), std::string::npos) << err;
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << "not one line: " << err;
+  EXPECT_LT(err.size(), 400u) << err;
+  EXPECT_TRUE(fs::is_empty(out.path()));
+  EXPECT_EQ(files.listing(), before);
+}
+
+std::vector<Hostile> run_of(const char* label, const std::string& file, std::string message) {
+  return {{label, {"run", "@in/" + file, "--out", "@out/r"}, std::move(message)}};
+}
+
+std::vector<Hostile> hostile_inputs() {
+  const std::vector<std::pair<const char*, std::pair<std::string, std::string>>> files = {
+      {"empty_file", {"empty.yaml", "empty.yaml: the scenario is empty"}},
+      {"blank_file", {"blank.yaml", "blank.yaml: the scenario is empty"}},
+      {"comment_only", {"comment.yaml", "comment.yaml: the scenario is empty"}},
+      {"binary_garbage", {"garbage.yaml", "garbage.yaml:1: binary data (byte 0x"}},
+      {"top_level_list", {"list.yaml", "list.yaml:1:1: scenario: expected a map of keys"}},
+      {"top_level_scalar", {"scalar.yaml", "scalar.yaml:1:1: scenario: expected a map of keys"}},
+      {"yaml_syntax", {"syntax.yaml", "syntax.yaml:2:1: YAML syntax error"}},
+      {"duplicate_key", {"duplicate.yaml", "duplicate.yaml:4:1: duration: duplicate key"}},
+      {"alias_cycle_in_a_map",
+       {"alias_cycle_map.yaml", "controller.k_l: expected a number, got a map"}},
+      {"alias_cycle_in_a_list",
+       {"alias_cycle_list.yaml", "initial_pose[2]: expected a number, got a sequence"}},
+      {"billion_laughs_under_unknown_key", {"laughs_key.yaml", ":4:1: a0: unknown key"}},
+      {"billion_laughs_as_a_value",
+       {"laughs_value.yaml", "initial_pose: expected a sequence of 3 numbers, got 10 items"}},
+      {"huge_number", {"huge_number.yaml", "physics.dt: number out of range: \"1e400\""}},
+      {"nan", {"nan_word.yaml", "controller.k_l: expected a finite number, got \".nan\""}},
+      {"nan_as_string",
+       {"nan_string.yaml", "controller.k_l: expected a number, got the quoted string \"nan\""}},
+      {"infinity_as_string",
+       {"inf_string.yaml",
+        "controller.k_theta: expected a number, got the quoted string \"-inf\""}},
+      {"infinity", {"inf_word.yaml", "controller.rho: expected a finite number, got \".inf\""}},
+      {"hex_number", {"hex_number.yaml", "controller.rho: expected a number, got \"0x10\""}},
+      {"negative_duration", {"negative_duration.yaml", "duration: must be positive, got -5"}},
+      {"zero_duration", {"zero_duration.yaml", "duration: must be positive, got 0"}},
+      {"duration_1e12",
+       {"long_duration.yaml",
+        "duration: needs 20000000000000 controller steps; the limit is 1000000"}},
+      {"zero_dt", {"zero_dt.yaml", "controller.dt: must be positive, got 0"}},
+      {"negative_rho", {"negative_rho.yaml", "controller.rho: must be positive, got -0.05"}},
+      {"zero_radius", {"zero_radius.yaml", "trajectory.radius: must be positive, got 0"}},
+      {"negative_frame_width",
+       {"negative_width.yaml", "render.width: must be a whole number from 16 to 4096"}},
+      {"zero_fps", {"zero_fps.yaml", "render.fps: must be positive, got 0"}},
+      {"too_many_frames", {"huge_frames.yaml", "render: asks for more than"}},
+      {"negative_motor_effort",
+       {"negative_effort.yaml", "physics.wheel_effort: must be positive, got -1"}},
+      {"zero_solver_iterations",
+       {"zero_iterations.yaml",
+        "physics.solver_iterations: must be a whole number from 1 to 10000"}},
+      {"missing_trajectory", {"no_trajectory.yaml", "trajectory: required key is missing"}},
+      {"short_initial_pose",
+       {"short_pose.yaml", "initial_pose: expected a sequence of 3 numbers, got 2 items"}},
+      {"scenario_too_large", {"too_large.yaml", "file is too large"}},
+      {"csv_with_a_million_rows", {"million.yaml", "too many rows (the limit is 1000000)"}},
+      {"csv_with_repeated_times",
+       {"repeated.yaml", "repeated.csv:4: t: times must strictly increase"}},
+      {"empty_csv", {"empty_csv.yaml", "empty.csv: empty file, expected the header \"t,x,y\""}},
+      {"binary_csv", {"binary_csv.yaml", "binary.csv:3: binary data in a text file"}},
+      {"csv_with_nan", {"nan_csv.yaml", "nan.csv:3: x: expected a finite number, got \"nan\""}},
+      {"csv_with_one_row", {"one_row.yaml", "one_row.csv: needs at least two samples, got 1"}},
+      {"csv_is_a_folder", {"folder_csv.yaml", "folder.csv: is a directory, expected a file"}},
+      {"urdf_without_links",
+       {"no_links.yaml", "no_links.urdf: URDF error: No link elements found"}},
+      {"urdf_with_a_cycle", {"cycle.yaml", "cycle.urdf: URDF error: "}},
+      {"urdf_with_a_missing_mesh",
+       {"mesh.yaml", "link \"base_link\": visual meshes are not supported"}},
+      {"urdf_with_a_massless_wheel",
+       {"massless_wheel.yaml", "link \"left_wheel\": mass must be positive, got 0"}},
+      {"urdf_with_a_wheel_on_the_wrong_axis",
+       {"wrong_axis.yaml",
+        "joint \"left_wheel_joint\": a driven wheel must turn about the chassis y axis"}},
+      {"empty_urdf", {"empty_urdf.yaml", "empty.urdf:1: XML error: Error document empty."}},
+      {"missing_urdf", {"missing_model.yaml", "nowhere.urdf: no such file"}},
+      {"scenario_is_a_folder", {"a_folder.yaml", "a_folder.yaml: is a directory, expected a file"}},
+      {"scenario_is_a_fifo", {"fifo.yaml", "fifo.yaml: not a regular file"}},
+      {"scenario_is_a_dangling_link", {"dangling.yaml", "dangling.yaml: no such file"}},
+  };
+  std::vector<Hostile> cases;
+  for (const auto& [label, file] : files) {
+    for (Hostile& h : run_of(label, file.first, file.second)) cases.push_back(std::move(h));
+  }
+  // Output folders that cannot be written.
+  cases.push_back({"output_in_a_read_only_filesystem",
+                   {"run", (test::source_dir() / "scenarios/line.yaml").string(), "--out",
+                    "/proc/wmr_no_such_place/out"},
+                   "cannot create the output directory"});
+  cases.push_back(
+      {"output_is_a_file",
+       {"run", (test::source_dir() / "scenarios/line.yaml").string(), "--out", "@in/a_file"},
+       "a_file: output path exists and is not a directory"});
+  cases.push_back({"sweep_output_under_a_file",
+                   {"sweep", (test::source_dir() / "scenarios/line.yaml").string(), "--param",
+                    "controller.k_l", "--values", "-1", "--out", "@in/a_file/s"},
+                   "cannot create the output directory"});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(FortyAndMore, HostileInput, ::testing::ValuesIn(hostile_inputs()),
+                         [](const ::testing::TestParamInfo<Hostile>& param_info) {
+                           return std::string(param_info.param.label);
+                         });
+
+TEST(HostileInput, TheTableHasAtLeastFortyCases) { EXPECT_GE(hostile_inputs().size(), 40u); }
+
+}  // namespace
+}  // namespace wmr
