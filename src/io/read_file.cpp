@@ -1,7 +1,11 @@
 #include "io/read_file.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <system_error>
 
 #include "core/error.hpp"
@@ -23,12 +27,35 @@ std::string read_text_file(const std::filesystem::path& file, std::uintmax_t max
     throw InputError(name + ": file is too large (" + std::to_string(size) +
                      " bytes; the limit is " + std::to_string(max_bytes) + ")");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(name + ": cannot open for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw InputError(name + ": read error");
-  return std::move(content).str();
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(name + ": cannot open for reading: " + std::strerror(errno));
+  // The size can lie (files under /proc say 0), so the read itself is bounded: at most one
+  // byte past the limit, which proves the file too large.
+  std::string content(static_cast<std::size_t>(std::min<std::uintmax_t>(size, max_bytes)) + 1,
+                      '\0');
+  std::size_t length = 0;
+  while (true) {
+    if (length == content.size()) {
+      if (length > max_bytes) break;
+      content.resize(static_cast<std::size_t>(std::min<std::uintmax_t>(2 * length, max_bytes + 1)));
+    }
+    const ssize_t got = ::read(fd, content.data() + length, content.size() - length);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw InputError(name + ": cannot read: " + std::strerror(error));
+    }
+    if (got == 0) break;
+    length += static_cast<std::size_t>(got);
+  }
+  ::close(fd);
+  if (length > max_bytes) {
+    throw InputError(name + ": file is too large (more than the limit of " +
+                     std::to_string(max_bytes) + " bytes)");
+  }
+  content.resize(length);
+  return content;
 }
 
 }  // namespace wmr

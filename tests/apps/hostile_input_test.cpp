@@ -267,6 +267,10 @@ std::vector<Hostile> hostile_inputs() {
   for (const auto& [label, file] : files) {
     for (Hostile& h : run_of(label, file.first, file.second)) cases.push_back(std::move(h));
   }
+  // A regular file that says it is empty and refuses to be read (as root too).
+  cases.push_back({"scenario_that_cannot_be_read",
+                   {"run", "/proc/self/pagemap", "--out", "@out/r"},
+                   "/proc/self/pagemap: cannot read: Invalid argument"});
   // Output folders that cannot be written.
   cases.push_back({"output_in_a_read_only_filesystem",
                    {"run", (test::source_dir() / "scenarios/line.yaml").string(), "--out",
