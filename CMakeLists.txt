@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WMR_WERROR "Treat compiler warnings as errors" OFF)
 option(WMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WMR_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(WMR_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -4,8 +4,8 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
-  g++ cmake ninja-build pkg-config
+  # toolchain; clang and its runtime for the libFuzzer targets
+  g++ cmake ninja-build pkg-config clang libclang-rt-14-dev
   # libraries of the kinematic core and the command line
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   # tests and benchmarks

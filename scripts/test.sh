@@ -1,5 +1,11 @@
 #!/usr/bin/env bash
-# Set-up, build and the whole test suite (CTest), in the `dev` preset.
+# Set-up, then the whole test suite three ways:
+#   1. the `dev` preset (optimised, with debug info): every test;
+#   2. the `asan` preset: every test again under AddressSanitizer and UndefinedBehaviorSanitizer
+#      (any report fails the run; tests/lsan.supp names the third-party leaks it ignores);
+#   3. the libFuzzer targets (`fuzz` preset, clang), each for a fixed number of inputs from
+#      its seed corpus (scripts/fuzz.sh).
+# WMR_TEST_FUZZ_RUNS sets the inputs per fuzz target (default 50000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -7,3 +13,9 @@ scripts/setup.sh
 cmake --preset dev
 cmake --build --preset dev
 ctest --preset dev
+
+cmake --preset asan
+cmake --build --preset asan
+ctest --preset asan
+
+scripts/fuzz.sh "${WMR_TEST_FUZZ_RUNS:-50000}"

@@ -32,9 +32,11 @@ add_executable(wmr_tests
   apps/hostile_input_test.cpp
   render/render_test.cpp
   plot/plots_test.cpp
+  fuzz/replay_test.cpp
 )
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
                                             WMR_BINARY="$<TARGET_FILE:wmr>")
 add_dependencies(wmr_tests wmr)
 target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet wmr_render wmr_plot PkgConfig::stb GTest::gtest GTest::gtest_main wmr_warnings)
@@ -48,3 +50,7 @@ set_tests_properties(wmr_cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--set")
 add_test(NAME wmr_cli.bad_input_exits_2
          COMMAND ${CMAKE_COMMAND} -DWMR=$<TARGET_FILE:wmr> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/mixed.yaml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit_2.cmake)
+
+if(WMR_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
