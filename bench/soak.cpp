@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "control/controller_spec.hpp"
+#include "core/format.hpp"
 #include "experiment/run.hpp"
 #include "plant/bullet_plant.hpp"
 #include "scenario/load.hpp"
@@ -107,11 +108,7 @@ bool check(const char* what, bool ok, const std::string& figures) {
   return ok;
 }
 
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
+std::string fixed(double value, int digits) { return format_fixed(value, digits); }
 
 int soak(int argc, char** argv) {
   double duration = 3600.0;  // [s]

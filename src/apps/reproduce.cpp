@@ -15,6 +15,7 @@
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 #include "experiment/claims.hpp"
 #include "experiment/run.hpp"
 #include "io/output_dir.hpp"
@@ -480,13 +481,23 @@ std::string dynamics_section(const fs::path& data, const fs::path& figures,
 
 }  // namespace
 
+// The scratch folder of the runs, removed however main() ends.
+struct ScratchFolder {
+  fs::path path = fs::temp_directory_path() / ("wmr_reproduce_" + std::to_string(::getpid()));
+  ScratchFolder() { fs::create_directories(path); }
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
 int main(int argc, char** argv) {
+  install_interrupt_handlers();
   try {
     const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::current_path();
     const fs::path scenarios = root / "scenarios";
-    const fs::path data =
-        fs::temp_directory_path() / ("wmr_reproduce_" + std::to_string(::getpid()));
-    fs::create_directories(data);
+    const ScratchFolder scratch;
+    const fs::path& data = scratch.path;
     StagedDirectory figures_dir(root / "docs/figures", {"index.txt"});
     const fs::path figures = figures_dir.path();
 
@@ -595,7 +606,6 @@ int main(int argc, char** argv) {
       fs::rename(partial, report);
       std::cerr << "reproduce: wrote " << report.string() << "\n";
     }
-    fs::remove_all(data);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "wmr_reproduce: " << e.what() << "\n";

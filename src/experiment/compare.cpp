@@ -13,18 +13,6 @@ namespace fs = std::filesystem;
 
 namespace wmr {
 
-namespace {
-
-double rms_distance_after(const PlantRun& p) {
-  RmsAndMax distance;
-  for (const LogRow& row : p.log.rows) {
-    if (row.t >= p.metrics.transient) distance.add(row.command.errors.distance);
-  }
-  return distance.rms();
-}
-
-}  // namespace
-
 std::vector<ControllerType> parse_controller_list(const std::vector<std::string>& names) {
   std::vector<ControllerType> types;
   for (const std::string& name : names) {
@@ -67,7 +55,7 @@ std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs) {
       row.rms_cross_track = p.metrics.rms_cross_track;
       row.max_cross_track = p.metrics.max_cross_track;
       row.rms_cross_track_settled = p.metrics.rms_cross_track_settled;
-      row.rms_distance_settled = rms_distance_after(p);
+      row.rms_distance_settled = p.metrics.rms_distance_settled;
       row.peak_wheel_speed = p.metrics.peak_wheel_speed;
       row.limited_fraction = p.metrics.limited_fraction;
       const ChannelSummary* slip_r = p.channel("slip_r");

@@ -34,9 +34,7 @@ std::vector<GridAxis> default_grid(ControllerType type) {
 
 double tuning_objective(const PlantRun& run) {
   if (run.log.failure || run.log.rows.empty()) return std::numeric_limits<double>::infinity();
-  RmsAndMax distance;
-  for (const LogRow& row : run.log.rows) distance.add(row.command.errors.distance);
-  const double score = run.metrics.rms_cross_track + distance.rms();
+  const double score = run.metrics.rms_cross_track + run.metrics.rms_distance;
   return std::isfinite(score) ? score : std::numeric_limits<double>::infinity();
 }
 

@@ -447,9 +447,8 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     const auto byte = static_cast<unsigned char>(yaml_text[i]);
     if (byte == '\n') ++line;
     if (byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') {
-      throw InputError(display_name + ":" + std::to_string(line) +
-                       ": binary data (byte 0x" + format_hex_byte(byte) +
-                       "), not a YAML scenario");
+      throw InputError(display_name + ":" + std::to_string(line) + ": binary data (byte 0x" +
+                       format_hex_byte(byte) + "), not a YAML scenario");
     }
   }
   YAML::Node root;

@@ -53,6 +53,8 @@ std::vector<MetricField> RunMetrics::fields() const {
       {"rms_cross_track", "m", rms_cross_track},
       {"max_cross_track", "m", max_cross_track},
       {"rms_cross_track_settled", "m", rms_cross_track_settled},
+      {"rms_distance", "m", rms_distance},
+      {"rms_distance_settled", "m", rms_distance_settled},
       {"peak_wheel_speed", "rad/s", peak_wheel_speed},
       {"limited_fraction", "", limited_fraction},
       {"guarded_fraction", "", guarded_fraction},
@@ -91,7 +93,8 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
                            double duration, const MetricsParams& params) {
   RunMetrics m;
   m.transient = params.transient >= 0.0 ? params.transient : 0.25 * duration;
-  RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled;
+  RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled, distance,
+      distance_settled;
   std::size_t limited = 0;
   std::size_t guarded = 0;
   m.settling_time_e_l = settling_time(log, params.settle_band, e_l_of);
@@ -102,7 +105,9 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
     e_l.add(c.errors.e_l);
     e_theta.add(c.errors.e_theta);
     track.add(cross_track[i]);
+    distance.add(c.errors.distance);
     if (row.t >= m.transient) {
+      distance_settled.add(c.errors.distance);
       e_l_settled.add(c.errors.e_l);
       e_theta_settled.add(c.errors.e_theta);
       track_settled.add(cross_track[i]);
@@ -123,6 +128,8 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   m.rms_cross_track = track.rms();
   m.max_cross_track = track.max();
   m.rms_cross_track_settled = track_settled.rms();
+  m.rms_distance = distance.rms();
+  m.rms_distance_settled = distance_settled.rms();
   const double rows = static_cast<double>(std::max<std::size_t>(1, log.rows.size()));
   m.limited_fraction = static_cast<double>(limited) / rows;
   m.guarded_fraction = static_cast<double>(guarded) / rows;

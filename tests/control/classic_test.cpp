@@ -175,11 +175,7 @@ TEST_P(ClassicTracking, TracksOnTheKinematicPlant) {
   ASSERT_FALSE(run.failed());
   const PlantRun& p = run.plants.front();
   EXPECT_LT(p.metrics.rms_cross_track_settled, 0.01);
-  RmsAndMax distance;
-  for (const LogRow& row : p.log.rows) {
-    if (row.t >= p.metrics.transient) distance.add(row.command.errors.distance);
-  }
-  EXPECT_LT(distance.rms(), 0.4);
+  EXPECT_LT(p.metrics.rms_distance_settled, 0.4);
 }
 
 std::vector<TrackingCase> tracking_cases() {

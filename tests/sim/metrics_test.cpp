@@ -17,6 +17,7 @@ RunLog small_log() {
     row.t = k;
     row.command.errors.e_l = e_l[k];
     row.command.errors.e_theta = 2 * e_l[k];
+    row.command.errors.distance = 0.05 + e_l[k];  // rho = 0.05
     row.command.wheels = {1.0 * k, -2.0 * k};
     row.command.limit_scale = k == 4 ? 0.5 : 1.0;
     row.command.guard_cos = k == 1;
@@ -47,6 +48,9 @@ TEST(Metrics, MatchTheHandWorkedValues) {
   EXPECT_DOUBLE_EQ(m.max_cross_track, 0.4);
   EXPECT_DOUBLE_EQ(m.rms_cross_track_settled, 0.0);
   EXPECT_DOUBLE_EQ(m.peak_wheel_speed, 8.0);
+  // Distances 0.15, -0.25 (a made-up negative, counted by its size), 0.1, 0.06, 0.04.
+  EXPECT_NEAR(m.rms_distance, std::sqrt((0.0225 + 0.0625 + 0.01 + 0.0036 + 0.0016) / 5), 1e-15);
+  EXPECT_NEAR(m.rms_distance_settled, std::sqrt((0.01 + 0.0036 + 0.0016) / 3), 1e-15);
   EXPECT_DOUBLE_EQ(m.limited_fraction, 0.2);
   EXPECT_DOUBLE_EQ(m.guarded_fraction, 0.2);
 }
