@@ -250,7 +250,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
   StagedDirectory staged(dir, {"compare.csv"});
   const std::vector<ControllerRun> runs = run_comparison(base, types, plants);
-  write_comparison_files(staged.path(), runs);
+  const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs);
   if (!args.no_plots) {
     std::vector<std::string> folders;
     for (const ControllerType type : types) folders.emplace_back(controller_type_name(type));
@@ -259,19 +259,16 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   staged.commit();
-  const std::vector<CompareRow> rows = compare_rows(runs);
   if (!args.quiet) {
     out << base.name << ": " << types.size() << " controllers\n";
     out << std::left << std::setw(18) << "controller" << std::setw(11) << "plant" << std::setw(22)
         << "rms cross-track [mm]" << std::setw(22) << "max cross-track [mm]"
         << "peak wheel [rad/s]\n";
     for (const CompareRow& r : rows) {
-      std::ostringstream rms, peak, max;
-      rms << std::fixed << std::setprecision(1) << 1e3 * r.rms_cross_track;
-      max << std::fixed << std::setprecision(1) << 1e3 * r.max_cross_track;
-      peak << std::fixed << std::setprecision(2) << r.peak_wheel_speed;
-      out << std::setw(18) << r.controller << std::setw(11) << r.plant << std::setw(22) << rms.str()
-          << std::setw(22) << max.str() << peak.str() << (r.failed ? "  FAILED" : "") << '\n';
+      out << std::setw(18) << r.controller << std::setw(11) << r.plant << std::setw(22)
+          << format_fixed(1e3 * r.rms_cross_track, 1) << std::setw(22)
+          << format_fixed(1e3 * r.max_cross_track, 1) << format_fixed(r.peak_wheel_speed, 2)
+          << (r.failed ? "  FAILED" : "") << '\n';
     }
     out << "outputs: " << dir.string() << "/compare.md\n";
   }

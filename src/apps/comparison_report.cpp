@@ -137,8 +137,7 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     const std::vector<ControllerRun> runs = run_comparison(base, controller_types(), kBoth);
     const fs::path dir = data / "compare" / name;
     fs::create_directories(dir);
-    write_comparison_files(dir, runs);
-    rows[name] = compare_rows(runs);
+    rows[name] = write_comparison_files(dir, runs);
     std::vector<std::string> folders;
     for (const ControllerType type : controller_types()) {
       folders.emplace_back(controller_type_name(type));

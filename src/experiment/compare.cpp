@@ -105,7 +105,8 @@ std::string compare_markdown(const std::vector<CompareRow>& rows) {
   return md.str();
 }
 
-void write_comparison_files(const fs::path& dir, const std::vector<ControllerRun>& runs) {
+std::vector<CompareRow> write_comparison_files(const fs::path& dir,
+                                               const std::vector<ControllerRun>& runs) {
   for (const ControllerRun& entry : runs) {
     const fs::path folder = dir / controller_type_name(entry.type);
     fs::create_directory(folder);
@@ -127,6 +128,7 @@ void write_comparison_files(const fs::path& dir, const std::vector<ControllerRun
        << describe_gains(entry.scenario.controller) << "\n";
   }
   write_file(dir / "compare.md", md.str());
+  return rows;
 }
 
 }  // namespace wmr

@@ -52,7 +52,8 @@ std::string compare_csv(const std::vector<CompareRow>& rows);
 std::string compare_markdown(const std::vector<CompareRow>& rows);
 
 /// Writes one subfolder per controller (its run files), compare.csv and compare.md into `dir`.
-void write_comparison_files(const std::filesystem::path& dir,
-                            const std::vector<ControllerRun>& runs);
+/// Returns the table's rows.
+std::vector<CompareRow> write_comparison_files(const std::filesystem::path& dir,
+                                               const std::vector<ControllerRun>& runs);
 
 }  // namespace wmr
