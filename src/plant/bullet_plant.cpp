@@ -155,6 +155,10 @@ struct BulletPlant::World {
   int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
   Pose2 odometry;
   double rest_height = 0.0;  // [m], R's height once settled
+  // Faults are looked for after every physics step from t = 0 on; the first one is kept.
+  bool watching = false;
+  long long steps_since_start = 0;
+  std::optional<std::string> fault;
 
   ~World() {
     for (Motor* m : {&left, &right}) {
@@ -347,6 +351,7 @@ void BulletPlant::reset(const Pose2& pose) {
   step_physics(settle_steps);
   w.odometry = this->pose();
   w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
+  w.watching = true;
   for (World::Motor* m : {&w.left, &w.right}) {
     m->previous_angle = m->sign * body.getJointPos(m->link);
     m->torque_sum = 0.0;
@@ -380,6 +385,10 @@ void BulletPlant::step_physics(long long steps) {
     // maxSubSteps = 0: exactly one step of dt, with no interpolation or accumulated time.
     w.world.stepSimulation(dt, 0, dt);
     ++w.period_steps;
+    if (w.watching) {
+      ++w.steps_since_start;
+      if (!w.fault) w.fault = physical_fault();
+    }
     double travel[2];  // forward wheel travel over the step [rad]
     int side = 0;
     bool saturated = false;
@@ -430,7 +439,9 @@ RobotSnapshot BulletPlant::snapshot() const {
   return s;
 }
 
-std::optional<std::string> BulletPlant::fault() const {
+std::optional<std::string> BulletPlant::fault() const { return world_->fault; }
+
+std::optional<std::string> BulletPlant::physical_fault() const {
   // Default runaway limits: three times what the wheels' velocity limits can drive.
   constexpr double kRunawayFactor = 3.0;
   constexpr double kUnlimitedSpeed = 20.0;  // [m/s]
@@ -438,6 +449,11 @@ std::optional<std::string> BulletPlant::fault() const {
   const World& w = *world_;
   const btMultiBody& body = *w.body;
   const Eigen::Isometry3d root = w.root_pose();
+  // Built only for a fault: this runs after every physics step.
+  const auto when = [&] {
+    return "; first seen at t = " +
+           format_fixed(static_cast<double>(w.steps_since_start) * physics_.dt, 3) + " s)";
+  };
   // The chassis's up axis against the world's: the tilt whatever the heading.
   const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
   const auto degrees = [](double radians) {
@@ -445,14 +461,15 @@ std::optional<std::string> BulletPlant::fault() const {
   };
   if (!(tilt <= physics_.max_tilt)) {
     return "the robot flipped: the chassis is tilted " + degrees(tilt) + " deg (limit " +
-           degrees(physics_.max_tilt) + " deg)";
+           degrees(physics_.max_tilt) + " deg" + when();
   }
   const double rise = (root * robot_.drive.axle_midpoint).z() - w.rest_height;
   if (!(std::abs(rise) <= physics_.max_height_change)) {
     return std::string(rise > 0.0 ? "the robot left the ground"
                                   : "the robot sank into the ground") +
            ": R is " + format_fixed(std::abs(rise), 3) + " m " + (rise > 0.0 ? "above" : "below") +
-           " its resting height (limit " + format_number(physics_.max_height_change) + " m)";
+           " its resting height (limit " + format_number(physics_.max_height_change) + " m" +
+           when();
   }
   const double top_wheel = std::min(w.left.max_speed, w.right.max_speed);  // [rad/s]
   const double rim = robot_.drive.wheel_radius * top_wheel;                // [m/s]
@@ -463,12 +480,12 @@ std::optional<std::string> BulletPlant::fault() const {
   const double speed = to_eigen(body.getBaseVel()).norm();
   if (!(speed <= speed_limit)) {
     return "the robot ran away: the chassis moves at " + format_fixed(speed, 2) + " m/s (limit " +
-           format_number(speed_limit) + " m/s)";
+           format_number(speed_limit) + " m/s" + when();
   }
   const double spin = to_eigen(body.getBaseOmega()).norm();
   if (!(spin <= spin_limit)) {
     return "the robot ran away: the chassis turns at " + format_fixed(spin, 2) + " rad/s (limit " +
-           format_number(spin_limit) + " rad/s)";
+           format_number(spin_limit) + " rad/s" + when();
   }
   return std::nullopt;
 }

@@ -19,7 +19,8 @@ namespace wmr {
 /// the sideways speed of R, and the odometry pose with its drift from the truth.
 ///
 /// fault() reports a robot that has flipped, left the ground or sunk into it, or run away, by
-/// the limits of PhysicsParams.
+/// the limits of PhysicsParams: checked after every physics step from t = 0, the first fault
+/// is kept, with the time it was first seen.
 class BulletPlant final : public Plant {
  public:
   /// `odometry_geometry` is what the robot believes its r and b are (the controller's).
@@ -42,6 +43,10 @@ class BulletPlant final : public Plant {
 
   /// Advances by exactly `steps` physics steps with the current targets.
   void step_physics(long long steps);
+
+  /// The fault of the robot's state right now, if any (fault() keeps the first one seen
+  /// after any physics step since t = 0).
+  std::optional<std::string> physical_fault() const;
 
   /// The benchmark baseline: `steps` bare calls of Bullet's stepSimulation on this model,
   /// without the plant's damping, torque and odometry bookkeeping. Leaves the plant's own

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "core/format.hpp"
 #include "experiment/run.hpp"
 #include "model/robot_description.hpp"
 #include "plant/bullet_plant.hpp"
@@ -14,70 +17,88 @@ namespace fs = std::filesystem;
 namespace wmr {
 namespace {
 
-const PlantRun& bullet_run(const ScenarioRun& run) { return run.plants.back(); }
+std::size_t channel_index(const std::vector<std::string>& names, const std::string& name) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
 
-// The index of the first row at which `bad(row, extras)` holds, or the row count.
+// The second method: replays an unlimited run's commands on a fresh plant one physics step at
+// a time, reading the plant's own log channels after each step, and returns the time [s] of
+// the first step at which `bad(channels, channels at t = 0)` holds (NaN if none does).
 template <class Bad>
-std::size_t first_bad_row(const PlantRun& p, Bad bad) {
-  for (std::size_t i = 0; i < p.log.rows.size(); ++i) {
-    if (bad(p.log.rows[i], p.log.extras_of(i))) return i;
+double first_bad_physics_time(const Scenario& s, const RunLog& log, Bad bad) {
+  BulletPlant plant(*s.model, s.physics, s.controller_geometry);
+  plant.reset(s.initial_pose);
+  std::vector<double> start(plant.extra_channel_names().size());
+  std::vector<double> now(start.size());
+  plant.extra_channels(start);
+  const auto steps_per_period = std::llround(s.timing.dt / s.physics.dt);
+  long long step = 0;
+  for (const LogRow& row : log.rows) {
+    plant.apply(row.command.wheels);
+    for (long long i = 0; i < steps_per_period; ++i) {
+      plant.step_physics(1);
+      ++step;
+      plant.extra_channels(now);
+      if (bad(now, start)) return static_cast<double>(step) * s.physics.dt;
+    }
   }
-  return p.log.rows.size();
+  return std::nan("");
 }
 
-std::size_t channel_index(const PlantRun& p, const std::string& name) {
-  return static_cast<std::size_t>(
-      std::find(p.log.extra_names.begin(), p.log.extra_names.end(), name) -
-      p.log.extra_names.begin());
+// What the failing run must show when the replay first sees the fault at `t_fault`: it
+// stopped at the first row at or after that time, and its message names that time.
+void expect_stopped_at(const PlantRun& p, const Scenario& s, double t_fault,
+                       const std::string& what) {
+  ASSERT_TRUE(std::isfinite(t_fault));
+  ASSERT_TRUE(p.log.failure);
+  const auto row = static_cast<std::size_t>(std::ceil(t_fault / s.timing.dt - 1e-9));
+  EXPECT_EQ(p.log.rows.size(), row);
+  const std::string& m = *p.log.failure;
+  EXPECT_EQ(m.rfind(what, 0), 0u) << m;
+  EXPECT_NE(m.find("; first seen at t = " + format_fixed(t_fault, 3) + " s) at step " +
+                   std::to_string(row) + " (t = "),
+            std::string::npos)
+      << m;
 }
 
-// The check and the message: the run with the fault limit stops exactly where a run without
-// it first crosses the limit, keeps the rows before that step, and says what happened.
+// At 1/1000 of the Earth's gravity the robot bounces off the ground as it drives.
 TEST(BulletFault, LeavingTheGroundStopsTheRunAtTheFirstBadStep) {
-  // At 1/1000 of the Earth's gravity the robot bounces off the ground as it drives.
   const fs::path line = test::source_dir() / "scenarios/line.yaml";
   const Scenario faulting = load_scenario(line, {{"physics.gravity", "0.01"}});
   const ScenarioRun run = run_scenario(faulting, {PlantKind::kBullet});
-  const PlantRun& p = bullet_run(run);
-  ASSERT_TRUE(p.log.failure);
-  EXPECT_NE(p.log.failure->find("the robot left the ground: R is "), std::string::npos)
-      << *p.log.failure;
-  EXPECT_NE(p.log.failure->find("above its resting height (limit 0.05 m) at step " +
-                                std::to_string(p.log.rows.size())),
-            std::string::npos)
-      << *p.log.failure;
 
   const Scenario free =
       load_scenario(line, {{"physics.gravity", "0.01"}, {"physics.max_height_change", "100"}});
+  // Without the height limit the floating robot meets another limit later; the replay needs
+  // only the rows up to the fault.
   const ScenarioRun reference = run_scenario(free, {PlantKind::kBullet});
-  const PlantRun& q = bullet_run(reference);
-  const std::size_t z = channel_index(q, "z");
-  const double rest = q.log.extras_of(0)[z];
-  const std::size_t first = first_bad_row(
-      q, [&](const LogRow&, std::span<const double> e) { return std::abs(e[z] - rest) > 0.05; });
-  ASSERT_LT(first, q.log.rows.size());
-  EXPECT_EQ(p.log.rows.size(), first);
+  const std::size_t z = channel_index(reference.plants[0].log.extra_names, "z");
+  const double t_fault =
+      first_bad_physics_time(free, reference.plants[0].log,
+                             [&](const std::vector<double>& now, const std::vector<double>& start) {
+                               return std::abs(now[z] - start[z]) > 0.05;
+                             });
+  expect_stopped_at(run.plants[0], faulting, t_fault, "the robot left the ground: R is ");
+  EXPECT_NE(run.plants[0].log.failure->find("above its resting height (limit 0.05 m"),
+            std::string::npos);
 }
 
+// The robot starts 0.5 m from the carrot and drives at up to 1 m/s to close the gap; a
+// 0.4 m/s runaway limit catches that.
 TEST(BulletFault, RunningAwayStopsTheRunAtTheFirstBadStep) {
-  // The robot starts 0.5 m from the carrot and drives at up to 1 m/s to close the gap; a
-  // 0.4 m/s runaway limit catches that.
   const fs::path line = test::source_dir() / "scenarios/line.yaml";
-  const ScenarioRun run =
-      run_scenario(load_scenario(line, {{"physics.max_speed", "0.4"}}), {PlantKind::kBullet});
-  const PlantRun& p = bullet_run(run);
-  ASSERT_TRUE(p.log.failure);
-  EXPECT_NE(p.log.failure->find("the robot ran away: the chassis moves at "), std::string::npos)
-      << *p.log.failure;
-  EXPECT_NE(p.log.failure->find("m/s (limit 0.4 m/s) at step "), std::string::npos);
+  const Scenario faulting = load_scenario(line, {{"physics.max_speed", "0.4"}});
+  const ScenarioRun run = run_scenario(faulting, {PlantKind::kBullet});
 
-  const ScenarioRun reference = run_scenario(load_scenario(line), {PlantKind::kBullet});
-  const PlantRun& q = bullet_run(reference);
-  ASSERT_FALSE(q.log.failure);
-  const std::size_t speed = channel_index(q, "chassis_speed");
-  EXPECT_EQ(p.log.rows.size(), first_bad_row(q, [&](const LogRow&, std::span<const double> e) {
-              return e[speed] > 0.4;
-            }));
+  const Scenario free = load_scenario(line);
+  const ScenarioRun reference = run_scenario(free, {PlantKind::kBullet});
+  ASSERT_FALSE(reference.failed());
+  const std::size_t speed = channel_index(reference.plants[0].log.extra_names, "chassis_speed");
+  const double t_fault = first_bad_physics_time(
+      free, reference.plants[0].log,
+      [&](const std::vector<double>& now, const std::vector<double>&) { return now[speed] > 0.4; });
+  expect_stopped_at(run.plants[0], faulting, t_fault, "the robot ran away: the chassis moves at ");
+  EXPECT_NE(run.plants[0].log.failure->find("m/s (limit 0.4 m/s"), std::string::npos);
 }
 
 // A robot whose chassis mass sits 0.6 m above the axle, with 20 N m motors: driving off at
