@@ -5,6 +5,7 @@ add_executable(wmr_tests
   core/angles_test.cpp
   core/diff_drive_test.cpp
   core/format_test.cpp
+  core/utf8_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/mixed_test.cpp
   trajectory/samples_test.cpp

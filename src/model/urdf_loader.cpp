@@ -5,12 +5,14 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/utf8.hpp"
 #include "io/read_file.hpp"
 #include "model/robot_description.hpp"
 
@@ -332,6 +334,18 @@ double RobotDescription::total_mass() const {
 RobotDescription parse_robot_description(const std::string& urdf_text,
                                          const std::string& display_name,
                                          const DriveJointNames& drive) {
+  // TinyXML 2.6 trusts UTF-8 lead bytes and skips the bytes they announce, so a truncated
+  // sequence at the end makes it read past the text (found by fuzzing). Check the text first.
+  if (const auto bad = first_invalid_utf8(urdf_text)) {
+    const auto line = 1 + std::count(urdf_text.begin(), urdf_text.begin() + *bad, '\n');
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(urdf_text[*bad]));
+    throw InputError(display_name + ":" + std::to_string(line) + ": not UTF-8 text (byte " + byte +
+                     ")");
+  }
+  if (urdf_text.find('\0') != std::string::npos) {
+    throw InputError(display_name + ": binary data (a NUL byte), not a URDF");
+  }
   TiXmlDocument doc;
   doc.Parse(urdf_text.c_str());
   if (doc.Error()) {

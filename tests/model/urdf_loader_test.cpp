@@ -114,6 +114,23 @@ TEST(UrdfLoader, BadModelsNameTheFileLineAndElement) {
             "m.urdf:10: joint \"left_wheel_joint\": limits and dynamics must not be negative");
 }
 
+// Found by fuzz_urdf: TinyXML reads past the end of a text that ends inside a UTF-8
+// sequence. Such text is refused before TinyXML sees it.
+TEST(UrdfLoader, RefusesTextThatIsNotUtf8) {
+  // The bad byte sits on the line after the robot's last one.
+  const std::string robot = robot_text();
+  const auto last_line = std::count(robot.begin(), robot.end(), '\n') + 1;
+  EXPECT_EQ(error_of(robot + "<!-- each\xe0"
+                             "0"),
+            "m.urdf:" + std::to_string(last_line) + ": not UTF-8 text (byte 0xe0)");
+  EXPECT_EQ(error_of("<robot name=\"r\xff\"/>"), "m.urdf:1: not UTF-8 text (byte 0xff)");
+  EXPECT_EQ(error_of(std::string("<robot name=\"r\"/>\0<x/>", 24)),
+            "m.urdf: binary data (a NUL byte), not a URDF");
+  // Well-formed UTF-8 passes on to the XML parser.
+  EXPECT_EQ(error_of("<robot name=\"r\xc3\xb6\"/>"),
+            "m.urdf: URDF error: No link elements found in urdf file");
+}
+
 TEST(UrdfLoader, RejectsCyclesAndUnreadableFiles) {
   // A joint whose child is the root makes a loop; urdfdom finds no root and says so.
   std::string cyclic = robot_text();
