@@ -169,24 +169,25 @@ PhysicsParams read_physics(YamlFields fields) {
   return p;
 }
 
-void require_positive_gain(YamlFields& fields, std::string_view key, double value,
-                           bool allow_unstable) {
+// A classic controller's gain: positive, unless unstable gains are allowed.
+double positive_gain(YamlFields& fields, std::string_view key, double fallback,
+                     bool allow_unstable) {
+  const double value = fields.number(key, fallback);
   if (!allow_unstable && !(value > 0.0)) {
     fields.fail(key, "must be positive for this controller to converge (got " +
                          format_number(value) +
                          "); set controller.allow_unstable_gains: true to allow it");
   }
+  return value;
 }
 
 CarrotClassicParams read_carrot_classic(YamlFields fields, bool allow_unstable) {
   CarrotClassicParams p;
-  p.k_heading = fields.number("k_heading", p.k_heading);
-  require_positive_gain(fields, "k_heading", p.k_heading, allow_unstable);
+  p.k_heading = positive_gain(fields, "k_heading", p.k_heading, allow_unstable);
   p.speed = fields.choice("speed", "distance", {"distance", "reference"}) == "reference"
                 ? CarrotSpeed::kReference
                 : CarrotSpeed::kDistance;
-  p.k_distance = fields.number("k_distance", p.k_distance);
-  require_positive_gain(fields, "k_distance", p.k_distance, allow_unstable);
+  p.k_distance = positive_gain(fields, "k_distance", p.k_distance, allow_unstable);
   fields.finish();
   return p;
 }
@@ -208,22 +209,17 @@ PointOffsetIolParams read_point_offset_iol(YamlFields fields, bool allow_unstabl
   PointOffsetIolParams p;
   p.b_offset = fields.number("b_offset", p.b_offset);
   require_positive(fields, "b_offset", p.b_offset);
-  p.k_x = fields.number("k_x", p.k_x);
-  require_positive_gain(fields, "k_x", p.k_x, allow_unstable);
-  p.k_y = fields.number("k_y", p.k_y);
-  require_positive_gain(fields, "k_y", p.k_y, allow_unstable);
+  p.k_x = positive_gain(fields, "k_x", p.k_x, allow_unstable);
+  p.k_y = positive_gain(fields, "k_y", p.k_y, allow_unstable);
   fields.finish();
   return p;
 }
 
 KanayamaParams read_kanayama(YamlFields fields, bool allow_unstable) {
   KanayamaParams p;
-  p.k_x = fields.number("k_x", p.k_x);
-  require_positive_gain(fields, "k_x", p.k_x, allow_unstable);
-  p.k_y = fields.number("k_y", p.k_y);
-  require_positive_gain(fields, "k_y", p.k_y, allow_unstable);
-  p.k_theta = fields.number("k_theta", p.k_theta);
-  require_positive_gain(fields, "k_theta", p.k_theta, allow_unstable);
+  p.k_x = positive_gain(fields, "k_x", p.k_x, allow_unstable);
+  p.k_y = positive_gain(fields, "k_y", p.k_y, allow_unstable);
+  p.k_theta = positive_gain(fields, "k_theta", p.k_theta, allow_unstable);
   fields.finish();
   return p;
 }

@@ -124,7 +124,8 @@ TEST(UrdfLoader, RefusesTextThatIsNotUtf8) {
                              "0"),
             "m.urdf:" + std::to_string(last_line) + ": not UTF-8 text (byte 0xe0)");
   EXPECT_EQ(error_of("<robot name=\"r\xff\"/>"), "m.urdf:1: not UTF-8 text (byte 0xff)");
-  EXPECT_EQ(error_of(std::string("<robot name=\"r\"/>\0<x/>", 24)),
+  constexpr char kWithNul[] = "<robot name=\"r\"/>\0<x/>";
+  EXPECT_EQ(error_of(std::string(kWithNul, sizeof kWithNul - 1)),
             "m.urdf: binary data (a NUL byte), not a URDF");
   // Well-formed UTF-8 passes on to the XML parser.
   EXPECT_EQ(error_of("<robot name=\"r\xc3\xb6\"/>"),
