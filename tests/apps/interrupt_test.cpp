@@ -37,9 +37,21 @@ TEST(Interrupt, StopsTheLoopAtTheNextStep) {
   EXPECT_NO_THROW(simulate(line, controller, plant, {}, {1.0, 0.05}));
 }
 
-// The real binary, as a user runs it: started, sent SIGINT after `delay`, waited for.
-int run_and_interrupt(const std::vector<std::string>& args, std::chrono::milliseconds delay,
-                      const fs::path& log) {
+// Whether a staging folder of `out` (named `out.tmp-<pid>-<n>` beside it) holds `file`.
+bool staged_file_exists(const fs::path& out, const std::string& file) {
+  for (const auto& e : fs::directory_iterator(out.parent_path())) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(out.filename().string() + ".tmp", 0) == 0 && fs::exists(e.path() / file)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The real binary, as a user runs it: started, sent SIGINT as soon as `ready()` says the work
+// is under way (polled every 10 ms; at the latest after 60 s), and waited for.
+template <class Ready>
+int run_and_interrupt(const std::vector<std::string>& args, Ready ready, const fs::path& log) {
   std::vector<const char*> argv{WMR_BINARY};
   for (const std::string& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
@@ -51,9 +63,14 @@ int run_and_interrupt(const std::vector<std::string>& args, std::chrono::millise
     ::execv(WMR_BINARY, const_cast<char* const*>(argv.data()));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(delay);
-  ::kill(pid, SIGINT);
   int status = 0;
+  for (int i = 0; i < 6000 && !ready(); ++i) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGINT);
   ::waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -64,14 +81,15 @@ std::vector<std::string> entries(const fs::path& dir) {
   return names;
 }
 
-// 800 frames at 640x480 take several seconds: the signal lands mid-render. Nothing of the
-// run may be left, not even its staging folder.
+// The signal comes once the sixth of 801 frames is written: mid-render. Nothing of the run
+// may be left, not even its staging folder.
 TEST(Interrupt, CtrlCDuringARenderLeavesNothing) {
   test::TempDir tmp;
   const int code = run_and_interrupt(
       {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--render", "--plant",
        "kinematic", "--no-plots", "-q", "--out", (tmp / "out").string()},
-      std::chrono::milliseconds(1500), tmp / "log.txt");
+      [&] { return staged_file_exists(tmp / "out", "kinematic/frame_00005.png"); },
+      tmp / "log.txt");
   const std::string log = test::read_file(tmp / "log.txt");
   EXPECT_EQ(code, 130) << log;
   EXPECT_NE(log.find("wmr: interrupted by SIGINT (Ctrl-C); the unfinished output was removed"),
@@ -80,17 +98,18 @@ TEST(Interrupt, CtrlCDuringARenderLeavesNothing) {
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
 }
 
-// A sweep of 40 Bullet runs on one worker takes far longer than the delay: the runs that
-// finished are kept whole, the rest are marked and absent, and no staging folder is left.
+// The signal comes once the first of 40 Bullet runs on one worker has finished: the runs
+// that finished are kept whole, the rest are marked and absent, and no staging folder is left.
 TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
   test::TempDir tmp;
   std::string values;
   for (int i = 0; i < 40; ++i) values += (i ? "," : "") + std::to_string(-1 - i * 0.5);
-  const int code =
-      run_and_interrupt({"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
-                         "controller.k_theta", "--values", values, "--plant", "bullet", "-j", "1",
-                         "--out", (tmp / "out").string()},
-                        std::chrono::milliseconds(2500), tmp / "log.txt");
+  const int code = run_and_interrupt(
+      {"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
+       "controller.k_theta", "--values", values, "--plant", "bullet", "-j", "1", "--out",
+       (tmp / "out").string()},
+      [&] { return staged_file_exists(tmp / "out", "k_theta=-1.000000/summary.json"); },
+      tmp / "log.txt");
   const std::string log = test::read_file(tmp / "log.txt");
   ASSERT_EQ(code, 130) << log;
   EXPECT_NE(log.find("sweep runs finished and were kept in"), std::string::npos) << log;
@@ -111,6 +130,7 @@ TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
     }
     EXPECT_EQ(cells.size(), test::cells_of(lines[0]).size()) << lines[i];
   }
+  EXPECT_GE(finished, 1u);
   EXPECT_LT(finished, 40u);
 }
 
