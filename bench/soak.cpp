@@ -108,11 +108,15 @@ bool check(const char* what, bool ok, const std::string& figures) {
   return ok;
 }
 
-std::string fixed(double value, int digits) { return format_fixed(value, digits); }
+constexpr int kWindows = 10;  // the hour is judged window by window
 
 int soak(int argc, char** argv) {
   double duration = 3600.0;  // [s]
   std::string file = std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml";
+  if (argc % 2 == 0) {
+    std::cerr << "usage: wmr_soak [--duration S] [--scenario FILE]\n";
+    return 2;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--duration") {
@@ -124,10 +128,6 @@ int soak(int argc, char** argv) {
       return 2;
     }
   }
-  if (!(duration >= 60.0)) {
-    std::cerr << "wmr_soak: --duration must be at least 60 s\n";
-    return 2;
-  }
   Scenario scenario = load_scenario(file);
   auto* mixed = std::get_if<MixedParams>(&scenario.trajectory);
   if (!mixed) {
@@ -136,6 +136,12 @@ int soak(int argc, char** argv) {
   }
   double period = 0.0;
   for (const MixedSegment& s : mixed->segments) period += s.duration;
+  // Each of the ten windows must hold a whole lap, or their energies are not comparable.
+  if (!(duration >= kWindows * period)) {
+    std::cerr << "wmr_soak: --duration must be at least " << kWindows * period
+              << " s: ten laps of the path, one per window\n";
+    return 2;
+  }
   const std::vector<MixedSegment> lap = mixed->segments;
   while (period < duration) {
     mixed->segments.insert(mixed->segments.end(), lap.begin(), lap.end());
@@ -148,7 +154,6 @@ int soak(int argc, char** argv) {
       make_controller(scenario.controller, scenario.controller_geometry, *trajectory);
   BulletPlant plant(*scenario.model, scenario.physics, scenario.controller_geometry);
   const Polyline path = Polyline::sample(*trajectory, duration, scenario.timing.dt / 4);
-  constexpr int kWindows = 10;
   SoakSink sink(path, plant.extra_channel_names(), duration / kWindows, kWindows);
   const double start_mb = resident_mb();
   std::cout << "soak: " << scenario.name << " repeated for " << duration << " s of simulated time ("
@@ -183,21 +188,23 @@ int soak(int argc, char** argv) {
   ok &= check("the run completes", !failure, failure ? *failure : "no fault");
   ok &= check("no NaN or infinity", sink.all_finite(), "every logged value finite");
   ok &= check("memory stays flat", growth_mb < 1.0,
-              "resident " + fixed(start_mb, 1) + " MB before the run, growth after window 1: " +
-                  fixed(growth_mb, 2) + " MB (limit 1 MB)");
+              "resident " + format_fixed(start_mb, 1) +
+                  " MB before the run, growth after window 1: " + format_fixed(growth_mb, 2) +
+                  " MB (limit 1 MB)");
   ok &= check("chassis height bounded", worst_dz < 0.01,
-              "max |z - z0| " + fixed(1e6 * worst_dz, 1) + " um (limit 10 mm)");
+              "max |z - z0| " + format_fixed(1e6 * worst_dz, 1) + " um (limit 10 mm)");
   ok &= check("energy bounded", worst_energy < 10.0 && worst_mean_ratio < 1.5,
-              "max kinetic energy " + fixed(worst_energy, 3) +
+              "max kinetic energy " + format_fixed(worst_energy, 3) +
                   " J (limit 10 J); worst window mean / window 1 mean " +
-                  fixed(worst_mean_ratio, 3) + " (limit 1.5)");
-  ok &= check("tracking error bounded",
-              worst_cross < 2.0 * early.max_cross_track + 0.01 &&
-                  worst_e_l < 2.0 * early.max_abs_e_l + 0.01,
-              "max cross-track " + fixed(1e3 * worst_cross, 1) + " mm, max |e_l| " +
-                  fixed(1e3 * worst_e_l, 1) + " mm after window 1 (limits: twice window 1's " +
-                  fixed(1e3 * early.max_cross_track, 1) + " and " +
-                  fixed(1e3 * early.max_abs_e_l, 1) + " mm, plus 10 mm)");
+                  format_fixed(worst_mean_ratio, 3) + " (limit 1.5)");
+  ok &=
+      check("tracking error bounded",
+            worst_cross < 2.0 * early.max_cross_track + 0.01 &&
+                worst_e_l < 2.0 * early.max_abs_e_l + 0.01,
+            "max cross-track " + format_fixed(1e3 * worst_cross, 1) + " mm, max |e_l| " +
+                format_fixed(1e3 * worst_e_l, 1) + " mm after window 1 (limits: twice window 1's " +
+                format_fixed(1e3 * early.max_cross_track, 1) + " and " +
+                format_fixed(1e3 * early.max_abs_e_l, 1) + " mm, plus 10 mm)");
   return ok ? 0 : 1;
 }
 

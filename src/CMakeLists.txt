@@ -49,7 +49,7 @@ target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgCo
 
 # Runs of scenarios on the plants, and sweeps.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
-                                   experiment/compare.cpp experiment/tuning.cpp)
+                                   experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_bullet wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp)

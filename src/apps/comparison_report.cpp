@@ -31,6 +31,29 @@ std::string axis_text(const GridAxis& axis) {
   return keys + " in {" + values + "}";
 }
 
+// "k_l = -1, k_theta = -5": a tuning result's settings, without its controller.type.
+std::string settings_text(const std::vector<Override>& settings) {
+  std::string text;
+  for (const Override& o : settings) {
+    if (o.key == "controller.type") continue;
+    text += (text.empty() ? "" : ", ") + leaf_key(o.key) + " = " + o.value;
+  }
+  return text;
+}
+
+const CompareRow& row_of(const std::vector<CompareRow>& rows, ControllerType type,
+                         const std::string& plant) {
+  for (const CompareRow& r : rows) {
+    if (r.controller == controller_type_name(type) && r.plant == plant) return r;
+  }
+  throw std::logic_error("no comparison row for " + std::string(controller_type_name(type)));
+}
+
+// [mm], or "failed".
+std::string cell_mm(const CompareRow& r, double value) {
+  return r.failed ? std::string("failed") : format_fixed(1e3 * value, 1);
+}
+
 // Rows: controllers; columns: trajectories; cells: one figure of that run on `plant`.
 void summary_table(std::ostream& md, const std::map<std::string, std::vector<CompareRow>>& rows,
                    const std::string& plant, const std::string& title,
@@ -43,11 +66,8 @@ void summary_table(std::ostream& md, const std::map<std::string, std::vector<Com
   for (const ControllerType type : controller_types()) {
     md << "| " << controller_type_name(type) << " |";
     for (const char* t : kTrajectories) {
-      for (const CompareRow& r : rows.at(t)) {
-        if (r.controller == controller_type_name(type) && r.plant == plant) {
-          md << " " << (r.failed ? "failed" : format_fixed(1e3 * value(r), 1)) << " |";
-        }
-      }
+      const CompareRow& r = row_of(rows.at(t), type, plant);
+      md << " " << cell_mm(r, value(r)) << " |";
     }
     md << "\n";
   }
@@ -105,13 +125,10 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     const std::vector<GridAxis> grid = default_grid(type);
     tuned.push_back(tune_controller(scenarios / "training.yaml", type, grid, kBoth));
     const TuningResult& t = tuned.back();
-    std::string axes, chosen;
+    std::string axes;
     for (const GridAxis& a : grid) axes += (axes.empty() ? "" : "; ") + axis_text(a);
-    for (std::size_t i = 1; i < t.best.size(); ++i) {
-      chosen += (chosen.empty() ? "" : ", ") + leaf_key(t.best[i].key) + " = " + t.best[i].value;
-    }
     md << "| " << controller_type_name(type) << " | " << axes << " | " << t.candidates << " | "
-       << chosen << " | " << format_fixed(t.best_objective, 4) << " |\n";
+       << settings_text(t.best) << " | " << format_fixed(t.best_objective, 4) << " |\n";
     for (const std::string& key : t.edges) {
       at_edge.push_back(std::string(controller_type_name(type)) + ": " + leaf_key(key));
     }
@@ -130,6 +147,10 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
   for (const TuningResult& t : tuned) {
     tuned_settings.insert(tuned_settings.end(), t.best.begin() + 1, t.best.end());
   }
+  std::vector<std::string> folders;
+  for (const ControllerType type : controller_types()) {
+    folders.emplace_back(controller_type_name(type));
+  }
   std::map<std::string, std::vector<CompareRow>> rows;
   for (const char* name : kTrajectories) {
     std::cerr << "reproduce: comparing controllers on " << name << "\n";
@@ -138,10 +159,6 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     const fs::path dir = data / "compare" / name;
     fs::create_directories(dir);
     rows[name] = write_comparison_files(dir, runs);
-    std::vector<std::string> folders;
-    for (const ControllerType type : controller_types()) {
-      folders.emplace_back(controller_type_name(type));
-    }
     const std::string problem = write_compare_plots(dir, base, folders, {"kinematic", "bullet"});
     if (!problem.empty()) throw std::runtime_error(problem);
     if (std::string(name) == "mixed" || std::string(name) == "sinusoid") {
@@ -162,28 +179,20 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
         "same, Bullet [mm] | chosen on both: Bullet [mm] |\n|---|---|---:|---:|---:|\n";
   {
     std::cerr << "reproduce: tuning on the ideal plant alone\n";
-    const Scenario mixed = load_scenario(scenarios / "mixed.yaml", tuned_settings);
-    const std::vector<CompareRow> robust =
-        compare_rows(run_comparison(mixed, controller_types(), {PlantKind::kBullet}));
-    for (std::size_t i = 0; i < controller_types().size(); ++i) {
-      const ControllerType type = controller_types()[i];
+    for (const ControllerType type : controller_types()) {
       const TuningResult ideal = tune_controller(scenarios / "training.yaml", type,
                                                  default_grid(type), {PlantKind::kKinematic});
       std::vector<Override> settings = ideal.best;
       settings.push_back({"controller.max_wheel_speed", kWheelLimit});
       const Scenario s = load_scenario(scenarios / "mixed.yaml", settings);
       const std::vector<CompareRow> r = compare_rows(run_comparison(s, {type}, kBoth));
-      std::string chosen;
-      for (std::size_t k = 1; k < ideal.best.size(); ++k) {
-        chosen += (chosen.empty() ? "" : ", ") + leaf_key(ideal.best[k].key) + " = " +
-                  ideal.best[k].value;
-      }
-      const auto cell = [](const CompareRow& row) {
-        return row.failed ? std::string("failed")
-                          : format_fixed(1e3 * row.rms_cross_track_settled, 1);
-      };
-      md << "| " << controller_type_name(type) << " | " << chosen << " | " << cell(r[0]) << " | "
-         << cell(r[1]) << " | " << cell(robust[i]) << " |\n";
+      const CompareRow& on_kinematic = row_of(r, type, "kinematic");
+      const CompareRow& on_bullet = row_of(r, type, "bullet");
+      const CompareRow& robust = row_of(rows.at("mixed"), type, "bullet");
+      md << "| " << controller_type_name(type) << " | " << settings_text(ideal.best) << " | "
+         << cell_mm(on_kinematic, on_kinematic.rms_cross_track_settled) << " | "
+         << cell_mm(on_bullet, on_bullet.rms_cross_track_settled) << " | "
+         << cell_mm(robust, robust.rms_cross_track_settled) << " |\n";
     }
     md << "\n";
   }

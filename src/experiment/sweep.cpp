@@ -1,15 +1,13 @@
 #include "experiment/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
-#include <exception>
 #include <set>
-#include <thread>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/interrupt.hpp"
+#include "experiment/parallel.hpp"
 #include "io/output_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -136,37 +134,14 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
                        const fs::path& dir) {
   std::vector<SweepResult> results(points.size());
-  std::vector<std::exception_ptr> errors(points.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> signal{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < points.size(); i = next++) {
-      try {
-        throw_if_interrupted();
-        const ScenarioRun run = run_scenario(points[i].scenario, options.plants);
-        const fs::path folder = dir / points[i].folder;
-        fs::create_directory(folder);
-        write_run_files(folder, points[i].scenario, run);
-        results[i] = summarise(run);
-      } catch (const Interrupted& e) {
-        signal = e.signal();
-        return;
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads =
-      std::min<std::size_t>(points.size(), options.jobs ? options.jobs : cores);
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-  }
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  const int signal = parallel_for(points.size(), options.jobs, [&](std::size_t i) {
+    throw_if_interrupted();
+    const ScenarioRun run = run_scenario(points[i].scenario, options.plants);
+    const fs::path folder = dir / points[i].folder;
+    fs::create_directory(folder);
+    write_run_files(folder, points[i].scenario, run);
+    results[i] = summarise(run);
+  });
   write_file(dir / "sweep.csv", sweep_csv(points, results, options));
   SweepOutcome outcome;
   outcome.signal = signal;

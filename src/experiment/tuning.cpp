@@ -1,11 +1,11 @@
 #include "experiment/tuning.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <thread>
+
+#include "core/interrupt.hpp"
+#include "experiment/parallel.hpp"
 
 namespace wmr {
 
@@ -60,32 +60,13 @@ TuningResult tune_controller(const std::filesystem::path& training, ControllerTy
   };
 
   std::vector<double> scores(points.size());
-  std::vector<std::exception_ptr> errors(points.size());
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < points.size(); i = next++) {
-      try {
-        const Scenario scenario = load_scenario(training, settings(points[i]));
-        const ScenarioRun run = run_scenario(scenario, plants);
-        double worst = 0.0;
-        for (const PlantRun& p : run.plants) worst = std::max(worst, tuning_objective(p));
-        scores[i] = worst;
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    for (unsigned t = 1; t < std::min<std::size_t>(cores, points.size()); ++t) {
-      pool.emplace_back(worker);
-    }
-    worker();
-  }
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  const int signal = parallel_for(points.size(), 0, [&](std::size_t i) {
+    const ScenarioRun run = run_scenario(load_scenario(training, settings(points[i])), plants);
+    double worst = 0.0;
+    for (const PlantRun& p : run.plants) worst = std::max(worst, tuning_objective(p));
+    scores[i] = worst;
+  });
+  if (signal) throw Interrupted(signal);
 
   TuningResult result;
   result.type = type;

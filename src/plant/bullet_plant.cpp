@@ -155,6 +155,8 @@ struct BulletPlant::World {
   int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
   Pose2 odometry;
   double rest_height = 0.0;  // [m], R's height once settled
+  double speed_limit = 0.0;  // [m/s], the runaway limits
+  double spin_limit = 0.0;   // [rad/s]
   // Faults are looked for after every physics step from t = 0 on; the first one is kept.
   bool watching = false;
   long long steps_since_start = 0;
@@ -351,6 +353,16 @@ void BulletPlant::reset(const Pose2& pose) {
   step_physics(settle_steps);
   w.odometry = this->pose();
   w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
+  // Default runaway limits: three times what the wheels' velocity limits can drive.
+  constexpr double kRunawayFactor = 3.0;
+  constexpr double kUnlimitedSpeed = 20.0;                                 // [m/s]
+  constexpr double kUnlimitedSpin = 100.0;                                 // [rad/s]
+  const double top_wheel = std::min(w.left.max_speed, w.right.max_speed);  // [rad/s]
+  const double rim = robot_.drive.wheel_radius * top_wheel;                // [m/s]
+  w.speed_limit =
+      physics_.max_speed.value_or(top_wheel > 0.0 ? kRunawayFactor * rim : kUnlimitedSpeed);
+  w.spin_limit = physics_.max_spin.value_or(
+      top_wheel > 0.0 ? kRunawayFactor * 2.0 * rim / robot_.drive.track_width : kUnlimitedSpin);
   w.watching = true;
   for (World::Motor* m : {&w.left, &w.right}) {
     m->previous_angle = m->sign * body.getJointPos(m->link);
@@ -442,10 +454,6 @@ RobotSnapshot BulletPlant::snapshot() const {
 std::optional<std::string> BulletPlant::fault() const { return world_->fault; }
 
 std::optional<std::string> BulletPlant::physical_fault() const {
-  // Default runaway limits: three times what the wheels' velocity limits can drive.
-  constexpr double kRunawayFactor = 3.0;
-  constexpr double kUnlimitedSpeed = 20.0;  // [m/s]
-  constexpr double kUnlimitedSpin = 100.0;  // [rad/s]
   const World& w = *world_;
   const btMultiBody& body = *w.body;
   const Eigen::Isometry3d root = w.root_pose();
@@ -471,21 +479,15 @@ std::optional<std::string> BulletPlant::physical_fault() const {
            " its resting height (limit " + format_number(physics_.max_height_change) + " m" +
            when();
   }
-  const double top_wheel = std::min(w.left.max_speed, w.right.max_speed);  // [rad/s]
-  const double rim = robot_.drive.wheel_radius * top_wheel;                // [m/s]
-  const double speed_limit =
-      physics_.max_speed.value_or(top_wheel > 0.0 ? kRunawayFactor * rim : kUnlimitedSpeed);
-  const double spin_limit = physics_.max_spin.value_or(
-      top_wheel > 0.0 ? kRunawayFactor * 2.0 * rim / robot_.drive.track_width : kUnlimitedSpin);
   const double speed = to_eigen(body.getBaseVel()).norm();
-  if (!(speed <= speed_limit)) {
+  if (!(speed <= w.speed_limit)) {
     return "the robot ran away: the chassis moves at " + format_fixed(speed, 2) + " m/s (limit " +
-           format_number(speed_limit) + " m/s" + when();
+           format_number(w.speed_limit) + " m/s" + when();
   }
   const double spin = to_eigen(body.getBaseOmega()).norm();
-  if (!(spin <= spin_limit)) {
+  if (!(spin <= w.spin_limit)) {
     return "the robot ran away: the chassis turns at " + format_fixed(spin, 2) + " rad/s (limit " +
-           format_number(spin_limit) + " rad/s" + when();
+           format_number(w.spin_limit) + " rad/s" + when();
   }
   return std::nullopt;
 }
