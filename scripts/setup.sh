@@ -7,7 +7,7 @@ packages=(
   # toolchain; clang and its runtime for the libFuzzer targets
   g++ cmake ninja-build pkg-config clang libclang-rt-14-dev
   # libraries of the kinematic core and the command line
-  libeigen3-dev libyaml-cpp-dev libcli11-dev
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the robot model (URDF) and the physics plant (Bullet, float64 build)

@@ -5,6 +5,7 @@ add_library(wmr_core STATIC
   core/diff_drive.cpp
   core/format.cpp
   core/interrupt.cpp
+  core/text.cpp
   trajectory/analytic.cpp
   trajectory/mixed.cpp
   trajectory/polyline.cpp
@@ -16,6 +17,7 @@ add_library(wmr_core STATIC
   control/controller_spec.cpp
   model/urdf_loader.cpp
   plant/kinematic_plant.cpp
+  plant/runaway.cpp
   sim/metrics.cpp
   sim/simulation.cpp
   io/json_writer.cpp
@@ -31,14 +33,14 @@ target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(wmr_core PRIVATE WMR_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
-                               PRIVATE PkgConfig::urdfdom wmr_warnings)
+                               PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)
 
 # The physics plant: the only code that includes Bullet (float64 build).
 add_library(wmr_bullet STATIC plant/bullet_plant.cpp)
 target_link_libraries(wmr_bullet PUBLIC wmr_core PRIVATE PkgConfig::bullet wmr_warnings)
 
 # Plots through gnuplot (an external program; no GL).
-add_library(wmr_plot STATIC plot/plots.cpp)
+add_library(wmr_plot STATIC plot/plots.cpp plot/gnuplot.cpp)
 target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
 
 # Off-screen frames: the only code that includes OSMesa, GL and stb.

@@ -40,7 +40,7 @@ target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DI
                                             WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
                                             WMR_BINARY="$<TARGET_FILE:wmr>")
 add_dependencies(wmr_tests wmr)
-target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet wmr_render wmr_plot PkgConfig::stb GTest::gtest GTest::gtest_main wmr_warnings)
+target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet wmr_render wmr_plot PkgConfig::stb nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main wmr_warnings)
 gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The real executable, as a user runs it: version, help, and a bad scenario's exit code.

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/interrupt.hpp"
+#include "core/text.hpp"
 #include "experiment/compare.hpp"
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
@@ -160,7 +161,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
   const std::vector<PlantKind> plants = plants_of(args);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
-  StagedDirectory staged(dir);
+  StagedDirectory staged(dir, "run");
   const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled);
   write_run_files(staged.path(), scenario, run);
   if (!args.no_plots) {
@@ -168,6 +169,8 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   if (scenario.render.enabled) render_run(staged.path(), scenario, run, err, args.quiet);
+  // A signal that came while the outputs were written: nothing may be committed.
+  throw_if_interrupted();
   staged.commit();
   if (!args.quiet) print_summary(out, scenario, run, dir);
   if (run.failed()) {
@@ -207,7 +210,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
              std::to_string(options.shard_count);
     }
   }
-  StagedDirectory staged(dir);
+  StagedDirectory staged(dir, "sweep");
   const SweepOutcome outcome = run_sweep(points, options, staged.path());
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
@@ -217,16 +220,24 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
                           plant_names_of(options.plants));
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
-  // An interrupted sweep keeps what finished: those folders are complete, and sweep.csv
-  // says which values did not run.
-  staged.commit();
   if (outcome.interrupted) {
-    err << "wmr: " << Interrupted(outcome.signal).what() << ": "
-        << points.size() - outcome.interrupted << " of " << points.size()
-        << " sweep runs finished and were kept in " << dir.string()
-        << "/; sweep.csv marks the rest interrupted\n";
+    // An interrupted sweep keeps what finished (those folders are complete, and sweep.csv
+    // says which values did not run), but never in place of a previous output.
+    const std::size_t finished = points.size() - outcome.interrupted;
+    err << "wmr: " << Interrupted(outcome.signal).what() << ": " << finished << " of "
+        << points.size() << " sweep runs finished";
+    if (staged.would_replace()) {
+      err << "; the previous output in " << shown(dir.string(), 200)
+          << "/ was kept and the unfinished sweep was removed\n";
+    } else {
+      staged.commit();
+      err << " and were kept in " << shown(dir.string(), 200)
+          << "/; sweep.csv marks the rest interrupted\n";
+    }
     return 128 + outcome.signal;
   }
+  throw_if_interrupted();
+  staged.commit();
   if (!args.quiet) {
     out << "sweep of " << options.param << ": " << points.size() << " runs";
     if (options.shard_count > 1) {
@@ -248,7 +259,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const std::vector<PlantKind> plants = plants_of(args);
   const fs::path dir =
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
-  StagedDirectory staged(dir, {"compare.csv"});
+  StagedDirectory staged(dir, "compare");
   const std::vector<ControllerRun> runs = run_comparison(base, types, plants);
   const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs);
   if (!args.no_plots) {
@@ -258,6 +269,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
         write_compare_plots(staged.path(), base, folders, plant_names_of(plants));
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
+  throw_if_interrupted();
   staged.commit();
   if (!args.quiet) {
     out << base.name << ": " << types.size() << " controllers\n";
@@ -353,7 +365,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e, out, err);
-    err << "wmr: " << e.what() << '\n';
+    err << "wmr: " << one_line(e.what()) << '\n';
     return kExitBadInput;
   }
 
@@ -363,14 +375,14 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (*compare) return command_compare(compare_args, controller_names, out, err);
     return command_validate(validate_args, out);
   } catch (const InputError& e) {
-    err << "wmr: " << e.what() << '\n';
+    err << "wmr: " << one_line(e.what()) << '\n';
     return kExitBadInput;
   } catch (const Interrupted& e) {
     // Unwinding has removed the staged output: nothing half-written is left.
     err << "wmr: " << e.what() << "; the unfinished output was removed\n";
     return 128 + e.signal();
   } catch (const std::exception& e) {
-    err << "wmr: internal error: " << e.what() << '\n';
+    err << "wmr: internal error: " << one_line(e.what()) << '\n';
     return kExitFailure;
   }
 }

@@ -498,7 +498,7 @@ int main(int argc, char** argv) {
     const fs::path scenarios = root / "scenarios";
     const ScratchFolder scratch;
     const fs::path& data = scratch.path;
-    StagedDirectory figures_dir(root / "docs/figures", {"index.txt"});
+    StagedDirectory figures_dir(root / "docs/figures", "reproduce");
     const fs::path figures = figures_dir.path();
 
     std::cerr << "reproduce: exact form\n";

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/format.hpp"
 #include "io/json_writer.hpp"
 #include "io/output_dir.hpp"
@@ -22,7 +23,8 @@ std::vector<ControllerType> parse_controller_list(const std::vector<std::string>
       for (const ControllerType t : controller_types()) {
         known += (known.empty() ? "" : ", ") + std::string(controller_type_name(t));
       }
-      throw InputError("--controllers: unknown controller \"" + name + "\"; expected " + known);
+      throw InputError("--controllers: unknown controller \"" + shown(name) + "\"; expected " +
+                       known);
     }
     if (std::find(types.begin(), types.end(), *type) == types.end()) types.push_back(*type);
   }

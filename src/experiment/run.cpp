@@ -4,12 +4,14 @@
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/format.hpp"
 #include "io/json_writer.hpp"
 #include "io/log_csv.hpp"
 #include "io/output_dir.hpp"
 #include "plant/bullet_plant.hpp"
 #include "plant/kinematic_plant.hpp"
+#include "plant/runaway.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
 #include "version.hpp"
@@ -34,7 +36,7 @@ std::vector<PlantKind> parse_plant_kinds(const std::vector<std::string>& names) 
     if (name == "kinematic" || name == "both") kinematic = true;
     if (name == "bullet" || name == "both") bullet = true;
     if (name != "kinematic" && name != "bullet" && name != "both") {
-      throw InputError("--plant: unknown plant \"" + name +
+      throw InputError("--plant: unknown plant \"" + shown(name) +
                        "\"; expected kinematic, bullet or both");
     }
   }
@@ -48,7 +50,8 @@ std::unique_ptr<Plant> make_plant(PlantKind kind, const Scenario& scenario) {
   switch (kind) {
     case PlantKind::kKinematic:
       // The ideal robot has the model's true geometry; the controller may believe otherwise.
-      return std::make_unique<KinematicPlant>(scenario.robot, scenario.model.get());
+      return std::make_unique<KinematicPlant>(scenario.robot, scenario.model.get(),
+                                              runaway_limits(*scenario.model, scenario.physics));
     case PlantKind::kBullet:
       return std::make_unique<BulletPlant>(*scenario.model, scenario.physics,
                                            scenario.controller_geometry);

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/format.hpp"
 #include "core/interrupt.hpp"
 #include "experiment/parallel.hpp"
@@ -30,7 +31,7 @@ std::size_t parse_count(const std::string& text, const std::string& whole) {
   std::size_t value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc() || end != text.data() + text.size() || text.empty()) {
-    throw InputError("--shard " + whole + ": expected K/N with whole numbers, 0 <= K < N");
+    throw InputError("--shard " + shown(whole) + ": expected K/N with whole numbers, 0 <= K < N");
   }
   return value;
 }
@@ -97,12 +98,12 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
 void parse_shard(const std::string& text, SweepOptions& options) {
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) {
-    throw InputError("--shard " + text + ": expected K/N with whole numbers, 0 <= K < N");
+    throw InputError("--shard " + shown(text) + ": expected K/N with whole numbers, 0 <= K < N");
   }
   const std::size_t index = parse_count(text.substr(0, slash), text);
   const std::size_t count = parse_count(text.substr(slash + 1), text);
   if (count == 0 || index >= count) {
-    throw InputError("--shard " + text + ": expected K/N with whole numbers, 0 <= K < N");
+    throw InputError("--shard " + shown(text) + ": expected K/N with whole numbers, 0 <= K < N");
   }
   options.shard_index = index;
   options.shard_count = count;
@@ -120,7 +121,7 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
     point.value = options.values[i];
     point.folder = folder_name(options.param, point.value);
     if (!folders.insert(point.folder).second) {
-      throw InputError("--values: \"" + point.value + "\" is given twice");
+      throw InputError("--values: \"" + shown(point.value) + "\" is given twice");
     }
     // Every shard validates every value, so that all shards of a sweep fail alike.
     std::vector<Override> all = overrides;

@@ -3,20 +3,35 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace wmr {
 
-/// An output folder built under a temporary name beside its final place and moved there in
-/// one rename when complete, so that readers never see a half-written result. Destroying it
-/// uncommitted removes the temporary folder.
+/// The file that wmr writes into every output folder it commits: a JSON list of every entry
+/// it wrote there (path, type and size). A folder is replaced only when it provably holds
+/// nothing else (see StagedDirectory).
+inline constexpr std::string_view kManifestName = ".wmr-manifest.json";
+
+/// The most entries an output folder may hold, for the manifest's check and listing.
+inline constexpr std::size_t kMaxOutputEntries = 2'000'000;
+
+/// An output folder built under a temporary name beside its final place (`DIR.tmp-<pid>-<n>`)
+/// and moved there in one atomic step when complete, so that readers never see a half-written
+/// result and a previous result is never lost to a failed or interrupted one.
+///
+/// The folder at `final_dir` is replaced only when it is absent, empty, or a previous wmr
+/// output whose every entry is listed, with its type and size, in its manifest; anything
+/// else (a file of the user's inside it, an edited CSV, a folder without a manifest) is
+/// refused with InputError and left untouched. The check runs when the staging folder is
+/// made, so that a run fails before its work, and again under a lock at commit().
+///
+/// While it lives, the staging folder is locked (flock). A staging folder left by a process
+/// that died (SIGKILL) holds no lock; the next StagedDirectory for the same `final_dir`
+/// removes it when its manifest shows it is wmr's.
 class StagedDirectory {
  public:
-  /// Throws InputError if `final_dir` exists and is neither empty nor a previous output (one
-  /// holding one of `markers`: by default a run's summary.json or a sweep's sweep.csv), or if
-  /// its parent cannot be written.
-  explicit StagedDirectory(std::filesystem::path final_dir,
-                           std::vector<std::string> markers = {"summary.json", "sweep.csv"});
+  /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
+  /// `command` is recorded in the manifest ("run", "sweep", ...).
+  StagedDirectory(std::filesystem::path final_dir, std::string command);
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
@@ -24,14 +39,28 @@ class StagedDirectory {
   /// The temporary folder to write into.
   const std::filesystem::path& path() const { return staging_; }
 
-  /// Replaces `final_dir` (and any previous output there) with the staged folder.
+  /// Whether commit() would replace a previous output (the final folder exists and is not
+  /// empty), as seen now.
+  bool would_replace() const;
+
+  /// Writes the manifest and puts the staged folder in place of the final one, atomically
+  /// (renameat2 RENAME_EXCHANGE where the file system has it) and under a lock of the parent
+  /// folder, so that concurrent commits into one folder each leave a whole output. Throws
+  /// InputError if the final folder has meanwhile become something that may not be replaced.
   void commit();
 
  private:
-  std::filesystem::path final_;
-  std::filesystem::path staging_;
+  std::filesystem::path final_;    // absolute and normal
+  std::string shown_final_;        // as the user wrote it, for messages
+  std::filesystem::path staging_;  // beside final_
+  std::string command_;
+  int staging_lock_ = -1;  // fd holding the staging folder's flock
   bool committed_ = false;
 };
+
+/// Why the folder `dir` may not be replaced by a new output, or an empty string if it may:
+/// it is absent, empty, or holds only what its manifest lists. `shown` names it in the reason.
+std::string replacement_refusal(const std::filesystem::path& dir, std::string_view shown);
 
 /// Writes `content` to `file`; throws InputError naming the file if that fails.
 void write_file(const std::filesystem::path& file, std::string_view content);

@@ -5,7 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
+
+#include "core/interrupt.hpp"
 
 extern char** environ;
 
@@ -43,7 +47,15 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
   posix_spawn_file_actions_destroy(&actions);
   if (started != 0) return -1;
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
+  bool stopping = interrupt_requested();
+  if (stopping) ::kill(pid, SIGTERM);
+  while (::waitpid(pid, &status, 0) != pid) {
+    if (errno != EINTR) return -1;
+    // A signal asked wmr to stop: ask the program too, once, and wait for it to end.
+    if (interrupt_requested() && !stopping) {
+      ::kill(pid, SIGTERM);
+      stopping = true;
+    }
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

@@ -9,11 +9,12 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace wmr {
 
 std::string read_text_file(const std::filesystem::path& file, std::uintmax_t max_bytes) {
-  const std::string name = file.string();
+  const std::string name = shown(file.string(), 200);
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (ec || !std::filesystem::exists(status)) throw InputError(name + ": no such file");

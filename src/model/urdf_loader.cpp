@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/format.hpp"
 #include "core/utf8.hpp"
 #include "io/read_file.hpp"
@@ -70,13 +71,14 @@ class ElementLines {
 
 class Checker {
  public:
-  Checker(std::string file, const ElementLines& lines) : file_(std::move(file)), lines_(lines) {}
+  Checker(const std::string& file, const ElementLines& lines)
+      : file_(shown(file, 200)), lines_(lines) {}
 
   [[noreturn]] void fail(const std::string& kind, const std::string& name,
                          const std::string& problem) const {
     std::string message = file_;
     if (const int line = lines_.line(kind, name)) message += ":" + std::to_string(line);
-    throw InputError(message + ": " + kind + " \"" + name + "\": " + problem);
+    throw InputError(message + ": " + kind + " \"" + shown(name) + "\": " + problem);
   }
   [[noreturn]] void fail(const std::string& problem) const {
     throw InputError(file_ + ": " + problem);
@@ -334,26 +336,27 @@ double RobotDescription::total_mass() const {
 RobotDescription parse_robot_description(const std::string& urdf_text,
                                          const std::string& display_name,
                                          const DriveJointNames& drive) {
+  const std::string name = shown(display_name, 200);
   // TinyXML 2.6 trusts UTF-8 lead bytes and skips the bytes they announce, so a truncated
   // sequence at the end makes it read past the text (found by fuzzing). Check the text first.
   if (const auto bad = first_invalid_utf8(urdf_text)) {
     const auto line = 1 + std::count(urdf_text.begin(), urdf_text.begin() + *bad, '\n');
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(urdf_text[*bad]));
-    throw InputError(display_name + ":" + std::to_string(line) + ": not UTF-8 text (byte " + byte +
+    throw InputError(name + ":" + std::to_string(line) + ": not UTF-8 text (byte " + byte +
                      ")");
   }
   if (urdf_text.find('\0') != std::string::npos) {
-    throw InputError(display_name + ": binary data (a NUL byte), not a URDF");
+    throw InputError(name + ": binary data (a NUL byte), not a URDF");
   }
   TiXmlDocument doc;
   doc.Parse(urdf_text.c_str());
   if (doc.Error()) {
-    throw InputError(display_name + ":" + std::to_string(std::max(1, doc.ErrorRow())) +
+    throw InputError(name + ":" + std::to_string(std::max(1, doc.ErrorRow())) +
                      ": XML error: " + doc.ErrorDesc());
   }
   if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
-    throw InputError(display_name + ": expected a <robot> element at the top");
+    throw InputError(name + ": expected a <robot> element at the top");
   }
   const ElementLines lines(doc);
   const Checker check(display_name, lines);

@@ -18,6 +18,8 @@
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
+#include "plant/runaway.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
 
@@ -155,8 +157,7 @@ struct BulletPlant::World {
   int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
   Pose2 odometry;
   double rest_height = 0.0;  // [m], R's height once settled
-  double speed_limit = 0.0;  // [m/s], the runaway limits
-  double spin_limit = 0.0;   // [rad/s]
+  RunawayLimits runaway;
   // Faults are looked for after every physics step from t = 0 on; the first one is kept.
   bool watching = false;
   long long steps_since_start = 0;
@@ -353,16 +354,7 @@ void BulletPlant::reset(const Pose2& pose) {
   step_physics(settle_steps);
   w.odometry = this->pose();
   w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
-  // Default runaway limits: three times what the wheels' velocity limits can drive.
-  constexpr double kRunawayFactor = 3.0;
-  constexpr double kUnlimitedSpeed = 20.0;                                 // [m/s]
-  constexpr double kUnlimitedSpin = 100.0;                                 // [rad/s]
-  const double top_wheel = std::min(w.left.max_speed, w.right.max_speed);  // [rad/s]
-  const double rim = robot_.drive.wheel_radius * top_wheel;                // [m/s]
-  w.speed_limit =
-      physics_.max_speed.value_or(top_wheel > 0.0 ? kRunawayFactor * rim : kUnlimitedSpeed);
-  w.spin_limit = physics_.max_spin.value_or(
-      top_wheel > 0.0 ? kRunawayFactor * 2.0 * rim / robot_.drive.track_width : kUnlimitedSpin);
+  w.runaway = runaway_limits(robot_, physics_);
   w.watching = true;
   for (World::Motor* m : {&w.left, &w.right}) {
     m->previous_angle = m->sign * body.getJointPos(m->link);
@@ -391,6 +383,7 @@ void BulletPlant::step_physics(long long steps) {
   btMultiBody& body = *w.body;
   const double dt = physics_.dt;
   for (long long s = 0; s < steps; ++s) {
+    throw_if_interrupted();
     for (const World::PassiveJoint& p : w.passive) {
       if (p.damping > 0.0) body.addJointTorque(p.link, -p.damping * body.getJointVel(p.link));
     }
@@ -479,17 +472,9 @@ std::optional<std::string> BulletPlant::physical_fault() const {
            " its resting height (limit " + format_number(physics_.max_height_change) + " m" +
            when();
   }
-  const double speed = to_eigen(body.getBaseVel()).norm();
-  if (!(speed <= w.speed_limit)) {
-    return "the robot ran away: the chassis moves at " + format_fixed(speed, 2) + " m/s (limit " +
-           format_number(w.speed_limit) + " m/s" + when();
-  }
-  const double spin = to_eigen(body.getBaseOmega()).norm();
-  if (!(spin <= w.spin_limit)) {
-    return "the robot ran away: the chassis turns at " + format_fixed(spin, 2) + " rad/s (limit " +
-           format_number(w.spin_limit) + " rad/s" + when();
-  }
-  return std::nullopt;
+  return runaway_fault(w.runaway, to_eigen(body.getBaseVel()).norm(),
+                       to_eigen(body.getBaseOmega()).norm(),
+                       static_cast<double>(w.steps_since_start) * physics_.dt);
 }
 
 std::vector<std::string> BulletPlant::extra_channel_names() const {

@@ -1,5 +1,7 @@
 #include "plant/kinematic_plant.hpp"
 
+#include <cmath>
+
 #include "core/diff_drive.hpp"
 
 namespace wmr {
@@ -8,9 +10,20 @@ void KinematicPlant::reset(const Pose2& pose) {
   pose_ = pose;
   wheels_ = {};
   left_angle_ = right_angle_ = 0.0;
+  time_ = 0.0;
+  fault_.reset();
+}
+
+void KinematicPlant::apply(const WheelSpeeds& target) {
+  wheels_ = target;
+  if (runaway_ && !fault_) {
+    const Twist twist = wheels_to_twist(geometry_, wheels_);
+    fault_ = runaway_fault(*runaway_, std::abs(twist.linear), std::abs(twist.angular), time_);
+  }
 }
 
 void KinematicPlant::advance(double dt) {
+  time_ += dt;
   pose_ = integrate_unicycle(pose_, wheels_to_twist(geometry_, wheels_), dt);
   left_angle_ += wheels_.left * dt;
   right_angle_ += wheels_.right * dt;

@@ -3,6 +3,7 @@
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/plant.hpp"
+#include "plant/runaway.hpp"
 
 namespace wmr {
 
@@ -10,24 +11,30 @@ namespace wmr {
 /// and roll without slipping, so the pose follows the exact arc of each held twist.
 ///
 /// Given the robot's model, it also keeps the wheel angles, so that its snapshot can be drawn
-/// as that robot (the caster stays straight).
+/// as that robot (the caster stays straight). Given runaway limits, fault() reports a
+/// command past them, as the physics plants do, so an unstable gain stops the run here too.
 class KinematicPlant final : public Plant {
  public:
   explicit KinematicPlant(const DiffDriveGeometry& geometry,
-                          const RobotDescription* model = nullptr)
-      : geometry_(geometry), model_(model) {}
+                          const RobotDescription* model = nullptr,
+                          std::optional<RunawayLimits> runaway = std::nullopt)
+      : geometry_(geometry), model_(model), runaway_(runaway) {}
 
   std::string_view name() const override { return "kinematic"; }
   void reset(const Pose2& pose) override;
-  void apply(const WheelSpeeds& target) override { wheels_ = target; }
+  void apply(const WheelSpeeds& target) override;
   void advance(double dt) override;
   Pose2 pose() const override { return pose_; }
   RobotSnapshot snapshot() const override;
+  std::optional<std::string> fault() const override { return fault_; }
 
  private:
   DiffDriveGeometry geometry_;
   const RobotDescription* model_;  // may be null
+  std::optional<RunawayLimits> runaway_;
   Pose2 pose_;
+  double time_ = 0.0;  // [s] since reset
+  std::optional<std::string> fault_;  // the first one seen
   WheelSpeeds wheels_;        // [rad/s]
   double left_angle_ = 0.0;   // [rad]
   double right_angle_ = 0.0;  // [rad]

@@ -4,9 +4,11 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 #include "io/log_csv.hpp"
 #include "io/output_dir.hpp"
 #include "io/process.hpp"
+#include "plot/gnuplot.hpp"
 #include "scenario/load.hpp"
 
 namespace wmr {
@@ -31,6 +33,7 @@ std::string header(int width, int height) {
   gp << "set terminal pngcairo size " << width << "," << height << " font 'Sans,10'\n"
      << "set datafile separator ','\n"
      << "set grid\n"
+     << "set termoption noenhanced\n"
      << "set key top right box opaque\n";
   return gp.str();
 }
@@ -40,11 +43,13 @@ std::string run_gnuplot(const std::filesystem::path& dir, const std::string& scr
                         const std::string& script) {
   if (!find_program("gnuplot")) return "gnuplot is not installed; no plots";
   write_file(dir / script_name, script);
-  const std::filesystem::path log = dir / (script_name + ".log");
-  const int status = run_program({"gnuplot", script_name}, dir, log);
-  if (status != 0) return "gnuplot failed (see " + log.string() + "); no plots";
+  const std::string log_name = script_name + ".log";
+  const int status = run_program({"gnuplot", script_name}, dir, dir / log_name);
+  // Ctrl-C reaches gnuplot too; its death is then the interrupt, not a plotting failure.
+  throw_if_interrupted();
+  if (status != 0) return "gnuplot failed (see " + log_name + " in the output folder); no plots";
   std::error_code ec;
-  std::filesystem::remove(log, ec);
+  std::filesystem::remove(dir / log_name, ec);
   return "";
 }
 
@@ -56,32 +61,33 @@ std::string write_run_plots(const std::filesystem::path& dir, const Scenario& sc
   // The physics robot is the solid one; the ideal one is its ghost when both ran.
   const bool both = plants.size() == 2;
   const std::string robot = both ? plants[1] : plants[0];
+  const auto csv = [](const std::string& plant) { return gnuplot_quote(plant + ".csv"); };
   std::ostringstream gp;
   gp << header(800, 600);
   gp << "set output 'paths.png'\n"
-     << "set title '" << scenario.name << ": x-y paths, " << gains(scenario) << "' noenhanced\n"
+     << "set title " << gnuplot_quote(scenario.name + ": x-y paths, " + gains(scenario)) << "\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
-     << "plot '" << plants[0] << ".csv' skip 1 using " << column("x_ref") << ":" << column("y_ref")
+     << "plot " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
      << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference', \\\n"
-     << "     '" << robot << ".csv' skip 1 using " << column("x") << ":" << column("y")
-     << " with lines lw 2 lc rgb '" << kRobotColour << "' title '" << robot << "'";
+     << "     " << csv(robot) << " skip 1 using " << column("x") << ":" << column("y")
+     << " with lines lw 2 lc rgb '" << kRobotColour << "' title " << gnuplot_quote(robot);
   if (both) {
-    gp << ", \\\n     '" << plants[0] << ".csv' skip 1 using " << column("x") << ":" << column("y")
-       << " with lines lw 2 dt 2 lc rgb '" << kGhostColour << "' title '" << plants[0]
-       << " (ghost)'";
+    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using " << column("x") << ":"
+       << column("y") << " with lines lw 2 dt 2 lc rgb '" << kGhostColour << "' title "
+       << gnuplot_quote(plants[0] + " (ghost)");
   }
   gp << "\nset size noratio\nunset title\n";
   gp << "set terminal pngcairo size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
-     << "set multiplot layout 2,1 title '" << scenario.name << ": tracking errors, "
-     << gains(scenario) << "' noenhanced\n";
+     << "set multiplot layout 2,1 title "
+     << gnuplot_quote(scenario.name + ": tracking errors, " + gains(scenario)) << "\n";
   for (const auto& [name, label] :
        {std::pair{std::string("e_l"), std::string("e_l [m]")}, {"e_theta", "e_theta [rad]"}}) {
-    gp << "set xlabel 't [s]'\nset ylabel '" << label << "' noenhanced\nplot ";
+    gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
     for (std::size_t i = 0; i < plants.size(); ++i) {
       const bool ghost = both && i == 0;
-      gp << (i ? ", \\\n     " : "") << "'" << plants[i] << ".csv' skip 1 using " << column("t")
-         << ":" << column(name) << " with lines lw 2 " << (ghost ? "dt 2 " : "") << "lc rgb '"
-         << (ghost ? kGhostColour : kRobotColour) << "' title '" << plants[i] << "'";
+      gp << (i ? ", \\\n     " : "") << csv(plants[i]) << " skip 1 using " << column("t") << ":"
+         << column(name) << " with lines lw 2 " << (ghost ? "dt 2 " : "") << "lc rgb '"
+         << (ghost ? kGhostColour : kRobotColour) << "' title " << gnuplot_quote(plants[i]);
     }
     gp << "\n";
   }
@@ -93,32 +99,32 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& 
                               const std::string& param, const std::vector<SweepCurve>& curves,
                               const std::vector<std::string>& plants) {
   if (curves.empty()) return "";
-  std::vector<SweepCurve> shown;
+  std::vector<SweepCurve> drawn;
   if (curves.size() <= kMaxSweepCurves) {
-    shown = curves;
+    drawn = curves;
   } else {
     for (std::size_t i = 0; i < kMaxSweepCurves; ++i) {
-      shown.push_back(curves[i * (curves.size() - 1) / (kMaxSweepCurves - 1)]);
+      drawn.push_back(curves[i * (curves.size() - 1) / (kMaxSweepCurves - 1)]);
     }
   }
   const std::string leaf = leaf_key(param);
   std::ostringstream gp;
   gp << header(900, 750) << "set key outside right top\n";
   for (const std::string& plant : plants) {
-    gp << "set output 'sweep_" << plant << ".png'\n"
-       << "set multiplot layout 2,1 title '" << base.name << " on the " << plant
-       << " plant: sweep of " << param;
-    if (shown.size() < curves.size())
-      gp << " (" << shown.size() << " of " << curves.size() << " values)";
-    gp << "' noenhanced\n";
+    std::string title = base.name + " on the " + plant + " plant: sweep of " + param;
+    if (drawn.size() < curves.size()) {
+      title += " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) +
+               " values)";
+    }
+    gp << "set output " << gnuplot_quote("sweep_" + plant + ".png") << "\n"
+       << "set multiplot layout 2,1 title " << gnuplot_quote(title) << "\n";
     for (const auto& [name, label] :
          {std::pair{std::string("e_l"), std::string("e_l [m]")}, {"e_theta", "e_theta [rad]"}}) {
-      gp << "set xlabel 't [s]'\nset ylabel '" << label << "' noenhanced\nplot ";
-      for (std::size_t i = 0; i < shown.size(); ++i) {
-        gp << (i ? ", \\\n     " : "") << "'" << shown[i].folder << "/" << plant
-           << ".csv' skip 1 using " << column("t") << ":" << column(name)
-           << " with lines lw 1.5 lc " << i + 1 << " title '" << leaf << " = " << shown[i].value
-           << "' noenhanced";
+      gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        gp << (i ? ", \\\n     " : "") << gnuplot_quote(drawn[i].folder + "/" + plant + ".csv")
+           << " skip 1 using " << column("t") << ":" << column(name) << " with lines lw 1.5 lc "
+           << i + 1 << " title " << gnuplot_quote(leaf + " = " + drawn[i].value);
       }
       gp << "\n";
     }
@@ -133,34 +139,37 @@ std::string write_compare_plots(const std::filesystem::path& dir, const Scenario
   if (controllers.empty()) return "";
   std::ostringstream gp;
   gp << header(900, 700) << "set key outside right top\n";
+  const auto csv = [&](std::size_t i, const std::string& plant) {
+    return gnuplot_quote(controllers[i] + "/" + plant + ".csv");
+  };
   const auto curves = [&](const std::string& plant, const std::string& x, const std::string& y) {
     for (std::size_t i = 0; i < controllers.size(); ++i) {
-      gp << ", \\\n     '" << controllers[i] << "/" << plant << ".csv' skip 1 using " << column(x)
-         << ":" << column(y) << " with lines lw 1.5 lc " << i + 1 << " title '" << controllers[i]
-         << "' noenhanced";
+      gp << ", \\\n     " << csv(i, plant) << " skip 1 using " << column(x) << ":" << column(y)
+         << " with lines lw 1.5 lc " << i + 1 << " title " << gnuplot_quote(controllers[i]);
     }
   };
   for (const std::string& plant : plants) {
-    gp << "set output 'paths_" << plant << ".png'\n"
-       << "set title '" << base.name << " on the " << plant << " plant: x-y paths' noenhanced\n"
+    const std::string on_plant = base.name + " on the " + plant + " plant: ";
+    gp << "set output " << gnuplot_quote("paths_" + plant + ".png") << "\n"
+       << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
        << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
-       << "plot '" << controllers[0] << "/" << plant << ".csv' skip 1 using " << column("x_ref")
-       << ":" << column("y_ref") << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
+       << "plot " << csv(0, plant) << " skip 1 using " << column("x_ref") << ":"
+       << column("y_ref") << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
     curves(plant, "x", "y");
     gp << "\nset size noratio\n";
-    gp << "set output 'cross_track_" << plant << ".png'\n"
-       << "set title '" << base.name << " on the " << plant
-       << " plant: distance to the path' noenhanced\n"
+    gp << "set output " << gnuplot_quote("cross_track_" + plant + ".png") << "\n"
+       << "set title " << gnuplot_quote(on_plant + "distance to the path") << "\n"
        << "set xlabel 't [s]'\nset ylabel 'cross-track error [m]'\nset logscale y\n"
        << "set yrange [1e-5:*]\nset format y '%g'\nplot 1/0 notitle";
     curves(plant, "t", "cross_track");
     gp << "\nunset logscale y\nset yrange [*:*]\nset format y\n";
-    gp << "set output 'wheels_" << plant << ".png'\n"
-       << "set multiplot layout 2,1 title '" << base.name << " on the " << plant
-       << " plant: wheel-speed targets' noenhanced\nunset title\n";
+    gp << "set output " << gnuplot_quote("wheels_" + plant + ".png") << "\n"
+       << "set multiplot layout 2,1 title " << gnuplot_quote(on_plant + "wheel-speed targets")
+       << "\nunset title\n";
     for (const auto& [name, label] :
          {std::pair{std::string("omega_r"), std::string("right")}, {"omega_l", "left"}}) {
-      gp << "set xlabel 't [s]'\nset ylabel '" << label << " wheel [rad/s]'\nplot 1/0 notitle";
+      gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label + " wheel [rad/s]")
+         << "\nplot 1/0 notitle";
       curves(plant, "t", name);
       gp << "\n";
     }

@@ -3,10 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/text.hpp"
 #include "io/read_file.hpp"
 #include "model/robot_description.hpp"
 #include "scenario/samples_csv.hpp"
@@ -32,7 +34,7 @@ std::vector<std::string> split_key(const std::string& key) {
 }
 
 void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
-  const std::string where = source.file() + ": --set " + o.key + ": ";
+  const std::string where = source.file() + ": --set " + shown(o.key) + ": ";
   const std::vector<std::string> parts = split_key(o.key);
   for (const std::string& part : parts) {
     if (part.empty()) throw InputError(where + "empty part in the key path");
@@ -55,7 +57,7 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
       current[parts[i]] = YAML::Node(YAML::NodeType::Map);
       child.reset(current[parts[i]]);
     }
-    if (!child.IsMap()) throw InputError(where + parts[i] + " is not a map");
+    if (!child.IsMap()) throw InputError(where + shown(parts[i]) + " is not a map");
     current.reset(child);
   }
   const YAML::Node existing = current[parts.back()];
@@ -384,6 +386,15 @@ bool frame_count_limit_exceeded(double duration, double fps) {
   return duration * fps + 1 > kMaxFrames;
 }
 
+// A step count for a message: whole digits while they are exact, else "about 1e+21".
+std::string describe_count(double count) {
+  if (!std::isfinite(count)) return "more";
+  if (count < 1e15) return std::to_string(static_cast<long long>(count));
+  char text[32];
+  std::snprintf(text, sizeof text, "about %.3g", count);
+  return text;
+}
+
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (char c : name) {
@@ -428,7 +439,7 @@ std::string format_hex_byte(unsigned char byte) {
 Override parse_override(std::string_view assignment) {
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {
-    throw InputError("--set " + std::string(assignment) + ": expected KEY=VALUE");
+    throw InputError("--set " + shown(assignment) + ": expected KEY=VALUE");
   }
   return {std::string(assignment.substr(0, equals)), std::string(assignment.substr(equals + 1))};
 }
@@ -443,13 +454,18 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     const auto byte = static_cast<unsigned char>(yaml_text[i]);
     if (byte == '\n') ++line;
     if (byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') {
-      throw InputError(display_name + ":" + std::to_string(line) + ": binary data (byte 0x" +
+      throw InputError(source.file() + ":" + std::to_string(line) + ": binary data (byte 0x" +
                        format_hex_byte(byte) + "), not a YAML scenario");
     }
   }
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(yaml_text));
+    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(yaml_text));
+    if (documents.size() > 1) {
+      source.fail(documents[1], "",
+                  "a second YAML document (after ---); a scenario is one document");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     source.fail(e.mark, "", "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -457,7 +473,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   }
   for (const Override& o : overrides) apply_override(root, o, source);
   if (!root.IsDefined() || root.IsNull())
-    throw InputError(display_name + ": the scenario is empty");
+    throw InputError(source.file() + ": the scenario is empty");
 
   Scenario scenario;
   scenario.source = display_name;
@@ -480,11 +496,21 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   scenario.render = read_render(top.map("render"), has_render);
   top.finish();
 
+  // Step counts are worked out in floating point and bounded before any becomes an integer,
+  // so that no duration or step size can overflow them.
   const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
   if (steps < 1.0) top.fail("duration", "is shorter than one controller period (controller.dt)");
-  if (steps > static_cast<double>(kMaxSteps)) {
-    top.fail("duration", "needs " + std::to_string(static_cast<long long>(steps)) +
-                             " controller steps; the limit is " + std::to_string(kMaxSteps));
+  if (!(steps <= static_cast<double>(kMaxSteps))) {
+    top.fail("duration", "needs " + describe_count(steps) + " controller steps; the limit is " +
+                             std::to_string(kMaxSteps));
+  }
+  const double physics_steps = std::ceil(scenario.physics.settle_time / scenario.physics.dt) +
+                               std::ceil(scenario.timing.duration / scenario.physics.dt);
+  if (!(physics_steps <= static_cast<double>(kMaxPhysicsSteps))) {
+    top.fail("physics", "needs " + describe_count(physics_steps) +
+                            " physics steps (physics.settle_time and duration over physics.dt); "
+                            "the limit is " +
+                            std::to_string(kMaxPhysicsSteps));
   }
   if (scenario.render.enabled &&
       frame_count_limit_exceeded(scenario.timing.duration, scenario.render.fps)) {

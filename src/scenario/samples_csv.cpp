@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "io/read_file.hpp"
 
 namespace wmr {
@@ -20,7 +21,7 @@ std::string_view trim(std::string_view s) {
 
 [[noreturn]] void fail(const std::string& file, std::size_t line, std::string_view column,
                        const std::string& problem) {
-  std::string message = file + ":" + std::to_string(line) + ": ";
+  std::string message = shown(file, 200) + ":" + std::to_string(line) + ": ";
   if (!column.empty()) message += std::string(column) + ": ";
   throw InputError(message + problem);
 }
@@ -32,13 +33,13 @@ double parse_cell(std::string_view cell, const std::string& file, std::size_t li
   double value = 0.0;
   const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
   if (error == std::errc::result_out_of_range) {
-    fail(file, line, column, "number out of range: \"" + std::string(cell) + "\"");
+    fail(file, line, column, "number out of range: \"" + shown(cell, 40) + "\"");
   }
   if (error != std::errc() || end != cell.data() + cell.size() || cell.empty()) {
-    fail(file, line, column, "expected a number, got \"" + std::string(cell.substr(0, 40)) + "\"");
+    fail(file, line, column, "expected a number, got \"" + shown(cell, 40) + "\"");
   }
   if (!std::isfinite(value)) {
-    fail(file, line, column, "expected a finite number, got \"" + std::string(cell) + "\"");
+    fail(file, line, column, "expected a finite number, got \"" + shown(cell, 40) + "\"");
   }
   return value;
 }
@@ -92,9 +93,9 @@ SamplesParams parse_samples_csv(std::string_view text, const std::string& displa
     samples.x.push_back(parse_cell(cells[1], display_name, line_number, kColumns[1]));
     samples.y.push_back(parse_cell(cells[2], display_name, line_number, kColumns[2]));
   }
-  if (!header_seen) throw InputError(display_name + ": empty file, expected the header \"t,x,y\"");
+  if (!header_seen) throw InputError(shown(display_name, 200) + ": empty file, expected the header \"t,x,y\"");
   if (samples.t.size() < 2) {
-    throw InputError(display_name + ": needs at least two samples, got " +
+    throw InputError(shown(display_name, 200) + ": needs at least two samples, got " +
                      std::to_string(samples.t.size()));
   }
   return samples;

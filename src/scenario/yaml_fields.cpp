@@ -7,19 +7,30 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace wmr {
 
 namespace {
 
+// Keys longer than this get no "did you mean": the edit distance costs their length squared.
+constexpr std::size_t kMaxSuggestedKey = 64;
+
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a sequence";
   if (node.IsMap()) return "a map";
-  std::string text = node.Scalar();
-  constexpr std::size_t kShown = 40;
-  if (text.size() > kShown) text = text.substr(0, kShown) + "...";
-  return '"' + text + '"';
+  return '"' + shown(node.Scalar(), 40) + '"';
+}
+
+// yaml-cpp marks an untagged plain node "?" and a quoted scalar (or `!`) "!"; anything else
+// is an explicit tag such as `!!str 10`, which would change how a value reads.
+void refuse_tags(const YamlSource& source, const YAML::Node& node, std::string_view key) {
+  const std::string& tag = node.Tag();
+  if (tag.empty() || tag == "?" || tag == "!") return;
+  constexpr std::string_view kCore = "tag:yaml.org,2002:";
+  const std::string written = tag.rfind(kCore, 0) == 0 ? "!!" + tag.substr(kCore.size()) : tag;
+  source.fail(node, key, "YAML tags are not allowed (got " + shown(written, 40) + ")");
 }
 
 std::string lower(std::string_view s) {
@@ -53,6 +64,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
+YamlSource::YamlSource(const std::string& file) : file_(shown(file, 200)) {}
+
 bool YamlSource::is_overridden(std::string_view key) const {
   for (const std::string& path : overridden_) {
     if (key == path) return true;
@@ -72,7 +85,7 @@ void YamlSource::fail(const YAML::Mark& mark, std::string_view key,
   if (!mark.is_null() && !from_set) out << ':' << mark.line + 1 << ':' << mark.column + 1;
   out << ": ";
   if (from_set) out << "--set ";
-  if (!key.empty()) out << key << ": ";
+  if (!key.empty()) out << shown(key, 120) << ": ";
   out << problem;
   throw InputError(out.str());
 }
@@ -83,6 +96,7 @@ void YamlSource::fail(const YAML::Node& node, std::string_view key,
 }
 
 double yaml_number(const YamlSource& source, const YAML::Node& node, std::string_view key) {
+  refuse_tags(source, node, key);
   if (!node.IsScalar()) source.fail(node, key, "expected a number, got " + describe(node));
   if (node.Tag() == "!") {
     source.fail(node, key, "expected a number, got the quoted string " + describe(node));
@@ -124,6 +138,7 @@ YamlFields::YamlFields(const YamlSource& source, const YAML::Node& node, std::st
     node_ = YAML::Node(YAML::NodeType::Map);
     return;
   }
+  refuse_tags(source_, node_, path_.empty() ? "scenario" : path_);
   if (!node_.IsMap()) {
     source_.fail(node_, path_.empty() ? "scenario" : path_,
                  "expected a map of keys, got " + describe(node_));
@@ -131,6 +146,7 @@ YamlFields::YamlFields(const YamlSource& source, const YAML::Node& node, std::st
   std::vector<std::string> seen;
   for (const auto& entry : node_) {
     if (!entry.first.IsScalar()) source_.fail(entry.first, path_, "keys must be plain words");
+    refuse_tags(source_, entry.first, qualified(entry.first.Scalar()));
     const std::string& key = entry.first.Scalar();
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
       source_.fail(entry.first, qualified(key), "duplicate key");
@@ -154,6 +170,7 @@ std::optional<YAML::Node> YamlFields::take(std::string_view key) {
   known_.emplace_back(key);
   for (const auto& entry : node_) {
     if (entry.first.Scalar() == key) {
+      refuse_tags(source_, entry.second, qualified(key));
       if (entry.second.IsNull()) return std::nullopt;
       return entry.second;
     }
@@ -220,7 +237,7 @@ std::string YamlFields::choice(std::string_view key, std::string_view fallback,
   for (std::size_t i = 0; i < choices.size(); ++i) {
     problem += (i ? ", " : " ") + std::string(choices[i]);
   }
-  fail(key, problem + "; got \"" + value + "\"");
+  fail(key, problem + "; got \"" + shown(value) + "\"");
 }
 
 std::vector<double> YamlFields::numbers(std::string_view key, std::size_t size) {
@@ -268,7 +285,8 @@ void YamlFields::finish() const {
     const std::string& key = entry.first.Scalar();
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::string problem = "unknown key";
-    if (const auto suggestion = nearest_key(key, known_)) {
+    if (const auto suggestion = key.size() <= kMaxSuggestedKey ? nearest_key(key, known_)
+                                                               : std::nullopt) {
       problem += "; did you mean \"" + *suggestion + "\"?";
     }
     source_.fail(entry.first, qualified(key), problem);

@@ -14,7 +14,8 @@ namespace wmr {
 /// Where a value came from, for messages of the form `file:line:col: key: problem`.
 class YamlSource {
  public:
-  explicit YamlSource(std::string file) : file_(std::move(file)) {}
+  /// `file` names the source in messages; it is echoed escaped and bounded (core/text.hpp).
+  explicit YamlSource(const std::string& file);
 
   /// Throws InputError located at `node`. Values set with --set have no position in the
   /// file; the message names the --set instead.

@@ -215,7 +215,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "cannot create the output directory"},
         BadCall{"output_not_ours",
                 {"run", scenario("line"), "--out", "@in/occupied"},
-                "refusing to replace it"},
+                "refusing to replace the output folder: it is not empty and has no wmr manifest"},
         BadCall{"malformed_urdf",
                 {"run", "@in/bad_model.yaml", "--out", "@out/r"},
                 "bad_model.yaml:4:17: robot.model: "},

@@ -87,3 +87,34 @@ TEST(SummaryJson, HoldsTheMetricsPerPlant) {
 
 }  // namespace
 }  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// Unstable gains without a wheel limit once drove the ideal robot to 1e14 rad/s with status
+// ok. The runaway limit of the model (3 x the rim speed its 30 rad/s joints allow: 9 m/s and
+// 60 rad/s) now stops it as it stops the Bullet robot.
+TEST(KinematicRun, UnstableGainsStopAtTheRunawayLimit) {
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
+                                   {{"controller.allow_unstable_gains", "true"},
+                                    {"controller.k_theta", "5"},
+                                    {"controller.k_l", "1"},
+                                    {"controller.max_wheel_speed", "1e9"}});
+  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  ASSERT_TRUE(run.failed());
+  const PlantRun& p = run.plants[0];
+  EXPECT_EQ(p.log.failure->rfind("the robot ran away: the chassis", 0), 0u) << *p.log.failure;
+  // One step past the limit at most: |v| <= r (|w_r| + |w_l|) / 2 bounds the last command.
+  const LogRow& last = p.log.rows.back();
+  const double speed = std::abs(last.command.twist.linear);
+  const double spin = std::abs(last.command.twist.angular);
+  EXPECT_TRUE(speed > 9.0 || spin > 60.0) << speed << " " << spin;
+  for (std::size_t i = 0; i + 1 < p.log.rows.size(); ++i) {
+    const Twist& twist = p.log.rows[i].command.twist;
+    EXPECT_LE(std::abs(twist.linear), 9.0) << i;
+    EXPECT_LE(std::abs(twist.angular), 60.0) << i;
+  }
+}
+
+}  // namespace
+}  // namespace wmr

@@ -1,6 +1,12 @@
 #include "io/output_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/error.hpp"
 #include "test_support.hpp"
@@ -10,53 +16,231 @@ namespace fs = std::filesystem;
 namespace wmr {
 namespace {
 
-std::size_t entries(const fs::path& dir) {
-  return static_cast<std::size_t>(
-      std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
-TEST(StagedDirectory, AppearsOnlyOnCommit) {
+// A committed output with a summary, a CSV and a subfolder, as wmr writes them.
+void commit_output(const fs::path& out, const std::string& content = "new") {
+  StagedDirectory staged(out, "run");
+  write_file(staged.path() / "summary.json", content);
+  write_file(staged.path() / "kinematic.csv", "t,x\n0,0\n");
+  fs::create_directory(staged.path() / "both");
+  write_file(staged.path() / "both/frame_00000.png", "png");
+  staged.commit();
+}
+
+TEST(StagedDirectory, AppearsOnlyOnCommitWithAManifestOfEveryEntry) {
   test::TempDir tmp;
   const fs::path out = tmp / "run";
   {
-    StagedDirectory staged(out);
+    StagedDirectory staged(out, "run");
     write_file(staged.path() / "summary.json", "{}\n");
+    fs::create_directory(staged.path() / "both");
+    write_file(staged.path() / "both/frame_00000.png", "12345");
     EXPECT_FALSE(fs::exists(out));
     staged.commit();
   }
   EXPECT_EQ(test::read_file(out / "summary.json"), "{}\n");
-  EXPECT_EQ(entries(tmp.path()), 1u);  // no staging folder left beside it
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});  // no staging folder left
+  const auto manifest = nlohmann::json::parse(test::read_file(out / ".wmr-manifest.json"));
+  EXPECT_EQ(manifest["state"], "complete");
+  EXPECT_EQ(manifest["command"], "run");
+  std::map<std::string, nlohmann::json> listed;
+  for (const auto& e : manifest["entries"]) listed[e["path"]] = e;
+  ASSERT_EQ(listed.size(), 3u);
+  EXPECT_EQ(listed["both"]["type"], "dir");
+  EXPECT_EQ(listed["both/frame_00000.png"]["size"], 5);
+  EXPECT_EQ(listed["summary.json"]["size"], 3);
 }
 
 TEST(StagedDirectory, UncommittedLeavesNothing) {
   test::TempDir tmp;
   {
-    StagedDirectory staged(tmp / "run");
+    StagedDirectory staged(tmp / "run", "run");
     write_file(staged.path() / "half.csv", "t,x\n");
   }
-  EXPECT_EQ(entries(tmp.path()), 0u);
+  EXPECT_TRUE(entries(tmp.path()).empty());
 }
 
-TEST(StagedDirectory, ReplacesAPreviousOutputWhole) {
+TEST(StagedDirectory, ReplacesAPreviousWmrOutputWhole) {
   test::TempDir tmp;
   const fs::path out = tmp / "run";
-  fs::create_directories(out);
-  test::write_text(out / "summary.json", "old");
-  test::write_text(out / "stale.csv", "old");
-  StagedDirectory staged(out);
+  commit_output(out, "old");
+  StagedDirectory staged(out, "run");
   write_file(staged.path() / "summary.json", "new");
   staged.commit();
   EXPECT_EQ(test::read_file(out / "summary.json"), "new");
-  EXPECT_FALSE(fs::exists(out / "stale.csv"));
-  EXPECT_EQ(entries(tmp.path()), 1u);
+  EXPECT_FALSE(fs::exists(out / "kinematic.csv"));
+  EXPECT_FALSE(fs::exists(out / "both"));
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
 }
 
-TEST(StagedDirectory, RefusesToReplaceSomethingElse) {
+TEST(StagedDirectory, ReplacesAWmrOutputFromWhichTheUserDeletedFiles) {
   test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out, "old");
+  fs::remove_all(out / "both");
+  commit_output(out, "new");
+  EXPECT_EQ(test::read_file(out / "summary.json"), "new");
+}
+
+// The reproducer: a project folder that merely holds a file called summary.json.
+TEST(StagedDirectory, RefusesAFolderWithoutAManifestAndTouchesNothing) {
+  test::TempDir tmp;
+  const fs::path project = tmp / "proj";
+  fs::create_directories(project / "data");
+  test::write_text(project / "s.yaml", "mine");
+  test::write_text(project / "data/measurements.csv", "mine");
+  test::write_text(project / "summary.json", "mine");
+  try {
+    StagedDirectory staged(project, "run");
+    FAIL() << "replaced a folder that is not provably wmr's";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no wmr manifest"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(entries(project), (std::vector<std::string>{"data", "s.yaml", "summary.json"}));
+  EXPECT_EQ(test::read_file(project / "data/measurements.csv"), "mine");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"proj"});
   test::write_text(tmp / "notes.txt", "mine");
-  EXPECT_THROW(StagedDirectory{tmp.path()}, InputError);
-  EXPECT_THROW(StagedDirectory{tmp / "notes.txt"}, InputError);
+  EXPECT_THROW(StagedDirectory(tmp / "notes.txt", "run"), InputError);
   EXPECT_EQ(test::read_file(tmp / "notes.txt"), "mine");
+}
+
+TEST(StagedDirectory, RefusesAWmrOutputWithAFileOfTheUsersInside) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out);
+  test::write_text(out / "both/notes.txt", "mine");
+  try {
+    StagedDirectory staged(out, "run");
+    FAIL() << "replaced a folder holding a file wmr did not write";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("both/notes.txt was not written by wmr"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(test::read_file(out / "both/notes.txt"), "mine");
+}
+
+TEST(StagedDirectory, RefusesAWmrOutputWhoseFileWasEdited) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out);
+  test::write_text(out / "kinematic.csv", "t,x\n0,0\n1,1\n");
+  try {
+    StagedDirectory staged(out, "run");
+    FAIL() << "replaced an edited output";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("kinematic.csv was changed after wmr wrote it"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(StagedDirectory, RefusesALinkedOutputFolder) {
+  test::TempDir tmp;
+  commit_output(tmp / "real");
+  fs::create_directory_symlink(tmp / "real", tmp / "link");
+  EXPECT_THROW(StagedDirectory(tmp / "link", "run"), InputError);
+  EXPECT_TRUE(fs::exists(tmp / "real/summary.json"));
+}
+
+// The folder is checked once more when the work is done: a file the user put there during a
+// long run is not lost.
+TEST(StagedDirectory, ChecksAgainAtCommit) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out);
+  {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "summary.json", "new");
+    test::write_text(out / "added_meanwhile.txt", "mine");
+    EXPECT_THROW(staged.commit(), InputError);
+  }
+  EXPECT_EQ(test::read_file(out / "added_meanwhile.txt"), "mine");
+  EXPECT_EQ(test::read_file(out / "summary.json"), "new");  // the old output, untouched
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+}
+
+TEST(StagedDirectory, NormalisesTrailingSlashesAndDots) {
+  test::TempDir tmp;
+  commit_output(tmp / "run", "old");
+  commit_output(fs::path((tmp / "run").string() + "/"), "slash");
+  EXPECT_EQ(test::read_file(tmp / "run/summary.json"), "slash");
+  commit_output(tmp / "x/../run/.", "dots");
+  EXPECT_EQ(test::read_file(tmp / "run/summary.json"), "dots");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+}
+
+// A process killed with SIGKILL leaves its staging folder; the next output for the same
+// folder removes it. A live one's (locked) and a look-alike that is not wmr's stay.
+TEST(StagedDirectory, RemovesTheStagingFoldersOfDeadProcessesOnly) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "kinematic.csv", "half");
+    ::_exit(0);  // no destructor: as if killed
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_EQ(entries(tmp.path()).size(), 1u);
+  EXPECT_EQ(entries(tmp.path())[0].rfind("run.tmp-" + std::to_string(child) + "-", 0), 0u);
+  fs::create_directory(tmp / "run.tmp-1-2");  // a name like ours, but no manifest: not ours
+  test::write_text(tmp / "run.tmp-1-2/mine.txt", "mine");
+
+  StagedDirectory alive(out, "run");
+  const std::string alive_name = alive.path().filename().string();
+  EXPECT_EQ(entries(tmp.path()), (std::vector<std::string>{"run.tmp-1-2", alive_name}));
+  {
+    StagedDirectory second(out, "run");
+    EXPECT_TRUE(fs::exists(alive.path())) << "removed the staging folder of a live output";
+  }
+  EXPECT_TRUE(fs::exists(tmp / "run.tmp-1-2/mine.txt"));
+}
+
+// Concurrent commits into one folder take turns: every one succeeds, the folder ends whole
+// with one of them, and nothing else is left beside it.
+TEST(StagedDirectory, ConcurrentCommitsIntoOneFolderEachSucceed) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  constexpr int kWriters = 8;
+  std::vector<std::string> errors(kWriters);
+  {
+    std::vector<std::jthread> writers;
+    for (int i = 0; i < kWriters; ++i) {
+      writers.emplace_back([&, i] {
+        try {
+          for (int round = 0; round < 5; ++round) {
+            StagedDirectory staged(out, "run");
+            write_file(staged.path() / "summary.json", std::to_string(i));
+            write_file(staged.path() / "kinematic.csv", std::string(100 + i, 'x'));
+            staged.commit();
+          }
+        } catch (const std::exception& e) {
+          errors[i] = e.what();
+        }
+      });
+    }
+  }
+  for (const std::string& e : errors) EXPECT_EQ(e, "");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+  const std::string winner = test::read_file(out / "summary.json");
+  EXPECT_EQ(test::read_file(out / "kinematic.csv"), std::string(100 + std::stoi(winner), 'x'));
+}
+
+TEST(StagedDirectory, KnowsWhetherItWouldReplaceSomething) {
+  test::TempDir tmp;
+  StagedDirectory fresh(tmp / "run", "sweep");
+  EXPECT_FALSE(fresh.would_replace());
+  commit_output(tmp / "other");
+  StagedDirectory again(tmp / "other", "sweep");
+  EXPECT_TRUE(again.would_replace());
 }
 
 }  // namespace

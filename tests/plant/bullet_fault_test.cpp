@@ -138,9 +138,13 @@ TEST(BulletFault, AFailedRunsFilesAreCompleteAndMarked) {
   const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic, PlantKind::kBullet});
   test::TempDir tmp;
   write_run_files(tmp.path(), s, run);
-  const std::size_t rows = run.plants[1].log.rows.size();
-  EXPECT_EQ(test::lines_of(test::read_file(tmp / "bullet.csv")).size(), rows + 1);
-  EXPECT_EQ(test::lines_of(test::read_file(tmp / "kinematic.csv")).size(), 802u);
+  // The runaway limit holds on both plants; each stops where it first crossed it.
+  for (const PlantRun& p : run.plants) {
+    ASSERT_TRUE(p.log.failure) << p.log.plant;
+    EXPECT_LT(p.log.rows.size(), 801u) << p.log.plant;
+    EXPECT_EQ(test::lines_of(test::read_file(tmp / (p.log.plant + ".csv"))).size(),
+              p.log.rows.size() + 1);
+  }
   const std::string summary = test::read_file(tmp / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos);
   EXPECT_NE(summary.find("\"failure\": \"the robot ran away"), std::string::npos);

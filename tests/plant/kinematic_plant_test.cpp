@@ -1,4 +1,5 @@
 #include "plant/kinematic_plant.hpp"
+#include "plant/runaway.hpp"
 
 #include <gtest/gtest.h>
 
@@ -49,6 +50,34 @@ TEST(KinematicPlant, OppositeWheelsSpinInPlace) {
   EXPECT_DOUBLE_EQ(plant.pose().x, 0.5);
   EXPECT_DOUBLE_EQ(plant.pose().y, 0.5);
   EXPECT_NEAR(plant.pose().theta, 0.1 * 4.0 / 0.3 * 0.75, 1e-14);
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// The runaway fault of the physics plants, on the ideal one: a command past the limit is
+// reported once, with the time it was applied, and the first report is kept.
+TEST(KinematicPlant, ReportsARunawayCommandAsTheFirstFault) {
+  KinematicPlant plant(kPaperRobot, nullptr, RunawayLimits{9.0, 60.0});
+  plant.reset({});
+  plant.apply({50.0, 50.0});  // v = r w = 5 m/s, under 9
+  plant.advance(0.05);
+  EXPECT_FALSE(plant.fault());
+  plant.apply({100.0, 80.0});  // v = 9 m/s exactly, w = 0.1 * 20 / 0.3 = 6.7 rad/s: on the limit
+  plant.advance(0.05);
+  EXPECT_FALSE(plant.fault());
+  plant.apply({100.0, -100.0});  // v = 0, w = 0.1 * 200 / 0.3 = 66.67 rad/s > 60
+  ASSERT_TRUE(plant.fault());
+  EXPECT_EQ(*plant.fault(),
+            "the robot ran away: the chassis turns at 66.67 rad/s (limit 60 rad/s; first seen "
+            "at t = 0.100 s)");
+  plant.apply({200.0, 200.0});
+  EXPECT_NE(plant.fault()->find("turns at 66.67"), std::string::npos);
+  plant.reset({});
+  EXPECT_FALSE(plant.fault());
 }
 
 }  // namespace
