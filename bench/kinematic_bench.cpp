@@ -2,13 +2,19 @@
 // run, so that ratios, not absolute times, carry the claims on a shared, noisy machine.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "control/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
 #include "experiment/run.hpp"
 #include "io/log_csv.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "scenario/load.hpp"
+#include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
+#include "trajectory/polyline.hpp"
 
 namespace wmr {
 namespace {
@@ -79,6 +85,57 @@ void BM_FormatCsv40s(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(log_to_csv(run.log, run.cross_track));
 }
 BENCHMARK(BM_FormatCsv40s)->Unit(benchmark::kMicrosecond);
+
+// The mixed scenario run for `steps` controller steps on the ideal plant, with its path
+// sampled as the metrics sample it (four vertices per step). Past 40 s the carrot goes on
+// straight, so a long run is a long open path.
+struct LongRun {
+  RunLog log;
+  Polyline path;
+};
+LongRun long_mixed_run(std::int64_t steps) {
+  Scenario s = mixed();
+  s.timing.duration = static_cast<double>(steps) * s.timing.dt;
+  const auto trajectory = make_trajectory(s.trajectory);
+  CarrotIolController controller(s.controller.carrot_iol, s.robot);
+  KinematicPlant plant(s.robot);
+  return {simulate(*trajectory, controller, plant, s.initial_pose, s.timing),
+          Polyline::sample(*trajectory, s.timing.duration, s.timing.dt / 4)};
+}
+
+// The cross-track metric: every row's distance to the path through the box tree, each query
+// starting where the last one ended. Args: controller steps (8000 is 400 s; 1,000,000 is the
+// longest run a scenario may ask for).
+void BM_CrossTrack(benchmark::State& state) {
+  const LongRun run = long_mixed_run(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(cross_track_distances(run.log, run.path));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(run.log.rows.size()));
+}
+BENCHMARK(BM_CrossTrack)->Arg(8000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+// Baseline: the same distances by a scan of every segment, O(rows x segments).
+void BM_CrossTrackBruteForce(benchmark::State& state) {
+  const LongRun run = long_mixed_run(state.range(0));
+  const std::vector<Vec2>& v = run.path.vertices();
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const LogRow& row : run.log.rows) {
+      const Vec2 p = row.pose.position();
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+        const Vec2 ab = v[k + 1] - v[k];
+        const double length_sq = ab.squaredNorm();
+        const double along =
+            length_sq > 0.0 ? std::clamp((p - v[k]).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - v[k] - along * ab).squaredNorm());
+      }
+      sum += std::sqrt(best);
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(run.log.rows.size()));
+}
+BENCHMARK(BM_CrossTrackBruteForce)->Arg(8000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wmr

@@ -16,6 +16,7 @@ add_library(wmr_core STATIC
   control/controller.cpp
   control/controller_spec.cpp
   model/urdf_loader.cpp
+  model/xml_depth.cpp
   plant/kinematic_plant.cpp
   plant/runaway.cpp
   sim/metrics.cpp

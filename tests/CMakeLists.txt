@@ -6,6 +6,7 @@ add_executable(wmr_tests
   core/diff_drive_test.cpp
   core/format_test.cpp
   core/utf8_test.cpp
+  core/text_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/mixed_test.cpp
   trajectory/samples_test.cpp
@@ -13,6 +14,7 @@ add_executable(wmr_tests
   control/carrot_iol_test.cpp
   control/classic_test.cpp
   model/urdf_loader_test.cpp
+  model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp
   plant/bullet_plant_test.cpp
   plant/bullet_fault_test.cpp
@@ -23,16 +25,20 @@ add_executable(wmr_tests
   io/json_writer_test.cpp
   io/log_csv_test.cpp
   io/output_dir_test.cpp
+  io/process_test.cpp
   experiment/run_test.cpp
   experiment/sweep_test.cpp
   experiment/bullet_run_test.cpp
   experiment/claims_test.cpp
   experiment/tuning_test.cpp
+  experiment/parallel_test.cpp
   apps/cli_test.cpp
   apps/interrupt_test.cpp
   apps/hostile_input_test.cpp
+  apps/output_safety_test.cpp
   render/render_test.cpp
   plot/plots_test.cpp
+  plot/gnuplot_test.cpp
   fuzz/replay_test.cpp
 )
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -160,6 +160,7 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
 int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
   const std::vector<PlantKind> plants = plants_of(args);
+  check_run_budget(scenario, plants);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir, "run");
   const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled);
@@ -257,6 +258,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const std::vector<ControllerType> types = parse_controller_list(controller_names);
   const Scenario base = load_scenario(args.scenario, overrides_of(args));
   const std::vector<PlantKind> plants = plants_of(args);
+  check_run_budget(base, plants);
   const fs::path dir =
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
   StagedDirectory staged(dir, "compare");
@@ -323,9 +325,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       app.add_subcommand("sweep", "Run a scenario once per value of one key, on all cores");
   add_scenario_options(*sweep, sweep_args);
   sweep->add_option("--param", sweep_options.param, "Dotted scenario key to vary")->required();
-  sweep->add_option("--values", sweep_options.values, "Comma-separated values")
+  std::string values;
+  sweep->add_option("--values", values, "Comma-separated values; none may be empty")
       ->required()
-      ->delimiter(',')
       ->allow_extra_args(false);
   sweep->add_option("--out", sweep_args.out,
                     "Output directory (default renders/<name>_sweep_<key>/)");
@@ -371,7 +373,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   try {
     if (*run) return command_run(run_args, out, err);
-    if (*sweep) return command_sweep(sweep_args, sweep_options, shard, out, err);
+    if (*sweep) {
+      sweep_options.values = split_values(values);
+      return command_sweep(sweep_args, sweep_options, shard, out, err);
+    }
     if (*compare) return command_compare(compare_args, controller_names, out, err);
     return command_validate(validate_args, out);
   } catch (const InputError& e) {

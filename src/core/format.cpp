@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace wmr {
 
@@ -21,6 +22,14 @@ std::string format_number(double value) {
   std::string out;
   append_number(out, value);
   return out;
+}
+
+std::string describe_count(double count) {
+  if (!std::isfinite(count)) return "more than can be counted";
+  if (std::abs(count) < 1e15) return std::to_string(static_cast<long long>(count));
+  char text[32];
+  std::snprintf(text, sizeof text, "about %.3g", count);
+  return text;
 }
 
 std::string format_fixed(double value, int digits) {

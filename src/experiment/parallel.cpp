@@ -1,5 +1,7 @@
 #include "experiment/parallel.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -9,6 +11,15 @@
 #include "core/interrupt.hpp"
 
 namespace wmr {
+
+unsigned available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) {
+    return std::max(1, CPU_COUNT(&set));
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 int parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body) {
   std::vector<std::exception_ptr> errors(count);
@@ -26,8 +37,10 @@ int parallel_for(std::size_t count, unsigned jobs, const std::function<void(std:
       }
     }
   };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = std::min<std::size_t>(count, jobs ? jobs : cores);
+  // The work is compute-bound: more threads than cores only cost memory (a sweep once asked
+  // for 10,000 of them).
+  const std::size_t threads =
+      std::min<std::size_t>({count, jobs ? jobs : available_cores(), available_cores()});
   {
     std::vector<std::jthread> pool;
     for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);

@@ -1,11 +1,13 @@
 #include "experiment/run.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "core/format.hpp"
+#include "core/text.hpp"
 #include "io/json_writer.hpp"
 #include "io/log_csv.hpp"
 #include "io/output_dir.hpp"
@@ -122,8 +124,21 @@ bool ScenarioRun::failed() const {
   return false;
 }
 
+void check_run_budget(const Scenario& scenario, const std::vector<PlantKind>& plants) {
+  if (std::find(plants.begin(), plants.end(), PlantKind::kBullet) == plants.end()) return;
+  const double steps = physics_step_count(scenario.physics, scenario.timing.duration);
+  if (!(steps <= static_cast<double>(kMaxPhysicsSteps))) {
+    throw InputError(shown(scenario.source.string(), 200) + ": physics.dt: the " +
+                     plant_name(PlantKind::kBullet) + " run needs " + describe_count(steps) +
+                     " physics steps (physics.settle_time and duration over physics.dt); the "
+                     "limit is " +
+                     std::to_string(kMaxPhysicsSteps));
+  }
+}
+
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants,
                          bool record_snapshots) {
+  check_run_budget(scenario, plants);
   ScenarioRun run;
   for (const PlantKind kind : plants) {
     const auto plant = make_plant(kind, scenario);

@@ -62,6 +62,11 @@ struct ScenarioRun {
   bool failed() const;
 };
 
+/// Throws InputError when a run of the scenario on these plants would take more than
+/// kMaxPhysicsSteps physics steps: refused before any work, however small physics.dt is.
+void check_run_budget(const Scenario& scenario, const std::vector<PlantKind>& plants);
+
+/// Runs the scenario on each plant (after check_run_budget).
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<PlantKind>& plants,
                          bool record_snapshots = false);
 

@@ -17,6 +17,9 @@ namespace wmr {
 
 namespace {
 
+// NAME_MAX of Linux file systems [bytes].
+constexpr std::size_t kMaxFolderName = 255;
+
 std::string folder_name(const std::string& param, const std::string& value) {
   std::string name = leaf_key(param) + "=";
   for (const char c : value) {
@@ -95,6 +98,18 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
 
 }  // namespace
 
+std::vector<std::string> split_values(const std::string& list) {
+  std::vector<std::string> values;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    values.push_back(list.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return values;
+}
+
 void parse_shard(const std::string& text, SweepOptions& options) {
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) {
@@ -119,7 +134,14 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
     SweepPoint point;
     point.index = i;
     point.value = options.values[i];
+    const std::string which = "--values: value " + std::to_string(i + 1);
+    if (point.value.empty()) throw InputError(which + " is empty");
     point.folder = folder_name(options.param, point.value);
+    if (point.folder.size() > kMaxFolderName) {
+      throw InputError(which + " (\"" + shown(point.value) + "\") is too long to name its folder (" +
+                       std::to_string(point.folder.size()) + " bytes; the limit is " +
+                       std::to_string(kMaxFolderName) + ")");
+    }
     if (!folders.insert(point.folder).second) {
       throw InputError("--values: \"" + shown(point.value) + "\" is given twice");
     }
@@ -127,6 +149,7 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
     std::vector<Override> all = overrides;
     all.push_back({options.param, point.value});
     point.scenario = load_scenario(scenario_file, all);
+    check_run_budget(point.scenario, options.plants);
     if (i % options.shard_count == options.shard_index) points.push_back(std::move(point));
   }
   return points;

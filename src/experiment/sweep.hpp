@@ -28,6 +28,10 @@ struct SweepPoint {
   Scenario scenario;
 };
 
+/// The items of a --values list, split at commas and kept as written (an empty item stays,
+/// for prepare_sweep to refuse).
+std::vector<std::string> split_values(const std::string& list);
+
 /// Parses `K/N` for --shard. Throws InputError.
 void parse_shard(const std::string& text, SweepOptions& options);
 

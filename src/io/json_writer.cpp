@@ -4,10 +4,13 @@
 #include <cstdio>
 
 #include "core/format.hpp"
+#include "core/text.hpp"
 
 namespace wmr {
 
-std::string json_quote(std::string_view value) {
+std::string json_quote(std::string_view text) {
+  // JSON is UTF-8: a byte of another encoding (a file name, say) becomes U+FFFD.
+  const std::string value = valid_utf8(text);
   std::string out = "\"";
   for (const char c : value) {
     switch (c) {

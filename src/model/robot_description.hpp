@@ -76,6 +76,13 @@ struct RobotDescription {
   double total_mass() const;
 };
 
+/// Limits of the URDF loader, far above any real robot's, so that a hostile file is refused
+/// with a message instead of exhausting the stack: XML element nesting (TinyXML recurses per
+/// level), links, and levels of the link tree (the loader recurses per level).
+inline constexpr std::size_t kMaxXmlDepth = 64;
+inline constexpr std::size_t kMaxUrdfLinks = 1000;
+inline constexpr std::size_t kMaxUrdfTreeDepth = 100;
+
 /// The names of the two driven wheel joints.
 struct DriveJointNames {
   std::string left = "left_wheel_joint";

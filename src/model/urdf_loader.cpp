@@ -16,6 +16,7 @@
 #include "core/utf8.hpp"
 #include "io/read_file.hpp"
 #include "model/robot_description.hpp"
+#include "model/xml_depth.hpp"
 
 namespace wmr {
 
@@ -56,10 +57,12 @@ class ElementLines {
   ElementLines(const TiXmlDocument& doc) {
     const TiXmlElement* robot = doc.RootElement();
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      links_ += std::string_view(e->Value()) == "link";
       const char* name = e->Attribute("name");
       if (name) lines_[std::string(e->Value()) + ":" + name] = e->Row();
     }
   }
+  std::size_t links() const { return links_; }
   int line(const std::string& kind, const std::string& name) const {
     const auto it = lines_.find(kind + ":" + name);
     return it == lines_.end() ? 0 : it->second;
@@ -67,6 +70,7 @@ class ElementLines {
 
  private:
   std::map<std::string, int> lines_;
+  std::size_t links_ = 0;
 };
 
 class Checker {
@@ -153,6 +157,22 @@ void check_inertia(const LinkDescription& link, const Checker& check) {
                "inertia is not that of a real body (principal moments " +
                    format_number(moments(0)) + ", " + format_number(moments(1)) + ", " +
                    format_number(moments(2)) + ")");
+  }
+}
+
+// add_subtree() recurses once per level of the tree: refuse a tree deeper than the limit
+// first, walking it without recursion.
+void check_tree_depth(const urdf::LinkConstSharedPtr& root, const Checker& check) {
+  std::vector<std::pair<urdf::LinkConstSharedPtr, std::size_t>> stack{{root, 1}};
+  while (!stack.empty()) {
+    const auto [link, depth] = stack.back();
+    stack.pop_back();
+    if (depth > kMaxUrdfTreeDepth) {
+      check.fail("link", link->name,
+                 "the tree of links is deeper than " + std::to_string(kMaxUrdfTreeDepth) +
+                     " levels");
+    }
+    for (const auto& child : link->child_links) stack.emplace_back(child, depth + 1);
   }
 }
 
@@ -349,6 +369,10 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   if (urdf_text.find('\0') != std::string::npos) {
     throw InputError(name + ": binary data (a NUL byte), not a URDF");
   }
+  if (const auto line = line_nested_deeper_than(urdf_text, kMaxXmlDepth)) {
+    throw InputError(name + ":" + std::to_string(*line) + ": XML nested deeper than " +
+                     std::to_string(kMaxXmlDepth) + " elements");
+  }
   TiXmlDocument doc;
   doc.Parse(urdf_text.c_str());
   if (doc.Error()) {
@@ -360,6 +384,10 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   }
   const ElementLines lines(doc);
   const Checker check(display_name, lines);
+  if (lines.links() > kMaxUrdfLinks) {
+    check.fail("more than " + std::to_string(kMaxUrdfLinks) + " links (" +
+               std::to_string(lines.links()) + ")");
+  }
 
   urdf::ModelInterfaceSharedPtr model;
   {
@@ -372,6 +400,7 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   }
   if (!model->getRoot()) check.fail("URDF error: no root link");
 
+  check_tree_depth(model->getRoot(), check);
   RobotDescription robot;
   robot.name = model->getName();
   robot.source = display_name;

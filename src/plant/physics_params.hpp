@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <optional>
 
 namespace wmr {
@@ -32,5 +34,16 @@ struct PhysicsParams {
   std::optional<double> max_speed;
   std::optional<double> max_spin;
 };
+
+/// The most physics steps (settling included) one run of a physics plant may take: the
+/// longest scenario (1,000,000 controller steps) at the default controller and physics
+/// steps, about 15 minutes of Bullet.
+inline constexpr std::size_t kMaxPhysicsSteps = 50'000'200;
+
+/// The physics steps a run of `duration` [s] takes, settling included, in floating point so
+/// that no step size overflows it.
+inline double physics_step_count(const PhysicsParams& physics, double duration) {
+  return std::ceil(physics.settle_time / physics.dt) + std::ceil(duration / physics.dt);
+}
 
 }  // namespace wmr

@@ -151,16 +151,29 @@ void draw_robot(const RobotInScene& robot) {
   }
 }
 
-// Grid lines every metre over the square [low, high].
+// Grid lines every metre over the rectangle [low, high], or every 10^k m when a metre grid
+// would need more than kMaxGridLines lines along an axis. The lines are counted, not stepped
+// by adding the spacing, which would never end where x + 1 == x.
 void draw_grid(const Vec2& low, const Vec2& high) {
+  constexpr double kMaxGridLines = 400;
+  const double extent = std::max(high.x() - low.x(), high.y() - low.y());
+  if (!std::isfinite(extent)) return;
+  double spacing = 1.0;  // [m]
+  while (extent / spacing > kMaxGridLines) spacing *= 10.0;
   glBegin(GL_LINES);
-  for (double x = std::floor(low.x()); x <= high.x(); x += 1.0) {
-    glVertex3d(x, low.y(), 0.0);
-    glVertex3d(x, high.y(), 0.0);
-  }
-  for (double y = std::floor(low.y()); y <= high.y(); y += 1.0) {
-    glVertex3d(low.x(), y, 0.0);
-    glVertex3d(high.x(), y, 0.0);
+  for (int axis = 0; axis < 2; ++axis) {
+    const double first = std::floor(low[axis] / spacing) * spacing;
+    const auto lines = static_cast<int>(std::floor((high[axis] - first) / spacing)) + 1;
+    for (int i = 0; i < lines; ++i) {
+      const double at = first + i * spacing;
+      if (axis == 0) {
+        glVertex3d(at, low.y(), 0.0);
+        glVertex3d(at, high.y(), 0.0);
+      } else {
+        glVertex3d(low.x(), at, 0.0);
+        glVertex3d(high.x(), at, 0.0);
+      }
+    }
   }
   glEnd();
 }

@@ -3,11 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 #include "core/text.hpp"
 #include "io/read_file.hpp"
 #include "model/robot_description.hpp"
@@ -386,15 +386,6 @@ bool frame_count_limit_exceeded(double duration, double fps) {
   return duration * fps + 1 > kMaxFrames;
 }
 
-// A step count for a message: whole digits while they are exact, else "about 1e+21".
-std::string describe_count(double count) {
-  if (!std::isfinite(count)) return "more";
-  if (count < 1e15) return std::to_string(static_cast<long long>(count));
-  char text[32];
-  std::snprintf(text, sizeof text, "about %.3g", count);
-  return text;
-}
-
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (char c : name) {
@@ -406,16 +397,32 @@ bool valid_name(const std::string& name) {
 }
 
 // The reference must be finite over the whole run; a spiral that overflows is caught here,
-// where it enters, rather than as NaN in a log.
-void check_reference_finite(YamlFields& top, const Scenario& scenario) {
+// where it enters, rather than as NaN in a log. Frames need it within kMaxRenderExtent of the
+// origin too: past that, GL's single-precision coordinates cannot place a robot to the
+// millimetre, and the frame would show nothing useful.
+void check_reference(YamlFields& top, const Scenario& scenario) {
+  constexpr double kMaxRenderExtent = 1e6;  // [m]
   const auto trajectory = make_trajectory(scenario.trajectory);
   const std::size_t steps = step_count(scenario.timing);
+  Vec2 low = trajectory->at(0.0).position;
+  Vec2 high = low;
   for (std::size_t k = 0; k <= steps; ++k) {
+    if (k % 4096 == 0) throw_if_interrupted();
     const double t = static_cast<double>(k) * scenario.timing.dt;
     const ReferenceSample s = trajectory->at(t);
     if (!s.position.allFinite() || !s.velocity.allFinite()) {
       top.fail("trajectory", "the reference is not finite at t = " + format_number(t) +
                                  " s; shorten the duration or change the parameters");
+    }
+    low = low.cwiseMin(s.position);
+    high = high.cwiseMax(s.position);
+  }
+  if (scenario.render.enabled) {
+    const double far = std::max(low.cwiseAbs().maxCoeff(), high.cwiseAbs().maxCoeff());
+    if (!(far <= kMaxRenderExtent)) {
+      top.fail("render", "the reference reaches " + format_fixed(far, 0) +
+                             " m from the origin; frames can show at most " +
+                             format_fixed(kMaxRenderExtent, 0) + " m");
     }
   }
 }
@@ -504,19 +511,12 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     top.fail("duration", "needs " + describe_count(steps) + " controller steps; the limit is " +
                              std::to_string(kMaxSteps));
   }
-  const double physics_steps = std::ceil(scenario.physics.settle_time / scenario.physics.dt) +
-                               std::ceil(scenario.timing.duration / scenario.physics.dt);
-  if (!(physics_steps <= static_cast<double>(kMaxPhysicsSteps))) {
-    top.fail("physics", "needs " + describe_count(physics_steps) +
-                            " physics steps (physics.settle_time and duration over physics.dt); "
-                            "the limit is " +
-                            std::to_string(kMaxPhysicsSteps));
-  }
+
   if (scenario.render.enabled &&
       frame_count_limit_exceeded(scenario.timing.duration, scenario.render.fps)) {
     top.fail("render", "asks for more than " + format_number(kMaxFrames) + " frames");
   }
-  check_reference_finite(top, scenario);
+  check_reference(top, scenario);
   // The controller periods must hold a whole number of physics steps.
   const double ratio = scenario.timing.dt / scenario.physics.dt;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0) {

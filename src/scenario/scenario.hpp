@@ -35,9 +35,4 @@ struct Scenario {
 /// The largest number of controller steps a scenario may ask for.
 inline constexpr std::size_t kMaxSteps = 1'000'000;
 
-/// The largest number of physics steps (settling included) a scenario may ask for: a run of
-/// the longest duration at the default controller and physics steps, about 15 minutes of
-/// Bullet.
-inline constexpr std::size_t kMaxPhysicsSteps = 50'000'000;
-
 }  // namespace wmr

@@ -4,11 +4,16 @@
 #include <cmath>
 #include <limits>
 
+#include "core/interrupt.hpp"
+
 namespace wmr {
 
 namespace {
 
 constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
+
+// Long runs' metrics take seconds; Ctrl-C is honoured between blocks of rows.
+constexpr std::size_t kRowsBetweenInterruptChecks = 4096;
 
 double e_l_of(const LogRow& row) { return row.command.errors.e_l; }
 
@@ -85,7 +90,11 @@ std::vector<ChannelSummary> summarise_channels(const RunLog& log) {
 std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path) {
   std::vector<double> distances;
   distances.reserve(log.rows.size());
-  for (const LogRow& row : log.rows) distances.push_back(path.distance(row.pose.position()));
+  std::size_t hint = 0;  // successive positions are near one another: start where the last was
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    if (i % kRowsBetweenInterruptChecks == 0) throw_if_interrupted();
+    distances.push_back(path.distance(log.rows[i].pose.position(), hint));
+  }
   return distances;
 }
 
@@ -100,6 +109,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   m.settling_time_e_l = settling_time(log, params.settle_band, e_l_of);
 
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    if (i % kRowsBetweenInterruptChecks == 0) throw_if_interrupted();
     const LogRow& row = log.rows[i];
     const ControlCommand& c = row.command;
     e_l.add(c.errors.e_l);
@@ -130,13 +140,17 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   m.rms_cross_track_settled = track_settled.rms();
   m.rms_distance = distance.rms();
   m.rms_distance_settled = distance_settled.rms();
-  const double rows = static_cast<double>(std::max<std::size_t>(1, log.rows.size()));
+  if (log.rows.empty()) {
+    // A run that failed before its first row has no values, not zeros.
+    m.final_e_l = m.final_e_theta = m.settling_time_e_l = kAbsent;
+    m.peak_wheel_speed = m.limited_fraction = m.guarded_fraction = kAbsent;
+    return m;
+  }
+  const auto rows = static_cast<double>(log.rows.size());
   m.limited_fraction = static_cast<double>(limited) / rows;
   m.guarded_fraction = static_cast<double>(guarded) / rows;
-  if (!log.rows.empty()) {
-    m.final_e_l = log.rows.back().command.errors.e_l;
-    m.final_e_theta = log.rows.back().command.errors.e_theta;
-  }
+  m.final_e_l = log.rows.back().command.errors.e_l;
+  m.final_e_theta = log.rows.back().command.errors.e_theta;
   return m;
 }
 

@@ -1,6 +1,7 @@
 #include "trajectory/analytic.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace wmr {
 
@@ -15,6 +16,17 @@ ReferenceSample CircleTrajectory::at(double t) const {
   const Vec2 tangent{-radial.y(), radial.x()};
   return {params_.center + params_.radius * radial, params_.radius * w * tangent,
           -params_.radius * w * w * radial};
+}
+
+std::optional<double> CircleTrajectory::period() const {
+  if (params_.angular_speed == 0.0) return std::nullopt;
+  return 2.0 * std::numbers::pi / std::abs(params_.angular_speed);
+}
+
+std::optional<double> SinusoidTrajectory::period() const {
+  // Only without the y drift does the carrot come back over the same ground.
+  if (params_.speed_y != 0.0 || params_.angular_frequency == 0.0) return std::nullopt;
+  return 2.0 * std::numbers::pi / std::abs(params_.angular_frequency);
 }
 
 ReferenceSample SinusoidTrajectory::at(double t) const {

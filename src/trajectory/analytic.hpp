@@ -18,6 +18,7 @@ class CircleTrajectory final : public Trajectory {
  public:
   explicit CircleTrajectory(const CircleParams& params) : params_(params) {}
   ReferenceSample at(double t) const override;
+  std::optional<double> period() const override;
 
  private:
   CircleParams params_;
@@ -27,6 +28,7 @@ class SinusoidTrajectory final : public Trajectory {
  public:
   explicit SinusoidTrajectory(const SinusoidParams& params) : params_(params) {}
   ReferenceSample at(double t) const override;
+  std::optional<double> period() const override;
 
  private:
   SinusoidParams params_;

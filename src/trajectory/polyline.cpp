@@ -3,28 +3,59 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace wmr {
 
+namespace {
+
+// The squared distance [m^2] from `point` to the box [low, high]; 0 inside it.
+double box_distance_sq(const Vec2& low, const Vec2& high, const Vec2& point) {
+  const double dx = std::max({low.x() - point.x(), 0.0, point.x() - high.x()});
+  const double dy = std::max({low.y() - point.y(), 0.0, point.y() - high.y()});
+  return dx * dx + dy * dy;
+}
+
+}  // namespace
+
 Polyline::Polyline(std::vector<Vec2> vertices) : vertices_(std::move(vertices)) {
-  for (std::size_t first = 0; first + 1 < vertices_.size(); first += kBlockSegments) {
-    const std::size_t last = std::min(first + kBlockSegments, vertices_.size() - 1);
+  if (vertices_.empty()) throw std::invalid_argument("a polyline needs a vertex");
+  if (vertices_.size() - 1 > std::numeric_limits<std::uint32_t>::max()) {
+    throw std::length_error("a polyline of more than 2^32 segments");
+  }
+  const auto segments = static_cast<std::uint32_t>(vertices_.size() - 1);
+  if (segments == 0) return;
+  nodes_.reserve(2 * (segments / kLeafSegments + 1));
+  build(0, segments);
+}
+
+std::int32_t Polyline::build(std::uint32_t first, std::uint32_t last) {
+  // Depth is log2(segments / kLeafSegments), under 30 for any polyline that fits in memory.
+  const auto index = static_cast<std::int32_t>(nodes_.size());
+  nodes_.emplace_back();
+  if (last - first <= kLeafSegments) {
     Vec2 low = vertices_[first];
     Vec2 high = low;
-    for (std::size_t i = first; i <= last; ++i) {
+    for (std::uint32_t i = first + 1; i <= last; ++i) {
       low = low.cwiseMin(vertices_[i]);
       high = high.cwiseMax(vertices_[i]);
     }
-    const Vec2 centre = 0.5 * (low + high);
-    double radius = 0.0;
-    for (std::size_t i = first; i <= last; ++i) {
-      radius = std::max(radius, (vertices_[i] - centre).norm());
-    }
-    blocks_.push_back({first, centre, radius});
+    nodes_[index] = {low, high, first, last, -1, -1};
+    leaves_.push_back(index);
+    return index;
   }
+  const std::uint32_t middle = first + (last - first) / 2;
+  const std::int32_t left = build(first, middle);
+  const std::int32_t right = build(middle, last);
+  nodes_[index] = {nodes_[left].low.cwiseMin(nodes_[right].low),
+                   nodes_[left].high.cwiseMax(nodes_[right].high), first, last, left, right};
+  return index;
 }
 
-Polyline Polyline::sample(const Trajectory& trajectory, double duration, double step) {
+Polyline Polyline::sample(const Trajectory& trajectory, double run_duration, double step) {
+  // Laps over the same ground would add nothing but work: each repeat puts as many segments
+  // near every point of the path, and a query must look at them all.
+  const double duration = std::min(run_duration, trajectory.period().value_or(run_duration));
   const auto intervals = static_cast<std::size_t>(std::ceil(duration / step));
   std::vector<Vec2> vertices;
   vertices.reserve(intervals + 1);
@@ -35,10 +66,9 @@ Polyline Polyline::sample(const Trajectory& trajectory, double duration, double 
   return Polyline(std::move(vertices));
 }
 
-double Polyline::block_distance_sq(const Block& block, const Vec2& point) const {
-  const std::size_t last = std::min(block.first + kBlockSegments, vertices_.size() - 1);
+double Polyline::segments_distance_sq(const Node& leaf, const Vec2& point) const {
   double best_sq = std::numeric_limits<double>::infinity();
-  for (std::size_t i = block.first; i < last; ++i) {
+  for (std::uint32_t i = leaf.first; i < leaf.last; ++i) {
     const Vec2 a = vertices_[i];
     const Vec2 ab = vertices_[i + 1] - a;
     const Vec2 ap = point - a;
@@ -50,25 +80,43 @@ double Polyline::block_distance_sq(const Block& block, const Vec2& point) const 
 }
 
 double Polyline::distance(const Vec2& point) const {
-  if (blocks_.empty()) return (point - vertices_.front()).norm();
-  // Scan the block whose circle is nearest first, for a tight bound, then only the blocks
-  // whose circles come closer than that bound.
-  std::size_t nearest = 0;
-  double nearest_bound = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < blocks_.size(); ++j) {
-    const double bound = (point - blocks_[j].centre).norm() - blocks_[j].radius;
-    if (bound < nearest_bound) {
-      nearest_bound = bound;
-      nearest = j;
-    }
-  }
-  double best = std::sqrt(block_distance_sq(blocks_[nearest], point));
-  for (std::size_t j = 0; j < blocks_.size(); ++j) {
-    if (j == nearest) continue;
-    if ((point - blocks_[j].centre).norm() - blocks_[j].radius < best) {
-      best = std::min(best, std::sqrt(block_distance_sq(blocks_[j], point)));
-    }
-  }
-  return best;
+  std::size_t hint = 0;
+  return distance(point, hint);
 }
+
+double Polyline::distance(const Vec2& point, std::size_t& hint) const {
+  if (nodes_.empty()) return (point - vertices_.front()).norm();
+  if (hint >= leaves_.size()) hint = 0;
+  double best_sq = segments_distance_sq(nodes_[leaves_[hint]], point);
+  std::int32_t best_leaf = leaves_[hint];
+  // Depth-first, nearer child first; a box no nearer than the best so far is skipped whole.
+  std::int32_t stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (box_distance_sq(node.low, node.high, point) >= best_sq) continue;
+    if (node.left < 0) {
+      const double d_sq = segments_distance_sq(node, point);
+      if (d_sq < best_sq) {
+        best_sq = d_sq;
+        best_leaf = static_cast<std::int32_t>(&node - nodes_.data());
+      }
+      continue;
+    }
+    const Node& left = nodes_[node.left];
+    const Node& right = nodes_[node.right];
+    const bool left_nearer = box_distance_sq(left.low, left.high, point) <=
+                             box_distance_sq(right.low, right.high, point);
+    stack[top++] = left_nearer ? node.right : node.left;
+    stack[top++] = left_nearer ? node.left : node.right;
+  }
+  // Leaves are numbered in path order, as build() made them; find the one that answered.
+  const auto found = std::lower_bound(
+      leaves_.begin(), leaves_.end(), best_leaf,
+      [&](std::int32_t a, std::int32_t b) { return nodes_[a].first < nodes_[b].first; });
+  hint = static_cast<std::size_t>(found - leaves_.begin());
+  return std::sqrt(best_sq);
+}
+
 }  // namespace wmr

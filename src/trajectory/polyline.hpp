@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/types.hpp"
@@ -8,33 +10,48 @@
 namespace wmr {
 
 /// A reference path as a dense polyline, for distances from a point to the geometric path.
+///
+/// Its segments sit in a bounding-box tree over runs of consecutive segments (the path's own
+/// order keeps each run compact), so a distance query descends only into boxes nearer than
+/// the best distance found so far: about log(n) boxes for a point near an open path, instead
+/// of every segment. A query may start from the leaf that answered the previous one, which
+/// for a robot's successive positions gives a tight bound at once. A path that passes k times
+/// over the same ground makes a query there look at k times as many segments.
 class Polyline {
  public:
   explicit Polyline(std::vector<Vec2> vertices);
 
-  /// The path of `trajectory` over [0, duration] [s], sampled every `step` [s] (and at the end).
+  /// The path of `trajectory` over [0, duration] [s], sampled every `step` [s] (and at the end);
+  /// over one period only when the trajectory repeats itself sooner (Trajectory::period).
   static Polyline sample(const Trajectory& trajectory, double duration, double step);
 
   /// The shortest distance [m] from `point` to the polyline.
   double distance(const Vec2& point) const;
 
+  /// The same, starting from leaf `hint` (any value is safe) and setting it to the leaf that
+  /// holds the nearest segment, for the next query near this one.
+  double distance(const Vec2& point, std::size_t& hint) const;
+
   const std::vector<Vec2>& vertices() const { return vertices_; }
 
  private:
-  // Consecutive segments are grouped in blocks, each with a circle that holds all of them.
-  // A block whose circle is farther than the best distance so far cannot hold the nearest
-  // point, so a query scans only a few blocks instead of every segment.
-  struct Block {
-    std::size_t first;  // index of the first vertex; the block ends at first + kBlockSegments
-    Vec2 centre;
-    double radius;  // [m]
+  // A box over the segments [first, last) and, for inner nodes, its two children.
+  struct Node {
+    Vec2 low = Vec2::Zero();   // [m]
+    Vec2 high = Vec2::Zero();  // [m]
+    std::uint32_t first = 0;
+    std::uint32_t last = 0;
+    std::int32_t left = -1;  // -1: a leaf
+    std::int32_t right = -1;
   };
-  static constexpr std::size_t kBlockSegments = 32;
+  static constexpr std::size_t kLeafSegments = 8;
 
-  double block_distance_sq(const Block& block, const Vec2& point) const;
+  std::int32_t build(std::uint32_t first, std::uint32_t last);
+  double segments_distance_sq(const Node& leaf, const Vec2& point) const;
 
   std::vector<Vec2> vertices_;
-  std::vector<Block> blocks_;
+  std::vector<Node> nodes_;         // nodes_[0] is the root, when there is a segment
+  std::vector<std::int32_t> leaves_;  // node index of each leaf, in path order
 };
 
 }  // namespace wmr

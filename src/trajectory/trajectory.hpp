@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -21,6 +22,10 @@ class Trajectory {
   virtual ~Trajectory() = default;
   /// The reference at time `t` [s]; defined for every finite t >= 0.
   virtual ReferenceSample at(double t) const = 0;
+
+  /// The time [s] after which the geometric path repeats itself exactly, if it does (a
+  /// circle's lap). A path sampled over one period is the whole path, however long the run.
+  virtual std::optional<double> period() const { return std::nullopt; }
 };
 
 /// `p = start + velocity t`.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "apps/cli.hpp"
+#include "core/text.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -145,11 +146,35 @@ class HostileFiles {
     put("empty_urdf.yaml", model_scenario("empty.urdf"));
     put("missing_model.yaml", model_scenario("nowhere.urdf"));
 
+    // Inputs of issue 11: tags, documents, unbounded work, deep models.
+    put("tag.yaml", with("controller: { k_l: !!str 10 }\n"));
+    put("tag_on_a_map.yaml", with("physics: !!map { dt: 0.001 }\n"));
+    put("two_documents.yaml", kBase + "---\nduration: 5\n");
+    put("tiny_physics_dt.yaml", with("physics: { dt: 1e-12 }\n"));
+    put("tinier_physics_dt.yaml", with("physics: { dt: 1e-22 }\n"));
+    put("long_settle.yaml", with("physics: { settle_time: 1e9 }\n"));
+    put("duration_1e308.yaml",
+        "duration: 1e308\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
+    put("far_render.yaml", "duration: 10\ninitial_pose: [0, 0, 0]\n"
+                           "trajectory: { type: line, start: [1e16, 0] }\nrender: {}\n");
+    {
+      std::string nest = "<?xml version=\"1.0\"?>\n<robot name=\"deep\">";
+      for (int i = 0; i < 50000; ++i) nest += "<a>";
+      for (int i = 0; i < 50000; ++i) nest += "</a>";
+      put("deep_xml.urdf", nest + "</robot>\n");
+    }
+    put("deep_xml.yaml", model_scenario("deep_xml.urdf"));
+    put("chain.urdf",
+        test::read_file(test::source_dir() / "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
+    put("chain.yaml", model_scenario("chain.urdf"));
+
     // Paths that are not readable files.
     fs::create_directory(dir_ / "a_folder.yaml");
     ::mkfifo((dir_ / "fifo.yaml").c_str(), 0644);
     fs::create_symlink(dir_ / "gone.yaml", dir_ / "dangling.yaml");
     put("a_file", "x");
+    fs::create_directory(dir_ / "a_real_folder");
+    fs::create_directory_symlink(dir_ / "a_real_folder", dir_ / "link_to_a_folder");
   }
 
   test::TempDir dir_;
@@ -183,7 +208,7 @@ TEST_P(HostileInput, ExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(code, 2) << err;
   EXPECT_NE(err.find(GetParam().message), std::string::npos) << err;
   EXPECT_EQ(err.find('\n'), err.size() - 1) << "not one line: " << err;
-  EXPECT_LT(err.size(), 400u) << err;
+  EXPECT_LE(err.size(), std::string("wmr: \n").size() + kMaxMessageLength) << err;
   EXPECT_TRUE(fs::is_empty(out.path()));
   EXPECT_EQ(files.listing(), before);
 }
@@ -262,6 +287,28 @@ std::vector<Hostile> hostile_inputs() {
       {"scenario_is_a_folder", {"a_folder.yaml", "a_folder.yaml: is a directory, expected a file"}},
       {"scenario_is_a_fifo", {"fifo.yaml", "fifo.yaml: not a regular file"}},
       {"scenario_is_a_dangling_link", {"dangling.yaml", "dangling.yaml: no such file"}},
+      {"yaml_tag_on_a_number",
+       {"tag.yaml", "tag.yaml:4:20: controller.k_l: YAML tags are not allowed (got !!str)"}},
+      {"yaml_tag_on_a_map",
+       {"tag_on_a_map.yaml", "physics: YAML tags are not allowed (got !!map)"}},
+      {"second_yaml_document",
+       {"two_documents.yaml", "a second YAML document (after ---); a scenario is one document"}},
+      {"physics_dt_1e_minus_12",
+       {"tiny_physics_dt.yaml",
+        "physics.dt: the bullet run needs 10200000000000 physics steps (physics.settle_time and "
+        "duration over physics.dt); the limit is 50000200"}},
+      {"physics_dt_1e_minus_22_would_overflow_the_count",
+       {"tinier_physics_dt.yaml", "the bullet run needs about 1.02e+23 physics steps"}},
+      {"settle_time_1e9", {"long_settle.yaml", "the bullet run needs 1000000010000 physics steps"}},
+      {"duration_1e308",
+       {"duration_1e308.yaml",
+        "duration: needs more than can be counted controller steps; the limit is 1000000"}},
+      {"render_beyond_a_million_metres",
+       {"far_render.yaml",
+        "render: the reference reaches 1000000000000000"}},
+      {"urdf_nested_50000_deep",
+       {"deep_xml.yaml", "deep_xml.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_chain_of_12000_links", {"chain.yaml", "chain.urdf: more than 1000 links (12000)"}},
   };
   std::vector<Hostile> cases;
   for (const auto& [label, file] : files) {
@@ -280,6 +327,34 @@ std::vector<Hostile> hostile_inputs() {
       {"output_is_a_file",
        {"run", (test::source_dir() / "scenarios/line.yaml").string(), "--out", "@in/a_file"},
        "a_file: output path exists and is not a directory"});
+  const std::string line = (test::source_dir() / "scenarios/line.yaml").string();
+  const std::string huge(900'000, 'x');
+  cases.push_back({"set_value_of_900_kb",
+                   {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
+                   "--set controller.k_l: expected a number, got \"" + std::string(40, 'x') +
+                       "...\""});
+  cases.push_back({"set_key_of_900_kb",
+                   {"run", line, "--set", huge + "=1", "--out", "@out/r"},
+                   "--set " + std::string(120, 'x') + "...: unknown key"});
+  cases.push_back({"value_with_a_newline_and_an_escape",
+                   {"run", line, "--set", "controller.type=\"pure\\npursuit\\e[31m\"", "--out",
+                    "@out/r"},
+                   "got \"pure\\npursuit\\x1b[31m\""});
+  cases.push_back({"sweep_value_longer_than_a_file_name",
+                   {"sweep", line, "--param", "controller.k_l", "--values",
+                    "-1." + std::string(300, '0'), "--out", "@out/s"},
+                   "--values: value 1 (\"-1." + std::string(77, '0') +
+                       "...\") is too long to name its folder (307 bytes; the limit is 255)"});
+  cases.push_back({"sweep_of_an_empty_value",
+                   {"sweep", line, "--param", "controller.k_l", "--values", "", "--out", "@out/s"},
+                   "--values: value 1 is empty"});
+  cases.push_back({"sweep_with_an_empty_value_inside",
+                   {"sweep", line, "--param", "controller.k_l", "--values", "-1,,-2", "--out",
+                    "@out/s"},
+                   "--values: value 2 is empty"});
+  cases.push_back({"output_is_a_symbolic_link",
+                   {"run", line, "--out", "@in/link_to_a_folder"},
+                   "link_to_a_folder: the output folder is a symbolic link"});
   cases.push_back({"sweep_output_under_a_file",
                    {"sweep", (test::source_dir() / "scenarios/line.yaml").string(), "--param",
                     "controller.k_l", "--values", "-1", "--out", "@in/a_file/s"},
@@ -292,7 +367,6 @@ INSTANTIATE_TEST_SUITE_P(FortyAndMore, HostileInput, ::testing::ValuesIn(hostile
                            return std::string(param_info.param.label);
                          });
 
-TEST(HostileInput, TheTableHasAtLeastFortyCases) { EXPECT_GE(hostile_inputs().size(), 40u); }
 
 }  // namespace
 }  // namespace wmr

@@ -1,14 +1,11 @@
 #include "core/interrupt.hpp"
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
-#include <thread>
 
+#include "apps/wmr_process.hpp"
 #include "control/carrot_iol.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
@@ -48,31 +45,16 @@ bool staged_file_exists(const fs::path& out, const std::string& file) {
   return false;
 }
 
-// The real binary, as a user runs it: started, sent SIGINT as soon as `ready()` says the work
-// is under way (polled every 10 ms; at the latest after 60 s), and waited for.
+// The real binary, as a user runs it: started, sent SIGINT (to it alone, or to its process
+// group as a terminal's Ctrl-C) as soon as `ready()` says the work is under way, and waited
+// for; -1 if it does not end within a minute of the signal.
 template <class Ready>
-int run_and_interrupt(const std::vector<std::string>& args, Ready ready, const fs::path& log) {
-  std::vector<const char*> argv{WMR_BINARY};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
-    ::execv(WMR_BINARY, const_cast<char* const*>(argv.data()));
-    ::_exit(127);
-  }
-  int status = 0;
-  for (int i = 0; i < 6000 && !ready(); ++i) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGINT);
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+int interrupted_run(const std::vector<std::string>& args, Ready ready, const fs::path& log,
+                    bool group = false) {
+  test::WmrProcess process(args, log);
+  process.wait_until(ready);
+  process.signal(SIGINT, group);
+  return process.wait(std::chrono::seconds(60));
 }
 
 std::vector<std::string> entries(const fs::path& dir) {
@@ -85,7 +67,7 @@ std::vector<std::string> entries(const fs::path& dir) {
 // may be left, not even its staging folder.
 TEST(Interrupt, CtrlCDuringARenderLeavesNothing) {
   test::TempDir tmp;
-  const int code = run_and_interrupt(
+  const int code = interrupted_run(
       {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--render", "--plant",
        "kinematic", "--no-plots", "-q", "--out", (tmp / "out").string()},
       [&] { return staged_file_exists(tmp / "out", "kinematic/frame_00005.png"); },
@@ -104,7 +86,7 @@ TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
   test::TempDir tmp;
   std::string values;
   for (int i = 0; i < 40; ++i) values += (i ? "," : "") + std::to_string(-1 - i * 0.5);
-  const int code = run_and_interrupt(
+  const int code = interrupted_run(
       {"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
        "controller.k_theta", "--values", values, "--plant", "bullet", "-j", "1", "--out",
        (tmp / "out").string()},
@@ -132,6 +114,73 @@ TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
   }
   EXPECT_GE(finished, 1u);
   EXPECT_LT(finished, 40u);
+}
+
+// A signal while the outputs were written let the run commit them and exit 0. Here it comes
+// once the 1,000,000-row CSV of the longest run has begun to be written.
+TEST(Interrupt, CtrlCWhileWritingCommitsNothing) {
+  test::TempDir tmp;
+  const int code = interrupted_run(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--no-plots", "-q", "--set", "duration=50000", "--out", (tmp / "out").string()},
+      [&] { return staged_file_exists(tmp / "out", "kinematic.csv"); }, tmp / "log.txt");
+  EXPECT_EQ(code, 130) << test::read_file(tmp / "log.txt");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
+}
+
+// A terminal's Ctrl-C reaches gnuplot too. Its death was taken for a plotting failure, and
+// the output was committed without plots, exit 0.
+TEST(Interrupt, CtrlCWhilePlottingCommitsNothing) {
+  test::TempDir tmp;
+  const int code = interrupted_run(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "-q", "--out", (tmp / "out").string()},
+      [&] { return staged_file_exists(tmp / "out", "plots.gp"); }, tmp / "log.txt", true);
+  EXPECT_EQ(code, 130) << test::read_file(tmp / "log.txt");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
+}
+
+// The Bullet robot's settling ignored the first Ctrl-C: with a 10,000 s settle (10 million
+// physics steps, minutes of work) the signal must stop it within the minute.
+TEST(Interrupt, CtrlCDuringTheBulletSettleStops) {
+  test::TempDir tmp;
+  const int code = interrupted_run(
+      {"run", (test::source_dir() / "scenarios/line.yaml").string(), "--plant", "bullet", "-q",
+       "--set", "physics.settle_time=10000", "--out", (tmp / "out").string()},
+      [&] {
+        for (const auto& e : fs::directory_iterator(tmp.path())) {
+          if (e.path().filename().string().rfind("out.tmp-", 0) == 0) return true;
+        }
+        return false;
+      },
+      tmp / "log.txt");
+  EXPECT_EQ(code, 130) << test::read_file(tmp / "log.txt");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
+}
+
+// An interrupted re-run of a sweep replaced the previous, complete sweep with its fragment.
+// Now the previous one stays, byte for byte.
+TEST(Interrupt, AnInterruptedReRunKeepsThePreviousCompleteSweep) {
+  test::TempDir tmp;
+  const std::string scenario = (test::source_dir() / "scenarios/mixed.yaml").string();
+  const std::string out = (tmp / "out").string();
+  ASSERT_EQ(test::run_wmr({"sweep", scenario, "--param", "controller.k_theta", "--values",
+                           "-1,-5,-10", "--plant", "kinematic", "-q", "--out", out},
+                          tmp / "first.txt"),
+            0);
+  const std::string previous = test::read_file(tmp / "out/sweep.csv");
+  std::string values;
+  for (int i = 0; i < 40; ++i) values += (i ? "," : "") + std::to_string(-1 - i * 0.5);
+  const int code = interrupted_run(
+      {"sweep", scenario, "--param", "controller.k_theta", "--values", values, "--plant",
+       "bullet", "-j", "1", "--out", out},
+      [&] { return staged_file_exists(tmp / "out", "k_theta=-1.000000/summary.json"); },
+      tmp / "log.txt");
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_EQ(code, 130) << log;
+  EXPECT_NE(log.find("the previous output in " + out + "/ was kept"), std::string::npos) << log;
+  EXPECT_EQ(test::read_file(tmp / "out/sweep.csv"), previous);
+  EXPECT_EQ(entries(tmp.path()).size(), 3u);  // first.txt, log.txt and out: no staging left
 }
 
 }  // namespace

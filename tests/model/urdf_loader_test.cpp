@@ -146,3 +146,62 @@ TEST(UrdfLoader, RejectsCyclesAndUnreadableFiles) {
 
 }  // namespace
 }  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// A chain of `links` links, base_link first, each hanging from the one before by a fixed
+// joint, with real masses: valid until its depth or size says otherwise.
+std::string chain_urdf(std::size_t links) {
+  const std::string inertial =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" "
+      "iyz=\"0\" izz=\"0.01\"/></inertial>";
+  std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n";
+  for (std::size_t i = 0; i < links; ++i) {
+    urdf += "<link name=\"" + (i ? "l" + std::to_string(i) : std::string("base_link")) + "\">" +
+            inertial + "</link>\n";
+  }
+  for (std::size_t i = 1; i < links; ++i) {
+    urdf += "<joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"" +
+            (i > 1 ? "l" + std::to_string(i - 1) : std::string("base_link")) +
+            "\"/><child link=\"l" + std::to_string(i) + "\"/></joint>\n";
+  }
+  return urdf + "</robot>\n";
+}
+
+std::string load_error(const std::string& urdf) {
+  try {
+    parse_robot_description(urdf, "deep.urdf");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The issue's reproducer, 12,000 links (2.6 MB), overflowed the stack in the loader's
+// recursion; 50,000 nested elements overflowed TinyXML's. Both are refused up front now.
+TEST(UrdfLimits, RefusesAChainOfTwelveThousandLinks) {
+  EXPECT_EQ(load_error(chain_urdf(12000)), "deep.urdf: more than 1000 links (12000)");
+}
+
+TEST(UrdfLimits, RefusesATreeDeeperThanTheLimitBeforeRecursing) {
+  EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth + 1)),
+            "deep.urdf:103: link \"l100\": the tree of links is deeper than 100 levels");
+  // At the limit the loader goes on, to the next problem: this chain has no wheels.
+  EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth)).find("deep.urdf: no left wheel joint"), 0u);
+}
+
+TEST(UrdfLimits, RefusesXmlNestedDeeperThanTheLimit) {
+  const auto nest = [](std::size_t depth) {
+    std::string xml = "<robot name=\"r\">\n";  // robot itself is level 1
+    for (std::size_t i = 1; i < depth; ++i) xml += "<a>";
+    for (std::size_t i = 1; i < depth; ++i) xml += "</a>";
+    return xml + "\n</robot>\n";
+  };
+  EXPECT_EQ(load_error(nest(50000)), "deep.urdf:2: XML nested deeper than 64 elements");
+  EXPECT_EQ(load_error(nest(kMaxXmlDepth + 1)), "deep.urdf:2: XML nested deeper than 64 elements");
+  EXPECT_EQ(load_error(nest(kMaxXmlDepth)).find("deep.urdf: URDF error"), 0u);
+}
+
+}  // namespace
+}  // namespace wmr

@@ -178,6 +178,20 @@ std::vector<std::string> listing(const fs::path& dir) {
   return names;
 }
 
+// A reference far beyond 2^53 m once made the grid loop `x += 1` run for ever (x + 1 == x).
+// The scenario validator refuses such a render; the renderer itself must still end, drawing
+// a grid of bounded line count, for a path as far away and as wide as a double allows.
+TEST(SceneRenderer, EndsForAPathFarBeyondTwoToTheFiftyThreeMetres) {
+  for (const double far : {1e16, 1e300, 1.7e308}) {
+    SceneBackdrop backdrop;
+    backdrop.reference = {{far, 0.0}, {far + far / 4, far / 8}, {-far, -far}};
+    const Camera camera = top_camera(backdrop.reference, 64, 48, 0.5);
+    SceneRenderer renderer(64, 48, 1);
+    const Image image = renderer.render(backdrop, FrameContent{}, camera);
+    EXPECT_EQ(image.width, 64);
+  }
+}
+
 TEST(RenderFrames, CountAndNamesFollowTheRule) {
   for (const double fps : {20.0, 7.0}) {
     const Scenario s = short_scenario(fps);

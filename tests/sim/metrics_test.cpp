@@ -70,3 +70,20 @@ TEST(Metrics, DefaultTransientIsAQuarterOfTheDuration) {
 
 }  // namespace
 }  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// A run that failed before its first row has no values: NaN (null in JSON), not zeros.
+TEST(Metrics, AreAbsentForARunWithoutRows) {
+  const RunLog empty;
+  const RunMetrics m = compute_metrics(empty, {}, 40.0, MetricsParams{});
+  EXPECT_DOUBLE_EQ(m.transient, 10.0);
+  for (const MetricField& f : m.fields()) {
+    if (f.name == "transient") continue;
+    EXPECT_TRUE(std::isnan(f.value)) << f.name << " = " << f.value;
+  }
+}
+
+}  // namespace
+}  // namespace wmr

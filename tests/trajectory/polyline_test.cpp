@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 namespace wmr {
@@ -44,6 +45,76 @@ TEST(Polyline, PrunedSearchEqualsBruteForce) {
     }
     EXPECT_DOUBLE_EQ(path.distance(p), brute);
   }
+}
+
+// The tree search from a hint (the previous query's leaf) gives the brute-force answer for
+// any hint, including stale and out-of-range ones, along a walk that stays near the path and
+// one that jumps across it.
+TEST(Polyline, HintedSearchEqualsBruteForce) {
+  const auto spiral = make_trajectory(SpiralParams{0.5, 0.04, 0.9});
+  const Polyline path = Polyline::sample(*spiral, 40.0, 0.0125);
+  const auto& v = path.vertices();
+  const auto brute = [&](const Vec2& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+      const Vec2 ab = v[k + 1] - v[k];
+      const double along = std::clamp((p - v[k]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (p - v[k] - along * ab).norm());
+    }
+    return best;
+  };
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> offset(0.0, 0.05);
+  std::uniform_real_distribution<double> anywhere(-4.0, 4.0);
+  std::size_t hint = 12345678;  // out of range on purpose
+  for (int i = 0; i < 400; ++i) {
+    const Vec2 near = spiral->at(0.1 * i).position + Vec2(offset(rng), offset(rng));
+    EXPECT_DOUBLE_EQ(path.distance(near, hint), brute(near)) << i;
+    const Vec2 far{anywhere(rng), anywhere(rng)};
+    std::size_t stale = hint;
+    EXPECT_DOUBLE_EQ(path.distance(far, stale), brute(far)) << i;
+  }
+}
+
+TEST(Polyline, OneVertexAndOneSegment) {
+  EXPECT_DOUBLE_EQ(Polyline({{1.0, 1.0}}).distance({4.0, 5.0}), 5.0);
+  const Polyline segment({{0.0, 0.0}, {1.0, 0.0}});
+  std::size_t hint = 3;
+  EXPECT_DOUBLE_EQ(segment.distance({0.5, -2.0}, hint), 2.0);
+  EXPECT_EQ(hint, 0u);
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// A circle (and a sinusoid without y drift) repeats its path after 2 pi / |w|: at(t + period)
+// is at(t), and the sampled path of a run of many laps is one lap, whose distances equal
+// those of the path sampled over every lap.
+TEST(Polyline, RepeatingPathsAreSampledOverOnePeriod) {
+  const auto circle = make_trajectory(CircleParams{{1.0, -2.0}, 2.0, -0.15, 0.3});
+  ASSERT_TRUE(circle->period());
+  const double period = *circle->period();
+  EXPECT_DOUBLE_EQ(period, 2.0 * std::numbers::pi / 0.15);
+  for (const double t : {0.0, 3.7, 40.0}) {
+    EXPECT_LT((circle->at(t + period).position - circle->at(t).position).norm(), 1e-12);
+  }
+  const Polyline laps = Polyline::sample(*circle, 50.0 * period, 0.0125);
+  EXPECT_EQ(laps.vertices().size(), static_cast<std::size_t>(std::ceil(period / 0.0125)) + 1);
+  // The same distances as three laps sampled in full, to the chords' sag (R (1 - cos) < 1e-6).
+  std::vector<Vec2> full;
+  for (double t = 0.0; t <= 3.0 * period; t += 0.0125) full.push_back(circle->at(t).position);
+  const Polyline three(full);
+  for (const Vec2& p : {Vec2{0.0, 0.0}, Vec2{3.5, -2.0}, Vec2{-4.0, 1.0}}) {
+    EXPECT_NEAR(laps.distance(p), three.distance(p), 1e-6);
+  }
+  const auto sway = make_trajectory(SinusoidParams{{0.0, 0.0}, 1.0, 0.3, 0.0});
+  ASSERT_TRUE(sway->period());
+  EXPECT_DOUBLE_EQ(*sway->period(), 2.0 * std::numbers::pi / 0.3);
+  EXPECT_FALSE(make_trajectory(SinusoidParams{{0.0, 0.0}, 1.0, 0.3, 0.2})->period());
+  EXPECT_FALSE(make_trajectory(LineParams{})->period());
 }
 
 }  // namespace

@@ -1,0 +1,41 @@
+#include "core/text.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/utf8.hpp"
+
+namespace wmr {
+namespace {
+
+TEST(Shown, EscapesControlCharactersAndBadBytes) {
+  EXPECT_EQ(shown("a\nb\rc\td\x1b[31m"), "a\\nb\\rc\\td\\x1b[31m");
+  EXPECT_EQ(shown(std::string("nul\0x", 5)), "nul\\x00x");
+  EXPECT_EQ(shown("caf\xc3\xa9 \xff\xc3"), "caf\xc3\xa9 \\xff\\xc3");  // é kept, bad bytes escaped
+  EXPECT_EQ(shown("\x7f"), "\\x7f");
+}
+
+TEST(Shown, CutsAfterTheLimitInCharactersNotBytes) {
+  EXPECT_EQ(shown(std::string(80, 'x')), std::string(80, 'x'));
+  EXPECT_EQ(shown(std::string(81, 'x')), std::string(80, 'x') + "...");
+  EXPECT_EQ(shown("\xc3\xa9\xc3\xa9\xc3\xa9", 2), "\xc3\xa9\xc3\xa9...");
+}
+
+TEST(OneLine, IsOneBoundedLineOfValidUtf8) {
+  std::string message = "file.yaml: ";
+  for (int i = 0; i < 1000; ++i) message += "\xc3\xa9\n";
+  const std::string line = one_line(message);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  EXPECT_LE(line.size(), kMaxMessageLength);
+  EXPECT_EQ(line.substr(line.size() - 3), "...");
+  EXPECT_FALSE(first_invalid_utf8(line));
+  EXPECT_EQ(one_line("short: fine"), "short: fine");
+}
+
+TEST(ValidUtf8, ReplacesEachBadByteWithTheReplacementCharacter) {
+  EXPECT_EQ(valid_utf8("ok \xc3\xa9"), "ok \xc3\xa9");
+  EXPECT_EQ(valid_utf8("a\xff" "b\xc3"), "a\xef\xbf\xbd" "b\xef\xbf\xbd");
+  EXPECT_EQ(valid_utf8(std::string("\n\0", 2)), std::string("\n\0", 2));
+}
+
+}  // namespace
+}  // namespace wmr
