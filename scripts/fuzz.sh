@@ -1,15 +1,24 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the `fuzz` preset: clang, ASan, UBSan) and runs each for a
-# fixed number of inputs from its seed corpus, tests/fuzz/corpus/<target>/, with a fixed
-# seed. New inputs go to a scratch folder, not into the repository. A crash leaves its input
-# in the scratch folder and fails the script: copy it into tests/fuzz/regressions/<target>/
-# (the replay test then runs it in every test run) and fix the bug.
+# fixed number of inputs from its seed corpus, tests/fuzz/corpus/<target>/, with its
+# dictionary, tests/fuzz/dict/<target>.dict, and a fixed seed. New inputs go to a scratch
+# folder, not into the repository. A crash leaves its input in the scratch folder and fails
+# the script: copy it into tests/fuzz/regressions/<target>/ (the replay test then runs it in
+# every test run) and fix the bug.
 #
-#   scripts/fuzz.sh [RUNS]     # RUNS per target, default 20000
+#   scripts/fuzz.sh [RUNS] [MAX_LEN]   # RUNS per target (default 20000), MAX_LEN bytes (4096)
+#   scripts/fuzz.sh --deep             # on demand: 2,000,000 inputs of up to 1 MiB per target,
+#                                      # deep enough for nesting and size limits (hours)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-runs=${1:-20000}
+if [[ ${1:-} == --deep ]]; then
+  runs=2000000
+  max_len=1048576
+else
+  runs=${1:-20000}
+  max_len=${2:-4096}
+fi
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 
@@ -20,9 +29,10 @@ export UBSAN_OPTIONS="print_stacktrace=1"
 status=0
 for target in scenario samples_csv urdf; do
   mkdir -p "$scratch/$target"
-  echo "fuzz.sh: fuzz_$target, $runs inputs" >&2
-  if ! build/fuzz/tests/fuzz/fuzz_$target -runs="$runs" -seed=1 -max_len=4096 -timeout=10 \
-      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$scratch/$target-" \
+  echo "fuzz.sh: fuzz_$target, $runs inputs of up to $max_len bytes" >&2
+  if ! build/fuzz/tests/fuzz/fuzz_$target -runs="$runs" -seed=1 -max_len="$max_len" \
+      -dict="tests/fuzz/dict/$target.dict" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$scratch/$target-" \
       "$scratch/$target" "tests/fuzz/corpus/$target" 2>"$scratch/$target.log"; then
     tail -n 40 "$scratch/$target.log" >&2
     keep=$(mktemp -d "${TMPDIR:-/tmp}/wmr_fuzz_crash.XXXXXX")

@@ -317,7 +317,8 @@ std::string singularity_section(const fs::path& scenarios) {
         "the law's v = (...) / cos(e_theta) grows without bound there. `scenarios/abeam.yaml` "
         "starts the robot with the carrot exactly abeam (e_theta = -pi/2). The guard holds "
         "abs(cos e_theta) at `guard_min_cos` or more in the division, and the wheel-speed limit "
-        "scales both wheels down by one factor:\n\n"
+        "scales both wheels down by one factor. The runaway limits (`physics.max_speed`, "
+        "`max_spin`) are lifted for this table, so that it shows what the law asks for:\n\n"
      << "| guard_min_cos | max_wheel_speed [rad/s] | plant | guarded rows | limited rows | peak "
         "wheel "
         "speed [rad/s] | e_theta within 0.1 rad from [s] | max cross-track [m] | motors saturated "
@@ -325,9 +326,14 @@ std::string singularity_section(const fs::path& scenarios) {
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const char* guard : {"0.1", "0.01"}) {
     for (const char* limit : {"30", "1e9"}) {
+      // The runaway limits are lifted: the table shows what the law asks for, which would
+      // stop the unlimited ideal robot as a runaway on its first step.
       const Scenario s = load_scenario(
           scenarios / "abeam.yaml",
-          {{"controller.guard_min_cos", guard}, {"controller.max_wheel_speed", limit}});
+          {{"controller.guard_min_cos", guard},
+           {"controller.max_wheel_speed", limit},
+           {"physics.max_speed", "1e6"},
+           {"physics.max_spin", "1e6"}});
       const ScenarioRun run = run_scenario(s, kBoth);
       for (const PlantRun& p : run.plants) {
         md << "| " << guard << " | " << (std::string(limit) == "1e9" ? "none" : limit) << " | "

@@ -1,6 +1,7 @@
 #include "io/log_csv.hpp"
 
 #include "core/format.hpp"
+#include "core/interrupt.hpp"
 
 namespace wmr {
 
@@ -26,6 +27,8 @@ std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track
   header(log.extra_names);
   out += '\n';
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    // A million rows take a second or two to format; Ctrl-C is honoured between blocks.
+    if (i % 4096 == 0) throw_if_interrupted();
     const LogRow& row = log.rows[i];
     const ControlCommand& c = row.command;
     const double values[] = {row.t,

@@ -30,10 +30,9 @@ std::string gains(const Scenario& s) { return describe_controller(s.controller);
 
 std::string header(int width, int height) {
   std::ostringstream gp;
-  gp << "set terminal pngcairo size " << width << "," << height << " font 'Sans,10'\n"
+  gp << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'Sans,10'\n"
      << "set datafile separator ','\n"
      << "set grid\n"
-     << "set termoption noenhanced\n"
      << "set key top right box opaque\n";
   return gp.str();
 }
@@ -77,7 +76,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const Scenario& sc
        << gnuplot_quote(plants[0] + " (ghost)");
   }
   gp << "\nset size noratio\nunset title\n";
-  gp << "set terminal pngcairo size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
+  gp << "set terminal pngcairo noenhanced size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
      << "set multiplot layout 2,1 title "
      << gnuplot_quote(scenario.name + ": tracking errors, " + gains(scenario)) << "\n";
   for (const auto& [name, label] :
