@@ -154,7 +154,14 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
   for (const PlantRun& p : run.plants) {
     if (p.log.failure) out << p.log.plant << " FAILED: " << *p.log.failure << '\n';
   }
-  out << "outputs: " << dir.string() << "/\n";
+  out << "outputs: " << shown(dir.string(), 200) << "/\n";
+}
+
+// `--out ""` is a mistake, not a request for the default folder.
+void check_out(const CLI::App& command, const CommonArgs& args) {
+  if (command.count("--out") > 0 && args.out.empty()) {
+    throw InputError("--out: the output folder is empty");
+  }
 }
 
 int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
@@ -163,6 +170,8 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   check_run_budget(scenario, plants);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir, "run");
+  // The longest name a run writes: a frame in its plant's folder, while it is written.
+  staged.check_room("kinematic/frame_00000.png.partial");
   const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled);
   write_run_files(staged.path(), scenario, run);
   if (!args.no_plots) {
@@ -177,7 +186,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   if (run.failed()) {
     for (const PlantRun& p : run.plants) {
       if (p.log.failure) {
-        err << "wmr: " << scenario.source.string() << ": the " << p.log.plant
+        err << "wmr: " << shown(scenario.source.string(), 200) << ": the " << p.log.plant
             << " run stopped early: " << *p.log.failure << "\n";
         break;
       }
@@ -190,7 +199,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
 int command_validate(const CommonArgs& args, std::ostream& out) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
   if (!args.quiet) {
-    out << args.scenario << ": ok (" << scenario.name << ", " << step_count(scenario.timing)
+    out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", " << step_count(scenario.timing)
         << " steps, trajectory " << trajectory_type_name(scenario.trajectory) << ")\n";
   }
   return kExitOk;
@@ -212,6 +221,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
     }
   }
   StagedDirectory staged(dir, "sweep");
+  for (const SweepPoint& p : points) staged.check_room(p.folder + ".partial/comparison.csv");
   const SweepOutcome outcome = run_sweep(points, options, staged.path());
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
@@ -231,7 +241,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
       err << "; the previous output in " << shown(dir.string(), 200)
           << "/ was kept and the unfinished sweep was removed\n";
     } else {
-      staged.commit();
+      staged.commit(true);
       err << " and were kept in " << shown(dir.string(), 200)
           << "/; sweep.csv marks the rest interrupted\n";
     }
@@ -244,7 +254,8 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
     if (options.shard_count > 1) {
       out << " (shard " << options.shard_index << " of " << options.shard_count << ")";
     }
-    out << ", " << outcome.failed << " failed\noutputs: " << dir.string() << "/sweep.csv\n";
+    out << ", " << outcome.failed << " failed\noutputs: " << shown(dir.string(), 200)
+        << "/sweep.csv\n";
   }
   if (outcome.failed) {
     err << "wmr: " << outcome.failed << " sweep runs stopped early on a fault (see sweep.csv)\n";
@@ -262,6 +273,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const fs::path dir =
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
   StagedDirectory staged(dir, "compare");
+  staged.check_room("point_offset_iol/comparison.csv");
   const std::vector<ControllerRun> runs = run_comparison(base, types, plants);
   const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs);
   if (!args.no_plots) {
@@ -284,7 +296,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
           << format_fixed(1e3 * r.max_cross_track, 1) << format_fixed(r.peak_wheel_speed, 2)
           << (r.failed ? "  FAILED" : "") << '\n';
     }
-    out << "outputs: " << dir.string() << "/compare.md\n";
+    out << "outputs: " << shown(dir.string(), 200) << "/compare.md\n";
   }
   const auto failed =
       std::count_if(rows.begin(), rows.end(), [](const CompareRow& r) { return r.failed; });
@@ -367,11 +379,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e, out, err);
-    err << "wmr: " << one_line(e.what()) << '\n';
+    err << one_line(std::string("wmr: ") + e.what()) << '\n';
     return kExitBadInput;
   }
 
   try {
+    for (const auto& [command, args] : {std::pair<const CLI::App*, const CommonArgs*>{run, &run_args},
+                                        {sweep, &sweep_args},
+                                        {compare, &compare_args}}) {
+      if (*command) check_out(*command, *args);
+    }
     if (*run) return command_run(run_args, out, err);
     if (*sweep) {
       sweep_options.values = split_values(values);
@@ -380,14 +397,14 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (*compare) return command_compare(compare_args, controller_names, out, err);
     return command_validate(validate_args, out);
   } catch (const InputError& e) {
-    err << "wmr: " << one_line(e.what()) << '\n';
+    err << one_line(std::string("wmr: ") + e.what()) << '\n';
     return kExitBadInput;
   } catch (const Interrupted& e) {
     // Unwinding has removed the staged output: nothing half-written is left.
     err << "wmr: " << e.what() << "; the unfinished output was removed\n";
     return 128 + e.signal();
   } catch (const std::exception& e) {
-    err << "wmr: internal error: " << one_line(e.what()) << '\n';
+    err << one_line(std::string("wmr: internal error: ") + e.what()) << '\n';
     return kExitFailure;
   }
 }

@@ -21,6 +21,12 @@ std::string shown(std::string_view text, std::size_t limit = kShownValueLength);
 /// kMaxMessageLength bytes. The last resort for messages built from many pieces.
 std::string one_line(std::string_view message);
 
+/// Whether `text` holds a control character (below 0x20, or 0x7f).
+bool has_control_character(std::string_view text);
+
+/// The last part of a dotted key: "k_theta" for "controller.k_theta".
+std::string leaf_key(std::string_view dotted);
+
 /// `text` as valid UTF-8: each byte that does not belong to a well-formed sequence becomes
 /// U+FFFD. Control characters are kept.
 std::string valid_utf8(std::string_view text);

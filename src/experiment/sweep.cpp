@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
-#include <set>
+#include <map>
 
 #include "core/error.hpp"
 #include "core/text.hpp"
@@ -37,6 +37,18 @@ std::size_t parse_count(const std::string& text, const std::string& whole) {
     throw InputError("--shard " + shown(whole) + ": expected K/N with whole numbers, 0 <= K < N");
   }
   return value;
+}
+
+// A value as one CSV field (RFC 4180): quoted, with its quotes doubled, when it holds a comma
+// or a quote.
+std::string csv_field(const std::string& value) {
+  if (value.find_first_of(",\"") == std::string::npos) return value;
+  std::string out = "\"";
+  for (const char c : value) {
+    out += c;
+    if (c == '"') out += '"';
+  }
+  return out + "\"";
 }
 
 // What the sweep table keeps of a run once its files are written: the logs can be large,
@@ -78,7 +90,7 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
   }
   out += ",status\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
-    out += std::to_string(points[i].index) + "," + points[i].value;
+    out += std::to_string(points[i].index) + "," + csv_field(points[i].value);
     if (!results[i].finished) {
       out += std::string(metric_cells, ',') + ",interrupted\n";
       continue;
@@ -128,29 +140,42 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options) {
   if (options.values.empty()) throw InputError("--values: give at least one value");
-  std::vector<SweepPoint> points;
-  std::set<std::string> folders;
+  // The values and their folder names first, all of them: cheap, and wrong before any load.
+  std::vector<SweepPoint> all(options.values.size());
+  std::map<std::string, std::string> folders;  // folder name -> the value that has it
   for (std::size_t i = 0; i < options.values.size(); ++i) {
-    SweepPoint point;
+    SweepPoint& point = all[i];
     point.index = i;
     point.value = options.values[i];
     const std::string which = "--values: value " + std::to_string(i + 1);
     if (point.value.empty()) throw InputError(which + " is empty");
+    if (has_control_character(point.value)) {
+      throw InputError(which + " (\"" + shown(point.value) + "\") holds a control character");
+    }
     point.folder = folder_name(options.param, point.value);
     if (point.folder.size() > kMaxFolderName) {
       throw InputError(which + " (\"" + shown(point.value) + "\") is too long to name its folder (" +
                        std::to_string(point.folder.size()) + " bytes; the limit is " +
                        std::to_string(kMaxFolderName) + ")");
     }
-    if (!folders.insert(point.folder).second) {
-      throw InputError("--values: \"" + shown(point.value) + "\" is given twice");
+    if (const auto [at, fresh] = folders.emplace(point.folder, point.value); !fresh) {
+      throw InputError(at->second == point.value
+                           ? "--values: \"" + shown(point.value) + "\" is given twice"
+                           : "--values: \"" + shown(at->second) + "\" and \"" +
+                                 shown(point.value) + "\" would share the folder " +
+                                 shown(point.folder));
     }
+  }
+  std::vector<SweepPoint> points;
+  for (SweepPoint& point : all) {
     // Every shard validates every value, so that all shards of a sweep fail alike.
-    std::vector<Override> all = overrides;
-    all.push_back({options.param, point.value});
-    point.scenario = load_scenario(scenario_file, all);
+    std::vector<Override> with_value = overrides;
+    with_value.push_back({options.param, point.value, "--values"});
+    point.scenario = load_scenario(scenario_file, with_value);
     check_run_budget(point.scenario, options.plants);
-    if (i % options.shard_count == options.shard_index) points.push_back(std::move(point));
+    if (point.index % options.shard_count == options.shard_index) {
+      points.push_back(std::move(point));
+    }
   }
   return points;
 }
@@ -161,9 +186,20 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions
   const int signal = parallel_for(points.size(), options.jobs, [&](std::size_t i) {
     throw_if_interrupted();
     const ScenarioRun run = run_scenario(points[i].scenario, options.plants);
+    // Written under a temporary name and renamed when whole, so that a run stopped while
+    // writing leaves no folder at all.
     const fs::path folder = dir / points[i].folder;
-    fs::create_directory(folder);
-    write_run_files(folder, points[i].scenario, run);
+    fs::path partial = folder;
+    partial += ".partial";
+    try {
+      fs::create_directory(partial);
+      write_run_files(partial, points[i].scenario, run);
+      fs::rename(partial, folder);
+    } catch (...) {
+      std::error_code ec;
+      fs::remove_all(partial, ec);
+      throw;
+    }
     results[i] = summarise(run);
   });
   write_file(dir / "sweep.csv", sweep_csv(points, results, options));

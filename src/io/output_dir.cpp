@@ -1,9 +1,12 @@
 #include "io/output_dir.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -24,14 +27,26 @@ namespace wmr {
 
 namespace {
 
-// A manifest lists at most kMaxOutputEntries entries of about 60 bytes each.
+// A manifest lists at most kMaxOutputEntries entries of about 100 bytes each.
 constexpr std::uintmax_t kMaxManifestBytes = 256u << 20;
 
 constexpr int kManifestVersion = 1;
 
+// The infix of staging folders: `DIR.wmr-tmp-<pid>-<n>`. "wmr" in it keeps a user's own
+// folder (`results.tmp-2024-06`) from ever looking like one.
+constexpr std::string_view kStagingInfix = ".wmr-tmp-";
+
+enum class ManifestState { kStaging, kComplete, kDiscarding };
+
 struct ListedEntry {
   bool directory = false;
   std::uintmax_t size = 0;  // [bytes], files only
+  std::string hash;         // of the content, files only
+};
+
+struct Manifest {
+  ManifestState state = ManifestState::kComplete;
+  std::map<std::string, ListedEntry> entries;
 };
 
 // Closes a file descriptor when it goes out of scope.
@@ -44,7 +59,6 @@ class FileDescriptor {
   FileDescriptor(const FileDescriptor&) = delete;
   FileDescriptor& operator=(const FileDescriptor&) = delete;
   int get() const { return fd_; }
-  int release() { return std::exchange(fd_, -1); }
 
  private:
   int fd_;
@@ -55,11 +69,39 @@ int open_directory(const fs::path& dir) {
   return ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
 }
 
+// Whether the walks may stop for Ctrl-C. After the folders have been swapped, they must not:
+// the swap is finished (or undone) first.
+enum class Interruptible { kYes, kNo };
+
+// FNV-1a (64 bit) of the file's bytes, in hex; empty if it cannot be read. It guards against
+// edits, not against forgery: a user who forges a manifest can have wmr delete their file.
+std::string content_hash(const fs::path& file, Interruptible interruptible) {
+  const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
+  if (fd.get() < 0) return "";
+  std::uint64_t hash = 14695981039346656037ull;
+  std::array<unsigned char, 1 << 16> buffer{};
+  std::size_t blocks = 0;
+  while (true) {
+    const ssize_t got = ::read(fd.get(), buffer.data(), buffer.size());
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return "";
+    if (got == 0) break;
+    for (ssize_t i = 0; i < got; ++i) {
+      hash = (hash ^ buffer[static_cast<std::size_t>(i)]) * 1099511628211ull;
+    }
+    if (++blocks % 64 == 0 && interruptible == Interruptible::kYes) throw_if_interrupted();
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
 // Every entry below `dir` (not following links), relative to it, with at most
 // kMaxOutputEntries of them. Calls `visit(relative path, entry)` for each; stops at the first
 // non-empty string `visit` returns and returns it.
 template <class Visit>
-std::string walk(const fs::path& dir, std::string_view shown_dir, Visit visit) {
+std::string walk(const fs::path& dir, std::string_view shown_dir, Interruptible interruptible,
+                 Visit visit) {
   std::error_code ec;
   fs::recursive_directory_iterator it(dir, fs::directory_options::none, ec);
   std::size_t count = 0;
@@ -68,7 +110,7 @@ std::string walk(const fs::path& dir, std::string_view shown_dir, Visit visit) {
       return std::string(shown_dir) + ": holds more than " + std::to_string(kMaxOutputEntries) +
              " entries";
     }
-    if (count % 4096 == 0) throw_if_interrupted();
+    if (count % 4096 == 0 && interruptible == Interruptible::kYes) throw_if_interrupted();
     const std::string relative = it->path().lexically_relative(dir).generic_string();
     std::string problem = visit(relative, *it);
     if (!problem.empty()) return problem;
@@ -78,21 +120,18 @@ std::string walk(const fs::path& dir, std::string_view shown_dir, Visit visit) {
 }
 
 std::string manifest_text(const std::string& command, const nlohmann::json& entries,
-                          bool staging) {
+                          ManifestState state) {
   nlohmann::json manifest;
   manifest["wmr_output"] = kManifestVersion;
   manifest["command"] = command;
-  manifest["state"] = staging ? "staging" : "complete";
+  manifest["state"] = state == ManifestState::kStaging      ? "staging"
+                      : state == ManifestState::kDiscarding ? "discarding"
+                                                            : "complete";
   manifest["entries"] = entries;
   return manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-// The manifest of `dir`: nothing if it has none that parses, else its state and entries.
-struct Manifest {
-  bool staging = false;
-  std::map<std::string, ListedEntry> entries;
-};
-
+// The manifest of `dir`, or nothing if it has none, or one that does not read as wmr's.
 std::optional<Manifest> read_manifest(const fs::path& dir) {
   std::error_code ec;
   const fs::path file = dir / kManifestName;
@@ -104,74 +143,52 @@ std::optional<Manifest> read_manifest(const fs::path& dir) {
     return std::nullopt;
   }
   const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-  if (json.is_discarded() || !json.is_object() || json.value("wmr_output", 0) != kManifestVersion) {
+  // Every member is checked for its type before it is read: a malformed manifest is simply
+  // not wmr's.
+  const auto member = [&](const nlohmann::json& object, const char* key) -> const nlohmann::json* {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  };
+  if (!json.is_object()) return std::nullopt;
+  const nlohmann::json* version = member(json, "wmr_output");
+  const nlohmann::json* state = member(json, "state");
+  const nlohmann::json* entries = member(json, "entries");
+  if (!version || !version->is_number_integer() || *version != kManifestVersion || !state ||
+      !state->is_string() || !entries || !entries->is_array()) {
     return std::nullopt;
   }
   Manifest manifest;
-  manifest.staging = json.value("state", "") == "staging";
-  const auto entries = json.find("entries");
-  if (entries == json.end() || !entries->is_array()) return std::nullopt;
+  const std::string& name = state->get_ref<const std::string&>();
+  if (name == "staging") {
+    manifest.state = ManifestState::kStaging;
+  } else if (name == "discarding") {
+    manifest.state = ManifestState::kDiscarding;
+  } else if (name != "complete") {
+    return std::nullopt;
+  }
   for (const nlohmann::json& e : *entries) {
-    if (!e.is_object() || !e.contains("path") || !e["path"].is_string()) return std::nullopt;
+    if (!e.is_object()) return std::nullopt;
+    const nlohmann::json* path = member(e, "path");
+    const nlohmann::json* type = member(e, "type");
+    if (!path || !path->is_string() || !type || !type->is_string()) return std::nullopt;
     ListedEntry listed;
-    listed.directory = e.value("type", "") == "dir";
-    listed.size = e.value("size", std::uintmax_t{0});
-    manifest.entries[e["path"].get<std::string>()] = listed;
+    listed.directory = *type == "dir";
+    if (!listed.directory) {
+      const nlohmann::json* size = member(e, "size");
+      const nlohmann::json* hash = member(e, "hash");
+      if (*type != "file" || !size || !size->is_number_unsigned() || !hash || !hash->is_string()) {
+        return std::nullopt;
+      }
+      listed.size = size->get<std::uintmax_t>();
+      listed.hash = hash->get<std::string>();
+    }
+    manifest.entries[path->get<std::string>()] = std::move(listed);
   }
   return manifest;
 }
 
-// Whether `name` is `<final>.tmp-<pid>-<n>`: the name of a staging folder for `final_name`.
-bool is_staging_name(const std::string& name, const std::string& final_name) {
-  const std::string prefix = final_name + ".tmp-";
-  if (name.rfind(prefix, 0) != 0) return false;
-  const std::string rest = name.substr(prefix.size());
-  const std::size_t dash = rest.find('-');
-  if (dash == 0 || dash == std::string::npos || dash + 1 == rest.size()) return false;
-  for (std::size_t i = 0; i < rest.size(); ++i) {
-    if (i != dash && (rest[i] < '0' || rest[i] > '9')) return false;
-  }
-  return true;
-}
-
-// Removes the staging folders of `final_dir` whose process is gone: no lock held on them, and
-// a manifest that shows they are wmr's (a staging folder, or an old output moved aside by a
-// commit that died before removing it, with nothing in it but what its manifest lists).
-void remove_stale_staging(const fs::path& final_dir) {
-  std::error_code ec;
-  const std::string final_name = final_dir.filename().string();
-  fs::directory_iterator it(final_dir.parent_path(), ec);
-  std::size_t seen = 0;
-  for (; !ec && it != fs::directory_iterator() && ++seen <= kMaxOutputEntries;
-       it.increment(ec)) {
-    const fs::path candidate = it->path();
-    if (!is_staging_name(candidate.filename().string(), final_name)) continue;
-    const FileDescriptor lock(open_directory(candidate));
-    if (lock.get() < 0 || ::flock(lock.get(), LOCK_EX | LOCK_NB) != 0) continue;
-    const std::optional<Manifest> manifest = read_manifest(candidate);
-    if (!manifest) continue;
-    if (manifest->staging || replacement_refusal(candidate, candidate.string()).empty()) {
-      std::error_code ignored;
-      fs::remove_all(candidate, ignored);
-    }
-  }
-}
-
-// Unique within the process and across processes, so concurrent runs never share a folder.
-fs::path staging_path_for(const fs::path& final_dir) {
-  static std::atomic<unsigned> counter{0};
-  fs::path staging = final_dir;
-  staging += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  return staging;
-}
-
-bool rename2(const fs::path& from, const fs::path& to, unsigned flags) {
-  return ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), flags) == 0;
-}
-
-}  // namespace
-
-std::string replacement_refusal(const fs::path& dir, std::string_view shown_dir) {
+std::string refusal_of(const fs::path& dir, std::string_view shown_dir,
+                       Interruptible interruptible) {
   std::error_code ec;
   const std::string name(shown_dir);
   const auto status = fs::symlink_status(dir, ec);
@@ -187,35 +204,125 @@ std::string replacement_refusal(const fs::path& dir, std::string_view shown_dir)
   const std::string refusing = name + ": refusing to replace the output folder: ";
   if (!manifest) {
     return refusing + "it is not empty and has no wmr manifest (" + std::string(kManifestName) +
-           "), so nothing proves it is a wmr output; choose another --out";
+           ") that can be read, so nothing proves it is a wmr output; choose another --out";
   }
-  if (manifest->staging) return refusing + "it is an unfinished wmr output";
-  return walk(dir, name, [&](const std::string& relative, const fs::directory_entry& entry) {
-    if (relative == kManifestName) return std::string();
-    const auto listed = manifest->entries.find(relative);
-    std::error_code e;
-    const auto type = entry.symlink_status(e);
-    if (listed == manifest->entries.end() || fs::is_symlink(type)) {
-      return refusing + shown(relative) + " was not written by wmr";
+  if (manifest->state != ManifestState::kComplete) {
+    return refusing + "it is an unfinished wmr output";
+  }
+  return walk(dir, name, interruptible,
+              [&](const std::string& relative, const fs::directory_entry& entry) {
+                if (relative == kManifestName) return std::string();
+                const auto listed = manifest->entries.find(relative);
+                std::error_code e;
+                const auto type = entry.symlink_status(e);
+                if (listed == manifest->entries.end() || fs::is_symlink(type)) {
+                  return refusing + shown(relative) + " was not written by wmr";
+                }
+                if (listed->second.directory != fs::is_directory(type)) {
+                  return refusing + shown(relative) + " is not what wmr wrote there";
+                }
+                if (!listed->second.directory &&
+                    (entry.file_size(e) != listed->second.size ||
+                     content_hash(entry.path(), interruptible) != listed->second.hash)) {
+                  return refusing + shown(relative) + " was changed after wmr wrote it";
+                }
+                return std::string();
+              });
+}
+
+// Removes a folder of wmr's with its manifest last, so that a removal cut short by SIGKILL
+// still leaves the manifest that lets the next run finish it.
+void remove_with_manifest_last(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    if (it->path().filename() != kManifestName) {
+      std::error_code ignored;
+      fs::remove_all(it->path(), ignored);
     }
-    if (listed->second.directory != fs::is_directory(type)) {
-      return refusing + shown(relative) + " is not what wmr wrote there";
+  }
+  fs::remove_all(dir, ec);
+}
+
+// Whether `name` is `<final>.wmr-tmp-<pid>-<n>`: the name of a staging folder for `final_name`.
+bool is_staging_name(const std::string& name, const std::string& final_name) {
+  const std::string prefix = final_name + std::string(kStagingInfix);
+  if (name.rfind(prefix, 0) != 0) return false;
+  const std::string rest = name.substr(prefix.size());
+  const std::size_t dash = rest.find('-');
+  if (dash == 0 || dash == std::string::npos || dash + 1 == rest.size()) return false;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    if (i != dash && (rest[i] < '0' || rest[i] > '9')) return false;
+  }
+  return true;
+}
+
+// Removes the staging folders of `final_dir` whose process is gone: no lock held on them, and
+// a manifest that marks them as staged or being discarded by wmr.
+void remove_stale_staging(const fs::path& final_dir) {
+  std::error_code ec;
+  const std::string final_name = final_dir.filename().string();
+  fs::directory_iterator it(final_dir.parent_path(), ec);
+  std::size_t seen = 0;
+  for (; !ec && it != fs::directory_iterator() && ++seen <= kMaxOutputEntries;
+       it.increment(ec)) {
+    const fs::path candidate = it->path();
+    if (!is_staging_name(candidate.filename().string(), final_name)) continue;
+    const FileDescriptor lock(open_directory(candidate));
+    if (lock.get() < 0 || ::flock(lock.get(), LOCK_EX | LOCK_NB) != 0) continue;
+    const std::optional<Manifest> manifest = read_manifest(candidate);
+    if (manifest && manifest->state != ManifestState::kComplete) {
+      remove_with_manifest_last(candidate);
     }
-    if (!listed->second.directory && entry.file_size(e) != listed->second.size) {
-      return refusing + shown(relative) + " was changed after wmr wrote it";
-    }
-    return std::string();
-  });
+  }
+}
+
+// Unique within the process and across processes, so concurrent runs never share a folder.
+fs::path staging_path_for(const fs::path& final_dir) {
+  static std::atomic<unsigned> counter{0};
+  fs::path staging = final_dir;
+  staging += std::string(kStagingInfix) + std::to_string(::getpid()) + "-" +
+             std::to_string(counter++);
+  return staging;
+}
+
+bool rename2(const fs::path& from, const fs::path& to, unsigned flags) {
+  return ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), flags) == 0;
+}
+
+// The absolute path of `given`, with `..` resolved through the file system as the kernel would
+// (so `link/../x` is beside what `link` points to), and its last component kept as written.
+fs::path output_path(const fs::path& given, std::error_code& ec) {
+  fs::path path = fs::absolute(given, ec);
+  if (ec) return {};
+  path = path.lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();
+  const fs::path name = path.filename();
+  if (name.empty() || name == "." || name == "..") return fs::weakly_canonical(path, ec);
+  return fs::weakly_canonical(path.parent_path(), ec) / name;
+}
+
+}  // namespace
+
+std::string replacement_refusal(const fs::path& dir, std::string_view shown_dir) {
+  return refusal_of(dir, shown_dir, Interruptible::kYes);
 }
 
 StagedDirectory::StagedDirectory(fs::path final_dir, std::string command)
     : shown_final_(shown(final_dir.string(), 200)), command_(std::move(command)) {
   std::error_code ec;
-  final_ = fs::absolute(final_dir, ec).lexically_normal();
+  final_ = output_path(final_dir, ec);
   if (ec) throw InputError(shown_final_ + ": cannot resolve the output path: " + ec.message());
-  if (!final_.has_filename()) final_ = final_.parent_path();
   if (final_ == final_.root_path()) {
     throw InputError(shown_final_ + ": the root folder cannot be an output folder");
+  }
+  // Replacing the working folder (or one that holds it) would pull it from under the shell.
+  const fs::path working = fs::weakly_canonical(fs::current_path(ec), ec);
+  if (!ec && !working.lexically_relative(final_).empty() &&
+      *working.lexically_relative(final_).begin() != "..") {
+    throw InputError(shown_final_ +
+                     ": the output folder is the working folder or holds it; choose another "
+                     "--out, or run wmr from elsewhere");
   }
   {
     // Shared: a concurrent commit must not swap the folder while it is being checked.
@@ -225,28 +332,62 @@ StagedDirectory::StagedDirectory(fs::path final_dir, std::string command)
       throw InputError(refusal);
     }
   }
-  fs::create_directories(final_.parent_path(), ec);
-  if (ec) {
-    throw InputError(shown_final_ + ": cannot create the output directory: " + ec.message());
+  // Parent folders made here are removed again if the output is never committed.
+  for (fs::path p = final_.parent_path(); !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path()) {
+    created_parent_ = p;
   }
-  remove_stale_staging(final_);
-  staging_ = staging_path_for(final_);
-  if (!fs::create_directory(staging_, ec) || ec) {
-    throw InputError(shown_final_ + ": cannot create the output directory: " +
-                     (ec ? ec.message() : std::string("it exists")));
+  try {
+    fs::create_directories(final_.parent_path(), ec);
+    if (ec) {
+      throw InputError(shown_final_ + ": cannot create the output directory: " + ec.message());
+    }
+    remove_stale_staging(final_);
+    staging_ = staging_path_for(final_);
+    if (!fs::create_directory(staging_, ec) || ec) {
+      throw InputError(shown_final_ + ": cannot create the output directory: " +
+                       (ec ? ec.message() : std::string("it exists")));
+    }
+    // Lock before the manifest exists, so that no other process can see it as stale.
+    staging_lock_ = open_directory(staging_);
+    if (staging_lock_ >= 0) ::flock(staging_lock_, LOCK_EX | LOCK_NB);
+    keep_owner_and_mode();
+    write_file(staging_ / kManifestName,
+               manifest_text(command_, nlohmann::json::array(), ManifestState::kStaging));
+  } catch (...) {
+    discard();
+    if (staging_lock_ >= 0) ::close(staging_lock_);
+    throw;
   }
-  // Lock before the manifest exists, so that no other process can see it as stale.
-  staging_lock_ = open_directory(staging_);
-  if (staging_lock_ >= 0) ::flock(staging_lock_, LOCK_EX | LOCK_NB);
-  write_file(staging_ / kManifestName, manifest_text(command_, nlohmann::json::array(), true));
 }
 
 StagedDirectory::~StagedDirectory() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove_all(staging_, ec);
-  }
+  if (!committed_) discard();
   if (staging_lock_ >= 0) ::close(staging_lock_);
+}
+
+void StagedDirectory::discard() {
+  if (!staging_.empty()) remove_with_manifest_last(staging_);
+  // The parents made for this output, deepest first, as long as they are empty.
+  std::error_code ec;
+  if (created_parent_.empty()) return;
+  for (fs::path p = final_.parent_path(); p.string().size() >= created_parent_.string().size();
+       p = p.parent_path()) {
+    if (!fs::remove(p, ec)) break;
+  }
+}
+
+void StagedDirectory::keep_owner_and_mode() const {
+  // A folder the user made (private, setgid, another owner) keeps what they gave it when its
+  // content is replaced; the new files inherit its group as they would have.
+  struct stat old {};
+  if (::lstat(final_.c_str(), &old) != 0 || !S_ISDIR(old.st_mode)) return;
+  if (::geteuid() == 0) {
+    (void)::chown(staging_.c_str(), old.st_uid, old.st_gid);
+  } else if (old.st_gid != ::getegid()) {
+    (void)::chown(staging_.c_str(), static_cast<uid_t>(-1), old.st_gid);
+  }
+  ::chmod(staging_.c_str(), old.st_mode & 07777);
 }
 
 bool StagedDirectory::would_replace() const {
@@ -254,31 +395,43 @@ bool StagedDirectory::would_replace() const {
   return fs::exists(fs::symlink_status(final_, ec)) && !fs::is_empty(final_, ec);
 }
 
-void StagedDirectory::commit() {
+void StagedDirectory::check_room(std::string_view relative) const {
+  if (staging_.string().size() + 1 + relative.size() >= PATH_MAX ||
+      final_.string().size() + 1 + relative.size() >= PATH_MAX) {
+    throw InputError(shown_final_ + ": the output path is too long for " + shown(relative) +
+                     " (the limit is " + std::to_string(PATH_MAX - 1) + " bytes)");
+  }
+}
+
+void StagedDirectory::commit(bool after_interrupt) {
   if (committed_) throw std::logic_error("StagedDirectory committed twice");
+  const Interruptible interruptible = after_interrupt ? Interruptible::kNo : Interruptible::kYes;
   nlohmann::json entries = nlohmann::json::array();
   const std::string problem =
-      walk(staging_, shown_final_, [&](const std::string& relative, const fs::directory_entry& e) {
-        if (relative == kManifestName) return std::string();
-        std::error_code ec;
-        nlohmann::json entry{{"path", relative}};
-        if (e.is_directory(ec)) {
-          entry["type"] = "dir";
-        } else {
-          entry["type"] = "file";
-          entry["size"] = e.file_size(ec);
-        }
-        entries.push_back(std::move(entry));
-        return std::string();
-      });
+      walk(staging_, shown_final_, interruptible,
+           [&](const std::string& relative, const fs::directory_entry& e) {
+             if (relative == kManifestName) return std::string();
+             std::error_code ec;
+             nlohmann::json entry{{"path", relative}};
+             if (e.is_directory(ec)) {
+               entry["type"] = "dir";
+             } else {
+               entry["type"] = "file";
+               entry["size"] = e.file_size(ec);
+               entry["hash"] = content_hash(e.path(), interruptible);
+             }
+             entries.push_back(std::move(entry));
+             return std::string();
+           });
   if (!problem.empty()) throw InputError(problem);
-  write_file(staging_ / kManifestName, manifest_text(command_, entries, false));
+  write_file(staging_ / kManifestName, manifest_text(command_, entries, ManifestState::kComplete));
 
   // Concurrent commits into one folder take turns; the lock goes with the descriptor.
   const FileDescriptor parent_lock(open_directory(final_.parent_path()));
   if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_EX);
   for (int attempt = 0;; ++attempt) {
-    if (const std::string refusal = replacement_refusal(final_, shown_final_); !refusal.empty()) {
+    if (const std::string refusal = refusal_of(final_, shown_final_, interruptible);
+        !refusal.empty()) {
       throw InputError(refusal);
     }
     std::error_code ec;
@@ -293,14 +446,7 @@ void StagedDirectory::commit() {
       }
     } else {
       if (rename2(staging_, final_, RENAME_EXCHANGE)) {
-        // The previous output now sits at the staging path. Check it once more before
-        // removing it, and put it back if something not wmr's appeared in it meanwhile.
-        const std::string late = replacement_refusal(staging_, shown_final_);
-        if (!late.empty()) {
-          rename2(staging_, final_, RENAME_EXCHANGE);
-          throw InputError(late);
-        }
-        fs::remove_all(staging_, ec);
+        discard_previous();
         break;
       }
       error = errno;
@@ -310,7 +456,8 @@ void StagedDirectory::commit() {
         const fs::path aside = staging_path_for(final_);
         if (::rename(final_.c_str(), aside.c_str()) == 0) {
           if (::rename(staging_.c_str(), final_.c_str()) == 0) {
-            fs::remove_all(aside, ec);
+            staging_ = aside;
+            discard_previous();
             break;
           }
           error = errno;
@@ -326,6 +473,21 @@ void StagedDirectory::commit() {
                      std::strerror(error));
   }
   committed_ = true;
+}
+
+void StagedDirectory::discard_previous() {
+  // The previous output now sits at the staging path. It is checked once more, without
+  // stopping for Ctrl-C (the swap is done), and put back if something not wmr's appeared in it
+  // since the check under the lock; otherwise it is marked as being discarded, then removed.
+  const std::string late = refusal_of(staging_, shown_final_, Interruptible::kNo);
+  if (!late.empty()) {
+    rename2(staging_, final_, RENAME_EXCHANGE);
+    throw InputError(late);
+  }
+  committed_ = true;
+  std::ofstream(staging_ / kManifestName, std::ios::trunc)
+      << manifest_text(command_, nlohmann::json::array(), ManifestState::kDiscarding);
+  remove_with_manifest_last(staging_);
 }
 
 void write_file(const fs::path& file, std::string_view content) {

@@ -7,26 +7,29 @@
 namespace wmr {
 
 /// The file that wmr writes into every output folder it commits: a JSON list of every entry
-/// it wrote there (path, type and size). A folder is replaced only when it provably holds
+/// it wrote there (path, type, size and a hash of the content). A folder is replaced only when it provably holds
 /// nothing else (see StagedDirectory).
 inline constexpr std::string_view kManifestName = ".wmr-manifest.json";
 
 /// The most entries an output folder may hold, for the manifest's check and listing.
 inline constexpr std::size_t kMaxOutputEntries = 2'000'000;
 
-/// An output folder built under a temporary name beside its final place (`DIR.tmp-<pid>-<n>`)
-/// and moved there in one atomic step when complete, so that readers never see a half-written
-/// result and a previous result is never lost to a failed or interrupted one.
+/// An output folder built under a temporary name beside its final place
+/// (`DIR.wmr-tmp-<pid>-<n>`) and moved there in one atomic step when complete, so that readers
+/// never see a half-written result and a previous result is never lost to a failed or
+/// interrupted one.
 ///
 /// The folder at `final_dir` is replaced only when it is absent, empty, or a previous wmr
-/// output whose every entry is listed, with its type and size, in its manifest; anything
-/// else (a file of the user's inside it, an edited CSV, a folder without a manifest) is
-/// refused with InputError and left untouched. The check runs when the staging folder is
-/// made, so that a run fails before its work, and again under a lock at commit().
+/// output whose every entry is listed, with its type, size and content hash, in its manifest;
+/// anything else (a file of the user's inside it, an edited CSV, a folder without a manifest,
+/// a symbolic link, the working folder) is refused with InputError and left untouched. The
+/// check runs when the staging folder is made, so that a run fails before its work, and again
+/// under a lock at commit(). A folder that is replaced keeps its owner and mode.
 ///
 /// While it lives, the staging folder is locked (flock). A staging folder left by a process
 /// that died (SIGKILL) holds no lock; the next StagedDirectory for the same `final_dir`
-/// removes it when its manifest shows it is wmr's.
+/// removes it when its manifest shows it is a staging (or discarded) folder of wmr's. Parent
+/// folders made for the output are removed again when it is not committed.
 class StagedDirectory {
  public:
   /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
@@ -43,16 +46,27 @@ class StagedDirectory {
   /// empty), as seen now.
   bool would_replace() const;
 
+  /// Throws InputError if `relative` (a file or folder to be written inside) would make a path
+  /// longer than the system allows, here or in the final place: checked before the work.
+  void check_room(std::string_view relative) const;
+
   /// Writes the manifest and puts the staged folder in place of the final one, atomically
   /// (renameat2 RENAME_EXCHANGE where the file system has it) and under a lock of the parent
   /// folder, so that concurrent commits into one folder each leave a whole output. Throws
   /// InputError if the final folder has meanwhile become something that may not be replaced.
-  void commit();
+  /// Ctrl-C stops it only before the folders are swapped, and not at all when `after_interrupt`
+  /// says that the signal has been taken already (an interrupted sweep keeping what finished).
+  void commit(bool after_interrupt = false);
 
  private:
+  void discard();
+  void discard_previous();
+  void keep_owner_and_mode() const;
+
   std::filesystem::path final_;    // absolute and normal
   std::string shown_final_;        // as the user wrote it, for messages
   std::filesystem::path staging_;  // beside final_
+  std::filesystem::path created_parent_;  // the highest parent folder made here, if any
   std::string command_;
   int staging_lock_ = -1;  // fd holding the staging folder's flock
   bool committed_ = false;

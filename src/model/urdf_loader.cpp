@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -157,6 +158,54 @@ void check_inertia(const LinkDescription& link, const Checker& check) {
                "inertia is not that of a real body (principal moments " +
                    format_number(moments(0)) + ", " + format_number(moments(1)) + ", " +
                    format_number(moments(2)) + ")");
+  }
+}
+
+// urdfdom reads a number it cannot parse (nan, 1e400, abc) as a missing element, so that a
+// bad mass surfaces as "mass must be positive, got 0". Every numeric attribute of the URDF
+// elements is checked first, against the text as written.
+void check_numbers(const TiXmlDocument& doc, const std::string& file) {
+  static const std::map<std::string, std::vector<std::string>> kNumeric = {
+      {"mass", {"value"}},
+      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"origin", {"xyz", "rpy"}},
+      {"axis", {"xyz"}},
+      {"box", {"size"}},
+      {"cylinder", {"radius", "length"}},
+      {"sphere", {"radius"}},
+      {"limit", {"effort", "velocity", "lower", "upper"}},
+      {"dynamics", {"damping", "friction"}},
+      {"color", {"rgba"}}};
+  std::vector<const TiXmlElement*> stack{doc.RootElement()};  // nesting is bounded already
+  while (!stack.empty()) {
+    const TiXmlElement* e = stack.back();
+    stack.pop_back();
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      stack.push_back(c);
+    }
+    const auto numeric = kNumeric.find(e->Value());
+    if (numeric == kNumeric.end()) continue;
+    for (const std::string& attribute : numeric->second) {
+      const char* text = e->Attribute(attribute.c_str());
+      if (!text) continue;
+      std::string_view rest = text;
+      while (!rest.empty()) {
+        const std::size_t start = rest.find_first_not_of(" \t\r\n");
+        if (start == std::string_view::npos) break;
+        rest.remove_prefix(start);
+        const std::size_t end = std::min(rest.find_first_of(" \t\r\n"), rest.size());
+        std::string_view token = rest.substr(0, end);
+        rest.remove_prefix(end);
+        if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+        double value = 0.0;
+        const auto [at, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+        if (error != std::errc() || at != token.data() + token.size() || !std::isfinite(value)) {
+          throw InputError(shown(file, 200) + ":" + std::to_string(e->Row()) + ": <" +
+                           e->Value() + "> " + attribute + ": \"" + shown(text, 40) +
+                           "\" is not a list of finite numbers");
+        }
+      }
+    }
   }
 }
 
@@ -382,6 +431,7 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
     throw InputError(name + ": expected a <robot> element at the top");
   }
+  check_numbers(doc, display_name);
   const ElementLines lines(doc);
   const Checker check(display_name, lines);
   if (lines.links() > kMaxUrdfLinks) {

@@ -34,7 +34,11 @@ std::vector<std::string> split_key(const std::string& key) {
 }
 
 void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
-  const std::string where = source.file() + ": --set " + shown(o.key) + ": ";
+  const std::string where = source.file() + ": " + o.origin + " " + shown(o.key) + ": ";
+  if (o.value.empty()) throw InputError(where + "the value is empty");
+  if (has_control_character(o.value)) {
+    throw InputError(where + "the value holds a control character: \"" + shown(o.value) + "\"");
+  }
   const std::vector<std::string> parts = split_key(o.key);
   for (const std::string& part : parts) {
     if (part.empty()) throw InputError(where + "empty part in the key path");
@@ -65,7 +69,7 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
     throw InputError(where + "cannot replace a whole map; set one of its keys");
   }
   current[parts.back()] = value;
-  source.mark_overridden(o.key);
+  source.mark_overridden(o.key, o.origin);
 }
 
 void require_positive(YamlFields& fields, std::string_view key, double value) {
@@ -386,6 +390,25 @@ bool frame_count_limit_exceeded(double duration, double fps) {
   return duration * fps + 1 > kMaxFrames;
 }
 
+// Each cap of the frames holds alone, but their product is the work: bound it up front.
+void check_render_work(YamlFields& top, const Scenario& scenario) {
+  constexpr double kMaxDrawnSide = 8192;   // [px], of the supersampled frame
+  constexpr double kMaxSamples = 2e11;     // pixels drawn over all frames, about 15 minutes
+  const RenderParams& r = scenario.render;
+  if (r.width * r.supersample > kMaxDrawnSide || r.height * r.supersample > kMaxDrawnSide) {
+    top.fail("render", "draws " + std::to_string(r.width * r.supersample) + " x " +
+                           std::to_string(r.height * r.supersample) +
+                           " pixels a frame (size times supersample); the limit is 8192 a side");
+  }
+  const double samples = (scenario.timing.duration * r.fps + 1) * r.width * r.height *
+                         r.supersample * r.supersample;
+  if (!(samples <= kMaxSamples)) {
+    top.fail("render", "would draw " + describe_count(samples) +
+                           " pixels over its frames (frames x size x supersample^2); the limit "
+                           "is 200000000000");
+  }
+}
+
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (char c : name) {
@@ -429,11 +452,6 @@ void check_reference(YamlFields& top, const Scenario& scenario) {
 
 }  // namespace
 
-std::string leaf_key(std::string_view dotted) {
-  const std::size_t dot = dotted.rfind('.');
-  return std::string(dot == std::string_view::npos ? dotted : dotted.substr(dot + 1));
-}
-
 namespace {
 
 std::string format_hex_byte(unsigned char byte) {
@@ -442,6 +460,44 @@ std::string format_hex_byte(unsigned char byte) {
 }
 
 }  // namespace
+
+// yaml-cpp's Load reads the first document and ignores the rest, and its LoadAll never ends on
+// some malformed text (", 0[0, 0, 0# " made it loop, found by fuzzing). Document markers
+// can only stand at the start of a line, outside any scalar, so the lines tell: a `---` after
+// content, or content after a `...`, starts a second document.
+void refuse_second_document(std::string_view text, const YamlSource& source) {
+  bool content = false;
+  bool ended = false;
+  std::size_t line = 0;
+  for (std::size_t start = 0; start <= text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view row = text.substr(start, end - start);
+    start = end + 1;
+    const auto marker = [&](std::string_view m) {
+      return row.starts_with(m) && (row.size() == 3 || row[3] == ' ' || row[3] == '\t' ||
+                                    row[3] == '\r');
+    };
+    const std::size_t first = row.find_first_not_of(" \t\r");
+    const bool blank = first == std::string_view::npos || row[first] == '#';
+    YAML::Mark mark;
+    mark.line = static_cast<int>(line);
+    if (marker("---")) {
+      if (content || ended) {
+        source.fail(mark, "", "a second YAML document (after ---); a scenario is one document");
+      }
+      const std::size_t rest = row.find_first_not_of(" \t\r", 3);
+      content = rest != std::string_view::npos && row[rest] != '#';
+    } else if (marker("...")) {
+      ended = true;
+    } else if (!blank && row[0] != '%') {
+      if (ended) {
+        source.fail(mark, "", "a second YAML document (after ...); a scenario is one document");
+      }
+      content = true;
+    }
+  }
+}
 
 Override parse_override(std::string_view assignment) {
   const std::size_t equals = assignment.find('=');
@@ -465,14 +521,10 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
                        format_hex_byte(byte) + "), not a YAML scenario");
     }
   }
+  refuse_second_document(yaml_text, source);
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(yaml_text));
-    if (documents.size() > 1) {
-      source.fail(documents[1], "",
-                  "a second YAML document (after ---); a scenario is one document");
-    }
-    if (!documents.empty()) root = documents.front();
+    root = YAML::Load(std::string(yaml_text));
   } catch (const YAML::ParserException& e) {
     source.fail(e.mark, "", "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -493,6 +545,12 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   require_positive(top, "duration", scenario.timing.duration);
   const std::vector<double> pose = top.numbers("initial_pose", 3);
   scenario.initial_pose = {pose[0], pose[1], pose[2]};
+  // A heading of 1e16 rad has no digits left below a turn: the plants would read it apart.
+  constexpr double kMaxHeading = 1000.0;  // [rad]
+  if (!(std::abs(pose[2]) <= kMaxHeading)) {
+    top.fail("initial_pose", "the heading (third number) must lie within +-1000 rad, got " +
+                                 format_number(pose[2]));
+  }
   read_robot(top.map("robot"), base_dir, scenario);
   read_controller(top.map("controller"), scenario);
   scenario.physics = read_physics(top.map("physics"));
@@ -516,6 +574,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
       frame_count_limit_exceeded(scenario.timing.duration, scenario.render.fps)) {
     top.fail("render", "asks for more than " + format_number(kMaxFrames) + " frames");
   }
+  if (scenario.render.enabled) check_render_work(top, scenario);
   check_reference(top, scenario);
   // The controller periods must hold a whole number of physics steps.
   const double ratio = scenario.timing.dt / scenario.physics.dt;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/text.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wmr {
@@ -13,10 +14,8 @@ namespace wmr {
 struct Override {
   std::string key;
   std::string value;
+  std::string origin = "--set";  // what messages name it by ("--set", "--values")
 };
-
-/// The last part of a dotted key: "k_theta" for "controller.k_theta".
-std::string leaf_key(std::string_view dotted);
 
 /// Splits `KEY=VALUE`. Throws InputError on a missing '=' or an empty key.
 Override parse_override(std::string_view assignment);

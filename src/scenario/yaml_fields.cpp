@@ -66,25 +66,25 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 YamlSource::YamlSource(const std::string& file) : file_(shown(file, 200)) {}
 
-bool YamlSource::is_overridden(std::string_view key) const {
-  for (const std::string& path : overridden_) {
-    if (key == path) return true;
+const std::string* YamlSource::override_origin(std::string_view key) const {
+  for (const auto& [path, origin] : overridden_) {
+    if (key == path) return &origin;
     if (key.size() > path.size() && key.starts_with(path) &&
         (key[path.size()] == '.' || key[path.size()] == '[')) {
-      return true;
+      return &origin;
     }
   }
-  return false;
+  return nullptr;
 }
 
 void YamlSource::fail(const YAML::Mark& mark, std::string_view key,
                       std::string_view problem) const {
   std::ostringstream out;
   out << file_;
-  const bool from_set = !key.empty() && is_overridden(key);
-  if (!mark.is_null() && !from_set) out << ':' << mark.line + 1 << ':' << mark.column + 1;
+  const std::string* origin = key.empty() ? nullptr : override_origin(key);
+  if (!mark.is_null() && !origin) out << ':' << mark.line + 1 << ':' << mark.column + 1;
   out << ": ";
-  if (from_set) out << "--set ";
+  if (origin) out << *origin << ' ';
   if (!key.empty()) out << shown(key, 120) << ": ";
   out << problem;
   throw InputError(out.str());

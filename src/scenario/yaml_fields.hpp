@@ -25,14 +25,18 @@ class YamlSource {
                          std::string_view problem) const;
   const std::string& file() const { return file_; }
 
-  /// Records that the value at dotted `key` came from `--set`, not from the file.
-  void mark_overridden(std::string key) { overridden_.push_back(std::move(key)); }
+  /// Records that the value at dotted `key` came from the command line (`origin`: "--set",
+  /// "--values"), not from the file.
+  void mark_overridden(std::string key, std::string origin) {
+    overridden_.emplace_back(std::move(key), std::move(origin));
+  }
 
  private:
-  bool is_overridden(std::string_view key) const;
+  /// The origin of the override that set `key`, or nothing if the file did.
+  const std::string* override_origin(std::string_view key) const;
 
   std::string file_;
-  std::vector<std::string> overridden_;
+  std::vector<std::pair<std::string, std::string>> overridden_;  // key, origin
 };
 
 /// A YAML map being validated: each getter consumes a key, checks its type and range, and

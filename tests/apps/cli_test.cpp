@@ -245,7 +245,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"sweep_bad_value",
                 {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-0.1,x",
                  "--out", "@out/s"},
-                "line.yaml: --set controller.k_l: expected a number, got \"x\""},
+                "line.yaml: --values controller.k_l: expected a number, got \"x\""},
         BadCall{"sweep_bad_shard",
                 {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-0.1",
                  "--shard", "3/2", "--out", "@out/s"},
@@ -253,7 +253,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"sweep_unknown_param",
                 {"sweep", scenario("line"), "--param", "controller.gain", "--values", "-1", "--out",
                  "@out/s"},
-                "--set controller.gain: unknown key"}),
+                "--values controller.gain: unknown key"}),
     [](const ::testing::TestParamInfo<BadCall>& param_info) {
       return std::string(param_info.param.label);
     });

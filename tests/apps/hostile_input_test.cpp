@@ -150,6 +150,8 @@ class HostileFiles {
     put("tag.yaml", with("controller: { k_l: !!str 10 }\n"));
     put("tag_on_a_map.yaml", with("physics: !!map { dt: 0.001 }\n"));
     put("two_documents.yaml", kBase + "---\nduration: 5\n");
+    put("content_after_the_end.yaml", kBase + "...\nduration: 5\n");
+    put("load_all_never_ends.yaml", ", 0[0, 0, 0# ");
     put("tiny_physics_dt.yaml", with("physics: { dt: 1e-12 }\n"));
     put("tinier_physics_dt.yaml", with("physics: { dt: 1e-22 }\n"));
     put("long_settle.yaml", with("physics: { settle_time: 1e9 }\n"));
@@ -167,6 +169,11 @@ class HostileFiles {
     put("chain.urdf",
         test::read_file(test::source_dir() / "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
     put("chain.yaml", model_scenario("chain.urdf"));
+    put("nan_mass.urdf", shipped_model_with("<mass value=\"0.5\"/>", "<mass value=\"nan\"/>"));
+    put("nan_mass.yaml", model_scenario("nan_mass.urdf"));
+    put("huge_heading.yaml",
+        "duration: 10\ninitial_pose: [0, 0, 1e16]\ntrajectory: { type: line }\n");
+    put("huge_pixels.yaml", with("render: { width: 4096, height: 4096, supersample: 4 }\n"));
 
     // Paths that are not readable files.
     fs::create_directory(dir_ / "a_folder.yaml");
@@ -293,6 +300,10 @@ std::vector<Hostile> hostile_inputs() {
        {"tag_on_a_map.yaml", "physics: YAML tags are not allowed (got !!map)"}},
       {"second_yaml_document",
        {"two_documents.yaml", "a second YAML document (after ---); a scenario is one document"}},
+      {"content_after_the_end_marker",
+       {"content_after_the_end.yaml",
+        "content_after_the_end.yaml:5:1: a second YAML document (after ...)"}},
+      {"yaml_that_made_load_all_loop", {"load_all_never_ends.yaml", "the scenario is empty"}},
       {"physics_dt_1e_minus_12",
        {"tiny_physics_dt.yaml",
         "physics.dt: the bullet run needs 10200000000000 physics steps (physics.settle_time and "
@@ -309,6 +320,13 @@ std::vector<Hostile> hostile_inputs() {
       {"urdf_nested_50000_deep",
        {"deep_xml.yaml", "deep_xml.urdf:2: XML nested deeper than 64 elements"}},
       {"urdf_chain_of_12000_links", {"chain.yaml", "chain.urdf: more than 1000 links (12000)"}},
+      {"urdf_mass_that_is_nan",
+       {"nan_mass.yaml", "nan_mass.urdf:51: <mass> value: \"nan\" is not a list of finite numbers"}},
+      {"initial_heading_of_1e16",
+       {"huge_heading.yaml",
+        "initial_pose: the heading (third number) must lie within +-1000 rad, got 1e+16"}},
+      {"frames_of_16384_pixels_a_side",
+       {"huge_pixels.yaml", "render: draws 16384 x 16384 pixels a frame"}},
   };
   std::vector<Hostile> cases;
   for (const auto& [label, file] : files) {
@@ -352,6 +370,31 @@ std::vector<Hostile> hostile_inputs() {
                    {"sweep", line, "--param", "controller.k_l", "--values", "-1,,-2", "--out",
                     "@out/s"},
                    "--values: value 2 is empty"});
+  cases.push_back({"set_value_that_is_empty",
+                   {"run", line, "--set", "controller.k_theta=", "--out", "@out/r"},
+                   "--set controller.k_theta: the value is empty"});
+  cases.push_back({"set_value_with_a_second_yaml_document",
+                   {"run", line, "--set", "controller.k_theta=-1\n---\nx", "--out", "@out/r"},
+                   "--set controller.k_theta: the value holds a control character: "
+                   "\"-1\\n---\\nx\""});
+  cases.push_back({"sweep_value_with_a_newline",
+                   {"sweep", line, "--param", "controller.k_l", "--values", "-1\n,-2", "--out",
+                    "@out/s"},
+                   "--values: value 1 (\"-1\\n\") holds a control character"});
+  cases.push_back({"sweep_values_sharing_a_folder",
+                   {"sweep", line, "--param", "robot.left_wheel_joint", "--values", "a b,a_b",
+                    "--out", "@out/s"},
+                   "--values: \"a b\" and \"a_b\" would share the folder left_wheel_joint=a_b"});
+  cases.push_back({"out_is_empty", {"run", line, "--out", ""}, "--out: the output folder is empty"});
+  {
+    // 16 levels of 250 characters: a path the system cannot hold once a sweep value is added.
+    std::string deep = "@out/";
+    for (int i = 0; i < 16; ++i) deep += std::string(250, 'd') + "/";
+    cases.push_back({"output_path_too_long_for_a_sweep_folder",
+                     {"sweep", line, "--param", "controller.k_l", "--values",
+                      "-1." + std::string(200, '0'), "--plant", "kinematic", "--out", deep + "s"},
+                     "the output path is too long for"});
+  }
   cases.push_back({"output_is_a_symbolic_link",
                    {"run", line, "--out", "@in/link_to_a_folder"},
                    "link_to_a_folder: the output folder is a symbolic link"});

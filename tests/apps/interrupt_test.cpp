@@ -34,11 +34,11 @@ TEST(Interrupt, StopsTheLoopAtTheNextStep) {
   EXPECT_NO_THROW(simulate(line, controller, plant, {}, {1.0, 0.05}));
 }
 
-// Whether a staging folder of `out` (named `out.tmp-<pid>-<n>` beside it) holds `file`.
+// Whether a staging folder of `out` (named `out.wmr-tmp-<pid>-<n>` beside it) holds `file`.
 bool staged_file_exists(const fs::path& out, const std::string& file) {
   for (const auto& e : fs::directory_iterator(out.parent_path())) {
     const std::string name = e.path().filename().string();
-    if (name.rfind(out.filename().string() + ".tmp", 0) == 0 && fs::exists(e.path() / file)) {
+    if (name.rfind(out.filename().string() + ".wmr-tmp-", 0) == 0 && fs::exists(e.path() / file)) {
       return true;
     }
   }
@@ -149,13 +149,32 @@ TEST(Interrupt, CtrlCDuringTheBulletSettleStops) {
        "--set", "physics.settle_time=10000", "--out", (tmp / "out").string()},
       [&] {
         for (const auto& e : fs::directory_iterator(tmp.path())) {
-          if (e.path().filename().string().rfind("out.tmp-", 0) == 0) return true;
+          if (e.path().filename().string().rfind("out.wmr-tmp-", 0) == 0) return true;
         }
         return false;
       },
       tmp / "log.txt");
   EXPECT_EQ(code, 130) << test::read_file(tmp / "log.txt");
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
+}
+
+// A sweep stopped while a run's files were written once committed that run's folder half
+// written (or empty) though sweep.csv marked it interrupted. A folder is either whole or absent.
+TEST(Interrupt, CtrlCWhileASweepRunIsWrittenLeavesNoHalfFolder) {
+  test::TempDir tmp;
+  const int code = interrupted_run(
+      {"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
+       "controller.k_theta", "--values", "-1,-2", "--plant", "kinematic", "--no-plots", "-j", "1",
+       "--set", "duration=50000", "--out", (tmp / "out").string()},
+      [&] { return staged_file_exists(tmp / "out", "k_theta=-1.partial/kinematic.csv"); },
+      tmp / "log.txt");
+  ASSERT_EQ(code, 130) << test::read_file(tmp / "log.txt");
+  for (const auto& e : fs::directory_iterator(tmp / "out")) {
+    if (e.is_directory()) {
+      EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << e.path();
+    }
+  }
+  EXPECT_FALSE(fs::exists(tmp / "out/k_theta=-1.partial"));
 }
 
 // An interrupted re-run of a sweep replaced the previous, complete sweep with its fragment.

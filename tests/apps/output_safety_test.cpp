@@ -81,6 +81,26 @@ TEST(GnuplotInjection, SweepValuesReachThePlotsAsTextOnly) {
   }
 }
 
+// sweep.csv holds each value as one CSV field, whatever it holds.
+TEST(SweepTable, QuotesValuesWithCommasAndQuotes) {
+  test::TempDir tmp;
+  for (const char* name : {"a.csv", "b,c.csv", "d\"e.csv"}) test::write_text(tmp / name, kSamples);
+  test::write_text(tmp / "s.yaml",
+                   "duration: 20\ninitial_pose: [0, 0, 0]\n"
+                   "trajectory: { type: samples, file: a.csv }\n");
+  const CliResult r = cli({"sweep", (tmp / "s.yaml").string(), "--param", "trajectory.file",
+                           "--values", "a.csv,'b,c.csv',d\"e.csv", "--plant", "kinematic",
+                           "--no-plots", "-q", "--out", (tmp / "out").string()});
+  ASSERT_EQ(r.code, 2) << "a comma inside a value splits it: 'b and c.csv' are two values";
+  const CliResult q = cli({"sweep", (tmp / "s.yaml").string(), "--param", "trajectory.file",
+                           "--values", "a.csv,d\"e.csv", "--plant", "kinematic", "--no-plots",
+                           "-q", "--out", (tmp / "out").string()});
+  ASSERT_EQ(q.code, 0) << q.err;
+  const auto lines = test::lines_of(test::read_file(tmp / "out/sweep.csv"));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[2].rfind("1,\"d\"\"e.csv\",", 0), 0u) << lines[2];
+}
+
 // The issue's reproducer: `wmr run proj/s.yaml --out proj` deleted proj/data/ and the
 // scenario itself. A folder that is not provably wmr's is refused and left as it was.
 TEST(OutputFolder, AProjectFolderIsRefusedAndKeptWhole) {
@@ -111,7 +131,14 @@ TEST(OutputFolder, AnOutputTheUserAddedAFileToIsRefused) {
   const int code = test::run_wmr({"run", "s2.yaml", "--plant", "kinematic", "--out", "../prev"},
                                  tmp / "log.txt", tmp / "prev");
   EXPECT_EQ(code, 2) << test::read_file(tmp / "log.txt");
-  EXPECT_NE(test::read_file(tmp / "log.txt").find("s2.yaml was not written by wmr"),
+  EXPECT_NE(test::read_file(tmp / "log.txt").find("the output folder is the working folder"),
+            std::string::npos);
+  EXPECT_EQ(tree(tmp / "prev"), before);
+  // From outside, the same folder is refused for the file the user added.
+  EXPECT_EQ(test::run_wmr({"run", "prev/s2.yaml", "--plant", "kinematic", "--out", "prev"},
+                          tmp / "log2.txt", tmp.path()),
+            2);
+  EXPECT_NE(test::read_file(tmp / "log2.txt").find("s2.yaml was not written by wmr"),
             std::string::npos);
   EXPECT_EQ(tree(tmp / "prev"), before);
 }
@@ -157,7 +184,7 @@ TEST(OutputFolder, TheNextRunRemovesTheStagingFolderOfAKilledOne) {
   test::TempDir tmp;
   const auto staging = [&] {
     for (const auto& e : fs::directory_iterator(tmp.path())) {
-      if (e.path().filename().string().rfind("out.tmp-", 0) == 0) return true;
+      if (e.path().filename().string().rfind("out.wmr-tmp-", 0) == 0) return true;
     }
     return false;
   };

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <csignal>
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -177,7 +179,8 @@ TEST(StagedDirectory, NormalisesTrailingSlashesAndDots) {
 }
 
 // A process killed with SIGKILL leaves its staging folder; the next output for the same
-// folder removes it. A live one's (locked) and a look-alike that is not wmr's stay.
+// folder removes it. A live one's (locked) stays, and so do look-alikes that are not staging
+// folders: one without a manifest, and a user's own wmr output that merely has such a name.
 TEST(StagedDirectory, RemovesTheStagingFoldersOfDeadProcessesOnly) {
   test::TempDir tmp;
   const fs::path out = tmp / "run";
@@ -190,18 +193,78 @@ TEST(StagedDirectory, RemovesTheStagingFoldersOfDeadProcessesOnly) {
   int status = 0;
   ::waitpid(child, &status, 0);
   ASSERT_EQ(entries(tmp.path()).size(), 1u);
-  EXPECT_EQ(entries(tmp.path())[0].rfind("run.tmp-" + std::to_string(child) + "-", 0), 0u);
-  fs::create_directory(tmp / "run.tmp-1-2");  // a name like ours, but no manifest: not ours
-  test::write_text(tmp / "run.tmp-1-2/mine.txt", "mine");
+  EXPECT_EQ(entries(tmp.path())[0].rfind("run.wmr-tmp-" + std::to_string(child) + "-", 0), 0u);
+  fs::create_directory(tmp / "run.wmr-tmp-1-2");  // a name like ours, but no manifest
+  test::write_text(tmp / "run.wmr-tmp-1-2/mine.txt", "mine");
+  commit_output(tmp / "run.wmr-tmp-3-4");  // a complete output: the user chose this name
 
   StagedDirectory alive(out, "run");
   const std::string alive_name = alive.path().filename().string();
-  EXPECT_EQ(entries(tmp.path()), (std::vector<std::string>{"run.tmp-1-2", alive_name}));
+  std::vector<std::string> expected{"run.wmr-tmp-1-2", "run.wmr-tmp-3-4", alive_name};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(entries(tmp.path()), expected);
   {
     StagedDirectory second(out, "run");
     EXPECT_TRUE(fs::exists(alive.path())) << "removed the staging folder of a live output";
   }
-  EXPECT_TRUE(fs::exists(tmp / "run.tmp-1-2/mine.txt"));
+  EXPECT_TRUE(fs::exists(tmp / "run.wmr-tmp-1-2/mine.txt"));
+  EXPECT_TRUE(fs::exists(tmp / "run.wmr-tmp-3-4/summary.json"));
+}
+
+// A user's edit that keeps the file's size is seen too: the manifest holds a content hash.
+TEST(StagedDirectory, RefusesAnEditThatKeepsTheSize) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out, "status: ok");
+  test::write_text(out / "summary.json", "status: OK");
+  EXPECT_THROW(StagedDirectory(out, "run"), InputError);
+  EXPECT_EQ(test::read_file(out / "summary.json"), "status: OK");
+}
+
+// A manifest that is not wmr's shape (a number as a string, a size that is text) proves
+// nothing: the folder is refused with an InputError, not an internal error.
+TEST(StagedDirectory, RefusesAMalformedManifest) {
+  test::TempDir tmp;
+  for (const char* manifest :
+       {"{\"wmr_output\":\"1\"}", "{\"wmr_output\":1,\"state\":5,\"entries\":[]}",
+        "{\"wmr_output\":1,\"state\":\"complete\",\"entries\":[{\"path\":\"a\","
+        "\"type\":\"file\",\"size\":\"big\"}]}",
+        "[1, 2]", "not json"}) {
+    const fs::path out = tmp / "run";
+    fs::create_directories(out);
+    test::write_text(out / ".wmr-manifest.json", manifest);
+    test::write_text(out / "a", "mine");
+    EXPECT_THROW(StagedDirectory(out, "run"), InputError) << manifest;
+    EXPECT_EQ(test::read_file(out / "a"), "mine");
+    fs::create_directories(tmp / "other.wmr-tmp-1-1");  // a stale look-alike must not block
+    test::write_text(tmp / "other.wmr-tmp-1-1/.wmr-manifest.json", manifest);
+    EXPECT_NO_THROW(StagedDirectory(tmp / "other", "run")) << manifest;
+    fs::remove_all(out);
+  }
+}
+
+// Parent folders made for an output that is never committed are removed again; a folder
+// that is replaced keeps its mode.
+TEST(StagedDirectory, LeavesNoParentFoldersAndKeepsTheMode) {
+  test::TempDir tmp;
+  { StagedDirectory staged(tmp / "a/b/c/run", "run"); }
+  EXPECT_TRUE(entries(tmp.path()).empty());
+  fs::create_directory(tmp / "private");
+  fs::permissions(tmp / "private", fs::perms::owner_all | fs::perms::set_gid);
+  commit_output(tmp / "private");
+  EXPECT_EQ(fs::status(tmp / "private").permissions(), fs::perms::owner_all | fs::perms::set_gid);
+}
+
+TEST(StagedDirectory, RefusesTheWorkingFolderAndWhatHoldsIt) {
+  test::TempDir tmp;
+  fs::create_directories(tmp / "here/deeper");
+  const fs::path before = fs::current_path();
+  fs::current_path(tmp / "here/deeper");
+  EXPECT_THROW(StagedDirectory(".", "run"), InputError);
+  EXPECT_THROW(StagedDirectory("..", "run"), InputError);
+  EXPECT_THROW(StagedDirectory(tmp / "here", "run"), InputError);
+  EXPECT_NO_THROW(StagedDirectory(tmp / "elsewhere", "run"));
+  fs::current_path(before);
 }
 
 // Concurrent commits into one folder take turns: every one succeeds, the folder ends whole
@@ -232,6 +295,30 @@ TEST(StagedDirectory, ConcurrentCommitsIntoOneFolderEachSucceed) {
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
   const std::string winner = test::read_file(out / "summary.json");
   EXPECT_EQ(test::read_file(out / "kinematic.csv"), std::string(100 + std::stoi(winner), 'x'));
+}
+
+// Ctrl-C during a commit leaves either the old output or the new one, whole, never the new
+// one with the old one lost: a signal that comes before the folders are swapped stops the
+// commit with the old output in place.
+TEST(StagedDirectory, AnInterruptedCommitKeepsThePreviousOutput) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  {
+    StagedDirectory staged(out, "sweep");
+    for (int i = 0; i < 5000; ++i) {
+      write_file(staged.path() / ("frame_" + std::to_string(i) + ".png"), "png");
+    }
+    staged.commit();
+  }
+  {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "summary.json", "new");
+    request_interrupt(SIGINT);
+    EXPECT_THROW(staged.commit(), Interrupted);
+    clear_interrupt();
+  }
+  EXPECT_EQ(entries(out).size(), 5001u);  // the frames and their manifest
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
 }
 
 TEST(StagedDirectory, KnowsWhetherItWouldReplaceSomething) {
