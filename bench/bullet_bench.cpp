@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "experiment/run.hpp"
-#include "plant/bullet_plant.hpp"
+#include "plant/bullet/bullet_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/simulation.hpp"
 

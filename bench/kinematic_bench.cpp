@@ -9,7 +9,7 @@
 #include "control/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
 #include "experiment/run.hpp"
-#include "io/log_csv.hpp"
+#include "output/log_csv.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/metrics.hpp"

@@ -23,6 +23,7 @@ struct Fixture {
   SceneBackdrop backdrop;
   FrameContent frame;
   Camera camera;
+  FrameJob job;  // the run of both plants, the physics robot solid
 };
 
 const Fixture& fixture() {
@@ -30,11 +31,15 @@ const Fixture& fixture() {
     Fixture x;
     x.scenario = load_scenario(std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml",
                                {{"render.enabled", "true"}});
-    x.run = run_scenario(x.scenario, {PlantKind::kKinematic, PlantKind::kBullet}, true);
+    x.run = run_scenario(x.scenario, {"kinematic", "bullet"}, true);
     const auto trajectory = make_trajectory(x.scenario.trajectory);
     x.backdrop = {Polyline::sample(*trajectory, 40.0, 0.0125).vertices()};
-    x.frame = frame_content(x.scenario, *trajectory,
-                            {{&x.run.plants[1].log, false}, {&x.run.plants[0].log, true}}, 20.0);
+    x.job.model = x.scenario.model.get();
+    x.job.trajectory = x.scenario.trajectory;
+    x.job.timing = x.scenario.timing;
+    x.job.params = x.scenario.render;
+    x.job.plants = {{&x.run.plants[1].log, false}, {&x.run.plants[0].log, true}};
+    x.frame = frame_content(x.job, *trajectory, 20.0);
     x.camera = top_camera(x.backdrop.reference, 640, 480, 0.5);
     return x;
   }();
@@ -79,8 +84,9 @@ void BM_RenderRun801Frames(benchmark::State& state) {
   for (auto _ : state) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    render_frames(dir, f.scenario, {{&f.run.plants[1].log, false}, {&f.run.plants[0].log, true}},
-                  f.scenario.render, {});
+    FrameJob job = f.job;
+    job.dir = dir;
+    render_frames(job);
   }
   std::filesystem::remove_all(dir);
   state.counters["frames_per_s"] =

@@ -22,7 +22,7 @@
 #include "control/controller_spec.hpp"
 #include "core/format.hpp"
 #include "experiment/run.hpp"
-#include "plant/bullet_plant.hpp"
+#include "plant/bullet/bullet_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"

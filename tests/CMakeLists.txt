@@ -22,10 +22,10 @@ add_executable(wmr_tests
   sim/metrics_test.cpp
   scenario/load_test.cpp
   scenario/samples_csv_test.cpp
-  io/json_writer_test.cpp
-  io/log_csv_test.cpp
-  io/output_dir_test.cpp
-  io/process_test.cpp
+  output/json_writer_test.cpp
+  output/log_csv_test.cpp
+  output/output_dir_test.cpp
+  core/process_test.cpp
   experiment/run_test.cpp
   experiment/sweep_test.cpp
   experiment/bullet_run_test.cpp

@@ -9,13 +9,14 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
-#include "io/output_dir.hpp"
-#include "io/process.hpp"
+#include "output/output_dir.hpp"
+#include "output/run_files.hpp"
+#include "core/process.hpp"
 #include "plot/plots.hpp"
 #include "render/frames.hpp"
 #include "scenario/load.hpp"
@@ -31,7 +32,7 @@ struct CommonArgs {
   std::string scenario;
   std::vector<std::string> sets;
   std::string out;
-  std::vector<std::string> plants{"both"};
+  std::vector<std::string> plants{"all"};
   bool quiet = false;
   bool no_plots = false;
   // Frame options; each is a shorthand for a --set of the scenario's render section.
@@ -49,12 +50,6 @@ std::vector<Override> overrides_of(const CommonArgs& args) {
   if (!args.fps.empty()) overrides.push_back({"render.fps", args.fps});
   if (args.video) overrides.push_back({"render.video", "true"});
   return overrides;
-}
-
-std::vector<std::string> plant_names_of(const std::vector<PlantKind>& kinds) {
-  std::vector<std::string> names;
-  for (const PlantKind k : kinds) names.push_back(plant_name(k));
-  return names;
 }
 
 // A bar on a terminal, a few plain lines otherwise, nothing when quiet.
@@ -76,15 +71,22 @@ FrameProgress progress_reporter(std::ostream& err, bool quiet) {
 }
 
 void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun& run,
-                std::ostream& err, bool quiet) {
+                std::ostream& err, bool quiet, const StopToken& stop) {
+  FrameJob job;
   // With both plants, the physics robot is solid and the ideal one its ghost.
-  std::vector<PlantToDraw> plants;
   for (std::size_t i = run.plants.size(); i-- > 0;) {
-    plants.push_back({&run.plants[i].log, run.plants.size() == 2 && i == 0});
+    job.plants.push_back({&run.plants[i].log, run.plants.size() == 2 && i == 0});
   }
   const std::string folder = run.plants.size() == 2 ? "both" : run.plants.front().log.plant;
   fs::create_directory(dir / folder);
-  render_frames(dir / folder, scenario, plants, scenario.render, progress_reporter(err, quiet));
+  job.dir = dir / folder;
+  job.model = scenario.model.get();
+  job.trajectory = scenario.trajectory;
+  job.timing = scenario.timing;
+  job.params = scenario.render;
+  job.progress = progress_reporter(err, quiet);
+  job.stop = stop;
+  render_frames(job);
   if (!scenario.render.video) return;
   if (!find_program("ffmpeg")) {
     err << "wmr: ffmpeg is not installed; no video\n";
@@ -93,7 +95,8 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   const int status = run_program(
       {"ffmpeg", "-y", "-loglevel", "error", "-framerate", format_number(scenario.render.fps), "-i",
        "frame_%05d.png", "-pix_fmt", "yuv420p", "video.mp4"},
-      dir / folder, dir / folder / "ffmpeg.log");
+      dir / folder, dir / folder / "ffmpeg.log", stop);
+  stop.throw_if_stopped();
   if (status != 0) {
     err << "wmr: ffmpeg failed (see " << folder << "/ffmpeg.log); no video\n";
     return;
@@ -102,7 +105,7 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   fs::remove(dir / folder / "ffmpeg.log", ec);
 }
 
-std::vector<PlantKind> plants_of(const CommonArgs& args) { return parse_plant_kinds(args.plants); }
+std::vector<std::string> plants_of(const CommonArgs& args) { return parse_plant_names(args.plants); }
 
 void add_scenario_options(CLI::App& command, CommonArgs& args) {
   command.add_option("scenario", args.scenario, "Scenario file (YAML)")->required();
@@ -112,9 +115,10 @@ void add_scenario_options(CLI::App& command, CommonArgs& args) {
 }
 
 void add_plant_option(CLI::App& command, CommonArgs& args) {
-  command.add_option("--plant", args.plants, "Plants to simulate: kinematic, bullet or both")
+  std::string choices;
+  for (const std::string& c : plant_choices()) choices += (choices.empty() ? "" : ", ") + c;
+  command.add_option("--plant", args.plants, "Plants to simulate, comma-separated: " + choices)
       ->delimiter(',')
-      ->check(CLI::IsMember(plant_names()))
       ->capture_default_str();
 }
 
@@ -164,23 +168,25 @@ void check_out(const CLI::App& command, const CommonArgs& args) {
   }
 }
 
-int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
-  const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
-  const std::vector<PlantKind> plants = plants_of(args);
+int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
+                const StopToken& stop) {
+  const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
+  const std::vector<std::string> plants = plants_of(args);
   check_run_budget(scenario, plants);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
-  StagedDirectory staged(dir, "run");
+  StagedDirectory staged(dir, "run", stop);
   // The longest name a run writes: a frame in its plant's folder, while it is written.
   staged.check_room("kinematic/frame_00000.png.partial");
-  const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled);
-  write_run_files(staged.path(), scenario, run);
+  const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled, stop);
+  write_run_files(staged.path(), scenario, run, stop);
   if (!args.no_plots) {
-    const std::string problem = write_run_plots(staged.path(), scenario, plant_names_of(plants));
+    const std::string problem = write_run_plots(
+        staged.path(), {scenario.name, describe_controller(scenario.controller)}, plants, stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
-  if (scenario.render.enabled) render_run(staged.path(), scenario, run, err, args.quiet);
+  if (scenario.render.enabled) render_run(staged.path(), scenario, run, err, args.quiet, stop);
   // A signal that came while the outputs were written: nothing may be committed.
-  throw_if_interrupted();
+  stop.throw_if_stopped();
   staged.commit();
   if (!args.quiet) print_summary(out, scenario, run, dir);
   if (run.failed()) {
@@ -196,8 +202,8 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-int command_validate(const CommonArgs& args, std::ostream& out) {
-  const Scenario scenario = load_scenario(args.scenario, overrides_of(args));
+int command_validate(const CommonArgs& args, std::ostream& out, const StopToken& stop) {
+  const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   if (!args.quiet) {
     out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", " << step_count(scenario.timing)
         << " steps, trajectory " << trajectory_type_name(scenario.trajectory) << ")\n";
@@ -206,7 +212,7 @@ int command_validate(const CommonArgs& args, std::ostream& out) {
 }
 
 int command_sweep(const CommonArgs& args, SweepOptions options, const std::string& shard,
-                  std::ostream& out, std::ostream& err) {
+                  std::ostream& out, std::ostream& err, const StopToken& stop) {
   if (!shard.empty()) parse_shard(shard, options);
   options.plants = plants_of(args);
   const std::vector<SweepPoint> points = prepare_sweep(args.scenario, overrides_of(args), options);
@@ -220,15 +226,15 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
              std::to_string(options.shard_count);
     }
   }
-  StagedDirectory staged(dir, "sweep");
+  StagedDirectory staged(dir, "sweep", stop);
   for (const SweepPoint& p : points) staged.check_room(p.folder + ".partial/comparison.csv");
-  const SweepOutcome outcome = run_sweep(points, options, staged.path());
+  const SweepOutcome outcome = run_sweep(points, options, staged.path(), stop);
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
     for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
     const std::string problem =
-        write_sweep_plots(staged.path(), points.front().scenario, options.param, curves,
-                          plant_names_of(options.plants));
+        write_sweep_plots(staged.path(), points.front().scenario.name, options.param, curves,
+                          options.plants, stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   if (outcome.interrupted) {
@@ -247,7 +253,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
     }
     return 128 + outcome.signal;
   }
-  throw_if_interrupted();
+  stop.throw_if_stopped();
   staged.commit();
   if (!args.quiet) {
     out << "sweep of " << options.param << ": " << points.size() << " runs";
@@ -265,25 +271,25 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
 }
 
 int command_compare(const CommonArgs& args, const std::vector<std::string>& controller_names,
-                    std::ostream& out, std::ostream& err) {
+                    std::ostream& out, std::ostream& err, const StopToken& stop) {
   const std::vector<ControllerType> types = parse_controller_list(controller_names);
   const Scenario base = load_scenario(args.scenario, overrides_of(args));
-  const std::vector<PlantKind> plants = plants_of(args);
+  const std::vector<std::string> plants = plants_of(args);
   check_run_budget(base, plants);
   const fs::path dir =
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
-  StagedDirectory staged(dir, "compare");
+  StagedDirectory staged(dir, "compare", stop);
   staged.check_room("point_offset_iol/comparison.csv");
-  const std::vector<ControllerRun> runs = run_comparison(base, types, plants);
-  const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs);
+  const std::vector<ControllerRun> runs = run_comparison(base, types, plants, stop);
+  const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs, stop);
   if (!args.no_plots) {
     std::vector<std::string> folders;
     for (const ControllerType type : types) folders.emplace_back(controller_type_name(type));
     const std::string problem =
-        write_compare_plots(staged.path(), base, folders, plant_names_of(plants));
+        write_compare_plots(staged.path(), base.name, folders, plants, stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
-  throw_if_interrupted();
+  stop.throw_if_stopped();
   staged.commit();
   if (!args.quiet) {
     out << base.name << ": " << types.size() << " controllers\n";
@@ -310,7 +316,8 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
 
 }  // namespace
 
-int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+            const StopToken& stop) {
   CLI::App app{
       "wmr: a differential-drive robot tracking a trajectory with the "
       "Follow-the-Carrot input-output linearising controller"};
@@ -389,13 +396,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                                         {compare, &compare_args}}) {
       if (*command) check_out(*command, *args);
     }
-    if (*run) return command_run(run_args, out, err);
+    if (*run) return command_run(run_args, out, err, stop);
     if (*sweep) {
       sweep_options.values = split_values(values);
-      return command_sweep(sweep_args, sweep_options, shard, out, err);
+      return command_sweep(sweep_args, sweep_options, shard, out, err, stop);
     }
-    if (*compare) return command_compare(compare_args, controller_names, out, err);
-    return command_validate(validate_args, out);
+    if (*compare) return command_compare(compare_args, controller_names, out, err, stop);
+    return command_validate(validate_args, out, stop);
   } catch (const InputError& e) {
     err << one_line(std::string("wmr: ") + e.what()) << '\n';
     return kExitBadInput;

@@ -8,7 +8,7 @@
 #include "core/format.hpp"
 #include "experiment/compare.hpp"
 #include "experiment/tuning.hpp"
-#include "io/output_dir.hpp"
+#include "output/output_dir.hpp"
 #include "plot/plots.hpp"
 #include "scenario/load.hpp"
 
@@ -18,7 +18,7 @@ namespace wmr {
 
 namespace {
 
-const std::vector<PlantKind> kBoth{PlantKind::kKinematic, PlantKind::kBullet};
+const std::vector<std::string> kBoth{"kinematic", "bullet"};
 const char* const kTrajectories[] = {"line", "circle", "sinusoid", "spiral", "mixed"};
 // [rad/s], the comparison's wheel-speed limit; scenarios/training.yaml has the same.
 const char* const kWheelLimit = "10";
@@ -159,7 +159,8 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     const fs::path dir = data / "compare" / name;
     fs::create_directories(dir);
     rows[name] = write_comparison_files(dir, runs);
-    const std::string problem = write_compare_plots(dir, base, folders, {"kinematic", "bullet"});
+    const std::string problem =
+        write_compare_plots(dir, base.name, folders, {"kinematic", "bullet"});
     if (!problem.empty()) throw std::runtime_error(problem);
     if (std::string(name) == "mixed" || std::string(name) == "sinusoid") {
       for (const char* plot : {"paths", "cross_track", "wheels"}) {
@@ -181,7 +182,7 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     std::cerr << "reproduce: tuning on the ideal plant alone\n";
     for (const ControllerType type : controller_types()) {
       const TuningResult ideal = tune_controller(scenarios / "training.yaml", type,
-                                                 default_grid(type), {PlantKind::kKinematic});
+                                                 default_grid(type), {"kinematic"});
       std::vector<Override> settings = ideal.best;
       settings.push_back({"controller.max_wheel_speed", kWheelLimit});
       const Scenario s = load_scenario(scenarios / "mixed.yaml", settings);

@@ -1,9 +1,10 @@
 #include <iostream>
 
 #include "apps/cli.hpp"
-#include "core/interrupt.hpp"
+#include "apps/signals.hpp"
 
 int main(int argc, char** argv) {
-  wmr::install_interrupt_handlers();
-  return wmr::run_cli(argc, argv, std::cout, std::cerr);
+  wmr::StopSource stop;
+  wmr::install_signal_handlers(stop);
+  return wmr::run_cli(argc, argv, std::cout, std::cerr, stop.token());
 }

@@ -15,11 +15,12 @@
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
+#include "apps/signals.hpp"
+#include "output/run_files.hpp"
 #include "experiment/claims.hpp"
 #include "experiment/run.hpp"
-#include "io/output_dir.hpp"
-#include "io/process.hpp"
+#include "output/output_dir.hpp"
+#include "core/process.hpp"
 #include "plot/plots.hpp"
 #include "scenario/load.hpp"
 #include "trajectory/mixed.hpp"
@@ -29,7 +30,7 @@ using namespace wmr;
 
 namespace {
 
-const std::vector<PlantKind> kBoth{PlantKind::kKinematic, PlantKind::kBullet};
+const std::vector<std::string> kBoth{"kinematic", "bullet"};
 constexpr double kPi = 3.141592653589793;
 
 struct Variant {
@@ -81,7 +82,9 @@ std::string fixed(double value, int digits = 4) { return format_fixed(value, dig
 // Plots a variant's paths and errors and copies them into the figures folder.
 void figure_pair(const fs::path& data, const fs::path& figures, const Variant& v,
                  const std::string& stem) {
-  const std::string problem = write_run_plots(data / v.folder, v.scenario, {"kinematic", "bullet"});
+  const std::string problem =
+      write_run_plots(data / v.folder, {v.scenario.name, describe_controller(v.scenario.controller)},
+                      {"kinematic", "bullet"});
   if (!problem.empty()) throw std::runtime_error(problem);
   fs::copy_file(data / v.folder / "paths.png", figures / (stem + "_paths.png"),
                 fs::copy_options::overwrite_existing);
@@ -94,7 +97,7 @@ void sweep_figure(const fs::path& data, const fs::path& figures, const std::vect
   std::vector<SweepCurve> curves;
   for (const Variant& v : vs) curves.push_back({v.label.substr(v.label.find('=') + 2), v.folder});
   const std::string problem =
-      write_sweep_plots(data, vs.front().scenario, param, curves, {"kinematic", "bullet"});
+      write_sweep_plots(data, vs.front().scenario.name, param, curves, {"kinematic", "bullet"});
   if (!problem.empty()) throw std::runtime_error(problem);
   for (const char* plant : {"kinematic", "bullet"}) {
     fs::copy_file(data / ("sweep_" + std::string(plant) + ".png"),
@@ -273,7 +276,7 @@ std::string stability_map(const fs::path& data, const fs::path& figures,
       const Scenario s = load_scenario(
           scenarios / "mixed.yaml",
           {{"controller.dt", format_number(dt)}, {"controller.k_theta", format_number(k)}});
-      const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+      const ScenarioRun run = run_scenario(s, {"kinematic"});
       const double worst = max_abs_e_theta_from(run.plants[0].log, 5.0);
       // Unstable: the one-step map's alternation never dies out (it lasts 5 s or more; a
       // stable ratio of -0.95 dies out within 80 steps), or e_theta grows past 0.3 rad. The
@@ -498,7 +501,8 @@ struct ScratchFolder {
 };
 
 int main(int argc, char** argv) {
-  install_interrupt_handlers();
+  StopSource stop;
+  install_signal_handlers(stop);
   try {
     const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::current_path();
     const fs::path scenarios = root / "scenarios";

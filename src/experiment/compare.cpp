@@ -7,8 +7,9 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "core/format.hpp"
-#include "io/json_writer.hpp"
-#include "io/output_dir.hpp"
+#include "output/json_writer.hpp"
+#include "output/output_dir.hpp"
+#include "output/run_files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,12 +35,13 @@ std::vector<ControllerType> parse_controller_list(const std::vector<std::string>
 
 std::vector<ControllerRun> run_comparison(const Scenario& base,
                                           const std::vector<ControllerType>& types,
-                                          const std::vector<PlantKind>& plants) {
+                                          const std::vector<std::string>& plants,
+                                          const StopToken& stop) {
   std::vector<ControllerRun> runs;
   for (const ControllerType type : types) {
     ControllerRun entry{type, base, {}};
     entry.scenario.controller.type = type;
-    entry.run = run_scenario(entry.scenario, plants);
+    entry.run = run_scenario(entry.scenario, plants, false, stop);
     runs.push_back(std::move(entry));
   }
   return runs;
@@ -108,11 +110,12 @@ std::string compare_markdown(const std::vector<CompareRow>& rows) {
 }
 
 std::vector<CompareRow> write_comparison_files(const fs::path& dir,
-                                               const std::vector<ControllerRun>& runs) {
+                                               const std::vector<ControllerRun>& runs,
+                                               const StopToken& stop) {
   for (const ControllerRun& entry : runs) {
     const fs::path folder = dir / controller_type_name(entry.type);
     fs::create_directory(folder);
-    write_run_files(folder, entry.scenario, entry.run);
+    write_run_files(folder, entry.scenario, entry.run, stop);
   }
   const std::vector<CompareRow> rows = compare_rows(runs);
   write_file(dir / "compare.csv", compare_csv(rows));

@@ -42,7 +42,8 @@ std::vector<ControllerType> parse_controller_list(const std::vector<std::string>
 /// Runs `base` once per controller type on each plant.
 std::vector<ControllerRun> run_comparison(const Scenario& base,
                                           const std::vector<ControllerType>& types,
-                                          const std::vector<PlantKind>& plants);
+                                          const std::vector<std::string>& plants,
+                                          const StopToken& stop = {});
 
 /// The table: for each controller, one row per plant.
 std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs);
@@ -54,6 +55,7 @@ std::string compare_markdown(const std::vector<CompareRow>& rows);
 /// Writes one subfolder per controller (its run files), compare.csv and compare.md into `dir`.
 /// Returns the table's rows.
 std::vector<CompareRow> write_comparison_files(const std::filesystem::path& dir,
-                                               const std::vector<ControllerRun>& runs);
+                                               const std::vector<ControllerRun>& runs,
+                                               const StopToken& stop = {});
 
 }  // namespace wmr

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 
 namespace wmr {
 

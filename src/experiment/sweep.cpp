@@ -7,9 +7,9 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
 #include "experiment/parallel.hpp"
-#include "io/output_dir.hpp"
+#include "output/output_dir.hpp"
+#include "output/run_files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -181,11 +181,11 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
 }
 
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                       const fs::path& dir) {
+                       const fs::path& dir, const StopToken& stop) {
   std::vector<SweepResult> results(points.size());
   const int signal = parallel_for(points.size(), options.jobs, [&](std::size_t i) {
-    throw_if_interrupted();
-    const ScenarioRun run = run_scenario(points[i].scenario, options.plants);
+    stop.throw_if_stopped();
+    const ScenarioRun run = run_scenario(points[i].scenario, options.plants, false, stop);
     // Written under a temporary name and renamed when whole, so that a run stopped while
     // writing leaves no folder at all.
     const fs::path folder = dir / points[i].folder;
@@ -193,7 +193,7 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions
     partial += ".partial";
     try {
       fs::create_directory(partial);
-      write_run_files(partial, points[i].scenario, run);
+      write_run_files(partial, points[i].scenario, run, stop);
       fs::rename(partial, folder);
     } catch (...) {
       std::error_code ec;

@@ -17,7 +17,7 @@ struct SweepOptions {
   std::size_t shard_index = 0;      // run only values whose index i has i % count == index
   std::size_t shard_count = 1;
   unsigned jobs = 0;  // worker threads; 0 means one per core
-  std::vector<PlantKind> plants{PlantKind::kKinematic};
+  std::vector<std::string> plants{"kinematic"};  // plant names, in the registry's order
 };
 
 /// One value of the sweep, validated and ready to run.
@@ -54,6 +54,6 @@ struct SweepOutcome {
 /// SIGTERM the workers start no new run and the one in progress stops: the finished runs'
 /// folders are complete, the others are absent, and sweep.csv marks them `interrupted`.
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                       const std::filesystem::path& dir);
+                       const std::filesystem::path& dir, const StopToken& stop = {});
 
 }  // namespace wmr

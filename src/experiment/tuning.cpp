@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 #include "experiment/parallel.hpp"
 
 namespace wmr {
@@ -40,7 +40,7 @@ double tuning_objective(const PlantRun& run) {
 
 TuningResult tune_controller(const std::filesystem::path& training, ControllerType type,
                              const std::vector<GridAxis>& grid,
-                             const std::vector<PlantKind>& plants) {
+                             const std::vector<std::string>& plants, const StopToken& stop) {
   // Every grid point's index per axis, last axis fastest.
   std::vector<std::vector<std::size_t>> points;
   for (std::vector<std::size_t> index(grid.size(), 0);;) {
@@ -61,7 +61,8 @@ TuningResult tune_controller(const std::filesystem::path& training, ControllerTy
 
   std::vector<double> scores(points.size());
   const int signal = parallel_for(points.size(), 0, [&](std::size_t i) {
-    const ScenarioRun run = run_scenario(load_scenario(training, settings(points[i])), plants);
+    const ScenarioRun run =
+        run_scenario(load_scenario(training, settings(points[i])), plants, false, stop);
     double worst = 0.0;
     for (const PlantRun& p : run.plants) worst = std::max(worst, tuning_objective(p));
     scores[i] = worst;

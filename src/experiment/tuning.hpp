@@ -43,6 +43,7 @@ struct TuningResult {
 /// score. Candidates run on all cores; the result does not depend on their order.
 TuningResult tune_controller(const std::filesystem::path& training, ControllerType type,
                              const std::vector<GridAxis>& grid,
-                             const std::vector<PlantKind>& plants);
+                             const std::vector<std::string>& plants,
+                             const StopToken& stop = {});
 
 }  // namespace wmr

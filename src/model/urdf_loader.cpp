@@ -15,7 +15,7 @@
 #include "core/text.hpp"
 #include "core/format.hpp"
 #include "core/utf8.hpp"
-#include "io/read_file.hpp"
+#include "core/read_file.hpp"
 #include "model/robot_description.hpp"
 #include "model/xml_depth.hpp"
 

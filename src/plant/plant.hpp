@@ -1,6 +1,5 @@
 #pragma once
 
-#include <Eigen/Geometry>
 #include <optional>
 #include <span>
 #include <string>
@@ -8,15 +7,9 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "model/robot_snapshot.hpp"
 
 namespace wmr {
-
-/// The full configuration of the robot at one instant, for drawing it: where its root link
-/// (the chassis) is, and the angle of every joint.
-struct RobotSnapshot {
-  Eigen::Isometry3d root = Eigen::Isometry3d::Identity();  // root link frame in the world
-  std::vector<double> joints;  // [rad], one per RobotDescription joint (fixed ones 0)
-};
 
 /// A robot that the simulation loop drives. The loop sees only this interface.
 ///

@@ -4,12 +4,11 @@
 #include <sstream>
 
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
-#include "io/log_csv.hpp"
-#include "io/output_dir.hpp"
-#include "io/process.hpp"
+#include "output/log_csv.hpp"
+#include "output/output_dir.hpp"
+#include "core/process.hpp"
 #include "plot/gnuplot.hpp"
-#include "scenario/load.hpp"
+#include "core/text.hpp"
 
 namespace wmr {
 
@@ -26,8 +25,6 @@ int column(const std::string& name) {
   return static_cast<int>(std::find(columns.begin(), columns.end(), name) - columns.begin()) + 1;
 }
 
-std::string gains(const Scenario& s) { return describe_controller(s.controller); }
-
 std::string header(int width, int height) {
   std::ostringstream gp;
   gp << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'Sans,10'\n"
@@ -39,13 +36,13 @@ std::string header(int width, int height) {
 
 // Runs gnuplot on `script` in `dir`; returns "" or why it did not draw.
 std::string run_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
-                        const std::string& script) {
+                        const std::string& script, const StopToken& stop) {
   if (!find_program("gnuplot")) return "gnuplot is not installed; no plots";
   write_file(dir / script_name, script);
   const std::string log_name = script_name + ".log";
-  const int status = run_program({"gnuplot", script_name}, dir, dir / log_name);
+  const int status = run_program({"gnuplot", script_name}, dir, dir / log_name, stop);
   // Ctrl-C reaches gnuplot too; its death is then the interrupt, not a plotting failure.
-  throw_if_interrupted();
+  stop.throw_if_stopped();
   if (status != 0) return "gnuplot failed (see " + log_name + " in the output folder); no plots";
   std::error_code ec;
   std::filesystem::remove(dir / log_name, ec);
@@ -54,8 +51,8 @@ std::string run_gnuplot(const std::filesystem::path& dir, const std::string& scr
 
 }  // namespace
 
-std::string write_run_plots(const std::filesystem::path& dir, const Scenario& scenario,
-                            const std::vector<std::string>& plants) {
+std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& title,
+                            const std::vector<std::string>& plants, const StopToken& stop) {
   if (plants.empty()) return "";
   // The physics robot is the solid one; the ideal one is its ghost when both ran.
   const bool both = plants.size() == 2;
@@ -64,7 +61,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const Scenario& sc
   std::ostringstream gp;
   gp << header(800, 600);
   gp << "set output 'paths.png'\n"
-     << "set title " << gnuplot_quote(scenario.name + ": x-y paths, " + gains(scenario)) << "\n"
+     << "set title " << gnuplot_quote(title.scenario + ": x-y paths, " + title.controller) << "\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
      << "plot " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
      << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference', \\\n"
@@ -78,7 +75,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const Scenario& sc
   gp << "\nset size noratio\nunset title\n";
   gp << "set terminal pngcairo noenhanced size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
      << "set multiplot layout 2,1 title "
-     << gnuplot_quote(scenario.name + ": tracking errors, " + gains(scenario)) << "\n";
+     << gnuplot_quote(title.scenario + ": tracking errors, " + title.controller) << "\n";
   for (const auto& [name, label] :
        {std::pair{std::string("e_l"), std::string("e_l [m]")}, {"e_theta", "e_theta [rad]"}}) {
     gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
@@ -91,12 +88,12 @@ std::string write_run_plots(const std::filesystem::path& dir, const Scenario& sc
     gp << "\n";
   }
   gp << "unset multiplot\n";
-  return run_gnuplot(dir, "plots.gp", gp.str());
+  return run_gnuplot(dir, "plots.gp", gp.str(), stop);
 }
 
-std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& base,
+std::string write_sweep_plots(const std::filesystem::path& dir, const std::string& scenario,
                               const std::string& param, const std::vector<SweepCurve>& curves,
-                              const std::vector<std::string>& plants) {
+                              const std::vector<std::string>& plants, const StopToken& stop) {
   if (curves.empty()) return "";
   std::vector<SweepCurve> drawn;
   if (curves.size() <= kMaxSweepCurves) {
@@ -110,7 +107,7 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& 
   std::ostringstream gp;
   gp << header(900, 750) << "set key outside right top\n";
   for (const std::string& plant : plants) {
-    std::string title = base.name + " on the " + plant + " plant: sweep of " + param;
+    std::string title = scenario + " on the " + plant + " plant: sweep of " + param;
     if (drawn.size() < curves.size()) {
       title += " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) +
                " values)";
@@ -129,12 +126,12 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const Scenario& 
     }
     gp << "unset multiplot\n";
   }
-  return run_gnuplot(dir, "sweep_plots.gp", gp.str());
+  return run_gnuplot(dir, "sweep_plots.gp", gp.str(), stop);
 }
 
-std::string write_compare_plots(const std::filesystem::path& dir, const Scenario& base,
+std::string write_compare_plots(const std::filesystem::path& dir, const std::string& scenario,
                                 const std::vector<std::string>& controllers,
-                                const std::vector<std::string>& plants) {
+                                const std::vector<std::string>& plants, const StopToken& stop) {
   if (controllers.empty()) return "";
   std::ostringstream gp;
   gp << header(900, 700) << "set key outside right top\n";
@@ -148,7 +145,7 @@ std::string write_compare_plots(const std::filesystem::path& dir, const Scenario
     }
   };
   for (const std::string& plant : plants) {
-    const std::string on_plant = base.name + " on the " + plant + " plant: ";
+    const std::string on_plant = scenario + " on the " + plant + " plant: ";
     gp << "set output " << gnuplot_quote("paths_" + plant + ".png") << "\n"
        << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
        << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
@@ -174,7 +171,7 @@ std::string write_compare_plots(const std::filesystem::path& dir, const Scenario
     }
     gp << "unset multiplot\n";
   }
-  return run_gnuplot(dir, "compare_plots.gp", gp.str());
+  return run_gnuplot(dir, "compare_plots.gp", gp.str(), stop);
 }
 
 }  // namespace wmr

@@ -10,7 +10,6 @@
 #include <optional>
 #include <thread>
 
-#include "core/interrupt.hpp"
 #include "render/camera.hpp"
 #include "render/png.hpp"
 #include "render/scene_renderer.hpp"
@@ -104,13 +103,12 @@ std::string frame_name(std::size_t index) {
   return name;
 }
 
-FrameContent frame_content(const Scenario& scenario, const Trajectory& trajectory,
-                           const std::vector<PlantToDraw>& plants, double t) {
+FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, double t) {
   FrameContent frame;
-  const double dt = scenario.timing.dt;
+  const double dt = job.timing.dt;
   frame.carrot = trajectory.at(t).position;
   frame.text.push_back(format("t = %.2f s", t, 0.0));
-  for (const PlantToDraw& plant : plants) {
+  for (const PlantToDraw& plant : job.plants) {
     const RunLog& log = *plant.log;
     if (log.rows.empty()) continue;
     const auto [row, s] = locate(log, dt, t);
@@ -120,7 +118,7 @@ FrameContent frame_content(const Scenario& scenario, const Trajectory& trajector
     const Vec2 r = (1.0 - s) * a.pose.position() + s * b.pose.position();
     if (!log.snapshots.empty()) {
       frame.robots.push_back(
-          {scenario.model.get(), blend(log.snapshots[row], log.snapshots[next], s), plant.ghost});
+          {job.model, blend(log.snapshots[row], log.snapshots[next], s), plant.ghost});
     }
     TrailInScene trail;
     trail.colour = plant.ghost ? scene_colour::kGhostTrail : scene_colour::kTrail;
@@ -137,17 +135,17 @@ FrameContent frame_content(const Scenario& scenario, const Trajectory& trajector
   return frame;
 }
 
-void render_frames(const std::filesystem::path& dir, const Scenario& scenario,
-                   const std::vector<PlantToDraw>& plants, const RenderParams& params,
-                   const FrameProgress& progress, unsigned encoders) {
-  const std::size_t total = frame_count(scenario.timing.duration, params.fps);
+void render_frames(const FrameJob& job) {
+  const RenderParams& params = job.params;
+  const std::size_t total = frame_count(job.timing.duration, params.fps);
   SceneRenderer renderer(params.width, params.height, params.supersample);
-  const auto trajectory = make_trajectory(scenario.trajectory);
+  const auto trajectory = make_trajectory(job.trajectory);
   const SceneBackdrop backdrop{
-      Polyline::sample(*trajectory, scenario.timing.duration, scenario.timing.dt / 4).vertices()};
+      Polyline::sample(*trajectory, job.timing.duration, job.timing.dt / 4).vertices()};
   const Camera top = top_camera(backdrop.reference, params.width, params.height, 0.5);
 
-  if (encoders == 0) encoders = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned encoders =
+      job.encoders ? job.encoders : std::max(1u, std::thread::hardware_concurrency());
   FrameQueue queue(2 * encoders);
   std::mutex failure_mutex;
   std::exception_ptr failure;
@@ -161,7 +159,7 @@ void render_frames(const std::filesystem::path& dir, const Scenario& scenario,
     pool.emplace_back([&] {
       while (auto item = queue.pop()) {
         try {
-          write_png(dir / frame_name(item->first), encode_png(item->second));
+          write_png(job.dir / frame_name(item->first), encode_png(item->second));
         } catch (...) {
           fail(std::current_exception());
         }
@@ -170,17 +168,18 @@ void render_frames(const std::filesystem::path& dir, const Scenario& scenario,
   }
   try {
     for (std::size_t k = 0; k < total; ++k) {
-      throw_if_interrupted();
+      job.stop.throw_if_stopped();
       const double t = static_cast<double>(k) / params.fps;
-      const FrameContent frame = frame_content(scenario, *trajectory, plants, t);
+      const FrameContent frame = frame_content(job, *trajectory, t);
       Camera camera = top;
-      if (params.camera == CameraKind::kChase && !plants.empty() && !plants[0].log->rows.empty()) {
-        const RunLog& lead = *plants[0].log;
-        const auto [row, s] = locate(lead, scenario.timing.dt, t);
+      if (params.camera == CameraKind::kChase && !job.plants.empty() &&
+          !job.plants[0].log->rows.empty()) {
+        const RunLog& lead = *job.plants[0].log;
+        const auto [row, s] = locate(lead, job.timing.dt, t);
         camera = chase_camera(lead.rows[row].pose, params.width, params.height);
       }
       if (!queue.push(k, renderer.render(backdrop, frame, camera))) break;
-      if (progress) progress(k + 1, total);
+      if (job.progress) job.progress(k + 1, total);
     }
   } catch (...) {
     fail(std::current_exception());

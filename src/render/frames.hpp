@@ -5,9 +5,12 @@
 #include <functional>
 #include <vector>
 
-#include "render/render_params.hpp"
+#include "scenario/render_params.hpp"
 #include "render/scene.hpp"
-#include "scenario/scenario.hpp"
+#include "core/stop.hpp"
+#include "model/robot_description.hpp"
+#include "sim/simulation.hpp"
+#include "trajectory/trajectory.hpp"
 #include "sim/run_log.hpp"
 
 namespace wmr {
@@ -18,6 +21,22 @@ struct PlantToDraw {
   bool ghost = false;  // drawn translucent, with a dashed trail of its own colour
 };
 
+/// Reports frames done out of the total.
+using FrameProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+/// Everything a render needs, and nothing of the scenario it does not.
+struct FrameJob {
+  std::filesystem::path dir;                // must exist; the PNGs go here
+  const RobotDescription* model = nullptr;  // the robot drawn for every plant
+  TrajectoryParams trajectory;              // the reference, drawn whole and as the carrot
+  SimulationTiming timing;                  // the run's duration and controller period
+  std::vector<PlantToDraw> plants;          // the first one leads the chase camera
+  RenderParams params;
+  FrameProgress progress;  // may be empty
+  StopToken stop;          // checked before every frame
+  unsigned encoders = 0;   // threads that encode and write; 0: one per core
+};
+
 /// The number of frames for a run: round(duration * fps) + 1; frame k shows t = k / fps.
 std::size_t frame_count(double duration, double fps);
 
@@ -26,17 +45,10 @@ std::string frame_name(std::size_t index);
 
 /// What the frame at time `t` [s] shows: each plant's robot, trail and carrot link
 /// (interpolated between log rows), the carrot on `trajectory`, and the text overlay.
-FrameContent frame_content(const Scenario& scenario, const Trajectory& trajectory,
-                           const std::vector<PlantToDraw>& plants, double t);
+FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, double t);
 
-/// Reports frames done out of the total.
-using FrameProgress = std::function<void(std::size_t done, std::size_t total)>;
-
-/// Renders every frame of the run into `dir` (which must exist) as PNGs. One thread draws
-/// while the others encode and write, at most `encoders` of them (0: one per core). Throws
-/// on the first failure; frames already written stay whole.
-void render_frames(const std::filesystem::path& dir, const Scenario& scenario,
-                   const std::vector<PlantToDraw>& plants, const RenderParams& params,
-                   const FrameProgress& progress, unsigned encoders = 0);
+/// Renders every frame of the job as PNGs. One thread draws while the others encode and
+/// write. Throws on the first failure; frames already written stay whole.
+void render_frames(const FrameJob& job);
 
 }  // namespace wmr

@@ -6,7 +6,7 @@
 #include <system_error>
 
 #include "core/error.hpp"
-#include "io/output_dir.hpp"
+#include "output/output_dir.hpp"
 
 namespace wmr {
 

@@ -7,7 +7,7 @@
 
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
-#include "plant/plant.hpp"
+#include "model/robot_snapshot.hpp"
 
 namespace wmr {
 

@@ -7,9 +7,8 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
 #include "core/text.hpp"
-#include "io/read_file.hpp"
+#include "core/read_file.hpp"
 #include "model/robot_description.hpp"
 #include "scenario/samples_csv.hpp"
 #include "scenario/yaml_fields.hpp"
@@ -423,14 +422,14 @@ bool valid_name(const std::string& name) {
 // where it enters, rather than as NaN in a log. Frames need it within kMaxRenderExtent of the
 // origin too: past that, GL's single-precision coordinates cannot place a robot to the
 // millimetre, and the frame would show nothing useful.
-void check_reference(YamlFields& top, const Scenario& scenario) {
+void check_reference(YamlFields& top, const Scenario& scenario, const StopToken& stop) {
   constexpr double kMaxRenderExtent = 1e6;  // [m]
   const auto trajectory = make_trajectory(scenario.trajectory);
   const std::size_t steps = step_count(scenario.timing);
   Vec2 low = trajectory->at(0.0).position;
   Vec2 high = low;
   for (std::size_t k = 0; k <= steps; ++k) {
-    if (k % 4096 == 0) throw_if_interrupted();
+    if (k % 4096 == 0) stop.throw_if_stopped();
     const double t = static_cast<double>(k) * scenario.timing.dt;
     const ReferenceSample s = trajectory->at(t);
     if (!s.position.allFinite() || !s.velocity.allFinite()) {
@@ -509,7 +508,7 @@ Override parse_override(std::string_view assignment) {
 
 Scenario parse_scenario(std::string_view yaml_text, const std::string& display_name,
                         const std::filesystem::path& base_dir,
-                        const std::vector<Override>& overrides) {
+                        const std::vector<Override>& overrides, const StopToken& stop) {
   YamlSource source(display_name);
   // yaml-cpp reads a NUL as the end of a scalar and control bytes as text; either way a
   // binary file would surface as some odd key. Say what it is instead.
@@ -575,7 +574,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     top.fail("render", "asks for more than " + format_number(kMaxFrames) + " frames");
   }
   if (scenario.render.enabled) check_render_work(top, scenario);
-  check_reference(top, scenario);
+  check_reference(top, scenario, stop);
   // The controller periods must hold a whole number of physics steps.
   const double ratio = scenario.timing.dt / scenario.physics.dt;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0) {
@@ -586,9 +585,10 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   return scenario;
 }
 
-Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                       const StopToken& stop) {
   const std::string text = read_text_file(file, kMaxScenarioBytes);
-  return parse_scenario(text, file.string(), file.parent_path(), overrides);
+  return parse_scenario(text, file.string(), file.parent_path(), overrides, stop);
 }
 
 }  // namespace wmr

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/text.hpp"
-#include "io/read_file.hpp"
+#include "core/read_file.hpp"
 
 namespace wmr {
 

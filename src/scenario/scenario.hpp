@@ -8,7 +8,7 @@
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/physics_params.hpp"
-#include "render/render_params.hpp"
+#include "scenario/render_params.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/trajectory.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 
 namespace wmr {
 
@@ -87,19 +87,21 @@ std::vector<ChannelSummary> summarise_channels(const RunLog& log) {
   return out;
 }
 
-std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path) {
+std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path,
+                                          const StopToken& stop) {
   std::vector<double> distances;
   distances.reserve(log.rows.size());
   std::size_t hint = 0;  // successive positions are near one another: start where the last was
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
-    if (i % kRowsBetweenInterruptChecks == 0) throw_if_interrupted();
+    if (i % kRowsBetweenInterruptChecks == 0) stop.throw_if_stopped();
     distances.push_back(path.distance(log.rows[i].pose.position(), hint));
   }
   return distances;
 }
 
 RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
-                           double duration, const MetricsParams& params) {
+                           double duration, const MetricsParams& params,
+                           const StopToken& stop) {
   RunMetrics m;
   m.transient = params.transient >= 0.0 ? params.transient : 0.25 * duration;
   RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled, distance,
@@ -109,7 +111,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   m.settling_time_e_l = settling_time(log, params.settle_band, e_l_of);
 
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
-    if (i % kRowsBetweenInterruptChecks == 0) throw_if_interrupted();
+    if (i % kRowsBetweenInterruptChecks == 0) stop.throw_if_stopped();
     const LogRow& row = log.rows[i];
     const ControlCommand& c = row.command;
     e_l.add(c.errors.e_l);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stop.hpp"
 #include "sim/run_log.hpp"
 #include "trajectory/polyline.hpp"
 
@@ -80,11 +81,13 @@ struct ChannelSummary {
 /// One summary per extra channel of the log, in channel order.
 std::vector<ChannelSummary> summarise_channels(const RunLog& log);
 
-/// Per-row distance [m] from R to the reference path.
-std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path);
+/// Per-row distance [m] from R to the reference path; checks `stop` between blocks of rows.
+std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path,
+                                          const StopToken& stop = {});
 
 /// The metrics of a run. `cross_track` holds one distance per row.
 RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
-                           double duration, const MetricsParams& params);
+                           double duration, const MetricsParams& params,
+                           const StopToken& stop = {});
 
 }  // namespace wmr

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <vector>
 
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 
 namespace wmr {
 
@@ -33,7 +33,8 @@ std::size_t step_count(const SimulationTiming& timing) {
 
 std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
                                     Plant& plant, const Pose2& initial_pose,
-                                    const SimulationTiming& timing, RowSink& sink) {
+                                    const SimulationTiming& timing, RowSink& sink,
+                                    const StopToken& stop) {
   const std::size_t steps = step_count(timing);
   std::vector<double> extras(plant.extra_channel_names().size());
   plant.reset(initial_pose);
@@ -41,7 +42,7 @@ std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& co
   for (std::size_t k = 0; k <= steps; ++k) {
     // t_k from k, not by accumulation, so late rows carry no summed rounding error.
     const double t = static_cast<double>(k) * timing.dt;
-    throw_if_interrupted();
+    stop.throw_if_stopped();
     const Pose2 pose = plant.pose();
     const Pose2 feedback = plant.feedback_pose();
     if (!finite(pose) || !finite(feedback)) {
@@ -84,7 +85,8 @@ class LogSink final : public RowSink {
 }  // namespace
 
 RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
-                const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots) {
+                const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots,
+                const StopToken& stop) {
   const std::size_t steps = step_count(timing);
   RunLog log;
   log.plant = std::string(plant.name());
@@ -92,7 +94,7 @@ RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& pla
   log.rows.reserve(steps + 1);
   log.extras.reserve((steps + 1) * log.extra_names.size());
   LogSink sink(log, record_snapshots);
-  log.failure = run_loop(trajectory, controller, plant, initial_pose, timing, sink);
+  log.failure = run_loop(trajectory, controller, plant, initial_pose, timing, sink, stop);
   return log;
 }
 

@@ -1,4 +1,4 @@
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,17 +21,17 @@ TEST(Interrupt, StopsTheLoopAtTheNextStep) {
   const LineTrajectory line({{0.0, 0.0}, {0.2, 0.0}});
   CarrotIolController controller(CarrotIolParams{}, {0.1, 0.3});
   KinematicPlant plant({0.1, 0.3});
-  request_interrupt(SIGINT);
+  StopSource source;
+  source.request(SIGINT);
   try {
-    simulate(line, controller, plant, {}, {10.0, 0.05});
-    clear_interrupt();
+    simulate(line, controller, plant, {}, {10.0, 0.05}, false, source.token());
     FAIL() << "the loop ran through the interrupt";
   } catch (const Interrupted& e) {
-    clear_interrupt();
     EXPECT_EQ(e.signal(), SIGINT);
     EXPECT_STREQ(e.what(), "interrupted by SIGINT (Ctrl-C)");
   }
-  EXPECT_NO_THROW(simulate(line, controller, plant, {}, {1.0, 0.05}));
+  source.clear();
+  EXPECT_NO_THROW(simulate(line, controller, plant, {}, {1.0, 0.05}, false, source.token()));
 }
 
 // Whether a staging folder of `out` (named `out.wmr-tmp-<pid>-<n>` beside it) holds `file`.

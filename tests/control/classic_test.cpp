@@ -171,7 +171,7 @@ TEST_P(ClassicTracking, TracksOnTheKinematicPlant) {
   Scenario s = load_scenario(test::source_dir() / "scenarios" /
                              (std::string(GetParam().scenario) + ".yaml"));
   s.controller.type = GetParam().type;
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   ASSERT_FALSE(run.failed());
   const PlantRun& p = run.plants.front();
   EXPECT_LT(p.metrics.rms_cross_track_settled, 0.01);

@@ -14,7 +14,7 @@ namespace {
 ScenarioRun run_both(const char* name, const std::vector<Override>& overrides = {}) {
   const Scenario s =
       load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml"), overrides);
-  return run_scenario(s, {PlantKind::kKinematic, PlantKind::kBullet});
+  return run_scenario(s, {"kinematic", "bullet"});
 }
 
 double gap_field(const ScenarioRun& run, const std::string& name) {

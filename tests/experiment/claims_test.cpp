@@ -29,7 +29,7 @@ struct Runs {
 
 Runs sweep(const std::string& key, const std::vector<std::string>& values,
            const std::vector<Override>& base = {},
-           std::vector<PlantKind> plants = {PlantKind::kKinematic}) {
+           std::vector<std::string> plants = {"kinematic"}) {
   Runs r;
   for (const std::string& v : values) {
     std::vector<Override> o = base;
@@ -58,7 +58,7 @@ TEST(PaperClaims, TrackingHoldsOnAllTrajectories) {
   for (const char* name : {"line", "circle", "sinusoid", "spiral"}) {
     fig5.runs.push_back(run_scenario(
         load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml")),
-        {PlantKind::kKinematic}));
+        {"kinematic"}));
     fig5.labels.push_back(name);
   }
   EXPECT_EQ(claim_all_tracked(fig5.labelled(), kThresholds).verdict, Verdict::kHolds);
@@ -148,7 +148,7 @@ double offset_from_ahead(const LogRow& row) {
 // the 15 % tolerance.
 TEST(InternalDynamics, PulledIsStableAndPushedUnstableAtTheTrailersRate) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/reversing.yaml");
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   const RunLog& log = run.plants[0].log;
   double d_sum = 0.0;
   int d_n = 0;
@@ -174,7 +174,7 @@ TEST(Singularity, GuardBoundsTheCommandAndTheLimitCapsIt) {
     const Scenario s =
         load_scenario(test::source_dir() / "scenarios/abeam.yaml",
                       {{"controller.guard_min_cos", guard}, {"controller.max_wheel_speed", limit}});
-    return run_scenario(s, {PlantKind::kKinematic}).plants[0].metrics;
+    return run_scenario(s, {"kinematic"}).plants[0].metrics;
   };
   const RunMetrics free_strong = peak("0.1", "1e9");
   const RunMetrics free_weak = peak("0.01", "1e9");
@@ -190,7 +190,7 @@ TEST(Singularity, GuardBoundsTheCommandAndTheLimitCapsIt) {
 // On the physics robot claim 6 still holds: the motors follow k_l's slow transient easily.
 TEST(PaperClaimsOnBullet, LargerLinearGainIsFaster) {
   const Runs fig8 = sweep("controller.k_l", {"-0.1", "-0.2", "-0.5", "-1.0"},
-                          {{"controller.k_theta", "-10"}}, {PlantKind::kBullet});
+                          {{"controller.k_theta", "-10"}}, {"bullet"});
   EXPECT_EQ(claim_k_l_faster(fig8.labelled()).verdict, Verdict::kHolds);
 }
 

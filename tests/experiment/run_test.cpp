@@ -1,4 +1,5 @@
 #include "experiment/run.hpp"
+#include "output/run_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,7 +25,7 @@ class ShippedScenario : public ::testing::TestWithParam<const char*> {};
 TEST_P(ShippedScenario, ConvergesOnTheKinematicPlant) {
   const Scenario s =
       load_scenario(test::source_dir() / "scenarios" / (std::string(GetParam()) + ".yaml"));
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   ASSERT_EQ(run.plants.size(), 1u);
   const RunMetrics& m = run.plants[0].metrics;
   ASSERT_FALSE(run.failed());
@@ -43,10 +44,10 @@ INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenario,
 // same twist; the ideal plant, with the true r, then drives 2 % slower than asked at t = 0.
 TEST(Calibration, ReachesTheControllerButNotThePlant) {
   const auto path = test::source_dir() / "scenarios/line.yaml";
-  const ScenarioRun exact = run_scenario(load_scenario(path), {PlantKind::kKinematic});
+  const ScenarioRun exact = run_scenario(load_scenario(path), {"kinematic"});
   const ScenarioRun skewed =
       run_scenario(load_scenario(path, {{"robot.calibration.wheel_radius_scale", "1.02"}}),
-                   {PlantKind::kKinematic});
+                   {"kinematic"});
   const ControlCommand& a = exact.plants[0].log.rows[0].command;
   const ControlCommand& b = skewed.plants[0].log.rows[0].command;
   EXPECT_NEAR(b.wheels.right, a.wheels.right / 1.02, 1e-12);
@@ -68,7 +69,7 @@ TEST(Calibration, ReachesTheControllerButNotThePlant) {
 TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/circle.yaml",
                                    {{"robot.calibration.wheel_radius_scale", "1.02"}});
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   const double e_l0 = run.plants[0].log.rows.front().command.errors.e_l;
   const double offset = 0.3 * (1.0 - 1.0 / 1.02) / 0.1;
   const double expected = e_l0 * std::exp(-4.0) + offset * (1.0 - std::exp(-4.0));
@@ -77,7 +78,7 @@ TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
 
 TEST(SummaryJson, HoldsTheMetricsPerPlant) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml");
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   const std::string json = summary_json(s, run);
   EXPECT_NE(json.find("\"status\": \"ok\""), std::string::npos);
   EXPECT_NE(json.find("\"kinematic\": {"), std::string::npos);
@@ -100,7 +101,7 @@ TEST(KinematicRun, UnstableGainsStopAtTheRunawayLimit) {
                                     {"controller.k_theta", "5"},
                                     {"controller.k_l", "1"},
                                     {"controller.max_wheel_speed", "1e9"}});
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   ASSERT_TRUE(run.failed());
   const PlantRun& p = run.plants[0];
   EXPECT_EQ(p.log.failure->rfind("the robot ran away: the chassis", 0), 0u) << *p.log.failure;

@@ -28,7 +28,7 @@ TEST(Sweep, WritesOneRowAndOneFolderPerValue) {
   // Each row is the same run as a plain `run` with that value: compare one metric.
   const Scenario single =
       load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"controller.k_theta", "-35"}});
-  const ScenarioRun reference = run_scenario(single, {PlantKind::kKinematic});
+  const ScenarioRun reference = run_scenario(single, {"kinematic"});
   EXPECT_EQ(test::cells_of(lines[4])[3], format_number(reference.plants[0].metrics.rms_e_l));
 }
 

@@ -21,7 +21,7 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
       {{"controller.pure_pursuit.lookahead"}, {"0.8", "0.3", "0.5"}},
       {{"controller.pure_pursuit.k_speed"}, {"0.5", "2"}}};
   const TuningResult result =
-      tune_controller(tmp / "t.yaml", ControllerType::kPurePursuit, grid, {PlantKind::kKinematic});
+      tune_controller(tmp / "t.yaml", ControllerType::kPurePursuit, grid, {"kinematic"});
   EXPECT_EQ(result.candidates, 6u);
 
   double best = std::numeric_limits<double>::infinity();
@@ -32,7 +32,7 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
                                               {"controller.pure_pursuit.lookahead", lookahead},
                                               {"controller.pure_pursuit.k_speed", k_speed}};
       const ScenarioRun run =
-          run_scenario(load_scenario(tmp / "t.yaml", settings), {PlantKind::kKinematic});
+          run_scenario(load_scenario(tmp / "t.yaml", settings), {"kinematic"});
       const double score = tuning_objective(run.plants.front());
       if (score < best) {
         best = score;

@@ -7,8 +7,9 @@
 
 #include "core/format.hpp"
 #include "experiment/run.hpp"
+#include "output/run_files.hpp"
 #include "model/robot_description.hpp"
-#include "plant/bullet_plant.hpp"
+#include "plant/bullet/bullet_plant.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 
@@ -65,13 +66,13 @@ void expect_stopped_at(const PlantRun& p, const Scenario& s, double t_fault,
 TEST(BulletFault, LeavingTheGroundStopsTheRunAtTheFirstBadStep) {
   const fs::path line = test::source_dir() / "scenarios/line.yaml";
   const Scenario faulting = load_scenario(line, {{"physics.gravity", "0.01"}});
-  const ScenarioRun run = run_scenario(faulting, {PlantKind::kBullet});
+  const ScenarioRun run = run_scenario(faulting, {"bullet"});
 
   const Scenario free =
       load_scenario(line, {{"physics.gravity", "0.01"}, {"physics.max_height_change", "100"}});
   // Without the height limit the floating robot meets another limit later; the replay needs
   // only the rows up to the fault.
-  const ScenarioRun reference = run_scenario(free, {PlantKind::kBullet});
+  const ScenarioRun reference = run_scenario(free, {"bullet"});
   const std::size_t z = channel_index(reference.plants[0].log.extra_names, "z");
   const double t_fault =
       first_bad_physics_time(free, reference.plants[0].log,
@@ -88,10 +89,10 @@ TEST(BulletFault, LeavingTheGroundStopsTheRunAtTheFirstBadStep) {
 TEST(BulletFault, RunningAwayStopsTheRunAtTheFirstBadStep) {
   const fs::path line = test::source_dir() / "scenarios/line.yaml";
   const Scenario faulting = load_scenario(line, {{"physics.max_speed", "0.4"}});
-  const ScenarioRun run = run_scenario(faulting, {PlantKind::kBullet});
+  const ScenarioRun run = run_scenario(faulting, {"bullet"});
 
   const Scenario free = load_scenario(line);
-  const ScenarioRun reference = run_scenario(free, {PlantKind::kBullet});
+  const ScenarioRun reference = run_scenario(free, {"bullet"});
   ASSERT_FALSE(reference.failed());
   const std::size_t speed = channel_index(reference.plants[0].log.extra_names, "chassis_speed");
   const double t_fault = first_bad_physics_time(
@@ -135,7 +136,7 @@ TEST(BulletFault, AFlippedRobotIsCaught) {
 TEST(BulletFault, AFailedRunsFilesAreCompleteAndMarked) {
   const Scenario s =
       load_scenario(test::source_dir() / "scenarios/line.yaml", {{"physics.max_speed", "0.4"}});
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic, PlantKind::kBullet});
+  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
   test::TempDir tmp;
   write_run_files(tmp.path(), s, run);
   // The runaway limit holds on both plants; each stops where it first crossed it.

@@ -1,4 +1,4 @@
-#include "plant/bullet_plant.hpp"
+#include "plant/bullet/bullet_plant.hpp"
 
 #include <gtest/gtest.h>
 

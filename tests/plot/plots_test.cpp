@@ -4,6 +4,7 @@
 #include <stb_image.h>
 
 #include "experiment/run.hpp"
+#include "output/run_files.hpp"
 #include "experiment/sweep.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -36,10 +37,11 @@ Census census(const std::filesystem::path& png) {
 
 TEST(RunPlots, ExistDecodeAndShowThePaths) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml");
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
   test::TempDir dir;
   write_run_files(dir.path(), s, run);
-  ASSERT_EQ(write_run_plots(dir.path(), s, {"kinematic"}), "");
+  ASSERT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller)}, {"kinematic"}),
+            "");
   const Census paths = census(dir / "paths.png");
   EXPECT_EQ(paths.width, 800);
   EXPECT_GT(paths.not_white, 0.02);
@@ -61,7 +63,8 @@ TEST(SweepPlots, ExistDecodeAndHaveOneCurvePerValue) {
   run_sweep(points, options, dir.path());
   std::vector<SweepCurve> curves;
   for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
-  ASSERT_EQ(write_sweep_plots(dir.path(), points[0].scenario, options.param, curves, {"kinematic"}),
+  ASSERT_EQ(write_sweep_plots(dir.path(), points[0].scenario.name, options.param, curves,
+                              {"kinematic"}),
             "");
   const Census plot = census(dir / "sweep_kinematic.png");
   EXPECT_EQ(plot.width, 900);

@@ -192,12 +192,26 @@ TEST(SceneRenderer, EndsForAPathFarBeyondTwoToTheFiftyThreeMetres) {
   }
 }
 
+// The render of a scenario's run of its first plant into `dir`.
+FrameJob job_of(const fs::path& dir, const Scenario& s, const ScenarioRun& run,
+                unsigned encoders = 0) {
+  FrameJob job;
+  job.dir = dir;
+  job.model = s.model.get();
+  job.trajectory = s.trajectory;
+  job.timing = s.timing;
+  job.plants = {{&run.plants[0].log, false}};
+  job.params = s.render;
+  job.encoders = encoders;
+  return job;
+}
+
 TEST(RenderFrames, CountAndNamesFollowTheRule) {
   for (const double fps : {20.0, 7.0}) {
     const Scenario s = short_scenario(fps);
-    const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic}, true);
+    const ScenarioRun run = run_scenario(s, {"kinematic"}, true);
     test::TempDir dir;
-    render_frames(dir.path(), s, {{&run.plants[0].log, false}}, s.render, {});
+    render_frames(job_of(dir.path(), s, run));
     // round(duration * fps) + 1 frames, frame_00000.png upwards, nothing else.
     const std::size_t count = static_cast<std::size_t>(std::llround(1.0 * fps)) + 1;
     EXPECT_EQ(frame_count(1.0, fps), count);
@@ -211,10 +225,10 @@ TEST(RenderFrames, CountAndNamesFollowTheRule) {
 
 TEST(RenderFrames, TwoRendersGiveIdenticalFiles) {
   const Scenario s = short_scenario(20.0);
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic}, true);
+  const ScenarioRun run = run_scenario(s, {"kinematic"}, true);
   test::TempDir a, b;
-  render_frames(a.path(), s, {{&run.plants[0].log, false}}, s.render, {});
-  render_frames(b.path(), s, {{&run.plants[0].log, false}}, s.render, {});
+  render_frames(job_of(a.path(), s, run));
+  render_frames(job_of(b.path(), s, run));
   for (const std::string& name : listing(a.path())) {
     EXPECT_EQ(test::read_file(a / name), test::read_file(b / name)) << name;
   }
@@ -224,12 +238,11 @@ TEST(RenderFrames, TwoRendersGiveIdenticalFiles) {
 // half-written PNG is left, and every PNG there decodes whole.
 TEST(RenderFrames, AFailedRenderLeavesNoHalfWrittenPng) {
   const Scenario s = short_scenario(20.0);
-  const ScenarioRun run = run_scenario(s, {PlantKind::kKinematic}, true);
+  const ScenarioRun run = run_scenario(s, {"kinematic"}, true);
   test::TempDir dir;
   fs::create_directory(dir / "frame_00005.png");
   test::write_text(dir / "frame_00005.png/keep", "x");
-  EXPECT_THROW(render_frames(dir.path(), s, {{&run.plants[0].log, false}}, s.render, {}, 1),
-               InputError);
+  EXPECT_THROW(render_frames(job_of(dir.path(), s, run, 1)), InputError);
   for (const std::string& name : listing(dir.path())) {
     EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
     if (name == "frame_00005.png") continue;

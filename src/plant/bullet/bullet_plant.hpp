@@ -2,10 +2,12 @@
 
 #include <memory>
 
+#include "core/stop.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/physics_params.hpp"
 #include "plant/plant.hpp"
+#include "plant/registry.hpp"
 
 namespace wmr {
 
@@ -23,9 +25,10 @@ namespace wmr {
 /// is kept, with the time it was first seen.
 class BulletPlant final : public Plant {
  public:
-  /// `odometry_geometry` is what the robot believes its r and b are (the controller's).
+  /// `odometry_geometry` is what the robot believes its r and b are (the controller's). The
+  /// physics steps (settling included) check `stop` and throw Interrupted when it is raised.
   BulletPlant(const RobotDescription& robot, const PhysicsParams& physics,
-              const DiffDriveGeometry& odometry_geometry);
+              const DiffDriveGeometry& odometry_geometry, StopToken stop = {});
   ~BulletPlant() override;
   BulletPlant(const BulletPlant&) = delete;
   BulletPlant& operator=(const BulletPlant&) = delete;
@@ -59,6 +62,13 @@ class BulletPlant final : public Plant {
   RobotDescription robot_;
   PhysicsParams physics_;
   DiffDriveGeometry odometry_geometry_;
+  StopToken stop_;
 };
+
+/// Adds the Bullet plant, "bullet".
+void register_bullet_plant(PlantRegistry& registry);
+
+/// Bullet's version, as it reports it (btGetVersion: 324 for 3.24).
+int bullet_version();
 
 }  // namespace wmr

@@ -1,4 +1,4 @@
-#include "io/output_dir.hpp"
+#include "output/output_dir.hpp"
 
 #include <fcntl.h>
 #include <limits.h>
@@ -17,9 +17,9 @@
 #include <system_error>
 
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 #include "core/text.hpp"
-#include "io/read_file.hpp"
+#include "core/read_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,13 +69,12 @@ int open_directory(const fs::path& dir) {
   return ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
 }
 
-// Whether the walks may stop for Ctrl-C. After the folders have been swapped, they must not:
-// the swap is finished (or undone) first.
-enum class Interruptible { kYes, kNo };
+// The walks below stop for Ctrl-C through `stop`, a null pointer meaning never. After the
+// folders have been swapped they must not: the swap is finished (or undone) first.
 
 // FNV-1a (64 bit) of the file's bytes, in hex; empty if it cannot be read. It guards against
 // edits, not against forgery: a user who forges a manifest can have wmr delete their file.
-std::string content_hash(const fs::path& file, Interruptible interruptible) {
+std::string content_hash(const fs::path& file, const StopToken* stop) {
   const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
   if (fd.get() < 0) return "";
   std::uint64_t hash = 14695981039346656037ull;
@@ -89,7 +88,7 @@ std::string content_hash(const fs::path& file, Interruptible interruptible) {
     for (ssize_t i = 0; i < got; ++i) {
       hash = (hash ^ buffer[static_cast<std::size_t>(i)]) * 1099511628211ull;
     }
-    if (++blocks % 64 == 0 && interruptible == Interruptible::kYes) throw_if_interrupted();
+    if (++blocks % 64 == 0 && stop) stop->throw_if_stopped();
   }
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
@@ -100,7 +99,7 @@ std::string content_hash(const fs::path& file, Interruptible interruptible) {
 // kMaxOutputEntries of them. Calls `visit(relative path, entry)` for each; stops at the first
 // non-empty string `visit` returns and returns it.
 template <class Visit>
-std::string walk(const fs::path& dir, std::string_view shown_dir, Interruptible interruptible,
+std::string walk(const fs::path& dir, std::string_view shown_dir, const StopToken* stop,
                  Visit visit) {
   std::error_code ec;
   fs::recursive_directory_iterator it(dir, fs::directory_options::none, ec);
@@ -110,7 +109,7 @@ std::string walk(const fs::path& dir, std::string_view shown_dir, Interruptible 
       return std::string(shown_dir) + ": holds more than " + std::to_string(kMaxOutputEntries) +
              " entries";
     }
-    if (count % 4096 == 0 && interruptible == Interruptible::kYes) throw_if_interrupted();
+    if (count % 4096 == 0 && stop) stop->throw_if_stopped();
     const std::string relative = it->path().lexically_relative(dir).generic_string();
     std::string problem = visit(relative, *it);
     if (!problem.empty()) return problem;
@@ -187,8 +186,7 @@ std::optional<Manifest> read_manifest(const fs::path& dir) {
   return manifest;
 }
 
-std::string refusal_of(const fs::path& dir, std::string_view shown_dir,
-                       Interruptible interruptible) {
+std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const StopToken* stop) {
   std::error_code ec;
   const std::string name(shown_dir);
   const auto status = fs::symlink_status(dir, ec);
@@ -209,7 +207,7 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir,
   if (manifest->state != ManifestState::kComplete) {
     return refusing + "it is an unfinished wmr output";
   }
-  return walk(dir, name, interruptible,
+  return walk(dir, name, stop,
               [&](const std::string& relative, const fs::directory_entry& entry) {
                 if (relative == kManifestName) return std::string();
                 const auto listed = manifest->entries.find(relative);
@@ -223,7 +221,7 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir,
                 }
                 if (!listed->second.directory &&
                     (entry.file_size(e) != listed->second.size ||
-                     content_hash(entry.path(), interruptible) != listed->second.hash)) {
+                     content_hash(entry.path(), stop) != listed->second.hash)) {
                   return refusing + shown(relative) + " was changed after wmr wrote it";
                 }
                 return std::string();
@@ -305,11 +303,11 @@ fs::path output_path(const fs::path& given, std::error_code& ec) {
 }  // namespace
 
 std::string replacement_refusal(const fs::path& dir, std::string_view shown_dir) {
-  return refusal_of(dir, shown_dir, Interruptible::kYes);
+  return refusal_of(dir, shown_dir, nullptr);
 }
 
-StagedDirectory::StagedDirectory(fs::path final_dir, std::string command)
-    : shown_final_(shown(final_dir.string(), 200)), command_(std::move(command)) {
+StagedDirectory::StagedDirectory(fs::path final_dir, std::string command, StopToken stop)
+    : shown_final_(shown(final_dir.string(), 200)), command_(std::move(command)), stop_(stop) {
   std::error_code ec;
   final_ = output_path(final_dir, ec);
   if (ec) throw InputError(shown_final_ + ": cannot resolve the output path: " + ec.message());
@@ -328,7 +326,7 @@ StagedDirectory::StagedDirectory(fs::path final_dir, std::string command)
     // Shared: a concurrent commit must not swap the folder while it is being checked.
     const FileDescriptor parent_lock(open_directory(final_.parent_path()));
     if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_SH);
-    if (const std::string refusal = replacement_refusal(final_, shown_final_); !refusal.empty()) {
+    if (const std::string refusal = refusal_of(final_, shown_final_, &stop_); !refusal.empty()) {
       throw InputError(refusal);
     }
   }
@@ -405,10 +403,10 @@ void StagedDirectory::check_room(std::string_view relative) const {
 
 void StagedDirectory::commit(bool after_interrupt) {
   if (committed_) throw std::logic_error("StagedDirectory committed twice");
-  const Interruptible interruptible = after_interrupt ? Interruptible::kNo : Interruptible::kYes;
+  const StopToken* stop = after_interrupt ? nullptr : &stop_;
   nlohmann::json entries = nlohmann::json::array();
   const std::string problem =
-      walk(staging_, shown_final_, interruptible,
+      walk(staging_, shown_final_, stop,
            [&](const std::string& relative, const fs::directory_entry& e) {
              if (relative == kManifestName) return std::string();
              std::error_code ec;
@@ -418,7 +416,7 @@ void StagedDirectory::commit(bool after_interrupt) {
              } else {
                entry["type"] = "file";
                entry["size"] = e.file_size(ec);
-               entry["hash"] = content_hash(e.path(), interruptible);
+               entry["hash"] = content_hash(e.path(), stop);
              }
              entries.push_back(std::move(entry));
              return std::string();
@@ -430,7 +428,7 @@ void StagedDirectory::commit(bool after_interrupt) {
   const FileDescriptor parent_lock(open_directory(final_.parent_path()));
   if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_EX);
   for (int attempt = 0;; ++attempt) {
-    if (const std::string refusal = refusal_of(final_, shown_final_, interruptible);
+    if (const std::string refusal = refusal_of(final_, shown_final_, stop);
         !refusal.empty()) {
       throw InputError(refusal);
     }
@@ -479,7 +477,7 @@ void StagedDirectory::discard_previous() {
   // The previous output now sits at the staging path. It is checked once more, without
   // stopping for Ctrl-C (the swap is done), and put back if something not wmr's appeared in it
   // since the check under the lock; otherwise it is marked as being discarded, then removed.
-  const std::string late = refusal_of(staging_, shown_final_, Interruptible::kNo);
+  const std::string late = refusal_of(staging_, shown_final_, nullptr);
   if (!late.empty()) {
     rename2(staging_, final_, RENAME_EXCHANGE);
     throw InputError(late);

@@ -1,4 +1,4 @@
-#include "io/output_dir.hpp"
+#include "output/output_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -311,11 +311,11 @@ TEST(StagedDirectory, AnInterruptedCommitKeepsThePreviousOutput) {
     staged.commit();
   }
   {
-    StagedDirectory staged(out, "run");
+    StopSource source;
+    StagedDirectory staged(out, "run", source.token());
     write_file(staged.path() / "summary.json", "new");
-    request_interrupt(SIGINT);
+    source.request(SIGINT);
     EXPECT_THROW(staged.commit(), Interrupted);
-    clear_interrupt();
   }
   EXPECT_EQ(entries(out).size(), 5001u);  // the frames and their manifest
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});

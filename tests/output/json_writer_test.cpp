@@ -1,4 +1,4 @@
-#include "io/json_writer.hpp"
+#include "output/json_writer.hpp"
 
 #include <gtest/gtest.h>
 

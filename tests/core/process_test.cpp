@@ -1,4 +1,4 @@
-#include "io/process.hpp"
+#include "core/process.hpp"
 
 #include <gtest/gtest.h>
 

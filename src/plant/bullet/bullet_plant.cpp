@@ -1,4 +1,4 @@
-#include "plant/bullet_plant.hpp"
+#include "plant/bullet/bullet_plant.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
@@ -18,7 +18,6 @@
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
 #include "plant/runaway.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
@@ -181,8 +180,8 @@ struct BulletPlant::World {
 };
 
 BulletPlant::BulletPlant(const RobotDescription& robot, const PhysicsParams& physics,
-                         const DiffDriveGeometry& odometry_geometry)
-    : robot_(robot), physics_(physics), odometry_geometry_(odometry_geometry) {
+                         const DiffDriveGeometry& odometry_geometry, StopToken stop)
+    : robot_(robot), physics_(physics), odometry_geometry_(odometry_geometry), stop_(stop) {
   reset({});
 }
 
@@ -383,7 +382,7 @@ void BulletPlant::step_physics(long long steps) {
   btMultiBody& body = *w.body;
   const double dt = physics_.dt;
   for (long long s = 0; s < steps; ++s) {
-    throw_if_interrupted();
+    stop_.throw_if_stopped();
     for (const World::PassiveJoint& p : w.passive) {
       if (p.damping > 0.0) body.addJointTorque(p.link, -p.damping * body.getJointVel(p.link));
     }
@@ -543,5 +542,14 @@ void BulletPlant::extra_channels(std::span<double> out) const {
       kinetic_energy(body)};
   std::copy(std::begin(values), std::end(values), out.begin());
 }
+
+void register_bullet_plant(PlantRegistry& registry) {
+  registry.add({"bullet", true, [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
+                  return std::make_unique<BulletPlant>(*setup.model, setup.physics,
+                                                       setup.believed_geometry, setup.stop);
+                }});
+}
+
+int bullet_version() { return btGetVersion(); }
 
 }  // namespace wmr

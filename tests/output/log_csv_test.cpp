@@ -1,4 +1,4 @@
-#include "io/log_csv.hpp"
+#include "output/log_csv.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/stop.hpp"
+
 namespace wmr {
 
 /// The file that wmr writes into every output folder it commits: a JSON list of every entry
@@ -33,8 +35,9 @@ inline constexpr std::size_t kMaxOutputEntries = 2'000'000;
 class StagedDirectory {
  public:
   /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
-  /// `command` is recorded in the manifest ("run", "sweep", ...).
-  StagedDirectory(std::filesystem::path final_dir, std::string command);
+  /// `command` is recorded in the manifest ("run", "sweep", ...). Its checks of large folders
+  /// stop for `stop`.
+  StagedDirectory(std::filesystem::path final_dir, std::string command, StopToken stop = {});
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
@@ -68,6 +71,7 @@ class StagedDirectory {
   std::filesystem::path staging_;  // beside final_
   std::filesystem::path created_parent_;  // the highest parent folder made here, if any
   std::string command_;
+  StopToken stop_;
   int staging_lock_ = -1;  // fd holding the staging folder's flock
   bool committed_ = false;
 };

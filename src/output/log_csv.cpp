@@ -1,7 +1,7 @@
-#include "io/log_csv.hpp"
+#include "output/log_csv.hpp"
 
 #include "core/format.hpp"
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 
 namespace wmr {
 
@@ -13,7 +13,8 @@ const std::vector<std::string>& common_log_columns() {
   return kColumns;
 }
 
-std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track) {
+std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track,
+                       const StopToken& stop) {
   std::string out;
   // About 20 numbers of up to 24 characters per row.
   out.reserve((log.rows.size() + 1) * 24 * (common_log_columns().size() + log.extra_names.size()));
@@ -28,7 +29,7 @@ std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track
   out += '\n';
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     // A million rows take a second or two to format; Ctrl-C is honoured between blocks.
-    if (i % 4096 == 0) throw_if_interrupted();
+    if (i % 4096 == 0) stop.throw_if_stopped();
     const LogRow& row = log.rows[i];
     const ControlCommand& c = row.command;
     const double values[] = {row.t,

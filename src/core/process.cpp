@@ -1,4 +1,4 @@
-#include "io/process.hpp"
+#include "core/process.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -9,7 +9,7 @@
 #include <csignal>
 #include <cstdlib>
 
-#include "core/interrupt.hpp"
+#include "core/stop.hpp"
 
 extern char** environ;
 
@@ -31,7 +31,7 @@ std::optional<std::filesystem::path> find_program(std::string_view name) {
 }
 
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
-                const std::filesystem::path& log_file) {
+                const std::filesystem::path& log_file, const StopToken& stop) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -47,12 +47,12 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
   posix_spawn_file_actions_destroy(&actions);
   if (started != 0) return -1;
   int status = 0;
-  bool stopping = interrupt_requested();
+  bool stopping = stop.stop_requested();
   if (stopping) ::kill(pid, SIGTERM);
   while (::waitpid(pid, &status, 0) != pid) {
     if (errno != EINTR) return -1;
     // A signal asked wmr to stop: ask the program too, once, and wait for it to end.
-    if (interrupt_requested() && !stopping) {
+    if (stop.stop_requested() && !stopping) {
       ::kill(pid, SIGTERM);
       stopping = true;
     }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stop.hpp"
 #include "sim/run_log.hpp"
 
 namespace wmr {
@@ -12,6 +13,7 @@ const std::vector<std::string>& common_log_columns();
 
 /// The log as CSV text: the common columns, then the plant's extra channels. `cross_track`
 /// holds one distance [m] per row. Numbers are shortest round-trip doubles; flags are 0 or 1.
-std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track);
+std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track,
+                       const StopToken& stop = {});
 
 }  // namespace wmr

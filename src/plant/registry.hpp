@@ -1,0 +1,49 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/stop.hpp"
+#include "core/types.hpp"
+#include "model/robot_description.hpp"
+#include "plant/physics_params.hpp"
+#include "plant/plant.hpp"
+
+namespace wmr {
+
+/// What a plant is built from: the robot, the physics settings and the run's stop token.
+struct PlantSetup {
+  const RobotDescription* model = nullptr;  // must outlive the plant
+  DiffDriveGeometry geometry;               // the true r and b, the model's
+  DiffDriveGeometry believed_geometry;      // what the controller (and odometry) believe
+  PhysicsParams physics;
+  StopToken stop;  // long physics work (settling, sub-steps) stops for it
+};
+
+/// One kind of plant a run can use, by name.
+struct PlantEntry {
+  std::string name;     // "kinematic", "bullet": what --plant and the files call it
+  bool physics = false;  // steps a physics engine: its work is bounded by kMaxPhysicsSteps
+  std::unique_ptr<Plant> (*make)(const PlantSetup& setup) = nullptr;
+};
+
+/// The closed set of plants built into this program, in the order runs use them (the ideal
+/// one first, the reference the others are compared with). Each plant library adds itself
+/// through one registration function (register_kinematic_plant, register_bullet_plant, ...).
+class PlantRegistry {
+ public:
+  void add(PlantEntry kind) { kinds_.push_back(std::move(kind)); }
+  /// The kind called `name`, or null.
+  const PlantEntry* find(std::string_view name) const;
+  const std::vector<PlantEntry>& kinds() const { return kinds_; }
+
+ private:
+  std::vector<PlantEntry> kinds_;
+};
+
+/// Adds the ideal kinematic unicycle, "kinematic".
+void register_kinematic_plant(PlantRegistry& registry);
+
+}  // namespace wmr

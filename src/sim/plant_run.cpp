@@ -1,0 +1,51 @@
+#include "sim/plant_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.hpp"
+
+namespace wmr {
+
+const ChannelSummary* PlantRun::channel(std::string_view name) const {
+  for (const ChannelSummary& c : channels) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+std::vector<MetricField> PlantGap::fields() const {
+  RmsAndMax gap, heading_gap, gap_settled;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    gap.add(position[i]);
+    heading_gap.add(heading[i]);
+    if (t[i] >= transient) gap_settled.add(position[i]);
+  }
+  return {{"rms_position_gap", "m", gap.rms()},
+          {"max_position_gap", "m", gap.max()},
+          {"rms_heading_gap", "rad", heading_gap.rms()},
+          {"max_heading_gap", "rad", heading_gap.max()},
+          {"rms_position_gap_settled", "m", gap_settled.rms()},
+          {"max_position_gap_settled", "m", gap_settled.max()}};
+}
+
+PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient) {
+  PlantGap gap;
+  gap.transient = transient;
+  const std::size_t rows = std::min(a.log.rows.size(), b.log.rows.size());
+  for (std::size_t i = 0; i < rows; ++i) {
+    const Pose2& pa = a.log.rows[i].pose;
+    const Pose2& pb = b.log.rows[i].pose;
+    gap.t.push_back(a.log.rows[i].t);
+    gap.position.push_back(std::hypot(pb.x - pa.x, pb.y - pa.y));
+    gap.heading.push_back(wrap_angle(pb.theta - pa.theta));
+  }
+  return gap;
+}
+
+bool ScenarioRun::failed() const {
+  return std::any_of(plants.begin(), plants.end(),
+                     [](const PlantRun& p) { return p.log.failure.has_value(); });
+}
+
+}  // namespace wmr
