@@ -29,7 +29,7 @@ const ReferenceSample kReference{{1.2, 0.5}, {0.2, -0.1}};
 
 // One control step in closed form (what the loop runs).
 void BM_ControllerStep(benchmark::State& state) {
-  const CarrotIolParams params = mixed().controller.carrot_iol;
+  const CarrotIolParams params = mixed().controller.get<CarrotIolParams>();
   for (auto _ : state) {
     benchmark::DoNotOptimize(carrot_iol_step(params, mixed().robot, kPose, kReference));
   }
@@ -38,7 +38,7 @@ BENCHMARK(BM_ControllerStep);
 
 // Baseline: the same law solved as eq. (10) with Eigen's LU.
 void BM_ControllerStepMatrixForm(benchmark::State& state) {
-  const CarrotIolParams params = mixed().controller.carrot_iol;
+  const CarrotIolParams params = mixed().controller.get<CarrotIolParams>();
   for (auto _ : state) {
     benchmark::DoNotOptimize(carrot_iol_matrix_form(params, mixed().robot, kPose, kReference));
   }
@@ -60,7 +60,7 @@ BENCHMARK(BM_PlantOnly40s)->Unit(benchmark::kMicrosecond);
 // The whole 40 s mixed scenario (801 rows): reference, controller, plant and in-memory log.
 void BM_KinematicRun40s(benchmark::State& state) {
   const auto trajectory = make_trajectory(mixed().trajectory);
-  CarrotIolController controller(mixed().controller.carrot_iol, mixed().robot);
+  CarrotIolController controller(mixed().controller.get<CarrotIolParams>(), mixed().robot);
   KinematicPlant plant(mixed().robot);
   for (auto _ : state) {
     benchmark::DoNotOptimize(
@@ -97,7 +97,7 @@ LongRun long_mixed_run(std::int64_t steps) {
   Scenario s = mixed();
   s.timing.duration = static_cast<double>(steps) * s.timing.dt;
   const auto trajectory = make_trajectory(s.trajectory);
-  CarrotIolController controller(s.controller.carrot_iol, s.robot);
+  CarrotIolController controller(s.controller.get<CarrotIolParams>(), s.robot);
   KinematicPlant plant(s.robot);
   return {simulate(*trajectory, controller, plant, s.initial_pose, s.timing),
           Polyline::sample(*trajectory, s.timing.duration, s.timing.dt / 4)};

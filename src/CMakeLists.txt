@@ -7,6 +7,13 @@ foreach(part BULLET FRAMES)
   endif()
 endforeach()
 configure_file(wmr_features.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/wmr_features.hpp @ONLY)
+# The commit, looked up at every build; the header changes only with it.
+add_custom_target(wmr_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
+  COMMENT "wmr: the git commit")
 
 # The kinematic core, layer by layer (see the README's "Layout"): no Bullet, no GL.
 add_library(wmr_core STATIC
@@ -23,10 +30,13 @@ add_library(wmr_core STATIC
   trajectory/polyline.cpp
   trajectory/samples.cpp
   trajectory/trajectory.cpp
+  control/carrot_classic.cpp
   control/carrot_iol.cpp
-  control/classic.cpp
   control/controller.cpp
   control/controller_spec.cpp
+  control/kanayama.cpp
+  control/point_offset_iol.cpp
+  control/pure_pursuit.cpp
   plant/kinematic_plant.cpp
   plant/registry.cpp
   plant/runaway.cpp
@@ -34,13 +44,16 @@ add_library(wmr_core STATIC
   sim/plant_run.cpp
   sim/simulation.cpp
   scenario/load.cpp
+  scenario/keys.cpp
   scenario/samples_csv.cpp
   scenario/yaml_fields.cpp
-  output/json_writer.cpp
+  scenario/yaml_reader.cpp
   output/log_csv.cpp
   output/output_dir.cpp
+  output/resolved_scenario.cpp
   output/run_files.cpp
 )
+add_dependencies(wmr_core wmr_git_commit)
 target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(wmr_core PRIVATE WMR_PROJECT_DIR="${PROJECT_SOURCE_DIR}")

@@ -22,7 +22,7 @@ add_executable(wmr_tests
   sim/metrics_test.cpp
   scenario/load_test.cpp
   scenario/samples_csv_test.cpp
-  output/json_writer_test.cpp
+  scenario/keys_test.cpp
   output/log_csv_test.cpp
   output/output_dir_test.cpp
   core/process_test.cpp
@@ -61,3 +61,7 @@ add_test(NAME wmr_cli.bad_input_exits_2
 if(WMR_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Includes point down the layers only (see tests/layering.cmake).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                               -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)

@@ -19,6 +19,7 @@
 #include "core/process.hpp"
 #include "plot/plots.hpp"
 #include "render/frames.hpp"
+#include "scenario/keys.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
 
@@ -272,7 +273,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
 
 int command_compare(const CommonArgs& args, const std::vector<std::string>& controller_names,
                     std::ostream& out, std::ostream& err, const StopToken& stop) {
-  const std::vector<ControllerType> types = parse_controller_list(controller_names);
+  const std::vector<std::string> types = parse_controller_list(controller_names);
   const Scenario base = load_scenario(args.scenario, overrides_of(args));
   const std::vector<std::string> plants = plants_of(args);
   check_run_budget(base, plants);
@@ -284,7 +285,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs, stop);
   if (!args.no_plots) {
     std::vector<std::string> folders;
-    for (const ControllerType type : types) folders.emplace_back(controller_type_name(type));
+    for (const std::string& type : types) folders.push_back(type);
     const std::string problem =
         write_compare_plots(staged.path(), base.name, folders, plants, stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
@@ -359,8 +360,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
 
   CommonArgs compare_args;
   std::vector<std::string> controller_names;
-  for (const ControllerType type : controller_types()) {
-    controller_names.emplace_back(controller_type_name(type));
+  for (const std::string_view type : kControllerNames) {
+    controller_names.emplace_back(type);
   }
   CLI::App* compare = app.add_subcommand(
       "compare", "Run a scenario once per controller and tabulate them side by side");
@@ -382,6 +383,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_scenario_options(*validate, validate_args);
   validate->add_flag("--quiet,-q", validate_args.quiet, "Print nothing on success");
 
+  bool markdown = false;
+  CLI::App* keys = app.add_subcommand(
+      "keys", "List every scenario key with its type, unit, default, range and meaning");
+  keys->add_flag("--markdown", markdown, "As the Markdown page docs/scenario-keys.md");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -402,6 +408,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       return command_sweep(sweep_args, sweep_options, shard, out, err, stop);
     }
     if (*compare) return command_compare(compare_args, controller_names, out, err, stop);
+    if (*keys) {
+      const std::vector<KeyRow> rows = scenario_keys();
+      out << (markdown ? keys_markdown(rows) : keys_text(rows));
+      return kExitOk;
+    }
     return command_validate(validate_args, out, stop);
   } catch (const InputError& e) {
     err << one_line(std::string("wmr: ") + e.what()) << '\n';

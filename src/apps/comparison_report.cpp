@@ -18,6 +18,36 @@ namespace wmr {
 
 namespace {
 
+// The grid each controller is tuned on: the report's experiment design. The keys come from
+// the controllers' declarations, so they cannot name a field that does not exist.
+std::vector<GridAxis> default_grid(const std::string& type) {
+  const auto key = [&](std::string_view field) { return controller_key(type, field); };
+  if (type == "carrot_iol") {
+    return {{{key("k_l")}, {"-0.1", "-0.2", "-0.5", "-1", "-2"}},
+              {{key("k_theta")}, {"-2", "-5", "-10", "-20"}}};
+  }
+  if (type == "carrot_classic") {
+    return {{{key("k_heading")}, {"0.5", "1", "2", "5", "10"}},
+              {{key("k_distance")}, {"0.5", "1", "2", "5"}}};
+  }
+  if (type == "pure_pursuit") {
+    return {{{key("lookahead")}, {"0.1", "0.2", "0.3", "0.5", "0.8"}},
+              {{key("k_speed")}, {"0.2", "0.5", "1", "2", "5"}}};
+  }
+  if (type == "point_offset_iol") {
+    return {{{key("b_offset")}, {"0.05", "0.1", "0.2", "0.3"}},
+              {{key("k_x"), key("k_y")},
+               {"0.2", "0.5", "1", "2", "5"}}};
+  }
+  if (type == "kanayama") {
+    return {{{key("k_x")}, {"0.2", "0.5", "1", "2", "5"}},
+              {{key("k_y")}, {"2", "5", "10", "25", "50"}},
+              {{key("k_theta")}, {"0.5", "1", "2", "4", "8"}}};
+  }
+  throw std::logic_error("no tuning grid for " + type);
+}
+
+
 const std::vector<std::string> kBoth{"kinematic", "bullet"};
 const char* const kTrajectories[] = {"line", "circle", "sinusoid", "spiral", "mixed"};
 // [rad/s], the comparison's wheel-speed limit; scenarios/training.yaml has the same.
@@ -41,12 +71,12 @@ std::string settings_text(const std::vector<Override>& settings) {
   return text;
 }
 
-const CompareRow& row_of(const std::vector<CompareRow>& rows, ControllerType type,
+const CompareRow& row_of(const std::vector<CompareRow>& rows, const std::string& type,
                          const std::string& plant) {
   for (const CompareRow& r : rows) {
-    if (r.controller == controller_type_name(type) && r.plant == plant) return r;
+    if (r.controller == type && r.plant == plant) return r;
   }
-  throw std::logic_error("no comparison row for " + std::string(controller_type_name(type)));
+  throw std::logic_error("no comparison row for " + type);
 }
 
 // [mm], or "failed".
@@ -63,8 +93,9 @@ void summary_table(std::ostream& md, const std::map<std::string, std::vector<Com
   md << "\n|---|";
   for (std::size_t i = 0; i < std::size(kTrajectories); ++i) md << "---:|";
   md << "\n";
-  for (const ControllerType type : controller_types()) {
-    md << "| " << controller_type_name(type) << " |";
+  for (const std::string_view name : kControllerNames) {
+    const std::string type(name);
+    md << "| " << type << " |";
     for (const char* t : kTrajectories) {
       const CompareRow& r = row_of(rows.at(t), type, plant);
       md << " " << cell_mm(r, value(r)) << " |";
@@ -120,17 +151,18 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
      << "| controller | grid | candidates | chosen | score [m] |\n|---|---|---:|---|---:|\n";
   std::vector<TuningResult> tuned;
   std::vector<std::string> at_edge;
-  for (const ControllerType type : controller_types()) {
-    std::cerr << "reproduce: tuning " << controller_type_name(type) << "\n";
+  for (const std::string_view name : kControllerNames) {
+    const std::string type(name);
+    std::cerr << "reproduce: tuning " << type << "\n";
     const std::vector<GridAxis> grid = default_grid(type);
     tuned.push_back(tune_controller(scenarios / "training.yaml", type, grid, kBoth));
     const TuningResult& t = tuned.back();
     std::string axes;
     for (const GridAxis& a : grid) axes += (axes.empty() ? "" : "; ") + axis_text(a);
-    md << "| " << controller_type_name(type) << " | " << axes << " | " << t.candidates << " | "
+    md << "| " << type << " | " << axes << " | " << t.candidates << " | "
        << settings_text(t.best) << " | " << format_fixed(t.best_objective, 4) << " |\n";
     for (const std::string& key : t.edges) {
-      at_edge.push_back(std::string(controller_type_name(type)) + ": " + leaf_key(key));
+      at_edge.push_back(type + ": " + leaf_key(key));
     }
   }
   md << "\n";
@@ -148,14 +180,15 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     tuned_settings.insert(tuned_settings.end(), t.best.begin() + 1, t.best.end());
   }
   std::vector<std::string> folders;
-  for (const ControllerType type : controller_types()) {
-    folders.emplace_back(controller_type_name(type));
+  for (const std::string_view name : kControllerNames) {
+    const std::string type(name);
+    folders.emplace_back(type);
   }
   std::map<std::string, std::vector<CompareRow>> rows;
   for (const char* name : kTrajectories) {
     std::cerr << "reproduce: comparing controllers on " << name << "\n";
     const Scenario base = load_scenario(scenarios / (std::string(name) + ".yaml"), tuned_settings);
-    const std::vector<ControllerRun> runs = run_comparison(base, controller_types(), kBoth);
+    const std::vector<ControllerRun> runs = run_comparison(base, {kControllerNames.begin(), kControllerNames.end()}, kBoth);
     const fs::path dir = data / "compare" / name;
     fs::create_directories(dir);
     rows[name] = write_comparison_files(dir, runs);
@@ -180,7 +213,8 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
         "same, Bullet [mm] | chosen on both: Bullet [mm] |\n|---|---|---:|---:|---:|\n";
   {
     std::cerr << "reproduce: tuning on the ideal plant alone\n";
-    for (const ControllerType type : controller_types()) {
+    for (const std::string_view name : kControllerNames) {
+    const std::string type(name);
       const TuningResult ideal = tune_controller(scenarios / "training.yaml", type,
                                                  default_grid(type), {"kinematic"});
       std::vector<Override> settings = ideal.best;
@@ -190,7 +224,7 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
       const CompareRow& on_kinematic = row_of(r, type, "kinematic");
       const CompareRow& on_bullet = row_of(r, type, "bullet");
       const CompareRow& robust = row_of(rows.at("mixed"), type, "bullet");
-      md << "| " << controller_type_name(type) << " | " << settings_text(ideal.best) << " | "
+      md << "| " << type << " | " << settings_text(ideal.best) << " | "
          << cell_mm(on_kinematic, on_kinematic.rms_cross_track_settled) << " | "
          << cell_mm(on_bullet, on_bullet.rms_cross_track_settled) << " | "
          << cell_mm(robust, robust.rms_cross_track_settled) << " |\n";

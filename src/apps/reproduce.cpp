@@ -394,7 +394,7 @@ std::string internal_dynamics_section(const fs::path& data, const fs::path& figu
     }
     md << "| " << p.log.plant << " | " << fixed(pull, 2) << " | "
        << fixed(-speed / (d_sum / d_n), 2) << " | " << fixed(push, 2) << " | "
-       << fixed(speed / s.controller.carrot_iol.rho, 2) << " | " << fixed(trails, 2) << " |\n";
+       << fixed(speed / s.controller.get<CarrotIolParams>().rho, 2) << " | " << fixed(trails, 2) << " |\n";
   }
   for (std::size_t i = 0; i < run.plants[0].log.rows.size(); ++i) {
     dat << run.plants[0].log.rows[i].t;

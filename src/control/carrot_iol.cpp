@@ -85,4 +85,9 @@ WheelSpeeds carrot_iol_matrix_form(const CarrotIolParams& params, const DiffDriv
   return {u.x(), u.y()};
 }
 
+std::unique_ptr<Controller> make_controller(const CarrotIolParams& params,
+                                            const ControllerContext& context) {
+  return std::make_unique<CarrotIolController>(params, context.geometry);
+}
+
 }  // namespace wmr

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <memory>
 #include <optional>
 
 #include "control/controller.hpp"
+#include "core/params.hpp"
 #include "core/types.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -11,13 +14,22 @@ namespace wmr {
 
 /// Which distance divides the error derivatives of the paper's eq. (6)-(9).
 enum class DerivativeForm {
-  kExact,  // d = |C_p - R|, the true derivative of d (DESIGN.md section 1, the default)
+  kExact,  // d = |C_p - R|, the true derivative of d (docs/design.md, the default)
   kPaper,  // e_l = d - rho, as the paper prints it; singular where e_l -> 0
 };
+constexpr auto enum_names(DerivativeForm) {
+  return std::array{EnumName<DerivativeForm>{DerivativeForm::kExact, "exact"},
+                    EnumName<DerivativeForm>{DerivativeForm::kPaper, "paper"}};
+}
 
-/// Parameters of the Follow-the-Carrot input-output linearising controller.
+/// Parameters of the Follow-the-Carrot input-output linearising controller. Its keys sit
+/// directly under `controller:` (kSection is empty); rho and the wheel-speed limit are shared
+/// by every controller.
 struct CarrotIolParams {
-  double dt = 0.05;       // [s], controller period (zero-order hold)
+  static constexpr std::string_view kName = "carrot_iol";
+  static constexpr std::string_view kSection = "";
+  // The printed gains, in the paper's notation; each {name} is a field's value.
+  static constexpr std::string_view kGainsFormat = "K = diag({k_l}, {k_theta})";
   double rho = 0.05;      // [m], the distance gap held between R and the carrot
   double k_l = -0.1;      // [1/s], gain on e_l
   double k_theta = -2.0;  // [1/s], gain on e_theta
@@ -29,9 +41,44 @@ struct CarrotIolParams {
   // Guard for d -> 0 (and, in the paper's form, e_l -> 0) [m]: the divisor is held at least
   // this far from zero, keeping its sign.
   double guard_min_distance = 1e-3;
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.rho, {.name = "rho",
+                    .unit = "m",
+                    .doc = "distance gap held between R and the carrot; every controller's e_l "
+                           "is d - rho",
+                    .range = positive()});
+    v.field(s.k_l, {.name = "k_l",
+                    .unit = "1/s",
+                    .doc = "gain on e_l: de_l/dt = k_l e_l",
+                    .range = negative_gain(),
+                    .gain = true});
+    v.field(s.k_theta, {.name = "k_theta",
+                        .unit = "1/s",
+                        .doc = "gain on e_theta: de_theta/dt = k_theta e_theta",
+                        .range = negative_gain(),
+                        .gain = true});
+    v.field(s.max_wheel_speed, {.name = "max_wheel_speed",
+                                .unit = "rad/s",
+                                .doc = "wheel-speed limit of every controller: both wheels "
+                                       "scaled by one factor, keeping the curvature; none "
+                                       "when absent",
+                                .range = positive()});
+    v.field(s.derivative_form, {.name = "derivative_form",
+                                .doc = "exact: d divides the error derivatives; paper: e_l, as "
+                                       "the paper prints them"});
+    v.field(s.guard_min_cos, {.name = "guard_min_cos",
+                              .doc = "floor on abs(cos e_theta) in the division by it",
+                              .range = open_interval(0.0, 1.0)});
+    v.field(s.guard_min_distance, {.name = "guard_min_distance",
+                                   .unit = "m",
+                                   .doc = "floor on the divisors d (and e_l in the paper's form)",
+                                   .range = positive()});
+  }
 };
 
-/// The linearising twist in closed form (DESIGN.md section 1), with the two guards.
+/// The linearising twist in closed form (docs/design.md), with the two guards.
 /// Sets the guard flags of `command` and its twist; leaves the wheels untouched.
 void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
                        const Vec2& carrot_velocity, ControlCommand& command);
@@ -67,5 +114,8 @@ class CarrotIolController final : public Controller {
   CarrotIolParams params_;
   DiffDriveGeometry geometry_;
 };
+
+std::unique_ptr<Controller> make_controller(const CarrotIolParams& params,
+                                            const ControllerContext& context);
 
 }  // namespace wmr

@@ -39,4 +39,13 @@ void command_wheels(const DiffDriveGeometry& geometry, const Twist& twist,
   }
 }
 
+ControlCommand command_for_twist(const Twist& twist, const SharedControl& shared,
+                                 const DiffDriveGeometry& geometry, const Pose2& pose,
+                                 const ReferenceSample& reference) {
+  ControlCommand command;
+  command.errors = carrot_errors(pose, reference.position, shared.rho);
+  command_wheels(geometry, twist, shared.max_wheel_speed, command);
+  return command;
+}
+
 }  // namespace wmr

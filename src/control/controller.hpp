@@ -42,6 +42,25 @@ double limit_wheel_speeds(WheelSpeeds& wheels, double max_speed);
 void command_wheels(const DiffDriveGeometry& geometry, const Twist& twist,
                     const std::optional<double>& max_wheel_speed, ControlCommand& command);
 
+/// What every controller shares: the wheel-speed limit and the gap used for the logged errors.
+struct SharedControl {
+  double rho = 0.05;                      // [m], the carrot gap of the logged e_l
+  std::optional<double> max_wheel_speed;  // [rad/s]
+};
+
+/// What a controller is built with besides its own parameters.
+struct ControllerContext {
+  SharedControl shared;
+  DiffDriveGeometry geometry;              // what the controller believes r and b are
+  const Trajectory* trajectory = nullptr;  // the reference, for controllers that search it
+};
+
+/// The command for `twist` at `pose`: the paper's errors toward the reference (for the log),
+/// then the wheels through the shared limit. The classic controllers end each step with it.
+ControlCommand command_for_twist(const Twist& twist, const SharedControl& shared,
+                                 const DiffDriveGeometry& geometry, const Pose2& pose,
+                                 const ReferenceSample& reference);
+
 /// A tracking controller as the simulation loop sees it: one call per controller period.
 class Controller {
  public:

@@ -1,92 +1,139 @@
 #include "control/controller_spec.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/format.hpp"
 
 namespace wmr {
 
-const std::vector<ControllerType>& controller_types() {
-  static const std::vector<ControllerType> kTypes = {
-      ControllerType::kCarrotIol, ControllerType::kCarrotClassic, ControllerType::kPurePursuit,
-      ControllerType::kPointOffsetIol, ControllerType::kKanayama};
-  return kTypes;
+namespace {
+
+// Collects the gain fields of one parameter struct as (name, value text).
+class GainsText {
+ public:
+  template <class T>
+  void field(const T& value, const FieldInfo& info) {
+    if (!info.gain) return;
+    if constexpr (std::is_enum_v<T>) {
+      gains_.emplace_back(info.name, std::string(enum_name(value)));
+    } else if constexpr (std::is_same_v<T, double>) {
+      gains_.emplace_back(info.name, format_number(value));
+    }
+  }
+  template <class F>
+  void section(const FieldInfo&, F&&) {}
+
+  std::string text(std::string_view format) const {
+    if (format.empty()) {
+      std::string out;
+      for (const auto& [name, value] : gains_) {
+        out += (out.empty() ? "" : ", ") + std::string(name) + " = " + value;
+      }
+      return out;
+    }
+    std::string out(format);
+    for (const auto& [name, value] : gains_) {
+      const std::string placeholder = "{" + std::string(name) + "}";
+      for (std::size_t at = out.find(placeholder); at != std::string::npos;
+           at = out.find(placeholder, at + value.size())) {
+        out.replace(at, placeholder.size(), value);
+      }
+    }
+    return out;
+  }
+
+ private:
+  std::vector<std::pair<std::string_view, std::string>> gains_;
+};
+
+template <class P>
+std::string gains_of(const P& params) {
+  GainsText text;
+  P::fields(params, text);
+  if constexpr (requires { P::kGainsFormat; }) {
+    return text.text(P::kGainsFormat);
+  } else {
+    return text.text({});
+  }
 }
 
-const char* controller_type_name(ControllerType type) {
-  switch (type) {
-    case ControllerType::kCarrotIol:
-      return "carrot_iol";
-    case ControllerType::kCarrotClassic:
-      return "carrot_classic";
-    case ControllerType::kPurePursuit:
-      return "pure_pursuit";
-    case ControllerType::kPointOffsetIol:
-      return "point_offset_iol";
-    case ControllerType::kKanayama:
-      return "kanayama";
-  }
-  throw std::logic_error("unhandled controller type");
+// Calls `act(params)` on the parameters of the controller `spec.type` names.
+template <class Act>
+auto with_active(const ControllerSpec& spec, Act act) {
+  using Result = decltype(act(std::get<0>(spec.params)));
+  std::optional<Result> result;
+  std::apply(
+      [&](const auto&... each) {
+        ((!result && each.kName == spec.type ? (void)(result = act(each)) : void()), ...);
+      },
+      spec.params);
+  if (!result) throw std::logic_error("no controller called " + spec.type);
+  return std::move(*result);
 }
 
-std::optional<ControllerType> parse_controller_type(std::string_view name) {
-  for (const ControllerType type : controller_types()) {
-    if (name == controller_type_name(type)) return type;
+// Collects the names of a struct's declared fields.
+class FieldNames {
+ public:
+  template <class T>
+  void field(const T&, const FieldInfo& info) {
+    names.emplace_back(info.name);
   }
-  return std::nullopt;
+  template <class F>
+  void section(const FieldInfo& info, F&&) {
+    names.emplace_back(info.name);
+  }
+  std::vector<std::string_view> names;
+};
+
+}  // namespace
+
+std::string controller_key(std::string_view controller, std::string_view field) {
+  std::string key;
+  std::apply(
+      [&](const auto&... each) {
+        const auto find = [&](const auto& params) {
+          using Params = std::remove_cvref_t<decltype(params)>;
+          if (Params::kName != controller) return;
+          FieldNames names;
+          Params::fields(params, names);
+          if (std::find(names.names.begin(), names.names.end(), field) == names.names.end()) {
+            return;
+          }
+          key = "controller.";
+          if constexpr (!requires { Params::kSection; }) key += std::string(Params::kName) + ".";
+          key += field;
+        };
+        (find(each), ...);
+      },
+      ControllerParamsSet{});
+  if (key.empty()) {
+    throw std::logic_error("no field " + std::string(field) + " in controller " +
+                           std::string(controller));
+  }
+  return key;
+}
+
+bool is_controller_name(std::string_view name) {
+  return std::find(kControllerNames.begin(), kControllerNames.end(), name) !=
+         kControllerNames.end();
 }
 
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             const DiffDriveGeometry& geometry,
                                             const Trajectory& trajectory) {
-  switch (spec.type) {
-    case ControllerType::kCarrotIol:
-      return std::make_unique<CarrotIolController>(spec.carrot_iol, geometry);
-    case ControllerType::kCarrotClassic:
-      return std::make_unique<CarrotClassicController>(spec.carrot_classic, spec.shared(),
-                                                       geometry);
-    case ControllerType::kPurePursuit:
-      return std::make_unique<PurePursuitController>(spec.pure_pursuit, spec.shared(), geometry,
-                                                     trajectory);
-    case ControllerType::kPointOffsetIol:
-      return std::make_unique<PointOffsetIolController>(spec.point_offset_iol, spec.shared(),
-                                                        geometry);
-    case ControllerType::kKanayama:
-      return std::make_unique<KanayamaController>(spec.kanayama, spec.shared(), geometry);
-  }
-  throw std::logic_error("unhandled controller type");
+  const ControllerContext context{spec.shared(), geometry, &trajectory};
+  return with_active(spec, [&](const auto& params) { return make_controller(params, context); });
 }
 
 std::string describe_gains(const ControllerSpec& spec) {
-  const auto n = [](double value) { return format_number(value); };
-  switch (spec.type) {
-    case ControllerType::kCarrotIol:
-      return "K = diag(" + n(spec.carrot_iol.k_l) + ", " + n(spec.carrot_iol.k_theta) + ")";
-    case ControllerType::kCarrotClassic: {
-      const CarrotClassicParams& p = spec.carrot_classic;
-      return "k_heading = " + n(p.k_heading) +
-             (p.speed == CarrotSpeed::kReference ? ", reference speed"
-                                                 : ", k_distance = " + n(p.k_distance));
-    }
-    case ControllerType::kPurePursuit:
-      return "L = " + n(spec.pure_pursuit.lookahead) +
-             " m, k_speed = " + n(spec.pure_pursuit.k_speed);
-    case ControllerType::kPointOffsetIol: {
-      const PointOffsetIolParams& p = spec.point_offset_iol;
-      return "b_offset = " + n(p.b_offset) + " m, (k_x, k_y) = (" + n(p.k_x) + ", " + n(p.k_y) +
-             ")";
-    }
-    case ControllerType::kKanayama: {
-      const KanayamaParams& p = spec.kanayama;
-      return "(k_x, k_y, k_theta) = (" + n(p.k_x) + ", " + n(p.k_y) + ", " + n(p.k_theta) + ")";
-    }
-  }
-  throw std::logic_error("unhandled controller type");
+  return with_active(spec, [](const auto& params) { return gains_of(params); });
 }
 
 std::string describe_controller(const ControllerSpec& spec) {
-  if (spec.type == ControllerType::kCarrotIol) return describe_gains(spec);
-  return std::string(controller_type_name(spec.type)) + ", " + describe_gains(spec);
+  if (spec.type == kControllerNames.front()) return describe_gains(spec);
+  return spec.type + ", " + describe_gains(spec);
 }
 
 }  // namespace wmr

@@ -1,48 +1,94 @@
 #pragma once
 
+#include <array>
 #include <memory>
-#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
-#include <vector>
+#include <tuple>
 
+#include "control/carrot_classic.hpp"
 #include "control/carrot_iol.hpp"
-#include "control/classic.hpp"
 #include "control/controller.hpp"
+#include "control/kanayama.hpp"
+#include "control/point_offset_iol.hpp"
+#include "control/pure_pursuit.hpp"
+#include "core/params.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace wmr {
 
-/// The controllers a scenario can run (`controller.type`).
-enum class ControllerType { kCarrotIol, kCarrotClassic, kPurePursuit, kPointOffsetIol, kKanayama };
+/// The closed set of controllers a scenario can run (`controller.type`), one line each. A
+/// controller is one file: its parameter struct (with kName, kDoc and fields()), its class,
+/// and make_controller(params, context); then one line here.
+using ControllerParamsSet = std::tuple<CarrotIolParams, CarrotClassicParams, PurePursuitParams,
+                                       PointOffsetIolParams, KanayamaParams>;
 
-/// All types, in the order above.
-const std::vector<ControllerType>& controller_types();
-/// The name written in a scenario: carrot_iol, carrot_classic, pure_pursuit, ...
-const char* controller_type_name(ControllerType type);
-/// The type of that name, or nothing.
-std::optional<ControllerType> parse_controller_type(std::string_view name);
+namespace detail {
+template <class... P>
+constexpr std::array<std::string_view, sizeof...(P)> controller_names_of(std::tuple<P...>*) {
+  return {P::kName...};
+}
+}  // namespace detail
 
-/// Every controller's parameters, so that one scenario can run any of them (`wmr compare`).
-/// The paper's parameters hold what all controllers share: the period dt, the gap rho of the
-/// logged e_l, and the wheel-speed limit.
+/// The controllers' names, in the set's order: carrot_iol, carrot_classic, pure_pursuit, ...
+inline constexpr auto kControllerNames =
+    detail::controller_names_of(static_cast<ControllerParamsSet*>(nullptr));
+
+/// Whether `name` is a controller of the set.
+bool is_controller_name(std::string_view name);
+
+/// Every controller's parameters, so that one scenario can run any of them (`wmr compare`),
+/// and which one runs. The paper's parameters hold what all controllers share: the gap rho of
+/// the logged e_l, and the wheel-speed limit.
 struct ControllerSpec {
-  ControllerType type = ControllerType::kCarrotIol;
-  CarrotIolParams carrot_iol;
-  CarrotClassicParams carrot_classic;
-  PurePursuitParams pure_pursuit;
-  PointOffsetIolParams point_offset_iol;
-  KanayamaParams kanayama;
+  std::string type{kControllerNames.front()};
+  ControllerParamsSet params;
 
-  SharedControl shared() const { return {carrot_iol.rho, carrot_iol.max_wheel_speed}; }
+  template <class P>
+  P& get() {
+    return std::get<P>(params);
+  }
+  template <class P>
+  const P& get() const {
+    return std::get<P>(params);
+  }
+  SharedControl shared() const {
+    const CarrotIolParams& paper = get<CarrotIolParams>();
+    return {paper.rho, paper.max_wheel_speed};
+  }
+
+  /// The paper's fields directly, each other controller's under its name. (`type` is declared
+  /// by the scenario, beside the period and allow_unstable_gains.)
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    std::apply([&](auto&... each) { (declare(each, v), ...); }, s.params);
+  }
+
+ private:
+  template <class P, class V>
+  static void declare(P& params, V& v) {
+    using Params = std::remove_const_t<P>;
+    if constexpr (requires { Params::kSection; }) {
+      Params::fields(params, v);
+    } else {
+      nested(v, params, {.name = Params::kName, .doc = Params::kDoc});
+    }
+  }
 };
 
-/// The controller of `spec.type`. Pure pursuit keeps a reference to `trajectory`.
+/// The scenario key of `field` of the controller `controller`: "controller.k_l" for the
+/// paper's, "controller.pure_pursuit.lookahead" for the others. Throws std::logic_error when
+/// the declaration has no such field, so that code naming keys cannot drift from it.
+std::string controller_key(std::string_view controller, std::string_view field);
+
+/// The controller that `spec.type` names. Pure pursuit keeps a reference to `trajectory`.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             const DiffDriveGeometry& geometry,
                                             const Trajectory& trajectory);
 
-/// The active controller's gains in one line: "K = diag(-0.1, -2)", "L = 0.3 m, ...".
+/// The active controller's gains in one line, from its declaration: its kGainsFormat when it
+/// has one ("K = diag(-0.1, -2)"), else every gain field as "name = value", comma-separated.
 std::string describe_gains(const ControllerSpec& spec);
 /// The gains with the controller's name in front, except for the paper's (the default).
 std::string describe_controller(const ControllerSpec& spec);

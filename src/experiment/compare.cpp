@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "core/format.hpp"
-#include "output/json_writer.hpp"
+#include "output/csv.hpp"
 #include "output/output_dir.hpp"
 #include "output/run_files.hpp"
 
@@ -15,30 +15,29 @@ namespace fs = std::filesystem;
 
 namespace wmr {
 
-std::vector<ControllerType> parse_controller_list(const std::vector<std::string>& names) {
-  std::vector<ControllerType> types;
+std::vector<std::string> parse_controller_list(const std::vector<std::string>& names) {
+  std::vector<std::string> types;
   for (const std::string& name : names) {
-    const auto type = parse_controller_type(name);
-    if (!type) {
+    if (!is_controller_name(name)) {
       std::string known;
-      for (const ControllerType t : controller_types()) {
-        known += (known.empty() ? "" : ", ") + std::string(controller_type_name(t));
+      for (const std::string_view t : kControllerNames) {
+        known += (known.empty() ? "" : ", ") + std::string(t);
       }
       throw InputError("--controllers: unknown controller \"" + shown(name) + "\"; expected " +
                        known);
     }
-    if (std::find(types.begin(), types.end(), *type) == types.end()) types.push_back(*type);
+    if (std::find(types.begin(), types.end(), name) == types.end()) types.push_back(name);
   }
   if (types.empty()) throw InputError("--controllers: give at least one controller");
   return types;
 }
 
 std::vector<ControllerRun> run_comparison(const Scenario& base,
-                                          const std::vector<ControllerType>& types,
+                                          const std::vector<std::string>& types,
                                           const std::vector<std::string>& plants,
                                           const StopToken& stop) {
   std::vector<ControllerRun> runs;
-  for (const ControllerType type : types) {
+  for (const std::string& type : types) {
     ControllerRun entry{type, base, {}};
     entry.scenario.controller.type = type;
     entry.run = run_scenario(entry.scenario, plants, false, stop);
@@ -52,7 +51,7 @@ std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs) {
   for (const ControllerRun& entry : runs) {
     for (const PlantRun& p : entry.run.plants) {
       CompareRow row;
-      row.controller = controller_type_name(entry.type);
+      row.controller = entry.type;
       row.plant = p.log.plant;
       row.gains = describe_gains(entry.scenario.controller);
       row.failed = p.log.failure.has_value();
@@ -83,9 +82,7 @@ std::string compare_csv(const std::vector<CompareRow>& rows) {
       out += ',';
       if (std::isfinite(v)) append_number(out, v);
     }
-    // The gains text holds commas; a JSON string literal is also a valid quoted CSV field
-    // here, because it holds no double quotes.
-    out += "," + json_quote(r.gains) + "\n";
+    out += "," + csv_field(r.gains) + "\n";
   }
   return out;
 }
@@ -113,7 +110,7 @@ std::vector<CompareRow> write_comparison_files(const fs::path& dir,
                                                const std::vector<ControllerRun>& runs,
                                                const StopToken& stop) {
   for (const ControllerRun& entry : runs) {
-    const fs::path folder = dir / controller_type_name(entry.type);
+    const fs::path folder = dir / entry.type;
     fs::create_directory(folder);
     write_run_files(folder, entry.scenario, entry.run, stop);
   }
@@ -129,7 +126,7 @@ std::vector<CompareRow> write_comparison_files(const fs::path& dir,
      << format_number(runs.front().run.plants.front().metrics.transient) << " s.\n\n"
      << compare_markdown(rows) << "\nGains:\n\n";
   for (const ControllerRun& entry : runs) {
-    md << "- " << controller_type_name(entry.type) << ": "
+    md << "- " << entry.type << ": "
        << describe_gains(entry.scenario.controller) << "\n";
   }
   write_file(dir / "compare.md", md.str());

@@ -12,7 +12,7 @@ namespace wmr {
 
 /// One controller's runs of a scenario in a comparison.
 struct ControllerRun {
-  ControllerType type;
+  std::string type;   // the controller's name
   Scenario scenario;  // the base scenario with controller.type set to `type`
   ScenarioRun run;
 };
@@ -37,11 +37,11 @@ struct CompareRow {
 
 /// The controllers that a --controllers list names, in the order given, without repeats.
 /// Throws InputError on an unknown name or an empty list.
-std::vector<ControllerType> parse_controller_list(const std::vector<std::string>& names);
+std::vector<std::string> parse_controller_list(const std::vector<std::string>& names);
 
 /// Runs `base` once per controller type on each plant.
 std::vector<ControllerRun> run_comparison(const Scenario& base,
-                                          const std::vector<ControllerType>& types,
+                                          const std::vector<std::string>& types,
                                           const std::vector<std::string>& plants,
                                           const StopToken& stop = {});
 

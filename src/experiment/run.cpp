@@ -125,6 +125,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
     run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop));
+    run.plants.back().engine = builtin_plants().find(name)->engine;
   }
   if (run.plants.size() == 2) {
     run.gap = compare_runs(run.plants[0], run.plants[1], run.plants[0].metrics.transient);

@@ -8,6 +8,7 @@
 #include "core/text.hpp"
 #include "core/format.hpp"
 #include "experiment/parallel.hpp"
+#include "output/csv.hpp"
 #include "output/output_dir.hpp"
 #include "output/run_files.hpp"
 
@@ -37,18 +38,6 @@ std::size_t parse_count(const std::string& text, const std::string& whole) {
     throw InputError("--shard " + shown(whole) + ": expected K/N with whole numbers, 0 <= K < N");
   }
   return value;
-}
-
-// A value as one CSV field (RFC 4180): quoted, with its quotes doubled, when it holds a comma
-// or a quote.
-std::string csv_field(const std::string& value) {
-  if (value.find_first_of(",\"") == std::string::npos) return value;
-  std::string out = "\"";
-  for (const char c : value) {
-    out += c;
-    if (c == '"') out += '"';
-  }
-  return out + "\"";
 }
 
 // What the sweep table keeps of a run once its files are written: the logs can be large,

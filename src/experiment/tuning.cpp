@@ -9,36 +9,13 @@
 
 namespace wmr {
 
-std::vector<GridAxis> default_grid(ControllerType type) {
-  switch (type) {
-    case ControllerType::kCarrotIol:
-      return {{{"controller.k_l"}, {"-0.1", "-0.2", "-0.5", "-1", "-2"}},
-              {{"controller.k_theta"}, {"-2", "-5", "-10", "-20"}}};
-    case ControllerType::kCarrotClassic:
-      return {{{"controller.carrot_classic.k_heading"}, {"0.5", "1", "2", "5", "10"}},
-              {{"controller.carrot_classic.k_distance"}, {"0.5", "1", "2", "5"}}};
-    case ControllerType::kPurePursuit:
-      return {{{"controller.pure_pursuit.lookahead"}, {"0.1", "0.2", "0.3", "0.5", "0.8"}},
-              {{"controller.pure_pursuit.k_speed"}, {"0.2", "0.5", "1", "2", "5"}}};
-    case ControllerType::kPointOffsetIol:
-      return {{{"controller.point_offset_iol.b_offset"}, {"0.05", "0.1", "0.2", "0.3"}},
-              {{"controller.point_offset_iol.k_x", "controller.point_offset_iol.k_y"},
-               {"0.2", "0.5", "1", "2", "5"}}};
-    case ControllerType::kKanayama:
-      return {{{"controller.kanayama.k_x"}, {"0.2", "0.5", "1", "2", "5"}},
-              {{"controller.kanayama.k_y"}, {"2", "5", "10", "25", "50"}},
-              {{"controller.kanayama.k_theta"}, {"0.5", "1", "2", "4", "8"}}};
-  }
-  return {};
-}
-
 double tuning_objective(const PlantRun& run) {
   if (run.log.failure || run.log.rows.empty()) return std::numeric_limits<double>::infinity();
   const double score = run.metrics.rms_cross_track + run.metrics.rms_distance;
   return std::isfinite(score) ? score : std::numeric_limits<double>::infinity();
 }
 
-TuningResult tune_controller(const std::filesystem::path& training, ControllerType type,
+TuningResult tune_controller(const std::filesystem::path& training, const std::string& type,
                              const std::vector<GridAxis>& grid,
                              const std::vector<std::string>& plants, const StopToken& stop) {
   // Every grid point's index per axis, last axis fastest.
@@ -50,7 +27,7 @@ TuningResult tune_controller(const std::filesystem::path& training, ControllerTy
     if (a == 0) break;
   }
   const auto settings = [&](const std::vector<std::size_t>& index) {
-    std::vector<Override> candidate{{"controller.type", controller_type_name(type)}};
+    std::vector<Override> candidate{{"controller.type", type}};
     for (std::size_t a = 0; a < grid.size(); ++a) {
       for (const std::string& key : grid[a].keys) {
         candidate.push_back({key, grid[a].values[index[a]]});

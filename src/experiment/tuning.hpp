@@ -21,9 +21,6 @@ struct GridAxis {
   std::vector<std::string> values;
 };
 
-/// The grid that the comparison uses for each controller type.
-std::vector<GridAxis> default_grid(ControllerType type);
-
 /// The score a run gets [m]: RMS cross-track error plus RMS distance from R to r(t), both
 /// over the whole run. The first term asks for the path; the second for the schedule, which
 /// every controller is given; a failed run scores +infinity.
@@ -31,7 +28,7 @@ double tuning_objective(const PlantRun& run);
 
 /// The outcome of a grid search.
 struct TuningResult {
-  ControllerType type = ControllerType::kCarrotIol;
+  std::string type;                // the controller's name
   std::vector<Override> best;      // the winning candidate's settings (with controller.type)
   double best_objective = 0.0;     // [m], the worst plant's
   std::size_t candidates = 0;      // grid points tried
@@ -41,7 +38,7 @@ struct TuningResult {
 /// Runs every candidate of `grid` (row-major: the last axis varies fastest) on each of
 /// `plants`, scores it by its worst plant's objective, and keeps the first with the lowest
 /// score. Candidates run on all cores; the result does not depend on their order.
-TuningResult tune_controller(const std::filesystem::path& training, ControllerType type,
+TuningResult tune_controller(const std::filesystem::path& training, const std::string& type,
                              const std::vector<GridAxis>& grid,
                              const std::vector<std::string>& plants,
                              const StopToken& stop = {});

@@ -1,97 +1,83 @@
 #include "output/run_files.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "core/format.hpp"
-#include "output/json_writer.hpp"
+#include "git_commit.hpp"
 #include "output/log_csv.hpp"
 #include "output/output_dir.hpp"
+#include "output/param_json.hpp"
+#include "output/resolved_scenario.hpp"
 #include "sim/simulation.hpp"
 #include "version.hpp"
 
 namespace wmr {
 
-std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
-  JsonWriter json;
-  json.begin_object();
-  json.text("wmr_version", kWmrVersion);
-  json.text("scenario", scenario.name);
-  json.text("source", scenario.source.string());
-  json.text("status", run.failed() ? "failed" : "ok");
-  json.number("duration", scenario.timing.duration);
-  json.number("dt", scenario.timing.dt);
-  json.integer("steps", static_cast<long long>(step_count(scenario.timing)));
-  json.text("trajectory", trajectory_type_name(scenario.trajectory));
-  json.begin_object("robot")
-      .text("model", scenario.model->source.string())
-      .number("wheel_radius", scenario.robot.wheel_radius)
-      .number("track_width", scenario.robot.track_width)
-      .number("controller_wheel_radius", scenario.controller_geometry.wheel_radius)
-      .number("controller_track_width", scenario.controller_geometry.track_width)
-      .end_object();
-  const ControllerSpec& spec = scenario.controller;
-  const CarrotIolParams& c = spec.carrot_iol;
-  json.begin_object("controller").text("type", controller_type_name(spec.type));
-  switch (spec.type) {
-    case ControllerType::kCarrotIol:
-      json.number("k_l", c.k_l)
-          .number("k_theta", c.k_theta)
-          .text("derivative_form", c.derivative_form == DerivativeForm::kExact ? "exact" : "paper");
-      break;
-    case ControllerType::kCarrotClassic:
-      json.number("k_heading", spec.carrot_classic.k_heading)
-          .text("speed",
-                spec.carrot_classic.speed == CarrotSpeed::kReference ? "reference" : "distance")
-          .number("k_distance", spec.carrot_classic.k_distance);
-      break;
-    case ControllerType::kPurePursuit:
-      json.number("lookahead", spec.pure_pursuit.lookahead)
-          .number("k_speed", spec.pure_pursuit.k_speed);
-      break;
-    case ControllerType::kPointOffsetIol:
-      json.number("b_offset", spec.point_offset_iol.b_offset)
-          .number("k_x", spec.point_offset_iol.k_x)
-          .number("k_y", spec.point_offset_iol.k_y);
-      break;
-    case ControllerType::kKanayama:
-      json.number("k_x", spec.kanayama.k_x)
-          .number("k_y", spec.kanayama.k_y)
-          .number("k_theta", spec.kanayama.k_theta);
-      break;
-  }
-  json.number("rho", c.rho);
-  if (c.max_wheel_speed) {
-    json.number("max_wheel_speed", *c.max_wheel_speed);
-  } else {
-    json.null("max_wheel_speed");
-  }
-  json.end_object();
-  json.begin_object("plants");
-  for (const PlantRun& p : run.plants) {
-    json.begin_object(p.log.plant);
-    json.integer("rows", static_cast<long long>(p.log.rows.size()));
-    if (p.log.failure) json.text("failure", *p.log.failure);
-    for (const MetricField& f : p.metrics.fields()) json.number(f.name, f.value);
-    if (!p.channels.empty()) {
-      json.begin_object("channels");
-      for (const ChannelSummary& channel : p.channels) {
-        json.begin_object(channel.name)
-            .number("max_abs", channel.max_abs)
-            .number("mean", channel.mean)
-            .number("final", channel.final)
-            .end_object();
-      }
-      json.end_object();
+namespace {
+
+nlohmann::json number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json metrics_json(const std::vector<MetricField>& fields) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const MetricField& f : fields) out[f.name] = number(f.value);
+  return out;
+}
+
+nlohmann::json plant_json(const PlantRun& p) {
+  nlohmann::json out = nlohmann::json::object();
+  if (!p.engine.empty()) out["engine"] = p.engine;
+  out["rows"] = p.log.rows.size();
+  if (p.log.failure) out["failure"] = *p.log.failure;
+  out.update(metrics_json(p.metrics.fields()));
+  if (!p.channels.empty()) {
+    nlohmann::json channels = nlohmann::json::object();
+    for (const ChannelSummary& c : p.channels) {
+      channels[c.name] = {
+          {"max_abs", number(c.max_abs)}, {"mean", number(c.mean)}, {"final", number(c.final)}};
     }
-    json.end_object();
+    out["channels"] = std::move(channels);
   }
-  json.end_object();
+  return out;
+}
+
+}  // namespace
+
+std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
+  nlohmann::json json;
+  json["wmr_version"] = kWmrVersion;
+  json["git_commit"] = kGitCommit;
+  json["scenario"] = scenario.name;
+  json["source"] = scenario.source.string();
+  json["status"] = run.failed() ? "failed" : "ok";
+  json["steps"] = step_count(scenario.timing);
+  nlohmann::json overrides = nlohmann::json::array();
+  for (const Override& o : scenario.overrides) {
+    overrides.push_back({{"origin", o.origin}, {"key", o.key}, {"value", o.value}});
+  }
+  json["overrides"] = std::move(overrides);
+  json["controller"] = {{"type", scenario.controller.type},
+                        {"gains", describe_gains(scenario.controller)}};
+  json["robot"] = {{"model", scenario.model->source.string()},
+                   {"wheel_radius", number(scenario.robot.wheel_radius)},
+                   {"track_width", number(scenario.robot.track_width)},
+                   {"controller_wheel_radius", number(scenario.controller_geometry.wheel_radius)},
+                   {"controller_track_width", number(scenario.controller_geometry.track_width)}};
+  nlohmann::json parameters = nlohmann::json::object();
+  JsonParams writer(parameters);
+  Scenario::fields(scenario, writer);
+  json["parameters"] = std::move(parameters);
+  nlohmann::json plants = nlohmann::json::object();
+  for (const PlantRun& p : run.plants) plants[p.log.plant] = plant_json(p);
+  json["plants"] = std::move(plants);
   if (run.gap) {
-    json.begin_object("comparison");
-    json.text("between", run.plants[0].log.plant + " and " + run.plants[1].log.plant);
-    for (const MetricField& f : run.gap->fields()) json.number(f.name, f.value);
-    json.end_object();
+    nlohmann::json comparison = metrics_json(run.gap->fields());
+    comparison["between"] = run.plants[0].log.plant + " and " + run.plants[1].log.plant;
+    json["comparison"] = std::move(comparison);
   }
-  json.end_object();
-  return json.str();
+  // UTF-8 whatever the paths hold: a byte of another encoding becomes U+FFFD.
+  return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
@@ -111,6 +97,7 @@ void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
     }
     write_file(dir / "comparison.csv", csv);
   }
+  write_file(dir / kResolvedScenarioName, resolved_scenario_yaml(scenario));
   write_file(dir / "summary.json", summary_json(scenario, run));
 }
 

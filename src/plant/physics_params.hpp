@@ -1,8 +1,11 @@
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <optional>
+
+#include "core/params.hpp"
 
 namespace wmr {
 
@@ -11,9 +14,13 @@ enum class Feedback {
   kGroundTruth,  // the simulated pose of R
   kOdometry,     // dead reckoning from the wheel joint angles, as encoders would give
 };
+constexpr auto enum_names(Feedback) {
+  return std::array{EnumName<Feedback>{Feedback::kGroundTruth, "ground_truth"},
+                    EnumName<Feedback>{Feedback::kOdometry, "odometry"}};
+}
 
-/// Settings of the Bullet plant (scenario key `physics`). Defaults are documented in the
-/// README and chosen so that a commanded circle stays a circle (see DESIGN.md section 4).
+/// Settings of the physics plant (scenario key `physics`), and the runaway limits of every
+/// plant. The defaults are chosen so that a commanded circle stays a circle (docs/physics.md).
 struct PhysicsParams {
   double dt = 0.001;                   // [s], physics step; the controller still runs at its dt
   double gravity = 9.81;               // [m/s^2]
@@ -33,6 +40,61 @@ struct PhysicsParams {
   // when they give none.
   std::optional<double> max_speed;
   std::optional<double> max_spin;
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.dt, {.name = "dt",
+                   .unit = "s",
+                   .doc = "physics step; it must divide controller.dt",
+                   .range = positive()});
+    v.field(s.gravity, {.name = "gravity", .unit = "m/s^2", .range = positive()});
+    v.field(s.friction, {.name = "friction",
+                         .doc = "Coulomb coefficient of the drive wheels and the chassis",
+                         .range = non_negative()});
+    v.field(s.rolling_friction, {.name = "rolling_friction",
+                                 .unit = "m",
+                                 .doc = "Bullet's rolling friction of every link",
+                                 .range = non_negative()});
+    v.field(s.spinning_friction, {.name = "spinning_friction",
+                                  .unit = "m",
+                                  .doc = "torsional friction at the contacts",
+                                  .range = non_negative()});
+    v.field(s.caster_friction, {.name = "caster_friction",
+                                .doc = "Coulomb coefficient of the caster's links",
+                                .range = non_negative()});
+    v.field(s.solver_iterations, {.name = "solver_iterations",
+                                  .doc = "constraint solver iterations per step",
+                                  .range = whole(1, 10000)});
+    v.field(s.settle_time, {.name = "settle_time",
+                            .unit = "s",
+                            .doc = "the robot settles on its wheels, motors holding, before t = 0",
+                            .range = non_negative()});
+    v.field(s.wheel_effort, {.name = "wheel_effort",
+                             .unit = "N m",
+                             .doc = "motor torque limit; the URDF's <limit effort> when absent",
+                             .range = positive()});
+    v.field(s.feedback, {.name = "feedback",
+                         .doc = "the pose fed back: the truth, or dead reckoning from the wheel "
+                                "joint angles"});
+    v.field(s.max_tilt, {.name = "max_tilt",
+                         .unit = "rad",
+                         .doc = "tilted more, the robot has flipped: the run stops",
+                         .range = left_open_interval(0.0, 3.141592653589793)});
+    v.field(s.max_height_change, {.name = "max_height_change",
+                                  .unit = "m",
+                                  .doc = "R this far off its resting height: it left the ground",
+                                  .range = positive()});
+    v.field(s.max_speed, {.name = "max_speed",
+                          .unit = "m/s",
+                          .doc = "faster, the robot ran away (every plant); 3 x the top rim "
+                                 "speed of the URDF's wheel limits when absent",
+                          .range = positive()});
+    v.field(s.max_spin, {.name = "max_spin",
+                         .unit = "rad/s",
+                         .doc = "turning faster, the robot ran away (every plant); from the "
+                                "wheel limits when absent",
+                         .range = positive()});
+  }
 };
 
 /// The most physics steps (settling included) one run of a physics plant may take: the

@@ -13,7 +13,7 @@ const PlantEntry* PlantRegistry::find(std::string_view name) const {
 }
 
 void register_kinematic_plant(PlantRegistry& registry) {
-  registry.add({"kinematic", false, [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
+  registry.add({"kinematic", false, "", [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
                   // The ideal robot has the model's true geometry; the controller may believe
                   // otherwise.
                   return std::make_unique<KinematicPlant>(setup.geometry, setup.model,

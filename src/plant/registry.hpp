@@ -26,6 +26,7 @@ struct PlantSetup {
 struct PlantEntry {
   std::string name;     // "kinematic", "bullet": what --plant and the files call it
   bool physics = false;  // steps a physics engine: its work is bounded by kMaxPhysicsSteps
+  std::string engine;    // that engine and its version, for the outputs ("Bullet 3.24")
   std::unique_ptr<Plant> (*make)(const PlantSetup& setup) = nullptr;
 };
 

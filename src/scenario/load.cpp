@@ -12,6 +12,7 @@
 #include "model/robot_description.hpp"
 #include "scenario/samples_csv.hpp"
 #include "scenario/yaml_fields.hpp"
+#include "scenario/yaml_reader.hpp"
 
 namespace wmr {
 
@@ -71,19 +72,6 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
   source.mark_overridden(o.key, o.origin);
 }
 
-void require_positive(YamlFields& fields, std::string_view key, double value) {
-  if (!(value > 0.0)) fields.fail(key, "must be positive, got " + format_number(value));
-}
-
-void require_negative_gain(YamlFields& fields, std::string_view key, double value,
-                           bool allow_unstable) {
-  if (!allow_unstable && !(value < 0.0)) {
-    fields.fail(key, "must be negative for the error dynamics de/dt = K e to converge (got " +
-                         format_number(value) +
-                         "); set controller.allow_unstable_gains: true to allow it");
-  }
-}
-
 // A relative model path is looked up beside the scenario, then from the working folder,
 // then from the project root, so that `models/diff_drive.urdf` works from anywhere.
 std::filesystem::path resolve_model(const std::string& model,
@@ -98,289 +86,58 @@ std::filesystem::path resolve_model(const std::string& model,
   return base_dir / path;
 }
 
-void read_robot(YamlFields fields, const std::filesystem::path& base_dir, Scenario& scenario) {
-  const std::string model = fields.text("model", "models/diff_drive.urdf");
-  DriveJointNames joints;
-  joints.left = fields.text("left_wheel_joint", joints.left);
-  joints.right = fields.text("right_wheel_joint", joints.right);
+// The robot of the scenario: its model loaded, r and b from it (a scenario may restate them but
+// not contradict them), and what the controller believes of them.
+void load_robot(YamlFields robot_fields, const std::filesystem::path& base_dir,
+                Scenario& scenario) {
+  const RobotParams& params = scenario.robot_params;
+  const DriveJointNames joints{params.left_wheel_joint, params.right_wheel_joint};
   try {
     scenario.model = std::make_shared<const RobotDescription>(
-        load_robot_description(resolve_model(model, base_dir), joints));
+        load_robot_description(resolve_model(params.model, base_dir), joints));
   } catch (const InputError& e) {
-    if (!fields.has("model")) throw;  // the default model: its own message says it all
-    fields.fail("model", e.what());
+    if (!robot_fields.has("model")) throw;  // the default model: its own message says it all
+    robot_fields.fail("model", e.what());
   }
   const DriveDescription& drive = scenario.model->drive;
   scenario.robot = {drive.wheel_radius, drive.track_width};
-  // r and b have one source, the model; a scenario may restate them but not contradict it.
-  auto check_agrees = [&](const char* key, double model_value) {
-    const auto stated = fields.optional_number(key);
-    if (stated && std::abs(*stated - model_value) > 1e-9 * model_value) {
-      fields.fail(key, format_number(*stated) + " disagrees with the model's " +
-                           format_number(model_value) + " (" + scenario.model->source.string() +
-                           "); for a deliberately miscalibrated controller set "
-                           "robot.calibration instead");
+  // From here on the scenario names the file it loaded, so that its resolved copy runs anywhere.
+  std::error_code ec;
+  const std::filesystem::path loaded = std::filesystem::absolute(scenario.model->source, ec);
+  scenario.robot_params.model = (ec ? scenario.model->source : loaded).lexically_normal().string();
+  auto check_agrees = [&](const char* key, const std::optional<double>& stated, double model) {
+    if (stated && std::abs(*stated - model) > 1e-9 * model) {
+      robot_fields.fail(key, format_number(*stated) + " disagrees with the model's " +
+                                 format_number(model) + " (" +
+                                 shown(scenario.model->source.string(), 200) +
+                                 "); for a deliberately miscalibrated controller set "
+                                 "robot.calibration instead");
     }
   };
-  check_agrees("wheel_radius", drive.wheel_radius);
-  check_agrees("track_width", drive.track_width);
-  YamlFields calibration = fields.map("calibration");
-  const double r_scale = calibration.number("wheel_radius_scale", 1.0);
-  require_positive(calibration, "wheel_radius_scale", r_scale);
-  const double b_scale = calibration.number("track_width_scale", 1.0);
-  require_positive(calibration, "track_width_scale", b_scale);
-  calibration.finish();
-  scenario.controller_geometry = {drive.wheel_radius * r_scale, drive.track_width * b_scale};
-  fields.finish();
+  check_agrees("wheel_radius", params.wheel_radius, drive.wheel_radius);
+  check_agrees("track_width", params.track_width, drive.track_width);
+  scenario.controller_geometry = {drive.wheel_radius * params.calibration.wheel_radius_scale,
+                                  drive.track_width * params.calibration.track_width_scale};
 }
 
-PhysicsParams read_physics(YamlFields fields) {
-  PhysicsParams p;
-  p.dt = fields.number("dt", p.dt);
-  require_positive(fields, "dt", p.dt);
-  p.gravity = fields.number("gravity", p.gravity);
-  require_positive(fields, "gravity", p.gravity);
-  auto non_negative = [&](const char* key, double fallback) {
-    const double value = fields.number(key, fallback);
-    if (value < 0.0) fields.fail(key, "must not be negative, got " + format_number(value));
-    return value;
-  };
-  p.friction = non_negative("friction", p.friction);
-  p.rolling_friction = non_negative("rolling_friction", p.rolling_friction);
-  p.spinning_friction = non_negative("spinning_friction", p.spinning_friction);
-  p.caster_friction = non_negative("caster_friction", p.caster_friction);
-  const double iterations = fields.number("solver_iterations", p.solver_iterations);
-  if (iterations != std::floor(iterations) || iterations < 1 || iterations > 10000) {
-    fields.fail("solver_iterations", "must be a whole number from 1 to 10000");
+// A `samples` trajectory's CSV, read from beside the scenario.
+void load_samples(YamlFields trajectory_fields, const std::filesystem::path& base_dir,
+                  Scenario& scenario) {
+  auto* samples = std::get_if<SamplesParams>(&scenario.trajectory);
+  if (!samples) return;
+  std::filesystem::path resolved = samples->file;
+  if (resolved.is_relative()) resolved = base_dir / resolved;
+  try {
+    const SamplesParams read = read_samples_csv(resolved);
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(resolved, ec);
+    samples->file = (ec ? resolved : absolute).lexically_normal().string();
+    samples->t = read.t;
+    samples->x = read.x;
+    samples->y = read.y;
+  } catch (const InputError& e) {
+    trajectory_fields.fail("file", e.what());
   }
-  p.solver_iterations = static_cast<int>(iterations);
-  p.settle_time = non_negative("settle_time", p.settle_time);
-  p.wheel_effort = fields.optional_number("wheel_effort");
-  if (p.wheel_effort) require_positive(fields, "wheel_effort", *p.wheel_effort);
-  p.feedback = fields.choice("feedback", "ground_truth", {"ground_truth", "odometry"}) == "odometry"
-                   ? Feedback::kOdometry
-                   : Feedback::kGroundTruth;
-  p.max_tilt = fields.number("max_tilt", p.max_tilt);
-  if (!(p.max_tilt > 0.0 && p.max_tilt <= std::numbers::pi)) {
-    fields.fail("max_tilt", "must lie in (0, pi] rad, got " + format_number(p.max_tilt));
-  }
-  p.max_height_change = fields.number("max_height_change", p.max_height_change);
-  require_positive(fields, "max_height_change", p.max_height_change);
-  p.max_speed = fields.optional_number("max_speed");
-  if (p.max_speed) require_positive(fields, "max_speed", *p.max_speed);
-  p.max_spin = fields.optional_number("max_spin");
-  if (p.max_spin) require_positive(fields, "max_spin", *p.max_spin);
-  fields.finish();
-  return p;
-}
-
-// A classic controller's gain: positive, unless unstable gains are allowed.
-double positive_gain(YamlFields& fields, std::string_view key, double fallback,
-                     bool allow_unstable) {
-  const double value = fields.number(key, fallback);
-  if (!allow_unstable && !(value > 0.0)) {
-    fields.fail(key, "must be positive for this controller to converge (got " +
-                         format_number(value) +
-                         "); set controller.allow_unstable_gains: true to allow it");
-  }
-  return value;
-}
-
-CarrotClassicParams read_carrot_classic(YamlFields fields, bool allow_unstable) {
-  CarrotClassicParams p;
-  p.k_heading = positive_gain(fields, "k_heading", p.k_heading, allow_unstable);
-  p.speed = fields.choice("speed", "distance", {"distance", "reference"}) == "reference"
-                ? CarrotSpeed::kReference
-                : CarrotSpeed::kDistance;
-  p.k_distance = positive_gain(fields, "k_distance", p.k_distance, allow_unstable);
-  fields.finish();
-  return p;
-}
-
-PurePursuitParams read_pure_pursuit(YamlFields fields, bool allow_unstable) {
-  PurePursuitParams p;
-  p.lookahead = fields.number("lookahead", p.lookahead);
-  require_positive(fields, "lookahead", p.lookahead);
-  p.k_speed = fields.number("k_speed", p.k_speed);
-  if (!allow_unstable && p.k_speed < 0.0) {
-    fields.fail("k_speed", "must not be negative (got " + format_number(p.k_speed) +
-                               "); set controller.allow_unstable_gains: true to allow it");
-  }
-  fields.finish();
-  return p;
-}
-
-PointOffsetIolParams read_point_offset_iol(YamlFields fields, bool allow_unstable) {
-  PointOffsetIolParams p;
-  p.b_offset = fields.number("b_offset", p.b_offset);
-  require_positive(fields, "b_offset", p.b_offset);
-  p.k_x = positive_gain(fields, "k_x", p.k_x, allow_unstable);
-  p.k_y = positive_gain(fields, "k_y", p.k_y, allow_unstable);
-  fields.finish();
-  return p;
-}
-
-KanayamaParams read_kanayama(YamlFields fields, bool allow_unstable) {
-  KanayamaParams p;
-  p.k_x = positive_gain(fields, "k_x", p.k_x, allow_unstable);
-  p.k_y = positive_gain(fields, "k_y", p.k_y, allow_unstable);
-  p.k_theta = positive_gain(fields, "k_theta", p.k_theta, allow_unstable);
-  fields.finish();
-  return p;
-}
-
-// The paper's parameters sit directly under `controller:` (they came first, and every sweep
-// and scenario names them so); each other controller has its own section. Every section is
-// validated whatever the type, so that `wmr compare` can run any of them.
-void read_controller(YamlFields fields, Scenario& scenario) {
-  ControllerSpec& spec = scenario.controller;
-  std::vector<std::string_view> type_names;
-  for (const ControllerType type : controller_types()) {
-    type_names.push_back(controller_type_name(type));
-  }
-  spec.type = *parse_controller_type(fields.choice("type", "carrot_iol", type_names));
-  CarrotIolParams& c = spec.carrot_iol;
-  c.dt = fields.number("dt", c.dt);
-  require_positive(fields, "dt", c.dt);
-  c.rho = fields.number("rho", c.rho);
-  require_positive(fields, "rho", c.rho);
-  scenario.allow_unstable_gains = fields.boolean("allow_unstable_gains", false);
-  c.k_l = fields.number("k_l", c.k_l);
-  require_negative_gain(fields, "k_l", c.k_l, scenario.allow_unstable_gains);
-  c.k_theta = fields.number("k_theta", c.k_theta);
-  require_negative_gain(fields, "k_theta", c.k_theta, scenario.allow_unstable_gains);
-  c.max_wheel_speed = fields.optional_number("max_wheel_speed");
-  if (c.max_wheel_speed) require_positive(fields, "max_wheel_speed", *c.max_wheel_speed);
-  c.derivative_form = fields.choice("derivative_form", "exact", {"exact", "paper"}) == "paper"
-                          ? DerivativeForm::kPaper
-                          : DerivativeForm::kExact;
-  c.guard_min_cos = fields.number("guard_min_cos", c.guard_min_cos);
-  if (!(c.guard_min_cos > 0.0 && c.guard_min_cos < 1.0)) {
-    fields.fail("guard_min_cos", "must lie in (0, 1)");
-  }
-  c.guard_min_distance = fields.number("guard_min_distance", c.guard_min_distance);
-  require_positive(fields, "guard_min_distance", c.guard_min_distance);
-  const bool allow = scenario.allow_unstable_gains;
-  spec.carrot_classic = read_carrot_classic(fields.map("carrot_classic"), allow);
-  spec.pure_pursuit = read_pure_pursuit(fields.map("pure_pursuit"), allow);
-  spec.point_offset_iol = read_point_offset_iol(fields.map("point_offset_iol"), allow);
-  spec.kanayama = read_kanayama(fields.map("kanayama"), allow);
-  fields.finish();
-  scenario.timing.dt = c.dt;
-}
-
-std::vector<MixedSegment> read_segments(const YamlSource& source, const YAML::Node& list,
-                                        const std::string& path) {
-  std::vector<MixedSegment> segments;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    YamlFields fields(source, list[i], path + "[" + std::to_string(i) + "]");
-    MixedSegment segment;
-    if (!fields.has("type")) fields.fail("type", "required key is missing");
-    const std::string kind = fields.choice("type", "", {"straight", "arc", "corner"});
-    if (kind == "corner") {
-      segment.kind = MixedSegment::Kind::kCorner;
-      segment.angle = fields.required_number("angle");
-    } else {
-      segment.kind = kind == "arc" ? MixedSegment::Kind::kArc : MixedSegment::Kind::kStraight;
-      segment.duration = fields.required_number("duration");
-      require_positive(fields, "duration", segment.duration);
-      if (segment.kind == MixedSegment::Kind::kArc) {
-        segment.turn_rate = fields.required_number("turn_rate");
-      }
-    }
-    fields.finish();
-    segments.push_back(segment);
-  }
-  return segments;
-}
-
-TrajectoryParams read_trajectory(YamlFields fields, const std::filesystem::path& base_dir) {
-  if (!fields.has("type")) fields.fail("type", "required key is missing");
-  const std::string type =
-      fields.choice("type", "", {"line", "circle", "sinusoid", "spiral", "mixed", "samples"});
-  TrajectoryParams params;
-  if (type == "line") {
-    LineParams p;
-    p.start = fields.vec2("start", p.start);
-    p.velocity = fields.vec2("velocity", p.velocity);
-    params = p;
-  } else if (type == "circle") {
-    CircleParams p;
-    p.center = fields.vec2("center", p.center);
-    p.radius = fields.required_number("radius");
-    require_positive(fields, "radius", p.radius);
-    p.angular_speed = fields.required_number("angular_speed");
-    p.phase = fields.number("phase", 0.0);
-    params = p;
-  } else if (type == "sinusoid") {
-    SinusoidParams p;
-    p.origin = fields.vec2("origin", p.origin);
-    p.amplitude = fields.required_number("amplitude");
-    p.angular_frequency = fields.required_number("angular_frequency");
-    p.speed_y = fields.required_number("speed_y");
-    params = p;
-  } else if (type == "spiral") {
-    SpiralParams p;
-    p.scale = fields.required_number("scale");
-    require_positive(fields, "scale", p.scale);
-    p.growth = fields.required_number("growth");
-    p.angular_speed = fields.required_number("angular_speed");
-    params = p;
-  } else if (type == "mixed") {
-    MixedParams p;
-    p.start = fields.vec2("start", p.start);
-    p.heading = fields.number("heading", p.heading);
-    p.speed = fields.required_number("speed");
-    require_positive(fields, "speed", p.speed);
-    p.segments =
-        read_segments(fields.source(), fields.sequence("segments"), fields.path() + ".segments");
-    params = p;
-  } else {
-    const std::string file = fields.required_text("file");
-    std::filesystem::path resolved = file;
-    if (resolved.is_relative()) resolved = base_dir / resolved;
-    try {
-      params = read_samples_csv(resolved);
-    } catch (const InputError& e) {
-      fields.fail("file", e.what());
-    }
-  }
-  fields.finish();
-  return params;
-}
-
-MetricsParams read_metrics(YamlFields fields) {
-  MetricsParams m;
-  m.transient = fields.number("transient", m.transient);
-  if (fields.has("transient") && m.transient < 0.0)
-    fields.fail("transient", "must not be negative");
-  m.settle_band = fields.number("settle_band", m.settle_band);
-  require_positive(fields, "settle_band", m.settle_band);
-  fields.finish();
-  return m;
-}
-
-RenderParams read_render(YamlFields fields, bool present) {
-  RenderParams r;
-  r.enabled = fields.boolean("enabled", present);
-  r.fps = fields.number("fps", r.fps);
-  require_positive(fields, "fps", r.fps);
-  auto whole = [&](const char* key, int fallback, int low, int high) {
-    const double value = fields.number(key, fallback);
-    if (value != std::floor(value) || value < low || value > high) {
-      fields.fail(key, "must be a whole number from " + std::to_string(low) + " to " +
-                           std::to_string(high));
-    }
-    return static_cast<int>(value);
-  };
-  r.width = whole("width", r.width, 16, 4096);
-  r.height = whole("height", r.height, 16, 4096);
-  r.supersample = whole("supersample", r.supersample, 1, 4);
-  r.camera = fields.choice("camera", "top", {"top", "chase"}) == "chase" ? CameraKind::kChase
-                                                                         : CameraKind::kTop;
-  r.video = fields.boolean("video", r.video);
-  fields.finish();
-  return r;
 }
 
 constexpr double kMaxFrames = 100'000;
@@ -460,6 +217,16 @@ std::string format_hex_byte(unsigned char byte) {
 
 }  // namespace
 
+// The value of `key` in the map `node`, or an undefined node: unlike yaml-cpp's operator[],
+// neither inserts nor throws.
+YAML::Node member(const YAML::Node& node, std::string_view key) {
+  if (!node.IsDefined() || !node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  for (const auto& entry : node) {
+    if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
 // yaml-cpp's Load reads the first document and ignores the rest, and its LoadAll never ends on
 // some malformed text (", 0[0, 0, 0# " made it loop, found by fuzzing). Document markers
 // can only stand at the start of a line, outside any scalar, so the lines tell: a `---` after
@@ -535,30 +302,38 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
 
   Scenario scenario;
   scenario.source = display_name;
+  scenario.overrides = overrides;
+  scenario.name = std::filesystem::path(display_name).stem().string();
+  // Gains are checked against their converging sign unless the scenario allows otherwise,
+  // which it says in the same section: read that flag first (its type is checked below).
+  ReadContext context;
+  const YAML::Node controller = member(root, "controller");
+  if (controller.IsDefined() && controller.IsMap()) {
+    const YAML::Node allow = member(controller, "allow_unstable_gains");
+    context.allow_unstable_gains = allow.IsDefined() && allow.IsScalar() && allow.Tag() != "!" &&
+                                   allow.Scalar() == "true";
+  }
   YamlFields top(source, root, "");
-  scenario.name = top.text("name", std::filesystem::path(display_name).stem().string());
+  YamlReader reader(top, context);
+  Scenario::fields(scenario, reader);
+  top.finish();
+
   if (!valid_name(scenario.name)) {
     top.fail("name", "must be 1-100 letters, digits, '_', '-' or '.', not starting with '.'");
   }
-  scenario.timing.duration = top.required_number("duration");
-  require_positive(top, "duration", scenario.timing.duration);
-  const std::vector<double> pose = top.numbers("initial_pose", 3);
-  scenario.initial_pose = {pose[0], pose[1], pose[2]};
   // A heading of 1e16 rad has no digits left below a turn: the plants would read it apart.
   constexpr double kMaxHeading = 1000.0;  // [rad]
-  if (!(std::abs(pose[2]) <= kMaxHeading)) {
+  if (!(std::abs(scenario.initial_pose.theta) <= kMaxHeading)) {
     top.fail("initial_pose", "the heading (third number) must lie within +-1000 rad, got " +
-                                 format_number(pose[2]));
+                                 format_number(scenario.initial_pose.theta));
   }
-  read_robot(top.map("robot"), base_dir, scenario);
-  read_controller(top.map("controller"), scenario);
-  scenario.physics = read_physics(top.map("physics"));
-  if (!top.has("trajectory")) top.fail("trajectory", "required key is missing");
-  scenario.trajectory = read_trajectory(top.map("trajectory"), base_dir);
-  scenario.metrics = read_metrics(top.map("metrics"));
-  const bool has_render = top.has("render");
-  scenario.render = read_render(top.map("render"), has_render);
-  top.finish();
+  // A `render:` section turns frames on unless it says otherwise.
+  if (top.has("render")) {
+    const YAML::Node render = member(root, "render");
+    if (!(render.IsMap() && member(render, "enabled").IsDefined())) scenario.render.enabled = true;
+  }
+  load_robot(top.map("robot"), base_dir, scenario);
+  load_samples(top.map("trajectory"), base_dir, scenario);
 
   // Step counts are worked out in floating point and bounded before any becomes an integer,
   // so that no duration or step size can overflow them.

@@ -11,12 +11,6 @@
 
 namespace wmr {
 
-/// One `--set KEY=VALUE`: a dotted key path and a YAML value that replaces it.
-struct Override {
-  std::string key;
-  std::string value;
-  std::string origin = "--set";  // what messages name it by ("--set", "--values")
-};
 
 /// Splits `KEY=VALUE`. Throws InputError on a missing '=' or an empty key.
 Override parse_override(std::string_view assignment);

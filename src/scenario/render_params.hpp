@@ -1,5 +1,9 @@
 #pragma once
 
+#include <array>
+
+#include "core/params.hpp"
+
 namespace wmr {
 
 /// Which view the frames show.
@@ -7,16 +11,40 @@ enum class CameraKind {
   kTop,    // orthographic, from above, fitted to the reference path with a margin
   kChase,  // perspective, behind and above the robot, following it
 };
+constexpr auto enum_names(CameraKind) {
+  return std::array{EnumName<CameraKind>{CameraKind::kTop, "top"},
+                    EnumName<CameraKind>{CameraKind::kChase, "chase"}};
+}
 
 /// Settings of the frame renderer (scenario key `render`, or --render).
 struct RenderParams {
-  bool enabled = false;
-  double fps = 20.0;    // frames per second of simulated time
-  int width = 640;      // [px]
-  int height = 480;     // [px]
-  int supersample = 2;  // each output pixel averages supersample^2 rendered samples
+  bool enabled = false;  // a `render:` section turns it on unless it says enabled: false
+  double fps = 20.0;     // frames per second of simulated time
+  int width = 640;       // [px]
+  int height = 480;      // [px]
+  int supersample = 2;   // each output pixel averages supersample^2 rendered samples
   CameraKind camera = CameraKind::kTop;
   bool video = false;  // also assemble video.mp4 with ffmpeg, when it is installed
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.enabled, {.name = "enabled",
+                        .doc = "render frames; true when the section is given, unless it says "
+                               "false"});
+    v.field(s.fps, {.name = "fps",
+                    .unit = "1/s",
+                    .doc = "frames per second of simulated time",
+                    .range = positive()});
+    v.field(s.width, {.name = "width", .unit = "px", .doc = "frame width", .range = whole(16, 4096)});
+    v.field(s.height,
+            {.name = "height", .unit = "px", .doc = "frame height", .range = whole(16, 4096)});
+    v.field(s.supersample, {.name = "supersample",
+                            .doc = "each pixel averages supersample^2 drawn samples",
+                            .range = whole(1, 4)});
+    v.field(s.camera, {.name = "camera",
+                       .doc = "top: from above, fitted to the path; chase: behind the robot"});
+    v.field(s.video, {.name = "video", .doc = "also video.mp4, with ffmpeg"});
+  }
 };
 
 }  // namespace wmr

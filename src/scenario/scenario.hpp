@@ -2,9 +2,12 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "control/controller_spec.hpp"
+#include "core/params.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/physics_params.hpp"
@@ -15,21 +18,114 @@
 
 namespace wmr {
 
-/// A validated scenario: everything a run needs, fixed before the run starts.
+/// One `--set KEY=VALUE`: a dotted key path and a YAML value that replaces it.
+struct Override {
+  std::string key;
+  std::string value;
+  std::string origin = "--set";  // what messages name it by ("--set", "--values")
+};
+
+/// What the controller believes of the robot, as scales of the model's r and b: a
+/// deliberately miscalibrated controller (and odometry).
+struct CalibrationParams {
+  double wheel_radius_scale = 1.0;
+  double track_width_scale = 1.0;
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.wheel_radius_scale, {.name = "wheel_radius_scale",
+                                   .doc = "the controller's r over the model's",
+                                   .range = positive()});
+    v.field(s.track_width_scale, {.name = "track_width_scale",
+                                  .doc = "the controller's b over the model's",
+                                  .range = positive()});
+  }
+};
+
+/// The robot as a scenario gives it (key `robot`): a URDF, and optionally r and b restated.
+struct RobotParams {
+  std::string model = "models/diff_drive.urdf";
+  std::optional<double> wheel_radius;  // [m], if given it must agree with the model
+  std::optional<double> track_width;   // [m]
+  std::string left_wheel_joint = "left_wheel_joint";
+  std::string right_wheel_joint = "right_wheel_joint";
+  CalibrationParams calibration;
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.model, {.name = "model",
+                      .doc = "the robot's URDF; a relative path is looked up beside the "
+                             "scenario, in the working folder, then among wmr's own models"});
+    v.field(s.wheel_radius, {.name = "wheel_radius",
+                             .unit = "m",
+                             .doc = "r, restated: it must agree with the model",
+                             .range = positive(),
+                             .default_text = "the model's"});
+    v.field(s.track_width, {.name = "track_width",
+                            .unit = "m",
+                            .doc = "b, restated: it must agree with the model",
+                            .range = positive(),
+                            .default_text = "the model's"});
+    v.field(s.left_wheel_joint, {.name = "left_wheel_joint", .doc = "the left driven joint"});
+    v.field(s.right_wheel_joint, {.name = "right_wheel_joint", .doc = "the right driven joint"});
+    nested(v, s.calibration,
+           {.name = "calibration", .doc = "what the controller believes of r and b"});
+  }
+};
+
+/// A validated scenario: everything a run needs, fixed before the run starts. It is a plain
+/// composition of the parameter structs, declared once in fields(), and what the model file
+/// adds to them.
 struct Scenario {
-  std::string name;                               // used for the default output folder
-  std::filesystem::path source;                   // the file it was read from
-  SimulationTiming timing;                        // duration and controller dt
-  Pose2 initial_pose;                             // [m, m, rad]
+  std::string name;                // used for the default output folder
+  std::filesystem::path source;    // the file it was read from
+  std::vector<Override> overrides;  // applied to the file's text, in order
+  SimulationTiming timing;         // duration and controller dt
+  Pose2 initial_pose;              // [m, m, rad]
+  RobotParams robot_params;        // the robot as the scenario gives it
+  ControllerSpec controller;       // the type to run, and every controller's parameters
+  bool allow_unstable_gains = false;  // lets gains have the sign that does not converge
+  TrajectoryParams trajectory;
+  PhysicsParams physics;  // the physics plant's settings, and every plant's runaway limits
+  MetricsParams metrics;
+  RenderParams render;  // frames; enabled by a `render:` section or --render
+
+  // From the model file.
   std::shared_ptr<const RobotDescription> model;  // the URDF robot: the one source of r and b
   DiffDriveGeometry robot;                        // the true r and b, from the model
   DiffDriveGeometry controller_geometry;          // what the controller (and odometry) believe
-  PhysicsParams physics;                          // the Bullet plant's settings
-  ControllerSpec controller;          // the type to run, and every controller's parameters
-  bool allow_unstable_gains = false;  // lets gains have the sign that does not converge
-  TrajectoryParams trajectory;
-  MetricsParams metrics;
-  RenderParams render;  // frames; enabled by a `render:` section or --render
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.name, {.name = "name",
+                     .doc = "names the default output folder: 1-100 letters, digits, _ - or .",
+                     .default_text = "the file's stem"});
+    v.field(s.timing.duration,
+            {.name = "duration", .unit = "s", .range = positive(), .required = true});
+    v.field(s.initial_pose, {.name = "initial_pose",
+                             .unit = "m, m, rad",
+                             .doc = "the pose of R, the axle midpoint, at t = 0",
+                             .required = true});
+    nested(v, s.robot_params, {.name = "robot", .doc = "the robot and what its controller believes"});
+    v.section({.name = "controller", .doc = "the tracking controller"}, [&](auto& c) {
+      c.field(s.controller.type,
+              {.name = "type", .doc = "which controller runs", .choices = kControllerNames});
+      c.field(s.timing.dt, {.name = "dt",
+                            .unit = "s",
+                            .doc = "controller period: each command is held for it",
+                            .range = positive()});
+      c.field(s.allow_unstable_gains,
+              {.name = "allow_unstable_gains",
+               .doc = "lets gains have the sign that does not converge"});
+      ControllerSpec::fields(s.controller, c);
+    });
+    v.alternatives(s.trajectory, {.name = "trajectory",
+                                  .doc = "the time-parametrised reference of the carrot",
+                                  .required = true});
+    nested(v, s.physics, {.name = "physics", .doc = "the physics plant"});
+    nested(v, s.metrics, {.name = "metrics", .doc = "how the metrics read a run"});
+    nested(v, s.render, {.name = "render", .doc = "frames (the section turns them on)"});
+  }
 };
 
 /// The largest number of controller steps a scenario may ask for.

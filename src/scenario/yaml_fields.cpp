@@ -166,6 +166,11 @@ bool YamlFields::has(std::string_view key) const {
   return false;
 }
 
+void YamlFields::require(std::string_view key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+  if (!has(key)) source_.fail(node_, qualified(key), "required key is missing");
+}
+
 std::optional<YAML::Node> YamlFields::take(std::string_view key) {
   known_.emplace_back(key);
   for (const auto& entry : node_) {

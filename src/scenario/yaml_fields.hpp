@@ -63,6 +63,10 @@ class YamlFields {
   /// A required sequence node, for callers that walk it themselves.
   YAML::Node sequence(std::string_view key);
   bool has(std::string_view key) const;
+  /// Fails with "required key is missing" unless `key` is there (and counts it as known).
+  void require(std::string_view key);
+  /// `key` with this map's path in front: "controller.k_l".
+  std::string qualified(std::string_view key) const;
 
   /// Fails on keys that no getter asked for. Call once every key has been read.
   void finish() const;
@@ -75,7 +79,6 @@ class YamlFields {
 
  private:
   std::optional<YAML::Node> take(std::string_view key);
-  std::string qualified(std::string_view key) const;
 
   const YamlSource& source_;
   YAML::Node node_;

@@ -103,7 +103,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
                            double duration, const MetricsParams& params,
                            const StopToken& stop) {
   RunMetrics m;
-  m.transient = params.transient >= 0.0 ? params.transient : 0.25 * duration;
+  m.transient = params.transient.value_or(0.25 * duration);
   RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled, distance,
       distance_settled;
   std::size_t limited = 0;

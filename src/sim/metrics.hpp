@@ -1,8 +1,10 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/params.hpp"
 #include "core/stop.hpp"
 #include "sim/run_log.hpp"
 #include "trajectory/polyline.hpp"
@@ -12,10 +14,23 @@ namespace wmr {
 /// How the metrics read a run.
 struct MetricsParams {
   // Rows before this time [s] are the start-up transient, left out of the `*_settled` metrics.
-  // A negative value means a quarter of the duration.
-  double transient = -1.0;
+  // Absent, a quarter of the duration.
+  std::optional<double> transient;
   // e_l has settled once it stays within this band [m] until the end.
   double settle_band = 0.02;
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.transient, {.name = "transient",
+                          .unit = "s",
+                          .doc = "start-up window left out of the *_settled metrics; a quarter "
+                                 "of the duration when absent",
+                          .range = non_negative()});
+    v.field(s.settle_band, {.name = "settle_band",
+                            .unit = "m",
+                            .doc = "e_l has settled once it stays inside this band",
+                            .range = positive()});
+  }
 };
 
 /// Running RMS and maximum of |x|; both NaN before the first value.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -11,6 +12,7 @@ namespace wmr {
 
 /// One plant's run of a scenario, with what the outputs need.
 struct PlantRun {
+  std::string engine;  // the physics engine and its version ("Bullet 3.24"); empty for none
   RunLog log;
   std::vector<double> cross_track;  // [m], one per row
   RunMetrics metrics;

@@ -42,9 +42,9 @@ std::unique_ptr<Trajectory> make_trajectory(const TrajectoryParams& params) {
                     params);
 }
 
-const char* trajectory_type_name(const TrajectoryParams& params) {
-  constexpr const char* kNames[] = {"line", "circle", "sinusoid", "spiral", "mixed", "samples"};
-  return kNames[params.index()];
+std::string_view trajectory_type_name(const TrajectoryParams& params) {
+  return std::visit([](const auto& p) { return std::remove_cvref_t<decltype(p)>::kType; },
+                    params);
 }
 
 }  // namespace wmr

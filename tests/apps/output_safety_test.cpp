@@ -156,7 +156,8 @@ TEST(OutputFolder, APreviousOutputIsReplacedWhole) {
             0);
   EXPECT_FALSE(fs::exists(tmp / "out/bullet.csv"));
   EXPECT_EQ(names_in(tmp / "out"),
-            (std::vector<std::string>{".wmr-manifest.json", "kinematic.csv", "summary.json"}));
+            (std::vector<std::string>{".wmr-manifest.json", "kinematic.csv", "scenario.resolved.yaml",
+                                      "summary.json"}));
 }
 
 // Four processes into one folder at once used to fail with "internal error" and leave

@@ -177,11 +177,11 @@ TEST(CarrotIolClosedLoop, TinyStepFollowsTheExponential) {
   CarrotIolParams params;
   params.k_l = -0.5;
   params.k_theta = -2.0;
-  params.dt = 1e-4;
+  constexpr double kDt = 1e-4;  // [s]
   CarrotIolController controller(params, kPaperRobot);
   const LineTrajectory line({{1.0, 0.5}, {0.2, 0.1}});
   KinematicPlant plant(kPaperRobot);
-  const RunLog log = simulate(line, controller, plant, {0.0, 0.0, -0.2}, {3.0, params.dt});
+  const RunLog log = simulate(line, controller, plant, {0.0, 0.0, -0.2}, {3.0, kDt});
   const double e_l0 = log.rows.front().command.errors.e_l;
   const double e_theta0 = log.rows.front().command.errors.e_theta;
   ASSERT_GT(std::abs(e_theta0), 0.5);
@@ -204,7 +204,7 @@ TEST(CarrotIolClosedLoop, OneStepRatioOfTheLinearErrorIsOnePlusKdt) {
   const RunLog log = simulate(resting, controller, plant, {0.0, 0.0, 0.0}, {0.05, 0.05});
   ASSERT_EQ(log.rows.size(), 2u);
   EXPECT_NEAR(log.rows[1].command.errors.e_l / log.rows[0].command.errors.e_l,
-              1.0 + params.k_l * params.dt, 1e-12);
+              1.0 + params.k_l * 0.05, 1e-12);
 }
 
 // At e_l = 0 with a resting carrot the robot only turns, w = -k_theta e_theta, so one step
@@ -221,7 +221,7 @@ TEST(CarrotIolClosedLoop, OneStepRatioOfTheHeadingErrorIsOnePlusKdt) {
     const RunLog log = simulate(resting, controller, plant, s.pose, {0.15, 0.05});
     for (std::size_t k = 0; k + 1 < log.rows.size(); ++k) {
       EXPECT_NEAR(log.rows[k + 1].command.errors.e_theta / log.rows[k].command.errors.e_theta,
-                  1.0 + k_theta * params.dt, 1e-9)
+                  1.0 + k_theta * 0.05, 1e-9)
           << "k_theta=" << k_theta << " step " << k;
     }
   }

@@ -1,4 +1,4 @@
-#include "control/classic.hpp"
+#include "control/controller_spec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -141,16 +141,15 @@ TEST(CarrotClassic, SteersByTheBearingAndDrivesByTheDistance) {
 
 TEST(SharedLimit, EveryControllerGoesThroughTheSameWheelSpeedLimit) {
   const LineTrajectory line({{0.0, 0.0}, {0.2, 0.0}});
-  for (const ControllerType type : controller_types()) {
+  for (const std::string_view type : kControllerNames) {
     ControllerSpec spec;
     spec.type = type;
-    spec.carrot_iol.max_wheel_speed = 0.5;
+    spec.get<CarrotIolParams>().max_wheel_speed = 0.5;
     const auto controller = make_controller(spec, kRobot, line);
     // Far off the path: every law asks for more than 0.5 rad/s.
     const ControlCommand c = controller->step(0.0, {-1.0, 1.5, 2.0}, line.at(0.0));
-    EXPECT_TRUE(c.limited()) << controller_type_name(type);
-    EXPECT_NEAR(std::max(std::abs(c.wheels.right), std::abs(c.wheels.left)), 0.5, 1e-12)
-        << controller_type_name(type);
+    EXPECT_TRUE(c.limited()) << type;
+    EXPECT_NEAR(std::max(std::abs(c.wheels.right), std::abs(c.wheels.left)), 0.5, 1e-12) << type;
     const Twist back = wheels_to_twist(kRobot, c.wheels);
     EXPECT_NEAR(back.linear, c.twist.linear, 1e-12);
     EXPECT_NEAR(back.angular, c.twist.angular, 1e-12);
@@ -161,7 +160,7 @@ TEST(SharedLimit, EveryControllerGoesThroughTheSameWheelSpeedLimit) {
 // ideal plant: after the 10 s transient R stays within 1 cm RMS of the path, and the robot
 // keeps to the schedule, within 0.4 m RMS of r(t) (the carrot controllers trail by design).
 struct TrackingCase {
-  ControllerType type;
+  std::string_view type;
   const char* scenario;
 };
 
@@ -180,7 +179,7 @@ TEST_P(ClassicTracking, TracksOnTheKinematicPlant) {
 
 std::vector<TrackingCase> tracking_cases() {
   std::vector<TrackingCase> cases;
-  for (const ControllerType type : controller_types()) {
+  for (const std::string_view type : kControllerNames) {
     for (const char* scenario : {"line", "circle"}) cases.push_back({type, scenario});
   }
   return cases;
@@ -188,7 +187,7 @@ std::vector<TrackingCase> tracking_cases() {
 
 INSTANTIATE_TEST_SUITE_P(AllControllers, ClassicTracking, ::testing::ValuesIn(tracking_cases()),
                          [](const ::testing::TestParamInfo<TrackingCase>& param_info) {
-                           return std::string(controller_type_name(param_info.param.type)) + "_" +
+                           return std::string(param_info.param.type) + "_" +
                                   param_info.param.scenario;
                          });
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -30,7 +31,7 @@ TEST_P(ShippedScenario, ConvergesOnTheKinematicPlant) {
   const RunMetrics& m = run.plants[0].metrics;
   ASSERT_FALSE(run.failed());
   const double e_l0 = run.plants[0].log.rows.front().command.errors.e_l;
-  EXPECT_LE(std::abs(e_l0) * std::exp(s.controller.carrot_iol.k_l * s.timing.duration), 0.0125);
+  EXPECT_LE(std::abs(e_l0) * std::exp(s.controller.get<CarrotIolParams>().k_l * s.timing.duration), 0.0125);
   EXPECT_LT(std::abs(m.final_e_l), 0.02);
   EXPECT_LT(m.max_abs_e_theta_settled, 0.05);
   EXPECT_LT(m.rms_cross_track_settled, 0.02);
@@ -76,14 +77,38 @@ TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
   EXPECT_NEAR(run.plants[0].metrics.final_e_l, expected, 0.1 * expected);
 }
 
-TEST(SummaryJson, HoldsTheMetricsPerPlant) {
-  const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml");
-  const ScenarioRun run = run_scenario(s, {"kinematic"});
-  const std::string json = summary_json(s, run);
-  EXPECT_NE(json.find("\"status\": \"ok\""), std::string::npos);
-  EXPECT_NE(json.find("\"kinematic\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"settling_time_e_l\": "), std::string::npos);
-  EXPECT_NE(json.find("\"rms_cross_track\": "), std::string::npos);
+// summary.json parsed as JSON: its metrics equal the run's, its parameters the scenario's
+// (after --set), and it names the versions and the overrides.
+TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml",
+                                   {{"controller.k_theta", "-3.5"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
+  const auto json = nlohmann::json::parse(summary_json(s, run));
+  EXPECT_EQ(json["status"], "ok");
+  EXPECT_EQ(json["steps"], 800);
+  EXPECT_FALSE(json["git_commit"].get<std::string>().empty());
+  EXPECT_EQ(json["overrides"][0]["key"], "controller.k_theta");
+  EXPECT_EQ(json["overrides"][0]["value"], "-3.5");
+  EXPECT_EQ(json["parameters"]["controller"]["k_theta"], -3.5);
+  EXPECT_EQ(json["parameters"]["controller"]["type"], "carrot_iol");
+  EXPECT_EQ(json["parameters"]["trajectory"]["type"], "line");
+  EXPECT_EQ(json["parameters"]["physics"]["dt"], 0.001);
+  EXPECT_TRUE(json["parameters"]["physics"]["wheel_effort"].is_null());
+  EXPECT_EQ(json["controller"]["gains"], "K = diag(-0.1, -3.5)");
+  EXPECT_EQ(json["plants"]["bullet"]["engine"].get<std::string>().rfind("Bullet 3.", 0), 0u);
+  EXPECT_FALSE(json["plants"]["kinematic"].contains("engine"));
+  for (std::size_t i = 0; i < run.plants.size(); ++i) {
+    const nlohmann::json& plant = json["plants"][run.plants[i].log.plant];
+    EXPECT_EQ(plant["rows"], run.plants[i].log.rows.size());
+    for (const MetricField& f : run.plants[i].metrics.fields()) {
+      if (std::isfinite(f.value)) {
+        EXPECT_EQ(plant[f.name].get<double>(), f.value) << f.name;
+      } else {
+        EXPECT_TRUE(plant[f.name].is_null()) << f.name;
+      }
+    }
+  }
+  EXPECT_EQ(json["comparison"]["between"], "kinematic and bullet");
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST(Sweep, ShardTakesEveryNthValue) {
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0].index, 1u);
   EXPECT_EQ(points[1].index, 3u);
-  EXPECT_DOUBLE_EQ(points[1].scenario.controller.carrot_iol.k_l, -1.0);
+  EXPECT_DOUBLE_EQ(points[1].scenario.controller.get<CarrotIolParams>().k_l, -1.0);
 }
 
 TEST(Sweep, RejectsBadShardsAndValuesBeforeRunning) {

@@ -21,7 +21,7 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
       {{"controller.pure_pursuit.lookahead"}, {"0.8", "0.3", "0.5"}},
       {{"controller.pure_pursuit.k_speed"}, {"0.5", "2"}}};
   const TuningResult result =
-      tune_controller(tmp / "t.yaml", ControllerType::kPurePursuit, grid, {"kinematic"});
+      tune_controller(tmp / "t.yaml", "pure_pursuit", grid, {"kinematic"});
   EXPECT_EQ(result.candidates, 6u);
 
   double best = std::numeric_limits<double>::infinity();

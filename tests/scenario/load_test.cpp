@@ -31,11 +31,11 @@ TEST(LoadScenario, AppliesThePapersDefaults) {
   EXPECT_EQ(s.name, "x");
   EXPECT_DOUBLE_EQ(s.timing.duration, 10.0);
   EXPECT_DOUBLE_EQ(s.timing.dt, 0.05);
-  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.rho, 0.05);
-  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_l, -0.1);
-  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_theta, -2.0);
-  EXPECT_EQ(s.controller.carrot_iol.derivative_form, DerivativeForm::kExact);
-  EXPECT_FALSE(s.controller.carrot_iol.max_wheel_speed);
+  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().rho, 0.05);
+  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_l, -0.1);
+  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_theta, -2.0);
+  EXPECT_EQ(s.controller.get<CarrotIolParams>().derivative_form, DerivativeForm::kExact);
+  EXPECT_FALSE(s.controller.get<CarrotIolParams>().max_wheel_speed);
   EXPECT_DOUBLE_EQ(s.robot.wheel_radius, 0.1);
   EXPECT_DOUBLE_EQ(s.robot.track_width, 0.3);
   EXPECT_EQ(std::get<LineParams>(s.trajectory).velocity, Vec2(0.2, 0.0));
@@ -65,17 +65,17 @@ TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
                                     {"controller.max_wheel_speed", "20"},
                                     {"initial_pose", "[1, 2, 0.5]"},
                                     {"controller.derivative_form", "paper"}});
-  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_theta, -35.0);
-  EXPECT_DOUBLE_EQ(*s.controller.carrot_iol.max_wheel_speed, 20.0);
+  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_theta, -35.0);
+  EXPECT_DOUBLE_EQ(*s.controller.get<CarrotIolParams>().max_wheel_speed, 20.0);
   EXPECT_DOUBLE_EQ(s.initial_pose.y, 2.0);
-  EXPECT_EQ(s.controller.carrot_iol.derivative_form, DerivativeForm::kPaper);
+  EXPECT_EQ(s.controller.get<CarrotIolParams>().derivative_form, DerivativeForm::kPaper);
 }
 
 TEST(LoadScenario, UnstableGainsNeedTheExplicitSwitch) {
   EXPECT_NE(error_of(kValid + "controller: { k_theta: 2 }\n").find("must be negative"),
             std::string::npos);
   const Scenario s = parse(kValid + "controller: { k_theta: 2, allow_unstable_gains: true }\n");
-  EXPECT_DOUBLE_EQ(s.controller.carrot_iol.k_theta, 2.0);
+  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_theta, 2.0);
 }
 
 TEST(LoadScenario, SamplesFileResolvesFromTheScenarioFolder) {
@@ -256,15 +256,15 @@ TEST(LoadScenario, ReadsEveryControllersSection) {
                                     {"controller.carrot_classic.speed", "reference"},
                                     {"controller.point_offset_iol.b_offset", "0.2"},
                                     {"controller.kanayama.k_theta", "3"}});
-  EXPECT_EQ(s.controller.type, ControllerType::kPurePursuit);
-  EXPECT_DOUBLE_EQ(s.controller.pure_pursuit.lookahead, 0.45);
-  EXPECT_DOUBLE_EQ(s.controller.pure_pursuit.k_speed, PurePursuitParams{}.k_speed);
-  EXPECT_EQ(s.controller.carrot_classic.speed, CarrotSpeed::kReference);
-  EXPECT_DOUBLE_EQ(s.controller.point_offset_iol.b_offset, 0.2);
-  EXPECT_DOUBLE_EQ(s.controller.kanayama.k_theta, 3.0);
+  EXPECT_EQ(s.controller.type, "pure_pursuit");
+  EXPECT_DOUBLE_EQ(s.controller.get<PurePursuitParams>().lookahead, 0.45);
+  EXPECT_DOUBLE_EQ(s.controller.get<PurePursuitParams>().k_speed, PurePursuitParams{}.k_speed);
+  EXPECT_EQ(s.controller.get<CarrotClassicParams>().speed, CarrotSpeed::kReference);
+  EXPECT_DOUBLE_EQ(s.controller.get<PointOffsetIolParams>().b_offset, 0.2);
+  EXPECT_DOUBLE_EQ(s.controller.get<KanayamaParams>().k_theta, 3.0);
   // Unset, the type is the paper's controller.
   EXPECT_EQ(load_scenario(test::source_dir() / "scenarios/line.yaml").controller.type,
-            ControllerType::kCarrotIol);
+            "carrot_iol");
 }
 
 TEST(LoadScenario, RejectsAnUnknownKeyInAControllersSection) {

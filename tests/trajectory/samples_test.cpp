@@ -26,13 +26,13 @@ TEST(SamplesTrajectory, ReproducesQuadraticMotionOnUnevenTimes) {
 }
 
 TEST(SamplesTrajectory, TwoSamplesAreAStraightLine) {
-  const SamplesTrajectory samples(SamplesParams{{1.0, 3.0}, {0.0, 4.0}, {0.0, 2.0}});
+  const SamplesTrajectory samples(SamplesParams{.t = {1.0, 3.0}, .x = {0.0, 4.0}, .y = {0.0, 2.0}});
   EXPECT_NEAR((samples.at(2.0).position - Vec2(2.0, 1.0)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((samples.at(2.0).velocity - Vec2(2.0, 1.0)).norm(), 0.0, 1e-15);
 }
 
 TEST(SamplesTrajectory, RestsAtTheEndSamplesOutsideTheirTimes) {
-  const SamplesTrajectory samples(SamplesParams{{1.0, 3.0}, {0.0, 4.0}, {0.0, 2.0}});
+  const SamplesTrajectory samples(SamplesParams{.t = {1.0, 3.0}, .x = {0.0, 4.0}, .y = {0.0, 2.0}});
   EXPECT_EQ(samples.at(3.0).velocity, Vec2(2.0, 1.0));  // the last sample itself still moves
   EXPECT_EQ(samples.at(0.0).position, Vec2(0.0, 0.0));
   EXPECT_EQ(samples.at(0.0).velocity, Vec2(0.0, 0.0));

@@ -68,7 +68,4 @@ class BulletPlant final : public Plant {
 /// Adds the Bullet plant, "bullet".
 void register_bullet_plant(PlantRegistry& registry);
 
-/// Bullet's version, as it reports it (btGetVersion: 324 for 3.24).
-int bullet_version();
-
 }  // namespace wmr

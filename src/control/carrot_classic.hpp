@@ -1,0 +1,64 @@
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "control/controller.hpp"
+#include "core/params.hpp"
+
+namespace wmr {
+
+/// How the classic Follow-the-Carrot chooses its forward speed.
+enum class CarrotSpeed {
+  kDistance,   // v = k_distance (d - rho), never negative: it closes on the carrot
+  kReference,  // v = |r_dot(t)|, the carrot's own speed
+};
+constexpr auto enum_names(CarrotSpeed) {
+  return std::array{EnumName<CarrotSpeed>{CarrotSpeed::kDistance, "distance"},
+                    EnumName<CarrotSpeed>{CarrotSpeed::kReference, "reference"}};
+}
+
+/// Barton (2001): steer toward the carrot (the timed reference point) in proportion to the
+/// bearing error; drive at the chosen speed.
+struct CarrotClassicParams {
+  static constexpr std::string_view kName = "carrot_classic";
+  static constexpr std::string_view kDoc = "Barton's Follow-the-Carrot: w = k_heading e_theta";
+  double k_heading = 2.0;  // [1/s], w = k_heading * e_theta
+  CarrotSpeed speed = CarrotSpeed::kDistance;
+  double k_distance = 1.0;  // [1/s], for CarrotSpeed::kDistance
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.k_heading, {.name = "k_heading",
+                          .unit = "1/s",
+                          .doc = "turn rate per radian of bearing error",
+                          .range = positive_gain(),
+                          .gain = true});
+    v.field(s.speed, {.name = "speed",
+                      .doc = "forward speed: k_distance (d - rho), or the carrot's own",
+                      .gain = true});
+    v.field(s.k_distance, {.name = "k_distance",
+                           .unit = "1/s",
+                           .doc = "forward speed per metre of e_l, with speed: distance",
+                           .range = positive_gain(),
+                           .gain = true});
+  }
+};
+
+class CarrotClassicController final : public Controller {
+ public:
+  CarrotClassicController(const CarrotClassicParams& params, const SharedControl& shared,
+                          const DiffDriveGeometry& geometry)
+      : params_(params), shared_(shared), geometry_(geometry) {}
+  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+
+ private:
+  CarrotClassicParams params_;
+  SharedControl shared_;
+  DiffDriveGeometry geometry_;
+};
+
+std::unique_ptr<Controller> make_controller(const CarrotClassicParams& params,
+                                            const ControllerContext& context);
+
+}  // namespace wmr

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <memory>
+
+#include "control/controller.hpp"
+#include "core/params.hpp"
+
+namespace wmr {
+
+/// Input-output linearisation of the point B = R + b_offset (cos theta, sin theta), which
+/// tracks r(t) with feedforward: B_dot = r_dot + K (r - B), so e = r - B obeys e_dot = -K e.
+struct PointOffsetIolParams {
+  static constexpr std::string_view kName = "point_offset_iol";
+  static constexpr std::string_view kDoc =
+      "input-output linearisation of a point ahead of the axle";
+  double b_offset = 0.1;  // [m], how far B is ahead of the axle
+  double k_x = 1.0;       // [1/s], gain on the world-x error of B
+  double k_y = 1.0;       // [1/s], gain on the world-y error of B
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.b_offset, {.name = "b_offset",
+                         .unit = "m",
+                         .doc = "how far the tracked point B is ahead of the axle",
+                         .range = positive(),
+                         .gain = true});
+    v.field(s.k_x, {.name = "k_x",
+                    .unit = "1/s",
+                    .doc = "gain on B's world-x error",
+                    .range = positive_gain(),
+                    .gain = true});
+    v.field(s.k_y, {.name = "k_y",
+                    .unit = "1/s",
+                    .doc = "gain on B's world-y error",
+                    .range = positive_gain(),
+                    .gain = true});
+  }
+};
+
+/// The point-offset twist that makes B_dot = r_dot + K (r - B) (no limit).
+Twist point_offset_twist(const PointOffsetIolParams& params, const Pose2& pose,
+                         const ReferenceSample& reference);
+
+/// The position of B for the pose.
+Vec2 offset_point(const PointOffsetIolParams& params, const Pose2& pose);
+
+class PointOffsetIolController final : public Controller {
+ public:
+  PointOffsetIolController(const PointOffsetIolParams& params, const SharedControl& shared,
+                           const DiffDriveGeometry& geometry)
+      : params_(params), shared_(shared), geometry_(geometry) {}
+  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+
+ private:
+  PointOffsetIolParams params_;
+  SharedControl shared_;
+  DiffDriveGeometry geometry_;
+};
+
+std::unique_ptr<Controller> make_controller(const PointOffsetIolParams& params,
+                                            const ControllerContext& context);
+
+}  // namespace wmr

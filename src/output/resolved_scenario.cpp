@@ -1,0 +1,154 @@
+#include "output/resolved_scenario.hpp"
+
+#include <type_traits>
+#include <variant>
+
+#include "core/format.hpp"
+#include "core/text.hpp"
+
+namespace wmr {
+
+namespace {
+
+// A text as a double-quoted YAML scalar: quotes and backslashes escaped, control characters as
+// \xNN, and bytes that are not UTF-8 as U+FFFD (YAML is UTF-8).
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : valid_utf8(text)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (byte < 0x20 || byte == 0x7f) {
+      constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// Writes declared fields as YAML: block maps, one key a line, and the items of a sequence as
+// flow maps (`- { type: arc, duration: 10, turn_rate: 0.3 }`).
+class YamlText {
+ public:
+  YamlText(std::string& out, int indent, bool flow) : out_(out), indent_(indent), flow_(flow) {}
+
+  template <class T>
+  void field(const T& value, const FieldInfo& info) {
+    key(info.name);
+    out_ += scalar(value);
+    end(info.unit);
+  }
+
+  template <class Body>
+  void section(const FieldInfo& info, Body&& body) {
+    heading(info.name);
+    YamlText sub(out_, indent_ + 2, false);
+    body(sub);
+  }
+
+  template <class T>
+  void items(const std::vector<T>& items, const FieldInfo& info) {
+    heading(info.name);
+    for (const T& item : items) {
+      out_.append(static_cast<std::size_t>(indent_ + 2), ' ');
+      out_ += "- {";
+      YamlText flow(out_, 0, true);
+      T::fields(item, flow);
+      out_ += " }\n";
+    }
+  }
+
+  template <class... A>
+  void alternatives(const std::variant<A...>& value, const FieldInfo& info) {
+    heading(info.name);
+    std::visit(
+        [&](const auto& alternative) {
+          using Alternative = std::remove_cvref_t<decltype(alternative)>;
+          YamlText sub(out_, indent_ + 2, false);
+          sub.key("type");
+          sub.out_ += Alternative::kType;
+          sub.end({});
+          Alternative::fields(alternative, sub);
+        },
+        value);
+  }
+
+ private:
+  // The key of a block that follows on the next lines.
+  void heading(std::string_view name) {
+    out_.append(static_cast<std::size_t>(indent_), ' ');
+    out_ += name;
+    out_ += ":\n";
+  }
+  void key(std::string_view name) {
+    if (flow_) {
+      out_ += first_ ? " " : ", ";
+      first_ = false;
+    } else {
+      out_.append(static_cast<std::size_t>(indent_), ' ');
+    }
+    out_ += name;
+    out_ += ": ";
+  }
+  void end(std::string_view unit) {
+    if (flow_) return;
+    if (!unit.empty()) {
+      out_ += "  # [";
+      out_ += unit;
+      out_ += ']';
+    }
+    out_ += '\n';
+  }
+
+  template <class T>
+  static std::string scalar(const T& value) {
+    if constexpr (std::is_same_v<T, double>) {
+      return format_number(value);
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      return value ? format_number(*value) : "null";
+    } else if constexpr (std::is_same_v<T, int>) {
+      return std::to_string(value);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return value ? "true" : "false";
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return quoted(value);
+    } else if constexpr (std::is_enum_v<T>) {
+      return std::string(enum_name(value));
+    } else if constexpr (std::is_same_v<T, Vec2>) {
+      return "[" + format_number(value.x()) + ", " + format_number(value.y()) + "]";
+    } else if constexpr (std::is_same_v<T, Pose2>) {
+      return "[" + format_number(value.x) + ", " + format_number(value.y) + ", " +
+             format_number(value.theta) + "]";
+    } else {
+      static_assert(sizeof(T) == 0, "no YAML for this field type");
+    }
+  }
+
+  std::string& out_;
+  int indent_;
+  bool flow_;
+  bool first_ = true;
+};
+
+}  // namespace
+
+std::string resolved_scenario_yaml(const Scenario& scenario) {
+  std::string out =
+      "# The scenario as wmr ran it: every key, with the --set overrides applied and every\n"
+      "# default spelled out. `wmr run` on this file makes the same run again.\n"
+      "# Source: " +
+      shown(scenario.source.string(), 200) + "\n";
+  for (const Override& o : scenario.overrides) {
+    out += "# " + o.origin + " " + shown(o.key, 120) + "=" + shown(o.value, 120) + "\n";
+  }
+  YamlText writer(out, 0, false);
+  Scenario::fields(scenario, writer);
+  return out;
+}
+
+}  // namespace wmr
