@@ -1,9 +1,26 @@
-add_executable(wmr_bench kinematic_bench.cpp bullet_bench.cpp render_bench.cpp)
+add_executable(wmr_bench kinematic_bench.cpp)
 target_compile_definitions(wmr_bench PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(wmr_bench PRIVATE wmr_experiment wmr_bullet wmr_render PkgConfig::stb benchmark::benchmark benchmark::benchmark_main
-                                        wmr_warnings)
+target_link_libraries(wmr_bench PRIVATE wmr_experiment benchmark::benchmark
+                                        benchmark::benchmark_main wmr_warnings)
+if(WMR_WITH_BULLET)
+  target_sources(wmr_bench PRIVATE bullet_bench.cpp)
+endif()
+if(WMR_WITH_FRAMES)
+  target_sources(wmr_bench PRIVATE render_bench.cpp)
+  target_link_libraries(wmr_bench PRIVATE wmr_render PkgConfig::stb)
+endif()
+
+# Starting wmr as a process: time and peak memory, beside a baseline binary (see the source).
+add_executable(wmr_startup_bench startup_bench.cpp)
+target_compile_definitions(wmr_startup_bench PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    WMR_BINARY="$<TARGET_FILE:wmr>")
+target_link_libraries(wmr_startup_bench PRIVATE benchmark::benchmark benchmark::benchmark_main
+                                                wmr_warnings)
+add_dependencies(wmr_startup_bench wmr)
 
 # The one-hour soak of the Bullet plant (not a timed test; see the README).
-add_executable(wmr_soak soak.cpp)
-target_compile_definitions(wmr_soak PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(wmr_soak PRIVATE wmr_experiment wmr_bullet wmr_warnings)
+if(WMR_WITH_BULLET)
+  add_executable(wmr_soak soak.cpp)
+  target_compile_definitions(wmr_soak PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(wmr_soak PRIVATE wmr_experiment wmr_bullet wmr_warnings)
+endif()

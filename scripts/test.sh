@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Set-up, then the whole test suite three ways:
+# Set-up, then the whole test suite four ways:
 #   1. the `dev` preset (optimised, with debug info): every test;
-#   2. the `asan` preset: every test again under AddressSanitizer and UndefinedBehaviorSanitizer
+#   2. the `minimal` preset: the kinematic core alone, built without Bullet and OSMesa
+#      (WMR_WITH_BULLET=OFF, WMR_WITH_FRAMES=OFF); the tests of those parts skip, saying so;
+#   3. the `asan` preset: every test again under AddressSanitizer and UndefinedBehaviorSanitizer
 #      (any report fails the run; tests/lsan.supp names the third-party leaks it ignores);
-#   3. the libFuzzer targets (`fuzz` preset, clang), each for a fixed number of inputs from
+#   4. the libFuzzer targets (`fuzz` preset, clang), each for a fixed number of inputs from
 #      its seed corpus (scripts/fuzz.sh).
 # WMR_TEST_FUZZ_RUNS sets the inputs per fuzz target (default 50000).
 set -euo pipefail
@@ -13,6 +15,10 @@ scripts/setup.sh
 cmake --preset dev
 cmake --build --preset dev
 ctest --preset dev
+
+cmake --preset minimal
+cmake --build --preset minimal
+ctest --preset minimal
 
 cmake --preset asan
 cmake --build --preset asan

@@ -19,6 +19,7 @@ add_custom_target(wmr_git_commit
 add_library(wmr_core STATIC
   core/diff_drive.cpp
   core/format.cpp
+  core/paths.cpp
   core/process.cpp
   core/read_file.cpp
   core/stop.cpp
@@ -56,7 +57,6 @@ add_library(wmr_core STATIC
 add_dependencies(wmr_core wmr_git_commit)
 target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(wmr_core PRIVATE WMR_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
                                PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)
 
@@ -70,13 +70,27 @@ endif()
 add_library(wmr_plot STATIC plot/plots.cpp plot/gnuplot.cpp)
 target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
 
-# Off-screen frames: the only code that includes OSMesa, GL and stb.
+# Off-screen frames: the only code that includes OSMesa, GL and stb. wmr itself does not link
+# them: it loads libwmr_frames.so from <build or install root>/lib/wmr when frames are asked
+# for (apps/frames_plugin.hpp).
 if(WMR_WITH_FRAMES)
   add_library(wmr_render STATIC render/camera.cpp render/scene_renderer.cpp render/png.cpp
                                 render/frames.cpp)
   target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgConfig::stb
                                                            Threads::Threads wmr_warnings)
+  add_library(wmr_frames MODULE render/plugin.cpp)
+  target_link_libraries(wmr_frames PRIVATE wmr_render wmr_warnings)
+  set_target_properties(wmr_frames PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/wmr)
 endif()
+
+# wmr's own models and scenarios, where the programs of this build find them (core/paths.hpp).
+add_custom_target(wmr_data ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/models
+          ${PROJECT_BINARY_DIR}/share/wmr/models
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/scenarios
+          ${PROJECT_BINARY_DIR}/share/wmr/scenarios
+  COMMENT "wmr: models and scenarios into share/wmr")
 
 # Runs of scenarios on the plants, sweeps, comparisons and tuning.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
@@ -86,14 +100,16 @@ if(WMR_WITH_BULLET)
   target_link_libraries(wmr_experiment PUBLIC wmr_bullet)
 endif()
 
-add_library(wmr_cli STATIC apps/cli.cpp apps/signals.cpp)
-target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI11 wmr_warnings)
-if(WMR_WITH_FRAMES)
-  target_link_libraries(wmr_cli PUBLIC wmr_render)
-endif()
+add_library(wmr_cli STATIC apps/cli.cpp apps/signals.cpp apps/frames_plugin.cpp)
+target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot ${CMAKE_DL_LIBS}
+                              PRIVATE CLI11::CLI11 wmr_warnings)
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
+add_dependencies(wmr wmr_data)
+if(WMR_WITH_FRAMES)
+  add_dependencies(wmr wmr_frames)
+endif()
 
 # Regenerates docs/reproduction.md (see scripts/reproduce.sh); it needs the Bullet plant.
 if(WMR_WITH_BULLET)

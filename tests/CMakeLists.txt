@@ -16,8 +16,6 @@ add_executable(wmr_tests
   model/urdf_loader_test.cpp
   model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp
-  plant/bullet_plant_test.cpp
-  plant/bullet_fault_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   scenario/load_test.cpp
@@ -28,7 +26,6 @@ add_executable(wmr_tests
   core/process_test.cpp
   experiment/run_test.cpp
   experiment/sweep_test.cpp
-  experiment/bullet_run_test.cpp
   experiment/claims_test.cpp
   experiment/tuning_test.cpp
   experiment/parallel_test.cpp
@@ -36,17 +33,29 @@ add_executable(wmr_tests
   apps/interrupt_test.cpp
   apps/hostile_input_test.cpp
   apps/output_safety_test.cpp
-  render/render_test.cpp
-  plot/plots_test.cpp
   plot/gnuplot_test.cpp
   fuzz/replay_test.cpp
 )
+if(WMR_WITH_BULLET)
+  target_sources(wmr_tests PRIVATE plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp
+                                   experiment/bullet_run_test.cpp)
+  target_link_libraries(wmr_tests PRIVATE wmr_bullet)
+endif()
+if(WMR_WITH_FRAMES)
+  target_sources(wmr_tests PRIVATE render/render_test.cpp)
+  target_link_libraries(wmr_tests PRIVATE wmr_render)
+endif()
+if(TARGET PkgConfig::stb)
+  target_sources(wmr_tests PRIVATE plot/plots_test.cpp)
+  target_link_libraries(wmr_tests PRIVATE PkgConfig::stb)
+endif()
 target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
                                             WMR_BINARY="$<TARGET_FILE:wmr>")
 add_dependencies(wmr_tests wmr)
-target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_bullet wmr_render wmr_plot PkgConfig::stb nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main wmr_warnings)
+target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_plot nlohmann_json::nlohmann_json GTest::gtest
+                                        GTest::gtest_main wmr_warnings)
 gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The real executable, as a user runs it: version, help, and a bad scenario's exit code.

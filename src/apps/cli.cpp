@@ -18,7 +18,7 @@
 #include "output/run_files.hpp"
 #include "core/process.hpp"
 #include "plot/plots.hpp"
-#include "render/frames.hpp"
+#include "apps/frames_plugin.hpp"
 #include "scenario/keys.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
@@ -87,7 +87,7 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   job.params = scenario.render;
   job.progress = progress_reporter(err, quiet);
   job.stop = stop;
-  render_frames(job);
+  render_frames_with_plugin(job);
   if (!scenario.render.video) return;
   if (!find_program("ffmpeg")) {
     err << "wmr: ffmpeg is not installed; no video\n";
@@ -174,6 +174,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   const std::vector<std::string> plants = plants_of(args);
   check_run_budget(scenario, plants);
+  if (scenario.render.enabled) require_frames();
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir, "run", stop);
   // The longest name a run writes: a frame in its plant's folder, while it is written.

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/paths.hpp"
 #include "core/text.hpp"
 #include "core/read_file.hpp"
 #include "model/robot_description.hpp"
@@ -73,13 +74,15 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
 }
 
 // A relative model path is looked up beside the scenario, then from the working folder,
-// then from the project root, so that `models/diff_drive.urdf` works from anywhere.
+// then among wmr's own files (core/paths.hpp), so that `models/diff_drive.urdf` works from
+// anywhere.
 std::filesystem::path resolve_model(const std::string& model,
                                     const std::filesystem::path& base_dir) {
   const std::filesystem::path path = model;
   if (path.is_absolute()) return path;
   for (const std::filesystem::path& root :
-       {base_dir, std::filesystem::current_path(), std::filesystem::path(WMR_PROJECT_DIR)}) {
+       {base_dir, std::filesystem::current_path(), data_dir()}) {
+    if (root.empty()) continue;
     std::error_code ec;
     if (std::filesystem::exists(root / path, ec)) return root / path;
   }

@@ -2,15 +2,21 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <sstream>
 
-#include "render/frames.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace wmr {
 namespace {
+
+std::string frame_name(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05zu.png", index);
+  return name;
+}
 
 struct CliResult {
   int code;
@@ -46,6 +52,7 @@ TEST(CliRun, WritesTheLogAndSummaryByTheContract) {
 }
 
 TEST(CliRun, TwoRunsGiveIdenticalBytes) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "a").string(), "-q"}).code, 0);
   ASSERT_EQ(cli({"run", scenario("mixed"), "--out", (tmp / "b").string(), "-q"}).code, 0);
@@ -72,6 +79,7 @@ TEST(CliSweep, WritesOneRowPerValue) {
 }
 
 TEST(CliCompare, WritesOneRowPerControllerAndPlant) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   const CliResult r =
       cli({"compare", scenario("circle"), "--controllers", "kanayama,pure_pursuit,kanayama",
@@ -103,6 +111,8 @@ TEST(CliCompare, WritesOneRowPerControllerAndPlant) {
 }
 
 TEST(CliRun, RenderWritesFramesAndPlots) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_FRAMES();
   test::TempDir tmp;
   const CliResult r = cli({"run", scenario("circle"), "--out", (tmp / "o").string(), "-q",
                            "--render", "--set", "duration=1", "--fps", "10"});
@@ -119,6 +129,7 @@ TEST(CliRun, RenderWritesFramesAndPlots) {
 }
 
 TEST(CliRun, RenderOneFolderPerSinglePlant) {
+  WMR_NEEDS_FRAMES();
   test::TempDir tmp;
   ASSERT_EQ(cli({"run", scenario("line"), "--out", (tmp / "o").string(), "-q", "--render",
                  "--plant", "kinematic", "--set", "duration=0.5", "--no-plots"})
@@ -126,6 +137,23 @@ TEST(CliRun, RenderOneFolderPerSinglePlant) {
             0);
   EXPECT_TRUE(fs::exists(tmp / "o/kinematic/frame_00010.png"));
   EXPECT_FALSE(fs::exists(tmp / "o/paths.png"));
+}
+
+// A build without an optional part says so before any work: exit 2, nothing written.
+TEST(CliRun, AMissingPartIsRefusedUpFront) {
+  test::TempDir tmp;
+  if (!WMR_WITH_FRAMES) {
+    const CliResult r = cli({"run", scenario("line"), "--render", "--out", (tmp / "o").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("frames are not built into this wmr"), std::string::npos) << r.err;
+  }
+  if (!WMR_WITH_BULLET) {
+    const CliResult r = cli({"run", scenario("line"), "--plant", "bullet", "--out", (tmp / "o").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("the bullet plant is not built into this wmr"), std::string::npos) << r.err;
+  }
+  if (WMR_WITH_FRAMES && WMR_WITH_BULLET) GTEST_SKIP() << "every part is built in";
+  EXPECT_TRUE(fs::is_empty(tmp.path()));
 }
 
 TEST(CliValidate, ReportsOk) {

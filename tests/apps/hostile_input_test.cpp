@@ -198,6 +198,7 @@ void PrintTo(const Hostile& h, std::ostream* os) { *os << h.label; }
 class HostileInput : public ::testing::TestWithParam<Hostile> {};
 
 TEST_P(HostileInput, ExitsTwoWithOneLineAndWritesNothing) {
+  if (GetParam().message.find("bullet run") != std::string::npos) WMR_NEEDS_BULLET();
   const HostileFiles& files = HostileFiles::get();
   const std::vector<std::string> before = files.listing();
   test::TempDir out;

@@ -66,6 +66,7 @@ std::vector<std::string> entries(const fs::path& dir) {
 // The signal comes once the sixth of 801 frames is written: mid-render. Nothing of the run
 // may be left, not even its staging folder.
 TEST(Interrupt, CtrlCDuringARenderLeavesNothing) {
+  WMR_NEEDS_FRAMES();
   test::TempDir tmp;
   const int code = interrupted_run(
       {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--render", "--plant",
@@ -83,6 +84,7 @@ TEST(Interrupt, CtrlCDuringARenderLeavesNothing) {
 // The signal comes once the first of 40 Bullet runs on one worker has finished: the runs
 // that finished are kept whole, the rest are marked and absent, and no staging folder is left.
 TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   std::string values;
   for (int i = 0; i < 40; ++i) values += (i ? "," : "") + std::to_string(-1 - i * 0.5);
@@ -143,6 +145,7 @@ TEST(Interrupt, CtrlCWhilePlottingCommitsNothing) {
 // The Bullet robot's settling ignored the first Ctrl-C: with a 10,000 s settle (10 million
 // physics steps, minutes of work) the signal must stop it within the minute.
 TEST(Interrupt, CtrlCDuringTheBulletSettleStops) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   const int code = interrupted_run(
       {"run", (test::source_dir() / "scenarios/line.yaml").string(), "--plant", "bullet", "-q",
@@ -180,6 +183,7 @@ TEST(Interrupt, CtrlCWhileASweepRunIsWrittenLeavesNoHalfFolder) {
 // An interrupted re-run of a sweep replaced the previous, complete sweep with its fragment.
 // Now the previous one stays, byte for byte.
 TEST(Interrupt, AnInterruptedReRunKeepsThePreviousCompleteSweep) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   const std::string scenario = (test::source_dir() / "scenarios/mixed.yaml").string();
   const std::string out = (tmp / "out").string();

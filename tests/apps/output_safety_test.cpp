@@ -145,6 +145,7 @@ TEST(OutputFolder, AnOutputTheUserAddedAFileToIsRefused) {
 
 // A previous output of wmr's is replaced whole, as before.
 TEST(OutputFolder, APreviousOutputIsReplacedWhole) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   const std::string out = (tmp / "out").string();
   ASSERT_EQ(cli({"run", shipped("line"), "--plant", "both", "--no-plots", "-q", "--out", out}).code,
@@ -182,6 +183,7 @@ TEST(OutputFolder, ConcurrentRunsIntoOneFolderAllSucceed) {
 // A run killed by SIGKILL leaves its staging folder; the next run into the same folder
 // removes it.
 TEST(OutputFolder, TheNextRunRemovesTheStagingFolderOfAKilledOne) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   const auto staging = [&] {
     for (const auto& e : fs::directory_iterator(tmp.path())) {

@@ -189,6 +189,7 @@ TEST(Singularity, GuardBoundsTheCommandAndTheLimitCapsIt) {
 
 // On the physics robot claim 6 still holds: the motors follow k_l's slow transient easily.
 TEST(PaperClaimsOnBullet, LargerLinearGainIsFaster) {
+  WMR_NEEDS_BULLET();
   const Runs fig8 = sweep("controller.k_l", {"-0.1", "-0.2", "-0.5", "-1.0"},
                           {{"controller.k_theta", "-10"}}, {"bullet"});
   EXPECT_EQ(claim_k_l_faster(fig8.labelled()).verdict, Verdict::kHolds);

@@ -80,6 +80,7 @@ TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
 // summary.json parsed as JSON: its metrics equal the run's, its parameters the scenario's
 // (after --set), and it names the versions and the overrides.
 TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
+  WMR_NEEDS_BULLET();
   const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml",
                                    {{"controller.k_theta", "-3.5"}});
   const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});

@@ -1,0 +1,85 @@
+// The cost of starting wmr as a process: `wmr --version`, and a 40 s kinematic run of the mixed
+// scenario without plots. Each is measured for this build's binary and, when the environment
+// names one in WMR_BASELINE_BINARY, for another binary in the same run (for example the
+// release build of an earlier commit), so that the two can be compared side by side on this
+// shared machine. Counters: peak_rss_kb, the largest resident set of the child (wait4).
+#include <benchmark/benchmark.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+struct Child {
+  int status = -1;
+  long peak_rss_kb = 0;
+};
+
+Child run(const std::string& binary, const std::vector<std::string>& args) {
+  std::vector<char*> argv{const_cast<char*>(binary.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", 1, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", 1, 0);
+  pid_t pid = 0;
+  Child child;
+  if (posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ) == 0) {
+    rusage usage{};
+    ::wait4(pid, &child.status, 0, &usage);
+    child.peak_rss_kb = usage.ru_maxrss;
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  return child;
+}
+
+std::string binary_of(int which) {
+  if (which == 0) return WMR_BINARY;
+  const char* baseline = std::getenv("WMR_BASELINE_BINARY");
+  return baseline ? baseline : "";
+}
+
+void measure(benchmark::State& state, const std::vector<std::string>& args) {
+  const std::string binary = binary_of(static_cast<int>(state.range(0)));
+  if (binary.empty()) {
+    state.SkipWithError("no baseline: set WMR_BASELINE_BINARY");
+    return;
+  }
+  long peak = 0;
+  for (auto _ : state) {
+    const Child child = run(binary, args);
+    if (child.status != 0) {
+      state.SkipWithError("the binary failed");
+      return;
+    }
+    peak = std::max(peak, child.peak_rss_kb);
+  }
+  state.counters["peak_rss_kb"] = static_cast<double>(peak);
+  state.SetLabel(state.range(0) == 0 ? "this build" : "baseline");
+}
+
+// Arg 0: this build's wmr; arg 1: the baseline.
+void BM_StartVersion(benchmark::State& state) { measure(state, {"--version"}); }
+BENCHMARK(BM_StartVersion)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StartKinematicRun40s(benchmark::State& state) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("wmr_bench_start_" + std::to_string(state.range(0)));
+  for (const char* leftover : {"", ".tmp"}) {
+    std::filesystem::remove_all(out.string() + leftover);
+  }
+  measure(state, {"run", std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml", "--plant",
+                  "kinematic", "--no-plots", "-q", "--out", out.string()});
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_StartKinematicRun40s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
