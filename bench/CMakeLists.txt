@@ -4,6 +4,7 @@ target_link_libraries(wmr_bench PRIVATE wmr_experiment benchmark::benchmark
                                         benchmark::benchmark_main wmr_warnings)
 if(WMR_WITH_BULLET)
   target_sources(wmr_bench PRIVATE bullet_bench.cpp)
+  target_link_libraries(wmr_bench PRIVATE wmr_bullet)
 endif()
 if(WMR_WITH_FRAMES)
   target_sources(wmr_bench PRIVATE render_bench.cpp)

@@ -20,6 +20,7 @@ add_library(wmr_core STATIC
   core/diff_drive.cpp
   core/format.cpp
   core/paths.cpp
+  core/plugin.cpp
   core/process.cpp
   core/read_file.cpp
   core/stop.cpp
@@ -57,13 +58,18 @@ add_library(wmr_core STATIC
 add_dependencies(wmr_core wmr_git_commit)
 target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
+target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
                                PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)
 
-# The physics plant: the only code that includes Bullet (float64 build).
+# The physics plant: the only code that includes Bullet (float64 build). Programs load it as
+# the plugin libwmr_plant_bullet.so, from <build or install root>/lib/wmr, when a run uses it.
 if(WMR_WITH_BULLET)
   add_library(wmr_bullet STATIC plant/bullet/bullet_plant.cpp)
   target_link_libraries(wmr_bullet PUBLIC wmr_core PRIVATE PkgConfig::bullet wmr_warnings)
+  add_library(wmr_plant_bullet MODULE plant/bullet/plugin.cpp)
+  target_link_libraries(wmr_plant_bullet PRIVATE wmr_bullet wmr_warnings)
+  set_target_properties(wmr_plant_bullet PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/wmr)
 endif()
 
 # Plots through gnuplot (an external program; no GL).
@@ -95,21 +101,20 @@ add_custom_target(wmr_data ALL
 # Runs of scenarios on the plants, sweeps, comparisons and tuning.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
                                    experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp)
-target_link_libraries(wmr_experiment PUBLIC wmr_core PRIVATE wmr_warnings)
-if(WMR_WITH_BULLET)
-  target_link_libraries(wmr_experiment PUBLIC wmr_bullet)
-endif()
+target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS} PRIVATE wmr_warnings)
+# Every program that runs scenarios needs the plugins of this build beside it.
+foreach(plugin wmr_plant_bullet wmr_frames)
+  if(TARGET ${plugin})
+    add_dependencies(wmr_experiment ${plugin})
+  endif()
+endforeach()
+add_dependencies(wmr_experiment wmr_data)
 
 add_library(wmr_cli STATIC apps/cli.cpp apps/signals.cpp apps/frames_plugin.cpp)
-target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot ${CMAKE_DL_LIBS}
-                              PRIVATE CLI11::CLI11 wmr_warnings)
+target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI11 wmr_warnings)
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
-add_dependencies(wmr wmr_data)
-if(WMR_WITH_FRAMES)
-  add_dependencies(wmr wmr_frames)
-endif()
 
 # Regenerates docs/reproduction.md (see scripts/reproduce.sh); it needs the Bullet plant.
 if(WMR_WITH_BULLET)

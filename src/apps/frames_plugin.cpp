@@ -1,13 +1,10 @@
 #include "apps/frames_plugin.hpp"
 
-#include <dlfcn.h>
-
 #include <exception>
 #include <string>
 
 #include "core/error.hpp"
-#include "core/paths.hpp"
-#include "core/text.hpp"
+#include "core/plugin.hpp"
 #include "wmr_features.hpp"
 
 namespace wmr {
@@ -16,19 +13,14 @@ namespace {
 
 using RenderEntry = void (*)(const FrameJob*, std::exception_ptr*);
 
-// Loads the plugin once; the library stays loaded for the life of the process.
 RenderEntry load_entry() {
-  static const RenderEntry entry = []() -> RenderEntry {
-    const std::string path = (plugin_dir() / "libwmr_frames.so").string();
-    void* library = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!library) {
-      const char* why = ::dlerror();
-      throw InputError("frames: cannot load the renderer " + shown(path, 200) + ": " +
-                       shown(why ? why : "unknown error", 200));
+  static const RenderEntry entry = [] {
+    try {
+      return reinterpret_cast<RenderEntry>(
+          plugin_symbol("libwmr_frames.so", "wmr_render_frames_v1"));
+    } catch (const InputError& e) {
+      throw InputError(std::string("frames: ") + e.what());
     }
-    auto* symbol = reinterpret_cast<RenderEntry>(::dlsym(library, "wmr_render_frames_v1"));
-    if (!symbol) throw InputError("frames: " + shown(path, 200) + " is not wmr's renderer");
-    return symbol;
   }();
   return entry;
 }

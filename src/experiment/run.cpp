@@ -1,16 +1,16 @@
 #include "experiment/run.hpp"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/text.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
+#include "core/plugin.hpp"
 #include "wmr_features.hpp"
-#if WMR_WITH_BULLET
-#include "plant/bullet/bullet_plant.hpp"
-#endif
 
 namespace wmr {
 
@@ -21,6 +21,32 @@ namespace {
 // corner costs under 2 mm.
 constexpr int kPathSamplesPerStep = 4;
 
+// The plants of a plugin library, loaded once (sweeps make plants on several threads).
+const PlantRegistry& plugin_plants(const std::string& library) {
+  static std::mutex mutex;
+  static std::map<std::string, PlantRegistry> loaded;
+  const std::lock_guard lock(mutex);
+  const auto found = loaded.find(library);
+  if (found != loaded.end()) return found->second;
+  using Register = void (*)(PlantRegistry*);
+  const auto add_plants = reinterpret_cast<Register>(plugin_symbol(library, "wmr_plants_v1"));
+  PlantRegistry registry;
+  add_plants(&registry);
+  return loaded.emplace(library, std::move(registry)).first->second;
+}
+
+// A plant of a plugin library, known by name and kind before the library is loaded.
+[[maybe_unused]] PlantEntry plugin_plant(const std::string& name, bool physics,
+                                         const std::string& library) {
+  const auto real = [=]() -> const PlantEntry& {
+    const PlantEntry* entry = plugin_plants(library).find(name);
+    if (!entry) throw InputError(library + " has no plant called " + name);
+    return *entry;
+  };
+  return {name, physics, [=] { return real().engine(); },
+          [=](const PlantSetup& setup) { return real().make(setup); }};
+}
+
 }  // namespace
 
 const PlantRegistry& builtin_plants() {
@@ -29,7 +55,7 @@ const PlantRegistry& builtin_plants() {
     PlantRegistry r;
     register_kinematic_plant(r);
 #if WMR_WITH_BULLET
-    register_bullet_plant(r);
+    r.add(plugin_plant("bullet", true, "libwmr_plant_bullet.so"));
 #endif
     return r;
   }();
@@ -125,7 +151,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
     run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop));
-    run.plants.back().engine = builtin_plants().find(name)->engine;
+    run.plants.back().engine = builtin_plants().find(name)->engine();
   }
   if (run.plants.size() == 2) {
     run.gap = compare_runs(run.plants[0], run.plants[1], run.plants[0].metrics.transient);

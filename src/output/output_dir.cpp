@@ -72,24 +72,52 @@ int open_directory(const fs::path& dir) {
 // The walks below stop for Ctrl-C through `stop`, a null pointer meaning never. After the
 // folders have been swapped they must not: the swap is finished (or undone) first.
 
-// FNV-1a (64 bit) of the file's bytes, in hex; empty if it cannot be read. It guards against
-// edits, not against forgery: a user who forges a manifest can have wmr delete their file.
+// A 64-bit hash of the file's bytes, in hex; empty if it cannot be read. It mixes eight bytes
+// at a time (multiply and xor-shift, as in splitmix64), with the length, so a megabyte takes
+// well under a millisecond. It guards against edits, not against forgery: a user who forges a
+// manifest can have wmr delete their file.
 std::string content_hash(const fs::path& file, const StopToken* stop) {
   const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
   if (fd.get() < 0) return "";
-  std::uint64_t hash = 14695981039346656037ull;
+  const auto mix = [](std::uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ull;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+  };
+  std::uint64_t hash = 0x9e3779b97f4a7c15ull;
+  std::uint64_t length = 0;
   std::array<unsigned char, 1 << 16> buffer{};
   std::size_t blocks = 0;
   while (true) {
-    const ssize_t got = ::read(fd.get(), buffer.data(), buffer.size());
-    if (got < 0 && errno == EINTR) continue;
-    if (got < 0) return "";
-    if (got == 0) break;
-    for (ssize_t i = 0; i < got; ++i) {
-      hash = (hash ^ buffer[static_cast<std::size_t>(i)]) * 1099511628211ull;
+    ssize_t got = 0;
+    // Fill the buffer whole, so that words never straddle two reads.
+    while (got < static_cast<ssize_t>(buffer.size())) {
+      const ssize_t part = ::read(fd.get(), buffer.data() + got, buffer.size() - got);
+      if (part < 0 && errno == EINTR) continue;
+      if (part < 0) return "";
+      if (part == 0) break;
+      got += part;
     }
+    if (got == 0) break;
+    length += static_cast<std::uint64_t>(got);
+    const auto bytes = static_cast<std::size_t>(got);
+    std::size_t i = 0;
+    for (; i + 8 <= bytes; i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, buffer.data() + i, 8);
+      hash = mix(hash ^ word);
+    }
+    if (i < bytes) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, buffer.data() + i, bytes - i);
+      hash = mix(hash ^ word);
+    }
+    if (got < static_cast<ssize_t>(buffer.size())) break;
     if (++blocks % 64 == 0 && stop) stop->throw_if_stopped();
   }
+  hash = mix(hash ^ length);
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
   return text;

@@ -13,12 +13,12 @@ const PlantEntry* PlantRegistry::find(std::string_view name) const {
 }
 
 void register_kinematic_plant(PlantRegistry& registry) {
-  registry.add({"kinematic", false, "", [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
+  registry.add({"kinematic", false, [] { return std::string(); },
+                [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
                   // The ideal robot has the model's true geometry; the controller may believe
                   // otherwise.
-                  return std::make_unique<KinematicPlant>(setup.geometry, setup.model,
-                                                          runaway_limits(*setup.model,
-                                                                         setup.physics));
+                  return std::make_unique<KinematicPlant>(
+                      setup.geometry, setup.model, runaway_limits(*setup.model, setup.physics));
                 }});
 }
 

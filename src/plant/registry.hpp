@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -24,15 +25,16 @@ struct PlantSetup {
 
 /// One kind of plant a run can use, by name.
 struct PlantEntry {
-  std::string name;     // "kinematic", "bullet": what --plant and the files call it
+  std::string name;      // "kinematic", "bullet": what --plant and the files call it
   bool physics = false;  // steps a physics engine: its work is bounded by kMaxPhysicsSteps
-  std::string engine;    // that engine and its version, for the outputs ("Bullet 3.24")
-  std::unique_ptr<Plant> (*make)(const PlantSetup& setup) = nullptr;
+  std::function<std::string()> engine;  // that engine and its version ("Bullet 3.24"), or ""
+  std::function<std::unique_ptr<Plant>(const PlantSetup& setup)> make;
 };
 
 /// The closed set of plants built into this program, in the order runs use them (the ideal
 /// one first, the reference the others are compared with). Each plant library adds itself
-/// through one registration function (register_kinematic_plant, register_bullet_plant, ...).
+/// through one registration function (register_kinematic_plant, register_bullet_plant, ...);
+/// an engine's library is a plugin, loaded the first time one of its plants is made.
 class PlantRegistry {
  public:
   void add(PlantEntry kind) { kinds_.push_back(std::move(kind)); }

@@ -544,9 +544,12 @@ void BulletPlant::extra_channels(std::span<double> out) const {
 }
 
 void register_bullet_plant(PlantRegistry& registry) {
-  const int version = btGetVersion();  // 324 for 3.24
-  registry.add({"bullet", true, "Bullet " + std::to_string(version / 100) + "." +
-                                    std::to_string(version % 100),
+  registry.add({"bullet", true,
+                [] {
+                  const int version = btGetVersion();  // 324 for 3.24
+                  return "Bullet " + std::to_string(version / 100) + "." +
+                         std::to_string(version % 100);
+                },
                 [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
                   return std::make_unique<BulletPlant>(*setup.model, setup.physics,
                                                        setup.believed_geometry, setup.stop);
