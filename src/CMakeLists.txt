@@ -56,8 +56,9 @@ add_library(wmr_core STATIC
   output/run_files.cpp
 )
 add_dependencies(wmr_core wmr_git_commit)
-target_include_directories(wmr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                           ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(wmr_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                           $<INSTALL_INTERFACE:include/wmr>)
 target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
                                PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)
 
@@ -121,3 +122,34 @@ if(WMR_WITH_BULLET)
   add_executable(wmr_reproduce apps/reproduce.cpp apps/comparison_report.cpp)
   target_link_libraries(wmr_reproduce PRIVATE wmr_experiment wmr_plot wmr_cli wmr_warnings)
 endif()
+
+# cmake --install: the program, its plugins, models and scenarios, and the kinematic core as a
+# CMake package for C++ users (find_package(wmr) gives wmr::wmr_core).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS wmr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(plugin wmr_plant_bullet wmr_frames)
+  if(TARGET ${plugin})
+    install(TARGETS ${plugin} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/../lib/wmr)
+  endif()
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenarios
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/wmr)
+install(TARGETS wmr_core wmr_warnings EXPORT wmrTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(layer core model trajectory control plant sim scenario output)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} DESTINATION include/wmr
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "bullet" EXCLUDE)
+endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp
+              ${CMAKE_CURRENT_BINARY_DIR}/generated/wmr_features.hpp
+              ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
+        DESTINATION include/wmr)
+install(EXPORT wmrTargets NAMESPACE wmr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wmr)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/wmrConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/wmrConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wmr)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/wmrConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/wmrConfig.cmake ${PROJECT_BINARY_DIR}/wmrConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wmr)

@@ -73,15 +73,15 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
   source.mark_overridden(o.key, o.origin);
 }
 
-// A relative model path is looked up beside the scenario, then from the working folder,
-// then among wmr's own files (core/paths.hpp), so that `models/diff_drive.urdf` works from
-// anywhere.
+// A relative model path is looked up beside the scenario, then beside its folder (a project of
+// scenarios/ and models/, as wmr's own), then from the working folder, then among wmr's own
+// files (core/paths.hpp), so that `models/diff_drive.urdf` works from anywhere.
 std::filesystem::path resolve_model(const std::string& model,
                                     const std::filesystem::path& base_dir) {
   const std::filesystem::path path = model;
   if (path.is_absolute()) return path;
   for (const std::filesystem::path& root :
-       {base_dir, std::filesystem::current_path(), data_dir()}) {
+       {base_dir, base_dir.parent_path(), std::filesystem::current_path(), data_dir()}) {
     if (root.empty()) continue;
     std::error_code ec;
     if (std::filesystem::exists(root / path, ec)) return root / path;

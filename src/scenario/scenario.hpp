@@ -55,7 +55,8 @@ struct RobotParams {
   static void fields(S& s, V& v) {
     v.field(s.model, {.name = "model",
                       .doc = "the robot's URDF; a relative path is looked up beside the "
-                             "scenario, in the working folder, then among wmr's own models"});
+                             "scenario, beside its folder, in the working folder, then among "
+                             "wmr's own models"});
     v.field(s.wheel_radius, {.name = "wheel_radius",
                              .unit = "m",
                              .doc = "r, restated: it must agree with the model",
