@@ -40,6 +40,7 @@ add_library(wmr_core STATIC
   control/point_offset_iol.cpp
   control/pure_pursuit.cpp
   plant/kinematic_plant.cpp
+  plant/odometry.cpp
   plant/registry.cpp
   plant/runaway.cpp
   sim/metrics.cpp

@@ -16,6 +16,7 @@ add_executable(wmr_tests
   model/urdf_loader_test.cpp
   model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp
+  plant/odometry_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   scenario/load_test.cpp

@@ -18,6 +18,7 @@
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
 #include "core/format.hpp"
+#include "plant/odometry.hpp"
 #include "plant/runaway.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
@@ -140,6 +141,17 @@ struct BulletPlant::World {
     std::unique_ptr<btMultiBodyJointMotor> friction;  // a zero-speed motor capped at friction
   };
 
+  explicit World(const DiffDriveGeometry& odometry_geometry) : odometry(odometry_geometry) {}
+
+  // The steps of BulletPlant::reset, in order.
+  void build_body(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
+                  const PhysicsParams& physics);
+  void add_colliders(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
+                     const PhysicsParams& physics);
+  void add_ground();
+  void add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics);
+  btCollisionShape* make_shape(const ShapeDescription& shape);
+
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
@@ -154,7 +166,7 @@ struct BulletPlant::World {
   std::vector<PassiveJoint> passive;
   int period_steps = 0;
   int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
-  Pose2 odometry;
+  Odometry odometry;
   double rest_height = 0.0;  // [m], R's height once settled
   RunawayLimits runaway;
   // Faults are looked for after every physics step from t = 0 on; the first one is kept.
@@ -187,35 +199,37 @@ BulletPlant::BulletPlant(const RobotDescription& robot, const PhysicsParams& phy
 
 BulletPlant::~BulletPlant() = default;
 
-void BulletPlant::reset(const Pose2& pose) {
-  world_ = std::make_unique<World>();
-  World& w = *world_;
-  const std::size_t link_count = robot_.links.size();
-  for (const LinkDescription& link : robot_.links) w.mass_frames.push_back(principal_frame(link));
+namespace {
 
-  // Stand the robot on the ground: R over (x, y), heading theta, the lowest collision point
-  // at z = 0, so that nothing drops.
+// Where the root link goes for R to stand at `pose` [m, m, rad] with the lowest collision
+// point on the ground (z = 0), so that nothing drops when the physics starts.
+Eigen::Isometry3d standing_pose(const RobotDescription& robot, const Pose2& pose) {
   double lowest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < link_count; ++i) {
-    for (const ShapeDescription& s : robot_.links[i].collisions) {
-      lowest = std::min(lowest, lowest_point(s, robot_.rest_pose(i) * s.origin));
+  for (std::size_t i = 0; i < robot.links.size(); ++i) {
+    for (const ShapeDescription& s : robot.links[i].collisions) {
+      lowest = std::min(lowest, lowest_point(s, robot.rest_pose(i) * s.origin));
     }
   }
-  const Eigen::Vector3d axle = robot_.drive.axle_midpoint;
-  const Eigen::Isometry3d world_from_root =
-      Eigen::Translation3d(pose.x, pose.y, -lowest) *
-      Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()) *
-      Eigen::Translation3d(-axle.x(), -axle.y(), 0.0);
+  const Eigen::Vector3d axle = robot.drive.axle_midpoint;
+  return Eigen::Translation3d(pose.x, pose.y, -lowest) *
+         Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()) *
+         Eigen::Translation3d(-axle.x(), -axle.y(), 0.0);
+}
 
-  const LinkDescription& root = robot_.links[0];
-  w.body = std::make_unique<btMultiBody>(static_cast<int>(link_count - 1), root.mass,
-                                         to_bt(w.mass_frames[0].moments), false, false);
-  btMultiBody& body = *w.body;
+}  // namespace
+
+void BulletPlant::World::build_body(const RobotDescription& robot,
+                                    const Eigen::Isometry3d& world_from_root,
+                                    const PhysicsParams& physics) {
+  const std::size_t link_count = robot.links.size();
+  for (const LinkDescription& link : robot.links) mass_frames.push_back(principal_frame(link));
+  body = std::make_unique<btMultiBody>(static_cast<int>(link_count - 1), robot.links[0].mass,
+                                       to_bt(mass_frames[0].moments), false, false);
   for (std::size_t i = 1; i < link_count; ++i) {
-    const JointDescription& joint = robot_.joints[i - 1];
-    const std::size_t parent = robot_.parent_of(i);
-    const MassFrame& parent_frame = w.mass_frames[parent];
-    const MassFrame& frame = w.mass_frames[i];
+    const JointDescription& joint = robot.joints[i - 1];
+    const std::size_t parent = robot.parent_of(i);
+    const MassFrame& parent_frame = mass_frames[parent];
+    const MassFrame& frame = mass_frames[i];
     const Eigen::Matrix3d parent_axes = parent_frame.com.linear();
     const Eigen::Isometry3d com_in_parent = joint.origin * frame.com;
     const btQuaternion parent_to_this =
@@ -225,52 +239,57 @@ void BulletPlant::reset(const Pose2& pose) {
     const btVector3 pivot_to_com = to_bt(frame.com.linear().transpose() * frame.com.translation());
     const int index = static_cast<int>(i - 1);
     const int parent_index = static_cast<int>(parent) - 1;
-    const LinkDescription& link = robot_.links[i];
+    const LinkDescription& link = robot.links[i];
     if (joint.type == JointDescription::Type::kFixed) {
-      body.setupFixed(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
-                      parent_com_to_pivot, pivot_to_com);
+      body->setupFixed(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
+                       parent_com_to_pivot, pivot_to_com);
     } else {
-      body.setupRevolute(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
-                         to_bt(frame.com.linear().transpose() * joint.axis), parent_com_to_pivot,
-                         pivot_to_com, true);
+      body->setupRevolute(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
+                          to_bt(frame.com.linear().transpose() * joint.axis),
+                          parent_com_to_pivot, pivot_to_com, true);
     }
   }
-  body.setBaseWorldTransform(to_bt(world_from_root * w.mass_frames[0].com));
-  body.finalizeMultiDof();
+  body->setBaseWorldTransform(to_bt(world_from_root * mass_frames[0].com));
+  body->finalizeMultiDof();
   // Bullet's defaults slow a rolling robot (0.04 damping) and cap joint speeds at 100 rad/s.
-  body.setLinearDamping(0.0);
-  body.setAngularDamping(0.0);
-  body.setMaxCoordinateVelocity(1e4);
-  body.setCanSleep(false);
-  body.setHasSelfCollision(false);
-  w.world.addMultiBody(&body);
-  w.world.setGravity(btVector3(0.0, 0.0, -physics_.gravity));
-  w.world.getSolverInfo().m_numIterations = physics_.solver_iterations;
+  body->setLinearDamping(0.0);
+  body->setAngularDamping(0.0);
+  body->setMaxCoordinateVelocity(1e4);
+  body->setCanSleep(false);
+  body->setHasSelfCollision(false);
+  world.addMultiBody(body.get());
+  world.setGravity(btVector3(0.0, 0.0, -physics.gravity));
+  world.getSolverInfo().m_numIterations = physics.solver_iterations;
+}
 
-  const std::size_t left_link = *robot_.link_index(robot_.joints[robot_.drive.left_joint].child);
-  const std::size_t right_link = *robot_.link_index(robot_.joints[robot_.drive.right_joint].child);
-  for (std::size_t i = 0; i < link_count; ++i) {
-    const LinkDescription& link = robot_.links[i];
+btCollisionShape* BulletPlant::World::make_shape(const ShapeDescription& s) {
+  std::unique_ptr<btCollisionShape> shape;
+  switch (s.kind) {
+    case ShapeDescription::Kind::kBox:
+      shape = std::make_unique<btBoxShape>(to_bt(0.5 * s.box_size));
+      shape->setMargin(kCollisionMargin);
+      break;
+    case ShapeDescription::Kind::kCylinder:
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
+      shape->setMargin(kCollisionMargin);
+      break;
+    case ShapeDescription::Kind::kSphere:
+      shape = std::make_unique<btSphereShape>(s.radius);
+      break;
+  }
+  shapes.push_back(std::move(shape));
+  return shapes.back().get();
+}
+
+void BulletPlant::World::add_colliders(const RobotDescription& robot,
+                                       const Eigen::Isometry3d& world_from_root,
+                                       const PhysicsParams& physics) {
+  const std::size_t left_link = *robot.link_index(robot.joints[robot.drive.left_joint].child);
+  const std::size_t right_link = *robot.link_index(robot.joints[robot.drive.right_joint].child);
+  for (std::size_t i = 0; i < robot.links.size(); ++i) {
+    const LinkDescription& link = robot.links[i];
     if (link.collisions.empty()) continue;
-    const Eigen::Isometry3d com_from_link = w.mass_frames[i].com.inverse();
-    auto make_shape = [&](const ShapeDescription& s) -> btCollisionShape* {
-      std::unique_ptr<btCollisionShape> shape;
-      switch (s.kind) {
-        case ShapeDescription::Kind::kBox:
-          shape = std::make_unique<btBoxShape>(to_bt(0.5 * s.box_size));
-          shape->setMargin(kCollisionMargin);
-          break;
-        case ShapeDescription::Kind::kCylinder:
-          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
-          shape->setMargin(kCollisionMargin);
-          break;
-        case ShapeDescription::Kind::kSphere:
-          shape = std::make_unique<btSphereShape>(s.radius);
-          break;
-      }
-      w.shapes.push_back(std::move(shape));
-      return w.shapes.back().get();
-    };
+    const Eigen::Isometry3d com_from_link = mass_frames[i].com.inverse();
     btCollisionShape* shape = nullptr;
     const Eigen::Isometry3d first = com_from_link * link.collisions.front().origin;
     if (link.collisions.size() == 1 && first.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) {
@@ -280,83 +299,96 @@ void BulletPlant::reset(const Pose2& pose) {
       for (const ShapeDescription& s : link.collisions) {
         compound->addChildShape(to_bt(com_from_link * s.origin), make_shape(s));
       }
-      w.shapes.push_back(std::move(compound));
-      shape = w.shapes.back().get();
+      shapes.push_back(std::move(compound));
+      shape = shapes.back().get();
     }
     const int index = static_cast<int>(i) - 1;
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(&body, index);
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), index);
     collider->setCollisionShape(shape);
-    collider->setWorldTransform(
-        to_bt(world_from_root * robot_.rest_pose(i) * w.mass_frames[i].com));
+    collider->setWorldTransform(to_bt(world_from_root * robot.rest_pose(i) * mass_frames[i].com));
     // The drive wheels and the chassis take the wheel friction; every other link (the
     // caster) takes the caster's.
     const bool drive_or_chassis = i == 0 || i == left_link || i == right_link;
-    collider->setFriction(drive_or_chassis ? physics_.friction : physics_.caster_friction);
-    collider->setRollingFriction(physics_.rolling_friction);
-    collider->setSpinningFriction(physics_.spinning_friction);
+    collider->setFriction(drive_or_chassis ? physics.friction : physics.caster_friction);
+    collider->setRollingFriction(physics.rolling_friction);
+    collider->setSpinningFriction(physics.spinning_friction);
     // A rolling sphere's manifold keeps the points it rolled away from for centimetres, each a
     // contact of three constraint rows. Only points within the margin take part.
     collider->setContactProcessingThreshold(kContactProcessing);
-    w.world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
-                               btBroadphaseProxy::AllFilter);
+    world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
+                             btBroadphaseProxy::AllFilter);
     if (index < 0) {
-      body.setBaseCollider(collider.get());
+      body->setBaseCollider(collider.get());
     } else {
-      body.getLink(index).m_collider = collider.get();
+      body->getLink(index).m_collider = collider.get();
     }
-    w.colliders.push_back(std::move(collider));
+    colliders.push_back(std::move(collider));
   }
+}
 
+void BulletPlant::World::add_ground() {
   // Bullet multiplies the two bodies' coefficients; the ground's are 1 for sliding and 0 for
   // rolling and spinning, so each link's own settings apply as they are.
   auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0);
-  w.ground = std::make_unique<btCollisionObject>();
-  w.ground->setCollisionShape(plane.get());
-  w.ground->setFriction(1.0);
-  w.ground->setRollingFriction(0.0);
-  w.ground->setSpinningFriction(0.0);
-  w.shapes.push_back(std::move(plane));
-  w.world.addCollisionObject(w.ground.get());
+  ground = std::make_unique<btCollisionObject>();
+  ground->setCollisionShape(plane.get());
+  ground->setFriction(1.0);
+  ground->setRollingFriction(0.0);
+  ground->setSpinningFriction(0.0);
+  shapes.push_back(std::move(plane));
+  world.addCollisionObject(ground.get());
+}
 
-  auto setup_motor = [&](World::Motor& m, std::size_t joint_index, std::size_t link) {
-    const JointDescription& joint = robot_.joints[joint_index];
-    m.link = static_cast<int>(link) - 1;
+void BulletPlant::World::add_joint_constraints(const RobotDescription& robot,
+                                               const PhysicsParams& physics) {
+  auto setup_motor = [&](Motor& m, std::size_t joint_index) {
+    const JointDescription& joint = robot.joints[joint_index];
+    m.link = static_cast<int>(*robot.link_index(joint.child)) - 1;
     m.sign = (joint.origin.linear() * joint.axis).y() > 0.0 ? 1.0 : -1.0;
     m.max_speed = joint.max_velocity;
     // The motor's impulse limit is per step: torque times the step.
-    m.max_impulse = physics_.wheel_effort.value_or(joint.effort) * physics_.dt;
-    m.motor = std::make_unique<btMultiBodyJointMotor>(&body, m.link, 0, 0.0, m.max_impulse);
-    w.world.addMultiBodyConstraint(m.motor.get());
+    m.max_impulse = physics.wheel_effort.value_or(joint.effort) * physics.dt;
+    m.motor = std::make_unique<btMultiBodyJointMotor>(body.get(), m.link, 0, 0.0, m.max_impulse);
+    world.addMultiBodyConstraint(m.motor.get());
   };
-  setup_motor(w.left, robot_.drive.left_joint, left_link);
-  setup_motor(w.right, robot_.drive.right_joint, right_link);
-  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
-    const JointDescription& joint = robot_.joints[j];
-    if (joint.type == JointDescription::Type::kFixed || j == robot_.drive.left_joint ||
-        j == robot_.drive.right_joint) {
+  setup_motor(left, robot.drive.left_joint);
+  setup_motor(right, robot.drive.right_joint);
+  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+    const JointDescription& joint = robot.joints[j];
+    if (joint.type == JointDescription::Type::kFixed || j == robot.drive.left_joint ||
+        j == robot.drive.right_joint) {
       continue;
     }
-    World::PassiveJoint p;
+    PassiveJoint p;
     p.link = static_cast<int>(j);  // joints[j] has links[j + 1] as its child
     p.damping = joint.damping;
     if (joint.friction > 0.0) {
-      p.friction = std::make_unique<btMultiBodyJointMotor>(&body, p.link, 0, 0.0,
-                                                           joint.friction * physics_.dt);
-      w.world.addMultiBodyConstraint(p.friction.get());
+      p.friction = std::make_unique<btMultiBodyJointMotor>(body.get(), p.link, 0, 0.0,
+                                                           joint.friction * physics.dt);
+      world.addMultiBodyConstraint(p.friction.get());
     }
-    if (p.damping > 0.0 || p.friction) w.passive.push_back(std::move(p));
+    if (p.damping > 0.0 || p.friction) passive.push_back(std::move(p));
   }
+}
 
-  // Settle on the wheels with the motors holding still, then start the clock and odometry.
-  const auto settle_steps =
-      static_cast<long long>(std::llround(physics_.settle_time / physics_.dt));
-  step_physics(settle_steps);
-  w.odometry = this->pose();
+void BulletPlant::reset(const Pose2& pose) {
+  world_ = std::make_unique<World>(odometry_geometry_);
+  World& w = *world_;
+  const Eigen::Isometry3d world_from_root = standing_pose(robot_, pose);
+  w.build_body(robot_, world_from_root, physics_);
+  w.add_colliders(robot_, world_from_root, physics_);
+  w.add_ground();
+  w.add_joint_constraints(robot_, physics_);
+
+  // Settle on the wheels with the motors holding still, then start the clock, the odometry
+  // and the fault watch.
+  step_physics(std::llround(physics_.settle_time / physics_.dt));
+  w.odometry.reset(this->pose());
   w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
   w.runaway = runaway_limits(robot_, physics_);
   w.watching = true;
   for (World::Motor* m : {&w.left, &w.right}) {
-    m->previous_angle = m->sign * body.getJointPos(m->link);
+    m->previous_angle = m->sign * w.body->getJointPos(m->link);
     m->torque_sum = 0.0;
   }
   w.period_steps = 0;
@@ -406,10 +438,7 @@ void BulletPlant::step_physics(long long steps) {
     }
     w.saturated_steps += saturated;
     // Dead reckoning with the robot's believed geometry, at the encoder rate.
-    const double r = odometry_geometry_.wheel_radius;
-    const Twist displacement{r * (travel[0] + travel[1]) / 2.0,
-                             r * (travel[1] - travel[0]) / odometry_geometry_.track_width};
-    w.odometry = integrate_unicycle(w.odometry, displacement, 1.0);
+    w.odometry.update(travel[1], travel[0]);
   }
 }
 
@@ -427,7 +456,7 @@ Pose2 BulletPlant::pose() const {
 }
 
 Pose2 BulletPlant::feedback_pose() const {
-  return physics_.feedback == Feedback::kOdometry ? world_->odometry : pose();
+  return physics_.feedback == Feedback::kOdometry ? world_->odometry.pose() : pose();
 }
 
 RobotSnapshot BulletPlant::snapshot() const {
@@ -534,10 +563,10 @@ void BulletPlant::extra_channels(std::span<double> out) const {
       right_wheel[2],
       left_wheel[2],
       point_velocity(r).dot(left.normalized()),
-      w.odometry.x,
-      w.odometry.y,
-      w.odometry.theta,
-      std::hypot(w.odometry.x - truth.x, w.odometry.y - truth.y),
+      w.odometry.pose().x,
+      w.odometry.pose().y,
+      w.odometry.pose().theta,
+      std::hypot(w.odometry.pose().x - truth.x, w.odometry.pose().y - truth.y),
       velocity.norm(),
       kinetic_energy(body)};
   std::copy(std::begin(values), std::end(values), out.begin());
