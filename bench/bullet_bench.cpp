@@ -47,7 +47,8 @@ BENCHMARK(BM_BulletPlantSteps40s)->Unit(benchmark::kMillisecond);
 // and the 801-row log with the plant's channels.
 void BM_BulletMixedClosedLoop40s(benchmark::State& state) {
   const auto trajectory = make_trajectory(mixed().trajectory);
-  CarrotIolController controller(mixed().controller.get<CarrotIolParams>(), mixed().controller_geometry);
+  CarrotIolController controller(mixed().controller.get<CarrotIolParams>(),
+                                 mixed().controller_geometry);
   BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
   for (auto _ : state) {
     benchmark::DoNotOptimize(

@@ -9,8 +9,7 @@
 
 int main(int argc, char** argv) {
   try {
-    const wmr::Scenario s =
-        wmr::load_scenario(argc > 1 ? argv[1] : "scenarios/circle.yaml", {});
+    const wmr::Scenario s = wmr::load_scenario(argc > 1 ? argv[1] : "scenarios/circle.yaml", {});
     const auto trajectory = wmr::make_trajectory(s.trajectory);
     const auto controller = wmr::make_controller(s.controller, s.controller_geometry, *trajectory);
     wmr::KinematicPlant plant(s.robot, s.model.get());

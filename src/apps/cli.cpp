@@ -7,8 +7,10 @@
 #include <iomanip>
 #include <ostream>
 
+#include "apps/frames_plugin.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/process.hpp"
 #include "core/stop.hpp"
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
@@ -16,9 +18,7 @@
 #include "experiment/sweep.hpp"
 #include "output/output_dir.hpp"
 #include "output/run_files.hpp"
-#include "core/process.hpp"
 #include "plot/plots.hpp"
-#include "apps/frames_plugin.hpp"
 #include "scenario/keys.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
@@ -106,7 +106,9 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   fs::remove(dir / folder / "ffmpeg.log", ec);
 }
 
-std::vector<std::string> plants_of(const CommonArgs& args) { return parse_plant_names(args.plants); }
+std::vector<std::string> plants_of(const CommonArgs& args) {
+  return parse_plant_names(args.plants);
+}
 
 void add_scenario_options(CLI::App& command, CommonArgs& args) {
   command.add_option("scenario", args.scenario, "Scenario file (YAML)")->required();
@@ -207,8 +209,9 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
 int command_validate(const CommonArgs& args, std::ostream& out, const StopToken& stop) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   if (!args.quiet) {
-    out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", " << step_count(scenario.timing)
-        << " steps, trajectory " << trajectory_type_name(scenario.trajectory) << ")\n";
+    out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", "
+        << step_count(scenario.timing) << " steps, trajectory "
+        << trajectory_type_name(scenario.trajectory) << ")\n";
   }
   return kExitOk;
 }
@@ -234,9 +237,8 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
     for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
-    const std::string problem =
-        write_sweep_plots(staged.path(), points.front().scenario.name, options.param, curves,
-                          options.plants, stop);
+    const std::string problem = write_sweep_plots(staged.path(), points.front().scenario.name,
+                                                  options.param, curves, options.plants, stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   if (outcome.interrupted) {
@@ -398,9 +400,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
 
   try {
-    for (const auto& [command, args] : {std::pair<const CLI::App*, const CommonArgs*>{run, &run_args},
-                                        {sweep, &sweep_args},
-                                        {compare, &compare_args}}) {
+    for (const auto& [command, args] :
+         {std::pair<const CLI::App*, const CommonArgs*>{run, &run_args},
+          {sweep, &sweep_args},
+          {compare, &compare_args}}) {
       if (*command) check_out(*command, *args);
     }
     if (*run) return command_run(run_args, out, err, stop);

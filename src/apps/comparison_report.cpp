@@ -24,29 +24,27 @@ std::vector<GridAxis> default_grid(const std::string& type) {
   const auto key = [&](std::string_view field) { return controller_key(type, field); };
   if (type == "carrot_iol") {
     return {{{key("k_l")}, {"-0.1", "-0.2", "-0.5", "-1", "-2"}},
-              {{key("k_theta")}, {"-2", "-5", "-10", "-20"}}};
+            {{key("k_theta")}, {"-2", "-5", "-10", "-20"}}};
   }
   if (type == "carrot_classic") {
     return {{{key("k_heading")}, {"0.5", "1", "2", "5", "10"}},
-              {{key("k_distance")}, {"0.5", "1", "2", "5"}}};
+            {{key("k_distance")}, {"0.5", "1", "2", "5"}}};
   }
   if (type == "pure_pursuit") {
     return {{{key("lookahead")}, {"0.1", "0.2", "0.3", "0.5", "0.8"}},
-              {{key("k_speed")}, {"0.2", "0.5", "1", "2", "5"}}};
+            {{key("k_speed")}, {"0.2", "0.5", "1", "2", "5"}}};
   }
   if (type == "point_offset_iol") {
     return {{{key("b_offset")}, {"0.05", "0.1", "0.2", "0.3"}},
-              {{key("k_x"), key("k_y")},
-               {"0.2", "0.5", "1", "2", "5"}}};
+            {{key("k_x"), key("k_y")}, {"0.2", "0.5", "1", "2", "5"}}};
   }
   if (type == "kanayama") {
     return {{{key("k_x")}, {"0.2", "0.5", "1", "2", "5"}},
-              {{key("k_y")}, {"2", "5", "10", "25", "50"}},
-              {{key("k_theta")}, {"0.5", "1", "2", "4", "8"}}};
+            {{key("k_y")}, {"2", "5", "10", "25", "50"}},
+            {{key("k_theta")}, {"0.5", "1", "2", "4", "8"}}};
   }
   throw std::logic_error("no tuning grid for " + type);
 }
-
 
 const std::vector<std::string> kBoth{"kinematic", "bullet"};
 const char* const kTrajectories[] = {"line", "circle", "sinusoid", "spiral", "mixed"};
@@ -159,8 +157,8 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
     const TuningResult& t = tuned.back();
     std::string axes;
     for (const GridAxis& a : grid) axes += (axes.empty() ? "" : "; ") + axis_text(a);
-    md << "| " << type << " | " << axes << " | " << t.candidates << " | "
-       << settings_text(t.best) << " | " << format_fixed(t.best_objective, 4) << " |\n";
+    md << "| " << type << " | " << axes << " | " << t.candidates << " | " << settings_text(t.best)
+       << " | " << format_fixed(t.best_objective, 4) << " |\n";
     for (const std::string& key : t.edges) {
       at_edge.push_back(type + ": " + leaf_key(key));
     }
@@ -188,7 +186,8 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
   for (const char* name : kTrajectories) {
     std::cerr << "reproduce: comparing controllers on " << name << "\n";
     const Scenario base = load_scenario(scenarios / (std::string(name) + ".yaml"), tuned_settings);
-    const std::vector<ControllerRun> runs = run_comparison(base, {kControllerNames.begin(), kControllerNames.end()}, kBoth);
+    const std::vector<ControllerRun> runs =
+        run_comparison(base, {kControllerNames.begin(), kControllerNames.end()}, kBoth);
     const fs::path dir = data / "compare" / name;
     fs::create_directories(dir);
     rows[name] = write_comparison_files(dir, runs);
@@ -214,9 +213,9 @@ std::string comparison_report(const fs::path& data, const fs::path& figures,
   {
     std::cerr << "reproduce: tuning on the ideal plant alone\n";
     for (const std::string_view name : kControllerNames) {
-    const std::string type(name);
-      const TuningResult ideal = tune_controller(scenarios / "training.yaml", type,
-                                                 default_grid(type), {"kinematic"});
+      const std::string type(name);
+      const TuningResult ideal =
+          tune_controller(scenarios / "training.yaml", type, default_grid(type), {"kinematic"});
       std::vector<Override> settings = ideal.best;
       settings.push_back({"controller.max_wheel_speed", kWheelLimit});
       const Scenario s = load_scenario(scenarios / "mixed.yaml", settings);

@@ -32,8 +32,9 @@ void require_frames() {
   load_entry();
 #else
   (void)load_entry;
-  throw InputError("frames are not built into this wmr (it was configured with "
-                   "WMR_WITH_FRAMES=OFF)");
+  throw InputError(
+      "frames are not built into this wmr (it was configured with "
+      "WMR_WITH_FRAMES=OFF)");
 #endif
 }
 

@@ -12,15 +12,15 @@
 #include <sstream>
 
 #include "apps/comparison_report.hpp"
+#include "apps/signals.hpp"
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "apps/signals.hpp"
-#include "output/run_files.hpp"
+#include "core/process.hpp"
 #include "experiment/claims.hpp"
 #include "experiment/run.hpp"
 #include "output/output_dir.hpp"
-#include "core/process.hpp"
+#include "output/run_files.hpp"
 #include "plot/plots.hpp"
 #include "scenario/load.hpp"
 #include "trajectory/mixed.hpp"
@@ -82,9 +82,9 @@ std::string fixed(double value, int digits = 4) { return format_fixed(value, dig
 // Plots a variant's paths and errors and copies them into the figures folder.
 void figure_pair(const fs::path& data, const fs::path& figures, const Variant& v,
                  const std::string& stem) {
-  const std::string problem =
-      write_run_plots(data / v.folder, {v.scenario.name, describe_controller(v.scenario.controller)},
-                      {"kinematic", "bullet"});
+  const std::string problem = write_run_plots(
+      data / v.folder, {v.scenario.name, describe_controller(v.scenario.controller)},
+      {"kinematic", "bullet"});
   if (!problem.empty()) throw std::runtime_error(problem);
   fs::copy_file(data / v.folder / "paths.png", figures / (stem + "_paths.png"),
                 fs::copy_options::overwrite_existing);
@@ -331,12 +331,11 @@ std::string singularity_section(const fs::path& scenarios) {
     for (const char* limit : {"30", "1e9"}) {
       // The runaway limits are lifted: the table shows what the law asks for, which would
       // stop the unlimited ideal robot as a runaway on its first step.
-      const Scenario s = load_scenario(
-          scenarios / "abeam.yaml",
-          {{"controller.guard_min_cos", guard},
-           {"controller.max_wheel_speed", limit},
-           {"physics.max_speed", "1e6"},
-           {"physics.max_spin", "1e6"}});
+      const Scenario s =
+          load_scenario(scenarios / "abeam.yaml", {{"controller.guard_min_cos", guard},
+                                                   {"controller.max_wheel_speed", limit},
+                                                   {"physics.max_speed", "1e6"},
+                                                   {"physics.max_spin", "1e6"}});
       const ScenarioRun run = run_scenario(s, kBoth);
       for (const PlantRun& p : run.plants) {
         md << "| " << guard << " | " << (std::string(limit) == "1e9" ? "none" : limit) << " | "
@@ -394,7 +393,8 @@ std::string internal_dynamics_section(const fs::path& data, const fs::path& figu
     }
     md << "| " << p.log.plant << " | " << fixed(pull, 2) << " | "
        << fixed(-speed / (d_sum / d_n), 2) << " | " << fixed(push, 2) << " | "
-       << fixed(speed / s.controller.get<CarrotIolParams>().rho, 2) << " | " << fixed(trails, 2) << " |\n";
+       << fixed(speed / s.controller.get<CarrotIolParams>().rho, 2) << " | " << fixed(trails, 2)
+       << " |\n";
   }
   for (std::size_t i = 0; i < run.plants[0].log.rows.size(); ++i) {
     dat << run.plants[0].log.rows[i].t;

@@ -35,12 +35,12 @@ struct Range {
     kAny,
     kPositive,
     kNonNegative,
-    kNegativeGain,     // < 0 for de/dt = K e to converge
-    kPositiveGain,     // > 0 for the classic controllers to converge
-    kNonNegativeGain,  // >= 0
-    kOpenInterval,     // (low, high)
+    kNegativeGain,      // < 0 for de/dt = K e to converge
+    kPositiveGain,      // > 0 for the classic controllers to converge
+    kNonNegativeGain,   // >= 0
+    kOpenInterval,      // (low, high)
     kLeftOpenInterval,  // (low, high]
-    kWhole,            // a whole number in [low, high]
+    kWhole,             // a whole number in [low, high]
   };
   Kind kind = Kind::kAny;
   double low = 0.0;
@@ -70,7 +70,7 @@ struct FieldInfo {
   bool required = false;  // no default: the scenario must give it
   bool gain = false;      // part of the controller's gains, as printed in titles and tables
   std::span<const std::string_view> choices = {};  // a text that must be one of these
-  std::string_view default_text = {};  // how the default reads where no value shows it
+  std::string_view default_text = {};              // how the default reads where no value shows it
 };
 
 /// A name for each value of an enum, for scenarios and outputs. Each enum of a parameter

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "core/text.hpp"
 #include "core/format.hpp"
+#include "core/text.hpp"
 #include "output/csv.hpp"
 #include "output/output_dir.hpp"
 #include "output/run_files.hpp"
@@ -126,8 +126,7 @@ std::vector<CompareRow> write_comparison_files(const fs::path& dir,
      << format_number(runs.front().run.plants.front().metrics.transient) << " s.\n\n"
      << compare_markdown(rows) << "\nGains:\n\n";
   for (const ControllerRun& entry : runs) {
-    md << "- " << entry.type << ": "
-       << describe_gains(entry.scenario.controller) << "\n";
+    md << "- " << entry.type << ": " << describe_gains(entry.scenario.controller) << "\n";
   }
   write_file(dir / "compare.md", md.str());
   return rows;

@@ -9,9 +9,10 @@ namespace wmr {
 unsigned available_cores();
 
 /// Calls `body(i)` once for every i in [0, count), on `jobs` threads (0: one per core; never
-/// more than count or the available cores), the calling thread among them. A body that throws Interrupted stops its thread taking more
-/// indices; the others finish what they hold. Returns the signal of that Interrupted, or 0.
-/// Any other exception is rethrown, the first by index, once every thread has stopped.
+/// more than count or the available cores), the calling thread among them. A body that throws
+/// Interrupted stops its thread taking more indices; the others finish what they hold. Returns the
+/// signal of that Interrupted, or 0. Any other exception is rethrown, the first by index, once
+/// every thread has stopped.
 int parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body);
 
 }  // namespace wmr

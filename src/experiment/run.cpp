@@ -6,10 +6,10 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/plugin.hpp"
 #include "core/text.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
-#include "core/plugin.hpp"
 #include "wmr_features.hpp"
 
 namespace wmr {
@@ -77,7 +77,8 @@ std::vector<std::string> parse_plant_names(const std::vector<std::string>& names
     const PlantEntry* kind = registry.find(name);
     if (!kind) {
       std::string known;
-      for (const std::string& choice : plant_choices()) known += (known.empty() ? "" : ", ") + choice;
+      for (const std::string& choice : plant_choices())
+        known += (known.empty() ? "" : ", ") + choice;
       const bool missing = name == "bullet" || name == "mujoco";
       throw InputError("--plant: " +
                        (missing ? "the " + name + " plant is not built into this wmr"
@@ -108,8 +109,8 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop) {
   const PlantEntry* kind = builtin_plants().find(name);
   if (!kind) throw std::logic_error("no plant called " + name);
-  return kind->make({scenario.model.get(), scenario.robot, scenario.controller_geometry,
-                     scenario.physics, stop});
+  return kind->make(
+      {scenario.model.get(), scenario.robot, scenario.controller_geometry, scenario.physics, stop});
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,
@@ -123,8 +124,8 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
   const Polyline path = Polyline::sample(*trajectory, scenario.timing.duration,
                                          scenario.timing.dt / kPathSamplesPerStep);
   run.cross_track = cross_track_distances(run.log, path, stop);
-  run.metrics = compute_metrics(run.log, run.cross_track, scenario.timing.duration,
-                                scenario.metrics, stop);
+  run.metrics =
+      compute_metrics(run.log, run.cross_track, scenario.timing.duration, scenario.metrics, stop);
   run.channels = summarise_channels(run.log);
   return run;
 }

@@ -5,8 +5,8 @@
 #include <map>
 
 #include "core/error.hpp"
-#include "core/text.hpp"
 #include "core/format.hpp"
+#include "core/text.hpp"
 #include "experiment/parallel.hpp"
 #include "output/csv.hpp"
 #include "output/output_dir.hpp"
@@ -143,16 +143,16 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
     }
     point.folder = folder_name(options.param, point.value);
     if (point.folder.size() > kMaxFolderName) {
-      throw InputError(which + " (\"" + shown(point.value) + "\") is too long to name its folder (" +
+      throw InputError(which + " (\"" + shown(point.value) +
+                       "\") is too long to name its folder (" +
                        std::to_string(point.folder.size()) + " bytes; the limit is " +
                        std::to_string(kMaxFolderName) + ")");
     }
     if (const auto [at, fresh] = folders.emplace(point.folder, point.value); !fresh) {
       throw InputError(at->second == point.value
                            ? "--values: \"" + shown(point.value) + "\" is given twice"
-                           : "--values: \"" + shown(at->second) + "\" and \"" +
-                                 shown(point.value) + "\" would share the folder " +
-                                 shown(point.folder));
+                           : "--values: \"" + shown(at->second) + "\" and \"" + shown(point.value) +
+                                 "\" would share the folder " + shown(point.folder));
     }
   }
   std::vector<SweepPoint> points;

@@ -16,7 +16,7 @@ struct SweepOptions {
   std::vector<std::string> values;  // one run per value, in this order
   std::size_t shard_index = 0;      // run only values whose index i has i % count == index
   std::size_t shard_count = 1;
-  unsigned jobs = 0;  // worker threads; 0 means one per core
+  unsigned jobs = 0;                             // worker threads; 0 means one per core
   std::vector<std::string> plants{"kinematic"};  // plant names, in the registry's order
 };
 

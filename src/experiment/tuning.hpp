@@ -40,7 +40,6 @@ struct TuningResult {
 /// score. Candidates run on all cores; the result does not depend on their order.
 TuningResult tune_controller(const std::filesystem::path& training, const std::string& type,
                              const std::vector<GridAxis>& grid,
-                             const std::vector<std::string>& plants,
-                             const StopToken& stop = {});
+                             const std::vector<std::string>& plants, const StopToken& stop = {});
 
 }  // namespace wmr

@@ -12,10 +12,10 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "core/text.hpp"
 #include "core/format.hpp"
-#include "core/utf8.hpp"
 #include "core/read_file.hpp"
+#include "core/text.hpp"
+#include "core/utf8.hpp"
 #include "model/robot_description.hpp"
 #include "model/xml_depth.hpp"
 
@@ -200,8 +200,8 @@ void check_numbers(const TiXmlDocument& doc, const std::string& file) {
         double value = 0.0;
         const auto [at, error] = std::from_chars(token.data(), token.data() + token.size(), value);
         if (error != std::errc() || at != token.data() + token.size() || !std::isfinite(value)) {
-          throw InputError(shown(file, 200) + ":" + std::to_string(e->Row()) + ": <" +
-                           e->Value() + "> " + attribute + ": \"" + shown(text, 40) +
+          throw InputError(shown(file, 200) + ":" + std::to_string(e->Row()) + ": <" + e->Value() +
+                           "> " + attribute + ": \"" + shown(text, 40) +
                            "\" is not a list of finite numbers");
         }
       }
@@ -217,9 +217,9 @@ void check_tree_depth(const urdf::LinkConstSharedPtr& root, const Checker& check
     const auto [link, depth] = stack.back();
     stack.pop_back();
     if (depth > kMaxUrdfTreeDepth) {
-      check.fail("link", link->name,
-                 "the tree of links is deeper than " + std::to_string(kMaxUrdfTreeDepth) +
-                     " levels");
+      check.fail(
+          "link", link->name,
+          "the tree of links is deeper than " + std::to_string(kMaxUrdfTreeDepth) + " levels");
     }
     for (const auto& child : link->child_links) stack.emplace_back(child, depth + 1);
   }
@@ -412,8 +412,7 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
     const auto line = 1 + std::count(urdf_text.begin(), urdf_text.begin() + *bad, '\n');
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(urdf_text[*bad]));
-    throw InputError(name + ":" + std::to_string(line) + ": not UTF-8 text (byte " + byte +
-                     ")");
+    throw InputError(name + ":" + std::to_string(line) + ": not UTF-8 text (byte " + byte + ")");
   }
   if (urdf_text.find('\0') != std::string::npos) {
     throw InputError(name + ": binary data (a NUL byte), not a URDF");

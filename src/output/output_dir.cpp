@@ -17,9 +17,9 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "core/read_file.hpp"
 #include "core/stop.hpp"
 #include "core/text.hpp"
-#include "core/read_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -235,25 +235,23 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
   if (manifest->state != ManifestState::kComplete) {
     return refusing + "it is an unfinished wmr output";
   }
-  return walk(dir, name, stop,
-              [&](const std::string& relative, const fs::directory_entry& entry) {
-                if (relative == kManifestName) return std::string();
-                const auto listed = manifest->entries.find(relative);
-                std::error_code e;
-                const auto type = entry.symlink_status(e);
-                if (listed == manifest->entries.end() || fs::is_symlink(type)) {
-                  return refusing + shown(relative) + " was not written by wmr";
-                }
-                if (listed->second.directory != fs::is_directory(type)) {
-                  return refusing + shown(relative) + " is not what wmr wrote there";
-                }
-                if (!listed->second.directory &&
-                    (entry.file_size(e) != listed->second.size ||
-                     content_hash(entry.path(), stop) != listed->second.hash)) {
-                  return refusing + shown(relative) + " was changed after wmr wrote it";
-                }
-                return std::string();
-              });
+  return walk(dir, name, stop, [&](const std::string& relative, const fs::directory_entry& entry) {
+    if (relative == kManifestName) return std::string();
+    const auto listed = manifest->entries.find(relative);
+    std::error_code e;
+    const auto type = entry.symlink_status(e);
+    if (listed == manifest->entries.end() || fs::is_symlink(type)) {
+      return refusing + shown(relative) + " was not written by wmr";
+    }
+    if (listed->second.directory != fs::is_directory(type)) {
+      return refusing + shown(relative) + " is not what wmr wrote there";
+    }
+    if (!listed->second.directory && (entry.file_size(e) != listed->second.size ||
+                                      content_hash(entry.path(), stop) != listed->second.hash)) {
+      return refusing + shown(relative) + " was changed after wmr wrote it";
+    }
+    return std::string();
+  });
 }
 
 // Removes a folder of wmr's with its manifest last, so that a removal cut short by SIGKILL
@@ -290,8 +288,7 @@ void remove_stale_staging(const fs::path& final_dir) {
   const std::string final_name = final_dir.filename().string();
   fs::directory_iterator it(final_dir.parent_path(), ec);
   std::size_t seen = 0;
-  for (; !ec && it != fs::directory_iterator() && ++seen <= kMaxOutputEntries;
-       it.increment(ec)) {
+  for (; !ec && it != fs::directory_iterator() && ++seen <= kMaxOutputEntries; it.increment(ec)) {
     const fs::path candidate = it->path();
     if (!is_staging_name(candidate.filename().string(), final_name)) continue;
     const FileDescriptor lock(open_directory(candidate));
@@ -307,8 +304,8 @@ void remove_stale_staging(const fs::path& final_dir) {
 fs::path staging_path_for(const fs::path& final_dir) {
   static std::atomic<unsigned> counter{0};
   fs::path staging = final_dir;
-  staging += std::string(kStagingInfix) + std::to_string(::getpid()) + "-" +
-             std::to_string(counter++);
+  staging +=
+      std::string(kStagingInfix) + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   return staging;
 }
 
@@ -433,22 +430,21 @@ void StagedDirectory::commit(bool after_interrupt) {
   if (committed_) throw std::logic_error("StagedDirectory committed twice");
   const StopToken* stop = after_interrupt ? nullptr : &stop_;
   nlohmann::json entries = nlohmann::json::array();
-  const std::string problem =
-      walk(staging_, shown_final_, stop,
-           [&](const std::string& relative, const fs::directory_entry& e) {
-             if (relative == kManifestName) return std::string();
-             std::error_code ec;
-             nlohmann::json entry{{"path", relative}};
-             if (e.is_directory(ec)) {
-               entry["type"] = "dir";
-             } else {
-               entry["type"] = "file";
-               entry["size"] = e.file_size(ec);
-               entry["hash"] = content_hash(e.path(), stop);
-             }
-             entries.push_back(std::move(entry));
-             return std::string();
-           });
+  const std::string problem = walk(staging_, shown_final_, stop,
+                                   [&](const std::string& relative, const fs::directory_entry& e) {
+                                     if (relative == kManifestName) return std::string();
+                                     std::error_code ec;
+                                     nlohmann::json entry{{"path", relative}};
+                                     if (e.is_directory(ec)) {
+                                       entry["type"] = "dir";
+                                     } else {
+                                       entry["type"] = "file";
+                                       entry["size"] = e.file_size(ec);
+                                       entry["hash"] = content_hash(e.path(), stop);
+                                     }
+                                     entries.push_back(std::move(entry));
+                                     return std::string();
+                                   });
   if (!problem.empty()) throw InputError(problem);
   write_file(staging_ / kManifestName, manifest_text(command_, entries, ManifestState::kComplete));
 
@@ -456,8 +452,7 @@ void StagedDirectory::commit(bool after_interrupt) {
   const FileDescriptor parent_lock(open_directory(final_.parent_path()));
   if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_EX);
   for (int attempt = 0;; ++attempt) {
-    if (const std::string refusal = refusal_of(final_, shown_final_, stop);
-        !refusal.empty()) {
+    if (const std::string refusal = refusal_of(final_, shown_final_, stop); !refusal.empty()) {
       throw InputError(refusal);
     }
     std::error_code ec;
@@ -495,8 +490,7 @@ void StagedDirectory::commit(bool after_interrupt) {
     }
     // Another process put a folder there between the check and the rename: check again.
     if ((error == EEXIST || error == ENOTEMPTY || error == ENOENT) && attempt < 3) continue;
-    throw InputError(shown_final_ + ": cannot move the output into place: " +
-                     std::strerror(error));
+    throw InputError(shown_final_ + ": cannot move the output into place: " + std::strerror(error));
   }
   committed_ = true;
 }

@@ -9,8 +9,8 @@
 namespace wmr {
 
 /// The file that wmr writes into every output folder it commits: a JSON list of every entry
-/// it wrote there (path, type, size and a hash of the content). A folder is replaced only when it provably holds
-/// nothing else (see StagedDirectory).
+/// it wrote there (path, type, size and a hash of the content). A folder is replaced only when it
+/// provably holds nothing else (see StagedDirectory).
 inline constexpr std::string_view kManifestName = ".wmr-manifest.json";
 
 /// The most entries an output folder may hold, for the manifest's check and listing.
@@ -66,9 +66,9 @@ class StagedDirectory {
   void discard_previous();
   void keep_owner_and_mode() const;
 
-  std::filesystem::path final_;    // absolute and normal
-  std::string shown_final_;        // as the user wrote it, for messages
-  std::filesystem::path staging_;  // beside final_
+  std::filesystem::path final_;           // absolute and normal
+  std::string shown_final_;               // as the user wrote it, for messages
+  std::filesystem::path staging_;         // beside final_
   std::filesystem::path created_parent_;  // the highest parent folder made here, if any
   std::string command_;
   StopToken stop_;

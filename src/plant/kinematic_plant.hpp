@@ -33,11 +33,11 @@ class KinematicPlant final : public Plant {
   const RobotDescription* model_;  // may be null
   std::optional<RunawayLimits> runaway_;
   Pose2 pose_;
-  double time_ = 0.0;  // [s] since reset
+  double time_ = 0.0;                 // [s] since reset
   std::optional<std::string> fault_;  // the first one seen
-  WheelSpeeds wheels_;        // [rad/s]
-  double left_angle_ = 0.0;   // [rad]
-  double right_angle_ = 0.0;  // [rad]
+  WheelSpeeds wheels_;                // [rad/s]
+  double left_angle_ = 0.0;           // [rad]
+  double right_angle_ = 0.0;          // [rad]
 };
 
 }  // namespace wmr

@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "core/process.hpp"
+#include "core/text.hpp"
 #include "output/log_csv.hpp"
 #include "output/output_dir.hpp"
-#include "core/process.hpp"
 #include "plot/gnuplot.hpp"
-#include "core/text.hpp"
 
 namespace wmr {
 
@@ -68,8 +68,8 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
      << "     " << csv(robot) << " skip 1 using " << column("x") << ":" << column("y")
      << " with lines lw 2 lc rgb '" << kRobotColour << "' title " << gnuplot_quote(robot);
   if (both) {
-    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using " << column("x") << ":"
-       << column("y") << " with lines lw 2 dt 2 lc rgb '" << kGhostColour << "' title "
+    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using " << column("x") << ":" << column("y")
+       << " with lines lw 2 dt 2 lc rgb '" << kGhostColour << "' title "
        << gnuplot_quote(plants[0] + " (ghost)");
   }
   gp << "\nset size noratio\nunset title\n";
@@ -109,8 +109,8 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
   for (const std::string& plant : plants) {
     std::string title = scenario + " on the " + plant + " plant: sweep of " + param;
     if (drawn.size() < curves.size()) {
-      title += " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) +
-               " values)";
+      title +=
+          " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) + " values)";
     }
     gp << "set output " << gnuplot_quote("sweep_" + plant + ".png") << "\n"
        << "set multiplot layout 2,1 title " << gnuplot_quote(title) << "\n";
@@ -149,8 +149,8 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
     gp << "set output " << gnuplot_quote("paths_" + plant + ".png") << "\n"
        << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
        << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
-       << "plot " << csv(0, plant) << " skip 1 using " << column("x_ref") << ":"
-       << column("y_ref") << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
+       << "plot " << csv(0, plant) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
+       << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
     curves(plant, "x", "y");
     gp << "\nset size noratio\n";
     gp << "set output " << gnuplot_quote("cross_track_" + plant + ".png") << "\n"

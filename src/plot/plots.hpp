@@ -34,15 +34,13 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
 /// 12, evenly chosen), with a legend, in the style of the paper's Fig. 7 and 8.
 std::string write_sweep_plots(const std::filesystem::path& dir, const std::string& scenario,
                               const std::string& param, const std::vector<SweepCurve>& curves,
-                              const std::vector<std::string>& plants,
-                              const StopToken& stop = {});
+                              const std::vector<std::string>& plants, const StopToken& stop = {});
 
 /// Overlays of a comparison in `dir`, per plant: `paths_<plant>.png` (x-y paths and the
 /// reference), `cross_track_<plant>.png` and `wheels_<plant>.png` (both wheel speeds over
 /// time), one curve per controller, from `<controller>/<plant>.csv`.
 std::string write_compare_plots(const std::filesystem::path& dir, const std::string& scenario,
                                 const std::vector<std::string>& controllers,
-                                const std::vector<std::string>& plants,
-                                const StopToken& stop = {});
+                                const std::vector<std::string>& plants, const StopToken& stop = {});
 
 }  // namespace wmr

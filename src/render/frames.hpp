@@ -5,13 +5,13 @@
 #include <functional>
 #include <vector>
 
-#include "scenario/render_params.hpp"
-#include "render/scene.hpp"
 #include "core/stop.hpp"
 #include "model/robot_description.hpp"
+#include "render/scene.hpp"
+#include "scenario/render_params.hpp"
+#include "sim/run_log.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/trajectory.hpp"
-#include "sim/run_log.hpp"
 
 namespace wmr {
 

@@ -220,9 +220,9 @@ std::string keys_markdown(const std::vector<KeyRow>& rows) {
     return out;
   };
   for (const KeyRow& r : rows) {
-    md << "| `" << r.key << "` | " << cell(r.when) << " | " << cell(r.type) << " | "
-       << cell(r.unit) << " | " << cell(r.default_value) << " | " << cell(r.range) << " | "
-       << cell(r.doc) << " |\n";
+    md << "| `" << r.key << "` | " << cell(r.when) << " | " << cell(r.type) << " | " << cell(r.unit)
+       << " | " << cell(r.default_value) << " | " << cell(r.range) << " | " << cell(r.doc)
+       << " |\n";
   }
   return md.str();
 }

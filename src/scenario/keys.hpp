@@ -7,12 +7,12 @@ namespace wmr {
 
 /// One scenario key as its declaration describes it.
 struct KeyRow {
-  std::string key;      // dotted: "controller.k_l", "trajectory.segments[].duration"
-  std::string when;     // for keys of one trajectory type or segment type: "circle", "arc"
-  std::string type;     // "number", "whole number", "true or false", "text", "one of ...", ...
-  std::string unit;     // "m", "1/s", ... or ""
+  std::string key;   // dotted: "controller.k_l", "trajectory.segments[].duration"
+  std::string when;  // for keys of one trajectory type or segment type: "circle", "arc"
+  std::string type;  // "number", "whole number", "true or false", "text", "one of ...", ...
+  std::string unit;  // "m", "1/s", ... or ""
   std::string default_value;  // "required" when the scenario must give it
-  std::string range;    // "> 0", "(0, 1)", "< 0, a gain", ... or ""
+  std::string range;          // "> 0", "(0, 1)", "< 0, a gain", ... or ""
   std::string doc;
 };
 

@@ -8,8 +8,8 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/paths.hpp"
-#include "core/text.hpp"
 #include "core/read_file.hpp"
+#include "core/text.hpp"
 #include "model/robot_description.hpp"
 #include "scenario/samples_csv.hpp"
 #include "scenario/yaml_fields.hpp"
@@ -151,16 +151,16 @@ bool frame_count_limit_exceeded(double duration, double fps) {
 
 // Each cap of the frames holds alone, but their product is the work: bound it up front.
 void check_render_work(YamlFields& top, const Scenario& scenario) {
-  constexpr double kMaxDrawnSide = 8192;   // [px], of the supersampled frame
-  constexpr double kMaxSamples = 2e11;     // pixels drawn over all frames, about 15 minutes
+  constexpr double kMaxDrawnSide = 8192;  // [px], of the supersampled frame
+  constexpr double kMaxSamples = 2e11;    // pixels drawn over all frames, about 15 minutes
   const RenderParams& r = scenario.render;
   if (r.width * r.supersample > kMaxDrawnSide || r.height * r.supersample > kMaxDrawnSide) {
     top.fail("render", "draws " + std::to_string(r.width * r.supersample) + " x " +
                            std::to_string(r.height * r.supersample) +
                            " pixels a frame (size times supersample); the limit is 8192 a side");
   }
-  const double samples = (scenario.timing.duration * r.fps + 1) * r.width * r.height *
-                         r.supersample * r.supersample;
+  const double samples =
+      (scenario.timing.duration * r.fps + 1) * r.width * r.height * r.supersample * r.supersample;
   if (!(samples <= kMaxSamples)) {
     top.fail("render", "would draw " + describe_count(samples) +
                            " pixels over its frames (frames x size x supersample^2); the limit "
@@ -244,8 +244,8 @@ void refuse_second_document(std::string_view text, const YamlSource& source) {
     const std::string_view row = text.substr(start, end - start);
     start = end + 1;
     const auto marker = [&](std::string_view m) {
-      return row.starts_with(m) && (row.size() == 3 || row[3] == ' ' || row[3] == '\t' ||
-                                    row[3] == '\r');
+      return row.starts_with(m) &&
+             (row.size() == 3 || row[3] == ' ' || row[3] == '\t' || row[3] == '\r');
     };
     const std::size_t first = row.find_first_not_of(" \t\r");
     const bool blank = first == std::string_view::npos || row[first] == '#';
@@ -313,8 +313,8 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   const YAML::Node controller = member(root, "controller");
   if (controller.IsDefined() && controller.IsMap()) {
     const YAML::Node allow = member(controller, "allow_unstable_gains");
-    context.allow_unstable_gains = allow.IsDefined() && allow.IsScalar() && allow.Tag() != "!" &&
-                                   allow.Scalar() == "true";
+    context.allow_unstable_gains =
+        allow.IsDefined() && allow.IsScalar() && allow.Tag() != "!" && allow.Scalar() == "true";
   }
   YamlFields top(source, root, "");
   YamlReader reader(top, context);

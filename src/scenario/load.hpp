@@ -11,7 +11,6 @@
 
 namespace wmr {
 
-
 /// Splits `KEY=VALUE`. Throws InputError on a missing '=' or an empty key.
 Override parse_override(std::string_view assignment);
 
@@ -24,7 +23,6 @@ Scenario load_scenario(const std::filesystem::path& file,
 /// the default scenario name; relative paths in it resolve from `base_dir`.
 Scenario parse_scenario(std::string_view yaml_text, const std::string& display_name,
                         const std::filesystem::path& base_dir,
-                        const std::vector<Override>& overrides = {},
-                        const StopToken& stop = {});
+                        const std::vector<Override>& overrides = {}, const StopToken& stop = {});
 
 }  // namespace wmr

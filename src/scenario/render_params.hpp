@@ -35,7 +35,8 @@ struct RenderParams {
                     .unit = "1/s",
                     .doc = "frames per second of simulated time",
                     .range = positive()});
-    v.field(s.width, {.name = "width", .unit = "px", .doc = "frame width", .range = whole(16, 4096)});
+    v.field(s.width,
+            {.name = "width", .unit = "px", .doc = "frame width", .range = whole(16, 4096)});
     v.field(s.height,
             {.name = "height", .unit = "px", .doc = "frame height", .range = whole(16, 4096)});
     v.field(s.supersample, {.name = "supersample",

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "core/text.hpp"
 #include "core/read_file.hpp"
+#include "core/text.hpp"
 
 namespace wmr {
 
@@ -93,7 +93,8 @@ SamplesParams parse_samples_csv(std::string_view text, const std::string& displa
     samples.x.push_back(parse_cell(cells[1], display_name, line_number, kColumns[1]));
     samples.y.push_back(parse_cell(cells[2], display_name, line_number, kColumns[2]));
   }
-  if (!header_seen) throw InputError(shown(display_name, 200) + ": empty file, expected the header \"t,x,y\"");
+  if (!header_seen)
+    throw InputError(shown(display_name, 200) + ": empty file, expected the header \"t,x,y\"");
   if (samples.t.size() < 2) {
     throw InputError(shown(display_name, 200) + ": needs at least two samples, got " +
                      std::to_string(samples.t.size()));

@@ -78,13 +78,13 @@ struct RobotParams {
 /// composition of the parameter structs, declared once in fields(), and what the model file
 /// adds to them.
 struct Scenario {
-  std::string name;                // used for the default output folder
-  std::filesystem::path source;    // the file it was read from
-  std::vector<Override> overrides;  // applied to the file's text, in order
-  SimulationTiming timing;         // duration and controller dt
-  Pose2 initial_pose;              // [m, m, rad]
-  RobotParams robot_params;        // the robot as the scenario gives it
-  ControllerSpec controller;       // the type to run, and every controller's parameters
+  std::string name;                   // used for the default output folder
+  std::filesystem::path source;       // the file it was read from
+  std::vector<Override> overrides;    // applied to the file's text, in order
+  SimulationTiming timing;            // duration and controller dt
+  Pose2 initial_pose;                 // [m, m, rad]
+  RobotParams robot_params;           // the robot as the scenario gives it
+  ControllerSpec controller;          // the type to run, and every controller's parameters
   bool allow_unstable_gains = false;  // lets gains have the sign that does not converge
   TrajectoryParams trajectory;
   PhysicsParams physics;  // the physics plant's settings, and every plant's runaway limits
@@ -107,7 +107,8 @@ struct Scenario {
                              .unit = "m, m, rad",
                              .doc = "the pose of R, the axle midpoint, at t = 0",
                              .required = true});
-    nested(v, s.robot_params, {.name = "robot", .doc = "the robot and what its controller believes"});
+    nested(v, s.robot_params,
+           {.name = "robot", .doc = "the robot and what its controller believes"});
     v.section({.name = "controller", .doc = "the tracking controller"}, [&](auto& c) {
       c.field(s.controller.type,
               {.name = "type", .doc = "which controller runs", .choices = kControllerNames});
@@ -115,9 +116,8 @@ struct Scenario {
                             .unit = "s",
                             .doc = "controller period: each command is held for it",
                             .range = positive()});
-      c.field(s.allow_unstable_gains,
-              {.name = "allow_unstable_gains",
-               .doc = "lets gains have the sign that does not converge"});
+      c.field(s.allow_unstable_gains, {.name = "allow_unstable_gains",
+                                       .doc = "lets gains have the sign that does not converge"});
       ControllerSpec::fields(s.controller, c);
     });
     v.alternatives(s.trajectory, {.name = "trajectory",

@@ -290,8 +290,8 @@ void YamlFields::finish() const {
     const std::string& key = entry.first.Scalar();
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::string problem = "unknown key";
-    if (const auto suggestion = key.size() <= kMaxSuggestedKey ? nearest_key(key, known_)
-                                                               : std::nullopt) {
+    if (const auto suggestion =
+            key.size() <= kMaxSuggestedKey ? nearest_key(key, known_) : std::nullopt) {
       problem += "; did you mean \"" + *suggestion + "\"?";
     }
     source_.fail(entry.first, qualified(key), problem);

@@ -26,12 +26,12 @@ std::string range_problem(const Range& range, double value, const ReadContext& c
                  : "must be negative for the error dynamics de/dt = K e to converge (got " + got +
                        ")" + kUnstableHint;
     case Range::Kind::kPositiveGain:
-      return value > 0.0 || gains_free
-                 ? ""
-                 : "must be positive for this controller to converge (got " + got + ")" +
-                       kUnstableHint;
+      return value > 0.0 || gains_free ? ""
+                                       : "must be positive for this controller to converge (got " +
+                                             got + ")" + kUnstableHint;
     case Range::Kind::kNonNegativeGain:
-      return value >= 0.0 || gains_free ? "" : "must not be negative (got " + got + ")" + kUnstableHint;
+      return value >= 0.0 || gains_free ? ""
+                                        : "must not be negative (got " + got + ")" + kUnstableHint;
     case Range::Kind::kOpenInterval:
       return value > range.low && value < range.high
                  ? ""

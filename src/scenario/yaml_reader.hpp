@@ -47,11 +47,10 @@ class YamlReader {
     } else if constexpr (std::is_same_v<T, bool>) {
       value = fields_.boolean(info.name, value);
     } else if constexpr (std::is_same_v<T, std::string>) {
-      value = info.choices.empty()
-                  ? fields_.text(info.name, value)
-                  : fields_.choice(info.name, value,
-                                   std::vector<std::string_view>(info.choices.begin(),
-                                                                 info.choices.end()));
+      value = info.choices.empty() ? fields_.text(info.name, value)
+                                   : fields_.choice(info.name, value,
+                                                    std::vector<std::string_view>(
+                                                        info.choices.begin(), info.choices.end()));
     } else if constexpr (std::is_enum_v<T>) {
       std::vector<std::string_view> names;
       for (const auto& entry : enum_names(value)) names.push_back(entry.name);

@@ -100,8 +100,7 @@ std::vector<double> cross_track_distances(const RunLog& log, const Polyline& pat
 }
 
 RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
-                           double duration, const MetricsParams& params,
-                           const StopToken& stop) {
+                           double duration, const MetricsParams& params, const StopToken& stop) {
   RunMetrics m;
   m.transient = params.transient.value_or(0.25 * duration);
   RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled, distance,

@@ -48,7 +48,11 @@ std::int32_t Polyline::build(std::uint32_t first, std::uint32_t last) {
   const std::int32_t left = build(first, middle);
   const std::int32_t right = build(middle, last);
   nodes_[index] = {nodes_[left].low.cwiseMin(nodes_[right].low),
-                   nodes_[left].high.cwiseMax(nodes_[right].high), first, last, left, right};
+                   nodes_[left].high.cwiseMax(nodes_[right].high),
+                   first,
+                   last,
+                   left,
+                   right};
   return index;
 }
 

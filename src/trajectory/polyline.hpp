@@ -50,7 +50,7 @@ class Polyline {
   double segments_distance_sq(const Node& leaf, const Vec2& point) const;
 
   std::vector<Vec2> vertices_;
-  std::vector<Node> nodes_;         // nodes_[0] is the root, when there is a segment
+  std::vector<Node> nodes_;           // nodes_[0] is the root, when there is a segment
   std::vector<std::int32_t> leaves_;  // node index of each leaf, in path order
 };
 

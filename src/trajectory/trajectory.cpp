@@ -43,8 +43,7 @@ std::unique_ptr<Trajectory> make_trajectory(const TrajectoryParams& params) {
 }
 
 std::string_view trajectory_type_name(const TrajectoryParams& params) {
-  return std::visit([](const auto& p) { return std::remove_cvref_t<decltype(p)>::kType; },
-                    params);
+  return std::visit([](const auto& p) { return std::remove_cvref_t<decltype(p)>::kType; }, params);
 }
 
 }  // namespace wmr

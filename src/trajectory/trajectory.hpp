@@ -3,9 +3,9 @@
 #include <array>
 #include <memory>
 #include <optional>
-#include <variant>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "core/params.hpp"
@@ -93,9 +93,11 @@ struct SpiralParams {
 
   template <class S, class V>
   static void fields(S& s, V& v) {
-    v.field(s.scale, {.name = "scale", .unit = "m", .doc = "a", .range = positive(), .required = true});
+    v.field(s.scale,
+            {.name = "scale", .unit = "m", .doc = "a", .range = positive(), .required = true});
     v.field(s.growth, {.name = "growth", .unit = "1/s", .doc = "g", .required = true});
-    v.field(s.angular_speed, {.name = "angular_speed", .unit = "rad/s", .doc = "w", .required = true});
+    v.field(s.angular_speed,
+            {.name = "angular_speed", .unit = "rad/s", .doc = "w", .required = true});
   }
 };
 
@@ -163,7 +165,7 @@ struct MixedParams {
 /// Carrot positions sampled at strictly increasing times, interpolated with a C1 cubic.
 struct SamplesParams {
   static constexpr std::string_view kType = "samples";
-  std::string file = {};  // the CSV they were read from (absolute once loaded)
+  std::string file = {};       // the CSV they were read from (absolute once loaded)
   std::vector<double> t = {};  // [s]
   std::vector<double> x = {};  // [m]
   std::vector<double> y = {};  // [m]

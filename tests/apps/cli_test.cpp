@@ -148,9 +148,11 @@ TEST(CliRun, AMissingPartIsRefusedUpFront) {
     EXPECT_NE(r.err.find("frames are not built into this wmr"), std::string::npos) << r.err;
   }
   if (!WMR_WITH_BULLET) {
-    const CliResult r = cli({"run", scenario("line"), "--plant", "bullet", "--out", (tmp / "o").string()});
+    const CliResult r =
+        cli({"run", scenario("line"), "--plant", "bullet", "--out", (tmp / "o").string()});
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("the bullet plant is not built into this wmr"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the bullet plant is not built into this wmr"), std::string::npos)
+        << r.err;
   }
   if (WMR_WITH_FRAMES && WMR_WITH_BULLET) GTEST_SKIP() << "every part is built in";
   EXPECT_TRUE(fs::is_empty(tmp.path()));

@@ -157,8 +157,9 @@ class HostileFiles {
     put("long_settle.yaml", with("physics: { settle_time: 1e9 }\n"));
     put("duration_1e308.yaml",
         "duration: 1e308\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
-    put("far_render.yaml", "duration: 10\ninitial_pose: [0, 0, 0]\n"
-                           "trajectory: { type: line, start: [1e16, 0] }\nrender: {}\n");
+    put("far_render.yaml",
+        "duration: 10\ninitial_pose: [0, 0, 0]\n"
+        "trajectory: { type: line, start: [1e16, 0] }\nrender: {}\n");
     {
       std::string nest = "<?xml version=\"1.0\"?>\n<robot name=\"deep\">";
       for (int i = 0; i < 50000; ++i) nest += "<a>";
@@ -166,8 +167,8 @@ class HostileFiles {
       put("deep_xml.urdf", nest + "</robot>\n");
     }
     put("deep_xml.yaml", model_scenario("deep_xml.urdf"));
-    put("chain.urdf",
-        test::read_file(test::source_dir() / "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
+    put("chain.urdf", test::read_file(test::source_dir() /
+                                      "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
     put("chain.yaml", model_scenario("chain.urdf"));
     put("nan_mass.urdf", shipped_model_with("<mass value=\"0.5\"/>", "<mass value=\"nan\"/>"));
     put("nan_mass.yaml", model_scenario("nan_mass.urdf"));
@@ -316,13 +317,13 @@ std::vector<Hostile> hostile_inputs() {
        {"duration_1e308.yaml",
         "duration: needs more than can be counted controller steps; the limit is 1000000"}},
       {"render_beyond_a_million_metres",
-       {"far_render.yaml",
-        "render: the reference reaches 1000000000000000"}},
+       {"far_render.yaml", "render: the reference reaches 1000000000000000"}},
       {"urdf_nested_50000_deep",
        {"deep_xml.yaml", "deep_xml.urdf:2: XML nested deeper than 64 elements"}},
       {"urdf_chain_of_12000_links", {"chain.yaml", "chain.urdf: more than 1000 links (12000)"}},
       {"urdf_mass_that_is_nan",
-       {"nan_mass.yaml", "nan_mass.urdf:51: <mass> value: \"nan\" is not a list of finite numbers"}},
+       {"nan_mass.yaml",
+        "nan_mass.urdf:51: <mass> value: \"nan\" is not a list of finite numbers"}},
       {"initial_heading_of_1e16",
        {"huge_heading.yaml",
         "initial_pose: the heading (third number) must lie within +-1000 rad, got 1e+16"}},
@@ -348,17 +349,17 @@ std::vector<Hostile> hostile_inputs() {
        "a_file: output path exists and is not a directory"});
   const std::string line = (test::source_dir() / "scenarios/line.yaml").string();
   const std::string huge(900'000, 'x');
-  cases.push_back({"set_value_of_900_kb",
-                   {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
-                   "--set controller.k_l: expected a number, got \"" + std::string(40, 'x') +
-                       "...\""});
+  cases.push_back(
+      {"set_value_of_900_kb",
+       {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
+       "--set controller.k_l: expected a number, got \"" + std::string(40, 'x') + "...\""});
   cases.push_back({"set_key_of_900_kb",
                    {"run", line, "--set", huge + "=1", "--out", "@out/r"},
                    "--set " + std::string(120, 'x') + "...: unknown key"});
-  cases.push_back({"value_with_a_newline_and_an_escape",
-                   {"run", line, "--set", "controller.type=\"pure\\npursuit\\e[31m\"", "--out",
-                    "@out/r"},
-                   "got \"pure\\npursuit\\x1b[31m\""});
+  cases.push_back(
+      {"value_with_a_newline_and_an_escape",
+       {"run", line, "--set", "controller.type=\"pure\\npursuit\\e[31m\"", "--out", "@out/r"},
+       "got \"pure\\npursuit\\x1b[31m\""});
   cases.push_back({"sweep_value_longer_than_a_file_name",
                    {"sweep", line, "--param", "controller.k_l", "--values",
                     "-1." + std::string(300, '0'), "--out", "@out/s"},
@@ -367,10 +368,10 @@ std::vector<Hostile> hostile_inputs() {
   cases.push_back({"sweep_of_an_empty_value",
                    {"sweep", line, "--param", "controller.k_l", "--values", "", "--out", "@out/s"},
                    "--values: value 1 is empty"});
-  cases.push_back({"sweep_with_an_empty_value_inside",
-                   {"sweep", line, "--param", "controller.k_l", "--values", "-1,,-2", "--out",
-                    "@out/s"},
-                   "--values: value 2 is empty"});
+  cases.push_back(
+      {"sweep_with_an_empty_value_inside",
+       {"sweep", line, "--param", "controller.k_l", "--values", "-1,,-2", "--out", "@out/s"},
+       "--values: value 2 is empty"});
   cases.push_back({"set_value_that_is_empty",
                    {"run", line, "--set", "controller.k_theta=", "--out", "@out/r"},
                    "--set controller.k_theta: the value is empty"});
@@ -378,15 +379,16 @@ std::vector<Hostile> hostile_inputs() {
                    {"run", line, "--set", "controller.k_theta=-1\n---\nx", "--out", "@out/r"},
                    "--set controller.k_theta: the value holds a control character: "
                    "\"-1\\n---\\nx\""});
-  cases.push_back({"sweep_value_with_a_newline",
-                   {"sweep", line, "--param", "controller.k_l", "--values", "-1\n,-2", "--out",
-                    "@out/s"},
-                   "--values: value 1 (\"-1\\n\") holds a control character"});
+  cases.push_back(
+      {"sweep_value_with_a_newline",
+       {"sweep", line, "--param", "controller.k_l", "--values", "-1\n,-2", "--out", "@out/s"},
+       "--values: value 1 (\"-1\\n\") holds a control character"});
   cases.push_back({"sweep_values_sharing_a_folder",
                    {"sweep", line, "--param", "robot.left_wheel_joint", "--values", "a b,a_b",
                     "--out", "@out/s"},
                    "--values: \"a b\" and \"a_b\" would share the folder left_wheel_joint=a_b"});
-  cases.push_back({"out_is_empty", {"run", line, "--out", ""}, "--out: the output folder is empty"});
+  cases.push_back(
+      {"out_is_empty", {"run", line, "--out", ""}, "--out: the output folder is empty"});
   {
     // 16 levels of 250 characters: a path the system cannot hold once a sweep value is added.
     std::string deep = "@out/";
@@ -410,7 +412,6 @@ INSTANTIATE_TEST_SUITE_P(FortyAndMore, HostileInput, ::testing::ValuesIn(hostile
                          [](const ::testing::TestParamInfo<Hostile>& param_info) {
                            return std::string(param_info.param.label);
                          });
-
 
 }  // namespace
 }  // namespace wmr

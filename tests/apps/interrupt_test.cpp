@@ -1,5 +1,3 @@
-#include "core/stop.hpp"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -7,6 +5,7 @@
 
 #include "apps/wmr_process.hpp"
 #include "control/carrot_iol.hpp"
+#include "core/stop.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "test_support.hpp"
@@ -135,8 +134,8 @@ TEST(Interrupt, CtrlCWhileWritingCommitsNothing) {
 TEST(Interrupt, CtrlCWhilePlottingCommitsNothing) {
   test::TempDir tmp;
   const int code = interrupted_run(
-      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
-       "-q", "--out", (tmp / "out").string()},
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic", "-q",
+       "--out", (tmp / "out").string()},
       [&] { return staged_file_exists(tmp / "out", "plots.gp"); }, tmp / "log.txt", true);
   EXPECT_EQ(code, 130) << test::read_file(tmp / "log.txt");
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
@@ -195,8 +194,8 @@ TEST(Interrupt, AnInterruptedReRunKeepsThePreviousCompleteSweep) {
   std::string values;
   for (int i = 0; i < 40; ++i) values += (i ? "," : "") + std::to_string(-1 - i * 0.5);
   const int code = interrupted_run(
-      {"sweep", scenario, "--param", "controller.k_theta", "--values", values, "--plant",
-       "bullet", "-j", "1", "--out", out},
+      {"sweep", scenario, "--param", "controller.k_theta", "--values", values, "--plant", "bullet",
+       "-j", "1", "--out", out},
       [&] { return staged_file_exists(tmp / "out", "k_theta=-1.000000/summary.json"); },
       tmp / "log.txt");
   const std::string log = test::read_file(tmp / "log.txt");

@@ -66,10 +66,9 @@ TEST(GnuplotInjection, SweepValuesReachThePlotsAsTextOnly) {
   test::write_text(tmp / "s.yaml",
                    "duration: 20\ninitial_pose: [0, 0, 0]\n"
                    "trajectory: { type: samples, file: a.csv }\n");
-  const CliResult r =
-      cli({"sweep", (tmp / "s.yaml").string(), "--param", "trajectory.file", "--values",
-           "a.csv," + injection + ",O'Brien.csv", "--plant", "kinematic", "--out",
-           (tmp / "out").string(), "-q"});
+  const CliResult r = cli({"sweep", (tmp / "s.yaml").string(), "--param", "trajectory.file",
+                           "--values", "a.csv," + injection + ",O'Brien.csv", "--plant",
+                           "kinematic", "--out", (tmp / "out").string(), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // no "gnuplot failed"
   EXPECT_GT(fs::file_size(tmp / "out/sweep_kinematic.png"), 10000u);
@@ -93,8 +92,8 @@ TEST(SweepTable, QuotesValuesWithCommasAndQuotes) {
                            "--no-plots", "-q", "--out", (tmp / "out").string()});
   ASSERT_EQ(r.code, 2) << "a comma inside a value splits it: 'b and c.csv' are two values";
   const CliResult q = cli({"sweep", (tmp / "s.yaml").string(), "--param", "trajectory.file",
-                           "--values", "a.csv,d\"e.csv", "--plant", "kinematic", "--no-plots",
-                           "-q", "--out", (tmp / "out").string()});
+                           "--values", "a.csv,d\"e.csv", "--plant", "kinematic", "--no-plots", "-q",
+                           "--out", (tmp / "out").string()});
   ASSERT_EQ(q.code, 0) << q.err;
   const auto lines = test::lines_of(test::read_file(tmp / "out/sweep.csv"));
   ASSERT_EQ(lines.size(), 3u);
@@ -151,14 +150,14 @@ TEST(OutputFolder, APreviousOutputIsReplacedWhole) {
   ASSERT_EQ(cli({"run", shipped("line"), "--plant", "both", "--no-plots", "-q", "--out", out}).code,
             0);
   ASSERT_TRUE(fs::exists(tmp / "out/bullet.csv"));
-  ASSERT_EQ(cli({"run", shipped("circle"), "--plant", "kinematic", "--no-plots", "-q", "--out",
-                 out})
-                .code,
-            0);
+  ASSERT_EQ(
+      cli({"run", shipped("circle"), "--plant", "kinematic", "--no-plots", "-q", "--out", out})
+          .code,
+      0);
   EXPECT_FALSE(fs::exists(tmp / "out/bullet.csv"));
   EXPECT_EQ(names_in(tmp / "out"),
-            (std::vector<std::string>{".wmr-manifest.json", "kinematic.csv", "scenario.resolved.yaml",
-                                      "summary.json"}));
+            (std::vector<std::string>{".wmr-manifest.json", "kinematic.csv",
+                                      "scenario.resolved.yaml", "summary.json"}));
 }
 
 // Four processes into one folder at once used to fail with "internal error" and leave
@@ -168,8 +167,8 @@ TEST(OutputFolder, ConcurrentRunsIntoOneFolderAllSucceed) {
   std::vector<std::unique_ptr<test::WmrProcess>> runs;
   for (int i = 0; i < 4; ++i) {
     runs.push_back(std::make_unique<test::WmrProcess>(
-        std::vector<std::string>{"run", shipped(i % 2 ? "line" : "circle"), "--plant",
-                                 "kinematic", "-q", "--out", (tmp / "out").string()},
+        std::vector<std::string>{"run", shipped(i % 2 ? "line" : "circle"), "--plant", "kinematic",
+                                 "-q", "--out", (tmp / "out").string()},
         tmp / ("log" + std::to_string(i) + ".txt")));
   }
   for (int i = 0; i < 4; ++i) {
@@ -192,9 +191,9 @@ TEST(OutputFolder, TheNextRunRemovesTheStagingFolderOfAKilledOne) {
     return false;
   };
   {
-    test::WmrProcess run({"run", shipped("mixed"), "--plant", "bullet", "--out",
-                          (tmp / "out").string()},
-                         tmp / "log.txt");
+    test::WmrProcess run(
+        {"run", shipped("mixed"), "--plant", "bullet", "--out", (tmp / "out").string()},
+        tmp / "log.txt");
     ASSERT_TRUE(run.wait_until(staging));
     run.signal(SIGKILL, true);
     EXPECT_EQ(run.wait(), 128 + SIGKILL);
@@ -211,7 +210,7 @@ TEST(OutputFolder, TheNextRunRemovesTheStagingFolderOfAKilledOne) {
 // summary.json is JSON, which is UTF-8, even when the scenario's path is not.
 TEST(OutputFolder, SummaryIsValidJsonForAScenarioPathThatIsNotUtf8) {
   test::TempDir tmp;
-  const fs::path scenario = tmp / "caf\xe9.yaml";  // Latin-1, not UTF-8
+  const fs::path scenario = tmp / "caf\xe9.yaml";                // Latin-1, not UTF-8
   test::write_text(scenario, test::read_file(shipped("line")));  // it has a name: key
   const CliResult r = cli({"run", scenario.string(), "--plant", "kinematic", "--no-plots", "-q",
                            "--out", (tmp / "out").string()});

@@ -1,5 +1,3 @@
-#include "control/controller_spec.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>

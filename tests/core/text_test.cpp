@@ -33,7 +33,10 @@ TEST(OneLine, IsOneBoundedLineOfValidUtf8) {
 
 TEST(ValidUtf8, ReplacesEachBadByteWithTheReplacementCharacter) {
   EXPECT_EQ(valid_utf8("ok \xc3\xa9"), "ok \xc3\xa9");
-  EXPECT_EQ(valid_utf8("a\xff" "b\xc3"), "a\xef\xbf\xbd" "b\xef\xbf\xbd");
+  EXPECT_EQ(valid_utf8("a\xff"
+                       "b\xc3"),
+            "a\xef\xbf\xbd"
+            "b\xef\xbf\xbd");
   EXPECT_EQ(valid_utf8(std::string("\n\0", 2)), std::string("\n\0", 2));
 }
 

@@ -1,11 +1,11 @@
 #include "experiment/run.hpp"
-#include "output/run_files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "output/run_files.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 
@@ -31,7 +31,8 @@ TEST_P(ShippedScenario, ConvergesOnTheKinematicPlant) {
   const RunMetrics& m = run.plants[0].metrics;
   ASSERT_FALSE(run.failed());
   const double e_l0 = run.plants[0].log.rows.front().command.errors.e_l;
-  EXPECT_LE(std::abs(e_l0) * std::exp(s.controller.get<CarrotIolParams>().k_l * s.timing.duration), 0.0125);
+  EXPECT_LE(std::abs(e_l0) * std::exp(s.controller.get<CarrotIolParams>().k_l * s.timing.duration),
+            0.0125);
   EXPECT_LT(std::abs(m.final_e_l), 0.02);
   EXPECT_LT(m.max_abs_e_theta_settled, 0.05);
   EXPECT_LT(m.rms_cross_track_settled, 0.02);
@@ -46,9 +47,8 @@ INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenario,
 TEST(Calibration, ReachesTheControllerButNotThePlant) {
   const auto path = test::source_dir() / "scenarios/line.yaml";
   const ScenarioRun exact = run_scenario(load_scenario(path), {"kinematic"});
-  const ScenarioRun skewed =
-      run_scenario(load_scenario(path, {{"robot.calibration.wheel_radius_scale", "1.02"}}),
-                   {"kinematic"});
+  const ScenarioRun skewed = run_scenario(
+      load_scenario(path, {{"robot.calibration.wheel_radius_scale", "1.02"}}), {"kinematic"});
   const ControlCommand& a = exact.plants[0].log.rows[0].command;
   const ControlCommand& b = skewed.plants[0].log.rows[0].command;
   EXPECT_NEAR(b.wheels.right, a.wheels.right / 1.02, 1e-12);
@@ -81,8 +81,8 @@ TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
 // (after --set), and it names the versions and the overrides.
 TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
   WMR_NEEDS_BULLET();
-  const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml",
-                                   {{"controller.k_theta", "-3.5"}});
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/line.yaml", {{"controller.k_theta", "-3.5"}});
   const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
   const auto json = nlohmann::json::parse(summary_json(s, run));
   EXPECT_EQ(json["status"], "ok");

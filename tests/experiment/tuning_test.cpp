@@ -20,8 +20,7 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
   const std::vector<GridAxis> grid = {
       {{"controller.pure_pursuit.lookahead"}, {"0.8", "0.3", "0.5"}},
       {{"controller.pure_pursuit.k_speed"}, {"0.5", "2"}}};
-  const TuningResult result =
-      tune_controller(tmp / "t.yaml", "pure_pursuit", grid, {"kinematic"});
+  const TuningResult result = tune_controller(tmp / "t.yaml", "pure_pursuit", grid, {"kinematic"});
   EXPECT_EQ(result.candidates, 6u);
 
   double best = std::numeric_limits<double>::infinity();
@@ -31,8 +30,7 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
       const std::vector<Override> settings = {{"controller.type", "pure_pursuit"},
                                               {"controller.pure_pursuit.lookahead", lookahead},
                                               {"controller.pure_pursuit.k_speed", k_speed}};
-      const ScenarioRun run =
-          run_scenario(load_scenario(tmp / "t.yaml", settings), {"kinematic"});
+      const ScenarioRun run = run_scenario(load_scenario(tmp / "t.yaml", settings), {"kinematic"});
       const double score = tuning_objective(run.plants.front());
       if (score < best) {
         best = score;

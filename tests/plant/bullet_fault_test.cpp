@@ -7,8 +7,8 @@
 
 #include "core/format.hpp"
 #include "experiment/run.hpp"
-#include "output/run_files.hpp"
 #include "model/robot_description.hpp"
+#include "output/run_files.hpp"
 #include "plant/bullet/bullet_plant.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"

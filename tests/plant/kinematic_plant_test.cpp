@@ -1,10 +1,11 @@
 #include "plant/kinematic_plant.hpp"
-#include "plant/runaway.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "plant/runaway.hpp"
 
 namespace wmr {
 namespace {

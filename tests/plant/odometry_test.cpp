@@ -33,9 +33,9 @@ TEST(Odometry, OppositeTravelTurnsInPlace) {
 // A steady ratio of travels is an arc of radius (b/2)(R + L)/(R - L) about (0, rho): after a
 // turn phi the pose is (rho sin phi, rho (1 - cos phi), phi), however the travel is split.
 TEST(Odometry, SteadyRatioFollowsTheClosedFormArc) {
-  const double right = 5.0, left = 4.0;  // [rad] per update
-  const double rho = 0.15 * (right + left) / (right - left);           // 1.35 m
-  const double turn = kRobot.wheel_radius * (right - left) / 0.3;      // [rad] per update
+  const double right = 5.0, left = 4.0;                            // [rad] per update
+  const double rho = 0.15 * (right + left) / (right - left);       // 1.35 m
+  const double turn = kRobot.wheel_radius * (right - left) / 0.3;  // [rad] per update
   for (const int updates : {1, 10, 1000}) {
     Odometry odometry(kRobot);
     odometry.reset({});

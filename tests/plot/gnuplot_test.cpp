@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "output/output_dir.hpp"
 #include "core/process.hpp"
+#include "output/output_dir.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

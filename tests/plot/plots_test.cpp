@@ -4,8 +4,8 @@
 #include <stb_image.h>
 
 #include "experiment/run.hpp"
-#include "output/run_files.hpp"
 #include "experiment/sweep.hpp"
+#include "output/run_files.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 
@@ -63,9 +63,9 @@ TEST(SweepPlots, ExistDecodeAndHaveOneCurvePerValue) {
   run_sweep(points, options, dir.path());
   std::vector<SweepCurve> curves;
   for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
-  ASSERT_EQ(write_sweep_plots(dir.path(), points[0].scenario.name, options.param, curves,
-                              {"kinematic"}),
-            "");
+  ASSERT_EQ(
+      write_sweep_plots(dir.path(), points[0].scenario.name, options.param, curves, {"kinematic"}),
+      "");
   const Census plot = census(dir / "sweep_kinematic.png");
   EXPECT_EQ(plot.width, 900);
   EXPECT_GT(plot.not_white, 0.02);

@@ -44,8 +44,9 @@ TEST(ScenarioKeys, EveryListedKeyIsReadAndNoOther) {
 TEST(ResolvedScenario, ReadsBackToTheSameScenario) {
   test::TempDir tmp;
   for (const char* name : {"line", "circle", "sinusoid", "spiral", "mixed", "abeam", "reversing"}) {
-    const Scenario s = load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml"),
-                                     {{"physics.wheel_effort", "1.5"}, {"metrics.transient", "7"}});
+    const Scenario s =
+        load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml"),
+                      {{"physics.wheel_effort", "1.5"}, {"metrics.transient", "7"}});
     const std::string first = resolved_scenario_yaml(s);
     test::write_text(tmp / "r.yaml", first);
     const Scenario again = load_scenario(tmp / "r.yaml");

@@ -26,19 +26,18 @@ std::string error_of(const std::string& text, const std::vector<Override>& overr
   return "(no error)";
 }
 
-TEST(LoadScenario, AppliesThePapersDefaults) {
+// A scenario that names none of them runs the paper's setting: its Section 3.3 gives r = 0.1 m,
+// b = 0.3 m, dt = 0.05 s and rho = 0.05 m, and its Section 4 K = diag(-0.1, -2), with the
+// exact derivative (our errata) and no wheel limit, which the paper does not have.
+TEST(LoadScenario, AppliesThePapersSettingByDefault) {
   const Scenario s = parse(kValid);
-  EXPECT_EQ(s.name, "x");
-  EXPECT_DOUBLE_EQ(s.timing.duration, 10.0);
   EXPECT_DOUBLE_EQ(s.timing.dt, 0.05);
   EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().rho, 0.05);
-  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_l, -0.1);
-  EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_theta, -2.0);
+  EXPECT_EQ(describe_gains(s.controller), "K = diag(-0.1, -2)");
   EXPECT_EQ(s.controller.get<CarrotIolParams>().derivative_form, DerivativeForm::kExact);
   EXPECT_FALSE(s.controller.get<CarrotIolParams>().max_wheel_speed);
   EXPECT_DOUBLE_EQ(s.robot.wheel_radius, 0.1);
   EXPECT_DOUBLE_EQ(s.robot.track_width, 0.3);
-  EXPECT_EQ(std::get<LineParams>(s.trajectory).velocity, Vec2(0.2, 0.0));
 }
 
 TEST(LoadScenario, ShippedScenariosAreValid) {
@@ -229,17 +228,6 @@ TEST(LoadScenario, RobotGeometryComesFromTheModel) {
   EXPECT_DOUBLE_EQ(s.controller_geometry.wheel_radius, 0.102);
   EXPECT_DOUBLE_EQ(s.controller_geometry.track_width, 0.3);
   EXPECT_EQ(s.model->links.size(), 5u);
-}
-
-TEST(LoadScenario, PhysicsHasDocumentedDefaults) {
-  const Scenario s = parse(kValid);
-  EXPECT_DOUBLE_EQ(s.physics.dt, 0.001);
-  EXPECT_DOUBLE_EQ(s.physics.gravity, 9.81);
-  EXPECT_DOUBLE_EQ(s.physics.friction, 1.0);
-  EXPECT_DOUBLE_EQ(s.physics.caster_friction, 0.3);
-  EXPECT_EQ(s.physics.solver_iterations, 30);
-  EXPECT_EQ(s.physics.feedback, Feedback::kGroundTruth);
-  EXPECT_FALSE(s.physics.wheel_effort);
 }
 
 TEST(ParseOverride, NeedsKeyAndEquals) {

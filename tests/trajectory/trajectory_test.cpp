@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace wmr {
 namespace {
@@ -77,9 +78,22 @@ TEST(TrajectoryShapes, CircleHasItsRadiusAndSpeed) {
   EXPECT_NEAR(circle->at(0.0).position.x(), 1.0 + 2.0 * std::cos(0.4), 1e-15);
 }
 
-TEST(TrajectoryShapes, SinusoidHasConstantYVelocity) {
-  const auto sinusoid = make_trajectory(SinusoidParams{{0.0, 1.0}, 1.0, 0.3, 0.2});
-  for (double t = 0.0; t < 40.0; t += 3.0) EXPECT_DOUBLE_EQ(sinusoid->at(t).velocity.y(), 0.2);
+// The paper's sinusoid advances in y at a constant rate while it swings in x: from its
+// positions alone, y(t) - y(0) = vy t and x(t) = x0 + A sin(w t), so x stays within A of x0
+// and returns to x0 every pi / w.
+TEST(TrajectoryShapes, SinusoidAdvancesInYAtAConstantRate) {
+  const auto sinusoid = make_trajectory(SinusoidParams{{0.5, 1.0}, 1.5, 0.3, 0.2});
+  const Vec2 start = sinusoid->at(0.0).position;
+  EXPECT_EQ(start, Vec2(0.5, 1.0));
+  double widest = 0.0;
+  for (double t = 0.5; t < 40.0; t += 0.5) {
+    const Vec2 p = sinusoid->at(t).position;
+    EXPECT_NEAR((p.y() - start.y()) / t, 0.2, 1e-14) << t;
+    widest = std::max(widest, std::abs(p.x() - start.x()));
+  }
+  EXPECT_LE(widest, 1.5);
+  EXPECT_GT(widest, 1.49);  // it reaches the amplitude, at t = (k + 1/2) pi / w
+  EXPECT_NEAR(sinusoid->at(std::numbers::pi / 0.3).position.x(), 0.5, 1e-14);
 }
 
 TEST(TrajectoryShapes, SpiralSpeedGrowsExponentially) {

@@ -245,8 +245,8 @@ void BulletPlant::World::build_body(const RobotDescription& robot,
                        parent_com_to_pivot, pivot_to_com);
     } else {
       body->setupRevolute(index, link.mass, to_bt(frame.moments), parent_index, parent_to_this,
-                          to_bt(frame.com.linear().transpose() * joint.axis),
-                          parent_com_to_pivot, pivot_to_com, true);
+                          to_bt(frame.com.linear().transpose() * joint.axis), parent_com_to_pivot,
+                          pivot_to_com, true);
     }
   }
   body->setBaseWorldTransform(to_bt(world_from_root * mass_frames[0].com));
