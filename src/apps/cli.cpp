@@ -236,6 +236,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   const SweepOutcome outcome = run_sweep(points, options, staged.path(), stop);
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
+    curves.reserve(points.size());
     for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
     const std::string problem = write_sweep_plots(staged.path(), points.front().scenario.name,
                                                   options.param, curves, options.plants, stop);
@@ -287,10 +288,8 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const std::vector<ControllerRun> runs = run_comparison(base, types, plants, stop);
   const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs, stop);
   if (!args.no_plots) {
-    std::vector<std::string> folders;
-    for (const std::string& type : types) folders.push_back(type);
-    const std::string problem =
-        write_compare_plots(staged.path(), base.name, folders, plants, stop);
+    // Each controller's runs are in the folder of its name.
+    const std::string problem = write_compare_plots(staged.path(), base.name, types, plants, stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   stop.throw_if_stopped();
@@ -362,10 +361,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   sweep->add_flag("--no-plots", sweep_args.no_plots, "Do not draw the overlay plots");
 
   CommonArgs compare_args;
-  std::vector<std::string> controller_names;
-  for (const std::string_view type : kControllerNames) {
-    controller_names.emplace_back(type);
-  }
+  std::vector<std::string> controller_names(kControllerNames.begin(), kControllerNames.end());
   CLI::App* compare = app.add_subcommand(
       "compare", "Run a scenario once per controller and tabulate them side by side");
   add_scenario_options(*compare, compare_args);

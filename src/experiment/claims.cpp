@@ -166,6 +166,7 @@ ClaimResult claim_mixed_tracked(const LabelledRun& run, const ClaimThresholds& t
 
 ClaimResult claim_e_l_decoupled(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
   std::vector<const RunLog*> logs;
+  logs.reserve(runs.size());
   for (const LabelledRun& r : runs) logs.push_back(r.log);
   const double ratio = e_l_spread(logs) / max_abs_e_l(logs);
   const Verdict v = ratio < th.decoupled_spread      ? Verdict::kHolds

@@ -114,7 +114,7 @@ std::vector<CompareRow> write_comparison_files(const fs::path& dir,
     fs::create_directory(folder);
     write_run_files(folder, entry.scenario, entry.run, stop);
   }
-  const std::vector<CompareRow> rows = compare_rows(runs);
+  std::vector<CompareRow> rows = compare_rows(runs);
   write_file(dir / "compare.csv", compare_csv(rows));
   std::ostringstream md;
   const Scenario& base = runs.front().scenario;

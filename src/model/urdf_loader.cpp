@@ -150,7 +150,7 @@ void check_inertia(const LinkDescription& link, const Checker& check) {
     check.fail("link", link.name, "mass must be positive, got " + format_number(link.mass));
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(link.inertia);
-  const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
+  const Eigen::Vector3d& moments = solver.eigenvalues();  // ascending
   // Principal moments of a real body are positive and obey the triangle inequality.
   const double tolerance = 1e-9 * moments.cwiseAbs().maxCoeff();
   if (!(moments.minCoeff() > 0.0) || moments(0) + moments(1) < moments(2) - tolerance) {

@@ -77,16 +77,15 @@ std::optional<std::size_t> line_nested_deeper_than(std::string_view xml, std::si
       s.skip_past("-->");
     } else if (s.starts("<![CDATA[")) {
       s.skip_past("]]>");
-    } else if (s.starts("<!") || s.starts("<?")) {
-      s.skip_past(">");
-    } else if (name_start(static_cast<unsigned char>(s.peek(1)))) {
+    } else if (!s.starts("<!") && !s.starts("<?") &&
+               name_start(static_cast<unsigned char>(s.peek(1)))) {
       const std::size_t line = s.line();
       s.advance();
       if (!skip_attributes(s)) {
         if (++depth > max_depth) return line;
       }
     } else {
-      s.skip_past(">");  // TinyXML's "unknown" node
+      s.skip_past(">");  // a declaration, a <!...> node, or TinyXML's "unknown" node
     }
   }
   return std::nullopt;

@@ -331,7 +331,7 @@ std::string replacement_refusal(const fs::path& dir, std::string_view shown_dir)
   return refusal_of(dir, shown_dir, nullptr);
 }
 
-StagedDirectory::StagedDirectory(fs::path final_dir, std::string command, StopToken stop)
+StagedDirectory::StagedDirectory(const fs::path& final_dir, std::string command, StopToken stop)
     : shown_final_(shown(final_dir.string(), 200)), command_(std::move(command)), stop_(stop) {
   std::error_code ec;
   final_ = output_path(final_dir, ec);

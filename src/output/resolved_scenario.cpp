@@ -55,7 +55,7 @@ class YamlText {
   void items(const std::vector<T>& items, const FieldInfo& info) {
     heading(info.name);
     for (const T& item : items) {
-      out_.append(static_cast<std::size_t>(indent_ + 2), ' ');
+      out_.append(static_cast<std::size_t>(indent_) + 2, ' ');
       out_ += "- {";
       YamlText flow(out_, 0, true);
       T::fields(item, flow);

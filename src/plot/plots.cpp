@@ -107,7 +107,9 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
   std::ostringstream gp;
   gp << header(900, 750) << "set key outside right top\n";
   for (const std::string& plant : plants) {
-    std::string title = scenario + " on the " + plant + " plant: sweep of " + param;
+    std::string title = scenario;
+    title += " on the " + plant + " plant: sweep of ";
+    title += param;
     if (drawn.size() < curves.size()) {
       title +=
           " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) + " values)";
@@ -145,7 +147,8 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
     }
   };
   for (const std::string& plant : plants) {
-    const std::string on_plant = scenario + " on the " + plant + " plant: ";
+    std::string on_plant = scenario;
+    on_plant += " on the " + plant + " plant: ";
     gp << "set output " << gnuplot_quote("paths_" + plant + ".png") << "\n"
        << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
        << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"

@@ -146,10 +146,10 @@ void render_frames(const FrameJob& job) {
 
   const unsigned encoders =
       job.encoders ? job.encoders : std::max(1u, std::thread::hardware_concurrency());
-  FrameQueue queue(2 * encoders);
+  FrameQueue queue(2 * std::size_t{encoders});
   std::mutex failure_mutex;
   std::exception_ptr failure;
-  auto fail = [&](std::exception_ptr e) {
+  auto fail = [&](const std::exception_ptr& e) {
     std::lock_guard lock(failure_mutex);
     if (!failure) failure = e;
     queue.close();

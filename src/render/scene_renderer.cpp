@@ -178,59 +178,11 @@ void draw_grid(const Vec2& low, const Vec2& high) {
   glEnd();
 }
 
-}  // namespace
-
-// The OSMesa context and the buffer it draws into.
-class SceneRenderer::Context {
- public:
-  Context(int width, int height) : width_(width), height_(height), buffer_(4u * width * height) {
-    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-    if (!context_) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
-    make_current();
-  }
-  ~Context() { OSMesaDestroyContext(context_); }
-  Context(const Context&) = delete;
-  Context& operator=(const Context&) = delete;
-
-  void make_current() {
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
-      throw std::runtime_error("OSMesa: cannot make the off-screen GL context current");
-    }
-  }
-  const std::vector<std::uint8_t>& buffer() const { return buffer_; }  // RGBA, rows bottom-up
-
- private:
-  int width_;
-  int height_;
-  std::vector<std::uint8_t> buffer_;
-  OSMesaContext context_ = nullptr;
-};
-
-SceneRenderer::SceneRenderer(int width, int height, int supersample)
-    : context_(std::make_unique<Context>(width * supersample, height * supersample)),
-      width_(width),
-      height_(height),
-      supersample_(supersample) {}
-
-SceneRenderer::~SceneRenderer() = default;
-
-Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& frame,
-                            const Camera& camera) {
-  context_->make_current();
-  const int ss = supersample_;
+// The ground and everything lying on it, in painter's order, without depth: the grid, the
+// axes, the reference, the trails and the carrot with its links to the robots.
+void draw_ground_layer(const SceneBackdrop& backdrop, const FrameContent& frame, bool from_above,
+                       int ss) {
   const auto line = [ss](double px) { glLineWidth(static_cast<float>(px * ss)); };
-  glViewport(0, 0, width_ * ss, height_ * ss);
-  // Looking straight down, the ground fills the view: clearing to its colour draws it. A
-  // perspective view clears to the sky and draws the ground as a quad.
-  const bool from_above = camera.projection(3, 3) == 1.0;  // orthographic
-  const Eigen::Vector3f clear =
-      from_above ? scene_colour::kBackground : Eigen::Vector3f(0.82f, 0.88f, 0.94f);
-  glClearColor(clear.x(), clear.y(), clear.z(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  load(GL_PROJECTION, camera.projection);
-  load(GL_MODELVIEW, camera.view);
-
-  // The ground and everything lying on it, in painter's order, without depth.
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glDisable(GL_BLEND);  // only the ghosts and the text panel blend
@@ -291,7 +243,10 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
     draw_disc(*frame.carrot, 0.035, 0.0);
   }
 
-  // The robots, lit, with depth; ghosts last, translucent and not hiding what is behind.
+}
+
+// The robots, lit, with depth; ghosts last, translucent and not hiding what is behind.
+void draw_robot_layer(const FrameContent& frame) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_LIGHTING);
@@ -317,12 +272,17 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
 
-  // The text overlay, in pixels from the top left, on a light panel.
-  if (!frame.text.empty()) {
+}
+
+// The text overlay, in pixels from the top left, on a light panel; the frame is
+// `width` x `height` pixels before supersampling.
+void draw_text_panel(const std::vector<std::string>& lines, int width, int height, int ss) {
+  if (lines.empty()) return;
+  {
     const Eigen::Matrix4d flip = [&] {
       Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-      m(0, 0) = 2.0 / (width_ * ss);
-      m(1, 1) = -2.0 / (height_ * ss);
+      m(0, 0) = 2.0 / (width * ss);
+      m(1, 1) = -2.0 / (height * ss);
       m(0, 3) = -1.0;
       m(1, 3) = 1.0;
       return m;
@@ -333,14 +293,14 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
     const double scale = 1.5 * ss;  // stb_easy_font is 7 px high
     const double line_height = 12.0 * scale;
     int widest = 0;
-    for (const std::string& text : frame.text) {
+    for (const std::string& text : lines) {
       std::string copy = text;
       widest = std::max(widest, stb_easy_font_width(copy.data()));
     }
     glColor4f(1.0f, 1.0f, 1.0f, 0.75f);
     glBegin(GL_QUADS);
     const double panel_w = (widest + 12.0) * scale;
-    const double panel_h = (static_cast<double>(frame.text.size()) * 12.0 + 8.0) * scale;
+    const double panel_h = (static_cast<double>(lines.size()) * 12.0 + 8.0) * scale;
     glVertex2d(0, 0);
     glVertex2d(panel_w, 0);
     glVertex2d(panel_w, panel_h);
@@ -349,8 +309,8 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
     static thread_local char quads[64000];
     glColor3f(0.1f, 0.1f, 0.1f);
     glEnableClientState(GL_VERTEX_ARRAY);
-    for (std::size_t i = 0; i < frame.text.size(); ++i) {
-      std::string text = frame.text[i];
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      std::string text = lines[i];
       const int count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, quads, sizeof quads);
       glPushMatrix();
       glTranslated(6.0 * scale, 6.0 * scale + static_cast<double>(i) * line_height, 0.0);
@@ -361,18 +321,77 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
     }
     glDisableClientState(GL_VERTEX_ARRAY);
   }
-  glFinish();
+}
 
+}  // namespace
+
+// The OSMesa context and the buffer it draws into.
+class SceneRenderer::Context {
+ public:
+  Context(int width, int height) : width_(width), height_(height), buffer_(std::size_t{4} * width * height) {
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!context_) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
+    make_current();
+  }
+  ~Context() { OSMesaDestroyContext(context_); }
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  void make_current() {
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+      throw std::runtime_error("OSMesa: cannot make the off-screen GL context current");
+    }
+  }
+  const std::vector<std::uint8_t>& buffer() const { return buffer_; }  // RGBA, rows bottom-up
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> buffer_;
+  OSMesaContext context_ = nullptr;
+};
+
+SceneRenderer::SceneRenderer(int width, int height, int supersample)
+    : context_(std::make_unique<Context>(width * supersample, height * supersample)),
+      width_(width),
+      height_(height),
+      supersample_(supersample) {}
+
+SceneRenderer::~SceneRenderer() = default;
+
+Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& frame,
+                            const Camera& camera) {
+  context_->make_current();
+  const int ss = supersample_;
+  glViewport(0, 0, width_ * ss, height_ * ss);
+  // Looking straight down, the ground fills the view: clearing to its colour draws it. A
+  // perspective view clears to the sky and draws the ground as a quad.
+  const bool from_above = camera.projection(3, 3) == 1.0;  // orthographic
+  const Eigen::Vector3f clear =
+      from_above ? scene_colour::kBackground : Eigen::Vector3f(0.82f, 0.88f, 0.94f);
+  glClearColor(clear.x(), clear.y(), clear.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  load(GL_PROJECTION, camera.projection);
+  load(GL_MODELVIEW, camera.view);
+  draw_ground_layer(backdrop, frame, from_above, ss);
+  draw_robot_layer(frame);
+  draw_text_panel(frame.text, width_, height_, ss);
+  glFinish();
+  return downsample();
+}
+
+Image SceneRenderer::downsample() const {
+  const int ss = supersample_;
   // Average each ss x ss block, turning the bottom-up RGBA buffer into top-down RGB. Rows are
   // summed into one accumulator row, so every sample is read once, in memory order.
   Image image;
   image.width = width_;
   image.height = height_;
-  image.rgb.resize(3u * width_ * height_);
+  image.rgb.resize(std::size_t{3} * width_ * height_);
   const std::uint8_t* buffer = context_->buffer().data();
   const std::size_t full_width = static_cast<std::size_t>(width_) * ss;
   const int samples = ss * ss;
-  std::vector<int> sums(3u * width_);
+  std::vector<int> sums(std::size_t{3} * width_);
   // The rounded average of every possible block sum, so the loop below does no division.
   static thread_local std::vector<std::uint8_t> average;
   if (average.size() != 255u * samples + 1) {
@@ -395,7 +414,7 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
         }
       }
     }
-    std::uint8_t* out = &image.rgb[3u * y * width_];
+    std::uint8_t* out = &image.rgb[std::size_t{3} * y * width_];
     for (std::size_t i = 0; i < sums.size(); ++i) {
       out[i] = average[static_cast<std::size_t>(sums[i])];
     }

@@ -23,6 +23,9 @@ class SceneRenderer {
   Image render(const SceneBackdrop& backdrop, const FrameContent& frame, const Camera& camera);
 
  private:
+  // Averages each supersample x supersample block of the drawn buffer into the frame.
+  Image downsample() const;
+
   class Context;
   std::unique_ptr<Context> context_;
   int width_;

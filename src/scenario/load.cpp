@@ -78,7 +78,7 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
 // files (core/paths.hpp), so that `models/diff_drive.urdf` works from anywhere.
 std::filesystem::path resolve_model(const std::string& model,
                                     const std::filesystem::path& base_dir) {
-  const std::filesystem::path path = model;
+  std::filesystem::path path = model;
   if (path.is_absolute()) return path;
   for (const std::filesystem::path& root :
        {base_dir, base_dir.parent_path(), std::filesystem::current_path(), data_dir()}) {
@@ -124,7 +124,7 @@ void load_robot(YamlFields robot_fields, const std::filesystem::path& base_dir,
 }
 
 // A `samples` trajectory's CSV, read from beside the scenario.
-void load_samples(YamlFields trajectory_fields, const std::filesystem::path& base_dir,
+void load_samples(const YamlFields& trajectory_fields, const std::filesystem::path& base_dir,
                   Scenario& scenario) {
   auto* samples = std::get_if<SamplesParams>(&scenario.trajectory);
   if (!samples) return;

@@ -236,7 +236,7 @@ std::string YamlFields::required_text(std::string_view key) {
 
 std::string YamlFields::choice(std::string_view key, std::string_view fallback,
                                const std::vector<std::string_view>& choices) {
-  const std::string value = text(key, fallback);
+  std::string value = text(key, fallback);
   if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
   std::string problem = "expected one of";
   for (std::size_t i = 0; i < choices.size(); ++i) {
