@@ -5,7 +5,9 @@ set -euo pipefail
 
 packages=(
   # toolchain; clang and its runtime for the libFuzzer targets
-  g++ cmake ninja-build pkg-config clang libclang-rt-14-dev
+  g++ cmake ninja-build pkg-config clang libclang-rt-14-dev git
+  # the lint (scripts/lint.sh)
+  clang-format clang-tidy
   # libraries of the kinematic core and the command line
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks

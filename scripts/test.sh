@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Set-up, then the whole test suite four ways:
-#   1. the `dev` preset (optimised, with debug info): every test;
+# Set-up, then the whole test suite four ways, and the lint:
+#   1. the `dev` preset (optimised, with debug info): every test, then scripts/lint.sh
+#      (clang-format and clang-tidy on the sources);
 #   2. the `minimal` preset: the kinematic core alone, built without Bullet and OSMesa
 #      (WMR_WITH_BULLET=OFF, WMR_WITH_FRAMES=OFF); the tests of those parts skip, saying so;
 #   3. the `asan` preset: every test again under AddressSanitizer and UndefinedBehaviorSanitizer
@@ -15,6 +16,7 @@ scripts/setup.sh
 cmake --preset dev
 cmake --build --preset dev
 ctest --preset dev
+scripts/lint.sh
 
 cmake --preset minimal
 cmake --build --preset minimal

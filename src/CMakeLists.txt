@@ -15,7 +15,7 @@ add_custom_target(wmr_git_commit
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
   COMMENT "wmr: the git commit")
 
-# The kinematic core, layer by layer (see the README's "Layout"): no Bullet, no GL.
+# The kinematic core, layer by layer (see docs/design.md, "Layers"): no Bullet, no GL.
 add_library(wmr_core STATIC
   core/diff_drive.cpp
   core/format.cpp
@@ -24,6 +24,7 @@ add_library(wmr_core STATIC
   core/process.cpp
   core/read_file.cpp
   core/stop.cpp
+  core/template_text.cpp
   core/text.cpp
   model/urdf_loader.cpp
   model/xml_depth.cpp
@@ -118,9 +119,20 @@ target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI1
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
 
-# Regenerates docs/reproduction.md (see scripts/reproduce.sh); it needs the Bullet plant.
+# Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
+# scripts/reproduce.sh); it needs the Bullet plant.
 if(WMR_WITH_BULLET)
-  add_executable(wmr_reproduce apps/reproduce.cpp apps/comparison_report.cpp)
+  add_executable(wmr_reproduce
+    apps/reproduce/main.cpp
+    apps/reproduce/runs.cpp
+    apps/reproduce/tables.cpp
+    apps/reproduce/figures.cpp
+    apps/reproduce/stability.cpp
+    apps/reproduce/sensitivity.cpp
+    apps/reproduce/singularity.cpp
+    apps/reproduce/internal_dynamics.cpp
+    apps/reproduce/dynamics.cpp
+    apps/reproduce/comparison.cpp)
   target_link_libraries(wmr_reproduce PRIVATE wmr_experiment wmr_plot wmr_cli wmr_warnings)
 endif()
 

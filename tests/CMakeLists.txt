@@ -7,6 +7,7 @@ add_executable(wmr_tests
   core/format_test.cpp
   core/utf8_test.cpp
   core/text_test.cpp
+  core/template_text_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/mixed_test.cpp
   trajectory/samples_test.cpp

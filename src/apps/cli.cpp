@@ -317,6 +317,98 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   return kExitOk;
 }
 
+// Every subcommand's arguments, filled by CLI11's parse.
+struct CommandLine {
+  CommonArgs run_args, sweep_args, compare_args, validate_args;
+  SweepOptions sweep_options;
+  std::string shard, values;
+  std::vector<std::string> controller_names{kControllerNames.begin(), kControllerNames.end()};
+  bool markdown = false;
+  CLI::App *run = nullptr, *sweep = nullptr, *compare = nullptr, *validate = nullptr,
+           *keys = nullptr;
+};
+
+void add_run_command(CLI::App& app, CommandLine& cl) {
+  CommonArgs& args = cl.run_args;
+  CLI::App* run = cl.run =
+      app.add_subcommand("run", "Run a scenario and write its logs and summary");
+  add_scenario_options(*run, args);
+  run->add_option("--out", args.out, "Output directory (default renders/<name>/)");
+  add_plant_option(*run, args);
+  run->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
+  run->add_flag("--no-plots", args.no_plots, "Do not draw plots with gnuplot");
+  run->add_flag("--render", args.render, "Render PNG frames (as render.enabled: true)");
+  run->add_option("--camera", args.camera, "Frame camera: top or chase (render.camera)");
+  run->add_option("--fps", args.fps, "Frames per second of simulated time (render.fps)");
+  run->add_flag("--video", args.video, "Also assemble video.mp4 with ffmpeg (render.video)");
+}
+
+void add_sweep_command(CLI::App& app, CommandLine& cl) {
+  CommonArgs& args = cl.sweep_args;
+  CLI::App* sweep = cl.sweep =
+      app.add_subcommand("sweep", "Run a scenario once per value of one key, on all cores");
+  add_scenario_options(*sweep, args);
+  sweep->add_option("--param", cl.sweep_options.param, "Dotted scenario key to vary")->required();
+  sweep->add_option("--values", cl.values, "Comma-separated values; none may be empty")
+      ->required()
+      ->allow_extra_args(false);
+  sweep->add_option("--out", args.out, "Output directory (default renders/<name>_sweep_<key>/)");
+  sweep->add_option("--shard", cl.shard, "Run only values i with i % N == K (0 <= K < N)")
+      ->type_name("K/N");
+  sweep->add_option("--jobs,-j", cl.sweep_options.jobs, "Worker threads (default: one per core)");
+  add_plant_option(*sweep, args);
+  sweep->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
+  sweep->add_flag("--no-plots", args.no_plots, "Do not draw the overlay plots");
+}
+
+void add_compare_command(CLI::App& app, CommandLine& cl) {
+  CommonArgs& args = cl.compare_args;
+  CLI::App* compare = cl.compare = app.add_subcommand(
+      "compare", "Run a scenario once per controller and tabulate them side by side");
+  add_scenario_options(*compare, args);
+  compare
+      ->add_option("--controllers", cl.controller_names,
+                   "Comma-separated controllers (default: all five)")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->capture_default_str();
+  compare->add_option("--out", args.out, "Output directory (default renders/<name>_compare/)");
+  add_plant_option(*compare, args);
+  compare->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
+  compare->add_flag("--no-plots", args.no_plots, "Do not draw the overlay plots");
+}
+
+void add_other_commands(CLI::App& app, CommandLine& cl) {
+  cl.validate = app.add_subcommand("validate", "Check a scenario without running it");
+  add_scenario_options(*cl.validate, cl.validate_args);
+  cl.validate->add_flag("--quiet,-q", cl.validate_args.quiet, "Print nothing on success");
+  cl.keys = app.add_subcommand(
+      "keys", "List every scenario key with its type, unit, default, range and meaning");
+  cl.keys->add_flag("--markdown", cl.markdown, "As the Markdown page docs/scenario-keys.md");
+}
+
+// Runs the parsed subcommand; its errors are the caller's to report.
+int dispatch(CommandLine& cl, std::ostream& out, std::ostream& err, const StopToken& stop) {
+  for (const auto& [command, args] :
+       {std::pair<const CLI::App*, const CommonArgs*>{cl.run, &cl.run_args},
+        {cl.sweep, &cl.sweep_args},
+        {cl.compare, &cl.compare_args}}) {
+    if (*command) check_out(*command, *args);
+  }
+  if (*cl.run) return command_run(cl.run_args, out, err, stop);
+  if (*cl.sweep) {
+    cl.sweep_options.values = split_values(cl.values);
+    return command_sweep(cl.sweep_args, cl.sweep_options, cl.shard, out, err, stop);
+  }
+  if (*cl.compare) return command_compare(cl.compare_args, cl.controller_names, out, err, stop);
+  if (*cl.keys) {
+    const std::vector<KeyRow> rows = scenario_keys();
+    out << (cl.markdown ? keys_markdown(rows) : keys_text(rows));
+    return kExitOk;
+  }
+  return command_validate(cl.validate_args, out, stop);
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
@@ -327,65 +419,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.name("wmr");
   app.set_version_flag("--version", std::string("wmr ") + kWmrVersion);
   app.require_subcommand(1);
-
-  CommonArgs run_args;
-  CLI::App* run = app.add_subcommand("run", "Run a scenario and write its logs and summary");
-  add_scenario_options(*run, run_args);
-  run->add_option("--out", run_args.out, "Output directory (default renders/<name>/)");
-  add_plant_option(*run, run_args);
-  run->add_flag("--quiet,-q", run_args.quiet, "Print nothing on success");
-  run->add_flag("--no-plots", run_args.no_plots, "Do not draw plots with gnuplot");
-  run->add_flag("--render", run_args.render, "Render PNG frames (as render.enabled: true)");
-  run->add_option("--camera", run_args.camera, "Frame camera: top or chase (render.camera)");
-  run->add_option("--fps", run_args.fps, "Frames per second of simulated time (render.fps)");
-  run->add_flag("--video", run_args.video, "Also assemble video.mp4 with ffmpeg (render.video)");
-
-  CommonArgs sweep_args;
-  SweepOptions sweep_options;
-  std::string shard;
-  CLI::App* sweep =
-      app.add_subcommand("sweep", "Run a scenario once per value of one key, on all cores");
-  add_scenario_options(*sweep, sweep_args);
-  sweep->add_option("--param", sweep_options.param, "Dotted scenario key to vary")->required();
-  std::string values;
-  sweep->add_option("--values", values, "Comma-separated values; none may be empty")
-      ->required()
-      ->allow_extra_args(false);
-  sweep->add_option("--out", sweep_args.out,
-                    "Output directory (default renders/<name>_sweep_<key>/)");
-  sweep->add_option("--shard", shard, "Run only values i with i % N == K (0 <= K < N)")
-      ->type_name("K/N");
-  sweep->add_option("--jobs,-j", sweep_options.jobs, "Worker threads (default: one per core)");
-  add_plant_option(*sweep, sweep_args);
-  sweep->add_flag("--quiet,-q", sweep_args.quiet, "Print nothing on success");
-  sweep->add_flag("--no-plots", sweep_args.no_plots, "Do not draw the overlay plots");
-
-  CommonArgs compare_args;
-  std::vector<std::string> controller_names(kControllerNames.begin(), kControllerNames.end());
-  CLI::App* compare = app.add_subcommand(
-      "compare", "Run a scenario once per controller and tabulate them side by side");
-  add_scenario_options(*compare, compare_args);
-  compare
-      ->add_option("--controllers", controller_names,
-                   "Comma-separated controllers (default: all five)")
-      ->delimiter(',')
-      ->allow_extra_args(false)
-      ->capture_default_str();
-  compare->add_option("--out", compare_args.out,
-                      "Output directory (default renders/<name>_compare/)");
-  add_plant_option(*compare, compare_args);
-  compare->add_flag("--quiet,-q", compare_args.quiet, "Print nothing on success");
-  compare->add_flag("--no-plots", compare_args.no_plots, "Do not draw the overlay plots");
-
-  CommonArgs validate_args;
-  CLI::App* validate = app.add_subcommand("validate", "Check a scenario without running it");
-  add_scenario_options(*validate, validate_args);
-  validate->add_flag("--quiet,-q", validate_args.quiet, "Print nothing on success");
-
-  bool markdown = false;
-  CLI::App* keys = app.add_subcommand(
-      "keys", "List every scenario key with its type, unit, default, range and meaning");
-  keys->add_flag("--markdown", markdown, "As the Markdown page docs/scenario-keys.md");
+  CommandLine cl;
+  add_run_command(app, cl);
+  add_sweep_command(app, cl);
+  add_compare_command(app, cl);
+  add_other_commands(app, cl);
 
   try {
     app.parse(argc, argv);
@@ -396,24 +434,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
 
   try {
-    for (const auto& [command, args] :
-         {std::pair<const CLI::App*, const CommonArgs*>{run, &run_args},
-          {sweep, &sweep_args},
-          {compare, &compare_args}}) {
-      if (*command) check_out(*command, *args);
-    }
-    if (*run) return command_run(run_args, out, err, stop);
-    if (*sweep) {
-      sweep_options.values = split_values(values);
-      return command_sweep(sweep_args, sweep_options, shard, out, err, stop);
-    }
-    if (*compare) return command_compare(compare_args, controller_names, out, err, stop);
-    if (*keys) {
-      const std::vector<KeyRow> rows = scenario_keys();
-      out << (markdown ? keys_markdown(rows) : keys_text(rows));
-      return kExitOk;
-    }
-    return command_validate(validate_args, out, stop);
+    return dispatch(cl, out, err, stop);
   } catch (const InputError& e) {
     err << one_line(std::string("wmr: ") + e.what()) << '\n';
     return kExitBadInput;

@@ -37,8 +37,7 @@ class StagedDirectory {
   /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
   /// `command` is recorded in the manifest ("run", "sweep", ...). Its checks of large folders
   /// stop for `stop`.
-  StagedDirectory(const std::filesystem::path& final_dir, std::string command,
-                  StopToken stop = {});
+  StagedDirectory(const std::filesystem::path& final_dir, std::string command, StopToken stop = {});
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;

@@ -242,7 +242,6 @@ void draw_ground_layer(const SceneBackdrop& backdrop, const FrameContent& frame,
     glEnd();
     draw_disc(*frame.carrot, 0.035, 0.0);
   }
-
 }
 
 // The robots, lit, with depth; ghosts last, translucent and not hiding what is behind.
@@ -271,7 +270,6 @@ void draw_robot_layer(const FrameContent& frame) {
   glDepthMask(GL_TRUE);
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
-
 }
 
 // The text overlay, in pixels from the top left, on a light panel; the frame is
@@ -328,7 +326,8 @@ void draw_text_panel(const std::vector<std::string>& lines, int width, int heigh
 // The OSMesa context and the buffer it draws into.
 class SceneRenderer::Context {
  public:
-  Context(int width, int height) : width_(width), height_(height), buffer_(std::size_t{4} * width * height) {
+  Context(int width, int height)
+      : width_(width), height_(height), buffer_(std::size_t{4} * width * height) {
     context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!context_) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
     make_current();

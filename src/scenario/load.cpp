@@ -276,12 +276,11 @@ Override parse_override(std::string_view assignment) {
   return {std::string(assignment.substr(0, equals)), std::string(assignment.substr(equals + 1))};
 }
 
-Scenario parse_scenario(std::string_view yaml_text, const std::string& display_name,
-                        const std::filesystem::path& base_dir,
-                        const std::vector<Override>& overrides, const StopToken& stop) {
-  YamlSource source(display_name);
-  // yaml-cpp reads a NUL as the end of a scalar and control bytes as text; either way a
-  // binary file would surface as some odd key. Say what it is instead.
+namespace {
+
+// yaml-cpp reads a NUL as the end of a scalar and control bytes as text; either way a binary
+// file would surface as some odd key. Say what it is instead.
+void refuse_binary(std::string_view yaml_text, const YamlSource& source) {
   for (std::size_t i = 0, line = 1; i < yaml_text.size(); ++i) {
     const auto byte = static_cast<unsigned char>(yaml_text[i]);
     if (byte == '\n') ++line;
@@ -290,6 +289,12 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
                        format_hex_byte(byte) + "), not a YAML scenario");
     }
   }
+}
+
+// The document with the overrides applied; syntax errors name the file, line and column.
+YAML::Node parse_document(std::string_view yaml_text, const std::vector<Override>& overrides,
+                          YamlSource& source) {
+  refuse_binary(yaml_text, source);
   refuse_second_document(yaml_text, source);
   YAML::Node root;
   try {
@@ -300,15 +305,16 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     source.fail(e.mark, "", "YAML error: " + e.msg);
   }
   for (const Override& o : overrides) apply_override(root, o, source);
-  if (!root.IsDefined() || root.IsNull())
+  if (!root.IsDefined() || root.IsNull()) {
     throw InputError(source.file() + ": the scenario is empty");
+  }
+  return root;
+}
 
-  Scenario scenario;
-  scenario.source = display_name;
-  scenario.overrides = overrides;
-  scenario.name = std::filesystem::path(display_name).stem().string();
-  // Gains are checked against their converging sign unless the scenario allows otherwise,
-  // which it says in the same section: read that flag first (its type is checked below).
+// Gains are checked against their converging sign unless the scenario allows otherwise,
+// which it says in the same section: that flag is read before the rest (its type is checked
+// with the rest).
+ReadContext read_context(const YAML::Node& root) {
   ReadContext context;
   const YAML::Node controller = member(root, "controller");
   if (controller.IsDefined() && controller.IsMap()) {
@@ -316,11 +322,11 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     context.allow_unstable_gains =
         allow.IsDefined() && allow.IsScalar() && allow.Tag() != "!" && allow.Scalar() == "true";
   }
-  YamlFields top(source, root, "");
-  YamlReader reader(top, context);
-  Scenario::fields(scenario, reader);
-  top.finish();
+  return context;
+}
 
+// The name and the start pose, checked before the robot and the trajectory are loaded.
+void check_name_and_pose(YamlFields& top, const Scenario& scenario) {
   if (!valid_name(scenario.name)) {
     top.fail("name", "must be 1-100 letters, digits, '_', '-' or '.', not starting with '.'");
   }
@@ -330,14 +336,10 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     top.fail("initial_pose", "the heading (third number) must lie within +-1000 rad, got " +
                                  format_number(scenario.initial_pose.theta));
   }
-  // A `render:` section turns frames on unless it says otherwise.
-  if (top.has("render")) {
-    const YAML::Node render = member(root, "render");
-    if (!(render.IsMap() && member(render, "enabled").IsDefined())) scenario.render.enabled = true;
-  }
-  load_robot(top.map("robot"), base_dir, scenario);
-  load_samples(top.map("trajectory"), base_dir, scenario);
+}
 
+// The checks that span several keys, once every key has been read.
+void check_whole_scenario(YamlFields& top, const Scenario& scenario, const StopToken& stop) {
   // Step counts are worked out in floating point and bounded before any becomes an integer,
   // so that no duration or step size can overflow them.
   const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
@@ -346,7 +348,6 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
     top.fail("duration", "needs " + describe_count(steps) + " controller steps; the limit is " +
                              std::to_string(kMaxSteps));
   }
-
   if (scenario.render.enabled &&
       frame_count_limit_exceeded(scenario.timing.duration, scenario.render.fps)) {
     top.fail("render", "asks for more than " + format_number(kMaxFrames) + " frames");
@@ -360,6 +361,35 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
                             " s) must divide controller.dt (" + format_number(scenario.timing.dt) +
                             " s) a whole number of times");
   }
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view yaml_text, const std::string& display_name,
+                        const std::filesystem::path& base_dir,
+                        const std::vector<Override>& overrides, const StopToken& stop) {
+  YamlSource source(display_name);
+  const YAML::Node root = parse_document(yaml_text, overrides, source);
+
+  Scenario scenario;
+  scenario.source = display_name;
+  scenario.overrides = overrides;
+  scenario.name = std::filesystem::path(display_name).stem().string();
+  YamlFields top(source, root, "");
+  const ReadContext context = read_context(root);
+  YamlReader reader(top, context);
+  Scenario::fields(scenario, reader);
+  top.finish();
+  check_name_and_pose(top, scenario);
+
+  // A `render:` section turns frames on unless it says otherwise.
+  if (top.has("render")) {
+    const YAML::Node render = member(root, "render");
+    if (!(render.IsMap() && member(render, "enabled").IsDefined())) scenario.render.enabled = true;
+  }
+  load_robot(top.map("robot"), base_dir, scenario);
+  load_samples(top.map("trajectory"), base_dir, scenario);
+  check_whole_scenario(top, scenario, stop);
   return scenario;
 }
 

@@ -1,0 +1,84 @@
+#include <algorithm>
+#include <sstream>
+
+#include "apps/reproduce/report.hpp"
+#include "core/format.hpp"
+#include "output/output_dir.hpp"
+
+namespace wmr::reproduce {
+
+namespace {
+
+// [m], the RMS gap after the transient up to which the kinematic design predicts the physics
+// robot: a sixth of the track width.
+constexpr double kGoodEnough = 0.05;
+
+// One thing varied from the defaults, the others held.
+struct DynamicsSweep {
+  std::string key, label;
+  std::vector<std::string> values;
+};
+
+const std::vector<DynamicsSweep>& dynamics_sweeps() {
+  static const std::vector<DynamicsSweep> sweeps{
+      {"trajectory.speed", "carrot speed [m/s]", {"0.1", "0.25", "0.5", "0.75", "1.0"}},
+      {"physics.wheel_effort", "motor effort [N m]", {"0.1", "0.2", "0.35", "0.5", "1.0", "2.0"}},
+      {"physics.friction", "wheel friction", {"0.05", "0.1", "0.2", "0.5", "1.0"}}};
+  return sweeps;
+}
+
+double gap_field(const ScenarioRun& run, std::string_view name) {
+  for (const MetricField& f : run.gap->fields()) {
+    if (f.name == name) return f.value;
+  }
+  return 0.0;
+}
+
+// One sweep's table and its verdict sentence; its points go to `data_file` for the figure.
+std::string sweep_table(const ReportContext& ctx, const DynamicsSweep& sweep,
+                        const std::string& data_file) {
+  std::ostringstream md, dat;
+  md << "| " << sweep.label
+     << " | RMS gap after 10 s [m] | max gap [m] | motors saturated | max wheel slip [m/s] "
+        "|\n|---|---|---|---|---|\n";
+  std::string within;
+  for (const std::string& value : sweep.values) {
+    const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml", {{sweep.key, value}});
+    const ScenarioRun run = run_report_scenario(ctx, s);
+    const double rms = gap_field(run, "rms_position_gap_settled");
+    const PlantRun& bullet = run.plants[1];
+    md << "| " << value << " | " << fixed(rms) << " | " << fixed(gap_field(run, "max_position_gap"))
+       << " | " << fixed(100 * channel_mean(bullet, "torque_saturation"), 1) << " % | "
+       << fixed(std::max(channel_max(bullet, "slip_r"), channel_max(bullet, "slip_l")), 3)
+       << " |\n";
+    dat << value << " " << rms << "\n";
+    if (rms <= kGoodEnough) within += (within.empty() ? "" : ", ") + value;
+  }
+  write_file(ctx.data / data_file, dat.str());
+  md << "\nThe RMS gap stays under " << format_number(100 * kGoodEnough) << " cm at " << sweep.label
+     << " = " << (within.empty() ? std::string("none of these values") : within) << ".\n\n";
+  return md.str();
+}
+
+}  // namespace
+
+TemplateValues dynamics_values(const ReportContext& ctx) {
+  std::ostringstream tables, gp;
+  gp << "set terminal pngcairo size 900,300 font 'Sans,10'\nset output 'dynamics.png'\n"
+     << "set multiplot layout 1,3 title 'RMS gap between the plants after 10 s, mixed trajectory'\n"
+     << "set grid\nset ylabel 'RMS gap [m]'\nset logscale y\nset key off\n";
+  int index = 0;
+  for (const DynamicsSweep& sweep : dynamics_sweeps()) {
+    const std::string data_file = "dynamics_" + std::to_string(index++) + ".dat";
+    tables << sweep_table(ctx, sweep, data_file);
+    gp << "set xlabel '" << sweep.label << "' noenhanced\nplot '" << data_file
+       << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2', " << kGoodEnough
+       << " with lines dt 2 lc rgb 'black'\n";
+  }
+  gp << "unset multiplot\n";
+  draw_figure(ctx, ctx.data, "dynamics", gp.str(), "dynamics.png");
+  return {{"good_enough_cm", format_number(100 * kGoodEnough)},
+          {"dynamics_tables", as_block(tables.str())}};
+}
+
+}  // namespace wmr::reproduce

@@ -1,0 +1,151 @@
+// wmr_reproduce: regenerates docs/reproduction.md, docs/comparison.md and docs/figures/ from
+// the current code and the templates in docs/templates/. Every number and figure in the
+// reports comes from runs made here; nothing is hand-edited.
+#include <unistd.h>
+
+#include <iostream>
+#include <string>
+
+#include "apps/reproduce/report.hpp"
+#include "apps/signals.hpp"
+#include "core/format.hpp"
+#include "core/read_file.hpp"
+#include "experiment/run.hpp"
+#include "git_commit.hpp"
+#include "output/output_dir.hpp"
+#include "trajectory/mixed.hpp"
+#include "version.hpp"
+
+namespace fs = std::filesystem;
+using namespace wmr;
+using namespace wmr::reproduce;
+
+namespace {
+
+constexpr std::uintmax_t kMaxTemplateBytes = 1 << 20;
+
+// The scratch folder of the runs, removed however main() ends.
+struct ScratchFolder {
+  fs::path path = fs::temp_directory_path() / ("wmr_reproduce_" + std::to_string(::getpid()));
+  ScratchFolder() { fs::create_directories(path); }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// The line that says which program made a report: wmr's version and commit, and the engines.
+std::string provenance() {
+  std::string engines;
+  for (const PlantEntry& kind : builtin_plants().kinds()) {
+    const std::string engine = kind.engine ? kind.engine() : "";
+    if (!engine.empty()) engines += (engines.empty() ? "" : ", ") + engine;
+  }
+  return std::string("Made by wmr ") + kWmrVersion + " at commit " + kGitCommit +
+         (engines.empty() ? "" : ", with " + engines) + ".";
+}
+
+void add(TemplateValues& values, TemplateValues more) { values.merge(std::move(more)); }
+
+// The figures of Figs. 5 to 8 in both forms, into the staged figures folder.
+void draw_paper_figures(const ReportContext& ctx, const FormResults& exact,
+                        const FormResults& paper) {
+  for (const Variant& v : exact.fig5) figure_pair(ctx, ctx.data / "exact", v, "fig5_" + v.label);
+  figure_pair(ctx, ctx.data / "exact", exact.fig6.front(), "fig6");
+  sweep_figure(ctx, ctx.data / "exact/fig7", exact.fig7, "controller.k_theta", "fig7");
+  sweep_figure(ctx, ctx.data / "exact/fig8", exact.fig8, "controller.k_l", "fig8");
+  sweep_figure(ctx, ctx.data / "paper/fig7", paper.fig7, "controller.k_theta", "fig7_paper_form");
+  sweep_figure(ctx, ctx.data / "paper/fig8", paper.fig8, "controller.k_l", "fig8_paper_form");
+}
+
+void add_thresholds(TemplateValues& values, const ClaimThresholds& th) {
+  add(values, {{"tracked_cross_track", format_number(th.tracked_cross_track)},
+               {"tracked_final_e_l", format_number(th.tracked_final_e_l)},
+               {"decoupled_spread_percent", format_number(100 * th.decoupled_spread)},
+               {"decoupled_qualified_percent", format_number(100 * th.decoupled_qualified)},
+               {"chatter_run", std::to_string(th.chatter_run)}});
+}
+
+// Every placeholder of docs/templates/reproduction.md.
+TemplateValues reproduction_values(const ReportContext& ctx) {
+  std::cerr << "reproduce: exact form\n";
+  const FormResults exact = run_form(ctx, ctx.data, "exact");
+  std::cerr << "reproduce: the paper's form\n";
+  const FormResults paper = run_form(ctx, ctx.data, "paper");
+  const std::vector<double> corners =
+      MixedTrajectory(std::get<MixedParams>(exact.fig6.front().scenario.trajectory)).corner_times();
+  const ClaimThresholds th;
+  draw_paper_figures(ctx, exact, paper);
+
+  TemplateValues values{{"claims_exact", claims_table(exact, corners, th)},
+                        {"claims_paper", claims_table(paper, corners, th)},
+                        {"metrics_fig5", metrics_table(exact.fig5)},
+                        {"metrics_fig6", metrics_table(exact.fig6)},
+                        {"metrics_fig7", metrics_table(exact.fig7)},
+                        {"metrics_fig8", metrics_table(exact.fig8)},
+                        {"metrics_fig7_paper", metrics_table(paper.fig7)},
+                        {"metrics_fig8_paper", metrics_table(paper.fig8)}};
+  add_thresholds(values, th);
+  std::cerr << "reproduce: stability map\n";
+  add(values, stability_values(ctx));
+  std::cerr << "reproduce: sensitivity to the mixed path\n";
+  add(values, sensitivity_values(ctx, corners, th));
+  std::cerr << "reproduce: past the paper\n";
+  add(values, singularity_values(ctx));
+  add(values, internal_dynamics_values(ctx));
+  add(values, dynamics_values(ctx));
+  return values;
+}
+
+// The report `name` from its template, with its provenance line.
+std::string fill_report(const fs::path& root, const std::string& name, TemplateValues values) {
+  const fs::path file = root / "docs/templates" / name;
+  values["provenance"] = provenance();
+  return fill_template(read_text_file(file, kMaxTemplateBytes), values, file.string());
+}
+
+void write_report(const fs::path& root, const std::string& name, const std::string& text) {
+  const fs::path report = root / "docs" / name;
+  fs::path partial = report;
+  partial += ".partial";
+  write_file(partial, text);
+  fs::rename(partial, report);
+  std::cerr << "reproduce: wrote " << report.string() << "\n";
+}
+
+int regenerate_reports(const fs::path& root, const StopToken& stop) {
+  // Both templates are read before hours of runs, so that a broken one fails at once.
+  for (const char* name : {"reproduction.md", "comparison.md"}) {
+    read_text_file(root / "docs/templates" / name, kMaxTemplateBytes);
+  }
+  const ScratchFolder scratch;
+  StagedDirectory figures_dir(root / "docs/figures", "reproduce");
+  const ReportContext ctx{root / "scenarios", scratch.path, figures_dir.path(), stop};
+  const std::string reproduction = fill_report(root, "reproduction.md", reproduction_values(ctx));
+  const std::string comparison = fill_report(root, "comparison.md", comparison_values(ctx));
+  write_file(ctx.figures / "index.txt",
+             "Figures of docs/reproduction.md and docs/comparison.md, made by "
+             "scripts/reproduce.sh.\n");
+  figures_dir.commit();
+  write_report(root, "reproduction.md", reproduction);
+  write_report(root, "comparison.md", comparison);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  StopSource stop;
+  install_signal_handlers(stop);
+  try {
+    return regenerate_reports(argc > 1 ? fs::path(argv[1]) : fs::current_path(), stop.token());
+  } catch (const Interrupted& e) {
+    std::cerr << "wmr_reproduce: " << e.what() << "; nothing was written\n";
+    return 128 + e.signal();
+  } catch (const std::exception& e) {
+    std::cerr << "wmr_reproduce: " << e.what() << "\n";
+    return 1;
+  }
+}

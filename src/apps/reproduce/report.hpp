@@ -1,0 +1,120 @@
+#pragma once
+
+// The pieces of wmr_reproduce, the generator of docs/reproduction.md and docs/comparison.md.
+// The experiments (which runs, which gains) and the tables live here; the reports' prose
+// lives in docs/templates/, whose {{placeholders}} these pieces fill.
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/stop.hpp"
+#include "core/template_text.hpp"
+#include "experiment/claims.hpp"
+#include "scenario/load.hpp"
+#include "sim/plant_run.hpp"
+
+namespace wmr::reproduce {
+
+/// Where the report's runs and figures go, and the stop token they all watch.
+struct ReportContext {
+  std::filesystem::path scenarios;  // the repository's scenarios/
+  std::filesystem::path data;       // a scratch folder for the runs' files
+  std::filesystem::path figures;    // the staged docs/figures/
+  StopToken stop;
+};
+
+/// The plants every report experiment runs on, the reference first.
+inline const std::vector<std::string> kReportPlants{"kinematic", "bullet"};
+
+/// One run of a figure: a scenario with its overrides, on every report plant.
+struct Variant {
+  std::string label;   // "k_theta = -35", "circle"
+  std::string folder;  // its folder under the data folder
+  Scenario scenario;
+  ScenarioRun run;
+};
+
+/// Runs labelled by what differs between them, each with its overrides.
+using OverrideSets = std::vector<std::pair<std::string, std::vector<Override>>>;
+
+/// The runs of the paper's Figs. 5 to 8 in one derivative form.
+struct FormResults {
+  std::vector<Variant> fig5, fig6, fig7, fig8;
+};
+
+/// Runs `scenario` on `plants` under the context's stop token.
+ScenarioRun run_report_scenario(const ReportContext& ctx, const Scenario& scenario,
+                                const std::vector<std::string>& plants = kReportPlants);
+
+/// Runs the scenario file once per override set on the report plants and writes each run's
+/// files into `data`/<folder>/.
+std::vector<Variant> run_variants(const ReportContext& ctx, const std::filesystem::path& data,
+                                  const std::filesystem::path& file, const OverrideSets& sets);
+
+/// The runs of one plant (its index in kReportPlants), labelled for the claims.
+std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant);
+
+/// Figs. 5 to 8 in `form` ("exact", "paper") with `extra` overrides on Figs. 7 and 8, into
+/// `data`/`form`/. Without `figures_5_and_6` only Figs. 7 and 8 run.
+FormResults run_form(const ReportContext& ctx, const std::filesystem::path& data,
+                     const std::string& form, const std::vector<Override>& extra = {},
+                     bool figures_5_and_6 = true);
+
+/// "kinematic" or "Bullet", as the report names a plant in its verdicts.
+std::string plant_title(std::size_t plant);
+
+/// `value` with `digits` decimals.
+std::string fixed(double value, int digits = 4);
+
+/// A channel's mean and maximum of its absolute value over the run, or NaN without it.
+double channel_mean(const PlantRun& run, std::string_view channel);
+double channel_max(const PlantRun& run, std::string_view channel);
+
+/// The metrics table of a figure's runs, one row per run and plant.
+std::string metrics_table(const std::vector<Variant>& variants);
+
+/// The seven claims of the paper with each plant's verdict and evidence.
+std::string claims_table(const FormResults& results, const std::vector<double>& corners,
+                         const ClaimThresholds& thresholds);
+
+/// Runs gnuplot on `script` in `data` and copies the PNG it draws to figures/`figure`.
+void draw_figure(const ReportContext& ctx, const std::filesystem::path& data,
+                 const std::string& name, const std::string& script, const std::string& figure);
+
+/// Plots a variant's paths and errors as figures/`stem`_paths.png and _errors.png.
+void figure_pair(const ReportContext& ctx, const std::filesystem::path& data, const Variant& v,
+                 const std::string& stem);
+
+/// Plots a gain sweep's e_l and e_theta as figures/`stem`_<plant>.png.
+void sweep_figure(const ReportContext& ctx, const std::filesystem::path& data,
+                  const std::vector<Variant>& variants, const std::string& param,
+                  const std::string& stem);
+
+// The report's sections past the paper. Each runs its own experiment, draws its figures and
+// returns the values of its placeholders.
+
+/// {{stability_table}}: the measured discrete-time stability limit against -2/dt.
+TemplateValues stability_values(const ReportContext& ctx);
+
+/// {{sensitivity_table}}, {{sensitivity_kinematic}}, {{sensitivity_bullet}}: claims 3 to 7
+/// rerun at other carrot speeds.
+TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<double>& corners,
+                                  const ClaimThresholds& thresholds);
+
+/// {{singularity_table}}: starts with the carrot abeam, under two guards and two limits.
+TemplateValues singularity_values(const ReportContext& ctx);
+
+/// {{internal_dynamics_table}}: the hitch angle's rates while pulled and pushed.
+TemplateValues internal_dynamics_values(const ReportContext& ctx);
+
+/// {{good_enough_cm}}, {{dynamics_tables}}: the gap between the plants against speed, motor
+/// effort and friction.
+TemplateValues dynamics_values(const ReportContext& ctx);
+
+/// Every placeholder of docs/templates/comparison.md but {{provenance}}: the five controllers,
+/// tuned by one procedure, on every trajectory.
+TemplateValues comparison_values(const ReportContext& ctx);
+
+}  // namespace wmr::reproduce

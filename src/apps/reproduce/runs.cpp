@@ -1,0 +1,83 @@
+#include "apps/reproduce/report.hpp"
+#include "core/format.hpp"
+#include "core/text.hpp"
+#include "experiment/run.hpp"
+#include "output/run_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr::reproduce {
+
+ScenarioRun run_report_scenario(const ReportContext& ctx, const Scenario& scenario,
+                                const std::vector<std::string>& plants) {
+  return run_scenario(scenario, plants, false, ctx.stop);
+}
+
+std::vector<Variant> run_variants(const ReportContext& ctx, const fs::path& data,
+                                  const fs::path& file, const OverrideSets& sets) {
+  std::vector<Variant> out;
+  out.reserve(sets.size());
+  for (const auto& [label, overrides] : sets) {
+    Variant v;
+    v.label = label;
+    v.scenario = load_scenario(file, overrides);
+    v.folder = v.scenario.name;
+    for (const Override& o : overrides) v.folder += "_" + leaf_key(o.key) + "=" + o.value;
+    v.run = run_report_scenario(ctx, v.scenario);
+    fs::create_directories(data / v.folder);
+    write_run_files(data / v.folder, v.scenario, v.run, ctx.stop);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant) {
+  std::vector<LabelledRun> out;
+  out.reserve(variants.size());
+  for (const Variant& v : variants) {
+    out.push_back({v.label, &v.run.plants[plant].log, &v.run.plants[plant].metrics});
+  }
+  return out;
+}
+
+namespace {
+
+// The paper's Fig. 7 (k_theta varied at k_l = -0.1) or Fig. 8 (k_l varied at k_theta = -10).
+OverrideSets gain_sweep(const Override& form, const char* varied, const char* held,
+                        const char* held_value, const std::vector<const char*>& values,
+                        const std::vector<Override>& extra) {
+  OverrideSets sets;
+  for (const char* k : values) {
+    std::vector<Override> o{form,
+                            {std::string("controller.") + held, held_value},
+                            {std::string("controller.") + varied, k}};
+    o.insert(o.end(), extra.begin(), extra.end());
+    sets.emplace_back(std::string(varied) + " = " + k, std::move(o));
+  }
+  return sets;
+}
+
+}  // namespace
+
+FormResults run_form(const ReportContext& ctx, const fs::path& data, const std::string& form,
+                     const std::vector<Override>& extra, bool figures_5_and_6) {
+  const Override f{"controller.derivative_form", form};
+  const fs::path& scenarios = ctx.scenarios;
+  FormResults r;
+  if (figures_5_and_6) {
+    for (const char* name : {"line", "circle", "sinusoid", "spiral"}) {
+      r.fig5.push_back(
+          run_variants(ctx, data / form, scenarios / (std::string(name) + ".yaml"), {{name, {f}}})
+              .front());
+    }
+    r.fig6 = run_variants(ctx, data / form, scenarios / "mixed.yaml", {{"mixed", {f}}});
+  }
+  r.fig7 = run_variants(ctx, data / form / "fig7", scenarios / "mixed.yaml",
+                        gain_sweep(f, "k_theta", "k_l", "-0.1", {"-1", "-5", "-10", "-35"}, extra));
+  r.fig8 =
+      run_variants(ctx, data / form / "fig8", scenarios / "mixed.yaml",
+                   gain_sweep(f, "k_l", "k_theta", "-10", {"-0.1", "-0.2", "-0.5", "-1.0"}, extra));
+  return r;
+}
+
+}  // namespace wmr::reproduce

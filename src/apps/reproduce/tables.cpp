@@ -1,0 +1,94 @@
+#include <cmath>
+#include <sstream>
+
+#include "apps/reproduce/report.hpp"
+#include "core/format.hpp"
+
+namespace wmr::reproduce {
+
+std::string plant_title(std::size_t plant) { return plant == 0 ? "kinematic" : "Bullet"; }
+
+std::string fixed(double value, int digits) { return format_fixed(value, digits); }
+
+double channel_mean(const PlantRun& run, std::string_view channel) {
+  const ChannelSummary* c = run.channel(channel);
+  return c ? c->mean : std::nan("");
+}
+
+double channel_max(const PlantRun& run, std::string_view channel) {
+  const ChannelSummary* c = run.channel(channel);
+  return c ? c->max_abs : std::nan("");
+}
+
+std::string metrics_table(const std::vector<Variant>& variants) {
+  std::ostringstream md;
+  md << "| run | plant | RMS cross-track after 10 s [m] | final e_l [m] | max abs e_theta after 1 "
+        "s [rad] | RMS e_theta after 1 s [rad] | longest alternation [steps] | e_l time "
+        "constant [s] | motors saturated |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const Variant& v : variants) {
+    for (const PlantRun& p : v.run.plants) {
+      const double saturation = channel_mean(p, "torque_saturation");
+      md << "| " << v.label << " | " << p.log.plant << " | "
+         << fixed(p.metrics.rms_cross_track_settled) << " | " << fixed(p.metrics.final_e_l) << " | "
+         << fixed(max_abs_e_theta_from(p.log, 1.0)) << " | " << fixed(rms_e_theta_from(p.log, 1.0))
+         << " | " << longest_alternation(p.log, 1.0) << " | " << fixed(e_l_time_constant(p.log), 2)
+         << " | " << (p.log.plant == "bullet" ? fixed(100 * saturation, 1) + " %" : "-") << " |\n";
+    }
+  }
+  return as_block(md.str());
+}
+
+namespace {
+
+// The statement of each claim as the report prints it, in the paper's order. (One literal a
+// line, however long: a literal split in two reads as a missing comma.)
+// clang-format off
+constexpr const char* kClaimStatements[] = {
+    "1. All four Fig. 5 trajectories are tracked with K = diag(-0.1, -2).",
+    "2. The mixed trajectory is tracked after a transient.",
+    "3. The e_l curves are nearly the same for every k_theta: e_l is decoupled from e_theta.",
+    "4. abs(e_theta) stays below 0.5 rad, grows with time, and oscillates at the sharp corners.",
+    "5. A larger abs(k_theta) gives a smaller e_theta, but k_theta = -35 chatters.",
+    "6. A larger abs(k_l) gives a faster e_l transient.",
+    "7. A larger abs(k_l) gives a larger, oscillating e_theta, with chattering at k_l = -0.5 and -1.0.",
+};
+// clang-format on
+
+ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t plant,
+                        const std::vector<double>& corners, const ClaimThresholds& th) {
+  switch (claim) {
+    case 0:
+      return claim_all_tracked(labelled(r.fig5, plant), th);
+    case 1:
+      return claim_mixed_tracked(labelled(r.fig6, plant).front(), th);
+    case 2:
+      return claim_e_l_decoupled(labelled(r.fig7, plant), th);
+    case 3:
+      return claim_e_theta_small_growing_at_corners(labelled(r.fig7, plant), corners, th);
+    case 4:
+      return claim_k_theta_effect(labelled(r.fig7, plant), th);
+    case 5:
+      return claim_k_l_faster(labelled(r.fig8, plant));
+    default:
+      return claim_k_l_e_theta(labelled(r.fig8, plant), th);
+  }
+}
+
+}  // namespace
+
+std::string claims_table(const FormResults& results, const std::vector<double>& corners,
+                         const ClaimThresholds& thresholds) {
+  std::ostringstream md;
+  for (std::size_t claim = 0; claim < std::size(kClaimStatements); ++claim) {
+    md << "**" << kClaimStatements[claim] << "**\n\n";
+    for (std::size_t plant = 0; plant < kReportPlants.size(); ++plant) {
+      const ClaimResult result = judge_claim(claim, results, plant, corners, thresholds);
+      md << "- " << plant_title(plant) << ": **" << verdict_text(result.verdict) << "**. "
+         << result.evidence << "\n";
+    }
+    md << "\n";
+  }
+  return as_block(md.str());
+}
+
+}  // namespace wmr::reproduce
