@@ -37,6 +37,7 @@ add_library(wmr_core STATIC
   control/carrot_iol.cpp
   control/controller.cpp
   control/controller_spec.cpp
+  control/drive_limits.cpp
   control/kanayama.cpp
   control/point_offset_iol.cpp
   control/pure_pursuit.cpp

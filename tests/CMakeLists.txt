@@ -14,6 +14,7 @@ add_executable(wmr_tests
   trajectory/polyline_test.cpp
   control/carrot_iol_test.cpp
   control/classic_test.cpp
+  control/drive_limits_test.cpp
   model/urdf_loader_test.cpp
   model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp

@@ -30,6 +30,7 @@ struct ControlCommand {
   double limit_scale = 1.0;     // factor applied by the wheel-speed limit (1 when inactive)
   bool guard_cos = false;       // the paper's controller: the |cos e_theta| guard acted
   bool guard_distance = false;  // the paper's controller: the distance guard acted
+  bool drive_limited = false;   // the drive limits (controller.limits) changed the twist
   bool limited() const { return limit_scale < 1.0; }
 };
 

@@ -10,6 +10,7 @@
 #include "control/carrot_classic.hpp"
 #include "control/carrot_iol.hpp"
 #include "control/controller.hpp"
+#include "control/drive_limits.hpp"
 #include "control/kanayama.hpp"
 #include "control/point_offset_iol.hpp"
 #include "control/pure_pursuit.hpp"
@@ -44,6 +45,7 @@ bool is_controller_name(std::string_view name);
 struct ControllerSpec {
   std::string type{kControllerNames.front()};
   ControllerParamsSet params;
+  DriveLimits limits;  // between whichever controller runs and the plant
 
   template <class P>
   P& get() {
@@ -63,6 +65,10 @@ struct ControllerSpec {
   template <class S, class V>
   static void fields(S& s, V& v) {
     std::apply([&](auto&... each) { (declare(each, v), ...); }, s.params);
+    nested(v, s.limits,
+           {.name = "limits",
+            .doc = "the drive's velocity, acceleration and jerk limits (as ros2_control's "
+                   "diff_drive_controller), applied to every controller's command"});
   }
 
  private:

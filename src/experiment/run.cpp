@@ -109,15 +109,20 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop) {
   const PlantEntry* kind = builtin_plants().find(name);
   if (!kind) throw std::logic_error("no plant called " + name);
-  return kind->make(
-      {scenario.model.get(), scenario.robot, scenario.controller_geometry, scenario.physics, stop});
+  const PlantSetup setup{
+      scenario.model.get(), scenario.robot, scenario.controller_geometry,
+      scenario.physics,     stop,           scenario.robot_params.motor_time_constant};
+  return kind->make(setup);
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,
                    const StopToken& stop) {
   const auto trajectory = make_trajectory(scenario.trajectory);
-  const auto controller =
-      make_controller(scenario.controller, scenario.controller_geometry, *trajectory);
+  // Every plant gets the command after the drive's limits, as a real robot's motors would.
+  const auto controller = with_drive_limits(
+      make_controller(scenario.controller, scenario.controller_geometry, *trajectory),
+      scenario.controller.limits, scenario.controller_geometry,
+      scenario.controller.shared().max_wheel_speed, scenario.timing.dt);
   PlantRun run;
   run.log = simulate(*trajectory, *controller, plant, scenario.initial_pose, scenario.timing,
                      record_snapshots, stop);

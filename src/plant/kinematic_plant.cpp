@@ -1,5 +1,6 @@
 #include "plant/kinematic_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/diff_drive.hpp"
@@ -8,25 +9,48 @@ namespace wmr {
 
 void KinematicPlant::reset(const Pose2& pose) {
   pose_ = pose;
-  wheels_ = {};
+  wheels_ = target_ = {};
   left_angle_ = right_angle_ = 0.0;
   time_ = 0.0;
   fault_.reset();
 }
 
 void KinematicPlant::apply(const WheelSpeeds& target) {
-  wheels_ = target;
+  target_ = target;
+  if (!motor_time_constant_) wheels_ = target;
   if (runaway_ && !fault_) {
-    const Twist twist = wheels_to_twist(geometry_, wheels_);
+    const Twist twist = wheels_to_twist(geometry_, target);
     fault_ = runaway_fault(*runaway_, std::abs(twist.linear), std::abs(twist.angular), time_);
   }
 }
 
 void KinematicPlant::advance(double dt) {
   time_ += dt;
-  pose_ = integrate_unicycle(pose_, wheels_to_twist(geometry_, wheels_), dt);
-  left_angle_ += wheels_.left * dt;
-  right_angle_ += wheels_.right * dt;
+  if (!motor_time_constant_) {
+    pose_ = integrate_unicycle(pose_, wheels_to_twist(geometry_, wheels_), dt);
+    left_angle_ += wheels_.left * dt;
+    right_angle_ += wheels_.right * dt;
+    return;
+  }
+  const double tau = *motor_time_constant_;
+  // At most tau / 10 a sub-step, and at most kMaxLagSubsteps of them (tau's range keeps the
+  // bound from mattering at any controller period the scenario allows).
+  constexpr double kMaxLagSubsteps = 1000.0;
+  const double substeps = std::clamp(std::ceil(10.0 * dt / tau), 1.0, kMaxLagSubsteps);
+  const double h = dt / substeps;
+  const double decay = std::exp(-h / tau);
+  // Over a sub-step, a lagging speed w approaches its target c as c + (w - c) e^(-t/tau); its
+  // mean over the sub-step is c + (w - c) (tau / h) (1 - e^(-h/tau)), exactly.
+  const double mean_factor = tau / h * -std::expm1(-h / tau);
+  for (int i = 0; i < static_cast<int>(substeps); ++i) {
+    const WheelSpeeds mean{target_.right + (wheels_.right - target_.right) * mean_factor,
+                           target_.left + (wheels_.left - target_.left) * mean_factor};
+    pose_ = integrate_unicycle(pose_, wheels_to_twist(geometry_, mean), h);
+    left_angle_ += mean.left * h;
+    right_angle_ += mean.right * h;
+    wheels_ = {target_.right + (wheels_.right - target_.right) * decay,
+               target_.left + (wheels_.left - target_.left) * decay};
+  }
 }
 
 RobotSnapshot KinematicPlant::snapshot() const {

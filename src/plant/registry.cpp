@@ -18,7 +18,8 @@ void register_kinematic_plant(PlantRegistry& registry) {
                   // The ideal robot has the model's true geometry; the controller may believe
                   // otherwise.
                   return std::make_unique<KinematicPlant>(
-                      setup.geometry, setup.model, runaway_limits(*setup.model, setup.physics));
+                      setup.geometry, setup.model, runaway_limits(*setup.model, setup.physics),
+                      setup.motor_time_constant);
                 }});
 }
 

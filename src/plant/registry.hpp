@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +22,7 @@ struct PlantSetup {
   DiffDriveGeometry believed_geometry;      // what the controller (and odometry) believe
   PhysicsParams physics;
   StopToken stop;  // long physics work (settling, sub-steps) stops for it
+  std::optional<double> motor_time_constant;  // [s], the kinematic plant's wheel lag, if any
 };
 
 /// One kind of plant a run can use, by name.

@@ -49,6 +49,7 @@ struct RobotParams {
   std::optional<double> track_width;   // [m]
   std::string left_wheel_joint = "left_wheel_joint";
   std::string right_wheel_joint = "right_wheel_joint";
+  std::optional<double> motor_time_constant;  // [s], the kinematic plant's wheel lag
   CalibrationParams calibration;
 
   template <class S, class V>
@@ -69,6 +70,13 @@ struct RobotParams {
                             .default_text = "the model's"});
     v.field(s.left_wheel_joint, {.name = "left_wheel_joint", .doc = "the left driven joint"});
     v.field(s.right_wheel_joint, {.name = "right_wheel_joint", .doc = "the right driven joint"});
+    v.field(s.motor_time_constant,
+            {.name = "motor_time_constant",
+             .unit = "s",
+             .doc = "the kinematic plant's wheels follow their commands with this first-order "
+                    "lag, like a drive's; the physics plants have their own motors",
+             .range = positive(),
+             .default_text = "none: the ideal unicycle"});
     nested(v, s.calibration,
            {.name = "calibration", .doc = "what the controller believes of r and b"});
   }

@@ -62,6 +62,7 @@ std::vector<MetricField> RunMetrics::fields() const {
       {"rms_distance_settled", "m", rms_distance_settled},
       {"peak_wheel_speed", "rad/s", peak_wheel_speed},
       {"limited_fraction", "", limited_fraction},
+      {"drive_limited_fraction", "", drive_limited_fraction},
       {"guarded_fraction", "", guarded_fraction},
   };
 }
@@ -106,6 +107,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   RmsAndMax e_l, e_theta, e_l_settled, e_theta_settled, track, track_settled, distance,
       distance_settled;
   std::size_t limited = 0;
+  std::size_t drive_limited = 0;
   std::size_t guarded = 0;
   m.settling_time_e_l = settling_time(log, params.settle_band, e_l_of);
 
@@ -126,6 +128,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
     m.peak_wheel_speed =
         std::max({m.peak_wheel_speed, std::abs(c.wheels.right), std::abs(c.wheels.left)});
     limited += c.limited();
+    drive_limited += c.drive_limited;
     guarded += c.guard_cos || c.guard_distance;
   }
   m.rms_e_l = e_l.rms();
@@ -145,10 +148,12 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
     // A run that failed before its first row has no values, not zeros.
     m.final_e_l = m.final_e_theta = m.settling_time_e_l = kAbsent;
     m.peak_wheel_speed = m.limited_fraction = m.guarded_fraction = kAbsent;
+    m.drive_limited_fraction = kAbsent;
     return m;
   }
   const auto rows = static_cast<double>(log.rows.size());
   m.limited_fraction = static_cast<double>(limited) / rows;
+  m.drive_limited_fraction = static_cast<double>(drive_limited) / rows;
   m.guarded_fraction = static_cast<double>(guarded) / rows;
   m.final_e_l = log.rows.back().command.errors.e_l;
   m.final_e_theta = log.rows.back().command.errors.e_theta;

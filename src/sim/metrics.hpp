@@ -79,6 +79,7 @@ struct RunMetrics {
   double rms_distance_settled = 0.0;     // [m]
   double peak_wheel_speed = 0.0;         // [rad/s], largest |omega| applied
   double limited_fraction = 0.0;         // share of steps where the wheel-speed limit acted
+  double drive_limited_fraction = 0.0;   // share of steps where the drive limits acted
   double guarded_fraction = 0.0;         // share of steps where a singularity guard acted
 
   /// Every metric with its name and unit, in a fixed order, for tables and JSON.

@@ -143,5 +143,42 @@ TEST(KinematicRun, UnstableGainsStopAtTheRunawayLimit) {
   }
 }
 
+TEST(DriveLimitsRun, EveryPlantCommandKeepsWithinTheRampsAndTheShareIsReported) {
+  // 0.2 m/s^2 and 1 rad/s^2 at the 0.05 s period: the logged twist may change by at most
+  // 0.01 m/s and 0.05 rad/s a step, whatever the controller asks at the mixed path's corners.
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
+                                   {{"controller.limits.linear.max_acceleration", "0.2"},
+                                    {"controller.limits.linear.max_deceleration", "0.2"},
+                                    {"controller.limits.angular.max_acceleration", "1"},
+                                    {"controller.limits.angular.max_deceleration", "1"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
+  ASSERT_FALSE(run.failed());
+  const RunLog& log = run.plants[0].log;
+  double previous_v = 0.0, previous_w = 0.0;
+  for (const LogRow& row : log.rows) {
+    EXPECT_LE(std::abs(row.command.twist.linear - previous_v), 0.2 * s.timing.dt + 1e-12);
+    EXPECT_LE(std::abs(row.command.twist.angular - previous_w), 1.0 * s.timing.dt + 1e-12);
+    previous_v = row.command.twist.linear;
+    previous_w = row.command.twist.angular;
+  }
+  const double share = run.plants[0].metrics.drive_limited_fraction;
+  EXPECT_GT(share, 0.0);
+  EXPECT_LT(share, 1.0);
+  const ScenarioRun free =
+      run_scenario(load_scenario(test::source_dir() / "scenarios/mixed.yaml"), {"kinematic"});
+  EXPECT_EQ(free.plants[0].metrics.drive_limited_fraction, 0.0);
+}
+
+TEST(MotorLagRun, OnlyTheKinematicPlantLagsAndTheLagCostsTracking) {
+  const Scenario lagging = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
+                                         {{"robot.motor_time_constant", "0.1"}});
+  const Scenario ideal = load_scenario(test::source_dir() / "scenarios/mixed.yaml");
+  const RunMetrics with_lag = run_scenario(lagging, {"kinematic"}).plants[0].metrics;
+  const RunMetrics without = run_scenario(ideal, {"kinematic"}).plants[0].metrics;
+  // The lag delays every correction, so the corners cost more heading error.
+  EXPECT_GT(with_lag.max_abs_e_theta_settled, without.max_abs_e_theta_settled);
+  EXPECT_LT(with_lag.rms_cross_track_settled, 0.05);  // still tracked
+}
+
 }  // namespace
 }  // namespace wmr

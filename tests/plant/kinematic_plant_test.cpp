@@ -81,5 +81,57 @@ TEST(KinematicPlant, ReportsARunawayCommandAsTheFirstFault) {
   EXPECT_FALSE(plant.fault());
 }
 
+// The lag's closed forms from rest toward a constant target c, over time t with tau:
+// w(t) = c (1 - e^(-t/tau)), and its integral c (t - tau (1 - e^(-t/tau))).
+double lagged_speed(double c, double t, double tau) { return c * -std::expm1(-t / tau); }
+double lagged_angle(double c, double t, double tau) {
+  return c * (t - tau * -std::expm1(-t / tau));
+}
+
+TEST(KinematicPlant, LaggingWheelsFollowTheFirstOrderStepResponse) {
+  constexpr double kTau = 0.2;  // [s]
+  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, kTau);
+  plant.reset({0.0, 0.0, 0.0});
+  plant.apply({4.0, 4.0});
+  for (int k = 1; k <= 40; ++k) {
+    plant.advance(0.05);
+    const double t = 0.05 * k;
+    EXPECT_NEAR(plant.wheel_speeds().right, lagged_speed(4.0, t, kTau), 1e-12);
+    // Straight ahead, x = r times the wheel's angle.
+    EXPECT_NEAR(plant.pose().x, 0.1 * lagged_angle(4.0, t, kTau), 1e-12) << "t = " << t;
+    EXPECT_NEAR(plant.pose().y, 0.0, 1e-15);
+  }
+}
+
+TEST(KinematicPlant, LaggingWheelsTurnInPlaceByTheIntegratedRate) {
+  // theta = (r / b) (angle_r - angle_l), exact whatever the sub-steps.
+  constexpr double kTau = 0.05;  // [s]
+  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, kTau);
+  plant.reset({1.0, 2.0, 0.0});
+  plant.apply({3.0, -3.0});
+  plant.advance(0.3);
+  const double expected = (0.1 / 0.3) * 2.0 * lagged_angle(3.0, 0.3, kTau);
+  EXPECT_NEAR(plant.pose().theta, expected, 1e-12);
+  EXPECT_NEAR(plant.pose().x, 1.0, 1e-12);
+  EXPECT_NEAR(plant.pose().y, 2.0, 1e-12);
+}
+
+TEST(KinematicPlant, ALaggingArcConvergesToTheFineStepIntegral) {
+  // Unequal wheels: no closed form for the position. Its sub-step integration must agree
+  // with the same lag integrated in steps a hundred times finer.
+  constexpr double kTau = 0.1;  // [s]
+  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, kTau);
+  KinematicPlant fine(kPaperRobot, nullptr, std::nullopt, kTau);
+  plant.reset({});
+  fine.reset({});
+  plant.apply({5.0, 2.0});
+  fine.apply({5.0, 2.0});
+  plant.advance(1.0);
+  for (int i = 0; i < 1000; ++i) fine.advance(1e-3);
+  EXPECT_NEAR(plant.pose().x, fine.pose().x, 1e-5);
+  EXPECT_NEAR(plant.pose().y, fine.pose().y, 1e-5);
+  EXPECT_NEAR(plant.pose().theta, fine.pose().theta, 1e-12);
+}
+
 }  // namespace
 }  // namespace wmr

@@ -1,0 +1,126 @@
+#include "control/drive_limits.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace wmr {
+namespace {
+
+constexpr double kDt = 0.1;  // [s]
+constexpr std::optional<double> kNone;
+
+AxisLimits axis(std::optional<double> velocity, std::optional<double> acceleration,
+                std::optional<double> deceleration, std::optional<double> jerk) {
+  return {velocity, acceleration, deceleration, jerk};
+}
+
+TEST(AxisLimiter, WithoutLimitsPassesTheCommandThrough) {
+  AxisLimiter limiter{AxisLimits{}};
+  EXPECT_EQ(limiter.limit(3.0, kDt), 3.0);
+  EXPECT_EQ(limiter.limit(-7.0, kDt), -7.0);
+}
+
+TEST(AxisLimiter, ClampsTheVelocityEitherWay) {
+  AxisLimiter limiter{axis(0.5, kNone, kNone, kNone)};
+  EXPECT_EQ(limiter.limit(2.0, kDt), 0.5);
+  EXPECT_EQ(limiter.limit(-2.0, kDt), -0.5);
+}
+
+TEST(AxisLimiter, AStepFromRestRampsAtTheAcceleration) {
+  // 0.5 m/s^2 at 0.1 s a step: v_k = 0.05 k until it reaches the asked 1 m/s at k = 20.
+  AxisLimiter limiter{axis(kNone, 0.5, kNone, kNone)};
+  for (int k = 1; k <= 25; ++k) {
+    EXPECT_NEAR(limiter.limit(1.0, kDt), std::min(0.05 * k, 1.0), 1e-12) << "step " << k;
+  }
+}
+
+TEST(AxisLimiter, BrakingUsesTheDecelerationNotTheAcceleration) {
+  AxisLimiter limiter{axis(kNone, 0.5, 2.0, kNone)};
+  for (int k = 0; k < 30; ++k) limiter.limit(1.0, kDt);  // at 1 m/s
+  // 2 m/s^2: 0.2 m/s a step down to rest.
+  for (int k = 1; k <= 6; ++k) {
+    EXPECT_NEAR(limiter.limit(0.0, kDt), std::max(1.0 - 0.2 * k, 0.0), 1e-12) << "step " << k;
+  }
+}
+
+TEST(AxisLimiter, TheJerkRampsTheAccelerationWhileSpeedingUp) {
+  // Jerk 1 m/s^3: a_k = 0.1 k m/s^2 until the 0.5 m/s^2 limit at k = 5, so
+  // v_k = sum of a_i dt = 0.005 k (k + 1) for k <= 5, then 0.15 + 0.05 (k - 5). No factor 2.
+  AxisLimiter limiter{axis(kNone, 0.5, kNone, 1.0)};
+  for (int k = 1; k <= 10; ++k) {
+    const double expected = k <= 5 ? 0.005 * k * (k + 1) : 0.15 + 0.05 * (k - 5);
+    EXPECT_NEAR(limiter.limit(10.0, kDt), expected, 1e-12) << "step " << k;
+  }
+}
+
+TEST(AxisLimiter, TheJerkNeverHoldsBackBraking) {
+  AxisLimiter limiter{axis(kNone, kNone, 2.0, 1e-3)};
+  double v = 0.0;
+  for (int k = 0; k < 2000 && v < 1.0; ++k) v = limiter.limit(1.0, kDt);
+  ASSERT_NEAR(v, 1.0, 1e-9);
+  EXPECT_NEAR(limiter.limit(0.0, kDt), 0.8, 1e-9);  // the full deceleration at once
+}
+
+TEST(AxisLimiter, AReversalStopsAtZeroFirst) {
+  AxisLimiter limiter{axis(kNone, 10.0, 10.0, kNone)};
+  limiter.limit(0.5, kDt);
+  EXPECT_EQ(limiter.limit(-0.5, kDt), 0.0);            // braking ends at rest ...
+  EXPECT_NEAR(limiter.limit(-0.5, kDt), -0.5, 1e-12);  // ... then it speeds up backwards
+}
+
+TEST(AxisLimiter, ResetForgetsThePreviousCommands) {
+  AxisLimiter limiter{axis(kNone, 0.5, kNone, kNone)};
+  for (int k = 0; k < 5; ++k) limiter.limit(1.0, kDt);
+  limiter.reset();
+  EXPECT_NEAR(limiter.limit(1.0, kDt), 0.05, 1e-12);
+}
+
+// A controller that always asks for the same twist.
+class ConstantTwist final : public Controller {
+ public:
+  explicit ConstantTwist(Twist twist) : twist_(twist) {}
+  ControlCommand step(double, const Pose2&, const ReferenceSample&) override {
+    ControlCommand command;
+    command_wheels(kGeometry, twist_, std::nullopt, command);
+    return command;
+  }
+  static constexpr DiffDriveGeometry kGeometry{0.1, 0.3};
+
+ private:
+  Twist twist_;
+};
+
+TEST(DriveLimits, ALimitedControllerRampsBothAxesAndSaysSo) {
+  DriveLimits limits;
+  limits.linear.max_acceleration = 1.0;   // 0.1 m/s a step
+  limits.angular.max_acceleration = 2.0;  // 0.2 rad/s a step
+  auto controller = with_drive_limits(std::make_unique<ConstantTwist>(Twist{0.3, 0.4}), limits,
+                                      ConstantTwist::kGeometry, std::nullopt, kDt);
+  controller->reset();
+  const ControlCommand first = controller->step(0.0, {}, {});
+  EXPECT_TRUE(first.drive_limited);
+  EXPECT_NEAR(first.twist.linear, 0.1, 1e-12);
+  EXPECT_NEAR(first.twist.angular, 0.2, 1e-12);
+  // The wheels follow the limited twist: v = r (w_r + w_l) / 2, omega = r (w_r - w_l) / b.
+  EXPECT_NEAR(0.1 * (first.wheels.right + first.wheels.left) / 2, 0.1, 1e-12);
+  EXPECT_NEAR(0.1 * (first.wheels.right - first.wheels.left) / 0.3, 0.2, 1e-12);
+  const ControlCommand second = controller->step(0.1, {}, {});
+  EXPECT_TRUE(second.drive_limited);  // the linear axis still ramps; the angular one arrives
+  EXPECT_NEAR(second.twist.linear, 0.2, 1e-12);
+  EXPECT_NEAR(second.twist.angular, 0.4, 1e-12);
+  const ControlCommand third = controller->step(0.2, {}, {});
+  EXPECT_FALSE(third.drive_limited);  // 0.3 m/s is one step's ramp away: nothing is cut
+  EXPECT_NEAR(third.twist.linear, 0.3, 1e-12);
+}
+
+TEST(DriveLimits, NoLimitsMeansTheSameController) {
+  auto inner = std::make_unique<ConstantTwist>(Twist{0.3, 0.4});
+  const Controller* address = inner.get();
+  const auto controller =
+      with_drive_limits(std::move(inner), DriveLimits{}, ConstantTwist::kGeometry, 30.0, kDt);
+  EXPECT_EQ(controller.get(), address);
+}
+
+}  // namespace
+}  // namespace wmr
