@@ -11,15 +11,15 @@
 
   Collision shapes: the wheels and the caster wheel collide as spheres of their radius. A sphere
   touches the ground straight under its centre, so the rolling radius is the wheel radius; a
-  cylinder touches at a rim edge, which biased a commanded circle's radius by -1 % in Bullet
-  (DESIGN.md section 4). Their visuals are cylinders.
+  cylinder touches at a rim edge, which biased a commanded circle's radius by -1 % in Bullet.
+  Their visuals are cylinders.
 
   Motors: 1.0 N m each, below the grip of the tyres. Each drive wheel carries about 18 N at rest,
   so at friction 1 it can pass 1.8 N m before it spins; a 1.0 N m motor cannot spin it from
-  rest. That is how real drives are sized, and it matters here: while a wheel slides, Bullet
-  3.24's multibody friction depends on the robot's heading in the world (see README, "Known
-  limitations"). Hard manoeuvres that shift the load (the mixed path's sharp corners) can
-  still make a wheel slip briefly.
+  rest. That is how real drives are sized. Hard manoeuvres that shift the load (the mixed
+  path's sharp corners) can still make a wheel slip briefly; with Bullet's own world-fixed
+  friction rows (physics.contact_frame: world) a sliding wheel then depends on the robot's
+  heading, see docs/physics-bullet-contacts.md.
 -->
 <robot name="diff_drive">
   <material name="chassis_blue"><color rgba="0.15 0.35 0.75 1"/></material>

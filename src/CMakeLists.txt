@@ -66,7 +66,7 @@ target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads ${
 # The physics plant: the only code that includes Bullet (float64 build). Programs load it as
 # the plugin libwmr_plant_bullet.so, from <build or install root>/lib/wmr, when a run uses it.
 if(WMR_WITH_BULLET)
-  add_library(wmr_bullet STATIC plant/bullet/bullet_plant.cpp)
+  add_library(wmr_bullet STATIC plant/bullet/bullet_plant.cpp plant/bullet/wheel_contact_solver.cpp)
   target_link_libraries(wmr_bullet PUBLIC wmr_core PRIVATE PkgConfig::bullet wmr_warnings)
   add_library(wmr_plant_bullet MODULE plant/bullet/plugin.cpp)
   target_link_libraries(wmr_plant_bullet PRIVATE wmr_bullet wmr_warnings)

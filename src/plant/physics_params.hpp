@@ -19,16 +19,29 @@ constexpr auto enum_names(Feedback) {
                     EnumName<Feedback>{Feedback::kOdometry, "odometry"}};
 }
 
+/// How a wheel contact's two friction rows are oriented in the physics solver.
+enum class ContactFrame {
+  kWorld,  // Bullet 3.24's own: btPlaneSpace1 of the normal, the world x and y on flat ground
+  kWheel,  // along the wheel's rolling direction and its axle, whatever the robot's heading
+};
+constexpr auto enum_names(ContactFrame) {
+  return std::array{EnumName<ContactFrame>{ContactFrame::kWorld, "world"},
+                    EnumName<ContactFrame>{ContactFrame::kWheel, "wheel"}};
+}
+
 /// Settings of the physics plant (scenario key `physics`), and the runaway limits of every
-/// plant. The defaults are chosen so that a commanded circle stays a circle (docs/physics.md).
+/// plant. The defaults are measured (docs/physics-bullet-contacts.md): wheel-frame friction rows
+/// and warm starting let 5 iterations at 1/240 s stay within millimetres of a converged 1 ms run.
 struct PhysicsParams {
-  double dt = 0.001;                   // [s], physics step; the controller still runs at its dt
-  double gravity = 9.81;               // [m/s^2]
-  double friction = 1.0;               // wheel-ground Coulomb coefficient
-  double rolling_friction = 0.0;       // [m], Bullet's rolling friction of the wheels
-  double spinning_friction = 0.0;      // [m], torsional friction of the wheel contacts
-  double caster_friction = 0.3;        // coefficient of the caster's contacts
-  int solver_iterations = 30;          // constraint solver iterations per step
+  double dt = 1.0 / 240.0;         // [s], physics step; the controller still runs at its dt
+  double gravity = 9.81;           // [m/s^2]
+  double friction = 1.0;           // wheel-ground Coulomb coefficient
+  double rolling_friction = 0.0;   // [m], Bullet's rolling friction of the wheels
+  double spinning_friction = 0.0;  // [m], torsional friction of the wheel contacts
+  double caster_friction = 0.3;    // coefficient of the caster's contacts
+  int solver_iterations = 5;       // constraint solver iterations per step
+  ContactFrame contact_frame = ContactFrame::kWheel;  // of the contacts' friction rows
+  bool warm_start = true;              // solver rows start from the last step's impulses
   double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
   std::optional<double> wheel_effort;  // [N m], overrides the URDF's <limit effort>
   Feedback feedback = Feedback::kGroundTruth;
@@ -45,7 +58,7 @@ struct PhysicsParams {
   static void fields(S& s, V& v) {
     v.field(s.dt, {.name = "dt",
                    .unit = "s",
-                   .doc = "physics step; it must divide controller.dt",
+                   .doc = "physics step (1/240 s unless set); it must divide controller.dt",
                    .range = positive()});
     v.field(s.gravity, {.name = "gravity", .unit = "m/s^2", .range = positive()});
     v.field(s.friction, {.name = "friction",
@@ -65,6 +78,13 @@ struct PhysicsParams {
     v.field(s.solver_iterations, {.name = "solver_iterations",
                                   .doc = "constraint solver iterations per step",
                                   .range = whole(1, 10000)});
+    v.field(s.contact_frame,
+            {.name = "contact_frame",
+             .doc = "friction rows of a wheel contact: along its rolling direction "
+                    "and axle (wheel), or Bullet's world-fixed pair (world)"});
+    v.field(s.warm_start, {.name = "warm_start",
+                           .doc = "contact, friction and motor rows start from the last step's "
+                                  "impulses"});
     v.field(s.settle_time, {.name = "settle_time",
                             .unit = "s",
                             .doc = "the robot settles on its wheels, motors holding, before t = 0",
@@ -98,8 +118,9 @@ struct PhysicsParams {
 };
 
 /// The most physics steps (settling included) one run of a physics plant may take: the
-/// longest scenario (1,000,000 controller steps) at the default controller and physics
-/// steps, about 15 minutes of Bullet.
+/// longest scenario (1,000,000 controller steps of 0.05 s) at a 1 ms physics step, the finest
+/// step this project measures with (the default 1/240 s needs a quarter of it); about 15
+/// minutes of Bullet.
 inline constexpr std::size_t kMaxPhysicsSteps = 50'000'200;
 
 /// The physics steps a run of `duration` [s] takes, settling included, in floating point so

@@ -312,7 +312,7 @@ std::vector<Hostile> hostile_inputs() {
         "duration over physics.dt); the limit is 50000200"}},
       {"physics_dt_1e_minus_22_would_overflow_the_count",
        {"tinier_physics_dt.yaml", "the bullet run needs about 1.02e+23 physics steps"}},
-      {"settle_time_1e9", {"long_settle.yaml", "the bullet run needs 1000000010000 physics steps"}},
+      {"settle_time_1e9", {"long_settle.yaml", "the bullet run needs 240000002400 physics steps"}},
       {"duration_1e308",
        {"duration_1e308.yaml",
         "duration: needs more than can be counted controller steps; the limit is 1000000"}},

@@ -141,8 +141,8 @@ TEST(Interrupt, CtrlCWhilePlottingCommitsNothing) {
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
 }
 
-// The Bullet robot's settling ignored the first Ctrl-C: with a 10,000 s settle (10 million
-// physics steps, minutes of work) the signal must stop it within the minute.
+// The Bullet robot's settling ignored the first Ctrl-C: with a 10,000 s settle (2.4 million
+// physics steps of 1/240 s, most of a minute of work) the signal must stop it well before.
 TEST(Interrupt, CtrlCDuringTheBulletSettleStops) {
   WMR_NEEDS_BULLET();
   test::TempDir tmp;

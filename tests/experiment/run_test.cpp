@@ -93,7 +93,7 @@ TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
   EXPECT_EQ(json["parameters"]["controller"]["k_theta"], -3.5);
   EXPECT_EQ(json["parameters"]["controller"]["type"], "carrot_iol");
   EXPECT_EQ(json["parameters"]["trajectory"]["type"], "line");
-  EXPECT_EQ(json["parameters"]["physics"]["dt"], 0.001);
+  EXPECT_EQ(json["parameters"]["physics"]["dt"], 1.0 / 240.0);  // the default, unchanged
   EXPECT_TRUE(json["parameters"]["physics"]["wheel_effort"].is_null());
   EXPECT_EQ(json["controller"]["gains"], "K = diag(-0.1, -3.5)");
   EXPECT_EQ(json["plants"]["bullet"]["engine"].get<std::string>().rfind("Bullet 3.", 0), 0u);

@@ -128,14 +128,15 @@ TEST(BulletPlantOpenLoop, OppositeWheelSpeedsSpinInPlace) {
   EXPECT_LT(drift, 0.02);
 }
 
-// A known limitation, tested so that it cannot change unnoticed: when the wheels slide (here
-// a 2 N m motor, over the tyres' ~1.8 N m grip, spins them at a step start), Bullet 3.24's
-// multibody friction depends on the heading in the world, because its two friction
-// directions are always the world x and y axes. The same start that keeps straight at
-// heading 0 then veers off at 0.3 rad. The default motor (1 N m) cannot slide the wheels.
-TEST(BulletPlantOpenLoop, SlidingWheelsDependOnTheWorldHeading) {
+// The artifact that physics.contact_frame: wheel removes, kept selectable and tested so that
+// the comparison stays real: when the wheels slide (here a 2 N m motor, over the tyres' ~1.8
+// N m grip, spins them at a step start), Bullet 3.24's own friction rows follow the world x
+// and y axes, and the friction cone clips them together, so the same start that keeps
+// straight at heading 0 veers off at 0.3 rad (measured: 0.1 mm and 279 mm over 10 m).
+TEST(BulletPlantOpenLoop, WorldFrameSlidingWheelsDependOnTheWorldHeading) {
   PhysicsParams strong;
   strong.wheel_effort = 2.0;
+  strong.contact_frame = ContactFrame::kWorld;
   auto lateral_drift = [&](double heading) {
     BulletPlant plant(model(), strong, kGeometry);
     plant.reset({0.0, 0.0, heading});

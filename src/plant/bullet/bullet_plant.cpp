@@ -18,6 +18,7 @@
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
 #include "core/format.hpp"
+#include "plant/bullet/wheel_contact_solver.hpp"
 #include "plant/odometry.hpp"
 #include "plant/runaway.hpp"
 
@@ -141,7 +142,11 @@ struct BulletPlant::World {
     std::unique_ptr<btMultiBodyJointMotor> friction;  // a zero-speed motor capped at friction
   };
 
-  explicit World(const DiffDriveGeometry& odometry_geometry) : odometry(odometry_geometry) {}
+  World(const DiffDriveGeometry& odometry_geometry, const PhysicsParams& physics,
+        double breaking_threshold)
+      : dispatcher(&configuration, breaking_threshold),
+        solver(physics.contact_frame, physics.warm_start),
+        odometry(odometry_geometry) {}
 
   // The steps of BulletPlant::reset, in order.
   void build_body(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
@@ -153,9 +158,9 @@ struct BulletPlant::World {
   btCollisionShape* make_shape(const ShapeDescription& shape);
 
   btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher{&configuration};
+  ContactDispatcher dispatcher;
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  WheelContactSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btCollisionObject> ground;
@@ -371,8 +376,21 @@ void BulletPlant::World::add_joint_constraints(const RobotDescription& robot,
   }
 }
 
+namespace {
+
+// [m]: how far a contact point may move over its shape in one step and stay the same point.
+// A rolling wheel's contact moves at the ground speed; past the runaway speed the run stops,
+// so no contact of a running robot moves farther than this in a step.
+double contact_breaking_threshold(const RunawayLimits& limits, double dt) {
+  return limits.speed * dt;
+}
+
+}  // namespace
+
 void BulletPlant::reset(const Pose2& pose) {
-  world_ = std::make_unique<World>(odometry_geometry_);
+  world_ = std::make_unique<World>(
+      odometry_geometry_, physics_,
+      contact_breaking_threshold(runaway_limits(robot_, physics_), physics_.dt));
   World& w = *world_;
   const Eigen::Isometry3d world_from_root = standing_pose(robot_, pose);
   w.build_body(robot_, world_from_root, physics_);
