@@ -39,6 +39,7 @@ add_executable(wmr_tests
 )
 if(WMR_WITH_BULLET)
   target_sources(wmr_tests PRIVATE plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp
+                                   plant/bullet_contact_test.cpp
                                    experiment/bullet_run_test.cpp)
   target_link_libraries(wmr_tests PRIVATE wmr_bullet)
 endif()

@@ -80,14 +80,16 @@ TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
 
 // w_r = 5, w_l = 4 rad/s: v = r (wr + wl) / 2 = 0.45 m/s and a circle of radius
 // (b/2)(wr + wl)/(wr - wl) = 1.35 m. A rounded rectangle (friction snapping to the world axes)
-// would leave a residual of centimetres around the best circle.
+// would leave a residual of centimetres around the best circle. The radius must be the
+// kinematic one within 0.01 % (measured: -0.005 % at 1/240 s, shrinking in proportion to the
+// step; Bullet's world-fixed rows at this step: -0.27 % cold, -0.005 % to -0.009 % warm).
 TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
   BulletPlant plant(model(), PhysicsParams{}, kGeometry);
   plant.reset({0.0, 0.0, 0.0});
   const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
   const std::vector<Pose2> settled(poses.begin() + 40, poses.end());  // after 2 s
   const Circle c = fit_circle(settled);
-  EXPECT_NEAR(c.radius, 1.35, 0.01 * 1.35);
+  EXPECT_NEAR(c.radius, 1.35, 1e-4 * 1.35);
   EXPECT_LT(c.residual_rms, 1e-3);
   double path = 0.0;
   for (std::size_t i = 1; i < settled.size(); ++i) {
