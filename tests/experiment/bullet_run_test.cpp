@@ -35,7 +35,7 @@ const ChannelSummary& channel(const PlantRun& run, const std::string& name) {
 // and the wheels do not slip, so the plants differ by what is left of the start-up (decaying
 // with 1/|k_l| = 10 s from a few cm: about 1 cm at t = 10 s), by the tyres sinking < 1 mm
 // into the ground (an along-track lag of v (dr/r) / |k_l| ~ 3 mm), and by the motors' lag of
-// about one physics step (v * 1 ms < 0.5 mm). Hence "a few cm": the RMS gap must stay under
+// about one physics step (v * 1/240 s, about 1 mm). Hence "a few cm": the RMS gap must stay under
 // 2 cm.
 class SmoothScenarioOnBullet : public ::testing::TestWithParam<const char*> {};
 

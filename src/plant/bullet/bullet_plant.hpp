@@ -15,6 +15,10 @@ namespace wmr {
 /// joints whose btMultiBodyJointMotor tracks the held wheel-speed target with at most the
 /// joint's effort, passive caster joints, and a static ground plane.
 ///
+/// Contacts become solver rows through WheelContactSolver: by default each wheel's friction rows
+/// follow its rolling direction and axle, and every row starts from the last step's impulse
+/// (PhysicsParams::contact_frame, PhysicsParams::warm_start).
+///
 /// The physics steps at PhysicsParams::dt inside each advance(). Extra log channels: the
 /// chassis height and tilt, measured wheel speeds, mean motor torques over the last period,
 /// the share of its physics steps in which a motor was at its torque limit, each wheel's slip,
