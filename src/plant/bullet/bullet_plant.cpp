@@ -378,9 +378,10 @@ void BulletPlant::World::add_joint_constraints(const RobotDescription& robot,
 
 namespace {
 
-// [m]: how far a contact point may move over its shape in one step and stay the same point.
-// A rolling wheel's contact moves at the ground speed; past the runaway speed the run stops,
-// so no contact of a running robot moves farther than this in a step.
+// [m]: how far a contact point may move over its shape between two steps and still replace
+// its cached point. A rolling wheel's contact moves over it at that wheel's ground speed, which
+// stays under the runaway speed (three times the top rim speed unless set) while a run goes on,
+// short of a fast spin about the far caster.
 double contact_breaking_threshold(const RunawayLimits& limits, double dt) {
   return limits.speed * dt;
 }
