@@ -80,14 +80,16 @@ TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
 
 // w_r = 5, w_l = 4 rad/s: v = r (wr + wl) / 2 = 0.45 m/s and a circle of radius
 // (b/2)(wr + wl)/(wr - wl) = 1.35 m. A rounded rectangle (friction snapping to the world axes)
-// would leave a residual of centimetres around the best circle.
+// would leave a residual of centimetres around the best circle. The radius must be the
+// kinematic one within 0.01 % (measured: -0.005 % at 1/240 s, shrinking in proportion to the
+// step; Bullet's world-fixed rows at this step: -0.27 % cold, -0.005 % to -0.009 % warm).
 TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
   BulletPlant plant(model(), PhysicsParams{}, kGeometry);
   plant.reset({0.0, 0.0, 0.0});
   const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
   const std::vector<Pose2> settled(poses.begin() + 40, poses.end());  // after 2 s
   const Circle c = fit_circle(settled);
-  EXPECT_NEAR(c.radius, 1.35, 0.01 * 1.35);
+  EXPECT_NEAR(c.radius, 1.35, 1e-4 * 1.35);
   EXPECT_LT(c.residual_rms, 1e-3);
   double path = 0.0;
   for (std::size_t i = 1; i < settled.size(); ++i) {
@@ -128,14 +130,15 @@ TEST(BulletPlantOpenLoop, OppositeWheelSpeedsSpinInPlace) {
   EXPECT_LT(drift, 0.02);
 }
 
-// A known limitation, tested so that it cannot change unnoticed: when the wheels slide (here
-// a 2 N m motor, over the tyres' ~1.8 N m grip, spins them at a step start), Bullet 3.24's
-// multibody friction depends on the heading in the world, because its two friction
-// directions are always the world x and y axes. The same start that keeps straight at
-// heading 0 then veers off at 0.3 rad. The default motor (1 N m) cannot slide the wheels.
-TEST(BulletPlantOpenLoop, SlidingWheelsDependOnTheWorldHeading) {
+// The artifact that physics.contact_frame: wheel removes, kept selectable and tested so that
+// the comparison stays real: when the wheels slide (here a 2 N m motor, over the tyres' ~1.8
+// N m grip, spins them at a step start), Bullet 3.24's own friction rows follow the world x
+// and y axes, and the friction cone clips them together, so the same start that keeps
+// straight at heading 0 veers off at 0.3 rad (measured: 0.1 mm and 279 mm over 10 m).
+TEST(BulletPlantOpenLoop, WorldFrameSlidingWheelsDependOnTheWorldHeading) {
   PhysicsParams strong;
   strong.wheel_effort = 2.0;
+  strong.contact_frame = ContactFrame::kWorld;
   auto lateral_drift = [&](double heading) {
     BulletPlant plant(model(), strong, kGeometry);
     plant.reset({0.0, 0.0, heading});
