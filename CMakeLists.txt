@@ -12,6 +12,15 @@ option(WMR_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WMR_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(WMR_WITH_BULLET "Build the Bullet physics plant (needs Bullet's float64 build)" ON)
 option(WMR_WITH_FRAMES "Build the off-screen frames (needs OSMesa and stb)" ON)
+# MuJoCo is built in by default wherever its library is found (Debian's libmujoco-dev).
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  set(wmr_mujoco_found ON)
+else()
+  set(wmr_mujoco_found OFF)
+endif()
+option(WMR_WITH_MUJOCO "Build the MuJoCo physics plant (needs libmujoco)" ${wmr_mujoco_found})
 
 # Static libraries end up in the frames plugin, a shared module, too.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -24,6 +33,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(urdfdom REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 if(WMR_WITH_BULLET)
   pkg_check_modules(bullet REQUIRED IMPORTED_TARGET bullet-float64)
+endif()
+if(WMR_WITH_MUJOCO)
+  if(NOT wmr_mujoco_found)
+    message(FATAL_ERROR "WMR_WITH_MUJOCO is ON but MuJoCo (mujoco/mujoco.h, libmujoco) is not "
+                        "found: install libmujoco-dev or configure with -DWMR_WITH_MUJOCO=OFF")
+  endif()
+  # Debian's mujocoConfig.cmake names an include folder it does not install (libqhull_r),
+  # which CMake refuses, so the target is made here from the header and the library.
+  add_library(wmr_mujoco_library INTERFACE IMPORTED)
+  target_include_directories(wmr_mujoco_library SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(wmr_mujoco_library INTERFACE ${MUJOCO_LIBRARY})
 endif()
 if(WMR_WITH_FRAMES)
   pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)

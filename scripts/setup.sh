@@ -10,8 +10,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # the robot model (URDF) and the physics plant (Bullet, float64 build)
-  liburdfdom-dev libtinyxml-dev libbullet-dev
+  # the robot model (URDF) and the physics plants (Bullet, float64 build; MuJoCo 2.2)
+  liburdfdom-dev libtinyxml-dev libbullet-dev libmujoco-dev
   # off-screen frames (OSMesa, stb) and plots (gnuplot with pngcairo)
   libosmesa6-dev libgl-dev libstb-dev gnuplot-nox
 )

@@ -1,5 +1,5 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
-foreach(part BULLET FRAMES)
+foreach(part BULLET MUJOCO FRAMES)
   if(WMR_WITH_${part})
     set(WMR_WITH_${part}_VALUE 1)
   else()
@@ -74,6 +74,17 @@ if(WMR_WITH_BULLET)
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/wmr)
 endif()
 
+# The second physics plant, MuJoCo: the only code that includes it. Loaded as the plugin
+# libwmr_plant_mujoco.so like the Bullet plant.
+if(WMR_WITH_MUJOCO)
+  add_library(wmr_mujoco STATIC plant/mujoco/mjcf.cpp plant/mujoco/mujoco_plant.cpp)
+  target_link_libraries(wmr_mujoco PUBLIC wmr_core PRIVATE wmr_mujoco_library wmr_warnings)
+  add_library(wmr_plant_mujoco MODULE plant/mujoco/plugin.cpp)
+  target_link_libraries(wmr_plant_mujoco PRIVATE wmr_mujoco wmr_warnings)
+  set_target_properties(wmr_plant_mujoco PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/wmr)
+endif()
+
 # Plots through gnuplot (an external program; no GL).
 add_library(wmr_plot STATIC plot/plots.cpp plot/gnuplot.cpp)
 target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
@@ -105,7 +116,7 @@ add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experi
                                    experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS} PRIVATE wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.
-foreach(plugin wmr_plant_bullet wmr_frames)
+foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
   if(TARGET ${plugin})
     add_dependencies(wmr_experiment ${plugin})
   endif()
@@ -129,7 +140,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS wmr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(plugin wmr_plant_bullet wmr_frames)
+foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
   if(TARGET ${plugin})
     install(TARGETS ${plugin} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/../lib/wmr)
   endif()
@@ -140,7 +151,8 @@ install(TARGETS wmr_core wmr_warnings EXPORT wmrTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(layer core model trajectory control plant sim scenario output)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} DESTINATION include/wmr
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "bullet" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "bullet" EXCLUDE
+          PATTERN "mujoco" EXCLUDE)
 endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp
               ${CMAKE_CURRENT_BINARY_DIR}/generated/wmr_features.hpp

@@ -3,7 +3,8 @@
 #   render and plot (side by side), experiment, apps. A file includes headers of its own folder
 #   and of lower layers only; render and plot do not include each other;
 # - render and plot are fed their own inputs: they never include the whole Scenario;
-# - only plant/bullet includes Bullet, only render includes GL, OSMesa or stb.
+# - only plant/bullet includes Bullet, only plant/mujoco includes MuJoCo, only render includes
+#   GL, OSMesa or stb.
 # SOURCE_DIR is the repository root.
 set(layers core model trajectory control plant sim scenario output render plot experiment apps)
 set(rank_core 0)
@@ -44,6 +45,10 @@ foreach(source ${sources})
     elseif(line MATCHES "^#include <(Bullet|bt|LinearMath)")
       if(NOT source MATCHES "^plant/bullet/")
         list(APPEND problems "${source}: only plant/bullet/ may include Bullet: ${line}")
+      endif()
+    elseif(line MATCHES "^#include <mujoco/")
+      if(NOT source MATCHES "^plant/mujoco/")
+        list(APPEND problems "${source}: only plant/mujoco/ may include MuJoCo: ${line}")
       endif()
     elseif(line MATCHES "^#include <(GL/|stb_|osmesa)")
       if(NOT source MATCHES "^render/")

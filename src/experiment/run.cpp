@@ -57,6 +57,9 @@ const PlantRegistry& builtin_plants() {
 #if WMR_WITH_BULLET
     r.add(plugin_plant("bullet", true, "libwmr_plant_bullet.so"));
 #endif
+#if WMR_WITH_MUJOCO
+    r.add(plugin_plant("mujoco", true, "libwmr_plant_mujoco.so"));
+#endif
     return r;
   }();
   return registry;
@@ -109,8 +112,8 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop) {
   const PlantEntry* kind = builtin_plants().find(name);
   if (!kind) throw std::logic_error("no plant called " + name);
-  return kind->make(
-      {scenario.model.get(), scenario.robot, scenario.controller_geometry, scenario.physics, stop});
+  return kind->make({scenario.model.get(), scenario.robot, scenario.controller_geometry,
+                     scenario.physics, stop, scenario.mujoco});
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,
@@ -134,13 +137,17 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
     if (!kind || !kind->physics) continue;
-    const double steps = physics_step_count(scenario.physics, scenario.timing.duration);
+    // MuJoCo steps at its own mujoco.timestep, every other engine at physics.dt.
+    const bool own_step = name == "mujoco";
+    const std::string key = own_step ? "mujoco.timestep" : "physics.dt";
+    const double steps =
+        physics_step_count(scenario.physics, scenario.timing.duration,
+                           own_step ? scenario.mujoco.timestep : scenario.physics.dt);
     if (!(steps <= static_cast<double>(kMaxPhysicsSteps))) {
-      throw InputError(shown(scenario.source.string(), 200) + ": physics.dt: the " + name +
+      throw InputError(shown(scenario.source.string(), 200) + ": " + key + ": the " + name +
                        " run needs " + describe_count(steps) +
-                       " physics steps (physics.settle_time and duration over physics.dt); the "
-                       "limit is " +
-                       std::to_string(kMaxPhysicsSteps));
+                       " physics steps (physics.settle_time and duration over " + key +
+                       "); the limit is " + std::to_string(kMaxPhysicsSteps));
     }
   }
 }

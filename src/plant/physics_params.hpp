@@ -108,4 +108,9 @@ inline double physics_step_count(const PhysicsParams& physics, double duration) 
   return std::ceil(physics.settle_time / physics.dt) + std::ceil(duration / physics.dt);
 }
 
+/// The same for an engine that steps at its own `step` [s] (MuJoCo's mujoco.timestep).
+inline double physics_step_count(const PhysicsParams& physics, double duration, double step) {
+  return std::ceil(physics.settle_time / step) + std::ceil(duration / step);
+}
+
 }  // namespace wmr

@@ -9,6 +9,7 @@
 #include "core/stop.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
+#include "plant/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
 #include "plant/plant.hpp"
 
@@ -20,12 +21,13 @@ struct PlantSetup {
   DiffDriveGeometry geometry;               // the true r and b, the model's
   DiffDriveGeometry believed_geometry;      // what the controller (and odometry) believe
   PhysicsParams physics;
-  StopToken stop;  // long physics work (settling, sub-steps) stops for it
+  StopToken stop;       // long physics work (settling, sub-steps) stops for it
+  MujocoParams mujoco;  // the MuJoCo plant's own settings
 };
 
 /// One kind of plant a run can use, by name.
 struct PlantEntry {
-  std::string name;      // "kinematic", "bullet": what --plant and the files call it
+  std::string name;      // "kinematic", "bullet", "mujoco": what --plant and the files call it
   bool physics = false;  // steps a physics engine: its work is bounded by kMaxPhysicsSteps
   std::function<std::string()> engine;  // that engine and its version ("Bullet 3.24"), or ""
   std::function<std::unique_ptr<Plant>(const PlantSetup& setup)> make;

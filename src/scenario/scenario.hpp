@@ -10,6 +10,7 @@
 #include "core/params.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
+#include "plant/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
 #include "scenario/render_params.hpp"
 #include "sim/metrics.hpp"
@@ -88,6 +89,7 @@ struct Scenario {
   bool allow_unstable_gains = false;  // lets gains have the sign that does not converge
   TrajectoryParams trajectory;
   PhysicsParams physics;  // the physics plant's settings, and every plant's runaway limits
+  MujocoParams mujoco;    // the MuJoCo plant's own settings
   MetricsParams metrics;
   RenderParams render;  // frames; enabled by a `render:` section or --render
 
@@ -123,7 +125,8 @@ struct Scenario {
     v.alternatives(s.trajectory, {.name = "trajectory",
                                   .doc = "the time-parametrised reference of the carrot",
                                   .required = true});
-    nested(v, s.physics, {.name = "physics", .doc = "the physics plant"});
+    nested(v, s.physics, {.name = "physics", .doc = "the physics plants"});
+    nested(v, s.mujoco, {.name = "mujoco", .doc = "the MuJoCo plant's own settings"});
     nested(v, s.metrics, {.name = "metrics", .doc = "how the metrics read a run"});
     nested(v, s.render, {.name = "render", .doc = "frames (the section turns them on)"});
   }

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "model/robot_description.hpp"
+#include "plant/mujoco_params.hpp"
+#include "plant/physics_params.hpp"
+
+namespace wmr {
+
+/// `text` as it may stand inside a double-quoted XML attribute: &, <, >, " and ' become
+/// entities, and control characters numeric references, so that any URDF name reads back
+/// unchanged and cannot end the attribute or start an element.
+std::string xml_attribute_escape(std::string_view text);
+
+/// The robot as MuJoCo's MJCF: the root link a free body standing at the origin, every other
+/// link a body welded (fixed joint) or hinged (revolute, continuous) to its parent as the URDF
+/// says, with the URDF's inertials and collision shapes; a velocity motor on each drive wheel,
+/// torque-limited to its effort; a ground plane at z = 0. No robot geom collides with another
+/// (as in the Bullet plant). Friction, gravity and the motors' limits come from `physics`, the
+/// rest from `mujoco`. Names are the URDF's, escaped.
+std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physics,
+                       const MujocoParams& mujoco);
+
+}  // namespace wmr

@@ -1,0 +1,419 @@
+#include "plant/mujoco/mujoco_plant.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/text.hpp"
+#include "plant/mujoco/mjcf.hpp"
+#include "plant/odometry.hpp"
+#include "plant/runaway.hpp"
+
+namespace wmr {
+
+namespace {
+
+// The name of the model's one file in MuJoCo's virtual file system.
+constexpr const char* kModelFile = "wmr_robot.xml";
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+// MJCF text into a compiled model, through a virtual file system (MuJoCo 2.2 has no API to
+// build a model in memory). Throws InputError naming `source` with MuJoCo's reason.
+std::unique_ptr<mjModel, ModelDeleter> load_mjcf(const std::string& text,
+                                                 const std::string& source) {
+  // mjVFS holds its file table inline (about 2 MB): never on the stack.
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  const auto fail = [&](const std::string& why) {
+    return InputError(shown(source, 200) + ": MuJoCo cannot build the robot: " + one_line(why));
+  };
+  if (mj_makeEmptyFileVFS(vfs.get(), kModelFile, static_cast<int>(text.size())) != 0) {
+    throw fail("no room for the model in its virtual file system");
+  }
+  const int file = mj_findFileVFS(vfs.get(), kModelFile);
+  std::copy(text.begin(), text.end(), static_cast<char*>(vfs->filedata[file]));
+  std::array<char, 1000> error{};
+  std::unique_ptr<mjModel, ModelDeleter> model(
+      mj_loadXML(kModelFile, vfs.get(), error.data(), static_cast<int>(error.size())));
+  if (!model) throw fail(error.data());
+  return model;
+}
+
+Eigen::Quaterniond quaternion_at(const mjtNum* wxyz) {
+  return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized();
+}
+
+// Height [m] of the lowest point of a shape placed by `pose` in the root frame.
+double lowest_point(const ShapeDescription& shape, const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d centre = pose.translation();
+  switch (shape.kind) {
+    case ShapeDescription::Kind::kSphere:
+      return centre.z() - shape.radius;
+    case ShapeDescription::Kind::kCylinder: {
+      const double axis_z = std::abs((pose.linear() * Eigen::Vector3d::UnitZ()).z());
+      return centre.z() - 0.5 * shape.length * axis_z -
+             shape.radius * std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z));
+    }
+    case ShapeDescription::Kind::kBox: {
+      double low = centre.z();
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d offset{(corner & 1 ? 0.5 : -0.5) * shape.box_size.x(),
+                                     (corner & 2 ? 0.5 : -0.5) * shape.box_size.y(),
+                                     (corner & 4 ? 0.5 : -0.5) * shape.box_size.z()};
+        low = std::min(low, (pose * offset).z());
+      }
+      return low;
+    }
+  }
+  return centre.z();
+}
+
+// Where the root link goes for R to stand at `pose` [m, m, rad] with the lowest collision
+// point on the ground (z = 0), so that nothing drops when the physics starts.
+Eigen::Isometry3d standing_pose(const RobotDescription& robot, const Pose2& pose) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < robot.links.size(); ++i) {
+    for (const ShapeDescription& s : robot.links[i].collisions) {
+      lowest = std::min(lowest, lowest_point(s, robot.rest_pose(i) * s.origin));
+    }
+  }
+  const Eigen::Vector3d axle = robot.drive.axle_midpoint;
+  return Eigen::Translation3d(pose.x, pose.y, -lowest) *
+         Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()) *
+         Eigen::Translation3d(-axle.x(), -axle.y(), 0.0);
+}
+
+}  // namespace
+
+// The compiled model, built once per plant, and the state of one run, reset by reset().
+struct MujocoPlant::World {
+  struct Motor {
+    int actuator = 0;
+    int qpos = 0;                 // address of the wheel joint's angle in qpos
+    int dof = 0;                  // address of its speed in qvel
+    double sign = 1.0;            // +1 when positive joint speed drives the robot forward
+    double max_speed = 0.0;       // [rad/s], the joint's velocity limit (0: none)
+    double effort = 0.0;          // [N m], the motor's torque limit
+    double torque_sum = 0.0;      // [N m s], over the current controller period
+    double previous_angle = 0.0;  // [rad], forward-positive, for odometry
+  };
+
+  World(std::unique_ptr<mjModel, ModelDeleter> compiled, const DiffDriveGeometry& believed)
+      : model(std::move(compiled)), data(mj_makeData(model.get())), odometry(believed) {}
+
+  void find_joints(const RobotDescription& robot, const PhysicsParams& physics);
+  Eigen::Isometry3d root_pose() const {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = quaternion_at(data->qpos + 3).toRotationMatrix();
+    pose.translation() = Eigen::Vector3d(data->qpos[0], data->qpos[1], data->qpos[2]);
+    return pose;
+  }
+  // The root frame's origin velocity [m/s] and angular velocity [rad/s], both in the world.
+  Eigen::Vector3d root_velocity() const { return {data->qvel[0], data->qvel[1], data->qvel[2]}; }
+  Eigen::Vector3d root_omega() const {
+    // A free joint's angular velocity is in the body's own frame.
+    return quaternion_at(data->qpos + 3) *
+           Eigen::Vector3d(data->qvel[3], data->qvel[4], data->qvel[5]);
+  }
+  bool diverged() const {
+    return data->warning[mjWARN_BADQPOS].number > 0 || data->warning[mjWARN_BADQVEL].number > 0 ||
+           data->warning[mjWARN_BADQACC].number > 0;
+  }
+
+  std::unique_ptr<mjModel, ModelDeleter> model;
+  std::unique_ptr<mjData, DataDeleter> data;
+  Motor left, right;
+  std::vector<int> joint_qpos;  // per URDF joint, its angle's address in qpos (-1: fixed)
+  int period_steps = 0;
+  int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
+  Odometry odometry;
+  double rest_height = 0.0;  // [m], R's height once settled
+  RunawayLimits runaway;
+  // Faults are looked for after every physics step from t = 0 on; the first one is kept.
+  bool watching = false;
+  long long steps_since_start = 0;
+  std::optional<std::string> fault;
+};
+
+void MujocoPlant::World::find_joints(const RobotDescription& robot, const PhysicsParams& physics) {
+  const mjModel& m = *model;
+  joint_qpos.assign(robot.joints.size(), -1);
+  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+    if (robot.joints[j].type == JointDescription::Type::kFixed) continue;
+    const int id = mj_name2id(&m, mjOBJ_JOINT, robot.joints[j].name.c_str());
+    if (id < 0) throw std::logic_error("the MJCF lost joint " + robot.joints[j].name);
+    joint_qpos[j] = m.jnt_qposadr[id];
+  }
+  const auto setup = [&](Motor& motor, std::size_t joint_index, int actuator) {
+    const JointDescription& joint = robot.joints[joint_index];
+    const int id = mj_name2id(&m, mjOBJ_JOINT, joint.name.c_str());
+    motor.actuator = actuator;
+    motor.qpos = m.jnt_qposadr[id];
+    motor.dof = m.jnt_dofadr[id];
+    motor.sign = (joint.origin.linear() * joint.axis).y() > 0.0 ? 1.0 : -1.0;
+    motor.max_speed = joint.max_velocity;
+    motor.effort = physics.wheel_effort.value_or(joint.effort);
+  };
+  // robot_mjcf writes the left wheel's motor first.
+  setup(left, robot.drive.left_joint, 0);
+  setup(right, robot.drive.right_joint, 1);
+}
+
+MujocoPlant::MujocoPlant(const RobotDescription& robot, const PhysicsParams& physics,
+                         const MujocoParams& mujoco, const DiffDriveGeometry& odometry_geometry,
+                         StopToken stop)
+    : robot_(robot), physics_(physics), mujoco_(mujoco), stop_(stop) {
+  world_ = std::make_unique<World>(
+      load_mjcf(robot_mjcf(robot_, physics_, mujoco_), robot_.source.string()), odometry_geometry);
+  world_->find_joints(robot_, physics_);
+  reset({});
+}
+
+MujocoPlant::~MujocoPlant() = default;
+
+void MujocoPlant::reset(const Pose2& pose) {
+  World& w = *world_;
+  mjData& d = *w.data;
+  // A reset model and data repeat a run exactly: every run starts from the same state.
+  mj_resetData(w.model.get(), &d);
+  const Eigen::Isometry3d root = standing_pose(robot_, pose);
+  const Eigen::Quaterniond q(root.linear());
+  const double placement[] = {root.translation().x(),
+                              root.translation().y(),
+                              root.translation().z(),
+                              q.w(),
+                              q.x(),
+                              q.y(),
+                              q.z()};
+  std::copy(std::begin(placement), std::end(placement), d.qpos);
+  w.odometry.reset(pose);
+  w.watching = false;
+  w.steps_since_start = 0;
+  w.fault.reset();
+  apply({0.0, 0.0});
+
+  // Settle on the wheels with the motors holding still, then start the clock, the odometry
+  // and the fault watch.
+  step_physics(std::llround(physics_.settle_time / mujoco_.timestep));
+  w.odometry.reset(this->pose());
+  w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
+  w.runaway = runaway_limits(robot_, physics_);
+  w.watching = true;
+  for (World::Motor* m : {&w.left, &w.right}) {
+    m->previous_angle = m->sign * d.qpos[m->qpos];
+    m->torque_sum = 0.0;
+  }
+  w.period_steps = 0;
+  w.saturated_steps = 0;
+}
+
+void MujocoPlant::apply(const WheelSpeeds& target) {
+  World& w = *world_;
+  auto set = [&](World::Motor& m, double speed) {
+    if (m.max_speed > 0.0) speed = std::clamp(speed, -m.max_speed, m.max_speed);
+    w.data->ctrl[m.actuator] = m.sign * speed;
+  };
+  set(w.left, target.left);
+  set(w.right, target.right);
+  w.period_steps = 0;
+  w.saturated_steps = 0;
+  w.left.torque_sum = 0.0;
+  w.right.torque_sum = 0.0;
+}
+
+void MujocoPlant::step_physics(long long steps) {
+  World& w = *world_;
+  const mjModel* m = w.model.get();
+  mjData& d = *w.data;
+  for (long long s = 0; s < steps; ++s) {
+    stop_.throw_if_stopped();
+    mj_step(m, &d);
+    ++w.period_steps;
+    if (w.watching) {
+      ++w.steps_since_start;
+      if (!w.fault) w.fault = physical_fault();
+    }
+    double travel[2];  // forward wheel travel over the step [rad]
+    int side = 0;
+    bool saturated = false;
+    for (World::Motor* motor : {&w.left, &w.right}) {
+      // The torque this step applied: computed from the state it started from, clamped.
+      const double torque = d.actuator_force[motor->actuator];
+      motor->torque_sum += motor->sign * torque * mujoco_.timestep;
+      saturated |= std::abs(torque) >= motor->effort * (1.0 - 1e-9);
+      const double angle = motor->sign * d.qpos[motor->qpos];
+      travel[side++] = angle - motor->previous_angle;
+      motor->previous_angle = angle;
+    }
+    w.saturated_steps += saturated;
+    // Dead reckoning with the robot's believed geometry, at the encoder rate.
+    w.odometry.update(travel[1], travel[0]);
+  }
+}
+
+void MujocoPlant::step_mujoco_only(long long steps) {
+  for (long long s = 0; s < steps; ++s) mj_step(world_->model.get(), world_->data.get());
+}
+
+void MujocoPlant::advance(double dt) { step_physics(std::llround(dt / mujoco_.timestep)); }
+
+Pose2 MujocoPlant::pose() const {
+  const Eigen::Isometry3d root = world_->root_pose();
+  const Eigen::Vector3d r = root * robot_.drive.axle_midpoint;
+  const Eigen::Matrix3d& rot = root.linear();
+  return {r.x(), r.y(), std::atan2(rot(1, 0), rot(0, 0))};
+}
+
+Pose2 MujocoPlant::feedback_pose() const {
+  return physics_.feedback == Feedback::kOdometry ? world_->odometry.pose() : pose();
+}
+
+RobotSnapshot MujocoPlant::snapshot() const {
+  RobotSnapshot s;
+  s.root = world_->root_pose();
+  s.joints.assign(robot_.joints.size(), 0.0);
+  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
+    const int address = world_->joint_qpos[j];
+    if (address >= 0) s.joints[j] = world_->data->qpos[address];
+  }
+  return s;
+}
+
+std::optional<std::string> MujocoPlant::fault() const { return world_->fault; }
+
+std::optional<std::string> MujocoPlant::physical_fault() const {
+  const World& w = *world_;
+  const double t = static_cast<double>(w.steps_since_start) * mujoco_.timestep;  // [s]
+  // Built only for a fault: this runs after every physics step.
+  const auto when = [&] { return "; first seen at t = " + format_fixed(t, 3) + " s)"; };
+  if (w.diverged()) {
+    // MuJoCo resets the state of a simulation that produced bad numbers; the run is void.
+    return "the MuJoCo simulation diverged (bad positions, speeds or accelerations" + when();
+  }
+  const Eigen::Isometry3d root = w.root_pose();
+  // The chassis's up axis against the world's: the tilt whatever the heading.
+  const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
+  const auto degrees = [](double radians) {
+    return format_fixed(radians * 180.0 / std::numbers::pi, 0);
+  };
+  if (!(tilt <= physics_.max_tilt)) {
+    return "the robot flipped: the chassis is tilted " + degrees(tilt) + " deg (limit " +
+           degrees(physics_.max_tilt) + " deg" + when();
+  }
+  const double rise = (root * robot_.drive.axle_midpoint).z() - w.rest_height;
+  if (!(std::abs(rise) <= physics_.max_height_change)) {
+    return std::string(rise > 0.0 ? "the robot left the ground"
+                                  : "the robot sank into the ground") +
+           ": R is " + format_fixed(std::abs(rise), 3) + " m " + (rise > 0.0 ? "above" : "below") +
+           " its resting height (limit " + format_number(physics_.max_height_change) + " m" +
+           when();
+  }
+  // The chassis's centre of mass, as the Bullet plant measures it.
+  const Eigen::Vector3d com_offset = root.linear() * robot_.links[0].inertial_origin.translation();
+  const Eigen::Vector3d omega = w.root_omega();
+  return runaway_fault(w.runaway, (w.root_velocity() + omega.cross(com_offset)).norm(),
+                       omega.norm(), t);
+}
+
+std::vector<std::string> MujocoPlant::extra_channel_names() const {
+  return {"z",
+          "roll",
+          "pitch",
+          "omega_r_measured",
+          "omega_l_measured",
+          "torque_r",
+          "torque_l",
+          "torque_saturation",
+          "slip_r",
+          "slip_l",
+          "lateral_speed",
+          "x_odom",
+          "y_odom",
+          "theta_odom",
+          "odom_drift",
+          "chassis_speed",
+          "kinetic_energy"};
+}
+
+void MujocoPlant::extra_channels(std::span<double> out) const {
+  const World& w = *world_;
+  const mjData& d = *w.data;
+  const Eigen::Isometry3d root = w.root_pose();
+  const Eigen::Matrix3d& rot = root.linear();
+  const Eigen::Vector3d r = root * robot_.drive.axle_midpoint;
+  const Eigen::Vector3d forward = Eigen::Vector3d(rot(0, 0), rot(1, 0), 0.0).normalized();
+  const Eigen::Vector3d left{-forward.y(), forward.x(), 0.0};
+  const Eigen::Vector3d origin_velocity = w.root_velocity();
+  const Eigen::Vector3d omega = w.root_omega();
+  auto point_velocity = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return origin_velocity + omega.cross(p - root.translation());
+  };
+  auto wheel = [&](const World::Motor& m, std::size_t joint) {
+    const double speed = m.sign * d.qvel[m.dof];
+    const Eigen::Vector3d centre = root * robot_.joints[joint].origin.translation();
+    // Slip [m/s]: how much faster the tread turns than the wheel centre moves forward.
+    const double slip = robot_.drive.wheel_radius * speed - point_velocity(centre).dot(forward);
+    const double torque = w.period_steps ? m.torque_sum / (w.period_steps * mujoco_.timestep) : 0.0;
+    return std::array<double, 3>{speed, torque, slip};
+  };
+  const auto right_wheel = wheel(w.right, robot_.drive.right_joint);
+  const auto left_wheel = wheel(w.left, robot_.drive.left_joint);
+  const Pose2 truth = pose();
+  const Eigen::Vector3d com = root * robot_.links[0].inertial_origin.translation();
+  // The kinetic energy [J] with the mass matrix of the last step's start: it moves by a
+  // fraction of a millimetre per step, far below what the channel shows.
+  std::vector<mjtNum> momentum(static_cast<std::size_t>(w.model->nv));
+  mj_mulM(w.model.get(), &d, momentum.data(), d.qvel);
+  double kinetic = 0.0;
+  for (int i = 0; i < w.model->nv; ++i) kinetic += 0.5 * d.qvel[i] * momentum[i];
+  const double values[] = {
+      r.z(),
+      std::atan2(rot(2, 1), rot(2, 2)),
+      std::asin(std::clamp(-rot(2, 0), -1.0, 1.0)),
+      right_wheel[0],
+      left_wheel[0],
+      right_wheel[1],
+      left_wheel[1],
+      w.period_steps ? static_cast<double>(w.saturated_steps) / w.period_steps : 0.0,
+      right_wheel[2],
+      left_wheel[2],
+      point_velocity(r).dot(left),
+      w.odometry.pose().x,
+      w.odometry.pose().y,
+      w.odometry.pose().theta,
+      std::hypot(w.odometry.pose().x - truth.x, w.odometry.pose().y - truth.y),
+      point_velocity(com).norm(),
+      kinetic};
+  std::copy(std::begin(values), std::end(values), out.begin());
+}
+
+std::string mujoco_engine_version() { return std::string("MuJoCo ") + mj_versionString(); }
+
+void register_mujoco_plant(PlantRegistry& registry) {
+  registry.add({"mujoco", true, [] { return mujoco_engine_version(); },
+                [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
+                  return std::make_unique<MujocoPlant>(*setup.model, setup.physics, setup.mujoco,
+                                                       setup.believed_geometry, setup.stop);
+                }});
+}
+
+}  // namespace wmr
