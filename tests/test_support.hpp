@@ -13,6 +13,8 @@
 // Tests of an optional part skip, saying so, in a build without it.
 #define WMR_NEEDS_BULLET() \
   if (!WMR_WITH_BULLET) GTEST_SKIP() << "the Bullet plant is not built in (WMR_WITH_BULLET=OFF)"
+#define WMR_NEEDS_MUJOCO() \
+  if (!WMR_WITH_MUJOCO) GTEST_SKIP() << "the MuJoCo plant is not built in (WMR_WITH_MUJOCO=OFF)"
 #define WMR_NEEDS_FRAMES() \
   if (!WMR_WITH_FRAMES) GTEST_SKIP() << "frames are not built in (WMR_WITH_FRAMES=OFF)"
 

@@ -1,0 +1,316 @@
+// The MuJoCo plant: the same robot as the Bullet plant, measured against the kinematic plant.
+#include "plant/mujoco/mujoco_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/cli.hpp"
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "experiment/run.hpp"
+#include "model/robot_description.hpp"
+#include "output/run_files.hpp"
+#include "plant/mujoco/mjcf.hpp"
+#include "scenario/load.hpp"
+#include "test_support.hpp"
+
+namespace wmr {
+namespace {
+
+const RobotDescription& model() {
+  static const RobotDescription robot =
+      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
+  return robot;
+}
+
+const DiffDriveGeometry kGeometry{0.1, 0.3};
+
+std::string shipped_urdf() {
+  return test::read_file(test::source_dir() / "models/diff_drive.urdf");
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return text;
+}
+
+// Drives the plant open loop with constant wheel speeds, sampling the pose every 0.05 s.
+std::vector<Pose2> drive(MujocoPlant& plant, const WheelSpeeds& wheels, double duration) {
+  plant.apply(wheels);
+  std::vector<Pose2> poses{plant.pose()};
+  for (int k = 0; k < std::lround(duration / 0.05); ++k) {
+    plant.advance(0.05);
+    poses.push_back(plant.pose());
+  }
+  return poses;
+}
+
+struct Circle {
+  Vec2 centre;
+  double radius;
+  double residual_rms;  // RMS of |p - centre| - radius
+};
+
+// Algebraic (Kasa) least-squares circle: x^2 + y^2 + D x + E y + F = 0.
+Circle fit_circle(const std::vector<Pose2>& poses) {
+  Eigen::MatrixXd a(poses.size(), 3);
+  Eigen::VectorXd rhs(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    a.row(i) << poses[i].x, poses[i].y, 1.0;
+    rhs(i) = -(poses[i].x * poses[i].x + poses[i].y * poses[i].y);
+  }
+  const Eigen::Vector3d def = a.colPivHouseholderQr().solve(rhs);
+  Circle c;
+  c.centre = {-def(0) / 2, -def(1) / 2};
+  c.radius = std::sqrt(c.centre.squaredNorm() - def(2));
+  double sum = 0.0;
+  for (const Pose2& p : poses) {
+    const double e = (p.position() - c.centre).norm() - c.radius;
+    sum += e * e;
+  }
+  c.residual_rms = std::sqrt(sum / static_cast<double>(poses.size()));
+  return c;
+}
+
+TEST(MujocoPlant, StartsAtRestOnTheGroundWherePlaced) {
+  WMR_NEEDS_MUJOCO();
+  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  plant.reset({1.0, -2.0, 0.7});
+  const Pose2 p = plant.pose();
+  EXPECT_NEAR(p.x, 1.0, 1e-3);
+  EXPECT_NEAR(p.y, -2.0, 1e-3);
+  EXPECT_NEAR(p.theta, 0.7, 1e-3);
+  std::vector<double> extras(plant.extra_channel_names().size());
+  plant.extra_channels(extras);
+  EXPECT_NEAR(extras[0], 0.1, 1e-3);  // z: the soft contacts sink the wheels < 1 mm
+  EXPECT_NEAR(extras[1], 0.0, 1e-3);  // roll
+  EXPECT_NEAR(extras[2], 0.0, 1e-3);  // pitch
+  EXPECT_NEAR(extras[3], 0.0, 1e-3);  // omega_r_measured
+  EXPECT_FALSE(plant.fault());
+}
+
+// Wheel speeds (5, 4) rad/s give the kinematic radius (b / 2) (5 + 4) / (5 - 4) = 1.35 m.
+// The velocity motors lag their targets by torque / wheel_kv: the turn needs the outer wheel
+// to push and the inner one to hold back (the caster's and the contacts' resistance to the
+// yaw), a torque difference of about 0.06 N m, which at wheel_kv = 15 shrinks the speed
+// difference by 0.4 %, hence a radius 0.27 % small (docs/physics-mujoco.md). The tolerance,
+// 0.4 %, is that lag with room for a change of MuJoCo's solver, and well below the 1 % that a
+// cylinder-edge contact or a clipped friction cone would cost.
+TEST(MujocoPlant, ConstantWheelSpeedsTraceTheKinematicCircle) {
+  WMR_NEEDS_MUJOCO();
+  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  plant.reset({0.0, 0.0, 0.0});
+  drive(plant, {5.0, 4.0}, 1.0);  // the start-up transient is left out of the fit
+  const Circle c = fit_circle(drive(plant, {5.0, 4.0}, 20.0));
+  const double error = c.radius / 1.35 - 1.0;
+  EXPECT_LT(std::abs(error), 0.004) << "radius " << c.radius;
+  EXPECT_LT(error, 0.0);  // the lag always shrinks the radius
+  EXPECT_LT(c.residual_rms, 1e-3);
+  EXPECT_FALSE(plant.fault());
+}
+
+// 10 m straight at 0.5 m/s from headings with and without the world axes' symmetry: with the
+// elliptic friction cone the contact has no preferred axes, so the robot keeps its line.
+// Measured: 0.00 mm at each heading; the pyramidal cone gives 2.4 mm at 0.3 rad.
+TEST(MujocoPlant, DrivesTenMetresStraightWithoutDrift) {
+  WMR_NEEDS_MUJOCO();
+  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  for (const double heading : {0.0, 0.3, 0.785, 1.2}) {
+    plant.reset({0.0, 0.0, heading});
+    const Pose2 end = drive(plant, {5.0, 5.0}, 20.0).back();
+    const double along = end.x * std::cos(heading) + end.y * std::sin(heading);
+    const double across = -end.x * std::sin(heading) + end.y * std::cos(heading);
+    EXPECT_NEAR(along, 10.0, 0.05) << "heading " << heading;
+    EXPECT_LT(std::abs(across), 1e-4) << "heading " << heading;
+    EXPECT_NEAR(end.theta, heading, 1e-4);
+  }
+}
+
+// A run repeats exactly, bit for bit, after a reset.
+TEST(MujocoPlant, ResetRepeatsTheRunExactly) {
+  WMR_NEEDS_MUJOCO();
+  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  plant.reset({0.5, 0.2, 0.1});
+  const std::vector<Pose2> first = drive(plant, {3.0, -2.0}, 2.0);
+  plant.reset({0.5, 0.2, 0.1});
+  const std::vector<Pose2> second = drive(plant, {3.0, -2.0}, 2.0);
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(first[i].x, second[i].x);
+    EXPECT_EQ(first[i].theta, second[i].theta);
+  }
+}
+
+// Whole scenario turned about the origin (the reference's start and heading and the robot's
+// initial pose): the log seen from the robot (errors, wheel commands) is the same. Measured:
+// headings fall into classes that settle identically to 1e-12; between classes (0 and 0.3 rad
+// here) the 0.2 s settling ends 4 um apart along the robot (MuJoCo's contact solution depends
+// on the heading in a way we did not trace), which shows as 1.2e-4 rad/s in the first wheel
+// commands and then decays (below 1e-6 after 15 s): the closed loop does not amplify it.
+// Tolerance 1e-3 (m, rad, rad/s): about ten times the largest difference measured.
+TEST(MujocoPlant, TurnedScenarioGivesTheSameRobotFrameLog) {
+  WMR_NEEDS_MUJOCO();
+  const auto run = [](double angle) {
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    // mixed.yaml starts the reference at the origin heading east, the robot at (-0.3, -0.2).
+    const Vec2 robot{c * -0.3 - s * -0.2, s * -0.3 + c * -0.2};
+    const Scenario scenario = load_scenario(
+        test::source_dir() / "scenarios/mixed.yaml",
+        {{"trajectory.heading", format_number(angle)},
+         {"initial_pose", "[" + format_number(robot.x()) + ", " + format_number(robot.y()) + ", " +
+                              format_number(angle) + "]"},
+         {"duration", "20"}});
+    return run_scenario(scenario, {"mujoco"});
+  };
+  const ScenarioRun base = run(0.0);
+  ASSERT_FALSE(base.failed());
+  for (const double angle : {0.3, 1.2, -2.5}) {
+    const ScenarioRun turned = run(angle);
+    ASSERT_FALSE(turned.failed());
+    const auto& a = base.plants[0].log.rows;
+    const auto& b = turned.plants[0].log.rows;
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      worst = std::max({worst, std::abs(a[i].command.errors.e_l - b[i].command.errors.e_l),
+                        std::abs(a[i].command.errors.e_theta - b[i].command.errors.e_theta),
+                        std::abs(a[i].command.wheels.right - b[i].command.wheels.right),
+                        std::abs(a[i].command.wheels.left - b[i].command.wheels.left)});
+    }
+    EXPECT_LT(worst, 1e-3) << "turned by " << angle << " rad";
+  }
+}
+
+// A robot that the URDF loader accepts but that MuJoCo cannot build (a link called "world",
+// the name MuJoCo keeps for its fixed world body) is refused with one line naming the file and
+// MuJoCo's reason.
+TEST(MujocoPlant, ModelMujocoRefusesIsAClearInputError) {
+  WMR_NEEDS_MUJOCO();
+  const std::string urdf = replaced(shipped_urdf(), "\"caster_fork\"", "\"world\"");
+  const RobotDescription robot = parse_robot_description(urdf, "impossible.urdf");
+  try {
+    MujocoPlant plant(robot, PhysicsParams{}, MujocoParams{}, kGeometry);
+    FAIL() << "MuJoCo accepted a second body called world";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("impossible.urdf: MuJoCo cannot build the robot: ", 0), 0u) << message;
+    EXPECT_NE(message.find("world"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST(Mjcf, EscapesEveryCharacterThatCouldLeaveAnAttribute) {
+  EXPECT_EQ(xml_attribute_escape("a\"b<c>d&e'f"), "a&quot;b&lt;c&gt;d&amp;e&apos;f");
+  EXPECT_EQ(xml_attribute_escape("tab\there"), "tab&#9;here");
+  EXPECT_EQ(xml_attribute_escape("plain_name-1.2"), "plain_name-1.2");
+}
+
+// Links and joints named with quotes, <, > and &: the MJCF holds them escaped (never raw),
+// MuJoCo reads them back unchanged (the plant finds every joint by its URDF name) and the
+// robot drives as the plain one does.
+TEST(Mjcf, HostileNamesReachMujocoUnchanged) {
+  WMR_NEEDS_MUJOCO();
+  std::string urdf = shipped_urdf();
+  for (const char* name : {"base_link", "left_wheel", "right_wheel", "caster_fork", "caster_wheel",
+                           "caster_swivel_joint", "left_wheel_joint", "right_wheel_joint"}) {
+    urdf = replaced(urdf, "\"" + std::string(name) + "\"",
+                    "\"" + std::string(name) + "&quot;/&gt;&lt;body name=&quot;x&amp;'\"");
+  }
+  const DriveJointNames drive_names{"left_wheel_joint\"/><body name=\"x&'",
+                                    "right_wheel_joint\"/><body name=\"x&'"};
+  const RobotDescription robot = parse_robot_description(urdf, "hostile.urdf", drive_names);
+  ASSERT_EQ(robot.links[0].name, "base_link\"/><body name=\"x&'");
+  const std::string mjcf = robot_mjcf(robot, PhysicsParams{}, MujocoParams{});
+  EXPECT_EQ(mjcf.find("\"/><body"), std::string::npos);
+  EXPECT_NE(mjcf.find("base_link&quot;/&gt;&lt;body name=&quot;x&amp;&apos;"), std::string::npos);
+
+  MujocoPlant hostile(robot, PhysicsParams{}, MujocoParams{}, kGeometry);
+  MujocoPlant plain(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  hostile.reset({});
+  plain.reset({});
+  const Pose2 a = drive(hostile, {4.0, 3.0}, 1.0).back();
+  const Pose2 b = drive(plain, {4.0, 3.0}, 1.0).back();
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.theta, b.theta);
+}
+
+// The mixed scenario (sharp corners, saturated motors) completes on MuJoCo beside the other
+// plants; the summary names the engine.
+TEST(MujocoRun, MixedScenarioCompletesWithStatusOk) {
+  WMR_NEEDS_MUJOCO();
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml");
+  const ScenarioRun run = run_scenario(s, parse_plant_names({"kinematic", "mujoco"}));
+  ASSERT_EQ(run.plants.size(), 2u);
+  const auto json = nlohmann::json::parse(summary_json(s, run));
+  EXPECT_EQ(json["status"], "ok");
+  EXPECT_EQ(json["plants"]["mujoco"]["engine"], "MuJoCo 2.2.2");
+  EXPECT_EQ(json["plants"]["mujoco"]["rows"], 801);
+  EXPECT_EQ(json["parameters"]["mujoco"]["integrator"], "euler");
+  // The robot stays on its wheels and within a few centimetres of the ideal one's path.
+  EXPECT_LT(run.plants[1].metrics.rms_cross_track_settled, 0.03);
+  EXPECT_LT(run.plants[1].channel("roll")->max_abs, 0.05);
+}
+
+TEST(MujocoRun, PlantListsNameIt) {
+  WMR_NEEDS_MUJOCO();
+  EXPECT_EQ(parse_plant_names({"mujoco"}), std::vector<std::string>{"mujoco"});
+  EXPECT_EQ(parse_plant_names({"mujoco", "kinematic"}),
+            (std::vector<std::string>{"kinematic", "mujoco"}));
+  const std::vector<std::string> all = parse_plant_names({"all"});
+  EXPECT_NE(std::find(all.begin(), all.end(), "mujoco"), all.end());
+  const std::vector<std::string> both = parse_plant_names({"both"});
+  EXPECT_EQ(std::find(both.begin(), both.end(), "mujoco"), both.end());
+}
+
+// `wmr run --plant kinematic,mujoco` writes mujoco.csv with the Bullet plant's columns.
+TEST(MujocoRun, CommandLineWritesItsLogWithTheBulletColumns) {
+  WMR_NEEDS_MUJOCO();
+  test::TempDir tmp;
+  const std::string scenario = (test::source_dir() / "scenarios/line.yaml").string();
+  const std::string out = (tmp / "o").string();
+  const char* argv[] = {"wmr",   "run",        scenario.c_str(), "--plant",   "kinematic,mujoco",
+                        "--set", "duration=2", "--out",          out.c_str(), "--no-plots",
+                        "-q"};
+  std::ostringstream stdout_text, stderr_text;
+  ASSERT_EQ(run_cli(std::size(argv), argv, stdout_text, stderr_text), kExitOk) << stderr_text.str();
+  const std::string header = test::lines_of(test::read_file(tmp / "o/mujoco.csv")).front();
+  EXPECT_NE(header.find(",z,roll,pitch,omega_r_measured,omega_l_measured,torque_r,torque_l,"
+                        "torque_saturation,slip_r,slip_l,lateral_speed,x_odom,y_odom,theta_odom,"
+                        "odom_drift,chassis_speed,kinetic_energy"),
+            std::string::npos)
+      << header;
+  EXPECT_TRUE(std::filesystem::exists(tmp / "o/kinematic.csv"));
+}
+
+// MuJoCo's step must divide the controller's period, as physics.dt must; the message names
+// the key.
+TEST(MujocoRun, TimestepThatDoesNotDivideTheControllerPeriodIsRefused) {
+  try {
+    load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"mujoco.timestep", "0.004"}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mujoco.timestep (0.004 s) must divide controller.dt"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The physics budget counts MuJoCo's own steps.
+TEST(MujocoRun, BudgetCountsMujocoSteps) {
+  WMR_NEEDS_MUJOCO();
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
+                                   {{"mujoco.timestep", "1e-7"}, {"controller.dt", "0.05"}});
+  EXPECT_THROW(check_run_budget(s, {"mujoco"}), InputError);
+  EXPECT_NO_THROW(check_run_budget(s, {"kinematic"}));
+}
+
+}  // namespace
+}  // namespace wmr
