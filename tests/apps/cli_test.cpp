@@ -114,8 +114,9 @@ TEST(CliRun, RenderWritesFramesAndPlots) {
   WMR_NEEDS_BULLET();
   WMR_NEEDS_FRAMES();
   test::TempDir tmp;
-  const CliResult r = cli({"run", scenario("circle"), "--out", (tmp / "o").string(), "-q",
-                           "--render", "--set", "duration=1", "--fps", "10"});
+  const CliResult r =
+      cli({"run", scenario("circle"), "--plant", "both", "--out", (tmp / "o").string(), "-q",
+           "--render", "--set", "duration=1", "--fps", "10"});
   ASSERT_EQ(r.code, 0) << r.err;
   // Both plants in one scene: round(1 s * 10 fps) + 1 = 11 frames in both/.
   for (int k = 0; k <= 10; ++k) {
@@ -237,7 +238,7 @@ INSTANTIATE_TEST_SUITE_P(
                 {"run", scenario("line"), "--out", "@out/r", "--fast"},
                 "wmr: The following argument was not expected: --fast"},
         BadCall{"unknown_plant",
-                {"run", scenario("line"), "--out", "@out/r", "--plant", "mujoco"},
+                {"run", scenario("line"), "--out", "@out/r", "--plant", "gazebo"},
                 "--plant"},
         BadCall{"unknown_subcommand", {"simulate", scenario("line")}, "wmr: "},
         BadCall{"output_under_a_file",
