@@ -97,12 +97,12 @@ TEST(MujocoPlant, StartsAtRestOnTheGroundWherePlaced) {
 }
 
 // Wheel speeds (5, 4) rad/s give the kinematic radius (b / 2) (5 + 4) / (5 - 4) = 1.35 m.
-// The velocity motors lag their targets by torque / wheel_kv: the turn needs the outer wheel
-// to push and the inner one to hold back (the caster's and the contacts' resistance to the
-// yaw), a torque difference of about 0.06 N m, which at wheel_kv = 15 shrinks the speed
-// difference by 0.4 %, hence a radius 0.27 % small (docs/physics-mujoco.md). The tolerance,
-// 0.4 %, is that lag with room for a change of MuJoCo's solver, and well below the 1 % that a
-// cylinder-edge contact or a clipped friction cone would cost.
+// The velocity motors are off their targets by torque / wheel_kv: in the steady turn the
+// inner wheel drives (+0.022 N m) and the outer one brakes (-0.018 N m) against the rest of
+// the robot, which tightens the turn. At wheel_kv = 15 the speed difference grows by 0.27 %
+// and the radius shrinks by as much (docs/physics-mujoco.md). The tolerance, 0.4 %, is that
+// lag with room for a change of MuJoCo's solver, and below the 1 % that a cylinder-edge
+// contact costs.
 TEST(MujocoPlant, ConstantWheelSpeedsTraceTheKinematicCircle) {
   WMR_NEEDS_MUJOCO();
   MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
