@@ -11,8 +11,8 @@
 
   Collision shapes: the wheels and the caster wheel collide as spheres of their radius. A sphere
   touches the ground straight under its centre, so the rolling radius is the wheel radius; a
-  cylinder touches at a rim edge, which biased a commanded circle's radius by -1 % in Bullet
-  (DESIGN.md section 4). Their visuals are cylinders.
+  cylinder touches at a rim edge, which biased a commanded circle's radius by -1 % in Bullet.
+  Their visuals are cylinders.
 
   Motors: 1.0 N m each, below the grip of the tyres. Each drive wheel carries about 18 N at rest,
   so at friction 1 it can pass 1.8 N m before it spins; a 1.0 N m motor cannot spin it from

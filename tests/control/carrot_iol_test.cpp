@@ -29,7 +29,7 @@ State make_state(const Pose2& pose, double distance, double heading_error, const
           {pose.position() + distance * Vec2(std::cos(bearing), std::sin(bearing)), velocity}};
 }
 
-// The true error rates of the unicycle (DESIGN.md section 1, with d), for a given twist.
+// The true error rates of the unicycle (the exact form, with d), for a given twist.
 Eigen::Vector2d true_error_rates(const State& s, const Twist& twist) {
   const CarrotErrors e = carrot_errors(s.pose, s.reference.position, 0.05);
   const Vec2 rv = s.reference.velocity;
@@ -87,7 +87,7 @@ TEST(CarrotIol, ExactFormImposesLinearErrorDynamics) {
 }
 
 TEST(CarrotIol, PaperFormDoesNotImposeTheLinearDynamics) {
-  // With e_l in place of d (DESIGN.md errata) the law cancels the wrong terms.
+  // With e_l in place of d (the paper's form) the law cancels the wrong terms.
   CarrotIolParams params;
   params.derivative_form = DerivativeForm::kPaper;
   params.k_l = -0.4;
