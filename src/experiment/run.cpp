@@ -133,22 +133,31 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
   return run;
 }
 
+namespace {
+
+// A run of `plant` that needs `steps` physics steps, `key` [s] apart, past the budget.
+[[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant, const char* key,
+                                double steps) {
+  throw InputError(shown(scenario.source.string(), 200) + ": " + key + ": the " + plant +
+                   " run needs " + describe_count(steps) +
+                   " physics steps (physics.settle_time and duration over " + key +
+                   "); the limit is " + std::to_string(kMaxPhysicsSteps));
+}
+
+}  // namespace
+
 void check_run_budget(const Scenario& scenario, const std::vector<std::string>& plants) {
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
     if (!kind || !kind->physics) continue;
     // MuJoCo steps at its own mujoco.timestep, every other engine at physics.dt.
     const bool own_step = name == "mujoco";
-    const std::string key = own_step ? "mujoco.timestep" : "physics.dt";
+    const char* key = own_step ? "mujoco.timestep" : "physics.dt";
     const double steps =
         physics_step_count(scenario.physics, scenario.timing.duration,
                            own_step ? scenario.mujoco.timestep : scenario.physics.dt);
-    if (!(steps <= static_cast<double>(kMaxPhysicsSteps))) {
-      throw InputError(shown(scenario.source.string(), 200) + ": " + key + ": the " + name +
-                       " run needs " + describe_count(steps) +
-                       " physics steps (physics.settle_time and duration over " + key +
-                       "); the limit is " + std::to_string(kMaxPhysicsSteps));
-    }
+    if (!(steps <= static_cast<double>(kMaxPhysicsSteps)))
+      refuse_budget(scenario, name, key, steps);
   }
 }
 

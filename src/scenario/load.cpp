@@ -149,6 +149,20 @@ bool frame_count_limit_exceeded(double duration, double fps) {
   return duration * fps + 1 > kMaxFrames;
 }
 
+// The controller periods must hold a whole number of physics steps, of each engine.
+void check_physics_steps(YamlFields& top, const Scenario& scenario) {
+  const auto check_step = [&](const char* section, const char* key, double step) {
+    const double ratio = scenario.timing.dt / step;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0) {
+      top.fail(section, std::string(key) + " (" + format_number(step) +
+                            " s) must divide controller.dt (" + format_number(scenario.timing.dt) +
+                            " s) a whole number of times");
+    }
+  };
+  check_step("physics", "physics.dt", scenario.physics.dt);
+  check_step("mujoco", "mujoco.timestep", scenario.mujoco.timestep);
+}
+
 // Each cap of the frames holds alone, but their product is the work: bound it up front.
 void check_render_work(YamlFields& top, const Scenario& scenario) {
   constexpr double kMaxDrawnSide = 8192;  // [px], of the supersampled frame
@@ -353,17 +367,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   }
   if (scenario.render.enabled) check_render_work(top, scenario);
   check_reference(top, scenario, stop);
-  // The controller periods must hold a whole number of physics steps, of each engine.
-  const auto check_step = [&](const char* section, const char* key, double step) {
-    const double ratio = scenario.timing.dt / step;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0) {
-      top.fail(section, std::string(key) + " (" + format_number(step) +
-                            " s) must divide controller.dt (" + format_number(scenario.timing.dt) +
-                            " s) a whole number of times");
-    }
-  };
-  check_step("physics", "physics.dt", scenario.physics.dt);
-  check_step("mujoco", "mujoco.timestep", scenario.mujoco.timestep);
+  check_physics_steps(top, scenario);
   return scenario;
 }
 

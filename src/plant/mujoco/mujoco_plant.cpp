@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -52,8 +53,13 @@ std::unique_ptr<mjModel, ModelDeleter> load_mjcf(const std::string& text,
   const int file = mj_findFileVFS(vfs.get(), kModelFile);
   std::copy(text.begin(), text.end(), static_cast<char*>(vfs->filedata[file]));
   std::array<char, 1000> error{};
+  // Sweeps build plants on several threads; MuJoCo 2.2 does not promise that its XML parser
+  // and compiler may run concurrently, so one model is compiled at a time.
+  static std::mutex compiling;
+  std::unique_lock lock(compiling);
   std::unique_ptr<mjModel, ModelDeleter> model(
       mj_loadXML(kModelFile, vfs.get(), error.data(), static_cast<int>(error.size())));
+  lock.unlock();
   if (!model) throw fail(error.data());
   return model;
 }
