@@ -133,6 +133,30 @@ TEST(MujocoPlant, DrivesTenMetresStraightWithoutDrift) {
   }
 }
 
+// The fault checks are the Bullet plant's: after every step from t = 0, the first one kept
+// with the time it was first seen.
+TEST(MujocoPlant, ReportsTheFirstFaultWithItsTime) {
+  WMR_NEEDS_MUJOCO();
+  PhysicsParams fast_is_runaway;
+  fast_is_runaway.max_speed = 0.2;  // [m/s]; the wheels below drive at 0.5 m/s
+  MujocoPlant plant(model(), fast_is_runaway, MujocoParams{}, kGeometry);
+  plant.reset({});
+  EXPECT_FALSE(plant.fault());
+  drive(plant, {5.0, 5.0}, 1.0);
+  ASSERT_TRUE(plant.fault());
+  EXPECT_EQ(plant.fault()->rfind("the robot ran away: the chassis moves at", 0), 0u)
+      << *plant.fault();
+  EXPECT_NE(plant.fault()->find("first seen at t = 0."), std::string::npos) << *plant.fault();
+
+  PhysicsParams level_only;
+  level_only.max_tilt = 1e-5;  // [rad]: the pitch of starting at full torque is more
+  MujocoPlant tilting(model(), level_only, MujocoParams{}, kGeometry);
+  tilting.reset({});
+  drive(tilting, {-20.0, 20.0}, 0.5);
+  ASSERT_TRUE(tilting.fault());
+  EXPECT_EQ(tilting.fault()->rfind("the robot flipped", 0), 0u) << *tilting.fault();
+}
+
 // A run repeats exactly, bit for bit, after a reset.
 TEST(MujocoPlant, ResetRepeatsTheRunExactly) {
   WMR_NEEDS_MUJOCO();
