@@ -57,6 +57,9 @@ const PlantRegistry& builtin_plants() {
 #if WMR_WITH_BULLET
     r.add(plugin_plant("bullet", true, "libwmr_plant_bullet.so"));
 #endif
+#if WMR_WITH_MUJOCO
+    r.add(plugin_plant("mujoco", true, "libwmr_plant_mujoco.so"));
+#endif
     return r;
   }();
   return registry;
@@ -109,10 +112,9 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop) {
   const PlantEntry* kind = builtin_plants().find(name);
   if (!kind) throw std::logic_error("no plant called " + name);
-  const PlantSetup setup{
-      scenario.model.get(), scenario.robot, scenario.controller_geometry,
-      scenario.physics,     stop,           scenario.robot_params.motor_time_constant};
-  return kind->make(setup);
+  return kind->make({scenario.model.get(), scenario.robot, scenario.controller_geometry,
+                     scenario.physics, stop, scenario.mujoco,
+                     scenario.robot_params.motor_time_constant});
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,
@@ -135,18 +137,31 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
   return run;
 }
 
+namespace {
+
+// A run of `plant` that needs `steps` physics steps, `key` [s] apart, past the budget.
+[[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant, const char* key,
+                                double steps) {
+  throw InputError(shown(scenario.source.string(), 200) + ": " + key + ": the " + plant +
+                   " run needs " + describe_count(steps) +
+                   " physics steps (physics.settle_time and duration over " + key +
+                   "); the limit is " + std::to_string(kMaxPhysicsSteps));
+}
+
+}  // namespace
+
 void check_run_budget(const Scenario& scenario, const std::vector<std::string>& plants) {
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
     if (!kind || !kind->physics) continue;
-    const double steps = physics_step_count(scenario.physics, scenario.timing.duration);
-    if (!(steps <= static_cast<double>(kMaxPhysicsSteps))) {
-      throw InputError(shown(scenario.source.string(), 200) + ": physics.dt: the " + name +
-                       " run needs " + describe_count(steps) +
-                       " physics steps (physics.settle_time and duration over physics.dt); the "
-                       "limit is " +
-                       std::to_string(kMaxPhysicsSteps));
-    }
+    // MuJoCo steps at its own mujoco.timestep, every other engine at physics.dt.
+    const bool own_step = name == "mujoco";
+    const char* key = own_step ? "mujoco.timestep" : "physics.dt";
+    const double steps =
+        physics_step_count(scenario.physics, scenario.timing.duration,
+                           own_step ? scenario.mujoco.timestep : scenario.physics.dt);
+    if (!(steps <= static_cast<double>(kMaxPhysicsSteps)))
+      refuse_budget(scenario, name, key, steps);
   }
 }
 
