@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Set-up, Release build, and the demo: the paper's mixed trajectory (Fig. 6) on both plants,
-# with its frames (the physics robot solid, the ideal one as a ghost) and plots.
+# Set-up, Release build, and the demo: the paper's mixed trajectory (Fig. 6) on every plant,
+# with its frames (the physics robots solid, the ideal one as a ghost) and plots.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,8 +9,8 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 build/release/src/wmr run scenarios/mixed.yaml --out renders/mixed --render
 echo
-echo "Logs:       renders/mixed/kinematic.csv, renders/mixed/bullet.csv  (one row per controller step)"
-echo "Comparison: renders/mixed/comparison.csv  (gap between the two plants)"
+echo "Logs:       renders/mixed/kinematic.csv, bullet.csv, mujoco.csv  (one row per controller step)"
+echo "Comparison: renders/mixed/comparison.csv  (gap between the ideal and the Bullet robot)"
 echo "Summary:    renders/mixed/summary.json"
 echo "Plots:      renders/mixed/paths.png, renders/mixed/errors.png"
-echo "Frames:     renders/mixed/both/frame_00000.png ... frame_00800.png"
+echo "Frames:     renders/mixed/all/frame_00000.png ... frame_00800.png  (Bullet's trail orange, MuJoCo's blue, the ideal robot the ghost)"

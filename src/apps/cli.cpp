@@ -74,11 +74,15 @@ FrameProgress progress_reporter(std::ostream& err, bool quiet) {
 void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun& run,
                 std::ostream& err, bool quiet, const StopToken& stop) {
   FrameJob job;
-  // With both plants, the physics robot is solid and the ideal one its ghost.
-  for (std::size_t i = run.plants.size(); i-- > 0;) {
-    job.plants.push_back({&run.plants[i].log, run.plants.size() == 2 && i == 0});
+  // With several plants the ideal one (the first) is the ghost of the physics robots, the
+  // last of which leads the chase camera; a second physics robot's trail has its own colour.
+  const std::size_t count = run.plants.size();
+  for (std::size_t i = count; i-- > 0;) {
+    job.plants.push_back({&run.plants[i].log, count >= 2 && i == 0, i != 0 && i + 1 != count});
   }
-  const std::string folder = run.plants.size() == 2 ? "both" : run.plants.front().log.plant;
+  const std::string folder = count == 1   ? run.plants.front().log.plant
+                             : count == 2 ? "both"
+                                          : "all";
   fs::create_directory(dir / folder);
   job.dir = dir / folder;
   job.model = scenario.model.get();

@@ -43,7 +43,9 @@ struct MujocoParams {
     v.field(s.timestep, {.name = "timestep",
                          .unit = "s",
                          .doc = "MuJoCo's step; it must divide controller.dt",
-                         .range = positive()});
+                         .range = positive(),
+                         .default_text = "0.0025 s, or the largest step below it that divides "
+                                         "controller.dt"});
     v.field(s.integrator,
             {.name = "integrator", .doc = "euler (semi-implicit) or implicit in velocity"});
     v.field(s.wheel_kv, {.name = "wheel_kv",

@@ -58,8 +58,10 @@ struct PhysicsParams {
   static void fields(S& s, V& v) {
     v.field(s.dt, {.name = "dt",
                    .unit = "s",
-                   .doc = "physics step (1/240 s unless set); it must divide controller.dt",
-                   .range = positive()});
+                   .doc = "physics step; it must divide controller.dt",
+                   .range = positive(),
+                   .default_text = "1/240 s, or the largest step below it that divides "
+                                   "controller.dt"});
     v.field(s.gravity, {.name = "gravity", .unit = "m/s^2", .range = positive()});
     v.field(s.friction, {.name = "friction",
                          .doc = "Coulomb coefficient of the drive wheels and the chassis",

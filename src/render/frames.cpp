@@ -121,7 +121,9 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
           {job.model, blend(log.snapshots[row], log.snapshots[next], s), plant.ghost});
     }
     TrailInScene trail;
-    trail.colour = plant.ghost ? scene_colour::kGhostTrail : scene_colour::kTrail;
+    trail.colour = plant.ghost       ? scene_colour::kGhostTrail
+                   : plant.alternate ? scene_colour::kAlternateTrail
+                                     : scene_colour::kTrail;
     trail.dashed = plant.ghost;
     for (std::size_t i = 0; i <= row; ++i) trail.points.push_back(log.rows[i].pose.position());
     trail.points.push_back(r);

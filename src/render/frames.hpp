@@ -18,7 +18,8 @@ namespace wmr {
 /// One plant's run to draw; its log must hold snapshots.
 struct PlantToDraw {
   const RunLog* log = nullptr;
-  bool ghost = false;  // drawn translucent, with a dashed trail of its own colour
+  bool ghost = false;      // drawn translucent, with a dashed trail of its own colour
+  bool alternate = false;  // a second solid robot: its trail in the alternate colour
 };
 
 /// Reports frames done out of the total.

@@ -46,6 +46,7 @@ inline const Eigen::Vector3f kGrid{0.78f, 0.78f, 0.76f};
 inline const Eigen::Vector3f kReference{0.85f, 0.08f, 0.08f};
 inline const Eigen::Vector3f kTrail{0.10f, 0.25f, 0.95f};
 inline const Eigen::Vector3f kGhostTrail{0.60f, 0.30f, 0.80f};
+inline const Eigen::Vector3f kAlternateTrail{0.95f, 0.50f, 0.05f};
 inline const Eigen::Vector3f kCarrot{1.00f, 0.55f, 0.00f};
 }  // namespace scene_colour
 

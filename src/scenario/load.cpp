@@ -149,11 +149,16 @@ bool frame_count_limit_exceeded(double duration, double fps) {
   return duration * fps + 1 > kMaxFrames;
 }
 
+// Whether `period` [s] holds a whole number (at least one) of steps of `step` [s].
+bool divides(double period, double step) {
+  const double ratio = period / step;
+  return std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio && ratio >= 1.0;
+}
+
 // The controller periods must hold a whole number of physics steps, of each engine.
 void check_physics_steps(YamlFields& top, const Scenario& scenario) {
   const auto check_step = [&](const char* section, const char* key, double step) {
-    const double ratio = scenario.timing.dt / step;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0) {
+    if (!divides(scenario.timing.dt, step)) {
       top.fail(section, std::string(key) + " (" + format_number(step) +
                             " s) must divide controller.dt (" + format_number(scenario.timing.dt) +
                             " s) a whole number of times");
@@ -339,6 +344,22 @@ ReadContext read_context(const YAML::Node& root) {
   return context;
 }
 
+// An engine step that the scenario leaves to its default becomes the largest step, at most
+// the default, that divides controller.dt: a 0.01 s controller period gets Bullet steps of
+// 1/300 s instead of a refusal. A step the scenario gives is checked, never changed.
+void fit_default_steps(const YAML::Node& root, Scenario& scenario) {
+  const auto given = [&](const char* section, const char* key) {
+    const YAML::Node node = member(root, section);
+    return node.IsDefined() && node.IsMap() && member(node, key).IsDefined();
+  };
+  const auto fitted = [&](double preferred) {
+    if (divides(scenario.timing.dt, preferred)) return preferred;
+    return scenario.timing.dt / std::ceil(scenario.timing.dt / preferred);
+  };
+  if (!given("physics", "dt")) scenario.physics.dt = fitted(scenario.physics.dt);
+  if (!given("mujoco", "timestep")) scenario.mujoco.timestep = fitted(scenario.mujoco.timestep);
+}
+
 // The name and the start pose, checked before the robot and the trajectory are loaded.
 void check_name_and_pose(YamlFields& top, const Scenario& scenario) {
   if (!valid_name(scenario.name)) {
@@ -397,6 +418,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   }
   load_robot(top.map("robot"), base_dir, scenario);
   load_samples(top.map("trajectory"), base_dir, scenario);
+  fit_default_steps(root, scenario);
   check_whole_scenario(top, scenario, stop);
   return scenario;
 }

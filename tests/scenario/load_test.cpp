@@ -268,5 +268,24 @@ TEST(LoadScenario, RejectsAnUnknownKeyInAControllersSection) {
   }
 }
 
+TEST(LoadScenario, DefaultEngineStepsFitTheControllerPeriod) {
+  // 1/240 s divides 0.05 s (12 steps) and stays exactly the default; 0.01 s holds 2.4 of
+  // them, so the default becomes the largest step below it that divides: 0.01 / 3 s.
+  EXPECT_EQ(parse(kValid).physics.dt, 1.0 / 240.0);
+  const Scenario fast = parse(kValid, {{"controller.dt", "0.01"}});
+  EXPECT_DOUBLE_EQ(fast.physics.dt, 0.01 / 3.0);
+  EXPECT_EQ(fast.mujoco.timestep, 0.0025);  // 4 steps: the default divides
+  const Scenario odd = parse(kValid, {{"controller.dt", "0.007"}});
+  EXPECT_DOUBLE_EQ(odd.mujoco.timestep, 0.007 / 3.0);
+  EXPECT_DOUBLE_EQ(odd.physics.dt, 0.007 / 2.0);
+}
+
+TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
+  EXPECT_EQ(error_of(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.004"}}),
+            "x.yaml: physics: physics.dt (0.004 s) must divide controller.dt (0.01 s) a "
+            "whole number of times");
+  EXPECT_EQ(parse(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.002"}}).physics.dt, 0.002);
+}
+
 }  // namespace
 }  // namespace wmr
