@@ -47,6 +47,7 @@ add_library(wmr_core STATIC
   plant/runaway.cpp
   sim/metrics.cpp
   sim/plant_run.cpp
+  sim/engine_agreement.cpp
   sim/simulation.cpp
   scenario/load.cpp
   scenario/keys.cpp

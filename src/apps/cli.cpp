@@ -21,6 +21,7 @@
 #include "plot/plots.hpp"
 #include "scenario/keys.hpp"
 #include "scenario/load.hpp"
+#include "sim/engine_agreement.hpp"
 #include "version.hpp"
 
 namespace fs = std::filesystem;
@@ -125,6 +126,34 @@ void add_plant_option(CLI::App& command, CommonArgs& args) {
       ->capture_default_str();
 }
 
+std::string with_unit(double value, const std::string& unit) {
+  std::ostringstream cell;
+  cell << std::setprecision(3) << value << (unit.empty() ? "" : " " + unit);
+  return cell.str();
+}
+
+// One line per gap metric: each engine's gap to the ideal plant, and whether they agree.
+void print_agreement(std::ostream& out, const EngineAgreement& agreement) {
+  const AgreementTolerance& t = kEngineAgreementTolerance;
+  out << "do the engines agree on their gap to " << agreement.reference << "? (tolerance max("
+      << format_number(1000 * t.length) << " mm or " << format_number(1000 * t.angle) << " mrad, "
+      << format_number(100 * t.relative) << " % of the larger))\n";
+  for (const MetricAgreement& m : agreement.metrics) {
+    out << "  " << m.name << ": ";
+    for (std::size_t k = 0; k < m.engines.size(); ++k) {
+      out << (k == 0 ? "" : ", ") << m.engines[k].first << " "
+          << with_unit(m.engines[k].second, m.unit);
+    }
+    if (m.verdict == "physics") {
+      out << ": engines agree within " << with_unit(m.tolerance, m.unit);
+    } else if (m.verdict == "engine effect") {
+      out << ": engines differ by " << with_unit(m.difference, m.unit) << ", over "
+          << with_unit(m.tolerance, m.unit);
+    }
+    out << " (engines' own gap " << with_unit(m.engines_gap, m.unit) << "): " << m.verdict << '\n';
+  }
+}
+
 void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRun& run,
                    const fs::path& dir) {
   out << scenario.name << ": " << step_count(scenario.timing) + 1
@@ -150,14 +179,16 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     }
     out << '\n';
   }
-  if (run.gap) {
-    out << "gap between " << run.plants[0].log.plant << " and " << run.plants[1].log.plant << ":\n";
-    for (const MetricField& f : run.gap->fields()) {
+  for (const PlantPair& pair : run.pairs) {
+    out << "gap between " << run.plants[pair.a].log.plant << " and " << run.plants[pair.b].log.plant
+        << ":\n";
+    for (const MetricField& f : pair.gap.fields()) {
       std::ostringstream cell;
       cell << std::setprecision(4) << f.value;
       out << "  " << std::setw(30) << (f.name + " [" + f.unit + "]") << cell.str() << '\n';
     }
   }
+  if (const auto agreement = engine_agreement(run)) print_agreement(out, *agreement);
   for (const PlantRun& p : run.plants) {
     if (p.log.failure) out << p.log.plant << " FAILED: " << *p.log.failure << '\n';
   }

@@ -172,11 +172,11 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
     run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop));
-    run.plants.back().engine = builtin_plants().find(name)->engine();
+    const PlantEntry* kind = builtin_plants().find(name);
+    run.plants.back().engine = kind->engine();
+    run.plants.back().physics = kind->physics;
   }
-  if (run.plants.size() == 2) {
-    run.gap = compare_runs(run.plants[0], run.plants[1], run.plants[0].metrics.transient);
-  }
+  if (!run.plants.empty()) run.pairs = compare_all(run.plants, run.plants[0].metrics.transient);
   return run;
 }
 

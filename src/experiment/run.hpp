@@ -36,7 +36,7 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
 /// kMaxPhysicsSteps physics steps: refused before any work, however small physics.dt is.
 void check_run_budget(const Scenario& scenario, const std::vector<std::string>& plants);
 
-/// Runs the scenario on each plant (after check_run_budget); with two plants, their gap.
+/// Runs the scenario on each plant (after check_run_budget), and the gap of every pair of them.
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,
                          bool record_snapshots = false, const StopToken& stop = {});
 

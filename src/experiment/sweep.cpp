@@ -44,7 +44,8 @@ std::size_t parse_count(const std::string& text, const std::string& whole) {
 // and a sweep of thousands of values must not hold them all.
 struct SweepResult {
   std::vector<std::pair<std::string, RunMetrics>> plants;  // plant name, metrics
-  std::vector<MetricField> gap;                            // empty with one plant
+  // Each pair's gap: with two plants one pair named "", with more named "<a>_<b>".
+  std::vector<std::pair<std::string, std::vector<MetricField>>> gaps;
   bool failed = false;
   bool finished = false;  // false: a signal stopped it or kept it from starting
 };
@@ -52,7 +53,10 @@ struct SweepResult {
 SweepResult summarise(const ScenarioRun& run) {
   SweepResult result;
   for (const PlantRun& p : run.plants) result.plants.emplace_back(p.log.plant, p.metrics);
-  if (run.gap) result.gap = run.gap->fields();
+  for (const PlantPair& pair : run.pairs) {
+    const std::string name = run.pairs.size() == 1 ? "" : run.pair_name(pair, '_');
+    result.gaps.emplace_back(name, pair.gap.fields());
+  }
   result.failed = run.failed();
   result.finished = true;
   return result;
@@ -72,9 +76,11 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
         ++metric_cells;
       }
     }
-    for (const MetricField& f : shape->gap) {
-      out += ",gap." + f.name;
-      ++metric_cells;
+    for (const auto& [pair_name, fields] : shape->gaps) {
+      for (const MetricField& f : fields) {
+        out += ",gap." + (pair_name.empty() ? "" : pair_name + ".") + f.name;
+        ++metric_cells;
+      }
     }
   }
   out += ",status\n";
@@ -91,7 +97,9 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
     for (const auto& entry : results[i].plants) {
       for (const MetricField& f : entry.second.fields()) cell(f.value);
     }
-    for (const MetricField& f : results[i].gap) cell(f.value);
+    for (const auto& entry : results[i].gaps) {
+      for (const MetricField& f : entry.second) cell(f.value);
+    }
     out += results[i].failed ? ",failed\n" : ",ok\n";
   }
   return out;

@@ -8,6 +8,7 @@
 #include "output/output_dir.hpp"
 #include "output/param_json.hpp"
 #include "output/resolved_scenario.hpp"
+#include "sim/engine_agreement.hpp"
 #include "sim/simulation.hpp"
 #include "version.hpp"
 
@@ -42,7 +43,56 @@ nlohmann::json plant_json(const PlantRun& p) {
   return out;
 }
 
+std::string gap_csv(const PlantGap& gap) {
+  std::string csv = "t,position_gap,heading_gap\n";
+  for (std::size_t i = 0; i < gap.t.size(); ++i) {
+    append_number(csv, gap.t[i]);
+    csv += ',';
+    append_number(csv, gap.position[i]);
+    csv += ',';
+    append_number(csv, gap.heading[i]);
+    csv += '\n';
+  }
+  return csv;
+}
+
+nlohmann::json comparisons_json(const ScenarioRun& run) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PlantPair& pair : run.pairs) {
+    nlohmann::json entry = metrics_json(pair.gap.fields());
+    entry["a"] = run.plants[pair.a].log.plant;
+    entry["b"] = run.plants[pair.b].log.plant;
+    entry["file"] = comparison_file(run, pair);
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+nlohmann::json agreement_json(const EngineAgreement& agreement) {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const MetricAgreement& m : agreement.metrics) {
+    nlohmann::json values = nlohmann::json::object();
+    for (const auto& [plant, value] : m.engines) values[plant] = number(value);
+    metrics[m.name] = {{"unit", m.unit},
+                       {"values", std::move(values)},
+                       {"difference", number(m.difference)},
+                       {"tolerance", number(m.tolerance)},
+                       {"engines_gap", number(m.engines_gap)},
+                       {"verdict", m.verdict}};
+  }
+  const AgreementTolerance& t = kEngineAgreementTolerance;
+  return {{"reference", agreement.reference},
+          {"engines", agreement.engines},
+          {"tolerance_rule", {{"relative", t.relative}, {"length", t.length}, {"angle", t.angle}}},
+          {"metrics", std::move(metrics)}};
+}
+
 }  // namespace
+
+std::string comparison_file(const ScenarioRun& run, const PlantPair& pair) {
+  if (run.pairs.size() == 1) return "comparison.csv";
+  return "comparison_" + run.pair_name(pair, '_') + ".csv";
+}
 
 std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   nlohmann::json json;
@@ -71,11 +121,14 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   nlohmann::json plants = nlohmann::json::object();
   for (const PlantRun& p : run.plants) plants[p.log.plant] = plant_json(p);
   json["plants"] = std::move(plants);
-  if (run.gap) {
-    nlohmann::json comparison = metrics_json(run.gap->fields());
+  if (!run.pairs.empty()) {
+    nlohmann::json comparison = metrics_json(run.pairs.front().gap.fields());
     comparison["between"] = run.plants[0].log.plant + " and " + run.plants[1].log.plant;
     json["comparison"] = std::move(comparison);
+    json["comparisons"] = comparisons_json(run);
   }
+  if (const auto agreement = engine_agreement(run))
+    json["engine_agreement"] = agreement_json(*agreement);
   // UTF-8 whatever the paths hold: a byte of another encoding becomes U+FFFD.
   return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
@@ -85,18 +138,11 @@ void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
   for (const PlantRun& p : run.plants) {
     write_file(dir / (p.log.plant + ".csv"), log_to_csv(p.log, p.cross_track, stop));
   }
-  if (run.gap) {
-    std::string csv = "t,position_gap,heading_gap\n";
-    for (std::size_t i = 0; i < run.gap->t.size(); ++i) {
-      append_number(csv, run.gap->t[i]);
-      csv += ',';
-      append_number(csv, run.gap->position[i]);
-      csv += ',';
-      append_number(csv, run.gap->heading[i]);
-      csv += '\n';
-    }
-    write_file(dir / "comparison.csv", csv);
+  for (const PlantPair& pair : run.pairs) {
+    write_file(dir / comparison_file(run, pair), gap_csv(pair.gap));
   }
+  // With more than two plants comparison.csv is kept as the first pair's, for old readers.
+  if (run.pairs.size() > 1) write_file(dir / "comparison.csv", gap_csv(run.pairs.front().gap));
   write_file(dir / kResolvedScenarioName, resolved_scenario_yaml(scenario));
   write_file(dir / "summary.json", summary_json(scenario, run));
 }

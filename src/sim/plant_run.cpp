@@ -43,6 +43,29 @@ PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient) {
   return gap;
 }
 
+std::vector<PlantPair> compare_all(const std::vector<PlantRun>& plants, double transient) {
+  std::vector<PlantPair> pairs;
+  for (std::size_t a = 0; a < plants.size(); ++a) {
+    for (std::size_t b = a + 1; b < plants.size(); ++b) {
+      pairs.push_back({a, b, compare_runs(plants[a], plants[b], transient)});
+    }
+  }
+  return pairs;
+}
+
+const PlantGap* ScenarioRun::gap() const { return pairs.empty() ? nullptr : &pairs.front().gap; }
+
+const PlantGap* ScenarioRun::gap_between(std::string_view a, std::string_view b) const {
+  for (const PlantPair& pair : pairs) {
+    if (plants[pair.a].log.plant == a && plants[pair.b].log.plant == b) return &pair.gap;
+  }
+  return nullptr;
+}
+
+std::string ScenarioRun::pair_name(const PlantPair& pair, char separator) const {
+  return plants[pair.a].log.plant + separator + plants[pair.b].log.plant;
+}
+
 bool ScenarioRun::failed() const {
   return std::any_of(plants.begin(), plants.end(),
                      [](const PlantRun& p) { return p.log.failure.has_value(); });

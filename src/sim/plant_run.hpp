@@ -1,6 +1,6 @@
 #pragma once
 
-#include <optional>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,7 +12,8 @@ namespace wmr {
 
 /// One plant's run of a scenario, with what the outputs need.
 struct PlantRun {
-  std::string engine;  // the physics engine and its version ("Bullet 3.24"); empty for none
+  std::string engine;    // the physics engine and its version ("Bullet 3.24"); empty for none
+  bool physics = false;  // the plant steps a physics engine (PlantEntry::physics)
   RunLog log;
   std::vector<double> cross_track;  // [m], one per row
   RunMetrics metrics;
@@ -34,11 +35,29 @@ struct PlantGap {
 /// The gap of `b` from `a` over their common rows.
 PlantGap compare_runs(const PlantRun& a, const PlantRun& b, double transient);
 
-/// All the plants' runs of one scenario; with two plants, their gap.
+/// The gap between two of a run's plants, `b` from `a`, by their places in ScenarioRun::plants.
+struct PlantPair {
+  std::size_t a = 0;
+  std::size_t b = 0;  // a < b
+  PlantGap gap;
+};
+
+/// All the plants' runs of one scenario and the gap of every pair of them.
 struct ScenarioRun {
   std::vector<PlantRun> plants;
-  std::optional<PlantGap> gap;
+  /// Every pair of plants, in the plants' order: (0, 1), (0, 2), ..., (1, 2), ...; with the
+  /// three plants kinematic-bullet, kinematic-mujoco, bullet-mujoco.
+  std::vector<PlantPair> pairs;
   bool failed() const;
+  /// The first pair's gap (plants 0 and 1), or null with fewer than two plants.
+  const PlantGap* gap() const;
+  /// The gap of the plant called `b` from the one called `a` (a before b), or null.
+  const PlantGap* gap_between(std::string_view a, std::string_view b) const;
+  /// The pair's plant names joined by `separator` ("kinematic_bullet" with '_').
+  std::string pair_name(const PlantPair& pair, char separator) const;
 };
+
+/// The gap of every pair of `plants`, in their order (see ScenarioRun::pairs).
+std::vector<PlantPair> compare_all(const std::vector<PlantRun>& plants, double transient);
 
 }  // namespace wmr

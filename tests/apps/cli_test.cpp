@@ -70,6 +70,45 @@ TEST(CliRun, SetOverridesAKey) {
   EXPECT_NE(test::read_file(tmp / "o/summary.json").find("\"k_theta\": -35"), std::string::npos);
 }
 
+std::size_t count_of(const std::string& text, const std::string& part) {
+  std::size_t count = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  return count;
+}
+
+// Every plant: each pair's gap, then one verdict line per gap metric.
+TEST(CliRun, AllPlantsPrintEveryPairAndTheEnginesVerdict) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  test::TempDir tmp;
+  const CliResult r = cli({"run", scenario("line"), "--plant", "all", "--set", "duration=12",
+                           "--out", (tmp / "o").string(), "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count_of(r.out, "gap between "), 3u) << r.out;
+  const auto kb = r.out.find("gap between kinematic and bullet:");
+  const auto km = r.out.find("gap between kinematic and mujoco:");
+  const auto bm = r.out.find("gap between bullet and mujoco:");
+  EXPECT_TRUE(kb < km && km < bm && bm != std::string::npos) << r.out;
+  EXPECT_EQ(count_of(r.out, ": physics\n") + count_of(r.out, ": engine effect\n"), 6u) << r.out;
+  EXPECT_NE(r.out.find("  rms_position_gap_settled: bullet "), std::string::npos) << r.out;
+  EXPECT_GT(r.out.find("do the engines agree"), bm);
+  for (const char* file : {"comparison.csv", "comparison_kinematic_bullet.csv",
+                           "comparison_kinematic_mujoco.csv", "comparison_bullet_mujoco.csv"}) {
+    EXPECT_TRUE(fs::exists(tmp / "o" / file)) << file;
+  }
+}
+
+TEST(CliRun, TwoPlantsPrintOneGapAndNoVerdict) {
+  WMR_NEEDS_BULLET();
+  test::TempDir tmp;
+  const CliResult r = cli({"run", scenario("line"), "--plant", "both", "--set", "duration=1",
+                           "--out", (tmp / "o").string(), "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count_of(r.out, "gap between kinematic and bullet:\n"), 1u) << r.out;
+  EXPECT_EQ(count_of(r.out, "gap between "), 1u) << r.out;
+  EXPECT_EQ(r.out.find("engines agree"), std::string::npos) << r.out;
+}
+
 TEST(CliSweep, WritesOneRowPerValue) {
   test::TempDir tmp;
   const CliResult r = cli({"sweep", scenario("mixed"), "--param", "controller.k_l", "--values",

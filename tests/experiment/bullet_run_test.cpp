@@ -18,7 +18,7 @@ ScenarioRun run_both(const char* name, const std::vector<Override>& overrides = 
 }
 
 double gap_field(const ScenarioRun& run, const std::string& name) {
-  for (const MetricField& f : run.gap->fields()) {
+  for (const MetricField& f : run.gap()->fields()) {
     if (f.name == name) return f.value;
   }
   ADD_FAILURE() << "no gap field " << name;
@@ -42,7 +42,7 @@ class SmoothScenarioOnBullet : public ::testing::TestWithParam<const char*> {};
 TEST_P(SmoothScenarioOnBullet, StaysWithinTwoCentimetresOfTheKinematicPlant) {
   const ScenarioRun run = run_both(GetParam());
   ASSERT_FALSE(run.failed());
-  ASSERT_TRUE(run.gap);
+  ASSERT_TRUE(run.gap());
   EXPECT_LT(gap_field(run, "rms_position_gap_settled"), 0.02);
   EXPECT_LT(run.plants[1].metrics.rms_cross_track_settled, 0.02);
   // The chassis stays level and on the ground.

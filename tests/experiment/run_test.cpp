@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/format.hpp"
 #include "output/run_files.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -110,6 +111,86 @@ TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
     }
   }
   EXPECT_EQ(json["comparison"]["between"], "kinematic and bullet");
+}
+
+void expect_same_gap(const PlantGap& got, const PlantGap& want) {
+  EXPECT_EQ(got.t, want.t);
+  EXPECT_EQ(got.position, want.position);
+  EXPECT_EQ(got.heading, want.heading);
+  EXPECT_EQ(got.transient, want.transient);
+}
+
+// The comparison.csv of a gap, written out here by its contract, independently of run_files.
+std::string expected_gap_csv(const PlantGap& gap) {
+  std::string csv = "t,position_gap,heading_gap\n";
+  for (std::size_t i = 0; i < gap.t.size(); ++i) {
+    csv += format_number(gap.t[i]) + "," + format_number(gap.position[i]) + "," +
+           format_number(gap.heading[i]) + "\n";
+  }
+  return csv;
+}
+
+// Three plants: three pairs in the plants' order, each the compare_runs of its two plants;
+// one comparison_<a>_<b>.csv per pair, comparison.csv the first pair's, summary.json's
+// `comparison` the first pair's and `comparisons` all of them, and the engines' verdict.
+TEST(ThreePlants, GiveEveryPairItsGapFileAndSummary) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/line.yaml", {{"duration", "12"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet", "mujoco"});
+  ASSERT_EQ(run.pairs.size(), 3u);
+  const std::vector<std::string> names{"kinematic_bullet", "kinematic_mujoco", "bullet_mujoco"};
+  const double transient = run.plants[0].metrics.transient;
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(run.pair_name(run.pairs[k], '_'), names[k]);
+    const PlantPair& p = run.pairs[k];
+    expect_same_gap(p.gap, compare_runs(run.plants[p.a], run.plants[p.b], transient));
+  }
+  EXPECT_TRUE(run.plants[1].physics && run.plants[2].physics && !run.plants[0].physics);
+  test::TempDir tmp;
+  write_run_files(tmp.path(), s, run);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(test::read_file(tmp / ("comparison_" + names[k] + ".csv")),
+              expected_gap_csv(run.pairs[k].gap))
+        << names[k];
+  }
+  EXPECT_EQ(test::read_file(tmp / "comparison.csv"), expected_gap_csv(run.pairs[0].gap));
+  const auto json = nlohmann::json::parse(test::read_file(tmp / "summary.json"));
+  EXPECT_EQ(json["comparison"]["between"], "kinematic and bullet");
+  ASSERT_EQ(json["comparisons"].size(), 3u);
+  EXPECT_EQ(json["comparisons"][2]["a"], "bullet");
+  EXPECT_EQ(json["comparisons"][2]["b"], "mujoco");
+  EXPECT_EQ(json["comparisons"][1]["file"], "comparison_kinematic_mujoco.csv");
+  for (const MetricField& f : run.pairs[1].gap.fields()) {
+    EXPECT_EQ(json["comparisons"][1][f.name].get<double>(), f.value) << f.name;
+  }
+  const nlohmann::json& verdict = json["engine_agreement"]["metrics"]["rms_position_gap_settled"];
+  const std::string v = verdict["verdict"].get<std::string>();
+  EXPECT_TRUE(v == "physics" || v == "engine effect") << v;
+  EXPECT_EQ(verdict["engines_gap"].get<double>(), run.pairs[2].gap.fields()[4].value);
+}
+
+// Two plants: the files as before the pairs existed: comparison.csv and the `comparison`
+// block, byte for byte by their contract, and no comparison_<a>_<b>.csv nor verdict.
+TEST(TwoPlants, KeepTheirComparisonFiles) {
+  WMR_NEEDS_BULLET();
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml", {{"duration", "2"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
+  ASSERT_EQ(run.pairs.size(), 1u);
+  test::TempDir tmp;
+  write_run_files(tmp.path(), s, run);
+  EXPECT_EQ(test::read_file(tmp / "comparison.csv"), expected_gap_csv(*run.gap()));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "comparison_kinematic_bullet.csv"));
+  const auto json = nlohmann::json::parse(test::read_file(tmp / "summary.json"));
+  nlohmann::json want = nlohmann::json::object();
+  for (const MetricField& f : run.gap()->fields()) {
+    want[f.name] = std::isfinite(f.value) ? nlohmann::json(f.value) : nlohmann::json(nullptr);
+  }
+  want["between"] = "kinematic and bullet";
+  EXPECT_EQ(json["comparison"], want);
+  EXPECT_EQ(json["comparisons"][0]["file"], "comparison.csv");
+  EXPECT_FALSE(json.contains("engine_agreement"));
 }
 
 }  // namespace

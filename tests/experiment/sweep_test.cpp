@@ -32,6 +32,50 @@ TEST(Sweep, WritesOneRowAndOneFolderPerValue) {
   EXPECT_EQ(test::cells_of(lines[4])[3], format_number(reference.plants[0].metrics.rms_e_l));
 }
 
+// The header of a sweep of `plants` over two values of k_theta, 2 s each.
+std::string sweep_header(const std::vector<std::string>& plants) {
+  test::TempDir tmp;
+  SweepOptions options;
+  options.param = "controller.k_theta";
+  options.values = {"-5", "-10"};
+  options.jobs = 1;
+  options.plants = plants;
+  const auto points =
+      prepare_sweep(test::source_dir() / "scenarios/line.yaml", {{"duration", "2"}}, options);
+  run_sweep(points, options, tmp.path());
+  return test::lines_of(test::read_file(tmp / "sweep.csv")).at(0);
+}
+
+bool ends_with(const std::string& text, const std::string& tail) {
+  return text.size() >= tail.size() &&
+         text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Two plants keep the gap columns they always had: gap.<metric>.
+TEST(Sweep, TwoPlantsKeepTheGapColumns) {
+  WMR_NEEDS_BULLET();
+  const std::string header = sweep_header({"kinematic", "bullet"});
+  EXPECT_TRUE(ends_with(header,
+                        ",bullet.guarded_fraction,gap.rms_position_gap,gap.max_position_gap,"
+                        "gap.rms_heading_gap,gap.max_heading_gap,gap.rms_position_gap_settled,"
+                        "gap.max_position_gap_settled,status"))
+      << header;
+}
+
+// Three plants: gap.<a>_<b>.<metric> for every pair, in the plants' order.
+TEST(Sweep, ThreePlantsNameTheGapColumnsByPair) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  const std::string header = sweep_header({"kinematic", "bullet", "mujoco"});
+  const auto a = header.find(",gap.kinematic_bullet.rms_position_gap,");
+  const auto b = header.find(",gap.kinematic_mujoco.rms_position_gap,");
+  const auto c = header.find(",gap.bullet_mujoco.rms_position_gap,");
+  ASSERT_NE(a, std::string::npos) << header;
+  EXPECT_TRUE(a < b && b < c && c != std::string::npos) << header;
+  EXPECT_TRUE(ends_with(header, ",gap.bullet_mujoco.max_position_gap_settled,status")) << header;
+  EXPECT_EQ(header.find(",gap.rms_position_gap"), std::string::npos) << header;
+}
+
 TEST(Sweep, ShardTakesEveryNthValue) {
   SweepOptions options;
   options.param = "controller.k_l";

@@ -28,7 +28,7 @@ const std::vector<DynamicsSweep>& dynamics_sweeps() {
 }
 
 double gap_field(const ScenarioRun& run, std::string_view name) {
-  for (const MetricField& f : run.gap->fields()) {
+  for (const MetricField& f : run.gap_between("kinematic", "bullet")->fields()) {
     if (f.name == name) return f.value;
   }
   return 0.0;
