@@ -261,5 +261,31 @@ TEST(MotorLagRun, OnlyTheKinematicPlantLagsAndTheLagCostsTracking) {
   EXPECT_LT(with_lag.rms_cross_track_settled, 0.05);  // still tracked
 }
 
+// The two engines model the same robot independently (their own contacts, motors and
+// integrators): where they agree, their shared gap to the ideal robot is physics. On the
+// paper's Fig. 5 paths and the mixed one they stay within 5 mm RMS of each other after the
+// transient (measured: 1.5 mm on the mixed path, less on the smooth ones).
+class EnginesAgree : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EnginesAgree, BulletAndMujocoWithinFiveMillimetresAfterTheTransient) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios" / (std::string(GetParam()) + ".yaml"));
+  const ScenarioRun run = run_scenario(s, {"bullet", "mujoco"});
+  ASSERT_FALSE(run.failed());
+  const PlantGap* gap = run.gap_between("bullet", "mujoco");
+  ASSERT_NE(gap, nullptr);
+  double rms_settled = -1.0;
+  for (const MetricField& f : gap->fields()) {
+    if (f.name == "rms_position_gap_settled") rms_settled = f.value;
+  }
+  EXPECT_GE(rms_settled, 0.0);
+  EXPECT_LT(rms_settled, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperPaths, EnginesAgree,
+                         ::testing::Values("line", "circle", "sinusoid", "spiral", "mixed"));
+
 }  // namespace
 }  // namespace wmr
