@@ -133,8 +133,8 @@ add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
 
 # Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
-# scripts/reproduce.sh); it needs the Bullet plant.
-if(WMR_WITH_BULLET)
+# scripts/reproduce.sh); it needs both physics plants.
+if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
   add_executable(wmr_reproduce
     apps/reproduce/main.cpp
     apps/reproduce/runs.cpp

@@ -4,6 +4,7 @@
 #include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
 #include "output/output_dir.hpp"
+#include "sim/engine_agreement.hpp"
 
 namespace wmr::reproduce {
 
@@ -12,6 +13,7 @@ namespace {
 // [m], the RMS gap after the transient up to which the kinematic design predicts the physics
 // robot: a sixth of the track width.
 constexpr double kGoodEnough = 0.05;
+constexpr const char* kSettledGap = "rms_position_gap_settled";
 
 // One thing varied from the defaults, the others held.
 struct DynamicsSweep {
@@ -27,11 +29,39 @@ const std::vector<DynamicsSweep>& dynamics_sweeps() {
   return sweeps;
 }
 
-double gap_field(const ScenarioRun& run, std::string_view name) {
-  for (const MetricField& f : run.gap_between("kinematic", "bullet")->fields()) {
+// The plants of this section: the ideal robot and both engines, so that each row says
+// whether its gap is the robot's physics or one engine's.
+const std::vector<std::string> kDynamicsPlants{"kinematic", "bullet", "mujoco"};
+
+double gap_field(const ScenarioRun& run, const char* a, const char* b, std::string_view name) {
+  for (const MetricField& f : run.gap_between(a, b)->fields()) {
     if (f.name == name) return f.value;
   }
   return 0.0;
+}
+
+// The engines' verdict on the RMS gap after the transient: "physics" or "engine effect".
+std::string settled_gap_verdict(const ScenarioRun& run) {
+  const std::optional<EngineAgreement> agreement = engine_agreement(run);
+  if (agreement) {
+    for (const MetricAgreement& m : agreement->metrics) {
+      if (m.name == "rms_position_gap_settled") return m.verdict;
+    }
+  }
+  return "unknown";
+}
+
+// One row: a value of the swept key on the mixed path, on the three plants.
+std::string sweep_row(const std::string& value, const ScenarioRun& run) {
+  const PlantRun& bullet = run.plants[1];
+  std::ostringstream md;
+  md << "| " << value << " | " << fixed(gap_field(run, "kinematic", "bullet", kSettledGap)) << " | "
+     << fixed(gap_field(run, "kinematic", "mujoco", kSettledGap)) << " | "
+     << fixed(gap_field(run, "bullet", "mujoco", kSettledGap)) << " | " << settled_gap_verdict(run)
+     << " | " << fixed(gap_field(run, "kinematic", "bullet", "max_position_gap")) << " | "
+     << fixed(100 * channel_mean(bullet, "torque_saturation"), 1) << " % | "
+     << fixed(std::max(channel_max(bullet, "slip_r"), channel_max(bullet, "slip_l")), 3) << " |\n";
+  return md.str();
 }
 
 // One sweep's table and its verdict sentence; its points go to `data_file` for the figure.
@@ -39,24 +69,22 @@ std::string sweep_table(const ReportContext& ctx, const DynamicsSweep& sweep,
                         const std::string& data_file) {
   std::ostringstream md, dat;
   md << "| " << sweep.label
-     << " | RMS gap after 10 s [m] | max gap [m] | motors saturated | max wheel slip [m/s] "
-        "|\n|---|---|---|---|---|\n";
+     << " | RMS gap after 10 s, Bullet [m] | same, MuJoCo [m] | Bullet to MuJoCo [m] | the "
+        "engines say | max gap, Bullet [m] | Bullet's motors saturated | Bullet's max wheel slip "
+        "[m/s] |\n|---|---|---|---|---|---|---|---|\n";
   std::string within;
   for (const std::string& value : sweep.values) {
     const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml", {{sweep.key, value}});
-    const ScenarioRun run = run_report_scenario(ctx, s);
-    const double rms = gap_field(run, "rms_position_gap_settled");
-    const PlantRun& bullet = run.plants[1];
-    md << "| " << value << " | " << fixed(rms) << " | " << fixed(gap_field(run, "max_position_gap"))
-       << " | " << fixed(100 * channel_mean(bullet, "torque_saturation"), 1) << " % | "
-       << fixed(std::max(channel_max(bullet, "slip_r"), channel_max(bullet, "slip_l")), 3)
-       << " |\n";
-    dat << value << " " << rms << "\n";
+    const ScenarioRun run = run_report_scenario(ctx, s, kDynamicsPlants);
+    const double rms = gap_field(run, "kinematic", "bullet", kSettledGap);
+    md << sweep_row(value, run);
+    dat << value << " " << rms << " " << gap_field(run, "kinematic", "mujoco", kSettledGap) << "\n";
     if (rms <= kGoodEnough) within += (within.empty() ? "" : ", ") + value;
   }
   write_file(ctx.data / data_file, dat.str());
-  md << "\nThe RMS gap stays under " << format_number(100 * kGoodEnough) << " cm at " << sweep.label
-     << " = " << (within.empty() ? std::string("none of these values") : within) << ".\n\n";
+  md << "\nThe RMS gap to the Bullet robot stays under " << format_number(100 * kGoodEnough)
+     << " cm at " << sweep.label << " = "
+     << (within.empty() ? std::string("none of these values") : within) << ".\n\n";
   return md.str();
 }
 
@@ -66,14 +94,15 @@ TemplateValues dynamics_values(const ReportContext& ctx) {
   std::ostringstream tables, gp;
   gp << "set terminal pngcairo size 900,300 font 'Sans,10'\nset output 'dynamics.png'\n"
      << "set multiplot layout 1,3 title 'RMS gap between the plants after 10 s, mixed trajectory'\n"
-     << "set grid\nset ylabel 'RMS gap [m]'\nset logscale y\nset key off\n";
+     << "set grid\nset ylabel 'RMS gap [m]'\nset logscale y\nset key top left\n";
   int index = 0;
   for (const DynamicsSweep& sweep : dynamics_sweeps()) {
     const std::string data_file = "dynamics_" + std::to_string(index++) + ".dat";
     tables << sweep_table(ctx, sweep, data_file);
     gp << "set xlabel '" << sweep.label << "' noenhanced\nplot '" << data_file
-       << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2', " << kGoodEnough
-       << " with lines dt 2 lc rgb 'black'\n";
+       << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2' title 'Bullet', '' "
+          "using 1:3 with linespoints lw 2 pt 6 dt 2 lc rgb '#e07000' title 'MuJoCo', "
+       << kGoodEnough << " with lines dt 2 lc rgb 'black' notitle\n";
   }
   gp << "unset multiplot\n";
   draw_figure(ctx, ctx.data, "dynamics", gp.str(), "dynamics.png");
