@@ -23,13 +23,22 @@ double AxisLimiter::limit(double desired, double dt) {
 }
 
 double AxisLimiter::reverse(double target, double dt) const {
-  // Braking toward zero first, under the deceleration limit.
-  if (limits_.max_deceleration && std::abs(previous_) > *limits_.max_deceleration * dt) {
+  // Braking to zero first, under the deceleration limit; then, for what is left of the period,
+  // speeding up the other way under the acceleration limit. (A margin of rounding, so that
+  // braking steps that sum to the speed reach zero, not 1e-17.)
+  constexpr double kRounding = 1.0 + 1e-9;
+  const double braking_time =
+      limits_.max_deceleration ? std::abs(previous_) / *limits_.max_deceleration : 0.0;  // [s]
+  if (braking_time > dt * kRounding) {
     return previous_ - std::copysign(*limits_.max_deceleration * dt, previous_);
   }
-  // It reaches zero within this step. Past zero it would be speeding up the other way, under
-  // the acceleration and jerk limits, from rest: that starts with the next step.
-  return limits_.max_acceleration || limits_.max_jerk ? 0.0 : target;
+  // With a jerk limit the other side starts from rest, with the next period.
+  if (limits_.max_jerk) return 0.0;
+  const double left = std::max(dt - braking_time, 0.0);  // [s] of the period after the stop
+  if (!limits_.max_acceleration || std::abs(target) <= *limits_.max_acceleration * left) {
+    return target;
+  }
+  return std::copysign(*limits_.max_acceleration * left, target);
 }
 
 double AxisLimiter::follow(double target, double dt) const {
@@ -49,7 +58,10 @@ double AxisLimiter::follow(double target, double dt) const {
     // The acceleration may grow by max_jerk dt a step, from the last step's acceleration in
     // this direction (or from none, after braking). No factor 2: the jerk is the change of
     // the acceleration over one period.
-    const double last = direction * (previous_ - before_previous_) / dt;
+    // Only a last step that already moved away from zero this way counts: the step that
+    // braked to zero before a reversal points the same way, but it was braking.
+    const bool moving_this_way = direction * previous_ > 0.0 && direction * before_previous_ >= 0.0;
+    const double last = moving_this_way ? direction * (previous_ - before_previous_) / dt : 0.0;
     const double allowed = std::max(last, 0.0) + *limits_.max_jerk * dt;
     acceleration = direction * std::min(direction * acceleration, allowed);
   }

@@ -79,7 +79,7 @@ class AxisLimiter {
   double limit(double desired, double dt);
 
  private:
-  double reverse(double target, double dt) const;  // toward a target on the other side of 0
+  double reverse(double target, double dt) const;  // toward a target across zero
   double follow(double target, double dt) const;   // toward a target on the same side
 
   AxisLimits limits_;

@@ -62,11 +62,32 @@ TEST(AxisLimiter, TheJerkNeverHoldsBackBraking) {
   EXPECT_NEAR(limiter.limit(0.0, kDt), 0.8, 1e-9);  // the full deceleration at once
 }
 
-TEST(AxisLimiter, AReversalStopsAtZeroFirst) {
-  AxisLimiter limiter{axis(kNone, 10.0, 10.0, kNone)};
-  limiter.limit(0.5, kDt);
-  EXPECT_EQ(limiter.limit(-0.5, kDt), 0.0);            // braking ends at rest ...
-  EXPECT_NEAR(limiter.limit(-0.5, kDt), -0.5, 1e-12);  // ... then it speeds up backwards
+TEST(AxisLimiter, AReversalBrakesToZeroThenSpeedsUpForTheRestOfThePeriod) {
+  // From +0.5 m/s toward -0.5 at 10 m/s^2 braking and 2 m/s^2 speeding up, 0.1 s a period:
+  // 0.05 s to stop, then 0.05 s at 2 m/s^2 reach -0.1; the next period adds -0.2.
+  AxisLimiter limiter{axis(kNone, 2.0, 10.0, kNone)};
+  for (int k = 0; k < 10; ++k) limiter.limit(0.5, kDt);
+  EXPECT_NEAR(limiter.limit(-0.5, kDt), -0.1, 1e-12);
+  EXPECT_NEAR(limiter.limit(-0.5, kDt), -0.3, 1e-12);
+  // A reversal the limits allow within one period is not cut at all.
+  AxisLimiter roomy{axis(kNone, 100.0, 100.0, kNone)};
+  roomy.limit(0.5, kDt);
+  EXPECT_EQ(roomy.limit(-0.5, kDt), -0.5);
+}
+
+TEST(AxisLimiter, AfterAReversalTheJerkRampStartsFromRest) {
+  // Jerk 1 m/s^3 and 2 m/s^2 braking at 0.1 s: from +1 m/s it brakes 0.2 m/s a step to zero,
+  // then speeds up backwards as from rest, v_k = -0.005 k (k + 1), the braking not counted.
+  AxisLimiter limiter{axis(kNone, kNone, 2.0, 1.0)};
+  double v = 0.0;
+  for (int k = 0; k < 100 && v < 1.0; ++k) v = limiter.limit(1.0, kDt);
+  ASSERT_NEAR(v, 1.0, 1e-12);
+  for (const double expected : {0.8, 0.6, 0.4, 0.2, 0.0}) {
+    EXPECT_NEAR(limiter.limit(-1.0, kDt), expected, 1e-12);
+  }
+  for (int k = 1; k <= 5; ++k) {
+    EXPECT_NEAR(limiter.limit(-1.0, kDt), -0.005 * k * (k + 1), 1e-12) << "step " << k;
+  }
 }
 
 TEST(AxisLimiter, ResetForgetsThePreviousCommands) {

@@ -225,20 +225,20 @@ TEST(KinematicRun, UnstableGainsStopAtTheRunawayLimit) {
 }
 
 TEST(DriveLimitsRun, EveryPlantCommandKeepsWithinTheRampsAndTheShareIsReported) {
-  // 0.2 m/s^2 and 1 rad/s^2 at the 0.05 s period: the logged twist may change by at most
-  // 0.01 m/s and 0.05 rad/s a step, whatever the controller asks at the mixed path's corners.
+  // 0.5 m/s^2 and 3 rad/s^2 at the 0.05 s period: the logged twist may change by at most
+  // 0.025 m/s and 0.15 rad/s a step, whatever the controller asks at the start and the corners.
   const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
-                                   {{"controller.limits.linear.max_acceleration", "0.2"},
-                                    {"controller.limits.linear.max_deceleration", "0.2"},
-                                    {"controller.limits.angular.max_acceleration", "1"},
-                                    {"controller.limits.angular.max_deceleration", "1"}});
+                                   {{"controller.limits.linear.max_acceleration", "0.5"},
+                                    {"controller.limits.linear.max_deceleration", "0.5"},
+                                    {"controller.limits.angular.max_acceleration", "3"},
+                                    {"controller.limits.angular.max_deceleration", "3"}});
   const ScenarioRun run = run_scenario(s, {"kinematic"});
   ASSERT_FALSE(run.failed());
   const RunLog& log = run.plants[0].log;
   double previous_v = 0.0, previous_w = 0.0;
   for (const LogRow& row : log.rows) {
-    EXPECT_LE(std::abs(row.command.twist.linear - previous_v), 0.2 * s.timing.dt + 1e-12);
-    EXPECT_LE(std::abs(row.command.twist.angular - previous_w), 1.0 * s.timing.dt + 1e-12);
+    EXPECT_LE(std::abs(row.command.twist.linear - previous_v), 0.5 * s.timing.dt + 1e-12);
+    EXPECT_LE(std::abs(row.command.twist.angular - previous_w), 3.0 * s.timing.dt + 1e-12);
     previous_v = row.command.twist.linear;
     previous_w = row.command.twist.angular;
   }

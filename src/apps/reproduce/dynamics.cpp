@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
@@ -34,10 +35,12 @@ const std::vector<DynamicsSweep>& dynamics_sweeps() {
 const std::vector<std::string> kDynamicsPlants{"kinematic", "bullet", "mujoco"};
 
 double gap_field(const ScenarioRun& run, const char* a, const char* b, std::string_view name) {
-  for (const MetricField& f : run.gap_between(a, b)->fields()) {
+  const PlantGap* gap = run.gap_between(a, b);
+  if (!gap) throw std::logic_error(std::string("no gap between ") + a + " and " + b);
+  for (const MetricField& f : gap->fields()) {
     if (f.name == name) return f.value;
   }
-  return 0.0;
+  throw std::logic_error("no gap metric " + std::string(name));
 }
 
 // The engines' verdict on the RMS gap after the transient: "physics" or "engine effect".
@@ -53,7 +56,8 @@ std::string settled_gap_verdict(const ScenarioRun& run) {
 
 // One row: a value of the swept key on the mixed path, on the three plants.
 std::string sweep_row(const std::string& value, const ScenarioRun& run) {
-  const PlantRun& bullet = run.plants[1];
+  const PlantRun& bullet = run.plants.at(1);  // kDynamicsPlants' order
+  if (bullet.log.plant != "bullet") throw std::logic_error("the second plant is not bullet");
   std::ostringstream md;
   md << "| " << value << " | " << fixed(gap_field(run, "kinematic", "bullet", kSettledGap)) << " | "
      << fixed(gap_field(run, "kinematic", "mujoco", kSettledGap)) << " | "

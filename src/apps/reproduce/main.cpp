@@ -1,9 +1,10 @@
 // wmr_reproduce: regenerates docs/reproduction.md, docs/comparison.md and docs/figures/ from
 // the current code and the templates in docs/templates/. Every number and figure in the
 // reports comes from runs made here; nothing is hand-edited.
-#include <unistd.h>
 
+#include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "apps/reproduce/report.hpp"
@@ -24,10 +25,18 @@ namespace {
 
 constexpr std::uintmax_t kMaxTemplateBytes = 1 << 20;
 
-// The scratch folder of the runs, removed however main() ends.
+// The scratch folder of the runs, removed however main() ends. mkdtemp makes a new folder of
+// its own, so that no folder or link someone else put at a predictable name is written into.
 struct ScratchFolder {
-  fs::path path = fs::temp_directory_path() / ("wmr_reproduce_" + std::to_string(::getpid()));
-  ScratchFolder() { fs::create_directories(path); }
+  fs::path path;
+  ScratchFolder() {
+    std::string pattern = (fs::temp_directory_path() / "wmr_reproduce_XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error("cannot make a scratch folder in " +
+                               fs::temp_directory_path().string());
+    }
+    path = pattern;
+  }
   ScratchFolder(const ScratchFolder&) = delete;
   ScratchFolder& operator=(const ScratchFolder&) = delete;
   ~ScratchFolder() {
