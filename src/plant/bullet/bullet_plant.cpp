@@ -20,6 +20,7 @@
 #include "core/format.hpp"
 #include "plant/bullet/wheel_contact_solver.hpp"
 #include "plant/odometry.hpp"
+#include "plant/physics_channels.hpp"
 #include "plant/runaway.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
@@ -525,23 +526,7 @@ std::optional<std::string> BulletPlant::physical_fault() const {
 }
 
 std::vector<std::string> BulletPlant::extra_channel_names() const {
-  return {"z",
-          "roll",
-          "pitch",
-          "omega_r_measured",
-          "omega_l_measured",
-          "torque_r",
-          "torque_l",
-          "torque_saturation",
-          "slip_r",
-          "slip_l",
-          "lateral_speed",
-          "x_odom",
-          "y_odom",
-          "theta_odom",
-          "odom_drift",
-          "chassis_speed",
-          "kinetic_energy"};
+  return physics_channel_names();
 }
 
 void BulletPlant::extra_channels(std::span<double> out) const {

@@ -15,6 +15,7 @@
 #include "core/text.hpp"
 #include "plant/mujoco/mjcf.hpp"
 #include "plant/odometry.hpp"
+#include "plant/physics_channels.hpp"
 #include "plant/runaway.hpp"
 
 namespace wmr {
@@ -341,23 +342,7 @@ std::optional<std::string> MujocoPlant::physical_fault() const {
 }
 
 std::vector<std::string> MujocoPlant::extra_channel_names() const {
-  return {"z",
-          "roll",
-          "pitch",
-          "omega_r_measured",
-          "omega_l_measured",
-          "torque_r",
-          "torque_l",
-          "torque_saturation",
-          "slip_r",
-          "slip_l",
-          "lateral_speed",
-          "x_odom",
-          "y_odom",
-          "theta_odom",
-          "odom_drift",
-          "chassis_speed",
-          "kinetic_energy"};
+  return physics_channel_names();
 }
 
 void MujocoPlant::extra_channels(std::span<double> out) const {
