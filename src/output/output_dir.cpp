@@ -281,8 +281,23 @@ bool is_staging_name(const std::string& name, const std::string& final_name) {
   return true;
 }
 
+// A run killed between creating its staging folder and writing the manifest's bytes leaves
+// the folder empty, or holding an empty manifest. Removing that loses nothing; a folder with
+// anything else in it is left alone.
+void remove_if_killed_before_its_manifest(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path manifest = dir / kManifestName;
+  if (fs::is_regular_file(fs::symlink_status(manifest, ec)) && fs::file_size(manifest, ec) == 0 &&
+      !ec) {
+    fs::directory_iterator it(dir, ec);
+    if (ec || std::next(it) != fs::directory_iterator()) return;
+    fs::remove(manifest, ec);
+  }
+  fs::remove(dir, ec);  // only if empty
+}
+
 // Removes the staging folders of `final_dir` whose process is gone: no lock held on them, and
-// a manifest that marks them as staged or being discarded by wmr.
+// a manifest that marks them as staged or being discarded by wmr, or nothing in them at all.
 void remove_stale_staging(const fs::path& final_dir) {
   std::error_code ec;
   const std::string final_name = final_dir.filename().string();
@@ -296,6 +311,8 @@ void remove_stale_staging(const fs::path& final_dir) {
     const std::optional<Manifest> manifest = read_manifest(candidate);
     if (manifest && manifest->state != ManifestState::kComplete) {
       remove_with_manifest_last(candidate);
+    } else if (!manifest) {
+      remove_if_killed_before_its_manifest(candidate);
     }
   }
 }

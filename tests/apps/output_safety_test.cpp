@@ -184,17 +184,24 @@ TEST(OutputFolder, ConcurrentRunsIntoOneFolderAllSucceed) {
 TEST(OutputFolder, TheNextRunRemovesTheStagingFolderOfAKilledOne) {
   WMR_NEEDS_BULLET();
   test::TempDir tmp;
-  const auto staging = [&] {
+  // Whether a staging folder exists, and with `manifest_written`, whether its manifest has
+  // its bytes.
+  const auto staging_folder = [&](bool manifest_written) {
     for (const auto& e : fs::directory_iterator(tmp.path())) {
-      if (e.path().filename().string().rfind("out.wmr-tmp-", 0) == 0) return true;
+      if (e.path().filename().string().rfind("out.wmr-tmp-", 0) != 0) continue;
+      std::error_code ec;
+      const auto size = fs::file_size(e.path() / ".wmr-manifest.json", ec);
+      if (!manifest_written || (!ec && size > 0)) return true;
     }
     return false;
   };
+  const auto staging = [&] { return staging_folder(false); };
   {
     test::WmrProcess run(
         {"run", shipped("mixed"), "--plant", "bullet", "--out", (tmp / "out").string()},
         tmp / "log.txt");
-    ASSERT_TRUE(run.wait_until(staging));
+    // Killed once the manifest has its bytes. A kill before that is covered by the next test.
+    ASSERT_TRUE(run.wait_until([&] { return staging_folder(true); }));
     run.signal(SIGKILL, true);
     EXPECT_EQ(run.wait(), 128 + SIGKILL);
   }
@@ -205,6 +212,28 @@ TEST(OutputFolder, TheNextRunRemovesTheStagingFolderOfAKilledOne) {
             0);
   EXPECT_FALSE(staging());
   EXPECT_EQ(names_in(tmp.path()), (std::vector<std::string>{"log.txt", "out"}));
+}
+
+// A run killed before its manifest had bytes leaves an empty staging folder, or one with an
+// empty manifest: the next run removes both, and leaves a staging-named folder holding
+// anything else.
+TEST(OutputFolder, TheNextRunRemovesOnlyEmptyStagingFoldersThatHaveNoManifest) {
+  test::TempDir tmp;
+  fs::create_directory(tmp / "out.wmr-tmp-4000000-0");
+  fs::create_directory(tmp / "out.wmr-tmp-4000000-1");
+  test::write_text(tmp / "out.wmr-tmp-4000000-1/.wmr-manifest.json", "");
+  fs::create_directory(tmp / "out.wmr-tmp-4000000-2");
+  test::write_text(tmp / "out.wmr-tmp-4000000-2/.wmr-manifest.json", "");
+  test::write_text(tmp / "out.wmr-tmp-4000000-2/notes.txt", "mine");
+  fs::create_directory(tmp / "out.wmr-tmp-4000000-3");
+  test::write_text(tmp / "out.wmr-tmp-4000000-3/.wmr-manifest.json", "not json");
+  ASSERT_EQ(cli({"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out",
+                 (tmp / "out").string()})
+                .code,
+            0);
+  EXPECT_EQ(names_in(tmp.path()),
+            (std::vector<std::string>{"out", "out.wmr-tmp-4000000-2", "out.wmr-tmp-4000000-3"}));
+  EXPECT_EQ(test::read_file(tmp / "out.wmr-tmp-4000000-2/notes.txt"), "mine");
 }
 
 // summary.json is JSON, which is UTF-8, even when the scenario's path is not.
