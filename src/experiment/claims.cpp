@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -102,6 +103,50 @@ std::vector<double> e_theta_peak_times(const RunLog& log, double from, std::size
 
 namespace wmr {
 
+bool e_theta_oscillates(const RunLog& log, double from, double to, double floor) {
+  int side = 0;  // the sign of the last excursion beyond the floor
+  int changes = 0;
+  for (const LogRow& row : log.rows) {
+    if (row.t < from || row.t >= to) continue;
+    const double e = row.command.errors.e_theta;
+    const int here = e > floor ? 1 : (e < -floor ? -1 : 0);
+    if (here != 0 && side != 0 && here != side) ++changes;
+    if (here != 0) side = here;
+  }
+  return changes >= 2;
+}
+
+std::vector<double> corner_peaks(const RunLog& log, const std::vector<double>& corners,
+                                 double window) {
+  std::vector<double> peaks;
+  peaks.reserve(corners.size());
+  for (const double c : corners) {
+    double peak = 0.0;
+    for (const LogRow& row : log.rows) {
+      if (row.t >= c && row.t < c + window) {
+        peak = std::max(peak, std::abs(row.command.errors.e_theta));
+      }
+    }
+    peaks.push_back(peak);
+  }
+  return peaks;
+}
+
+std::vector<double> distances_at(const RunLog& log, const std::vector<double>& times) {
+  std::vector<double> d;
+  d.reserve(times.size());
+  for (const double t : times) {
+    const auto row = std::find_if(log.rows.begin(), log.rows.end(),
+                                  [&](const LogRow& r) { return r.t >= t - 1e-9; });
+    d.push_back(row == log.rows.end() ? kNaN : row->command.errors.distance);
+  }
+  return d;
+}
+
+}  // namespace wmr
+
+namespace wmr {
+
 namespace {
 
 std::string number(double value, int digits = 3) {
@@ -115,18 +160,73 @@ Verdict combine(int held, int parts) {
   return held == 0 ? Verdict::kDoesNotHold : Verdict::kQualified;
 }
 
-// The largest |e_theta| in [corner, corner + 2 s) for each corner.
-std::vector<double> corner_peaks(const RunLog& log, const std::vector<double>& corners) {
-  std::vector<double> peaks;
-  for (const double c : corners) {
-    double peak = 0.0;
-    for (const LogRow& row : log.rows) {
-      if (row.t >= c && row.t < c + 2.0)
-        peak = std::max(peak, std::abs(row.command.errors.e_theta));
+// Compares measures with their thresholds and remembers the ones a few per cent would flip.
+class Judge {
+ public:
+  explicit Judge(const ClaimThresholds& th) : band_(th.marginal_band) {}
+
+  bool below(const std::string& what, double value, double threshold) {
+    if (std::abs(value - threshold) <= band_ * std::abs(threshold)) {
+      marginal_.push_back(what + " " + number(value) + " against " + number(threshold));
     }
-    peaks.push_back(peak);
+    return value < threshold;
   }
-  return peaks;
+  std::vector<std::string> take() { return std::move(marginal_); }
+
+ private:
+  double band_;
+  std::vector<std::string> marginal_;
+};
+
+double first_corner(const std::vector<double>& corners) {
+  return corners.empty() ? 0.0 : corners.front();
+}
+
+// Longest visible alternation after the first corner: past the start pose's own transient, so
+// that only what the path's disturbances excite is counted.
+std::size_t visible_alternation(const RunLog& log, const std::vector<double>& corners,
+                                const ClaimThresholds& th) {
+  return longest_alternation(log, first_corner(corners), th.visible_e_theta);
+}
+
+// Whether e_theta oscillates after every corner.
+bool oscillates_at_every_corner(const RunLog& log, const std::vector<double>& corners,
+                                const ClaimThresholds& th) {
+  return !corners.empty() && std::all_of(corners.begin(), corners.end(), [&](double c) {
+    return e_theta_oscillates(log, c, c + th.corner_window, th.visible_e_theta);
+  });
+}
+
+// The ratio of a measure at dt / 2 to its value at dt, or NaN without the halved run.
+using LogMeasure = std::function<double(const RunLog&)>;
+
+double halving_ratio(const LabelledRun& r, const LogMeasure& measure) {
+  if (r.halved_dt == nullptr) return kNaN;
+  const double at_dt = measure(*r.log);
+  return at_dt > 0.0 ? measure(*r.halved_dt) / at_dt : kNaN;
+}
+
+// The ratios over runs, and whether every one of them marks a sampling effect.
+struct Halving {
+  std::vector<double> ratios;
+  bool all_sampling = false;
+};
+
+Halving halving(const std::vector<LabelledRun>& runs, const LogMeasure& measure,
+                const ClaimThresholds& th) {
+  Halving h;
+  h.all_sampling = !runs.empty();
+  for (const LabelledRun& r : runs) {
+    h.ratios.push_back(halving_ratio(r, measure));
+    h.all_sampling &= h.ratios.back() <= th.halved_ratio;  // false for NaN too
+  }
+  return h;
+}
+
+std::string ratios_text(const std::vector<double>& ratios) {
+  std::string text;
+  for (const double r : ratios) text += (text.empty() ? "" : ", ") + number(r, 2);
+  return text;
 }
 
 }  // namespace
@@ -143,96 +243,156 @@ const char* verdict_text(Verdict verdict) {
   return "";
 }
 
+std::string verdict_label(const ClaimResult& result) {
+  std::string label = verdict_text(result.verdict);
+  std::string notes;
+  for (const std::string& m : result.marginal) notes += (notes.empty() ? "" : "; ") + m;
+  if (!notes.empty()) notes = "marginal: " + notes;
+  std::string sampling;
+  for (const std::string& e : result.sampling_effects) {
+    sampling += (sampling.empty() ? "" : "; ") + e;
+  }
+  if (!sampling.empty()) {
+    notes += (notes.empty() ? "" : "; ") + std::string("sampling effect: ") + sampling;
+  }
+  return notes.empty() ? label : label + " (" + notes + ")";
+}
+
 ClaimResult claim_all_tracked(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
+  Judge judge(th);
   int held = 0;
   std::string evidence = "RMS cross-track after the transient / final |e_l|:";
   for (const LabelledRun& r : runs) {
     const double rms = r.metrics->rms_cross_track_settled;
     const double final = std::abs(r.metrics->final_e_l);
-    held += rms < th.tracked_cross_track && final < th.tracked_final_e_l;
+    const bool tracked = judge.below(r.label + " RMS cross-track [m]", rms, th.tracked_cross_track);
+    held += judge.below(r.label + " final |e_l| [m]", final, th.tracked_final_e_l) && tracked;
     evidence += " " + r.label + " " + number(rms) + " / " + number(final) + " m;";
   }
-  return {combine(held, static_cast<int>(runs.size())), evidence};
+  return {combine(held, static_cast<int>(runs.size())), evidence, judge.take(), {}};
 }
 
 ClaimResult claim_mixed_tracked(const LabelledRun& run, const ClaimThresholds& th) {
+  Judge judge(th);
   const double rms = run.metrics->rms_cross_track_settled;
   const double final = std::abs(run.metrics->final_e_l);
-  const bool held = rms < th.tracked_cross_track && final < th.tracked_final_e_l;
+  const bool tracked = judge.below("RMS cross-track [m]", rms, th.tracked_cross_track);
+  const bool held = judge.below("final |e_l| [m]", final, th.tracked_final_e_l) && tracked;
   return {held ? Verdict::kHolds : Verdict::kDoesNotHold,
           "RMS cross-track after " + number(run.metrics->transient) + " s " + number(rms) +
-              " m, final |e_l| " + number(final) + " m"};
+              " m, final |e_l| " + number(final) + " m",
+          judge.take(),
+          {}};
 }
 
 ClaimResult claim_e_l_decoupled(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
+  Judge judge(th);
   std::vector<const RunLog*> logs;
   logs.reserve(runs.size());
   for (const LabelledRun& r : runs) logs.push_back(r.log);
   const double ratio = e_l_spread(logs) / max_abs_e_l(logs);
-  const Verdict v = ratio < th.decoupled_spread      ? Verdict::kHolds
-                    : ratio < th.decoupled_qualified ? Verdict::kQualified
-                                                     : Verdict::kDoesNotHold;
-  return {v, "the e_l curves differ by at most " + number(e_l_spread(logs)) + " m, " +
-                 number(100 * ratio, 2) + " % of the largest |e_l| (" + number(max_abs_e_l(logs)) +
-                 " m)"};
+  const bool holds = judge.below("spread over |e_l|", ratio, th.decoupled_spread);
+  const bool qualified = judge.below("spread over |e_l|", ratio, th.decoupled_qualified);
+  const Verdict v = holds       ? Verdict::kHolds
+                    : qualified ? Verdict::kQualified
+                                : Verdict::kDoesNotHold;
+  return {v,
+          "the e_l curves differ by at most " + number(e_l_spread(logs)) + " m, " +
+              number(100 * ratio, 2) + " % of the largest |e_l| (" + number(max_abs_e_l(logs)) +
+              " m)",
+          judge.take(),
+          {}};
 }
 
 ClaimResult claim_e_theta_small_growing_at_corners(const std::vector<LabelledRun>& runs,
                                                    const std::vector<double>& corners,
                                                    const ClaimThresholds& th) {
-  int small = 0, growing = 0, at_corners = 0;
+  Judge judge(th);
+  int small = 0, growing = 0, oscillating = 0;
   std::string evidence;
   for (const LabelledRun& r : runs) {
     const double peak = max_abs_e_theta_from(*r.log, 1.0);
-    small += peak < th.small_e_theta;
-    const std::vector<double> peaks = corner_peaks(*r.log, corners);
+    small += judge.below(r.label + " max |e_theta| [rad]", peak, th.small_e_theta);
+    const std::vector<double> peaks = corner_peaks(*r.log, corners, th.corner_window);
     growing += std::is_sorted(peaks.begin(), peaks.end());
-    // The four largest peaks after the first second come within 2 s after a corner.
-    bool near = true;
-    for (const double t : e_theta_peak_times(*r.log, 1.0, corners.size())) {
-      near &= std::any_of(corners.begin(), corners.end(),
-                          [&](double c) { return t >= c && t < c + 2.0; });
-    }
-    at_corners += near;
+    oscillating += oscillates_at_every_corner(*r.log, corners, th);
     evidence += " " + r.label + ": max " + number(peak) + " rad, corner peaks";
     for (const double p : peaks) evidence += " " + number(p, 2);
     evidence += ";";
   }
   const int n = static_cast<int>(runs.size());
-  const int parts = (small == n) + (growing == n) + (at_corners == n);
-  return {combine(parts, 3), "below 0.5 rad in " + std::to_string(small) + "/" + std::to_string(n) +
-                                 " runs, corner peaks growing in " + std::to_string(growing) + "/" +
-                                 std::to_string(n) + ", largest peaks at corners in " +
-                                 std::to_string(at_corners) + "/" + std::to_string(n) + ";" +
-                                 evidence};
+  const auto last_peak = [&](const RunLog& log) {
+    const std::vector<double> peaks = corner_peaks(log, corners, th.corner_window);
+    return peaks.empty() ? 0.0 : peaks.back();
+  };
+  const Halving h = halving(runs, last_peak, th);
+  std::vector<std::string> sampling;
+  if (h.all_sampling && growing == n) {
+    sampling.push_back("the corner peaks halve with dt (last peak at dt/2 over at dt: " +
+                       ratios_text(h.ratios) + "); they grow as d shrinks");
+  }
+  std::string d_text;
+  if (!runs.empty()) {
+    for (const double d : distances_at(*runs.front().log, corners)) {
+      d_text += (d_text.empty() ? "" : ", ") + number(d, 2);
+    }
+  }
+  const int parts = (small == n) + (growing == n) + (oscillating == n);
+  return {combine(parts, 3),
+          "below 0.5 rad in " + std::to_string(small) + "/" + std::to_string(n) +
+              " runs, corner peaks growing in " + std::to_string(growing) + "/" +
+              std::to_string(n) + ", oscillating after every corner in " +
+              std::to_string(oscillating) + "/" + std::to_string(n) + "; d at the corners " +
+              d_text + " m;" + evidence,
+          judge.take(), sampling};
 }
 
 namespace {
 
-// RMS e_theta after the first second, per run, with the evidence sentence for claims 5 and 7.
-std::vector<double> heading_rms(const std::vector<LabelledRun>& runs, std::string& evidence) {
+// RMS e_theta after the first second, per run, with the evidence sentence for claims 5, 7, 9.
+std::vector<double> heading_rms(const std::vector<LabelledRun>& runs,
+                                const std::vector<double>& corners, const ClaimThresholds& th,
+                                std::string& evidence) {
   std::vector<double> rms;
-  evidence = "RMS e_theta after 1 s / longest alternation:";
+  evidence = "RMS e_theta after 1 s / longest visible alternation after the first corner:";
   for (const LabelledRun& r : runs) {
     rms.push_back(rms_e_theta_from(*r.log, 1.0));
     evidence += " " + r.label + " " + number(rms.back()) + " rad / " +
-                std::to_string(longest_alternation(*r.log, 1.0)) + " steps;";
+                std::to_string(visible_alternation(*r.log, corners, th)) + " steps;";
   }
   return rms;
 }
 
+bool chatters(const LabelledRun& r, const std::vector<double>& corners, const ClaimThresholds& th) {
+  return visible_alternation(*r.log, corners, th) >= th.chatter_run;
+}
+
+// Whether chattering at dt is gone at dt / 2 (the step-to-step alternation of a held step),
+// as a note for the verdict.
+void note_chatter_halving(const LabelledRun& r, const std::vector<double>& corners,
+                          const ClaimThresholds& th, std::vector<std::string>& sampling) {
+  if (r.halved_dt == nullptr || !chatters(r, corners, th)) return;
+  const std::size_t halved = visible_alternation(*r.halved_dt, corners, th);
+  if (halved < th.chatter_run) {
+    sampling.push_back(r.label + "'s chattering is gone at dt/2 (" + std::to_string(halved) +
+                       " steps)");
+  }
+}
+
 }  // namespace
 
-ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
+ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs,
+                                 const std::vector<double>& corners, const ClaimThresholds& th) {
   std::string evidence;
-  const std::vector<double> rms = heading_rms(runs, evidence);
+  const std::vector<double> rms = heading_rms(runs, corners, th, evidence);
   const bool smaller = std::is_sorted(rms.rbegin(), rms.rend());
   bool others_smooth = true;
-  for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
-    others_smooth &= longest_alternation(*runs[i].log, 1.0) < th.chatter_run;
-  }
-  const bool largest_chatters = longest_alternation(*runs.back().log, 1.0) >= th.chatter_run;
-  return {combine(smaller + (largest_chatters && others_smooth), 2), evidence};
+  for (std::size_t i = 0; i + 1 < runs.size(); ++i)
+    others_smooth &= !chatters(runs[i], corners, th);
+  const bool largest_chatters = !runs.empty() && chatters(runs.back(), corners, th);
+  std::vector<std::string> sampling;
+  if (!runs.empty()) note_chatter_halving(runs.back(), corners, th, sampling);
+  return {combine(smaller + (largest_chatters && others_smooth), 2), evidence, {}, sampling};
 }
 
 ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs) {
@@ -244,17 +404,88 @@ ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs) {
   }
   bool faster = std::none_of(tau.begin(), tau.end(), [](double t) { return std::isnan(t); });
   for (std::size_t i = 0; faster && i + 1 < tau.size(); ++i) faster = tau[i + 1] < tau[i];
-  return {faster ? Verdict::kHolds : Verdict::kDoesNotHold, evidence};
+  return {faster ? Verdict::kHolds : Verdict::kDoesNotHold, evidence, {}, {}};
 }
 
-ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs, const ClaimThresholds& th) {
+ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs,
+                              const std::vector<double>& corners, const ClaimThresholds& th) {
   std::string evidence;
-  const std::vector<double> rms = heading_rms(runs, evidence);
+  const std::vector<double> rms = heading_rms(runs, corners, th, evidence);
   const bool larger = std::is_sorted(rms.begin(), rms.end());
+  int oscillating = 0;
+  for (const LabelledRun& r : runs) oscillating += oscillates_at_every_corner(*r.log, corners, th);
+  const bool all_oscillate = oscillating == static_cast<int>(runs.size());
   const std::size_t n = runs.size();
-  const bool chatter = n >= 2 && longest_alternation(*runs[n - 1].log, 1.0) >= th.chatter_run &&
-                       longest_alternation(*runs[n - 2].log, 1.0) >= th.chatter_run;
-  return {combine(larger + chatter, 2), evidence};
+  const bool chatter =
+      n >= 2 && chatters(runs[n - 1], corners, th) && chatters(runs[n - 2], corners, th);
+  std::vector<std::string> sampling;
+  const auto rms_after_1s = [](const RunLog& log) { return rms_e_theta_from(log, 1.0); };
+  const Halving h = halving(runs, rms_after_1s, th);
+  if (larger && h.all_sampling) {
+    sampling.push_back("RMS e_theta halves with dt (at dt/2 over at dt: " + ratios_text(h.ratios) +
+                       ")");
+  }
+  for (std::size_t i = n >= 2 ? n - 2 : 0; i < n; ++i) {
+    note_chatter_halving(runs[i], corners, th, sampling);
+  }
+  evidence += " oscillating after every corner in " + std::to_string(oscillating) + "/" +
+              std::to_string(n) + ";";
+  return {combine(larger + all_oscillate + chatter, 3), evidence, {}, sampling};
+}
+
+namespace {
+
+// Whether a run settled: over its last convergence window the wheel limit never acted, and no
+// visible alternation lasted a quarter of the window.
+bool settled(const RunLog& log, const ClaimThresholds& th) {
+  if (log.rows.empty()) return false;
+  const double from = log.rows.back().t - th.convergence_window;
+  bool limited = false;
+  for (const LogRow& row : log.rows) limited |= row.t >= from && row.command.limit_scale < 1.0;
+  const double dt = log.rows.size() > 1 ? log.rows[1].t - log.rows[0].t : 0.0;
+  const double alternating =
+      dt * static_cast<double>(longest_alternation(log, from, th.visible_e_theta));
+  return !limited && alternating < th.convergence_window / 4 && !log.failure;
+}
+
+}  // namespace
+
+ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const ClaimThresholds& th) {
+  const bool inside = settled(*runs.inside.log, th);
+  const bool outside = settled(*runs.outside.log, th);
+  const double hitch_before = std::abs(
+      hitch_angle(*std::find_if(runs.pushed.log->rows.rbegin(), runs.pushed.log->rows.rend(),
+                                [&](const LogRow& r) { return r.t < runs.reversal; })));
+  const double e_after = max_abs_e_theta_from(*runs.pushed.log, runs.reversal + 1.0);
+  const std::string evidence =
+      "analytic discrete-time limit k_theta > " + number(runs.limit) + " 1/s; " +
+      runs.inside.label + (inside ? " settles" : " does not settle") + ", " + runs.outside.label +
+      (outside ? " settles" : " does not settle") + " (last " + number(th.convergence_window) +
+      " s: wheel limit or lasting alternation); " +
+      "pushed by the reversed carrot, the errors stay converged (max |e_theta| " + number(e_after) +
+      " rad after the reversal) while the hitch angle leaves " + number(hitch_before, 2) +
+      " rad and the robot swings round";
+  // The claim says every negative K converges: a negative K past the limit that does not
+  // settle refutes its "if"; a settled run inside the limit is what its "only if" direction
+  // leaves intact.
+  const Verdict v =
+      !outside ? Verdict::kDoesNotHold : (inside ? Verdict::kHolds : Verdict::kQualified);
+  return {v, evidence, {}, {}};
+}
+
+ClaimResult claim_e_theta_worse_with_k_theta(const std::vector<LabelledRun>& runs) {
+  std::vector<double> rms;
+  std::string evidence = "RMS e_theta after 1 s:";
+  int worse = 0;
+  for (const LabelledRun& r : runs) {
+    rms.push_back(rms_e_theta_from(*r.log, 1.0));
+    evidence += " " + r.label + " " + number(rms.back()) + " rad;";
+    if (rms.size() >= 2) worse += rms.back() > rms[rms.size() - 2];
+  }
+  const int steps = static_cast<int>(runs.size()) - 1;
+  evidence += " it grows in " + std::to_string(worse) + " of " + std::to_string(steps) +
+              " steps of |k_theta|";
+  return {combine(worse, std::max(steps, 1)), evidence, {}, {}};
 }
 
 }  // namespace wmr

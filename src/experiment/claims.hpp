@@ -39,6 +39,22 @@ std::vector<double> e_theta_peak_times(const RunLog& log, double from, std::size
 
 namespace wmr {
 
+/// Whether e_theta changes sign at least twice within [from, to) [s], counting only excursions
+/// beyond `floor` [rad] on each side: an oscillation, as opposed to a kick that decays on one
+/// side of zero.
+bool e_theta_oscillates(const RunLog& log, double from, double to, double floor);
+
+/// The largest |e_theta| [rad] in [corner, corner + window) for each corner time [s].
+std::vector<double> corner_peaks(const RunLog& log, const std::vector<double>& corners,
+                                 double window = 2.0);
+
+/// The carrot distance d [m] at each time [s] (the first row at or after it; NaN past the end).
+std::vector<double> distances_at(const RunLog& log, const std::vector<double>& times);
+
+}  // namespace wmr
+
+namespace wmr {
+
 /// A claim's verdict on one plant, with the numbers behind it.
 enum class Verdict { kHolds, kQualified, kDoesNotHold };
 const char* verdict_text(Verdict verdict);
@@ -46,13 +62,25 @@ const char* verdict_text(Verdict verdict);
 struct ClaimResult {
   Verdict verdict = Verdict::kDoesNotHold;
   std::string evidence;  // one sentence of numbers, for the report
+  /// The measures that fell within the marginal band of their threshold, each as "what,
+  /// value against threshold": a verdict that a few per cent would flip.
+  std::vector<std::string> marginal;
+  /// The effects the verdict counts that shrink to about half when dt halves: errors of the
+  /// zero-order hold, which vanish in continuous time, as "what (ratio at dt/2)".
+  std::vector<std::string> sampling_effects;
 };
 
-/// A run labelled by what differs between the runs of a figure (a trajectory, a gain value).
+/// The verdict with its labels: "holds", "holds (marginal: ...)", "does not hold (sampling
+/// effect: ...)".
+std::string verdict_label(const ClaimResult& result);
+
+/// A run labelled by what differs between the runs of a figure (a trajectory, a gain value),
+/// with the same run at half the controller period where the claim needs it.
 struct LabelledRun {
   std::string label;
   const RunLog* log = nullptr;
   const RunMetrics* metrics = nullptr;
+  const RunLog* halved_dt = nullptr;  // the same scenario at dt / 2, or null
 };
 
 /// The thresholds of the verdicts, in one place; the report prints them.
@@ -62,7 +90,15 @@ struct ClaimThresholds {
   double decoupled_spread = 0.10;     // e_l spread over max |e_l|: holds below
   double decoupled_qualified = 0.30;  //   ... holds with qualification below
   double small_e_theta = 0.5;         // [rad], the paper's bound, after the first second
-  std::size_t chatter_run = 5;        // steps of alternation that count as chattering
+  std::size_t chatter_run = 5;        // steps of visible alternation that count as chattering
+  // [rad] The smallest step of e_theta that counts as visible: two counts of heading on a
+  // 4096-count encoder of this robot (one count turns it by 2 pi r / (4096 b) = 0.5 mrad).
+  // A robot cannot see a smaller chatter in its own heading, nor a reader in a figure.
+  double visible_e_theta = 1e-3;
+  double marginal_band = 0.05;  // a measure within 5 % of its threshold marks the verdict
+  double halved_ratio = 0.6;    // at most this share left at dt / 2: a sampling effect
+  double corner_window = 2.0;   // [s] after each corner in which its peak and oscillation are read
+  double convergence_window = 10.0;  // [s] at the end of a run in which it must have settled
 };
 
 /// Claim 1: every Fig. 5 trajectory is tracked (cross-track and final e_l below thresholds).
@@ -71,18 +107,37 @@ ClaimResult claim_all_tracked(const std::vector<LabelledRun>& runs, const ClaimT
 ClaimResult claim_mixed_tracked(const LabelledRun& run, const ClaimThresholds& th);
 /// Claim 3: the e_l curves of the Fig. 7 runs (k_theta varied) nearly coincide.
 ClaimResult claim_e_l_decoupled(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
-/// Claim 4: |e_theta| < 0.5 rad, growing with time, peaking at the sharp corners.
+/// Claim 4: |e_theta| < 0.5 rad, growing with time, oscillating at the sharp corners. With
+/// halved-dt runs, growing corner peaks that halve with dt are marked as a sampling effect.
 ClaimResult claim_e_theta_small_growing_at_corners(const std::vector<LabelledRun>& runs,
                                                    const std::vector<double>& corners,
                                                    const ClaimThresholds& th);
-/// Claim 5: a larger |k_theta| gives a smaller e_theta, but the largest chatters. `runs` are
+/// Claim 5: a larger |k_theta| gives a smaller e_theta, but the largest chatters (visible
+/// alternation after the first corner, that is past the start pose's transient). `runs` are
 /// ordered by increasing |k_theta|.
-ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
+ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs,
+                                 const std::vector<double>& corners, const ClaimThresholds& th);
 /// Claim 6: a larger |k_l| gives a faster e_l transient. `runs` by increasing |k_l|.
 ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs);
-/// Claim 7: a larger |k_l| gives a larger e_theta, chattering at the two largest. `runs` by
-/// increasing |k_l|.
-ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs, const ClaimThresholds& th);
+/// Claim 7: a larger |k_l| gives a larger, oscillating e_theta, chattering at the two largest.
+/// `runs` by increasing |k_l|.
+ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs,
+                              const std::vector<double>& corners, const ClaimThresholds& th);
+
+/// What claim 8 reads: runs at a k_theta just inside and just outside the discrete-time
+/// stability limit (both negative), and a run whose carrot reverses and pushes the robot.
+struct ConvergenceRuns {
+  LabelledRun inside, outside, pushed;
+  double limit = 0.0;     // [1/s], the analytic limit on k_theta the two gains straddle
+  double reversal = 0.0;  // [s], when the pushed run's carrot reverses
+};
+/// Claim 8, eq. (11): the errors converge if and only if K < 0. Does not hold when a negative K
+/// past the discrete-time limit fails to converge; the pushed run shows what converging errors
+/// leave free.
+ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const ClaimThresholds& th);
+/// Claim 9, the conclusion: e_theta's performance worsens (RMS e_theta grows) with |k_theta|.
+/// `runs` by increasing |k_theta|.
+ClaimResult claim_e_theta_worse_with_k_theta(const std::vector<LabelledRun>& runs);
 
 }  // namespace wmr
 

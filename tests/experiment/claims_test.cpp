@@ -77,25 +77,53 @@ TEST(PaperClaims, LinearErrorIsDecoupledFromTheHeadingGain) {
   EXPECT_LT(e_l_spread(logs), 0.01 * max_abs_e_l(logs));
 }
 
-// Claim 4: each 90-degree corner turns the bearing of the carrot by an amount that grows as
-// the robot closes in (the bearing's sensitivity goes as 1/d, and d shrinks with e_l), so the
-// corner peaks of e_theta grow from corner to corner, and they are where the peaks are.
-TEST(PaperClaims, HeadingErrorIsSmallGrowsAndPeaksAtCorners) {
-  const Runs fig7 = sweep("controller.k_theta", {"-1", "-5", "-10", "-35"});
-  const ClaimResult r =
-      claim_e_theta_small_growing_at_corners(fig7.labelled(), corners(), kThresholds);
-  EXPECT_EQ(r.verdict, Verdict::kHolds) << r.evidence;
+Runs halved(const Runs& runs, const std::string& key, const std::vector<Override>& base = {}) {
+  std::vector<Override> o = base;
+  o.push_back({"controller.dt", "0.025"});
+  return sweep(key, runs.labels, o);
 }
 
-// Claim 5: after a corner e_theta decays as (1 + k_theta dt)^k, faster for larger |k_theta|;
-// at k_theta = -35 the ratio is -0.75, so it alternates for ln(1e-4 / 0.005) / ln(0.75) ~ 14
-// steps after a 0.005 rad kick: at least 5 in a row. At -10 (ratio +0.5) it never alternates.
-TEST(PaperClaims, LargerHeadingGainIsSmallerButMinus35Chatters) {
+std::vector<LabelledRun> with_halved(const Runs& runs, const Runs& half) {
+  std::vector<LabelledRun> out = runs.labelled();
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].halved_dt = &half.runs[i].plants[0].log;
+  return out;
+}
+
+// Claim 4: each 90-degree corner turns the bearing of the carrot by an amount that grows as
+// the robot closes in (the bearing's sensitivity goes as 1/d, and d shrinks with e_l), so the
+// corner peaks grow from corner to corner. They are errors of the hold: the carrot moves V dt
+// during a step, so the bearing error a corner leaves is proportional to dt, and halving dt
+// halves them. After a corner e_theta decays as (1 + k_theta dt)^k with a positive ratio at
+// k_theta >= -10, so it does not oscillate; at -35 its alternation stays below 1 mrad.
+TEST(PaperClaims, HeadingErrorIsSmallAndGrowsAsASamplingEffectButDoesNotOscillate) {
   const Runs fig7 = sweep("controller.k_theta", {"-1", "-5", "-10", "-35"});
-  const ClaimResult r = claim_k_theta_effect(fig7.labelled(), kThresholds);
-  EXPECT_EQ(r.verdict, Verdict::kHolds) << r.evidence;
-  EXPECT_GE(longest_alternation(fig7.runs[3].plants[0].log, 1.0), 5u);
-  EXPECT_LE(longest_alternation(fig7.runs[2].plants[0].log, 1.0), 1u);
+  const Runs half = halved(fig7, "controller.k_theta");
+  const ClaimResult r =
+      claim_e_theta_small_growing_at_corners(with_halved(fig7, half), corners(), kThresholds);
+  EXPECT_EQ(r.verdict, Verdict::kQualified) << r.evidence;
+  ASSERT_EQ(r.sampling_effects.size(), 1u) << verdict_label(r);
+  for (std::size_t i = 0; i < fig7.runs.size(); ++i) {
+    const auto at_dt = corner_peaks(fig7.runs[i].plants[0].log, corners());
+    const auto at_half = corner_peaks(half.runs[i].plants[0].log, corners());
+    for (std::size_t c = 0; c < at_dt.size(); ++c) {
+      EXPECT_NEAR(at_half[c] / at_dt[c], 0.5, 0.1) << fig7.labels[i] << " corner " << c;
+    }
+    EXPECT_FALSE(e_theta_oscillates(fig7.runs[i].plants[0].log, 5.0, 40.0, 1e-3));
+  }
+}
+
+// Claim 5: after a corner e_theta decays as (1 + k_theta dt)^k, faster for larger |k_theta|.
+// At k_theta = -35 the ratio is -0.75: the start pose's transient alternates (at a 1e-4 rad
+// floor, from 1 s, for more than 5 steps), but the corners' kicks are under 6 mrad and their
+// alternation never shows 1 mrad steps: no visible chattering, so the claim holds only in part.
+TEST(PaperClaims, LargerHeadingGainIsSmallerAndMinus35DoesNotChatterVisibly) {
+  const Runs fig7 = sweep("controller.k_theta", {"-1", "-5", "-10", "-35"});
+  const ClaimResult r = claim_k_theta_effect(fig7.labelled(), corners(), kThresholds);
+  EXPECT_EQ(r.verdict, Verdict::kQualified) << r.evidence;
+  const RunLog& minus_35 = fig7.runs[3].plants[0].log;
+  EXPECT_GE(longest_alternation(minus_35, 1.0), 5u);
+  EXPECT_LT(longest_alternation(minus_35, 5.0, kThresholds.visible_e_theta), 5u);
+  EXPECT_LT(max_abs_e_theta_from(minus_35, 5.0), 6e-3);
 }
 
 // Claim 6: e_l's time constant is 1/|k_l|: 10, 5, 2 and 1 s, within the hold's error and the
@@ -113,20 +141,88 @@ TEST(PaperClaims, LargerLinearGainIsFaster) {
 
 // Claim 7, exact form: e_theta's dynamics do not involve k_l, so it only grows a little with
 // |k_l| (a faster robot meets the corners closer to the carrot) and never chatters: the claim
-// holds only in part. With the paper's literal form it chatters at k_l = -0.5 and -1.0: the
-// form's 1/e_l^2 terms blow up as e_l shrinks, which a larger |k_l| makes it do sooner.
+// holds only in part. With the paper's literal form its effective heading gain grows as e_l
+// falls, and it chatters visibly for hundreds of steps from k_l = -0.2 on, which a larger |k_l|
+// reaches sooner.
 TEST(PaperClaims, LinearGainChatteringComesFromThePapersForm) {
   const Runs exact =
       sweep("controller.k_l", {"-0.1", "-0.2", "-0.5", "-1.0"}, {{"controller.k_theta", "-10"}});
-  const ClaimResult e = claim_k_l_e_theta(exact.labelled(), kThresholds);
+  const ClaimResult e = claim_k_l_e_theta(exact.labelled(), corners(), kThresholds);
   EXPECT_EQ(e.verdict, Verdict::kQualified) << e.evidence;
-  for (const ScenarioRun& run : exact.runs)
-    EXPECT_LT(longest_alternation(run.plants[0].log, 1.0), 5u);
+  for (const ScenarioRun& run : exact.runs) {
+    EXPECT_LT(longest_alternation(run.plants[0].log, 5.0, kThresholds.visible_e_theta), 5u);
+  }
   const Runs paper =
       sweep("controller.k_l", {"-0.1", "-0.2", "-0.5", "-1.0"},
             {{"controller.k_theta", "-10"}, {"controller.derivative_form", "paper"}});
-  const ClaimResult p = claim_k_l_e_theta(paper.labelled(), kThresholds);
-  EXPECT_EQ(p.verdict, Verdict::kHolds) << p.evidence;
+  const ClaimResult p = claim_k_l_e_theta(paper.labelled(), corners(), kThresholds);
+  EXPECT_NE(p.verdict, Verdict::kDoesNotHold) << p.evidence;
+  for (std::size_t i = 2; i < 4; ++i) {
+    EXPECT_GT(longest_alternation(paper.runs[i].plants[0].log, 5.0, kThresholds.visible_e_theta),
+              100u)
+        << paper.labels[i];
+  }
+}
+
+// Claim 8: at dt = 0.05 s, V = 0.25 m/s and d -> rho = 0.05 m the pulled loop's limit is
+// k_theta > -2/dt + V/d = -35. Five inside it the run settles; five outside, with K still
+// negative, the alternation grows until the wheel limit holds it: eq. (11)'s "if" fails.
+TEST(PaperClaims, ANegativeGainPastTheDiscreteLimitDoesNotConverge) {
+  const Runs straddling = sweep("controller.k_theta", {"-30", "-40"});
+  // The labels are the values: "-30", "-40".
+  const ScenarioRun pushed =
+      run_scenario(load_scenario(test::source_dir() / "scenarios/reversing.yaml"), {"kinematic"});
+  const ClaimResult r =
+      claim_converges_iff_negative({straddling.labelled()[0],
+                                    straddling.labelled()[1],
+                                    {"reversing", &pushed.plants[0].log, &pushed.plants[0].metrics},
+                                    -35.0,
+                                    10.0},
+                                   kThresholds);
+  EXPECT_EQ(r.verdict, Verdict::kDoesNotHold) << r.evidence;
+  EXPECT_NE(r.evidence.find("-30 settles"), std::string::npos) << r.evidence;
+  EXPECT_NE(r.evidence.find("-40 does not settle"), std::string::npos) << r.evidence;
+}
+
+// Claim 9: the conclusion says e_theta gets worse with |k_theta|; Section 4 (claim 5) and the
+// law's e_theta' = k_theta e_theta say it gets better, and on the ideal plant it does at every
+// step of the sweep.
+TEST(PaperClaims, TheConclusionsHeadingClaimContradictsSectionFour) {
+  const Runs fig7 = sweep("controller.k_theta", {"-1", "-5", "-10", "-35"});
+  const ClaimResult r = claim_e_theta_worse_with_k_theta(fig7.labelled());
+  EXPECT_EQ(r.verdict, Verdict::kDoesNotHold) << r.evidence;
+}
+
+// A verdict whose measure sits within 5 % of its threshold says so, with both numbers.
+TEST(ClaimLabels, AKnifeEdgeVerdictIsMarkedMarginal) {
+  RunMetrics metrics;
+  metrics.rms_cross_track_settled = 0.0498;
+  metrics.final_e_l = 0.01;
+  const RunLog log;
+  const ClaimResult near = claim_mixed_tracked({"mixed", &log, &metrics}, kThresholds);
+  EXPECT_EQ(near.verdict, Verdict::kHolds);
+  EXPECT_EQ(verdict_label(near), "holds (marginal: RMS cross-track [m] 0.0498 against 0.05)");
+  metrics.rms_cross_track_settled = 0.04;
+  EXPECT_EQ(verdict_label(claim_mixed_tracked({"mixed", &log, &metrics}, kThresholds)), "holds");
+}
+
+// An oscillation is two sign changes with visible excursions; a one-sided decay is not, nor is
+// a wiggle under the floor.
+TEST(ClaimMeasures, OscillationNeedsVisibleSignChanges) {
+  const auto log_of = [](double amplitude, bool one_sided) {
+    RunLog log;
+    for (int k = 0; k <= 100; ++k) {
+      LogRow row;
+      row.t = 0.05 * k;
+      const double decay = amplitude * std::exp(-row.t);
+      row.command.errors.e_theta = one_sided ? decay : decay * std::cos(4.0 * row.t);
+      log.rows.push_back(row);
+    }
+    return log;
+  };
+  EXPECT_TRUE(e_theta_oscillates(log_of(0.1, false), 0.0, 5.0, 1e-3));
+  EXPECT_FALSE(e_theta_oscillates(log_of(0.1, true), 0.0, 5.0, 1e-3));
+  EXPECT_FALSE(e_theta_oscillates(log_of(5e-4, false), 0.0, 5.0, 1e-3));
 }
 
 // The discrete-time bound |1 + k_theta dt| < 1: at dt = 0.05 s, k_theta = -35 (ratio -0.75)

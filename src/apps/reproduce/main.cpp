@@ -74,7 +74,11 @@ void add_thresholds(TemplateValues& values, const ClaimThresholds& th) {
                {"tracked_final_e_l", format_number(th.tracked_final_e_l)},
                {"decoupled_spread_percent", format_number(100 * th.decoupled_spread)},
                {"decoupled_qualified_percent", format_number(100 * th.decoupled_qualified)},
-               {"chatter_run", std::to_string(th.chatter_run)}});
+               {"chatter_run", std::to_string(th.chatter_run)},
+               {"visible_e_theta_mrad", format_number(1000 * th.visible_e_theta)},
+               {"corner_window", format_number(th.corner_window)},
+               {"halved_ratio_percent", format_number(100 * th.halved_ratio)},
+               {"marginal_percent", format_number(100 * th.marginal_band)}});
 }
 
 // Every placeholder of docs/templates/reproduction.md.
@@ -88,8 +92,10 @@ TemplateValues reproduction_values(const ReportContext& ctx) {
   const ClaimThresholds th;
   draw_paper_figures(ctx, exact, paper);
 
-  TemplateValues values{{"claims_exact", claims_table(exact, corners, th)},
-                        {"claims_paper", claims_table(paper, corners, th)},
+  const ConvergenceVariants exact_convergence = run_convergence(ctx, ctx.data, "exact");
+  const ConvergenceVariants paper_convergence = run_convergence(ctx, ctx.data, "paper");
+  TemplateValues values{{"claims_exact", claims_table(exact, exact_convergence, corners, th)},
+                        {"claims_paper", claims_table(paper, paper_convergence, corners, th)},
                         {"metrics_fig5", metrics_table(exact.fig5)},
                         {"metrics_fig6", metrics_table(exact.fig6)},
                         {"metrics_fig7", metrics_table(exact.fig7)},

@@ -26,7 +26,7 @@ struct ReportContext {
 };
 
 /// The plants every report experiment runs on, the reference first.
-inline const std::vector<std::string> kReportPlants{"kinematic", "bullet"};
+inline const std::vector<std::string> kReportPlants{"kinematic", "bullet", "mujoco"};
 
 /// One run of a figure: a scenario with its overrides, on every report plant.
 struct Variant {
@@ -39,10 +39,25 @@ struct Variant {
 /// Runs labelled by what differs between them, each with its overrides.
 using OverrideSets = std::vector<std::pair<std::string, std::vector<Override>>>;
 
-/// The runs of the paper's Figs. 5 to 8 in one derivative form.
+/// The runs of the paper's Figs. 5 to 8 in one derivative form, with Figs. 7 and 8 again at
+/// half the controller period (to tell the hold's errors from the law's), when asked for.
 struct FormResults {
   std::vector<Variant> fig5, fig6, fig7, fig8;
+  std::vector<Variant> fig7_halved_dt, fig8_halved_dt;
 };
+
+/// The runs claim 8 reads: the mixed path at k_theta inside and outside the analytic
+/// discrete-time limit, and the reversing carrot.
+struct ConvergenceVariants {
+  std::vector<Variant> straddling;  // inside, outside
+  std::vector<Variant> pushed;
+  double limit = 0.0;     // [1/s]
+  double reversal = 0.0;  // [s]
+};
+
+/// Runs claim 8's experiment in `form` ("exact", "paper").
+ConvergenceVariants run_convergence(const ReportContext& ctx, const std::filesystem::path& data,
+                                    const std::string& form);
 
 /// Runs `scenario` on `plants` under the context's stop token.
 ScenarioRun run_report_scenario(const ReportContext& ctx, const Scenario& scenario,
@@ -53,16 +68,24 @@ ScenarioRun run_report_scenario(const ReportContext& ctx, const Scenario& scenar
 std::vector<Variant> run_variants(const ReportContext& ctx, const std::filesystem::path& data,
                                   const std::filesystem::path& file, const OverrideSets& sets);
 
-/// The runs of one plant (its index in kReportPlants), labelled for the claims.
-std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant);
+/// The runs of one plant (its index in kReportPlants), labelled for the claims, each with its
+/// run at dt / 2 from `halved_dt` when that is given (same order).
+std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant,
+                                  const std::vector<Variant>* halved_dt = nullptr);
+
+/// Which of a form's runs to make.
+struct FormRuns {
+  bool figures_5_and_6 = true;
+  bool halved_dt = true;  // Figs. 7 and 8 again at dt / 2
+};
 
 /// Figs. 5 to 8 in `form` ("exact", "paper") with `extra` overrides on Figs. 7 and 8, into
-/// `data`/`form`/. Without `figures_5_and_6` only Figs. 7 and 8 run.
+/// `data`/`form`/.
 FormResults run_form(const ReportContext& ctx, const std::filesystem::path& data,
                      const std::string& form, const std::vector<Override>& extra = {},
-                     bool figures_5_and_6 = true);
+                     FormRuns which = {});
 
-/// "kinematic" or "Bullet", as the report names a plant in its verdicts.
+/// "kinematic", "Bullet" or "MuJoCo", as the report names a plant in its verdicts.
 std::string plant_title(std::size_t plant);
 
 /// `value` with `digits` decimals.
@@ -75,9 +98,14 @@ double channel_max(const PlantRun& run, std::string_view channel);
 /// The metrics table of a figure's runs, one row per run and plant.
 std::string metrics_table(const std::vector<Variant>& variants);
 
-/// The seven claims of the paper with each plant's verdict and evidence.
-std::string claims_table(const FormResults& results, const std::vector<double>& corners,
-                         const ClaimThresholds& thresholds);
+/// The paper's claims (its seven of Section 4, eq. (11)'s and the conclusion's) with each
+/// plant's verdict and evidence.
+std::string claims_table(const FormResults& results, const ConvergenceVariants& convergence,
+                         const std::vector<double>& corners, const ClaimThresholds& thresholds);
+
+/// The verdict of claim `claim` (0-based, claims 1 to 7 and 9; not 8) on one plant.
+ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t plant,
+                        const std::vector<double>& corners, const ClaimThresholds& th);
 
 /// Runs gnuplot on `script` in `data` and copies the PNG it draws to figures/`figure`.
 void draw_figure(const ReportContext& ctx, const std::filesystem::path& data,
@@ -98,8 +126,8 @@ void sweep_figure(const ReportContext& ctx, const std::filesystem::path& data,
 /// {{stability_table}}: the measured discrete-time stability limit against -2/dt.
 TemplateValues stability_values(const ReportContext& ctx);
 
-/// {{sensitivity_table}}, {{sensitivity_kinematic}}, {{sensitivity_bullet}}: claims 3 to 7
-/// rerun at other carrot speeds.
+/// {{sensitivity_table}}, {{sensitivity_kinematic}}, {{sensitivity_bullet}},
+/// {{sensitivity_mujoco}}: claims 3 to 7 rerun at other carrot speeds.
 TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<double>& corners,
                                   const ClaimThresholds& thresholds);
 

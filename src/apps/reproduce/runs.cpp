@@ -3,6 +3,7 @@
 #include "core/text.hpp"
 #include "experiment/run.hpp"
 #include "output/run_files.hpp"
+#include "trajectory/mixed.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,11 +32,16 @@ std::vector<Variant> run_variants(const ReportContext& ctx, const fs::path& data
   return out;
 }
 
-std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant) {
+std::vector<LabelledRun> labelled(const std::vector<Variant>& variants, std::size_t plant,
+                                  const std::vector<Variant>* halved_dt) {
   std::vector<LabelledRun> out;
   out.reserve(variants.size());
-  for (const Variant& v : variants) {
-    out.push_back({v.label, &v.run.plants[plant].log, &v.run.plants[plant].metrics});
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const Variant& v = variants[i];
+    const RunLog* halved = halved_dt != nullptr && i < halved_dt->size()
+                               ? &(*halved_dt)[i].run.plants[plant].log
+                               : nullptr;
+    out.push_back({v.label, &v.run.plants[plant].log, &v.run.plants[plant].metrics, halved});
   }
   return out;
 }
@@ -60,11 +66,11 @@ OverrideSets gain_sweep(const Override& form, const char* varied, const char* he
 }  // namespace
 
 FormResults run_form(const ReportContext& ctx, const fs::path& data, const std::string& form,
-                     const std::vector<Override>& extra, bool figures_5_and_6) {
+                     const std::vector<Override>& extra, FormRuns which) {
   const Override f{"controller.derivative_form", form};
   const fs::path& scenarios = ctx.scenarios;
   FormResults r;
-  if (figures_5_and_6) {
+  if (which.figures_5_and_6) {
     for (const char* name : {"line", "circle", "sinusoid", "spiral"}) {
       r.fig5.push_back(
           run_variants(ctx, data / form, scenarios / (std::string(name) + ".yaml"), {{name, {f}}})
@@ -77,7 +83,40 @@ FormResults run_form(const ReportContext& ctx, const fs::path& data, const std::
   r.fig8 =
       run_variants(ctx, data / form / "fig8", scenarios / "mixed.yaml",
                    gain_sweep(f, "k_l", "k_theta", "-10", {"-0.1", "-0.2", "-0.5", "-1.0"}, extra));
+  if (which.halved_dt) {
+    const Scenario mixed = load_scenario(scenarios / "mixed.yaml", extra);
+    std::vector<Override> halved = extra;
+    halved.push_back({"controller.dt", format_number(mixed.timing.dt / 2)});
+    r.fig7_halved_dt =
+        run_variants(ctx, data / form / "fig7_halved_dt", scenarios / "mixed.yaml",
+                     gain_sweep(f, "k_theta", "k_l", "-0.1", {"-1", "-5", "-10", "-35"}, halved));
+    r.fig8_halved_dt = run_variants(
+        ctx, data / form / "fig8_halved_dt", scenarios / "mixed.yaml",
+        gain_sweep(f, "k_l", "k_theta", "-10", {"-0.1", "-0.2", "-0.5", "-1.0"}, halved));
+  }
   return r;
+}
+
+ConvergenceVariants run_convergence(const ReportContext& ctx, const fs::path& data,
+                                    const std::string& form) {
+  const Override f{"controller.derivative_form", form};
+  const fs::path mixed_file = ctx.scenarios / "mixed.yaml";
+  const Scenario mixed = load_scenario(mixed_file, {f});
+  const double speed = std::get<MixedParams>(mixed.trajectory).speed;  // [m/s]
+  const double rho = mixed.controller.get<CarrotIolParams>().rho;      // [m]
+  ConvergenceVariants c;
+  // The pulled equilibrium's limit (d = rho): k_theta dt > V dt / d - 2.
+  c.limit = -2.0 / mixed.timing.dt + speed / rho;
+  const std::string inside = format_number(c.limit + 5.0);
+  const std::string outside = format_number(c.limit - 5.0);
+  c.straddling = run_variants(ctx, data / form / "convergence", mixed_file,
+                              {{"k_theta = " + inside, {f, {"controller.k_theta", inside}}},
+                               {"k_theta = " + outside, {f, {"controller.k_theta", outside}}}});
+  const fs::path reversing = ctx.scenarios / "reversing.yaml";
+  c.pushed = run_variants(ctx, data / form / "convergence", reversing, {{"reversing", {f}}});
+  const MixedTrajectory path(std::get<MixedParams>(c.pushed.front().scenario.trajectory));
+  c.reversal = path.corner_times().empty() ? 0.0 : path.corner_times().front();
+  return c;
 }
 
 }  // namespace wmr::reproduce

@@ -14,11 +14,10 @@ constexpr std::size_t kClaimsRead = 5;  // claims 3 to 7
 std::array<Verdict, kClaimsRead> verdicts_3_to_7(const FormResults& r, std::size_t plant,
                                                  const std::vector<double>& corners,
                                                  const ClaimThresholds& th) {
-  return {claim_e_l_decoupled(labelled(r.fig7, plant), th).verdict,
-          claim_e_theta_small_growing_at_corners(labelled(r.fig7, plant), corners, th).verdict,
-          claim_k_theta_effect(labelled(r.fig7, plant), th).verdict,
-          claim_k_l_faster(labelled(r.fig8, plant)).verdict,
-          claim_k_l_e_theta(labelled(r.fig8, plant), th).verdict};
+  return {
+      judge_claim(2, r, plant, corners, th).verdict, judge_claim(3, r, plant, corners, th).verdict,
+      judge_claim(4, r, plant, corners, th).verdict, judge_claim(5, r, plant, corners, th).verdict,
+      judge_claim(6, r, plant, corners, th).verdict};
 }
 
 // "no verdict changes with the speed" or "the verdicts of claims 4, 5 change with the speed".
@@ -44,8 +43,9 @@ TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<do
            "|---|---|---|---|---|---|---|\n";
   std::vector<std::vector<std::array<Verdict, kClaimsRead>>> by_plant(kReportPlants.size());
   for (const char* speed : {"0.15", "0.25", "0.4"}) {
-    const FormResults r = run_form(ctx, ctx.data / (std::string("speed_") + speed), "exact",
-                                   {{"trajectory.speed", speed}}, false);
+    const FormResults r =
+        run_form(ctx, ctx.data / (std::string("speed_") + speed), "exact",
+                 {{"trajectory.speed", speed}}, {.figures_5_and_6 = false, .halved_dt = true});
     for (std::size_t plant = 0; plant < kReportPlants.size(); ++plant) {
       const auto verdicts = verdicts_3_to_7(r, plant, corners, thresholds);
       table << "| " << speed << " | " << plant_title(plant);
@@ -56,7 +56,8 @@ TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<do
   }
   return {{"sensitivity_table", as_block(table.str())},
           {"sensitivity_kinematic", changes_text(by_plant[0])},
-          {"sensitivity_bullet", changes_text(by_plant[1])}};
+          {"sensitivity_bullet", changes_text(by_plant[1])},
+          {"sensitivity_mujoco", changes_text(by_plant[2])}};
 }
 
 }  // namespace wmr::reproduce

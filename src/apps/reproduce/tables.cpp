@@ -6,7 +6,12 @@
 
 namespace wmr::reproduce {
 
-std::string plant_title(std::size_t plant) { return plant == 0 ? "kinematic" : "Bullet"; }
+std::string plant_title(std::size_t plant) {
+  const std::string& name = kReportPlants.at(plant);
+  if (name == "bullet") return "Bullet";
+  if (name == "mujoco") return "MuJoCo";
+  return name;
+}
 
 std::string fixed(double value, int digits) { return format_fixed(value, digits); }
 
@@ -23,7 +28,8 @@ double channel_max(const PlantRun& run, std::string_view channel) {
 std::string metrics_table(const std::vector<Variant>& variants) {
   std::ostringstream md;
   md << "| run | plant | RMS cross-track after 10 s [m] | final e_l [m] | max abs e_theta after 1 "
-        "s [rad] | RMS e_theta after 1 s [rad] | longest alternation [steps] | e_l time "
+        "s [rad] | RMS e_theta after 1 s [rad] | longest visible alternation after 5 s [steps] | "
+        "e_l time "
         "constant [s] | motors saturated |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Variant& v : variants) {
     for (const PlantRun& p : v.run.plants) {
@@ -31,8 +37,9 @@ std::string metrics_table(const std::vector<Variant>& variants) {
       md << "| " << v.label << " | " << p.log.plant << " | "
          << fixed(p.metrics.rms_cross_track_settled) << " | " << fixed(p.metrics.final_e_l) << " | "
          << fixed(max_abs_e_theta_from(p.log, 1.0)) << " | " << fixed(rms_e_theta_from(p.log, 1.0))
-         << " | " << longest_alternation(p.log, 1.0) << " | " << fixed(e_l_time_constant(p.log), 2)
-         << " | " << (p.log.plant == "bullet" ? fixed(100 * saturation, 1) + " %" : "-") << " |\n";
+         << " | " << longest_alternation(p.log, 5.0, ClaimThresholds{}.visible_e_theta) << " | "
+         << fixed(e_l_time_constant(p.log), 2) << " | "
+         << (std::isnan(saturation) ? "-" : fixed(100 * saturation, 1) + " %") << " |\n";
     }
   }
   return as_block(md.str());
@@ -51,8 +58,14 @@ constexpr const char* kClaimStatements[] = {
     "5. A larger abs(k_theta) gives a smaller e_theta, but k_theta = -35 chatters.",
     "6. A larger abs(k_l) gives a faster e_l transient.",
     "7. A larger abs(k_l) gives a larger, oscillating e_theta, with chattering at k_l = -0.5 and -1.0.",
+    "8. Eq. (11): the errors converge if and only if K < 0.",
+    "9. The conclusion: the performance of e_theta gets worse as abs(k_theta) grows.",
 };
 // clang-format on
+
+constexpr std::size_t kConvergenceClaim = 7;  // claim 8, which reads its own runs
+
+}  // namespace
 
 ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t plant,
                         const std::vector<double>& corners, const ClaimThresholds& th) {
@@ -64,26 +77,42 @@ ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t pla
     case 2:
       return claim_e_l_decoupled(labelled(r.fig7, plant), th);
     case 3:
-      return claim_e_theta_small_growing_at_corners(labelled(r.fig7, plant), corners, th);
+      return claim_e_theta_small_growing_at_corners(labelled(r.fig7, plant, &r.fig7_halved_dt),
+                                                    corners, th);
     case 4:
-      return claim_k_theta_effect(labelled(r.fig7, plant), th);
+      return claim_k_theta_effect(labelled(r.fig7, plant, &r.fig7_halved_dt), corners, th);
     case 5:
       return claim_k_l_faster(labelled(r.fig8, plant));
+    case 6:
+      return claim_k_l_e_theta(labelled(r.fig8, plant, &r.fig8_halved_dt), corners, th);
     default:
-      return claim_k_l_e_theta(labelled(r.fig8, plant), th);
+      return claim_e_theta_worse_with_k_theta(labelled(r.fig7, plant));
   }
+}
+
+namespace {
+
+ClaimResult judge_convergence(const ConvergenceVariants& c, std::size_t plant,
+                              const ClaimThresholds& th) {
+  const std::vector<LabelledRun> straddling = labelled(c.straddling, plant);
+  return claim_converges_iff_negative(
+      {straddling.at(0), straddling.at(1), labelled(c.pushed, plant).at(0), c.limit, c.reversal},
+      th);
 }
 
 }  // namespace
 
-std::string claims_table(const FormResults& results, const std::vector<double>& corners,
-                         const ClaimThresholds& thresholds) {
+std::string claims_table(const FormResults& results, const ConvergenceVariants& convergence,
+                         const std::vector<double>& corners, const ClaimThresholds& thresholds) {
   std::ostringstream md;
   for (std::size_t claim = 0; claim < std::size(kClaimStatements); ++claim) {
     md << "**" << kClaimStatements[claim] << "**\n\n";
     for (std::size_t plant = 0; plant < kReportPlants.size(); ++plant) {
-      const ClaimResult result = judge_claim(claim, results, plant, corners, thresholds);
-      md << "- " << plant_title(plant) << ": **" << verdict_text(result.verdict) << "**. "
+      const ClaimResult result = claim == kConvergenceClaim
+                                     ? judge_convergence(convergence, plant, thresholds)
+                                     : judge_claim(claim < kConvergenceClaim ? claim : claim - 1,
+                                                   results, plant, corners, thresholds);
+      md << "- " << plant_title(plant) << ": **" << verdict_label(result) << "**. "
          << result.evidence << "\n";
     }
     md << "\n";
