@@ -141,8 +141,10 @@ if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     apps/reproduce/runs.cpp
     apps/reproduce/tables.cpp
     apps/reproduce/figures.cpp
+    apps/reproduce/geometry_figure.cpp
     apps/reproduce/stability.cpp
     apps/reproduce/sensitivity.cpp
+    apps/reproduce/statistics.cpp
     apps/reproduce/singularity.cpp
     apps/reproduce/internal_dynamics.cpp
     apps/reproduce/dynamics.cpp

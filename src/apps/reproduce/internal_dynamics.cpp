@@ -54,7 +54,8 @@ constexpr const char* kHitchScript =
     "set title 'Hitch angle phi of R around the reversing carrot' noenhanced\n"
     "set xlabel 't [s]'\nset ylabel 'phi [rad]'\nset grid\nset key top left\n"
     "plot 'hitch.dat' using 1:2 with lines lw 2 dt 2 lc rgb '#9a4dcc' title 'kinematic', "
-    "'' using 1:3 with lines lw 2 lc rgb '#1a40f2' title 'bullet'\n";
+    "'' using 1:3 with lines lw 2 lc rgb '#1a40f2' title 'bullet', "
+    "'' using 1:4 with lines lw 2 lc rgb '#e08214' title 'mujoco'\n";
 
 }  // namespace
 
@@ -63,19 +64,26 @@ TemplateValues internal_dynamics_values(const ReportContext& ctx) {
   const ScenarioRun run = run_report_scenario(ctx, s);
   const double speed = std::get<MixedParams>(s.trajectory).speed;  // [m/s]
   std::ostringstream table;
+  std::string rates;
   table << "| plant | pulling: rate of phi [1/s] | v / mean d [1/s] | pushing: rate of phi - pi "
            "[1/s] | v / rho [1/s] | R trails again from [s] |\n|---|---|---|---|---|---|\n";
   for (const PlantRun& p : run.plants) {
     const double pull = exponential_rate(p.log, 0.5, 5.0, 1e-12, 0.3, hitch_angle);
     const double push = exponential_rate(p.log, 10.0, 25.0, 1e-15, 0.1, hitch_offset_from_ahead);
-    table << "| " << p.log.plant << " | " << fixed(pull, 2) << " | "
-          << fixed(-speed / mean_distance_while_pulled(p.log), 2) << " | " << fixed(push, 2)
-          << " | " << fixed(speed / s.controller.get<CarrotIolParams>().rho, 2) << " | "
+    const double pull_expected = -speed / mean_distance_while_pulled(p.log);       // [1/s]
+    const double push_expected = speed / s.controller.get<CarrotIolParams>().rho;  // [1/s]
+    table << "| " << p.log.plant << " | " << fixed(pull, 2) << " | " << fixed(pull_expected, 2)
+          << " | " << fixed(push, 2) << " | " << fixed(push_expected, 2) << " | "
           << fixed(trails_again_from(p.log), 2) << " |\n";
+    const auto off = [](double measured, double expected) {
+      return fixed(100 * (measured - expected) / expected, 0) + " %";
+    };
+    rates += (rates.empty() ? "" : "; ") + p.log.plant + ": pulled " + off(pull, pull_expected) +
+             ", pushed " + off(push, push_expected);
   }
   write_file(ctx.data / "hitch.dat", hitch_data(run));
   draw_figure(ctx, ctx.data, "hitch", kHitchScript, "hitch_angle.png");
-  return {{"internal_dynamics_table", as_block(table.str())}};
+  return {{"internal_dynamics_table", as_block(table.str())}, {"internal_dynamics_rates", rates}};
 }
 
 }  // namespace wmr::reproduce

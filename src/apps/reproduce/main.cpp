@@ -91,6 +91,7 @@ TemplateValues reproduction_values(const ReportContext& ctx) {
       MixedTrajectory(std::get<MixedParams>(exact.fig6.front().scenario.trajectory)).corner_times();
   const ClaimThresholds th;
   draw_paper_figures(ctx, exact, paper);
+  draw_geometry_figure(ctx);
 
   const ConvergenceVariants exact_convergence = run_convergence(ctx, ctx.data, "exact");
   const ConvergenceVariants paper_convergence = run_convergence(ctx, ctx.data, "paper");
@@ -107,6 +108,8 @@ TemplateValues reproduction_values(const ReportContext& ctx) {
   add(values, stability_values(ctx));
   std::cerr << "reproduce: sensitivity to the mixed path\n";
   add(values, sensitivity_values(ctx, corners, th));
+  std::cerr << "reproduce: the claims on a family of paths\n";
+  add(values, statistics_values(ctx, corners, th));
   std::cerr << "reproduce: past the paper\n";
   add(values, singularity_values(ctx));
   add(values, internal_dynamics_values(ctx));

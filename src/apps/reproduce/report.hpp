@@ -120,6 +120,10 @@ void sweep_figure(const ReportContext& ctx, const std::filesystem::path& data,
                   const std::vector<Variant>& variants, const std::string& param,
                   const std::string& stem);
 
+/// figures/geometry.png: R, the carrot, d, rho, e_l, e_theta and the hitch angle, drawn from
+/// one configuration.
+void draw_geometry_figure(const ReportContext& ctx);
+
 // The report's sections past the paper. Each runs its own experiment, draws its figures and
 // returns the values of its placeholders.
 
@@ -130,6 +134,11 @@ TemplateValues stability_values(const ReportContext& ctx);
 /// {{sensitivity_mujoco}}: claims 3 to 7 rerun at other carrot speeds.
 TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<double>& corners,
                                   const ClaimThresholds& thresholds);
+
+/// {{statistics_table}}, {{statistics_distribution}}: every claim but 1 and 8 judged on a
+/// seeded family of start poses and mixed paths, as shares with confidence intervals.
+TemplateValues statistics_values(const ReportContext& ctx, const std::vector<double>& corners,
+                                 const ClaimThresholds& thresholds);
 
 /// {{singularity_table}}: starts with the carrot abeam, under two guards and two limits.
 TemplateValues singularity_values(const ReportContext& ctx);

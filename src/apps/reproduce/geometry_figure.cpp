@@ -1,0 +1,98 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "apps/reproduce/report.hpp"
+#include "core/format.hpp"
+#include "output/output_dir.hpp"
+
+namespace wmr::reproduce {
+
+namespace {
+
+// One configuration, chosen so that every quantity is visibly non-zero: R, its heading, the
+// carrot and the carrot's direction of motion. [m], [rad]
+constexpr double kRobotX = 0.0, kRobotY = 0.0, kRobotHeading = 0.15;
+constexpr double kCarrotX = 1.6, kCarrotY = 0.9;
+constexpr double kCarrotDirection = -0.25;  // the path's tangent at the carrot
+constexpr double kRho = 0.6;                // drawn larger than the scenarios' 0.05 m, to be seen
+
+struct Point {
+  double x, y;
+};
+
+Point along(Point from, double angle, double length) {
+  return {from.x + length * std::cos(angle), from.y + length * std::sin(angle)};
+}
+
+std::string xy(Point p) { return format_number(p.x) + "," + format_number(p.y); }
+
+// An arc of radius `radius` around `centre` from angle `from` to `to` [rad], as gnuplot's
+// `set object circle ... arc [deg:deg]`.
+std::string arc(Point centre, double radius, double from, double to, const char* colour) {
+  const double start = std::min(from, to) * 180 / std::numbers::pi;  // [deg]
+  const double end = std::max(from, to) * 180 / std::numbers::pi;    // [deg]
+  return "set object circle at " + xy(centre) + " size " + format_number(radius) + " arc [" +
+         format_number(start) + ":" + format_number(end) + "] nowedge fs empty border lc rgb '" +
+         colour + "' lw 2 front\n";
+}
+
+std::string label(const std::string& text, Point at, const char* colour) {
+  return "set label '" + text + "' at " + xy(at) + " tc rgb '" + colour +
+         "' font 'Sans,13' center noenhanced front\n";
+}
+
+// `head` is gnuplot's arrow head ("head filled", "heads", "nohead"); `dashes` its dash type.
+std::string arrow(Point from, Point to, const char* colour, const char* head, int dashes = 1) {
+  return "set arrow from " + xy(from) + " to " + xy(to) + " " + head + " lc rgb '" + colour +
+         "' lw 2 dt " + std::to_string(dashes) + " front\n";
+}
+
+}  // namespace
+
+void draw_geometry_figure(const ReportContext& ctx) {
+  const Point robot{kRobotX, kRobotY};
+  const Point carrot{kCarrotX, kCarrotY};
+  const double bearing = std::atan2(carrot.y - robot.y, carrot.x - robot.x);   // R to carrot
+  const double distance = std::hypot(carrot.x - robot.x, carrot.y - robot.y);  // d
+  // The hitch angle: from the direction opposite to the carrot's motion to (R - carrot).
+  const double behind = kCarrotDirection + std::numbers::pi;
+  const double carrot_to_robot = bearing + std::numbers::pi;
+  const Point on_circle = along(carrot, carrot_to_robot, kRho);  // where e_l ends
+
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,620 font 'Sans,11'\nset output 'geometry.png'\n"
+        "set title 'The carrot controller''s geometry' noenhanced\n"
+        "set size ratio -1\nset xrange [-0.7:3.0]\nset yrange [-0.7:1.8]\n"
+        "unset xtics\nunset ytics\nunset border\nunset key\n";
+  gp << "set object circle at " << xy(carrot) << " size " << format_number(kRho)
+     << " fs empty border lc rgb '#999999' dt 2 lw 1\n";
+  gp << arrow(robot, along(robot, kRobotHeading, 0.9), "#1a40f2", "head filled")
+     << label("heading theta", along(robot, kRobotHeading - 0.2, 1.05), "#1a40f2");
+  // Dimension lines beside the line from R to the carrot: e_l above it, d below it.
+  const double normal = bearing + std::numbers::pi / 2;
+  const auto beside = [&](Point p, double offset) { return along(p, normal, offset); };
+  gp << arrow(beside(robot, 0.1), beside(on_circle, 0.1), "#d73027", "heads")
+     << label("e_l = d - rho", beside(along(robot, bearing, (distance - kRho) / 2), 0.25),
+              "#d73027");
+  gp << arrow(beside(robot, -0.2), beside(carrot, -0.2), "#000000", "heads")
+     << label("d", beside(along(robot, bearing, 0.7 * distance), -0.32), "#000000");
+  gp << arrow(robot, carrot, "#999999", "nohead", 2)
+     << label("rho", beside(along(carrot, carrot_to_robot, 0.42), 0.13), "#666666");
+  gp << arc(robot, 0.45, kRobotHeading, bearing, "#1a9850")
+     << label("e_theta", along(robot, (kRobotHeading + bearing) / 2, 0.68), "#1a9850");
+  gp << arrow(carrot, along(carrot, kCarrotDirection, 0.8), "#e08214", "head filled")
+     << label("carrot velocity", along(carrot, kCarrotDirection - 0.3, 0.85), "#e08214");
+  gp << arrow(carrot, along(carrot, behind, 0.7), "#e08214", "nohead", 3);
+  gp << arc(carrot, 0.25, behind, carrot_to_robot, "#9a4dcc")
+     << label("hitch phi", along(carrot, behind - 0.35, 0.7), "#9a4dcc");
+  gp << label("R", {robot.x - 0.15, robot.y - 0.12}, "#000000")
+     << label("carrot r(t)", {carrot.x + 0.25, carrot.y + 0.15}, "#000000");
+  gp << "plot '-' using 1:2 with points pt 7 ps 2 lc rgb 'black'\n"
+     << robot.x << " " << robot.y << "\n"
+     << carrot.x << " " << carrot.y << "\ne\n";
+  draw_figure(ctx, ctx.data, "geometry", gp.str(), "geometry.png");
+}
+
+}  // namespace wmr::reproduce
