@@ -38,6 +38,7 @@ add_library(wmr_core STATIC
   control/carrot_iol.cpp
   control/controller.cpp
   control/controller_spec.cpp
+  control/sampled_data.cpp
   control/drive_limits.cpp
   control/kanayama.cpp
   control/point_offset_iol.cpp
@@ -117,7 +118,8 @@ add_custom_target(wmr_data ALL
 
 # Runs of scenarios on the plants, sweeps, comparisons and tuning.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
-                                   experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp)
+                                   experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp
+                                   experiment/stability_limit.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS} PRIVATE wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.
 foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)

@@ -15,6 +15,7 @@ add_executable(wmr_tests
   control/carrot_iol_test.cpp
   control/classic_test.cpp
   control/drive_limits_test.cpp
+  control/sampled_data_test.cpp
   model/urdf_loader_test.cpp
   model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp
@@ -33,6 +34,7 @@ add_executable(wmr_tests
   experiment/claims_test.cpp
   experiment/tuning_test.cpp
   experiment/parallel_test.cpp
+  experiment/stability_limit_test.cpp
   apps/cli_test.cpp
   apps/interrupt_test.cpp
   apps/hostile_input_test.cpp

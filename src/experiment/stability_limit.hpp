@@ -1,0 +1,99 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+#include "control/carrot_iol.hpp"
+#include "control/sampled_data.hpp"
+#include "core/stop.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/run_log.hpp"
+
+namespace wmr {
+
+// The measured side of the held step's stability limit (control/sampled_data.hpp gives the
+// analytic side): a reading of a run's settled part, a bisection over k_theta, and the ZOH
+// size of the corner peaks.
+
+/// The settled part [from, end] of a run, read in two halves. The alternating component at
+/// step k of a signal x is (x[k+1] - 2 x[k] + x[k-1]) / 4, which is the amplitude of a mode with
+/// eigenvalue -1 and nearly nothing of a slow one; it is read on e_theta and on e_l.
+struct StabilityReading {
+  double earlier_alternation = 0.0;  // [rad], its largest magnitude on e_theta in the first half
+  double later_alternation = 0.0;    // [rad], ... in the second half
+  double earlier_e_l_alternation = 0.0;  // [m], on e_l in the first half
+  double later_e_l_alternation = 0.0;    // [m], ... in the second half
+  double limited_share = 0.0;            // rows of [from, end] where the wheel-speed limit acted
+  double guard_share = 0.0;              // rows of [from, end] where the cos e_theta guard acted
+  bool failed = false;                   // the run stopped early (a fault, a runaway)
+  /// Unstable: the run failed, or the alternating component grew from the first half to the
+  /// second (a stable map shrinks it, an unstable one grows it until the wheel limit holds it),
+  /// or the wheel limit acts in the second half (an oscillation the limit holds at its size).
+  /// Below kRoundingAlternation [rad] the component is rounding noise and counts as no growth.
+  /// The reading holds while the alternation is small (the linear map's regime): past a flip
+  /// bifurcation a finite period-2 orbit, which it approaches from either side, can read as
+  /// stable. Past the k_l limit e_l does that (d cannot go below 0), so k_l is checked from a
+  /// small start (straight_carrot_run), not on the mixed path.
+  bool unstable() const;
+  double later_limited_share = 0.0;  // rows of the second half where the wheel limit acted
+};
+constexpr double kRoundingAlternation = 1e-12;  // [rad] on e_theta, [m] on e_l
+
+StabilityReading read_stability(const RunLog& log, double from);
+
+/// A bracket of the k_theta limit [1/s]: `stable` is stable, `unstable` is not, and they are
+/// at most the asked tolerance apart (unless `iterations` ran out).
+struct StabilityBracket {
+  double stable = 0.0;
+  double unstable = 0.0;
+  int iterations = 0;
+  bool valid = false;  // the starting ends were stable and unstable as given
+  double midpoint() const { return 0.5 * (stable + unstable); }
+};
+
+/// Bisects between a stable and an unstable k_theta until they are `tolerance` apart, at most
+/// `max_iterations` times; `unstable_at(k)` runs and judges one gain. Checks `stop` before each
+/// run (Interrupted).
+StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unstable_at,
+                                        double stable, double unstable, double tolerance,
+                                        int max_iterations, const StopToken& stop = {});
+
+/// A straight carrot moving east at `speed` [m/s] from the origin, R at the pulled equilibrium
+/// (trailing at d = rho, aligned) but for a distance error `e_l0` [m] and a heading error
+/// `e_theta0` [rad]: the linearised map's own setting, on the kinematic plant.
+RunLog straight_carrot_run(const CarrotIolParams& params, double speed, double dt, double duration,
+                           double e_l0, double e_theta0, const StopToken& stop = {});
+
+/// The mean of the largest |e_theta| [rad] over the first `window` [s] after each corner of a
+/// mixed-trajectory scenario, on the kinematic plant at controller period dt.
+double mean_corner_peak(const Scenario& mixed, double dt, double window,
+                        const StopToken& stop = {});
+
+/// The ratio of the corner peaks at dt / 2 to those at dt (about 1/2 if the peaks are the
+/// held step's, which are of order dt; 1 if they were the continuous loop's).
+double corner_peak_ratio_on_halving(const Scenario& mixed, double dt, const StopToken& stop = {});
+
+/// The held step's limits at carrot speed V and period dt, kinematic plant: the bisection of
+/// k_theta (at the scenario's k_l) to 0.1 1/s on the mixed-trajectory scenario (the path
+/// scaled with V), read over the run's final kSettledWindow; the bisection of k_l (at the
+/// scenario's k_theta) to 0.1 1/s on a straight carrot at V from e_l0 = 1 mm (see
+/// StabilityReading); and the analytic bounds at the distance d the mixed run settles to (the
+/// mean d over that window at the last stable k_theta).
+struct LimitCheck {
+  double speed = 0.0;             // [m/s]
+  double dt = 0.0;                // [s]
+  double settled_distance = 0.0;  // [m]
+  GainBounds analytic;            // -2/dt + V/d < k_theta < 0, -2/dt < k_l < 0
+  StabilityBracket k_theta;
+  StabilityBracket k_l;
+};
+constexpr double kSettledWindow = 4.0;  // [s]: the mixed path's final straight is 5 s long
+constexpr int kMaxBisections = 40;
+LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
+                             const StopToken& stop = {});
+
+/// The mixed-trajectory scenario at carrot speed V [m/s], period dt [s] and gains (the path
+/// scales with V, as the `trajectory.speed` key does).
+Scenario mixed_variant(const Scenario& mixed, double speed, double dt, double k_theta, double k_l);
+
+}  // namespace wmr
