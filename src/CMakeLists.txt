@@ -119,7 +119,7 @@ add_custom_target(wmr_data ALL
 # Runs of scenarios on the plants, sweeps, comparisons and tuning.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
                                    experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp
-                                   experiment/stability_limit.cpp)
+                                   experiment/stability_limit.cpp experiment/attraction.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS} PRIVATE wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.
 foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
@@ -144,6 +144,8 @@ if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     apps/reproduce/tables.cpp
     apps/reproduce/figures.cpp
     apps/reproduce/stability.cpp
+    apps/reproduce/attraction.cpp
+    apps/reproduce/paper_form.cpp
     apps/reproduce/sensitivity.cpp
     apps/reproduce/singularity.cpp
     apps/reproduce/internal_dynamics.cpp

@@ -35,6 +35,7 @@ add_executable(wmr_tests
   experiment/tuning_test.cpp
   experiment/parallel_test.cpp
   experiment/stability_limit_test.cpp
+  experiment/attraction_test.cpp
   apps/cli_test.cpp
   apps/interrupt_test.cpp
   apps/hostile_input_test.cpp

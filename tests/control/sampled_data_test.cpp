@@ -130,5 +130,42 @@ TEST(SampledData, PaperFormLimitAndClosedForm) {
   EXPECT_NEAR(paper_form_e_l_at(t, 0.3, rho, -0.5), 0.02, 1e-12);
 }
 
+// The paper's form makes the true distance obey de_l/dt = k_l e_l^2 / d exactly (the carrot's
+// feedforward cancels, whatever its path): e_l falls algebraically, not as exp(k_l t). The
+// simulator at a small dt follows the closed-form solution of that ODE, on a straight carrot and
+// on a circling one, and is far from the exponential.
+TEST(SampledData, PaperFormDistanceFollowsItsAlgebraicLaw) {
+  CarrotIolParams params;
+  params.derivative_form = DerivativeForm::kPaper;
+  params.k_l = -0.5;
+  params.k_theta = -2.0;
+  const double dt = 1e-3;   // [s]: the continuous-time limit, 2/dt far past the gains
+  const double e_l0 = 0.3;  // [m]
+  const LineTrajectory line({{0.0, 0.0}, {0.25, 0.0}});
+  const CircleTrajectory circle({{0.0, 0.0}, 1.0, 0.25, 0.0});
+  struct Case {
+    const Trajectory* carrot;
+    Pose2 start;
+  };
+  // Behind the line's carrot on its path; off the circle's, at a heading error of 0.3 rad.
+  const std::vector<Case> cases{{&line, {-params.rho - e_l0, 0.0, 0.0}},
+                                {&circle, {1.0 - 0.2, -0.28, 1.4}}};
+  for (const Case& c : cases) {
+    CarrotIolController controller(params, kPaperRobot);
+    KinematicPlant plant(kPaperRobot);
+    const RunLog log = simulate(*c.carrot, controller, plant, c.start, {5.0, dt});
+    const double start = log.rows.front().command.errors.e_l;
+    ASSERT_GT(start, 0.1);
+    for (std::size_t k = 500; k < log.rows.size(); k += 500) {
+      const LogRow& row = log.rows[k];
+      const double law = paper_form_e_l_at(row.t, start, params.rho, params.k_l);
+      EXPECT_NEAR(row.command.errors.e_l, law, 2e-3 * law) << "t=" << row.t;
+    }
+    // At 5 s the exponential has fallen to half of what the algebraic law keeps.
+    const LogRow& last = log.rows.back();
+    EXPECT_LT(start * std::exp(params.k_l * last.t), 0.6 * last.command.errors.e_l);
+  }
+}
+
 }  // namespace
 }  // namespace wmr

@@ -97,8 +97,10 @@ TemplateValues reproduction_values(const ReportContext& ctx) {
                         {"metrics_fig7_paper", metrics_table(paper.fig7)},
                         {"metrics_fig8_paper", metrics_table(paper.fig8)}};
   add_thresholds(values, th);
-  std::cerr << "reproduce: stability map\n";
+  std::cerr << "reproduce: stability limit\n";
   add(values, stability_values(ctx));
+  add(values, paper_form_values(ctx));
+  add(values, attraction_values(ctx));
   std::cerr << "reproduce: sensitivity to the mixed path\n";
   add(values, sensitivity_values(ctx, corners, th));
   std::cerr << "reproduce: past the paper\n";

@@ -95,8 +95,18 @@ void sweep_figure(const ReportContext& ctx, const std::filesystem::path& data,
 // The report's sections past the paper. Each runs its own experiment, draws its figures and
 // returns the values of its placeholders.
 
-/// {{stability_table}}: the measured discrete-time stability limit against -2/dt.
+/// {{stability_table}}, {{stability_worst_difference}}, {{stability_limit_mixed}},
+/// {{stability_bound_table}}: the held step's k_theta limit bisected on the simulator against
+/// -2/dt + V/d, and what bounds the loop past it.
 TemplateValues stability_values(const ReportContext& ctx);
+
+/// {{paper_form_onset_table}}, {{paper_form_amplitude_table}}, {{paper_form_limit_e_l}}: when
+/// the paper's form crosses the held step's limit, and what sets its chattering's size.
+TemplateValues paper_form_values(const ReportContext& ctx);
+
+/// {{attraction_table}}, {{attraction_starts}}, {{attraction_per_angle}}: the sampled region of
+/// attraction with and without the cos guard and the wheel limit.
+TemplateValues attraction_values(const ReportContext& ctx);
 
 /// {{sensitivity_table}}, {{sensitivity_kinematic}}, {{sensitivity_bullet}}: claims 3 to 7
 /// rerun at other carrot speeds.

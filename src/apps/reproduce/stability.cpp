@@ -3,70 +3,116 @@
 #include <sstream>
 
 #include "apps/reproduce/report.hpp"
+#include "control/sampled_data.hpp"
 #include "core/format.hpp"
+#include "experiment/stability_limit.hpp"
 #include "output/output_dir.hpp"
-
-namespace fs = std::filesystem;
 
 namespace wmr::reproduce {
 
 namespace {
 
-// Whether the mixed run at this dt and k_theta is stable, and the max |e_theta| [rad] after 5 s.
-struct StabilityPoint {
-  bool stable = false;
-  double worst_e_theta = 0.0;
-};
+constexpr double kMixedSpeed = 0.25;  // [m/s], scenarios/mixed.yaml's
 
-StabilityPoint measure_stability(const ReportContext& ctx, double dt, double k_theta) {
-  const Scenario s = load_scenario(
-      ctx.scenarios / "mixed.yaml",
-      {{"controller.dt", format_number(dt)}, {"controller.k_theta", format_number(k_theta)}});
-  const ScenarioRun run = run_report_scenario(ctx, s, {"kinematic"});
-  const double worst = max_abs_e_theta_from(run.plants[0].log, 5.0);
-  // Unstable: the one-step map's alternation never dies out (it lasts 5 s or more; a stable
-  // ratio of -0.95 dies out within 80 steps), or e_theta grows past 0.3 rad. The wheel-speed
-  // limit bounds an unstable alternation to about w_max dt / 2, which at small dt stays below
-  // any fixed size, so the alternation is the better sign.
-  const double alternating = dt * static_cast<double>(longest_alternation(run.plants[0].log, 5.0));
-  return {worst < 0.3 && alternating < 5.0, worst};
+// The boundary figure: one data block per speed (0.15, 0.25, 0.4 m/s), rows of dt, the analytic
+// limit and the bisection's stable and unstable ends, each plus 2/dt (so the analytic one is
+// V/d, the moving carrot's shift from the resting carrot's -2/dt).
+constexpr const char* kBoundaryScript =
+    "set terminal pngcairo size 800,550 font 'Sans,10'\nset output 'stability.png'\n"
+    "set title 'Stability limit of k_theta on the mixed path (kinematic plant), shifted by "
+    "2/dt' noenhanced\n"
+    "set xlabel 'controller dt [s]' noenhanced\n"
+    "set ylabel 'limit of k_theta + 2/dt [1/s]: 0 for a resting carrot' noenhanced\n"
+    "set logscale x\nset xrange [0.02:0.12]\nset xtics (0.025, 0.05, 0.1)\nset yrange [0:*]\nset "
+    "grid\n"
+    "set key outside right noenhanced\n"
+    "plot 'stability.dat' index 0 using 1:2 with linespoints lw 2 pt 6 lc 1 "
+    "title 'V = 0.15 m/s: V/d', \\\n"
+    "     '' index 0 using 1:(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 7 lc 1 title 'V = 0.15 "
+    "m/s: bisection', "
+    "\\\n"
+    "     '' index 1 using 1:2 with linespoints lw 2 pt 6 lc 2 title 'V = 0.25 m/s: V/d', \\\n"
+    "     '' index 1 using 1:(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 7 lc 2 title 'V = 0.25 "
+    "m/s: bisection', "
+    "\\\n"
+    "     '' index 2 using 1:2 with linespoints lw 2 pt 6 lc 3 title 'V = 0.4 m/s: V/d', \\\n"
+    "     '' index 2 using 1:(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 7 lc 3 title 'V = 0.4 "
+    "m/s: bisection'\n";
+
+// The share of rows [percent] as the report prints it.
+std::string percent(double share) { return fixed(100.0 * share, 1); }
+
+// Runs past (and at) the limit on the mixed path: what bounds the oscillation.
+std::string bound_table(const ReportContext& ctx, const Scenario& mixed) {
+  struct Case {
+    double speed, dt, k_theta;
+  };
+  const std::vector<Case> cases{{0.25, 0.05, -35.0}, {0.25, 0.05, -37.0}, {0.25, 0.05, -40.0},
+                                {0.25, 0.05, -45.0}, {0.25, 0.05, -60.0}, {0.4, 0.05, -35.0},
+                                {0.25, 0.1, -20.0}};
+  const double k_l = mixed.controller.get<CarrotIolParams>().k_l;
+  std::ostringstream table;
+  table << "| carrot speed [m/s] | dt [s] | k_theta [1/s] | verdict | rows with the wheel limit "
+           "active [%] | rows with the cos guard active [%] | max abs(e_theta) [rad] |\n"
+           "|---|---|---|---|---|---|---|\n";
+  for (const Case& c : cases) {
+    ctx.stop.throw_if_stopped();
+    const Scenario s = mixed_variant(mixed, c.speed, c.dt, c.k_theta, k_l);
+    const ScenarioRun run = run_report_scenario(ctx, s, {"kinematic"});
+    const RunLog& log = run.plants[0].log;
+    const double settled_from = s.timing.duration - kSettledWindow;
+    constexpr double kAfterStart = 5.0;  // [s]: past the start-up transient
+    const StabilityReading settled = read_stability(log, settled_from);
+    const StabilityReading after_start = read_stability(log, kAfterStart);
+    table << "| " << format_number(c.speed) << " | " << format_number(c.dt) << " | "
+          << format_number(c.k_theta) << " | " << (settled.unstable() ? "unstable" : "stable")
+          << " | " << percent(after_start.limited_share) << " | "
+          << percent(after_start.guard_share) << " | "
+          << fixed(max_abs_e_theta_from(log, kAfterStart), 3) << " |\n";
+  }
+  return table.str();
 }
-
-constexpr const char* kStabilityScript =
-    "set terminal pngcairo size 800,600 font 'Sans,10'\nset output 'stability.png'\n"
-    "set title 'Max |e_theta| after 5 s on the mixed trajectory (log10 rad), kinematic plant' "
-    "noenhanced\n"
-    "set xlabel 'controller dt [s]'\nset ylabel 'k_theta [1/s]' noenhanced\nset logscale x\n"
-    "set xrange [0.008:0.12]\nset yrange [-260:0]\nset cblabel 'log10 max |e_theta| [rad]' "
-    "noenhanced\n"
-    "set palette defined (-4 '#1a9850', -2 '#fee08b', 0 '#d73027')\nset grid\n"
-    "plot 'stability.dat' using 1:2:3 with points pt 7 ps 2.5 palette title 'runs', \\\n"
-    "     -2/x with lines lw 2 lc rgb 'black' title 'bound k_theta = -2/dt'\n";
 
 }  // namespace
 
-// Max |e_theta| after 5 s on the mixed trajectory over a grid of dt and k_theta (kinematic).
+// The held step's stability limit: bisected on the simulator against -2/dt + V/d, at three
+// carrot speeds and three periods, and what bounds the loop past it.
 TemplateValues stability_values(const ReportContext& ctx) {
-  const std::vector<double> dts{0.01, 0.02, 0.025, 0.05, 0.1};
-  const std::vector<double> gains{-2,  -5,  -10, -15, -20,  -30,  -35,  -40,
-                                  -45, -50, -60, -80, -100, -150, -200, -250};
+  const Scenario mixed = load_scenario(ctx.scenarios / "mixed.yaml");
   std::ostringstream table, points;
-  table << "| dt [s] | bound -2/dt [1/s] | last stable k_theta measured | first unstable |\n"
-           "|---|---|---|---|\n";
-  for (const double dt : dts) {
-    double stable = 0.0, unstable = std::nan("");
-    for (const double k : gains) {
-      const StabilityPoint point = measure_stability(ctx, dt, k);
-      points << dt << " " << k << " " << std::log10(std::max(point.worst_e_theta, 1e-6)) << "\n";
-      if (std::isnan(unstable)) (point.stable ? stable : unstable) = k;
+  table << "| carrot speed V [m/s] | dt [s] | resting carrot -2/dt [1/s] | settled d [m] | "
+           "analytic -2/dt + V/d [1/s] | bisection: stable / unstable k_theta [1/s] | bisection "
+           "midpoint - analytic [1/s] | k_l: analytic -2/dt / bisection stable, unstable [1/s] |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+  double worst_difference = 0.0;
+  double limit_at_mixed_speed = std::nan("");
+  for (const double speed : {0.15, kMixedSpeed, 0.4}) {
+    for (const double dt : {0.1, 0.05, 0.025}) {
+      const LimitCheck c = mixed_path_limits(mixed, speed, dt, ctx.stop);
+      if (!c.k_theta.valid || !c.k_l.valid) {
+        throw std::runtime_error("the stability bisection's ends are not stable and unstable");
+      }
+      const double difference = c.k_theta.midpoint() - c.analytic.k_theta_lower;
+      worst_difference = std::max(worst_difference, std::abs(difference));
+      if (speed == kMixedSpeed && dt == mixed.timing.dt) limit_at_mixed_speed = c.k_theta.stable;
+      table << "| " << format_number(speed) << " | " << format_number(dt) << " | "
+            << format_number(-2.0 / dt) << " | " << fixed(c.settled_distance, 4) << " | "
+            << fixed(c.analytic.k_theta_lower, 2) << " | " << fixed(c.k_theta.stable, 2) << " / "
+            << fixed(c.k_theta.unstable, 2) << " | " << fixed(difference, 2) << " | "
+            << format_number(c.analytic.k_l_lower) << " / " << fixed(c.k_l.stable, 2) << ", "
+            << fixed(c.k_l.unstable, 2) << " |\n";
+      const double shift = 2.0 / dt;
+      points << dt << " " << c.analytic.k_theta_lower + shift << " " << c.k_theta.stable + shift
+             << " " << c.k_theta.unstable + shift << "\n";
     }
-    table << "| " << format_number(dt) << " | " << format_number(-2.0 / dt) << " | "
-          << format_number(stable) << " | "
-          << (std::isnan(unstable) ? "-" : format_number(unstable)) << " |\n";
+    points << "\n\n";
   }
   write_file(ctx.data / "stability.dat", points.str());
-  draw_figure(ctx, ctx.data, "stability", kStabilityScript, "stability_map.png");
-  return {{"stability_table", as_block(table.str())}};
+  draw_figure(ctx, ctx.data, "stability", kBoundaryScript, "stability_map.png");
+  return {{"stability_table", as_block(table.str())},
+          {"stability_worst_difference", fixed(worst_difference, 2)},
+          {"stability_limit_mixed", fixed(limit_at_mixed_speed, 1)},
+          {"stability_bound_table", as_block(bound_table(ctx, mixed))}};
 }
 
 }  // namespace wmr::reproduce
