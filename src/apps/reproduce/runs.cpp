@@ -1,4 +1,5 @@
 #include "apps/reproduce/report.hpp"
+#include "control/sampled_data.hpp"
 #include "core/format.hpp"
 #include "core/text.hpp"
 #include "experiment/run.hpp"
@@ -105,8 +106,8 @@ ConvergenceVariants run_convergence(const ReportContext& ctx, const fs::path& da
   const double speed = std::get<MixedParams>(mixed.trajectory).speed;  // [m/s]
   const double rho = mixed.controller.get<CarrotIolParams>().rho;      // [m]
   ConvergenceVariants c;
-  // The pulled equilibrium's limit (d = rho): k_theta dt > V dt / d - 2.
-  c.limit = -2.0 / mixed.timing.dt + speed / rho;
+  // The pulled equilibrium's limit, at d = rho.
+  c.limit = held_step_gain_bounds(speed, rho, mixed.timing.dt).k_theta_lower;
   const std::string inside = format_number(c.limit + 5.0);
   const std::string outside = format_number(c.limit - 5.0);
   c.straddling = run_variants(ctx, data / form / "convergence", mixed_file,
