@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -92,6 +93,22 @@ ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t pla
 
 namespace {
 
+// Whether the two engines' verdicts agree: where they do not, the physics robot's verdict is an
+// engine's, and neither can be taken for the robot's.
+std::string engines_line(const std::vector<Verdict>& verdicts) {
+  std::vector<std::size_t> engines;
+  for (std::size_t plant = 0; plant < kReportPlants.size(); ++plant) {
+    if (kReportPlants[plant] != "kinematic") engines.push_back(plant);
+  }
+  if (engines.size() < 2) return "";
+  const bool agree = std::all_of(engines.begin(), engines.end(), [&](std::size_t p) {
+    return verdicts[p] == verdicts[engines.front()];
+  });
+  return agree ? "- the engines agree on the physics robot's verdict.\n"
+               : "- the engines disagree: the physics robot's verdict here is an engine effect, "
+                 "not the robot's.\n";
+}
+
 ClaimResult judge_convergence(const ConvergenceVariants& c, std::size_t plant,
                               const ClaimThresholds& th) {
   const std::vector<LabelledRun> straddling = labelled(c.straddling, plant);
@@ -107,6 +124,7 @@ std::string claims_table(const FormResults& results, const ConvergenceVariants& 
   std::ostringstream md;
   for (std::size_t claim = 0; claim < std::size(kClaimStatements); ++claim) {
     md << "**" << kClaimStatements[claim] << "**\n\n";
+    std::vector<Verdict> verdicts;
     for (std::size_t plant = 0; plant < kReportPlants.size(); ++plant) {
       const ClaimResult result = claim == kConvergenceClaim
                                      ? judge_convergence(convergence, plant, thresholds)
@@ -114,8 +132,9 @@ std::string claims_table(const FormResults& results, const ConvergenceVariants& 
                                                    results, plant, corners, thresholds);
       md << "- " << plant_title(plant) << ": **" << verdict_label(result) << "**. "
          << result.evidence << "\n";
+      verdicts.push_back(result.verdict);
     }
-    md << "\n";
+    md << engines_line(verdicts) << "\n";
   }
   return as_block(md.str());
 }
