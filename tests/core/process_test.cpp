@@ -26,5 +26,27 @@ TEST(RunProgram, GivesUpWhenTheChildCannotBeWaitedFor) {
   EXPECT_EQ(status, -1);
 }
 
+// What is written into the pipe is what the program reads: tee copies it to a file.
+TEST(PipedProgram, FeedsItsInputAndReturnsTheStatus) {
+  test::TempDir dir;
+  PipedProgram tee({"tee", "copy"}, dir.path(), dir / "log");
+  const std::string text(100000, 'x');
+  EXPECT_TRUE(tee.write(text.data(), text.size()));
+  EXPECT_EQ(tee.finish(), 0);
+  EXPECT_EQ(test::read_file(dir / "copy"), text);
+  EXPECT_THROW(PipedProgram({"wmr-no-such-program"}, dir.path(), dir / "log"), std::runtime_error);
+}
+
+// A program that ends without reading: the write fails instead of SIGPIPE ending the test.
+TEST(PipedProgram, AWriteToAProgramThatEndedFailsQuietly) {
+  test::TempDir dir;
+  PipedProgram gone({"true"}, dir.path(), dir / "log");
+  const std::string block(1 << 20, 'x');  // larger than a pipe's buffer
+  bool written = true;
+  for (int i = 0; i < 8 && written; ++i) written = gone.write(block.data(), block.size());
+  EXPECT_FALSE(written);
+  EXPECT_EQ(gone.finish(), 0);
+}
+
 }  // namespace
 }  // namespace wmr
