@@ -14,8 +14,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the robot model (URDF) and the physics plants (Bullet, float64 build; MuJoCo 2.2)
   liburdfdom-dev libtinyxml-dev libbullet-dev libmujoco-dev
-  # off-screen frames (OSMesa, stb) and plots (gnuplot with pngcairo)
-  libosmesa6-dev libgl-dev libstb-dev gnuplot-nox
+  # off-screen frames (OSMesa; zlib for their PNGs; FreeType and fontconfig with DejaVu Sans
+  # for their text; stb for the tests' PNG decoding), their videos (ffmpeg, which also gives
+  # the tests ffprobe) and plots (gnuplot with pngcairo)
+  libosmesa6-dev libgl-dev zlib1g-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core
+  libstb-dev ffmpeg gnuplot-nox
 )
 
 missing=()
