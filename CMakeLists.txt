@@ -48,6 +48,8 @@ endif()
 if(WMR_WITH_FRAMES)
   pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+  # The frames' text (FreeType draws DejaVu Sans, which fontconfig finds) and PNGs (zlib).
+  pkg_check_modules(render_libs REQUIRED IMPORTED_TARGET freetype2 fontconfig zlib)
 else()
   # Only the tests that decode PNG plots use it then.
   pkg_check_modules(stb QUIET IMPORTED_TARGET stb)

@@ -93,13 +93,15 @@ endif()
 add_library(wmr_plot STATIC plot/plots.cpp plot/gnuplot.cpp)
 target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
 
-# Off-screen frames: the only code that includes OSMesa, GL and stb. wmr itself does not link
-# them: it loads libwmr_frames.so from <build or install root>/lib/wmr when frames are asked
-# for (apps/frames_plugin.hpp).
+# Off-screen frames and videos: the only code that includes OSMesa, GL, FreeType and
+# fontconfig. wmr itself does not link them: it loads libwmr_frames.so from <build or install
+# root>/lib/wmr when frames are asked for (apps/frames_plugin.hpp).
 if(WMR_WITH_FRAMES)
   add_library(wmr_render STATIC render/camera.cpp render/scene_renderer.cpp render/png.cpp
+                                render/font.cpp render/overlay.cpp render/video.cpp
                                 render/frames.cpp)
-  target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa PkgConfig::stb
+  target_link_libraries(wmr_render PUBLIC wmr_core PRIVATE PkgConfig::osmesa
+                                                           PkgConfig::render_libs
                                                            Threads::Threads wmr_warnings)
   add_library(wmr_frames MODULE render/plugin.cpp)
   target_link_libraries(wmr_frames PRIVATE wmr_render wmr_warnings)

@@ -4,7 +4,7 @@
 #   and of lower layers only; render and plot do not include each other;
 # - render and plot are fed their own inputs: they never include the whole Scenario;
 # - only plant/bullet includes Bullet, only plant/mujoco includes MuJoCo, only render includes
-#   GL, OSMesa or stb.
+#   GL, OSMesa, stb, FreeType, fontconfig or zlib.
 # SOURCE_DIR is the repository root.
 set(layers core model trajectory control plant sim scenario output render plot experiment apps)
 set(rank_core 0)
@@ -50,9 +50,9 @@ foreach(source ${sources})
       if(NOT source MATCHES "^plant/mujoco/")
         list(APPEND problems "${source}: only plant/mujoco/ may include MuJoCo: ${line}")
       endif()
-    elseif(line MATCHES "^#include <(GL/|stb_|osmesa)")
+    elseif(line MATCHES "^#include <(GL/|stb_|osmesa|ft2build|fontconfig/|zlib)")
       if(NOT source MATCHES "^render/")
-        list(APPEND problems "${source}: only render/ may include GL and stb: ${line}")
+        list(APPEND problems "${source}: only render/ may include GL, stb, FreeType, fontconfig and zlib: ${line}")
       endif()
     endif()
   endforeach()

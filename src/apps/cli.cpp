@@ -38,19 +38,30 @@ struct CommonArgs {
   bool quiet = false;
   bool no_plots = false;
   // Frame options; each is a shorthand for a --set of the scenario's render section.
-  bool render = false;
+  bool render = false;  // --render or --frames: PNG frames
   std::string camera;
   std::string fps;
   bool video = false;
+  bool gif = false;
+  std::string speed;
 };
 
 std::vector<Override> overrides_of(const CommonArgs& args) {
   std::vector<Override> overrides;
   for (const std::string& s : args.sets) overrides.push_back(parse_override(s));
-  if (args.render) overrides.push_back({"render.enabled", "true"});
+  if (args.render) {
+    overrides.push_back({"render.enabled", "true"});
+    overrides.push_back({"render.png", "true"});
+  }
   if (!args.camera.empty()) overrides.push_back({"render.camera", args.camera});
   if (!args.fps.empty()) overrides.push_back({"render.fps", args.fps});
-  if (args.video) overrides.push_back({"render.video", "true"});
+  if (args.video || args.gif) {
+    overrides.push_back({"render.video", "true"});
+    // A video alone needs no PNG per frame.
+    if (!args.render) overrides.push_back({"render.png", "false"});
+  }
+  if (args.gif) overrides.push_back({"render.video_format", "gif"});
+  if (!args.speed.empty()) overrides.push_back({"render.speed", args.speed});
   return overrides;
 }
 
@@ -76,11 +87,10 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
                 std::ostream& err, bool quiet, const StopToken& stop) {
   FrameJob job;
   // With several plants the ideal one (the first) is the ghost of the physics robots, the
-  // last of which leads the chase camera; a second physics robot's trail has its own colour.
+  // last of which leads the chase camera. Each plant has its own colour.
   const std::size_t count = run.plants.size();
-  for (std::size_t i = count; i-- > 0;) {
-    job.plants.push_back({&run.plants[i].log, count >= 2 && i == 0, i != 0 && i + 1 != count});
-  }
+  for (std::size_t i = count; i-- > 0;)
+    job.plants.push_back({&run.plants[i].log, count >= 2 && i == 0});
   const std::string folder = count == 1   ? run.plants.front().log.plant
                              : count == 2 ? "both"
                                           : "all";
@@ -93,22 +103,14 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   job.progress = progress_reporter(err, quiet);
   job.stop = stop;
   render_frames_with_plugin(job);
-  if (!scenario.render.video) return;
-  if (!find_program("ffmpeg")) {
-    err << "wmr: ffmpeg is not installed; no video\n";
-    return;
-  }
-  const int status = run_program(
-      {"ffmpeg", "-y", "-loglevel", "error", "-framerate", format_number(scenario.render.fps), "-i",
-       "frame_%05d.png", "-pix_fmt", "yuv420p", "video.mp4"},
-      dir / folder, dir / folder / "ffmpeg.log", stop);
-  stop.throw_if_stopped();
-  if (status != 0) {
-    err << "wmr: ffmpeg failed (see " << folder << "/ffmpeg.log); no video\n";
-    return;
-  }
-  std::error_code ec;
-  fs::remove(dir / folder / "ffmpeg.log", ec);
+}
+
+// A video needs ffmpeg: refused before any work when it is not on PATH.
+void require_ffmpeg(const RenderParams& render) {
+  if (!render.enabled || !render.video || find_program("ffmpeg")) return;
+  throw InputError(
+      "render.video: ffmpeg is not installed (not on PATH); install it with "
+      "`sudo apt-get install ffmpeg` (scripts/setup.sh does), or leave out --video");
 }
 
 std::vector<std::string> plants_of(const CommonArgs& args) {
@@ -212,6 +214,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   const std::vector<std::string> plants = plants_of(args);
   check_run_budget(scenario, plants);
   if (scenario.render.enabled) require_frames();
+  require_ffmpeg(scenario.render);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir, "run", stop);
   // The longest name a run writes: a frame in its plant's folder, while it is written.
@@ -372,10 +375,16 @@ void add_run_command(CLI::App& app, CommandLine& cl) {
   add_plant_option(*run, args);
   run->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   run->add_flag("--no-plots", args.no_plots, "Do not draw plots with gnuplot");
-  run->add_flag("--render", args.render, "Render PNG frames (as render.enabled: true)");
+  run->add_flag("--render,--frames", args.render,
+                "Render PNG frames (as render.enabled: true, render.png: true)");
   run->add_option("--camera", args.camera, "Frame camera: top or chase (render.camera)");
   run->add_option("--fps", args.fps, "Frames per second of simulated time (render.fps)");
-  run->add_flag("--video", args.video, "Also assemble video.mp4 with ffmpeg (render.video)");
+  run->add_flag("--video", args.video,
+                "Stream the frames into video.mp4 with ffmpeg (render.video); no PNGs unless "
+                "--frames");
+  run->add_flag("--gif", args.gif, "As --video, but video.gif, for READMEs (render.video_format)");
+  run->add_option("--speed", args.speed,
+                  "Simulated seconds per second of video, default 4 (render.speed)");
 }
 
 void add_sweep_command(CLI::App& app, CommandLine& cl) {

@@ -6,13 +6,16 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
 #include "render/camera.hpp"
+#include "render/overlay.hpp"
 #include "render/png.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/video.hpp"
 #include "trajectory/polyline.hpp"
 
 namespace wmr {
@@ -46,14 +49,17 @@ std::string format(const char* pattern, double a, double b) {
   return text;
 }
 
-// A queue of rendered frames between the drawing thread and the encoders, bounded so that
-// drawing cannot run far ahead of writing.
+using SharedImage = std::shared_ptr<const Image>;
+
+// A queue of rendered frames between the drawing thread and the writers (the PNG encoders,
+// the video's pipe), bounded so that drawing cannot run far ahead of writing. Frames leave
+// in the order they came.
 class FrameQueue {
  public:
   explicit FrameQueue(std::size_t capacity) : capacity_(capacity) {}
 
   // False once the queue is closed (by a failure).
-  bool push(std::size_t index, Image image) {
+  bool push(std::size_t index, SharedImage image) {
     std::unique_lock lock(mutex_);
     space_.wait(lock, [&] { return queue_.size() < capacity_ || closed_; });
     if (closed_) return false;
@@ -61,7 +67,7 @@ class FrameQueue {
     ready_.notify_one();
     return true;
   }
-  std::optional<std::pair<std::size_t, Image>> pop() {
+  std::optional<std::pair<std::size_t, SharedImage>> pop() {
     std::unique_lock lock(mutex_);
     ready_.wait(lock, [&] { return !queue_.empty() || finished_ || closed_; });
     if (queue_.empty() || closed_) return std::nullopt;
@@ -85,11 +91,118 @@ class FrameQueue {
  private:
   std::mutex mutex_;
   std::condition_variable ready_, space_;
-  std::deque<std::pair<std::size_t, Image>> queue_;
+  std::deque<std::pair<std::size_t, SharedImage>> queue_;
   std::size_t capacity_;
   bool finished_ = false;
   bool closed_ = false;
 };
+
+// The threads that take the drawn frames: `encoders` PNG encoders and writers, and, for a
+// video, one thread that writes them into ffmpeg's pipe in order. The first failure closes
+// both queues; finish() rethrows it.
+class FrameWriters {
+ public:
+  FrameWriters(const std::filesystem::path& dir, unsigned encoders, const VideoPlan* plan,
+               const RenderParams& params)
+      : dir_(dir), png_queue_(2 * std::size_t{std::max(encoders, 1u)}), video_queue_(4) {
+    if (plan) {
+      video_ = std::make_unique<VideoStream>(dir, *plan, params.width, params.height,
+                                             params.video_format);
+    }
+    for (unsigned i = 0; i < encoders; ++i) {
+      threads_.emplace_back([this] {
+        while (auto item = png_queue_.pop()) {
+          try {
+            write_png(dir_ / frame_name(item->first), encode_png(*item->second));
+          } catch (...) {
+            fail(std::current_exception());
+          }
+        }
+      });
+    }
+    if (video_) {
+      threads_.emplace_back([this] {
+        while (auto item = video_queue_.pop()) {
+          try {
+            video_->write(*item->second);
+          } catch (...) {
+            fail(std::current_exception());
+          }
+        }
+      });
+    }
+  }
+  // Unfinished (a failure is unwinding), it stops the threads; the video then stops ffmpeg
+  // and removes its partial file.
+  ~FrameWriters() {
+    png_queue_.close();
+    video_queue_.close();
+    threads_.clear();
+  }
+  FrameWriters(const FrameWriters&) = delete;
+  FrameWriters& operator=(const FrameWriters&) = delete;
+
+  // False once a failure closed the queues.
+  bool push(std::size_t index, const SharedImage& image, bool png, bool video) {
+    if (png && !png_queue_.push(index, image)) return false;
+    return !(video && video_ && !video_queue_.push(index, image));
+  }
+  void fail(const std::exception_ptr& e) {
+    std::lock_guard lock(failure_mutex_);
+    if (!failure_) failure_ = e;
+    png_queue_.close();
+    video_queue_.close();
+  }
+  // Waits for every frame to be written and the video to be whole; rethrows the first failure.
+  void finish(const StopToken& stop) {
+    png_queue_.finish();
+    video_queue_.finish();
+    threads_.clear();  // joins
+    if (failure_) std::rethrow_exception(failure_);
+    if (video_) video_->finish(stop);
+  }
+
+ private:
+  std::filesystem::path dir_;
+  FrameQueue png_queue_, video_queue_;
+  std::unique_ptr<VideoStream> video_;  // before the threads, so that it outlives them
+  std::mutex failure_mutex_;
+  std::exception_ptr failure_;
+  std::vector<std::jthread> threads_;
+};
+
+// The radius [m] of a circle about the root link's origin that holds all of the robot's
+// visual geometry, seen from above, whatever its joints' angles (each shape's bounding sphere).
+double footprint_radius(const RobotDescription& model) {
+  const std::vector<Eigen::Isometry3d> poses = model.link_poses(Eigen::Isometry3d::Identity(), {});
+  double radius = 0.0;
+  for (std::size_t i = 0; i < model.links.size() && i < poses.size(); ++i) {
+    for (const ShapeDescription& shape : model.links[i].visuals) {
+      const Eigen::Vector3d centre = (poses[i] * shape.origin).translation();
+      double extent = shape.radius;
+      if (shape.kind == ShapeDescription::Kind::kBox) extent = 0.5 * shape.box_size.norm();
+      if (shape.kind == ShapeDescription::Kind::kCylinder) {
+        extent = std::hypot(shape.radius, 0.5 * shape.length);
+      }
+      radius = std::max(radius, centre.head<2>().norm() + extent);
+    }
+  }
+  return radius;
+}
+
+// Everything the top camera must show: the reference, and where every plant's robot goes in
+// the whole run (its root link, or its logged pose when there are no snapshots).
+std::vector<Vec2> framed_points(const FrameJob& job, const SceneBackdrop& backdrop) {
+  std::vector<Vec2> points = backdrop.reference;
+  for (const PlantToDraw& plant : job.plants) {
+    const RunLog& log = *plant.log;
+    if (!log.snapshots.empty()) {
+      for (const RobotSnapshot& s : log.snapshots) points.push_back(s.root.translation().head<2>());
+    }
+    for (const LogRow& row : log.rows) points.push_back(row.pose.position());
+  }
+  return points;
+}
 
 }  // namespace
 
@@ -107,7 +220,7 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
   FrameContent frame;
   const double dt = job.timing.dt;
   frame.carrot = trajectory.at(t).position;
-  frame.text.push_back(format("t = %.2f s", t, 0.0));
+  frame.time_text = format("t = %.2f s", t, 0.0);
   for (const PlantToDraw& plant : job.plants) {
     const RunLog& log = *plant.log;
     if (log.rows.empty()) continue;
@@ -116,14 +229,13 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
     const LogRow& a = log.rows[row];
     const LogRow& b = log.rows[next];
     const Vec2 r = (1.0 - s) * a.pose.position() + s * b.pose.position();
+    const Eigen::Vector3f& colour = scene_colour::of_plant(log.plant);
     if (!log.snapshots.empty()) {
       frame.robots.push_back(
-          {job.model, blend(log.snapshots[row], log.snapshots[next], s), plant.ghost});
+          {job.model, blend(log.snapshots[row], log.snapshots[next], s), plant.ghost, colour});
     }
     TrailInScene trail;
-    trail.colour = plant.ghost       ? scene_colour::kGhostTrail
-                   : plant.alternate ? scene_colour::kAlternateTrail
-                                     : scene_colour::kTrail;
+    trail.colour = colour;
     trail.dashed = plant.ghost;
     for (std::size_t i = 0; i <= row; ++i) trail.points.push_back(log.rows[i].pose.position());
     trail.points.push_back(r);
@@ -131,8 +243,9 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
     frame.carrot_from.push_back(r);
     const double e_l = (1.0 - s) * a.command.errors.e_l + s * b.command.errors.e_l;
     const double e_theta = (1.0 - s) * a.command.errors.e_theta + s * b.command.errors.e_theta;
-    frame.text.push_back(log.plant + (plant.ghost ? " (ghost)" : "") +
-                         format(":  e_l = %+.3f m   e_theta = %+.3f rad", e_l, e_theta));
+    frame.labels.push_back({log.plant + (plant.ghost ? " (ghost)" : "") +
+                                format(":  e_l = %+.3f m   e_theta = %+.3f rad", e_l, e_theta),
+                            colour, plant.ghost});
   }
   return frame;
 }
@@ -140,37 +253,31 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
 void render_frames(const FrameJob& job) {
   const RenderParams& params = job.params;
   const std::size_t total = frame_count(job.timing.duration, params.fps);
+  std::optional<VideoPlan> plan;
+  if (params.video) plan = video_plan(total, params.fps, params.speed, params.video_format);
+  // Without PNGs only the video's frames are drawn.
+  const auto wanted = [&](std::size_t k) { return params.png || (plan && k % plan->stride == 0); };
+  const std::size_t drawn = params.png ? total : plan ? plan->frames : 0;
+  if (drawn == 0) return;
   SceneRenderer renderer(params.width, params.height, params.supersample);
   const auto trajectory = make_trajectory(job.trajectory);
   const SceneBackdrop backdrop{
       Polyline::sample(*trajectory, job.timing.duration, job.timing.dt / 4).vertices()};
-  const Camera top = top_camera(backdrop.reference, params.width, params.height, 0.5);
+  // Every frame has the same rows of text, so the same panel and scene above it.
+  const int scene_height =
+      panel_layout(frame_content(job, *trajectory, 0.0), params.height).scene_height;
+  const double margin = 0.3 + (job.model ? footprint_radius(*job.model) : 0.0);  // [m]
+  const Camera top = top_camera(framed_points(job, backdrop), params.width, scene_height, margin);
 
-  const unsigned encoders =
-      job.encoders ? job.encoders : std::max(1u, std::thread::hardware_concurrency());
-  FrameQueue queue(2 * std::size_t{encoders});
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  auto fail = [&](const std::exception_ptr& e) {
-    std::lock_guard lock(failure_mutex);
-    if (!failure) failure = e;
-    queue.close();
-  };
-  std::vector<std::jthread> pool;
-  for (unsigned i = 0; i < encoders; ++i) {
-    pool.emplace_back([&] {
-      while (auto item = queue.pop()) {
-        try {
-          write_png(job.dir / frame_name(item->first), encode_png(item->second));
-        } catch (...) {
-          fail(std::current_exception());
-        }
-      }
-    });
-  }
+  const unsigned encoders = !params.png    ? 0u
+                            : job.encoders ? job.encoders
+                                           : std::max(1u, std::thread::hardware_concurrency());
+  FrameWriters writers(job.dir, encoders, plan ? &*plan : nullptr, params);
   try {
+    std::size_t done = 0;
     for (std::size_t k = 0; k < total; ++k) {
       job.stop.throw_if_stopped();
+      if (!wanted(k)) continue;
       const double t = static_cast<double>(k) / params.fps;
       const FrameContent frame = frame_content(job, *trajectory, t);
       Camera camera = top;
@@ -178,17 +285,16 @@ void render_frames(const FrameJob& job) {
           !job.plants[0].log->rows.empty()) {
         const RunLog& lead = *job.plants[0].log;
         const auto [row, s] = locate(lead, job.timing.dt, t);
-        camera = chase_camera(lead.rows[row].pose, params.width, params.height);
+        camera = chase_camera(lead.rows[row].pose, params.width, scene_height);
       }
-      if (!queue.push(k, renderer.render(backdrop, frame, camera))) break;
-      if (job.progress) job.progress(k + 1, total);
+      const auto image = std::make_shared<const Image>(renderer.render(backdrop, frame, camera));
+      if (!writers.push(k, image, params.png, plan && k % plan->stride == 0)) break;
+      if (job.progress) job.progress(++done, drawn);
     }
   } catch (...) {
-    fail(std::current_exception());
+    writers.fail(std::current_exception());
   }
-  queue.finish();
-  pool.clear();  // joins
-  if (failure) std::rethrow_exception(failure);
+  writers.finish(job.stop);
 }
 
 }  // namespace wmr

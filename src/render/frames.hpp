@@ -18,8 +18,7 @@ namespace wmr {
 /// One plant's run to draw; its log must hold snapshots.
 struct PlantToDraw {
   const RunLog* log = nullptr;
-  bool ghost = false;      // drawn translucent, with a dashed trail of its own colour
-  bool alternate = false;  // a second solid robot: its trail in the alternate colour
+  bool ghost = false;  // drawn translucent, with a dashed trail; every plant has its colour
 };
 
 /// Reports frames done out of the total.
@@ -27,7 +26,7 @@ using FrameProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 /// Everything a render needs, and nothing of the scenario it does not.
 struct FrameJob {
-  std::filesystem::path dir;                // must exist; the PNGs go here
+  std::filesystem::path dir;                // must exist; the PNGs and the video go here
   const RobotDescription* model = nullptr;  // the robot drawn for every plant
   TrajectoryParams trajectory;              // the reference, drawn whole and as the carrot
   SimulationTiming timing;                  // the run's duration and controller period
@@ -48,8 +47,11 @@ std::string frame_name(std::size_t index);
 /// (interpolated between log rows), the carrot on `trajectory`, and the text overlay.
 FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, double t);
 
-/// Renders every frame of the job as PNGs. One thread draws while the others encode and
-/// write. Throws on the first failure; frames already written stay whole.
+/// Renders the job's frames: as PNGs (params.png), and streamed into ffmpeg as a video
+/// (params.video; render/video.hpp), drawing only the frames that either needs. One thread
+/// draws while the others encode and write. The top camera shows the reference and every
+/// robot's whole run, above the text panel. Throws on the first failure; frames already
+/// written stay whole, and no partial video is left.
 void render_frames(const FrameJob& job);
 
 }  // namespace wmr

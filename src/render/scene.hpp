@@ -21,6 +21,8 @@ struct RobotInScene {
   const RobotDescription* model = nullptr;
   RobotSnapshot state;
   bool ghost = false;
+  // The chassis (the box visuals) in this colour instead of the URDF's, to tell plants apart.
+  std::optional<Eigen::Vector3f> body_colour;
 };
 
 /// A path driven so far.
@@ -30,13 +32,23 @@ struct TrailInScene {
   bool dashed = false;
 };
 
-/// What one frame shows on top of the backdrop.
+/// A row of the text panel: a swatch of a plant's colour (its legend) and its numbers.
+struct PlantLabel {
+  std::string text;
+  Eigen::Vector3f colour;
+  bool dashed = false;  // the plant's trail is dashed (the ghost)
+};
+
+/// What one frame shows on top of the backdrop. With any text, a panel below the scene
+/// (never over it) holds the time, the legend of the reference and the carrot, a scale bar
+/// (from above), and one row per plant.
 struct FrameContent {
   std::vector<RobotInScene> robots;
   std::vector<TrailInScene> trails;
   std::optional<Vec2> carrot;     // [m]
   std::vector<Vec2> carrot_from;  // [m], each robot's R, joined to the carrot by a segment
-  std::vector<std::string> text;  // overlay lines, top left
+  std::string time_text;          // the panel's first row; the panel is drawn when not empty
+  std::vector<PlantLabel> labels;
 };
 
 /// Colours of the scene, shared with the tests that look for them.
@@ -45,9 +57,21 @@ inline const Eigen::Vector3f kBackground{0.94f, 0.94f, 0.92f};  // the ground
 inline const Eigen::Vector3f kGrid{0.78f, 0.78f, 0.76f};
 inline const Eigen::Vector3f kReference{0.85f, 0.08f, 0.08f};
 inline const Eigen::Vector3f kTrail{0.10f, 0.25f, 0.95f};
-inline const Eigen::Vector3f kGhostTrail{0.60f, 0.30f, 0.80f};
-inline const Eigen::Vector3f kAlternateTrail{0.95f, 0.50f, 0.05f};
 inline const Eigen::Vector3f kCarrot{1.00f, 0.55f, 0.00f};
+inline const Eigen::Vector3f kPanel{1.00f, 1.00f, 1.00f};  // the text panel below the scene
+inline const Eigen::Vector3f kText{0.10f, 0.10f, 0.10f};
+// One body and trail colour per plant, far from each other, the reference and the carrot.
+inline const Eigen::Vector3f kKinematic{0.60f, 0.30f, 0.80f};   // purple
+inline const Eigen::Vector3f kBullet{0.10f, 0.25f, 0.95f};      // blue
+inline const Eigen::Vector3f kMujoco{0.05f, 0.60f, 0.30f};      // green
+inline const Eigen::Vector3f kOtherPlant{0.40f, 0.40f, 0.40f};  // a plant not named above
+/// The body and trail colour of the plant called `plant`.
+inline const Eigen::Vector3f& of_plant(const std::string& plant) {
+  if (plant == "kinematic") return kKinematic;
+  if (plant == "bullet") return kBullet;
+  if (plant == "mujoco") return kMujoco;
+  return kOtherPlant;
+}
 }  // namespace scene_colour
 
 }  // namespace wmr

@@ -2,12 +2,15 @@
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
-#include <stb_easy_font.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+
+#include "render/font.hpp"
+#include "render/overlay.hpp"
 
 namespace wmr {
 
@@ -133,8 +136,12 @@ void draw_robot(const RobotInScene& robot) {
     for (const ShapeDescription& shape : robot.model->links[i].visuals) {
       glPushMatrix();
       multiply(poses[i] * shape.origin);
-      glColor4f(static_cast<float>(shape.rgba[0]), static_cast<float>(shape.rgba[1]),
-                static_cast<float>(shape.rgba[2]), alpha);
+      if (robot.body_colour && shape.kind == ShapeDescription::Kind::kBox) {
+        colour(*robot.body_colour, alpha);
+      } else {
+        glColor4f(static_cast<float>(shape.rgba[0]), static_cast<float>(shape.rgba[1]),
+                  static_cast<float>(shape.rgba[2]), alpha);
+      }
       switch (shape.kind) {
         case ShapeDescription::Kind::kBox:
           draw_box(shape.box_size);
@@ -272,55 +279,6 @@ void draw_robot_layer(const FrameContent& frame) {
   glDisable(GL_DEPTH_TEST);
 }
 
-// The text overlay, in pixels from the top left, on a light panel; the frame is
-// `width` x `height` pixels before supersampling.
-void draw_text_panel(const std::vector<std::string>& lines, int width, int height, int ss) {
-  if (lines.empty()) return;
-  {
-    const Eigen::Matrix4d flip = [&] {
-      Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-      m(0, 0) = 2.0 / (width * ss);
-      m(1, 1) = -2.0 / (height * ss);
-      m(0, 3) = -1.0;
-      m(1, 3) = 1.0;
-      return m;
-    }();
-    load(GL_PROJECTION, flip);
-    load(GL_MODELVIEW, Eigen::Matrix4d::Identity());
-    glEnable(GL_BLEND);
-    const double scale = 1.5 * ss;  // stb_easy_font is 7 px high
-    const double line_height = 12.0 * scale;
-    int widest = 0;
-    for (const std::string& text : lines) {
-      std::string copy = text;
-      widest = std::max(widest, stb_easy_font_width(copy.data()));
-    }
-    glColor4f(1.0f, 1.0f, 1.0f, 0.75f);
-    glBegin(GL_QUADS);
-    const double panel_w = (widest + 12.0) * scale;
-    const double panel_h = (static_cast<double>(lines.size()) * 12.0 + 8.0) * scale;
-    glVertex2d(0, 0);
-    glVertex2d(panel_w, 0);
-    glVertex2d(panel_w, panel_h);
-    glVertex2d(0, panel_h);
-    glEnd();
-    static thread_local char quads[64000];
-    glColor3f(0.1f, 0.1f, 0.1f);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      std::string text = lines[i];
-      const int count = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, quads, sizeof quads);
-      glPushMatrix();
-      glTranslated(6.0 * scale, 6.0 * scale + static_cast<double>(i) * line_height, 0.0);
-      glScaled(scale, scale, 1.0);
-      glVertexPointer(2, GL_FLOAT, 16, quads);
-      glDrawArrays(GL_QUADS, 0, count * 4);
-      glPopMatrix();
-    }
-    glDisableClientState(GL_VERTEX_ARRAY);
-  }
-}
-
 }  // namespace
 
 // The OSMesa context and the buffer it draws into.
@@ -362,7 +320,10 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
                             const Camera& camera) {
   context_->make_current();
   const int ss = supersample_;
-  glViewport(0, 0, width_ * ss, height_ * ss);
+  // The scene above the text panel; GL counts rows from the bottom.
+  const PanelLayout layout = panel_layout(frame, height_);
+  const int panel_height = height_ - layout.scene_height;
+  glViewport(0, panel_height * ss, width_ * ss, layout.scene_height * ss);
   // Looking straight down, the ground fills the view: clearing to its colour draws it. A
   // perspective view clears to the sky and draws the ground as a quad.
   const bool from_above = camera.projection(3, 3) == 1.0;  // orthographic
@@ -374,9 +335,17 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
   load(GL_MODELVIEW, camera.view);
   draw_ground_layer(backdrop, frame, from_above, ss);
   draw_robot_layer(frame);
-  draw_text_panel(frame.text, width_, height_, ss);
   glFinish();
-  return downsample();
+  Image image = downsample();
+  if (!frame.time_text.empty()) {
+    if (!font_) font_ = std::make_unique<Font>(find_font());
+    std::optional<double> pixels_per_metre;
+    if (from_above) {
+      pixels_per_metre = (camera.project({1.0, 0.0, 0.0}) - camera.project({0.0, 0.0, 0.0})).norm();
+    }
+    draw_panel(image, frame, layout, *font_, pixels_per_metre);
+  }
+  return image;
 }
 
 Image SceneRenderer::downsample() const {

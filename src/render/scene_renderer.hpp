@@ -8,6 +8,8 @@
 
 namespace wmr {
 
+class Font;
+
 /// Draws scenes off-screen with OSMesa (Mesa's software rasteriser: no display, no GPU) and
 /// returns them as images. The scene is drawn at `supersample` times the size in each
 /// direction and averaged down, so that lines and edges are smooth. One renderer owns one GL
@@ -19,7 +21,9 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  /// The frame, `width` x `height`, rows from the top. `camera` is for the output size.
+  /// The frame, `width` x `height`, rows from the top. With text, the bottom rows are the
+  /// text panel (panel_layout in render/overlay.hpp) and `camera` is for the scene above it:
+  /// `width` x the layout's scene_height; without, for the whole frame.
   Image render(const SceneBackdrop& backdrop, const FrameContent& frame, const Camera& camera);
 
  private:
@@ -28,6 +32,7 @@ class SceneRenderer {
 
   class Context;
   std::unique_ptr<Context> context_;
+  std::unique_ptr<Font> font_;  // made at the first frame with text
   int width_;
   int height_;
   int supersample_;

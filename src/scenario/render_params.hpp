@@ -16,6 +16,16 @@ constexpr auto enum_names(CameraKind) {
                     EnumName<CameraKind>{CameraKind::kChase, "chase"}};
 }
 
+/// The container of the video (render.video).
+enum class VideoFormat {
+  kMp4,  // H.264 in MP4
+  kGif,  // an animated GIF (for READMEs), at most 25 frames per second
+};
+constexpr auto enum_names(VideoFormat) {
+  return std::array{EnumName<VideoFormat>{VideoFormat::kMp4, "mp4"},
+                    EnumName<VideoFormat>{VideoFormat::kGif, "gif"}};
+}
+
 /// Settings of the frame renderer (scenario key `render`, or --render).
 struct RenderParams {
   bool enabled = false;  // a `render:` section turns it on unless it says enabled: false
@@ -24,7 +34,10 @@ struct RenderParams {
   int height = 480;      // [px]
   int supersample = 2;   // each output pixel averages supersample^2 rendered samples
   CameraKind camera = CameraKind::kTop;
-  bool video = false;  // also assemble video.mp4 with ffmpeg, when it is installed
+  bool png = true;     // write every frame as a PNG
+  bool video = false;  // also stream the frames into a video with ffmpeg
+  VideoFormat video_format = VideoFormat::kMp4;
+  double speed = 4.0;  // simulated seconds shown per second of video
 
   template <class S, class V>
   static void fields(S& s, V& v) {
@@ -44,7 +57,12 @@ struct RenderParams {
                             .range = whole(1, 4)});
     v.field(s.camera, {.name = "camera",
                        .doc = "top: from above, fitted to the path; chase: behind the robot"});
-    v.field(s.video, {.name = "video", .doc = "also video.mp4, with ffmpeg"});
+    v.field(s.png, {.name = "png", .doc = "write every frame as a PNG (--video alone: false)"});
+    v.field(s.video, {.name = "video", .doc = "also a video of the frames, with ffmpeg"});
+    v.field(s.video_format, {.name = "video_format", .doc = "mp4 (H.264) or gif (for READMEs)"});
+    v.field(s.speed, {.name = "speed",
+                      .doc = "simulated seconds per second of video (1: real time)",
+                      .range = left_open_interval(0.0, 1000.0)});
   }
 };
 

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
+#include "core/process.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -177,6 +179,39 @@ TEST(CliRun, RenderOneFolderPerSinglePlant) {
             0);
   EXPECT_TRUE(fs::exists(tmp / "o/kinematic/frame_00010.png"));
   EXPECT_FALSE(fs::exists(tmp / "o/paths.png"));
+}
+
+// A video without ffmpeg is refused before any work, with the command that installs it.
+TEST(CliRun, AVideoWithoutFfmpegIsRefusedUpFront) {
+  test::TempDir tmp;
+  fs::create_directory(tmp / "bin");  // a PATH with nothing on it
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", (tmp / "bin").c_str(), 1);
+  const CliResult r =
+      cli({"run", scenario("line"), "--video", "--no-plots", "--out", (tmp / "o").string()});
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("ffmpeg is not installed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("apt-get install ffmpeg"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "o"));
+}
+
+// --video alone streams the frames into video.mp4 and writes no PNG; with --frames too, both.
+TEST(CliRun, VideoAloneWritesNoPngs) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  test::TempDir tmp;
+  const CliResult r = cli({"run", scenario("line"), "--video", "--plant", "kinematic", "-q",
+                           "--no-plots", "--set", "duration=0.5", "--out", (tmp / "o").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(tmp / "o/kinematic/video.mp4"));
+  EXPECT_FALSE(fs::exists(tmp / "o/kinematic" / frame_name(0)));
+  const CliResult both =
+      cli({"run", scenario("line"), "--video", "--frames", "--speed", "1", "--plant", "kinematic",
+           "-q", "--no-plots", "--set", "duration=0.5", "--out", (tmp / "p").string()});
+  ASSERT_EQ(both.code, 0) << both.err;
+  EXPECT_TRUE(fs::exists(tmp / "p/kinematic/video.mp4"));
+  EXPECT_TRUE(fs::exists(tmp / "p/kinematic" / frame_name(10)));
 }
 
 // A build without an optional part says so before any work: exit 2, nothing written.

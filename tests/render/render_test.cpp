@@ -6,12 +6,16 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/process.hpp"
 #include "experiment/run.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "render/camera.hpp"
+#include "render/font.hpp"
 #include "render/frames.hpp"
+#include "render/overlay.hpp"
 #include "render/png.hpp"
 #include "render/scene_renderer.hpp"
+#include "render/video.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 #include "trajectory/polyline.hpp"
@@ -247,6 +251,260 @@ TEST(RenderFrames, AFailedRenderLeavesNoHalfWrittenPng) {
     EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
     if (name == "frame_00005.png") continue;
     EXPECT_EQ(decode(test::read_file(dir / name)).width, 640) << name;
+  }
+}
+
+// The rows and columns holding dark grey pixels (the text's; no colour of the scene).
+struct InkBox {
+  int left = 1 << 30, right = -1, top = 1 << 30, bottom = -1;
+  int height() const { return bottom - top + 1; }
+  int width() const { return right - left + 1; }
+};
+
+InkBox ink_box(const Image& image, const PixelRect& area) {
+  InkBox box;
+  for (int y = area.y; y < area.y + area.height; ++y) {
+    for (int x = area.x; x < area.x + area.width; ++x) {
+      const std::uint8_t* p = &image.rgb[3u * (static_cast<std::size_t>(y) * image.width + x)];
+      if (std::max({p[0], p[1], p[2]}) >= 128) continue;
+      box.left = std::min(box.left, x);
+      box.right = std::max(box.right, x);
+      box.top = std::min(box.top, y);
+      box.bottom = std::max(box.bottom, y);
+    }
+  }
+  return box;
+}
+
+Image blank(int width, int height) {
+  return {width, height, std::vector<std::uint8_t>(3u * width * height, 255)};
+}
+
+// DejaVu Sans's capitals are 1493 of its 2048 units per em high (its OS/2 cap height), and
+// its H is 1532 units wide with 201-unit side bearings: at 40 px per em, an H is 29.2 px high
+// and 22.1 px wide; at 20 px, half that. FreeType's hinting may move an edge by a pixel.
+TEST(Font, DrawsDejaVuSansCapitalsAtTheirSize) {
+  Font font(find_font());
+  for (const int em : {40, 20}) {
+    Image image = blank(120, 80);
+    font.draw(image, 10, 60, em, "H", {0.0f, 0.0f, 0.0f});
+    const InkBox box = ink_box(image, {0, 0, 120, 80});
+    EXPECT_NEAR(box.height(), 1493.0 / 2048 * em, 1.5) << em;
+    EXPECT_NEAR(box.width(), (1532.0 - 2 * 201) / 2048 * em, 1.5) << em;
+    EXPECT_EQ(box.bottom, 59) << em;  // the baseline is the row below the ink
+    EXPECT_NEAR(box.left, 10 + 201.0 / 2048 * em, 1.5) << em;
+    EXPECT_NEAR(font.width("HH", em), 2 * 1532.0 / 2048 * em, 1.0) << em;
+  }
+}
+
+// The text panel is a band below the scene: the frame's rows at the bottom, sized to the
+// frame (its em is height / 34), the time on its first row at that size.
+TEST(TextPanel, SitsBelowTheSceneAndIsReadableAtTheFrameSize) {
+  FrameContent frame;
+  frame.time_text = "t = 12.35 s";
+  frame.labels = {{"bullet:  e_l = +0.012 m", scene_colour::kBullet, false}};
+  for (const int height : {480, 1080}) {
+    const PanelLayout layout = panel_layout(frame, height);
+    const int em = static_cast<int>(std::lround(height / 34.0));
+    EXPECT_EQ(layout.font_px, em);
+    // Two rows of 1.35 em and 0.4 em above and below them.
+    EXPECT_NEAR(height - layout.scene_height, 2 * 1.35 * em + 0.8 * em, 2.0) << height;
+    const int width = height * 4 / 3;
+    SceneRenderer renderer(width, height, 1);
+    const Camera camera = top_camera({{0, 0}, {4, 3}}, width, layout.scene_height, 0.5);
+    const Image image = renderer.render(SceneBackdrop{}, frame, camera);
+    // The time: digits and '=' at the em's size; its ink is 0.73 em high (cap height).
+    const InkBox time = ink_box(image, {0, layout.scene_height + 1, layout.reference_swatch.x,
+                                        layout.padding + layout.row_height});
+    EXPECT_NEAR(time.height(), 0.729 * em, 1.5) << height;
+    EXPECT_GT(time.width(), 4 * em) << height;  // "t = 12.35 s" is about 5 em wide
+    EXPECT_EQ(time.bottom, layout.baseline(0) - 1) << height;
+    // Nothing dark (no text, no scale bar) above the panel: the scene has only grid and axes.
+    const InkBox scene = ink_box(image, {0, 0, width, layout.scene_height});
+    EXPECT_LT(scene.bottom, 0) << height;
+  }
+}
+
+TEST(TextPanel, ScaleBarIsTheLargestRoundLengthThatFits) {
+  EXPECT_DOUBLE_EQ(scale_bar_length(100.0, 115.0), 1.0);
+  EXPECT_DOUBLE_EQ(scale_bar_length(100.0, 250.0), 2.0);
+  EXPECT_DOUBLE_EQ(scale_bar_length(10.0, 99.0), 5.0);
+  EXPECT_DOUBLE_EQ(scale_bar_length(1000.0, 150.0), 0.1);
+}
+
+// A run of the mixed scenario, its kinematic log copied as two more plants 0.25 m and 0.5 m
+// to the side, so that a frame shows three robots and trails apart.
+struct ThreePlants {
+  Scenario scenario = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
+                                    {{"render.enabled", "true"}, {"render.fps", "0.5"}});
+  ScenarioRun run = run_scenario(scenario, {"kinematic"}, true);
+  RunLog bullet, mujoco;
+  FrameJob job;
+
+  ThreePlants() {
+    bullet = shifted(run.plants[0].log, "bullet", 0.25);
+    mujoco = shifted(run.plants[0].log, "mujoco", 0.5);
+    job.model = scenario.model.get();
+    job.trajectory = scenario.trajectory;
+    job.timing = scenario.timing;
+    job.params = scenario.render;
+    job.plants = {{&mujoco, false}, {&bullet, false}, {&run.plants[0].log, true}};
+  }
+  static RunLog shifted(const RunLog& log, const std::string& name, double dy) {
+    RunLog copy = log;
+    copy.plant = name;
+    for (LogRow& row : copy.rows) row.pose.y += dy;
+    for (RobotSnapshot& s : copy.snapshots) s.root.translation().y() += dy;
+    return copy;
+  }
+};
+
+TEST(FrameContentColours, EveryPlantHasItsOwnBodyTrailAndLegendColour) {
+  ThreePlants three;
+  const auto trajectory = make_trajectory(three.scenario.trajectory);
+  const FrameContent frame = frame_content(three.job, *trajectory, 20.0);
+  ASSERT_EQ(frame.robots.size(), 3u);
+  ASSERT_EQ(frame.labels.size(), 3u);
+  const std::vector<Eigen::Vector3f> expected{scene_colour::kMujoco, scene_colour::kBullet,
+                                              scene_colour::kKinematic};
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_TRUE(frame.robots[i].body_colour.has_value());
+    EXPECT_EQ(*frame.robots[i].body_colour, expected[i]) << i;
+    EXPECT_EQ(frame.trails[i].colour, expected[i]) << i;
+    EXPECT_EQ(frame.labels[i].colour, expected[i]) << i;
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GT((expected[i] - expected[j]).cwiseAbs().maxCoeff(), 0.3f) << i << " " << j;
+    }
+    // Far from the reference's red and the carrot's orange too.
+    EXPECT_GT((expected[i] - scene_colour::kReference).cwiseAbs().maxCoeff(), 0.3f) << i;
+    EXPECT_GT((expected[i] - scene_colour::kCarrot).cwiseAbs().maxCoeff(), 0.3f) << i;
+  }
+  EXPECT_NE(frame.labels[0].text.find("mujoco"), std::string::npos);
+  EXPECT_TRUE(frame.labels[2].dashed);  // the ghost
+}
+
+struct ColourBox {
+  int count = 0, in_panel = 0;
+  int left = 1 << 30, right = -1, top = 1 << 30, bottom = -1;
+};
+
+// The pixels near `colour`: how many, their bounding box above the panel, and how many lie
+// in the panel outside the legend's swatches.
+ColourBox colour_box(const Decoded& image, const Eigen::Vector3f& colour, int tolerance,
+                     const PanelLayout& layout) {
+  const Eigen::Vector3i target = to_bytes(colour);
+  ColourBox box;
+  std::vector<PixelRect> swatches = layout.plant_swatches;
+  swatches.push_back(layout.reference_swatch);
+  swatches.push_back(layout.carrot_swatch);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!near_colour(image.at(x, y), target, tolerance)) continue;
+      if (y >= layout.scene_height) {
+        const bool swatch = std::any_of(swatches.begin(), swatches.end(),
+                                        [&](const PixelRect& r) { return r.contains(x, y); });
+        if (!swatch) ++box.in_panel;
+        continue;
+      }
+      ++box.count;
+      box.left = std::min(box.left, x);
+      box.right = std::max(box.right, x);
+      box.top = std::min(box.top, y);
+      box.bottom = std::max(box.bottom, y);
+    }
+  }
+  return box;
+}
+
+// The top camera frames the reference and every robot's whole run above the panel: at t = 0
+// (the robot starts off the path) and at t = 40 s (every trail whole, the last straight at
+// the bottom of the scene), the robots', trails' and reference's pixels are all in the scene,
+// clear of its edges, and none is in the panel but the legend's swatches.
+TEST(RenderFrames, TheTopCameraFramesEveryPathAboveThePanel) {
+  ThreePlants three;
+  test::TempDir dir;
+  three.job.dir = dir.path();
+  render_frames(three.job);
+  const auto trajectory = make_trajectory(three.scenario.trajectory);
+  const PanelLayout layout =
+      panel_layout(frame_content(three.job, *trajectory, 0.0), three.scenario.render.height);
+  ASSERT_LT(layout.scene_height, three.scenario.render.height);
+  // 40 s at 0.5 frames per second: frames 0 to 20.
+  for (const char* name : {"frame_00000.png", "frame_00020.png"}) {
+    const Decoded image = decode(test::read_file(dir / name));
+    for (const Eigen::Vector3f& colour :
+         {scene_colour::kReference, scene_colour::kBullet, scene_colour::kMujoco}) {
+      const ColourBox box = colour_box(image, colour, 10, layout);
+      EXPECT_GT(box.count, 50) << name << " " << colour.transpose();
+      EXPECT_EQ(box.in_panel, 0) << name << " " << colour.transpose();
+      EXPECT_GT(box.left, 0) << name << " " << colour.transpose();
+      EXPECT_LT(box.right, image.width - 1) << name << " " << colour.transpose();
+      EXPECT_GT(box.top, 0) << name << " " << colour.transpose();
+      EXPECT_LT(box.bottom, layout.scene_height - 1) << name << " " << colour.transpose();
+    }
+  }
+}
+
+TEST(VideoPlan, ShowsSpeedTimesRealTimeWithinTheFormatsRate) {
+  // 801 frames at 20 fps, 4x: 80 frames per second of video, more than MP4's 60: every
+  // second frame at 40 fps, 401 frames, 10.025 s.
+  const VideoPlan mp4 = video_plan(801, 20.0, 4.0, VideoFormat::kMp4);
+  EXPECT_EQ(mp4.stride, 2u);
+  EXPECT_DOUBLE_EQ(mp4.rate, 40.0);
+  EXPECT_EQ(mp4.frames, 401u);
+  // GIF at most 25: every fourth at 20 fps.
+  const VideoPlan gif = video_plan(801, 20.0, 4.0, VideoFormat::kGif);
+  EXPECT_EQ(gif.stride, 4u);
+  EXPECT_DOUBLE_EQ(gif.rate, 20.0);
+  EXPECT_EQ(gif.frames, 201u);
+  // Real time at 20 fps: every frame.
+  const VideoPlan real = video_plan(801, 20.0, 1.0, VideoFormat::kMp4);
+  EXPECT_EQ(real.stride, 1u);
+  EXPECT_EQ(real.frames, 801u);
+  const std::vector<std::string> argv = ffmpeg_arguments(mp4, 640, 480, VideoFormat::kMp4, "v");
+  EXPECT_EQ(argv.front(), "ffmpeg");
+  EXPECT_EQ(argv.back(), "v");
+}
+
+// What ffprobe says of a video: its frame count and duration [s].
+std::pair<long, double> probe(const fs::path& video) {
+  const fs::path dir = video.parent_path();
+  const int status = run_program({"ffprobe", "-v", "error", "-count_frames", "-select_streams",
+                                  "v:0", "-show_entries", "stream=nb_read_frames:format=duration",
+                                  "-of", "default=noprint_wrappers=1", video.string()},
+                                 dir, dir / "probe.txt");
+  EXPECT_EQ(status, 0);
+  long frames = -1;
+  double duration = -1.0;
+  for (const std::string& line : test::lines_of(test::read_file(dir / "probe.txt"))) {
+    if (line.rfind("nb_read_frames=", 0) == 0) frames = std::stol(line.substr(15));
+    if (line.rfind("duration=", 0) == 0) duration = std::stod(line.substr(9));
+  }
+  fs::remove(dir / "probe.txt");
+  return {frames, duration};
+}
+
+// A 2 s run at 20 fps is 41 frames; at 4x real time that is 80 frames per second of video:
+// MP4 takes every second frame at 40 fps (21 frames, 0.525 s), GIF every fourth at 20 fps
+// (11 frames, 0.55 s). No PNG is written, and no partial file or log is left.
+TEST(RenderFrames, StreamsAVideoOfTheRightLengthWithoutPngs) {
+  if (!find_program("ffmpeg") || !find_program("ffprobe")) GTEST_SKIP() << "no ffmpeg";
+  for (const auto& [format, frames, duration] :
+       {std::tuple{VideoFormat::kMp4, 21L, 0.525}, std::tuple{VideoFormat::kGif, 11L, 0.55}}) {
+    const Scenario s = load_scenario(test::source_dir() / "scenarios/circle.yaml",
+                                     {{"duration", "2.0"}, {"render.enabled", "true"}});
+    const ScenarioRun run = run_scenario(s, {"kinematic"}, true);
+    test::TempDir dir;
+    FrameJob job = job_of(dir.path(), s, run);
+    job.params.png = false;
+    job.params.video = true;
+    job.params.video_format = format;
+    render_frames(job);
+    const std::string name = video_name(format);
+    EXPECT_EQ(listing(dir.path()), std::vector<std::string>{name});
+    const auto [probed_frames, probed_duration] = probe(dir / name);
+    EXPECT_EQ(probed_frames, frames) << name;
+    EXPECT_NEAR(probed_duration, duration, 0.021) << name;
   }
 }
 
