@@ -60,7 +60,7 @@ void BM_DrawFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_DrawFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-// Encoding that frame as we do (the sub filter, zlib level 1 run-length).
+// Encoding that frame as we do (rows unfiltered, zlib level 1).
 void BM_EncodePng(benchmark::State& state) {
   const Fixture& f = fixture();
   SceneRenderer renderer(640, 480, 2);

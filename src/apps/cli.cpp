@@ -89,8 +89,9 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   // With several plants the ideal one (the first) is the ghost of the physics robots, the
   // last of which leads the chase camera. Each plant has its own colour.
   const std::size_t count = run.plants.size();
-  for (std::size_t i = count; i-- > 0;)
+  for (std::size_t i = count; i-- > 0;) {
     job.plants.push_back({&run.plants[i].log, count >= 2 && i == 0});
+  }
   const std::string folder = count == 1   ? run.plants.front().log.plant
                              : count == 2 ? "both"
                                           : "all";

@@ -120,7 +120,7 @@ void Font::draw(Image& image, int x, int baseline, int pixel_size, std::string_v
       for (int column = 0; column < g.width; ++column) {
         const int px = pen + g.left + column;
         if (px < 0 || px >= image.width) continue;
-        const float cover = g.coverage[static_cast<std::size_t>(row * g.width + column)] / 255.0f;
+        const float cover = g.coverage[static_cast<std::size_t>(row) * g.width + column] / 255.0f;
         if (cover <= 0.0f) continue;
         std::uint8_t* pixel = &image.rgb[3 * (static_cast<std::size_t>(y) * image.width + px)];
         for (int k = 0; k < 3; ++k) {

@@ -7,8 +7,7 @@
 
 namespace wmr {
 
-/// The image as PNG bytes: every row with the "sub" filter, deflated by zlib at level 1 with
-/// its run-length strategy (3-4x faster than stb_image_write at its fastest, for similar sizes).
+/// The image as PNG bytes: rows unfiltered, deflated by zlib at level 1.
 std::string encode_png(const Image& image);
 
 /// Writes PNG bytes to `file` through a temporary name and a rename, so that a reader never

@@ -358,6 +358,24 @@ Image SceneRenderer::downsample() const {
   image.rgb.resize(std::size_t{3} * width_ * height_);
   const std::uint8_t* buffer = context_->buffer().data();
   const std::size_t full_width = static_cast<std::size_t>(width_) * ss;
+  if (ss == 2) {
+    // The default, on the drawing thread's critical path: each byte the rounded mean of its
+    // four samples, (sum + 2) / 4 as in the general loop below, in a loop the compiler
+    // vectorises (the general one took a third of a frame's time).
+    for (int y = 0; y < height_; ++y) {
+      const std::uint8_t* lower =
+          buffer + std::size_t{8} * static_cast<std::size_t>(height_ - 1 - y) * full_width;
+      const std::uint8_t* upper = lower + 4 * full_width;
+      std::uint8_t* out = &image.rgb[std::size_t{3} * y * width_];
+      for (int x = 0; x < width_; ++x, lower += 8, upper += 8, out += 3) {
+        for (int c = 0; c < 3; ++c) {
+          out[c] = static_cast<std::uint8_t>(
+              (lower[c] + lower[4 + c] + upper[c] + upper[4 + c] + 2) >> 2);
+        }
+      }
+    }
+    return image;
+  }
   const int samples = ss * ss;
   std::vector<int> sums(std::size_t{3} * width_);
   // The rounded average of every possible block sum, so the loop below does no division.
@@ -368,6 +386,7 @@ Image SceneRenderer::downsample() const {
       average[sum] = static_cast<std::uint8_t>((sum + samples / 2) / samples);
     }
   }
+  const std::uint8_t* rounded_mean = average.data();  // not the thread-local in the loop
   for (int y = 0; y < height_; ++y) {
     std::fill(sums.begin(), sums.end(), 0);
     const std::size_t first_row = static_cast<std::size_t>(height_ - 1 - y) * ss;
@@ -384,7 +403,7 @@ Image SceneRenderer::downsample() const {
     }
     std::uint8_t* out = &image.rgb[std::size_t{3} * y * width_];
     for (std::size_t i = 0; i < sums.size(); ++i) {
-      out[i] = average[static_cast<std::size_t>(sums[i])];
+      out[i] = rounded_mean[static_cast<std::size_t>(sums[i])];
     }
   }
   return image;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "core/format.hpp"
+#include "core/read_file.hpp"
+#include "core/text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -14,9 +16,25 @@ namespace {
 
 constexpr const char* kLogName = "ffmpeg.log";
 
+// One palette for a GIF's whole clip, from its frames' colours (the scene has few), and a
+// light ordered dither: far cleaner than ffmpeg's fixed default palette.
+constexpr const char* kGifFilter =
+    "split[frames][copy];[copy]palettegen=stats_mode=full[palette];"
+    "[frames][palette]paletteuse=dither=bayer:bayer_scale=4";
+
 double fastest_rate(VideoFormat format) { return format == VideoFormat::kGif ? 25.0 : 60.0; }
 
 std::string partial_name(VideoFormat format) { return video_name(format) + ".partial"; }
+
+// What ffmpeg said, shortened to one line: the log goes with the failed run's output folder.
+std::string ffmpeg_said(const fs::path& log) {
+  try {
+    const std::string text = read_text_file(log, std::uintmax_t{1} << 20);
+    return text.empty() ? "no message" : shown(text, 300);
+  } catch (const std::exception&) {
+    return "no message";
+  }
+}
 
 }  // namespace
 
@@ -53,12 +71,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int 
                                 "-i",
                                 "pipe:0"};
   if (format == VideoFormat::kGif) {
-    // One palette for the whole clip, from its frames' colours (the scene has few), and a
-    // light ordered dither: far cleaner than ffmpeg's fixed default palette.
-    argv.insert(argv.end(), {"-vf",
-                             "split[frames][copy];[copy]palettegen=stats_mode=full[palette];"
-                             "[frames][palette]paletteuse=dither=bayer:bayer_scale=4",
-                             "-loop", "0", "-f", "gif"});
+    argv.insert(argv.end(), {"-vf", kGifFilter, "-loop", "0", "-f", "gif"});
   } else {
     // yuv420p, which every player plays, needs even sides: pad an odd one by a pixel.
     argv.insert(argv.end(),
@@ -86,8 +99,7 @@ VideoStream::~VideoStream() {
 
 void VideoStream::write(const Image& frame) {
   if (!ffmpeg_->write(frame.rgb.data(), frame.rgb.size())) {
-    throw std::runtime_error("ffmpeg stopped reading the frames (see " +
-                             (dir_.filename() / kLogName).string() + ")");
+    throw std::runtime_error("ffmpeg stopped reading the frames: " + ffmpeg_said(dir_ / kLogName));
   }
 }
 
@@ -95,8 +107,8 @@ void VideoStream::finish(const StopToken& stop) {
   const int status = ffmpeg_->finish(stop);
   stop.throw_if_stopped();
   if (status != 0) {
-    throw std::runtime_error("ffmpeg failed to write " + name_ + " (see " +
-                             (dir_.filename() / kLogName).string() + ")");
+    throw std::runtime_error("ffmpeg failed to write " + name_ + ": " +
+                             ffmpeg_said(dir_ / kLogName));
   }
   std::error_code ec;
   fs::rename(dir_ / (name_ + ".partial"), dir_ / name_, ec);

@@ -44,10 +44,11 @@ class VideoStream {
   VideoStream(const VideoStream&) = delete;
   VideoStream& operator=(const VideoStream&) = delete;
 
-  /// Sends the next frame. Throws std::runtime_error when ffmpeg no longer reads.
+  /// Sends the next frame. Throws std::runtime_error with ffmpeg's message when it no longer
+  /// reads.
   void write(const Image& frame);
-  /// Ends the video and waits for ffmpeg. Throws std::runtime_error pointing at its log when
-  /// it failed.
+  /// Ends the video and waits for ffmpeg. Throws std::runtime_error with its message when it
+  /// failed.
   void finish(const StopToken& stop);
 
  private:

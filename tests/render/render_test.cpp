@@ -77,7 +77,7 @@ class KnownFrame : public ::testing::Test {
     camera = top_camera(backdrop.reference, 640, 480, 0.5);
     KinematicPlant plant(scenario.robot, scenario.model.get());
     plant.reset(robot_pose);
-    frame.robots.push_back({scenario.model.get(), plant.snapshot(), false});
+    frame.robots.push_back({scenario.model.get(), plant.snapshot(), false, std::nullopt});
     SceneRenderer renderer(640, 480, 2);
     png = encode_png(renderer.render(backdrop, frame, camera));
     image = decode(png);
