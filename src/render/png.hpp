@@ -7,7 +7,7 @@
 
 namespace wmr {
 
-/// The image as PNG bytes (stb_image_write with PNG filter 0 and zlib level 5, its fastest).
+/// The image as PNG bytes: rows unfiltered, deflated by zlib at level 1.
 std::string encode_png(const Image& image);
 
 /// Writes PNG bytes to `file` through a temporary name and a rename, so that a reader never
