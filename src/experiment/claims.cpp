@@ -453,9 +453,15 @@ bool settled(const RunLog& log, const ClaimThresholds& th) {
 ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const ClaimThresholds& th) {
   const bool inside = settled(*runs.inside.log, th);
   const bool outside = settled(*runs.outside.log, th);
-  const double hitch_before = std::abs(
-      hitch_angle(*std::find_if(runs.pushed.log->rows.rbegin(), runs.pushed.log->rows.rend(),
-                                [&](const LogRow& r) { return r.t < runs.reversal; })));
+  // Pushed, R starts ahead of the carrot (hitch angle pi); the robot has turned round once R
+  // trails it again.
+  double trails_again = kNaN;
+  for (const LogRow& row : runs.pushed.log->rows) {
+    if (row.t > runs.reversal && std::abs(hitch_angle(row)) < 0.1) {
+      trails_again = row.t;
+      break;
+    }
+  }
   const double e_after = max_abs_e_theta_from(*runs.pushed.log, runs.reversal + 1.0);
   const std::string evidence =
       "analytic discrete-time limit k_theta > " + number(runs.limit) + " 1/s; " +
@@ -463,8 +469,10 @@ ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const Clai
       (outside ? " settles" : " does not settle") + " (last " + number(th.convergence_window) +
       " s: wheel limit or lasting alternation); " +
       "pushed by the reversed carrot, the errors stay converged (max |e_theta| " + number(e_after) +
-      " rad after the reversal) while the hitch angle leaves " + number(hitch_before, 2) +
-      " rad and the robot swings round";
+      " rad after the reversal) while the hitch angle leaves pi: R, ahead of the carrot at "
+      "the reversal (" +
+      number(runs.reversal) + " s), trails it again from " + number(trails_again) +
+      " s, the robot having turned round";
   // The claim says every negative K converges: a negative K past the limit that does not
   // settle refutes its "if"; a settled run inside the limit is what its "only if" direction
   // leaves intact.
