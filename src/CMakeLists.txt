@@ -49,6 +49,7 @@ add_library(wmr_core STATIC
   sim/metrics.cpp
   sim/plant_run.cpp
   sim/engine_agreement.cpp
+  sim/effort_metrics.cpp
   sim/simulation.cpp
   scenario/load.cpp
   scenario/keys.cpp

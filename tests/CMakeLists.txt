@@ -22,6 +22,7 @@ add_executable(wmr_tests
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   sim/engine_agreement_test.cpp
+  sim/effort_metrics_test.cpp
   scenario/load_test.cpp
   scenario/samples_csv_test.cpp
   scenario/keys_test.cpp
