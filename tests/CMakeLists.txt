@@ -10,6 +10,7 @@ add_executable(wmr_tests
   core/template_text_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/mixed_test.cpp
+  trajectory/mixed_rounded_test.cpp
   trajectory/samples_test.cpp
   trajectory/polyline_test.cpp
   control/carrot_iol_test.cpp
