@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -10,23 +11,89 @@
 namespace wmr {
 namespace {
 
-// The search must return the candidate that a direct run of every candidate scores lowest,
-// and flag a value at the end of its axis.
+// A synthetic objective with its minimum at `optimum`: the squared distance in log space,
+// which the ladders' geometric steps see as a bowl.
+GainScore log_bowl(std::vector<double> optimum, std::atomic<int>& calls) {
+  return [optimum = std::move(optimum), &calls](const std::vector<double>& values) {
+    ++calls;
+    double sum = 0.0;
+    for (std::size_t a = 0; a < values.size(); ++a) {
+      const double d = std::log(values[a] / optimum[a]);
+      sum += d * d;
+    }
+    return sum;
+  };
+}
+
+// Initial grids {1, 2, 4} and {-1, -2, -4}, widening up to 3 rungs: from 1/8 to 32.
+std::vector<LadderAxis> two_axes() { return {{{"a"}, 1.0, 2.0, 3, 3}, {{"b"}, -1.0, 2.0, 3, 3}}; }
+
+TEST(LadderSearch, WidensToAnOptimumOutsideTheInitialGrid) {
+  std::atomic<int> calls = 0;
+  const SearchResult r = search_ladders(two_axes(), 60, log_bowl({16.0, -0.5}, calls));
+  EXPECT_DOUBLE_EQ(r.best[0], 16.0);
+  EXPECT_DOUBLE_EQ(r.best[1], -0.5);
+  // 8, 16 and 32 above 4; -0.5 and -0.25 below -1: one rung past each optimum shows it is one.
+  EXPECT_EQ(r.widened, (std::vector<int>{3, 2}));
+  EXPECT_EQ(r.at_edge, (std::vector<bool>{false, false}));
+  EXPECT_EQ(r.window_high[0], 32.0);
+  EXPECT_EQ(r.window_low[1], -0.25);
+  EXPECT_EQ(static_cast<int>(r.evaluated), calls.load());
+  EXPECT_LE(r.evaluated, 60u);
+}
+
+TEST(LadderSearch, ReportsAnOptimumBeyondTheWideningBound) {
+  std::atomic<int> calls = 0;
+  const SearchResult r = search_ladders(two_axes(), 100, log_bowl({1000.0, -2.0}, calls));
+  EXPECT_DOUBLE_EQ(r.best[0], 32.0);  // the bound: 4 * 2^3
+  EXPECT_DOUBLE_EQ(r.best[1], -2.0);
+  EXPECT_EQ(r.at_edge, (std::vector<bool>{true, false}));
+  EXPECT_EQ(r.at_bound, (std::vector<bool>{true, false}));
+  EXPECT_EQ(r.widened[0], 3);
+}
+
+TEST(LadderSearch, ABudgetThatStopsTheWideningLeavesTheEdgeFlaggedButNotAtTheBound) {
+  std::atomic<int> calls = 0;
+  // The 9 of the grid and one slab of 3: the next slab does not fit into 13.
+  const SearchResult r = search_ladders(two_axes(), 13, log_bowl({1000.0, -2.0}, calls));
+  EXPECT_DOUBLE_EQ(r.best[0], 8.0);
+  EXPECT_EQ(r.at_edge[0], true);
+  EXPECT_EQ(r.at_bound[0], false);
+  EXPECT_EQ(r.evaluated, 13u);  // the last one spent on refinement
+}
+
+TEST(LadderSearch, RefinesBetweenRungsToAQuarterRung) {
+  std::atomic<int> calls = 0;
+  // 2^1.25 = 2.378 and 2^1.5 = 2.83 lie between the rungs 2 and 4.
+  const SearchResult r =
+      search_ladders(two_axes(), 60, log_bowl({std::pow(2.0, 1.25), -std::pow(2.0, 1.5)}, calls));
+  EXPECT_DOUBLE_EQ(r.best[0], 2.38);  // rounded to 3 digits
+  EXPECT_DOUBLE_EQ(r.best[1], -2.83);
+  EXPECT_EQ(r.at_edge, (std::vector<bool>{false, false}));
+}
+
+TEST(LadderSearch, RefusesAnInitialGridLargerThanTheBudget) {
+  std::atomic<int> calls = 0;
+  EXPECT_THROW(search_ladders(two_axes(), 8, log_bowl({1.0, -1.0}, calls)), std::logic_error);
+}
+
+// The search must return the candidate that direct runs of the scenario score lowest.
 TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
   test::TempDir tmp;
   test::write_text(tmp / "t.yaml",
-                   "duration: 8\ninitial_pose: [0, 0.3, 0]\n"
+                   "duration: 8\ninitial_pose: [0, 0.3, 0]\nmetrics: { transient: 2 }\n"
                    "trajectory: { type: circle, radius: 1.0, angular_speed: 0.3 }\n");
-  const std::vector<GridAxis> grid = {
-      {{"controller.pure_pursuit.lookahead"}, {"0.8", "0.3", "0.5"}},
-      {{"controller.pure_pursuit.k_speed"}, {"0.5", "2"}}};
-  const TuningResult result = tune_controller(tmp / "t.yaml", "pure_pursuit", grid, {"kinematic"});
-  EXPECT_EQ(result.candidates, 6u);
+  const std::vector<LadderAxis> axes = {{{"controller.pure_pursuit.lookahead"}, 0.2, 2.0, 2, 0},
+                                        {{"controller.pure_pursuit.k_speed"}, 0.5, 4.0, 2, 0}};
+  // A budget of the grid alone: no widening (max_widening 0), no refinement.
+  const TuningResult result =
+      tune_controller(tmp / "t.yaml", "pure_pursuit", axes, {"kinematic"}, 4);
+  EXPECT_EQ(result.search.evaluated, 4u);
 
   double best = std::numeric_limits<double>::infinity();
   std::vector<Override> best_settings;
-  for (const std::string& lookahead : grid[0].values) {
-    for (const std::string& k_speed : grid[1].values) {
+  for (const char* lookahead : {"0.2", "0.4"}) {
+    for (const char* k_speed : {"0.5", "2"}) {
       const std::vector<Override> settings = {{"controller.type", "pure_pursuit"},
                                               {"controller.pure_pursuit.lookahead", lookahead},
                                               {"controller.pure_pursuit.k_speed", k_speed}};
@@ -44,9 +111,15 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
     EXPECT_EQ(result.best[i].key, best_settings[i].key);
     EXPECT_EQ(result.best[i].value, best_settings[i].value);
   }
-  // The k_speed axis has two values, so its winner is always at an end.
-  EXPECT_NE(std::find(result.edges.begin(), result.edges.end(), "controller.pure_pursuit.k_speed"),
-            result.edges.end());
+}
+
+TEST(Tuning, ScoresTheSettledCrossTrackNotTheDistanceToTheCarrot) {
+  PlantRun run;
+  run.log.rows.resize(3);
+  run.metrics.rms_cross_track_settled = 0.002;
+  run.metrics.rms_distance_settled = 0.05;  // rho behind the carrot, by design
+  run.metrics.rms_cross_track = 0.3;        // the start-up transient
+  EXPECT_EQ(tuning_objective(run), 0.002);
 }
 
 TEST(Tuning, AFailedRunScoresInfinity) {
