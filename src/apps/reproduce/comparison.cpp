@@ -30,7 +30,8 @@ constexpr std::size_t kTuningBudget = 48;
 // The ladders each controller is tuned on: the report's experiment design. The keys come from
 // the controllers' declarations, so they cannot name a field that does not exist. Every axis
 // doubles per rung; the initial grids hold the old grids' middles, and the widening bounds
-// keep the carrot and classic gains short of the discrete-time limit 2/dt = 40.
+// reach the discrete-time limit 2/dt = 40 of the carrot and classic gains (carrot_iol's
+// k_theta one rung past it), so that the search sees the instability rather than stops short.
 std::vector<LadderAxis> ladders(const std::string& type) {
   const auto key = [&](std::string_view field) { return controller_key(type, field); };
   if (type == "carrot_iol") {
