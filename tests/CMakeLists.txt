@@ -10,6 +10,7 @@ add_executable(wmr_tests
   core/template_text_test.cpp
   trajectory/trajectory_test.cpp
   trajectory/mixed_test.cpp
+  trajectory/mixed_rounded_test.cpp
   trajectory/samples_test.cpp
   trajectory/polyline_test.cpp
   control/carrot_iol_test.cpp
@@ -23,6 +24,7 @@ add_executable(wmr_tests
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   sim/engine_agreement_test.cpp
+  sim/effort_metrics_test.cpp
   scenario/load_test.cpp
   scenario/samples_csv_test.cpp
   scenario/keys_test.cpp
