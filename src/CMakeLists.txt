@@ -46,6 +46,7 @@ add_library(wmr_core STATIC
   plant/odometry.cpp
   plant/registry.cpp
   plant/runaway.cpp
+  plant/sensed_plant.cpp
   sim/metrics.cpp
   sim/plant_run.cpp
   sim/engine_agreement.cpp

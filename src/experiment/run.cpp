@@ -8,6 +8,7 @@
 #include "core/format.hpp"
 #include "core/plugin.hpp"
 #include "core/text.hpp"
+#include "plant/sensed_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
 #include "wmr_features.hpp"
@@ -112,9 +113,17 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop) {
   const PlantEntry* kind = builtin_plants().find(name);
   if (!kind) throw std::logic_error("no plant called " + name);
-  return kind->make({scenario.model.get(), scenario.robot, scenario.controller_geometry,
-                     scenario.physics, stop, scenario.mujoco,
-                     scenario.robot_params.motor_time_constant});
+  std::unique_ptr<Plant> plant = kind->make(
+      {scenario.model.get(), scenario.robot, scenario.controller_geometry, scenario.physics, stop,
+       scenario.mujoco, scenario.robot_params.motor_time_constant});
+  // A physics plant dead-reckons at its own step; the kinematic one is given odometry here,
+  // read once a controller period, as are all plants whose encoders the scenario models.
+  const SensorParams& sensors = scenario.sensors;
+  const bool read_encoders =
+      sensors.encoders() || (scenario.physics.feedback == Feedback::kOdometry && !kind->physics);
+  if (!read_encoders && !sensors.active()) return plant;
+  return std::make_unique<SensedPlant>(std::move(plant), sensors, scenario.controller_geometry,
+                                       read_encoders);
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,

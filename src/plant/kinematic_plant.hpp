@@ -36,6 +36,9 @@ class KinematicPlant final : public Plant {
   /// The wheels' speeds now [rad/s]: the commanded ones, unless they lag behind them.
   WheelSpeeds wheel_speeds() const { return wheels_; }
   Pose2 pose() const override { return pose_; }
+  std::optional<WheelAngles> wheel_angles() const override {
+    return WheelAngles{right_angle_, left_angle_};
+  }
   RobotSnapshot snapshot() const override;
   std::optional<std::string> fault() const override { return fault_; }
 

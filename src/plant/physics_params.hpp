@@ -9,7 +9,8 @@
 
 namespace wmr {
 
-/// Where the controller's pose feedback comes from on the physics plant.
+/// Where the controller's pose feedback comes from (every plant: the physics plants dead-reckon
+/// at their physics step, the kinematic plant once a controller period).
 enum class Feedback {
   kGroundTruth,  // the simulated pose of R
   kOdometry,     // dead reckoning from the wheel joint angles, as encoders would give
@@ -97,7 +98,7 @@ struct PhysicsParams {
                              .range = positive()});
     v.field(s.feedback, {.name = "feedback",
                          .doc = "the pose fed back: the truth, or dead reckoning from the wheel "
-                                "joint angles"});
+                                "joint angles (on every plant)"});
     v.field(s.max_tilt, {.name = "max_tilt",
                          .unit = "rad",
                          .doc = "tilted more, the robot has flipped: the run stops",

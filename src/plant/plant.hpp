@@ -11,6 +11,13 @@
 
 namespace wmr {
 
+/// The angles the two driven wheels have turned through [rad], forward-positive, as encoders
+/// on their axles would count them (from any fixed origin: only differences are used).
+struct WheelAngles {
+  double right = 0.0;
+  double left = 0.0;
+};
+
 /// A robot that the simulation loop drives. The loop sees only this interface.
 ///
 /// Each controller period the loop reads `pose()`, computes wheel-speed targets, calls
@@ -37,6 +44,10 @@ class Plant {
 
   /// The pose the controller is fed: the true pose, unless the plant estimates it (odometry).
   virtual Pose2 feedback_pose() const { return pose(); }
+
+  /// The wheels' angles now, for encoder models (plant/sensed_plant.hpp); nothing for a plant
+  /// that has no wheels to read.
+  virtual std::optional<WheelAngles> wheel_angles() const { return std::nullopt; }
 
   /// The configuration of the robot now. Plants that know no URDF leave the joints empty.
   virtual RobotSnapshot snapshot() const = 0;

@@ -12,6 +12,7 @@
 #include "model/robot_description.hpp"
 #include "plant/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
+#include "plant/sensor_params.hpp"
 #include "scenario/render_params.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
@@ -98,6 +99,7 @@ struct Scenario {
   TrajectoryParams trajectory;
   PhysicsParams physics;  // the physics plant's settings, and every plant's runaway limits
   MujocoParams mujoco;    // the MuJoCo plant's own settings
+  SensorParams sensors;   // latency and encoders between every plant and the controller
   MetricsParams metrics;
   RenderParams render;  // frames; enabled by a `render:` section or --render
 
@@ -135,6 +137,9 @@ struct Scenario {
                                   .required = true});
     nested(v, s.physics, {.name = "physics", .doc = "the physics plants"});
     nested(v, s.mujoco, {.name = "mujoco", .doc = "the MuJoCo plant's own settings"});
+    nested(v, s.sensors,
+           {.name = "sensors",
+            .doc = "feedback latency and wheel encoders, on every plant; none by default"});
     nested(v, s.metrics, {.name = "metrics", .doc = "how the metrics read a run"});
     nested(v, s.render, {.name = "render", .doc = "frames (the section turns them on)"});
   }

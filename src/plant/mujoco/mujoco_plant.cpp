@@ -251,6 +251,11 @@ Pose2 MujocoPlant::pose() const {
   return {r.x(), r.y(), std::atan2(rot(1, 0), rot(0, 0))};
 }
 
+std::optional<WheelAngles> MujocoPlant::wheel_angles() const {
+  // The angles of the last physics step, as its odometry read them.
+  return WheelAngles{world_->right.previous_angle, world_->left.previous_angle};
+}
+
 Pose2 MujocoPlant::feedback_pose() const {
   return physics_.feedback == Feedback::kOdometry ? world_->odometry.pose() : pose();
 }

@@ -37,6 +37,7 @@ class MujocoPlant final : public Plant {
   void advance(double dt) override;
   Pose2 pose() const override;
   Pose2 feedback_pose() const override;
+  std::optional<WheelAngles> wheel_angles() const override;
   RobotSnapshot snapshot() const override;
   std::optional<std::string> fault() const override;
   std::vector<std::string> extra_channel_names() const override;
