@@ -144,6 +144,7 @@ if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     apps/reproduce/figures.cpp
     apps/reproduce/stability.cpp
     apps/reproduce/sensitivity.cpp
+    apps/reproduce/robustness.cpp
     apps/reproduce/singularity.cpp
     apps/reproduce/internal_dynamics.cpp
     apps/reproduce/dynamics.cpp

@@ -102,6 +102,7 @@ TemplateValues reproduction_values(const ReportContext& ctx) {
   std::cerr << "reproduce: sensitivity to the mixed path\n";
   add(values, sensitivity_values(ctx, corners, th));
   std::cerr << "reproduce: past the paper\n";
+  add(values, robustness_values(ctx));
   add(values, singularity_values(ctx));
   add(values, internal_dynamics_values(ctx));
   add(values, dynamics_values(ctx));

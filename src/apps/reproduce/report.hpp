@@ -103,6 +103,10 @@ TemplateValues stability_values(const ReportContext& ctx);
 TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<double>& corners,
                                   const ClaimThresholds& thresholds);
 
+/// {{robustness_table}} and the numbers its prose quotes: the mixed path under feedback
+/// latency, encoder quantisation and noise, and r and b miscalibration.
+TemplateValues robustness_values(const ReportContext& ctx);
+
 /// {{singularity_table}}: starts with the carrot abeam, under two guards and two limits.
 TemplateValues singularity_values(const ReportContext& ctx);
 
