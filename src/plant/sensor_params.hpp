@@ -35,7 +35,7 @@ struct SensorParams {
              .unit = "ticks/rev",
              .doc = "wheel encoder ticks per revolution; any value feeds back odometry over "
                     "the encoders, on every plant; 0: the angle is read exactly",
-             .range = whole(0, 1e9)});
+             .range = whole(0, 1048576)});
     v.field(s.encoder_noise,
             {.name = "encoder_noise",
              .unit = "rad",
