@@ -19,6 +19,7 @@ add_executable(wmr_tests
   model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp
   plant/odometry_test.cpp
+  plant/sensed_plant_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
   sim/engine_agreement_test.cpp

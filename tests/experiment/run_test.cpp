@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "control/carrot_iol.hpp"
 #include "core/format.hpp"
 #include "output/run_files.hpp"
 #include "scenario/load.hpp"
@@ -76,6 +77,71 @@ TEST(Calibration, MiscalibratedRadiusLeavesTheLinearErrorItsClosedFormOffset) {
   const double offset = 0.3 * (1.0 - 1.0 / 1.02) / 0.1;
   const double expected = e_l0 * std::exp(-4.0) + offset * (1.0 - std::exp(-4.0));
   EXPECT_NEAR(run.plants[0].metrics.final_e_l, expected, 0.1 * expected);
+}
+
+// With sensors.latency = 1, the controller's errors at row k are those of the true pose of
+// row k - 1 against the reference of row k.
+TEST(Sensors, LatencyReachesTheControllerThroughTheScenario) {
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"sensors.latency", "1"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
+  const std::vector<LogRow>& rows = run.plants[0].log.rows;
+  const double rho = s.controller.get<CarrotIolParams>().rho;
+  for (std::size_t k = 1; k < rows.size(); k += 7) {
+    const CarrotErrors late = carrot_errors(rows[k - 1].pose, rows[k].reference.position, rho);
+    EXPECT_EQ(rows[k].command.errors.e_theta, late.e_theta) << "row " << k;
+    EXPECT_EQ(rows[k].command.errors.e_l, late.e_l) << "row " << k;
+  }
+}
+
+// physics.feedback: odometry now holds on the kinematic plant too. With the true geometry its
+// exact arcs retrace the plant's (to rounding); believing r 2 % too large, the robot tracks
+// in its own map and strays from the true path, where the same belief fed the true pose does
+// not.
+TEST(Sensors, OdometryFeedbackOnTheKinematicPlant) {
+  const auto path = test::source_dir() / "scenarios/circle.yaml";
+  const ScenarioRun truth = run_scenario(load_scenario(path), {"kinematic"});
+  const ScenarioRun odometry =
+      run_scenario(load_scenario(path, {{"physics.feedback", "odometry"}}), {"kinematic"});
+  ASSERT_EQ(truth.plants[0].log.rows.size(), odometry.plants[0].log.rows.size());
+  for (std::size_t k = 0; k < truth.plants[0].log.rows.size(); ++k) {
+    const Pose2& a = truth.plants[0].log.rows[k].pose;
+    const Pose2& b = odometry.plants[0].log.rows[k].pose;
+    EXPECT_NEAR(a.x, b.x, 1e-9);
+    EXPECT_NEAR(a.y, b.y, 1e-9);
+  }
+  const std::vector<Override> skewed{{"robot.calibration.wheel_radius_scale", "1.02"}};
+  std::vector<Override> skewed_odometry = skewed;
+  skewed_odometry.push_back({"physics.feedback", "odometry"});
+  const ScenarioRun fed_truth = run_scenario(load_scenario(path, skewed), {"kinematic"});
+  const ScenarioRun fed_odometry =
+      run_scenario(load_scenario(path, skewed_odometry), {"kinematic"});
+  EXPECT_LT(std::abs(fed_odometry.plants[0].metrics.final_e_l), 0.02);
+  EXPECT_GT(fed_odometry.plants[0].metrics.rms_cross_track_settled,
+            3.0 * fed_truth.plants[0].metrics.rms_cross_track_settled);
+}
+
+// The same seed gives the same run, another seed another one; quantised and noisy encoders
+// still track the mixed path within centimetres.
+TEST(Sensors, EncoderNoiseIsReproducibleAndTracks) {
+  const auto path = test::source_dir() / "scenarios/mixed.yaml";
+  const auto run_with = [&](const char* seed) {
+    return run_scenario(load_scenario(path, {{"sensors.encoder_noise", "0.003"},
+                                             {"sensors.encoder_resolution", "1024"},
+                                             {"sensors.seed", seed}}),
+                        {"kinematic"});
+  };
+  const ScenarioRun a = run_with("5"), b = run_with("5"), c = run_with("6");
+  ASSERT_EQ(a.plants[0].log.rows.size(), c.plants[0].log.rows.size());
+  bool differs = false;
+  for (std::size_t k = 0; k < a.plants[0].log.rows.size(); ++k) {
+    EXPECT_EQ(a.plants[0].log.rows[k].pose.x, b.plants[0].log.rows[k].pose.x);
+    EXPECT_EQ(a.plants[0].log.rows[k].pose.y, b.plants[0].log.rows[k].pose.y);
+    differs |= a.plants[0].log.rows[k].pose.x != c.plants[0].log.rows[k].pose.x;
+  }
+  EXPECT_TRUE(differs);
+  EXPECT_FALSE(a.failed());
+  EXPECT_LT(a.plants[0].metrics.rms_cross_track_settled, 0.05);
 }
 
 // summary.json parsed as JSON: its metrics equal the run's, its parameters the scenario's

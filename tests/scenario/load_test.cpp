@@ -207,6 +207,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{
             "bad_feedback", kValid + "physics: { feedback: gps }\n",
             "x.yaml:4:22: physics.feedback: expected one of ground_truth, odometry; got \"gps\""},
+        BadCase{"latency_too_long", kValid + "sensors: { latency: 11 }\n",
+                "x.yaml:4:21: sensors.latency: must be a whole number from 0 to 10"},
+        BadCase{"negative_encoder_noise", kValid + "sensors: { encoder_noise: -1 }\n",
+                "x.yaml:4:27: sensors.encoder_noise: must not be negative, got -1"},
+        BadCase{
+            "fractional_encoder_resolution", kValid + "sensors: { encoder_resolution: 1.5 }\n",
+            "x.yaml:4:32: sensors.encoder_resolution: must be a whole number from 0 to 1048576"},
         BadCase{"fractional_iterations", kValid + "physics: { solver_iterations: 2.5 }\n",
                 "x.yaml:4:31: physics.solver_iterations: must be a whole number from 1 to 10000"},
         BadCase{"negative_friction", kValid + "physics: { friction: -1 }\n",
