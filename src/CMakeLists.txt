@@ -47,6 +47,7 @@ add_library(wmr_core STATIC
   plant/odometry.cpp
   plant/registry.cpp
   plant/runaway.cpp
+  plant/sensed_plant.cpp
   sim/metrics.cpp
   sim/plant_run.cpp
   sim/engine_agreement.cpp
@@ -152,6 +153,7 @@ if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     apps/reproduce/paper_form.cpp
     apps/reproduce/sensitivity.cpp
     apps/reproduce/statistics.cpp
+    apps/reproduce/robustness.cpp
     apps/reproduce/singularity.cpp
     apps/reproduce/internal_dynamics.cpp
     apps/reproduce/dynamics.cpp
