@@ -22,6 +22,7 @@ add_library(wmr_core STATIC
   core/paths.cpp
   core/plugin.cpp
   core/process.cpp
+  core/progress.cpp
   core/read_file.cpp
   core/stop.cpp
   core/template_text.cpp
@@ -47,6 +48,7 @@ add_library(wmr_core STATIC
   plant/registry.cpp
   plant/runaway.cpp
   sim/metrics.cpp
+  sim/physics_warnings.cpp
   sim/plant_run.cpp
   sim/engine_agreement.cpp
   sim/simulation.cpp
@@ -118,7 +120,8 @@ add_custom_target(wmr_data ALL
 # Runs of scenarios on the plants, sweeps, comparisons and tuning.
 add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
                                    experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp)
-target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS} PRIVATE wmr_warnings)
+target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS}
+                                     PRIVATE nlohmann_json::nlohmann_json wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.
 foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
   if(TARGET ${plugin})

@@ -5,6 +5,7 @@ add_executable(wmr_tests
   core/angles_test.cpp
   core/diff_drive_test.cpp
   core/format_test.cpp
+  core/progress_test.cpp
   core/utf8_test.cpp
   core/text_test.cpp
   core/template_text_test.cpp
@@ -21,6 +22,7 @@ add_executable(wmr_tests
   plant/odometry_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
+  sim/physics_warnings_test.cpp
   sim/engine_agreement_test.cpp
   scenario/load_test.cpp
   scenario/samples_csv_test.cpp

@@ -4,13 +4,18 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <iomanip>
+#include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "apps/frames_plugin.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
+#include "core/progress.hpp"
 #include "core/stop.hpp"
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
@@ -22,6 +27,7 @@
 #include "scenario/keys.hpp"
 #include "scenario/load.hpp"
 #include "sim/engine_agreement.hpp"
+#include "trajectory/mixed.hpp"
 #include "version.hpp"
 
 namespace fs = std::filesystem;
@@ -52,6 +58,12 @@ std::vector<Override> overrides_of(const CommonArgs& args) {
   if (!args.fps.empty()) overrides.push_back({"render.fps", args.fps});
   if (args.video) overrides.push_back({"render.video", "true"});
   return overrides;
+}
+
+// The progress of long work on `err`: a bar when stderr is a terminal, a line every few
+// seconds otherwise, nothing when quiet.
+Progress work_progress(std::ostream& err, bool quiet) {
+  return Progress(err, progress_style_for(STDERR_FILENO, quiet));
 }
 
 // A bar on a terminal, a few plain lines otherwise, nothing when quiet.
@@ -111,12 +123,22 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   fs::remove(dir / folder / "ffmpeg.log", ec);
 }
 
+// The times [s] of the reference's corners: those of a mixed trajectory, none otherwise.
+std::vector<double> corner_times(const Scenario& scenario) {
+  if (const auto* mixed = std::get_if<MixedParams>(&scenario.trajectory)) {
+    return MixedTrajectory(*mixed).corner_times();
+  }
+  return {};
+}
+
 std::vector<std::string> plants_of(const CommonArgs& args) {
   return parse_plant_names(args.plants);
 }
 
 void add_scenario_options(CLI::App& command, CommonArgs& args) {
-  command.add_option("scenario", args.scenario, "Scenario file (YAML)")->required();
+  command.add_option("scenario", args.scenario, "Scenario file (YAML)")
+      ->required()
+      ->type_name("FILE");
   command.add_option("--set", args.sets, "Override a scenario key, e.g. controller.k_theta=-35")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
@@ -127,6 +149,7 @@ void add_plant_option(CLI::App& command, CommonArgs& args) {
   for (const std::string& c : plant_choices()) choices += (choices.empty() ? "" : ", ") + c;
   command.add_option("--plant", args.plants, "Plants to simulate, comma-separated: " + choices)
       ->delimiter(',')
+      ->type_name("PLANT,...")
       ->capture_default_str();
 }
 
@@ -199,6 +222,15 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
   out << "outputs: " << shown(dir.string(), 200) << "/\n";
 }
 
+// The plants' physics warnings, one line each; `what` names the run ("" or "kanayama, ").
+void print_warnings(std::ostream& err, const ScenarioRun& run, const std::string& what = "") {
+  for (const PlantRun& p : run.plants) {
+    for (const std::string& w : p.warnings) {
+      err << "wmr: warning: " << what << p.log.plant << ": " << w << '\n';
+    }
+  }
+}
+
 // `--out ""` is a mistake, not a request for the default folder.
 void check_out(const CLI::App& command, const CommonArgs& args) {
   if (command.count("--out") > 0 && args.out.empty()) {
@@ -216,11 +248,16 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   StagedDirectory staged(dir, "run", stop);
   // The longest name a run writes: a frame in its plant's folder, while it is written.
   staged.check_room("kinematic/frame_00000.png.partial");
-  const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled, stop);
+  const Progress progress = work_progress(err, args.quiet);
+  progress.start(progress_units(scenario, plants), "run");
+  const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled, stop, progress);
+  progress.finish();
   write_run_files(staged.path(), scenario, run, stop);
   if (!args.no_plots) {
     const std::string problem = write_run_plots(
-        staged.path(), {scenario.name, describe_controller(scenario.controller)}, plants, stop);
+        staged.path(),
+        {scenario.name, describe_controller(scenario.controller), corner_times(scenario)}, plants,
+        stop);
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   if (scenario.render.enabled) render_run(staged.path(), scenario, run, err, args.quiet, stop);
@@ -228,6 +265,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   stop.throw_if_stopped();
   staged.commit();
   if (!args.quiet) print_summary(out, scenario, run, dir);
+  print_warnings(err, run);
   if (run.failed()) {
     for (const PlantRun& p : run.plants) {
       if (p.log.failure) {
@@ -251,6 +289,39 @@ int command_validate(const CommonArgs& args, std::ostream& out, const StopToken&
   return kExitOk;
 }
 
+// The swept keys' last parts joined by "_", for a folder name: "k_theta" or "k_theta_k_l".
+std::string swept_keys(const SweepOptions& options) {
+  std::string keys;
+  for (const SweepAxis& axis : options.axes)
+    keys += (keys.empty() ? "" : "_") + leaf_key(axis.param);
+  return keys;
+}
+
+// The metric's value on every plant over the product of the axes, for the metric plots; the
+// runs of other shards are absent (NaN).
+MetricGrid metric_grid(const SweepOptions& options, const SweepOutcome& outcome) {
+  const SweepMetric metric = parse_sweep_metric(options);
+  MetricGrid grid;
+  grid.metric = metric.name + (metric.unit == "m"    ? " [mm]"
+                               : metric.unit.empty() ? ""
+                                                     : " [" + metric.unit + "]");
+  const double scale = metric.unit == "m" ? 1e3 : 1.0;
+  std::size_t total = 1;
+  for (const SweepAxis& axis : options.axes) {
+    grid.axes.push_back({leaf_key(axis.param), axis.values});
+    total *= axis.values.size();
+  }
+  grid.plants = options.plants;
+  grid.values.assign(options.plants.size(), std::vector<double>(total, std::nan("")));
+  for (const SweepRow& row : outcome.rows) {
+    if (row.status != "ok") continue;
+    for (std::size_t p = 0; p < row.metric.size(); ++p) {
+      grid.values[p][row.index] = scale * row.metric[p];
+    }
+  }
+  return grid;
+}
+
 int command_sweep(const CommonArgs& args, SweepOptions options, const std::string& shard,
                   std::ostream& out, std::ostream& err, const StopToken& stop) {
   if (!shard.empty()) parse_shard(shard, options);
@@ -258,9 +329,9 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   const std::vector<SweepPoint> points = prepare_sweep(args.scenario, overrides_of(args), options);
   fs::path dir = args.out;
   if (dir.empty()) {
-    // The base scenario's name; the swept key cannot change it and keep one folder.
+    // The base scenario's name; the swept keys cannot change it and keep one folder.
     const Scenario base = load_scenario(args.scenario, overrides_of(args));
-    dir = fs::path("renders") / (base.name + "_sweep_" + leaf_key(options.param));
+    dir = fs::path("renders") / (base.name + "_sweep_" + swept_keys(options));
     if (options.shard_count > 1) {
       dir /= "shard-" + std::to_string(options.shard_index) + "-of-" +
              std::to_string(options.shard_count);
@@ -268,13 +339,20 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   }
   StagedDirectory staged(dir, "sweep", stop);
   for (const SweepPoint& p : points) staged.check_room(p.folder + ".partial/comparison.csv");
-  const SweepOutcome outcome = run_sweep(points, options, staged.path(), stop);
+  const SweepOutcome outcome =
+      run_sweep(points, options, staged.path(), stop, work_progress(err, args.quiet));
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
     std::vector<SweepCurve> curves;
     curves.reserve(points.size());
-    for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
-    const std::string problem = write_sweep_plots(staged.path(), points.front().scenario.name,
-                                                  options.param, curves, options.plants, stop);
+    for (const SweepPoint& p : points) curves.push_back({p.label(options), p.folder});
+    std::string keys;
+    for (const SweepAxis& axis : options.axes) keys += (keys.empty() ? "" : " x ") + axis.param;
+    std::string problem = write_sweep_plots(staged.path(), points.front().scenario.name, keys,
+                                            curves, options.plants, stop);
+    if (problem.empty()) {
+      problem = write_metric_plots(staged.path(), points.front().scenario.name,
+                                   metric_grid(options, outcome), stop);
+    }
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   if (outcome.interrupted) {
@@ -296,12 +374,16 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   stop.throw_if_stopped();
   staged.commit();
   if (!args.quiet) {
-    out << "sweep of " << options.param << ": " << points.size() << " runs";
+    out << "sweep of " << swept_keys(options) << ": " << points.size() << " runs";
     if (options.shard_count > 1) {
       out << " (shard " << options.shard_index << " of " << options.shard_count << ")";
     }
-    out << ", " << outcome.failed << " failed\noutputs: " << shown(dir.string(), 200)
-        << "/sweep.csv\n";
+    out << ", " << outcome.failed << " failed; " << sweep_table(outcome.rows, options, false)
+        << "outputs: " << shown(dir.string(), 200) << "/sweep.md, sweep.csv\n";
+  }
+  if (outcome.warned) {
+    err << "wmr: warning: " << outcome.warned
+        << " sweep runs left the physics' assumptions (see \"warnings\" in their summary.json)\n";
   }
   if (outcome.failed) {
     err << "wmr: " << outcome.failed << " sweep runs stopped early on a fault (see sweep.csv)\n";
@@ -320,7 +402,10 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
   StagedDirectory staged(dir, "compare", stop);
   staged.check_room("point_offset_iol/comparison.csv");
-  const std::vector<ControllerRun> runs = run_comparison(base, types, plants, stop);
+  const Progress progress = work_progress(err, args.quiet);
+  progress.start(types.size() * progress_units(base, plants), "compare");
+  const std::vector<ControllerRun> runs = run_comparison(base, types, plants, stop, progress);
+  progress.finish();
   const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs, stop);
   if (!args.no_plots) {
     // Each controller's runs are in the folder of its name.
@@ -329,15 +414,16 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   }
   stop.throw_if_stopped();
   staged.commit();
+  for (const ControllerRun& entry : runs) print_warnings(err, entry.run, entry.type + ", ");
   if (!args.quiet) {
     out << base.name << ": " << types.size() << " controllers\n";
     out << std::left << std::setw(18) << "controller" << std::setw(11) << "plant" << std::setw(22)
-        << "rms cross-track [mm]" << std::setw(22) << "max cross-track [mm]"
+        << "rms cross-track [mm]" << std::setw(30) << "max cross-track, settled [mm]"
         << "peak wheel [rad/s]\n";
     for (const CompareRow& r : rows) {
       out << std::setw(18) << r.controller << std::setw(11) << r.plant << std::setw(22)
-          << format_fixed(1e3 * r.rms_cross_track, 1) << std::setw(22)
-          << format_fixed(1e3 * r.max_cross_track, 1) << format_fixed(r.peak_wheel_speed, 2)
+          << format_fixed(1e3 * r.rms_cross_track, 1) << std::setw(30)
+          << format_fixed(1e3 * r.max_cross_track_settled, 1) << format_fixed(r.peak_wheel_speed, 2)
           << (r.failed ? "  FAILED" : "") << '\n';
     }
     out << "outputs: " << shown(dir.string(), 200) << "/compare.md\n";
@@ -356,7 +442,9 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
 struct CommandLine {
   CommonArgs run_args, sweep_args, compare_args, validate_args;
   SweepOptions sweep_options;
-  std::string shard, values;
+  std::string shard;
+  // --param and --values, paired in order: the i-th --values lists the i-th key's values.
+  std::vector<std::string> params, values;
   std::vector<std::string> controller_names{kControllerNames.begin(), kControllerNames.end()};
   bool markdown = false;
   CLI::App *run = nullptr, *sweep = nullptr, *compare = nullptr, *validate = nullptr,
@@ -368,29 +456,57 @@ void add_run_command(CLI::App& app, CommandLine& cl) {
   CLI::App* run = cl.run =
       app.add_subcommand("run", "Run a scenario and write its logs and summary");
   add_scenario_options(*run, args);
-  run->add_option("--out", args.out, "Output directory (default renders/<name>/)");
+  run->add_option("--out", args.out, "Output directory (default renders/<name>/)")
+      ->type_name("DIR");
   add_plant_option(*run, args);
   run->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   run->add_flag("--no-plots", args.no_plots, "Do not draw plots with gnuplot");
   run->add_flag("--render", args.render, "Render PNG frames (as render.enabled: true)");
-  run->add_option("--camera", args.camera, "Frame camera: top or chase (render.camera)");
-  run->add_option("--fps", args.fps, "Frames per second of simulated time (render.fps)");
+  run->add_option("--camera", args.camera, "Frame camera: top or chase (render.camera)")
+      ->type_name("top|chase");
+  run->add_option("--fps", args.fps, "Frames per second of simulated time (render.fps)")
+      ->type_name("NUMBER>0");
   run->add_flag("--video", args.video, "Also assemble video.mp4 with ffmpeg (render.video)");
 }
 
 void add_sweep_command(CLI::App& app, CommandLine& cl) {
   CommonArgs& args = cl.sweep_args;
   CLI::App* sweep = cl.sweep =
-      app.add_subcommand("sweep", "Run a scenario once per value of one key, on all cores");
+      app.add_subcommand("sweep",
+                         "Run a scenario once per value of a key (or per combination of several "
+                         "keys' values), on all cores, and rank the runs by a metric");
   add_scenario_options(*sweep, args);
-  sweep->add_option("--param", cl.sweep_options.param, "Dotted scenario key to vary")->required();
-  sweep->add_option("--values", cl.values, "Comma-separated values; none may be empty")
+  sweep
+      ->add_option("--param", cl.params,
+                   "Dotted scenario key to vary; repeat it, each with its --values, for a grid "
+                   "(every combination)")
       ->required()
+      ->type_name("KEY")
       ->allow_extra_args(false);
-  sweep->add_option("--out", args.out, "Output directory (default renders/<name>_sweep_<key>/)");
-  sweep->add_option("--shard", cl.shard, "Run only values i with i % N == K (0 <= K < N)")
+  sweep
+      ->add_option("--values", cl.values,
+                   "Comma-separated values of the --param before it; none may be empty. Values "
+                   "starting with '-' go in one list: --values -1,-5 or --values=-1,-5")
+      ->required()
+      ->type_name("V1,V2,...")
+      ->allow_extra_args(false);
+  std::string metrics;
+  for (const MetricField& f : RunMetrics{}.fields()) {
+    metrics += (metrics.empty() ? "" : ", ") + f.name;
+  }
+  sweep
+      ->add_option("--metric", cl.sweep_options.metric,
+                   "Metric the table is sorted by, smallest first, read on the last plant unless "
+                   "PLANT. is given; one of " +
+                       metrics)
+      ->type_name("[PLANT.]METRIC")
+      ->capture_default_str();
+  sweep->add_option("--out", args.out, "Output directory (default renders/<name>_sweep_<keys>/)")
+      ->type_name("DIR");
+  sweep->add_option("--shard", cl.shard, "Run only runs i with i % N == K (0 <= K < N)")
       ->type_name("K/N");
-  sweep->add_option("--jobs,-j", cl.sweep_options.jobs, "Worker threads (default: one per core)");
+  sweep->add_option("--jobs,-j", cl.sweep_options.jobs, "Worker threads (default: one per core)")
+      ->type_name("N");
   add_plant_option(*sweep, args);
   sweep->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   sweep->add_flag("--no-plots", args.no_plots, "Do not draw the overlay plots");
@@ -406,8 +522,10 @@ void add_compare_command(CLI::App& app, CommandLine& cl) {
                    "Comma-separated controllers (default: all five)")
       ->delimiter(',')
       ->allow_extra_args(false)
+      ->type_name("NAME,...")
       ->capture_default_str();
-  compare->add_option("--out", args.out, "Output directory (default renders/<name>_compare/)");
+  compare->add_option("--out", args.out, "Output directory (default renders/<name>_compare/)")
+      ->type_name("DIR");
   add_plant_option(*compare, args);
   compare->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   compare->add_flag("--no-plots", args.no_plots, "Do not draw the overlay plots");
@@ -432,7 +550,16 @@ int dispatch(CommandLine& cl, std::ostream& out, std::ostream& err, const StopTo
   }
   if (*cl.run) return command_run(cl.run_args, out, err, stop);
   if (*cl.sweep) {
-    cl.sweep_options.values = split_values(cl.values);
+    if (cl.params.size() != cl.values.size()) {
+      throw InputError(
+          "--param and --values go in pairs: give one --values list after each "
+          "--param (" +
+          std::to_string(cl.params.size()) + " --param, " + std::to_string(cl.values.size()) +
+          " --values)");
+    }
+    for (std::size_t i = 0; i < cl.params.size(); ++i) {
+      cl.sweep_options.axes.push_back({cl.params[i], split_values(cl.values[i])});
+    }
     return command_sweep(cl.sweep_args, cl.sweep_options, cl.shard, out, err, stop);
   }
   if (*cl.compare) return command_compare(cl.compare_args, cl.controller_names, out, err, stop);
@@ -442,6 +569,118 @@ int dispatch(CommandLine& cl, std::ostream& out, std::ostream& err, const StopTo
     return kExitOk;
   }
   return command_validate(cl.validate_args, out, stop);
+}
+
+// The examples at the end of each --help page.
+constexpr const char* kMainExamples = R"(Examples:
+  wmr run scenarios/mixed.yaml                     the ideal and the Bullet robot, plots
+  wmr run scenarios/line.yaml --plant kinematic --set controller.k_theta=-35
+  wmr sweep scenarios/mixed.yaml --param controller.k_theta --values -1,-5,-10,-35
+  wmr compare scenarios/circle.yaml --controllers carrot_iol,pure_pursuit
+  wmr keys                                         every scenario key
+See `wmr <command> --help` for a command's options.)";
+
+constexpr const char* kRunExamples = R"(Examples:
+  wmr run scenarios/mixed.yaml
+  wmr run scenarios/line.yaml --plant kinematic --set duration=20 --out renders/short
+  wmr run scenarios/mixed.yaml --plant both --render --camera chase --fps 10 --video)";
+
+constexpr const char* kSweepExamples = R"(Examples:
+  wmr sweep scenarios/mixed.yaml --param controller.k_theta --values -1,-5,-10,-35
+  wmr sweep scenarios/mixed.yaml --param controller.k_theta --values=-1,-5 \
+            --param controller.k_l --values=-0.5,-1 --plant both --metric bullet.rms_e_l
+  wmr sweep scenarios/line.yaml --param controller.rho --values 0.1,0.2 --shard 0/2
+The table of runs sorted by --metric is printed and written to sweep.md; with one key
+metric_vs_<key>.png plots it against the values, with two heatmap_<plant>.png.)";
+
+constexpr const char* kCompareExamples = R"(Examples:
+  wmr compare scenarios/circle.yaml
+  wmr compare scenarios/mixed.yaml --controllers carrot_iol,kanayama --plant both)";
+
+constexpr const char* kValidateExamples = R"(Example:
+  wmr validate scenarios/mixed.yaml --set controller.rho=0.3)";
+
+constexpr const char* kKeysExamples = R"(Examples:
+  wmr keys
+  wmr keys --markdown > docs/scenario-keys.md)";
+
+void add_examples(CLI::App& app, const CommandLine& cl) {
+  app.footer(kMainExamples);
+  cl.run->footer(kRunExamples);
+  cl.sweep->footer(kSweepExamples);
+  cl.compare->footer(kCompareExamples);
+  cl.validate->footer(kValidateExamples);
+  cl.keys->footer(kKeysExamples);
+}
+
+// "-5", "-.5", "-1e3": an argument that is a negative number, not an option.
+bool looks_negative(const std::string& argument) {
+  return argument.size() >= 2 && argument[0] == '-' &&
+         (std::isdigit(static_cast<unsigned char>(argument[1])) || argument[1] == '.');
+}
+
+// The part of `text` after `prefix`, if it starts so.
+std::optional<std::string> after(const std::string& text, const std::string& prefix) {
+  if (text.rfind(prefix, 0) != 0) return std::nullopt;
+  return text.substr(prefix.size());
+}
+
+// Our message for a CLI11 parse error, in place of CLI11's own wording (that of CLI11 2.x,
+// read from its text: CLI11 gives no structured details). `command` is the subcommand parsed.
+std::string parse_error_message(const CLI::ParseError& e, const CLI::App* command) {
+  const std::string what = e.what();
+  const std::string name = command ? "wmr " + command->get_name() : "wmr";
+  const std::string help = " (see `" + name + " --help`)";
+  if (dynamic_cast<const CLI::RequiredError*>(&e)) {
+    if (!command) return "wmr: give a command: run, sweep, compare, validate or keys" + help;
+    if (const std::string tail = " is required"; what.ends_with(tail)) {
+      const std::string missing = what.substr(0, what.size() - tail.size());
+      if (missing == "scenario") return name + ": give the scenario file (YAML)" + help;
+      return name + ": " + missing + " is missing" + help;
+    }
+  } else if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+    const std::string option = what.substr(0, what.find(':'));
+    if (what.find("At Most") != std::string::npos) {
+      return name + ": " + option + " is given more than once; give it once" + help;
+    }
+    const std::size_t to = what.find(" arguments to ");
+    const std::string who =
+        to == std::string::npos ? option : what.substr(to + 14, what.find(',', to) - to - 14);
+    return name + ": " + who + " needs a value" + help;
+  } else if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    const std::size_t colon = what.find(": ");
+    std::vector<std::string> extras;
+    if (colon != std::string::npos) {
+      std::istringstream words(what.substr(colon + 2));
+      for (std::string word; words >> word;) extras.push_back(word);
+    }
+    for (const std::string& extra : extras) {
+      if (looks_negative(extra)) {
+        return name + ": " + shown(extra) +
+               " is not an option: a list of values is one argument, values starting with '-' "
+               "included; write --values -1,-5 or --values=-1,-5 (no spaces)" +
+               help;
+      }
+    }
+    for (const std::string& extra : extras) {
+      if (extra.size() > 1 && extra[0] == '-') {
+        return name + ": unknown option " + shown(extra) + help;
+      }
+    }
+    std::string joined;
+    for (const std::string& extra : extras) joined += (joined.empty() ? "" : " ") + shown(extra);
+    return name + ": unexpected argument" + (extras.size() > 1 ? "s " : " ") + joined + help;
+  } else if (dynamic_cast<const CLI::ConversionError*>(&e)) {
+    if (const auto rest = after(what, "Could not convert: ")) {
+      const std::size_t eq = rest->find(" = ");
+      if (eq != std::string::npos) {
+        return name + ": " + rest->substr(0, eq) + ": cannot read \"" +
+               shown(rest->substr(eq + 3)) + "\" as a whole number" + help;
+      }
+    }
+    return name + ": a value cannot be read: " + shown(what) + help;
+  }
+  return name + ": the command line cannot be read: " + shown(what) + help;
 }
 
 }  // namespace
@@ -459,12 +698,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_sweep_command(app, cl);
   add_compare_command(app, cl);
   add_other_commands(app, cl);
+  add_examples(app, cl);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e, out, err);
-    err << one_line(std::string("wmr: ") + e.what()) << '\n';
+    const std::vector<CLI::App*> parsed = app.get_subcommands();
+    const CLI::App* command = parsed.empty() ? nullptr : parsed.back();
+    err << one_line(parse_error_message(e, command)) << '\n';
     return kExitBadInput;
   }
 

@@ -25,6 +25,8 @@ class GainsText {
   template <class F>
   void section(const FieldInfo&, F&&) {}
 
+  const std::vector<std::pair<std::string_view, std::string>>& gains() const { return gains_; }
+
   std::string text(std::string_view format) const {
     if (format.empty()) {
       std::string out;
@@ -129,6 +131,16 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
 
 std::string describe_gains(const ControllerSpec& spec) {
   return with_active(spec, [](const auto& params) { return gains_of(params); });
+}
+
+std::vector<std::pair<std::string, std::string>> gain_values(const ControllerSpec& spec) {
+  return with_active(spec, [](const auto& params) {
+    GainsText collected;
+    std::remove_cvref_t<decltype(params)>::fields(params, collected);
+    std::vector<std::pair<std::string, std::string>> gains;
+    for (const auto& [name, value] : collected.gains()) gains.emplace_back(name, value);
+    return gains;
+  });
 }
 
 std::string describe_controller(const ControllerSpec& spec) {

@@ -96,6 +96,10 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
 /// The active controller's gains in one line, from its declaration: its kGainsFormat when it
 /// has one ("K = diag(-0.1, -2)"), else every gain field as "name = value", comma-separated.
 std::string describe_gains(const ControllerSpec& spec);
+
+/// The active controller's gains by name, each value as describe_gains() writes it (numbers in
+/// their shortest exact form, enums by name), in declaration order.
+std::vector<std::pair<std::string, std::string>> gain_values(const ControllerSpec& spec);
 /// The gains with the controller's name in front, except for the paper's (the default).
 std::string describe_controller(const ControllerSpec& spec);
 

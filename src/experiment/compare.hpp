@@ -21,10 +21,12 @@ struct ControllerRun {
 struct CompareRow {
   std::string controller;
   std::string plant;
-  std::string gains;  // describe_gains() of the controller
+  std::string gains;       // describe_gains() of the controller
+  std::string gains_json;  // the controller's gains as a JSON object, for machines
   bool failed = false;
   double rms_cross_track = 0.0;          // [m], to the geometric path
-  double max_cross_track = 0.0;          // [m]
+  double max_cross_track = 0.0;          // [m], the whole run: often the start offset
+  double max_cross_track_settled = 0.0;  // [m], after the transient
   double rms_cross_track_settled = 0.0;  // [m], after the transient
   // [m], RMS of |R - r(t)| after the transient: how far the robot is from where the schedule
   // puts the reference. The carrot controllers hold rho of it by design; point-offset IOL
@@ -39,11 +41,13 @@ struct CompareRow {
 /// Throws InputError on an unknown name or an empty list.
 std::vector<std::string> parse_controller_list(const std::vector<std::string>& names);
 
-/// Runs `base` once per controller type on each plant.
+/// Runs `base` once per controller type on each plant; each controller step advances
+/// `progress` by one.
 std::vector<ControllerRun> run_comparison(const Scenario& base,
                                           const std::vector<std::string>& types,
                                           const std::vector<std::string>& plants,
-                                          const StopToken& stop = {});
+                                          const StopToken& stop = {},
+                                          const Progress& progress = {});
 
 /// The table: for each controller, one row per plant.
 std::vector<CompareRow> compare_rows(const std::vector<ControllerRun>& runs);

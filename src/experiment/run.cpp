@@ -8,6 +8,7 @@
 #include "core/format.hpp"
 #include "core/plugin.hpp"
 #include "core/text.hpp"
+#include "sim/physics_warnings.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
 #include "wmr_features.hpp"
@@ -118,7 +119,7 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,
-                   const StopToken& stop) {
+                   const StopToken& stop, const Progress& progress) {
   const auto trajectory = make_trajectory(scenario.trajectory);
   // Every plant gets the command after the drive's limits, as a real robot's motors would.
   const auto controller = with_drive_limits(
@@ -127,13 +128,14 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
       scenario.controller.shared().max_wheel_speed, scenario.timing.dt);
   PlantRun run;
   run.log = simulate(*trajectory, *controller, plant, scenario.initial_pose, scenario.timing,
-                     record_snapshots, stop);
+                     record_snapshots, stop, progress);
   const Polyline path = Polyline::sample(*trajectory, scenario.timing.duration,
                                          scenario.timing.dt / kPathSamplesPerStep);
   run.cross_track = cross_track_distances(run.log, path, stop);
   run.metrics =
       compute_metrics(run.log, run.cross_track, scenario.timing.duration, scenario.metrics, stop);
   run.channels = summarise_channels(run.log);
+  run.warnings = physics_warnings(run);
   return run;
 }
 
@@ -166,18 +168,22 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
 }
 
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,
-                         bool record_snapshots, const StopToken& stop) {
+                         bool record_snapshots, const StopToken& stop, const Progress& progress) {
   check_run_budget(scenario, plants);
   ScenarioRun run;
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
-    run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop));
+    run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop, progress));
     const PlantEntry* kind = builtin_plants().find(name);
     run.plants.back().engine = kind->engine();
     run.plants.back().physics = kind->physics;
   }
   if (!run.plants.empty()) run.pairs = compare_all(run.plants, run.plants[0].metrics.transient);
   return run;
+}
+
+std::size_t progress_units(const Scenario& scenario, const std::vector<std::string>& plants) {
+  return step_count(scenario.timing) * plants.size();
 }
 
 }  // namespace wmr

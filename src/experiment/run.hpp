@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "core/stop.hpp"
 #include "plant/plant.hpp"
 #include "plant/registry.hpp"
@@ -28,16 +29,22 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop = {});
 
 /// Runs the scenario's closed loop on `plant` and computes its metrics. With
-/// `record_snapshots` the log keeps the robot's configuration per row, for frames.
+/// `record_snapshots` the log keeps the robot's configuration per row, for frames. Each
+/// controller step advances `progress` by one.
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots = false,
-                   const StopToken& stop = {});
+                   const StopToken& stop = {}, const Progress& progress = {});
 
 /// Throws InputError when a run of the scenario on these plants would take more than
 /// kMaxPhysicsSteps physics steps: refused before any work, however small physics.dt is.
 void check_run_budget(const Scenario& scenario, const std::vector<std::string>& plants);
 
 /// Runs the scenario on each plant (after check_run_budget), and the gap of every pair of them.
+/// Advances `progress` once per controller step of each plant: progress_units() in all.
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,
-                         bool record_snapshots = false, const StopToken& stop = {});
+                         bool record_snapshots = false, const StopToken& stop = {},
+                         const Progress& progress = {});
+
+/// The units of work run_scenario() reports: the controller steps of every plant.
+std::size_t progress_units(const Scenario& scenario, const std::vector<std::string>& plants);
 
 }  // namespace wmr

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <iomanip>
 #include <map>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -20,13 +23,27 @@ namespace {
 
 // NAME_MAX of Linux file systems [bytes].
 constexpr std::size_t kMaxFolderName = 255;
+// The terminal's table stops after this many rows; sweep.md has them all.
+constexpr std::size_t kMaxPrintedRows = 20;
 
-std::string folder_name(const std::string& param, const std::string& value) {
-  std::string name = leaf_key(param) + "=";
+// A value as it may appear in a folder name: unsafe characters become '_'.
+std::string safe_value(const std::string& value) {
+  std::string name;
   for (const char c : value) {
     const bool safe =
         std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == '_';
     name += safe ? c : '_';
+  }
+  return name;
+}
+
+// "003_k_theta=-35_k_l=-1": the index padded to `width` digits, so that folders sort by index.
+std::string folder_name(const SweepOptions& options, std::size_t index,
+                        const std::vector<std::string>& values, std::size_t width) {
+  std::string name = std::to_string(index);
+  name.insert(0, width - std::min(width, name.size()), '0');
+  for (std::size_t a = 0; a < options.axes.size(); ++a) {
+    name += "_" + leaf_key(options.axes[a].param) + "=" + safe_value(values[a]);
   }
   return name;
 }
@@ -47,6 +64,7 @@ struct SweepResult {
   // Each pair's gap: with two plants one pair named "", with more named "<a>_<b>".
   std::vector<std::pair<std::string, std::vector<MetricField>>> gaps;
   bool failed = false;
+  bool warned = false;    // a plant has a physics warning
   bool finished = false;  // false: a signal stopped it or kept it from starting
 };
 
@@ -58,6 +76,8 @@ SweepResult summarise(const ScenarioRun& run) {
     result.gaps.emplace_back(name, pair.gap.fields());
   }
   result.failed = run.failed();
+  result.warned = std::any_of(run.plants.begin(), run.plants.end(),
+                              [](const PlantRun& p) { return !p.warnings.empty(); });
   result.finished = true;
   return result;
 }
@@ -68,7 +88,8 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
   const auto shape =
       std::find_if(results.begin(), results.end(), [](const SweepResult& r) { return r.finished; });
   std::size_t metric_cells = 0;
-  std::string out = "index," + options.param;
+  std::string out = "index";
+  for (const SweepAxis& axis : options.axes) out += "," + csv_field(axis.param);
   if (shape != results.end()) {
     for (const auto& [plant, metrics] : shape->plants) {
       for (const MetricField& f : metrics.fields()) {
@@ -85,7 +106,8 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
   }
   out += ",status\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
-    out += std::to_string(points[i].index) + "," + csv_field(points[i].value);
+    out += std::to_string(points[i].index);
+    for (const std::string& value : points[i].values) out += "," + csv_field(value);
     if (!results[i].finished) {
       out += std::string(metric_cells, ',') + ",interrupted\n";
       continue;
@@ -105,7 +127,35 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
   return out;
 }
 
+double metric_value(const RunMetrics& metrics, const std::string& name) {
+  for (const MetricField& f : metrics.fields()) {
+    if (f.name == name) return f.value;
+  }
+  return std::nan("");
+}
+
+// Lengths in mm and the rest in their own unit, for tables people read.
+std::pair<double, std::string> shown_in(double value, const std::string& unit) {
+  if (unit == "m") return {1e3 * value, "mm"};
+  return {value, unit};
+}
+
+std::string metric_cell(double value, const std::string& unit) {
+  if (!std::isfinite(value)) return "-";
+  std::ostringstream cell;
+  cell << std::setprecision(4) << shown_in(value, unit).first;
+  return cell.str();
+}
+
 }  // namespace
+
+std::string SweepPoint::label(const SweepOptions& options) const {
+  std::string text;
+  for (std::size_t a = 0; a < values.size() && a < options.axes.size(); ++a) {
+    text += (a ? ", " : "") + leaf_key(options.axes[a].param) + " = " + values[a];
+  }
+  return text;
+}
 
 std::vector<std::string> split_values(const std::string& list) {
   std::vector<std::string> values;
@@ -133,53 +183,107 @@ void parse_shard(const std::string& text, SweepOptions& options) {
   options.shard_count = count;
 }
 
+SweepMetric parse_sweep_metric(const SweepOptions& options) {
+  SweepMetric metric;
+  metric.name = options.metric;
+  metric.plant = options.plants.empty() ? 0 : options.plants.size() - 1;
+  if (const std::size_t dot = options.metric.find('.'); dot != std::string::npos) {
+    const std::string plant = options.metric.substr(0, dot);
+    const auto found = std::find(options.plants.begin(), options.plants.end(), plant);
+    if (found == options.plants.end()) {
+      throw InputError("--metric " + shown(options.metric) + ": the plant \"" + shown(plant) +
+                       "\" is not among the sweep's plants");
+    }
+    metric.plant = static_cast<std::size_t>(found - options.plants.begin());
+    metric.name = options.metric.substr(dot + 1);
+  }
+  std::string known;
+  for (const MetricField& f : RunMetrics{}.fields()) {
+    if (f.name == metric.name) {
+      metric.unit = f.unit;
+      return metric;
+    }
+    known += (known.empty() ? "" : ", ") + f.name;
+  }
+  throw InputError("--metric: unknown metric \"" + shown(metric.name) + "\"; expected one of " +
+                   known + " (optionally after <plant>.)");
+}
+
 std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options) {
-  if (options.values.empty()) throw InputError("--values: give at least one value");
-  // The values and their folder names first, all of them: cheap, and wrong before any load.
-  std::vector<SweepPoint> all(options.values.size());
-  std::map<std::string, std::string> folders;  // folder name -> the value that has it
-  for (std::size_t i = 0; i < options.values.size(); ++i) {
-    SweepPoint& point = all[i];
-    point.index = i;
-    point.value = options.values[i];
-    const std::string which = "--values: value " + std::to_string(i + 1);
-    if (point.value.empty()) throw InputError(which + " is empty");
-    if (has_control_character(point.value)) {
-      throw InputError(which + " (\"" + shown(point.value) + "\") holds a control character");
+  if (options.axes.empty()) throw InputError("--param: give at least one key to sweep");
+  parse_sweep_metric(options);
+  // The values first, all of them: cheap, and wrong before any load.
+  std::size_t total = 1;
+  for (const SweepAxis& axis : options.axes) {
+    const std::string which = "--values of " + shown(axis.param);
+    if (axis.values.empty()) throw InputError(which + ": give at least one value");
+    std::map<std::string, std::string> names;  // value as in a folder name -> the value
+    for (std::size_t i = 0; i < axis.values.size(); ++i) {
+      const std::string& value = axis.values[i];
+      const std::string item = which + ": value " + std::to_string(i + 1);
+      if (value.empty()) throw InputError(item + " is empty");
+      if (has_control_character(value)) {
+        throw InputError(item + " (\"" + shown(value) + "\") holds a control character");
+      }
+      if (const auto [at, fresh] = names.emplace(safe_value(value), value); !fresh) {
+        throw InputError(at->second == value
+                             ? which + ": \"" + shown(value) + "\" is given twice"
+                             : which + ": \"" + shown(at->second) + "\" and \"" + shown(value) +
+                                   "\" would look the same in folder names");
+      }
     }
-    point.folder = folder_name(options.param, point.value);
+    if (axis.values.size() > kMaxSweepRuns / total) {
+      throw InputError("--values: the sweep would hold more than " + std::to_string(kMaxSweepRuns) +
+                       " runs");
+    }
+    total *= axis.values.size();
+  }
+  for (std::size_t a = 0; a < options.axes.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (options.axes[a].param == options.axes[b].param) {
+        throw InputError("--param " + shown(options.axes[a].param) + " is given twice");
+      }
+    }
+  }
+  const std::size_t width = std::max<std::size_t>(3, std::to_string(total - 1).size());
+  std::vector<SweepPoint> points;
+  for (std::size_t index = 0; index < total; ++index) {
+    SweepPoint point;
+    point.index = index;
+    // Row-major: the last axis varies fastest.
+    std::size_t rest = index;
+    point.values.resize(options.axes.size());
+    for (std::size_t a = options.axes.size(); a-- > 0;) {
+      const std::vector<std::string>& values = options.axes[a].values;
+      point.values[a] = values[rest % values.size()];
+      rest /= values.size();
+    }
+    point.folder = folder_name(options, index, point.values, width);
     if (point.folder.size() > kMaxFolderName) {
-      throw InputError(which + " (\"" + shown(point.value) +
-                       "\") is too long to name its folder (" +
+      throw InputError("--values: run " + std::to_string(index + 1) + " (\"" +
+                       shown(point.label(options)) + "\") is too long to name its folder (" +
                        std::to_string(point.folder.size()) + " bytes; the limit is " +
                        std::to_string(kMaxFolderName) + ")");
     }
-    if (const auto [at, fresh] = folders.emplace(point.folder, point.value); !fresh) {
-      throw InputError(at->second == point.value
-                           ? "--values: \"" + shown(point.value) + "\" is given twice"
-                           : "--values: \"" + shown(at->second) + "\" and \"" + shown(point.value) +
-                                 "\" would share the folder " + shown(point.folder));
+    // Every shard validates every run, so that all shards of a sweep fail alike.
+    std::vector<Override> with_values = overrides;
+    for (std::size_t a = 0; a < options.axes.size(); ++a) {
+      with_values.push_back({options.axes[a].param, point.values[a], "--values"});
     }
-  }
-  std::vector<SweepPoint> points;
-  for (SweepPoint& point : all) {
-    // Every shard validates every value, so that all shards of a sweep fail alike.
-    std::vector<Override> with_value = overrides;
-    with_value.push_back({options.param, point.value, "--values"});
-    point.scenario = load_scenario(scenario_file, with_value);
+    point.scenario = load_scenario(scenario_file, with_values);
     check_run_budget(point.scenario, options.plants);
-    if (point.index % options.shard_count == options.shard_index) {
-      points.push_back(std::move(point));
-    }
+    if (index % options.shard_count == options.shard_index) points.push_back(std::move(point));
   }
   return points;
 }
 
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                       const fs::path& dir, const StopToken& stop) {
+                       const fs::path& dir, const StopToken& stop, const Progress& progress) {
+  const SweepMetric metric = parse_sweep_metric(options);
   std::vector<SweepResult> results(points.size());
+  progress.start(points.size(), "sweep");
   const int signal = parallel_for(points.size(), options.jobs, [&](std::size_t i) {
     stop.throw_if_stopped();
     const ScenarioRun run = run_scenario(points[i].scenario, options.plants, false, stop);
@@ -198,15 +302,122 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions
       throw;
     }
     results[i] = summarise(run);
+    progress.advance();
   });
+  progress.finish();
   write_file(dir / "sweep.csv", sweep_csv(points, results, options));
   SweepOutcome outcome;
   outcome.signal = signal;
-  for (const SweepResult& r : results) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SweepResult& r = results[i];
     outcome.failed += r.finished && r.failed;
     outcome.interrupted += !r.finished;
+    outcome.warned += r.finished && r.warned;
+    SweepRow row{points[i].index, points[i].values, points[i].folder, {}, "interrupted"};
+    if (r.finished) row.status = r.failed ? "failed" : "ok";
+    for (const std::string& plant : options.plants) {
+      const auto found = std::find_if(r.plants.begin(), r.plants.end(),
+                                      [&](const auto& entry) { return entry.first == plant; });
+      row.metric.push_back(found == r.plants.end() ? std::nan("")
+                                                   : metric_value(found->second, metric.name));
+    }
+    outcome.rows.push_back(std::move(row));
   }
+  write_file(dir / "sweep.md", sweep_table(outcome.rows, options, true));
   return outcome;
+}
+
+std::vector<std::size_t> sweep_ranking(const std::vector<SweepRow>& rows, std::size_t plant) {
+  std::vector<std::size_t> order(rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto ranked = [&](std::size_t i) {
+    return rows[i].status == "ok" && plant < rows[i].metric.size() &&
+           std::isfinite(rows[i].metric[plant]);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (ranked(a) != ranked(b)) return ranked(a);
+    return ranked(a) && rows[a].metric[plant] < rows[b].metric[plant];
+  });
+  return order;
+}
+
+std::string sweep_table(const std::vector<SweepRow>& rows, const SweepOptions& options,
+                        bool markdown) {
+  const SweepMetric metric = parse_sweep_metric(options);
+  const std::string unit = shown_in(0.0, metric.unit).second;
+  const std::string unit_suffix = unit.empty() ? "" : " [" + unit + "]";
+  const std::vector<std::size_t> order = sweep_ranking(rows, metric.plant);
+  const bool has_best = !order.empty() && rows[order.front()].status == "ok" &&
+                        std::isfinite(rows[order.front()].metric[metric.plant]);
+  std::vector<std::string> header{"rank", "run"};
+  for (const SweepAxis& axis : options.axes) header.push_back(leaf_key(axis.param));
+  for (const std::string& plant : options.plants) header.push_back(plant + unit_suffix);
+  header.emplace_back("status");
+  std::vector<std::vector<std::string>> table;
+  const std::size_t shown_rows = markdown ? order.size() : std::min(order.size(), kMaxPrintedRows);
+  for (std::size_t r = 0; r < shown_rows; ++r) {
+    const SweepRow& row = rows[order[r]];
+    std::vector<std::string> cells{
+        std::to_string(r + 1), markdown ? row.folder : row.folder.substr(0, row.folder.find('_'))};
+    for (const std::string& value : row.values)
+      cells.push_back(markdown ? shown(value, 80) : shown(value, 24));
+    for (const double v : row.metric) cells.push_back(metric_cell(v, metric.unit));
+    cells.push_back(row.status + (r == 0 && has_best ? (markdown ? " (best)" : "  <- best") : ""));
+    table.push_back(std::move(cells));
+  }
+  std::ostringstream text;
+  const std::string sorted_by = "sorted by " + metric.name + " on " + options.plants[metric.plant] +
+                                unit_suffix + ", smallest first";
+  if (markdown) {
+    text << "# Sweep of";
+    for (const SweepAxis& axis : options.axes) text << " `" << shown(axis.param, 200) << "`";
+    text << "\n\n"
+         << rows.size() << " runs, " << sorted_by
+         << "; failed and interrupted runs last. Each run's files are in its folder.\n\n|";
+    for (const std::string& h : header) text << " " << h << " |";
+    text << "\n|";
+    // The rank and the metrics are numbers: right-aligned.
+    const std::size_t first_metric = 2 + options.axes.size();
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const bool number = c == 0 || (c >= first_metric && c < first_metric + options.plants.size());
+      text << (number ? "---:|" : "---|");
+    }
+    text << "\n";
+    for (const auto& cells : table) {
+      text << "|";
+      // A | in a value would split the cell.
+      for (std::string cell : cells) {
+        for (std::size_t at = cell.find('|'); at != std::string::npos;
+             at = cell.find('|', at + 2)) {
+          cell.replace(at, 1, "\\|");
+        }
+        text << " " << cell << " |";
+      }
+      text << "\n";
+    }
+    return text.str();
+  }
+  text << sorted_by << ":\n";
+  std::vector<std::size_t> widths(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) widths[c] = header[c].size();
+  for (const auto& cells : table) {
+    for (std::size_t c = 0; c < cells.size(); ++c) widths[c] = std::max(widths[c], cells[c].size());
+  }
+  const auto line = [&](const std::vector<std::string>& cells) {
+    text << " ";
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      // The last column unpadded: no trailing blanks.
+      const int width = c + 1 < cells.size() ? static_cast<int>(widths[c]) : 0;
+      text << " " << std::left << std::setw(width) << cells[c];
+    }
+    text << "\n";
+  };
+  line(header);
+  for (const auto& cells : table) line(cells);
+  if (shown_rows < order.size()) {
+    text << "  ... and " << order.size() - shown_rows << " more in sweep.md\n";
+  }
+  return text.str();
 }
 
 }  // namespace wmr

@@ -4,28 +4,47 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "experiment/run.hpp"
 #include "scenario/load.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wmr {
 
+/// One swept key and its values.
+struct SweepAxis {
+  std::string param;                // dotted scenario key, e.g. controller.k_theta
+  std::vector<std::string> values;  // in this order
+};
+
+/// The most runs one sweep may hold (the product of its axes' value counts): refused before any
+/// work, like a too-long run.
+inline constexpr std::size_t kMaxSweepRuns = 100000;
+
+/// The metric a sweep's table is sorted by when --metric is not given.
+inline constexpr const char* kDefaultSweepMetric = "rms_cross_track_settled";
+
 /// What `wmr sweep` varies and how it spreads the work.
 struct SweepOptions {
-  std::string param;                // dotted scenario key, e.g. controller.k_theta
-  std::vector<std::string> values;  // one run per value, in this order
-  std::size_t shard_index = 0;      // run only values whose index i has i % count == index
+  // One run per combination of values (the Cartesian product), the first axis varying slowest.
+  std::vector<SweepAxis> axes;
+  // A RunMetrics field name, optionally `<plant>.` first; the table is sorted by it, smallest
+  // first. Without a plant it is read on the last plant (the physics one when both ran).
+  std::string metric = kDefaultSweepMetric;
+  std::size_t shard_index = 0;  // run only runs whose global index i has i % count == index
   std::size_t shard_count = 1;
   unsigned jobs = 0;                             // worker threads; 0 means one per core
   std::vector<std::string> plants{"kinematic"};  // plant names, in the registry's order
 };
 
-/// One value of the sweep, validated and ready to run.
+/// One combination of values, validated and ready to run.
 struct SweepPoint {
-  std::size_t index = 0;  // position in the full list of values
-  std::string value;
-  std::string folder;  // subfolder name, e.g. "k_theta=-35"
+  std::size_t index = 0;            // position in the full product
+  std::vector<std::string> values;  // one per axis
+  std::string folder;  // subfolder name: zero-padded index and values, "003_k_theta=-35"
   Scenario scenario;
+  /// "k_theta = -35, k_l = -1": the values with their keys' last parts.
+  std::string label(const SweepOptions& options) const;
 };
 
 /// The items of a --values list, split at commas and kept as written (an empty item stays,
@@ -35,25 +54,56 @@ std::vector<std::string> split_values(const std::string& list);
 /// Parses `K/N` for --shard. Throws InputError.
 void parse_shard(const std::string& text, SweepOptions& options);
 
-/// Loads and validates the scenario for every value, before anything runs, so that one bad
-/// value fails the whole sweep (every shard of it) with exit code 2 and no output. Returns
-/// the points of this shard.
+/// Loads and validates the scenario for every combination, before anything runs, so that one
+/// bad value fails the whole sweep (every shard of it) with exit code 2 and no output. Also
+/// checks --metric. Returns the points of this shard.
 std::vector<SweepPoint> prepare_sweep(const std::filesystem::path& scenario_file,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options);
+
+/// One run's line of the sweep table.
+struct SweepRow {
+  std::size_t index = 0;
+  std::vector<std::string> values;
+  std::string folder;
+  std::vector<double> metric;  // the sorting metric on each plant, NaN when absent
+  std::string status;          // ok, failed or interrupted
+};
 
 /// How a sweep ended.
 struct SweepOutcome {
   std::size_t failed = 0;       // runs that stopped early on a fault
   std::size_t interrupted = 0;  // runs that a signal stopped or kept from starting
   int signal = 0;               // the signal, when interrupted > 0
+  std::size_t warned = 0;       // finished runs with a physics warning (in their summary.json)
+  std::vector<SweepRow> rows;   // in the order of the points
 };
 
 /// Runs the points on worker threads. Each writes its run files into `dir/<folder>/` once it
-/// has finished; then `dir/sweep.csv` gets one row of metrics per value. After a SIGINT or
-/// SIGTERM the workers start no new run and the one in progress stops: the finished runs'
-/// folders are complete, the others are absent, and sweep.csv marks them `interrupted`.
+/// has finished; then `dir/sweep.csv` gets one row of metrics per run and `dir/sweep.md` the
+/// table sorted by the metric. After a SIGINT or SIGTERM the workers start no new run and the
+/// one in progress stops: the finished runs' folders are complete, the others are absent, and
+/// sweep.csv marks them `interrupted`. Each finished run advances `progress` by one.
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                       const std::filesystem::path& dir, const StopToken& stop = {});
+                       const std::filesystem::path& dir, const StopToken& stop = {},
+                       const Progress& progress = {});
+
+/// The plant and RunMetrics field that --metric names, checked against `plants`.
+struct SweepMetric {
+  std::string name;  // RunMetrics field
+  std::string unit;
+  std::size_t plant = 0;  // index into the sweep's plants
+};
+/// Throws InputError on an unknown metric or plant.
+SweepMetric parse_sweep_metric(const SweepOptions& options);
+
+/// The rows' indices sorted by the metric on its plant, smallest first; failed, interrupted and
+/// absent values last, in index order.
+std::vector<std::size_t> sweep_ranking(const std::vector<SweepRow>& rows, std::size_t plant);
+
+/// The table of a sweep sorted by its metric, best first and marked, as plain text (for the
+/// terminal) or Markdown (sweep.md).
+std::string sweep_table(const std::vector<SweepRow>& rows, const SweepOptions& options,
+                        bool markdown);
 
 }  // namespace wmr

@@ -32,6 +32,7 @@ nlohmann::json plant_json(const PlantRun& p) {
   out["rows"] = p.log.rows.size();
   if (p.log.failure) out["failure"] = *p.log.failure;
   out.update(metrics_json(p.metrics.fields()));
+  out["warnings"] = p.warnings;
   if (!p.channels.empty()) {
     nlohmann::json channels = nlohmann::json::object();
     for (const ChannelSummary& c : p.channels) {
@@ -121,6 +122,12 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   nlohmann::json plants = nlohmann::json::object();
   for (const PlantRun& p : run.plants) plants[p.log.plant] = plant_json(p);
   json["plants"] = std::move(plants);
+  // Every plant's warnings in one list, "<plant>: <warning>"; empty for a run within bounds.
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const PlantRun& p : run.plants) {
+    for (const std::string& w : p.warnings) warnings.push_back(p.log.plant + ": " + w);
+  }
+  json["warnings"] = std::move(warnings);
   if (!run.pairs.empty()) {
     nlohmann::json comparison = metrics_json(run.pairs.front().gap.fields());
     comparison["between"] = run.plants[0].log.plant + " and " + run.plants[1].log.plant;

@@ -1,6 +1,9 @@
 #include "plot/plots.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <sstream>
 
 #include "core/format.hpp"
@@ -16,8 +19,25 @@ namespace {
 
 constexpr const char* kReferenceColour = "#d91414";
 constexpr const char* kRobotColour = "#1a40f2";
-constexpr const char* kGhostColour = "#9a4dcc";
+// Light and wide under the robot's line: a halo that shows both where they coincide.
+constexpr const char* kGhostColour = "#c9a6e8";
+constexpr const char* kMarkColour = "#000000";
 constexpr std::size_t kMaxSweepCurves = 12;
+// More corner marks than this would hide the paths; a long mixed reference keeps the first.
+constexpr std::size_t kMaxCornerMarks = 40;
+
+// Viridis at nine evenly spaced points; the palest eighth is left out of curve colours, being
+// hard to see on white.
+constexpr std::array<std::array<int, 3>, 9> kViridis{{{68, 1, 84},
+                                                      {71, 45, 123},
+                                                      {59, 82, 139},
+                                                      {44, 114, 142},
+                                                      {33, 145, 140},
+                                                      {40, 174, 128},
+                                                      {94, 201, 98},
+                                                      {173, 220, 48},
+                                                      {253, 231, 37}}};
+constexpr double kPalestCurveShade = 0.875;
 
 // gnuplot's 1-based column of a common log column.
 int column(const std::string& name) {
@@ -49,7 +69,115 @@ std::string run_gnuplot(const std::filesystem::path& dir, const std::string& scr
   return "";
 }
 
+// The viridis colour at `shade` in [0, 1], interpolated linearly.
+std::string viridis(double shade) {
+  const double at = std::clamp(shade, 0.0, 1.0) * static_cast<double>(kViridis.size() - 1);
+  const auto low = std::min(static_cast<std::size_t>(at), kViridis.size() - 2);
+  const double share = at - static_cast<double>(low);
+  std::string colour = "#";
+  constexpr const char* kHex = "0123456789abcdef";
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double value = (1 - share) * kViridis[low][c] + share * kViridis[low + 1][c];
+    const int byte = static_cast<int>(std::lround(value));
+    colour += kHex[byte / 16];
+    colour += kHex[byte % 16];
+  }
+  return colour;
+}
+
+std::string palette() {
+  std::ostringstream gp;
+  gp << "set palette defined (";
+  for (std::size_t i = 0; i < kViridis.size(); ++i) {
+    gp << (i ? ", " : "") << i << " '"
+       << viridis(static_cast<double>(i) / static_cast<double>(kViridis.size() - 1)) << "'";
+  }
+  gp << ")\n";
+  return gp.str();
+}
+
+// gnuplot lines that set <name>_lo and <name>_hi to the range of column `col` over `files`,
+// padded by 5 %: one scale for figures that are to be compared side by side.
+std::string range_over(const std::string& name, const std::vector<std::string>& files, int col,
+                       const std::string& using_expression = "") {
+  std::ostringstream gp;
+  gp << name << "_lo = 1e300\n" << name << "_hi = -1e300\n";
+  for (const std::string& file : files) {
+    gp << "stats " << gnuplot_quote(file) << " skip 1 using "
+       << (using_expression.empty() ? std::to_string(col) : using_expression) << " nooutput\n"
+       << name << "_lo = STATS_min < " << name << "_lo ? STATS_min : " << name << "_lo\n"
+       << name << "_hi = STATS_max > " << name << "_hi ? STATS_max : " << name << "_hi\n";
+  }
+  gp << name << "_pad = " << name << "_hi > " << name << "_lo ? 0.05 * (" << name << "_hi - "
+     << name << "_lo) : 1e-3\n"
+     << name << "_lo = " << name << "_lo - " << name << "_pad\n"
+     << name << "_hi = " << name << "_hi + " << name << "_pad\n";
+  return gp.str();
+}
+
+// Dotted vertical lines at the corner times, on every plot until `unset arrow`.
+std::string corner_lines(const std::vector<double>& corner_times) {
+  std::ostringstream gp;
+  for (std::size_t i = 0; i < corner_times.size() && i < kMaxCornerMarks; ++i) {
+    const std::string t = format_number(corner_times[i]);
+    gp << "set arrow from " << t << ", graph 0 to " << t
+       << ", graph 1 nohead dt 3 lc rgb '#888888'\n";
+  }
+  return gp.str();
+}
+
+// "abs(column(1) - 3.5) < run_dt / 2 || ...": true on the row nearest each corner time.
+std::string near_a_corner(const std::vector<double>& corner_times) {
+  std::string test;
+  for (std::size_t i = 0; i < corner_times.size() && i < kMaxCornerMarks; ++i) {
+    test += (i ? " || " : "") + std::string("abs(column(") + std::to_string(column("t")) + ") - " +
+            format_number(corner_times[i]) + ") < run_dt / 2";
+  }
+  return test;
+}
+
+// The comparison CSVs of a run of `plants` (run_files.hpp names them) and their legends.
+std::vector<std::pair<std::string, std::string>> gap_files(const std::vector<std::string>& plants) {
+  std::vector<std::pair<std::string, std::string>> files;
+  if (plants.size() == 2) {
+    files.emplace_back("comparison.csv", plants[0] + " vs " + plants[1]);
+    return files;
+  }
+  for (std::size_t a = 0; a < plants.size(); ++a) {
+    for (std::size_t b = a + 1; b < plants.size(); ++b) {
+      files.emplace_back("comparison_" + plants[a] + "_" + plants[b] + ".csv",
+                         plants[a] + " vs " + plants[b]);
+    }
+  }
+  return files;
+}
+
+bool parse_number(const std::string& text, double& value) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+}
+
+std::string data_cell(double value) { return std::isfinite(value) ? format_number(value) : "NaN"; }
+
+// `set xtics ('-1' 0, '-5' 1, ...)`: the values, in order, at their positions.
+std::string value_tics(const char* axis, const std::vector<std::string>& values) {
+  std::ostringstream gp;
+  gp << "set " << axis << "tics (";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    gp << (i ? ", " : "") << gnuplot_quote(shown(values[i], 24)) << " " << i;
+  }
+  gp << ")\n";
+  return gp.str();
+}
+
 }  // namespace
+
+std::string sequential_colour(std::size_t index, std::size_t count) {
+  const double shade =
+      count <= 1 ? 0.0
+                 : kPalestCurveShade * static_cast<double>(index) / static_cast<double>(count - 1);
+  return viridis(shade);
+}
 
 std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& title,
                             const std::vector<std::string>& plants, const StopToken& stop) {
@@ -58,36 +186,73 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   const bool both = plants.size() == 2;
   const std::string robot = both ? plants[1] : plants[0];
   const auto csv = [](const std::string& plant) { return gnuplot_quote(plant + ".csv"); };
+  const int x = column("x");
+  const int y = column("y");
   std::ostringstream gp;
   gp << header(800, 600);
+  // The robot's log: its step, for the corner marks, and its last row, for the end mark.
+  gp << "stats " << csv(robot) << " skip 1 using " << column("t") << " nooutput\n"
+     << "run_dt = STATS_records > 1 ? (STATS_max - STATS_min) / (STATS_records - 1) : 1\n"
+     << "end_row = STATS_records - 1\n";
   gp << "set output 'paths.png'\n"
      << "set title " << gnuplot_quote(title.scenario + ": x-y paths, " + title.controller) << "\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
      << "plot " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
-     << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference', \\\n"
-     << "     " << csv(robot) << " skip 1 using " << column("x") << ":" << column("y")
-     << " with lines lw 2 lc rgb '" << kRobotColour << "' title " << gnuplot_quote(robot);
+     << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference'";
   if (both) {
-    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using " << column("x") << ":" << column("y")
-       << " with lines lw 2 dt 2 lc rgb '" << kGhostColour << "' title "
+    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using " << x << ":" << y
+       << " with lines lw 6 lc rgb '" << kGhostColour << "' title "
        << gnuplot_quote(plants[0] + " (ghost)");
+  }
+  gp << ", \\\n     " << csv(robot) << " skip 1 using " << x << ":" << y
+     << " with lines lw 1.5 lc rgb '" << kRobotColour << "' title " << gnuplot_quote(robot)
+     << ", \\\n     " << csv(robot) << " skip 1 using ($0 == 0 ? column(" << x << ") : 1/0):" << y
+     << " with points pt 7 ps 1.5 lc rgb '" << kMarkColour << "' title 'start'"
+     << ", \\\n     " << csv(robot) << " skip 1 using ($0 == end_row ? column(" << x
+     << ") : 1/0):" << y << " with points pt 5 ps 1.5 lc rgb '" << kMarkColour << "' title 'end'";
+  if (!title.corner_times.empty()) {
+    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using ((" << near_a_corner(title.corner_times)
+       << ") ? column(" << column("x_ref") << ") : 1/0):" << column("y_ref")
+       << " with points pt 4 ps 1.5 lw 2 lc rgb '" << kReferenceColour
+       << "' title 'corners (reference)'";
   }
   gp << "\nset size noratio\nunset title\n";
   gp << "set terminal pngcairo noenhanced size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
-     << "set multiplot layout 2,1 title "
-     << gnuplot_quote(title.scenario + ": tracking errors, " + title.controller) << "\n";
+     << corner_lines(title.corner_times) << "set multiplot layout 2,1 title "
+     << gnuplot_quote(title.scenario + ": tracking errors, " + title.controller +
+                      (title.corner_times.empty() ? "" : " (dotted: corners)"))
+     << "\n";
   for (const auto& [name, label] :
        {std::pair{std::string("e_l"), std::string("e_l [m]")}, {"e_theta", "e_theta [rad]"}}) {
     gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
     for (std::size_t i = 0; i < plants.size(); ++i) {
       const bool ghost = both && i == 0;
+      const std::string colour = plants.size() <= 2 ? (ghost ? kGhostColour : kRobotColour)
+                                                    : sequential_colour(i, plants.size());
       gp << (i ? ", \\\n     " : "") << csv(plants[i]) << " skip 1 using " << column("t") << ":"
-         << column(name) << " with lines lw 2 " << (ghost ? "dt 2 " : "") << "lc rgb '"
-         << (ghost ? kGhostColour : kRobotColour) << "' title " << gnuplot_quote(plants[i]);
+         << column(name) << " with lines " << (ghost ? "lw 4 " : "lw 1.5 ") << "lc rgb '" << colour
+         << "' title " << gnuplot_quote(plants[i]);
     }
     gp << "\n";
   }
   gp << "unset multiplot\n";
+  if (plants.size() >= 2) {
+    const auto pairs = gap_files(plants);
+    gp << "set output 'gaps.png'\nset multiplot layout 2,1 title "
+       << gnuplot_quote(title.scenario + ": gap between the plants, " + title.controller) << "\n";
+    for (const auto& [col, label] :
+         {std::pair{2, std::string("position gap [mm]")}, {3, std::string("heading gap [mrad]")}}) {
+      gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        gp << (i ? ", \\\n     " : "") << gnuplot_quote(pairs[i].first)
+           << " skip 1 using 1:(1000 * column(" << col << ")) with lines lw 1.5 lc rgb '"
+           << sequential_colour(i, pairs.size()) << "' title " << gnuplot_quote(pairs[i].second);
+      }
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  gp << "unset arrow\n";
   return run_gnuplot(dir, "plots.gp", gp.str(), stop);
 }
 
@@ -103,9 +268,18 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
       drawn.push_back(curves[i * (curves.size() - 1) / (kMaxSweepCurves - 1)]);
     }
   }
-  const std::string leaf = leaf_key(param);
+  const std::vector<std::pair<std::string, std::string>> channels{{"e_l", "e_l [m]"},
+                                                                  {"e_theta", "e_theta [rad]"}};
   std::ostringstream gp;
   gp << header(900, 750) << "set key outside right top\n";
+  // One y range per channel over every plant's curves.
+  for (const auto& [name, label] : channels) {
+    std::vector<std::string> files;
+    for (const std::string& plant : plants) {
+      for (const SweepCurve& curve : drawn) files.push_back(curve.folder + "/" + plant + ".csv");
+    }
+    gp << range_over("range_" + name, files, column(name));
+  }
   for (const std::string& plant : plants) {
     std::string title = scenario;
     title += " on the " + plant + " plant: sweep of ";
@@ -116,17 +290,18 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
     }
     gp << "set output " << gnuplot_quote("sweep_" + plant + ".png") << "\n"
        << "set multiplot layout 2,1 title " << gnuplot_quote(title) << "\n";
-    for (const auto& [name, label] :
-         {std::pair{std::string("e_l"), std::string("e_l [m]")}, {"e_theta", "e_theta [rad]"}}) {
-      gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
+    for (const auto& [name, label] : channels) {
+      gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nset yrange [range_"
+         << name << "_lo:range_" << name << "_hi]\nplot ";
       for (std::size_t i = 0; i < drawn.size(); ++i) {
         gp << (i ? ", \\\n     " : "") << gnuplot_quote(drawn[i].folder + "/" + plant + ".csv")
-           << " skip 1 using " << column("t") << ":" << column(name) << " with lines lw 1.5 lc "
-           << i + 1 << " title " << gnuplot_quote(leaf + " = " + drawn[i].value);
+           << " skip 1 using " << column("t") << ":" << column(name)
+           << " with lines lw 1.5 lc rgb '" << sequential_colour(i, drawn.size()) << "' title "
+           << gnuplot_quote(drawn[i].label);
       }
       gp << "\n";
     }
-    gp << "unset multiplot\n";
+    gp << "unset multiplot\nset yrange [*:*]\n";
   }
   return run_gnuplot(dir, "sweep_plots.gp", gp.str(), stop);
 }
@@ -137,34 +312,54 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
   if (controllers.empty()) return "";
   std::ostringstream gp;
   gp << header(900, 700) << "set key outside right top\n";
+  const auto file = [&](std::size_t i, const std::string& plant) {
+    return controllers[i] + "/" + plant + ".csv";
+  };
   const auto csv = [&](std::size_t i, const std::string& plant) {
-    return gnuplot_quote(controllers[i] + "/" + plant + ".csv");
+    return gnuplot_quote(file(i, plant));
   };
   const auto curves = [&](const std::string& plant, const std::string& x, const std::string& y) {
     for (std::size_t i = 0; i < controllers.size(); ++i) {
       gp << ", \\\n     " << csv(i, plant) << " skip 1 using " << column(x) << ":" << column(y)
-         << " with lines lw 1.5 lc " << i + 1 << " title " << gnuplot_quote(controllers[i]);
+         << " with lines lw 1.5 lc rgb '" << sequential_colour(i, controllers.size()) << "' title "
+         << gnuplot_quote(controllers[i]);
     }
   };
+  // Every plant's figure of a kind on one scale: the ranges over all of them.
+  std::vector<std::string> all_files;
+  for (const std::string& plant : plants) {
+    for (std::size_t i = 0; i < controllers.size(); ++i) all_files.push_back(file(i, plant));
+  }
+  for (const char* name : {"x", "y", "x_ref", "y_ref", "cross_track", "omega_r", "omega_l"}) {
+    gp << range_over(std::string("range_") + name, all_files, column(name));
+  }
+  gp << "path_x_lo = range_x_lo < range_x_ref_lo ? range_x_lo : range_x_ref_lo\n"
+     << "path_x_hi = range_x_hi > range_x_ref_hi ? range_x_hi : range_x_ref_hi\n"
+     << "path_y_lo = range_y_lo < range_y_ref_lo ? range_y_lo : range_y_ref_lo\n"
+     << "path_y_hi = range_y_hi > range_y_ref_hi ? range_y_hi : range_y_ref_hi\n"
+     << "wheel_lo = range_omega_r_lo < range_omega_l_lo ? range_omega_r_lo : range_omega_l_lo\n"
+     << "wheel_hi = range_omega_r_hi > range_omega_l_hi ? range_omega_r_hi : range_omega_l_hi\n"
+     << "track_hi = range_cross_track_hi > 1e-5 ? range_cross_track_hi : 1e-4\n";
   for (const std::string& plant : plants) {
     std::string on_plant = scenario;
     on_plant += " on the " + plant + " plant: ";
     gp << "set output " << gnuplot_quote("paths_" + plant + ".png") << "\n"
        << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
        << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
+       << "set xrange [path_x_lo:path_x_hi]\nset yrange [path_y_lo:path_y_hi]\n"
        << "plot " << csv(0, plant) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
        << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
     curves(plant, "x", "y");
-    gp << "\nset size noratio\n";
+    gp << "\nset size noratio\nset xrange [*:*]\n";
     gp << "set output " << gnuplot_quote("cross_track_" + plant + ".png") << "\n"
        << "set title " << gnuplot_quote(on_plant + "distance to the path") << "\n"
        << "set xlabel 't [s]'\nset ylabel 'cross-track error [m]'\nset logscale y\n"
-       << "set yrange [1e-5:*]\nset format y '%g'\nplot 1/0 notitle";
+       << "set yrange [1e-5:track_hi]\nset format y '%g'\nplot 1/0 notitle";
     curves(plant, "t", "cross_track");
     gp << "\nunset logscale y\nset yrange [*:*]\nset format y\n";
     gp << "set output " << gnuplot_quote("wheels_" + plant + ".png") << "\n"
        << "set multiplot layout 2,1 title " << gnuplot_quote(on_plant + "wheel-speed targets")
-       << "\nunset title\n";
+       << "\nunset title\nset yrange [wheel_lo:wheel_hi]\n";
     for (const auto& [name, label] :
          {std::pair{std::string("omega_r"), std::string("right")}, {"omega_l", "left"}}) {
       gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label + " wheel [rad/s]")
@@ -172,9 +367,125 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
       curves(plant, "t", name);
       gp << "\n";
     }
-    gp << "unset multiplot\n";
+    gp << "unset multiplot\nset yrange [*:*]\n";
   }
   return run_gnuplot(dir, "compare_plots.gp", gp.str(), stop);
+}
+
+namespace {
+
+// metric_vs_<key>.png: the metric against the one key's values, a line per plant.
+std::string metric_line_plot(const std::string& scenario, const MetricGrid& grid,
+                             std::string& data) {
+  const MetricGrid::Axis& axis = grid.axes.front();
+  std::vector<double> xs(axis.values.size());
+  bool numeric = true;
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    numeric = numeric && parse_number(axis.values[i], xs[i]);
+  std::vector<std::size_t> order(xs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (numeric) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
+  } else {
+    for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = static_cast<double>(i);
+  }
+  data = "value";
+  for (const std::string& plant : grid.plants) data += "," + plant;
+  data += "\n";
+  for (const std::size_t i : order) {
+    data += format_number(xs[i]);
+    for (const auto& values : grid.values) data += "," + data_cell(values[i]);
+    data += "\n";
+  }
+  const std::string name = "metric_vs_" + axis.key;
+  std::ostringstream gp;
+  gp << header(800, 550) << "set output " << gnuplot_quote(name + ".png") << "\n"
+     << "set title "
+     << gnuplot_quote(scenario + ": " + grid.metric + " against " + axis.key +
+                      " (circled: the smallest)")
+     << "\nset xlabel " << gnuplot_quote(axis.key) << "\nset ylabel " << gnuplot_quote(grid.metric)
+     << "\n";
+  if (!numeric) gp << value_tics("x", axis.values);
+  // The best value of each plant, circled.
+  for (std::size_t p = 0; p < grid.plants.size(); ++p) {
+    const auto& values = grid.values[p];
+    std::size_t best = values.size();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (std::isfinite(values[i]) && (best == values.size() || values[i] < values[best])) best = i;
+    }
+    if (best == values.size()) continue;
+    gp << "set object circle at first " << format_number(xs[best]) << ", first "
+       << format_number(values[best]) << " size screen 0.015 fs empty border lc rgb '"
+       << sequential_colour(p, grid.plants.size()) << "' lw 2 front\n";
+  }
+  gp << "plot ";
+  for (std::size_t p = 0; p < grid.plants.size(); ++p) {
+    gp << (p ? ", \\\n     " : "") << gnuplot_quote(name + ".csv") << " skip 1 using 1:" << p + 2
+       << " with linespoints lw 2 pt 7 lc rgb '" << sequential_colour(p, grid.plants.size())
+       << "' title " << gnuplot_quote(grid.plants[p]);
+  }
+  gp << "\nunset object\n";
+  return gp.str();
+}
+
+// heatmap_<plant>.png: the metric over the two keys' values, one colour scale for all plants.
+std::string metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
+                             std::vector<std::pair<std::string, std::string>>& data) {
+  const MetricGrid::Axis& rows = grid.axes[0];
+  const MetricGrid::Axis& cols = grid.axes[1];
+  double lo = INFINITY;
+  double hi = -INFINITY;
+  for (const auto& values : grid.values) {
+    for (const double v : values) {
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+  }
+  std::ostringstream gp;
+  gp << header(800, 650) << palette() << value_tics("x", cols.values)
+     << value_tics("y", rows.values) << "set xlabel " << gnuplot_quote(cols.key) << "\nset ylabel "
+     << gnuplot_quote(rows.key) << "\nset cblabel " << gnuplot_quote(grid.metric)
+     << "\nunset key\nset grid front\n"
+     << "set xrange [-0.5:" << static_cast<double>(cols.values.size()) - 0.5
+     << "]\nset yrange [-0.5:" << static_cast<double>(rows.values.size()) - 0.5 << "]\n";
+  if (std::isfinite(lo))
+    gp << "set cbrange [" << format_number(lo) << ":" << format_number(hi > lo ? hi : lo + 1e-9)
+       << "]\n";
+  for (std::size_t p = 0; p < grid.plants.size(); ++p) {
+    std::string csv = "row,column,value\n";
+    for (std::size_t r = 0; r < rows.values.size(); ++r) {
+      for (std::size_t c = 0; c < cols.values.size(); ++c) {
+        csv += std::to_string(r) + "," + std::to_string(c) + "," +
+               data_cell(grid.values[p][r * cols.values.size() + c]) + "\n";
+      }
+    }
+    const std::string name = "heatmap_" + grid.plants[p];
+    data.emplace_back(name + ".csv", csv);
+    gp << "set output " << gnuplot_quote(name + ".png") << "\nset title "
+       << gnuplot_quote(scenario + " on the " + grid.plants[p] + " plant: " + grid.metric)
+       << "\nplot " << gnuplot_quote(name + ".csv") << " skip 1 using 2:1:3 with image\n";
+  }
+  return gp.str();
+}
+
+}  // namespace
+
+std::string write_metric_plots(const std::filesystem::path& dir, const std::string& scenario,
+                               const MetricGrid& grid, const StopToken& stop) {
+  if (grid.plants.empty() || grid.axes.empty() || grid.axes.size() > 2) return "";
+  if (grid.axes.size() == 1) {
+    std::string data;
+    const std::string script = metric_line_plot(scenario, grid, data);
+    write_file(dir / ("metric_vs_" + grid.axes.front().key + ".csv"), data);
+    return run_gnuplot(dir, "metric_plots.gp", script, stop);
+  }
+  std::vector<std::pair<std::string, std::string>> data;
+  const std::string script = metric_heat_maps(scenario, grid, data);
+  for (const auto& [name, csv] : data) write_file(dir / name, csv);
+  return run_gnuplot(dir, "metric_plots.gp", script, stop);
 }
 
 }  // namespace wmr

@@ -58,6 +58,7 @@ std::vector<MetricField> RunMetrics::fields() const {
       {"rms_cross_track", "m", rms_cross_track},
       {"max_cross_track", "m", max_cross_track},
       {"rms_cross_track_settled", "m", rms_cross_track_settled},
+      {"max_cross_track_settled", "m", max_cross_track_settled},
       {"rms_distance", "m", rms_distance},
       {"rms_distance_settled", "m", rms_distance_settled},
       {"peak_wheel_speed", "rad/s", peak_wheel_speed},
@@ -142,6 +143,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   m.rms_cross_track = track.rms();
   m.max_cross_track = track.max();
   m.rms_cross_track_settled = track_settled.rms();
+  m.max_cross_track_settled = track_settled.max();
   m.rms_distance = distance.rms();
   m.rms_distance_settled = distance_settled.rms();
   if (log.rows.empty()) {

@@ -75,6 +75,7 @@ struct RunMetrics {
   double rms_cross_track = 0.0;          // [m], distance from R to the geometric reference path
   double max_cross_track = 0.0;          // [m]
   double rms_cross_track_settled = 0.0;  // [m]
+  double max_cross_track_settled = 0.0;  // [m]: the whole run's maximum is often the start offset
   double rms_distance = 0.0;             // [m], from R to r(t): how well it keeps the schedule
   double rms_distance_settled = 0.0;     // [m]
   double peak_wheel_speed = 0.0;         // [rad/s], largest |omega| applied

@@ -18,6 +18,7 @@ struct PlantRun {
   std::vector<double> cross_track;  // [m], one per row
   RunMetrics metrics;
   std::vector<ChannelSummary> channels;  // the plant's extra channels
+  std::vector<std::string> warnings;     // physics_warnings(): where the run left its assumptions
 
   /// The summary of the extra channel called `name`, or null if the plant has none.
   const ChannelSummary* channel(std::string_view name) const;

@@ -34,7 +34,7 @@ std::size_t step_count(const SimulationTiming& timing) {
 std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
                                     Plant& plant, const Pose2& initial_pose,
                                     const SimulationTiming& timing, RowSink& sink,
-                                    const StopToken& stop) {
+                                    const StopToken& stop, const Progress& progress) {
   const std::size_t steps = step_count(timing);
   std::vector<double> extras(plant.extra_channel_names().size());
   plant.reset(initial_pose);
@@ -61,6 +61,7 @@ std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& co
     if (k == steps) break;
     plant.apply(command.wheels);
     plant.advance(timing.dt);
+    progress.advance();
   }
   return std::nullopt;
 }
@@ -86,7 +87,7 @@ class LogSink final : public RowSink {
 
 RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
                 const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots,
-                const StopToken& stop) {
+                const StopToken& stop, const Progress& progress) {
   const std::size_t steps = step_count(timing);
   RunLog log;
   log.plant = std::string(plant.name());
@@ -94,7 +95,7 @@ RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& pla
   log.rows.reserve(steps + 1);
   log.extras.reserve((steps + 1) * log.extra_names.size());
   LogSink sink(log, record_snapshots);
-  log.failure = run_loop(trajectory, controller, plant, initial_pose, timing, sink, stop);
+  log.failure = run_loop(trajectory, controller, plant, initial_pose, timing, sink, stop, progress);
   return log;
 }
 

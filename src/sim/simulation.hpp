@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/controller.hpp"
+#include "core/progress.hpp"
 #include "core/stop.hpp"
 #include "plant/plant.hpp"
 #include "sim/run_log.hpp"
@@ -35,7 +36,7 @@ class RowSink {
 std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
                                     Plant& plant, const Pose2& initial_pose,
                                     const SimulationTiming& timing, RowSink& sink,
-                                    const StopToken& stop = {});
+                                    const StopToken& stop = {}, const Progress& progress = {});
 
 /// Runs the closed loop of the discrete-time contract. At each t_k = k dt, k = 0..N: measure
 /// the pose, evaluate the reference at t_k, compute and limit the wheel speeds, log the row,
@@ -44,9 +45,10 @@ std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& co
 /// The controller is reset first. A non-finite pose or command stops the run at that step; the log
 /// keeps the rows before it and records the failure. With `record_snapshots`, the log also keeps
 /// the robot's configuration at every row. Before each step it checks `stop`, and throws
-/// Interrupted when a stop was asked for.
+/// Interrupted when a stop was asked for. Each step advances `progress` by one.
 RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
                 const Pose2& initial_pose, const SimulationTiming& timing,
-                bool record_snapshots = false, const StopToken& stop = {});
+                bool record_snapshots = false, const StopToken& stop = {},
+                const Progress& progress = {});
 
 }  // namespace wmr

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scenario/load.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -115,6 +119,95 @@ TEST(CliSweep, WritesOneRowPerValue) {
                            "-0.1,-0.2,-0.5,-1.0", "--out", (tmp / "s").string(), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 5u);
+}
+
+// A list of values that start with '-' is one argument, with or without '='; the table of
+// runs, sorted and with its best marked, is printed and written to sweep.md.
+TEST(CliSweep, NegativeValuesInOneListAndTheSortedTable) {
+  for (const std::vector<std::string>& values :
+       {std::vector<std::string>{"--values", "-1,-5"}, {"--values=-1,-5"}}) {
+    test::TempDir tmp;
+    std::vector<std::string> args{"sweep",
+                                  scenario("line"),
+                                  "--param",
+                                  "controller.k_theta",
+                                  "--plant",
+                                  "kinematic",
+                                  "--set",
+                                  "duration=4",
+                                  "--no-plots",
+                                  "--out",
+                                  (tmp / "s").string()};
+    args.insert(args.end(), values.begin(), values.end());
+    const CliResult r = cli(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 3u);
+    EXPECT_TRUE(fs::exists(tmp / "s/000_k_theta=-1/kinematic.csv"));
+    EXPECT_TRUE(fs::exists(tmp / "s/001_k_theta=-5/kinematic.csv"));
+    EXPECT_NE(r.out.find("sorted by rms_cross_track_settled on kinematic [mm], smallest first"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(count_of(r.out, "<- best"), 1u) << r.out;
+    EXPECT_EQ(count_of(test::read_file(tmp / "s/sweep.md"), "(best)"), 1u);
+  }
+}
+
+TEST(CliHelp, EveryPageHasExamplesAndShowsTypesAndChoices) {
+  for (const std::vector<std::string>& page : {std::vector<std::string>{"--help"},
+                                               {"run", "--help"},
+                                               {"sweep", "--help"},
+                                               {"compare", "--help"},
+                                               {"validate", "--help"},
+                                               {"keys", "--help"}}) {
+    const CliResult r = cli(page);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << page.front() << r.out;
+    EXPECT_NE(r.out.find("  wmr "), std::string::npos) << page.front() << r.out;
+  }
+  const std::string run = cli({"run", "--help"}).out;
+  EXPECT_NE(run.find("--camera top|chase"), std::string::npos) << run;
+  EXPECT_NE(run.find("--fps NUMBER>0"), std::string::npos) << run;
+  const std::string sweep = cli({"sweep", "--help"}).out;
+  EXPECT_NE(sweep.find("--metric [PLANT.]METRIC"), std::string::npos) << sweep;
+  EXPECT_NE(sweep.find("--values=-1,-5"), std::string::npos) << sweep;
+}
+
+// compare.csv's gains are one JSON object per row, with the scenario's gains as numbers; the
+// settled maximum leaves out the start offset that the whole run's maximum is.
+TEST(CliCompare, GainsAreJsonAndTheMaximumIsTakenAfterTheTransient) {
+  test::TempDir tmp;
+  const CliResult r =
+      cli({"compare", scenario("mixed"), "--controllers", "carrot_iol,kanayama", "--plant",
+           "kinematic", "--set", "duration=12", "--no-plots", "--out", (tmp / "c").string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = test::lines_of(test::read_file(tmp / "c/compare.csv"));
+  ASSERT_EQ(lines.size(), 3u);
+  const auto header = test::cells_of(lines[0]);
+  EXPECT_EQ(header.back(), "gains");
+  const std::string& row = lines[1];
+  ASSERT_EQ(row.back(), '"');
+  std::string quoted = row.substr(row.find(",\"{") + 2);
+  quoted = quoted.substr(0, quoted.size() - 1);
+  std::string json;
+  for (std::size_t i = 0; i < quoted.size(); ++i) {
+    json += quoted[i];
+    if (quoted[i] == '"') ++i;  // CSV doubles each quote
+  }
+  const auto gains = nlohmann::json::parse(json);
+  const Scenario s = load_scenario(scenario("mixed"));
+  EXPECT_DOUBLE_EQ(gains.at("k_l").get<double>(), s.controller.get<CarrotIolParams>().k_l);
+  EXPECT_DOUBLE_EQ(gains.at("k_theta").get<double>(), s.controller.get<CarrotIolParams>().k_theta);
+  const auto cells = test::cells_of(row);
+  const auto at = [&](const char* name) {
+    return std::stod(cells[static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
+                                                    header.begin())]);
+  };
+  // The robot starts off the path: the whole run's maximum is at t = 0, the distance of the
+  // initial pose from the path's start (the path begins at the origin along +x).
+  const double start_offset = std::hypot(s.initial_pose.x, s.initial_pose.y);
+  EXPECT_NEAR(at("max_cross_track"), start_offset, 1e-6);
+  EXPECT_LT(at("max_cross_track_settled"), 0.5 * at("max_cross_track"));
+  EXPECT_GE(at("max_cross_track_settled"), at("rms_cross_track_settled"));
 }
 
 TEST(CliCompare, WritesOneRowPerControllerAndPlant) {
@@ -275,7 +368,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--set rho: expected KEY=VALUE"},
         BadCall{"unknown_option",
                 {"run", scenario("line"), "--out", "@out/r", "--fast"},
-                "wmr: The following argument was not expected: --fast"},
+                "wmr run: unknown option --fast (see `wmr run --help`)"},
         BadCall{"unknown_plant",
                 {"run", scenario("line"), "--out", "@out/r", "--plant", "gazebo"},
                 "--plant"},
@@ -323,7 +416,47 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"sweep_unknown_param",
                 {"sweep", scenario("line"), "--param", "controller.gain", "--values", "-1", "--out",
                  "@out/s"},
-                "--values controller.gain: unknown key"}),
+                "--values controller.gain: unknown key"},
+        // CLI11's own messages, each replaced by one of ours that points to --help.
+        BadCall{"values_split_by_a_space",
+                {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-1", "-5",
+                 "--out", "@out/s"},
+                "wmr sweep: -5 is not an option: a list of values is one argument, values "
+                "starting with '-' included; write --values -1,-5 or --values=-1,-5 (no spaces) "
+                "(see `wmr sweep --help`)"},
+        BadCall{"param_without_its_values",
+                {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-1",
+                 "--param", "controller.k_theta", "--out", "@out/s"},
+                "wmr: --param and --values go in pairs: give one --values list after each --param "
+                "(2 --param, 1 --values)"},
+        BadCall{"no_command",
+                {},
+                "wmr: give a command: run, sweep, compare, validate or keys "
+                "(see `wmr --help`)"},
+        BadCall{"option_given_twice",
+                {"run", scenario("line"), "--out", "@out/a", "--out", "@out/b"},
+                "wmr run: --out is given more than once; give it once (see `wmr run --help`)"},
+        BadCall{"option_without_its_value",
+                {"run", scenario("line"), "--out"},
+                "wmr run: --out needs a value (see `wmr run --help`)"},
+        BadCall{
+            "jobs_not_a_number",
+            {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-1", "-j", "many",
+             "--out", "@out/s"},
+            "wmr sweep: --jobs: cannot read \"many\" as a whole number (see `wmr sweep --help`)"},
+        BadCall{"missing_scenario",
+                {"run"},
+                "wmr run: give the scenario file (YAML) (see `wmr run --help`)"},
+        BadCall{"missing_param",
+                {"sweep", scenario("line"), "--values", "-1", "--out", "@out/s"},
+                "wmr sweep: --param is missing (see `wmr sweep --help`)"},
+        BadCall{"extra_argument",
+                {"validate", scenario("line"), "again"},
+                "wmr validate: unexpected argument again (see `wmr validate --help`)"},
+        BadCall{"sweep_unknown_metric",
+                {"sweep", scenario("line"), "--param", "controller.k_l", "--values", "-1",
+                 "--metric", "speed", "--out", "@out/s"},
+                "--metric: unknown metric \"speed\"; expected one of transient, rms_e_l,"}),
     [](const ::testing::TestParamInfo<BadCall>& param_info) {
       return std::string(param_info.param.label);
     });

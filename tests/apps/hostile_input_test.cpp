@@ -363,15 +363,15 @@ std::vector<Hostile> hostile_inputs() {
   cases.push_back({"sweep_value_longer_than_a_file_name",
                    {"sweep", line, "--param", "controller.k_l", "--values",
                     "-1." + std::string(300, '0'), "--out", "@out/s"},
-                   "--values: value 1 (\"-1." + std::string(77, '0') +
-                       "...\") is too long to name its folder (307 bytes; the limit is 255)"});
+                   "--values: run 1 (\"k_l = -1." + std::string(71, '0') +
+                       "...\") is too long to name its folder (311 bytes; the limit is 255)"});
   cases.push_back({"sweep_of_an_empty_value",
                    {"sweep", line, "--param", "controller.k_l", "--values", "", "--out", "@out/s"},
-                   "--values: value 1 is empty"});
+                   "--values of controller.k_l: value 1 is empty"});
   cases.push_back(
       {"sweep_with_an_empty_value_inside",
        {"sweep", line, "--param", "controller.k_l", "--values", "-1,,-2", "--out", "@out/s"},
-       "--values: value 2 is empty"});
+       "--values of controller.k_l: value 2 is empty"});
   cases.push_back({"set_value_that_is_empty",
                    {"run", line, "--set", "controller.k_theta=", "--out", "@out/r"},
                    "--set controller.k_theta: the value is empty"});
@@ -382,11 +382,12 @@ std::vector<Hostile> hostile_inputs() {
   cases.push_back(
       {"sweep_value_with_a_newline",
        {"sweep", line, "--param", "controller.k_l", "--values", "-1\n,-2", "--out", "@out/s"},
-       "--values: value 1 (\"-1\\n\") holds a control character"});
+       "--values of controller.k_l: value 1 (\"-1\\n\") holds a control character"});
   cases.push_back({"sweep_values_sharing_a_folder",
                    {"sweep", line, "--param", "robot.left_wheel_joint", "--values", "a b,a_b",
                     "--out", "@out/s"},
-                   "--values: \"a b\" and \"a_b\" would share the folder left_wheel_joint=a_b"});
+                   "--values of robot.left_wheel_joint: \"a b\" and \"a_b\" would look the same in "
+                   "folder names"});
   cases.push_back(
       {"out_is_empty", {"run", line, "--out", ""}, "--out: the output folder is empty"});
   {

@@ -91,7 +91,7 @@ TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
       {"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
        "controller.k_theta", "--values", values, "--plant", "bullet", "-j", "1", "--out",
        (tmp / "out").string()},
-      [&] { return staged_file_exists(tmp / "out", "k_theta=-1.000000/summary.json"); },
+      [&] { return staged_file_exists(tmp / "out", "000_k_theta=-1.000000/summary.json"); },
       tmp / "log.txt");
   const std::string log = test::read_file(tmp / "log.txt");
   ASSERT_EQ(code, 130) << log;
@@ -102,7 +102,9 @@ TEST(Interrupt, CtrlCDuringASweepKeepsTheFinishedRunsWhole) {
   std::size_t finished = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto cells = test::cells_of(lines[i]);
-    const fs::path folder = tmp / "out" / ("k_theta=" + cells[1]);
+    std::string index = cells[0];
+    index.insert(0, 3 - index.size(), '0');
+    const fs::path folder = tmp / "out" / (index + "_k_theta=" + cells[1]);
     if (cells.back() == "interrupted") {
       EXPECT_FALSE(fs::exists(folder)) << folder;
     } else {
@@ -168,7 +170,7 @@ TEST(Interrupt, CtrlCWhileASweepRunIsWrittenLeavesNoHalfFolder) {
       {"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
        "controller.k_theta", "--values", "-1,-2", "--plant", "kinematic", "--no-plots", "-j", "1",
        "--set", "duration=50000", "--out", (tmp / "out").string()},
-      [&] { return staged_file_exists(tmp / "out", "k_theta=-1.partial/kinematic.csv"); },
+      [&] { return staged_file_exists(tmp / "out", "000_k_theta=-1.partial/kinematic.csv"); },
       tmp / "log.txt");
   ASSERT_EQ(code, 130) << test::read_file(tmp / "log.txt");
   for (const auto& e : fs::directory_iterator(tmp / "out")) {
@@ -176,7 +178,7 @@ TEST(Interrupt, CtrlCWhileASweepRunIsWrittenLeavesNoHalfFolder) {
       EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << e.path();
     }
   }
-  EXPECT_FALSE(fs::exists(tmp / "out/k_theta=-1.partial"));
+  EXPECT_FALSE(fs::exists(tmp / "out/000_k_theta=-1.partial"));
 }
 
 // An interrupted re-run of a sweep replaced the previous, complete sweep with its fragment.
@@ -196,7 +198,7 @@ TEST(Interrupt, AnInterruptedReRunKeepsThePreviousCompleteSweep) {
   const int code = interrupted_run(
       {"sweep", scenario, "--param", "controller.k_theta", "--values", values, "--plant", "bullet",
        "-j", "1", "--out", out},
-      [&] { return staged_file_exists(tmp / "out", "k_theta=-1.000000/summary.json"); },
+      [&] { return staged_file_exists(tmp / "out", "000_k_theta=-1.000000/summary.json"); },
       tmp / "log.txt");
   const std::string log = test::read_file(tmp / "log.txt");
   EXPECT_EQ(code, 130) << log;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <cmath>
+#include <set>
+
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
 #include "output/run_files.hpp"
@@ -40,8 +43,9 @@ TEST(RunPlots, ExistDecodeAndShowThePaths) {
   const ScenarioRun run = run_scenario(s, {"kinematic"});
   test::TempDir dir;
   write_run_files(dir.path(), s, run);
-  ASSERT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller)}, {"kinematic"}),
-            "");
+  ASSERT_EQ(
+      write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {}}, {"kinematic"}),
+      "");
   const Census paths = census(dir / "paths.png");
   EXPECT_EQ(paths.width, 800);
   EXPECT_GT(paths.not_white, 0.02);
@@ -57,23 +61,109 @@ TEST(RunPlots, ExistDecodeAndShowThePaths) {
 TEST(SweepPlots, ExistDecodeAndHaveOneCurvePerValue) {
   test::TempDir dir;
   SweepOptions options;
-  options.param = "controller.k_theta";
-  options.values = {"-1", "-5", "-10"};
+  options.axes = {{"controller.k_theta", {"-1", "-5", "-10"}}};
   const auto points = prepare_sweep(test::source_dir() / "scenarios/mixed.yaml", {}, options);
   run_sweep(points, options, dir.path());
   std::vector<SweepCurve> curves;
-  for (const SweepPoint& p : points) curves.push_back({p.value, p.folder});
-  ASSERT_EQ(
-      write_sweep_plots(dir.path(), points[0].scenario.name, options.param, curves, {"kinematic"}),
-      "");
+  for (const SweepPoint& p : points) curves.push_back({p.label(options), p.folder});
+  ASSERT_EQ(write_sweep_plots(dir.path(), points[0].scenario.name, "controller.k_theta", curves,
+                              {"kinematic"}),
+            "");
   const Census plot = census(dir / "sweep_kinematic.png");
   EXPECT_EQ(plot.width, 900);
   EXPECT_GT(plot.not_white, 0.02);
   // gnuplot's own script names each curve in the legend.
   const std::string script = test::read_file(dir / "sweep_plots.gp");
-  for (const std::string& v : options.values) {
-    EXPECT_NE(script.find("title 'k_theta = " + v + "'"), std::string::npos) << v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string& v = options.axes[0].values[i];
+    // Each curve in its own colour of the sequential map.
+    EXPECT_NE(script.find("lc rgb '" + sequential_colour(i, 3) + "' title 'k_theta = " + v + "'"),
+              std::string::npos)
+        << v;
   }
+}
+
+// Relative luminance (Rec. 709) of "#rrggbb", for the colour map's order.
+double luminance(const std::string& colour) {
+  const auto channel = [&](std::size_t at) {
+    return std::stoi(colour.substr(at, 2), nullptr, 16) / 255.0;
+  };
+  return 0.2126 * channel(1) + 0.7152 * channel(3) + 0.0722 * channel(5);
+}
+
+// gnuplot's eight default colours repeat from the ninth curve; the map never does, and it
+// runs from dark to light so that the order of the values shows.
+TEST(Colours, EveryCurveOfASweepHasItsOwnColourInOrder) {
+  EXPECT_EQ(sequential_colour(0, 1), "#440154");  // viridis' first colour
+  EXPECT_EQ(sequential_colour(0, 12), "#440154");
+  for (std::size_t count = 2; count <= 64; ++count) {
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string colour = sequential_colour(i, count);
+      ASSERT_EQ(colour.size(), 7u);
+      EXPECT_TRUE(seen.insert(colour).second) << count << " curves: " << i << " repeats " << colour;
+      if (i > 0 && count <= 12) {
+        EXPECT_GT(luminance(colour), luminance(sequential_colour(i - 1, count)))
+            << count << " " << i;
+      }
+    }
+  }
+}
+
+TEST(MetricPlots, OneKeyDrawsTheMetricAgainstItsValuesWithTheBestCircled) {
+  test::TempDir dir;
+  MetricGrid grid;
+  grid.metric = "rms_e_l [mm]";
+  grid.axes = {{"k_theta", {"-1", "-35", "-5"}}};
+  grid.plants = {"kinematic", "bullet"};
+  grid.values = {{3.0, 1.0, 2.0}, {4.0, std::nan(""), 0.5}};
+  ASSERT_EQ(write_metric_plots(dir.path(), "mixed", grid), "");
+  // Sorted by the value for a numeric axis; the absent cell as NaN, which gnuplot skips.
+  EXPECT_EQ(test::read_file(dir / "metric_vs_k_theta.csv"),
+            "value,kinematic,bullet\n-35,1,NaN\n-5,2,0.5\n-1,3,4\n");
+  const std::string script = test::read_file(dir / "metric_plots.gp");
+  EXPECT_NE(script.find("set object circle at first -35, first 1 "), std::string::npos) << script;
+  EXPECT_NE(script.find("set object circle at first -5, first 0.5 "), std::string::npos) << script;
+  const Census plot = census(dir / "metric_vs_k_theta.png");
+  EXPECT_EQ(plot.width, 800);
+  EXPECT_GT(plot.not_white, 0.02);
+}
+
+TEST(MetricPlots, TwoKeysDrawAHeatMapPerPlant) {
+  test::TempDir dir;
+  MetricGrid grid;
+  grid.metric = "rms_e_l [mm]";
+  grid.axes = {{"k_theta", {"-1", "-5"}}, {"k_l", {"a", "b", "c"}}};
+  grid.plants = {"kinematic"};
+  grid.values = {{1, 2, 3, 4, 5, 6}};
+  ASSERT_EQ(write_metric_plots(dir.path(), "mixed", grid), "");
+  const auto lines = test::lines_of(test::read_file(dir / "heatmap_kinematic.csv"));
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[6], "1,2,6");  // k_theta = -5 (row 1), k_l = c (column 2)
+  EXPECT_GT(census(dir / "heatmap_kinematic.png").not_white, 0.3);
+}
+
+TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
+  WMR_NEEDS_BULLET();
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "12"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
+  test::TempDir dir;
+  write_run_files(dir.path(), s, run);
+  ASSERT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {5.0, 10.0}},
+                            {"kinematic", "bullet"}),
+            "");
+  const Census gaps = census(dir / "gaps.png");
+  EXPECT_EQ(gaps.height, 700);
+  EXPECT_GT(gaps.not_white, 0.02);
+  const std::string script = test::read_file(dir / "plots.gp");
+  EXPECT_NE(script.find("'comparison.csv' skip 1 using 1:(1000 * column(2))"), std::string::npos);
+  EXPECT_NE(script.find("title 'start'"), std::string::npos);
+  EXPECT_NE(script.find("title 'end'"), std::string::npos);
+  EXPECT_NE(script.find("abs(column(1) - 5) < run_dt / 2 || abs(column(1) - 10) < run_dt / 2"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("set arrow from 10, graph 0 to 10, graph 1"), std::string::npos);
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ void draw_figure(const ReportContext& ctx, const fs::path& data, const std::stri
 void figure_pair(const ReportContext& ctx, const fs::path& data, const Variant& v,
                  const std::string& stem) {
   const std::string problem = write_run_plots(
-      data / v.folder, {v.scenario.name, describe_controller(v.scenario.controller)}, kReportPlants,
-      ctx.stop);
+      data / v.folder, {v.scenario.name, describe_controller(v.scenario.controller), {}},
+      kReportPlants, ctx.stop);
   ctx.stop.throw_if_stopped();
   if (!problem.empty()) throw std::runtime_error(problem);
   copy_figure(data / v.folder / "paths.png", ctx.figures / (stem + "_paths.png"));
@@ -44,10 +44,8 @@ void sweep_figure(const ReportContext& ctx, const fs::path& data,
                   const std::string& stem) {
   std::vector<SweepCurve> curves;
   curves.reserve(variants.size());
-  // The curve's name is the label's value: "-35" of "k_theta = -35".
-  for (const Variant& v : variants) {
-    curves.push_back({v.label.substr(v.label.find('=') + 2), v.folder});
-  }
+  // The variant's label is the curve's legend: "k_theta = -35".
+  for (const Variant& v : variants) curves.push_back({v.label, v.folder});
   const std::string problem = write_sweep_plots(data, variants.front().scenario.name, param, curves,
                                                 kReportPlants, ctx.stop);
   ctx.stop.throw_if_stopped();

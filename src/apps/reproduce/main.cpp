@@ -10,6 +10,7 @@
 #include "apps/reproduce/report.hpp"
 #include "apps/signals.hpp"
 #include "core/format.hpp"
+#include "core/progress.hpp"
 #include "core/read_file.hpp"
 #include "experiment/run.hpp"
 #include "git_commit.hpp"
@@ -24,6 +25,10 @@ using namespace wmr::reproduce;
 namespace {
 
 constexpr std::uintmax_t kMaxTemplateBytes = 1 << 20;
+// The stages counted on stderr: the two forms, the stability map, the sensitivity, past the
+// paper and the comparison. Each takes minutes: a line a minute says how far it is.
+constexpr std::size_t kStages = 6;
+constexpr double kProgressInterval = 60.0;  // [s]
 
 // The scratch folder of the runs, removed however main() ends. mkdtemp makes a new folder of
 // its own, so that no folder or link someone else put at a predictable name is written into.
@@ -78,9 +83,10 @@ void add_thresholds(TemplateValues& values, const ClaimThresholds& th) {
 }
 
 // Every placeholder of docs/templates/reproduction.md.
-TemplateValues reproduction_values(const ReportContext& ctx) {
+TemplateValues reproduction_values(const ReportContext& ctx, const Progress& progress) {
   std::cerr << "reproduce: exact form\n";
   const FormResults exact = run_form(ctx, ctx.data, "exact");
+  progress.advance();
   std::cerr << "reproduce: the paper's form\n";
   const FormResults paper = run_form(ctx, ctx.data, "paper");
   const std::vector<double> corners =
@@ -97,14 +103,18 @@ TemplateValues reproduction_values(const ReportContext& ctx) {
                         {"metrics_fig7_paper", metrics_table(paper.fig7)},
                         {"metrics_fig8_paper", metrics_table(paper.fig8)}};
   add_thresholds(values, th);
+  progress.advance();
   std::cerr << "reproduce: stability map\n";
   add(values, stability_values(ctx));
+  progress.advance();
   std::cerr << "reproduce: sensitivity to the mixed path\n";
   add(values, sensitivity_values(ctx, corners, th));
+  progress.advance();
   std::cerr << "reproduce: past the paper\n";
   add(values, singularity_values(ctx));
   add(values, internal_dynamics_values(ctx));
   add(values, dynamics_values(ctx));
+  progress.advance();
   return values;
 }
 
@@ -132,8 +142,15 @@ int regenerate_reports(const fs::path& root, const StopToken& stop) {
   const ScratchFolder scratch;
   StagedDirectory figures_dir(root / "docs/figures", "reproduce");
   const ReportContext ctx{root / "scenarios", scratch.path, figures_dir.path(), stop};
-  const std::string reproduction = fill_report(root, "reproduction.md", reproduction_values(ctx));
+  // Plain lines, never a bar: the stage names are written between them.
+  const Progress progress(std::cerr, ProgressStyle::lines, steady_seconds, kProgressInterval);
+  progress.start(kStages, "reproduce: stages");
+  const std::string reproduction =
+      fill_report(root, "reproduction.md", reproduction_values(ctx, progress));
+  std::cerr << "reproduce: comparison\n";
   const std::string comparison = fill_report(root, "comparison.md", comparison_values(ctx));
+  progress.advance();
+  progress.finish();
   write_file(ctx.figures / "index.txt",
              "Figures of docs/reproduction.md and docs/comparison.md, made by "
              "scripts/reproduce.sh.\n");
