@@ -265,7 +265,8 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   stop.throw_if_stopped();
   staged.commit();
   if (!args.quiet) print_summary(out, scenario, run, dir);
-  print_warnings(err, run);
+  // Quiet keeps stderr for failures; the warnings stay in summary.json.
+  if (!args.quiet) print_warnings(err, run);
   if (run.failed()) {
     for (const PlantRun& p : run.plants) {
       if (p.log.failure) {
@@ -381,7 +382,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
     out << ", " << outcome.failed << " failed; " << sweep_table(outcome.rows, options, false)
         << "outputs: " << shown(dir.string(), 200) << "/sweep.md, sweep.csv\n";
   }
-  if (outcome.warned) {
+  if (outcome.warned && !args.quiet) {
     err << "wmr: warning: " << outcome.warned
         << " sweep runs left the physics' assumptions (see \"warnings\" in their summary.json)\n";
   }
@@ -414,7 +415,9 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   }
   stop.throw_if_stopped();
   staged.commit();
-  for (const ControllerRun& entry : runs) print_warnings(err, entry.run, entry.type + ", ");
+  if (!args.quiet) {
+    for (const ControllerRun& entry : runs) print_warnings(err, entry.run, entry.type + ", ");
+  }
   if (!args.quiet) {
     out << base.name << ": " << types.size() << " controllers\n";
     out << std::left << std::setw(18) << "controller" << std::setw(11) << "plant" << std::setw(22)
@@ -656,15 +659,18 @@ std::string parse_error_message(const CLI::ParseError& e, const CLI::App* comman
     }
     for (const std::string& extra : extras) {
       if (looks_negative(extra)) {
-        return name + ": " + shown(extra) +
-               " is not an option: a list of values is one argument, values starting with '-' "
-               "included; write --values -1,-5 or --values=-1,-5 (no spaces)" +
-               help;
+        std::string message = name + ": " + shown(extra);
+        message +=
+            " is not an option: a list of values is one argument, values starting with '-' "
+            "included; write --values -1,-5 or --values=-1,-5 (no spaces)";
+        return message + help;
       }
     }
     for (const std::string& extra : extras) {
       if (extra.size() > 1 && extra[0] == '-') {
-        return name + ": unknown option " + shown(extra) + help;
+        std::string message = name + ": unknown option ";
+        message += shown(extra);
+        return message + help;
       }
     }
     std::string joined;
