@@ -5,6 +5,7 @@ add_executable(wmr_tests
   core/angles_test.cpp
   core/diff_drive_test.cpp
   core/format_test.cpp
+  core/progress_test.cpp
   core/utf8_test.cpp
   core/text_test.cpp
   core/template_text_test.cpp
@@ -24,6 +25,7 @@ add_executable(wmr_tests
   plant/sensed_plant_test.cpp
   sim/simulation_test.cpp
   sim/metrics_test.cpp
+  sim/physics_warnings_test.cpp
   sim/engine_agreement_test.cpp
   sim/effort_metrics_test.cpp
   scenario/load_test.cpp
