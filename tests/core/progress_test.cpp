@@ -126,8 +126,11 @@ std::string drain(int fd) {
   return text;
 }
 
-// A kinematic run long enough (a few seconds) for the bar, under a real pseudo-terminal.
+// A run long enough for the bar, under a real pseudo-terminal. The bar shows after half a second of work: a Bullet run of 1200 s takes seconds on any machine
+// this runs on (300 to 1000 times real time), where a kinematic one of any size that keeps its
+// CSV small is over too soon on a fast one.
 TEST(Progress, WmrRunDrawsABarUnderAPseudoTerminal) {
+  WMR_NEEDS_BULLET();
   test::TempDir tmp;
   const std::string out = (tmp / "r").string();
   const std::string scenario = (test::source_dir() / "scenarios/line.yaml").string();
@@ -135,8 +138,8 @@ TEST(Progress, WmrRunDrawsABarUnderAPseudoTerminal) {
   const pid_t child = ::forkpty(&master, nullptr, nullptr, nullptr);
   ASSERT_GE(child, 0);
   if (child == 0) {
-    ::execl(WMR_BINARY, "wmr", "run", scenario.c_str(), "--plant", "kinematic", "--set",
-            "duration=20000", "--no-plots", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::execl(WMR_BINARY, "wmr", "run", scenario.c_str(), "--plant", "bullet", "--set",
+            "duration=1200", "--no-plots", "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const std::string text = drain(master);  // EIO once the child has gone
@@ -145,7 +148,7 @@ TEST(Progress, WmrRunDrawsABarUnderAPseudoTerminal) {
   ::close(master);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
   EXPECT_NE(text.find("\rrun ["), std::string::npos) << text;
-  EXPECT_NE(text.find("] 400000/400000 in "), std::string::npos) << text;
+  EXPECT_NE(text.find("] 24000/24000 in "), std::string::npos) << text;
 }
 
 // Into a file the same run writes no bar: no carriage return, no escape sequence.
