@@ -21,6 +21,29 @@ else()
   set(wmr_mujoco_found OFF)
 endif()
 option(WMR_WITH_MUJOCO "Build the MuJoCo physics plant (needs libmujoco)" ${wmr_mujoco_found})
+# The Python module is built by default wherever pybind11, Python's headers and numpy are found
+# (Debian's pybind11-dev, python3-dev, python3-numpy). The system interpreter is preferred to
+# any other python3 on PATH (a pyenv one may lack numpy).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the module")
+endif()
+set(Python3_FIND_UNVERSIONED_NAMES FIRST)
+find_package(Python3 3.9 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 QUIET CONFIG)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(wmr_python_found ON)
+else()
+  set(wmr_python_found OFF)
+endif()
+option(WMR_WITH_PYTHON "Build the Python module wmr (needs pybind11, Python 3 and numpy)"
+       ${wmr_python_found})
+if(WMR_WITH_PYTHON AND NOT wmr_python_found)
+  message(FATAL_ERROR "WMR_WITH_PYTHON is ON but pybind11, Python 3's headers or numpy are not "
+                      "found: install pybind11-dev python3-dev python3-numpy or configure with "
+                      "-DWMR_WITH_PYTHON=OFF")
+endif()
 
 # Static libraries end up in the frames plugin, a shared module, too.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

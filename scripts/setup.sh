@@ -16,6 +16,9 @@ packages=(
   liburdfdom-dev libtinyxml-dev libbullet-dev libmujoco-dev
   # off-screen frames (OSMesa, stb) and plots (gnuplot with pngcairo)
   libosmesa6-dev libgl-dev libstb-dev gnuplot-nox
+  # the Python module (pybind11), its tests and the notebook (docs/python.md)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  jupyter-nbconvert python3-nbconvert python3-ipykernel
 )
 
 missing=()

@@ -133,6 +133,11 @@ target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI1
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
 
+# The Python module `wmr` (src/python/), beside the programs.
+if(WMR_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
 # scripts/reproduce.sh); it needs both physics plants.
 if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)

@@ -90,5 +90,20 @@ add_test(NAME install_and_consume
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK=${PROJECT_BINARY_DIR}/install_test -DCXX=${CMAKE_CXX_COMPILER}
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 "-DPYTHON=$<$<BOOL:${WMR_WITH_PYTHON}>:${Python3_EXECUTABLE}>"
+                 "-DPYTHON_DIR=${WMR_PYTHON_INSTALL_DIR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_consume PROPERTIES RUN_SERIAL TRUE)
+
+# The Python module (tests/python/, pytest) on this build's module and wmr program, and the
+# notebook examples/notebook.ipynb. Skipped, saying so, where pytest is missing.
+if(WMR_WITH_PYTHON)
+  add_test(NAME python_module
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_dependencies(wmr_tests wmr_python)
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WMR_BINARY=$<TARGET_FILE:wmr>;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
+    TIMEOUT 120 SKIP_REGULAR_EXPRESSION "No module named pytest")
+endif()

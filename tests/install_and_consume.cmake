@@ -35,5 +35,17 @@ execute_process(COMMAND "${WORK}/prefix/bin/wmr" run "${WORK}/prefix/share/wmr/s
 if(failed OR NOT EXISTS "${WORK}/out/summary.json")
   message(FATAL_ERROR "the installed wmr did not run: ${log}")
 endif()
+# The installed Python module, with no PYTHONPATH into the build tree: it finds the prefix's
+# scenarios, models and plugins from its own place. PYTHON and PYTHON_DIR (the module's folder
+# under the prefix) are given when the module is built.
+if(PYTHON)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${WORK}/prefix/${PYTHON_DIR}"
+                          ${PYTHON} -c "import wmr; r = wmr.run('${WORK}/prefix/share/wmr/scenarios/line.yaml', plants=wmr.plants()); print(wmr.__file__, len(r[wmr.plants()[-1]]['t']))"
+                  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE failed OUTPUT_VARIABLE python_out
+                  ERROR_VARIABLE log)
+  if(failed OR NOT python_out MATCHES "^${WORK}/prefix/")
+    message(FATAL_ERROR "the installed Python module did not run: ${python_out} ${log}")
+  endif()
+endif()
 file(REMOVE_RECURSE "${WORK}")
-message(STATUS "installed, consumed and run: ${out}")
+message(STATUS "installed, consumed and run: ${out} ${python_out}")

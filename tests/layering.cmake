@@ -1,12 +1,13 @@
 # The include rules of src/, checked on every test run (cmake -P tests/layering.cmake):
 # - layers, bottom to top: core, model, trajectory, control, plant, sim, scenario, output,
-#   render and plot (side by side), experiment, apps. A file includes headers of its own folder
+#   render and plot (side by side), experiment, apps and python (side by side: the command line
+#   and the Python module). A file includes headers of its own folder
 #   and of lower layers only; render and plot do not include each other;
 # - render and plot are fed their own inputs: they never include the whole Scenario;
 # - only plant/bullet includes Bullet, only plant/mujoco includes MuJoCo, only render includes
 #   GL, OSMesa or stb.
 # SOURCE_DIR is the repository root.
-set(layers core model trajectory control plant sim scenario output render plot experiment apps)
+set(layers core model trajectory control plant sim scenario output render plot experiment apps python)
 set(rank_core 0)
 set(rank_model 1)
 set(rank_trajectory 2)
@@ -19,6 +20,7 @@ set(rank_render 8)
 set(rank_plot 8)
 set(rank_experiment 9)
 set(rank_apps 10)
+set(rank_python 10)
 
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}/src" "${SOURCE_DIR}/src/*.hpp"
      "${SOURCE_DIR}/src/*.cpp")

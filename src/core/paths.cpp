@@ -4,7 +4,19 @@
 
 namespace wmr {
 
+namespace {
+
+std::filesystem::path& chosen_root() {
+  static std::filesystem::path root;
+  return root;
+}
+
+}  // namespace
+
+void set_install_root(const std::filesystem::path& root) { chosen_root() = root; }
+
 std::filesystem::path install_root() {
+  if (!chosen_root().empty()) return chosen_root();
   std::error_code ec;
   const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec || program.empty()) return {};

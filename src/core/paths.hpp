@@ -9,8 +9,13 @@ namespace wmr {
 // `<root>/tests/` in a build tree), its models and scenarios in `<root>/share/wmr/`, and its
 // optional parts (the frames plugin) in `<root>/lib/wmr/`. The build tree is laid out alike.
 
-/// The folder above the running program's own folder; empty if it cannot be found.
+/// The folder above the running program's own folder; empty if it cannot be found. A
+/// library loaded into another program (the Python module) sets it with set_install_root.
 std::filesystem::path install_root();
+
+/// Makes install_root() return `root` from now on, for code that runs inside a program that
+/// is not wmr's (the interpreter). Call it once, before any other thread asks for the root.
+void set_install_root(const std::filesystem::path& root);
 
 /// `<root>/share/wmr`: the models and scenarios that ship with wmr.
 std::filesystem::path data_dir();

@@ -118,11 +118,12 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
 }
 
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots,
-                   const StopToken& stop) {
+                   const StopToken& stop, const ControllerFactory& make_own) {
   const auto trajectory = make_trajectory(scenario.trajectory);
   // Every plant gets the command after the drive's limits, as a real robot's motors would.
   const auto controller = with_drive_limits(
-      make_controller(scenario.controller, scenario.controller_geometry, *trajectory),
+      make_own ? make_own(scenario, *trajectory)
+               : make_controller(scenario.controller, scenario.controller_geometry, *trajectory),
       scenario.controller.limits, scenario.controller_geometry,
       scenario.controller.shared().max_wheel_speed, scenario.timing.dt);
   PlantRun run;
@@ -166,12 +167,13 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
 }
 
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,
-                         bool record_snapshots, const StopToken& stop) {
+                         bool record_snapshots, const StopToken& stop,
+                         const ControllerFactory& controller) {
   check_run_budget(scenario, plants);
   ScenarioRun run;
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
-    run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop));
+    run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop, controller));
     const PlantEntry* kind = builtin_plants().find(name);
     run.plants.back().engine = kind->engine();
     run.plants.back().physics = kind->physics;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,10 +28,17 @@ std::vector<std::string> plant_choices();
 std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scenario,
                                   const StopToken& stop = {});
 
+/// Makes the controller of a run in place of the scenario's `controller.type`, for code that
+/// brings its own (the Python module's user controllers). The drive limits, the logs and the
+/// metrics are the same as for a built-in controller.
+using ControllerFactory =
+    std::function<std::unique_ptr<Controller>(const Scenario&, const Trajectory&)>;
+
 /// Runs the scenario's closed loop on `plant` and computes its metrics. With
-/// `record_snapshots` the log keeps the robot's configuration per row, for frames.
+/// `record_snapshots` the log keeps the robot's configuration per row, for frames. An empty
+/// `controller` runs the scenario's own.
 PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots = false,
-                   const StopToken& stop = {});
+                   const StopToken& stop = {}, const ControllerFactory& controller = {});
 
 /// Throws InputError when a run of the scenario on these plants would take more than
 /// kMaxPhysicsSteps physics steps: refused before any work, however small physics.dt is.
@@ -38,6 +46,7 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
 
 /// Runs the scenario on each plant (after check_run_budget), and the gap of every pair of them.
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,
-                         bool record_snapshots = false, const StopToken& stop = {});
+                         bool record_snapshots = false, const StopToken& stop = {},
+                         const ControllerFactory& controller = {});
 
 }  // namespace wmr

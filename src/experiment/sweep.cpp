@@ -136,6 +136,16 @@ void parse_shard(const std::string& text, SweepOptions& options) {
 std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options) {
+  return prepare_sweep(
+      [&](const std::vector<Override>& with_value) {
+        return load_scenario(scenario_file, with_value);
+      },
+      overrides, options);
+}
+
+std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options) {
   if (options.values.empty()) throw InputError("--values: give at least one value");
   // The values and their folder names first, all of them: cheap, and wrong before any load.
   std::vector<SweepPoint> all(options.values.size());
@@ -168,7 +178,7 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
     // Every shard validates every value, so that all shards of a sweep fail alike.
     std::vector<Override> with_value = overrides;
     with_value.push_back({options.param, point.value, "--values"});
-    point.scenario = load_scenario(scenario_file, with_value);
+    point.scenario = load(with_value);
     check_run_budget(point.scenario, options.plants);
     if (point.index % options.shard_count == options.shard_index) {
       points.push_back(std::move(point));

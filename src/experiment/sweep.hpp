@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,15 @@ void parse_shard(const std::string& text, SweepOptions& options);
 /// value fails the whole sweep (every shard of it) with exit code 2 and no output. Returns
 /// the points of this shard.
 std::vector<SweepPoint> prepare_sweep(const std::filesystem::path& scenario_file,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options);
+
+/// Validates a scenario with these overrides, wherever its text comes from (a file, or the
+/// Python module's dictionaries).
+using ScenarioLoader = std::function<Scenario(const std::vector<Override>& overrides)>;
+
+/// The same for a scenario that `load` reads.
+std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options);
 

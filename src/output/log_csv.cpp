@@ -1,5 +1,7 @@
 #include "output/log_csv.hpp"
 
+#include <span>
+
 #include "core/format.hpp"
 #include "core/stop.hpp"
 
@@ -11,6 +13,35 @@ const std::vector<std::string>& common_log_columns() {
       "e_theta",  "omega_r",     "omega_l",     "v",       "w",         "vx_ref",        "vy_ref",
       "distance", "cross_track", "limit_scale", "limited", "guard_cos", "guard_distance"};
   return kColumns;
+}
+
+void log_row_values(const RunLog& log, const std::vector<double>& cross_track, std::size_t row,
+                    std::vector<double>& values) {
+  const LogRow& r = log.rows[row];
+  const ControlCommand& c = r.command;
+  const auto flag = [](bool set) { return set ? 1.0 : 0.0; };
+  values.assign({r.t,
+                 r.pose.x,
+                 r.pose.y,
+                 r.pose.theta,
+                 r.reference.position.x(),
+                 r.reference.position.y(),
+                 c.errors.e_l,
+                 c.errors.e_theta,
+                 c.wheels.right,
+                 c.wheels.left,
+                 c.twist.linear,
+                 c.twist.angular,
+                 r.reference.velocity.x(),
+                 r.reference.velocity.y(),
+                 c.errors.distance,
+                 cross_track[row],
+                 c.limit_scale,
+                 flag(c.limited()),
+                 flag(c.guard_cos),
+                 flag(c.guard_distance)});
+  const std::span<const double> extras = log.extras_of(row);
+  values.insert(values.end(), extras.begin(), extras.end());
 }
 
 std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track,
@@ -27,39 +58,16 @@ std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track
   header(common_log_columns());
   header(log.extra_names);
   out += '\n';
+  std::vector<double> values;
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     // A million rows take a second or two to format; Ctrl-C is honoured between blocks.
     if (i % 4096 == 0) stop.throw_if_stopped();
-    const LogRow& row = log.rows[i];
-    const ControlCommand& c = row.command;
-    const double values[] = {row.t,
-                             row.pose.x,
-                             row.pose.y,
-                             row.pose.theta,
-                             row.reference.position.x(),
-                             row.reference.position.y(),
-                             c.errors.e_l,
-                             c.errors.e_theta,
-                             c.wheels.right,
-                             c.wheels.left,
-                             c.twist.linear,
-                             c.twist.angular,
-                             row.reference.velocity.x(),
-                             row.reference.velocity.y(),
-                             c.errors.distance,
-                             cross_track[i],
-                             c.limit_scale};
+    log_row_values(log, cross_track, i, values);
     bool first = true;
+    // The flags, 0.0 or 1.0, print as 0 and 1.
     for (const double v : values) {
       if (!first) out += ',';
       first = false;
-      append_number(out, v);
-    }
-    out += c.limited() ? ",1" : ",0";
-    out += c.guard_cos ? ",1" : ",0";
-    out += c.guard_distance ? ",1" : ",0";
-    for (const double v : log.extras_of(i)) {
-      out += ',';
       append_number(out, v);
     }
     out += '\n';

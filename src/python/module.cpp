@@ -1,0 +1,405 @@
+// The native half of the Python package `wmr` (src/python/wmr/ is the other): loading and
+// validating scenarios, running them on the plants with the GIL released, and the results as
+// numpy arrays. The Python half shapes them into wmr.Result and friends.
+
+#include <dlfcn.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "control/controller_spec.hpp"
+#include "core/error.hpp"
+#include "core/paths.hpp"
+#include "core/stop.hpp"
+#include "core/text.hpp"
+#include "experiment/compare.hpp"
+#include "experiment/run.hpp"
+#include "experiment/sweep.hpp"
+#include "output/log_csv.hpp"
+#include "output/param_json.hpp"
+#include "output/resolved_scenario.hpp"
+#include "output/run_files.hpp"
+#include "python/python_controller.hpp"
+#include "scenario/load.hpp"
+#include "version.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+// Where the text of a scenario comes from, so that it can be validated again with more
+// overrides (a sweep's values, Scenario.with_set).
+struct ScenarioSource {
+  fs::path file;  // empty for text given in memory
+  std::string text;
+  std::string display_name;
+  fs::path base_dir;
+};
+
+Scenario load_from(const ScenarioSource& source, const std::vector<Override>& overrides) {
+  if (!source.file.empty()) return load_scenario(source.file, overrides);
+  return parse_scenario(source.text, source.display_name, source.base_dir, overrides);
+}
+
+// A validated scenario and where it came from: wmr.Scenario's native half.
+struct LoadedScenario {
+  std::shared_ptr<const Scenario> scenario;
+  ScenarioSource source;
+};
+
+LoadedScenario load_with(const ScenarioSource& source, const std::vector<Override>& overrides) {
+  return {std::make_shared<const Scenario>(load_from(source, overrides)), source};
+}
+
+// (key, value, origin) triples, checked as the command line checks KEY=VALUE.
+using OverrideTriples = std::vector<std::tuple<std::string, std::string, std::string>>;
+
+std::vector<Override> overrides_of(const OverrideTriples& triples) {
+  std::vector<Override> overrides;
+  overrides.reserve(triples.size());
+  for (const auto& [key, value, origin] : triples) {
+    Override parsed = parse_override(key + "=" + value);
+    parsed.origin = origin;
+    overrides.push_back(std::move(parsed));
+  }
+  return overrides;
+}
+
+// How often a run on another thread looks for Ctrl-C. A finished run is noticed at once.
+constexpr std::chrono::milliseconds kSignalPoll{20};
+
+// Runs `work` on a worker thread with the GIL released, while this thread looks for signals
+// every kSignalPoll: on Ctrl-C the work's stop token fires, the worker unwinds, and the
+// KeyboardInterrupt propagates. (Python runs its signal handlers only in the main thread;
+// elsewhere PyErr_CheckSignals does nothing and the work just runs.)
+template <class Result>
+Result watched(const std::function<Result(const StopToken&)>& work) {
+  StopSource source;
+  std::optional<Result> result;
+  std::exception_ptr error;
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::thread worker([&] {
+    try {
+      result.emplace(work(source.token()));
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const std::lock_guard lock(mutex);
+    done = true;
+    finished.notify_all();
+  });
+  for (;;) {
+    bool over = false;
+    {
+      const py::gil_scoped_release release;
+      std::unique_lock lock(mutex);
+      over = finished.wait_for(lock, kSignalPoll, [&] { return done; });
+    }
+    if (over) break;
+    if (PyErr_CheckSignals() != 0) {
+      source.request(SIGINT);
+      {
+        const py::gil_scoped_release release;
+        worker.join();
+      }
+      throw py::error_already_set();
+    }
+  }
+  worker.join();
+  if (error) std::rethrow_exception(error);
+  return std::move(*result);
+}
+
+py::array_t<double> array_of(const std::vector<double>& values) {
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+// One plant's log as numpy arrays by the CSV's column names, with the same values.
+py::dict plant_dict(const PlantRun& run) {
+  std::vector<std::string> names = common_log_columns();
+  names.insert(names.end(), run.log.extra_names.begin(), run.log.extra_names.end());
+  const std::size_t rows = run.log.rows.size();
+  std::vector<py::array_t<double>> arrays;
+  std::vector<double*> data;
+  arrays.reserve(names.size());
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    arrays.emplace_back(static_cast<py::ssize_t>(rows));
+    data.push_back(arrays.back().mutable_data());
+  }
+  std::vector<double> values;
+  for (std::size_t i = 0; i < rows; ++i) {
+    log_row_values(run.log, run.cross_track, i, values);
+    for (std::size_t j = 0; j < values.size(); ++j) data[j][i] = values[j];
+  }
+  py::dict columns;
+  for (std::size_t j = 0; j < names.size(); ++j) columns[py::str(names[j])] = arrays[j];
+  py::dict out;
+  out["name"] = run.log.plant;
+  out["engine"] = run.engine;
+  out["failure"] = run.log.failure ? py::object(py::str(*run.log.failure)) : py::none();
+  out["columns"] = columns;
+  return out;
+}
+
+// A scenario's run: its plants, the gap of every pair, and summary.json's text.
+py::dict run_dict(const Scenario& scenario, const ScenarioRun& run) {
+  py::list plants;
+  for (const PlantRun& p : run.plants) plants.append(plant_dict(p));
+  py::list gaps;
+  for (const PlantPair& pair : run.pairs) {
+    py::dict gap;
+    gap["a"] = run.plants[pair.a].log.plant;
+    gap["b"] = run.plants[pair.b].log.plant;
+    gap["t"] = array_of(pair.gap.t);
+    gap["position"] = array_of(pair.gap.position);
+    gap["heading"] = array_of(pair.gap.heading);
+    gaps.append(gap);
+  }
+  py::dict out;
+  out["plants"] = plants;
+  out["gaps"] = gaps;
+  out["summary_json"] = summary_json(scenario, run);
+  return out;
+}
+
+py::dict compare_row_dict(const CompareRow& row) {
+  py::dict out;
+  out["controller"] = row.controller;
+  out["plant"] = row.plant;
+  out["gains"] = row.gains;
+  out["failed"] = row.failed;
+  out["rms_cross_track"] = row.rms_cross_track;
+  out["max_cross_track"] = row.max_cross_track;
+  out["rms_cross_track_settled"] = row.rms_cross_track_settled;
+  out["rms_distance_settled"] = row.rms_distance_settled;
+  out["peak_wheel_speed"] = row.peak_wheel_speed;
+  out["limited_fraction"] = row.limited_fraction;
+  out["max_slip"] = row.max_slip;
+  return out;
+}
+
+py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant_words,
+             const py::object& controller) {
+  const Scenario& scenario = *loaded.scenario;
+  const std::vector<std::string> plants = parse_plant_names(plant_words);
+  check_run_budget(scenario, plants);
+  if (controller.is_none()) {
+    const ScenarioRun result = watched<ScenarioRun>(
+        [&](const StopToken& stop) { return run_scenario(scenario, plants, false, stop); });
+    return run_dict(scenario, result);
+  }
+  if (!is_python_controller(controller)) {
+    throw py::type_error(
+        "controller: give a function fn(t, pose, reference) or an object "
+        "with step(t, pose, reference)");
+  }
+  // The caller's reference keeps the controller alive for the run.
+  const ControllerFactory make = [target = py::handle(controller)](const Scenario& s,
+                                                                   const Trajectory&) {
+    return std::make_unique<PythonController>(target, s.controller.shared(), s.controller_geometry);
+  };
+  // The run stays on this thread: the controller takes the GIL back at each step and checks
+  // for Ctrl-C there; the plant steps without it.
+  std::optional<ScenarioRun> result;
+  {
+    const py::gil_scoped_release release;
+    result.emplace(run_scenario(scenario, plants, false, {}, make));
+  }
+  return run_dict(scenario, *result);
+}
+
+py::dict compare(const LoadedScenario& loaded, const std::vector<std::string>& controller_words,
+                 const std::vector<std::string>& plant_words) {
+  const Scenario& base = *loaded.scenario;
+  const std::vector<std::string> types = parse_controller_list(controller_words);
+  const std::vector<std::string> plants = parse_plant_names(plant_words);
+  check_run_budget(base, plants);
+  const std::vector<ControllerRun> runs = watched<std::vector<ControllerRun>>(
+      [&](const StopToken& stop) { return run_comparison(base, types, plants, stop); });
+  const std::vector<CompareRow> rows = compare_rows(runs);
+  py::list run_list;
+  for (const ControllerRun& r : runs)
+    run_list.append(py::make_tuple(r.type, run_dict(r.scenario, r.run)));
+  py::list row_list;
+  for (const CompareRow& row : rows) row_list.append(compare_row_dict(row));
+  py::dict out;
+  out["runs"] = run_list;
+  out["rows"] = row_list;
+  out["csv"] = compare_csv(rows);
+  out["markdown"] = compare_markdown(rows);
+  return out;
+}
+
+// The sweep's points, validated as `wmr sweep` validates them (every value before any run).
+py::list sweep_points(const LoadedScenario& loaded, const std::string& param,
+                      const std::vector<std::string>& values,
+                      const std::vector<std::string>& plant_words) {
+  SweepOptions options;
+  options.param = param;
+  options.values = values;
+  options.plants = parse_plant_names(plant_words);
+  const ScenarioSource source = loaded.source;
+  std::vector<SweepPoint> points = prepare_sweep(
+      [&](const std::vector<Override>& overrides) { return load_from(source, overrides); },
+      loaded.scenario->overrides, options);
+  py::list out;
+  for (SweepPoint& point : points) {
+    LoadedScenario scenario{std::make_shared<const Scenario>(std::move(point.scenario)), source};
+    out.append(py::make_tuple(point.value, point.folder, std::move(scenario)));
+  }
+  return out;
+}
+
+std::vector<std::string> builtin_plant_names() {
+  std::vector<std::string> names;
+  for (const PlantEntry& kind : builtin_plants().kinds()) names.push_back(kind.name);
+  return names;
+}
+
+// The module's own file, for finding wmr's plugins and data from it.
+fs::path module_file() {
+  static const int kAnchor = 0;
+  Dl_info info{};
+  if (::dladdr(&kAnchor, &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code ec;
+  const fs::path file = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path() : file;
+}
+
+// The module sits below its root, in <root>/python/wmr/ in a build tree and
+// <root>/lib/python3.X/dist-packages/wmr/ when installed: the first folder above it that
+// holds share/wmr is the root (core/paths.hpp).
+void find_install_root() {
+  for (fs::path dir = module_file().parent_path(); !dir.empty() && dir != dir.root_path();
+       dir = dir.parent_path()) {
+    std::error_code ec;
+    if (fs::is_directory(dir / "share" / "wmr", ec)) {
+      set_install_root(dir);
+      return;
+    }
+  }
+}
+
+void translate_errors() {
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const InputError& e) {
+      const py::object scenario_error = py::module_::import("wmr.errors").attr("ScenarioError");
+      PyErr_SetObject(scenario_error.ptr(), py::str(one_line(e.what())).ptr());
+    } catch (const Interrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    }
+  });
+}
+
+void bind_types(py::module_& m) {
+  py::class_<Twist>(m, "Twist", "A body twist a controller may return instead of wheel speeds")
+      .def(py::init([](double v, double w) {
+             return Twist{v, w};
+           }),
+           py::arg("v"), py::arg("w"))
+      .def_readonly("v", &Twist::linear, "[m/s]")
+      .def_readonly("w", &Twist::angular, "[rad/s]")
+      .def("__repr__", [](const Twist& t) {
+        return "Twist(v=" + std::string(py::repr(py::float_(t.linear))) +
+               ", w=" + std::string(py::repr(py::float_(t.angular))) + ")";
+      });
+  py::class_<PythonReference>(m, "Reference", "The reference (the carrot) at one instant")
+      .def_readonly("x", &PythonReference::x, "[m]")
+      .def_readonly("y", &PythonReference::y, "[m]")
+      .def_readonly("vx", &PythonReference::vx, "[m/s]")
+      .def_readonly("vy", &PythonReference::vy, "[m/s]")
+      .def_readonly("ax", &PythonReference::ax, "[m/s^2]")
+      .def_readonly("ay", &PythonReference::ay, "[m/s^2]");
+  py::class_<LoadedScenario>(m, "NativeScenario")
+      .def_property_readonly("name", [](const LoadedScenario& s) { return s.scenario->name; })
+      .def_property_readonly("source",
+                             [](const LoadedScenario& s) { return s.scenario->source.string(); })
+      .def_property_readonly("duration",
+                             [](const LoadedScenario& s) { return s.scenario->timing.duration; })
+      .def_property_readonly("dt", [](const LoadedScenario& s) { return s.scenario->timing.dt; })
+      .def_property_readonly("controller_type",
+                             [](const LoadedScenario& s) { return s.scenario->controller.type; })
+      .def_property_readonly(
+          "controller",
+          [](const LoadedScenario& s) { return describe_controller(s.scenario->controller); })
+      .def_property_readonly("overrides",
+                             [](const LoadedScenario& s) {
+                               OverrideTriples out;
+                               for (const Override& o : s.scenario->overrides)
+                                 out.emplace_back(o.key, o.value, o.origin);
+                               return out;
+                             })
+      .def("parameters_json",
+           [](const LoadedScenario& s) {
+             nlohmann::json parameters = nlohmann::json::object();
+             JsonParams writer(parameters);
+             Scenario::fields(*s.scenario, writer);
+             return parameters.dump();
+           })
+      .def("robot",
+           [](const LoadedScenario& s) {
+             py::dict robot;
+             robot["wheel_radius"] = s.scenario->robot.wheel_radius;
+             robot["track_width"] = s.scenario->robot.track_width;
+             robot["controller_wheel_radius"] = s.scenario->controller_geometry.wheel_radius;
+             robot["controller_track_width"] = s.scenario->controller_geometry.track_width;
+             return robot;
+           })
+      .def("resolved_yaml",
+           [](const LoadedScenario& s) { return resolved_scenario_yaml(*s.scenario); })
+      .def("with_overrides", [](const LoadedScenario& s, const OverrideTriples& more) {
+        std::vector<Override> overrides = s.scenario->overrides;
+        for (Override& o : overrides_of(more)) overrides.push_back(std::move(o));
+        return load_with(s.source, overrides);
+      });
+}
+
+}  // namespace
+
+}  // namespace wmr
+
+PYBIND11_MODULE(_wmr, m) {
+  m.doc() = "The native half of wmr; use the package wmr.";
+  wmr::find_install_root();
+  wmr::translate_errors();
+  wmr::bind_types(m);
+  m.attr("version") = wmr::kWmrVersion;
+  m.def("load", [](const std::string& path, const wmr::OverrideTriples& overrides) {
+    return wmr::load_with({path, {}, {}, {}}, wmr::overrides_of(overrides));
+  });
+  m.def("parse", [](const std::string& text, const std::string& display_name,
+                    const std::string& base_dir, const wmr::OverrideTriples& overrides) {
+    return wmr::load_with({{}, text, display_name, base_dir}, wmr::overrides_of(overrides));
+  });
+  m.def("plants", &wmr::builtin_plant_names, "The plants built in, in the order runs use them");
+  m.def("controllers", [] {
+    return std::vector<std::string>(wmr::kControllerNames.begin(), wmr::kControllerNames.end());
+  });
+  m.def("run", &wmr::run, py::arg("scenario"), py::arg("plants"), py::arg("controller"));
+  m.def("compare", &wmr::compare);
+  m.def("sweep_points", &wmr::sweep_points);
+}

@@ -1,0 +1,219 @@
+"""wmr: a differential-drive robot tracking a trajectory with the Follow-the-Carrot controller,
+on the ideal kinematic unicycle and the physics plants, from Python.
+
+    import wmr
+    scenario = wmr.load("scenarios/mixed.yaml", set={"controller.k_theta": -10})
+    r = wmr.run(scenario, plants=("kinematic", "bullet"))
+    r["bullet"]["e_l"]          # numpy array, one value per controller step
+    r.summary["plants"]["bullet"]["rms_cross_track"]
+
+Scenarios go through the same validator as the command line, with the same messages
+(wmr.ScenarioError). Runs release the GIL, so threads run them on every core; Ctrl-C stops
+them. See docs/python.md.
+"""
+
+import json
+import math
+import numbers
+import os
+import re
+from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
+
+from . import _wmr
+from ._wmr import Reference, Twist
+from .errors import ScenarioError
+from .results import CompareResult, PlantResult, Result, SweepResult
+
+__all__ = [
+    "Reference", "Twist", "ScenarioError", "Scenario", "Result", "PlantResult", "SweepResult",
+    "CompareResult", "load", "run", "sweep", "compare", "plants", "controllers", "__version__",
+]
+
+__version__ = _wmr.version
+
+_PLAIN_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def plants():
+    """The plants built into this wmr, in the order runs use them."""
+    return _wmr.plants()
+
+
+def controllers():
+    """The built-in controllers (controller.type)."""
+    return _wmr.controllers()
+
+
+def _flow(value):
+    """A Python value as one line of YAML (flow style)."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        number = float(value)
+        if math.isnan(number):
+            return ".nan"
+        if math.isinf(number):
+            return ".inf" if number > 0 else "-.inf"
+        return repr(number)  # the shortest text that reads back as the same double
+    if isinstance(value, (str, os.PathLike)):
+        return json.dumps(os.fspath(value))  # a double-quoted YAML scalar
+    if isinstance(value, Mapping):
+        return "{" + ", ".join(f"{_key(k)}: {_flow(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_flow(item) for item in value) + "]"
+    raise TypeError(f"a scenario cannot hold a {type(value).__name__}: {value!r}")
+
+
+def _key(key):
+    if not isinstance(key, str):
+        raise TypeError(f"scenario keys are strings, not {type(key).__name__}: {key!r}")
+    return key if _PLAIN_KEY.match(key) else json.dumps(key)
+
+
+def _block(data, indent, lines):
+    """`data` as block-style YAML, one key per line, so that messages name the key's line."""
+    for key, value in data.items():
+        pad = " " * indent
+        if isinstance(value, Mapping) and value:
+            lines.append(f"{pad}{_key(key)}:")
+            _block(value, indent + 2, lines)
+        else:
+            lines.append(f"{pad}{_key(key)}: {_flow(value)}")
+
+
+def _to_yaml(data):
+    if not isinstance(data, Mapping):
+        raise TypeError(f"a scenario is a mapping, not {type(data).__name__}")
+    lines = []
+    _block(data, 0, lines)
+    return "\n".join(lines) + "\n"
+
+
+def _overrides(assignments, origin="--set"):
+    """`set={key: value}` as the command line's `--set key=value`, in order. A string value is
+    YAML text, as on the command line; other values are written as YAML."""
+    if assignments is None:
+        return []
+    if not isinstance(assignments, Mapping):
+        raise TypeError("set: give a mapping {key: value}")
+    return [(key, value if isinstance(value, str) else _flow(value), origin)
+            for key, value in assignments.items()]
+
+
+class Scenario:
+    """A validated scenario: everything a run needs. Make one with wmr.load (a YAML file) or
+    Scenario.from_dict; both go through the command line's validator."""
+
+    def __init__(self, native):
+        self._native = native
+
+    @classmethod
+    def from_dict(cls, data, set=None, display_name="dict.yaml", base_dir=None):
+        """The scenario that `data` (as a scenario file would hold it) describes. Messages name
+        `display_name` and the line of the key in the YAML that `data` is written as; relative
+        paths in it (the robot's model, a samples CSV) resolve from `base_dir`, by default the
+        working folder."""
+        base = os.fspath(base_dir) if base_dir is not None else os.getcwd()
+        return cls(_wmr.parse(_to_yaml(data), display_name, base, _overrides(set)))
+
+    def with_set(self, set):
+        """This scenario with more overrides, validated again."""
+        return Scenario(self._native.with_overrides(_overrides(set)))
+
+    name = property(lambda self: self._native.name, doc="the scenario's name")
+    source = property(lambda self: self._native.source, doc="the file it was read from")
+    duration = property(lambda self: self._native.duration, doc="[s]")
+    dt = property(lambda self: self._native.dt, doc="the controller period [s]")
+    controller = property(lambda self: self._native.controller, doc="the controller and gains")
+    controller_type = property(lambda self: self._native.controller_type)
+    overrides = property(lambda self: self._native.overrides, doc="(key, value, origin) each")
+
+    @property
+    def parameters(self):
+        """Every parameter, as summary.json's `parameters` has them (defaults included)."""
+        return json.loads(self._native.parameters_json())
+
+    @property
+    def robot(self):
+        """The true r and b [m] (from the model) and what the controller believes of them."""
+        return self._native.robot()
+
+    def resolved_yaml(self):
+        """The whole scenario with every default spelled out (scenario.resolved.yaml)."""
+        return self._native.resolved_yaml()
+
+    def __repr__(self):
+        return f"<wmr.Scenario {self.name}: {self.duration:g} s at dt = {self.dt:g} s, " \
+               f"{self.controller}>"
+
+
+def load(path, set=None):
+    """Reads and validates a scenario file, with `set={key: value}` as `--set key=value`.
+    Raises wmr.ScenarioError with the command line's message."""
+    return Scenario(_wmr.load(os.fspath(path), _overrides(set)))
+
+
+def _scenario_of(scenario):
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, (str, os.PathLike)):
+        return load(scenario)
+    if isinstance(scenario, Mapping):
+        return Scenario.from_dict(scenario)
+    raise TypeError("scenario: give a wmr.Scenario, a file name or a dict")
+
+
+def _plant_words(plants):
+    return [plants] if isinstance(plants, str) else list(plants)
+
+
+def run(scenario, plants=("all",), controller=None):
+    """Runs the scenario on each plant (names as `--plant` takes them: "kinematic", "bullet",
+    "mujoco", "both", "all") and returns a wmr.Result.
+
+    `controller` replaces the scenario's: a function fn(t, pose, reference) -> (omega_r,
+    omega_l) [rad/s] (or a wmr.Twist), or an object with step(t, pose, reference) and
+    optionally reset(). It is called once per controller period on every plant, with `pose`
+    the tuple (x, y, theta) the robot measures and `reference` a wmr.Reference, and gets the
+    same wheel limit, drive limits, logs and metrics as the built-in controllers. An exception
+    it raises ends the run and propagates."""
+    scenario = _scenario_of(scenario)
+    native = _wmr.run(scenario._native, _plant_words(plants), controller)
+    return Result(native, scenario)
+
+
+def _default_jobs():
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+
+
+def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
+    """One run per value of the key `param` (as `wmr sweep --param --values`), every value
+    validated before any runs, on `jobs` threads (default: one per core). Returns a
+    wmr.SweepResult of wmr.Result by value. With a Python `controller` the runs take turns,
+    one at a time, since they share it."""
+    scenario = _scenario_of(scenario)
+    texts = [value if isinstance(value, str) else _flow(value) for value in values]
+    points = _wmr.sweep_points(scenario._native, param, texts, _plant_words(plants))
+    words = _plant_words(plants)
+    workers = 1 if controller is not None else (jobs or _default_jobs())
+
+    def one(point):
+        _, _, native = point
+        return Result(_wmr.run(native, words, controller), Scenario(native))
+
+    with ThreadPoolExecutor(max_workers=max(1, min(workers, len(points)))) as pool:
+        results = list(pool.map(one, points))
+    return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)})
+
+
+def compare(scenario, controllers=None, plants=("all",)):
+    """Runs the scenario once per built-in controller (default: all five) on each plant, as
+    `wmr compare`. Returns a wmr.CompareResult."""
+    scenario = _scenario_of(scenario)
+    names = list(_wmr.controllers()) if controllers is None else _plant_words(controllers)
+    return CompareResult(_wmr.compare(scenario._native, names, _plant_words(plants)))

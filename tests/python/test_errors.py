@@ -1,0 +1,80 @@
+"""Bad input raises wmr.ScenarioError with the command line's message (less its `wmr: `)."""
+
+import pytest
+
+import wmr
+
+
+def cli_message(cli, *args):
+    code, _, err = cli(*args)
+    assert code == 2, err
+    assert err.startswith("wmr: ") and err.count("\n") == 1, err
+    return err[len("wmr: "):].rstrip("\n")
+
+
+def test_a_bad_override_has_the_command_lines_message(cli):
+    expected = cli_message(cli, "validate", "scenarios/mixed.yaml", "--set",
+                           "controller.k_theta=abc")
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.load("scenarios/mixed.yaml", set={"controller.k_theta": "abc"})
+    assert str(raised.value) == expected
+    assert raised.value.key == "controller.k_theta"
+    assert isinstance(raised.value, ValueError)
+
+
+def test_a_bad_file_names_its_line_and_key(cli, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("duration: 10\ninitial_pose: [0, 0, 0]\ncontroller:\n  k_l: 0.5\n"
+                   "trajectory: {type: line}\n")
+    expected = cli_message(cli, "validate", bad)
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.load(bad)
+    assert str(raised.value) == expected
+    error = raised.value
+    assert (error.file, error.line, error.key) == (str(bad), 4, "controller.k_l")
+
+
+def test_a_dict_names_the_line_of_its_key(cli, tmp_path):
+    # The same scenario as a file, written out by hand in the block style from_dict writes.
+    text = "duration: 10\ninitial_pose: [0, 0, 0]\ncontroller:\n  k_l: 0.5\n" \
+           "trajectory:\n  type: \"line\"\n"
+    (tmp_path / "dict.yaml").write_text(text)
+    expected = cli_message(cli, "validate", tmp_path / "dict.yaml")
+    data = {"duration": 10, "initial_pose": [0, 0, 0], "controller": {"k_l": 0.5},
+            "trajectory": {"type": "line"}}
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.Scenario.from_dict(data)
+    assert "dict.yaml:" + str(raised.value) == expected.replace(str(tmp_path / "dict.yaml"),
+                                                                "dict.yaml:dict.yaml")
+    assert (raised.value.line, raised.value.key) == (4, "controller.k_l")
+
+
+def test_missing_file_unknown_plant_and_bad_sweep_values(cli):
+    expected = cli_message(cli, "validate", "scenarios/none.yaml")
+    with pytest.raises(wmr.ScenarioError, match="none.yaml") as raised:
+        wmr.load("scenarios/none.yaml")
+    assert str(raised.value) == expected
+
+    expected = cli_message(cli, "run", "scenarios/mixed.yaml", "--plant", "nope", "--no-plots")
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.run("scenarios/mixed.yaml", plants="nope")
+    assert str(raised.value) == expected
+
+    expected = cli_message(cli, "sweep", "scenarios/mixed.yaml", "--param", "controller.k_theta",
+                           "--values", "-1,-1", "--plant", "kinematic", "--no-plots")
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.sweep("scenarios/mixed.yaml", "controller.k_theta", [-1, "-1"], plants="kinematic")
+    assert str(raised.value) == expected
+
+    expected = cli_message(cli, "sweep", "scenarios/mixed.yaml", "--param", "controller.k_theta",
+                           "--values", "-1,x", "--plant", "kinematic", "--no-plots")
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.sweep("scenarios/mixed.yaml", "controller.k_theta", ["-1", "x"], plants="kinematic")
+    assert str(raised.value) == expected
+
+
+def test_values_that_are_not_yaml_are_refused_before_validation():
+    with pytest.raises(TypeError, match="set"):
+        wmr.load("scenarios/mixed.yaml", set=[("duration", 1)])
+    with pytest.raises(TypeError, match="object"):
+        wmr.Scenario.from_dict({"duration": object()})
