@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """The per-step cost of a controller written in Python against the built-in one.
 
-Runs scenarios/mixed.yaml (801 controller steps) on the kinematic plant, where the loop costs
-least and a controller's cost shows most, several times each way in one process, and prints the
-best time of each and their ratio:
+Runs scenarios/mixed.yaml (40 s, 801 controller steps) on the kinematic plant, where the loop
+costs least and a controller's cost shows most, in one process, each way:
 
   built-in       the paper's controller in C++ (controller.type: carrot_iol)
   python-noop    a Python function that returns (0, 0): the price of the call itself
   python-carrot  the paper's law in Python (examples/carrot_law.py), returning a wmr.Twist
+
+and prints the best of --repeat runs of each: the whole run (loop, metrics, summary and numpy
+arrays, which every kind pays alike), its ratio to the built-in run, and the extra cost per
+step over the built-in controller. (Longer runs do not help to isolate the step: the
+cross-track metric grows faster than the run.)
 
 Usage, from the repository with the module built:
   PYTHONPATH=build/release/python /usr/bin/python3 bench/python_controller.py [--repeat N]
@@ -37,7 +41,7 @@ def best_time(run, repeat):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=20, help="runs of each kind (default 20)")
+    parser.add_argument("--repeat", type=int, default=30, help="runs of each kind (default 30)")
     args = parser.parse_args()
     scenario = wmr.load(ROOT / "scenarios" / "mixed.yaml")
     steps = round(scenario.duration / scenario.dt) + 1
@@ -45,16 +49,16 @@ def main():
     kinds = {
         "built-in": lambda: wmr.run(scenario, plants="kinematic"),
         "python-noop": lambda: wmr.run(scenario, plants="kinematic",
-                                       controller=lambda t, pose, ref: (0.0, 0.0)),
+                                       controller=lambda t, pose, reference: (0.0, 0.0)),
         "python-carrot": lambda: wmr.run(scenario, plants="kinematic", controller=law),
     }
     times = {name: best_time(run, args.repeat) for name, run in kinds.items()}
     base = times["built-in"]
-    print(f"scenarios/mixed.yaml, kinematic plant, {steps} steps, best of {args.repeat}")
+    print(f"scenarios/mixed.yaml on the kinematic plant, {steps} steps, best of {args.repeat}:")
     for name, seconds in times.items():
-        extra = (seconds - base) / steps * 1e6
-        print(f"{name:14} {seconds * 1e3:8.2f} ms per run  {seconds / steps * 1e6:6.2f} us per step"
-              f"  {seconds / base:5.2f}x built-in  (+{extra:.2f} us per step)")
+        extra_us = (seconds - base) / steps * 1e6
+        print(f"{name:14} {seconds * 1e3:6.3f} ms per run  {seconds / base:5.2f}x built-in  "
+              f"{extra_us:+6.2f} us per step")
 
 
 if __name__ == "__main__":

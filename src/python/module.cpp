@@ -76,7 +76,10 @@ std::vector<Override> overrides_of(const OverrideTriples& triples) {
   std::vector<Override> overrides;
   overrides.reserve(triples.size());
   for (const auto& [key, value, origin] : triples) {
-    Override parsed = parse_override(key + "=" + value);
+    std::string assignment = key;
+    assignment += '=';
+    assignment += value;
+    Override parsed = parse_override(assignment);
     parsed.origin = origin;
     overrides.push_back(std::move(parsed));
   }
@@ -303,6 +306,8 @@ void find_install_root() {
 }
 
 void translate_errors() {
+  // pybind11 hands the translator its exception by value.
+  // NOLINTNEXTLINE(performance-unnecessary-value-param)
   py::register_exception_translator([](std::exception_ptr error) {
     try {
       if (error) std::rethrow_exception(error);

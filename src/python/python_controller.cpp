@@ -35,10 +35,12 @@ PythonController::PythonController(const py::handle& target, const SharedControl
 }
 
 PythonController::~PythonController() {
-  // The references are dropped with the GIL held; the run's thread may not hold it here.
-  const py::gil_scoped_acquire gil;
-  step_ = py::object();
-  reset_ = py::object();
+  // The references are dropped with the GIL held; the run's thread may not hold it here. The
+  // C API, unlike pybind11's wrappers, cannot throw in a destructor.
+  const PyGILState_STATE gil = PyGILState_Ensure();
+  Py_XDECREF(step_.release().ptr());
+  Py_XDECREF(reset_.release().ptr());
+  PyGILState_Release(gil);
 }
 
 void PythonController::reset() {
