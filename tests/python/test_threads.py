@@ -6,8 +6,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 import wmr
 
-# Long enough (200 000 steps, a few tenths of a second) that overlap is not an accident of timing.
-LONG = {"duration": 200, "controller.dt": 0.001}
+# Long enough (500 000 steps, most of a second; the second run starts 0.2 s in) that overlap is not an accident of timing.
+LONG = {"duration": 500, "controller.dt": 0.001}
 
 
 def test_python_keeps_running_while_a_native_run_does():
