@@ -6,7 +6,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 import wmr
 
-# Long enough (500 000 steps, most of a second; the second run starts 0.2 s in) that overlap is not an accident of timing.
+# Long enough (500 000 steps, most of a second; the second run starts 0.2 s in) that overlap
+# is not an accident of timing.
 LONG = {"duration": 500, "controller.dt": 0.001}
 
 
