@@ -19,6 +19,9 @@ packages=(
   # the tests ffprobe) and plots (gnuplot with pngcairo)
   libosmesa6-dev libgl-dev zlib1g-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core
   libstb-dev ffmpeg gnuplot-nox
+  # the Python module (pybind11), its tests and the notebook (docs/python.md)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  jupyter-nbconvert python3-nbconvert python3-ipykernel
 )
 
 missing=()

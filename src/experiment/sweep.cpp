@@ -212,6 +212,16 @@ SweepMetric parse_sweep_metric(const SweepOptions& options) {
 std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options) {
+  return prepare_sweep(
+      [&](const std::vector<Override>& with_values) {
+        return load_scenario(scenario_file, with_values);
+      },
+      overrides, options);
+}
+
+std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options) {
   if (options.axes.empty()) throw InputError("--param: give at least one key to sweep");
   parse_sweep_metric(options);
   // The values first, all of them: cheap, and wrong before any load.
@@ -272,7 +282,7 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
     for (std::size_t a = 0; a < options.axes.size(); ++a) {
       with_values.push_back({options.axes[a].param, point.values[a], "--values"});
     }
-    point.scenario = load_scenario(scenario_file, with_values);
+    point.scenario = load(with_values);
     check_run_budget(point.scenario, options.plants);
     if (index % options.shard_count == options.shard_index) points.push_back(std::move(point));
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,15 @@ struct SweepRow {
   std::vector<double> metric;  // the sorting metric on each plant, NaN when absent
   std::string status;          // ok, failed or interrupted
 };
+
+/// Validates a scenario with these overrides, wherever its text comes from (a file, or the
+/// Python module's dictionaries).
+using ScenarioLoader = std::function<Scenario(const std::vector<Override>& overrides)>;
+
+/// The same for a scenario that `load` reads.
+std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options);
 
 /// How a sweep ended.
 struct SweepOutcome {
