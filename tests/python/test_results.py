@@ -58,8 +58,8 @@ def test_a_sweep_equals_the_command_lines(cli, tmp_path):
     swept = wmr.sweep(wmr.load("scenarios/mixed.yaml", set=SHORT), "controller.k_theta",
                       [-1, "-35"], plants="kinematic")
     assert list(swept) == values
-    for value in values:
-        folder = tmp_path / f"k_theta={value}"
+    for index, value in enumerate(values):
+        folder = tmp_path / f"{index:03d}_k_theta={value}"
         assert_columns_equal(swept[value]["kinematic"], read_csv(folder / "kinematic.csv"))
         assert swept[value].summary == json.loads((folder / "summary.json").read_text())
 
