@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <limits.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -281,10 +283,23 @@ bool is_staging_name(const std::string& name, const std::string& final_name) {
   return true;
 }
 
+// Whether the process whose pid a staging folder's name holds (`<final>.wmr-tmp-<pid>-<n>`)
+// still runs. It may be between creating that folder and locking it.
+bool staging_owner_runs(const std::string& name) {
+  const std::size_t start = name.rfind(kStagingInfix);
+  if (start == std::string::npos) return true;
+  const std::string rest = name.substr(start + kStagingInfix.size());
+  const long pid = std::strtol(rest.c_str(), nullptr, 10);
+  if (pid <= 0 || pid > INT_MAX) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
 // A run killed between creating its staging folder and writing the manifest's bytes leaves
 // the folder empty, or holding an empty manifest. Removing that loses nothing; a folder with
-// anything else in it is left alone.
+// anything else in it, or whose process still runs (it may not have locked it yet), is left
+// alone.
 void remove_if_killed_before_its_manifest(const fs::path& dir) {
+  if (staging_owner_runs(dir.filename().string())) return;
   std::error_code ec;
   const fs::path manifest = dir / kManifestName;
   if (fs::is_regular_file(fs::symlink_status(manifest, ec)) && fs::file_size(manifest, ec) == 0 &&
