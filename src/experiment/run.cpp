@@ -185,8 +185,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   ScenarioRun run;
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
-    run.plants.push_back(
-        run_plant(scenario, *plant, record_snapshots, stop, progress, controller));
+    run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop, progress, controller));
     const PlantEntry* kind = builtin_plants().find(name);
     run.plants.back().engine = kind->engine();
     run.plants.back().physics = kind->physics;

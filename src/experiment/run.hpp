@@ -50,8 +50,7 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
 /// Advances `progress` once per controller step of each plant: progress_units() in all.
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,
                          bool record_snapshots = false, const StopToken& stop = {},
-                         const Progress& progress = {},
-                         const ControllerFactory& controller = {});
+                         const Progress& progress = {}, const ControllerFactory& controller = {});
 
 /// The units of work run_scenario() reports: the controller steps of every plant.
 std::size_t progress_units(const Scenario& scenario, const std::vector<std::string>& plants);

@@ -126,9 +126,9 @@ std::string drain(int fd) {
   return text;
 }
 
-// A run long enough for the bar, under a real pseudo-terminal. The bar shows after half a second of work: a Bullet run of 1200 s takes seconds on any machine
-// this runs on (300 to 1000 times real time), where a kinematic one of any size that keeps its
-// CSV small is over too soon on a fast one.
+// A run long enough for the bar, under a real pseudo-terminal. The bar shows after half a second of
+// work: a Bullet run of 1200 s takes seconds on any machine this runs on (300 to 1000 times real
+// time), where a kinematic one of any size that keeps its CSV small is over too soon on a fast one.
 TEST(Progress, WmrRunDrawsABarUnderAPseudoTerminal) {
   WMR_NEEDS_BULLET();
   test::TempDir tmp;

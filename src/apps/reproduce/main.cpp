@@ -26,7 +26,8 @@ namespace {
 
 constexpr std::uintmax_t kMaxTemplateBytes = 1 << 20;
 // The stages counted on stderr: the exact form, the paper's form and the claims, the stability
-// sections, the sensitivity, the family of paths, past the paper, and the comparison. Each takes minutes: a line a minute says how far it is.
+// sections, the sensitivity, the family of paths, past the paper, and the comparison. Each takes
+// minutes: a line a minute says how far it is.
 constexpr std::size_t kStages = 7;
 constexpr double kProgressInterval = 60.0;  // [s]
 
