@@ -256,6 +256,9 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   return run_gnuplot(dir, "plots.gp", gp.str(), stop);
 }
 
+// The floor of log-scale panels [rad]: below rounding-level differences that would fill them.
+constexpr const char* kLogFloor = "1e-6";
+
 std::string write_sweep_plots(const std::filesystem::path& dir, const std::string& scenario,
                               const std::string& param, const std::vector<SweepCurve>& curves,
                               const std::vector<std::string>& plants, const StopToken& stop) {
@@ -271,7 +274,7 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
   const std::vector<std::pair<std::string, std::string>> channels{{"e_l", "e_l [m]"},
                                                                   {"e_theta", "e_theta [rad]"}};
   std::ostringstream gp;
-  gp << header(900, 750) << "set key outside right top\n";
+  gp << header(900, 1050) << "set key outside right top\n";
   // One y range per channel over every plant's curves.
   for (const auto& [name, label] : channels) {
     std::vector<std::string> files;
@@ -289,19 +292,27 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
           " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) + " values)";
     }
     gp << "set output " << gnuplot_quote("sweep_" + plant + ".png") << "\n"
-       << "set multiplot layout 2,1 title " << gnuplot_quote(title) << "\n";
+       << "set multiplot layout 3,1 title " << gnuplot_quote(title) << "\n";
+    const auto curves_of = [&](const std::string& values) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        gp << (i ? ", \\\n     " : "") << gnuplot_quote(drawn[i].folder + "/" + plant + ".csv")
+           << " skip 1 using " << column("t") << ":" << values << " with lines lw 1.5 lc rgb '"
+           << sequential_colour(i, drawn.size()) << "' title " << gnuplot_quote(drawn[i].label);
+      }
+      gp << "\n";
+    };
     for (const auto& [name, label] : channels) {
       gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nset yrange [range_"
          << name << "_lo:range_" << name << "_hi]\nplot ";
-      for (std::size_t i = 0; i < drawn.size(); ++i) {
-        gp << (i ? ", \\\n     " : "") << gnuplot_quote(drawn[i].folder + "/" + plant + ".csv")
-           << " skip 1 using " << column("t") << ":" << column(name)
-           << " with lines lw 1.5 lc rgb '" << sequential_colour(i, drawn.size()) << "' title "
-           << gnuplot_quote(drawn[i].label);
-      }
-      gp << "\n";
+      curves_of(std::to_string(column(name)));
     }
-    gp << "unset multiplot\nset yrange [*:*]\n";
+    // |e_theta| on a log scale: the small effects (a held step's alternation, the corners'
+    // sampling errors) that a linear axis sized for the start-up transient hides.
+    gp << "set ylabel 'abs(e_theta) [rad], log scale'\nset logscale y\nset format y '%.0e'\n"
+       << "set yrange [" << kLogFloor << ":*]\nplot ";
+    const std::string magnitude = "abs(column(" + std::to_string(column("e_theta")) + "))";
+    curves_of("(" + magnitude + " > " + kLogFloor + " ? " + magnitude + " : " + kLogFloor + ")");
+    gp << "unset logscale y\nset format y '% h'\nunset multiplot\nset yrange [*:*]\n";
   }
   return run_gnuplot(dir, "sweep_plots.gp", gp.str(), stop);
 }

@@ -46,8 +46,14 @@ void sweep_figure(const ReportContext& ctx, const fs::path& data,
   curves.reserve(variants.size());
   // The variant's label is the curve's legend: "k_theta = -35".
   for (const Variant& v : variants) curves.push_back({v.label, v.folder});
-  const std::string problem = write_sweep_plots(data, variants.front().scenario.name, param, curves,
-                                                kReportPlants, ctx.stop);
+  // The title names the derivative form, since the report draws each figure in both.
+  const Scenario& first = variants.front().scenario;
+  const bool paper_form =
+      first.controller.get<CarrotIolParams>().derivative_form == DerivativeForm::kPaper;
+  const std::string title =
+      first.name + (paper_form ? " (paper's form, e_l for d)" : " (exact form)");
+  const std::string problem =
+      write_sweep_plots(data, title, param, curves, kReportPlants, ctx.stop);
   ctx.stop.throw_if_stopped();
   if (!problem.empty()) throw std::runtime_error(problem);
   for (const std::string& plant : kReportPlants) {
