@@ -182,33 +182,49 @@ std::string sequential_colour(std::size_t index, std::size_t count) {
 std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& title,
                             const std::vector<std::string>& plants, const StopToken& stop) {
   if (plants.empty()) return "";
-  // The physics robot is the solid one; the ideal one is its ghost when both ran.
-  const bool both = plants.size() == 2;
-  const std::string robot = both ? plants[1] : plants[0];
+  // With several plants the first (the ideal robot) is a wide light ghost under the others,
+  // each of which is a solid line in its own colour.
+  const bool ghosted = plants.size() >= 2;
+  const auto solid_colour = [&](std::size_t i) {
+    return plants.size() <= 2 ? std::string(kRobotColour)
+                              : sequential_colour(i - 1, plants.size() - 1);
+  };
+  const std::string& last = plants.back();
   const auto csv = [](const std::string& plant) { return gnuplot_quote(plant + ".csv"); };
   const int x = column("x");
   const int y = column("y");
   std::ostringstream gp;
-  gp << header(800, 600);
-  // The robot's log: its step, for the corner marks, and its last row, for the end mark.
-  gp << "stats " << csv(robot) << " skip 1 using " << column("t") << " nooutput\n"
+  gp << header(900, 600);
+  // The last plant's log: its step, for the corner marks, and its last row, for the end mark.
+  gp << "stats " << csv(last) << " skip 1 using " << column("t") << " nooutput\n"
      << "run_dt = STATS_records > 1 ? (STATS_max - STATS_min) / (STATS_records - 1) : 1\n"
      << "end_row = STATS_records - 1\n";
-  gp << "set output 'paths.png'\n"
+  // One tick step on both axes, 1, 2 or 5 times a power of ten, about six to the longer side:
+  // an equal-aspect plot of a tall path is narrow, and gnuplot's own x ticks then collide.
+  gp << "stats " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
+     << " nooutput\n"
+     << "span_x = STATS_max_x - STATS_min_x\nspan_y = STATS_max_y - STATS_min_y\n"
+     << "span = span_x > span_y ? span_x : span_y\n"
+     << "raw_tick = span > 0 ? span / 6 : 1\n"
+     << "tick_power = 10 ** floor(log10(raw_tick))\n"
+     << "tick_mantissa = raw_tick / tick_power\n"
+     << "tick = tick_power * (tick_mantissa < 1.5 ? 1 : tick_mantissa < 3.5 ? 2 : "
+        "tick_mantissa < 7.5 ? 5 : 10)\n"
+     << "set xtics tick\nset ytics tick\n";
+  gp << "set output 'paths.png'\nset key outside right top\n"
      << "set title " << gnuplot_quote(title.scenario + ": x-y paths, " + title.controller) << "\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
      << "plot " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
      << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference'";
-  if (both) {
-    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using " << x << ":" << y
-       << " with lines lw 6 lc rgb '" << kGhostColour << "' title "
-       << gnuplot_quote(plants[0] + " (ghost)");
+  for (std::size_t i = 0; i < plants.size(); ++i) {
+    const bool ghost = ghosted && i == 0;
+    gp << ", \\\n     " << csv(plants[i]) << " skip 1 using " << x << ":" << y << " with lines "
+       << (ghost ? "lw 6" : "lw 1.5") << " lc rgb '" << (ghost ? kGhostColour : solid_colour(i))
+       << "' title " << gnuplot_quote(ghost ? plants[i] + " (ghost)" : plants[i]);
   }
-  gp << ", \\\n     " << csv(robot) << " skip 1 using " << x << ":" << y
-     << " with lines lw 1.5 lc rgb '" << kRobotColour << "' title " << gnuplot_quote(robot)
-     << ", \\\n     " << csv(robot) << " skip 1 using ($0 == 0 ? column(" << x << ") : 1/0):" << y
+  gp << ", \\\n     " << csv(last) << " skip 1 using ($0 == 0 ? column(" << x << ") : 1/0):" << y
      << " with points pt 7 ps 1.5 lc rgb '" << kMarkColour << "' title 'start'"
-     << ", \\\n     " << csv(robot) << " skip 1 using ($0 == end_row ? column(" << x
+     << ", \\\n     " << csv(last) << " skip 1 using ($0 == end_row ? column(" << x
      << ") : 1/0):" << y << " with points pt 5 ps 1.5 lc rgb '" << kMarkColour << "' title 'end'";
   if (!title.corner_times.empty()) {
     gp << ", \\\n     " << csv(plants[0]) << " skip 1 using ((" << near_a_corner(title.corner_times)
@@ -216,6 +232,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
        << " with points pt 4 ps 1.5 lw 2 lc rgb '" << kReferenceColour
        << "' title 'corners (reference)'";
   }
+  gp << "\nset xtics autofreq\nset ytics autofreq\nset key top right box opaque\n";
   gp << "\nset size noratio\nunset title\n";
   gp << "set terminal pngcairo noenhanced size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
      << corner_lines(title.corner_times) << "set multiplot layout 2,1 title "
@@ -226,9 +243,8 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
        {std::pair{std::string("e_l"), std::string("e_l [m]")}, {"e_theta", "e_theta [rad]"}}) {
     gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
     for (std::size_t i = 0; i < plants.size(); ++i) {
-      const bool ghost = both && i == 0;
-      const std::string colour = plants.size() <= 2 ? (ghost ? kGhostColour : kRobotColour)
-                                                    : sequential_colour(i, plants.size());
+      const bool ghost = ghosted && i == 0;
+      const std::string colour = ghost ? kGhostColour : solid_colour(i);
       gp << (i ? ", \\\n     " : "") << csv(plants[i]) << " skip 1 using " << column("t") << ":"
          << column(name) << " with lines " << (ghost ? "lw 4 " : "lw 1.5 ") << "lc rgb '" << colour
          << "' title " << gnuplot_quote(plants[i]);
