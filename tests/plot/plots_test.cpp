@@ -47,7 +47,7 @@ TEST(RunPlots, ExistDecodeAndShowThePaths) {
       write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {}}, {"kinematic"}),
       "");
   const Census paths = census(dir / "paths.png");
-  EXPECT_EQ(paths.width, 800);
+  EXPECT_EQ(paths.width, 900);  // room for the key beside the plot
   EXPECT_GT(paths.not_white, 0.02);
   EXPECT_GT(paths.red, 500);   // the reference
   EXPECT_GT(paths.blue, 500);  // the robot
