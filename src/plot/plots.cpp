@@ -170,6 +170,24 @@ std::string value_tics(const char* axis, const std::vector<std::string>& values)
   return gp.str();
 }
 
+// gnuplot commands that set one tick step on both axes, 1, 2 or 5 times a power of ten, about
+// six to the reference's longer side: an equal-aspect plot of a tall path is narrow, and
+// gnuplot's own x ticks then collide. `log` is the quoted name of a log with the reference.
+std::string equal_ticks_over_the_reference(const std::string& log) {
+  std::ostringstream gp;
+  gp << "stats " << log << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
+     << " nooutput\n"
+     << "span_x = STATS_max_x - STATS_min_x\nspan_y = STATS_max_y - STATS_min_y\n"
+     << "span = span_x > span_y ? span_x : span_y\n"
+     << "raw_tick = span > 0 ? span / 6 : 1\n"
+     << "tick_power = 10 ** floor(log10(raw_tick))\n"
+     << "tick_mantissa = raw_tick / tick_power\n"
+     << "tick = tick_power * (tick_mantissa < 1.5 ? 1 : tick_mantissa < 3.5 ? 2 : "
+        "tick_mantissa < 7.5 ? 5 : 10)\n"
+     << "set xtics tick\nset ytics tick\n";
+  return gp.str();
+}
+
 }  // namespace
 
 std::string sequential_colour(std::size_t index, std::size_t count) {
@@ -199,18 +217,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   gp << "stats " << csv(last) << " skip 1 using " << column("t") << " nooutput\n"
      << "run_dt = STATS_records > 1 ? (STATS_max - STATS_min) / (STATS_records - 1) : 1\n"
      << "end_row = STATS_records - 1\n";
-  // One tick step on both axes, 1, 2 or 5 times a power of ten, about six to the longer side:
-  // an equal-aspect plot of a tall path is narrow, and gnuplot's own x ticks then collide.
-  gp << "stats " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
-     << " nooutput\n"
-     << "span_x = STATS_max_x - STATS_min_x\nspan_y = STATS_max_y - STATS_min_y\n"
-     << "span = span_x > span_y ? span_x : span_y\n"
-     << "raw_tick = span > 0 ? span / 6 : 1\n"
-     << "tick_power = 10 ** floor(log10(raw_tick))\n"
-     << "tick_mantissa = raw_tick / tick_power\n"
-     << "tick = tick_power * (tick_mantissa < 1.5 ? 1 : tick_mantissa < 3.5 ? 2 : "
-        "tick_mantissa < 7.5 ? 5 : 10)\n"
-     << "set xtics tick\nset ytics tick\n";
+  gp << equal_ticks_over_the_reference(csv(plants[0]));
   gp << "set output 'paths.png'\nset key outside right top\n"
      << "set title " << gnuplot_quote(title.scenario + ": x-y paths, " + title.controller) << "\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
@@ -327,7 +334,10 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
     gp << "set ylabel 'abs(e_theta) [rad], log scale'\nset logscale y\nset format y '%.0e'\n"
        << "set yrange [" << kLogFloor << ":*]\nplot ";
     const std::string magnitude = "abs(column(" + std::to_string(column("e_theta")) + "))";
-    curves_of("(" + magnitude + " > " + kLogFloor + " ? " + magnitude + " : " + kLogFloor + ")");
+    std::string floored = "(";
+    floored.append(magnitude).append(" > ").append(kLogFloor).append(" ? ").append(magnitude);
+    floored.append(" : ").append(kLogFloor).append(")");
+    curves_of(floored);
     gp << "unset logscale y\nset format y '% h'\nunset multiplot\nset yrange [*:*]\n";
   }
   return run_gnuplot(dir, "sweep_plots.gp", gp.str(), stop);
