@@ -276,6 +276,7 @@ TEST(CliRun, RenderOneFolderPerSinglePlant) {
 
 // A video without ffmpeg is refused before any work, with the command that installs it.
 TEST(CliRun, AVideoWithoutFfmpegIsRefusedUpFront) {
+  WMR_NEEDS_FRAMES();
   test::TempDir tmp;
   fs::create_directory(tmp / "bin");  // a PATH with nothing on it
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
