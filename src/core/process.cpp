@@ -51,13 +51,18 @@ int wait_for(pid_t pid, const StopToken& stop) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-}  // namespace
-
-int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
-                const std::filesystem::path& log_file, const StopToken& stop) {
+// Starts `argv` (found on PATH, no shell) in `working_dir`, its stdout and stderr into
+// `log_file`, its stdin from `input` (or /dev/null when -1). Returns its pid, or -1.
+pid_t spawn_logged(const std::vector<std::string>& argv, int input,
+                   const std::filesystem::path& working_dir,
+                   const std::filesystem::path& log_file) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  if (input >= 0) {
+    posix_spawn_file_actions_adddup2(&actions, input, STDIN_FILENO);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  }
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
@@ -69,8 +74,15 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
   pid_t pid = 0;
   const int started = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) return -1;
-  return wait_for(pid, stop);
+  return started == 0 ? pid : -1;
+}
+
+}  // namespace
+
+int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
+                const std::filesystem::path& log_file, const StopToken& stop) {
+  const pid_t pid = spawn_logged(argv, -1, working_dir, log_file);
+  return pid > 0 ? wait_for(pid, stop) : -1;
 }
 
 PipedProgram::PipedProgram(const std::vector<std::string>& argv,
@@ -81,22 +93,9 @@ PipedProgram::PipedProgram(const std::vector<std::string>& argv,
   // the child's stdin clears the flag there.
   int ends[2];
   if (::pipe2(ends, O_CLOEXEC) != 0) throw std::runtime_error(argv[0] + ": cannot make a pipe");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, ends[0], STDIN_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
-  std::vector<char*> args;
-  args.reserve(argv.size() + 1);
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int started = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = spawn_logged(argv, ends[0], working_dir, log_file);
   ::close(ends[0]);
-  if (started != 0) {
+  if (pid <= 0) {
     ::close(ends[1]);
     throw std::runtime_error(argv[0] + ": cannot start it");
   }

@@ -71,10 +71,9 @@ std::vector<Draw> draws() {
   return out;
 }
 
-// The mixed scenario of a draw with `overrides`, its path reshaped.
-Scenario drawn_scenario(const fs::path& mixed_file, const Draw& d,
+// The mixed scenario of a draw with `overrides`, its path reshaped; `base` is the file as it is.
+Scenario drawn_scenario(const fs::path& mixed_file, const Scenario& base, const Draw& d,
                         std::vector<Override> overrides) {
-  const Scenario base = load_scenario(mixed_file);
   overrides.push_back({"initial_pose", "[" + format_number(base.initial_pose.x + d.start_dx) +
                                            ", " + format_number(base.initial_pose.y + d.start_dy) +
                                            ", " + format_number(d.start_heading) + "]"});
@@ -91,16 +90,16 @@ Scenario drawn_scenario(const fs::path& mixed_file, const Draw& d,
 }
 
 // Figs. 7 and 8 of one draw, and both at dt / 2, exact form.
-FormResults run_draw(const ReportContext& ctx, const Draw& d) {
+FormResults run_draw(const ReportContext& ctx, const Scenario& base, const Draw& d) {
   const fs::path mixed_file = ctx.scenarios / "mixed.yaml";
-  const double dt = load_scenario(mixed_file).timing.dt;
+  const double dt = base.timing.dt;
   const auto runs = [&](const char* varied, const char* held, const char* held_value,
                         const std::vector<const char*>& values, double step) {
     std::vector<Variant> out;
     for (const char* value : values) {
       Variant v;
       v.label = std::string(varied) + " = " + value;
-      v.scenario = drawn_scenario(mixed_file, d,
+      v.scenario = drawn_scenario(mixed_file, base, d,
                                   {{"controller.derivative_form", "exact"},
                                    {std::string("controller.") + held, held_value},
                                    {std::string("controller.") + varied, value},
@@ -152,9 +151,10 @@ std::string range_text(const Range& r, int digits) {
 TemplateValues statistics_values(const ReportContext& ctx, const std::vector<double>& corners,
                                  const ClaimThresholds& th) {
   const std::vector<Draw> family = draws();
+  const Scenario base = load_scenario(ctx.scenarios / "mixed.yaml");
   std::vector<FormResults> results(family.size());
-  const int signal =
-      parallel_for(family.size(), 0, [&](std::size_t i) { results[i] = run_draw(ctx, family[i]); });
+  const int signal = parallel_for(
+      family.size(), 0, [&](std::size_t i) { results[i] = run_draw(ctx, base, family[i]); });
   if (signal != 0) throw Interrupted(signal);
 
   std::ostringstream table;

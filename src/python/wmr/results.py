@@ -12,6 +12,18 @@ def _pandas():
     return pandas
 
 
+def _stacked(column, parts):
+    """One DataFrame of the `to_pandas()` frames of `parts` (a name -> part mapping), each
+    with its name in a first column called `column`."""
+    pandas = _pandas()
+    frames = []
+    for name, part in parts.items():
+        frame = part.to_pandas()
+        frame.insert(0, column, name)
+        frames.append(frame)
+    return pandas.concat(frames, ignore_index=True)
+
+
 class PlantResult(Mapping):
     """One plant's log: numpy arrays by the CSV's column names (`r["kinematic"]["e_l"]`).
 
@@ -93,13 +105,7 @@ class Result(Mapping):
 
     def to_pandas(self):
         """Every plant's log in one DataFrame, with a `plant` column (needs pandas)."""
-        pandas = _pandas()
-        frames = []
-        for name, plant in self._plants.items():
-            frame = plant.to_pandas()
-            frame.insert(0, "plant", name)
-            frames.append(frame)
-        return pandas.concat(frames, ignore_index=True)
+        return _stacked("plant", self._plants)
 
 
 class SweepResult(Mapping):
@@ -123,13 +129,7 @@ class SweepResult(Mapping):
 
     def to_pandas(self):
         """Every run's logs in one DataFrame, with the value and plant as columns."""
-        pandas = _pandas()
-        frames = []
-        for value, result in self._runs.items():
-            frame = result.to_pandas()
-            frame.insert(0, self.param, value)
-            frames.append(frame)
-        return pandas.concat(frames, ignore_index=True)
+        return _stacked(self.param, self._runs)
 
 
 class CompareResult(Mapping):
