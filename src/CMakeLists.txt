@@ -173,14 +173,18 @@ endif()
 # CMake package for C++ users (find_package(wmr) gives wmr::wmr_core).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS wmr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The program, its plugins and its data keep one layout under the prefix, the build tree's:
+# bin/wmr finds lib/wmr/ and share/wmr/ from its own place (core/paths.cpp). The plugins are
+# private to wmr, not libraries for others, so a multiarch CMAKE_INSTALL_LIBDIR
+# (lib/x86_64-linux-gnu) must not move them; only the public core library follows it.
+install(TARGETS wmr RUNTIME DESTINATION bin)
 foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
   if(TARGET ${plugin})
-    install(TARGETS ${plugin} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/../lib/wmr)
+    install(TARGETS ${plugin} LIBRARY DESTINATION lib/wmr)
   endif()
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenarios
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/wmr)
+        DESTINATION share/wmr)
 install(TARGETS wmr_core wmr_warnings EXPORT wmrTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(layer core model trajectory control plant sim scenario output)

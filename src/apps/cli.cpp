@@ -22,6 +22,7 @@
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
 #include "output/output_dir.hpp"
+#include "output/resolved_scenario.hpp"
 #include "output/run_files.hpp"
 #include "plot/plots.hpp"
 #include "scenario/keys.hpp"
@@ -332,10 +333,11 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   if (!shard.empty()) parse_shard(shard, options);
   options.plants = plants_of(args);
   const std::vector<SweepPoint> points = prepare_sweep(args.scenario, overrides_of(args), options);
+  // The scenario before the swept keys (a shard may hold no values to take it from).
+  const Scenario base = load_scenario(args.scenario, overrides_of(args));
   fs::path dir = args.out;
   if (dir.empty()) {
     // The base scenario's name; the swept keys cannot change it and keep one folder.
-    const Scenario base = load_scenario(args.scenario, overrides_of(args));
     dir = fs::path("renders") / (base.name + "_sweep_" + swept_keys(options));
     if (options.shard_count > 1) {
       dir /= "shard-" + std::to_string(options.shard_index) + "-of-" +
@@ -344,6 +346,9 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   }
   StagedDirectory staged(dir, "sweep", stop);
   for (const SweepPoint& p : points) staged.check_room(p.folder + ".partial/comparison.csv");
+  // What every run starts from: `wmr sweep` on it with the same --param and --values sweeps
+  // again; each run's folder holds its own, with its values.
+  write_file(staged.path() / kResolvedScenarioName, resolved_scenario_yaml(base));
   const SweepOutcome outcome =
       run_sweep(points, options, staged.path(), stop, work_progress(err, args.quiet));
   if (!args.no_plots && !points.empty() && !outcome.interrupted) {
@@ -407,6 +412,9 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
   StagedDirectory staged(dir, "compare", stop);
   staged.check_room("point_offset_iol/comparison.csv");
+  // The scenario every controller ran, before its `controller.type`: `wmr compare` on it with
+  // the same --controllers compares them again.
+  write_file(staged.path() / kResolvedScenarioName, resolved_scenario_yaml(base));
   const Progress progress = work_progress(err, args.quiet);
   progress.start(types.size() * progress_units(base, plants), "compare");
   const std::vector<ControllerRun> runs = run_comparison(base, types, plants, stop, progress);

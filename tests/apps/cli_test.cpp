@@ -123,6 +123,34 @@ TEST(CliSweep, WritesOneRowPerValue) {
   EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 5u);
 }
 
+// The sweep's folder holds the scenario every run started from, before the swept key: read
+// back, it has the --set value and the file's own k_l, and sweeping it again gives the same
+// runs byte for byte.
+TEST(CliSweep, TheFolderHoldsTheBaseScenarioThatSweepsAgain) {
+  test::TempDir tmp;
+  const std::vector<std::string> sweep_args{"--param", "controller.k_l", "--values",   "-0.3,-0.6",
+                                            "--plant", "kinematic",      "--no-plots", "-q"};
+  std::vector<std::string> first{"sweep",      scenario("mixed"), "--set",
+                                 "duration=3", "--out",           (tmp / "a").string()};
+  first.insert(first.end(), sweep_args.begin(), sweep_args.end());
+  ASSERT_EQ(cli(first).code, 0);
+  const fs::path base_file = tmp / "a/scenario.resolved.yaml";
+  const Scenario base = load_scenario(base_file);
+  const Scenario original = load_scenario(scenario("mixed"));
+  EXPECT_EQ(base.timing.duration, 3.0);
+  EXPECT_EQ(base.controller.get<CarrotIolParams>().k_l,
+            original.controller.get<CarrotIolParams>().k_l);
+  std::vector<std::string> again{"sweep", base_file.string(), "--out", (tmp / "b").string()};
+  again.insert(again.end(), sweep_args.begin(), sweep_args.end());
+  ASSERT_EQ(cli(again).code, 0);
+  for (const char* run : {"000_k_l=-0.3", "001_k_l=-0.6"}) {
+    EXPECT_EQ(test::read_file(tmp / "a" / run / "kinematic.csv"),
+              test::read_file(tmp / "b" / run / "kinematic.csv"))
+        << run;
+  }
+  EXPECT_EQ(test::read_file(tmp / "a/sweep.csv"), test::read_file(tmp / "b/sweep.csv"));
+}
+
 // A list of values that start with '-' is one argument, with or without '='; the table of
 // runs, sorted and with its best marked, is printed and written to sweep.md.
 TEST(CliSweep, NegativeValuesInOneListAndTheSortedTable) {
@@ -210,6 +238,26 @@ TEST(CliCompare, GainsAreJsonAndTheMaximumIsTakenAfterTheTransient) {
   EXPECT_NEAR(at("max_cross_track"), start_offset, 1e-6);
   EXPECT_LT(at("max_cross_track_settled"), 0.5 * at("max_cross_track"));
   EXPECT_GE(at("max_cross_track_settled"), at("rms_cross_track_settled"));
+}
+
+// The comparison's folder holds the scenario every controller ran; comparing on it again
+// gives the same table.
+TEST(CliCompare, TheFolderHoldsTheBaseScenarioThatComparesAgain) {
+  test::TempDir tmp;
+  const std::vector<std::string> rest{
+      "--controllers", "kanayama,pure_pursuit", "--plant", "kinematic", "--no-plots", "-q"};
+  std::vector<std::string> first{"compare", scenario("circle"),  "--set", "duration=2",
+                                 "--out",   (tmp / "a").string()};
+  first.insert(first.end(), rest.begin(), rest.end());
+  ASSERT_EQ(cli(first).code, 0);
+  const fs::path base_file = tmp / "a/scenario.resolved.yaml";
+  const Scenario base = load_scenario(base_file);
+  EXPECT_EQ(base.timing.duration, 2.0);
+  EXPECT_EQ(base.controller.type, "carrot_iol");  // the file's, not a compared controller's
+  std::vector<std::string> again{"compare", base_file.string(), "--out", (tmp / "b").string()};
+  again.insert(again.end(), rest.begin(), rest.end());
+  ASSERT_EQ(cli(again).code, 0);
+  EXPECT_EQ(test::read_file(tmp / "a/compare.csv"), test::read_file(tmp / "b/compare.csv"));
 }
 
 TEST(CliCompare, WritesOneRowPerControllerAndPlant) {

@@ -145,12 +145,14 @@ TEST(Sensors, EncoderNoiseIsReproducibleAndTracks) {
 }
 
 // summary.json parsed as JSON: its metrics equal the run's, its parameters the scenario's
-// (after --set), and it names the versions and the overrides.
+// (after --set), and it names the versions and the overrides. On the kinematic plant alone in
+// a build without Bullet, and with the Bullet plant beside it where it is built.
 TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
-  WMR_NEEDS_BULLET();
   const Scenario s =
       load_scenario(test::source_dir() / "scenarios/line.yaml", {{"controller.k_theta", "-3.5"}});
-  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
+  std::vector<std::string> plants{"kinematic"};
+  if (WMR_WITH_BULLET) plants.emplace_back("bullet");
+  const ScenarioRun run = run_scenario(s, plants);
   const auto json = nlohmann::json::parse(summary_json(s, run));
   EXPECT_EQ(json["status"], "ok");
   EXPECT_EQ(json["steps"], 800);
@@ -163,8 +165,8 @@ TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
   EXPECT_EQ(json["parameters"]["physics"]["dt"], 1.0 / 240.0);  // the default, unchanged
   EXPECT_TRUE(json["parameters"]["physics"]["wheel_effort"].is_null());
   EXPECT_EQ(json["controller"]["gains"], "K = diag(-0.1, -3.5)");
-  EXPECT_EQ(json["plants"]["bullet"]["engine"].get<std::string>().rfind("Bullet 3.", 0), 0u);
   EXPECT_FALSE(json["plants"]["kinematic"].contains("engine"));
+  ASSERT_EQ(json["plants"].size(), run.plants.size());
   for (std::size_t i = 0; i < run.plants.size(); ++i) {
     const nlohmann::json& plant = json["plants"][run.plants[i].log.plant];
     EXPECT_EQ(plant["rows"], run.plants[i].log.rows.size());
@@ -176,7 +178,12 @@ TEST(SummaryJson, HoldsTheRunsMetricsAndTheResolvedParameters) {
       }
     }
   }
-  EXPECT_EQ(json["comparison"]["between"], "kinematic and bullet");
+  if (WMR_WITH_BULLET) {
+    EXPECT_EQ(json["plants"]["bullet"]["engine"].get<std::string>().rfind("Bullet 3.", 0), 0u);
+    EXPECT_EQ(json["comparison"]["between"], "kinematic and bullet");
+  } else {
+    EXPECT_FALSE(json.contains("comparison"));
+  }
 }
 
 void expect_same_gap(const PlantGap& got, const PlantGap& want) {
