@@ -2,7 +2,9 @@
 // scenario without plots. Each is measured for this build's binary and, when the environment
 // names one in WMR_BASELINE_BINARY, for another binary in the same run (for example the
 // release build of an earlier commit), so that the two can be compared side by side on this
-// shared machine. Counters: peak_rss_kb, the largest resident set of the child (wait4).
+// shared machine. Counters: peak_rss_kb, the largest resident set of the child, and cpu_ms,
+// its user plus system time per start (both from wait4): on a loaded machine the wall time
+// also counts the wait for a core, which the CPU time does not.
 #include <benchmark/benchmark.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -10,6 +12,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,7 +23,12 @@ namespace {
 struct Child {
   int status = -1;
   long peak_rss_kb = 0;
+  double cpu_ms = 0.0;
 };
+
+double milliseconds(const timeval& t) {
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec);
+}
 
 Child run(const std::string& binary, const std::vector<std::string>& args) {
   std::vector<char*> argv{const_cast<char*>(binary.c_str())};
@@ -36,6 +44,7 @@ Child run(const std::string& binary, const std::vector<std::string>& args) {
     rusage usage{};
     ::wait4(pid, &child.status, 0, &usage);
     child.peak_rss_kb = usage.ru_maxrss;
+    child.cpu_ms = milliseconds(usage.ru_utime) + milliseconds(usage.ru_stime);
   }
   posix_spawn_file_actions_destroy(&actions);
   return child;
@@ -47,22 +56,31 @@ std::string binary_of(int which) {
   return baseline ? baseline : "";
 }
 
-void measure(benchmark::State& state, const std::vector<std::string>& args) {
+// `between` runs before each start, outside the timing (a fresh output folder).
+void measure(
+    benchmark::State& state, const std::vector<std::string>& args,
+    const std::function<void()>& between = [] {}) {
   const std::string binary = binary_of(static_cast<int>(state.range(0)));
   if (binary.empty()) {
     state.SkipWithError("no baseline: set WMR_BASELINE_BINARY");
     return;
   }
   long peak = 0;
+  double cpu_ms = 0.0;
   for (auto _ : state) {
+    state.PauseTiming();
+    between();
+    state.ResumeTiming();
     const Child child = run(binary, args);
     if (child.status != 0) {
       state.SkipWithError("the binary failed");
       return;
     }
     peak = std::max(peak, child.peak_rss_kb);
+    cpu_ms += child.cpu_ms;
   }
   state.counters["peak_rss_kb"] = static_cast<double>(peak);
+  state.counters["cpu_ms"] = benchmark::Counter(cpu_ms, benchmark::Counter::kAvgIterations);
   state.SetLabel(state.range(0) == 0 ? "this build" : "baseline");
 }
 
@@ -70,16 +88,32 @@ void measure(benchmark::State& state, const std::vector<std::string>& args) {
 void BM_StartVersion(benchmark::State& state) { measure(state, {"--version"}); }
 BENCHMARK(BM_StartVersion)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_StartKinematicRun40s(benchmark::State& state) {
+// A first run into a folder that does not exist yet, and (Replacing) a rerun into the folder
+// of the previous one, which wmr checks against its manifest before it replaces it.
+void kinematic_run(benchmark::State& state, bool replacing) {
   const auto out = std::filesystem::temp_directory_path() /
                    ("wmr_bench_start_" + std::to_string(state.range(0)));
-  for (const char* leftover : {"", ".tmp"}) {
-    std::filesystem::remove_all(out.string() + leftover);
+  std::filesystem::remove_all(out);
+  const std::vector<std::string> args{
+      "run",        std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml",
+      "--plant",    "kinematic",
+      "--no-plots", "-q",
+      "--out",      out.string()};
+  if (replacing) {
+    run(binary_of(static_cast<int>(state.range(0))), args);
+    measure(state, args);
+  } else {
+    measure(state, args, [&] { std::filesystem::remove_all(out); });
   }
-  measure(state, {"run", std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml", "--plant",
-                  "kinematic", "--no-plots", "-q", "--out", out.string()});
   std::filesystem::remove_all(out);
 }
+void BM_StartKinematicRun40s(benchmark::State& state) { kinematic_run(state, false); }
 BENCHMARK(BM_StartKinematicRun40s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_StartKinematicRun40sReplacing(benchmark::State& state) { kinematic_run(state, true); }
+BENCHMARK(BM_StartKinematicRun40sReplacing)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -19,9 +19,10 @@
 
 namespace wmr {
 
-/// The closed set of controllers a scenario can run (`controller.type`), one line each. A
-/// controller is one file: its parameter struct (with kName, kDoc and fields()), its class,
-/// and make_controller(params, context); then one line here.
+/// The closed set of controllers a scenario can run (`controller.type`), one entry each. A
+/// controller is one unit (header and source): its parameter struct (with kName, kDoc and
+/// fields()), its class, and make_controller(params, context); then its include and its entry
+/// here, and its source in src/CMakeLists.txt.
 using ControllerParamsSet = std::tuple<CarrotIolParams, CarrotClassicParams, PurePursuitParams,
                                        PointOffsetIolParams, KanayamaParams>;
 
