@@ -28,6 +28,7 @@ add_library(wmr_core STATIC
   core/template_text.cpp
   core/text.cpp
   model/standing_pose.cpp
+  model/static_load.cpp
   model/urdf_loader.cpp
   model/xml_depth.cpp
   trajectory/analytic.cpp

@@ -18,6 +18,7 @@ add_executable(wmr_tests
   control/classic_test.cpp
   control/drive_limits_test.cpp
   control/sampled_data_test.cpp
+  model/static_load_test.cpp
   model/urdf_loader_test.cpp
   model/xml_depth_test.cpp
   plant/kinematic_plant_test.cpp

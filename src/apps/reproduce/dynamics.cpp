@@ -1,9 +1,11 @@
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
+#include "model/static_load.hpp"
 #include "output/output_dir.hpp"
 #include "sim/engine_agreement.hpp"
 
@@ -86,10 +88,30 @@ std::string sweep_table(const ReportContext& ctx, const DynamicsSweep& sweep,
     if (rms <= kGoodEnough) within += (within.empty() ? "" : ", ") + value;
   }
   write_file(ctx.data / data_file, dat.str());
-  md << "\nThe RMS gap to the Bullet robot stays under " << format_number(100 * kGoodEnough)
-     << " cm at " << sweep.label << " = "
-     << (within.empty() ? std::string("none of these values") : within) << ".\n\n";
+  md << "\n";
+  if (within.empty()) {
+    md << "The RMS gap to the Bullet robot passes " << format_number(100 * kGoodEnough)
+       << " cm at every " << sweep.label << " here.\n\n";
+  } else {
+    md << "The RMS gap to the Bullet robot stays under " << format_number(100 * kGoodEnough)
+       << " cm at " << sweep.label << " = " << within << ".\n\n";
+  }
   return md.str();
+}
+
+// The friction below which a drive wheel's grip is less than the torque its motor can apply,
+// and the numbers behind it, for the mixed scenario's robot.
+TemplateValues grip_values(const ReportContext& ctx) {
+  const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml");
+  const RobotDescription& robot = *s.model;
+  const double load = static_drive_wheel_load(robot, s.physics.gravity);
+  const double effort =
+      s.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
+  const double radius = robot.drive.wheel_radius;
+  return {{"wheel_load_n", format_number(std::round(10 * load) / 10)},
+          {"wheel_radius_m", format_number(radius)},
+          {"wheel_effort_nm", format_number(effort)},
+          {"sliding_friction", fixed(effort / (load * radius), 2)}};
 }
 
 }  // namespace
@@ -110,8 +132,10 @@ TemplateValues dynamics_values(const ReportContext& ctx) {
   }
   gp << "unset multiplot\n";
   draw_figure(ctx, ctx.data, "dynamics", gp.str(), "dynamics.png");
-  return {{"good_enough_cm", format_number(100 * kGoodEnough)},
-          {"dynamics_tables", as_block(tables.str())}};
+  TemplateValues values = grip_values(ctx);
+  values.insert({{"good_enough_cm", format_number(100 * kGoodEnough)},
+                 {"dynamics_tables", as_block(tables.str())}});
+  return values;
 }
 
 }  // namespace wmr::reproduce
