@@ -18,17 +18,32 @@ namespace {
 constexpr double kGoodEnough = 0.05;
 constexpr const char* kSettledGap = "rms_position_gap_settled";
 
-// One thing varied from the defaults, the others held.
+// [s], MuJoCo's step for the friction rows. Its velocity servo is explicit in MuJoCo 2.2's
+// Euler integrator, stable only while kv dt / I < 2; a sliding wheel's own inertia
+// (0.0025 kg m^2, without the robot's mass behind it) against kv = 15 N m s/rad allows at most
+// 0.33 ms, and at the default 2.5 ms a sliding wheel's servo chatters at full torque and never
+// grips again. (MuJoCo 2.2's implicit integrator does not help: it ignores the torque limit's
+// clamp in its derivative.)
+constexpr const char* kSlidingMujocoStep = "0.00025";
+
+// One thing varied from the defaults, the others held, with `held` overrides for every row.
 struct DynamicsSweep {
   std::string key, label;
   std::vector<std::string> values;
+  std::vector<Override> held;
 };
 
 const std::vector<DynamicsSweep>& dynamics_sweeps() {
   static const std::vector<DynamicsSweep> sweeps{
-      {"trajectory.speed", "carrot speed [m/s]", {"0.1", "0.25", "0.5", "0.75", "1.0"}},
-      {"physics.wheel_effort", "motor effort [N m]", {"0.1", "0.2", "0.35", "0.5", "1.0", "2.0"}},
-      {"physics.friction", "wheel friction", {"0.05", "0.1", "0.2", "0.5", "1.0"}}};
+      {"trajectory.speed", "carrot speed [m/s]", {"0.1", "0.25", "0.5", "0.75", "1.0"}, {}},
+      {"physics.wheel_effort",
+       "motor effort [N m]",
+       {"0.1", "0.2", "0.35", "0.5", "1.0", "2.0"},
+       {}},
+      {"physics.friction",
+       "wheel friction",
+       {"0.05", "0.1", "0.2", "0.5", "1.0"},
+       {{"mujoco.timestep", kSlidingMujocoStep}}}};
   return sweeps;
 }
 
@@ -80,7 +95,9 @@ std::string sweep_table(const ReportContext& ctx, const DynamicsSweep& sweep,
         "[m/s] |\n|---|---|---|---|---|---|---|---|\n";
   std::string within;
   for (const std::string& value : sweep.values) {
-    const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml", {{sweep.key, value}});
+    std::vector<Override> overrides = sweep.held;
+    overrides.push_back({sweep.key, value});
+    const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml", overrides);
     const ScenarioRun run = run_report_scenario(ctx, s, kDynamicsPlants);
     const double rms = gap_field(run, "kinematic", "bullet", kSettledGap);
     md << sweep_row(value, run);
@@ -108,7 +125,8 @@ TemplateValues grip_values(const ReportContext& ctx) {
   const double effort =
       s.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
   const double radius = robot.drive.wheel_radius;
-  return {{"wheel_load_n", format_number(std::round(10 * load) / 10)},
+  return {{"sliding_mujoco_step_ms", format_number(1e3 * std::stod(kSlidingMujocoStep))},
+          {"wheel_load_n", format_number(std::round(10 * load) / 10)},
           {"wheel_radius_m", format_number(radius)},
           {"wheel_effort_nm", format_number(effort)},
           {"sliding_friction", fixed(effort / (load * radius), 2)}};
