@@ -417,6 +417,20 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   if (urdf_text.find('\0') != std::string::npos) {
     throw InputError(name + ": binary data (a NUL byte), not a URDF");
   }
+  // TinyXML skips U+FEFF, U+FFFE and U+FFFF where it skips white space, and reads them as
+  // letters elsewhere; no URDF needs them past a byte-order mark at the start, and without
+  // them the nesting scan reads the text as TinyXML does, whatever encoding it declares.
+  const std::size_t start = urdf_text.starts_with("\xef\xbb\xbf") ? 3 : 0;
+  for (const auto& [bytes, character] :
+       {std::pair{"\xef\xbb\xbf", "U+FEFF"}, std::pair{"\xef\xbf\xbe", "U+FFFE"},
+        std::pair{"\xef\xbf\xbf", "U+FFFF"}}) {
+    if (const std::size_t at = urdf_text.find(bytes, start); at != std::string::npos) {
+      throw InputError(
+          name + ":" +
+          std::to_string(1 + std::count(urdf_text.begin(), urdf_text.begin() + at, '\n')) + ": " +
+          character + " past the start of the text (TinyXML misreads it)");
+    }
+  }
   if (const auto line = line_nested_deeper_than(urdf_text, kMaxXmlDepth)) {
     throw InputError(name + ":" + std::to_string(*line) + ": XML nested deeper than " +
                      std::to_string(kMaxXmlDepth) + " elements");

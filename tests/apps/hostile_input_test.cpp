@@ -167,6 +167,24 @@ class HostileFiles {
       put("deep_xml.urdf", nest + "</robot>\n");
     }
     put("deep_xml.yaml", model_scenario("deep_xml.urdf"));
+    // Nests that once hid from the scan of the nesting and overflowed TinyXML's stack.
+    const auto hidden_nest = [&](const std::string& name, const std::string& before,
+                                 const std::string& open, const std::string& close,
+                                 const std::string& after) {
+      std::string nest = before;
+      for (int i = 0; i < 50000; ++i) nest += open;
+      for (int i = 0; i < 50000; ++i) nest += close;
+      put(name + ".urdf", nest + after);
+      put(name + ".yaml", model_scenario(name + ".urdf"));
+    };
+    hidden_nest("nest_behind_the_declaration", "<?xml version=\"><!--\" ?>\n<robot name=\"r\">",
+                "<a>", "</a>", "</robot>\n<!-- -->\n");
+    hidden_nest("nest_of_0x7f", "<?xml version=\"1.0\"?>\n<robot name=\"r\">", "<\x7f>", "</\x7f>",
+                "</robot>\n");
+    hidden_nest("nest_behind_a_reference", "<?xml version=\"1.0\"?>\n<robot name=\"r\">&#x<!--x;",
+                "<a>", "</a>", "</robot>\n<!-- -->\n");
+    put("byte_order_mark.urdf", shipped_model_with("<robot", "<robot\xef\xbb\xbf"));
+    put("byte_order_mark.yaml", model_scenario("byte_order_mark.urdf"));
     put("chain.urdf", test::read_file(test::source_dir() /
                                       "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
     put("chain.yaml", model_scenario("chain.urdf"));
@@ -320,6 +338,17 @@ std::vector<Hostile> hostile_inputs() {
        {"far_render.yaml", "render: the reference reaches 1000000000000000"}},
       {"urdf_nested_50000_deep",
        {"deep_xml.yaml", "deep_xml.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_nest_behind_a_quoted_gt_in_the_declaration",
+       {"nest_behind_the_declaration.yaml",
+        "nest_behind_the_declaration.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_nest_of_names_0x7f",
+       {"nest_of_0x7f.yaml", "nest_of_0x7f.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_nest_behind_a_character_reference",
+       {"nest_behind_a_reference.yaml",
+        "nest_behind_a_reference.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_byte_order_mark_inside",
+       {"byte_order_mark.yaml",
+        "byte_order_mark.urdf:24: U+FEFF past the start of the text (TinyXML misreads it)"}},
       {"urdf_chain_of_12000_links", {"chain.yaml", "chain.urdf: more than 1000 links (12000)"}},
       {"urdf_mass_that_is_nan",
        {"nan_mass.yaml",

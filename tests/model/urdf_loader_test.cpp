@@ -203,5 +203,51 @@ TEST(UrdfLimits, RefusesXmlNestedDeeperThanTheLimit) {
   EXPECT_EQ(load_error(nest(kMaxXmlDepth)).find("deep.urdf: URDF error"), 0u);
 }
 
+// Nests that the scan before this fix missed, each of 50,000 levels, which overflowed the
+// stack in TinyXML (a crash, exit 139). `<a>` is the plain nest, `open` and `close` its tags.
+std::string hidden_nest(const std::string& before, const std::string& open,
+                        const std::string& close, const std::string& after) {
+  std::string xml = before;
+  for (int i = 0; i < 50000; ++i) xml += open;
+  for (int i = 0; i < 50000; ++i) xml += close;
+  return xml + after;
+}
+
+TEST(UrdfLimits, RefusesNestsThatHidFromTheScan) {
+  const std::string message = "deep.urdf:2: XML nested deeper than 64 elements";
+  // The audit's two: a quoted `>` in the declaration, then a comment that hid the nest from
+  // a scan that ended the declaration there; and 0x7f, a letter to TinyXML.
+  EXPECT_EQ(load_error(hidden_nest("<?xml version=\"><!--\" ?>\n<robot name=\"r\">", "<a>", "</a>",
+                                   "</robot>\n<!-- -->\n")),
+            message);
+  EXPECT_EQ(load_error(hidden_nest("<?xml version=\"1.0\"?>\n<robot name=\"r\">", "<\x7f>",
+                                   "</\x7f>", "</robot>\n")),
+            message);
+  // A character reference that swallows the `<!--` a scan would take for a comment.
+  EXPECT_EQ(load_error(hidden_nest("<?xml version=\"1.0\"?>\n<robot name=\"r\">&#x<!--x;", "<a>",
+                                   "</a>", "</robot>\n<!-- -->\n")),
+            message);
+  // `<!-->`, a comment to TinyXML until the `-->` in the quoted value after it.
+  EXPECT_EQ(load_error(hidden_nest("<?xml version=\"1.0\"?>\n<robot name=\"r\"><!--><c x=\"-->",
+                                   "<a>", "</a>", "</robot>\n\"/>\n")),
+            message);
+}
+
+TEST(UrdfLimits, RefusesAByteOrderMarkPastTheStart) {
+  const std::string shipped = test::read_file(test::source_dir() / "models/diff_drive.urdf");
+  EXPECT_NO_THROW(parse_robot_description("\xef\xbb\xbf" + shipped, "bom.urdf"));
+  const std::size_t robot = shipped.find("<robot");
+  for (const auto& [bytes, character] :
+       {std::pair{"\xef\xbb\xbf", "U+FEFF"}, std::pair{"\xef\xbf\xbe", "U+FFFE"},
+        std::pair{"\xef\xbf\xbf", "U+FFFF"}}) {
+    std::string text = shipped;
+    text.insert(robot + 6, bytes);
+    const std::string line =
+        std::to_string(1 + std::count(shipped.begin(), shipped.begin() + robot, '\n'));
+    EXPECT_EQ(load_error(text), "deep.urdf:" + line + ": " + character +
+                                    " past the start of the text (TinyXML misreads it)");
+  }
+}
+
 }  // namespace
 }  // namespace wmr
