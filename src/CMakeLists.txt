@@ -27,6 +27,7 @@ add_library(wmr_core STATIC
   core/stop.cpp
   core/template_text.cpp
   core/text.cpp
+  model/deep_stack.cpp
   model/standing_pose.cpp
   model/urdf_loader.cpp
   model/xml_depth.cpp

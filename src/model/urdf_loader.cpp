@@ -9,14 +9,18 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/read_file.hpp"
 #include "core/text.hpp"
 #include "core/utf8.hpp"
+#include "model/deep_stack.hpp"
 #include "model/robot_description.hpp"
+#include "model/urdf_parse.hpp"
 #include "model/xml_depth.hpp"
 
 namespace wmr {
@@ -207,6 +211,28 @@ void check_numbers(const TiXmlDocument& doc, const std::string& file) {
       }
     }
   }
+}
+
+// The line of the first element, in document order, that lies deeper than `max_depth` in the
+// tree TinyXML built, walked without recursion.
+std::optional<int> row_nested_deeper_than(const TiXmlDocument& doc, std::size_t max_depth) {
+  const TiXmlElement* e = doc.FirstChildElement();
+  std::size_t depth = 1;
+  while (e) {
+    if (depth > max_depth) return e->Row();
+    if (const TiXmlElement* child = e->FirstChildElement()) {
+      e = child;
+      ++depth;
+      continue;
+    }
+    while (e && !e->NextSiblingElement()) {
+      const TiXmlNode* parent = e->Parent();
+      e = parent ? parent->ToElement() : nullptr;  // the document itself is no element
+      --depth;
+    }
+    if (e) e = e->NextSiblingElement();
+  }
+  return std::nullopt;
 }
 
 // add_subtree() recurses once per level of the tree: refuse a tree deeper than the limit
@@ -402,41 +428,24 @@ double RobotDescription::total_mass() const {
   return mass;
 }
 
-RobotDescription parse_robot_description(const std::string& urdf_text,
-                                         const std::string& display_name,
-                                         const DriveJointNames& drive) {
+std::size_t urdf_parse_stack_bytes(std::string_view urdf_text) {
+  const auto tags = static_cast<std::size_t>(std::count(urdf_text.begin(), urdf_text.end(), '<'));
+  const std::size_t levels = std::min(tags, urdf_text.size() / 3 + 1);
+  return kUrdfStackBase + levels * kUrdfStackPerLevel;
+}
+
+RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
+                                           const std::string& display_name,
+                                           const DriveJointNames& drive) {
   const std::string name = shown(display_name, 200);
-  // TinyXML 2.6 trusts UTF-8 lead bytes and skips the bytes they announce, so a truncated
-  // sequence at the end makes it read past the text (found by fuzzing). Check the text first.
-  if (const auto bad = first_invalid_utf8(urdf_text)) {
-    const auto line = 1 + std::count(urdf_text.begin(), urdf_text.begin() + *bad, '\n');
-    char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(urdf_text[*bad]));
-    throw InputError(name + ":" + std::to_string(line) + ": not UTF-8 text (byte " + byte + ")");
-  }
-  if (urdf_text.find('\0') != std::string::npos) {
-    throw InputError(name + ": binary data (a NUL byte), not a URDF");
-  }
-  // TinyXML skips U+FEFF, U+FFFE and U+FFFF where it skips white space, and reads them as
-  // letters elsewhere; no URDF needs them past a byte-order mark at the start, and without
-  // them the nesting scan reads the text as TinyXML does, whatever encoding it declares.
-  const std::size_t start = urdf_text.starts_with("\xef\xbb\xbf") ? 3 : 0;
-  for (const auto& [bytes, character] :
-       {std::pair{"\xef\xbb\xbf", "U+FEFF"}, std::pair{"\xef\xbf\xbe", "U+FFFE"},
-        std::pair{"\xef\xbf\xbf", "U+FFFF"}}) {
-    if (const std::size_t at = urdf_text.find(bytes, start); at != std::string::npos) {
-      throw InputError(
-          name + ":" +
-          std::to_string(1 + std::count(urdf_text.begin(), urdf_text.begin() + at, '\n')) + ": " +
-          character + " past the start of the text (TinyXML misreads it)");
-    }
-  }
-  if (const auto line = line_nested_deeper_than(urdf_text, kMaxXmlDepth)) {
-    throw InputError(name + ":" + std::to_string(*line) + ": XML nested deeper than " +
-                     std::to_string(kMaxXmlDepth) + " elements");
-  }
   TiXmlDocument doc;
   doc.Parse(urdf_text.c_str());
+  // TinyXML's own tree, whatever the scan made of the text: past this check nothing (this
+  // loader, urdfdom's second parse of the same text) meets more than kMaxXmlDepth levels.
+  if (const auto row = row_nested_deeper_than(doc, kMaxXmlDepth)) {
+    throw InputError(name + ":" + std::to_string(*row) + ": XML nested deeper than " +
+                     std::to_string(kMaxXmlDepth) + " elements");
+  }
   if (doc.Error()) {
     throw InputError(name + ":" + std::to_string(std::max(1, doc.ErrorRow())) +
                      ": XML error: " + doc.ErrorDesc());
@@ -470,6 +479,56 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   add_subtree(model->getRoot(), robot, check);
   describe_drive(robot, drive, check);
   return robot;
+}
+
+RobotDescription parse_urdf_on_deep_stack(const std::string& urdf_text,
+                                          const std::string& display_name,
+                                          const DriveJointNames& drive) {
+  std::optional<RobotDescription> robot;
+  try {
+    run_with_stack(urdf_parse_stack_bytes(urdf_text),
+                   [&] { robot = parse_urdf_on_this_thread(urdf_text, display_name, drive); });
+  } catch (const std::system_error& e) {
+    throw InputError(shown(display_name, 200) +
+                     ": no room for the stack its parse may need: " + e.what());
+  }
+  return std::move(*robot);
+}
+
+RobotDescription parse_robot_description(const std::string& urdf_text,
+                                         const std::string& display_name,
+                                         const DriveJointNames& drive) {
+  const std::string name = shown(display_name, 200);
+  const auto line_at = [&](std::size_t offset) {
+    return std::to_string(1 + std::count(urdf_text.begin(), urdf_text.begin() + offset, '\n'));
+  };
+  // TinyXML 2.6 trusts UTF-8 lead bytes and skips the bytes they announce, so a truncated
+  // sequence at the end makes it read past the text (found by fuzzing). Check the text first.
+  if (const auto bad = first_invalid_utf8(urdf_text)) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(urdf_text[*bad]));
+    throw InputError(name + ":" + line_at(*bad) + ": not UTF-8 text (byte " + byte + ")");
+  }
+  if (urdf_text.find('\0') != std::string::npos) {
+    throw InputError(name + ": binary data (a NUL byte), not a URDF");
+  }
+  // TinyXML skips U+FEFF, U+FFFE and U+FFFF where it skips white space, and reads them as
+  // letters elsewhere; no URDF needs them past a byte-order mark at the start, and without
+  // them the nesting scan reads the text as TinyXML does, whatever encoding it declares.
+  const std::size_t start = urdf_text.starts_with("\xef\xbb\xbf") ? 3 : 0;
+  for (const auto& [bytes, character] :
+       {std::pair{"\xef\xbb\xbf", "U+FEFF"}, std::pair{"\xef\xbf\xbe", "U+FFFE"},
+        std::pair{"\xef\xbf\xbf", "U+FFFF"}}) {
+    if (const std::size_t at = urdf_text.find(bytes, start); at != std::string::npos) {
+      throw InputError(name + ":" + line_at(at) + ": " + character +
+                       " past the start of the text (TinyXML misreads it)");
+    }
+  }
+  if (const auto line = line_nested_deeper_than(urdf_text, kMaxXmlDepth)) {
+    throw InputError(name + ":" + std::to_string(*line) + ": XML nested deeper than " +
+                     std::to_string(kMaxXmlDepth) + " elements");
+  }
+  return parse_urdf_on_deep_stack(urdf_text, display_name, drive);
 }
 
 RobotDescription load_robot_description(const std::filesystem::path& urdf_file,

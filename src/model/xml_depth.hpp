@@ -16,7 +16,8 @@ namespace wmr {
 /// and other `<!`/`<?` nodes nest nothing. Where TinyXML would stop with an error the scan
 /// reads on, so that it never sees less depth than TinyXML would. `xml` must be UTF-8 without
 /// NUL bytes, U+FEFF, U+FFFE or U+FFFF (but for a leading byte-order mark), as the loader
-/// checks first.
+/// checks first. The scan is not the only guard: the loader parses on a stack sized for the
+/// deepest nest the text can hold, and holds TinyXML's own tree to the limit too.
 std::optional<std::size_t> line_nested_deeper_than(std::string_view xml, std::size_t max_depth);
 
 }  // namespace wmr

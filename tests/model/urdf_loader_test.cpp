@@ -1,7 +1,14 @@
 #include <gtest/gtest.h>
+#include <pthread.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <functional>
 
 #include "core/error.hpp"
+#include "model/deep_stack.hpp"
 #include "model/robot_description.hpp"
+#include "model/urdf_parse.hpp"
 #include "test_support.hpp"
 
 namespace wmr {
@@ -247,6 +254,146 @@ TEST(UrdfLimits, RefusesAByteOrderMarkPastTheStart) {
     EXPECT_EQ(load_error(text), "deep.urdf:" + line + ": " + character +
                                     " past the start of the text (TinyXML misreads it)");
   }
+}
+
+std::string plain_nest(std::size_t depth) {
+  std::string xml = "<robot name=\"r\">\n";  // robot itself is level 1
+  for (std::size_t i = 1; i < depth; ++i) xml += "<a>";
+  for (std::size_t i = 1; i < depth; ++i) xml += "</a>";
+  return xml + "\n</robot>\n";
+}
+
+// Below the scan, TinyXML's own tree is held to the limit, with the scan's message.
+TEST(UrdfLimits, HoldsTinyXmlsTreeToTheLimitWithoutTheScan) {
+  const auto error_without_the_scan = [](const std::string& urdf) {
+    try {
+      parse_urdf_on_deep_stack(urdf, "deep.urdf", {});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_without_the_scan(plain_nest(kMaxXmlDepth + 1)),
+            "deep.urdf:2: XML nested deeper than 64 elements");
+  EXPECT_EQ(error_without_the_scan(plain_nest(kMaxXmlDepth)).find("deep.urdf: URDF error"), 0u);
+  EXPECT_EQ(error_without_the_scan("<r/><robot>\n<a>\n<b/>\n</a></robot>").find("deep.urdf"), 0u);
+}
+
+// The stack that `work` touched [bytes], run on a fresh mapping of its own: the kernel backs a
+// page of it only once it is touched, so the resident pages are the high-water mark.
+std::size_t stack_touched(const std::function<void()>& work) {
+  constexpr std::size_t kReserve = std::size_t{512} << 20;
+  void* stack = ::mmap(nullptr, kReserve, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (stack == MAP_FAILED) throw std::runtime_error("no room to measure a stack");
+  ::madvise(stack, kReserve, MADV_NOHUGEPAGE);  // one touch must not back 2 MB
+  pthread_attr_t attributes;
+  ::pthread_attr_init(&attributes);
+  ::pthread_attr_setstack(&attributes, stack, kReserve);
+  pthread_t thread;
+  auto run = [](void* w) -> void* {
+    (*static_cast<const std::function<void()>*>(w))();
+    return nullptr;
+  };
+  ::pthread_create(&thread, &attributes, run, const_cast<std::function<void()>*>(&work));
+  ::pthread_join(thread, nullptr);
+  ::pthread_attr_destroy(&attributes);
+  const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  std::vector<unsigned char> resident(kReserve / page);
+  ::mincore(stack, kReserve, resident.data());
+  ::munmap(stack, kReserve);
+  return page * static_cast<std::size_t>(std::count_if(resident.begin(), resident.end(),
+                                                       [](unsigned char r) { return r & 1; }));
+}
+
+// The stack of a parse of a `depth`-level nest on this thread, refused as too deep after
+// TinyXML has recursed through all of it.
+std::size_t nest_parse_stack(std::size_t depth) {
+  const std::string nest = plain_nest(depth);
+  return stack_touched(
+      [&] { EXPECT_THROW(parse_urdf_on_this_thread(nest, "deep.urdf", {}), InputError); });
+}
+
+// The budget of the deep stack against what this build measures: the cost of a level, from
+// two depths (which cancels what the parse needs besides), and the rest of a whole parse of
+// the shipped model, urdfdom's included.
+TEST(UrdfParseStack, TheBudgetIsThreeTimesWhatThisBuildMeasures) {
+  const std::size_t shallow = 1000, deep = 4000;
+  const std::size_t shallow_stack = nest_parse_stack(shallow);
+  const std::size_t deep_stack = nest_parse_stack(deep);
+  const double per_level =
+      static_cast<double>(deep_stack - shallow_stack) / static_cast<double>(deep - shallow);
+  RecordProperty("stack_per_level", std::to_string(per_level));
+  EXPECT_GT(per_level, 50.0);  // the measurement sees TinyXML's recursion at all
+  EXPECT_LE(3 * per_level, static_cast<double>(kUrdfStackPerLevel)) << per_level << " B a level";
+  const std::string shipped = test::read_file(test::source_dir() / "models/diff_drive.urdf");
+  const std::size_t model_stack =
+      stack_touched([&] { parse_urdf_on_this_thread(shipped, "shipped.urdf", {}); });
+  RecordProperty("stack_of_the_shipped_model", std::to_string(model_stack));
+  EXPECT_LE(3 * model_stack, kUrdfStackBase) << model_stack << " B for the shipped model";
+  const double nest_rest =
+      static_cast<double>(shallow_stack) - static_cast<double>(shallow) * per_level;
+  EXPECT_LE(3 * nest_rest, static_cast<double>(kUrdfStackBase));
+}
+
+// The text bounds its own nesting: a level begins at a `<` of its own and takes three bytes.
+TEST(UrdfParseStack, BoundsTheLevelsByTheText) {
+  EXPECT_EQ(urdf_parse_stack_bytes(""), kUrdfStackBase);
+  EXPECT_EQ(urdf_parse_stack_bytes("<a><b>"), kUrdfStackBase + 2 * kUrdfStackPerLevel);
+  EXPECT_EQ(urdf_parse_stack_bytes("<<<<<<<<<"), kUrdfStackBase + 4 * kUrdfStackPerLevel);
+  EXPECT_EQ(urdf_parse_stack_bytes(std::string(3000, '<')),
+            kUrdfStackBase + 1001 * kUrdfStackPerLevel);
+}
+
+// Recursion that needs `levels` * 4 KiB of stack; the sum keeps each frame's array alive.
+__attribute__((noinline)) std::size_t recurse(std::size_t levels) {
+  volatile char frame[4096];
+  frame[0] = 1;
+  frame[4095] = 1;
+  if (levels == 0) return 1;
+  return recurse(levels - 1) + static_cast<std::size_t>(frame[0] * frame[4095]);
+}
+
+TEST(DeepStack, RunsWorkOnAStackOfTheSizeAsked) {
+  constexpr std::size_t kAsked = std::size_t{64} << 20;
+  std::size_t size = 0;
+  std::size_t sum = 0;
+  run_with_stack(kAsked, [&] {
+    pthread_attr_t attributes;
+    ::pthread_getattr_np(::pthread_self(), &attributes);
+    void* address = nullptr;
+    ::pthread_attr_getstack(&attributes, &address, &size);
+    ::pthread_attr_destroy(&attributes);
+    sum = recurse(4096);  // 16 MiB, twice a main thread's default
+  });
+  EXPECT_GE(size, kAsked);
+  EXPECT_EQ(sum, 4097u);
+}
+
+TEST(DeepStack, RethrowsWhatTheWorkThrows) {
+  try {
+    run_with_stack(1 << 20, [] { throw InputError("x.urdf:3: bad"); });
+    ADD_FAILURE() << "nothing thrown";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x.urdf:3: bad");
+  }
+  EXPECT_THROW(run_with_stack(1 << 20, [] { throw std::logic_error("kept"); }), std::logic_error);
+}
+
+// The safety net itself: a nest that the scan is not asked about (as it would be if it missed
+// one) is parsed on a stack of its own, so that the caller's stack, here 256 KiB where 6,000
+// levels take over 1.3 MB, is never at risk. Without the net this test overflows that stack.
+TEST(DeepStack, ANestTheScanMissesIsRefusedNotACrash) {
+  const std::string nest = plain_nest(6000);
+  std::string error;
+  run_with_stack(256 << 10, [&] {
+    try {
+      parse_urdf_on_deep_stack(nest, "deep.urdf", {});
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+  });
+  EXPECT_EQ(error, "deep.urdf:2: XML nested deeper than 64 elements");
 }
 
 }  // namespace

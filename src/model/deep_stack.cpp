@@ -1,0 +1,85 @@
+#include "model/deep_stack.hpp"
+
+#include <pthread.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <exception>
+#include <string>
+#include <system_error>
+
+namespace wmr {
+
+namespace {
+
+// Room for glibc's thread descriptor and static TLS, which it places at the top of a stack
+// that it is given, besides any work.
+constexpr std::size_t kMinStack = std::size_t{256} << 10;
+
+struct Job {
+  const std::function<void()>* work = nullptr;
+  std::exception_ptr thrown;
+};
+
+void* run_job(void* job_pointer) {
+  Job& job = *static_cast<Job*>(job_pointer);
+  try {
+    (*job.work)();
+  } catch (...) {
+    job.thrown = std::current_exception();
+  }
+  return nullptr;
+}
+
+// A stack and its guard page below it, unmapped when it goes.
+class StackMapping {
+ public:
+  explicit StackMapping(std::size_t stack_bytes) {
+    const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    stack_ = (std::max(stack_bytes, kMinStack) + page - 1) / page * page;
+    guard_ = page;
+    base_ = ::mmap(nullptr, guard_ + stack_, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
+    if (base_ == MAP_FAILED) {
+      throw std::system_error(errno, std::generic_category(),
+                              "cannot reserve a stack of " + std::to_string(stack_) + " bytes");
+    }
+    if (::mprotect(base_, guard_, PROT_NONE) != 0) {
+      const int error = errno;
+      ::munmap(base_, guard_ + stack_);
+      throw std::system_error(error, std::generic_category(), "cannot guard a stack");
+    }
+  }
+  ~StackMapping() { ::munmap(base_, guard_ + stack_); }
+  StackMapping(const StackMapping&) = delete;
+  StackMapping& operator=(const StackMapping&) = delete;
+
+  void* stack() const { return static_cast<char*>(base_) + guard_; }
+  std::size_t size() const { return stack_; }
+
+ private:
+  void* base_ = nullptr;
+  std::size_t guard_ = 0;
+  std::size_t stack_ = 0;
+};
+
+}  // namespace
+
+void run_with_stack(std::size_t stack_bytes, const std::function<void()>& work) {
+  const StackMapping mapping(stack_bytes);
+  pthread_attr_t attributes;
+  ::pthread_attr_init(&attributes);
+  int error = ::pthread_attr_setstack(&attributes, mapping.stack(), mapping.size());
+  Job job;
+  job.work = &work;
+  pthread_t thread;
+  if (error == 0) error = ::pthread_create(&thread, &attributes, run_job, &job);
+  ::pthread_attr_destroy(&attributes);
+  if (error != 0) throw std::system_error(error, std::generic_category(), "cannot start a thread");
+  ::pthread_join(thread, nullptr);
+  if (job.thrown) std::rethrow_exception(job.thrown);
+}
+
+}  // namespace wmr
