@@ -1,7 +1,9 @@
 #include "scenario/load.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +12,7 @@
 #include "core/paths.hpp"
 #include "core/read_file.hpp"
 #include "core/text.hpp"
+#include "core/utf8.hpp"
 #include "model/robot_description.hpp"
 #include "scenario/samples_csv.hpp"
 #include "scenario/yaml_fields.hpp"
@@ -21,6 +24,17 @@ namespace {
 
 // Scenario files are small; anything bigger is a mistake, not a scenario.
 constexpr std::uintmax_t kMaxScenarioBytes = 1u << 20;
+
+std::string format_hex_byte(unsigned char byte) {
+  constexpr char kDigits[] = "0123456789abcdef";
+  return {kDigits[byte >> 4], kDigits[byte & 15]};
+}
+
+// yaml-cpp's parser recurses once per level of nesting and stops itself at a fixed depth
+// (DepthGuard<500> in 0.7), with the message "bad file"; say what it found instead.
+std::string nested_too_deep(const YAML::DeepRecursion& e) {
+  return "nested deeper than " + std::to_string(e.depth() - 1) + " levels, the most yaml-cpp reads";
+}
 
 std::vector<std::string> split_key(const std::string& key) {
   std::vector<std::string> parts;
@@ -40,6 +54,12 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
   if (has_control_character(o.value)) {
     throw InputError(where + "the value holds a control character: \"" + shown(o.value) + "\"");
   }
+  for (const auto& [text, what] : {std::pair{&o.key, "key"}, std::pair{&o.value, "value"}}) {
+    if (const auto bad = first_invalid_utf8(*text)) {
+      throw InputError(where + "the " + what + " is not UTF-8 text (byte 0x" +
+                       format_hex_byte(static_cast<unsigned char>((*text)[*bad])) + ")");
+    }
+  }
   const std::vector<std::string> parts = split_key(o.key);
   for (const std::string& part : parts) {
     if (part.empty()) throw InputError(where + "empty part in the key path");
@@ -47,6 +67,8 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(where + "the value is " + nested_too_deep(e));
   } catch (const YAML::Exception& e) {
     throw InputError(where + "YAML syntax error in the value: " + e.msg);
   }
@@ -230,15 +252,6 @@ void check_reference(YamlFields& top, const Scenario& scenario, const StopToken&
 
 }  // namespace
 
-namespace {
-
-std::string format_hex_byte(unsigned char byte) {
-  constexpr char kDigits[] = "0123456789abcdef";
-  return {kDigits[byte >> 4], kDigits[byte & 15]};
-}
-
-}  // namespace
-
 // The value of `key` in the map `node`, or an undefined node: unlike yaml-cpp's operator[],
 // neither inserts nor throws.
 YAML::Node member(const YAML::Node& node, std::string_view key) {
@@ -298,7 +311,9 @@ Override parse_override(std::string_view assignment) {
 namespace {
 
 // yaml-cpp reads a NUL as the end of a scalar and control bytes as text; either way a binary
-// file would surface as some odd key. Say what it is instead.
+// file would surface as some odd key. It stops at a byte that is not UTF-8 and keeps what came
+// before, so that a file with one in its first value was "empty", and one with it later lost
+// its keys from there on. Say what it is instead.
 void refuse_binary(std::string_view yaml_text, const YamlSource& source) {
   for (std::size_t i = 0, line = 1; i < yaml_text.size(); ++i) {
     const auto byte = static_cast<unsigned char>(yaml_text[i]);
@@ -307,6 +322,11 @@ void refuse_binary(std::string_view yaml_text, const YamlSource& source) {
       throw InputError(source.file() + ":" + std::to_string(line) + ": binary data (byte 0x" +
                        format_hex_byte(byte) + "), not a YAML scenario");
     }
+  }
+  if (const auto bad = first_invalid_utf8(yaml_text)) {
+    const auto line = 1 + std::count(yaml_text.begin(), yaml_text.begin() + *bad, '\n');
+    throw InputError(source.file() + ":" + std::to_string(line) + ": not UTF-8 text (byte 0x" +
+                     format_hex_byte(static_cast<unsigned char>(yaml_text[*bad])) + ")");
   }
 }
 
@@ -318,6 +338,14 @@ YAML::Node parse_document(std::string_view yaml_text, const std::vector<Override
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp marks where its scanner had read ahead to, which in a flow collection lies up to
+    // a line's worth past the place, even past the end: name the line only, within the text.
+    const auto lines =
+        std::count(yaml_text.begin(), yaml_text.end(), '\n') + (yaml_text.ends_with('\n') ? 0 : 1);
+    const auto line =
+        std::clamp<std::ptrdiff_t>(e.mark.line + 1, 1, std::max<std::ptrdiff_t>(lines, 1));
+    throw InputError(source.file() + ":" + std::to_string(line) + ": YAML " + nested_too_deep(e));
   } catch (const YAML::ParserException& e) {
     source.fail(e.mark, "", "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -185,6 +185,13 @@ class HostileFiles {
                 "<a>", "</a>", "</robot>\n<!-- -->\n");
     put("byte_order_mark.urdf", shipped_model_with("<robot", "<robot\xef\xbb\xbf"));
     put("byte_order_mark.yaml", model_scenario("byte_order_mark.urdf"));
+    put("not_utf8_value.yaml", "name: a\xff\n" + kBase);
+    put("not_utf8_later.yaml",
+        test::read_file(test::source_dir() /
+                        "tests/fuzz/regressions/scenario/not_utf8_read_as_empty"));
+    put("nested_2000_deep.yaml", with("a: " + std::string(2000, '[') + "\n"));
+    put("nested_499_deep.yaml", with("a: " + std::string(498, '[') + std::string(498, ']') + "\n"));
+    put("nested_500_deep.yaml", with("a: " + std::string(499, '[') + std::string(499, ']') + "\n"));
     put("chain.urdf", test::read_file(test::source_dir() /
                                       "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
     put("chain.yaml", model_scenario("chain.urdf"));
@@ -349,6 +356,18 @@ std::vector<Hostile> hostile_inputs() {
       {"urdf_byte_order_mark_inside",
        {"byte_order_mark.yaml",
         "byte_order_mark.urdf:24: U+FEFF past the start of the text (TinyXML misreads it)"}},
+      {"scenario_not_utf8",
+       {"not_utf8_value.yaml", "not_utf8_value.yaml:1: not UTF-8 text (byte 0xff)"}},
+      {"scenario_not_utf8_found_by_fuzzing",
+       {"not_utf8_later.yaml", "not_utf8_later.yaml:9: not UTF-8 text (byte 0xff)"}},
+      {"yaml_nested_2000_deep",
+       {"nested_2000_deep.yaml",
+        "nested_2000_deep.yaml:4: YAML nested deeper than 499 levels, the most yaml-cpp reads"}},
+      {"yaml_nested_500_deep",
+       {"nested_500_deep.yaml",
+        "nested_500_deep.yaml:4: YAML nested deeper than 499 levels, the most yaml-cpp reads"}},
+      {"yaml_nested_499_deep_is_read",
+       {"nested_499_deep.yaml", "nested_499_deep.yaml:4:1: a: unknown key"}},
       {"urdf_chain_of_12000_links", {"chain.yaml", "chain.urdf: more than 1000 links (12000)"}},
       {"urdf_mass_that_is_nan",
        {"nan_mass.yaml",
@@ -385,6 +404,16 @@ std::vector<Hostile> hostile_inputs() {
   cases.push_back({"set_key_of_900_kb",
                    {"run", line, "--set", huge + "=1", "--out", "@out/r"},
                    "--set " + std::string(120, 'x') + "...: unknown key"});
+  cases.push_back({"set_value_that_is_not_utf8",
+                   {"run", line, "--set", "controller.type=pure\xff", "--out", "@out/r"},
+                   "--set controller.type: the value is not UTF-8 text (byte 0xff)"});
+  cases.push_back({"set_key_that_is_not_utf8",
+                   {"run", line, "--set", "controller.\xc3=1", "--out", "@out/r"},
+                   "--set controller.\\xc3: the key is not UTF-8 text (byte 0xc3)"});
+  cases.push_back(
+      {"set_value_nested_2000_deep",
+       {"run", line, "--set", "controller.k_l=" + std::string(2000, '['), "--out", "@out/r"},
+       "--set controller.k_l: the value is nested deeper than 499 levels"});
   cases.push_back(
       {"value_with_a_newline_and_an_escape",
        {"run", line, "--set", "controller.type=\"pure\\npursuit\\e[31m\"", "--out", "@out/r"},
