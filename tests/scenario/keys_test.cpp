@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "output/resolved_scenario.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -18,6 +19,35 @@ TEST(ScenarioKeys, TheDocsPageIsTheDeclaration) {
   EXPECT_EQ(test::read_file(test::source_dir() / "docs/scenario-keys.md"),
             keys_markdown(scenario_keys()))
       << "regenerate it: build/dev/src/wmr keys --markdown > docs/scenario-keys.md";
+}
+
+// The fuzzer's dictionary names every key and every choice, so that fuzz_scenario can reach
+// every section of a scenario; a key declared without its entry would go unfuzzed.
+TEST(ScenarioKeys, TheFuzzDictionaryHoldsEveryKeyAndChoice) {
+  std::set<std::string> entries;
+  for (const std::string& line :
+       test::lines_of(test::read_file(test::source_dir() / "tests/fuzz/dict/scenario.dict"))) {
+    if (line.size() >= 2 && line.front() == '"' && line.back() == '"') {
+      entries.insert(line.substr(1, line.size() - 2));
+    }
+  }
+  std::size_t choices = 0;
+  for (const KeyRow& row : scenario_keys()) {
+    std::string leaf = leaf_key(row.key);
+    if (leaf.ends_with("[]")) leaf.resize(leaf.size() - 2);
+    EXPECT_TRUE(entries.count(leaf)) << row.key << ": add \"" << leaf << "\"";
+    constexpr std::string_view kOneOf = "one of ";
+    if (!row.type.starts_with(kOneOf)) continue;
+    std::string_view list = std::string_view(row.type).substr(kOneOf.size());
+    while (!list.empty()) {
+      const std::size_t comma = std::min(list.find(", "), list.size());
+      const std::string choice(list.substr(0, comma));
+      EXPECT_TRUE(entries.count(choice)) << row.key << ": add the choice \"" << choice << "\"";
+      ++choices;
+      list.remove_prefix(std::min(comma + 2, list.size()));
+    }
+  }
+  EXPECT_GT(choices, 20u);
 }
 
 // Every listed key is one the reader takes: each, set to its default through --set, loads; and
