@@ -205,7 +205,7 @@ void check_numbers(const TiXmlDocument& doc, const std::string& file) {
         const auto [at, error] = std::from_chars(token.data(), token.data() + token.size(), value);
         if (error != std::errc() || at != token.data() + token.size() || !std::isfinite(value)) {
           throw InputError(shown(file, 200) + ":" + std::to_string(e->Row()) + ": <" + e->Value() +
-                           "> " + attribute + ": \"" + shown(text, 40) +
+                           "> " + attribute + ": \"" + shown(text) +
                            "\" is not a list of finite numbers");
         }
       }

@@ -33,13 +33,13 @@ double parse_cell(std::string_view cell, const std::string& file, std::size_t li
   double value = 0.0;
   const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
   if (error == std::errc::result_out_of_range) {
-    fail(file, line, column, "number out of range: \"" + shown(cell, 40) + "\"");
+    fail(file, line, column, "number out of range: \"" + shown(cell) + "\"");
   }
   if (error != std::errc() || end != cell.data() + cell.size() || cell.empty()) {
-    fail(file, line, column, "expected a number, got \"" + shown(cell, 40) + "\"");
+    fail(file, line, column, "expected a number, got \"" + shown(cell) + "\"");
   }
   if (!std::isfinite(value)) {
-    fail(file, line, column, "expected a finite number, got \"" + shown(cell, 40) + "\"");
+    fail(file, line, column, "expected a finite number, got \"" + shown(cell) + "\"");
   }
   return value;
 }

@@ -20,7 +20,7 @@ std::string describe(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a sequence";
   if (node.IsMap()) return "a map";
-  return '"' + shown(node.Scalar(), 40) + '"';
+  return '"' + shown(node.Scalar()) + '"';
 }
 
 // yaml-cpp marks an untagged plain node "?" and a quoted scalar (or `!`) "!"; anything else
@@ -30,7 +30,7 @@ void refuse_tags(const YamlSource& source, const YAML::Node& node, std::string_v
   if (tag.empty() || tag == "?" || tag == "!") return;
   constexpr std::string_view kCore = "tag:yaml.org,2002:";
   const std::string written = tag.rfind(kCore, 0) == 0 ? "!!" + tag.substr(kCore.size()) : tag;
-  source.fail(node, key, "YAML tags are not allowed (got " + shown(written, 40) + ")");
+  source.fail(node, key, "YAML tags are not allowed (got " + shown(written) + ")");
 }
 
 std::string lower(std::string_view s) {
@@ -85,7 +85,7 @@ void YamlSource::fail(const YAML::Mark& mark, std::string_view key,
   if (!mark.is_null() && !origin) out << ':' << mark.line + 1 << ':' << mark.column + 1;
   out << ": ";
   if (origin) out << *origin << ' ';
-  if (!key.empty()) out << shown(key, 120) << ": ";
+  if (!key.empty()) out << shown(key) << ": ";
   out << problem;
   throw InputError(out.str());
 }

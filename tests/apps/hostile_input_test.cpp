@@ -397,13 +397,13 @@ std::vector<Hostile> hostile_inputs() {
        "a_file: output path exists and is not a directory"});
   const std::string line = (test::source_dir() / "scenarios/line.yaml").string();
   const std::string huge(900'000, 'x');
-  cases.push_back(
-      {"set_value_of_900_kb",
-       {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
-       "--set controller.k_l: expected a number, got \"" + std::string(40, 'x') + "...\""});
+  cases.push_back({"set_value_of_900_kb",
+                   {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
+                   "--set controller.k_l: expected a number, got \"" +
+                       std::string(kShownValueLength, 'x') + "...\""});
   cases.push_back({"set_key_of_900_kb",
                    {"run", line, "--set", huge + "=1", "--out", "@out/r"},
-                   "--set " + std::string(120, 'x') + "...: unknown key"});
+                   "--set " + std::string(kShownValueLength, 'x') + "...: unknown key"});
   cases.push_back({"set_value_that_is_not_utf8",
                    {"run", line, "--set", "controller.type=pure\xff", "--out", "@out/r"},
                    "--set controller.type: the value is not UTF-8 text (byte 0xff)"});
