@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <exception>
 #include <string>
-#include <system_error>
 
 namespace wmr {
 
@@ -43,13 +42,13 @@ class StackMapping {
     base_ = ::mmap(nullptr, guard_ + stack_, PROT_READ | PROT_WRITE,
                    MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
     if (base_ == MAP_FAILED) {
-      throw std::system_error(errno, std::generic_category(),
-                              "cannot reserve a stack of " + std::to_string(stack_) + " bytes");
+      throw StackUnavailable(errno, std::generic_category(),
+                             "cannot reserve a stack of " + std::to_string(stack_) + " bytes");
     }
     if (::mprotect(base_, guard_, PROT_NONE) != 0) {
       const int error = errno;
       ::munmap(base_, guard_ + stack_);
-      throw std::system_error(error, std::generic_category(), "cannot guard a stack");
+      throw StackUnavailable(error, std::generic_category(), "cannot guard a stack");
     }
   }
   ~StackMapping() { ::munmap(base_, guard_ + stack_); }
@@ -77,7 +76,7 @@ void run_with_stack(std::size_t stack_bytes, const std::function<void()>& work) 
   pthread_t thread;
   if (error == 0) error = ::pthread_create(&thread, &attributes, run_job, &job);
   ::pthread_attr_destroy(&attributes);
-  if (error != 0) throw std::system_error(error, std::generic_category(), "cannot start a thread");
+  if (error != 0) throw StackUnavailable(error, std::generic_category(), "cannot start a thread");
   ::pthread_join(thread, nullptr);
   if (job.thrown) std::rethrow_exception(job.thrown);
 }

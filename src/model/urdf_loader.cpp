@@ -11,7 +11,6 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
-#include <system_error>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -488,7 +487,7 @@ RobotDescription parse_urdf_on_deep_stack(const std::string& urdf_text,
   try {
     run_with_stack(urdf_parse_stack_bytes(urdf_text),
                    [&] { robot = parse_urdf_on_this_thread(urdf_text, display_name, drive); });
-  } catch (const std::system_error& e) {
+  } catch (const StackUnavailable& e) {
     throw InputError(shown(display_name, 200) +
                      ": no room for the stack its parse may need: " + e.what());
   }

@@ -380,6 +380,13 @@ TEST(DeepStack, RethrowsWhatTheWorkThrows) {
   EXPECT_THROW(run_with_stack(1 << 20, [] { throw std::logic_error("kept"); }), std::logic_error);
 }
 
+// A stack beyond any address space is refused as such, before any work.
+TEST(DeepStack, SaysSoWhenTheStackCannotBeHad) {
+  bool ran = false;
+  EXPECT_THROW(run_with_stack(std::size_t{1} << 62, [&] { ran = true; }), StackUnavailable);
+  EXPECT_FALSE(ran);
+}
+
 // The safety net itself: a nest that the scan is not asked about (as it would be if it missed
 // one) is parsed on a stack of its own, so that the caller's stack, here 256 KiB where 6,000
 // levels take over 1.3 MB, is never at risk. Without the net this test overflows that stack.
