@@ -167,6 +167,31 @@ class HostileFiles {
       put("deep_xml.urdf", nest + "</robot>\n");
     }
     put("deep_xml.yaml", model_scenario("deep_xml.urdf"));
+    // Nests that once hid from the scan of the nesting and overflowed TinyXML's stack.
+    const auto hidden_nest = [&](const std::string& name, const std::string& before,
+                                 const std::string& open, const std::string& close,
+                                 const std::string& after) {
+      std::string nest = before;
+      for (int i = 0; i < 50000; ++i) nest += open;
+      for (int i = 0; i < 50000; ++i) nest += close;
+      put(name + ".urdf", nest + after);
+      put(name + ".yaml", model_scenario(name + ".urdf"));
+    };
+    hidden_nest("nest_behind_the_declaration", "<?xml version=\"><!--\" ?>\n<robot name=\"r\">",
+                "<a>", "</a>", "</robot>\n<!-- -->\n");
+    hidden_nest("nest_of_0x7f", "<?xml version=\"1.0\"?>\n<robot name=\"r\">", "<\x7f>", "</\x7f>",
+                "</robot>\n");
+    hidden_nest("nest_behind_a_reference", "<?xml version=\"1.0\"?>\n<robot name=\"r\">&#x<!--x;",
+                "<a>", "</a>", "</robot>\n<!-- -->\n");
+    put("byte_order_mark.urdf", shipped_model_with("<robot", "<robot\xef\xbb\xbf"));
+    put("byte_order_mark.yaml", model_scenario("byte_order_mark.urdf"));
+    put("not_utf8_value.yaml", "name: a\xff\n" + kBase);
+    put("not_utf8_later.yaml",
+        test::read_file(test::source_dir() /
+                        "tests/fuzz/regressions/scenario/not_utf8_read_as_empty"));
+    put("nested_2000_deep.yaml", with("a: " + std::string(2000, '[') + "\n"));
+    put("nested_499_deep.yaml", with("a: " + std::string(498, '[') + std::string(498, ']') + "\n"));
+    put("nested_500_deep.yaml", with("a: " + std::string(499, '[') + std::string(499, ']') + "\n"));
     put("chain.urdf", test::read_file(test::source_dir() /
                                       "tests/fuzz/regressions/urdf/chain_of_12000_links.urdf"));
     put("chain.yaml", model_scenario("chain.urdf"));
@@ -320,6 +345,29 @@ std::vector<Hostile> hostile_inputs() {
        {"far_render.yaml", "render: the reference reaches 1000000000000000"}},
       {"urdf_nested_50000_deep",
        {"deep_xml.yaml", "deep_xml.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_nest_behind_a_quoted_gt_in_the_declaration",
+       {"nest_behind_the_declaration.yaml",
+        "nest_behind_the_declaration.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_nest_of_names_0x7f",
+       {"nest_of_0x7f.yaml", "nest_of_0x7f.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_nest_behind_a_character_reference",
+       {"nest_behind_a_reference.yaml",
+        "nest_behind_a_reference.urdf:2: XML nested deeper than 64 elements"}},
+      {"urdf_byte_order_mark_inside",
+       {"byte_order_mark.yaml",
+        "byte_order_mark.urdf:24: U+FEFF past the start of the text (TinyXML misreads it)"}},
+      {"scenario_not_utf8",
+       {"not_utf8_value.yaml", "not_utf8_value.yaml:1: not UTF-8 text (byte 0xff)"}},
+      {"scenario_not_utf8_found_by_fuzzing",
+       {"not_utf8_later.yaml", "not_utf8_later.yaml:9: not UTF-8 text (byte 0xff)"}},
+      {"yaml_nested_2000_deep",
+       {"nested_2000_deep.yaml",
+        "nested_2000_deep.yaml:4: YAML nested deeper than 499 levels, the most yaml-cpp reads"}},
+      {"yaml_nested_500_deep",
+       {"nested_500_deep.yaml",
+        "nested_500_deep.yaml:4: YAML nested deeper than 499 levels, the most yaml-cpp reads"}},
+      {"yaml_nested_499_deep_is_read",
+       {"nested_499_deep.yaml", "nested_499_deep.yaml:4:1: a: unknown key"}},
       {"urdf_chain_of_12000_links", {"chain.yaml", "chain.urdf: more than 1000 links (12000)"}},
       {"urdf_mass_that_is_nan",
        {"nan_mass.yaml",
@@ -349,13 +397,23 @@ std::vector<Hostile> hostile_inputs() {
        "a_file: output path exists and is not a directory"});
   const std::string line = (test::source_dir() / "scenarios/line.yaml").string();
   const std::string huge(900'000, 'x');
-  cases.push_back(
-      {"set_value_of_900_kb",
-       {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
-       "--set controller.k_l: expected a number, got \"" + std::string(40, 'x') + "...\""});
+  cases.push_back({"set_value_of_900_kb",
+                   {"run", line, "--set", "controller.k_l=" + huge, "--out", "@out/r"},
+                   "--set controller.k_l: expected a number, got \"" +
+                       std::string(kShownValueLength, 'x') + "...\""});
   cases.push_back({"set_key_of_900_kb",
                    {"run", line, "--set", huge + "=1", "--out", "@out/r"},
-                   "--set " + std::string(120, 'x') + "...: unknown key"});
+                   "--set " + std::string(kShownValueLength, 'x') + "...: unknown key"});
+  cases.push_back({"set_value_that_is_not_utf8",
+                   {"run", line, "--set", "controller.type=pure\xff", "--out", "@out/r"},
+                   "--set controller.type: the value is not UTF-8 text (byte 0xff)"});
+  cases.push_back({"set_key_that_is_not_utf8",
+                   {"run", line, "--set", "controller.\xc3=1", "--out", "@out/r"},
+                   "--set controller.\\xc3: the key is not UTF-8 text (byte 0xc3)"});
+  cases.push_back(
+      {"set_value_nested_2000_deep",
+       {"run", line, "--set", "controller.k_l=" + std::string(2000, '['), "--out", "@out/r"},
+       "--set controller.k_l: the value is nested deeper than 499 levels"});
   cases.push_back(
       {"value_with_a_newline_and_an_escape",
        {"run", line, "--set", "controller.type=\"pure\\npursuit\\e[31m\"", "--out", "@out/r"},
