@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,65 @@ TEST(BulletFault, AFailedRunsFilesAreCompleteAndMarked) {
   const std::string summary = test::read_file(tmp / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos);
   EXPECT_NE(summary.find("\"failure\": \"the robot ran away"), std::string::npos);
+}
+
+// The plant skips its full fault check after a step whose state is clearly within every limit
+// (by 1e-9 of it) and runs the full check otherwise. A limit set a millionth of that margin
+// below the largest value a run reaches is crossed at one step only, or a few: the fault must
+// still be the one of the first step past it, as a check of every step finds it. `channel`
+// names the log channel that holds the checked quantity, and `limit_key` the physics key.
+void expect_fault_at_first_step_past(const std::string& channel, const std::string& limit_key) {
+  const Scenario free = load_scenario(test::source_dir() / "scenarios/line.yaml");
+  const auto values_per_step = [&](const Scenario& s, std::optional<std::string>* fault,
+                                   long long* fault_step) {
+    BulletPlant plant(*s.model, s.physics, s.controller_geometry);
+    plant.reset(s.initial_pose);
+    const std::vector<std::string> names = plant.extra_channel_names();
+    const std::size_t index = channel_index(names, channel);
+    std::vector<double> now(names.size());
+    plant.extra_channels(now);
+    const double start = now[index];
+    std::vector<double> values;
+    plant.apply({6.0, 6.0});  // [rad/s]: full torque from rest, then 0.6 m/s
+    for (long long step = 1; step <= 240; ++step) {
+      plant.step_physics(1);
+      plant.extra_channels(now);
+      // The height is checked as R's change from its resting height, the speed as it is.
+      values.push_back(channel == "z" ? std::abs(now[index] - start) : now[index]);
+      if (fault && plant.fault() && !*fault) {
+        *fault = plant.fault();
+        *fault_step = step;
+      }
+    }
+    return values;
+  };
+  const std::vector<double> values = values_per_step(free, nullptr, nullptr);
+  const double peak = *std::max_element(values.begin(), values.end());
+  ASSERT_GT(peak, 0.0);
+  const double limit = peak * (1.0 - 1e-15);
+  ASSERT_LT(limit, peak);
+  const auto first_past = static_cast<long long>(
+      std::find_if(values.begin(), values.end(), [&](double v) { return v > limit; }) -
+      values.begin() + 1);
+  const Scenario limited = load_scenario(test::source_dir() / "scenarios/line.yaml",
+                                         {{limit_key, format_number(limit)}});
+  std::optional<std::string> fault;
+  long long fault_step = 0;
+  values_per_step(limited, &fault, &fault_step);
+  ASSERT_TRUE(fault) << channel << " peaks at " << format_number(peak);
+  EXPECT_EQ(fault_step, first_past) << *fault;
+  EXPECT_NE(fault->find("; first seen at t = " +
+                        format_fixed(static_cast<double>(first_past) * free.physics.dt, 3) + " s)"),
+            std::string::npos)
+      << *fault;
+}
+
+TEST(BulletFault, ALimitJustBelowTheRunsPeakSpeedIsCaughtAtItsFirstStep) {
+  expect_fault_at_first_step_past("chassis_speed", "physics.max_speed");
+}
+
+TEST(BulletFault, ALimitJustBelowTheRunsLargestHeightChangeIsCaughtAtItsFirstStep) {
+  expect_fault_at_first_step_past("z", "physics.max_height_change");
 }
 
 }  // namespace

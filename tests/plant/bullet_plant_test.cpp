@@ -81,22 +81,25 @@ TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
 // w_r = 5, w_l = 4 rad/s: v = r (wr + wl) / 2 = 0.45 m/s and a circle of radius
 // (b/2)(wr + wl)/(wr - wl) = 1.35 m. A rounded rectangle (friction snapping to the world axes)
 // would leave a residual of centimetres around the best circle. The radius must be the
-// kinematic one within 0.01 % (measured: -0.005 % at 1/240 s, shrinking in proportion to the
-// step; Bullet's world-fixed rows at this step: -0.27 % cold, -0.005 % to -0.009 % warm).
+// kinematic one within 0.01 % from every start heading (measured: -0.00514 % at 0, 0.3, 0.7 and
+// 1.2 rad at 1/240 s, shrinking in proportion to the step; Bullet's world-fixed rows at this
+// step: -0.27 % to -1.4 % cold and -0.005 % to -0.009 % warm, depending on the heading).
 TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
   BulletPlant plant(model(), PhysicsParams{}, kGeometry);
-  plant.reset({0.0, 0.0, 0.0});
-  const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
-  const std::vector<Pose2> settled(poses.begin() + 40, poses.end());  // after 2 s
-  const Circle c = fit_circle(settled);
-  EXPECT_NEAR(c.radius, 1.35, 1e-4 * 1.35);
-  EXPECT_LT(c.residual_rms, 1e-3);
-  double path = 0.0;
-  for (std::size_t i = 1; i < settled.size(); ++i) {
-    path += (settled[i].position() - settled[i - 1].position()).norm();
+  for (const double heading : {0.0, 0.3, 0.7, 1.2}) {
+    plant.reset({0.0, 0.0, heading});
+    const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
+    const std::vector<Pose2> settled(poses.begin() + 40, poses.end());  // after 2 s
+    const Circle c = fit_circle(settled);
+    EXPECT_NEAR(c.radius, 1.35, 1e-4 * 1.35) << "heading " << heading;
+    EXPECT_LT(c.residual_rms, 1e-3) << "heading " << heading;
+    double path = 0.0;
+    for (std::size_t i = 1; i < settled.size(); ++i) {
+      path += (settled[i].position() - settled[i - 1].position()).norm();
+    }
+    const double speed = path / (0.05 * static_cast<double>(settled.size() - 1));
+    EXPECT_NEAR(speed, 0.45, 0.01 * 0.45) << "heading " << heading;
   }
-  const double speed = path / (0.05 * static_cast<double>(settled.size() - 1));
-  EXPECT_NEAR(speed, 0.45, 0.01 * 0.45);
 }
 
 // Equal wheel speeds: 5 rad/s is 0.5 m/s, so 20 s cover 10 m along the initial heading.

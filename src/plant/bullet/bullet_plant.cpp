@@ -100,6 +100,18 @@ double kinetic_energy(const btMultiBody& body) {
   return total;
 }
 
+// Bullet's default configuration preallocates pools of 4096 contact manifolds and 4096
+// collision algorithms, several megabytes written through on every reset(), which builds a new
+// world. One robot on a plane needs one manifold and one algorithm per collider pair (a
+// handful), so small pools do; past them Bullet takes memory from the heap, which changes
+// where objects live but nothing of the physics.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 64;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+
 }  // namespace
 
 // Everything Bullet owns for one run; rebuilt by every reset() so that runs repeat exactly.
@@ -121,7 +133,9 @@ struct BulletPlant::World {
 
   World(const DiffDriveGeometry& odometry_geometry, const PhysicsParams& physics,
         double breaking_threshold)
-      : dispatcher(&configuration, breaking_threshold),
+      : dt(physics.dt),
+        configuration(small_pools()),
+        dispatcher(&configuration, breaking_threshold),
         solver(physics.contact_frame, physics.warm_start),
         odometry(odometry_geometry) {}
 
@@ -133,7 +147,26 @@ struct BulletPlant::World {
   void add_ground();
   void add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics);
   btCollisionShape* make_shape(const ShapeDescription& shape);
+  // After settling: the resting height and the limits; faults are watched from now on.
+  void start_watch(const RobotDescription& robot, const PhysicsParams& physics);
 
+  // One physics step of dt: the passive joints' damping torques, then Bullet's step.
+  void step() {
+    for (const PassiveJoint& p : passive) {
+      if (p.damping > 0.0) body->addJointTorque(p.link, -p.damping * body->getJointVel(p.link));
+    }
+    // maxSubSteps = 0: exactly one step of dt, with no interpolation or accumulated time.
+    world.stepSimulation(dt, 0, dt);
+  }
+
+  // The state clearly within every fault limit, by a margin far above the rounding in which
+  // this test and physical_fault() differ; otherwise physical_fault() decides alone. It runs
+  // after every physics step, so it reads Bullet's base state as it is and compares the
+  // chassis's up axis with a precomputed cosine and squared speeds with squared limits: no
+  // isometry, acos or square root.
+  bool clearly_sound() const;
+
+  double dt;  // [s], the physics step
   btDefaultCollisionConfiguration configuration;
   ContactDispatcher dispatcher;
   btDbvtBroadphase broadphase;
@@ -155,6 +188,16 @@ struct BulletPlant::World {
   bool watching = false;
   long long steps_since_start = 0;
   std::optional<std::string> fault;
+
+  // The fault watch's quick test after every step, its limits set by start_watch().
+  struct QuickWatch {
+    btVector3 up_in_com;    // the root frame's z axis, in the base's COM frame
+    btVector3 axle_in_com;  // R, in the base's COM frame [m]
+    double min_up_z = 0.0;  // of the root's z axis in the world: cos(max_tilt) and the margin
+    double max_rise = 0.0;  // [m], of R above or below its resting height
+    double max_speed_squared = 0.0;  // [m^2/s^2]
+    double max_spin_squared = 0.0;   // [rad^2/s^2]
+  } quick;
 
   ~World() {
     for (Motor* m : {&left, &right}) {
@@ -361,15 +404,46 @@ void BulletPlant::reset(const Pose2& pose) {
   // and the fault watch.
   step_physics(std::llround(physics_.settle_time / physics_.dt));
   w.odometry.reset(this->pose());
-  w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
-  w.runaway = runaway_limits(robot_, physics_);
-  w.watching = true;
+  w.start_watch(robot_, physics_);
   for (World::Motor* m : {&w.left, &w.right}) {
     m->previous_angle = m->sign * w.body->getJointPos(m->link);
     m->torque_sum = 0.0;
   }
   w.period_steps = 0;
   w.saturated_steps = 0;
+}
+
+void BulletPlant::World::start_watch(const RobotDescription& robot, const PhysicsParams& physics) {
+  rest_height = (root_pose() * robot.drive.axle_midpoint).z();
+  runaway = runaway_limits(robot, physics);
+  // The root is the base's COM frame turned by com.inverse(): its z axis there is the COM
+  // frame's rotation's last row.
+  const Eigen::Isometry3d& com = mass_frames[0].com;
+  quick.up_in_com = to_bt(Eigen::Vector3d(com.linear().row(2).transpose()));
+  quick.axle_in_com = to_bt(com.inverse() * robot.drive.axle_midpoint);
+  // 1e-9 (as a cosine, in metres and as a fraction of the limits) is millions of times the
+  // rounding of either computation; within it of a limit, physical_fault() decides.
+  constexpr double kMargin = 1e-9;
+  quick.min_up_z = std::cos(physics.max_tilt) + kMargin;
+  quick.max_rise = physics.max_height_change - kMargin;
+  const auto squared = [](double limit) {
+    const double below = limit * (1.0 - kMargin);
+    return below * below;
+  };
+  quick.max_speed_squared = squared(runaway.speed);
+  quick.max_spin_squared = squared(runaway.spin);
+  watching = true;
+}
+
+bool BulletPlant::World::clearly_sound() const {
+  // Every comparison is false for NaN, which physical_fault() then reports.
+  const btMatrix3x3 rotation(body->getWorldToBaseRot().inverse());  // world from base COM
+  const btVector3 z_row = rotation.getRow(2);
+  const double rise =
+      body->getBasePos().z() + z_row.dot(quick.axle_in_com) - rest_height;  // [m], of R
+  return z_row.dot(quick.up_in_com) >= quick.min_up_z && std::abs(rise) <= quick.max_rise &&
+         body->getBaseVel().length2() <= quick.max_speed_squared &&
+         body->getBaseOmega().length2() <= quick.max_spin_squared;
 }
 
 void BulletPlant::apply(const WheelSpeeds& target) {
@@ -389,18 +463,13 @@ void BulletPlant::apply(const WheelSpeeds& target) {
 void BulletPlant::step_physics(long long steps) {
   World& w = *world_;
   btMultiBody& body = *w.body;
-  const double dt = physics_.dt;
   for (long long s = 0; s < steps; ++s) {
     stop_.throw_if_stopped();
-    for (const World::PassiveJoint& p : w.passive) {
-      if (p.damping > 0.0) body.addJointTorque(p.link, -p.damping * body.getJointVel(p.link));
-    }
-    // maxSubSteps = 0: exactly one step of dt, with no interpolation or accumulated time.
-    w.world.stepSimulation(dt, 0, dt);
+    w.step();
     ++w.period_steps;
     if (w.watching) {
       ++w.steps_since_start;
-      if (!w.fault) w.fault = physical_fault();
+      if (!w.fault && !w.clearly_sound()) w.fault = physical_fault();
     }
     double travel[2];  // forward wheel travel over the step [rad]
     int side = 0;
@@ -420,7 +489,7 @@ void BulletPlant::step_physics(long long steps) {
 }
 
 void BulletPlant::step_bullet_only(long long steps) {
-  for (long long s = 0; s < steps; ++s) world_->world.stepSimulation(physics_.dt, 0, physics_.dt);
+  for (long long s = 0; s < steps; ++s) world_->step();
 }
 
 void BulletPlant::advance(double dt) { step_physics(std::llround(dt / physics_.dt)); }

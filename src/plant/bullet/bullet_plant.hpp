@@ -56,8 +56,9 @@ class BulletPlant final : public Plant {
   /// after any physics step since t = 0).
   std::optional<std::string> physical_fault() const;
 
-  /// The benchmark baseline: `steps` bare calls of Bullet's stepSimulation on this model,
-  /// without the plant's damping, torque and odometry bookkeeping. Leaves the plant's own
+  /// The benchmark baseline: `steps` physics steps of this model as Bullet's stepSimulation
+  /// and the passive joints' damping torques make them (the same physics as step_physics),
+  /// without the plant's bookkeeping of torques, odometry and faults. Leaves the plant's own
   /// state (odometry, counters) stale; reset() before using it as a plant again.
   void step_bullet_only(long long steps);
 
