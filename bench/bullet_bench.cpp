@@ -1,12 +1,15 @@
 // Benchmarks of the Bullet plant. The baseline is Bullet's own stepping of the same model in
 // the same run; the closed loop is reported against it. The default physics is also timed
 // against the configuration it replaced (1 ms, 30 iterations, Bullet's world-fixed friction
-// rows, no warm starting), alternately in each iteration so that both see the same machine.
+// rows, no warm starting). Both ratios are medians of per-pair ratios of CPU time, the two
+// sides of each pair run one after the other in alternating order (bench/paired_timing.hpp).
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <cmath>
+#include <vector>
 
 #include "experiment/run.hpp"
+#include "paired_timing.hpp"
 #include "plant/bullet/bullet_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/simulation.hpp"
@@ -32,10 +35,6 @@ const Scenario& mixed_old_physics() {
 // 40 s of physics steps at the scenario's (default) step.
 long long steps_per_40s() { return std::llround(40.0 / mixed().physics.dt); }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The scenario's whole 40 s closed loop on `plant` (built for it), which it resets first.
 RunLog closed_loop_40s(const Scenario& scenario, BulletPlant& plant) {
   const auto trajectory = make_trajectory(scenario.trajectory);
@@ -47,8 +46,8 @@ RunLog closed_loop_40s(const Scenario& scenario, BulletPlant& plant) {
 // Every benchmark here includes one reset (building the world and settling it for 0.2 s, 200
 // steps), since a closed-loop run starts with one.
 
-// 40 s of stepping at constant wheel speeds after one reset: Bullet's bare stepSimulation
-// (the baseline), or the plant's own stepping with its damping, torque and odometry work.
+// 40 s of stepping at constant wheel speeds after one reset: Bullet's bare stepping (the
+// baseline), or the plant's own stepping with its torque, odometry and fault bookkeeping.
 void step_40s(benchmark::State& state, bool bare) {
   BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
   for (auto _ : state) {
@@ -84,55 +83,59 @@ void BM_BulletMixedClosedLoop40s(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletMixedClosedLoop40s)->Unit(benchmark::kMillisecond);
 
-// The 40 s mixed closed loop at the default physics and at the previous defaults, one after
-// the other in every iteration. cost_ratio is the default's time over the old one's (the
-// target is at most 0.2).
+// The 40 s mixed closed loop at the default physics and at the previous defaults, one pair per
+// iteration. cost_ratio is the median over the pairs of the default's CPU time over the old
+// one's (the target is at most 0.2).
 void BM_BulletMixedDefaultVsOldPhysics40s(benchmark::State& state) {
   const Scenario& old_physics = mixed_old_physics();
   BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
   BulletPlant old_plant(*old_physics.model, old_physics.physics, old_physics.controller_geometry);
-  double default_seconds = 0.0;
-  double old_seconds = 0.0;
+  bench::PairedRatio pairs;
   for (auto _ : state) {
-    auto start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(closed_loop_40s(mixed(), plant));
-    default_seconds += seconds_since(start);
-    start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(closed_loop_40s(old_physics, old_plant));
-    old_seconds += seconds_since(start);
+    pairs.time_pair([&] { benchmark::DoNotOptimize(closed_loop_40s(mixed(), plant)); },
+                    [&] { benchmark::DoNotOptimize(closed_loop_40s(old_physics, old_plant)); });
   }
-  const auto n = static_cast<double>(state.iterations());
-  state.counters["default_ms"] = 1e3 * default_seconds / n;
-  state.counters["old_ms"] = 1e3 * old_seconds / n;
-  state.counters["cost_ratio"] = default_seconds / old_seconds;
+  pairs.report(state, "cost_ratio", "default_ms", "old_ms");
 }
-BENCHMARK(BM_BulletMixedDefaultVsOldPhysics40s)->Unit(benchmark::kMillisecond);
+// An even number of pairs, so that each side runs first equally often.
+BENCHMARK(BM_BulletMixedDefaultVsOldPhysics40s)->Unit(benchmark::kMillisecond)->Iterations(8);
 
-// The 40 s mixed closed loop against Bullet's bare stepSimulation for as many steps on the same
-// model (one reset each), one after the other in every iteration. overhead_ratio is the closed
-// loop's time over the bare steps' (the target is at most 1.15): what the plant, controller,
-// reference and log add to the engine's own work.
+// The 40 s mixed closed loop against Bullet's bare stepSimulation driven by the same wheel
+// commands: the closed loop's own, logged once before the timing, held for a controller period
+// each as the loop holds them. Both sides start with one reset and take the same 9,648 steps
+// of the same robot through the same manoeuvres, so the difference is what the plant's per-step
+// bookkeeping, the controller, the reference and the log add to the engine's own work. One pair
+// per iteration; overhead_ratio is the median of the per-pair ratios of CPU time (the target is
+// at most 1.15). replay_end_gap_mm is how far the replay's end lies from the closed loop's: 0
+// when the two sides drove exactly the same path.
 void BM_BulletClosedLoopVsBareSteps40s(benchmark::State& state) {
   BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
   BulletPlant bare(*mixed().model, mixed().physics, mixed().controller_geometry);
-  double loop_seconds = 0.0;
-  double bare_seconds = 0.0;
-  for (auto _ : state) {
-    auto start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(closed_loop_40s(mixed(), plant));
-    loop_seconds += seconds_since(start);
-    start = std::chrono::steady_clock::now();
-    bare.reset(mixed().initial_pose);
-    bare.apply({2.6, 2.4});
-    bare.step_bullet_only(steps_per_40s());
-    bare_seconds += seconds_since(start);
+  const RunLog logged = closed_loop_40s(mixed(), plant);
+  std::vector<WheelSpeeds> commands;
+  // The last row's command is computed but never applied.
+  for (std::size_t k = 0; k + 1 < logged.rows.size(); ++k) {
+    commands.push_back(logged.rows[k].command.wheels);
   }
-  const auto n = static_cast<double>(state.iterations());
-  state.counters["closed_loop_ms"] = 1e3 * loop_seconds / n;
-  state.counters["bare_steps_ms"] = 1e3 * bare_seconds / n;
-  state.counters["overhead_ratio"] = loop_seconds / bare_seconds;
+  const long long steps_per_period = std::llround(mixed().timing.dt / mixed().physics.dt);
+  const auto replay = [&] {
+    bare.reset(mixed().initial_pose);
+    for (const WheelSpeeds& c : commands) {
+      bare.apply(c);
+      bare.step_bullet_only(steps_per_period);
+    }
+  };
+  replay();
+  const Pose2 end = logged.rows.back().pose;
+  const Pose2 replayed = bare.pose();
+  bench::PairedRatio pairs;
+  for (auto _ : state) {
+    pairs.time_pair([&] { benchmark::DoNotOptimize(closed_loop_40s(mixed(), plant)); }, replay);
+  }
+  pairs.report(state, "overhead_ratio", "closed_loop_ms", "bare_steps_ms");
+  state.counters["replay_end_gap_mm"] = 1e3 * std::hypot(replayed.x - end.x, replayed.y - end.y);
 }
-BENCHMARK(BM_BulletClosedLoopVsBareSteps40s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BulletClosedLoopVsBareSteps40s)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // What `wmr run --plant bullet` computes before writing files: the run plus its metrics.
 void BM_BulletMixedRunWithMetrics40s(benchmark::State& state) {

@@ -1,12 +1,15 @@
 // Benchmarks of the MuJoCo plant: MuJoCo's bare stepping of the model, and the 40 s mixed
-// scenario in closed loop as a real-time factor, with the Bullet plant (when built in) timed
-// in the same benchmark so that the ratio of the two does not depend on the machine's load.
+// scenario in closed loop as real-time factors over CPU and wall time, with the Bullet plant
+// (when built in) timed in the same benchmark so that the ratio of the two does not depend on
+// the machine's load.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
-#include <ctime>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "experiment/run.hpp"
+#include "paired_timing.hpp"
 #include "plant/mujoco/mujoco_plant.hpp"
 #include "scenario/load.hpp"
 #include "wmr_features.hpp"
@@ -42,64 +45,45 @@ void BM_MujocoRawSteps40s(benchmark::State& state) {
 }
 BENCHMARK(BM_MujocoRawSteps40s)->Unit(benchmark::kMillisecond);
 
-// Wall and CPU seconds that `work` takes. On a shared machine the wall time includes waiting
-// for a core; the CPU time (of this thread) does not.
-struct Seconds {
-  double wall = 0.0;
-  double cpu = 0.0;
-  Seconds& operator+=(const Seconds& other) {
-    wall += other.wall;
-    cpu += other.cpu;
-    return *this;
-  }
-};
-
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-template <class Work>
-Seconds seconds_of(Work work) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = thread_cpu_seconds();
-  work();
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
-          thread_cpu_seconds() - cpu_start};
-}
-
-// What `wmr run --plant mujoco` computes before writing files (the closed loop, its log and
-// its metrics), as a real-time factor: simulated over wall seconds, and over CPU seconds.
-// Each iteration also runs the Bullet plant on the same scenario, so `mujoco_over_bullet` is
-// the cost ratio of the two (CPU time) measured under the same load; below 1 MuJoCo is
-// cheaper.
+// What `wmr run --plant mujoco` computes before writing files (building the plant, the closed
+// loop, its log and its metrics), as real-time factors: simulated seconds over the CPU seconds
+// of this thread, and over wall-clock seconds, which on a shared machine include the time spent
+// waiting for a core. Each is the median over the iterations. Each iteration also runs the
+// Bullet plant on the same scenario, in alternating order, so that `mujoco_over_bullet` (the
+// median of the per-pair ratios of CPU time) compares the two under the same load; below 1
+// MuJoCo is cheaper.
 void BM_MujocoMixedRunRealTimeFactor(benchmark::State& state) {
-  Seconds mujoco;
-  Seconds bullet;
-  for (auto _ : state) {
-    mujoco += seconds_of([] {
+  std::vector<double> cpu_factors;
+  std::vector<double> wall_factors;
+  const auto mujoco_run = [&] {
+    const bench::Seconds s = bench::seconds_of([] {
       MujocoPlant plant = mujoco_plant();
       benchmark::DoNotOptimize(run_plant(mixed(), plant));
     });
+    cpu_factors.push_back(kSimulated / s.cpu);
+    wall_factors.push_back(kSimulated / s.wall);
+  };
 #if WMR_WITH_BULLET
-    state.PauseTiming();
-    bullet += seconds_of([] {
+  bench::PairedRatio pairs;
+  for (auto _ : state) {
+    pairs.time_pair(mujoco_run, [] {
       BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
       benchmark::DoNotOptimize(run_plant(mixed(), plant));
     });
-    state.ResumeTiming();
+  }
+  pairs.report(state, "mujoco_over_bullet", "mujoco_ms", "bullet_ms");
+  state.counters["bullet_real_time_factor_cpu"] = 1e3 * kSimulated / state.counters["bullet_ms"];
+#else
+  for (auto _ : state) mujoco_run();
 #endif
-  }
-  const double simulated = kSimulated * static_cast<double>(state.iterations());  // [s]
-  state.counters["real_time_factor"] = simulated / mujoco.wall;
-  state.counters["real_time_factor_cpu"] = simulated / mujoco.cpu;
-  if (bullet.cpu > 0.0) {
-    state.counters["bullet_real_time_factor_cpu"] = simulated / bullet.cpu;
-    state.counters["mujoco_over_bullet"] = mujoco.cpu / bullet.cpu;
-  }
+  state.counters["real_time_factor_cpu"] = bench::median(cpu_factors);
+  state.counters["real_time_factor_cpu_min"] =
+      *std::min_element(cpu_factors.begin(), cpu_factors.end());
+  state.counters["real_time_factor"] = bench::median(wall_factors);
+  state.counters["real_time_factor_min"] =
+      *std::min_element(wall_factors.begin(), wall_factors.end());
 }
-BENCHMARK(BM_MujocoMixedRunRealTimeFactor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MujocoMixedRunRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace
 }  // namespace wmr
