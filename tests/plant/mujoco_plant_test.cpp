@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
+#include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "experiment/run.hpp"
@@ -172,44 +176,57 @@ TEST(MujocoPlant, ResetRepeatsTheRunExactly) {
   }
 }
 
-// Whole scenario turned about the origin (the reference's start and heading and the robot's
-// initial pose): the log seen from the robot (errors, wheel commands) is the same. Measured:
-// headings fall into classes that settle identically to 1e-12; between classes (0 and 0.3 rad
-// here) the 0.2 s settling ends 4 um apart along the robot (MuJoCo's contact solution depends
-// on the heading in a way we did not trace), which shows as 1.2e-4 rad/s in the first wheel
-// commands and then decays (below 1e-6 after 15 s): the closed loop does not amplify it.
-// Tolerance 1e-3 (m, rad, rad/s): about ten times the largest difference measured.
-TEST(MujocoPlant, TurnedScenarioGivesTheSameRobotFrameLog) {
+// The shipped mixed scenario turned by `angle` [rad] about the origin (the reference's start
+// and heading and the robot's initial pose), over its first 12 s, with `effort` [N m] motors;
+// its poses turned back by -angle, into the unturned scenario's frame.
+std::vector<Pose2> turned_mixed_in_own_frame(double angle, const std::string& effort) {
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  // mixed.yaml starts the reference at the origin heading east, the robot at (-0.3, -0.2).
+  const Vec2 robot{c * -0.3 - s * -0.2, s * -0.3 + c * -0.2};
+  const Scenario scenario = load_scenario(
+      test::source_dir() / "scenarios/mixed.yaml",
+      {{"trajectory.heading", format_number(angle)},
+       {"initial_pose", "[" + format_number(robot.x()) + ", " + format_number(robot.y()) + ", " +
+                            format_number(angle) + "]"},
+       {"duration", "12"},
+       {"physics.wheel_effort", effort}});
+  MujocoPlant plant(*scenario.model, scenario.physics, scenario.mujoco,
+                    scenario.controller_geometry);
+  const PlantRun run = run_plant(scenario, plant);
+  EXPECT_FALSE(run.log.failure);
+  std::vector<Pose2> poses;
+  for (const LogRow& row : run.log.rows) {
+    poses.push_back({c * row.pose.x + s * row.pose.y, -s * row.pose.x + c * row.pose.y,
+                     wrap_angle(row.pose.theta - angle)});
+  }
+  return poses;
+}
+
+// Physics has no preferred direction on a flat floor, so a scenario turned about the origin must
+// log the same path in its own frame, as BulletContacts checks for the Bullet plant. 12 s of the
+// mixed path hold two sharp corners, where the wheels reverse and, with 2 N m motors, slide.
+// Measured: 1.1e-14 m and 6.4e-14 rad apart at both efforts. Before the plant started the robot
+// a nanometre into the ground, the contacts at distance zero were found in the first step at
+// some headings and not at others: 4 um apart at 1 N m and 4 mm (sliding) at 2 N m.
+TEST(MujocoPlant, ATurnedScenarioLogsTheSamePathInItsOwnFrame) {
   WMR_NEEDS_MUJOCO();
-  const auto run = [](double angle) {
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
-    // mixed.yaml starts the reference at the origin heading east, the robot at (-0.3, -0.2).
-    const Vec2 robot{c * -0.3 - s * -0.2, s * -0.3 + c * -0.2};
-    const Scenario scenario = load_scenario(
-        test::source_dir() / "scenarios/mixed.yaml",
-        {{"trajectory.heading", format_number(angle)},
-         {"initial_pose", "[" + format_number(robot.x()) + ", " + format_number(robot.y()) + ", " +
-                              format_number(angle) + "]"},
-         {"duration", "20"}});
-    return run_scenario(scenario, {"mujoco"});
-  };
-  const ScenarioRun base = run(0.0);
-  ASSERT_FALSE(base.failed());
-  for (const double angle : {0.3, 1.2, -2.5}) {
-    const ScenarioRun turned = run(angle);
-    ASSERT_FALSE(turned.failed());
-    const auto& a = base.plants[0].log.rows;
-    const auto& b = turned.plants[0].log.rows;
-    ASSERT_EQ(a.size(), b.size());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      worst = std::max({worst, std::abs(a[i].command.errors.e_l - b[i].command.errors.e_l),
-                        std::abs(a[i].command.errors.e_theta - b[i].command.errors.e_theta),
-                        std::abs(a[i].command.wheels.right - b[i].command.wheels.right),
-                        std::abs(a[i].command.wheels.left - b[i].command.wheels.left)});
+  for (const std::string effort : {"1", "2"}) {
+    const std::vector<Pose2> unturned = turned_mixed_in_own_frame(0.0, effort);
+    for (const double angle : {0.3, 0.785, 1.2, 2.5, -2.0}) {
+      const std::vector<Pose2> turned = turned_mixed_in_own_frame(angle, effort);
+      ASSERT_EQ(turned.size(), unturned.size());
+      double worst_position = 0.0;  // [m]
+      double worst_heading = 0.0;   // [rad]
+      for (std::size_t k = 0; k < turned.size(); ++k) {
+        worst_position =
+            std::max(worst_position, (turned[k].position() - unturned[k].position()).norm());
+        worst_heading =
+            std::max(worst_heading, std::abs(wrap_angle(turned[k].theta - unturned[k].theta)));
+      }
+      EXPECT_LT(worst_position, 1e-6) << effort << " N m, turned " << angle << " rad";
+      EXPECT_LT(worst_heading, 1e-6) << effort << " N m, turned " << angle << " rad";
     }
-    EXPECT_LT(worst, 1e-3) << "turned by " << angle << " rad";
   }
 }
 

@@ -23,6 +23,9 @@ namespace wmr {
 
 namespace {
 
+// [m], how far below the standing pose the robot starts (MujocoPlant::reset).
+constexpr double kStartOverlap = 1e-9;
+
 // The name of the model's one file in MuJoCo's virtual file system.
 constexpr const char* kModelFile = "wmr_robot.xml";
 
@@ -163,7 +166,13 @@ void MujocoPlant::reset(const Pose2& pose) {
   mjData& d = *w.data;
   // A reset model and data repeat a run exactly: every run starts from the same state.
   mj_resetData(w.model.get(), &d);
-  const Eigen::Isometry3d root = standing_pose(robot_, pose);
+  Eigen::Isometry3d root = standing_pose(robot_, pose);
+  // MuJoCo finds a contact only where the distance is not above zero (the geoms' margin), and
+  // the lowest points stand at zero up to the rounding of the turned pose, a little above it at
+  // some headings: there the caster touches one step late, and the settled robot ends 4 um
+  // (13 um with 2 N m motors) from where it ends at others, which a sliding start then grows to
+  // millimetres. A nanometre down puts every contact below zero at any heading.
+  root.translation().z() -= kStartOverlap;
   const Eigen::Quaterniond q(root.linear());
   const double placement[] = {root.translation().x(),
                               root.translation().y(),
