@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -159,6 +160,68 @@ TEST(MujocoPlant, ReportsTheFirstFaultWithItsTime) {
   drive(tilting, {-20.0, 20.0}, 0.5);
   ASSERT_TRUE(tilting.fault());
   EXPECT_EQ(tilting.fault()->rfind("the robot flipped", 0), 0u) << *tilting.fault();
+}
+
+// The plant skips its full fault check after a step whose state is clearly within every limit
+// (by 1e-9 of it) and runs the full check otherwise. A limit set 1e-12 below the largest value
+// a run reaches (the log channel `channel`: R's height change or the chassis's speed) must
+// still stop the run at the first step past it, as a check of every step finds it.
+// `set_limit(physics, value)` sets the limit.
+template <class SetLimit>
+void expect_fault_at_first_step_past(const std::string& channel, SetLimit set_limit) {
+  const auto run = [&](const PhysicsParams& physics, std::optional<std::string>* fault,
+                       long long* fault_step) {
+    MujocoPlant plant(model(), physics, MujocoParams{}, kGeometry);
+    plant.reset({});
+    const std::vector<std::string> names = plant.extra_channel_names();
+    const auto index =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), channel) - names.begin());
+    std::vector<double> now(names.size());
+    plant.extra_channels(now);
+    const double start = now[index];
+    std::vector<double> values;
+    plant.apply({6.0, 6.0});  // [rad/s]: full torque from rest, then 0.6 m/s
+    for (long long step = 1; step <= 400; ++step) {
+      plant.step_physics(1);
+      plant.extra_channels(now);
+      values.push_back(channel == "z" ? std::abs(now[index] - start) : now[index]);
+      if (fault && plant.fault() && !*fault) {
+        *fault = plant.fault();
+        *fault_step = step;
+      }
+    }
+    return values;
+  };
+  const std::vector<double> values = run(PhysicsParams{}, nullptr, nullptr);
+  const double peak = *std::max_element(values.begin(), values.end());
+  ASSERT_GT(peak, 0.0);
+  const double limit = peak * (1.0 - 1e-12);
+  PhysicsParams limited;
+  set_limit(limited, limit);
+  const auto first_past = static_cast<long long>(
+      std::find_if(values.begin(), values.end(), [&](double v) { return v > limit; }) -
+      values.begin() + 1);
+  std::optional<std::string> fault;
+  long long fault_step = 0;
+  run(limited, &fault, &fault_step);
+  ASSERT_TRUE(fault) << channel << " peaks at " << format_number(peak);
+  EXPECT_EQ(fault_step, first_past) << *fault;
+  EXPECT_NE(fault->find("; first seen at t = " +
+                        format_fixed(static_cast<double>(first_past) * MujocoParams{}.timestep, 3) +
+                        " s)"),
+            std::string::npos)
+      << *fault;
+}
+
+TEST(MujocoPlant, ALimitJustBelowTheRunsPeakSpeedIsCaughtAtItsFirstStep) {
+  WMR_NEEDS_MUJOCO();
+  expect_fault_at_first_step_past("chassis_speed",
+                                  [](PhysicsParams& p, double v) { p.max_speed = v; });
+}
+
+TEST(MujocoPlant, ALimitJustBelowTheRunsLargestHeightChangeIsCaughtAtItsFirstStep) {
+  WMR_NEEDS_MUJOCO();
+  expect_fault_at_first_step_past("z", [](PhysicsParams& p, double v) { p.max_height_change = v; });
 }
 
 // A run repeats exactly, bit for bit, after a reset.

@@ -123,7 +123,65 @@ struct MujocoPlant::World {
   bool watching = false;
   long long steps_since_start = 0;
   std::optional<std::string> fault;
+
+  // After settling: the resting height and the limits; faults are watched from now on.
+  void start_watch(const RobotDescription& robot, const PhysicsParams& physics);
+  // The state clearly within every fault limit, by a margin far above the rounding in which
+  // this test and physical_fault() differ; otherwise physical_fault() decides alone. It runs
+  // after every step, so it reads MuJoCo's state as it is and compares the chassis's up axis
+  // with a precomputed cosine and squared speeds with squared limits: no isometry, acos, square
+  // root or message.
+  bool clearly_sound() const;
+  struct QuickWatch {
+    Eigen::Vector3d axle;            // R, in the root frame [m]
+    Eigen::Vector3d com;             // the chassis's centre of mass, in the root frame [m]
+    double min_up_z = 0.0;           // of the root's z axis in the world: cos(max_tilt), margin
+    double max_rise = 0.0;           // [m], of R above or below its resting height
+    double max_speed_squared = 0.0;  // [m^2/s^2]
+    double max_spin_squared = 0.0;   // [rad^2/s^2]
+  } quick;
 };
+
+void MujocoPlant::World::start_watch(const RobotDescription& robot, const PhysicsParams& physics) {
+  rest_height = (root_pose() * robot.drive.axle_midpoint).z();
+  runaway = runaway_limits(robot, physics);
+  quick.axle = robot.drive.axle_midpoint;
+  quick.com = robot.links[0].inertial_origin.translation();
+  // 1e-9 (as a cosine, in metres and as a fraction of the limits) is millions of times the
+  // rounding of either computation, or of the root quaternion's norm; within it of a limit,
+  // physical_fault() decides.
+  constexpr double kMargin = 1e-9;
+  quick.min_up_z = std::cos(physics.max_tilt) + kMargin;
+  quick.max_rise = physics.max_height_change - kMargin;
+  const auto squared = [](double limit) {
+    const double below = limit * (1.0 - kMargin);
+    return below * below;
+  };
+  quick.max_speed_squared = squared(runaway.speed);
+  quick.max_spin_squared = squared(runaway.spin);
+  watching = true;
+}
+
+bool MujocoPlant::World::clearly_sound() const {
+  if (diverged()) return false;
+  // The root's rotation from its unit quaternion, as Eigen's toRotationMatrix() builds it.
+  const mjtNum* q = data->qpos + 3;  // w, x, y, z
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  Eigen::Matrix3d rotation;
+  rotation << 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
+      2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+      2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y);
+  const double rise = data->qpos[2] + rotation.row(2).dot(quick.axle) - rest_height;  // [m]
+  // The free joint's angular velocity is in the root frame; turning it keeps its length.
+  const Eigen::Vector3d omega_in_root(data->qvel[3], data->qvel[4], data->qvel[5]);
+  const Eigen::Vector3d com_velocity =
+      Eigen::Vector3d(data->qvel[0], data->qvel[1], data->qvel[2]) +
+      rotation * omega_in_root.cross(quick.com);
+  // Every comparison is false for NaN, which physical_fault() then reports.
+  return rotation(2, 2) >= quick.min_up_z && std::abs(rise) <= quick.max_rise &&
+         com_velocity.squaredNorm() <= quick.max_speed_squared &&
+         omega_in_root.squaredNorm() <= quick.max_spin_squared;
+}
 
 void MujocoPlant::World::find_joints(const RobotDescription& robot, const PhysicsParams& physics) {
   const mjModel& m = *model;
@@ -192,9 +250,7 @@ void MujocoPlant::reset(const Pose2& pose) {
   // and the fault watch.
   step_physics(std::llround(physics_.settle_time / mujoco_.timestep));
   w.odometry.reset(this->pose());
-  w.rest_height = (w.root_pose() * robot_.drive.axle_midpoint).z();
-  w.runaway = runaway_limits(robot_, physics_);
-  w.watching = true;
+  w.start_watch(robot_, physics_);
   for (World::Motor* m : {&w.left, &w.right}) {
     m->previous_angle = m->sign * d.qpos[m->qpos];
     m->torque_sum = 0.0;
@@ -227,7 +283,7 @@ void MujocoPlant::step_physics(long long steps) {
     ++w.period_steps;
     if (w.watching) {
       ++w.steps_since_start;
-      if (!w.fault) w.fault = physical_fault();
+      if (!w.fault && !w.clearly_sound()) w.fault = physical_fault();
     }
     double travel[2];  // forward wheel travel over the step [rad]
     int side = 0;
