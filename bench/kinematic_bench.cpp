@@ -137,5 +137,53 @@ void BM_CrossTrackBruteForce(benchmark::State& state) {
 }
 BENCHMARK(BM_CrossTrackBruteForce)->Arg(8000)->Unit(benchmark::kMillisecond);
 
+// The cross-track metric's worst case: a robot that stays near the centre of a path of many
+// laps of a 2 m circle, as of a samples file (no period, so every lap is sampled), four
+// vertices per row as the metric samples a run's path. Every box and segment is then about as
+// far as the nearest, and proving the nearest takes a test of nearly all of them.
+LongRun centre_of_laps(std::int64_t rows) {
+  RunLog log;
+  log.rows.resize(static_cast<std::size_t>(rows));
+  // Creeping from the centre, as with controller.max_wheel_speed: 1e-6.
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    log.rows[i].pose = {1e-9 * static_cast<double>(i), 0.0, 0.0};
+  }
+  std::vector<Vec2> vertices;
+  // 0.125 rad/s sampled every 0.0125 s: 4021 vertices a lap, so 1000 laps for a million rows.
+  for (std::int64_t k = 0; k <= 4 * rows; ++k) {
+    const double angle = 0.125 * 0.0125 * static_cast<double>(k);
+    vertices.push_back({2.0 * std::cos(angle), 2.0 * std::sin(angle)});
+  }
+  return {std::move(log), Polyline(std::move(vertices))};
+}
+
+// The metric within its budget (kCrossTrackTestsPerRow): it spends the budget, then reports the
+// distances absent. Args: rows (1,000,000 is the longest run a scenario may ask for).
+void BM_CrossTrackCentreOfLaps(benchmark::State& state) {
+  const LongRun run = centre_of_laps(state.range(0));
+  CrossTrack track;
+  for (auto _ : state) benchmark::DoNotOptimize(track = cross_track_distances(run.log, run.path));
+  state.counters["tests_per_row"] =
+      static_cast<double>(track.tests) / static_cast<double>(run.log.rows.size());
+  state.counters["absent"] = track.absent;
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(run.log.rows.size()));
+}
+BENCHMARK(BM_CrossTrackCentreOfLaps)->Arg(4000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+// Baseline: the same without a budget, as before it had one: every row tests every box and
+// segment, O(rows x segments), so only the shortest of the runs above.
+void BM_CrossTrackCentreOfLapsUnbudgeted(benchmark::State& state) {
+  const LongRun run = centre_of_laps(state.range(0));
+  CrossTrack track;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(track = cross_track_distances(
+                                 run.log, run.path, {}, std::numeric_limits<std::uint64_t>::max()));
+  }
+  state.counters["tests_per_row"] =
+      static_cast<double>(track.tests) / static_cast<double>(run.log.rows.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(run.log.rows.size()));
+}
+BENCHMARK(BM_CrossTrackCentreOfLapsUnbudgeted)->Arg(4000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace wmr

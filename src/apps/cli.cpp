@@ -242,13 +242,19 @@ void check_out(const CLI::App& command, const CommonArgs& args) {
   }
 }
 
+// What `wmr run` checks before any work: the physics steps the plants would take, and what the
+// frames need. `wmr validate` checks the same, so that its ok means that the run would start.
+void check_before_run(const Scenario& scenario, const std::vector<std::string>& plants) {
+  check_run_budget(scenario, plants);
+  if (scenario.render.enabled) require_frames();
+  require_ffmpeg(scenario.render);
+}
+
 int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
                 const StopToken& stop) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   const std::vector<std::string> plants = plants_of(args);
-  check_run_budget(scenario, plants);
-  if (scenario.render.enabled) require_frames();
-  require_ffmpeg(scenario.render);
+  check_before_run(scenario, plants);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir, "run", stop);
   // The longest name a run writes: a frame in its plant's folder, while it is written.
@@ -287,6 +293,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
 
 int command_validate(const CommonArgs& args, std::ostream& out, const StopToken& stop) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
+  check_before_run(scenario, plants_of(args));
   if (!args.quiet) {
     out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", "
         << step_count(scenario.timing) << " steps, trajectory "
@@ -554,8 +561,10 @@ void add_compare_command(CLI::App& app, CommandLine& cl) {
 }
 
 void add_other_commands(CLI::App& app, CommandLine& cl) {
-  cl.validate = app.add_subcommand("validate", "Check a scenario without running it");
+  cl.validate = app.add_subcommand(
+      "validate", "Check a scenario without running it, as `wmr run` checks it before its work");
   add_scenario_options(*cl.validate, cl.validate_args);
+  add_plant_option(*cl.validate, cl.validate_args);
   cl.validate->add_flag("--quiet,-q", cl.validate_args.quiet, "Print nothing on success");
   cl.keys = app.add_subcommand(
       "keys", "List every scenario key with its type, unit, default, range and meaning");

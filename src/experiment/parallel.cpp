@@ -21,6 +21,12 @@ unsigned available_cores() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+std::size_t worker_threads(std::size_t count, unsigned jobs, unsigned cores) {
+  // The work is compute-bound: more threads than cores only cost memory (a sweep once asked
+  // for 10,000 of them), and more than the values sit idle.
+  return std::min<std::size_t>({count, jobs ? jobs : cores, cores});
+}
+
 int parallel_for(std::size_t count, unsigned jobs, const std::function<void(std::size_t)>& body) {
   std::vector<std::exception_ptr> errors(count);
   std::atomic<std::size_t> next{0};
@@ -37,10 +43,7 @@ int parallel_for(std::size_t count, unsigned jobs, const std::function<void(std:
       }
     }
   };
-  // The work is compute-bound: more threads than cores only cost memory (a sweep once asked
-  // for 10,000 of them).
-  const std::size_t threads =
-      std::min<std::size_t>({count, jobs ? jobs : available_cores(), available_cores()});
+  const std::size_t threads = worker_threads(count, jobs, available_cores());
   {
     std::vector<std::jthread> pool;
     for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);

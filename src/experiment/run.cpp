@@ -142,11 +142,13 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
                      record_snapshots, stop, progress);
   const Polyline path = Polyline::sample(*trajectory, scenario.timing.duration,
                                          scenario.timing.dt / kPathSamplesPerStep);
-  run.cross_track = cross_track_distances(run.log, path, stop);
+  CrossTrack track = cross_track_distances(run.log, path, stop);
+  run.cross_track = std::move(track.distances);
   run.metrics =
       compute_metrics(run.log, run.cross_track, scenario.timing.duration, scenario.metrics, stop);
   run.channels = summarise_channels(run.log);
   run.warnings = physics_warnings(run);
+  if (track.absent) run.warnings.push_back(cross_track_absent_warning(run.log));
   return run;
 }
 

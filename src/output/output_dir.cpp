@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <system_error>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/read_file.hpp"
@@ -49,6 +51,12 @@ struct ListedEntry {
 struct Manifest {
   ManifestState state = ManifestState::kComplete;
   std::map<std::string, ListedEntry> entries;
+  std::string command;
+  // The names, beside the final folder, of the staging folder this output was built in and of
+  // the one the output it replaced was moved to (they are one when the folders were swapped);
+  // empty in manifests of wmr versions before they were recorded.
+  std::string staging;
+  std::string aside;
 };
 
 // Closes a file descriptor when it goes out of scope.
@@ -61,6 +69,7 @@ class FileDescriptor {
   FileDescriptor(const FileDescriptor&) = delete;
   FileDescriptor& operator=(const FileDescriptor&) = delete;
   int get() const { return fd_; }
+  int release() { return std::exchange(fd_, -1); }
 
  private:
   int fd_;
@@ -149,13 +158,16 @@ std::string walk(const fs::path& dir, std::string_view shown_dir, const StopToke
 }
 
 std::string manifest_text(const std::string& command, const nlohmann::json& entries,
-                          ManifestState state) {
+                          ManifestState state, const fs::path& staging = {},
+                          const fs::path& aside = {}) {
   nlohmann::json manifest;
   manifest["wmr_output"] = kManifestVersion;
   manifest["command"] = command;
   manifest["state"] = state == ManifestState::kStaging      ? "staging"
                       : state == ManifestState::kDiscarding ? "discarding"
                                                             : "complete";
+  if (!staging.empty()) manifest["staging"] = staging.filename().string();
+  if (!aside.empty()) manifest["aside"] = aside.filename().string();
   manifest["entries"] = entries;
   return manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
@@ -187,6 +199,13 @@ std::optional<Manifest> read_manifest(const fs::path& dir) {
     return std::nullopt;
   }
   Manifest manifest;
+  // Optional members: the folder names are read only when they are strings.
+  for (const auto& [key, field] : {std::pair{"command", &manifest.command},
+                                   {"staging", &manifest.staging},
+                                   {"aside", &manifest.aside}}) {
+    const nlohmann::json* value = member(json, key);
+    if (value && value->is_string()) *field = value->get<std::string>();
+  }
   const std::string& name = state->get_ref<const std::string&>();
   if (name == "staging") {
     manifest.state = ManifestState::kStaging;
@@ -311,9 +330,31 @@ void remove_if_killed_before_its_manifest(const fs::path& dir) {
   fs::remove(dir, ec);  // only if empty
 }
 
+// Whether `dir`, a staging-named folder beside `final_dir` whose manifest says `complete`, was
+// left there by a wmr run killed (SIGKILL) in the middle of its commit, and holds only what wmr
+// wrote: its process is gone; it is either the run's own staging folder, waiting for the lock
+// of the parent folder (its manifest names it as the folder it was built in), or the output
+// that the run's commit replaced, moved aside and being checked before it is deleted (the
+// manifest now in `final_dir` names it); and every entry in it is listed in its manifest, with
+// its size and content hash. A folder of the user's that merely has such a name, or with a file
+// of theirs inside, or whose process still runs (it may be checking it right now), stays.
+bool left_by_a_killed_commit(const fs::path& dir, const Manifest& manifest,
+                             const fs::path& final_dir, const StopToken& stop) {
+  const std::string name = dir.filename().string();
+  if (staging_owner_runs(name)) return false;
+  bool ours = manifest.staging == name;
+  if (!ours) {
+    const std::optional<Manifest> replacing = read_manifest(final_dir);
+    ours = replacing && replacing->state == ManifestState::kComplete &&
+           (replacing->staging == name || replacing->aside == name);
+  }
+  return ours && refusal_of(dir, name, &stop).empty();
+}
+
 // Removes the staging folders of `final_dir` whose process is gone: no lock held on them, and
-// a manifest that marks them as staged or being discarded by wmr, or nothing in them at all.
-void remove_stale_staging(const fs::path& final_dir) {
+// a manifest that marks them as staged or being discarded by wmr, or nothing in them at all,
+// or a complete one left by a commit that was killed (left_by_a_killed_commit).
+void remove_stale_staging(const fs::path& final_dir, const StopToken& stop) {
   std::error_code ec;
   const std::string final_name = final_dir.filename().string();
   fs::directory_iterator it(final_dir.parent_path(), ec);
@@ -328,6 +369,12 @@ void remove_stale_staging(const fs::path& final_dir) {
       remove_with_manifest_last(candidate);
     } else if (!manifest) {
       remove_if_killed_before_its_manifest(candidate);
+    } else if (left_by_a_killed_commit(candidate, *manifest, final_dir, stop)) {
+      // Marked first, so that a removal cut short is finished by the next run even once the
+      // final folder no longer names this one.
+      std::ofstream(candidate / kManifestName, std::ios::trunc)
+          << manifest_text(manifest->command, nlohmann::json::array(), ManifestState::kDiscarding);
+      remove_with_manifest_last(candidate);
     }
   }
 }
@@ -397,7 +444,7 @@ StagedDirectory::StagedDirectory(const fs::path& final_dir, std::string command,
     if (ec) {
       throw InputError(shown_final_ + ": cannot create the output directory: " + ec.message());
     }
-    remove_stale_staging(final_);
+    remove_stale_staging(final_, stop_);
     staging_ = staging_path_for(final_);
     if (!fs::create_directory(staging_, ec) || ec) {
       throw InputError(shown_final_ + ": cannot create the output directory: " +
@@ -478,7 +525,11 @@ void StagedDirectory::commit(bool after_interrupt) {
                                      return std::string();
                                    });
   if (!problem.empty()) throw InputError(problem);
-  write_file(staging_ / kManifestName, manifest_text(command_, entries, ManifestState::kComplete));
+  // Where the previous output goes without an atomic exchange; named now, so that the manifest
+  // can name it, with the staging folder, for a run that finds either left by a SIGKILL.
+  const fs::path aside = staging_path_for(final_);
+  write_file(staging_ / kManifestName,
+             manifest_text(command_, entries, ManifestState::kComplete, staging_, aside));
 
   // Concurrent commits into one folder take turns; the lock goes with the descriptor.
   const FileDescriptor parent_lock(open_directory(final_.parent_path()));
@@ -506,7 +557,6 @@ void StagedDirectory::commit(bool after_interrupt) {
       if (error == EINVAL || error == ENOSYS) {
         // No atomic exchange here: move the old output aside (under a staging name, so that a
         // crash leaves it for the stale-folder cleanup), then the new one in.
-        const fs::path aside = staging_path_for(final_);
         if (::rename(final_.c_str(), aside.c_str()) == 0) {
           if (::rename(staging_.c_str(), final_.c_str()) == 0) {
             staging_ = aside;
@@ -542,11 +592,23 @@ void StagedDirectory::discard_previous() {
   remove_with_manifest_last(staging_);
 }
 
-void write_file(const fs::path& file, std::string_view content) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (out) out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();
-  if (!out) throw InputError(shown(file.string(), 200) + ": cannot write the file");
+void write_file(const fs::path& file, std::string_view content, const StopToken& stop) {
+  stop.throw_if_stopped();
+  const auto failed = [&] {
+    return InputError(shown(file.string(), 200) + ": cannot write the file");
+  };
+  FileDescriptor fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
+  if (fd.get() < 0) throw failed();
+  for (std::size_t done = 0; done < content.size();) {
+    if (done % kWriteChunkBytes == 0 && done > 0) stop.throw_if_stopped();
+    const std::size_t chunk =
+        std::min(kWriteChunkBytes - done % kWriteChunkBytes, content.size() - done);
+    const ssize_t wrote = ::write(fd.get(), content.data() + done, chunk);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) throw failed();
+    done += static_cast<std::size_t>(wrote);
+  }
+  if (::close(fd.release()) != 0) throw failed();
 }
 
 }  // namespace wmr

@@ -30,8 +30,11 @@ inline constexpr std::size_t kMaxOutputEntries = 2'000'000;
 ///
 /// While it lives, the staging folder is locked (flock). A staging folder left by a process
 /// that died (SIGKILL) holds no lock; the next StagedDirectory for the same `final_dir`
-/// removes it when its manifest shows it is a staging (or discarded) folder of wmr's. Parent
-/// folders made for the output are removed again when it is not committed.
+/// removes it when its manifest shows it is a staging (or discarded) folder of wmr's, or when
+/// the process its name holds is gone and it is a complete one that a commit left (its own
+/// staging folder, or the output it replaced, named by the manifests) holding only what its
+/// manifest lists. Parent folders made for the output are removed again when it is not
+/// committed.
 class StagedDirectory {
  public:
   /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
@@ -80,7 +83,14 @@ class StagedDirectory {
 /// it is absent, empty, or holds only what its manifest lists. `shown` names it in the reason.
 std::string replacement_refusal(const std::filesystem::path& dir, std::string_view shown);
 
-/// Writes `content` to `file`; throws InputError naming the file if that fails.
-void write_file(const std::filesystem::path& file, std::string_view content);
+/// write_file's unit: it checks its stop token before each of them.
+inline constexpr std::size_t kWriteChunkBytes = 1 << 20;
+
+/// Writes `content` to `file`, kWriteChunkBytes at a time, checking `stop` before each (a
+/// million-row CSV is 321 MB, seconds of writing on a slow disk); throws InputError naming the
+/// file if that fails, or Interrupted, leaving what was written (the caller's staging folder
+/// is then discarded whole).
+void write_file(const std::filesystem::path& file, std::string_view content,
+                const StopToken& stop = {});
 
 }  // namespace wmr

@@ -143,13 +143,15 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
 void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
                      const ScenarioRun& run, const StopToken& stop) {
   for (const PlantRun& p : run.plants) {
-    write_file(dir / (p.log.plant + ".csv"), log_to_csv(p.log, p.cross_track, stop));
+    write_file(dir / (p.log.plant + ".csv"), log_to_csv(p.log, p.cross_track, stop), stop);
   }
   for (const PlantPair& pair : run.pairs) {
-    write_file(dir / comparison_file(run, pair), gap_csv(pair.gap));
+    write_file(dir / comparison_file(run, pair), gap_csv(pair.gap), stop);
   }
   // With more than two plants comparison.csv is kept as the first pair's, for old readers.
-  if (run.pairs.size() > 1) write_file(dir / "comparison.csv", gap_csv(run.pairs.front().gap));
+  if (run.pairs.size() > 1) {
+    write_file(dir / "comparison.csv", gap_csv(run.pairs.front().gap), stop);
+  }
   write_file(dir / kResolvedScenarioName, resolved_scenario_yaml(scenario));
   write_file(dir / "summary.json", summary_json(scenario, run));
 }

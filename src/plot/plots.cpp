@@ -97,16 +97,19 @@ std::string palette() {
 }
 
 // gnuplot lines that set <name>_lo and <name>_hi to the range of column `col` over `files`,
-// padded by 5 %: one scale for figures that are to be compared side by side.
+// padded by 5 %: one scale for figures that are to be compared side by side. A file whose
+// column holds no number (an absent cross-track column is all nan) only makes gnuplot warn and
+// leave STATS_* as they were, so they are cleared before each file and read only if set again.
 std::string range_over(const std::string& name, const std::vector<std::string>& files, int col,
                        const std::string& using_expression = "") {
   std::ostringstream gp;
   gp << name << "_lo = 1e300\n" << name << "_hi = -1e300\n";
   for (const std::string& file : files) {
-    gp << "stats " << gnuplot_quote(file) << " skip 1 using "
+    gp << "undefine STATS_*\nstats " << gnuplot_quote(file) << " skip 1 using "
        << (using_expression.empty() ? std::to_string(col) : using_expression) << " nooutput\n"
-       << name << "_lo = STATS_min < " << name << "_lo ? STATS_min : " << name << "_lo\n"
-       << name << "_hi = STATS_max > " << name << "_hi ? STATS_max : " << name << "_hi\n";
+       << "if (exists(\"STATS_min\")) { " << name << "_lo = STATS_min < " << name
+       << "_lo ? STATS_min : " << name << "_lo; " << name << "_hi = STATS_max > " << name
+       << "_hi ? STATS_max : " << name << "_hi }\n";
   }
   gp << name << "_pad = " << name << "_hi > " << name << "_lo ? 0.05 * (" << name << "_hi - "
      << name << "_lo) : 1e-3\n"

@@ -1,8 +1,10 @@
 #include "sim/metrics.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/stop.hpp"
 
@@ -12,10 +14,14 @@ namespace {
 
 constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
 
-// Long runs' metrics take seconds; Ctrl-C is honoured between blocks of rows.
+// Long runs' metrics take seconds; Ctrl-C is honoured between blocks of rows, and within the
+// cross-track distances also between blocks of tests (kCrossTrackTestsBetweenStopChecks).
 constexpr std::size_t kRowsBetweenInterruptChecks = 4096;
+constexpr std::uint64_t kMaxTests = std::numeric_limits<std::uint64_t>::max();
 
 double e_l_of(const LogRow& row) { return row.command.errors.e_l; }
+
+std::atomic<CrossTrackCheckHook> check_hook{nullptr};
 
 }  // namespace
 
@@ -89,16 +95,45 @@ std::vector<ChannelSummary> summarise_channels(const RunLog& log) {
   return out;
 }
 
-std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path,
-                                          const StopToken& stop) {
-  std::vector<double> distances;
-  distances.reserve(log.rows.size());
+CrossTrack cross_track_distances(const RunLog& log, const Polyline& path, const StopToken& stop,
+                                 std::uint64_t tests_per_row) {
+  CrossTrack track;
+  const std::size_t rows = log.rows.size();
+  // Saturates rather than wraps for an absurd tests_per_row.
+  const std::uint64_t budget =
+      rows == 0 || tests_per_row <= kMaxTests / rows ? tests_per_row * rows : kMaxTests;
+  std::uint64_t left = budget;
+  std::uint64_t next_check = 0;  // the tests made when `stop` is next checked
+  track.distances.reserve(rows);
   std::size_t hint = 0;  // successive positions are near one another: start where the last was
-  for (std::size_t i = 0; i < log.rows.size(); ++i) {
-    if (i % kRowsBetweenInterruptChecks == 0) stop.throw_if_stopped();
-    distances.push_back(path.distance(log.rows[i].pose.position(), hint));
+  for (std::size_t i = 0; i < rows; ++i) {
+    // A row can cost up to every box and segment, so the checks come by tests as well as rows.
+    if (i % kRowsBetweenInterruptChecks == 0 || budget - left >= next_check) {
+      if (const CrossTrackCheckHook hook = check_hook.load()) hook(i, budget - left);
+      stop.throw_if_stopped();
+      next_check = budget - left + kCrossTrackTestsBetweenStopChecks;
+    }
+    const std::optional<double> d = path.distance(log.rows[i].pose.position(), hint, left);
+    if (!d) {
+      track.distances.assign(rows, kAbsent);
+      track.tests = budget;
+      track.absent = true;
+      return track;
+    }
+    track.distances.push_back(*d);
   }
-  return distances;
+  track.tests = budget - left;
+  return track;
+}
+
+void set_cross_track_check_hook(CrossTrackCheckHook hook) { check_hook.store(hook); }
+
+std::string cross_track_absent_warning(const RunLog& log) {
+  return "the cross-track distances are absent (null in summary.json, nan in " + log.plant +
+         ".csv): proving which part of the path is nearest took more than the budget of " +
+         std::to_string(kCrossTrackTestsPerRow) +
+         " box and segment tests a row, as when the robot stays about as far from long "
+         "stretches of the path (near the centre of a circle of many laps)";
 }
 
 RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
@@ -110,6 +145,7 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   std::size_t limited = 0;
   std::size_t drive_limited = 0;
   std::size_t guarded = 0;
+  bool track_absent = false;
   m.settling_time_e_l = settling_time(log, params.settle_band, e_l_of);
 
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
@@ -118,6 +154,8 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
     const ControlCommand& c = row.command;
     e_l.add(c.errors.e_l);
     e_theta.add(c.errors.e_theta);
+    // A figure over some of the rows would pass for one over all of them.
+    track_absent = track_absent || std::isnan(cross_track[i]);
     track.add(cross_track[i]);
     distance.add(c.errors.distance);
     if (row.t >= m.transient) {
@@ -144,6 +182,10 @@ RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_t
   m.max_cross_track = track.max();
   m.rms_cross_track_settled = track_settled.rms();
   m.max_cross_track_settled = track_settled.max();
+  if (track_absent) {
+    m.rms_cross_track = m.max_cross_track = kAbsent;
+    m.rms_cross_track_settled = m.max_cross_track_settled = kAbsent;
+  }
   m.rms_distance = distance.rms();
   m.rms_distance_settled = distance_settled.rms();
   if (log.rows.empty()) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,11 +99,46 @@ struct ChannelSummary {
 /// One summary per extra channel of the log, in channel order.
 std::vector<ChannelSummary> summarise_channels(const RunLog& log);
 
-/// Per-row distance [m] from R to the reference path; checks `stop` between blocks of rows.
-std::vector<double> cross_track_distances(const RunLog& log, const Polyline& path,
-                                          const StopToken& stop = {});
+/// The most box and segment tests (Polyline::distance) the cross-track distances of a run may
+/// make, per row of its log, spent over the whole run. Measured on the shipped scenarios, a
+/// robot that follows its path needs 25 to 40 a row and 90 at most (a leaf of 8 segments and
+/// the boxes down to it); a start 3 m off the path 60 a row, one at the centre of a circle 100,
+/// a 400 s spiral 200; each pass of the path over the same ground adds about 30. A robot that
+/// stays about as far from long stretches of the path (near the centre of a circle of many laps
+/// in a samples file) needs nearly every box and segment a row: a million such rows once took
+/// hours. The budget bounds that at 512 tests a row, 5 to 15 ns each: under 10 s for the
+/// longest run a scenario may ask for (bench/kinematic_bench.cpp, BM_CrossTrackCentreOfLaps).
+inline constexpr std::uint64_t kCrossTrackTestsPerRow = 512;
 
-/// The metrics of a run. `cross_track` holds one distance per row.
+/// Between two checks of the stop token the cross-track distances make at most this many tests
+/// and one row's more (about 5 ms at most, and 30 ms for the row of a million-row run's path).
+inline constexpr std::uint64_t kCrossTrackTestsBetweenStopChecks = 1u << 20;
+
+/// Every row's distance [m] from R to the reference path, exact or absent.
+struct CrossTrack {
+  std::vector<double> distances;  // one per row; all NaN when absent
+  std::uint64_t tests = 0;        // the box and segment tests made
+  bool absent = false;            // the budget ran out before every distance was proven
+};
+
+/// The cross-track distances of `log`'s rows within a budget of `tests_per_row` times its rows
+/// (there is no approximate answer: they are all absent when it runs out); checks `stop` between
+/// blocks of rows and of tests.
+CrossTrack cross_track_distances(const RunLog& log, const Polyline& path,
+                                 const StopToken& stop = {},
+                                 std::uint64_t tests_per_row = kCrossTrackTestsPerRow);
+
+/// Called where cross_track_distances checks its stop token, just before the check, with the
+/// rows and tests done so far; none by default. It lets a test raise a stop, or count the
+/// checks, at a known point of this phase, which a signal sent from outside could not hit.
+using CrossTrackCheckHook = void (*)(std::size_t rows, std::uint64_t tests);
+void set_cross_track_check_hook(CrossTrackCheckHook hook);
+
+/// The warning of a run whose cross-track distances are absent, for PlantRun::warnings.
+std::string cross_track_absent_warning(const RunLog& log);
+
+/// The metrics of a run. `cross_track` holds one distance per row; the cross-track metrics are
+/// absent (NaN) if any of them is.
 RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,
                            double duration, const MetricsParams& params,
                            const StopToken& stop = {});

@@ -89,31 +89,57 @@ double Polyline::distance(const Vec2& point) const {
 }
 
 double Polyline::distance(const Vec2& point, std::size_t& hint) const {
+  std::uint64_t unlimited = std::numeric_limits<std::uint64_t>::max();
+  return *distance(point, hint, unlimited);
+}
+
+std::optional<double> Polyline::distance(const Vec2& point, std::size_t& hint,
+                                         std::uint64_t& budget) const {
   if (nodes_.empty()) return (point - vertices_.front()).norm();
+  // Takes `tests` from the budget; false, with the budget spent, when it has not that many.
+  const auto spend = [&budget](std::uint64_t tests) {
+    if (tests > budget) {
+      budget = 0;
+      return false;
+    }
+    budget -= tests;
+    return true;
+  };
   if (hint >= leaves_.size()) hint = 0;
-  double best_sq = segments_distance_sq(nodes_[leaves_[hint]], point);
+  const Node& start = nodes_[leaves_[hint]];
+  if (!spend(start.last - start.first + 1)) return std::nullopt;
+  double best_sq = segments_distance_sq(start, point);
   std::int32_t best_leaf = leaves_[hint];
   // Depth-first, nearer child first; a box no nearer than the best so far is skipped whole.
-  std::int32_t stack[64];
+  // Each box is measured once, when its parent is opened, and carried on the stack.
+  struct Pending {
+    std::int32_t node;
+    double box_sq;
+  };
+  Pending stack[64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, box_distance_sq(nodes_[0].low, nodes_[0].high, point)};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (box_distance_sq(node.low, node.high, point) >= best_sq) continue;
+    const Pending pending = stack[--top];
+    if (pending.box_sq >= best_sq) continue;
+    const Node& node = nodes_[pending.node];
     if (node.left < 0) {
+      if (!spend(node.last - node.first)) return std::nullopt;
       const double d_sq = segments_distance_sq(node, point);
       if (d_sq < best_sq) {
         best_sq = d_sq;
-        best_leaf = static_cast<std::int32_t>(&node - nodes_.data());
+        best_leaf = pending.node;
       }
       continue;
     }
+    if (!spend(2)) return std::nullopt;
     const Node& left = nodes_[node.left];
     const Node& right = nodes_[node.right];
-    const bool left_nearer = box_distance_sq(left.low, left.high, point) <=
-                             box_distance_sq(right.low, right.high, point);
-    stack[top++] = left_nearer ? node.right : node.left;
-    stack[top++] = left_nearer ? node.left : node.right;
+    const double left_sq = box_distance_sq(left.low, left.high, point);
+    const double right_sq = box_distance_sq(right.low, right.high, point);
+    const bool left_nearer = left_sq <= right_sq;
+    stack[top++] = left_nearer ? Pending{node.right, right_sq} : Pending{node.left, left_sq};
+    stack[top++] = left_nearer ? Pending{node.left, left_sq} : Pending{node.right, right_sq};
   }
   // Leaves are numbered in path order, as build() made them; find the one that answered.
   const auto found = std::lower_bound(

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/types.hpp"
@@ -16,7 +17,10 @@ namespace wmr {
 /// the best distance found so far: about log(n) boxes for a point near an open path, instead
 /// of every segment. A query may start from the leaf that answered the previous one, which
 /// for a robot's successive positions gives a tight bound at once. A path that passes k times
-/// over the same ground makes a query there look at k times as many segments.
+/// over the same ground makes a query there look at k times as many segments, and a point about
+/// as far from every part of a long path (the centre of a circle of many laps) at all of them:
+/// proving which segment is nearest then takes a test of nearly every one. The budgeted query
+/// bounds that work up front.
 class Polyline {
  public:
   explicit Polyline(std::vector<Vec2> vertices);
@@ -31,6 +35,11 @@ class Polyline {
   /// The same, starting from leaf `hint` (any value is safe) and setting it to the leaf that
   /// holds the nearest segment, for the next query near this one.
   double distance(const Vec2& point, std::size_t& hint) const;
+
+  /// The same within `budget` tests (the distance to one box or to one segment each), which it
+  /// lowers by those it makes; nothing if they run out before the nearest segment is proven
+  /// (`budget` is then 0). An answer is always the exact one, never an estimate.
+  std::optional<double> distance(const Vec2& point, std::size_t& hint, std::uint64_t& budget) const;
 
   const std::vector<Vec2>& vertices() const { return vertices_; }
 

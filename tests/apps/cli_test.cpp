@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "core/process.hpp"
 #include "scenario/load.hpp"
@@ -338,6 +339,101 @@ TEST(CliRun, AVideoWithoutFfmpegIsRefusedUpFront) {
   EXPECT_FALSE(fs::exists(tmp / "o"));
 }
 
+// A gnuplot that fails (here a script first on PATH that complains and exits 3) costs the
+// plots, not the run: exit 0, a line that says where gnuplot's messages are, and the output
+// committed with its script and that log, both in the manifest (so that the next run may
+// replace the folder).
+TEST(CliRun, AFailingGnuplotIsNamedAndTheOutputKeptWithItsLog) {
+  test::TempDir tmp;
+  fs::create_directory(tmp / "bin");
+  test::write_text(tmp / "bin/gnuplot",
+                   "#!/bin/sh\necho \"gnuplot: no cairo today\" >&2\nexit 3\n");
+  fs::permissions(tmp / "bin/gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", ((tmp / "bin").string() + ":" + path).c_str(), 1);
+  const CliResult r =
+      cli({"run", scenario("line"), "--plant", "kinematic", "-q", "--out", (tmp / "o").string()});
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "wmr: gnuplot failed (see plots.gp.log in the output folder); no plots\n");
+  EXPECT_EQ(test::read_file(tmp / "o/plots.gp.log"), "gnuplot: no cairo today\n");
+  EXPECT_TRUE(fs::exists(tmp / "o/plots.gp"));
+  EXPECT_TRUE(fs::exists(tmp / "o/summary.json"));
+  EXPECT_FALSE(fs::exists(tmp / "o/paths.png"));
+  const std::string manifest = test::read_file(tmp / "o/.wmr-manifest.json");
+  EXPECT_NE(manifest.find("\"plots.gp.log\""), std::string::npos);
+  EXPECT_EQ(cli({"run", scenario("line"), "--plant", "kinematic", "-q", "--no-plots", "--out",
+                 (tmp / "o").string()})
+                .code,
+            0);
+  EXPECT_FALSE(fs::exists(tmp / "o/plots.gp.log"));
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(tmp.path())) left.push_back(e.path().filename());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"bin", "o"}));
+}
+
+// A scenario in `dir` whose robot stays at the centre of a samples path of ten laps of a 2 m
+// circle that never quite close: each row's cross-track distance would test every one of the
+// path's 8000 segments, past the metric's budget.
+std::string centre_of_laps(const fs::path& dir) {
+  std::string laps = "t,x,y\n";
+  for (int k = 0; k <= 200; ++k) {
+    const double angle = 2.0 * 3.14159265358979 * k / 20.5;
+    laps += std::to_string(0.5 * k) + "," + std::to_string(2.0 * std::cos(angle)) + "," +
+            std::to_string(2.0 * std::sin(angle)) + "\n";
+  }
+  test::write_text(dir / "laps.csv", laps);
+  test::write_text(dir / "centre.yaml",
+                   "duration: 100\ninitial_pose: [0, 0, 0]\n"
+                   "controller: { max_wheel_speed: 0.000001 }\n"
+                   "trajectory: { type: samples, file: laps.csv }\n");
+  return (dir / "centre.yaml").string();
+}
+
+// Past its budget the cross-track metric is absent, never an estimate: the run is ok, its
+// cross-track metrics are null and its column nan, and a warning line says why.
+TEST(CliRun, CrossTrackPastItsBudgetIsAbsentWithAWarning) {
+  test::TempDir tmp;
+  const CliResult r = cli({"run", centre_of_laps(tmp.path()), "--plant", "kinematic", "--no-plots",
+                           "--out", (tmp / "o").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("wmr: warning: kinematic: the cross-track distances are absent (null in "
+                       "summary.json, nan in kinematic.csv)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const auto summary = nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+  const auto& kinematic = summary["plants"]["kinematic"];
+  for (const char* metric : {"rms_cross_track", "max_cross_track", "rms_cross_track_settled",
+                             "max_cross_track_settled"}) {
+    EXPECT_TRUE(kinematic[metric].is_null()) << metric;
+  }
+  EXPECT_TRUE(kinematic["rms_e_l"].is_number());
+  EXPECT_EQ(summary["warnings"].size(), 1u);
+  const auto lines = test::lines_of(test::read_file(tmp / "o/kinematic.csv"));
+  ASSERT_EQ(lines.size(), 2002u);
+  const auto header = test::cells_of(lines[0]);
+  const auto column = std::find(header.begin(), header.end(), "cross_track") - header.begin();
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    ASSERT_EQ(test::cells_of(lines[i])[static_cast<std::size_t>(column)], "nan") << i;
+  }
+}
+
+// The comparison's plots share one cross-track scale over every run; a run whose column is
+// all nan once made gnuplot stop there, and the comparison lost its plots.
+TEST(CliCompare, PlotsRunsWhoseCrossTrackIsAbsent) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "no gnuplot";
+  test::TempDir tmp;
+  const CliResult r =
+      cli({"compare", centre_of_laps(tmp.path()), "--controllers", "carrot_iol,pure_pursuit",
+           "--plant", "kinematic", "-q", "--out", (tmp / "o").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("gnuplot failed"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(tmp / "o/cross_track_kinematic.png"));
+  EXPECT_TRUE(fs::exists(tmp / "o/paths_kinematic.png"));
+}
+
 // --video alone streams the frames into video.mp4 and writes no PNG; with --frames too, both.
 TEST(CliRun, VideoAloneWritesNoPngs) {
   WMR_NEEDS_FRAMES();
@@ -379,6 +475,34 @@ TEST(CliValidate, ReportsOk) {
   const CliResult r = cli({"validate", scenario("spiral")});
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find(": ok (spiral, 800 steps, trajectory spiral)"), std::string::npos);
+}
+
+// validate said ok for a scenario that `wmr run` refuses before its work: physics steps over
+// the limit. It now refuses it too, exit 2, with the same one line; the kinematic plant alone
+// steps no physics, and --plant kinematic is ok.
+TEST(CliValidate, RefusesWhatRunRefusesBeforeItsWork) {
+  WMR_NEEDS_BULLET();
+  test::TempDir tmp;
+  const std::string base = "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n";
+  for (const auto& [name, physics, message] :
+       {std::tuple{"dt.yaml", "physics: { dt: 1e-12 }\n",
+                   "physics.dt: the bullet run needs 10200000000000 physics steps"},
+        {"dt22.yaml", "physics: { dt: 1e-22 }\n", "the bullet run needs about 1.02e+23"},
+        {"settle.yaml", "physics: { settle_time: 1e9 }\n",
+         "the bullet run needs 240000002400 physics steps"}}) {
+    const std::string file = (tmp / name).string();
+    test::write_text(file, base + physics);
+    const CliResult validated = cli({"validate", file});
+    EXPECT_EQ(validated.code, 2) << name;
+    EXPECT_EQ(validated.out, "") << name;
+    EXPECT_NE(validated.err.find(message), std::string::npos) << validated.err;
+    EXPECT_EQ(std::count(validated.err.begin(), validated.err.end(), '\n'), 1) << validated.err;
+    const CliResult ran = cli({"run", file, "--out", (tmp / "out").string()});
+    EXPECT_EQ(ran.code, 2) << name;
+    EXPECT_EQ(validated.err, ran.err);
+    EXPECT_EQ(cli({"validate", file, "--plant", "kinematic"}).code, 0) << name;
+  }
+  EXPECT_FALSE(fs::exists(tmp / "out"));
 }
 
 TEST(CliHelp, ExitsZero) {

@@ -2,11 +2,14 @@
 
 #include <chrono>
 #include <csignal>
+#include <sstream>
 
+#include "apps/cli.hpp"
 #include "apps/wmr_process.hpp"
 #include "control/carrot_iol.hpp"
 #include "core/stop.hpp"
 #include "plant/kinematic_plant.hpp"
+#include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
 #include "test_support.hpp"
 #include "trajectory/analytic.hpp"
@@ -60,6 +63,42 @@ std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   return names;
+}
+
+// The stop source that stop_at_the_cross_track raises.
+StopSource* cross_track_stop = nullptr;
+void stop_at_the_cross_track(std::size_t, std::uint64_t) { cross_track_stop->request(SIGINT); }
+
+// Ctrl-C while the cross-track distances are worked out (up to seconds of a long run) stops
+// the run there, with nothing committed: the previous output stays as it was, and no staging
+// folder is left. The stop is raised at the phase's first check for it, where a signal from
+// outside could only land by chance.
+TEST(Interrupt, CtrlCDuringTheCrossTrackDistancesCommitsNothing) {
+  test::TempDir tmp;
+  const std::string out = (tmp / "out").string();
+  const auto run = [&](const StopToken& stop, std::ostream& err) {
+    const std::vector<std::string> args{
+        "wmr",     "run",       (test::source_dir() / "scenarios/line.yaml").string(),
+        "--plant", "kinematic", "--no-plots",
+        "-q",      "--out",     out};
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    std::ostringstream ignored;
+    return run_cli(static_cast<int>(argv.size()), argv.data(), ignored, err, stop);
+  };
+  std::ostringstream first;
+  ASSERT_EQ(run({}, first), 0) << first.str();
+  const std::string previous = test::read_file(tmp / "out/kinematic.csv");
+  StopSource source;
+  cross_track_stop = &source;
+  set_cross_track_check_hook(stop_at_the_cross_track);
+  std::ostringstream err;
+  const int code = run(source.token(), err);
+  set_cross_track_check_hook(nullptr);
+  EXPECT_EQ(code, 130);
+  EXPECT_EQ(err.str(), "wmr: interrupted by SIGINT (Ctrl-C); the unfinished output was removed\n");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"out"});
+  EXPECT_EQ(test::read_file(tmp / "out/kinematic.csv"), previous);
 }
 
 // The signal comes once the sixth of 801 frames is written: mid-render. Nothing of the run

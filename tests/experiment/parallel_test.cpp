@@ -25,5 +25,17 @@ TEST(ParallelFor, NeverRunsMoreThreadsThanCores) {
   EXPECT_LE(threads.size(), available_cores());
 }
 
+// A sweep of 3 values on 64 cores has 3 threads, whatever --jobs asks; of 100 values, as many
+// as asked, or one per core, never more than the cores.
+TEST(ParallelFor, NeverRunsMoreThreadsThanValues) {
+  EXPECT_EQ(worker_threads(3, 0, 64), 3u);
+  EXPECT_EQ(worker_threads(3, 10, 64), 3u);
+  EXPECT_EQ(worker_threads(1, 64, 64), 1u);
+  EXPECT_EQ(worker_threads(100, 10, 64), 10u);
+  EXPECT_EQ(worker_threads(100, 0, 64), 64u);
+  EXPECT_EQ(worker_threads(100, 1000, 64), 64u);
+  EXPECT_EQ(worker_threads(0, 4, 64), 0u);
+}
+
 }  // namespace
 }  // namespace wmr

@@ -1,10 +1,14 @@
 #include "output/output_dir.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -211,6 +215,134 @@ TEST(StagedDirectory, RemovesTheStagingFoldersOfDeadProcessesOnly) {
   EXPECT_TRUE(fs::exists(tmp / "run.wmr-tmp-3-4/summary.json"));
 }
 
+// The pid of a process that has ended (and was waited for).
+pid_t dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  return child;
+}
+
+// The staging-named folders beside `out`.
+std::vector<std::string> staging_folders(const fs::path& out) {
+  std::vector<std::string> names;
+  for (const std::string& name : entries(out.parent_path())) {
+    if (name.rfind(out.filename().string() + ".wmr-tmp-", 0) == 0) names.push_back(name);
+  }
+  return names;
+}
+
+// Sets `key` of the manifest of `dir` to `value`, as a commit of another process would have
+// written it.
+void set_in_manifest(const fs::path& dir, const std::string& key, const std::string& value) {
+  auto manifest = nlohmann::json::parse(test::read_file(dir / ".wmr-manifest.json"));
+  manifest[key] = value;
+  test::write_text(dir / ".wmr-manifest.json", manifest.dump(1));
+}
+
+// A run killed by SIGKILL while its commit waited for the lock of the parent folder left its
+// complete staging folder for good. The next output removes it, and keeps the old output.
+// The commit is held at that lock by a shared lock of the test's, so the kill always comes
+// there.
+TEST(StagedDirectory, RemovesTheStagingFolderOfACommitKilledAtTheLock) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out, "old");
+  const int parent = ::open(tmp.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  ASSERT_GE(parent, 0);
+  ASSERT_EQ(::flock(parent, LOCK_SH), 0);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "summary.json", "killed");
+    staged.commit();
+    ::_exit(0);
+  }
+  // Complete, and so waiting for the lock: the manifest is written just before it is taken.
+  const auto waiting = [&] {
+    for (const std::string& name : staging_folders(out)) {
+      const auto manifest =
+          nlohmann::json::parse(test::read_file(tmp / name / ".wmr-manifest.json"), nullptr, false);
+      if (manifest.is_object() && manifest.value("state", "") == "complete") return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < 6000 && !waiting(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(waiting());
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  ::close(parent);
+  ASSERT_EQ(staging_folders(out).size(), 1u);
+  EXPECT_EQ(test::read_file(out / "summary.json"), "old");
+  {
+    StagedDirectory next(out, "run");
+    EXPECT_EQ(staging_folders(out), std::vector<std::string>{next.path().filename().string()});
+  }
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+  EXPECT_EQ(test::read_file(out / "summary.json"), "old");
+}
+
+// A run killed while its commit checked the output it had just replaced (moved to the staging
+// name, before deleting it) left that old output for good. The next output removes it: the
+// folder's process is gone, the manifest now in the final folder names it, and it holds only
+// what its own manifest lists. The state is built here as that commit leaves it.
+TEST(StagedDirectory, RemovesTheOutputThatAKilledCommitReplaced) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  const std::string aside = "run.wmr-tmp-" + std::to_string(dead_pid()) + "-0";
+  commit_output(tmp / "old", "old");
+  fs::rename(tmp / "old", tmp / aside);
+  commit_output(out, "new");
+  set_in_manifest(out, "staging", aside);
+  { StagedDirectory next(out, "run"); }
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+  EXPECT_EQ(test::read_file(out / "summary.json"), "new");
+  // The same by the name a file system without an atomic exchange moved it to.
+  commit_output(tmp / "old", "old");
+  fs::rename(tmp / "old", tmp / aside);
+  commit_output(out, "newer");
+  set_in_manifest(out, "aside", aside);
+  { StagedDirectory next(out, "run"); }
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+}
+
+// What stays: such a folder with a file of the user's in it, or an edited one; one whose
+// process still runs (here, this one: it may be checking the folder right now); one that no
+// manifest names (a complete output the user gave a staging name); and a killed run's own
+// complete staging folder with a file added.
+TEST(StagedDirectory, KeepsCompleteStagingFoldersThatAreNotProvablyLeftByAKilledCommit) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  const std::string dead = std::to_string(dead_pid());
+  const auto make = [&](const std::string& name, const std::string& content) {
+    commit_output(tmp / "made", content);
+    fs::rename(tmp / "made", tmp / name);
+  };
+  make("run.wmr-tmp-" + dead + "-1", "user's file inside");
+  test::write_text(tmp / ("run.wmr-tmp-" + dead + "-1") / "notes.txt", "mine");
+  make("run.wmr-tmp-" + dead + "-2", "edited");
+  test::write_text(tmp / ("run.wmr-tmp-" + dead + "-2") / "kinematic.csv", "t,x\n0,1\n");
+  const std::string alive = "run.wmr-tmp-" + std::to_string(::getpid()) + "-999";
+  make(alive, "alive");
+  make("run.wmr-tmp-" + dead + "-3", "named by no manifest");
+  make("run.wmr-tmp-" + dead + "-4", "its own staging folder, with a file added");
+  set_in_manifest(tmp / ("run.wmr-tmp-" + dead + "-4"), "staging", "run.wmr-tmp-" + dead + "-4");
+  test::write_text(tmp / ("run.wmr-tmp-" + dead + "-4") / "added.txt", "mine");
+  commit_output(out, "new");
+  // The final folder's manifest names the first three, as a commit that replaced them would.
+  set_in_manifest(out, "staging", "run.wmr-tmp-" + dead + "-1");
+  set_in_manifest(out, "aside", "run.wmr-tmp-" + dead + "-2");
+  const std::vector<std::string> before = entries(tmp.path());
+  ASSERT_EQ(before.size(), 6u);
+  { StagedDirectory next(out, "run"); }
+  EXPECT_EQ(entries(tmp.path()), before);
+  set_in_manifest(out, "staging", alive);
+  { StagedDirectory next(out, "run"); }
+  EXPECT_EQ(entries(tmp.path()), before);
+  EXPECT_EQ(test::read_file(tmp / ("run.wmr-tmp-" + dead + "-1") / "notes.txt"), "mine");
+}
+
 // A user's edit that keeps the file's size is seen too: the manifest holds a content hash.
 TEST(StagedDirectory, RefusesAnEditThatKeepsTheSize) {
   test::TempDir tmp;
@@ -328,6 +460,53 @@ TEST(StagedDirectory, KnowsWhetherItWouldReplaceSomething) {
   commit_output(tmp / "other");
   StagedDirectory again(tmp / "other", "sweep");
   EXPECT_TRUE(again.would_replace());
+}
+
+// A big file is written a chunk at a time with a check for Ctrl-C before each: here a reader
+// at the end of a pipe asks to stop once it has the first chunk, and the writer stops within
+// one more, of eight. The pipe holds far less than a chunk, so the writer cannot run ahead.
+TEST(WriteFile, StopsBetweenChunks) {
+  test::TempDir tmp;
+  const fs::path pipe = tmp / "pipe";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  StopSource source;
+  std::size_t received = 0;
+  std::jthread reader([&] {
+    const int fd = ::open(pipe.c_str(), O_RDONLY | O_CLOEXEC);
+    std::vector<char> buffer(1 << 16);
+    while (true) {
+      // Exactly the first chunk, then the stop, then whatever else comes.
+      const std::size_t want = received < kWriteChunkBytes
+                                   ? std::min(buffer.size(), kWriteChunkBytes - received)
+                                   : buffer.size();
+      const ssize_t got = ::read(fd, buffer.data(), want);
+      if (got <= 0) break;
+      received += static_cast<std::size_t>(got);
+      if (received == kWriteChunkBytes) source.request(SIGINT);
+    }
+    ::close(fd);
+  });
+  EXPECT_THROW(write_file(pipe, std::string(8 * kWriteChunkBytes, 'x'), source.token()),
+               Interrupted);
+  reader.join();
+  EXPECT_GE(received, kWriteChunkBytes);
+  EXPECT_LE(received, 2 * kWriteChunkBytes);
+}
+
+// Unstopped, a file of several chunks and a part is written whole; a stop asked before the
+// first chunk writes nothing.
+TEST(WriteFile, WritesEveryChunkAndNothingWhenStoppedBefore) {
+  test::TempDir tmp;
+  std::string content(3 * kWriteChunkBytes + 5, 'a');
+  for (std::size_t i = 0; i < content.size(); i += 4093)
+    content[i] = static_cast<char>('b' + i % 7);
+  write_file(tmp / "big.csv", content);
+  EXPECT_EQ(test::read_file(tmp / "big.csv"), content);
+  StopSource source;
+  source.request(SIGTERM);
+  EXPECT_THROW(write_file(tmp / "stopped.csv", content, source.token()), Interrupted);
+  EXPECT_FALSE(fs::exists(tmp / "stopped.csv"));
+  EXPECT_THROW(write_file(tmp / "no/such/folder.csv", "x"), InputError);
 }
 
 }  // namespace

@@ -3,6 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
+#include <limits>
+#include <numbers>
+
+#include "core/stop.hpp"
+#include "trajectory/analytic.hpp"
+#include "trajectory/path_fixtures.hpp"
 
 namespace wmr {
 namespace {
@@ -68,12 +75,6 @@ TEST(Metrics, DefaultTransientIsAQuarterOfTheDuration) {
   EXPECT_TRUE(std::isnan(m.rms_e_l_settled));  // no row at or after 10 s
 }
 
-}  // namespace
-}  // namespace wmr
-
-namespace wmr {
-namespace {
-
 // A run that failed before its first row has no values: NaN (null in JSON), not zeros.
 TEST(Metrics, AreAbsentForARunWithoutRows) {
   const RunLog empty;
@@ -83,6 +84,127 @@ TEST(Metrics, AreAbsentForARunWithoutRows) {
     if (f.name == "transient") continue;
     EXPECT_TRUE(std::isnan(f.value)) << f.name << " = " << f.value;
   }
+}
+
+// A robot that creeps from the centre of `laps` laps of a 2 m circle (a samples file's, that
+// never quite close), one row per `per_row` vertices of the path, as the metric samples a
+// run's path four times a row: the cross-track metric's worst case.
+struct CentreOfLaps {
+  RunLog log;
+  Polyline path;
+};
+CentreOfLaps centre_of_laps(std::size_t rows, int laps) {
+  RunLog log;
+  log.plant = "kinematic";
+  log.rows.resize(rows);
+  for (std::size_t i = 0; i < rows; ++i) log.rows[i].pose = {1e-9 * static_cast<double>(i), 0, 0};
+  return {std::move(log), test::laps_of_a_circle(4 * rows, laps)};
+}
+
+// The audit's case, scaled down: every row would test every one of the path's 12,000 segments
+// (36 million tests; a million rows would take hours). The work stops at its budget, and the
+// distances are absent rather than estimated.
+TEST(CrossTrack, TheWorstCaseStopsAtItsBudgetWithTheDistancesAbsent) {
+  const CentreOfLaps run = centre_of_laps(3000, 30);
+  const CrossTrack track = cross_track_distances(run.log, run.path);
+  EXPECT_TRUE(track.absent);
+  EXPECT_EQ(track.tests, kCrossTrackTestsPerRow * 3000);
+  ASSERT_EQ(track.distances.size(), 3000u);
+  for (const double d : track.distances) EXPECT_TRUE(std::isnan(d));
+  // Without a budget the first 10 rows alone cost more than that budget of 10 rows would.
+  CentreOfLaps few = centre_of_laps(3000, 30);
+  few.log.rows.resize(10);
+  const CrossTrack full =
+      cross_track_distances(few.log, few.path, {}, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_FALSE(full.absent);
+  EXPECT_GE(full.tests, 10u * 12'000u);
+  EXPECT_DOUBLE_EQ(full.distances[9],
+                   test::brute_force_distance(few.path, few.log.rows[9].pose.position()));
+}
+
+// A robot that follows its path stays well inside the budget, and every distance is exact.
+TEST(CrossTrack, AFollowedPathIsExactWellInsideTheBudget) {
+  const auto sway = make_trajectory(SinusoidParams{{0.0, 0.0}, 1.0, 0.3, 0.2});
+  const Polyline path = Polyline::sample(*sway, 40.0, 0.0125);
+  RunLog log;
+  for (int i = 0; i <= 800; ++i) {
+    LogRow row;
+    const Vec2 p = sway->at(0.05 * i).position + Vec2(0.01 * std::sin(0.1 * i), 0.02);
+    row.pose = {p.x(), p.y(), 0.0};
+    log.rows.push_back(row);
+  }
+  const CrossTrack track = cross_track_distances(log, path);
+  EXPECT_FALSE(track.absent);
+  EXPECT_LT(track.tests, 100u * log.rows.size());
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    EXPECT_DOUBLE_EQ(track.distances[i],
+                     test::brute_force_distance(path, log.rows[i].pose.position()))
+        << i;
+  }
+}
+
+// An absent distance in any row makes the four cross-track metrics absent, not a figure over
+// the other rows; the rest are as before.
+TEST(Metrics, OneAbsentCrossTrackMakesTheCrossTrackMetricsAbsent) {
+  const std::vector<double> track = {0.3, 0.4, std::nan(""), 0.0, 0.0};
+  const RunMetrics m = compute_metrics(small_log(), track, 4.0, MetricsParams{2.0, 0.02});
+  for (const double v : {m.rms_cross_track, m.max_cross_track, m.rms_cross_track_settled,
+                         m.max_cross_track_settled}) {
+    EXPECT_TRUE(std::isnan(v));
+  }
+  EXPECT_DOUBLE_EQ(m.max_abs_e_l, 0.3);
+  EXPECT_DOUBLE_EQ(m.peak_wheel_speed, 8.0);
+}
+
+// Ctrl-C in this phase: a stop asked for before it stops it at once.
+TEST(CrossTrack, StopsForAStopAskedBeforeIt) {
+  const CentreOfLaps run = centre_of_laps(100, 2);
+  StopSource source;
+  source.request(SIGTERM);
+  try {
+    cross_track_distances(run.log, run.path, source.token());
+    FAIL() << "the distances ran through the stop";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGTERM);
+  }
+}
+
+// The stop checks of one run: (rows, tests) at each, and after how many checks to ask to stop.
+std::vector<std::pair<std::size_t, std::uint64_t>> checks;
+std::size_t stop_at_check = 0;
+StopSource* hook_source = nullptr;
+
+void record_check(std::size_t rows, std::uint64_t tests) {
+  checks.emplace_back(rows, tests);
+  if (checks.size() == stop_at_check) hook_source->request(SIGINT);
+}
+
+// Rows that each test every segment are checked for a stop by their tests, not only every
+// 4096 rows: at most kCrossTrackTestsBetweenStopChecks and one row's tests apart. A stop asked
+// for at a check is taken there, with no more work.
+TEST(CrossTrack, ChecksForAStopEveryMillionTests) {
+  const CentreOfLaps run = centre_of_laps(1000, 10);  // 4000 segments: 5000 tests a row
+  StopSource source;
+  hook_source = &source;
+  set_cross_track_check_hook(record_check);
+  checks.clear();
+  stop_at_check = 0;
+  const CrossTrack track = cross_track_distances(run.log, run.path, source.token(),
+                                                 std::numeric_limits<std::uint64_t>::max());
+  ASSERT_FALSE(track.absent);
+  ASSERT_GE(track.tests, 1000u * 4000u);
+  ASSERT_GE(checks.size(), 4u);
+  const std::uint64_t one_row = track.tests / 1000 + 1000;
+  for (std::size_t k = 1; k < checks.size(); ++k) {
+    EXPECT_LE(checks[k].second - checks[k - 1].second, kCrossTrackTestsBetweenStopChecks + one_row);
+  }
+  checks.clear();
+  stop_at_check = 3;
+  EXPECT_THROW(cross_track_distances(run.log, run.path, source.token(),
+                                     std::numeric_limits<std::uint64_t>::max()),
+               Interrupted);
+  EXPECT_EQ(checks.size(), 3u);
+  set_cross_track_check_hook(nullptr);
 }
 
 }  // namespace

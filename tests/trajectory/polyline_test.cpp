@@ -8,6 +8,8 @@
 #include <numbers>
 #include <random>
 
+#include "trajectory/path_fixtures.hpp"
+
 namespace wmr {
 namespace {
 
@@ -32,18 +34,11 @@ TEST(Polyline, PrunedSearchEqualsBruteForce) {
   // segment on a long, self-crossing path (a spiral over several turns).
   const auto spiral = make_trajectory(SpiralParams{0.5, 0.04, 0.9});
   const Polyline path = Polyline::sample(*spiral, 40.0, 0.0125);
-  const auto& v = path.vertices();
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coordinate(-4.0, 4.0);
   for (int i = 0; i < 500; ++i) {
     const Vec2 p{coordinate(rng), coordinate(rng)};
-    double brute = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-      const Vec2 ab = v[k + 1] - v[k];
-      const double along = std::clamp((p - v[k]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      brute = std::min(brute, (p - v[k] - along * ab).norm());
-    }
-    EXPECT_DOUBLE_EQ(path.distance(p), brute);
+    EXPECT_DOUBLE_EQ(path.distance(p), test::brute_force_distance(path, p));
   }
 }
 
@@ -53,16 +48,7 @@ TEST(Polyline, PrunedSearchEqualsBruteForce) {
 TEST(Polyline, HintedSearchEqualsBruteForce) {
   const auto spiral = make_trajectory(SpiralParams{0.5, 0.04, 0.9});
   const Polyline path = Polyline::sample(*spiral, 40.0, 0.0125);
-  const auto& v = path.vertices();
-  const auto brute = [&](const Vec2& p) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-      const Vec2 ab = v[k + 1] - v[k];
-      const double along = std::clamp((p - v[k]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (p - v[k] - along * ab).norm());
-    }
-    return best;
-  };
+  const auto brute = [&](const Vec2& p) { return test::brute_force_distance(path, p); };
   std::mt19937_64 rng(11);
   std::normal_distribution<double> offset(0.0, 0.05);
   std::uniform_real_distribution<double> anywhere(-4.0, 4.0);
@@ -83,12 +69,6 @@ TEST(Polyline, OneVertexAndOneSegment) {
   EXPECT_DOUBLE_EQ(segment.distance({0.5, -2.0}, hint), 2.0);
   EXPECT_EQ(hint, 0u);
 }
-
-}  // namespace
-}  // namespace wmr
-
-namespace wmr {
-namespace {
 
 // A circle (and a sinusoid without y drift) repeats its path after 2 pi / |w|: at(t + period)
 // is at(t), and the sampled path of a run of many laps is one lap, whose distances equal
@@ -115,6 +95,51 @@ TEST(Polyline, RepeatingPathsAreSampledOverOnePeriod) {
   EXPECT_DOUBLE_EQ(*sway->period(), 2.0 * std::numbers::pi / 0.3);
   EXPECT_FALSE(make_trajectory(SinusoidParams{{0.0, 0.0}, 1.0, 0.3, 0.2})->period());
   EXPECT_FALSE(make_trajectory(LineParams{})->period());
+}
+
+// A budgeted query gives the exact distance when its budget covers the tests it needs, and
+// nothing (with the budget spent) when it is one test short: never an estimate.
+TEST(Polyline, ABudgetedQueryIsExactOrAbsent) {
+  const auto spiral = make_trajectory(SpiralParams{0.5, 0.04, 0.9});
+  const Polyline path = Polyline::sample(*spiral, 40.0, 0.0125);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coordinate(-4.0, 4.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vec2 p{coordinate(rng), coordinate(rng)};
+    std::size_t hint = 0;
+    constexpr std::uint64_t kPlenty = 1'000'000;
+    std::uint64_t budget = kPlenty;
+    const std::optional<double> d = path.distance(p, hint, budget);
+    ASSERT_TRUE(d);
+    EXPECT_DOUBLE_EQ(*d, test::brute_force_distance(path, p));
+    const std::uint64_t used = kPlenty - budget;
+    EXPECT_GE(used, 8u);  // the first leaf's segments at least
+    hint = 0;
+    budget = used;
+    EXPECT_EQ(path.distance(p, hint, budget), d);
+    EXPECT_EQ(budget, 0u);
+    hint = 0;
+    budget = used - 1;
+    EXPECT_FALSE(path.distance(p, hint, budget));
+    EXPECT_EQ(budget, 0u);
+  }
+}
+
+// The worst case: from the centre of many laps every box is nearer than the 2 m to the
+// nearest chord, so a query tests every segment of every lap.
+TEST(Polyline, AtTheCentreOfManyLapsAQueryTestsEverySegment) {
+  const Polyline laps = test::laps_of_a_circle(20'000, 20.0);
+  std::size_t hint = 0;
+  std::uint64_t budget = std::numeric_limits<std::uint64_t>::max();
+  const Vec2 centre{1e-7, 0.0};
+  const std::optional<double> d = laps.distance(centre, hint, budget);
+  ASSERT_TRUE(d);
+  EXPECT_DOUBLE_EQ(*d, test::brute_force_distance(laps, centre));
+  EXPECT_GE(std::numeric_limits<std::uint64_t>::max() - budget, 20'000u);
+  // Beside the path, the same path takes a leaf per lap and the boxes down to it.
+  budget = std::numeric_limits<std::uint64_t>::max();
+  EXPECT_TRUE(laps.distance({2.001, 0.0}, hint, budget));
+  EXPECT_LE(std::numeric_limits<std::uint64_t>::max() - budget, 20u * 40u);
 }
 
 }  // namespace
