@@ -1,5 +1,6 @@
 #include "model/static_load.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include "model/standing_pose.hpp"
@@ -36,6 +37,25 @@ double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
   }
   const double caster_share = moment / caster_arm;  // [kg]
   return 0.5 * (robot.total_mass() - caster_share) * gravity;
+}
+
+double grip_limit_friction(const RobotDescription& robot, double gravity, double effort) {
+  const double grip_per_unit_friction =
+      static_drive_wheel_load(robot, gravity) * robot.drive.wheel_radius;  // [N m]
+  if (grip_per_unit_friction <= 0.0) return std::numeric_limits<double>::infinity();
+  return effort / grip_per_unit_friction;
+}
+
+double axle_inertia(const RobotDescription& robot, std::size_t joint) {
+  const JointDescription& axle = robot.joints.at(joint);
+  const LinkDescription& link = robot.links.at(joint + 1);
+  // The child link's frame is the joint's, so the axis is in the link frame, as is the COM.
+  const Eigen::Vector3d axis = axle.axis.normalized();
+  const Eigen::Matrix3d rotation = link.inertial_origin.linear();
+  const Eigen::Matrix3d about_com = rotation * link.inertia * rotation.transpose();
+  const Eigen::Vector3d com = link.inertial_origin.translation();
+  const Eigen::Vector3d off_axis = com - com.dot(axis) * axis;
+  return axis.dot(about_com * axis) + link.mass * off_axis.squaredNorm();  // parallel axes
 }
 
 }  // namespace wmr

@@ -44,8 +44,11 @@ struct MujocoParams {
                          .unit = "s",
                          .doc = "MuJoCo's step; it must divide controller.dt",
                          .range = positive(),
-                         .default_text = "0.0025 s, or the largest step below it that divides "
-                                         "controller.dt"});
+                         .default_text = "0.0025 s; below 1.5 times the wheels' grip limit "
+                                         "in physics.friction, 3/4 of a sliding wheel's servo "
+                                         "stability limit 2 I / wheel_kv (0.25 ms on the "
+                                         "shipped robot); then the largest step below that "
+                                         "divides controller.dt"});
     v.field(s.integrator,
             {.name = "integrator", .doc = "euler (semi-implicit) or implicit in velocity"});
     v.field(s.wheel_kv, {.name = "wheel_kv",

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "test_support.hpp"
 
 namespace wmr {
@@ -29,6 +32,35 @@ TEST(StaticLoad, MassOverTheAxleIsAllOnTheWheels) {
   const double total = robot.total_mass();
   EXPECT_NEAR(static_drive_wheel_load(robot, 9.81), 0.5 * total * 9.81, 1e-6);
   EXPECT_NEAR(static_drive_wheel_load(robot, 1.62), 0.5 * total * 1.62, 1e-6);
+}
+
+// The grip limit of the shipped robot: 1 N m against the load above times the 0.1 m radius,
+// 0.56; none without gravity.
+TEST(StaticLoad, TheGripLimitIsTheTorqueOverTheGripPerUnitFriction) {
+  const RobotDescription robot =
+      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
+  const double caster_kg = (3.9 * 0.10 + 0.05 * 0.295 + 0.1 * 0.31) / 0.31;
+  const double load = 0.5 * (5.05 - caster_kg) * 9.81;  // [N]
+  EXPECT_NEAR(grip_limit_friction(robot, 9.81, 1.0), 1.0 / (load * 0.1), 1e-9);
+  EXPECT_NEAR(grip_limit_friction(robot, 9.81, 1.0), 0.56, 0.005);
+  EXPECT_NEAR(grip_limit_friction(robot, 9.81, 2.0), 2.0 / (load * 0.1), 1e-9);
+  EXPECT_TRUE(std::isinf(grip_limit_friction(robot, 0.0, 1.0)));
+}
+
+// A 0.5 kg, 0.1 m cylinder wheel turning about its own axis: m r^2 / 2 = 0.0025 kg m^2, as the
+// URDF's iyy says. Its inertial frame turned a quarter turn about x puts that moment on z,
+// which the axis then picks up, and a centre of mass 0.02 m off the axis adds m d^2.
+TEST(StaticLoad, AxleInertiaIsTheWheelsMomentAboutItsAxis) {
+  RobotDescription robot = load_robot_description(test::source_dir() / "models/diff_drive.urdf");
+  const std::size_t left = robot.drive.left_joint;
+  EXPECT_NEAR(axle_inertia(robot, left), 0.5 * 0.5 * 0.1 * 0.1, 1e-7);
+  LinkDescription& wheel = robot.links[left + 1];
+  wheel.inertia = Eigen::Vector3d(0.0013167, 0.0013167, 0.0025).asDiagonal();
+  wheel.inertial_origin =
+      Eigen::Isometry3d(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(axle_inertia(robot, left), 0.0025, 1e-12);
+  wheel.inertial_origin.translation() = Eigen::Vector3d(0.02, 0.01, 0.0);
+  EXPECT_NEAR(axle_inertia(robot, left), 0.0025 + 0.5 * 0.02 * 0.02, 1e-12);
 }
 
 }  // namespace

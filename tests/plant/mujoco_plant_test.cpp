@@ -268,9 +268,10 @@ std::vector<Pose2> turned_mixed_in_own_frame(double angle, const std::string& ef
 
 // Physics has no preferred direction on a flat floor, so a scenario turned about the origin must
 // log the same path in its own frame, as BulletContacts checks for the Bullet plant. 12 s of the
-// mixed path hold two sharp corners, where the wheels reverse and, with 2 N m motors, slide.
-// Measured: 1.1e-14 m and 6.4e-14 rad apart at both efforts. Before the plant started the robot
-// a nanometre into the ground, the contacts at distance zero were found in the first step at
+// mixed path hold two sharp corners, where the wheels reverse and, with 2 N m motors, slide
+// (which gives MuJoCo its short default step for sliding wheels, 0.25 ms, at 2 N m).
+// Measured at 2.5 ms: 1.1e-14 m and 6.4e-14 rad apart at both efforts. Before the plant started the
+// robot a nanometre into the ground, the contacts at distance zero were found in the first step at
 // some headings and not at others: 4 um apart at 1 N m and 4 mm (sliding) at 2 N m.
 TEST(MujocoPlant, ATurnedScenarioLogsTheSamePathInItsOwnFrame) {
   WMR_NEEDS_MUJOCO();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "test_support.hpp"
 
 namespace wmr {
@@ -292,6 +293,30 @@ TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
             "x.yaml: physics: physics.dt (0.004 s) must divide controller.dt (0.01 s) a "
             "whole number of times");
   EXPECT_EQ(parse(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.002"}}).physics.dt, 0.002);
+}
+
+// Below 1.5 times the grip limit (1 N m / (17.9 N x 0.1 m) = 0.56 on the shipped robot) a
+// wheel may slide, and MuJoCo's default step becomes 3/4 of 2 I / wheel_kv for the wheel's
+// own inertia I = 0.0025 kg m^2: 0.25 ms at wheel_kv 15, half that at twice the gain, fitted
+// to the controller period as before. A step the scenario gives stays; at the default
+// friction, and just above the margin, the default is as it was.
+TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
+  const double grip =
+      1.0 / (0.5 * (5.05 - (3.9 * 0.10 + 0.05 * 0.295 + 0.1 * 0.31) / 0.31) * 9.81 * 0.1);
+  const double limit = 0.75 * 2.0 * 0.0025;  // over wheel_kv [s]
+  EXPECT_EQ(parse(kValid).mujoco.timestep, 0.0025);
+  const auto at = [](double friction, std::vector<Override> more = {}) {
+    more.push_back({"physics.friction", format_number(friction)});
+    return parse(kValid, more).mujoco.timestep;
+  };
+  EXPECT_EQ(at(1.5 * grip * 1.001), 0.0025);
+  EXPECT_DOUBLE_EQ(at(1.5 * grip * 0.999), limit / 15.0);
+  EXPECT_DOUBLE_EQ(at(0.1), limit / 15.0);
+  EXPECT_DOUBLE_EQ(at(0.1, {{"mujoco.wheel_kv", "30"}}), limit / 30.0);
+  EXPECT_DOUBLE_EQ(at(0.1, {{"controller.dt", "0.007"}}), 0.007 / 28.0);
+  EXPECT_EQ(at(0.1, {{"mujoco.timestep", "0.001"}}), 0.001);
+  // Twice the motor torque doubles the grip limit: friction 1 may then slide.
+  EXPECT_DOUBLE_EQ(at(1.0, {{"physics.wheel_effort", "2"}}), limit / 15.0);
 }
 
 }  // namespace

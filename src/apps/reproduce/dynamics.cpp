@@ -18,14 +18,6 @@ namespace {
 constexpr double kGoodEnough = 0.05;
 constexpr const char* kSettledGap = "rms_position_gap_settled";
 
-// [s], MuJoCo's step for the friction rows. Its velocity servo is explicit in MuJoCo 2.2's
-// Euler integrator, stable only while kv dt / I < 2; a sliding wheel's own inertia
-// (0.0025 kg m^2, without the robot's mass behind it) against kv = 15 N m s/rad allows at most
-// 0.33 ms, and at the default 2.5 ms a sliding wheel's servo chatters at full torque and never
-// grips again. (MuJoCo 2.2's implicit integrator does not help: it ignores the torque limit's
-// clamp in its derivative.)
-constexpr const char* kSlidingMujocoStep = "0.00025";
-
 // One thing varied from the defaults, the others held, with `held` overrides for every row.
 struct DynamicsSweep {
   std::string key, label;
@@ -40,10 +32,7 @@ const std::vector<DynamicsSweep>& dynamics_sweeps() {
        "motor effort [N m]",
        {"0.1", "0.2", "0.35", "0.5", "1.0", "2.0"},
        {}},
-      {"physics.friction",
-       "wheel friction",
-       {"0.05", "0.1", "0.2", "0.5", "1.0"},
-       {{"mujoco.timestep", kSlidingMujocoStep}}}};
+      {"physics.friction", "wheel friction", {"0.05", "0.1", "0.2", "0.5", "1.0"}, {}}};
   return sweeps;
 }
 
@@ -125,11 +114,17 @@ TemplateValues grip_values(const ReportContext& ctx) {
   const double effort =
       s.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
   const double radius = robot.drive.wheel_radius;
-  return {{"sliding_mujoco_step_ms", format_number(1e3 * std::stod(kSlidingMujocoStep))},
+  // MuJoCo's default step where a wheel may slide (scenario/load.cpp): a scenario far below
+  // the grip limit shows it, and the lowest friction that keeps the default marks the margin.
+  const double sliding_step =
+      load_scenario(ctx.scenarios / "mixed.yaml", {{"physics.friction", "0.01"}}).mujoco.timestep;
+  return {{"sliding_mujoco_step_ms", format_number(1e3 * sliding_step)},
           {"wheel_load_n", format_number(std::round(10 * load) / 10)},
           {"wheel_radius_m", format_number(radius)},
           {"wheel_effort_nm", format_number(effort)},
-          {"sliding_friction", fixed(effort / (load * radius), 2)}};
+          {"sliding_friction", fixed(grip_limit_friction(robot, s.physics.gravity, effort), 2)},
+          {"sliding_margin_friction",
+           fixed(1.5 * grip_limit_friction(robot, s.physics.gravity, effort), 2)}};
 }
 
 }  // namespace
