@@ -44,20 +44,22 @@ void log_row_values(const RunLog& log, const std::vector<double>& cross_track, s
   values.insert(values.end(), extras.begin(), extras.end());
 }
 
-std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track,
-                       const StopToken& stop) {
-  std::string out;
-  // About 20 numbers of up to 24 characters per row.
-  out.reserve((log.rows.size() + 1) * 24 * (common_log_columns().size() + log.extra_names.size()));
-  auto header = [&](const std::vector<std::string>& names) {
+void log_csv_blocks(const RunLog& log, const std::vector<double>& cross_track,
+                    const std::function<void(std::string_view)>& sink, const StopToken& stop) {
+  std::string block;
+  // A block ends after the row that reaches kCsvBlockBytes: room for it and one more row of
+  // up to 25 characters a number.
+  const std::size_t columns = common_log_columns().size() + log.extra_names.size();
+  block.reserve(kCsvBlockBytes + 25 * columns + 1);
+  const auto header = [&](const std::vector<std::string>& names) {
     for (const std::string& name : names) {
-      if (!out.empty()) out += ',';
-      out += name;
+      if (!block.empty()) block += ',';
+      block += name;
     }
   };
   header(common_log_columns());
   header(log.extra_names);
-  out += '\n';
+  block += '\n';
   std::vector<double> values;
   for (std::size_t i = 0; i < log.rows.size(); ++i) {
     // A million rows take a second or two to format; Ctrl-C is honoured between blocks.
@@ -66,12 +68,24 @@ std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track
     bool first = true;
     // The flags, 0.0 or 1.0, print as 0 and 1.
     for (const double v : values) {
-      if (!first) out += ',';
+      if (!first) block += ',';
       first = false;
-      append_number(out, v);
+      append_number(block, v);
     }
-    out += '\n';
+    block += '\n';
+    if (block.size() >= kCsvBlockBytes) {
+      sink(block);
+      block.clear();
+    }
   }
+  if (!block.empty()) sink(block);
+}
+
+std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track,
+                       const StopToken& stop) {
+  std::string out;
+  log_csv_blocks(
+      log, cross_track, [&](std::string_view block) { out += block; }, stop);
   return out;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/stop.hpp"
@@ -22,5 +24,14 @@ void log_row_values(const RunLog& log, const std::vector<double>& cross_track, s
 /// holds one distance [m] per row. Numbers are shortest round-trip doubles; flags are 0 or 1.
 std::string log_to_csv(const RunLog& log, const std::vector<double>& cross_track,
                        const StopToken& stop = {});
+
+/// About how much of that text log_csv_blocks hands over at a time [bytes].
+inline constexpr std::size_t kCsvBlockBytes = std::size_t{64} << 10;
+
+/// The same text handed to `sink` in blocks of whole rows of about kCsvBlockBytes, so that it
+/// need never be held whole (a million-row log's is 321 MB), nor its pages touched more than
+/// once; checks `stop` between blocks of rows.
+void log_csv_blocks(const RunLog& log, const std::vector<double>& cross_track,
+                    const std::function<void(std::string_view)>& sink, const StopToken& stop = {});
 
 }  // namespace wmr

@@ -592,23 +592,42 @@ void StagedDirectory::discard_previous() {
   remove_with_manifest_last(staging_);
 }
 
-void write_file(const fs::path& file, std::string_view content, const StopToken& stop) {
-  stop.throw_if_stopped();
-  const auto failed = [&] {
-    return InputError(shown(file.string(), 200) + ": cannot write the file");
-  };
-  FileDescriptor fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
-  if (fd.get() < 0) throw failed();
-  for (std::size_t done = 0; done < content.size();) {
-    if (done % kWriteChunkBytes == 0 && done > 0) stop.throw_if_stopped();
+FileWriter::FileWriter(const fs::path& file, const StopToken& stop) : file_(file), stop_(stop) {
+  stop_.throw_if_stopped();
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw failure();
+}
+
+FileWriter::~FileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+InputError FileWriter::failure() const {
+  return InputError(shown(file_.string(), 200) + ": cannot write the file");
+}
+
+void FileWriter::write(std::string_view bytes) {
+  for (std::size_t done = 0; done < bytes.size();) {
+    if (written_ % kWriteChunkBytes == 0 && written_ > 0) stop_.throw_if_stopped();
     const std::size_t chunk =
-        std::min(kWriteChunkBytes - done % kWriteChunkBytes, content.size() - done);
-    const ssize_t wrote = ::write(fd.get(), content.data() + done, chunk);
+        std::min(kWriteChunkBytes - written_ % kWriteChunkBytes, bytes.size() - done);
+    const ssize_t wrote = ::write(fd_, bytes.data() + done, chunk);
     if (wrote < 0 && errno == EINTR) continue;
-    if (wrote <= 0) throw failed();
+    if (wrote <= 0) throw failure();
     done += static_cast<std::size_t>(wrote);
+    written_ += static_cast<std::size_t>(wrote);
   }
-  if (::close(fd.release()) != 0) throw failed();
+}
+
+void FileWriter::close() {
+  const int fd = std::exchange(fd_, -1);
+  if (::close(fd) != 0) throw failure();
+}
+
+void write_file(const fs::path& file, std::string_view content, const StopToken& stop) {
+  FileWriter out(file, stop);
+  out.write(content);
+  out.close();
 }
 
 }  // namespace wmr

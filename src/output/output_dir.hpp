@@ -1,9 +1,11 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
 
+#include "core/error.hpp"
 #include "core/stop.hpp"
 
 namespace wmr {
@@ -83,13 +85,35 @@ class StagedDirectory {
 /// it is absent, empty, or holds only what its manifest lists. `shown` names it in the reason.
 std::string replacement_refusal(const std::filesystem::path& dir, std::string_view shown);
 
-/// write_file's unit: it checks its stop token before each of them.
+/// FileWriter's unit: it checks its stop token before each of them.
 inline constexpr std::size_t kWriteChunkBytes = 1 << 20;
 
-/// Writes `content` to `file`, kWriteChunkBytes at a time, checking `stop` before each (a
-/// million-row CSV is 321 MB, seconds of writing on a slow disk); throws InputError naming the
-/// file if that fails, or Interrupted, leaving what was written (the caller's staging folder
-/// is then discarded whole).
+/// A file written from pieces, so that a large output (a million-row log is 321 MB of text)
+/// need not be held whole: it is created (or truncated) when the writer is made, and written
+/// kWriteChunkBytes at a time with a check of `stop` before each. Each call throws InputError
+/// naming the file if the system refuses, or Interrupted, leaving what was written (the
+/// caller's staging folder is then discarded whole).
+class FileWriter {
+ public:
+  FileWriter(const std::filesystem::path& file, const StopToken& stop);
+  ~FileWriter();
+  FileWriter(const FileWriter&) = delete;
+  FileWriter& operator=(const FileWriter&) = delete;
+
+  void write(std::string_view bytes);
+  /// Closes the file; a write the system deferred can fail only here.
+  void close();
+
+ private:
+  InputError failure() const;
+
+  std::filesystem::path file_;
+  StopToken stop_;
+  int fd_ = -1;
+  std::size_t written_ = 0;  // [bytes]
+};
+
+/// Writes `content` to `file` through a FileWriter.
 void write_file(const std::filesystem::path& file, std::string_view content,
                 const StopToken& stop = {});
 

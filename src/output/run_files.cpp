@@ -143,7 +143,10 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
 void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
                      const ScenarioRun& run, const StopToken& stop) {
   for (const PlantRun& p : run.plants) {
-    write_file(dir / (p.log.plant + ".csv"), log_to_csv(p.log, p.cross_track, stop), stop);
+    FileWriter csv(dir / (p.log.plant + ".csv"), stop);
+    log_csv_blocks(
+        p.log, p.cross_track, [&](std::string_view block) { csv.write(block); }, stop);
+    csv.close();
   }
   for (const PlantPair& pair : run.pairs) {
     write_file(dir / comparison_file(run, pair), gap_csv(pair.gap), stop);
