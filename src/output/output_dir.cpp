@@ -99,7 +99,9 @@ std::string content_hash(const fs::path& file, const StopToken* stop) {
   };
   std::uint64_t hash = 0x9e3779b97f4a7c15ull;
   std::uint64_t length = 0;
-  std::array<unsigned char, 1 << 16> buffer{};
+  // 16 KiB: the stack pages a larger buffer touches cost more page faults (tens of
+  // microseconds each on a virtual machine) than the extra reads cost.
+  std::array<unsigned char, 1 << 14> buffer{};
   std::size_t blocks = 0;
   while (true) {
     ssize_t got = 0;
@@ -126,7 +128,7 @@ std::string content_hash(const fs::path& file, const StopToken* stop) {
       hash = mix(hash ^ word);
     }
     if (got < static_cast<ssize_t>(buffer.size())) break;
-    if (++blocks % 64 == 0 && stop) stop->throw_if_stopped();
+    if (++blocks % 256 == 0 && stop) stop->throw_if_stopped();  // every 4 MiB
   }
   hash = mix(hash ^ length);
   char text[17];
