@@ -157,10 +157,14 @@ namespace {
 // A run of `plant` that needs `steps` physics steps, `key` [s] apart, past the budget.
 [[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant, const char* key,
                                 double steps) {
-  throw InputError(shown(scenario.source.string(), 200) + ": " + key + ": the " + plant +
-                   " run needs " + describe_count(steps) +
-                   " physics steps (physics.settle_time and duration over " + key +
-                   "); the limit is " + std::to_string(kMaxPhysicsSteps));
+  throw InputError(
+      shown(scenario.source.string(), 200) + ": " + key + ": the " + plant + " run needs " +
+      describe_count(steps) + " physics steps (physics.settle_time and duration over " + key +
+      "); the limit is " + std::to_string(kMaxPhysicsSteps) +
+      (plant == "mujoco" ? "; mujoco.timestep is " + format_number(scenario.mujoco.timestep) +
+                               " s, by default shorter where the wheels may slide "
+                               "(wmr keys)"
+                         : std::string()));
 }
 
 }  // namespace

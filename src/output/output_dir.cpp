@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <system_error>
@@ -277,6 +276,23 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
   });
 }
 
+// Marks the wmr folder `dir` as being discarded, so that a removal cut short is finished by
+// the next run. The manifest is rewritten in place without following a symbolic link, which
+// a hostile folder could have put there since it was read.
+void mark_discarding(const fs::path& dir, const std::string& command) {
+  const FileDescriptor fd(
+      ::open((dir / kManifestName).c_str(), O_WRONLY | O_TRUNC | O_NOFOLLOW | O_CLOEXEC));
+  if (fd.get() < 0) return;
+  const std::string text =
+      manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding);
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t wrote = ::write(fd.get(), text.data() + done, text.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) return;
+    done += static_cast<std::size_t>(wrote);
+  }
+}
+
 // Removes a folder of wmr's with its manifest last, so that a removal cut short by SIGKILL
 // still leaves the manifest that lets the next run finish it.
 void remove_with_manifest_last(const fs::path& dir) {
@@ -344,6 +360,14 @@ bool left_by_a_killed_commit(const fs::path& dir, const Manifest& manifest,
                              const fs::path& final_dir, const StopToken& stop) {
   const std::string name = dir.filename().string();
   if (staging_owner_runs(name)) return false;
+  std::error_code ec;
+  // A commit without an atomic exchange, killed between its two renames, leaves no final
+  // folder, the new output here and the old one at the name it was moved to: both stay, for
+  // the user to choose from.
+  if (!manifest.aside.empty() && !fs::exists(fs::symlink_status(final_dir, ec)) &&
+      fs::exists(fs::symlink_status(dir.parent_path() / manifest.aside, ec))) {
+    return false;
+  }
   bool ours = manifest.staging == name;
   if (!ours) {
     const std::optional<Manifest> replacing = read_manifest(final_dir);
@@ -357,6 +381,11 @@ bool left_by_a_killed_commit(const fs::path& dir, const Manifest& manifest,
 // a manifest that marks them as staged or being discarded by wmr, or nothing in them at all,
 // or a complete one left by a commit that was killed (left_by_a_killed_commit).
 void remove_stale_staging(const fs::path& final_dir, const StopToken& stop) {
+  // Exclusive, as a commit holds it from its swap until the output it replaced is removed:
+  // that output is unlocked meanwhile, and its owner may run where kill() cannot see it (in
+  // another pid namespace, or on another host sharing the folder).
+  const FileDescriptor parent_lock(open_directory(final_dir.parent_path()));
+  if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_EX);
   std::error_code ec;
   const std::string final_name = final_dir.filename().string();
   fs::directory_iterator it(final_dir.parent_path(), ec);
@@ -374,8 +403,7 @@ void remove_stale_staging(const fs::path& final_dir, const StopToken& stop) {
     } else if (left_by_a_killed_commit(candidate, *manifest, final_dir, stop)) {
       // Marked first, so that a removal cut short is finished by the next run even once the
       // final folder no longer names this one.
-      std::ofstream(candidate / kManifestName, std::ios::trunc)
-          << manifest_text(manifest->command, nlohmann::json::array(), ManifestState::kDiscarding);
+      mark_discarding(candidate, manifest->command);
       remove_with_manifest_last(candidate);
     }
   }
@@ -589,8 +617,7 @@ void StagedDirectory::discard_previous() {
     throw InputError(late);
   }
   committed_ = true;
-  std::ofstream(staging_ / kManifestName, std::ios::trunc)
-      << manifest_text(command_, nlohmann::json::array(), ManifestState::kDiscarding);
+  mark_discarding(staging_, command_);
   remove_with_manifest_last(staging_);
 }
 

@@ -389,7 +389,7 @@ double default_mujoco_step(const Scenario& scenario) {
   const double preferred = MujocoParams{}.timestep;
   const PhysicsParams& physics = scenario.physics;
   // Values that the checks after this refuse leave the default for them to name.
-  if (!scenario.model || !(physics.friction > 0.0) || !(scenario.mujoco.wheel_kv > 0.0)) {
+  if (!scenario.model || !(physics.friction >= 0.0) || !(scenario.mujoco.wheel_kv > 0.0)) {
     return preferred;
   }
   const RobotDescription& robot = *scenario.model;

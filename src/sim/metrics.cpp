@@ -96,12 +96,12 @@ std::vector<ChannelSummary> summarise_channels(const RunLog& log) {
 }
 
 CrossTrack cross_track_distances(const RunLog& log, const Polyline& path, const StopToken& stop,
-                                 std::uint64_t tests_per_row) {
+                                 std::uint64_t tests_per_row, std::uint64_t min_tests) {
   CrossTrack track;
   const std::size_t rows = log.rows.size();
   // Saturates rather than wraps for an absurd tests_per_row.
-  const std::uint64_t budget =
-      rows == 0 || tests_per_row <= kMaxTests / rows ? tests_per_row * rows : kMaxTests;
+  const std::uint64_t budget = std::max(
+      min_tests, rows == 0 || tests_per_row <= kMaxTests / rows ? tests_per_row * rows : kMaxTests);
   std::uint64_t left = budget;
   std::uint64_t next_check = 0;  // the tests made when `stop` is next checked
   track.distances.reserve(rows);
@@ -115,6 +115,7 @@ CrossTrack cross_track_distances(const RunLog& log, const Polyline& path, const 
     }
     const std::optional<double> d = path.distance(log.rows[i].pose.position(), hint, left);
     if (!d) {
+      track.proven_rows = i;
       track.distances.assign(rows, kAbsent);
       track.tests = budget;
       track.absent = true;
@@ -123,6 +124,7 @@ CrossTrack cross_track_distances(const RunLog& log, const Polyline& path, const 
     track.distances.push_back(*d);
   }
   track.tests = budget - left;
+  track.proven_rows = rows;
   return track;
 }
 
@@ -131,9 +133,10 @@ void set_cross_track_check_hook(CrossTrackCheckHook hook) { check_hook.store(hoo
 std::string cross_track_absent_warning(const RunLog& log) {
   return "the cross-track distances are absent (null in summary.json, nan in " + log.plant +
          ".csv): proving which part of the path is nearest took more than the budget of " +
-         std::to_string(kCrossTrackTestsPerRow) +
-         " box and segment tests a row, as when the robot stays about as far from long "
-         "stretches of the path (near the centre of a circle of many laps)";
+         std::to_string(kCrossTrackTestsPerRow) + " box and segment tests a row (and at least " +
+         std::to_string(kCrossTrackMinTests) +
+         " in all), as when the robot stays about as far from long stretches of the path (near "
+         "the centre of a circle of many laps)";
 }
 
 RunMetrics compute_metrics(const RunLog& log, const std::vector<double>& cross_track,

@@ -100,15 +100,22 @@ struct ChannelSummary {
 std::vector<ChannelSummary> summarise_channels(const RunLog& log);
 
 /// The most box and segment tests (Polyline::distance) the cross-track distances of a run may
-/// make, per row of its log, spent over the whole run. Measured on the shipped scenarios, a
-/// robot that follows its path needs 25 to 40 a row and 90 at most (a leaf of 8 segments and
-/// the boxes down to it); a start 3 m off the path 60 a row, one at the centre of a circle 100,
-/// a 400 s spiral 200; each pass of the path over the same ground adds about 30. A robot that
-/// stays about as far from long stretches of the path (near the centre of a circle of many laps
-/// in a samples file) needs nearly every box and segment a row: a million such rows once took
-/// hours. The budget bounds that at 512 tests a row, 5 to 15 ns each: under 10 s for the
-/// longest run a scenario may ask for (bench/kinematic_bench.cpp, BM_CrossTrackCentreOfLaps).
+/// make, per row of its log, spent over the whole run; a run gets at least
+/// kCrossTrackMinTests in all. Measured on the shipped scenarios, a robot that follows its
+/// path needs 25 to 40 a row and 90 at most (a leaf of 8 segments and the boxes down to it); a
+/// start 3 m off the path 60 a row, one at the centre of a circle 100, a 400 s spiral 200; each
+/// pass of the path over the same ground adds about 30, so a path of many laps (a samples file
+/// of a robot's recorded laps) needs that many times more. A robot that stays about as far
+/// from long stretches of the path (near the centre of a circle of many laps) needs nearly
+/// every box and segment a row: a million such rows once took hours. The budget bounds that at
+/// 512 tests a row, 5 to 15 ns each: under 10 s for the longest run a scenario may ask for
+/// (bench/kinematic_bench.cpp, BM_CrossTrackCentreOfLaps).
 inline constexpr std::uint64_t kCrossTrackTestsPerRow = 512;
+
+/// The budget of a short run: 2^26 tests, 0.3 to 1 s, so that a path of a hundred laps
+/// tracked closely keeps its metric over thousands of rows (8,000 rows of 95 laps need 23
+/// million).
+inline constexpr std::uint64_t kCrossTrackMinTests = std::uint64_t{1} << 26;
 
 /// Between two checks of the stop token the cross-track distances make at most this many tests
 /// and one row's more (about 5 ms at most, and 30 ms for the row of a million-row run's path).
@@ -118,15 +125,17 @@ inline constexpr std::uint64_t kCrossTrackTestsBetweenStopChecks = 1u << 20;
 struct CrossTrack {
   std::vector<double> distances;  // one per row; all NaN when absent
   std::uint64_t tests = 0;        // the box and segment tests made
+  std::size_t proven_rows = 0;    // the rows whose distance was proven before any ran out
   bool absent = false;            // the budget ran out before every distance was proven
 };
 
-/// The cross-track distances of `log`'s rows within a budget of `tests_per_row` times its rows
-/// (there is no approximate answer: they are all absent when it runs out); checks `stop` between
-/// blocks of rows and of tests.
+/// The cross-track distances of `log`'s rows within a budget of `tests_per_row` times its rows,
+/// or `min_tests` if that is more (there is no approximate answer: they are all absent when it
+/// runs out); checks `stop` between blocks of rows and of tests.
 CrossTrack cross_track_distances(const RunLog& log, const Polyline& path,
                                  const StopToken& stop = {},
-                                 std::uint64_t tests_per_row = kCrossTrackTestsPerRow);
+                                 std::uint64_t tests_per_row = kCrossTrackTestsPerRow,
+                                 std::uint64_t min_tests = kCrossTrackMinTests);
 
 /// Called where cross_track_distances checks its stop token, just before the check, with the
 /// rows and tests done so far; none by default. It lets a test raise a stop, or count the

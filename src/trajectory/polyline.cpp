@@ -107,7 +107,7 @@ std::optional<double> Polyline::distance(const Vec2& point, std::size_t& hint,
   };
   if (hint >= leaves_.size()) hint = 0;
   const Node& start = nodes_[leaves_[hint]];
-  if (!spend(start.last - start.first + 1)) return std::nullopt;
+  if (!spend(start.last - start.first)) return std::nullopt;  // its segments
   double best_sq = segments_distance_sq(start, point);
   std::int32_t best_leaf = leaves_[hint];
   // Depth-first, nearer child first; a box no nearer than the best so far is skipped whole.
@@ -118,6 +118,7 @@ std::optional<double> Polyline::distance(const Vec2& point, std::size_t& hint,
   };
   Pending stack[64];
   int top = 0;
+  if (!spend(1)) return std::nullopt;  // the root's box
   stack[top++] = {0, box_distance_sq(nodes_[0].low, nodes_[0].high, point)};
   while (top > 0) {
     const Pending pending = stack[--top];

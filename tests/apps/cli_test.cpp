@@ -373,19 +373,20 @@ TEST(CliRun, AFailingGnuplotIsNamedAndTheOutputKeptWithItsLog) {
   EXPECT_EQ(left, (std::vector<std::string>{"bin", "o"}));
 }
 
-// A scenario in `dir` whose robot stays at the centre of a samples path of ten laps of a 2 m
-// circle that never quite close: each row's cross-track distance would test every one of the
-// path's 8000 segments, past the metric's budget.
+// A scenario in `dir` whose robot stays at the centre of a samples path of 24 laps of a 2 m
+// circle that never quite close: each of its 5,001 rows' cross-track distance would test
+// every one of the path's 20,000 segments, 100 million tests, past the metric's budget
+// (2^26 in all for a run this short).
 std::string centre_of_laps(const fs::path& dir) {
   std::string laps = "t,x,y\n";
-  for (int k = 0; k <= 200; ++k) {
+  for (int k = 0; k <= 500; ++k) {
     const double angle = 2.0 * 3.14159265358979 * k / 20.5;
     laps += std::to_string(0.5 * k) + "," + std::to_string(2.0 * std::cos(angle)) + "," +
             std::to_string(2.0 * std::sin(angle)) + "\n";
   }
   test::write_text(dir / "laps.csv", laps);
   test::write_text(dir / "centre.yaml",
-                   "duration: 100\ninitial_pose: [0, 0, 0]\n"
+                   "duration: 250\ninitial_pose: [0, 0, 0]\n"
                    "controller: { max_wheel_speed: 0.000001 }\n"
                    "trajectory: { type: samples, file: laps.csv }\n");
   return (dir / "centre.yaml").string();
@@ -412,7 +413,7 @@ TEST(CliRun, CrossTrackPastItsBudgetIsAbsentWithAWarning) {
   EXPECT_TRUE(kinematic["rms_e_l"].is_number());
   EXPECT_EQ(summary["warnings"].size(), 1u);
   const auto lines = test::lines_of(test::read_file(tmp / "o/kinematic.csv"));
-  ASSERT_EQ(lines.size(), 2002u);
+  ASSERT_EQ(lines.size(), 5002u);
   const auto header = test::cells_of(lines[0]);
   const auto column = std::find(header.begin(), header.end(), "cross_track") - header.begin();
   for (std::size_t i = 1; i < lines.size(); ++i) {

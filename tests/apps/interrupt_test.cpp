@@ -91,10 +91,15 @@ TEST(Interrupt, CtrlCDuringTheCrossTrackDistancesCommitsNothing) {
   const std::string previous = test::read_file(tmp / "out/kinematic.csv");
   StopSource source;
   cross_track_stop = &source;
-  set_cross_track_check_hook(stop_at_the_cross_track);
   std::ostringstream err;
-  const int code = run(source.token(), err);
-  set_cross_track_check_hook(nullptr);
+  int code = 0;
+  {
+    set_cross_track_check_hook(stop_at_the_cross_track);
+    struct Unhook {
+      ~Unhook() { set_cross_track_check_hook(nullptr); }
+    } unhook;
+    code = run(source.token(), err);
+  }
   EXPECT_EQ(code, 130);
   EXPECT_EQ(err.str(), "wmr: interrupted by SIGINT (Ctrl-C); the unfinished output was removed\n");
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"out"});

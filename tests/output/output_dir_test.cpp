@@ -248,16 +248,28 @@ TEST(StagedDirectory, RemovesTheStagingFolderOfACommitKilledAtTheLock) {
   test::TempDir tmp;
   const fs::path out = tmp / "run";
   commit_output(out, "old");
-  const int parent = ::open(tmp.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  ASSERT_GE(parent, 0);
-  ASSERT_EQ(::flock(parent, LOCK_SH), 0);
+  // The child makes its output, says so on `ready`, and commits once told to on `go`; the
+  // lock is taken in between, since making the output takes the parent's lock as well.
+  int ready[2];
+  int go[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(go), 0);
   const pid_t child = ::fork();
   if (child == 0) {
     StagedDirectory staged(out, "run");
     write_file(staged.path() / "summary.json", "killed");
+    char byte = 'r';
+    if (::write(ready[1], &byte, 1) != 1 || ::read(go[0], &byte, 1) != 1) ::_exit(1);
     staged.commit();
     ::_exit(0);
   }
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  const int parent = ::open(tmp.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  ASSERT_GE(parent, 0);
+  ASSERT_EQ(::flock(parent, LOCK_SH), 0);
+  ASSERT_EQ(::write(go[1], &byte, 1), 1);
+  for (const int fd : {ready[0], ready[1], go[0], go[1]}) ::close(fd);
   // Complete, and so waiting for the lock: the manifest is written just before it is taken.
   const auto waiting = [&] {
     for (const std::string& name : staging_folders(out)) {
@@ -305,6 +317,30 @@ TEST(StagedDirectory, RemovesTheOutputThatAKilledCommitReplaced) {
   set_in_manifest(out, "aside", aside);
   { StagedDirectory next(out, "run"); }
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+}
+
+// A commit without an atomic exchange, killed between its two renames, leaves no final folder:
+// its new output at its staging name (which its manifest names) and the old one at the name it
+// was moved aside to (which the new one's manifest names too). Neither is removed, so the user
+// keeps both; a run into the same folder then makes it anew beside them.
+TEST(StagedDirectory, KeepsBothOutputsOfACommitCutBetweenItsRenames) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  const std::string dead = std::to_string(dead_pid());
+  const std::string staging = "run.wmr-tmp-" + dead + "-0";
+  const std::string aside = "run.wmr-tmp-" + dead + "-1";
+  commit_output(tmp / "old", "old");
+  fs::rename(tmp / "old", tmp / aside);
+  commit_output(tmp / "new", "new");
+  set_in_manifest(tmp / "new", "staging", staging);
+  set_in_manifest(tmp / "new", "aside", aside);
+  fs::rename(tmp / "new", tmp / staging);
+  commit_output(out, "next");
+  std::vector<std::string> expected{"run", staging, aside};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(entries(tmp.path()), expected);
+  EXPECT_EQ(test::read_file(tmp / staging / "summary.json"), "new");
+  EXPECT_EQ(test::read_file(tmp / aside / "summary.json"), "old");
 }
 
 // What stays: such a folder with a file of the user's in it, or an edited one; one whose

@@ -312,6 +312,7 @@ TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
   EXPECT_EQ(at(1.5 * grip * 1.001), 0.0025);
   EXPECT_DOUBLE_EQ(at(1.5 * grip * 0.999), limit / 15.0);
   EXPECT_DOUBLE_EQ(at(0.1), limit / 15.0);
+  EXPECT_DOUBLE_EQ(at(0.0), limit / 15.0);  // no grip at all: every wheel slides
   EXPECT_DOUBLE_EQ(at(0.1, {{"mujoco.wheel_kv", "30"}}), limit / 30.0);
   EXPECT_DOUBLE_EQ(at(0.1, {{"controller.dt", "0.007"}}), 0.007 / 28.0);
   EXPECT_EQ(at(0.1, {{"mujoco.timestep", "0.001"}}), 0.001);

@@ -102,13 +102,17 @@ CentreOfLaps centre_of_laps(std::size_t rows, int laps) {
 }
 
 // The audit's case, scaled down: every row would test every one of the path's 12,000 segments
-// (36 million tests; a million rows would take hours). The work stops at its budget, and the
-// distances are absent rather than estimated.
+// (36 million tests; a million rows would take hours). Held to 512 tests a row (no floor),
+// the work stops after the rows that budget proves, and the
+// distances are absent rather than estimated. A row costs its 12,000 segments and up to 6,000
+// boxes (two per inner node of 1,500 leaves), so 1.5 million tests prove 85 to 128 rows.
 TEST(CrossTrack, TheWorstCaseStopsAtItsBudgetWithTheDistancesAbsent) {
   const CentreOfLaps run = centre_of_laps(3000, 30);
-  const CrossTrack track = cross_track_distances(run.log, run.path);
+  const CrossTrack track = cross_track_distances(run.log, run.path, {}, kCrossTrackTestsPerRow, 0);
   EXPECT_TRUE(track.absent);
   EXPECT_EQ(track.tests, kCrossTrackTestsPerRow * 3000);
+  EXPECT_GE(track.proven_rows, 85u);
+  EXPECT_LE(track.proven_rows, 128u);
   ASSERT_EQ(track.distances.size(), 3000u);
   for (const double d : track.distances) EXPECT_TRUE(std::isnan(d));
   // Without a budget the first 10 rows alone cost more than that budget of 10 rows would.
@@ -117,9 +121,26 @@ TEST(CrossTrack, TheWorstCaseStopsAtItsBudgetWithTheDistancesAbsent) {
   const CrossTrack full =
       cross_track_distances(few.log, few.path, {}, std::numeric_limits<std::uint64_t>::max());
   EXPECT_FALSE(full.absent);
+  EXPECT_EQ(full.proven_rows, 10u);
   EXPECT_GE(full.tests, 10u * 12'000u);
   EXPECT_DOUBLE_EQ(full.distances[9],
                    test::brute_force_distance(few.path, few.log.rows[9].pose.position()));
+}
+
+// A short run gets at least kCrossTrackMinTests in all: the same 3000 rows at the centre of 30
+// laps (36 million tests) are all proven, and exact.
+TEST(CrossTrack, AShortRunHasTheBudgetsFloor) {
+  const CentreOfLaps run = centre_of_laps(3000, 30);
+  const CrossTrack track = cross_track_distances(run.log, run.path);
+  ASSERT_FALSE(track.absent);
+  EXPECT_EQ(track.proven_rows, 3000u);
+  EXPECT_GE(track.tests, 3000u * 12'000u);
+  EXPECT_LE(track.tests, kCrossTrackMinTests);
+  for (const std::size_t i : {0u, 1500u, 2999u}) {
+    EXPECT_DOUBLE_EQ(track.distances[i],
+                     test::brute_force_distance(run.path, run.log.rows[i].pose.position()))
+        << i;
+  }
 }
 
 // A robot that follows its path stays well inside the budget, and every distance is exact.
@@ -169,6 +190,15 @@ TEST(CrossTrack, StopsForAStopAskedBeforeIt) {
   }
 }
 
+// Sets the check hook for one scope, so that a failed assertion cannot leave it pointing at a
+// stop source that is gone.
+struct ScopedCheckHook {
+  explicit ScopedCheckHook(CrossTrackCheckHook hook) { set_cross_track_check_hook(hook); }
+  ~ScopedCheckHook() { set_cross_track_check_hook(nullptr); }
+  ScopedCheckHook(const ScopedCheckHook&) = delete;
+  ScopedCheckHook& operator=(const ScopedCheckHook&) = delete;
+};
+
 // The stop checks of one run: (rows, tests) at each, and after how many checks to ask to stop.
 std::vector<std::pair<std::size_t, std::uint64_t>> checks;
 std::size_t stop_at_check = 0;
@@ -186,7 +216,7 @@ TEST(CrossTrack, ChecksForAStopEveryMillionTests) {
   const CentreOfLaps run = centre_of_laps(1000, 10);  // 4000 segments: 5000 tests a row
   StopSource source;
   hook_source = &source;
-  set_cross_track_check_hook(record_check);
+  const ScopedCheckHook hook(record_check);
   checks.clear();
   stop_at_check = 0;
   const CrossTrack track = cross_track_distances(run.log, run.path, source.token(),
@@ -204,7 +234,6 @@ TEST(CrossTrack, ChecksForAStopEveryMillionTests) {
                                      std::numeric_limits<std::uint64_t>::max()),
                Interrupted);
   EXPECT_EQ(checks.size(), 3u);
-  set_cross_track_check_hook(nullptr);
 }
 
 }  // namespace
