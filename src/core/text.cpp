@@ -107,4 +107,9 @@ std::string valid_utf8(std::string_view text) {
   return out;
 }
 
+std::size_t line_of(std::string_view text, std::size_t offset) {
+  const std::string_view before = text.substr(0, offset);
+  return 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+}
+
 }  // namespace wmr

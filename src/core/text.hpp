@@ -31,4 +31,7 @@ std::string leaf_key(std::string_view dotted);
 /// U+FFFD. Control characters are kept.
 std::string valid_utf8(std::string_view text);
 
+/// The 1-based line of `text` that holds the byte at `offset`.
+std::size_t line_of(std::string_view text, std::size_t offset);
+
 }  // namespace wmr

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace wmr {
@@ -40,6 +41,17 @@ inline std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
     i += length;
   }
   return std::nullopt;
+}
+
+/// `byte` as messages show it: "0x" and two lower-case hex digits.
+inline std::string hex_byte(unsigned char byte) {
+  constexpr char kDigits[] = "0123456789abcdef";
+  return {'0', 'x', kDigits[byte >> 4], kDigits[byte & 15]};
+}
+
+/// What a message says of `text` whose first bad byte is at `at` (from first_invalid_utf8).
+inline std::string not_utf8_text(std::string_view text, std::size_t at) {
+  return "not UTF-8 text (byte " + hex_byte(static_cast<unsigned char>(text[at])) + ")";
 }
 
 }  // namespace wmr

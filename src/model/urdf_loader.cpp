@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -210,6 +209,12 @@ void check_numbers(const TiXmlDocument& doc, const std::string& file) {
       }
     }
   }
+}
+
+// The refusal of XML nested deeper than kMaxXmlDepth from `line` of the file shown as `name`.
+InputError nested_too_deep(const std::string& name, long line) {
+  return InputError(name + ":" + std::to_string(line) + ": XML nested deeper than " +
+                    std::to_string(kMaxXmlDepth) + " elements");
 }
 
 // The line of the first element, in document order, that lies deeper than `max_depth` in the
@@ -442,8 +447,7 @@ RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
   // TinyXML's own tree, whatever the scan made of the text: past this check nothing (this
   // loader, urdfdom's second parse of the same text) meets more than kMaxXmlDepth levels.
   if (const auto row = row_nested_deeper_than(doc, kMaxXmlDepth)) {
-    throw InputError(name + ":" + std::to_string(*row) + ": XML nested deeper than " +
-                     std::to_string(kMaxXmlDepth) + " elements");
+    throw nested_too_deep(name, *row);
   }
   if (doc.Error()) {
     throw InputError(name + ":" + std::to_string(std::max(1, doc.ErrorRow())) +
@@ -499,14 +503,12 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
                                          const DriveJointNames& drive) {
   const std::string name = shown(display_name, 200);
   const auto line_at = [&](std::size_t offset) {
-    return std::to_string(1 + std::count(urdf_text.begin(), urdf_text.begin() + offset, '\n'));
+    return std::to_string(line_of(urdf_text, offset));
   };
   // TinyXML 2.6 trusts UTF-8 lead bytes and skips the bytes they announce, so a truncated
   // sequence at the end makes it read past the text (found by fuzzing). Check the text first.
   if (const auto bad = first_invalid_utf8(urdf_text)) {
-    char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(urdf_text[*bad]));
-    throw InputError(name + ":" + line_at(*bad) + ": not UTF-8 text (byte " + byte + ")");
+    throw InputError(name + ":" + line_at(*bad) + ": " + not_utf8_text(urdf_text, *bad));
   }
   if (urdf_text.find('\0') != std::string::npos) {
     throw InputError(name + ": binary data (a NUL byte), not a URDF");
@@ -524,8 +526,7 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
     }
   }
   if (const auto line = line_nested_deeper_than(urdf_text, kMaxXmlDepth)) {
-    throw InputError(name + ":" + std::to_string(*line) + ": XML nested deeper than " +
-                     std::to_string(kMaxXmlDepth) + " elements");
+    throw nested_too_deep(name, static_cast<long>(*line));
   }
   return parse_urdf_on_deep_stack(urdf_text, display_name, drive);
 }

@@ -27,11 +27,6 @@ namespace {
 // Scenario files are small; anything bigger is a mistake, not a scenario.
 constexpr std::uintmax_t kMaxScenarioBytes = 1u << 20;
 
-std::string format_hex_byte(unsigned char byte) {
-  constexpr char kDigits[] = "0123456789abcdef";
-  return {kDigits[byte >> 4], kDigits[byte & 15]};
-}
-
 // yaml-cpp's parser recurses once per level of nesting and stops itself at a fixed depth
 // (DepthGuard<500> in 0.7), with the message "bad file"; say what it found instead.
 std::string nested_too_deep(const YAML::DeepRecursion& e) {
@@ -58,8 +53,7 @@ void apply_override(YAML::Node& root, const Override& o, YamlSource& source) {
   }
   for (const auto& [text, what] : {std::pair{&o.key, "key"}, std::pair{&o.value, "value"}}) {
     if (const auto bad = first_invalid_utf8(*text)) {
-      throw InputError(where + "the " + what + " is not UTF-8 text (byte 0x" +
-                       format_hex_byte(static_cast<unsigned char>((*text)[*bad])) + ")");
+      throw InputError(where + "the " + what + " is " + not_utf8_text(*text, *bad));
     }
   }
   const std::vector<std::string> parts = split_key(o.key);
@@ -321,14 +315,13 @@ void refuse_binary(std::string_view yaml_text, const YamlSource& source) {
     const auto byte = static_cast<unsigned char>(yaml_text[i]);
     if (byte == '\n') ++line;
     if (byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') {
-      throw InputError(source.file() + ":" + std::to_string(line) + ": binary data (byte 0x" +
-                       format_hex_byte(byte) + "), not a YAML scenario");
+      throw InputError(source.file() + ":" + std::to_string(line) + ": binary data (byte " +
+                       hex_byte(byte) + "), not a YAML scenario");
     }
   }
   if (const auto bad = first_invalid_utf8(yaml_text)) {
-    const auto line = 1 + std::count(yaml_text.begin(), yaml_text.begin() + *bad, '\n');
-    throw InputError(source.file() + ":" + std::to_string(line) + ": not UTF-8 text (byte 0x" +
-                     format_hex_byte(static_cast<unsigned char>(yaml_text[*bad])) + ")");
+    throw InputError(source.file() + ":" + std::to_string(line_of(yaml_text, *bad)) + ": " +
+                     not_utf8_text(yaml_text, *bad));
   }
 }
 
@@ -384,7 +377,6 @@ ReadContext read_context(const YAML::Node& root) {
 // default friction). Below kSlidingFrictionMargin times the limit, the step is cut to 3/4 of
 // the free wheel's stability limit, which stays within 2 mm of the 0.1 ms run at every friction.
 double default_mujoco_step(const Scenario& scenario) {
-  constexpr double kSlidingFrictionMargin = 1.5;
   constexpr double kShareOfStabilityLimit = 0.75;
   const double preferred = MujocoParams{}.timestep;
   const PhysicsParams& physics = scenario.physics;
@@ -395,9 +387,7 @@ double default_mujoco_step(const Scenario& scenario) {
   const RobotDescription& robot = *scenario.model;
   double grip_limit = 0.0;
   try {
-    const double effort =
-        physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);  // [N m]
-    grip_limit = grip_limit_friction(robot, physics.gravity, effort);
+    grip_limit = wheels_grip_limit(scenario);
   } catch (const std::logic_error&) {
     return preferred;  // no contact behind the axle: no prediction; the slip warning remains
   }
@@ -492,6 +482,16 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<Over
                        const StopToken& stop) {
   const std::string text = read_text_file(file, kMaxScenarioBytes);
   return parse_scenario(text, file.string(), file.parent_path(), overrides, stop);
+}
+
+double drive_wheel_effort(const Scenario& scenario) {
+  const RobotDescription& robot = *scenario.model;
+  return scenario.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
+}
+
+double wheels_grip_limit(const Scenario& scenario) {
+  return grip_limit_friction(*scenario.model, scenario.physics.gravity,
+                             drive_wheel_effort(scenario));
 }
 
 }  // namespace wmr

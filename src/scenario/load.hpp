@@ -25,4 +25,17 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
                         const std::filesystem::path& base_dir,
                         const std::vector<Override>& overrides = {}, const StopToken& stop = {});
 
+/// [N m], the torque limit of the scenario's drive motors: physics.wheel_effort, or the
+/// URDF's effort of the left drive joint.
+double drive_wheel_effort(const Scenario& scenario);
+
+/// The wheel friction below which the scenario's drive wheels, loaded as at rest, slide under
+/// their motors' full torque (grip_limit_friction). Throws std::logic_error for a robot with no
+/// contact behind its axle.
+double wheels_grip_limit(const Scenario& scenario);
+
+/// Below this many times wheels_grip_limit, a wheel may slide in the corners, and MuJoCo's
+/// default step is cut to what a sliding wheel's servo needs (docs/physics-mujoco.md).
+inline constexpr double kSlidingFrictionMargin = 1.5;
+
 }  // namespace wmr

@@ -111,20 +111,18 @@ TemplateValues grip_values(const ReportContext& ctx) {
   const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml");
   const RobotDescription& robot = *s.model;
   const double load = static_drive_wheel_load(robot, s.physics.gravity);
-  const double effort =
-      s.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
   const double radius = robot.drive.wheel_radius;
-  // MuJoCo's default step where a wheel may slide (scenario/load.cpp): a scenario far below
-  // the grip limit shows it, and the lowest friction that keeps the default marks the margin.
+  const double grip_limit = wheels_grip_limit(s);
+  // MuJoCo's default step where a wheel may slide (scenario/load.cpp), as a scenario far
+  // below the grip limit shows it.
   const double sliding_step =
       load_scenario(ctx.scenarios / "mixed.yaml", {{"physics.friction", "0.01"}}).mujoco.timestep;
   return {{"sliding_mujoco_step_ms", format_number(1e3 * sliding_step)},
           {"wheel_load_n", format_number(std::round(10 * load) / 10)},
           {"wheel_radius_m", format_number(radius)},
-          {"wheel_effort_nm", format_number(effort)},
-          {"sliding_friction", fixed(grip_limit_friction(robot, s.physics.gravity, effort), 2)},
-          {"sliding_margin_friction",
-           fixed(1.5 * grip_limit_friction(robot, s.physics.gravity, effort), 2)}};
+          {"wheel_effort_nm", format_number(drive_wheel_effort(s))},
+          {"sliding_friction", fixed(grip_limit, 2)},
+          {"sliding_margin_friction", fixed(kSlidingFrictionMargin * grip_limit, 2)}};
 }
 
 }  // namespace
