@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
 #include "experiment/run.hpp"
 #include "output/log_csv.hpp"

@@ -15,6 +15,10 @@ add_custom_target(wmr_git_commit
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
   COMMENT "wmr: the git commit")
 
+include(${PROJECT_SOURCE_DIR}/cmake/controller_set.cmake)
+wmr_controller_set(${CMAKE_CURRENT_SOURCE_DIR}/control/controllers
+                   ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 # The kinematic core, layer by layer (see docs/design.md, "Layers"): no Bullet, no GL.
 add_library(wmr_core STATIC
   core/diff_drive.cpp
@@ -37,15 +41,11 @@ add_library(wmr_core STATIC
   trajectory/polyline.cpp
   trajectory/samples.cpp
   trajectory/trajectory.cpp
-  control/carrot_classic.cpp
-  control/carrot_iol.cpp
+  ${WMR_CONTROLLER_SOURCES}
   control/controller.cpp
   control/controller_spec.cpp
   control/sampled_data.cpp
   control/drive_limits.cpp
-  control/kanayama.cpp
-  control/point_offset_iol.cpp
-  control/pure_pursuit.cpp
   plant/kinematic_plant.cpp
   plant/odometry.cpp
   plant/registry.cpp
@@ -198,6 +198,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp
               ${CMAKE_CURRENT_BINARY_DIR}/generated/wmr_features.hpp
               ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.hpp
         DESTINATION include/wmr)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/control/controller_set.hpp
+        DESTINATION include/wmr/control)
 install(EXPORT wmrTargets NAMESPACE wmr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wmr)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/wmrConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/wmrConfig.cmake

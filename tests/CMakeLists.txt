@@ -89,6 +89,11 @@ if(WMR_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# A controller is its header plus its line in src/control/controllers/list.cmake.
+add_test(NAME controller_registry
+         COMMAND ${CMAKE_COMMAND} -DWMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/controller_registry_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_set/check.cmake)
 # Includes point down the layers only (see tests/layering.cmake).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                                -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)

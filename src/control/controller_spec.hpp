@@ -7,24 +7,19 @@
 #include <string_view>
 #include <tuple>
 
-#include "control/carrot_classic.hpp"
-#include "control/carrot_iol.hpp"
 #include "control/controller.hpp"
+#include "control/controller_set.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "control/drive_limits.hpp"
-#include "control/kanayama.hpp"
-#include "control/point_offset_iol.hpp"
-#include "control/pure_pursuit.hpp"
 #include "core/params.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace wmr {
 
-/// The closed set of controllers a scenario can run (`controller.type`), one entry each. A
-/// controller is one unit (header and source): its parameter struct (with kName, kDoc and
-/// fields()), its class, and make_controller(params, context); then its include and its entry
-/// here, and its source in src/CMakeLists.txt.
-using ControllerParamsSet = std::tuple<CarrotIolParams, CarrotClassicParams, PurePursuitParams,
-                                       PointOffsetIolParams, KanayamaParams>;
+// ControllerParamsSet, the closed set of controllers a scenario can run (`controller.type`), is
+// written by CMake from src/control/controllers/list.cmake: a controller is its header there
+// (its parameter struct with kName, kDoc and fields(), and make_controller(params, context)),
+// a source beside it if it needs one, and its line in the list.
 
 namespace detail {
 template <class... P>

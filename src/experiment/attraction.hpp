@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "core/stop.hpp"
 
 namespace wmr {

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <functional>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "control/sampled_data.hpp"
 #include "core/stop.hpp"
 #include "scenario/scenario.hpp"

@@ -6,7 +6,7 @@
 
 #include "apps/cli.hpp"
 #include "apps/wmr_process.hpp"
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "core/stop.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "sim/metrics.hpp"

@@ -1,4 +1,4 @@
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 
 #include <gtest/gtest.h>
 

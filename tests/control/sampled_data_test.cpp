@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "experiment/claims.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "sim/simulation.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "core/format.hpp"
 #include "output/run_files.hpp"
 #include "scenario/load.hpp"

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
 #include "plant/kinematic_plant.hpp"

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/carrot_iol.hpp"
+#include "control/controllers/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "trajectory/analytic.hpp"

@@ -1,5 +1,9 @@
 #pragma once
 
+// A controller in one file: the parameters, the law and its factory. (The longer laws keep a
+// source beside their header; both forms are picked up from list.cmake.)
+
+#include <cmath>
 #include <memory>
 
 #include "control/controller.hpp"
@@ -37,19 +41,31 @@ struct PointOffsetIolParams {
   }
 };
 
-/// The point-offset twist that makes B_dot = r_dot + K (r - B) (no limit).
-Twist point_offset_twist(const PointOffsetIolParams& params, const Pose2& pose,
-                         const ReferenceSample& reference);
-
 /// The position of B for the pose.
-Vec2 offset_point(const PointOffsetIolParams& params, const Pose2& pose);
+inline Vec2 offset_point(const PointOffsetIolParams& params, const Pose2& pose) {
+  return pose.position() + params.b_offset * Vec2{std::cos(pose.theta), std::sin(pose.theta)};
+}
+
+/// The point-offset twist that makes B_dot = r_dot + K (r - B) (no limit).
+inline Twist point_offset_twist(const PointOffsetIolParams& params, const Pose2& pose,
+                                const ReferenceSample& reference) {
+  const Vec2 error = reference.position - offset_point(params, pose);
+  const Vec2 wanted = reference.velocity + Vec2{params.k_x * error.x(), params.k_y * error.y()};
+  // B_dot = [c, -b s; s, b c] (v, w); the matrix's determinant is b, never zero.
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  return {c * wanted.x() + s * wanted.y(), (-s * wanted.x() + c * wanted.y()) / params.b_offset};
+}
 
 class PointOffsetIolController final : public Controller {
  public:
   PointOffsetIolController(const PointOffsetIolParams& params, const SharedControl& shared,
                            const DiffDriveGeometry& geometry)
       : params_(params), shared_(shared), geometry_(geometry) {}
-  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+  ControlCommand step(double /*t*/, const Pose2& pose, const ReferenceSample& reference) override {
+    return command_for_twist(point_offset_twist(params_, pose, reference), shared_, geometry_, pose,
+                             reference);
+  }
 
  private:
   PointOffsetIolParams params_;
@@ -57,7 +73,9 @@ class PointOffsetIolController final : public Controller {
   DiffDriveGeometry geometry_;
 };
 
-std::unique_ptr<Controller> make_controller(const PointOffsetIolParams& params,
-                                            const ControllerContext& context);
+inline std::unique_ptr<Controller> make_controller(const PointOffsetIolParams& params,
+                                                   const ControllerContext& context) {
+  return std::make_unique<PointOffsetIolController>(params, context.shared, context.geometry);
+}
 
 }  // namespace wmr

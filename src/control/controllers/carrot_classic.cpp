@@ -1,4 +1,4 @@
-#include "control/carrot_classic.hpp"
+#include "control/controllers/carrot_classic.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "control/pure_pursuit.hpp"
+#include "control/controllers/pure_pursuit.hpp"
 
 #include <algorithm>
 #include <cmath>

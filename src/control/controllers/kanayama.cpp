@@ -1,4 +1,4 @@
-#include "control/kanayama.hpp"
+#include "control/controllers/kanayama.hpp"
 
 #include <cmath>
 

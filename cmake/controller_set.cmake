@@ -1,0 +1,63 @@
+# Writes <generated>/control/controller_set.hpp from src/control/controllers/list.cmake: the
+# controllers' includes and the tuple of their parameter structs, so that adding a controller
+# is its file plus its line in the list. Sets WMR_CONTROLLER_SOURCES to the sources to compile.
+function(wmr_controller_set controllers_dir generated_dir)
+  include(${controllers_dir}/list.cmake)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${controllers_dir}/list.cmake)
+  # A header nobody listed would be a controller that silently does not exist.
+  file(GLOB headers CONFIGURE_DEPENDS RELATIVE ${controllers_dir} ${controllers_dir}/*.hpp)
+  foreach(header ${headers})
+    string(REGEX REPLACE "\\.hpp$" "" name "${header}")
+    if(NOT name IN_LIST WMR_CONTROLLERS)
+      message(FATAL_ERROR "${controllers_dir}/${header}: not in ${controllers_dir}/list.cmake; "
+                          "add the line ${name} there")
+    endif()
+  endforeach()
+  set(includes "")
+  set(types "")
+  set(checks "")
+  set(sources "")
+  foreach(name ${WMR_CONTROLLERS})
+    if(NOT name MATCHES "^[a-z][a-z0-9]*(_[a-z0-9]+)*$")
+      message(FATAL_ERROR "${controllers_dir}/list.cmake: '${name}' is not a snake_case name")
+    endif()
+    if(NOT EXISTS ${controllers_dir}/${name}.hpp)
+      message(FATAL_ERROR "${controllers_dir}/list.cmake: ${name} has no header ${name}.hpp")
+    endif()
+    # snake_case to CamelCase: carrot_iol gives CarrotIolParams.
+    string(REPLACE "_" ";" words "${name}")
+    set(type "")
+    foreach(word ${words})
+      string(SUBSTRING "${word}" 0 1 first)
+      string(SUBSTRING "${word}" 1 -1 rest)
+      string(TOUPPER "${first}" first)
+      string(APPEND type "${first}${rest}")
+    endforeach()
+    string(APPEND type "Params")
+    string(APPEND includes "#include \"control/controllers/${name}.hpp\"\n")
+    list(APPEND types "${type}")
+    string(APPEND checks "static_assert(${type}::kName == std::string_view(\"${name}\"),\n"
+                         "              \"${name}.hpp: ${type}::kName must be its file's name\");\n")
+    if(EXISTS ${controllers_dir}/${name}.cpp)
+      list(APPEND sources ${controllers_dir}/${name}.cpp)
+    endif()
+  endforeach()
+  list(JOIN types ", " type_list)
+  file(CONFIGURE OUTPUT ${generated_dir}/control/controller_set.hpp @ONLY CONTENT
+"#pragma once
+// Written by CMake (cmake/controller_set.cmake) from src/control/controllers/list.cmake.
+
+#include <string_view>
+#include <tuple>
+
+@includes@
+namespace wmr {
+
+/// The closed set of controllers, in the list's order.
+using ControllerParamsSet = std::tuple<@type_list@>;
+
+@checks@
+}  // namespace wmr
+")
+  set(WMR_CONTROLLER_SOURCES ${sources} PARENT_SCOPE)
+endfunction()
