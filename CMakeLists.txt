@@ -50,6 +50,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# The wmr program links yaml-cpp's static archive where there is one (Debian's libyaml-cpp-dev
+# ships it, built position-independent): one shared library fewer to map and relocate is about
+# 11 fewer page faults for every start (README, Speed). Everything else links the shared one.
+option(WMR_STATIC_YAML_CPP "Link the wmr program with yaml-cpp's static archive if found" ON)
+if(WMR_STATIC_YAML_CPP)
+  find_library(WMR_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+endif()
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -71,7 +71,13 @@ add_dependencies(wmr_core wmr_git_commit)
 target_include_directories(wmr_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                            $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                            $<INSTALL_INTERFACE:include/wmr>)
-target_link_libraries(wmr_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
+# yaml-cpp: the static archive for a target that asks for it (WMR_STATIC_YAML_CPP, set on the
+# wmr program only), else the shared library; consumers of the installed package get the latter.
+set(wmr_yaml_cpp yaml-cpp)
+if(WMR_STATIC_YAML_CPP AND WMR_YAML_CPP_ARCHIVE)
+  set(wmr_yaml_cpp "$<IF:$<BOOL:$<TARGET_PROPERTY:WMR_STATIC_YAML_CPP>>,$<BUILD_INTERFACE:${WMR_YAML_CPP_ARCHIVE}>,yaml-cpp>")
+endif()
+target_link_libraries(wmr_core PUBLIC Eigen3::Eigen ${wmr_yaml_cpp} Threads::Threads ${CMAKE_DL_LIBS}
                                PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)
 
 # The physics plant: the only code that includes Bullet (float64 build). Programs load it as
@@ -143,6 +149,7 @@ target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI1
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
+set_target_properties(wmr PROPERTIES WMR_STATIC_YAML_CPP ON)
 
 # The Python module `wmr` (src/python/), beside the programs.
 if(WMR_WITH_PYTHON)

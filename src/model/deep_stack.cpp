@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <exception>
 #include <string>
 
@@ -16,6 +17,11 @@ namespace {
 // Room for glibc's thread descriptor and static TLS, which it places at the top of a stack
 // that it is given, besides any work.
 constexpr std::size_t kMinStack = std::size_t{256} << 10;
+
+// Stack the calling thread must keep beyond what `work` needs before `work` may run on it:
+// signal handlers, lazy symbol binding (which saves the vector registers) and the frames
+// between run_with_stack and `work` all take some of it.
+constexpr std::size_t kCallerMargin = std::size_t{256} << 10;
 
 struct Job {
   const std::function<void()>* work = nullptr;
@@ -66,7 +72,27 @@ class StackMapping {
 
 }  // namespace
 
+std::optional<std::size_t> stack_room() {
+  pthread_attr_t attributes;
+  if (::pthread_getattr_np(::pthread_self(), &attributes) != 0) return std::nullopt;
+  void* lowest = nullptr;
+  std::size_t size = 0;
+  const int error = ::pthread_attr_getstack(&attributes, &lowest, &size);
+  ::pthread_attr_destroy(&attributes);
+  if (error != 0) return std::nullopt;
+  // The stack grows down, from lowest + size to lowest.
+  const auto bottom = reinterpret_cast<std::uintptr_t>(lowest);
+  const auto here = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+  if (here <= bottom || here - bottom > size) return std::nullopt;
+  return here - bottom;
+}
+
 void run_with_stack(std::size_t stack_bytes, const std::function<void()>& work) {
+  if (const auto room = stack_room();
+      room && stack_bytes <= *room && *room - stack_bytes >= kCallerMargin) {
+    work();
+    return;
+  }
   const StackMapping mapping(stack_bytes);
   pthread_attr_t attributes;
   ::pthread_attr_init(&attributes);

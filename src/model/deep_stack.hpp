@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <system_error>
 
 namespace wmr {
@@ -12,15 +13,22 @@ class StackUnavailable : public std::system_error {
   using std::system_error::system_error;
 };
 
-/// Runs `work` on a thread of its own whose stack holds `stack_bytes`, waits for it, and
-/// rethrows here whatever `work` threw. For recursive code whose depth its input decides:
-/// std::thread cannot choose its stack, and the caller's (8 MiB on a main thread, often less on
-/// others) is the system's choice, not the input's.
+/// The stack left below the caller's frame on this thread [bytes], from the bounds the system
+/// gives the thread's stack (for a main thread, its resource limit); nullopt if it cannot say.
+std::optional<std::size_t> stack_room();
+
+/// Runs `work` where `stack_bytes` of stack are sure to be there, and rethrows whatever it
+/// threw. For recursive code whose depth its input decides: std::thread cannot choose its
+/// stack, and the caller's (8 MiB on a main thread, often less on others) is the system's
+/// choice, not the input's.
 ///
-/// The stack is reserved without being committed (MAP_NORESERVE), so a large one costs
-/// address space, and memory only for the pages `work` touches; a guard page below it turns an
-/// overflow into a fault rather than a write into other memory. Throws StackUnavailable if the
-/// stack or the thread cannot be had.
+/// When stack_room() holds `stack_bytes` and a margin, `work` runs on the calling thread: a
+/// thread of its own costs a process that parses one small file about a millisecond of page
+/// faults (its stack, and the malloc arena it gets). Otherwise it runs on a thread of its own,
+/// waited for, whose stack is reserved without being committed (MAP_NORESERVE), so a large one
+/// costs address space, and memory only for the pages `work` touches; a guard page below it
+/// turns an overflow into a fault rather than a write into other memory. Throws
+/// StackUnavailable if that stack or thread cannot be had.
 void run_with_stack(std::size_t stack_bytes, const std::function<void()>& work);
 
 }  // namespace wmr

@@ -438,9 +438,12 @@ std::size_t urdf_parse_stack_bytes(std::string_view urdf_text) {
   return kUrdfStackBase + levels * kUrdfStackPerLevel;
 }
 
-RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
-                                           const std::string& display_name,
-                                           const DriveJointNames& drive) {
+namespace {
+
+// TinyXML's reading of the text: its checks, and the elements' lines for the messages. The
+// tree goes before urdfdom parses the text again, which so reuses its memory (fresh pages
+// are what a short run's start-up mostly pays for).
+ElementLines checked_xml(const std::string& urdf_text, const std::string& display_name) {
   const std::string name = shown(display_name, 200);
   TiXmlDocument doc;
   doc.Parse(urdf_text.c_str());
@@ -457,7 +460,15 @@ RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
     throw InputError(name + ": expected a <robot> element at the top");
   }
   check_numbers(doc, display_name);
-  const ElementLines lines(doc);
+  return ElementLines(doc);
+}
+
+}  // namespace
+
+RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
+                                           const std::string& display_name,
+                                           const DriveJointNames& drive) {
+  const ElementLines lines = checked_xml(urdf_text, display_name);
   const Checker check(display_name, lines);
   if (lines.links() > kMaxUrdfLinks) {
     check.fail("more than " + std::to_string(kMaxUrdfLinks) + " links (" +

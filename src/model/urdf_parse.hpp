@@ -18,8 +18,11 @@ namespace wmr {
 inline constexpr std::size_t kUrdfStackPerLevel = 1024;
 
 /// Stack for everything in the parse but the nesting [bytes]: urdfdom, Eigen and the loader's
-/// checks. A main thread's default, at least four times what they were measured to use.
-inline constexpr std::size_t kUrdfStackBase = std::size_t{8} << 20;
+/// checks, measured at 12 KiB for the shipped model and 128 KiB for the deepest tree of links
+/// the loader takes (dev build); the UrdfParseStack tests hold it to at least three times what
+/// the build they run in measures. Half a main thread's default stack, so that a model of a
+/// few thousand elements is parsed on the main thread itself (run_with_stack).
+inline constexpr std::size_t kUrdfStackBase = std::size_t{4} << 20;
 
 /// The stack a parse of `urdf_text` may need, whatever any scan of it says: each level of
 /// nesting begins at a `<` of its own and holds at least three bytes (`<a>`) before the next

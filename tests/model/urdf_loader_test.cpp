@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <functional>
+#include <optional>
 
 #include "core/error.hpp"
 #include "model/deep_stack.hpp"
@@ -331,6 +332,12 @@ TEST(UrdfParseStack, TheBudgetIsThreeTimesWhatThisBuildMeasures) {
       stack_touched([&] { parse_urdf_on_this_thread(shipped, "shipped.urdf", {}); });
   RecordProperty("stack_of_the_shipped_model", std::to_string(model_stack));
   EXPECT_LE(3 * model_stack, kUrdfStackBase) << model_stack << " B for the shipped model";
+  // The deepest tree of links the loader takes, through urdfdom and the loader's recursion.
+  const std::string deepest = chain_urdf(kMaxUrdfTreeDepth);
+  const std::size_t tree_stack = stack_touched(
+      [&] { EXPECT_THROW(parse_urdf_on_this_thread(deepest, "chain.urdf", {}), InputError); });
+  RecordProperty("stack_of_the_deepest_tree", std::to_string(tree_stack));
+  EXPECT_LE(3 * tree_stack, kUrdfStackBase) << tree_stack << " B for the deepest tree";
   const double nest_rest =
       static_cast<double>(shallow_stack) - static_cast<double>(shallow) * per_level;
   EXPECT_LE(3 * nest_rest, static_cast<double>(kUrdfStackBase));
@@ -368,6 +375,37 @@ TEST(DeepStack, RunsWorkOnAStackOfTheSizeAsked) {
   });
   EXPECT_GE(size, kAsked);
   EXPECT_EQ(sum, 4097u);
+}
+
+// On a thread of a stack size set here, the room reported is that stack less what glibc keeps
+// at its top (its descriptor and TLS) and the frames above; work that fits runs right there,
+// work that does not on a thread of its own.
+TEST(DeepStack, RunsOnTheCallingThreadOnlyWhenItsStackHasRoom) {
+  constexpr std::size_t kStack = std::size_t{16} << 20;
+  struct Seen {
+    std::optional<std::size_t> room;
+    pthread_t outer{}, small{}, large{};
+  } seen;
+  auto body = [](void* out) -> void* {
+    Seen& s = *static_cast<Seen*>(out);
+    s.outer = ::pthread_self();
+    s.room = stack_room();
+    run_with_stack(std::size_t{1} << 20, [&] { s.small = ::pthread_self(); });
+    run_with_stack(kStack, [&] { s.large = ::pthread_self(); });
+    return nullptr;
+  };
+  pthread_attr_t attributes;
+  ::pthread_attr_init(&attributes);
+  ::pthread_attr_setstacksize(&attributes, kStack);
+  pthread_t thread;
+  ASSERT_EQ(::pthread_create(&thread, &attributes, body, &seen), 0);
+  ::pthread_join(thread, nullptr);
+  ::pthread_attr_destroy(&attributes);
+  ASSERT_TRUE(seen.room.has_value());
+  EXPECT_LE(*seen.room, kStack);
+  EXPECT_GE(*seen.room, kStack - (std::size_t{128} << 10));
+  EXPECT_TRUE(::pthread_equal(seen.small, seen.outer)) << "1 MiB fits: no thread of its own";
+  EXPECT_FALSE(::pthread_equal(seen.large, seen.outer)) << "the whole stack cannot fit again";
 }
 
 TEST(DeepStack, RethrowsWhatTheWorkThrows) {
