@@ -10,6 +10,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -115,5 +116,64 @@ BENCHMARK(BM_StartKinematicRun40sReplacing)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Paired: each iteration starts this build's wmr and the baseline's once each, in turns (which
+// goes first alternates), so that both see the same minute of this machine's drifting speed.
+// The time is this build's; the counters give each side's mean wall time and their ratio.
+void paired(benchmark::State& state, const std::vector<std::string>& args,
+            const std::function<void()>& between) {
+  const std::string ours = binary_of(0);
+  const std::string theirs = binary_of(1);
+  if (theirs.empty()) {
+    state.SkipWithError("no baseline: set WMR_BASELINE_BINARY");
+    return;
+  }
+  const auto wall_ms = [&](const std::string& binary) {
+    between();
+    const auto start = std::chrono::steady_clock::now();
+    const Child child = run(binary, args);
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+    return child.status == 0 ? took.count() : -1.0;
+  };
+  double our_total = 0.0, their_total = 0.0;
+  bool ours_first = true;
+  for (auto _ : state) {
+    double our_ms = 0.0, their_ms = 0.0;
+    if (ours_first) {
+      our_ms = wall_ms(ours);
+      their_ms = wall_ms(theirs);
+    } else {
+      their_ms = wall_ms(theirs);
+      our_ms = wall_ms(ours);
+    }
+    ours_first = !ours_first;
+    if (our_ms < 0.0 || their_ms < 0.0) {
+      state.SkipWithError("a binary failed");
+      return;
+    }
+    our_total += our_ms;
+    their_total += their_ms;
+    state.SetIterationTime(our_ms * 1e-3);
+  }
+  const auto iterations = static_cast<double>(state.iterations());
+  state.counters["this_ms"] = our_total / iterations;
+  state.counters["baseline_ms"] = their_total / iterations;
+  state.counters["ratio"] = our_total / their_total;
+}
+
+void BM_PairedVersion(benchmark::State& state) {
+  paired(state, {"--version"}, [] {});
+}
+BENCHMARK(BM_PairedVersion)->Unit(benchmark::kMillisecond)->UseManualTime();
+
+void BM_PairedKinematicRun40s(benchmark::State& state) {
+  const auto out = std::filesystem::temp_directory_path() / "wmr_bench_start_paired";
+  paired(state,
+         {"run", std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml", "--plant", "kinematic",
+          "--no-plots", "-q", "--out", out.string()},
+         [&] { std::filesystem::remove_all(out); });
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_PairedKinematicRun40s)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 }  // namespace
