@@ -4,12 +4,14 @@
 function(wmr_controller_set controllers_dir generated_dir)
   include(${controllers_dir}/list.cmake)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${controllers_dir}/list.cmake)
-  # A header nobody listed would be a controller that silently does not exist.
-  file(GLOB headers CONFIGURE_DEPENDS RELATIVE ${controllers_dir} ${controllers_dir}/*.hpp)
-  foreach(header ${headers})
-    string(REGEX REPLACE "\\.hpp$" "" name "${header}")
+  # A file nobody listed would be a controller, or part of one, that silently does not exist;
+  # the glob also reconfigures when one is added or removed.
+  file(GLOB files CONFIGURE_DEPENDS RELATIVE ${controllers_dir} ${controllers_dir}/*.hpp
+       ${controllers_dir}/*.cpp)
+  foreach(file ${files})
+    string(REGEX REPLACE "\\.(hpp|cpp)$" "" name "${file}")
     if(NOT name IN_LIST WMR_CONTROLLERS)
-      message(FATAL_ERROR "${controllers_dir}/${header}: not in ${controllers_dir}/list.cmake; "
+      message(FATAL_ERROR "${controllers_dir}/${file}: not in ${controllers_dir}/list.cmake; "
                           "add the line ${name} there")
     endif()
   endforeach()

@@ -1,7 +1,7 @@
 """The paper's Follow-the-Carrot law as a wmr Python controller.
 
-It is src/control/carrot_iol.cpp written again in Python, operation for operation, so that
-`wmr.run(scenario, controller=CarrotLaw(scenario))` gives the built-in controller's logs
+It is src/control/controllers/carrot_iol.cpp written again in Python, operation for
+operation, so that `wmr.run(scenario, controller=CarrotLaw(scenario))` gives the built-in controller's logs
 exactly (tests/python/test_controller.py checks it, bench/python_controller.py times it).
 Copy it as the start of your own controller.
 """

@@ -71,11 +71,14 @@ add_dependencies(wmr_core wmr_git_commit)
 target_include_directories(wmr_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                            $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                            $<INSTALL_INTERFACE:include/wmr>)
-# yaml-cpp: the static archive for a target that asks for it (WMR_STATIC_YAML_CPP, set on the
-# wmr program only), else the shared library; consumers of the installed package get the latter.
+# yaml-cpp: the static archive for a target of this build that asks for it (the property
+# WMR_STATIC_YAML_CPP, set on the wmr program only), else the shared library, which is all that
+# consumers of the installed package ever get.
 set(wmr_yaml_cpp yaml-cpp)
 if(WMR_STATIC_YAML_CPP AND WMR_YAML_CPP_ARCHIVE)
-  set(wmr_yaml_cpp "$<IF:$<BOOL:$<TARGET_PROPERTY:WMR_STATIC_YAML_CPP>>,$<BUILD_INTERFACE:${WMR_YAML_CPP_ARCHIVE}>,yaml-cpp>")
+  set(wmr_yaml_cpp
+      "$<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:WMR_STATIC_YAML_CPP>>,${WMR_YAML_CPP_ARCHIVE},yaml-cpp>>"
+      "$<INSTALL_INTERFACE:yaml-cpp>")
 endif()
 target_link_libraries(wmr_core PUBLIC Eigen3::Eigen ${wmr_yaml_cpp} Threads::Threads ${CMAKE_DL_LIBS}
                                PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)

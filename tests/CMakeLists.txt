@@ -93,6 +93,7 @@ endif()
 add_test(NAME controller_registry
          COMMAND ${CMAKE_COMMAND} -DWMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/controller_registry_work
+                 -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_set/check.cmake)
 # Includes point down the layers only (see tests/layering.cmake).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -32,6 +32,11 @@ constexpr std::array<std::string_view, sizeof...(P)> controller_names_of(std::tu
 inline constexpr auto kControllerNames =
     detail::controller_names_of(static_cast<ControllerParamsSet*>(nullptr));
 
+// The paper's controller is the default `controller.type`, and its parameters hold what all
+// controllers share (see shared()): it stays first in list.cmake.
+static_assert(kControllerNames.front() == CarrotIolParams::kName,
+              "carrot_iol must be the first line of src/control/controllers/list.cmake");
+
 /// Whether `name` is a controller of the set.
 bool is_controller_name(std::string_view name);
 

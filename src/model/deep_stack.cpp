@@ -23,6 +23,11 @@ constexpr std::size_t kMinStack = std::size_t{256} << 10;
 // between run_with_stack and `work` all take some of it.
 constexpr std::size_t kCallerMargin = std::size_t{256} << 10;
 
+// The most that work may use of the calling thread's stack. A main thread's stack keeps the
+// pages it once touched, where a stack of its own is unmapped after the work; and under
+// `ulimit -s unlimited` its room is the address space's, with nothing to say no up front.
+constexpr std::size_t kMaxOnCallersStack = std::size_t{64} << 20;
+
 struct Job {
   const std::function<void()>* work = nullptr;
   std::exception_ptr thrown;
@@ -87,9 +92,18 @@ std::optional<std::size_t> stack_room() {
   return here - bottom;
 }
 
+namespace {
+
+bool fits_on_this_thread(std::size_t stack_bytes) {
+  if (stack_bytes > kMaxOnCallersStack) return false;
+  const auto room = stack_room();
+  return room && stack_bytes <= *room && *room - stack_bytes >= kCallerMargin;
+}
+
+}  // namespace
+
 void run_with_stack(std::size_t stack_bytes, const std::function<void()>& work) {
-  if (const auto room = stack_room();
-      room && stack_bytes <= *room && *room - stack_bytes >= kCallerMargin) {
+  if (fits_on_this_thread(stack_bytes)) {
     work();
     return;
   }

@@ -22,9 +22,9 @@ std::optional<std::size_t> stack_room();
 /// stack, and the caller's (8 MiB on a main thread, often less on others) is the system's
 /// choice, not the input's.
 ///
-/// When stack_room() holds `stack_bytes` and a margin, `work` runs on the calling thread: a
-/// thread of its own costs a process that parses one small file about a millisecond of page
-/// faults (its stack, and the malloc arena it gets). Otherwise it runs on a thread of its own,
+/// When `stack_bytes` is at most 64 MiB and stack_room() holds it and 256 KiB more, `work` runs
+/// on the calling thread: a thread of its own was measured at about 200 us a call against 33
+/// us for reading the main thread's stack bounds. Otherwise it runs on a thread of its own,
 /// waited for, whose stack is reserved without being committed (MAP_NORESERVE), so a large one
 /// costs address space, and memory only for the pages `work` touches; a guard page below it
 /// turns an overflow into a fault rather than a write into other memory. Throws

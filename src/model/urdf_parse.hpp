@@ -37,9 +37,10 @@ RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
                                            const std::string& display_name,
                                            const DriveJointNames& drive);
 
-/// parse_urdf_on_this_thread on a thread of its own with urdf_parse_stack_bytes(urdf_text)
-/// of stack. The safety net under the nesting scan: a nest that the scan misses is refused
-/// once TinyXML has parsed it, and cannot overflow the caller's stack.
+/// parse_urdf_on_this_thread where urdf_parse_stack_bytes(urdf_text) of stack are sure to be
+/// there (run_with_stack: the calling thread when its stack has the room, else a thread of its
+/// own). The safety net under the nesting scan: a nest that the scan misses is refused once
+/// TinyXML has parsed it, and cannot overflow the caller's stack.
 RobotDescription parse_urdf_on_deep_stack(const std::string& urdf_text,
                                           const std::string& display_name,
                                           const DriveJointNames& drive);

@@ -1,7 +1,10 @@
 # The controller registry's contract (cmake -P): a new controller is its header plus one line
-# in list.cmake; its source is compiled only when it has one; a header left out of the list,
-# or a listed name with no header, stops the configure with a message naming the file.
-# WMR_SOURCE_DIR is the repository root, WORK_DIR a scratch folder of this test's own.
+# in list.cmake; its source is compiled only when it has one; a header or source left out of
+# the list, or a listed name with no header, stops the configure with a message naming the
+# file. (That each kName is its file's name is a static_assert in the generated header; here
+# only its text is checked.)
+# WMR_SOURCE_DIR is the repository root, WORK_DIR a scratch folder of this test's own, GENERATOR
+# the CMake generator to configure the fixtures with.
 set(fixture ${CMAKE_CURRENT_LIST_DIR})
 
 function(configure_fixture name list_text files out_result out_log)
@@ -12,7 +15,7 @@ function(configure_fixture name list_text files out_result out_log)
   foreach(file ${files})
     file(WRITE ${dir}/controllers/${file} "// fixture\n")
   endforeach()
-  execute_process(COMMAND ${CMAKE_COMMAND} -S ${fixture} -B ${dir}/build
+  execute_process(COMMAND ${CMAKE_COMMAND} -G ${GENERATOR} -S ${fixture} -B ${dir}/build
                           -DWMR_SOURCE_DIR=${WMR_SOURCE_DIR} -DCONTROLLERS_DIR=${dir}/controllers
                   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
   set(${out_result} ${result} PARENT_SCOPE)
@@ -53,6 +56,16 @@ endif()
 string(FIND "${log}" "forgotten.hpp: not in" at)
 if(NOT at GREATER -1)
   message(FATAL_ERROR "the message does not name forgotten.hpp: ${log}")
+endif()
+
+# A source nobody listed, beside a listed controller.
+configure_fixture(orphan "set(WMR_CONTROLLERS paper_law)\n" "paper_law.hpp;stray.cpp" result log)
+if(result EQUAL 0)
+  message(FATAL_ERROR "an unlisted controller source configured")
+endif()
+string(FIND "${log}" "stray.cpp: not in" at)
+if(NOT at GREATER -1)
+  message(FATAL_ERROR "the message does not name stray.cpp: ${log}")
 endif()
 
 # A listed name with no header.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <functional>
@@ -377,45 +378,84 @@ TEST(DeepStack, RunsWorkOnAStackOfTheSizeAsked) {
   EXPECT_EQ(sum, 4097u);
 }
 
-// On a thread of a stack size set here, the room reported is that stack less what glibc keeps
-// at its top (its descriptor and TLS) and the frames above; work that fits runs right there,
-// work that does not on a thread of its own.
-TEST(DeepStack, RunsOnTheCallingThreadOnlyWhenItsStackHasRoom) {
-  constexpr std::size_t kStack = std::size_t{16} << 20;
-  struct Seen {
-    std::optional<std::size_t> room;
-    pthread_t outer{}, small{}, large{};
-  } seen;
-  auto body = [](void* out) -> void* {
-    Seen& s = *static_cast<Seen*>(out);
-    s.outer = ::pthread_self();
-    s.room = stack_room();
-    run_with_stack(std::size_t{1} << 20, [&] { s.small = ::pthread_self(); });
-    run_with_stack(kStack, [&] { s.large = ::pthread_self(); });
-    return nullptr;
-  };
+// Runs `body` on a thread whose stack size is set here, and waits for it.
+void on_thread_with_stack(std::size_t stack_bytes, const std::function<void()>& body) {
   pthread_attr_t attributes;
   ::pthread_attr_init(&attributes);
-  ::pthread_attr_setstacksize(&attributes, kStack);
+  ASSERT_EQ(::pthread_attr_setstacksize(&attributes, stack_bytes), 0);
+  auto run = [](void* work) -> void* {
+    (*static_cast<const std::function<void()>*>(work))();
+    return nullptr;
+  };
   pthread_t thread;
-  ASSERT_EQ(::pthread_create(&thread, &attributes, body, &seen), 0);
+  ASSERT_EQ(::pthread_create(&thread, &attributes, run, const_cast<std::function<void()>*>(&body)),
+            0);
   ::pthread_join(thread, nullptr);
   ::pthread_attr_destroy(&attributes);
-  ASSERT_TRUE(seen.room.has_value());
-  EXPECT_LE(*seen.room, kStack);
-  EXPECT_GE(*seen.room, kStack - (std::size_t{128} << 10));
-  EXPECT_TRUE(::pthread_equal(seen.small, seen.outer)) << "1 MiB fits: no thread of its own";
-  EXPECT_FALSE(::pthread_equal(seen.large, seen.outer)) << "the whole stack cannot fit again";
 }
 
+// Which thread run_with_stack ran `stack_bytes` of work on.
+pthread_t thread_that_runs(std::size_t stack_bytes) {
+  pthread_t ran{};
+  run_with_stack(stack_bytes, [&] { ran = ::pthread_self(); });
+  return ran;
+}
+
+// On a thread of a stack size set here, the room reported is that stack less what glibc keeps
+// at its top (its descriptor and TLS) and the frames above. Work that leaves 256 KiB of that
+// room runs right there; work that would leave less, or asks for more than 64 MiB, runs on a
+// thread of its own.
+TEST(DeepStack, RunsOnTheCallingThreadOnlyWhenItsStackHasRoom) {
+  constexpr std::size_t kKiB = 1024;
+  constexpr std::size_t kStack = std::size_t{32} << 20;
+  std::optional<std::size_t> room;
+  bool fits = false, too_close = true, whole = true;
+  on_thread_with_stack(kStack, [&] {
+    const pthread_t here = ::pthread_self();
+    room = stack_room();
+    if (!room) return;
+    fits = ::pthread_equal(thread_that_runs(*room - 512 * kKiB), here);
+    too_close = ::pthread_equal(thread_that_runs(*room - 128 * kKiB), here);
+    whole = ::pthread_equal(thread_that_runs(kStack), here);
+  });
+  ASSERT_TRUE(room.has_value());
+  EXPECT_LE(*room, kStack);
+  EXPECT_GE(*room, kStack - 128 * kKiB);
+  EXPECT_TRUE(fits) << "room less 512 KiB runs here";
+  EXPECT_FALSE(too_close) << "room less 128 KiB leaves less than the 256 KiB margin";
+  EXPECT_FALSE(whole) << "the whole stack cannot fit again";
+  // A stack with the room for it, but past 64 MiB.
+  bool too_large = true;
+  on_thread_with_stack(std::size_t{96} << 20, [&] {
+    too_large = ::pthread_equal(thread_that_runs((std::size_t{64} << 20) + 1), ::pthread_self());
+  });
+  EXPECT_FALSE(too_large) << "past 64 MiB, never on the caller's stack";
+}
+
+// The shipped model's parse runs on a main thread of the usual 8 MiB (gtest's thread here),
+// with the margin to spare.
+TEST(DeepStack, TheShippedModelFitsAnEightMebibyteMainThread) {
+  rlimit limit{};
+  ASSERT_EQ(::getrlimit(RLIMIT_STACK, &limit), 0);
+  if (limit.rlim_cur < (std::size_t{8} << 20)) GTEST_SKIP() << "a main stack under 8 MiB";
+  const std::string shipped = test::read_file(test::source_dir() / "models/diff_drive.urdf");
+  const std::size_t needed = urdf_parse_stack_bytes(shipped) + (std::size_t{256} << 10);
+  EXPECT_LT(needed, stack_room().value_or(0));
+}
+
+// On either path, what the work throws comes back whole.
 TEST(DeepStack, RethrowsWhatTheWorkThrows) {
-  try {
-    run_with_stack(1 << 20, [] { throw InputError("x.urdf:3: bad"); });
-    ADD_FAILURE() << "nothing thrown";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "x.urdf:3: bad");
+  const std::size_t on_caller = std::size_t{1} << 20;
+  const std::size_t own_thread = (std::size_t{64} << 20) + 1;
+  for (const std::size_t bytes : {on_caller, own_thread}) {
+    try {
+      run_with_stack(bytes, [] { throw InputError("x.urdf:3: bad"); });
+      ADD_FAILURE() << "nothing thrown";
+    } catch (const InputError& e) {
+      EXPECT_STREQ(e.what(), "x.urdf:3: bad");
+    }
+    EXPECT_THROW(run_with_stack(bytes, [] { throw std::logic_error("kept"); }), std::logic_error);
   }
-  EXPECT_THROW(run_with_stack(1 << 20, [] { throw std::logic_error("kept"); }), std::logic_error);
 }
 
 // A stack beyond any address space is refused as such, before any work.
@@ -431,7 +471,7 @@ TEST(DeepStack, SaysSoWhenTheStackCannotBeHad) {
 TEST(DeepStack, ANestTheScanMissesIsRefusedNotACrash) {
   const std::string nest = plain_nest(6000);
   std::string error;
-  run_with_stack(256 << 10, [&] {
+  on_thread_with_stack(256 << 10, [&] {
     try {
       parse_urdf_on_deep_stack(nest, "deep.urdf", {});
     } catch (const InputError& e) {
