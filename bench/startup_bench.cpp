@@ -89,17 +89,21 @@ void measure(
 void BM_StartVersion(benchmark::State& state) { measure(state, {"--version"}); }
 BENCHMARK(BM_StartVersion)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The arguments of a 40 s kinematic run of the mixed scenario into `out`, without plots.
+std::vector<std::string> kinematic_run_args(const std::filesystem::path& out) {
+  return {"run",        std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml",
+          "--plant",    "kinematic",
+          "--no-plots", "-q",
+          "--out",      out.string()};
+}
+
 // A first run into a folder that does not exist yet, and (Replacing) a rerun into the folder
 // of the previous one, which wmr checks against its manifest before it replaces it.
 void kinematic_run(benchmark::State& state, bool replacing) {
   const auto out = std::filesystem::temp_directory_path() /
                    ("wmr_bench_start_" + std::to_string(state.range(0)));
   std::filesystem::remove_all(out);
-  const std::vector<std::string> args{
-      "run",        std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml",
-      "--plant",    "kinematic",
-      "--no-plots", "-q",
-      "--out",      out.string()};
+  const std::vector<std::string> args = kinematic_run_args(out);
   if (replacing) {
     run(binary_of(static_cast<int>(state.range(0))), args);
     measure(state, args);
@@ -168,10 +172,7 @@ BENCHMARK(BM_PairedVersion)->Unit(benchmark::kMillisecond)->UseManualTime();
 
 void BM_PairedKinematicRun40s(benchmark::State& state) {
   const auto out = std::filesystem::temp_directory_path() / "wmr_bench_start_paired";
-  paired(state,
-         {"run", std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml", "--plant", "kinematic",
-          "--no-plots", "-q", "--out", out.string()},
-         [&] { std::filesystem::remove_all(out); });
+  paired(state, kinematic_run_args(out), [&] { std::filesystem::remove_all(out); });
   std::filesystem::remove_all(out);
 }
 BENCHMARK(BM_PairedKinematicRun40s)->Unit(benchmark::kMillisecond)->UseManualTime();

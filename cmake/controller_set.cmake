@@ -2,8 +2,7 @@
 # controllers' includes and the tuple of their parameter structs, so that adding a controller
 # is its file plus its line in the list. Sets WMR_CONTROLLER_SOURCES to the sources to compile.
 function(wmr_controller_set controllers_dir generated_dir)
-  include(${controllers_dir}/list.cmake)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${controllers_dir}/list.cmake)
+  include(${controllers_dir}/list.cmake)  # an included file reconfigures when it changes
   # A file nobody listed would be a controller, or part of one, that silently does not exist;
   # the glob also reconfigures when one is added or removed.
   file(GLOB files CONFIGURE_DEPENDS RELATIVE ${controllers_dir} ${controllers_dir}/*.hpp

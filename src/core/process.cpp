@@ -12,6 +12,7 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "core/read_file.hpp"
 #include "core/stop.hpp"
 
 extern char** environ;
@@ -119,18 +120,7 @@ bool PipedProgram::write(const void* bytes, std::size_t size) {
   sigemptyset(&pipe_signal);
   sigaddset(&pipe_signal, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &pipe_signal, &previous);
-  const auto* next = static_cast<const char*>(bytes);
-  bool written = true;
-  while (size > 0) {
-    const ssize_t n = ::write(input_, next, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      written = false;
-      break;
-    }
-    next += n;
-    size -= static_cast<std::size_t>(n);
-  }
+  const bool written = write_all(input_, {static_cast<const char*>(bytes), size});
   if (!written && errno == EPIPE) {
     const timespec no_wait{0, 0};
     sigtimedwait(&pipe_signal, nullptr, &no_wait);

@@ -283,14 +283,7 @@ void mark_discarding(const fs::path& dir, const std::string& command) {
   const FileDescriptor fd(
       ::open((dir / kManifestName).c_str(), O_WRONLY | O_TRUNC | O_NOFOLLOW | O_CLOEXEC));
   if (fd.get() < 0) return;
-  const std::string text =
-      manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding);
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t wrote = ::write(fd.get(), text.data() + done, text.size() - done);
-    if (wrote < 0 && errno == EINTR) continue;
-    if (wrote <= 0) return;
-    done += static_cast<std::size_t>(wrote);
-  }
+  write_all(fd.get(), manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding));
 }
 
 // Removes a folder of wmr's with its manifest last, so that a removal cut short by SIGKILL
@@ -640,11 +633,9 @@ void FileWriter::write(std::string_view bytes) {
     if (written_ % kWriteChunkBytes == 0 && written_ > 0) stop_.throw_if_stopped();
     const std::size_t chunk =
         std::min(kWriteChunkBytes - written_ % kWriteChunkBytes, bytes.size() - done);
-    const ssize_t wrote = ::write(fd_, bytes.data() + done, chunk);
-    if (wrote < 0 && errno == EINTR) continue;
-    if (wrote <= 0) throw failure();
-    done += static_cast<std::size_t>(wrote);
-    written_ += static_cast<std::size_t>(wrote);
+    if (!write_all(fd_, bytes.substr(done, chunk))) throw failure();
+    done += chunk;
+    written_ += chunk;
   }
 }
 

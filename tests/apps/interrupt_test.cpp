@@ -10,6 +10,7 @@
 #include "core/stop.hpp"
 #include "plant/kinematic_plant.hpp"
 #include "sim/metrics.hpp"
+#include "sim/scoped_check_hook.hpp"
 #include "sim/simulation.hpp"
 #include "test_support.hpp"
 #include "trajectory/analytic.hpp"
@@ -94,10 +95,7 @@ TEST(Interrupt, CtrlCDuringTheCrossTrackDistancesCommitsNothing) {
   std::ostringstream err;
   int code = 0;
   {
-    set_cross_track_check_hook(stop_at_the_cross_track);
-    struct Unhook {
-      ~Unhook() { set_cross_track_check_hook(nullptr); }
-    } unhook;
+    const test::ScopedCheckHook hook(stop_at_the_cross_track);
     code = run(source.token(), err);
   }
   EXPECT_EQ(code, 130);

@@ -23,6 +23,23 @@ function(configure_fixture name list_text files out_result out_log)
   set(${out_log} "${output}" PARENT_SCOPE)
 endfunction()
 
+# Stops unless `text` holds `part`; `what` says what was looked for.
+function(expect_in text part what)
+  string(FIND "${text}" "${part}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${what}:\n${text}")
+  endif()
+endfunction()
+
+# A fixture whose configure must stop with a message holding `part`.
+function(expect_refused name list_text files part)
+  configure_fixture(${name} "${list_text}" "${files}" result log)
+  if(result EQUAL 0)
+    message(FATAL_ERROR "the fixture ${name} configured; it should stop with '${part}'")
+  endif()
+  expect_in("${log}" "${part}" "the fixture ${name}'s message does not say '${part}'")
+endfunction()
+
 # Two controllers, one of them a single header: both reach the tuple, in the list's order.
 configure_fixture(added "set(WMR_CONTROLLERS\n  paper_law\n  my_new_law\n)\n"
                   "paper_law.hpp;paper_law.cpp;my_new_law.hpp" result log)
@@ -30,53 +47,25 @@ if(NOT result EQUAL 0)
   message(FATAL_ERROR "the fixture did not configure: ${log}")
 endif()
 file(READ ${WORK_DIR}/added/build/generated/control/controller_set.hpp header)
-string(FIND "${header}" "std::tuple<PaperLawParams, MyNewLawParams>" at)
-if(NOT at GREATER -1)
-  message(FATAL_ERROR "the tuple does not list PaperLawParams, MyNewLawParams:\n${header}")
-endif()
-string(FIND "${header}" "#include \"control/controllers/my_new_law.hpp\"" at)
-if(NOT at GREATER -1)
-  message(FATAL_ERROR "my_new_law.hpp is not included:\n${header}")
-endif()
-string(FIND "${header}" "MyNewLawParams::kName == std::string_view(\"my_new_law\")" at)
-if(NOT at GREATER -1)
-  message(FATAL_ERROR "no check that my_new_law's kName is its file's name:\n${header}")
-endif()
+expect_in("${header}" "std::tuple<PaperLawParams, MyNewLawParams>"
+          "the tuple does not list PaperLawParams, MyNewLawParams")
+expect_in("${header}" "#include \"control/controllers/my_new_law.hpp\""
+          "my_new_law.hpp is not included")
+expect_in("${header}" "MyNewLawParams::kName == std::string_view(\"my_new_law\")"
+          "no check that my_new_law's kName is its file's name")
 file(READ ${WORK_DIR}/added/build/sources.txt sources)
 if(NOT sources STREQUAL "${WORK_DIR}/added/controllers/paper_law.cpp")
   message(FATAL_ERROR "the sources should be paper_law.cpp alone, not: ${sources}")
 endif()
 
-# A header nobody listed.
-configure_fixture(unlisted "set(WMR_CONTROLLERS paper_law)\n" "paper_law.hpp;forgotten.hpp"
-                  result log)
-if(result EQUAL 0)
-  message(FATAL_ERROR "an unlisted controller header configured")
-endif()
-string(FIND "${log}" "forgotten.hpp: not in" at)
-if(NOT at GREATER -1)
-  message(FATAL_ERROR "the message does not name forgotten.hpp: ${log}")
-endif()
-
-# A source nobody listed, beside a listed controller.
-configure_fixture(orphan "set(WMR_CONTROLLERS paper_law)\n" "paper_law.hpp;stray.cpp" result log)
-if(result EQUAL 0)
-  message(FATAL_ERROR "an unlisted controller source configured")
-endif()
-string(FIND "${log}" "stray.cpp: not in" at)
-if(NOT at GREATER -1)
-  message(FATAL_ERROR "the message does not name stray.cpp: ${log}")
-endif()
-
-# A listed name with no header.
-configure_fixture(missing "set(WMR_CONTROLLERS paper_law ghost)\n" "paper_law.hpp" result log)
-if(result EQUAL 0)
-  message(FATAL_ERROR "a listed controller without a header configured")
-endif()
-string(FIND "${log}" "ghost has no header ghost.hpp" at)
-if(NOT at GREATER -1)
-  message(FATAL_ERROR "the message does not name ghost: ${log}")
-endif()
+# A header nobody listed; a source nobody listed, beside a listed controller; a listed name
+# with no header.
+expect_refused(unlisted "set(WMR_CONTROLLERS paper_law)\n" "paper_law.hpp;forgotten.hpp"
+               "forgotten.hpp: not in")
+expect_refused(orphan "set(WMR_CONTROLLERS paper_law)\n" "paper_law.hpp;stray.cpp"
+               "stray.cpp: not in")
+expect_refused(missing "set(WMR_CONTROLLERS paper_law ghost)\n" "paper_law.hpp"
+               "ghost has no header ghost.hpp")
 
 file(REMOVE_RECURSE ${WORK_DIR})
 message(STATUS "controller registry: a header and its line make a controller")

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/stop.hpp"
+#include "sim/scoped_check_hook.hpp"
 #include "trajectory/analytic.hpp"
 #include "trajectory/path_fixtures.hpp"
 
@@ -103,9 +104,9 @@ CentreOfLaps centre_of_laps(std::size_t rows, int laps) {
 
 // The audit's case, scaled down: every row would test every one of the path's 12,000 segments
 // (36 million tests; a million rows would take hours). Held to 512 tests a row (no floor),
-// the work stops after the rows that budget proves, and the
-// distances are absent rather than estimated. A row costs its 12,000 segments and up to 6,000
-// boxes (two per inner node of 1,500 leaves), so 1.5 million tests prove 85 to 128 rows.
+// the work stops after the rows that budget proves, and the distances are absent rather than
+// estimated. A row costs its 12,000 segments and up to 6,000 boxes (two per inner node of
+// 1,500 leaves), so 1.5 million tests prove 85 to 128 rows.
 TEST(CrossTrack, TheWorstCaseStopsAtItsBudgetWithTheDistancesAbsent) {
   const CentreOfLaps run = centre_of_laps(3000, 30);
   const CrossTrack track = cross_track_distances(run.log, run.path, {}, kCrossTrackTestsPerRow, 0);
@@ -190,15 +191,6 @@ TEST(CrossTrack, StopsForAStopAskedBeforeIt) {
   }
 }
 
-// Sets the check hook for one scope, so that a failed assertion cannot leave it pointing at a
-// stop source that is gone.
-struct ScopedCheckHook {
-  explicit ScopedCheckHook(CrossTrackCheckHook hook) { set_cross_track_check_hook(hook); }
-  ~ScopedCheckHook() { set_cross_track_check_hook(nullptr); }
-  ScopedCheckHook(const ScopedCheckHook&) = delete;
-  ScopedCheckHook& operator=(const ScopedCheckHook&) = delete;
-};
-
 // The stop checks of one run: (rows, tests) at each, and after how many checks to ask to stop.
 std::vector<std::pair<std::size_t, std::uint64_t>> checks;
 std::size_t stop_at_check = 0;
@@ -216,7 +208,7 @@ TEST(CrossTrack, ChecksForAStopEveryMillionTests) {
   const CentreOfLaps run = centre_of_laps(1000, 10);  // 4000 segments: 5000 tests a row
   StopSource source;
   hook_source = &source;
-  const ScopedCheckHook hook(record_check);
+  const test::ScopedCheckHook hook(record_check);
   checks.clear();
   stop_at_check = 0;
   const CrossTrack track = cross_track_distances(run.log, run.path, source.token(),
