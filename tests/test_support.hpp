@@ -1,5 +1,9 @@
 #pragma once
 
+#include <sys/mount.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -42,6 +46,46 @@ class TempDir {
 
  private:
   std::filesystem::path path_;
+};
+
+/// A file system mounted at `target` for the test's life (mount(2), which needs root):
+/// mounted() says whether it is, error() why not. Unmounted, lazily, when it goes.
+class ScopedMount {
+ public:
+  ScopedMount(const char* source, const std::filesystem::path& target, const char* type,
+              unsigned long flags, const char* options = nullptr) {
+    std::filesystem::create_directories(target);
+    if (::mount(source, target.c_str(), type, flags, options) == 0) {
+      target_ = target;
+    } else {
+      error_ = std::strerror(errno);
+    }
+  }
+  ~ScopedMount() {
+    if (mounted()) ::umount2(target_.c_str(), MNT_DETACH);
+  }
+  ScopedMount(const ScopedMount&) = delete;
+  ScopedMount& operator=(const ScopedMount&) = delete;
+  bool mounted() const { return !target_.empty(); }
+  const std::string& error() const { return error_; }
+
+ private:
+  std::filesystem::path target_;
+  std::string error_;
+};
+
+/// A tmpfs of `size` ("16k", "1m") in a fresh temporary folder, to fill up: a full disk.
+class SmallFileSystem {
+ public:
+  explicit SmallFileSystem(const std::string& size)
+      : mount_("tmpfs", dir_ / "mnt", "tmpfs", 0, ("size=" + size).c_str()) {}
+  bool mounted() const { return mount_.mounted(); }
+  std::string why() const { return "cannot mount a tmpfs: " + mount_.error(); }
+  std::filesystem::path path() const { return dir_ / "mnt"; }
+
+ private:
+  TempDir dir_;  // made before the mount, removed after it
+  ScopedMount mount_;
 };
 
 inline std::string read_file(const std::filesystem::path& file) {

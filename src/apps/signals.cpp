@@ -22,7 +22,9 @@ extern "C" void on_signal(int signal) {
 
 void install_signal_handlers(StopSource& source) {
   signal_target = &source;
-  for (const int signal : {SIGINT, SIGTERM}) {
+  // A closed terminal (SIGHUP) ends the work as SIGTERM does: its default, an exit on the
+  // spot, would leave the staging folder behind.
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
     struct sigaction previous {};
     sigaction(signal, nullptr, &previous);
     if (previous.sa_handler == SIG_IGN) continue;

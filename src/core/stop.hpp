@@ -25,9 +25,12 @@ class StopToken {
  public:
   StopToken() = default;
 
-  bool stop_requested() const { return flag_ && flag_->load(std::memory_order_relaxed) != 0; }
+  bool stop_requested() const { return signal() != 0; }
   /// The signal that asked to stop (SIGINT, SIGTERM), or 0.
-  int signal() const { return flag_ ? flag_->load(std::memory_order_relaxed) : 0; }
+  int signal() const {
+    const int own = flag_ ? flag_->load(std::memory_order_relaxed) : 0;
+    return own != 0 || !parent_ ? own : parent_->signal();
+  }
   /// Throws Interrupted if a stop was requested.
   void throw_if_stopped() const {
     if (stop_requested()) throw Interrupted(signal());
@@ -35,18 +38,22 @@ class StopToken {
 
  private:
   friend class StopSource;
-  explicit StopToken(const std::atomic<int>* flag) : flag_(flag) {}
+  StopToken(const std::atomic<int>* flag, const StopToken* parent) : flag_(flag), parent_(parent) {}
   const std::atomic<int>* flag_ = nullptr;
+  const StopToken* parent_ = nullptr;  // a linked source's parent, held by the source
 };
 
 /// The side that asks work to stop. request() is async-signal-safe.
 class StopSource {
  public:
   StopSource() = default;
+  /// A source whose tokens also ask to stop when `parent` does: a part of some work that may be
+  /// stopped on its own (a render's video writer, when the render fails), and with the rest.
+  explicit StopSource(const StopToken& parent) : parent_(parent) {}
   StopSource(const StopSource&) = delete;
   StopSource& operator=(const StopSource&) = delete;
 
-  StopToken token() const { return StopToken(&flag_); }
+  StopToken token() const { return {&flag_, &parent_}; }
   /// Asks every token of this source to stop, naming `signal`; returns false if a stop had
   /// been asked for already.
   bool request(int signal) {
@@ -57,6 +64,7 @@ class StopSource {
 
  private:
   std::atomic<int> flag_{0};
+  StopToken parent_;  // never asks to stop for a source without one
   static_assert(std::atomic<int>::is_always_lock_free);
 };
 

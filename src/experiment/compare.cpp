@@ -136,7 +136,7 @@ std::vector<CompareRow> write_comparison_files(const fs::path& dir,
                                                const StopToken& stop) {
   for (const ControllerRun& entry : runs) {
     const fs::path folder = dir / entry.type;
-    fs::create_directory(folder);
+    make_output_folder(folder);
     write_run_files(folder, entry.scenario, entry.run, stop);
   }
   std::vector<CompareRow> rows = compare_rows(runs);

@@ -11,15 +11,20 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/file_descriptor.hpp"
 #include "core/read_file.hpp"
 #include "core/stop.hpp"
 #include "core/text.hpp"
@@ -38,6 +43,17 @@ constexpr int kManifestVersion = 1;
 // The infix of staging folders: `DIR.wmr-tmp-<pid>-<n>`. "wmr" in it keeps a user's own
 // folder (`results.tmp-2024-06`) from ever looking like one.
 constexpr std::string_view kStagingInfix = ".wmr-tmp-";
+
+// The longest `.wmr-tmp-<pid>-<n>`: a pid and a counter of up to ten digits each.
+constexpr std::size_t kLongestStagingSuffix = kStagingInfix.size() + 10 + 1 + 10;
+
+// Final names longer than this are shortened in their staging folders' names (staging_stem),
+// so that the suffix always fits in NAME_MAX.
+constexpr std::size_t kLongestWholeStem = 200;
+static_assert(kLongestWholeStem + 1 + 16 + kLongestStagingSuffix <= NAME_MAX);
+
+// Where a new manifest is written before it is renamed over the old one.
+constexpr const char* kManifestDraftName = ".wmr-manifest.json.new";
 
 enum class ManifestState { kStaging, kComplete, kDiscarding };
 
@@ -58,23 +74,8 @@ struct Manifest {
   std::string aside;
 };
 
-// Closes a file descriptor when it goes out of scope.
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int fd) : fd_(fd) {}
-  ~FileDescriptor() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  int get() const { return fd_; }
-  int release() { return std::exchange(fd_, -1); }
-
- private:
-  int fd_;
-};
-
-// A directory opened without following a final symbolic link, for flock().
+// A directory opened without following a final symbolic link, for flock() and for the
+// *at() calls that write its manifest.
 int open_directory(const fs::path& dir) {
   return ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
 }
@@ -82,21 +83,130 @@ int open_directory(const fs::path& dir) {
 // The walks below stop for Ctrl-C through `stop`, a null pointer meaning never. After the
 // folders have been swapped they must not: the swap is finished (or undone) first.
 
-// A 64-bit hash of the file's bytes, in hex; empty if it cannot be read. It mixes eight bytes
-// at a time (multiply and xor-shift, as in splitmix64), with the length, so a megabyte takes
-// well under a millisecond. It guards against edits, not against forgery: a user who forges a
-// manifest can have wmr delete their file.
-std::string content_hash(const fs::path& file, const StopToken* stop) {
-  const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
-  if (fd.get() < 0) return "";
-  const auto mix = [](std::uint64_t x) {
-    x ^= x >> 30;
-    x *= 0xbf58476d1ce4e5b9ull;
-    x ^= x >> 27;
-    x *= 0x94d049bb133111ebull;
-    return x ^ (x >> 31);
-  };
-  std::uint64_t hash = 0x9e3779b97f4a7c15ull;
+// Takes the flock `operation` on the folder open at `fd`, waiting while another process holds
+// it, and stopping for `stop` meanwhile, or waiting on where it may not stop (null). The wait
+// polls rather than block in flock(): a signal interrupts a blocked call only in the thread
+// that takes it, and with other threads alive (a render's, a sweep's workers) that may be any
+// of them. Without a descriptor, or where the file system has no flock, it goes on unlocked.
+void lock_folder(int fd, int operation, const StopToken* stop) {
+  if (fd < 0) return;
+  // Short sleeps first, so that commits taking turns lose little time, then kStopPollMs.
+  for (int sleep_ms = 1;; sleep_ms = std::min(2 * sleep_ms, kStopPollMs)) {
+    if (stop) stop->throw_if_stopped();
+    if (::flock(fd, operation | LOCK_NB) == 0 || (errno != EWOULDBLOCK && errno != EINTR)) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms));
+  }
+}
+
+// Whether `dir` is the root of a mount (another file system, or a bind mount of the same
+// one). It cannot be renamed, so an output cannot be swapped in its place; and removing what
+// is in it would empty a file system that is not wmr's.
+bool is_mount_point(const fs::path& dir) {
+  struct statx here {};
+  if (::statx(AT_FDCWD, dir.c_str(), AT_SYMLINK_NOFOLLOW | AT_NO_AUTOMOUNT, STATX_TYPE, &here) ==
+          0 &&
+      (here.stx_attributes_mask & STATX_ATTR_MOUNT_ROOT) != 0) {
+    return (here.stx_attributes & STATX_ATTR_MOUNT_ROOT) != 0;
+  }
+  // A kernel that does not say (before Linux 5.8): another file system shows in the device
+  // number, a bind mount of the same one cannot be seen.
+  struct stat self {};
+  struct stat parent {};
+  return ::lstat(dir.c_str(), &self) == 0 && ::stat(dir.parent_path().c_str(), &parent) == 0 &&
+         self.st_dev != parent.st_dev;
+}
+
+// The staging folders of this process's StagedDirectory objects, each with its output's path as
+// the user gave it, so that an error in a file written there names the file as the user will
+// find it (`out/kinematic.csv`): the staging folder is gone by the time they read the message.
+class StagingFolders {
+ public:
+  void add(const fs::path& staging, const fs::path& given) {
+    std::string name = given.string();
+    while (name.size() > 1 && name.back() == '/') name.pop_back();
+    const std::lock_guard lock(mutex_);
+    given_[staging.string()] = name;
+  }
+  void remove(const fs::path& staging) {
+    const std::lock_guard lock(mutex_);
+    given_.erase(staging.string());
+  }
+  // `file`, shown as inside the output it is written for when it is inside a staging folder.
+  // A name there that ends in kPartialSuffix is shown without it: that is the name the file or
+  // folder gets once whole, and it is removed when its writing fails.
+  std::string shown_file(const fs::path& file) const {
+    const std::string path = file.string();
+    const std::lock_guard lock(mutex_);
+    for (const auto& [staging, given] : given_) {
+      if (path.size() > staging.size() && path.compare(0, staging.size(), staging) == 0 &&
+          path[staging.size()] == '/') {
+        std::string named = given;
+        for (const fs::path& part : fs::path(path.substr(staging.size() + 1))) {
+          std::string name = part.string();
+          if (name.size() > kPartialSuffix.size() && name.ends_with(kPartialSuffix)) {
+            name.resize(name.size() - kPartialSuffix.size());
+          }
+          named += "/" + name;
+        }
+        return shown(named, 200);
+      }
+    }
+    return shown(path, 200);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::string> given_;
+};
+
+StagingFolders& staging_folders() {
+  static StagingFolders folders;
+  return folders;
+}
+
+// Why the system refused to write `file` (`No space left on device`), naming the file as the
+// user will find it.
+std::string write_refusal(const fs::path& file, int error) {
+  return staging_folders().shown_file(file) + ": cannot write the file: " + std::strerror(error);
+}
+
+// A write refused in the middle of the work, into a folder that could be written at the start
+// (a full disk, a quota, an I/O error): not bad input, and not a fault of wmr's.
+ExternalFailure write_failure(const fs::path& file, int error) {
+  return ExternalFailure(write_refusal(file, error));
+}
+
+// The mixing step of the hashes below (multiply and xor-shift, as in splitmix64).
+std::uint64_t mix(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ull;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+constexpr std::uint64_t kHashSeed = 0x9e3779b97f4a7c15ull;
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
+// A 64-bit hash of the file's bytes, in hex; nothing if it is not a regular file or cannot be
+// read. It mixes eight bytes at a time, with the length, so a megabyte takes well under a
+// millisecond. It guards against edits, not against forgery: a user who forges a manifest can
+// have wmr delete their file.
+std::optional<std::string> content_hash(const fs::path& file, const StopToken* stop) {
+  // Never a FIFO (whose open waits for a writer, for good if none comes) or a device, even one
+  // put in the file's place since it was listed.
+  FileDescriptor fd;
+  try {
+    fd = open_regular_file(file, FinalLink::refuse);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  std::uint64_t hash = kHashSeed;
   std::uint64_t length = 0;
   // 16 KiB: the stack pages a larger buffer touches cost more page faults (tens of
   // microseconds each on a virtual machine) than the extra reads cost.
@@ -108,7 +218,7 @@ std::string content_hash(const fs::path& file, const StopToken* stop) {
     while (got < static_cast<ssize_t>(buffer.size())) {
       const ssize_t part = ::read(fd.get(), buffer.data() + got, buffer.size() - got);
       if (part < 0 && errno == EINTR) continue;
-      if (part < 0) return "";
+      if (part < 0) return std::nullopt;
       if (part == 0) break;
       got += part;
     }
@@ -129,10 +239,7 @@ std::string content_hash(const fs::path& file, const StopToken* stop) {
     if (got < static_cast<ssize_t>(buffer.size())) break;
     if (++blocks % 256 == 0 && stop) stop->throw_if_stopped();  // every 4 MiB
   }
-  hash = mix(hash ^ length);
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  return text;
+  return hex(mix(hash ^ length));
 }
 
 // Every entry below `dir` (not following links), relative to it, with at most
@@ -173,14 +280,13 @@ std::string manifest_text(const std::string& command, const nlohmann::json& entr
   return manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-// The manifest of `dir`, or nothing if it has none, or one that does not read as wmr's.
-std::optional<Manifest> read_manifest(const fs::path& dir) {
-  std::error_code ec;
-  const fs::path file = dir / kManifestName;
-  if (!fs::is_regular_file(fs::symlink_status(file, ec))) return std::nullopt;
+// The manifest of `dir`, or nothing if it has none, or one that does not read as wmr's (a
+// symbolic link, a FIFO, malformed JSON).
+std::optional<Manifest> read_manifest(const fs::path& dir, const StopToken* stop) {
   std::string text;
   try {
-    text = read_text_file(file, kMaxManifestBytes);
+    text = read_text_file(dir / kManifestName, kMaxManifestBytes, FinalLink::refuse,
+                          stop ? *stop : StopToken{});
   } catch (const InputError&) {
     return std::nullopt;
   }
@@ -245,10 +351,15 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
     return name + ": the output folder is a symbolic link; give the folder it points to";
   }
   if (!fs::is_directory(status)) return name + ": output path exists and is not a directory";
+  if (is_mount_point(dir)) {
+    return name +
+           ": the output folder is a mount point, and wmr replaces its output folder whole, "
+           "which cannot be done to a mount point; give a folder inside it as --out";
+  }
   const bool empty = fs::is_empty(dir, ec);
   if (ec) return name + ": cannot read the output folder: " + ec.message();
   if (empty) return "";
-  const std::optional<Manifest> manifest = read_manifest(dir);
+  const std::optional<Manifest> manifest = read_manifest(dir, stop);
   const std::string refusing = name + ": refusing to replace the output folder: ";
   if (!manifest) {
     return refusing + "it is not empty and has no wmr manifest (" + std::string(kManifestName) +
@@ -265,8 +376,11 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
     if (listed == manifest->entries.end() || fs::is_symlink(type)) {
       return refusing + shown(relative) + " was not written by wmr";
     }
-    if (listed->second.directory != fs::is_directory(type)) {
+    if (listed->second.directory ? !fs::is_directory(type) : !fs::is_regular_file(type)) {
       return refusing + shown(relative) + " is not what wmr wrote there";
+    }
+    if (listed->second.directory && is_mount_point(entry.path())) {
+      return refusing + shown(relative) + " is a mount point";
     }
     if (!listed->second.directory && (entry.file_size(e) != listed->second.size ||
                                       content_hash(entry.path(), stop) != listed->second.hash)) {
@@ -276,19 +390,66 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
   });
 }
 
+// Writes `text` into a new file `name` in the folder open at `dir_fd`: never into a file that
+// exists (O_EXCL), nor through a symbolic link. False if the system refused, with errno saying
+// why; what was begun is removed again.
+bool write_new_file(int dir_fd, const char* name, std::string_view text) {
+  const int fd = ::openat(dir_fd, name, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) return false;
+  bool written = write_all(fd, text);
+  int error = errno;
+  if (::close(fd) != 0 && written) {
+    written = false;
+    error = errno;
+  }
+  if (!written) {
+    ::unlinkat(dir_fd, name, 0);
+    errno = error;
+  }
+  return written;
+}
+
+// Replaces the manifest of the folder open at `dir_fd` with `text`: written as a new file and
+// renamed over the old name, never into the old file, whose inode a hard link (a `cp -al`
+// snapshot of the output) may share and must keep as it was. rename() replaces a symbolic link
+// at the name, and follows none. False if the system refused, with errno saying why.
+bool replace_manifest(int dir_fd, std::string_view text) {
+  if (!write_new_file(dir_fd, kManifestDraftName, text)) return false;
+  const std::string name(kManifestName);
+  if (::renameat(dir_fd, kManifestDraftName, dir_fd, name.c_str()) == 0) return true;
+  const int error = errno;
+  ::unlinkat(dir_fd, kManifestDraftName, 0);
+  errno = error;
+  return false;
+}
+
 // Marks the wmr folder `dir` as being discarded, so that a removal cut short is finished by
-// the next run. The manifest is rewritten in place without following a symbolic link, which
-// a hostile folder could have put there since it was read.
+// the next run.
 void mark_discarding(const fs::path& dir, const std::string& command) {
-  const FileDescriptor fd(
-      ::open((dir / kManifestName).c_str(), O_WRONLY | O_TRUNC | O_NOFOLLOW | O_CLOEXEC));
-  if (fd.get() < 0) return;
-  write_all(fd.get(), manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding));
+  const FileDescriptor folder(open_directory(dir));
+  if (folder.get() < 0) return;
+  replace_manifest(folder.get(),
+                   manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding));
+}
+
+// Whether `dir` or anything below it is a mount point, or the walk cannot tell (a folder it
+// cannot list).
+bool may_hold_a_mount_point(const fs::path& dir) {
+  if (is_mount_point(dir)) return true;
+  std::error_code ec;
+  fs::recursive_directory_iterator it(dir, ec);
+  for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (fs::is_directory(it->symlink_status(ec)) && is_mount_point(it->path())) return true;
+  }
+  return static_cast<bool>(ec);
 }
 
 // Removes a folder of wmr's with its manifest last, so that a removal cut short by SIGKILL
-// still leaves the manifest that lets the next run finish it.
+// still leaves the manifest that lets the next run finish it. A folder with a mount point
+// inside (one made in a stale staging folder) is kept whole: fs::remove_all would go into it
+// and empty a file system that is not wmr's.
 void remove_with_manifest_last(const fs::path& dir) {
+  if (may_hold_a_mount_point(dir)) return;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec); !ec && it != fs::directory_iterator();
        it.increment(ec)) {
@@ -300,9 +461,28 @@ void remove_with_manifest_last(const fs::path& dir) {
   fs::remove_all(dir, ec);
 }
 
-// Whether `name` is `<final>.wmr-tmp-<pid>-<n>`: the name of a staging folder for `final_name`.
-bool is_staging_name(const std::string& name, const std::string& final_name) {
-  const std::string prefix = final_name + std::string(kStagingInfix);
+// The start of the names of the staging folders for the final name `final_name`: the name
+// itself, or, when it is longer than kLongestWholeStem, its first 200 bytes or so, `~` and a
+// hash of the whole name. A shortened stem is longer than kLongestWholeStem, so it is never the
+// whole name of another output: each stem belongs to one final name (but for a collision of
+// 64-bit hashes).
+std::string staging_stem(const std::string& final_name) {
+  if (final_name.size() <= kLongestWholeStem) return final_name;
+  // Cut between characters, so that a UTF-8 name stays UTF-8: the manifests name staging
+  // folders in JSON, which would replace a broken character and so no longer name the folder.
+  std::size_t cut = kLongestWholeStem;
+  const auto continues_a_character = [&](std::size_t i) {
+    return (static_cast<unsigned char>(final_name[i]) & 0xC0) == 0x80;
+  };
+  for (int back = 0; back < 3 && continues_a_character(cut); ++back) --cut;
+  std::uint64_t hash = kHashSeed;
+  for (const unsigned char c : final_name) hash = mix(hash ^ c);
+  return final_name.substr(0, cut) + "~" + hex(hash);
+}
+
+// Whether `name` is `<stem>.wmr-tmp-<pid>-<n>`, where `prefix` is `<stem>.wmr-tmp-`: the name of
+// a staging folder for the final name whose staging_stem() that is.
+bool is_staging_name(const std::string& name, const std::string& prefix) {
   if (name.rfind(prefix, 0) != 0) return false;
   const std::string rest = name.substr(prefix.size());
   const std::size_t dash = rest.find('-');
@@ -313,7 +493,7 @@ bool is_staging_name(const std::string& name, const std::string& final_name) {
   return true;
 }
 
-// Whether the process whose pid a staging folder's name holds (`<final>.wmr-tmp-<pid>-<n>`)
+// Whether the process whose pid a staging folder's name holds (`<stem>.wmr-tmp-<pid>-<n>`)
 // still runs. It may be between creating that folder and locking it.
 bool staging_owner_runs(const std::string& name) {
   const std::size_t start = name.rfind(kStagingInfix);
@@ -363,7 +543,7 @@ bool left_by_a_killed_commit(const fs::path& dir, const Manifest& manifest,
   }
   bool ours = manifest.staging == name;
   if (!ours) {
-    const std::optional<Manifest> replacing = read_manifest(final_dir);
+    const std::optional<Manifest> replacing = read_manifest(final_dir, &stop);
     ours = replacing && replacing->state == ManifestState::kComplete &&
            (replacing->staging == name || replacing->aside == name);
   }
@@ -378,17 +558,21 @@ void remove_stale_staging(const fs::path& final_dir, const StopToken& stop) {
   // that output is unlocked meanwhile, and its owner may run where kill() cannot see it (in
   // another pid namespace, or on another host sharing the folder).
   const FileDescriptor parent_lock(open_directory(final_dir.parent_path()));
-  if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_EX);
+  lock_folder(parent_lock.get(), LOCK_EX, &stop);
   std::error_code ec;
-  const std::string final_name = final_dir.filename().string();
+  const std::string prefix =
+      staging_stem(final_dir.filename().string()) + std::string(kStagingInfix);
   fs::directory_iterator it(final_dir.parent_path(), ec);
   std::size_t seen = 0;
   for (; !ec && it != fs::directory_iterator() && ++seen <= kMaxOutputEntries; it.increment(ec)) {
     const fs::path candidate = it->path();
-    if (!is_staging_name(candidate.filename().string(), final_name)) continue;
+    // wmr never mounts anything: a mount point is not its staging folder, whatever its name.
+    if (!is_staging_name(candidate.filename().string(), prefix) || is_mount_point(candidate)) {
+      continue;
+    }
     const FileDescriptor lock(open_directory(candidate));
     if (lock.get() < 0 || ::flock(lock.get(), LOCK_EX | LOCK_NB) != 0) continue;
-    const std::optional<Manifest> manifest = read_manifest(candidate);
+    const std::optional<Manifest> manifest = read_manifest(candidate, &stop);
     if (manifest && manifest->state != ManifestState::kComplete) {
       remove_with_manifest_last(candidate);
     } else if (!manifest) {
@@ -405,10 +589,9 @@ void remove_stale_staging(const fs::path& final_dir, const StopToken& stop) {
 // Unique within the process and across processes, so concurrent runs never share a folder.
 fs::path staging_path_for(const fs::path& final_dir) {
   static std::atomic<unsigned> counter{0};
-  fs::path staging = final_dir;
-  staging +=
-      std::string(kStagingInfix) + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  return staging;
+  return final_dir.parent_path() /
+         (staging_stem(final_dir.filename().string()) + std::string(kStagingInfix) +
+          std::to_string(::getpid()) + "-" + std::to_string(counter++));
 }
 
 bool rename2(const fs::path& from, const fs::path& to, unsigned flags) {
@@ -425,6 +608,39 @@ fs::path output_path(const fs::path& given, std::error_code& ec) {
   const fs::path name = path.filename();
   if (name.empty() || name == "." || name == "..") return fs::weakly_canonical(path, ec);
   return fs::weakly_canonical(path.parent_path(), ec) / name;
+}
+
+// The manifest's entries for the staging folder `dir`: every folder, and every file with its
+// size and content hash. Anything else (a link, a FIFO) wmr does not write, and cannot list:
+// it throws InputError.
+nlohmann::json list_entries(const fs::path& dir, std::string_view shown_dir,
+                            const StopToken* stop) {
+  nlohmann::json entries = nlohmann::json::array();
+  const std::string problem =
+      walk(dir, shown_dir, stop, [&](const std::string& relative, const fs::directory_entry& e) {
+        if (relative == kManifestName) return std::string();
+        std::error_code ec;
+        const fs::file_status type = e.symlink_status(ec);
+        nlohmann::json entry{{"path", relative}};
+        if (fs::is_directory(type)) {
+          entry["type"] = "dir";
+        } else {
+          const std::optional<std::string> hash =
+              fs::is_regular_file(type) ? content_hash(e.path(), stop) : std::nullopt;
+          if (!hash) {
+            return staging_folders().shown_file(e.path()) +
+                   ": cannot be listed in the output's manifest: it is not a regular file that "
+                   "can be read";
+          }
+          entry["type"] = "file";
+          entry["size"] = e.file_size(ec);
+          entry["hash"] = *hash;
+        }
+        entries.push_back(std::move(entry));
+        return std::string();
+      });
+  if (!problem.empty()) throw InputError(problem);
+  return entries;
 }
 
 }  // namespace
@@ -452,8 +668,10 @@ StagedDirectory::StagedDirectory(const fs::path& final_dir, std::string command,
   {
     // Shared: a concurrent commit must not swap the folder while it is being checked.
     const FileDescriptor parent_lock(open_directory(final_.parent_path()));
-    if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_SH);
+    lock_folder(parent_lock.get(), LOCK_SH, &stop_);
     if (const std::string refusal = refusal_of(final_, shown_final_, &stop_); !refusal.empty()) {
+      // A check that a signal cut short is no refusal: the signal is what the user asked for.
+      stop_.throw_if_stopped();
       throw InputError(refusal);
     }
   }
@@ -469,26 +687,40 @@ StagedDirectory::StagedDirectory(const fs::path& final_dir, std::string command,
     }
     remove_stale_staging(final_, stop_);
     staging_ = staging_path_for(final_);
+    staging_folders().add(staging_, final_dir);
     if (!fs::create_directory(staging_, ec) || ec) {
       throw InputError(shown_final_ + ": cannot create the output directory: " +
                        (ec ? ec.message() : std::string("it exists")));
     }
     // Lock before the manifest exists, so that no other process can see it as stale.
-    staging_lock_ = open_directory(staging_);
-    if (staging_lock_ >= 0) ::flock(staging_lock_, LOCK_EX | LOCK_NB);
+    staging_lock_ = FileDescriptor(open_directory(staging_));
+    if (!staging_lock_.valid()) {
+      const int error = errno;
+      throw InputError(shown_final_ +
+                       ": cannot open the output directory: " + std::strerror(error));
+    }
+    ::flock(staging_lock_.get(), LOCK_EX | LOCK_NB);
     keep_owner_and_mode();
-    write_file(staging_ / kManifestName,
-               manifest_text(command_, nlohmann::json::array(), ManifestState::kStaging));
+    const std::string manifest(kManifestName);
+    // Before any work, a folder that cannot be written is still about the --out given.
+    if (!write_new_file(
+            staging_lock_.get(), manifest.c_str(),
+            manifest_text(command_, nlohmann::json::array(), ManifestState::kStaging))) {
+      const int error = errno;
+      throw InputError(write_refusal(staging_ / manifest, error));
+    }
   } catch (...) {
     discard();
-    if (staging_lock_ >= 0) ::close(staging_lock_);
+    staging_lock_.reset();
+    staging_folders().remove(staging_);
     throw;
   }
 }
 
 StagedDirectory::~StagedDirectory() {
   if (!committed_) discard();
-  if (staging_lock_ >= 0) ::close(staging_lock_);
+  staging_lock_.reset();
+  staging_folders().remove(staging_);
 }
 
 void StagedDirectory::discard() {
@@ -531,34 +763,23 @@ void StagedDirectory::check_room(std::string_view relative) const {
 void StagedDirectory::commit(bool after_interrupt) {
   if (committed_) throw std::logic_error("StagedDirectory committed twice");
   const StopToken* stop = after_interrupt ? nullptr : &stop_;
-  nlohmann::json entries = nlohmann::json::array();
-  const std::string problem = walk(staging_, shown_final_, stop,
-                                   [&](const std::string& relative, const fs::directory_entry& e) {
-                                     if (relative == kManifestName) return std::string();
-                                     std::error_code ec;
-                                     nlohmann::json entry{{"path", relative}};
-                                     if (e.is_directory(ec)) {
-                                       entry["type"] = "dir";
-                                     } else {
-                                       entry["type"] = "file";
-                                       entry["size"] = e.file_size(ec);
-                                       entry["hash"] = content_hash(e.path(), stop);
-                                     }
-                                     entries.push_back(std::move(entry));
-                                     return std::string();
-                                   });
-  if (!problem.empty()) throw InputError(problem);
+  const nlohmann::json entries = list_entries(staging_, shown_final_, stop);
   // Where the previous output goes without an atomic exchange; named now, so that the manifest
   // can name it, with the staging folder, for a run that finds either left by a SIGKILL.
   const fs::path aside = staging_path_for(final_);
-  write_file(staging_ / kManifestName,
-             manifest_text(command_, entries, ManifestState::kComplete, staging_, aside));
+  if (!replace_manifest(
+          staging_lock_.get(),
+          manifest_text(command_, entries, ManifestState::kComplete, staging_, aside))) {
+    const int error = errno;
+    throw write_failure(staging_ / kManifestName, error);
+  }
 
   // Concurrent commits into one folder take turns; the lock goes with the descriptor.
   const FileDescriptor parent_lock(open_directory(final_.parent_path()));
-  if (parent_lock.get() >= 0) ::flock(parent_lock.get(), LOCK_EX);
+  lock_folder(parent_lock.get(), LOCK_EX, stop);
   for (int attempt = 0;; ++attempt) {
     if (const std::string refusal = refusal_of(final_, shown_final_, stop); !refusal.empty()) {
+      if (stop) stop->throw_if_stopped();
       throw InputError(refusal);
     }
     std::error_code ec;
@@ -573,7 +794,7 @@ void StagedDirectory::commit(bool after_interrupt) {
       }
     } else {
       if (rename2(staging_, final_, RENAME_EXCHANGE)) {
-        discard_previous();
+        discard_previous(staging_);
         break;
       }
       error = errno;
@@ -582,8 +803,7 @@ void StagedDirectory::commit(bool after_interrupt) {
         // crash leaves it for the stale-folder cleanup), then the new one in.
         if (::rename(final_.c_str(), aside.c_str()) == 0) {
           if (::rename(staging_.c_str(), final_.c_str()) == 0) {
-            staging_ = aside;
-            discard_previous();
+            discard_previous(aside);
             break;
           }
           error = errno;
@@ -600,32 +820,53 @@ void StagedDirectory::commit(bool after_interrupt) {
   committed_ = true;
 }
 
-void StagedDirectory::discard_previous() {
-  // The previous output now sits at the staging path. It is checked once more, without
-  // stopping for Ctrl-C (the swap is done), and put back if something not wmr's appeared in it
-  // since the check under the lock; otherwise it is marked as being discarded, then removed.
-  const std::string late = refusal_of(staging_, shown_final_, nullptr);
+void StagedDirectory::discard_previous(const fs::path& previous) {
+  // The previous output now sits at `previous`. It is checked once more, without stopping for
+  // Ctrl-C (the swap is done), and put back if something not wmr's appeared in it since the
+  // check under the lock; otherwise it is marked as being discarded, then removed.
+  const std::string late = refusal_of(previous, shown_final_, nullptr);
   if (!late.empty()) {
-    rename2(staging_, final_, RENAME_EXCHANGE);
+    // The old output goes back in place, and the new one to its staging name to be discarded;
+    // where that cannot be done, both are kept rather than lose what appeared.
+    const bool put_back = rename2(previous, final_, RENAME_EXCHANGE) ||
+                          (::rename(final_.c_str(), staging_.c_str()) == 0 &&
+                           ::rename(previous.c_str(), final_.c_str()) == 0);
+    committed_ = !put_back;
     throw InputError(late);
   }
   committed_ = true;
-  mark_discarding(staging_, command_);
-  remove_with_manifest_last(staging_);
+  mark_discarding(previous, command_);
+  remove_with_manifest_last(previous);
 }
 
 FileWriter::FileWriter(const fs::path& file, const StopToken& stop) : file_(file), stop_(stop) {
-  stop_.throw_if_stopped();
-  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw failure();
+  // Non-blocking, so that the open of a FIFO without a reader fails (ENXIO) instead of waiting
+  // in a call that only a signal taken by this very thread would end: it is retried, with a
+  // look at the stop, every kStopPollMs. Writes wait for room in the same way (write_all).
+  for (;;) {
+    stop_.throw_if_stopped();
+    fd_ = FileDescriptor(
+        ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC, 0666));
+    if (fd_.valid()) return;
+    const int error = errno;
+    struct stat named {};
+    const bool fifo_without_reader =
+        error == ENXIO && ::stat(file.c_str(), &named) == 0 && S_ISFIFO(named.st_mode);
+    if (!fifo_without_reader && error != EINTR) throw failure(error);
+    std::this_thread::sleep_for(std::chrono::milliseconds(kStopPollMs));
+  }
 }
 
-FileWriter::~FileWriter() {
-  if (fd_ >= 0) ::close(fd_);
-}
+ExternalFailure FileWriter::failure(int error) const { return write_failure(file_, error); }
 
-InputError FileWriter::failure() const {
-  return InputError(shown(file_.string(), 200) + ": cannot write the file");
+std::string shown_output_path(const fs::path& path) { return staging_folders().shown_file(path); }
+
+void make_output_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::create_directory(dir, ec) || ec) {
+    throw ExternalFailure(shown_output_path(dir) + ": cannot create the folder: " +
+                          (ec ? ec.message() : std::string("it exists already")));
+  }
 }
 
 void FileWriter::write(std::string_view bytes) {
@@ -633,15 +874,14 @@ void FileWriter::write(std::string_view bytes) {
     if (written_ % kWriteChunkBytes == 0 && written_ > 0) stop_.throw_if_stopped();
     const std::size_t chunk =
         std::min(kWriteChunkBytes - written_ % kWriteChunkBytes, bytes.size() - done);
-    if (!write_all(fd_, bytes.substr(done, chunk))) throw failure();
+    if (!write_all(fd_.get(), bytes.substr(done, chunk), stop_)) throw failure(errno);
     done += chunk;
     written_ += chunk;
   }
 }
 
 void FileWriter::close() {
-  const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0) throw failure();
+  if (::close(fd_.release()) != 0) throw failure(errno);
 }
 
 void write_file(const fs::path& file, std::string_view content, const StopToken& stop) {

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/file_descriptor.hpp"
 #include "core/stop.hpp"
 
 namespace wmr {
@@ -18,25 +19,34 @@ inline constexpr std::string_view kManifestName = ".wmr-manifest.json";
 /// The most entries an output folder may hold, for the manifest's check and listing.
 inline constexpr std::size_t kMaxOutputEntries = 2'000'000;
 
+/// The suffix of a file or folder being written inside an output (a sweep's run folder, a
+/// frame) that is renamed without it once whole, and removed if its writing fails. Messages
+/// name it without the suffix, as the user will look for it.
+inline constexpr std::string_view kPartialSuffix = ".partial";
+
 /// An output folder built under a temporary name beside its final place
-/// (`DIR.wmr-tmp-<pid>-<n>`) and moved there in one atomic step when complete, so that readers
-/// never see a half-written result and a previous result is never lost to a failed or
-/// interrupted one.
+/// (`DIR.wmr-tmp-<pid>-<n>`, where a name DIR longer than 200 bytes is cut to about 200 and a
+/// hash of it) and moved there in one atomic step when complete, so that readers never see a
+/// half-written result and a previous result is never lost to a failed or interrupted one.
 ///
 /// The folder at `final_dir` is replaced only when it is absent, empty, or a previous wmr
 /// output whose every entry is listed, with its type, size and content hash, in its manifest;
-/// anything else (a file of the user's inside it, an edited CSV, a folder without a manifest,
-/// a symbolic link, the working folder) is refused with InputError and left untouched. The
-/// check runs when the staging folder is made, so that a run fails before its work, and again
-/// under a lock at commit(). A folder that is replaced keeps its owner and mode.
+/// anything else (a file of the user's inside it, an edited CSV, a FIFO, a folder without a
+/// manifest, a symbolic link, a mount point, the working folder) is refused with InputError and
+/// left untouched. The check runs when the staging folder is made, so that a run fails before
+/// its work, and again under a lock at commit(); it never blocks on what it opens, and a stop
+/// asked for while it runs or waits for the lock throws Interrupted, whichever thread took the
+/// signal. A folder
+/// that is replaced keeps its owner and mode. A manifest is never written in place: a new one
+/// is renamed over it, so that a hard link to it (a `cp -al` snapshot) keeps what it said.
 ///
 /// While it lives, the staging folder is locked (flock). A staging folder left by a process
 /// that died (SIGKILL) holds no lock; the next StagedDirectory for the same `final_dir`
 /// removes it when its manifest shows it is a staging (or discarded) folder of wmr's, or when
 /// the process its name holds is gone and it is a complete one that a commit left (its own
 /// staging folder, or the output it replaced, named by the manifests) holding only what its
-/// manifest lists. Parent folders made for the output are removed again when it is not
-/// committed.
+/// manifest lists. No removal enters a mount point: a folder with one inside is kept whole.
+/// Parent folders made for the output are removed again when it is not committed.
 class StagedDirectory {
  public:
   /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
@@ -61,14 +71,15 @@ class StagedDirectory {
   /// Writes the manifest and puts the staged folder in place of the final one, atomically
   /// (renameat2 RENAME_EXCHANGE where the file system has it) and under a lock of the parent
   /// folder, so that concurrent commits into one folder each leave a whole output. Throws
-  /// InputError if the final folder has meanwhile become something that may not be replaced.
+  /// InputError if the final folder has meanwhile become something that may not be replaced,
+  /// ExternalFailure if the system refuses to write the manifest (a full disk).
   /// Ctrl-C stops it only before the folders are swapped, and not at all when `after_interrupt`
   /// says that the signal has been taken already (an interrupted sweep keeping what finished).
   void commit(bool after_interrupt = false);
 
  private:
   void discard();
-  void discard_previous();
+  void discard_previous(const std::filesystem::path& previous);
   void keep_owner_and_mode() const;
 
   std::filesystem::path final_;           // absolute and normal
@@ -77,7 +88,7 @@ class StagedDirectory {
   std::filesystem::path created_parent_;  // the highest parent folder made here, if any
   std::string command_;
   StopToken stop_;
-  int staging_lock_ = -1;  // fd holding the staging folder's flock
+  FileDescriptor staging_lock_;  // holds the staging folder's flock
   bool committed_ = false;
 };
 
@@ -90,13 +101,16 @@ inline constexpr std::size_t kWriteChunkBytes = 1 << 20;
 
 /// A file written from pieces, so that a large output (a million-row log is 321 MB of text)
 /// need not be held whole: it is created (or truncated) when the writer is made, and written
-/// kWriteChunkBytes at a time with a check of `stop` before each. Each call throws InputError
-/// naming the file if the system refuses, or Interrupted, leaving what was written (the
-/// caller's staging folder is then discarded whole).
+/// kWriteChunkBytes at a time with a check of `stop` before each. Each call throws
+/// ExternalFailure naming the file and the system's reason ("No space left on device") if the
+/// system refuses (a write refused in the middle of a run is not bad input), or Interrupted,
+/// leaving what was written (the caller's staging folder is then discarded whole). It never
+/// blocks where a stop could not end the wait (a FIFO with no reader, or one not read). A file
+/// in a StagedDirectory's staging folder is named as in the final folder (`out/kinematic.csv`),
+/// where the user will look for it.
 class FileWriter {
  public:
   FileWriter(const std::filesystem::path& file, const StopToken& stop);
-  ~FileWriter();
   FileWriter(const FileWriter&) = delete;
   FileWriter& operator=(const FileWriter&) = delete;
 
@@ -105,13 +119,23 @@ class FileWriter {
   void close();
 
  private:
-  InputError failure() const;
+  ExternalFailure failure(int error) const;
 
   std::filesystem::path file_;
   StopToken stop_;
-  int fd_ = -1;
+  FileDescriptor fd_;
   std::size_t written_ = 0;  // [bytes]
 };
+
+/// `path`, inside a staging folder, as the user will find it once it is committed
+/// (`out/kinematic.csv`, `out/000_x/kinematic.csv` for `out/000_x.partial/kinematic.csv`); any
+/// other path as it is. Escaped and bounded for a message.
+std::string shown_output_path(const std::filesystem::path& path);
+
+/// Makes the folder `dir` inside a staging folder. Throws ExternalFailure that names it as the
+/// user will find it, with the system's reason (a full disk is bad luck, not bad input nor an
+/// internal fault).
+void make_output_folder(const std::filesystem::path& dir);
 
 /// Writes `content` to `file` through a FileWriter.
 void write_file(const std::filesystem::path& file, std::string_view content,

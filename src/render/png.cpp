@@ -89,8 +89,9 @@ void write_png(const std::filesystem::path& file, const std::string& png) {
   std::error_code ec;
   std::filesystem::rename(temporary, file, ec);
   if (ec) {
+    const std::string why = ec.message();
     std::filesystem::remove(temporary, ec);
-    throw InputError(file.string() + ": cannot write the file");
+    throw ExternalFailure(shown_output_path(file) + ": cannot write the file: " + why);
   }
 }
 

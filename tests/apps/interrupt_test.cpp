@@ -1,7 +1,12 @@
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <sstream>
 
 #include "apps/cli.hpp"
@@ -48,17 +53,46 @@ bool staged_file_exists(const fs::path& out, const std::string& file) {
   return false;
 }
 
-// The real binary, as a user runs it: started, sent SIGINT (to it alone, or to its process
+// The real binary, as a user runs it: started, sent `signal` (to it alone, or to its process
 // group as a terminal's Ctrl-C) as soon as `ready()` says the work is under way, and waited
 // for; -1 if it does not end within a minute of the signal.
 template <class Ready>
 int interrupted_run(const std::vector<std::string>& args, Ready ready, const fs::path& log,
-                    bool group = false) {
+                    bool group = false, int signal = SIGINT) {
   test::WmrProcess process(args, log);
   process.wait_until(ready);
-  process.signal(SIGINT, group);
+  process.signal(signal, group);
   return process.wait(std::chrono::seconds(60));
 }
+
+// Whether the process `pid` is waiting for a lock that another holds: it tries it without
+// blocking and sleeps between tries, in its main thread, where these runs take their locks.
+bool waits_for_a_lock(pid_t pid) {
+  std::ifstream call("/proc/" + std::to_string(pid) + "/syscall");
+  long number = -1;
+  call >> number;
+  return number == SYS_clock_nanosleep || number == SYS_nanosleep || number == SYS_flock;
+}
+
+// The folder `dir` opened, and locked as a commit (LOCK_EX) or a check (LOCK_SH) of another
+// wmr locks it, until the object goes.
+class HeldLock {
+ public:
+  HeldLock(const fs::path& dir, int operation)
+      : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    locked_ = fd_ >= 0 && ::flock(fd_, operation) == 0;
+  }
+  ~HeldLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  HeldLock(const HeldLock&) = delete;
+  HeldLock& operator=(const HeldLock&) = delete;
+  bool locked() const { return locked_; }
+
+ private:
+  int fd_;
+  bool locked_ = false;
+};
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -83,6 +117,7 @@ TEST(Interrupt, CtrlCDuringTheCrossTrackDistancesCommitsNothing) {
         "--plant", "kinematic", "--no-plots",
         "-q",      "--out",     out};
     std::vector<const char*> argv;
+    argv.reserve(args.size());
     for (const std::string& a : args) argv.push_back(a.c_str());
     std::ostringstream ignored;
     return run_cli(static_cast<int>(argv.size()), argv.data(), ignored, err, stop);
@@ -247,6 +282,84 @@ TEST(Interrupt, AnInterruptedReRunKeepsThePreviousCompleteSweep) {
   EXPECT_NE(log.find("the previous output in " + out + "/ was kept"), std::string::npos) << log;
   EXPECT_EQ(test::read_file(tmp / "out/sweep.csv"), previous);
   EXPECT_EQ(entries(tmp.path()).size(), 3u);  // first.txt, log.txt and out: no staging left
+}
+
+// The folder check waits for the lock of the parent folder while another process commits
+// there. SIGTERM then let it go on unlocked, to hang at the next lock, or to exit 2 where the
+// check failed for the signal. It stops there, with 143, and leaves nothing.
+TEST(Interrupt, SigtermWhileTheFolderCheckWaitsForTheLockExitsWith143) {
+  test::TempDir tmp;
+  fs::create_directory(tmp / "parent");
+  const HeldLock commit(tmp / "parent", LOCK_EX);
+  ASSERT_TRUE(commit.locked());
+  test::WmrProcess run({"run", (test::source_dir() / "scenarios/line.yaml").string(), "--plant",
+                        "kinematic", "--no-plots", "-q", "--out", (tmp / "parent/out").string()},
+                       tmp / "log.txt");
+  ASSERT_TRUE(run.wait_until([&] { return waits_for_a_lock(run.pid()); }));
+  run.signal(SIGTERM, false);
+  EXPECT_EQ(run.wait(std::chrono::seconds(30)), 143) << test::read_file(tmp / "log.txt");
+  EXPECT_TRUE(fs::is_empty(tmp / "parent"));
+}
+
+// A commit waits for the lock of the parent folder while another process checks the folder.
+// SIGTERM then let it go on unlocked and commit, exit 0. It stops there, before the swap: the
+// previous output stays, and no staging folder is left.
+TEST(Interrupt, SigtermWhileACommitWaitsForTheLockCommitsNothing) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "parent/out";
+  ASSERT_EQ(test::run_wmr({"run", (test::source_dir() / "scenarios/line.yaml").string(), "--plant",
+                           "kinematic", "--no-plots", "-q", "--out", out.string()},
+                          tmp / "first.txt"),
+            0);
+  const std::string previous = test::read_file(out / "kinematic.csv");
+  test::WmrProcess run(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--no-plots", "-q", "--set", "duration=10000", "--out", out.string()},
+      tmp / "log.txt");
+  // Its staging folder has its manifest once the check and the cleanup (which lock) are done.
+  ASSERT_TRUE(run.wait_until([&] { return staged_file_exists(out, ".wmr-manifest.json"); }));
+  const HeldLock check(tmp / "parent", LOCK_SH);
+  ASSERT_TRUE(check.locked());
+  ASSERT_TRUE(run.wait_until([&] { return waits_for_a_lock(run.pid()); }));
+  run.signal(SIGTERM, false);
+  EXPECT_EQ(run.wait(std::chrono::seconds(30)), 143) << test::read_file(tmp / "log.txt");
+  EXPECT_EQ(test::read_file(out / "kinematic.csv"), previous);
+  EXPECT_EQ(entries(tmp / "parent"), std::vector<std::string>{"out"});
+}
+
+// A closed terminal (SIGHUP) killed the run the default way and left its staging folder. It
+// stops the work as SIGTERM does: exit 128 + 1, nothing left.
+TEST(Interrupt, SighupStopsTheRunAndLeavesNothing) {
+  test::TempDir tmp;
+  const int code = interrupted_run(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--no-plots", "-q", "--set", "duration=50000", "--out", (tmp / "out").string()},
+      [&] { return staged_file_exists(tmp / "out", "kinematic.csv"); }, tmp / "log.txt", false,
+      SIGHUP);
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_EQ(code, 128 + SIGHUP) << log;
+  EXPECT_NE(log.find("interrupted by SIGHUP (the terminal closed)"), std::string::npos) << log;
+  EXPECT_NE(log.find("the unfinished output was removed"), std::string::npos) << log;
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"log.txt"});
+}
+
+// Started with SIGHUP ignored, as nohup starts it, the run ignores it.
+TEST(Interrupt, SighupIgnoredAtTheStartStaysIgnored) {
+  test::TempDir tmp;
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  struct sigaction previous {};
+  ::sigaction(SIGHUP, &ignore, &previous);
+  // The child inherits the ignored signal through fork and exec; this process need not keep it.
+  test::WmrProcess run(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--no-plots", "-q", "--set", "duration=5000", "--out", (tmp / "out").string()},
+      tmp / "log.txt");
+  ::sigaction(SIGHUP, &previous, nullptr);
+  ASSERT_TRUE(run.wait_until([&] { return staged_file_exists(tmp / "out", "kinematic.csv"); }));
+  run.signal(SIGHUP, false);
+  EXPECT_EQ(run.wait(), 0) << test::read_file(tmp / "log.txt");
+  EXPECT_TRUE(fs::exists(tmp / "out/kinematic.csv"));
 }
 
 }  // namespace

@@ -2,14 +2,20 @@
 // scripts, output folders that hold the user's files, concurrent runs into one folder, runs
 // killed outright, and names that are not UTF-8.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "apps/cli.hpp"
 #include "apps/wmr_process.hpp"
+#include "core/error.hpp"
+#include "output/output_dir.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -26,6 +32,7 @@ struct CliResult {
 CliResult cli(std::vector<std::string> args) {
   args.insert(args.begin(), "wmr");
   std::vector<const char*> argv;
+  argv.reserve(args.size());
   for (const std::string& a : args) argv.push_back(a.c_str());
   std::ostringstream out, err;
   const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
@@ -54,6 +61,10 @@ std::vector<std::string> names_in(const fs::path& dir) {
 }
 
 const char* const kSamples = "t,x,y\n0,0,0\n10,2,0\n20,2,2\n";
+
+#define WMR_NEEDS_MOUNT(mount) \
+  if (!(mount).mounted())      \
+  GTEST_SKIP() << "cannot mount a file system here (" << (mount).error() << "); the test needs root"
 
 // A sweep over trajectory files whose names are a gnuplot command and a quote: the plots are
 // drawn, and nothing runs.
@@ -165,6 +176,7 @@ TEST(OutputFolder, APreviousOutputIsReplacedWhole) {
 TEST(OutputFolder, ConcurrentRunsIntoOneFolderAllSucceed) {
   test::TempDir tmp;
   std::vector<std::unique_ptr<test::WmrProcess>> runs;
+  runs.reserve(4);
   for (int i = 0; i < 4; ++i) {
     runs.push_back(std::make_unique<test::WmrProcess>(
         std::vector<std::string>{"run", shipped(i % 2 ? "line" : "circle"), "--plant", "kinematic",
@@ -234,6 +246,148 @@ TEST(OutputFolder, TheNextRunRemovesOnlyEmptyStagingFoldersThatHaveNoManifest) {
   EXPECT_EQ(names_in(tmp.path()),
             (std::vector<std::string>{"out", "out.wmr-tmp-4000000-2", "out.wmr-tmp-4000000-3"}));
   EXPECT_EQ(test::read_file(tmp / "out.wmr-tmp-4000000-2/notes.txt"), "mine");
+}
+
+// A mount point as --out cannot be renamed, so the run failed only at its commit ("Device or
+// resource busy"), after all its work. It is refused up front, with why, and left as it was:
+// another file system's, empty or not, and a bind mount of a folder of the same file system.
+TEST(OutputFolder, AMountPointIsRefusedBeforeTheRun) {
+  test::TempDir tmp;
+  const test::ScopedMount tmpfs("tmpfs", tmp / "disk", "tmpfs", 0, "size=1m");
+  WMR_NEEDS_MOUNT(tmpfs);
+  fs::create_directory(tmp / "folder");
+  const test::ScopedMount bind((tmp / "folder").c_str(), tmp / "bound", nullptr, MS_BIND);
+  WMR_NEEDS_MOUNT(bind);
+  for (const char* name : {"disk", "bound"}) {
+    const std::string out = (tmp / name).string();
+    const CliResult r =
+        cli({"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out", out});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err, "wmr: " + out +
+                         ": the output folder is a mount point, and wmr replaces its output "
+                         "folder whole, which cannot be done to a mount point; give a folder "
+                         "inside it as --out\n");
+    EXPECT_TRUE(fs::is_empty(tmp / name));
+  }
+  // A folder inside it is fine.
+  EXPECT_EQ(cli({"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out",
+                 (tmp / "disk/out").string()})
+                .code,
+            0);
+  EXPECT_TRUE(fs::exists(tmp / "disk/out/kinematic.csv"));
+}
+
+// A mount point inside a previous output (on a folder wmr wrote) cannot be removed with it,
+// and what is mounted there is not wmr's: the output is refused, and nothing is touched.
+TEST(OutputFolder, AnOutputWithAMountPointInsideIsRefused) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "out";
+  {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "summary.json", "{}");
+    fs::create_directory(staged.path() / "frames");
+    staged.commit();
+  }
+  const test::ScopedMount tmpfs("tmpfs", out / "frames", "tmpfs", 0, "size=1m");
+  WMR_NEEDS_MOUNT(tmpfs);
+  try {
+    StagedDirectory staged(out, "run");
+    FAIL() << "took an output with a mount point inside for wmr's";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frames is a mount point"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(names_in(tmp.path()), std::vector<std::string>{"out"});
+}
+
+// On a full disk the error named the staging folder, gone by the time it was read, and not
+// the reason. It names the file as the user knows it, inside --out, with the system's reason;
+// the run leaves nothing, not even the parent folder it made. A write refused in the middle of
+// the run is not bad input: exit 1, not 2.
+TEST(OutputFolder, AFullDiskNamesTheOutputFileAndWhyAndLeavesNothing) {
+  test::TempDir tmp;
+  const test::ScopedMount tmpfs("tmpfs", tmp / "disk", "tmpfs", 0, "size=1m");
+  WMR_NEEDS_MOUNT(tmpfs);
+  const std::string out = (tmp / "disk/made/out").string();
+  const CliResult r = cli({"run", shipped("mixed"), "--plant", "kinematic", "--no-plots", "-q",
+                           "--set", "duration=2000", "--out", out});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.err,
+            "wmr: " + out + "/kinematic.csv: cannot write the file: No space left on device\n");
+  EXPECT_TRUE(fs::is_empty(tmp / "disk"));
+}
+
+// The same in a sweep named the run's folder by its temporary name (`000_....partial`), which
+// is removed on the failure: the user never sees it. It names the folder the run would have.
+TEST(OutputFolder, AFullDiskInASweepNamesTheRunsFolderAsTheUserWillFindIt) {
+  test::TempDir tmp;
+  const test::ScopedMount tmpfs("tmpfs", tmp / "disk", "tmpfs", 0, "size=1m");
+  WMR_NEEDS_MOUNT(tmpfs);
+  const std::string out = (tmp / "disk/out").string();
+  const CliResult r = cli({"sweep", shipped("mixed"), "--param", "controller.k_theta", "--values",
+                           "-1,-2", "--plant", "kinematic", "--no-plots", "-q", "-j", "1", "--set",
+                           "duration=2000", "--out", out});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.err, "wmr: " + out +
+                       "/000_k_theta=-1/kinematic.csv: cannot write the file: No space left on "
+                       "device\n");
+  EXPECT_TRUE(fs::is_empty(tmp / "disk"));
+}
+
+// A forged manifest that lists a FIFO as a file had the folder check open the FIFO to hash it,
+// and wait there for a writer, for good. It is refused at once, and left as it was.
+TEST(OutputFolder, AFifoListedAsAFileIsRefusedWithoutWaitingOnIt) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "out";
+  fs::create_directory(out);
+  ASSERT_EQ(::mkfifo((out / "kinematic.csv").c_str(), 0600), 0);
+  // The size a FIFO reads as: the error value of std::filesystem::file_size.
+  test::write_text(out / ".wmr-manifest.json",
+                   R"({"wmr_output": 1, "command": "run", "state": "complete", "entries": [)"
+                   R"({"path": "kinematic.csv", "type": "file", "size": 18446744073709551615,)"
+                   R"( "hash": "0000000000000000"}]})");
+  test::WmrProcess run(
+      {"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out", out.string()},
+      tmp / "log.txt");
+  EXPECT_EQ(run.wait(std::chrono::seconds(30)), 2) << "the check waited on the FIFO";
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_NE(log.find("kinematic.csv is not what wmr wrote there"), std::string::npos) << log;
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(out / "kinematic.csv")));
+}
+
+// `--out` names of 245 and 255 bytes are legal, and work; a run into one killed outright
+// (SIGKILL) leaves its staging folder, by a shortened name, and the next run removes it.
+TEST(OutputFolder, ALongOutputNameWorksAndTheNextRunCleansUpAfterAKilledOne) {
+  for (const std::size_t length : {245u, 255u}) {
+    SCOPED_TRACE(length);
+    test::TempDir tmp;
+    const std::string name(length, 'o');
+    const std::string out = (tmp / name).string();
+    // Whether a staging folder exists whose manifest has its bytes.
+    const auto staged = [&] {
+      for (const auto& e : fs::directory_iterator(tmp.path())) {
+        std::error_code ec;
+        if (e.path().filename().string().find(".wmr-tmp-") != std::string::npos &&
+            fs::file_size(e.path() / ".wmr-manifest.json", ec) > 0 && !ec) {
+          return true;
+        }
+      }
+      return false;
+    };
+    {
+      test::WmrProcess run({"run", shipped("mixed"), "--plant", "kinematic", "--no-plots", "-q",
+                            "--set", "duration=50000", "--out", out},
+                           tmp / "log.txt");
+      ASSERT_TRUE(run.wait_until(staged)) << test::read_file(tmp / "log.txt");
+      run.signal(SIGKILL, true);
+      EXPECT_EQ(run.wait(), 128 + SIGKILL);
+    }
+    ASSERT_EQ(names_in(tmp.path()).size(), 2u);  // log.txt and the staging folder
+    const CliResult r =
+        cli({"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out", out});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(names_in(tmp.path()), (std::vector<std::string>{"log.txt", name}));
+    EXPECT_TRUE(fs::exists(tmp / name / "kinematic.csv"));
+  }
 }
 
 // summary.json is JSON, which is UTF-8, even when the scenario's path is not.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -18,6 +19,7 @@
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
+using namespace std::chrono_literals;
 
 namespace wmr {
 namespace {
@@ -223,13 +225,25 @@ pid_t dead_pid() {
   return child;
 }
 
-// The staging-named folders beside `out`.
+// The staging-named folders beside `out` (`<name>.wmr-tmp-<pid>-<n>`, the name shortened when
+// it is long).
 std::vector<std::string> staging_folders(const fs::path& out) {
   std::vector<std::string> names;
   for (const std::string& name : entries(out.parent_path())) {
-    if (name.rfind(out.filename().string() + ".wmr-tmp-", 0) == 0) names.push_back(name);
+    if (name != out.filename() && name.find(".wmr-tmp-") != std::string::npos) {
+      names.push_back(name);
+    }
   }
   return names;
+}
+
+// Final names at the edge of NAME_MAX (255 bytes), whose staging folders' names would not fit
+// whole: 245 and 255 bytes, and 255 bytes of three-byte characters (a cut at 200 bytes would
+// split one).
+std::vector<std::string> long_names() {
+  std::string euros;
+  for (int i = 0; i < 85; ++i) euros += "\xe2\x82\xac";
+  return {std::string(245, 'a'), std::string(255, 'b'), euros};
 }
 
 // Sets `key` of the manifest of `dir` to `value`, as a commit of another process would have
@@ -244,9 +258,11 @@ void set_in_manifest(const fs::path& dir, const std::string& key, const std::str
 // complete staging folder for good. The next output removes it, and keeps the old output.
 // The commit is held at that lock by a shared lock of the test's, so the kill always comes
 // there.
-TEST(StagedDirectory, RemovesTheStagingFolderOfACommitKilledAtTheLock) {
+// Also for names so long that their staging folders' names are shortened: the manifest names
+// them as they are.
+void kill_a_commit_at_the_lock_then_clean_up(const std::string& name) {
   test::TempDir tmp;
-  const fs::path out = tmp / "run";
+  const fs::path out = tmp / name;
   commit_output(out, "old");
   // The child makes its output, says so on `ready`, and commits once told to on `go`; the
   // lock is taken in between, since making the output takes the parent's lock as well.
@@ -272,9 +288,9 @@ TEST(StagedDirectory, RemovesTheStagingFolderOfACommitKilledAtTheLock) {
   for (const int fd : {ready[0], ready[1], go[0], go[1]}) ::close(fd);
   // Complete, and so waiting for the lock: the manifest is written just before it is taken.
   const auto waiting = [&] {
-    for (const std::string& name : staging_folders(out)) {
-      const auto manifest =
-          nlohmann::json::parse(test::read_file(tmp / name / ".wmr-manifest.json"), nullptr, false);
+    for (const std::string& folder : staging_folders(out)) {
+      const auto manifest = nlohmann::json::parse(
+          test::read_file(tmp / folder / ".wmr-manifest.json"), nullptr, false);
       if (manifest.is_object() && manifest.value("state", "") == "complete") return true;
     }
     return false;
@@ -291,8 +307,16 @@ TEST(StagedDirectory, RemovesTheStagingFolderOfACommitKilledAtTheLock) {
     StagedDirectory next(out, "run");
     EXPECT_EQ(staging_folders(out), std::vector<std::string>{next.path().filename().string()});
   }
-  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{name});
   EXPECT_EQ(test::read_file(out / "summary.json"), "old");
+}
+
+TEST(StagedDirectory, RemovesTheStagingFolderOfACommitKilledAtTheLock) {
+  kill_a_commit_at_the_lock_then_clean_up("run");
+  for (const std::string& name : long_names()) {
+    SCOPED_TRACE(std::to_string(name.size()) + " bytes: " + name.substr(0, 3));
+    kill_a_commit_at_the_lock_then_clean_up(name);
+  }
 }
 
 // A run killed while its commit checked the output it had just replaced (moved to the staging
@@ -393,11 +417,12 @@ TEST(StagedDirectory, RefusesAnEditThatKeepsTheSize) {
 // nothing: the folder is refused with an InputError, not an internal error.
 TEST(StagedDirectory, RefusesAMalformedManifest) {
   test::TempDir tmp;
+  const std::string size_as_text =
+      R"({"wmr_output":1,"state":"complete","entries":[{"path":"a","type":"file",)"
+      R"("size":"big"}]})";
   for (const char* manifest :
        {"{\"wmr_output\":\"1\"}", "{\"wmr_output\":1,\"state\":5,\"entries\":[]}",
-        "{\"wmr_output\":1,\"state\":\"complete\",\"entries\":[{\"path\":\"a\","
-        "\"type\":\"file\",\"size\":\"big\"}]}",
-        "[1, 2]", "not json"}) {
+        size_as_text.c_str(), "[1, 2]", "not json"}) {
     const fs::path out = tmp / "run";
     fs::create_directories(out);
     test::write_text(out / ".wmr-manifest.json", manifest);
@@ -444,6 +469,7 @@ TEST(StagedDirectory, ConcurrentCommitsIntoOneFolderEachSucceed) {
   std::vector<std::string> errors(kWriters);
   {
     std::vector<std::jthread> writers;
+    writers.reserve(kWriters);
     for (int i = 0; i < kWriters; ++i) {
       writers.emplace_back([&, i] {
         try {
@@ -487,6 +513,184 @@ TEST(StagedDirectory, AnInterruptedCommitKeepsThePreviousOutput) {
   }
   EXPECT_EQ(entries(out).size(), 5001u);  // the frames and their manifest
   EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+}
+
+// A run into `final_dir` killed before its commit (no destructor runs); the name of the
+// staging folder it left.
+std::string leave_a_killed_run(const fs::path& final_dir) {
+  const std::vector<std::string> before = staging_folders(final_dir);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    StagedDirectory staged(final_dir, "run");
+    write_file(staged.path() / "kinematic.csv", "half");
+    ::_exit(0);
+  }
+  ::waitpid(child, nullptr, 0);
+  for (const std::string& name : staging_folders(final_dir)) {
+    if (std::find(before.begin(), before.end(), name) == before.end()) return name;
+  }
+  return "";
+}
+
+// A legal final name (up to NAME_MAX bytes) was refused when `<name>.wmr-tmp-<pid>-<n>` would
+// be longer than NAME_MAX. The staging name is shortened then, and the cleanup still finds, by
+// that name, what a killed run left, and only that: not a look-alike of the user's without a
+// manifest, nor the staging folder of another long name with the same first 240 bytes.
+TEST(StagedDirectory, TakesAFinalNameOfAnyLegalLength) {
+  for (const std::string& name : long_names()) {
+    SCOPED_TRACE(std::to_string(name.size()) + " bytes: " + name.substr(0, 3));
+    test::TempDir tmp;
+    const fs::path out = tmp / name;
+    commit_output(out, "old");
+    commit_output(out, "new");
+    EXPECT_EQ(test::read_file(out / "summary.json"), "new");
+    EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{name});
+
+    const std::string killed = leave_a_killed_run(out);
+    ASSERT_FALSE(killed.empty());
+    EXPECT_LE(killed.size(), 255u);
+    const fs::path neighbour = tmp / (name.substr(0, 240) + "other");
+    const std::string neighbours = leave_a_killed_run(neighbour);
+    ASSERT_FALSE(neighbours.empty());
+    EXPECT_TRUE(fs::exists(tmp / killed)) << "the neighbour's run took it for its own";
+    const std::string lookalike = killed.substr(0, killed.rfind(".wmr-tmp-")) + ".wmr-tmp-" +
+                                  std::to_string(dead_pid()) + "-7";
+    fs::create_directory(tmp / lookalike);
+    test::write_text(tmp / lookalike / "mine.txt", "mine");
+    {
+      StagedDirectory next(out, "run");
+      EXPECT_FALSE(fs::exists(tmp / killed));
+      EXPECT_TRUE(fs::exists(tmp / neighbours));
+    }
+    EXPECT_EQ(test::read_file(tmp / lookalike / "mine.txt"), "mine");
+
+    // The output that a commit killed after its swap left at the dead run's staging name.
+    commit_output(tmp / "old", "old");
+    fs::rename(tmp / "old", tmp / killed);
+    set_in_manifest(out, "staging", killed);
+    { StagedDirectory next(out, "run"); }
+    EXPECT_FALSE(fs::exists(tmp / killed));
+    { StagedDirectory next(neighbour, "run"); }
+    EXPECT_FALSE(fs::exists(tmp / neighbours));
+    std::vector<std::string> expected{name, lookalike};
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(entries(tmp.path()), expected);
+  }
+}
+
+// After `cp -al run snap`, the snapshot's manifest is the output's, by hard link. Replacing the
+// output marked its manifest as being discarded in place, and so the snapshot's too, which then
+// listed nothing. A manifest is now always a new file renamed over the old one; the same goes
+// for the staging folder's, rewritten at commit.
+TEST(StagedDirectory, RewritesAManifestAsANewFileSoThatHardLinksKeepTheirs) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out, "old");
+  fs::create_directory(tmp / "snap");
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const fs::path copy = tmp / "snap" / e.path().lexically_relative(out);
+    if (e.is_directory()) {
+      fs::create_directory(copy);
+    } else {
+      fs::create_hard_link(e.path(), copy);
+    }
+  }
+  const std::string snapshot = test::read_file(tmp / "snap/.wmr-manifest.json");
+  {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "summary.json", "new");
+    fs::create_hard_link(staged.path() / ".wmr-manifest.json", tmp / "staging-manifest");
+    staged.commit();
+  }
+  EXPECT_EQ(test::read_file(out / "summary.json"), "new");
+  EXPECT_EQ(test::read_file(tmp / "snap/.wmr-manifest.json"), snapshot);
+  EXPECT_EQ(replacement_refusal(tmp / "snap", "snap"), "");  // still provably wmr's
+  EXPECT_EQ(nlohmann::json::parse(test::read_file(tmp / "staging-manifest"))["state"], "staging");
+}
+
+// An error in a file being written named the staging folder, gone by the time the user reads
+// it, and not the system's reason. It names the file in the output folder, and says why.
+TEST(StagedDirectory, AWriteErrorNamesTheFileInTheOutputFolderAndWhy) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  StagedDirectory staged(out, "run");
+  try {
+    write_file(staged.path() / "no/such.csv", "x");
+    FAIL() << "wrote into a folder that does not exist";
+  } catch (const ExternalFailure& e) {
+    EXPECT_EQ(std::string(e.what()),
+              out.string() + "/no/such.csv: cannot write the file: No such file or directory");
+  }
+}
+
+// A sweep writes each run into `NAME.partial` and renames it when whole; a failure removes it.
+// The message named that folder, which the user never sees: it names NAME.
+TEST(StagedDirectory, AWriteErrorInAPartialFolderNamesItAsTheUserWillFindIt) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "out";
+  StagedDirectory staged(out, "sweep");
+  make_output_folder(staged.path() / "000_k=1.partial");
+  try {
+    write_file(staged.path() / "000_k=1.partial/no/kinematic.csv", "x");
+    FAIL() << "wrote into a folder that does not exist";
+  } catch (const ExternalFailure& e) {
+    EXPECT_EQ(std::string(e.what()), out.string() +
+                                         "/000_k=1/no/kinematic.csv: cannot write the file: No "
+                                         "such file or directory");
+  }
+  EXPECT_EQ(shown_output_path(staged.path() / "000_k=1.partial"), out.string() + "/000_k=1");
+  EXPECT_EQ(shown_output_path(staged.path() / "paths.png.partial"), out.string() + "/paths.png");
+  EXPECT_EQ(shown_output_path(staged.path() / ".partial"), out.string() + "/.partial");
+  EXPECT_EQ(shown_output_path(tmp / "x.partial/y"), (tmp / "x.partial/y").string());
+}
+
+// A write the system refuses in the middle of the work (a full disk), the manifest's at
+// commit too, is not bad input (exit 2) but an external failure (exit 1), named as the user
+// will find it; a commit that fails so leaves nothing.
+TEST(StagedDirectory, AFullDiskMidRunIsAnExternalFailure) {
+  const test::SmallFileSystem disk("64k");
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const fs::path out = disk.path() / "out";
+  {
+    StagedDirectory staged(out, "run");
+    try {
+      write_file(staged.path() / "kinematic.csv", std::string(1 << 20, 'x'));
+      FAIL() << "wrote 1 MiB into 64 KiB";
+    } catch (const ExternalFailure& e) {
+      EXPECT_EQ(std::string(e.what()),
+                out.string() + "/kinematic.csv: cannot write the file: No space left on device");
+    }
+  }
+  StagedDirectory staged(out, "run");
+  write_file(staged.path() / "summary.json", "{}");
+  test::write_text(disk.path() / "filler", std::string(1 << 20, 'x'));  // as much as fits
+  try {
+    staged.commit();
+    FAIL() << "committed without room for the manifest";
+  } catch (const ExternalFailure& e) {
+    EXPECT_EQ(std::string(e.what()),
+              out.string() + "/.wmr-manifest.json: cannot write the file: No space left on device");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A FIFO in the staging folder (wmr never makes one) blocked the commit for good, opened to
+// hash it. It is refused at once, as what wmr does not write.
+TEST(StagedDirectory, ACommitRefusesAFifoInsteadOfBlockingOnIt) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  StagedDirectory staged(out, "run");
+  ASSERT_EQ(::mkfifo((staged.path() / "pipe").c_str(), 0600), 0);
+  try {
+    staged.commit();
+    FAIL() << "committed a FIFO";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              out.string() +
+                  "/pipe: cannot be listed in the output's manifest: it is not a regular file "
+                  "that can be read");
+  }
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(StagedDirectory, KnowsWhetherItWouldReplaceSomething) {
@@ -542,7 +746,163 @@ TEST(WriteFile, WritesEveryChunkAndNothingWhenStoppedBefore) {
   source.request(SIGTERM);
   EXPECT_THROW(write_file(tmp / "stopped.csv", content, source.token()), Interrupted);
   EXPECT_FALSE(fs::exists(tmp / "stopped.csv"));
-  EXPECT_THROW(write_file(tmp / "no/such/folder.csv", "x"), InputError);
+  EXPECT_THROW(write_file(tmp / "no/such/folder.csv", "x"), ExternalFailure);
+}
+
+// A process that holds the flock `operation` on the folder `dir` until release(): another
+// commit or check, as the kernel sees it.
+class LockHolder {
+ public:
+  LockHolder(const fs::path& dir, int operation) {
+    int ready[2];
+    if (::pipe(ready) != 0) return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      const char byte = fd >= 0 && ::flock(fd, operation) == 0 ? 'y' : 'n';
+      if (::write(ready[1], &byte, 1) == 1) {
+        for (;;) ::pause();
+      }
+      ::_exit(1);
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    locked_ = pid_ > 0 && ::read(ready[0], &byte, 1) == 1 && byte == 'y';
+    ::close(ready[0]);
+  }
+  ~LockHolder() { release(); }
+  LockHolder(const LockHolder&) = delete;
+  LockHolder& operator=(const LockHolder&) = delete;
+  bool locked() const { return locked_; }
+  void release() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool locked_ = false;
+};
+
+// Whether `work`, which waits for the lock that `holder` holds, throws Interrupted within a
+// second of a stop raised on `source` by this thread, not the one that waits. If it does not,
+// the lock is let go, so that the test ends.
+template <class Work>
+bool a_stop_ends_the_wait(StopSource& source, LockHolder& holder, Work work) {
+  auto done = std::async(std::launch::async, [&] {
+    try {
+      work();
+    } catch (const Interrupted&) {
+      return true;
+    }
+    return false;
+  });
+  EXPECT_EQ(done.wait_for(300ms), std::future_status::timeout) << "it did not wait for the lock";
+  source.request(SIGTERM);
+  if (done.wait_for(1s) == std::future_status::ready) return done.get();
+  holder.release();
+  done.wait();
+  return false;
+}
+
+// The waits for the parent folder's lock ended on a stop only where the signal that raised it
+// interrupted flock() in the waiting thread; with other threads alive (a render's, a sweep's
+// workers) it may land on any. Here another process holds the lock and the stop is raised from
+// another thread, with no signal at all: the check before the work and the commit each stop
+// within a second. A commit told that the signal was taken already (after_interrupt) waits on.
+TEST(StagedDirectory, AStopRaisedElsewhereEndsTheWaitForTheLock) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  commit_output(out, "old");
+  {
+    StopSource source;
+    LockHolder commit(tmp.path(), LOCK_EX);
+    ASSERT_TRUE(commit.locked());
+    EXPECT_TRUE(a_stop_ends_the_wait(source, commit, [&] {
+      StagedDirectory staged(out, "run", source.token());
+    })) << "the check before the work went on waiting";
+  }
+  {
+    StopSource source;
+    StagedDirectory staged(out, "run", source.token());
+    write_file(staged.path() / "summary.json", "new");
+    LockHolder check(tmp.path(), LOCK_SH);
+    ASSERT_TRUE(check.locked());
+    EXPECT_TRUE(a_stop_ends_the_wait(source, check, [&] { staged.commit(); }))
+        << "the commit went on waiting";
+  }
+  EXPECT_EQ(test::read_file(out / "summary.json"), "old");
+  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"run"});
+
+  StopSource source;
+  StagedDirectory staged(out, "sweep", source.token());
+  write_file(staged.path() / "summary.json", "kept after Ctrl-C");
+  LockHolder check(tmp.path(), LOCK_SH);
+  ASSERT_TRUE(check.locked());
+  source.request(SIGINT);
+  auto done = std::async(std::launch::async, [&] { staged.commit(true); });
+  EXPECT_EQ(done.wait_for(300ms), std::future_status::timeout) << "it did not wait for the lock";
+  check.release();
+  ASSERT_EQ(done.wait_for(5s), std::future_status::ready);
+  done.get();
+  EXPECT_EQ(test::read_file(out / "summary.json"), "kept after Ctrl-C");
+}
+
+// The cleanup of a stale staging folder removed it with fs::remove_all, which goes into a
+// mount point inside and empties another file system. A folder with a mount point anywhere
+// inside is kept whole.
+TEST(StagedDirectory, TheCleanupKeepsAStaleStagingFolderWithAMountPointInside) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  const std::string killed = leave_a_killed_run(out);
+  ASSERT_FALSE(killed.empty());
+  fs::create_directories(tmp / killed / "frames/deeper");
+  const test::ScopedMount tmpfs("tmpfs", tmp / killed / "frames/deeper", "tmpfs", 0, "size=1m");
+  if (!tmpfs.mounted()) GTEST_SKIP() << "cannot mount a tmpfs: " << tmpfs.error();
+  test::write_text(tmp / killed / "frames/deeper/theirs.txt", "not wmr's");
+  { StagedDirectory next(out, "run"); }
+  EXPECT_EQ(test::read_file(tmp / killed / "frames/deeper/theirs.txt"), "not wmr's");
+  EXPECT_EQ(test::read_file(tmp / killed / "kinematic.csv"), "half");
+  EXPECT_TRUE(fs::exists(tmp / killed / ".wmr-manifest.json"));
+}
+
+// The open of a FIFO waits for a reader, and its writes for one that reads: an earlier stop saw
+// neither unless a signal interrupted the very thread that waited. A stop raised by another
+// thread ends each within a second.
+TEST(WriteFile, AStopRaisedElsewhereEndsTheWaitForAFifosReader) {
+  test::TempDir tmp;
+  const fs::path pipe = tmp / "pipe";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  for (const bool reader_opens : {false, true}) {
+    SCOPED_TRACE(reader_opens ? "a reader that never reads" : "no reader");
+    // A reader that has opened the FIFO but reads nothing, so that the writes fill it.
+    const int reader = reader_opens ? ::open(pipe.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC) : -1;
+    StopSource source;
+    auto done = std::async(std::launch::async, [&] {
+      try {
+        write_file(pipe, std::string(4 * kWriteChunkBytes, 'x'), source.token());
+      } catch (const Interrupted&) {
+        return true;
+      }
+      return false;
+    });
+    EXPECT_EQ(done.wait_for(300ms), std::future_status::timeout);
+    source.request(SIGTERM);
+    const bool stopped = done.wait_for(1s) == std::future_status::ready;
+    if (!stopped) {
+      // Read what comes until the writer is done, so that the test ends.
+      const int drain = reader >= 0 ? reader : ::open(pipe.c_str(), O_RDONLY | O_CLOEXEC);
+      ::fcntl(drain, F_SETFL, 0);
+      std::vector<char> buffer(1 << 16);
+      while (::read(drain, buffer.data(), buffer.size()) > 0) {
+      }
+      if (drain != reader) ::close(drain);
+    }
+    EXPECT_TRUE(stopped && done.get()) << "the wait went on after the stop";
+    if (reader >= 0) ::close(reader);
+  }
 }
 
 }  // namespace
