@@ -1,18 +1,22 @@
 #include "core/process.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <pthread.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
+#include <optional>
 #include <stdexcept>
 
-#include "core/read_file.hpp"
 #include "core/stop.hpp"
 
 extern char** environ;
@@ -36,20 +40,60 @@ std::optional<std::filesystem::path> find_program(std::string_view name) {
 
 namespace {
 
-// Waits for `pid`, retrying when a signal interrupts the wait; SIGTERM to it once `stop` asks.
-int wait_for(pid_t pid, const StopToken& stop) {
-  int status = 0;
-  bool stopping = stop.stop_requested();
-  if (stopping) ::kill(pid, SIGTERM);
-  while (::waitpid(pid, &status, 0) != pid) {
-    if (errno != EINTR) return -1;
-    // A signal asked wmr to stop: ask the program too, once, and wait for it to end.
-    if (stop.stop_requested() && !stopping) {
-      ::kill(pid, SIGTERM);
-      stopping = true;
+using Clock = std::chrono::steady_clock;
+
+// How often a wait for a program, or for room in its pipe, looks at the stop token: the signal
+// that raised the stop may have been handled by another thread, interrupting nothing here.
+constexpr int kStopCheckMs = 100;
+// How long a program asked to end has to do so before it is killed.
+constexpr auto kEndGrace = std::chrono::milliseconds(500);
+
+ProgramExit exit_of(int status) {
+  if (WIFEXITED(status)) return {WEXITSTATUS(status), 0};
+  if (WIFSIGNALED(status)) return {-1, WTERMSIG(status)};
+  return {};
+}
+
+// Waits for `pid` to end. Once `stop` asks (or at once, with `end_now`) it is ended: SIGTERM,
+// and SIGCONT, as a stopped program runs no signal handler (ffmpeg catches SIGTERM) until it
+// is continued; then SIGKILL if it has not ended after kEndGrace. The wait sleeps on a pidfd,
+// which wakes it as soon as the program ends.
+ProgramExit wait_for(pid_t pid, const StopToken& stop, bool end_now = false) {
+  // glibc 2.36 declares pidfd_open without C linkage; -1 (each wait then a plain sleep) where
+  // the kernel has no pidfds.
+  const int ended = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+  std::optional<Clock::time_point> kill_at;
+  bool killed = false;
+  ProgramExit exit;
+  for (;;) {
+    int status = 0;
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) {
+      exit = exit_of(status);
+      break;
     }
+    if (done < 0 && errno != EINTR) break;  // not ours to wait for (SIGCHLD ignored)
+    int timeout_ms = kStopCheckMs;
+    if (!kill_at && (end_now || stop.stop_requested())) {
+      ::kill(pid, SIGTERM);
+      ::kill(pid, SIGCONT);
+      kill_at = Clock::now() + kEndGrace;
+    }
+    if (kill_at && !killed) {
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(*kill_at - Clock::now()).count();
+      if (left <= 0) {
+        ::kill(pid, SIGKILL);
+        killed = true;
+      } else {
+        timeout_ms = static_cast<int>(std::min<long long>(left, timeout_ms));
+      }
+    }
+    pollfd notice{ended, POLLIN, 0};
+    ::poll(&notice, ended >= 0 ? 1 : 0, timeout_ms);
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (ended >= 0) ::close(ended);
+  return exit;
 }
 
 // Starts `argv` (found on PATH, no shell) in `working_dir`, its stdout and stderr into
@@ -64,8 +108,10 @@ pid_t spawn_logged(const std::vector<std::string>& argv, int input,
   } else {
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   }
+  // O_NONBLOCK: a FIFO put in the log's place fails the start instead of blocking it, and
+  // with it this thread (posix_spawn waits for the child to exec), past any look at `stop`.
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                                   O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
   std::vector<char*> args;
@@ -78,12 +124,39 @@ pid_t spawn_logged(const std::vector<std::string>& argv, int input,
   return started == 0 ? pid : -1;
 }
 
+// A write to a pipe nobody reads raises SIGPIPE in the writing thread. This blocks it in the
+// thread for its lifetime, and takes away the one that a broken pipe left pending before it
+// unblocks, so that a program that ended is just an EPIPE.
+class PipeSignalBlocked {
+ public:
+  PipeSignalBlocked() {
+    sigemptyset(&pipe_signal_);
+    sigaddset(&pipe_signal_, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_signal_, &previous_);
+  }
+  ~PipeSignalBlocked() {
+    if (broken_) {
+      const timespec no_wait{0, 0};
+      sigtimedwait(&pipe_signal_, nullptr, &no_wait);
+    }
+    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+  }
+  PipeSignalBlocked(const PipeSignalBlocked&) = delete;
+  PipeSignalBlocked& operator=(const PipeSignalBlocked&) = delete;
+  void broken() { broken_ = true; }
+
+ private:
+  sigset_t pipe_signal_{};
+  sigset_t previous_{};
+  bool broken_ = false;
+};
+
 }  // namespace
 
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
                 const std::filesystem::path& log_file, const StopToken& stop) {
   const pid_t pid = spawn_logged(argv, -1, working_dir, log_file);
-  return pid > 0 ? wait_for(pid, stop) : -1;
+  return pid > 0 ? wait_for(pid, stop).status : -1;
 }
 
 PipedProgram::PipedProgram(const std::vector<std::string>& argv,
@@ -91,9 +164,11 @@ PipedProgram::PipedProgram(const std::vector<std::string>& argv,
                            const std::filesystem::path& log_file) {
   if (argv.empty()) throw std::runtime_error("no program to start");
   // Close-on-exec, so that no other child inherits the pipe and keeps it open; the dup2 onto
-  // the child's stdin clears the flag there.
+  // the child's stdin clears the flag there. Our end does not block, so that a write can look
+  // at its stop token while the pipe is full (the child's end is a file of its own).
   int ends[2];
   if (::pipe2(ends, O_CLOEXEC) != 0) throw std::runtime_error(argv[0] + ": cannot make a pipe");
+  ::fcntl(ends[1], F_SETFL, ::fcntl(ends[1], F_GETFL) | O_NONBLOCK);
   const pid_t pid = spawn_logged(argv, ends[0], working_dir, log_file);
   ::close(ends[0]);
   if (pid <= 0) {
@@ -106,38 +181,39 @@ PipedProgram::PipedProgram(const std::vector<std::string>& argv,
 
 PipedProgram::~PipedProgram() {
   if (input_ >= 0) ::close(input_);
-  if (pid_ > 0) {
-    ::kill(pid_, SIGTERM);
-    wait_for(pid_, {});
-  }
+  if (pid_ > 0) wait_for(pid_, {}, true);
 }
 
-bool PipedProgram::write(const void* bytes, std::size_t size) {
+bool PipedProgram::write(const void* bytes, std::size_t size, const StopToken& stop) {
   if (input_ < 0) return false;
-  // A write to a pipe nobody reads raises SIGPIPE in the writing thread: block it here, and
-  // take the pending one away before unblocking, so that a program that ended is an EPIPE.
-  sigset_t pipe_signal, previous;
-  sigemptyset(&pipe_signal);
-  sigaddset(&pipe_signal, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_signal, &previous);
-  const bool written = write_all(input_, {static_cast<const char*>(bytes), size});
-  if (!written && errno == EPIPE) {
-    const timespec no_wait{0, 0};
-    sigtimedwait(&pipe_signal, nullptr, &no_wait);
+  PipeSignalBlocked blocked;
+  const char* next = static_cast<const char*>(bytes);
+  for (std::size_t left = size; left > 0;) {
+    const ssize_t wrote = ::write(input_, next, left);
+    if (wrote > 0) {
+      next += wrote;
+      left -= static_cast<std::size_t>(wrote);
+      continue;
+    }
+    if (wrote < 0 && errno == EPIPE) blocked.broken();
+    if (wrote == 0 || (errno != EAGAIN && errno != EINTR)) return false;
+    // The pipe is full: wait for room, but never longer than until the next look at `stop`.
+    stop.throw_if_stopped();
+    pollfd room{input_, POLLOUT, 0};
+    ::poll(&room, 1, kStopCheckMs);
   }
-  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
-  return written;
+  return true;
 }
 
-int PipedProgram::finish(const StopToken& stop) {
+ProgramExit PipedProgram::finish(const StopToken& stop) {
   if (input_ >= 0) {
     ::close(input_);
     input_ = -1;
   }
-  if (pid_ <= 0) return -1;
-  const int status = wait_for(pid_, stop);
+  if (pid_ <= 0) return {};
+  const ProgramExit exit = wait_for(pid_, stop);
   pid_ = -1;
-  return status;
+  return exit;
 }
 
 }  // namespace wmr

@@ -10,13 +10,19 @@
 
 namespace wmr {
 
+/// How a program ended.
+struct ProgramExit {
+  int status = -1;  // its exit status; -1 when it could not start or be waited for, or was killed
+  int signal = 0;   // the signal that killed it, or 0
+};
+
 /// The full path of an executable on PATH, if there is one.
 std::optional<std::filesystem::path> find_program(std::string_view name);
 
 /// Runs `argv` (argv[0] looked up on PATH) in `working_dir`, with its output and errors in
 /// `log_file`, and waits. Returns its exit status, or -1 if it could not start or was killed
-/// by a signal. When `stop` asks to stop (checked whenever a signal interrupts the wait), the
-/// program is sent SIGTERM and waited for; the caller then finds `stop` raised.
+/// by a signal. `stop` is looked at every 100 ms of the wait; once it asks to stop, the program
+/// is ended as ~PipedProgram ends one, and the caller then finds `stop` raised.
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
                 const std::filesystem::path& log_file, const StopToken& stop = {});
 
@@ -28,20 +34,22 @@ class PipedProgram {
   /// Starts `argv`; throws std::runtime_error naming argv[0] when it cannot.
   PipedProgram(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
                const std::filesystem::path& log_file);
-  /// A program not finished is sent SIGTERM and waited for.
+  /// A program not finished is ended: sent SIGTERM, and SIGCONT so that a stopped one acts on
+  /// it, then SIGKILL if it has not ended half a second later.
   ~PipedProgram();
   PipedProgram(const PipedProgram&) = delete;
   PipedProgram& operator=(const PipedProgram&) = delete;
 
   /// Writes all of `bytes` to its input. False when it no longer reads (it has ended); no
-  /// SIGPIPE is raised for that.
-  bool write(const void* bytes, std::size_t size);
-  /// Closes its input and waits for it to end. Returns its exit status, or -1 if it was killed
-  /// by a signal. When `stop` asks to stop during the wait, it is sent SIGTERM.
-  int finish(const StopToken& stop = {});
+  /// SIGPIPE is raised for that. While the pipe is full (the program is slow, stopped, or never
+  /// reads), `stop` is looked at every 100 ms: once it asks to stop, throws Interrupted.
+  bool write(const void* bytes, std::size_t size, const StopToken& stop);
+  /// Closes its input and waits for it to end. Once `stop` asks to stop during the wait, the
+  /// program is ended as the destructor ends it.
+  ProgramExit finish(const StopToken& stop = {});
 
  private:
-  int input_ = -1;  // the pipe's write end; -1 once closed
+  int input_ = -1;  // the pipe's write end, non-blocking; -1 once closed
   int pid_ = -1;    // -1 once waited for
 };
 

@@ -4,8 +4,15 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <initializer_list>
+#include <optional>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
+#include "core/bytes.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
 #include "core/text.hpp"
@@ -54,16 +61,59 @@ std::string header(int width, int height) {
   return gp.str();
 }
 
-// Runs gnuplot on `script` in `dir`; returns "" or why it did not draw.
+// A gnuplot script being written and the figures it draws. Each figure is named once, by
+// output(): its `set output` line and its place in the list that is read back after gnuplot
+// ran, so that the two cannot disagree.
+class PlotScript {
+ public:
+  template <typename T>
+  PlotScript& operator<<(const T& piece) {
+    text_ << piece;
+    return *this;
+  }
+  void output(const std::string& figure) {
+    figures_.push_back(figure);
+    text_ << "set output " << gnuplot_quote(figure) << "\n";
+  }
+  std::string text() const { return text_.str(); }
+  const std::vector<std::string>& figures() const { return figures_; }
+
+ private:
+  std::ostringstream text_;
+  std::vector<std::string> figures_;
+};
+
+// Removes those of `figures` in `dir` that are not whole PNGs; returns the first, with why.
+std::optional<std::pair<std::string, std::string>> remove_broken_figures(
+    const std::filesystem::path& dir, const std::vector<std::string>& figures) {
+  std::optional<std::pair<std::string, std::string>> first;
+  for (const std::string& figure : figures) {
+    std::string problem = png_file_problem(dir / figure);
+    if (problem.empty()) continue;
+    std::error_code ec;
+    std::filesystem::remove(dir / figure, ec);
+    if (!first) first.emplace(figure, std::move(problem));
+  }
+  return first;
+}
+
+// Runs gnuplot on `script` in `dir`; returns "" or why it did not draw. gnuplot exits with 0
+// when it could not write a figure whole (a full disk), so each of the script's figures is read
+// back; those that are not whole PNGs are removed, so that no broken file is kept.
 std::string run_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
-                        const std::string& script, const StopToken& stop) {
+                        const PlotScript& script, const StopToken& stop) {
   if (!find_program("gnuplot")) return "gnuplot is not installed; no plots";
-  write_file(dir / script_name, script);
+  write_file(dir / script_name, script.text());
   const std::string log_name = script_name + ".log";
   const int status = run_program({"gnuplot", script_name}, dir, dir / log_name, stop);
   // Ctrl-C reaches gnuplot too; its death is then the interrupt, not a plotting failure.
   stop.throw_if_stopped();
+  const auto broken = remove_broken_figures(dir, script.figures());
   if (status != 0) return "gnuplot failed (see " + log_name + " in the output folder); no plots";
+  if (broken) {
+    return "gnuplot did not write a whole " + broken->first + " (" + broken->second + "; see " +
+           log_name + " in the output folder); the figures that are not whole were removed";
+  }
   std::error_code ec;
   std::filesystem::remove(dir / log_name, ec);
   return "";
@@ -155,6 +205,25 @@ std::vector<std::pair<std::string, std::string>> gap_files(const std::vector<std
   return files;
 }
 
+// gaps.png: the position and heading gap of every pair of `plants` over time.
+void gap_plots(PlotScript& gp, const PlotTitle& title, const std::vector<std::string>& plants) {
+  const auto pairs = gap_files(plants);
+  gp.output("gaps.png");
+  gp << "set multiplot layout 2,1 title "
+     << gnuplot_quote(title.scenario + ": gap between the plants, " + title.controller) << "\n";
+  for (const auto& [col, label] :
+       {std::pair{2, std::string("position gap [mm]")}, {3, std::string("heading gap [mrad]")}}) {
+    gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      gp << (i ? ", \\\n     " : "") << gnuplot_quote(pairs[i].first)
+         << " skip 1 using 1:(1000 * column(" << col << ")) with lines lw 1.5 lc rgb '"
+         << sequential_colour(i, pairs.size()) << "' title " << gnuplot_quote(pairs[i].second);
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+}
+
 bool parse_number(const std::string& text, double& value) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   return error == std::errc() && end == text.data() + text.size() && std::isfinite(value);
@@ -162,12 +231,15 @@ bool parse_number(const std::string& text, double& value) {
 
 std::string data_cell(double value) { return std::isfinite(value) ? format_number(value) : "NaN"; }
 
-// `set xtics ('-1' 0, '-5' 1, ...)`: the values, in order, at their positions.
+// `set xtics ('-1' 0, '-5' 1, ...)`: the values, in order, at their positions. gnuplot reads
+// these labels as formats (a `%d` in one is a number), so their `%` are doubled.
 std::string value_tics(const char* axis, const std::vector<std::string>& values) {
   std::ostringstream gp;
   gp << "set " << axis << "tics (";
   for (std::size_t i = 0; i < values.size(); ++i) {
-    gp << (i ? ", " : "") << gnuplot_quote(shown(values[i], 24)) << " " << i;
+    std::string label;
+    for (const char c : shown(values[i], 24)) label += c == '%' ? "%%" : std::string(1, c);
+    gp << (i ? ", " : "") << gnuplot_quote(label) << " " << i;
   }
   gp << ")\n";
   return gp.str();
@@ -193,6 +265,31 @@ std::string equal_ticks_over_the_reference(const std::string& log) {
 
 }  // namespace
 
+std::string png_file_problem(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "it is not there";
+  std::string signature(8, '\0');
+  in.read(signature.data(), 8);
+  if (!in || signature != "\x89PNG\r\n\x1a\n") return "it does not begin as a PNG does";
+  // Chunks: a 4-byte big-endian length, a 4-byte type, the data, a 4-byte CRC.
+  for (bool first = true;; first = false) {
+    std::string head(8, '\0');
+    in.read(head.data(), 8);
+    if (!in) return "it ends before its IEND chunk: it was cut short";
+    const std::uint64_t length = big_endian(std::string_view(head).substr(0, 4));
+    const std::string type = head.substr(4);
+    if (first && type != "IHDR") return "it does not begin with an IHDR chunk";
+    const auto skipped = static_cast<std::streamsize>(length + 4);
+    in.ignore(skipped);
+    if (in.gcount() != skipped) {
+      return "its " + type + " chunk runs past the end of the file: it was cut short";
+    }
+    if (type == "IEND") break;
+  }
+  if (in.peek() != std::ifstream::traits_type::eof()) return "it goes on after its IEND chunk";
+  return "";
+}
+
 std::string sequential_colour(std::size_t index, std::size_t count) {
   const double shade =
       count <= 1 ? 0.0
@@ -214,14 +311,15 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   const auto csv = [](const std::string& plant) { return gnuplot_quote(plant + ".csv"); };
   const int x = column("x");
   const int y = column("y");
-  std::ostringstream gp;
+  PlotScript gp;
   gp << header(900, 600);
   // The last plant's log: its step, for the corner marks, and its last row, for the end mark.
   gp << "stats " << csv(last) << " skip 1 using " << column("t") << " nooutput\n"
      << "run_dt = STATS_records > 1 ? (STATS_max - STATS_min) / (STATS_records - 1) : 1\n"
      << "end_row = STATS_records - 1\n";
   gp << equal_ticks_over_the_reference(csv(plants[0]));
-  gp << "set output 'paths.png'\nset key outside right top\n"
+  gp.output("paths.png");
+  gp << "set key outside right top\n"
      << "set title " << gnuplot_quote(title.scenario + ": x-y paths, " + title.controller) << "\n"
      << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
      << "plot " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
@@ -244,8 +342,9 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   }
   gp << "\nset xtics autofreq\nset ytics autofreq\nset key top right box opaque\n";
   gp << "\nset size noratio\nunset title\n";
-  gp << "set terminal pngcairo noenhanced size 800,700 font 'Sans,10'\nset output 'errors.png'\n"
-     << corner_lines(title.corner_times) << "set multiplot layout 2,1 title "
+  gp << "set terminal pngcairo noenhanced size 800,700 font 'Sans,10'\n";
+  gp.output("errors.png");
+  gp << corner_lines(title.corner_times) << "set multiplot layout 2,1 title "
      << gnuplot_quote(title.scenario + ": tracking errors, " + title.controller +
                       (title.corner_times.empty() ? "" : " (dotted: corners)"))
      << "\n";
@@ -262,24 +361,9 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
     gp << "\n";
   }
   gp << "unset multiplot\n";
-  if (plants.size() >= 2) {
-    const auto pairs = gap_files(plants);
-    gp << "set output 'gaps.png'\nset multiplot layout 2,1 title "
-       << gnuplot_quote(title.scenario + ": gap between the plants, " + title.controller) << "\n";
-    for (const auto& [col, label] :
-         {std::pair{2, std::string("position gap [mm]")}, {3, std::string("heading gap [mrad]")}}) {
-      gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
-      for (std::size_t i = 0; i < pairs.size(); ++i) {
-        gp << (i ? ", \\\n     " : "") << gnuplot_quote(pairs[i].first)
-           << " skip 1 using 1:(1000 * column(" << col << ")) with lines lw 1.5 lc rgb '"
-           << sequential_colour(i, pairs.size()) << "' title " << gnuplot_quote(pairs[i].second);
-      }
-      gp << "\n";
-    }
-    gp << "unset multiplot\n";
-  }
+  if (plants.size() >= 2) gap_plots(gp, title, plants);
   gp << "unset arrow\n";
-  return run_gnuplot(dir, "plots.gp", gp.str(), stop);
+  return run_gnuplot(dir, "plots.gp", gp, stop);
 }
 
 // The floor of log-scale panels [rad]: below rounding-level differences that would fill them.
@@ -299,7 +383,7 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
   }
   const std::vector<std::pair<std::string, std::string>> channels{{"e_l", "e_l [m]"},
                                                                   {"e_theta", "e_theta [rad]"}};
-  std::ostringstream gp;
+  PlotScript gp;
   gp << header(900, 1050) << "set key outside right top\n";
   // One y range per channel over every plant's curves.
   for (const auto& [name, label] : channels) {
@@ -317,8 +401,8 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
       title +=
           " (" + std::to_string(drawn.size()) + " of " + std::to_string(curves.size()) + " values)";
     }
-    gp << "set output " << gnuplot_quote("sweep_" + plant + ".png") << "\n"
-       << "set multiplot layout 3,1 title " << gnuplot_quote(title) << "\n";
+    gp.output("sweep_" + plant + ".png");
+    gp << "set multiplot layout 3,1 title " << gnuplot_quote(title) << "\n";
     const auto curves_of = [&](const std::string& values) {
       for (std::size_t i = 0; i < drawn.size(); ++i) {
         gp << (i ? ", \\\n     " : "") << gnuplot_quote(drawn[i].folder + "/" + plant + ".csv")
@@ -343,14 +427,14 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
     curves_of(floored);
     gp << "unset logscale y\nset format y '% h'\nunset multiplot\nset yrange [*:*]\n";
   }
-  return run_gnuplot(dir, "sweep_plots.gp", gp.str(), stop);
+  return run_gnuplot(dir, "sweep_plots.gp", gp, stop);
 }
 
 std::string write_compare_plots(const std::filesystem::path& dir, const std::string& scenario,
                                 const std::vector<std::string>& controllers,
                                 const std::vector<std::string>& plants, const StopToken& stop) {
   if (controllers.empty()) return "";
-  std::ostringstream gp;
+  PlotScript gp;
   gp << header(900, 700) << "set key outside right top\n";
   const auto file = [&](std::size_t i, const std::string& plant) {
     return controllers[i] + "/" + plant + ".csv";
@@ -383,22 +467,22 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
   for (const std::string& plant : plants) {
     std::string on_plant = scenario;
     on_plant += " on the " + plant + " plant: ";
-    gp << "set output " << gnuplot_quote("paths_" + plant + ".png") << "\n"
-       << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
+    gp.output("paths_" + plant + ".png");
+    gp << "set title " << gnuplot_quote(on_plant + "x-y paths") << "\n"
        << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
        << "set xrange [path_x_lo:path_x_hi]\nset yrange [path_y_lo:path_y_hi]\n"
        << "plot " << csv(0, plant) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
        << " with lines lw 3 lc rgb '#bbbbbb' title 'reference'";
     curves(plant, "x", "y");
     gp << "\nset size noratio\nset xrange [*:*]\n";
-    gp << "set output " << gnuplot_quote("cross_track_" + plant + ".png") << "\n"
-       << "set title " << gnuplot_quote(on_plant + "distance to the path") << "\n"
+    gp.output("cross_track_" + plant + ".png");
+    gp << "set title " << gnuplot_quote(on_plant + "distance to the path") << "\n"
        << "set xlabel 't [s]'\nset ylabel 'cross-track error [m]'\nset logscale y\n"
        << "set yrange [1e-5:track_hi]\nset format y '%g'\nplot 1/0 notitle";
     curves(plant, "t", "cross_track");
     gp << "\nunset logscale y\nset yrange [*:*]\nset format y\n";
-    gp << "set output " << gnuplot_quote("wheels_" + plant + ".png") << "\n"
-       << "set multiplot layout 2,1 title " << gnuplot_quote(on_plant + "wheel-speed targets")
+    gp.output("wheels_" + plant + ".png");
+    gp << "set multiplot layout 2,1 title " << gnuplot_quote(on_plant + "wheel-speed targets")
        << "\nunset title\nset yrange [wheel_lo:wheel_hi]\n";
     for (const auto& [name, label] :
          {std::pair{std::string("omega_r"), std::string("right")}, {"omega_l", "left"}}) {
@@ -409,14 +493,15 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
     }
     gp << "unset multiplot\nset yrange [*:*]\n";
   }
-  return run_gnuplot(dir, "compare_plots.gp", gp.str(), stop);
+  return run_gnuplot(dir, "compare_plots.gp", gp, stop);
 }
 
 namespace {
 
-// metric_vs_<key>.png: the metric against the one key's values, a line per plant.
-std::string metric_line_plot(const std::string& scenario, const MetricGrid& grid,
-                             std::string& data) {
+// metric_vs_<key>.png: the metric against the one key's values, a line per plant. Its data
+// file (name, contents) is added to `data`.
+PlotScript metric_line_plot(const std::string& scenario, const MetricGrid& grid,
+                            std::vector<std::pair<std::string, std::string>>& data) {
   const MetricGrid::Axis& axis = grid.axes.front();
   std::vector<double> xs(axis.values.size());
   bool numeric = true;
@@ -430,18 +515,20 @@ std::string metric_line_plot(const std::string& scenario, const MetricGrid& grid
   } else {
     for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = static_cast<double>(i);
   }
-  data = "value";
-  for (const std::string& plant : grid.plants) data += "," + plant;
-  data += "\n";
+  std::string csv = "value";
+  for (const std::string& plant : grid.plants) csv += "," + plant;
+  csv += "\n";
   for (const std::size_t i : order) {
-    data += format_number(xs[i]);
-    for (const auto& values : grid.values) data += "," + data_cell(values[i]);
-    data += "\n";
+    csv += format_number(xs[i]);
+    for (const auto& values : grid.values) csv += "," + data_cell(values[i]);
+    csv += "\n";
   }
   const std::string name = "metric_vs_" + axis.key;
-  std::ostringstream gp;
-  gp << header(800, 550) << "set output " << gnuplot_quote(name + ".png") << "\n"
-     << "set title "
+  data.emplace_back(name + ".csv", csv);
+  PlotScript gp;
+  gp << header(800, 550);
+  gp.output(name + ".png");
+  gp << "set title "
      << gnuplot_quote(scenario + ": " + grid.metric + " against " + axis.key +
                       " (circled: the smallest)")
      << "\nset xlabel " << gnuplot_quote(axis.key) << "\nset ylabel " << gnuplot_quote(grid.metric)
@@ -466,12 +553,13 @@ std::string metric_line_plot(const std::string& scenario, const MetricGrid& grid
        << "' title " << gnuplot_quote(grid.plants[p]);
   }
   gp << "\nunset object\n";
-  return gp.str();
+  return gp;
 }
 
 // heatmap_<plant>.png: the metric over the two keys' values, one colour scale for all plants.
-std::string metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
-                             std::vector<std::pair<std::string, std::string>>& data) {
+// Their data files (name, contents) are added to `data`.
+PlotScript metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
+                            std::vector<std::pair<std::string, std::string>>& data) {
   const MetricGrid::Axis& rows = grid.axes[0];
   const MetricGrid::Axis& cols = grid.axes[1];
   double lo = INFINITY;
@@ -484,7 +572,7 @@ std::string metric_heat_maps(const std::string& scenario, const MetricGrid& grid
       }
     }
   }
-  std::ostringstream gp;
+  PlotScript gp;
   gp << header(800, 650) << palette() << value_tics("x", cols.values)
      << value_tics("y", rows.values) << "set xlabel " << gnuplot_quote(cols.key) << "\nset ylabel "
      << gnuplot_quote(rows.key) << "\nset cblabel " << gnuplot_quote(grid.metric)
@@ -504,11 +592,12 @@ std::string metric_heat_maps(const std::string& scenario, const MetricGrid& grid
     }
     const std::string name = "heatmap_" + grid.plants[p];
     data.emplace_back(name + ".csv", csv);
-    gp << "set output " << gnuplot_quote(name + ".png") << "\nset title "
+    gp.output(name + ".png");
+    gp << "set title "
        << gnuplot_quote(scenario + " on the " + grid.plants[p] + " plant: " + grid.metric)
        << "\nplot " << gnuplot_quote(name + ".csv") << " skip 1 using 2:1:3 with image\n";
   }
-  return gp.str();
+  return gp;
 }
 
 }  // namespace
@@ -516,14 +605,10 @@ std::string metric_heat_maps(const std::string& scenario, const MetricGrid& grid
 std::string write_metric_plots(const std::filesystem::path& dir, const std::string& scenario,
                                const MetricGrid& grid, const StopToken& stop) {
   if (grid.plants.empty() || grid.axes.empty() || grid.axes.size() > 2) return "";
-  if (grid.axes.size() == 1) {
-    std::string data;
-    const std::string script = metric_line_plot(scenario, grid, data);
-    write_file(dir / ("metric_vs_" + grid.axes.front().key + ".csv"), data);
-    return run_gnuplot(dir, "metric_plots.gp", script, stop);
-  }
+  // The data files that the script plots: their names and contents.
   std::vector<std::pair<std::string, std::string>> data;
-  const std::string script = metric_heat_maps(scenario, grid, data);
+  const PlotScript script = grid.axes.size() == 1 ? metric_line_plot(scenario, grid, data)
+                                                  : metric_heat_maps(scenario, grid, data);
   for (const auto& [name, csv] : data) write_file(dir / name, csv);
   return run_gnuplot(dir, "metric_plots.gp", script, stop);
 }

@@ -41,10 +41,16 @@ struct MetricGrid {
   std::vector<std::vector<double>> values;
 };
 
+/// Why `file` is not a whole PNG, or "" when it is: PNG's signature, then chunks (length, type,
+/// data, CRC), the first IHDR, up to an IEND that ends the file. gnuplot exits with 0 when a
+/// full disk cut a figure short, so each figure it was asked for is read back with this.
+std::string png_file_problem(const std::filesystem::path& file);
+
 /// Plots are drawn by gnuplot (pngcairo) from a script written next to the CSVs, so that a
 /// user can edit and rerun it. Each returns an empty string on success, or why no plot was
-/// made (gnuplot missing or failing); plots never fail a run. A raised `stop` (Ctrl-C, which
-/// also reaches gnuplot) throws Interrupted instead.
+/// made (gnuplot missing or failing, or a figure it did not write whole, which is removed);
+/// plots never fail a run. A raised `stop` (Ctrl-C, which also reaches gnuplot) throws
+/// Interrupted instead.
 
 /// `paths.png` (reference red, the solid robot blue, the ghost dashed; start, end and corner
 /// marks) and `errors.png` (e_l and e_theta over time, one curve per plant, corners marked) in

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <exception>
@@ -98,13 +99,18 @@ class FrameQueue {
 };
 
 // The threads that take the drawn frames: `encoders` PNG encoders and writers, and, for a
-// video, one thread that writes them into ffmpeg's pipe in order. The first failure closes
-// both queues; finish() rethrows it.
+// video, one thread that writes them into ffmpeg's pipe in order, which `stop` ends too when
+// ffmpeg has stopped reading. The first failure closes both queues, and stops a write into the
+// pipe (an ffmpeg that stopped reading would hold it); finish() rethrows it.
 class FrameWriters {
  public:
   FrameWriters(const std::filesystem::path& dir, unsigned encoders, const VideoPlan* plan,
-               const RenderParams& params)
-      : dir_(dir), png_queue_(2 * std::size_t{std::max(encoders, 1u)}), video_queue_(4) {
+               const RenderParams& params, const StopToken& stop)
+      : dir_(dir),
+        stop_(stop),
+        writing_(stop),
+        png_queue_(2 * std::size_t{std::max(encoders, 1u)}),
+        video_queue_(4) {
     if (plan) {
       video_ = std::make_unique<VideoStream>(dir, *plan, params.width, params.height,
                                              params.video_format);
@@ -124,7 +130,7 @@ class FrameWriters {
       threads_.emplace_back([this] {
         while (auto item = video_queue_.pop()) {
           try {
-            video_->write(*item->second);
+            video_->write(*item->second, writing_.token());
           } catch (...) {
             fail(std::current_exception());
           }
@@ -152,18 +158,22 @@ class FrameWriters {
     if (!failure_) failure_ = e;
     png_queue_.close();
     video_queue_.close();
+    // The write stops as if interrupted; that second failure is not the one kept.
+    writing_.request(SIGTERM);
   }
   // Waits for every frame to be written and the video to be whole; rethrows the first failure.
-  void finish(const StopToken& stop) {
+  void finish() {
     png_queue_.finish();
     video_queue_.finish();
     threads_.clear();  // joins
     if (failure_) std::rethrow_exception(failure_);
-    if (video_) video_->finish(stop);
+    if (video_) video_->finish(stop_);
   }
 
  private:
   std::filesystem::path dir_;
+  StopToken stop_;
+  StopSource writing_;  // the video's writes: stop_, or a failure of the frames
   FrameQueue png_queue_, video_queue_;
   std::unique_ptr<VideoStream> video_;  // before the threads, so that it outlives them
   std::mutex failure_mutex_;
@@ -272,7 +282,7 @@ void render_frames(const FrameJob& job) {
   const unsigned encoders = !params.png    ? 0u
                             : job.encoders ? job.encoders
                                            : std::max(1u, std::thread::hardware_concurrency());
-  FrameWriters writers(job.dir, encoders, plan ? &*plan : nullptr, params);
+  FrameWriters writers(job.dir, encoders, plan ? &*plan : nullptr, params, job.stop);
   try {
     std::size_t done = 0;
     for (std::size_t k = 0; k < total; ++k) {
@@ -294,7 +304,7 @@ void render_frames(const FrameJob& job) {
   } catch (...) {
     writers.fail(std::current_exception());
   }
-  writers.finish(job.stop);
+  writers.finish();
 }
 
 }  // namespace wmr

@@ -33,9 +33,21 @@ std::string video_name(VideoFormat format);
 std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int height,
                                           VideoFormat format, const std::string& output);
 
+/// Why `file` is not a whole video of `frames` frames in `format` as ffmpeg writes one, or ""
+/// when it is. ffmpeg 5.1 exits with 0 when its output could not be written whole (a full
+/// disk), so its success is read from the file: an MP4's top-level boxes must fill it exactly,
+/// the first an ftyp, a moov and an mdat among them, and its video track's sample sizes (stsz)
+/// count the frames; a GIF must hold its header, one image per frame, and its trailer as its
+/// last byte.
+std::string video_file_problem(const std::filesystem::path& file, VideoFormat format,
+                               std::size_t frames);
+
 /// A video being written by ffmpeg from frames piped to it: to a temporary name in `dir`,
 /// renamed to video_name(format) by finish(), with ffmpeg's messages in `dir`/ffmpeg.log
 /// (removed when it succeeds). Destroyed unfinished, it stops ffmpeg and removes its output.
+/// ffmpeg gets a terminal's Ctrl-C too: when it broke off because of SIGINT, SIGTERM or SIGHUP
+/// and `stop` asks to stop (at once, or within 200 ms, the signal reaching wmr a moment later),
+/// write() and finish() throw Interrupted; a signal that reached ffmpeg alone is its failure.
 class VideoStream {
  public:
   VideoStream(const std::filesystem::path& dir, const VideoPlan& plan, int width, int height,
@@ -44,17 +56,20 @@ class VideoStream {
   VideoStream(const VideoStream&) = delete;
   VideoStream& operator=(const VideoStream&) = delete;
 
-  /// Sends the next frame. Throws std::runtime_error with ffmpeg's message when it no longer
-  /// reads.
-  void write(const Image& frame);
-  /// Ends the video and waits for ffmpeg. Throws std::runtime_error with its message when it
-  /// failed.
+  /// Sends the next frame. Throws Interrupted once `stop` asks to stop while ffmpeg's pipe is
+  /// full, or when ffmpeg ended because of wmr's signal as above; ExternalFailure with ffmpeg's
+  /// message when it no longer reads for another reason.
+  void write(const Image& frame, const StopToken& stop);
+  /// Ends the video, waits for ffmpeg and checks its file (video_file_problem). Throws
+  /// Interrupted as write() does, else ExternalFailure with ffmpeg's message when it failed.
   void finish(const StopToken& stop);
 
  private:
   std::filesystem::path dir_;
+  VideoFormat format_;
   std::string name_;
   std::unique_ptr<PipedProgram> ffmpeg_;
+  std::size_t frames_sent_ = 0;
   bool finished_ = false;
 };
 

@@ -28,6 +28,10 @@ const std::vector<std::string> kHostile = {
 TEST(GnuplotQuote, DoublesQuotesAndEscapesControlCharacters) {
   EXPECT_EQ(gnuplot_quote("plain"), "'plain'");
   EXPECT_EQ(gnuplot_quote("O'Brien"), "'O''Brien'");
+  EXPECT_EQ(gnuplot_quote("trail'"), "'trail'''");
+  EXPECT_EQ(gnuplot_quote("'lead"), "\"'\".'lead'");
+  EXPECT_EQ(gnuplot_quote("a''b"), "'a'.\"''\".'b'");
+  EXPECT_EQ(gnuplot_quote(""), "''");
   EXPECT_EQ(gnuplot_quote("a\nb"), "'a\\nb'");
   EXPECT_EQ(gnuplot_quote("\xff"), "'\xef\xbf\xbd'");
   for (const std::string& text : kHostile) {
@@ -58,6 +62,30 @@ TEST(GnuplotQuote, GnuplotReadsEachStringBackAsDataAndRunsNothing) {
   for (const auto& e : fs::directory_iterator(dir.path())) {
     EXPECT_EQ(e.path().filename().string().find("PWNED"), std::string::npos);
   }
+}
+
+// gnuplot takes a doubled quote for one only after a character that is not a quote: at the
+// start of a text, or two in a row, it once ended the string early and broke the script. Every
+// text of up to five quotes, letters and double quotes, and some longer ones, read back whole.
+TEST(GnuplotQuote, GnuplotReadsQuotesAtTheStartAndInARowBackWhole) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  std::vector<std::string> texts = {"'quoted'", "k = '' -1 ''", "50% '%d'", "a'.'b", "'''''''"};
+  std::vector<std::string> shorter{""};
+  for (int length = 1; length <= 5; ++length) {
+    std::vector<std::string> longer;
+    for (const std::string& text : shorter) {
+      for (const char c : {'\'', 'a', '"'}) longer.push_back(text + c);
+    }
+    texts.insert(texts.end(), longer.begin(), longer.end());
+    shorter = std::move(longer);
+  }
+  test::TempDir dir;
+  std::string script = "set print 'printed.txt'\n";
+  for (const std::string& text : texts) script += "print " + gnuplot_quote(text) + "\n";
+  write_file(dir / "t.gp", script);
+  ASSERT_EQ(run_program({"gnuplot", "t.gp"}, dir.path(), dir / "log.txt"), 0)
+      << test::read_file(dir / "log.txt");
+  EXPECT_EQ(test::lines_of(test::read_file(dir / "printed.txt")), texts);
 }
 
 }  // namespace

@@ -2,10 +2,16 @@
 
 #include <gtest/gtest.h>
 #include <stb_image.h>
+#include <sys/mount.h>
+#include <sys/statvfs.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <set>
 
+#include "core/process.hpp"
 #include "experiment/run.hpp"
 #include "experiment/sweep.hpp"
 #include "output/run_files.hpp"
@@ -141,6 +147,112 @@ TEST(MetricPlots, TwoKeysDrawAHeatMapPerPlant) {
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_EQ(lines[6], "1,2,6");  // k_theta = -5 (row 1), k_l = c (column 2)
   EXPECT_GT(census(dir / "heatmap_kinematic.png").not_white, 0.3);
+}
+
+// The texts that a plot script's figures show, as gnuplot draws them: the script run again
+// with the svg terminal, whose files (under the PNGs' names) hold each text as it is drawn.
+std::string drawn_texts(const std::filesystem::path& dir, const std::string& script_name,
+                        const std::vector<std::string>& figures) {
+  std::string script = test::read_file(dir / script_name);
+  for (std::size_t at = 0; (at = script.find("set terminal pngcairo", at)) != std::string::npos;) {
+    script.replace(at, 21, "set terminal svg");
+  }
+  test::write_text(dir / ("svg_" + script_name), script);
+  EXPECT_EQ(run_program({"gnuplot", "svg_" + script_name}, dir, dir / "svg.log"), 0)
+      << test::read_file(dir / "svg.log");
+  std::string texts;
+  for (const std::string& figure : figures) texts += test::read_file(dir / figure);
+  return texts;
+}
+
+// A quote at the start of a text or two in a row (a sweep value `''`) ended gnuplot's string
+// early, so that no plot was made; each label must be drawn as it was written.
+TEST(SweepPlots, DrawLabelsWithQuotesAsTheyAreWritten) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  test::TempDir dir;
+  SweepOptions options;
+  options.axes = {{"controller.k_theta", {"-1", "-5"}}};
+  const auto points =
+      prepare_sweep(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "4"}}, options);
+  run_sweep(points, options, dir.path());
+  const std::vector<SweepCurve> curves{{"k = '' -1 ''", points[0].folder},
+                                       {"'quoted' 50%", points[1].folder}};
+  ASSERT_EQ(write_sweep_plots(dir.path(), "it''s", "''k''", curves, {"kinematic"}), "")
+      << test::read_file(dir / "sweep_plots.gp.log");
+  EXPECT_GT(census(dir / "sweep_kinematic.png").not_white, 0.02);
+  const std::string texts = drawn_texts(dir.path(), "sweep_plots.gp", {"sweep_kinematic.png"});
+  for (const char* text :
+       {"k = '' -1 ''", "'quoted' 50%", "it''s on the kinematic plant: sweep of ''k''"}) {
+    EXPECT_NE(texts.find(">" + std::string(text) + "<"), std::string::npos) << text;
+  }
+}
+
+// gnuplot reads the labels of `set xtics ("label" position)` as formats, where a `%` of the
+// value (`50%`) broke the plot; quotes broke it as above.
+TEST(MetricPlots, DrawValuesWithQuotesAndPercentSignsAsTheyAreWritten) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  test::TempDir dir;
+  MetricGrid grid;
+  grid.metric = "rms_e_l [mm]";
+  grid.axes = {{"model", {"a''b", "50%", "'x'", "%d%s"}}};
+  grid.plants = {"kinematic"};
+  grid.values = {{3.0, 1.0, 2.0, 4.0}};
+  ASSERT_EQ(write_metric_plots(dir.path(), "mixed", grid), "")
+      << test::read_file(dir / "metric_plots.gp.log");
+  EXPECT_GT(census(dir / "metric_vs_model.png").not_white, 0.02);
+  const std::string texts = drawn_texts(dir.path(), "metric_plots.gp", {"metric_vs_model.png"});
+  for (const std::string& value : grid.axes[0].values) {
+    EXPECT_NE(texts.find(">" + value + "<"), std::string::npos) << value;
+  }
+}
+
+// The check of gnuplot's figures, on one that the real gnuplot drew: whole, it passes; cut
+// anywhere, or with a byte more, it fails.
+TEST(PngCheck, PassesAWholeFigureAndFailsCutOnes) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  test::TempDir dir;
+  MetricGrid grid;
+  grid.metric = "rms_e_l [mm]";
+  grid.axes = {{"k", {"1", "2"}}};
+  grid.plants = {"kinematic"};
+  grid.values = {{1.0, 2.0}};
+  ASSERT_EQ(write_metric_plots(dir.path(), "mixed", grid), "");
+  EXPECT_EQ(png_file_problem(dir / "metric_vs_k.png"), "");
+  const std::string bytes = test::read_file(dir / "metric_vs_k.png");
+  const std::size_t step = std::max<std::size_t>(1, bytes.size() / 300);
+  for (std::size_t length = 0; length < bytes.size(); length += step) {
+    test::write_text(dir / "cut.png", bytes.substr(0, length));
+    EXPECT_NE(png_file_problem(dir / "cut.png"), "") << "cut to " << length;
+  }
+  test::write_text(dir / "cut.png", bytes.substr(0, bytes.size() - 1));
+  EXPECT_NE(png_file_problem(dir / "cut.png"), "");
+  test::write_text(dir / "cut.png", bytes + '\0');
+  EXPECT_EQ(png_file_problem(dir / "cut.png"), "it goes on after its IEND chunk");
+  EXPECT_EQ(png_file_problem(dir / "absent.png"), "it is not there");
+}
+
+// gnuplot exits with 0 when a full disk cuts its figures short, so that a run kept a broken
+// paths.png. Here the disk has room for the script but not for the figures: the run must say
+// so, naming the figure, and keep no broken one.
+TEST(RunPlots, AFigureCutShortByAFullDiskIsReportedAndRemoved) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  const test::SmallFileSystem disk("1m");
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "4"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
+  write_run_files(disk.path(), s, run);
+  struct statvfs room {};
+  ASSERT_EQ(::statvfs(disk.path().c_str(), &room), 0);
+  const std::size_t free_bytes = room.f_bavail * room.f_frsize;
+  constexpr std::size_t kLeft = std::size_t{16} << 10;  // the script and a cut figure
+  ASSERT_GT(free_bytes, kLeft);
+  test::write_text(disk.path() / "filler", std::string(free_bytes - kLeft, 'x'));
+  const std::string problem =
+      write_run_plots(disk.path(), {s.name, describe_controller(s.controller), {}}, {"kinematic"});
+  EXPECT_NE(problem.find("gnuplot did not write a whole paths.png"), std::string::npos) << problem;
+  EXPECT_FALSE(std::filesystem::exists(disk.path() / "paths.png"));
+  EXPECT_FALSE(std::filesystem::exists(disk.path() / "errors.png"));
 }
 
 TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {

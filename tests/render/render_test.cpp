@@ -1,9 +1,20 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
+#include <sys/mount.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <thread>
 
+#include "apps/wmr_process.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
@@ -246,7 +257,7 @@ TEST(RenderFrames, AFailedRenderLeavesNoHalfWrittenPng) {
   test::TempDir dir;
   fs::create_directory(dir / "frame_00005.png");
   test::write_text(dir / "frame_00005.png/keep", "x");
-  EXPECT_THROW(render_frames(job_of(dir.path(), s, run, 1)), InputError);
+  EXPECT_THROW(render_frames(job_of(dir.path(), s, run, 1)), ExternalFailure);
   for (const std::string& name : listing(dir.path())) {
     EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
     if (name == "frame_00005.png") continue;
@@ -505,6 +516,312 @@ TEST(RenderFrames, StreamsAVideoOfTheRightLengthWithoutPngs) {
     const auto [probed_frames, probed_duration] = probe(dir / name);
     EXPECT_EQ(probed_frames, frames) << name;
     EXPECT_NEAR(probed_duration, duration, 0.021) << name;
+  }
+}
+
+// Frame k of a small clip of moving gradients, which encodes to some 30 kB.
+Image clip_frame(std::size_t k) {
+  constexpr std::size_t kWidth = 160, kHeight = 120;
+  Image image{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight * 3)};
+  for (std::size_t y = 0; y < kHeight; ++y) {
+    for (std::size_t x = 0; x < kWidth; ++x) {
+      std::uint8_t* pixel = &image.rgb[3 * (y * kWidth + x)];
+      pixel[0] = static_cast<std::uint8_t>((7 * x + 13 * y + 5 * k) % 256);
+      pixel[1] = static_cast<std::uint8_t>((x + 3 * k) % 256);
+      pixel[2] = static_cast<std::uint8_t>(2 * y % 256);
+    }
+  }
+  return image;
+}
+
+constexpr std::size_t kClipFrames = 30;
+
+// The clip of kClipFrames frames streamed into a video in `dir`; what finish() threw, or "".
+std::string stream_clip(const fs::path& dir, VideoFormat format) {
+  try {
+    VideoStream video(dir, VideoPlan{1, kClipFrames, 20.0}, 160, 120, format);
+    for (std::size_t k = 0; k < kClipFrames; ++k) video.write(clip_frame(k), {});
+    video.finish({});
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The check of ffmpeg's output, on videos that the real ffmpeg made: whole, they pass; cut
+// anywhere, or with a byte more, or held to another count of frames, they fail.
+TEST(VideoCheck, PassesWholeVideosAndFailsCutOnes) {
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  for (const VideoFormat format : {VideoFormat::kMp4, VideoFormat::kGif}) {
+    test::TempDir dir;
+    ASSERT_EQ(stream_clip(dir.path(), format), "");
+    const std::string name = video_name(format);
+    const fs::path video = dir / name;
+    EXPECT_EQ(video_file_problem(video, format, kClipFrames), "") << name;
+    EXPECT_NE(video_file_problem(video, format, kClipFrames + 1).find("frames of the 31 sent"),
+              std::string::npos)
+        << name;
+    const std::string bytes = test::read_file(video);
+    const fs::path cut = dir / "cut";
+    const std::size_t step = std::max<std::size_t>(1, bytes.size() / 300);
+    for (std::size_t length = 0; length < bytes.size(); length += step) {
+      test::write_text(cut, bytes.substr(0, length));
+      EXPECT_NE(video_file_problem(cut, format, kClipFrames), "") << name << " cut to " << length;
+    }
+    test::write_text(cut, bytes.substr(0, bytes.size() - 1));
+    EXPECT_NE(video_file_problem(cut, format, kClipFrames), "") << name << " less its last byte";
+    test::write_text(cut, bytes + '\0');
+    EXPECT_NE(video_file_problem(cut, format, kClipFrames), "") << name << " and a byte more";
+    EXPECT_NE(video_file_problem(dir / "absent", format, kClipFrames), "");
+  }
+}
+
+// ffmpeg 5.1 exits with 0 when a full disk cut its output short, so that a run committed an
+// unplayable video. The video, larger than the file system, must fail with a message that
+// names it, and leave nothing of it.
+TEST(VideoStream, AVideoCutShortByAFullDiskFails) {
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  for (const VideoFormat format : {VideoFormat::kMp4, VideoFormat::kGif}) {
+    const test::SmallFileSystem disk("16k");
+    if (!disk.mounted()) GTEST_SKIP() << disk.why();
+    const std::string failure = stream_clip(disk.path(), format);
+    const std::string name = video_name(format);
+    EXPECT_NE(failure.find("ffmpeg did not write a whole " + name), std::string::npos) << failure;
+    EXPECT_FALSE(fs::exists(disk.path() / name));
+    EXPECT_FALSE(fs::exists(disk.path() / (name + ".partial")));
+  }
+}
+
+// The same through the real binary: a run whose video does not fit on its disk exits with 1,
+// naming the video, and commits nothing (its staging folder goes too). The disk has room for
+// everything else the run writes, measured by a run without the video.
+TEST(RenderFrames, AVideoOntoAFullDiskFailsTheRunAndCommitsNothing) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  const std::vector<std::string> run{
+      "run",        (test::source_dir() / "scenarios/mixed.yaml").string(),
+      "--plant",    "kinematic",
+      "--set",      "duration=10",
+      "--no-plots", "-q",
+      "--out"};
+  test::TempDir tmp;
+  std::vector<std::string> without_video = run;
+  without_video.push_back((tmp / "measure").string());
+  ASSERT_EQ(test::run_wmr(without_video, tmp / "log.txt"), 0) << test::read_file(tmp / "log.txt");
+  std::uintmax_t pages = 2;  // a tmpfs holds a file in pages of 4 KiB; a little room to spare
+  for (const auto& e : fs::recursive_directory_iterator(tmp / "measure")) {
+    if (e.is_regular_file()) pages += (e.file_size() + 4095) / 4096;
+  }
+  const test::SmallFileSystem disk(std::to_string(4 * pages) + "k");
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  std::vector<std::string> with_video = run;
+  with_video.push_back((disk.path() / "out").string());
+  with_video.emplace_back("--video");
+  const int code = test::run_wmr(with_video, tmp / "log.txt");
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_EQ(code, 1) << log;
+  EXPECT_NE(log.find("video.mp4"), std::string::npos) << log;
+  EXPECT_EQ(listing(disk.path()), std::vector<std::string>{}) << log;
+}
+
+// PATH set for the test's life (for the programs the real binary starts), restored after.
+class ScopedPath {
+ public:
+  explicit ScopedPath(const std::string& path) : previous_(std::getenv("PATH")) {
+    ::setenv("PATH", path.c_str(), 1);
+  }
+  ~ScopedPath() { ::setenv("PATH", previous_.c_str(), 1); }
+  ScopedPath(const ScopedPath&) = delete;
+  ScopedPath& operator=(const ScopedPath&) = delete;
+
+ private:
+  std::string previous_;
+};
+
+// A render whose PNGs no longer fit on the disk, beside an ffmpeg that never reads: the frames'
+// failure once left the video's writer waiting in the full pipe until that ffmpeg ended. The
+// failure stops the writer too, so the run ends at once with the disk's error.
+TEST(RenderFrames, AFailedRenderEndsTheVideoWriteIntoAStuckFfmpeg) {
+  WMR_NEEDS_FRAMES();
+  const std::vector<std::string> run{
+      "run",        (test::source_dir() / "scenarios/mixed.yaml").string(),
+      "--plant",    "kinematic",
+      "--set",      "duration=10",
+      "--no-plots", "-q",
+      "--out"};
+  test::TempDir tmp;
+  std::vector<std::string> without_frames = run;
+  without_frames.push_back((tmp / "measure").string());
+  ASSERT_EQ(test::run_wmr(without_frames, tmp / "log.txt"), 0) << test::read_file(tmp / "log.txt");
+  std::uintmax_t pages = 4;  // room for the run's files, in pages of 4 KiB, and a frame or so
+  for (const auto& e : fs::recursive_directory_iterator(tmp / "measure")) {
+    if (e.is_regular_file()) pages += (e.file_size() + 4095) / 4096;
+  }
+  const test::SmallFileSystem disk(std::to_string(4 * pages) + "k");
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  fs::create_directory(tmp / "bin");
+  test::write_text(tmp / "bin/ffmpeg", "#!/bin/sh\nexec sleep 30\n");
+  fs::permissions(tmp / "bin/ffmpeg", fs::perms::owner_all);
+  const ScopedPath path((tmp / "bin").string() + ":" + std::getenv("PATH"));
+  std::vector<std::string> with_frames = run;
+  with_frames.push_back((disk.path() / "out").string());
+  with_frames.insert(with_frames.end(), {"--render", "--video"});
+  const auto start = std::chrono::steady_clock::now();
+  const int code = test::run_wmr(with_frames, tmp / "log.txt");
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5)) << log;
+  EXPECT_EQ(code, 1) << log;
+  EXPECT_NE(log.find("No space left on device"), std::string::npos) << log;
+  EXPECT_EQ(listing(disk.path()), std::vector<std::string>{}) << log;
+}
+
+// Whether the staging folder of a run in `dir` holds the start of its video: ffmpeg writes its
+// first boxes once it has the first frame.
+bool streaming_a_video(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::error_code ec;
+    const auto size = fs::file_size(e.path() / "kinematic/video.mp4.partial", ec);
+    if (!ec && size > 0) return true;
+  }
+  return false;
+}
+
+// The pid of the child of `parent` whose command is `name`, or -1.
+pid_t child_named(pid_t parent, const std::string& name) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    // "pid (command) state ppid ...": the command may hold spaces and parentheses.
+    const std::size_t open = line.find('(');
+    const std::size_t close = line.rfind(')');
+    if (open == std::string::npos || close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 1));
+    char state = 0;
+    pid_t ppid = -1;
+    rest >> state >> ppid;
+    if (ppid == parent && line.substr(open + 1, close - open - 1) == name) {
+      return static_cast<pid_t>(std::stol(line));
+    }
+  }
+  return -1;
+}
+
+// A signal that ends ffmpeg is wmr's interrupt only if it reached wmr too: a terminal's, to the
+// whole job, which wmr may see a moment after ffmpeg ended. Any exit 255 of ffmpeg's was taken
+// for a Ctrl-C of wmr's, even when someone had signalled ffmpeg alone.
+TEST(VideoStream, FfmpegSignalledAloneFailsAndSignalledWithWmrIsTheInterrupt) {
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  for (const bool wmr_too : {false, true}) {
+    test::TempDir dir;
+    StopSource source;
+    std::string failure;
+    int interrupted = 0;
+    try {
+      VideoStream video(dir.path(), VideoPlan{1, kClipFrames, 20.0}, 160, 120, VideoFormat::kMp4);
+      for (std::size_t k = 0; k < 3; ++k) video.write(clip_frame(k), source.token());
+      const pid_t ffmpeg = child_named(::getpid(), "ffmpeg");
+      ASSERT_GT(ffmpeg, 0);
+      ::kill(ffmpeg, SIGINT);
+      std::jthread late;
+      if (wmr_too) {
+        late = std::jthread([&] {
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          source.request(SIGINT);
+        });
+      }
+      video.finish(source.token());
+    } catch (const Interrupted& e) {
+      interrupted = e.signal();
+    } catch (const ExternalFailure& e) {
+      failure = e.what();
+    }
+    if (wmr_too) {
+      EXPECT_EQ(interrupted, SIGINT) << failure;
+    } else {
+      EXPECT_EQ(interrupted, 0);
+      EXPECT_NE(failure.find("ffmpeg was stopped by a signal that did not reach wmr"),
+                std::string::npos)
+          << failure;
+    }
+    EXPECT_FALSE(fs::exists(dir / "video.mp4"));
+    EXPECT_FALSE(fs::exists(dir / "video.mp4.partial"));
+  }
+}
+
+// The same through the real binary: SIGINT to ffmpeg alone (not a terminal's Ctrl-C, which
+// reaches the whole job) exits with 1, not 130, says what happened, and commits nothing.
+TEST(RenderFrames, FfmpegInterruptedAloneFailsTheRunWithExit1) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  test::TempDir tmp;
+  test::WmrProcess wmr(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--video", "--no-plots", "-q", "--out", (tmp / "out").string()},
+      tmp / "log.txt");
+  ASSERT_TRUE(wmr.wait_until([&] { return streaming_a_video(tmp.path()); }))
+      << test::read_file(tmp / "log.txt");
+  const pid_t ffmpeg = child_named(wmr.pid(), "ffmpeg");
+  ASSERT_GT(ffmpeg, 0);
+  ::kill(ffmpeg, SIGINT);
+  const int code = wmr.wait(std::chrono::seconds(60));
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_EQ(code, 1) << log;
+  EXPECT_NE(log.find("ffmpeg was stopped by a signal that did not reach wmr"), std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("interrupted"), std::string::npos) << log;
+  EXPECT_EQ(listing(tmp.path()), std::vector<std::string>{"log.txt"});
+}
+
+// An ffmpeg that stops reading (here stopped by SIGSTOP) held wmr for ever, SIGTERM included:
+// the frames' writer waited in the full pipe without looking at the stop. SIGTERM must end the
+// run within 2 s, with 143 and nothing left, and ffmpeg with it.
+TEST(RenderFrames, SigtermEndsARunWhoseFfmpegIsStopped) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  test::TempDir tmp;
+  test::WmrProcess wmr(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--video", "--no-plots", "-q", "--out", (tmp / "out").string()},
+      tmp / "log.txt");
+  ASSERT_TRUE(wmr.wait_until([&] { return streaming_a_video(tmp.path()); }))
+      << test::read_file(tmp / "log.txt");
+  const pid_t ffmpeg = child_named(wmr.pid(), "ffmpeg");
+  ASSERT_GT(ffmpeg, 0);
+  ::kill(ffmpeg, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the pipe fills
+  const auto signalled = std::chrono::steady_clock::now();
+  wmr.signal(SIGTERM, false);
+  const int code = wmr.wait(std::chrono::seconds(10));
+  EXPECT_LT(std::chrono::steady_clock::now() - signalled, std::chrono::seconds(2));
+  EXPECT_EQ(code, 143) << test::read_file(tmp / "log.txt");
+  EXPECT_EQ(listing(tmp.path()), std::vector<std::string>{"log.txt"});
+  EXPECT_NE(::kill(ffmpeg, 0), 0) << "ffmpeg was left";
+}
+
+// A terminal's Ctrl-C reaches ffmpeg too, which then ends first: its broken pipe was taken for
+// a failure of ffmpeg (exit 1), not for the interrupt it was. Five runs, as the two ends race.
+TEST(RenderFrames, CtrlCWhileAVideoIsStreamedExitsWith130AndLeavesNothing) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    test::TempDir tmp;
+    const fs::path out = tmp / "out";
+    test::WmrProcess wmr({"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant",
+                          "kinematic", "--video", "--no-plots", "-q", "--out", out.string()},
+                         tmp / "log.txt");
+    ASSERT_TRUE(wmr.wait_until([&] { return streaming_a_video(tmp.path()); }))
+        << test::read_file(tmp / "log.txt");
+    const auto signalled = std::chrono::steady_clock::now();
+    wmr.signal(SIGINT, true);
+    const int code = wmr.wait(std::chrono::seconds(60));
+    EXPECT_LT(std::chrono::steady_clock::now() - signalled, std::chrono::seconds(2));
+    const std::string log = test::read_file(tmp / "log.txt");
+    EXPECT_EQ(code, 130) << log;
+    EXPECT_NE(log.find("wmr: interrupted by SIGINT (Ctrl-C); the unfinished output was removed"),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(listing(tmp.path()), std::vector<std::string>{"log.txt"});
   }
 }
 

@@ -21,10 +21,13 @@ void draw_figure(const ReportContext& ctx, const fs::path& data, const std::stri
                  const std::string& script, const std::string& figure) {
   ctx.stop.throw_if_stopped();
   write_file(data / (name + ".gp"), script);
-  if (run_program({"gnuplot", name + ".gp"}, data, data / (name + ".log")) != 0) {
+  if (run_program({"gnuplot", name + ".gp"}, data, data / (name + ".log"), ctx.stop) != 0) {
     ctx.stop.throw_if_stopped();  // gnuplot died of the user's Ctrl-C, not of the script
     throw std::runtime_error("gnuplot failed on " + name + ".gp");
   }
+  // gnuplot exits with 0 when a full disk cuts its figure short: the figure must be whole.
+  const std::string problem = png_file_problem(data / (name + ".png"));
+  if (!problem.empty()) throw std::runtime_error("gnuplot on " + name + ".gp: " + problem);
   copy_figure(data / (name + ".png"), ctx.figures / figure);
 }
 
