@@ -108,7 +108,7 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   const std::string folder = count == 1   ? run.plants.front().log.plant
                              : count == 2 ? "both"
                                           : "all";
-  fs::create_directory(dir / folder);
+  make_output_folder(dir / folder);
   job.dir = dir / folder;
   job.model = scenario.model.get();
   job.trajectory = scenario.trajectory;
@@ -158,9 +158,7 @@ void add_plant_option(CLI::App& command, CommonArgs& args) {
 }
 
 std::string with_unit(double value, const std::string& unit) {
-  std::ostringstream cell;
-  cell << std::setprecision(3) << value << (unit.empty() ? "" : " " + unit);
-  return cell.str();
+  return format_significant(value, 3) + (unit.empty() ? "" : " " + unit);
 }
 
 // One line per gap metric: each engine's gap to the ideal plant, and whether they agree.
@@ -199,14 +197,8 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     const std::string label = head.unit.empty() ? head.name : head.name + " [" + head.unit + "]";
     out << std::setw(32) << label;
     for (const PlantRun& p : run.plants) {
-      std::ostringstream cell;
       const double v = p.metrics.fields()[i].value;
-      if (std::isfinite(v)) {
-        cell << std::setprecision(4) << v;
-      } else {
-        cell << "-";
-      }
-      out << std::setw(16) << cell.str();
+      out << std::setw(16) << (std::isfinite(v) ? format_significant(v, 4) : "-");
     }
     out << '\n';
   }
@@ -214,9 +206,8 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     out << "gap between " << run.plants[pair.a].log.plant << " and " << run.plants[pair.b].log.plant
         << ":\n";
     for (const MetricField& f : pair.gap.fields()) {
-      std::ostringstream cell;
-      cell << std::setprecision(4) << f.value;
-      out << "  " << std::setw(30) << (f.name + " [" + f.unit + "]") << cell.str() << '\n';
+      out << "  " << std::setw(30) << (f.name + " [" + f.unit + "]")
+          << format_significant(f.value, 4) << '\n';
     }
   }
   if (const auto agreement = engine_agreement(run)) print_agreement(out, *agreement);
@@ -246,6 +237,7 @@ void check_out(const CLI::App& command, const CommonArgs& args) {
 // frames need. `wmr validate` checks the same, so that its ok means that the run would start.
 void check_before_run(const Scenario& scenario, const std::vector<std::string>& plants) {
   check_run_budget(scenario, plants);
+  check_plants_build(scenario, plants);
   if (scenario.render.enabled) require_frames();
   require_ffmpeg(scenario.render);
 }
@@ -339,7 +331,8 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
                   std::ostream& out, std::ostream& err, const StopToken& stop) {
   if (!shard.empty()) parse_shard(shard, options);
   options.plants = plants_of(args);
-  const std::vector<SweepPoint> points = prepare_sweep(args.scenario, overrides_of(args), options);
+  const std::vector<SweepPoint> points =
+      prepare_sweep(args.scenario, overrides_of(args), options, stop);
   // The scenario before the swept keys (a shard may hold no values to take it from).
   const Scenario base = load_scenario(args.scenario, overrides_of(args));
   fs::path dir = args.out;
@@ -415,6 +408,7 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const Scenario base = load_scenario(args.scenario, overrides_of(args));
   const std::vector<std::string> plants = plants_of(args);
   check_run_budget(base, plants);
+  check_plants_build(base, plants);
   const fs::path dir =
       args.out.empty() ? fs::path("renders") / (base.name + "_compare") : fs::path(args.out);
   StagedDirectory staged(dir, "compare", stop);
@@ -753,6 +747,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     // Unwinding has removed the staged output: nothing half-written is left.
     err << "wmr: " << e.what() << "; the unfinished output was removed\n";
     return 128 + e.signal();
+  } catch (const ExternalFailure& e) {
+    err << one_line(std::string("wmr: ") + e.what()) << '\n';
+    return kExitFailure;
   } catch (const std::exception& e) {
     err << one_line(std::string("wmr: internal error: ") + e.what()) << '\n';
     return kExitFailure;

@@ -10,6 +10,8 @@
 #include <ostream>
 #include <sstream>
 
+#include "core/format.hpp"
+
 namespace wmr {
 
 namespace {
@@ -18,15 +20,11 @@ constexpr int kBarWidth = 30;             // characters of the bar
 constexpr double kBarRedrawPeriod = 0.1;  // [s], at most ten redraws a second
 constexpr double kBarDelay = 0.5;         // [s] of work before the bar appears
 
-// A rate [units/s] in three significant digits, without an exponent.
+// A rate [units/s] in three significant digits (a rate past 1e15 in scientific notation).
 std::string describe_rate(double rate) {
-  std::ostringstream text;
-  if (rate >= 100) {
-    text << std::llround(rate);
-  } else {
-    text << std::setprecision(rate >= 10 ? 3 : 2) << rate;
-  }
-  return text.str() + "/s";
+  // llround of a rate past 2^63 would be undefined: format_decimal takes any double.
+  return (rate >= 100 ? format_decimal(rate, 0) : format_significant(rate, rate >= 10 ? 3 : 2)) +
+         "/s";
 }
 
 }  // namespace

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <limits>
 #include <numeric>
+
+#include "core/format.hpp"
 
 namespace wmr {
 
@@ -149,11 +150,7 @@ namespace wmr {
 
 namespace {
 
-std::string number(double value, int digits = 3) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*g", digits, value);
-  return text;
-}
+std::string number(double value, int digits = 3) { return format_significant(value, digits); }
 
 Verdict combine(int held, int parts) {
   if (held == parts) return Verdict::kHolds;

@@ -46,7 +46,20 @@ const PlantRegistry& plugin_plants(const std::string& library) {
     return *entry;
   };
   return {name, physics, [=] { return real().engine(); },
-          [=](const PlantSetup& setup) { return real().make(setup); }};
+          [=](const PlantSetup& setup) { return real().make(setup); },
+          [=](const PlantSetup& setup) {
+            if (real().check) real().check(setup);
+          }};
+}
+
+PlantSetup plant_setup(const Scenario& scenario, const StopToken& stop) {
+  return {scenario.model.get(),
+          scenario.robot,
+          scenario.controller_geometry,
+          scenario.physics,
+          stop,
+          scenario.mujoco,
+          scenario.robot_params.motor_time_constant};
 }
 
 }  // namespace
@@ -114,9 +127,7 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scenario& scena
                                   const StopToken& stop) {
   const PlantEntry* kind = builtin_plants().find(name);
   if (!kind) throw std::logic_error("no plant called " + name);
-  std::unique_ptr<Plant> plant = kind->make(
-      {scenario.model.get(), scenario.robot, scenario.controller_geometry, scenario.physics, stop,
-       scenario.mujoco, scenario.robot_params.motor_time_constant});
+  std::unique_ptr<Plant> plant = kind->make(plant_setup(scenario, stop));
   // A physics plant dead-reckons at its own step; the kinematic one is given odometry here,
   // read once a controller period, as are all plants whose encoders the scenario models.
   const SensorParams& sensors = scenario.sensors;
@@ -181,6 +192,26 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
                            own_step ? scenario.mujoco.timestep : scenario.physics.dt);
     if (!(steps <= static_cast<double>(kMaxPhysicsSteps)))
       refuse_budget(scenario, name, key, steps);
+    // Each step's solver iterations (MuJoCo's main solver stops at its tolerance; its no-slip
+    // pass runs every iteration it is given).
+    const char* iterations_key =
+        own_step ? "mujoco.noslip_iterations" : "physics.solver_iterations";
+    const int per_step =
+        own_step ? scenario.mujoco.noslip_iterations : scenario.physics.solver_iterations;
+    if (!(steps * per_step <= kMaxSolverIterations)) {
+      throw InputError(shown(scenario.source.string(), 200) + ": " + iterations_key + ": the " +
+                       name + " run needs " + describe_count(steps * per_step) +
+                       " solver iterations (" + describe_count(steps) + " physics steps of " +
+                       std::to_string(per_step) + "); the limit is " +
+                       describe_count(kMaxSolverIterations));
+    }
+  }
+}
+
+void check_plants_build(const Scenario& scenario, const std::vector<std::string>& plants) {
+  for (const std::string& name : plants) {
+    const PlantEntry* kind = builtin_plants().find(name);
+    if (kind && kind->check) kind->check(plant_setup(scenario, {}));
   }
 }
 

@@ -43,8 +43,13 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
                    const ControllerFactory& controller = {});
 
 /// Throws InputError when a run of the scenario on these plants would take more than
-/// kMaxPhysicsSteps physics steps: refused before any work, however small physics.dt is.
+/// kMaxPhysicsSteps physics steps, or more than kMaxSolverIterations solver iterations over
+/// them: refused before any work, however small physics.dt or large the iterations are.
 void check_run_budget(const Scenario& scenario, const std::vector<std::string>& plants);
+
+/// Throws InputError where an engine refuses the robot as the scenario describes it (a plant's
+/// PlantEntry::check): what `wmr validate` and `wmr run` check before any work.
+void check_plants_build(const Scenario& scenario, const std::vector<std::string>& plants);
 
 /// Runs the scenario on each plant (after check_run_budget), and the gap of every pair of them.
 /// Advances `progress` once per controller step of each plant: progress_units() in all.

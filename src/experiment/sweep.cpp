@@ -142,9 +142,7 @@ std::pair<double, std::string> shown_in(double value, const std::string& unit) {
 
 std::string metric_cell(double value, const std::string& unit) {
   if (!std::isfinite(value)) return "-";
-  std::ostringstream cell;
-  cell << std::setprecision(4) << shown_in(value, unit).first;
-  return cell.str();
+  return format_significant(shown_in(value, unit).first, 4);
 }
 
 }  // namespace
@@ -211,17 +209,17 @@ SweepMetric parse_sweep_metric(const SweepOptions& options) {
 
 std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
                                       const std::vector<Override>& overrides,
-                                      const SweepOptions& options) {
+                                      const SweepOptions& options, const StopToken& stop) {
   return prepare_sweep(
       [&](const std::vector<Override>& with_values) {
         return load_scenario(scenario_file, with_values);
       },
-      overrides, options);
+      overrides, options, stop);
 }
 
 std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
                                       const std::vector<Override>& overrides,
-                                      const SweepOptions& options) {
+                                      const SweepOptions& options, const StopToken& stop) {
   if (options.axes.empty()) throw InputError("--param: give at least one key to sweep");
   parse_sweep_metric(options);
   // The values first, all of them: cheap, and wrong before any load.
@@ -260,6 +258,7 @@ std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
   const std::size_t width = std::max<std::size_t>(3, std::to_string(total - 1).size());
   std::vector<SweepPoint> points;
   for (std::size_t index = 0; index < total; ++index) {
+    stop.throw_if_stopped();
     SweepPoint point;
     point.index = index;
     // Row-major: the last axis varies fastest.
@@ -284,6 +283,8 @@ std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
     }
     point.scenario = load(with_values);
     check_run_budget(point.scenario, options.plants);
+    // A value may change what an engine builds (the model, its physics keys).
+    check_plants_build(point.scenario, options.plants);
     if (index % options.shard_count == options.shard_index) points.push_back(std::move(point));
   }
   return points;
@@ -301,9 +302,9 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions
     // writing leaves no folder at all.
     const fs::path folder = dir / points[i].folder;
     fs::path partial = folder;
-    partial += ".partial";
+    partial += kPartialSuffix;
     try {
-      fs::create_directory(partial);
+      make_output_folder(partial);
       write_run_files(partial, points[i].scenario, run, stop);
       fs::rename(partial, folder);
     } catch (...) {

@@ -57,10 +57,11 @@ void parse_shard(const std::string& text, SweepOptions& options);
 
 /// Loads and validates the scenario for every combination, before anything runs, so that one
 /// bad value fails the whole sweep (every shard of it) with exit code 2 and no output. Also
-/// checks --metric. Returns the points of this shard.
+/// checks --metric. Returns the points of this shard. A validation of many values (about a
+/// millisecond each) stops for `stop` between two of them, throwing Interrupted.
 std::vector<SweepPoint> prepare_sweep(const std::filesystem::path& scenario_file,
                                       const std::vector<Override>& overrides,
-                                      const SweepOptions& options);
+                                      const SweepOptions& options, const StopToken& stop = {});
 
 /// One run's line of the sweep table.
 struct SweepRow {
@@ -78,7 +79,7 @@ using ScenarioLoader = std::function<Scenario(const std::vector<Override>& overr
 /// The same for a scenario that `load` reads.
 std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
                                       const std::vector<Override>& overrides,
-                                      const SweepOptions& options);
+                                      const SweepOptions& options, const StopToken& stop = {});
 
 /// How a sweep ended.
 struct SweepOutcome {

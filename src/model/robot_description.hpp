@@ -78,10 +78,11 @@ struct RobotDescription {
 
 /// Limits of the URDF loader, far above any real robot's, so that a hostile file is refused
 /// with a message instead of exhausting the stack: XML element nesting (TinyXML recurses per
-/// level), links, and levels of the link tree (the loader recurses per level).
+/// level), links, and levels of the link tree (the loader recurses per level; and MuJoCo's
+/// XML parser, which reads a level of the tree as a nested <body>, stops at 96 levels).
 inline constexpr std::size_t kMaxXmlDepth = 64;
 inline constexpr std::size_t kMaxUrdfLinks = 1000;
-inline constexpr std::size_t kMaxUrdfTreeDepth = 100;
+inline constexpr std::size_t kMaxUrdfTreeDepth = 90;
 
 /// The names of the two driven wheel joints.
 struct DriveJointNames {

@@ -255,6 +255,41 @@ void check_tree_depth(const urdf::LinkConstSharedPtr& root, const Checker& check
   }
 }
 
+// A revolute joint whose limits span this much [rad] or more reads as one without limits.
+constexpr double kUnlimitedRevoluteRange = 1e6;
+
+// What a joint may say that the plants do not simulate: refused rather than ignored, so that
+// no run moves a joint as its description says it cannot move.
+void refuse_unsimulated(const urdf::Joint& joint, const Checker& check) {
+  if (joint.mimic) {
+    check.fail("joint", joint.name,
+               "<mimic> is not simulated: the joint would move on its own instead of following \"" +
+                   shown(joint.mimic->joint_name) + "\"; remove it, or fix the joint");
+  }
+  if (joint.type == urdf::Joint::REVOLUTE && joint.limits &&
+      !(joint.limits->upper - joint.limits->lower >= kUnlimitedRevoluteRange)) {
+    check.fail("joint", joint.name,
+               "a revolute joint stops at its limits (" + format_number(joint.limits->lower) +
+                   " to " + format_number(joint.limits->upper) +
+                   " rad), which the plants do not simulate; make it continuous, or fixed");
+  }
+}
+
+// urdfdom takes a link that is the child of two joints and keeps one of them as its parent;
+// Bullet then builds a robot the file does not describe, and MuJoCo refuses the repeated body.
+void refuse_second_parents(const urdf::ModelInterface& model, const Checker& check) {
+  std::map<std::string, std::string> parent_joint;  // child link -> the joint it hangs from
+  for (const auto& [name, joint] : model.joints_) {
+    const auto [first, fresh] = parent_joint.emplace(joint->child_link_name, name);
+    if (!fresh) {
+      check.fail("joint", name,
+                 "its child link \"" + shown(joint->child_link_name) +
+                     "\" already hangs from joint \"" + shown(first->second) +
+                     "\"; a link has one parent");
+    }
+  }
+}
+
 // Appends `link` and, depth first, everything below it.
 void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
                  const Checker& check) {
@@ -283,6 +318,7 @@ void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
   robot.links.push_back(std::move(out));
 
   for (const auto& joint : link->child_joints) {
+    refuse_unsimulated(*joint, check);
     JointDescription j;
     j.name = joint->name;
     switch (joint->type) {
@@ -440,6 +476,38 @@ std::size_t urdf_parse_stack_bytes(std::string_view urdf_text) {
 
 namespace {
 
+// A xacro file (macros, ${...} and $(...) substitutions) is a program that writes a URDF, not
+// one: say so, rather than fail on the first number it has not expanded. A namespace
+// declaration alone is no xacro (TurtleBot3's published URDFs keep xmlns:xacro).
+void refuse_xacro(const TiXmlDocument& doc, const std::string& name) {
+  const auto refuse = [&](const TiXmlElement& e, const std::string& what) {
+    throw InputError(name + ":" + std::to_string(e.Row()) + ": " + what +
+                     " is xacro, not URDF: expand it first (xacro robot.urdf.xacro > robot.urdf)");
+  };
+  // In document order, so that the first is named; without recursion (the nesting is held to
+  // kMaxXmlDepth before this, but a walk needs no stack at all).
+  for (const TiXmlElement* e = doc.RootElement(); e;) {
+    const std::string_view element = e->Value();
+    if (element.starts_with("xacro:")) refuse(*e, "<" + shown(element) + ">");
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string_view value = a->Value();
+      if (value.find("${") != std::string_view::npos ||
+          value.find("$(") != std::string_view::npos) {
+        refuse(*e, "the value \"" + shown(value) + "\"");
+      }
+    }
+    if (const TiXmlElement* child = e->FirstChildElement()) {
+      e = child;
+      continue;
+    }
+    while (e && !e->NextSiblingElement()) {
+      const TiXmlNode* parent = e->Parent();
+      e = parent ? parent->ToElement() : nullptr;  // the document itself is no element
+    }
+    if (e) e = e->NextSiblingElement();
+  }
+}
+
 // TinyXML's reading of the text: its checks, and the elements' lines for the messages. The
 // tree goes before urdfdom parses the text again, which so reuses its memory (fresh pages
 // are what a short run's start-up mostly pays for).
@@ -459,6 +527,7 @@ ElementLines checked_xml(const std::string& urdf_text, const std::string& displa
   if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
     throw InputError(name + ": expected a <robot> element at the top");
   }
+  refuse_xacro(doc, name);
   check_numbers(doc, display_name);
   return ElementLines(doc);
 }
@@ -485,6 +554,7 @@ RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
     }
   }
   if (!model->getRoot()) check.fail("URDF error: no root link");
+  refuse_second_parents(*model, check);
 
   check_tree_depth(model->getRoot(), check);
   RobotDescription robot;

@@ -41,7 +41,13 @@ void KinematicPlant::advance(double dt) {
   const double decay = std::exp(-h / tau);
   // Over a sub-step, a lagging speed w approaches its target c as c + (w - c) e^(-t/tau); its
   // mean over the sub-step is c + (w - c) (tau / h) (1 - e^(-h/tau)), exactly.
-  const double mean_factor = tau / h * -std::expm1(-h / tau);
+  // Written in h / tau, which is small and finite for any tau: tau / h alone overflows for a
+  // tau near the largest double and made the pose NaN.
+  const double step_over_tau = h / tau;
+  constexpr double kSeriesBelow = 1e-8;  // where 1 - x / 2 is (1 - e^-x) / x to the last bit
+  const double mean_factor = step_over_tau < kSeriesBelow
+                                 ? 1.0 - 0.5 * step_over_tau
+                                 : -std::expm1(-step_over_tau) / step_over_tau;
   for (int i = 0; i < static_cast<int>(substeps); ++i) {
     const WheelSpeeds mean{target_.right + (wheels_.right - target_.right) * mean_factor,
                            target_.left + (wheels_.left - target_.left) * mean_factor};

@@ -126,6 +126,11 @@ struct PhysicsParams {
 /// minutes of Bullet.
 inline constexpr std::size_t kMaxPhysicsSteps = 50'000'200;
 
+/// The most solver iterations of one run, over all its physics steps: kMaxPhysicsSteps at 30
+/// iterations, the old default configuration's. Iterations multiply a step's cost, so without
+/// it the 10,000 that physics.solver_iterations allows would let a valid run take weeks.
+inline constexpr double kMaxSolverIterations = 30.0 * static_cast<double>(kMaxPhysicsSteps);
+
 /// The physics steps a run of `duration` [s] takes, settling included, in floating point so
 /// that no step size overflows it.
 inline double physics_step_count(const PhysicsParams& physics, double duration) {

@@ -33,6 +33,10 @@ struct PlantEntry {
   bool physics = false;  // steps a physics engine: its work is bounded by kMaxPhysicsSteps
   std::function<std::string()> engine;  // that engine and its version ("Bullet 3.24"), or ""
   std::function<std::unique_ptr<Plant>(const PlantSetup& setup)> make;
+  /// Builds what the engine makes of the robot, without settling or running it, and throws
+  /// InputError where the engine refuses it: `wmr validate` and the checks before a run call
+  /// it, so that their ok means the plant can be made. Empty where the loader's checks suffice.
+  std::function<void(const PlantSetup& setup)> check = {};
 };
 
 /// The closed set of plants built into this program, in the order runs use them (the ideal

@@ -25,14 +25,14 @@ RunawayLimits runaway_limits(const RobotDescription& robot, const PhysicsParams&
 
 std::optional<std::string> runaway_fault(const RunawayLimits& limits, double speed, double spin,
                                          double t) {
-  const std::string when = "; first seen at t = " + format_fixed(t, 3) + " s)";
+  const std::string when = "; first seen at t = " + format_decimal(t, 3) + " s)";
   if (!(speed <= limits.speed)) {
-    return "the robot ran away: the chassis moves at " + format_fixed(speed, 2) + " m/s (limit " +
+    return "the robot ran away: the chassis moves at " + format_decimal(speed, 2) + " m/s (limit " +
            format_number(limits.speed) + " m/s" + when;
   }
   if (!(spin <= limits.spin)) {
-    return "the robot ran away: the chassis turns at " + format_fixed(spin, 2) + " rad/s (limit " +
-           format_number(limits.spin) + " rad/s" + when;
+    return "the robot ran away: the chassis turns at " + format_decimal(spin, 2) +
+           " rad/s (limit " + format_number(limits.spin) + " rad/s" + when;
   }
   return std::nullopt;
 }

@@ -196,6 +196,15 @@ void check_render_work(YamlFields& top, const Scenario& scenario) {
                            std::to_string(r.height * r.supersample) +
                            " pixels a frame (size times supersample); the limit is 8192 a side");
   }
+  // A video frame must last less than the container's clock can count: ffmpeg refuses one of
+  // 10^6 s (a rate of 1e-6) and takes one of 10^4 s. A rate of a frame a minute is slow enough.
+  constexpr double kSlowestVideoRate = 1.0 / 60.0;  // [frames per second of video]
+  if (r.video && !(r.fps * r.speed >= kSlowestVideoRate)) {
+    top.fail("render.speed", "the video would play " + format_number(r.fps * r.speed) +
+                                 " frames a second (render.fps x render.speed); the least is "
+                                 "one a minute, " +
+                                 format_number(kSlowestVideoRate));
+  }
   const double samples =
       (scenario.timing.duration * r.fps + 1) * r.width * r.height * r.supersample * r.supersample;
   if (!(samples <= kMaxSamples)) {
@@ -239,7 +248,7 @@ void check_reference(YamlFields& top, const Scenario& scenario, const StopToken&
   if (scenario.render.enabled) {
     const double far = std::max(low.cwiseAbs().maxCoeff(), high.cwiseAbs().maxCoeff());
     if (!(far <= kMaxRenderExtent)) {
-      top.fail("render", "the reference reaches " + format_fixed(far, 0) +
+      top.fail("render", "the reference reaches " + format_decimal(far, 0) +
                              " m from the origin; frames can show at most " +
                              format_fixed(kMaxRenderExtent, 0) + " m");
     }

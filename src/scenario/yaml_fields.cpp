@@ -171,13 +171,18 @@ void YamlFields::require(std::string_view key) {
   if (!has(key)) source_.fail(node_, qualified(key), "required key is missing");
 }
 
-std::optional<YAML::Node> YamlFields::take(std::string_view key) {
+std::optional<YAML::Node> YamlFields::take(std::string_view key, Null null) {
   known_.emplace_back(key);
   for (const auto& entry : node_) {
     if (entry.first.Scalar() == key) {
       refuse_tags(source_, entry.second, qualified(key));
-      if (entry.second.IsNull()) return std::nullopt;
-      return entry.second;
+      if (!entry.second.IsNull()) return entry.second;
+      // A blank, `~` or `null` (Python's None) would otherwise read as an absent key and
+      // take its default silently: only a key declared optional means "unset" by it.
+      if (null == Null::kUnset) return std::nullopt;
+      // At the key: a blank value has no place of its own (yaml-cpp marks the next line).
+      source_.fail(entry.first, qualified(key),
+                   "is empty (null); give it a value, or leave the key out for its default");
     }
   }
   return std::nullopt;
@@ -196,7 +201,7 @@ double YamlFields::number(std::string_view key, double fallback) {
 }
 
 std::optional<double> YamlFields::optional_number(std::string_view key) {
-  const auto node = take(key);
+  const auto node = take(key, Null::kUnset);
   if (!node) return std::nullopt;
   return yaml_number(source_, *node, qualified(key));
 }

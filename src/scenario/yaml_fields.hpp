@@ -48,6 +48,7 @@ class YamlFields {
 
   double number(std::string_view key, double fallback);
   double required_number(std::string_view key);
+  /// A number that may be absent; null (blank, `~`, `null`) means absent too.
   std::optional<double> optional_number(std::string_view key);
   bool boolean(std::string_view key, bool fallback);
   std::string text(std::string_view key, std::string_view fallback);
@@ -78,7 +79,9 @@ class YamlFields {
   const YamlSource& source() const { return source_; }
 
  private:
-  std::optional<YAML::Node> take(std::string_view key);
+  // Whether a null value is refused (the default) or means "unset" (an optional key).
+  enum class Null { kRefused, kUnset };
+  std::optional<YAML::Node> take(std::string_view key, Null null = Null::kRefused);
 
   const YamlSource& source_;
   YAML::Node node_;

@@ -15,7 +15,7 @@ std::size_t channel_index(const RunLog& log, const std::string& name) {
                                   log.extra_names.begin());
 }
 
-std::string percent(double share) { return format_fixed(100 * share, 0) + " %"; }
+std::string percent(double share) { return format_decimal(100 * share, 0) + " %"; }
 
 }  // namespace
 
@@ -40,9 +40,9 @@ std::vector<std::string> physics_warnings(const PlantRun& run,
     const double mean_slip = slip_sum / static_cast<double>(rows);
     const double mean_speed = std::max(kSlipSpeedFloor, speed_sum / static_cast<double>(rows));
     if (mean_slip > thresholds.slip_share * mean_speed) {
-      warnings.push_back("the wheels slip: mean slip " + format_fixed(mean_slip, 3) + " m/s is " +
+      warnings.push_back("the wheels slip: mean slip " + format_decimal(mean_slip, 3) + " m/s is " +
                          percent(mean_slip / mean_speed) + " of the mean chassis speed " +
-                         format_fixed(mean_speed, 3) + " m/s (over " +
+                         format_decimal(mean_speed, 3) + " m/s (over " +
                          percent(thresholds.slip_share) +
                          "); the controller assumes rolling without slip");
     }
@@ -59,7 +59,7 @@ std::vector<std::string> physics_warnings(const PlantRun& run,
   }
   const double off_path = run.metrics.max_cross_track_settled;
   if (std::isfinite(off_path) && off_path > thresholds.off_path) {
-    warnings.push_back("the robot was up to " + format_fixed(off_path, 2) +
+    warnings.push_back("the robot was up to " + format_decimal(off_path, 2) +
                        " m off the path after the transient (over " +
                        format_number(thresholds.off_path) + " m)");
   }

@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
+#include "apps/wmr_process.hpp"
 #include "core/process.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -669,6 +673,29 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadCall>& param_info) {
       return std::string(param_info.param.label);
     });
+
+// The validation of a large sweep once ignored Ctrl-C: a 100,000-run grid took 43-91 s to
+// exit after SIGINT, then committed a folder of 0 finished runs. Every value is checked for a
+// stop now, so it exits with 130 within the 2 s that any command has, leaving nothing.
+TEST(CliSweep, CtrlCStopsTheValidationOfALargeSweep) {
+  const test::TempDir dir;
+  std::string first, second;
+  for (int i = 0; i < 400; ++i) first += (i ? "," : "") + std::to_string(-1.0 - i / 1000.0);
+  for (int i = 0; i < 250; ++i) second += (i ? "," : "") + std::to_string(-1.0 - i / 1000.0);
+  test::WmrProcess sweep(
+      {"sweep", scenario("mixed"), "--plant", "kinematic", "--param", "controller.k_l", "--values",
+       first, "--param", "controller.k_theta", "--values", second, "--out", (dir / "s").string()},
+      dir / "wmr.log");
+  // Well into the validation (about a minute of it), past the start-up.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto sent = std::chrono::steady_clock::now();
+  sweep.signal(SIGINT, true);
+  EXPECT_EQ(sweep.wait(std::chrono::seconds(30)), 130) << test::read_file(dir / "wmr.log");
+  EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(2));
+  EXPECT_FALSE(fs::exists(dir / "s"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "only the log";
+}
 
 }  // namespace
 }  // namespace wmr

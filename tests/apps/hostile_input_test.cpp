@@ -160,6 +160,28 @@ class HostileFiles {
     put("far_render.yaml",
         "duration: 10\ninitial_pose: [0, 0, 0]\n"
         "trajectory: { type: line, start: [1e16, 0] }\nrender: {}\n");
+    put("farther_render.yaml",
+        "duration: 10\ninitial_pose: [0, 0, 0]\n"
+        "trajectory: { type: line, start: [1e100, 0] }\nrender: {}\n");
+    put("null_duration.yaml", "duration:\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
+    put("null_velocity.yaml",
+        "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line, velocity: null }\n");
+    put("null_section.yaml", with("physics: ~\n"));
+    put("slow_video.yaml", with("render: { video: true, speed: 5e-324 }\n"));
+    put("many_iterations.yaml",
+        "duration: 1000\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n"
+        "physics: { solver_iterations: 10000 }\n");
+    put("mimic.urdf",
+        shipped_model_with("<limit effort=\"1.0\" velocity=\"30.0\"/>",
+                           "<limit effort=\"1.0\" velocity=\"30.0\"/><mimic joint=\"x\"/>"));
+    put("mimic.yaml", model_scenario("mimic.urdf"));
+    put("xacro.urdf", shipped_model_with("<mass value=\"3.9\"/>", "<mass value=\"${m}\"/>"));
+    put("xacro.yaml", model_scenario("xacro.urdf"));
+    put("two_parents.urdf",
+        shipped_model_with("</robot>",
+                           "<joint name=\"z_again\" type=\"fixed\"><parent link=\"left_wheel\"/>"
+                           "<child link=\"right_wheel\"/></joint></robot>"));
+    put("two_parents.yaml", model_scenario("two_parents.urdf"));
     {
       std::string nest = "<?xml version=\"1.0\"?>\n<robot name=\"deep\">";
       for (int i = 0; i < 50000; ++i) nest += "<a>";
@@ -342,7 +364,33 @@ std::vector<Hostile> hostile_inputs() {
        {"duration_1e308.yaml",
         "duration: needs more than can be counted controller steps; the limit is 1000000"}},
       {"render_beyond_a_million_metres",
-       {"far_render.yaml", "render: the reference reaches 1000000000000000"}},
+       {"far_render.yaml", "render: the reference reaches 1.00e+16 m from the origin"}},
+      {"render_1e100_metres_away",
+       {"farther_render.yaml", "render: the reference reaches 1.00e+100 m from the origin"}},
+      {"null_duration",
+       {"null_duration.yaml",
+        "null_duration.yaml:1:1: duration: is empty (null); give it a value, or leave the key "
+        "out for its default"}},
+      {"null_trajectory_key",
+       {"null_velocity.yaml", "trajectory.velocity: is empty (null); give it a value"}},
+      {"null_section", {"null_section.yaml", "physics: is empty (null); give it a value"}},
+      {"video_at_5e_324_times_real_time",
+       {"slow_video.yaml",
+        "render.speed: the video would play 1e-322 frames a second (render.fps x "
+        "render.speed); the least is one a minute"}},
+      // 1000 s at 240 steps a second and the 0.2 s settle (48 steps), 10,000 iterations each,
+      // against 30 iterations of the 50,000,200-step limit.
+      {"ten_thousand_solver_iterations",
+       {"many_iterations.yaml",
+        "physics.solver_iterations: the bullet run needs 2400480000 solver iterations (240048 "
+        "physics steps of 10000); the limit is 1500006000"}},
+      {"urdf_with_a_mimic_joint", {"mimic.yaml", "<mimic> is not simulated"}},
+      {"urdf_that_is_xacro",
+       {"xacro.yaml", "the value \"${m}\" is xacro, not URDF: expand it first"}},
+      {"urdf_link_with_two_parents",
+       {"two_parents.yaml",
+        "joint \"z_again\": its child link \"right_wheel\" already hangs from joint "
+        "\"right_wheel_joint\"; a link has one parent"}},
       {"urdf_nested_50000_deep",
        {"deep_xml.yaml", "deep_xml.urdf:2: XML nested deeper than 64 elements"}},
       {"urdf_nest_behind_a_quoted_gt_in_the_declaration",

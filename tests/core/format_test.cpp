@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <string>
 
 namespace wmr {
 namespace {
@@ -29,6 +34,64 @@ TEST(FormatNumber, RoundTripsExactly) {
 TEST(FormatNumber, WritesNonFiniteValuesPlainly) {
   EXPECT_EQ(format_number(std::numeric_limits<double>::quiet_NaN()), "nan");
   EXPECT_EQ(format_number(std::numeric_limits<double>::infinity()), "inf");
+}
+
+TEST(FormatDecimal, WritesHugeValuesInScientificNotation) {
+  // Fixed notation of 1e100 needs 101 digits: the formatter once copied its whole stack buffer
+  // (pointer values included) into the text when to_chars ran out of room.
+  EXPECT_EQ(format_fixed(1e100, 2), "1.00e+100");
+  EXPECT_EQ(format_fixed(-1.7976931348623157e308, 0), "-1.80e+308");
+  EXPECT_EQ(format_decimal(1e15, 3), "1.00e+15");
+  EXPECT_EQ(format_decimal(999999999999999.0, 0), "999999999999999");
+  EXPECT_EQ(format_decimal(123.456, 2), "123.46");
+  EXPECT_EQ(format_decimal(-0.0, 1), "0.0");
+}
+
+TEST(FormatDecimal, NamesNonFiniteValuesAndTablesShowADash) {
+  EXPECT_EQ(format_decimal(std::numeric_limits<double>::quiet_NaN(), 2), "nan");
+  EXPECT_EQ(format_decimal(std::numeric_limits<double>::infinity(), 2), "inf");
+  EXPECT_EQ(format_decimal(-std::numeric_limits<double>::infinity(), 2), "-inf");
+  EXPECT_EQ(format_fixed(std::numeric_limits<double>::infinity(), 2), "-");
+}
+
+// The tables' and messages' significant digits, as %g in the C locale would write them.
+TEST(FormatSignificant, WritesAsPercentGWouldInTheCLocale) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  for (int i = 0; i < 20000; ++i) {
+    const double value = std::ldexp(mantissa(rng), exponent(rng));
+    const int digits = 1 + i % kMaxDecimals;
+    std::array<char, 64> expected{};
+    // -0 (an underflow of the draw) prints as 0, as everywhere in wmr's text.
+    std::snprintf(expected.data(), expected.size(), "%.*g", digits, value + 0.0);
+    ASSERT_EQ(format_significant(value, digits), expected.data()) << value;
+  }
+  EXPECT_EQ(format_significant(std::numeric_limits<double>::infinity(), 3), "inf");
+  EXPECT_EQ(format_significant(-0.0, 3), "0");
+}
+
+TEST(FormatDecimal, ReadsBackAsTheValueForEveryMagnitudeAndDigitCount) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  std::uniform_int_distribution<int> digits(-5, 40);
+  for (int i = 0; i < 20000; ++i) {
+    const double value = std::ldexp(mantissa(rng), exponent(rng));
+    const int asked = digits(rng);
+    const std::string text = format_decimal(value, asked);
+    ASSERT_FALSE(text.empty());
+    ASSERT_EQ(text.find_first_not_of("0123456789.e+-"), std::string::npos) << text;
+    char* end = nullptr;
+    const double read = std::strtod(text.c_str(), &end);
+    ASSERT_EQ(*end, '\0') << text;
+    // Rounded to the decimals shown (at most kMaxDecimals), or to three significant digits.
+    const int shown = std::clamp(asked, 0, kMaxDecimals);
+    const double tolerance =
+        std::abs(value) >= 1e15 ? 0.005 * std::abs(value) : 0.5 * std::pow(10.0, -shown);
+    // Plus the rounding of the text back to a double.
+    ASSERT_LE(std::abs(read - value), tolerance + 4e-16 * std::abs(value) + 1e-300) << text;
+  }
 }
 
 }  // namespace

@@ -123,6 +123,50 @@ TEST(UrdfLoader, BadModelsNameTheFileLineAndElement) {
             "m.urdf:10: joint \"left_wheel_joint\": limits and dynamics must not be negative");
 }
 
+// What the plants do not simulate is refused, not ignored: a joint that mimics another, a
+// revolute joint's limits, and xacro that was never expanded. Each loaded in silence once.
+TEST(UrdfLoader, RefusesWhatThePlantsDoNotSimulate) {
+  EXPECT_EQ(error_of(robot_text("<mimic joint=\"right_wheel_joint\"/>")),
+            "m.urdf:10: joint \"left_wheel_joint\": <mimic> is not simulated: the joint would "
+            "move on its own instead of following \"right_wheel_joint\"; remove it, or fix the "
+            "joint");
+  std::string revolute = robot_text();
+  revolute.replace(revolute.find("type=\"continuous\""), 17, "type=\"revolute\"");
+  const std::size_t limit = revolute.find("<limit effort=\"1\"");
+  EXPECT_EQ(error_of(std::string(revolute).insert(limit + 7, "lower=\"-3.14\" upper=\"3.14\" ")),
+            "m.urdf:10: joint \"left_wheel_joint\": a revolute joint stops at its limits (-3.14 "
+            "to 3.14 rad), which the plants do not simulate; make it continuous, or fixed");
+  // Limits a million radians apart are no limits: it loads as a continuous joint would.
+  EXPECT_EQ(error_of(std::string(revolute).insert(limit + 7, "lower=\"-1e6\" upper=\"1e6\" ")),
+            "(no error)");
+  // Xacro: its elements and substitutions; a namespace declaration alone is no xacro.
+  std::string xacro = robot_text();
+  xacro.replace(xacro.find("<robot name=\"r\">"), 15,
+                "<robot name=\"r\" xmlns:xacro=\"http://ros.org/wiki/xacro\">");
+  EXPECT_EQ(error_of(xacro), "(no error)");
+  EXPECT_EQ(error_of(std::string(xacro).replace(
+                xacro.find("</robot>"), 8, "<xacro:property name=\"r\" value=\"1\"/></robot>")),
+            "m.urdf:" + std::to_string(std::count(xacro.begin(), xacro.end(), '\n')) +
+                ": <xacro:property> is xacro, not URDF: expand it first (xacro robot.urdf.xacro > "
+                "robot.urdf)");
+  EXPECT_EQ(error_of(robot_text("", "${wheel_mass}")),
+            "m.urdf:7: the value \"${wheel_mass}\" is xacro, not URDF: expand it first (xacro "
+            "robot.urdf.xacro > robot.urdf)");
+}
+
+// urdfdom keeps one parent of a link that two joints name as their child; Bullet then built a
+// robot the file does not describe, and MuJoCo refused the repeated body.
+TEST(UrdfLoader, RefusesALinkWithTwoParents) {
+  std::string two = robot_text();
+  two.replace(two.find("</robot>"), 8,
+              "  <joint name=\"second\" type=\"fixed\"><parent link=\"right_wheel\"/>"
+              "<child link=\"left_wheel\"/></joint>\n</robot>");
+  EXPECT_EQ(error_of(two),
+            "m.urdf:" + std::to_string(std::count(two.begin(), two.end(), '\n') - 1) +
+                ": joint \"second\": its child link \"left_wheel\" already hangs from joint "
+                "\"left_wheel_joint\"; a link has one parent");
+}
+
 // Found by fuzz_urdf: TinyXML reads past the end of a text that ends inside a UTF-8
 // sequence. Such text is refused before TinyXML sees it.
 TEST(UrdfLoader, RefusesTextThatIsNotUtf8) {
@@ -195,7 +239,7 @@ TEST(UrdfLimits, RefusesAChainOfTwelveThousandLinks) {
 
 TEST(UrdfLimits, RefusesATreeDeeperThanTheLimitBeforeRecursing) {
   EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth + 1)),
-            "deep.urdf:103: link \"l100\": the tree of links is deeper than 100 levels");
+            "deep.urdf:93: link \"l90\": the tree of links is deeper than 90 levels");
   // At the limit the loader goes on, to the next problem: this chain has no wheels.
   EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth)).find("deep.urdf: no left wheel joint"), 0u);
 }

@@ -81,11 +81,37 @@ TEST(KinematicPlant, ReportsARunawayCommandAsTheFirstFault) {
   EXPECT_FALSE(plant.fault());
 }
 
+// A huge command is named in readable digits: fixed notation once ran out of room for 1e100
+// and let garbage bytes into the message ("moves at 0.000").
+TEST(KinematicPlant, NamesAHugeRunawaySpeedInScientificNotation) {
+  KinematicPlant plant(kPaperRobot, nullptr, RunawayLimits{9.0, 60.0});
+  plant.reset({});
+  plant.apply({1e101, 1e101});  // v = r w = 1e100 m/s
+  ASSERT_TRUE(plant.fault());
+  EXPECT_EQ(*plant.fault(),
+            "the robot ran away: the chassis moves at 1.00e+100 m/s (limit 9 m/s; first seen "
+            "at t = 0.000 s)");
+}
+
 // The lag's closed forms from rest toward a constant target c, over time t with tau:
 // w(t) = c (1 - e^(-t/tau)), and its integral c (t - tau (1 - e^(-t/tau))).
 double lagged_speed(double c, double t, double tau) { return c * -std::expm1(-t / tau); }
 double lagged_angle(double c, double t, double tau) {
   return c * (t - tau * -std::expm1(-t / tau));
+}
+
+// A motor time constant as large as a double holds is valid (the wheels barely move); the
+// mean over a sub-step once overflowed to infinity and made the pose NaN at the first step.
+TEST(KinematicPlant, StaysFiniteWithTheLargestMotorTimeConstant) {
+  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, 1e308);
+  plant.reset({});
+  plant.apply({10.0, 10.0});
+  plant.advance(0.05);
+  const Pose2 pose = plant.pose();
+  ASSERT_TRUE(std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.theta));
+  // r * lagged_angle(10 rad/s, 0.05 s, 1e308 s) = r c t^2 / (2 tau): 1e-311 m.
+  EXPECT_NEAR(pose.x, 0.1 * lagged_angle(10.0, 0.05, 1e308), 1e-15);
+  EXPECT_LT(std::abs(pose.x), 1e-300);
 }
 
 TEST(KinematicPlant, LaggingWheelsFollowTheFirstOrderStepResponse) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "apps/cli.hpp"
+#include "apps/wmr_process.hpp"
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -415,6 +416,54 @@ TEST(MujocoRun, BudgetCountsMujocoSteps) {
                                    {{"mujoco.timestep", "1e-7"}, {"controller.dt", "0.05"}});
   EXPECT_THROW(check_run_budget(s, {"mujoco"}), InputError);
   EXPECT_NO_THROW(check_run_budget(s, {"kinematic"}));
+}
+
+// The shipped robot with a chain of fixed links under its chassis, `levels` deep in all.
+RobotDescription robot_of_depth(std::size_t levels) {
+  std::string chain;
+  std::string parent = "base_link";
+  for (std::size_t level = 2; level <= levels; ++level) {
+    const std::string link = "c" + std::to_string(level);
+    chain += "<link name=\"" + link +
+             "\"><inertial><mass value=\"0.001\"/><inertia ixx=\"1e-6\" ixy=\"0\" ixz=\"0\" "
+             "iyy=\"1e-6\" iyz=\"0\" izz=\"1e-6\"/></inertial></link>\n<joint name=\"j" +
+             link + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + link +
+             "\"/><origin xyz=\"0 0 0.001\"/></joint>\n";
+    parent = link;
+  }
+  return parse_robot_description(replaced(shipped_urdf(), "</robot>", chain + "</robot>"),
+                                 "deep.urdf");
+}
+
+// The deepest tree of links the loader takes builds in MuJoCo, whose XML parser stops at a
+// nesting that the loader's old limit (100 levels) passed: `wmr validate` said ok, and the
+// run failed.
+TEST(MujocoPlant, BuildsTheDeepestTreeTheLoaderTakes) {
+  WMR_NEEDS_MUJOCO();
+  EXPECT_NO_THROW(MujocoPlant(robot_of_depth(kMaxUrdfTreeDepth), PhysicsParams{}, MujocoParams{},
+                              kGeometry, {}));
+  // One level more is the loader's to refuse, before any engine sees it.
+  EXPECT_THROW(robot_of_depth(kMaxUrdfTreeDepth + 1), InputError);
+}
+
+// A diverging MuJoCo run once wrote MUJOCO_LOG.TXT into the working folder and printed its
+// warnings on stdout, -q or not: wmr writes nothing outside --out.
+TEST(MujocoRun, ADivergingRunWritesNothingOutsideItsOutputAndPrintsNoWarning) {
+  WMR_NEEDS_MUJOCO();
+  const test::TempDir cwd;
+  const std::filesystem::path log = cwd / "wmr.log";
+  const int code = test::run_wmr(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "mujoco", "--set",
+       "mujoco.timestep=0.01", "--set", "physics.wheel_effort=100000", "--no-plots", "-q", "--out",
+       (cwd / "out").string()},
+      log, cwd.path());
+  EXPECT_EQ(code, 1);
+  const std::string said = test::read_file(log);
+  EXPECT_EQ(said.find("WARNING"), std::string::npos) << said;
+  EXPECT_EQ(said.rfind("wmr: ", 0), 0u) << said;
+  EXPECT_NE(said.find("the MuJoCo simulation diverged"), std::string::npos) << said;
+  EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;
+  EXPECT_FALSE(std::filesystem::exists(cwd / "MUJOCO_LOG.TXT"));
 }
 
 }  // namespace

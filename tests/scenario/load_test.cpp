@@ -107,6 +107,34 @@ TEST_P(BadScenario, IsRejectedWithItsLocationAndKey) {
 INSTANTIATE_TEST_SUITE_P(
     AllClasses, BadScenario,
     ::testing::Values(
+        BadCase{"null_blank", "duration:\n" + kValid.substr(13),
+                "x.yaml:1:1: duration: is empty (null); give it a value, or leave the key out for "
+                "its default"},
+        BadCase{"null_tilde", "duration: ~\n" + kValid.substr(13),
+                "x.yaml:1:1: duration: is empty (null); give it a value, or leave the key out for "
+                "its default"},
+        BadCase{"null_word", "duration: null\n" + kValid.substr(13),
+                "x.yaml:1:1: duration: is empty (null); give it a value, or leave the key out for "
+                "its default"},
+        BadCase{"null_override",
+                kValid,
+                "x.yaml: --set duration: is empty (null); give it a value, or leave the key out "
+                "for its default",
+                {{"duration", "null", "--set"}}},
+        BadCase{"null_trajectory_key",
+                "duration: 10\ninitial_pose: [0, 0, 0]\n"
+                "trajectory: { type: line, start: [0, 0], velocity: ~ }\n",
+                "x.yaml:3:42: trajectory.velocity: is empty (null); give it a value, or leave the "
+                "key out for its default"},
+        BadCase{"null_pose", "duration: 10\ninitial_pose: null\ntrajectory: { type: line }\n",
+                "x.yaml:2:1: initial_pose: is empty (null); give it a value, or leave the key out "
+                "for its default"},
+        BadCase{"null_section", kValid + "controller:\n",
+                "x.yaml:4:1: controller: is empty (null); give it a value, or leave the key out "
+                "for its default"},
+        BadCase{"null_trajectory", "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory:\n",
+                "x.yaml:3:1: trajectory: is empty (null); give it a value, or leave the key out "
+                "for its default"},
         BadCase{"unknown_key_with_suggestion", kValid + "durations: 5\n",
                 "x.yaml:4:1: durations: unknown key; did you mean \"duration\"?"},
         BadCase{"unknown_nested_key", kValid + "controller:\n  k_thetta: -2\n",
@@ -236,6 +264,16 @@ TEST(LoadScenario, RobotGeometryComesFromTheModel) {
   EXPECT_DOUBLE_EQ(s.controller_geometry.wheel_radius, 0.102);
   EXPECT_DOUBLE_EQ(s.controller_geometry.track_width, 0.3);
   EXPECT_EQ(s.model->links.size(), 5u);
+}
+
+// A key declared optional (no default value, only "unset") takes null as unset.
+TEST(LoadScenario, AnOptionalKeyTakesNullAsUnset) {
+  for (const char* null : {"~", "null"}) {
+    const Scenario s = parse(kValid + "controller: { max_wheel_speed: 30 }\n",
+                             {{"controller.max_wheel_speed", null}});
+    EXPECT_FALSE(s.controller.get<CarrotIolParams>().max_wheel_speed) << null;
+  }
+  EXPECT_FALSE(parse(kValid + "robot:\n  motor_time_constant:\n").robot_params.motor_time_constant);
 }
 
 TEST(ParseOverride, NeedsKeyAndEquals) {

@@ -6,9 +6,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <set>
+#include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -42,14 +46,36 @@ struct VfsDeleter {
   }
 };
 
+// MuJoCo's own handlers write MUJOCO_LOG.TXT into the working folder and print on stdout, -q
+// or not. Its warnings need no text here: a run reads their counters in mjData (diverged()).
+extern "C" void drop_mujoco_warning(const char* /*message*/) {}
+
+// An error of MuJoCo's must not return into it (its default handler exits the process): it
+// ends the run as an internal fault, in MuJoCo's words.
+extern "C" void throw_mujoco_error(const char* message) {
+  throw std::runtime_error(std::string("MuJoCo: ") + message);
+}
+
+// Puts the handlers in place once, before the first model is built (by any thread).
+void quiet_mujoco() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = drop_mujoco_warning;
+    mju_user_error = throw_mujoco_error;
+  });
+}
+
 // MJCF text into a compiled model, through a virtual file system (MuJoCo 2.2 has no API to
 // build a model in memory). Throws InputError naming `source` with MuJoCo's reason.
 std::unique_ptr<mjModel, ModelDeleter> load_mjcf(const std::string& text,
                                                  const std::string& source) {
+  quiet_mujoco();
   // mjVFS holds its file table inline (about 2 MB): never on the stack.
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
-  const auto fail = [&](const std::string& why) {
+  const auto fail = [&](std::string why) {
+    // MuJoCo's reasons run over several lines: one line of them, not escaped newlines.
+    std::replace(why.begin(), why.end(), '\n', ' ');
     return InputError(shown(source, 200) + ": MuJoCo cannot build the robot: " + one_line(why));
   };
   if (mj_makeEmptyFileVFS(vfs.get(), kModelFile, static_cast<int>(text.size())) != 0) {
@@ -342,7 +368,7 @@ std::optional<std::string> MujocoPlant::physical_fault() const {
   const World& w = *world_;
   const double t = static_cast<double>(w.steps_since_start) * mujoco_.timestep;  // [s]
   // Built only for a fault: this runs after every physics step.
-  const auto when = [&] { return "; first seen at t = " + format_fixed(t, 3) + " s)"; };
+  const auto when = [&] { return "; first seen at t = " + format_decimal(t, 3) + " s)"; };
   if (w.diverged()) {
     // MuJoCo resets the state of a simulation that produced bad numbers; the run is void.
     return "the MuJoCo simulation diverged (bad positions, speeds or accelerations" + when();
@@ -351,7 +377,7 @@ std::optional<std::string> MujocoPlant::physical_fault() const {
   // The chassis's up axis against the world's: the tilt whatever the heading.
   const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
   const auto degrees = [](double radians) {
-    return format_fixed(radians * 180.0 / std::numbers::pi, 0);
+    return format_decimal(radians * 180.0 / std::numbers::pi, 0);
   };
   if (!(tilt <= physics_.max_tilt)) {
     return "the robot flipped: the chassis is tilted " + degrees(tilt) + " deg (limit " +
@@ -361,9 +387,9 @@ std::optional<std::string> MujocoPlant::physical_fault() const {
   if (!(std::abs(rise) <= physics_.max_height_change)) {
     return std::string(rise > 0.0 ? "the robot left the ground"
                                   : "the robot sank into the ground") +
-           ": R is " + format_fixed(std::abs(rise), 3) + " m " + (rise > 0.0 ? "above" : "below") +
-           " its resting height (limit " + format_number(physics_.max_height_change) + " m" +
-           when();
+           ": R is " + format_decimal(std::abs(rise), 3) + " m " +
+           (rise > 0.0 ? "above" : "below") + " its resting height (limit " +
+           format_number(physics_.max_height_change) + " m" + when();
   }
   // The chassis's centre of mass, as the Bullet plant measures it.
   const Eigen::Vector3d com_offset = root.linear() * robot_.links[0].inertial_origin.translation();
@@ -430,12 +456,35 @@ void MujocoPlant::extra_channels(std::span<double> out) const {
 
 std::string mujoco_engine_version() { return std::string("MuJoCo ") + mj_versionString(); }
 
+namespace {
+
+// MuJoCo's compiler has rules of its own (its XML parser's nesting limit): compiling the model
+// is the only sure check. A sweep checks every value's model, most of them alike: each text
+// that compiled is remembered (by its hash; a few thousand at most) and not compiled again.
+void check_mjcf_builds(const PlantSetup& setup) {
+  constexpr std::size_t kRemembered = 4096;
+  static std::mutex mutex;
+  static std::set<std::size_t> compiled;
+  const std::string mjcf = robot_mjcf(*setup.model, setup.physics, setup.mujoco);
+  const std::size_t key = std::hash<std::string>{}(mjcf);
+  {
+    const std::lock_guard lock(mutex);
+    if (compiled.count(key) != 0) return;
+  }
+  load_mjcf(mjcf, setup.model->source.string());
+  const std::lock_guard lock(mutex);
+  if (compiled.size() < kRemembered) compiled.insert(key);
+}
+
+}  // namespace
+
 void register_mujoco_plant(PlantRegistry& registry) {
   registry.add({"mujoco", true, [] { return mujoco_engine_version(); },
                 [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
                   return std::make_unique<MujocoPlant>(*setup.model, setup.physics, setup.mujoco,
                                                        setup.believed_geometry, setup.stop);
-                }});
+                },
+                [](const PlantSetup& setup) { check_mjcf_builds(setup); }});
 }
 
 }  // namespace wmr
