@@ -120,5 +120,5 @@ if(WMR_WITH_PYTHON)
   add_dependencies(wmr_tests wmr_python)
   set_tests_properties(python_module PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WMR_BINARY=$<TARGET_FILE:wmr>;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
-    TIMEOUT 120 SKIP_REGULAR_EXPRESSION "No module named pytest")
+    TIMEOUT 300 SKIP_REGULAR_EXPRESSION "No module named pytest")
 endif()

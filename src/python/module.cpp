@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -34,6 +35,7 @@
 #include "output/param_json.hpp"
 #include "output/resolved_scenario.hpp"
 #include "output/run_files.hpp"
+#include "python/interrupts.hpp"
 #include "python/python_controller.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
@@ -86,15 +88,14 @@ std::vector<Override> overrides_of(const OverrideTriples& triples) {
   return overrides;
 }
 
-// How often a run on another thread looks for Ctrl-C. A finished run is noticed at once.
+// How often the thread that waits for a run looks for Ctrl-C. A finished run is noticed at once.
 constexpr std::chrono::milliseconds kSignalPoll{20};
 
-// Runs `work` on a worker thread with the GIL released, while this thread looks for signals
-// every kSignalPoll: on Ctrl-C the work's stop token fires, the worker unwinds, and the
-// KeyboardInterrupt propagates. (Python runs its signal handlers only in the main thread;
-// elsewhere PyErr_CheckSignals does nothing and the work just runs.)
+// Runs `work` on a worker thread with the GIL released, while this thread looks for Ctrl-C
+// every kSignalPoll (InterruptWatch: on any Python thread): on one, the work's stop token
+// fires, the worker unwinds, and KeyboardInterrupt propagates.
 template <class Result>
-Result watched(const std::function<Result(const StopToken&)>& work) {
+Result watched(InterruptWatch& watch, const std::function<Result(const StopToken&)>& work) {
   StopSource source;
   std::optional<Result> result;
   std::exception_ptr error;
@@ -111,20 +112,29 @@ Result watched(const std::function<Result(const StopToken&)>& work) {
     done = true;
     finished.notify_all();
   });
-  for (;;) {
-    bool over = false;
-    {
-      const py::gil_scoped_release release;
-      std::unique_lock lock(mutex);
-      over = finished.wait_for(lock, kSignalPoll, [&] { return done; });
-    }
-    if (over) break;
-    if (PyErr_CheckSignals() != 0) {
+  // The worker is stopped and joined on every way out, the forced unwind of a thread that the
+  // shutting-down interpreter ends included: a joinable std::thread destroyed would abort.
+  struct StopAndJoin {
+    StopSource& source;
+    std::thread& worker;
+    StopAndJoin(StopSource& s, std::thread& w) : source(s), worker(w) {}
+    StopAndJoin(const StopAndJoin&) = delete;
+    StopAndJoin& operator=(const StopAndJoin&) = delete;
+    ~StopAndJoin() {
+      if (!worker.joinable()) return;
       source.request(SIGINT);
-      {
-        const py::gil_scoped_release release;
-        worker.join();
-      }
+      worker.join();
+    }
+  } stop_and_join{source, worker};
+  for (;;) {
+    const bool over = without_gil([&] {
+      std::unique_lock lock(mutex);
+      return finished.wait_for(lock, kSignalPoll, [&] { return done; });
+    });
+    if (over) break;
+    if (watch.raise_if_any()) {
+      source.request(SIGINT);
+      without_gil([&] { worker.join(); });
       throw py::error_already_set();
     }
   }
@@ -204,13 +214,16 @@ py::dict compare_row_dict(const CompareRow& row) {
 }
 
 py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant_words,
-             const py::object& controller) {
+             const py::object& controller, std::optional<std::uint64_t> interrupts_since) {
   const Scenario& scenario = *loaded.scenario;
   const std::vector<std::string> plants = parse_plant_names(plant_words);
   check_run_budget(scenario, plants);
+  check_plants_build(scenario, plants);
+  const ActiveCall active;
+  InterruptWatch watch(interrupts_since);
   if (controller.is_none()) {
     const ScenarioRun result = watched<ScenarioRun>(
-        [&](const StopToken& stop) { return run_scenario(scenario, plants, false, stop); });
+        watch, [&](const StopToken& stop) { return run_scenario(scenario, plants, false, stop); });
     return run_dict(scenario, result);
   }
   if (!is_python_controller(controller)) {
@@ -219,28 +232,30 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
         "with step(t, pose, reference)");
   }
   // The caller's reference keeps the controller alive for the run.
-  const ControllerFactory make = [target = py::handle(controller)](const Scenario& s,
-                                                                   const Trajectory&) {
-    return std::make_unique<PythonController>(target, s.controller.shared(), s.controller_geometry);
+  const ControllerFactory make = [target = py::handle(controller), &watch](const Scenario& s,
+                                                                           const Trajectory&) {
+    return std::make_unique<PythonController>(target, s.controller.shared(), s.controller_geometry,
+                                              watch);
   };
   // The run stays on this thread: the controller takes the GIL back at each step and checks
   // for Ctrl-C there; the plant steps without it.
-  std::optional<ScenarioRun> result;
-  {
-    const py::gil_scoped_release release;
-    result.emplace(run_scenario(scenario, plants, false, {}, {}, make));
-  }
-  return run_dict(scenario, *result);
+  const ScenarioRun result =
+      without_gil([&] { return run_scenario(scenario, plants, false, {}, {}, make); });
+  return run_dict(scenario, result);
 }
 
 py::dict compare(const LoadedScenario& loaded, const std::vector<std::string>& controller_words,
-                 const std::vector<std::string>& plant_words) {
+                 const std::vector<std::string>& plant_words,
+                 std::optional<std::uint64_t> interrupts_since) {
   const Scenario& base = *loaded.scenario;
   const std::vector<std::string> types = parse_controller_list(controller_words);
   const std::vector<std::string> plants = parse_plant_names(plant_words);
   check_run_budget(base, plants);
+  check_plants_build(base, plants);
+  const ActiveCall active;
+  InterruptWatch watch(interrupts_since);
   const std::vector<ControllerRun> runs = watched<std::vector<ControllerRun>>(
-      [&](const StopToken& stop) { return run_comparison(base, types, plants, stop); });
+      watch, [&](const StopToken& stop) { return run_comparison(base, types, plants, stop); });
   const std::vector<CompareRow> rows = compare_rows(runs);
   py::list run_list;
   for (const ControllerRun& r : runs)
@@ -263,9 +278,16 @@ py::list sweep_points(const LoadedScenario& loaded, const std::string& param,
   options.axes = {{param, values}};
   options.plants = parse_plant_names(plant_words);
   const ScenarioSource source = loaded.source;
-  std::vector<SweepPoint> points = prepare_sweep(
-      [&](const std::vector<Override>& overrides) { return load_from(source, overrides); },
-      loaded.scenario->overrides, options);
+  // Validating many values takes a while (about a millisecond each): off this thread, so that
+  // Ctrl-C stops it.
+  const ActiveCall active;
+  InterruptWatch watch;
+  std::vector<SweepPoint> points =
+      watched<std::vector<SweepPoint>>(watch, [&](const StopToken& stop) {
+        return prepare_sweep(
+            [&](const std::vector<Override>& overrides) { return load_from(source, overrides); },
+            loaded.scenario->overrides, options, stop);
+      });
   py::list out;
   for (SweepPoint& point : points) {
     LoadedScenario scenario{std::make_shared<const Scenario>(std::move(point.scenario)), source};
@@ -315,6 +337,9 @@ void translate_errors() {
       PyErr_SetObject(scenario_error.ptr(), py::str(one_line(e.what())).ptr());
     } catch (const Interrupted& e) {
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    } catch (const ExternalFailure& e) {
+      // A write the system refused (a full disk) or a program that failed: Python's OSError.
+      PyErr_SetString(PyExc_OSError, one_line(e.what()).c_str());
     }
   });
 }
@@ -388,6 +413,12 @@ void bind_types(py::module_& m) {
 
 PYBIND11_MODULE(_wmr, m) {
   m.doc() = "The native half of wmr; use the package wmr.";
+  // numpy's C API is looked up once, into a function-local static of pybind11's (2.10), the
+  // first time an array is made. Made first by two threads at once, one waits for the static
+  // holding the GIL while the other, importing numpy, waits for the GIL: for ever. The import
+  // of this module runs on one thread, so the lookup happens here.
+  py::module_::import("numpy");
+  static_cast<void>(py::array_t<double>(0));
   wmr::find_install_root();
   wmr::translate_errors();
   wmr::bind_types(m);
@@ -403,7 +434,13 @@ PYBIND11_MODULE(_wmr, m) {
   m.def("controllers", [] {
     return std::vector<std::string>(wmr::kControllerNames.begin(), wmr::kControllerNames.end());
   });
-  m.def("run", &wmr::run, py::arg("scenario"), py::arg("plants"), py::arg("controller"));
-  m.def("compare", &wmr::compare);
+  m.def("run", &wmr::run, py::arg("scenario"), py::arg("plants"), py::arg("controller"),
+        py::arg("interrupts_since") = py::none());
+  m.def("interrupt_mark", &wmr::interrupt_mark,
+        "The count of Ctrl-Cs so far, for runs that count from a sweep's start");
+  m.def("compare", &wmr::compare, py::arg("scenario"), py::arg("controllers"), py::arg("plants"),
+        py::arg("interrupts_since") = py::none());
+  m.def("stop_for_exit", &wmr::stop_for_exit, py::arg("limit_s"),
+        "Stops the runs in progress and waits for them, at most limit_s: for atexit");
   m.def("sweep_points", &wmr::sweep_points);
 }

@@ -1,6 +1,6 @@
 #include "python/python_controller.hpp"
 
-#include <utility>
+#include <string>
 
 #include "core/diff_drive.hpp"
 
@@ -10,53 +10,73 @@ namespace wmr {
 
 namespace {
 
-py::object method_or_none(const py::handle& target, const char* name) {
-  if (!py::hasattr(target, name)) return py::none();
-  py::object method = target.attr(name);
-  return PyCallable_Check(method.ptr()) ? method : py::none();
+bool has_method(const py::handle& target, const char* name) {
+  if (!py::hasattr(target, name)) return false;
+  return PyCallable_Check(target.attr(name).ptr()) != 0;
+}
+
+// One wheel speed of what the controller returned, as a double; anything float() refuses
+// (text, None) is a TypeError naming what came.
+double wheel_speed(const py::handle& value, const char* which) {
+  const double speed = PyFloat_AsDouble(value.ptr());
+  if (speed == -1.0 && PyErr_Occurred() != nullptr) {
+    if (PyErr_ExceptionMatches(PyExc_TypeError) == 0) throw py::error_already_set();
+    PyErr_Clear();
+    throw py::type_error(std::string("the controller must return (omega_r, omega_l) in rad/s or a "
+                                     "wmr.Twist; its ") +
+                         which + " is a " +
+                         std::string(py::str(py::type::of(value).attr("__name__"))) +
+                         ", not a number");
+  }
+  return speed;
 }
 
 }  // namespace
 
 bool is_python_controller(const py::handle& target) {
-  return !method_or_none(target, "step").is_none() || PyCallable_Check(target.ptr());
+  return has_method(target, "step") || PyCallable_Check(target.ptr()) != 0;
 }
 
 PythonController::PythonController(const py::handle& target, const SharedControl& shared,
-                                   const DiffDriveGeometry& geometry)
-    : shared_(shared), geometry_(geometry) {
+                                   const DiffDriveGeometry& geometry, InterruptWatch& interrupts)
+    : target_(target), shared_(shared), geometry_(geometry), interrupts_(interrupts) {
   const py::gil_scoped_acquire gil;
-  step_ = method_or_none(target, "step");
-  if (step_.is_none()) {
-    step_ = py::reinterpret_borrow<py::object>(target);
-  } else {
-    reset_ = method_or_none(target, "reset");
-  }
-}
-
-PythonController::~PythonController() {
-  // The references are dropped with the GIL held; the run's thread may not hold it here. The
-  // C API, unlike pybind11's wrappers, cannot throw in a destructor.
-  const PyGILState_STATE gil = PyGILState_Ensure();
-  Py_XDECREF(step_.release().ptr());
-  Py_XDECREF(reset_.release().ptr());
-  PyGILState_Release(gil);
+  has_step_ = has_method(target, "step");
+  has_reset_ = has_step_ && has_method(target, "reset");
 }
 
 void PythonController::reset() {
+  if (!has_reset_) return;
   const py::gil_scoped_acquire gil;
-  if (reset_ && !reset_.is_none()) reset_();
+  try {
+    target_.attr("reset")();
+  } catch (py::error_already_set& error) {
+    error.restore();
+    throw PythonErrorPending();
+  }
 }
 
 ControlCommand PythonController::step(double t, const Pose2& pose,
                                       const ReferenceSample& reference) {
   const py::gil_scoped_acquire gil;
+  try {
+    return call(t, pose, reference);
+  } catch (py::error_already_set& error) {
+    error.restore();
+    throw PythonErrorPending();
+  }
+}
+
+ControlCommand PythonController::call(double t, const Pose2& pose,
+                                      const ReferenceSample& reference) {
   // Ctrl-C arrives as a flag that only Python code reads: read it once per controller period.
-  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  if (interrupts_.raise_if_any()) throw py::error_already_set();
   const PythonReference seen{reference.position.x(),     reference.position.y(),
                              reference.velocity.x(),     reference.velocity.y(),
                              reference.acceleration.x(), reference.acceleration.y()};
-  const py::object out = step_(t, py::make_tuple(pose.x, pose.y, pose.theta), seen);
+  const py::tuple measured = py::make_tuple(pose.x, pose.y, pose.theta);
+  const py::object out =
+      has_step_ ? target_.attr("step")(t, measured, seen) : target_(t, measured, seen);
   if (py::isinstance<Twist>(out)) {
     return command_for_twist(out.cast<Twist>(), shared_, geometry_, pose, reference);
   }
@@ -68,7 +88,7 @@ ControlCommand PythonController::step(double t, const Pose2& pose,
   const auto wheel = py::reinterpret_borrow<py::sequence>(out);
   ControlCommand command;
   command.errors = carrot_errors(pose, reference.position, shared_.rho);
-  command.wheels = {wheel[0].cast<double>(), wheel[1].cast<double>()};
+  command.wheels = {wheel_speed(wheel[0], "omega_r"), wheel_speed(wheel[1], "omega_l")};
   if (shared_.max_wheel_speed) {
     command.limit_scale = limit_wheel_speeds(command.wheels, *shared_.max_wheel_speed);
   }

@@ -4,6 +4,7 @@
 
 #include "control/controller.hpp"
 #include "core/types.hpp"
+#include "python/interrupts.hpp"
 
 namespace wmr {
 
@@ -21,25 +22,31 @@ struct PythonReference {
 /// the wheel-speed limit that every built-in controller shares, and the log's errors are the
 /// paper's, as for them.
 ///
-/// Each call takes the GIL, checks for pending signals (so Ctrl-C stops the run) and lets a
-/// Python exception out as pybind11::error_already_set, which ends the run.
+/// Each call takes the GIL, checks `interrupts` (so Ctrl-C stops the run, on any thread) and
+/// lets a Python exception out as PythonErrorPending, which ends the run. A return value of the
+/// wrong kind is a TypeError.
+///
+/// `target` is borrowed: the caller keeps it alive for the run. So this object holds no
+/// reference of its own and needs no GIL when it is destroyed (which may be while the
+/// interpreter shuts down, when asking for the GIL ends the thread).
 class PythonController final : public Controller {
  public:
   PythonController(const pybind11::handle& target, const SharedControl& shared,
-                   const DiffDriveGeometry& geometry);
-  ~PythonController() override;
-  PythonController(const PythonController&) = delete;
-  PythonController& operator=(const PythonController&) = delete;
+                   const DiffDriveGeometry& geometry, InterruptWatch& interrupts);
 
   void reset() override;
   ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
 
  private:
-  // Held only while the GIL is held; released in the destructor under the GIL.
-  pybind11::object step_;
-  pybind11::object reset_;
+  // step() with the GIL held; a Python error comes out as pybind11::error_already_set.
+  ControlCommand call(double t, const Pose2& pose, const ReferenceSample& reference);
+
+  pybind11::handle target_;
+  bool has_step_ = false;   // an object with step(); otherwise target_ is the function
+  bool has_reset_ = false;  // and with reset()
   SharedControl shared_;
   DiffDriveGeometry geometry_;
+  InterruptWatch& interrupts_;
 };
 
 /// Whether `target` can be a controller: callable, or with a callable `step`.

@@ -109,6 +109,23 @@ def test_an_exception_in_the_controller_stops_the_run_and_propagates(mixed):
         wmr.run(mixed, plants="kinematic", controller=42)
 
 
+@pytest.mark.parametrize("returned, named", [
+    (("a", "b"), "omega_r is a str"),
+    ((1.0, None), "omega_l is a NoneType"),
+    ("ab", "omega_r is a str"),
+])
+def test_wheel_speeds_that_are_not_numbers_are_a_type_error(mixed, returned, named):
+    # Once a RuntimeError ("Unable to cast Python instance..."), not the documented TypeError.
+    with pytest.raises(TypeError, match=named):
+        wmr.run(mixed, plants="kinematic", controller=lambda t, pose, ref: returned)
+
+
+def test_numpy_numbers_are_wheel_speeds(mixed):
+    result = wmr.run(mixed, plants="kinematic",
+                     controller=lambda t, pose, ref: (np.float32(1.0), np.int64(1)))
+    np.testing.assert_array_equal(result["kinematic"]["omega_r"], 1.0)
+
+
 def test_a_non_finite_command_fails_the_run_as_for_a_built_in_controller(mixed):
     result = wmr.run(mixed, plants="kinematic", controller=lambda t, pose, ref: (float("nan"), 0))
     assert result.failed

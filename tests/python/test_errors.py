@@ -78,3 +78,20 @@ def test_values_that_are_not_yaml_are_refused_before_validation():
         wmr.load("scenarios/mixed.yaml", set=[("duration", 1)])
     with pytest.raises(TypeError, match="object"):
         wmr.Scenario.from_dict({"duration": object()})
+
+
+def test_none_is_refused_where_a_key_needs_a_value(cli, tmp_path):
+    # Once a null took the key's default in silence: duration: None ran 40 s.
+    bad = tmp_path / "null.yaml"
+    bad.write_text("duration:\ntrajectory: {type: mixed}\n")
+    expected = cli_message(cli, "validate", bad)
+    assert expected.endswith("duration: is empty (null); give it a value, or leave the key out "
+                             "for its default"), expected
+    with pytest.raises(wmr.ScenarioError, match=r"duration: is empty \(null\)"):
+        wmr.load("scenarios/mixed.yaml", set={"duration": None})
+    with pytest.raises(wmr.ScenarioError, match="is empty"):
+        wmr.Scenario.from_dict({"duration": None, "trajectory": {"type": "mixed"}})
+    # A key declared optional takes None as "not set".
+    assert wmr.load("scenarios/mixed.yaml",
+                    set={"controller.max_wheel_speed": None}).parameters["controller"][
+                        "max_wheel_speed"] is None

@@ -12,6 +12,7 @@ Scenarios go through the same validator as the command line, with the same messa
 them. See docs/python.md.
 """
 
+import atexit
 import json
 import math
 import numbers
@@ -20,19 +21,59 @@ import re
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 
-from . import _wmr
+import sys
+
+try:
+    import numpy  # noqa: F401  (the native half needs it; imported first, as it must be)
+except ImportError as missing:
+    raise ImportError(
+        f"wmr needs numpy, which this Python ({sys.executable}) cannot import ({missing}); "
+        "install it (Debian: apt-get install python3-numpy), or run wmr with the interpreter "
+        "it was built for (usually /usr/bin/python3)") from missing
+
+
+def _native_module_problem(missing):
+    """Why `_wmr` did not load: built for another Python, or the loader's own reason."""
+    import importlib.machinery
+    here = os.path.dirname(os.path.abspath(__file__))
+    built = [name for name in os.listdir(here) if name.startswith("_wmr.")]
+    if built and not any(name.endswith(suffix) for name in built
+                         for suffix in importlib.machinery.EXTENSION_SUFFIXES):
+        return (f"wmr's native module ({', '.join(built)}) was built for another Python than "
+                f"this one ({sys.executable}, {sys.version.split()[0]}); use the interpreter it "
+                "was built for (usually Debian's /usr/bin/python3), or rebuild with "
+                "-DPython3_EXECUTABLE=<this python>")
+    return f"wmr's native module does not load: {missing}"
+
+
+try:
+    from . import _wmr
+except ImportError as missing:
+    raise ImportError(_native_module_problem(missing)) from missing
 from ._wmr import Reference, Twist
 from .errors import ScenarioError
 from .results import CompareResult, PlantResult, Result, SweepResult
 
 __all__ = [
     "Reference", "Twist", "ScenarioError", "Scenario", "Result", "PlantResult", "SweepResult",
-    "CompareResult", "load", "run", "sweep", "compare", "plants", "controllers", "__version__",
+    "CompareResult", "load", "run", "sweep", "compare", "plants", "controllers", "interrupt_mark",
+    "__version__",
 ]
 
 __version__ = _wmr.version
 
+# Runs on daemon threads are stopped (SystemExit in them) and waited for before the
+# interpreter shuts down: a thread caught inside a run by the shutdown could not unwind safely.
+atexit.register(_wmr.stop_for_exit, 2.0)
+
 _PLAIN_KEY = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def interrupt_mark():
+    """A mark of the Ctrl-Cs so far, for runs that should stop for any Ctrl-C since: pass it as
+    `interrupts_since` to wmr.run and wmr.compare on the threads of a pool of your own, so that
+    a run a worker starts just after a Ctrl-C stops at once (wmr.sweep does so itself)."""
+    return _wmr.interrupt_mark()
 
 
 def plants():
@@ -172,7 +213,7 @@ def _plant_words(plants):
     return [plants] if isinstance(plants, str) else list(plants)
 
 
-def run(scenario, plants=("all",), controller=None):
+def run(scenario, plants=("all",), controller=None, interrupts_since=None):
     """Runs the scenario on each plant (names as `--plant` takes them: "kinematic", "bullet",
     "mujoco", "both", "all") and returns a wmr.Result.
 
@@ -181,9 +222,12 @@ def run(scenario, plants=("all",), controller=None):
     optionally reset(). It is called once per controller period on every plant, with `pose`
     the tuple (x, y, theta) the robot measures and `reference` a wmr.Reference, and gets the
     same wheel limit, drive limits, logs and metrics as the built-in controllers. An exception
-    it raises ends the run and propagates."""
+    it raises ends the run and propagates.
+
+    Ctrl-C stops the run with KeyboardInterrupt on any thread; `interrupts_since` (a
+    wmr.interrupt_mark()) counts Ctrl-C from that mark instead of from the run's start."""
     scenario = _scenario_of(scenario)
-    native = _wmr.run(scenario._native, _plant_words(plants), controller)
+    native = _wmr.run(scenario._native, _plant_words(plants), controller, interrupts_since)
     return Result(native, scenario)
 
 
@@ -202,18 +246,29 @@ def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
     words = _plant_words(plants)
     workers = 1 if controller is not None else (jobs or _default_jobs())
 
+    # Every run counts Ctrl-C from here, so that one started after it stops at once.
+    since = _wmr.interrupt_mark()
+
     def one(point):
         _, _, native = point
-        return Result(_wmr.run(native, words, controller), Scenario(native))
+        return Result(_wmr.run(native, words, controller, since), Scenario(native))
 
-    with ThreadPoolExecutor(max_workers=max(1, min(workers, len(points)))) as pool:
+    pool = ThreadPoolExecutor(max_workers=max(1, min(workers, len(points))))
+    try:
         results = list(pool.map(one, points))
+    except BaseException:
+        # Ctrl-C stops the running runs at their next step (they count from `since`); after a
+        # run's error they finish. Either way the queued ones must not start.
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
     return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)})
 
 
-def compare(scenario, controllers=None, plants=("all",)):
+def compare(scenario, controllers=None, plants=("all",), interrupts_since=None):
     """Runs the scenario once per built-in controller (default: all five) on each plant, as
-    `wmr compare`. Returns a wmr.CompareResult."""
+    `wmr compare`. Returns a wmr.CompareResult. `interrupts_since` as for wmr.run."""
     scenario = _scenario_of(scenario)
     names = list(_wmr.controllers()) if controllers is None else _plant_words(controllers)
-    return CompareResult(_wmr.compare(scenario._native, names, _plant_words(plants)))
+    return CompareResult(
+        _wmr.compare(scenario._native, names, _plant_words(plants), interrupts_since))
