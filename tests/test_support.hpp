@@ -74,6 +74,37 @@ class ScopedMount {
   std::string error_;
 };
 
+// `source`, a file, bind-mounted over the file `target` (ScopedMount makes its target a
+// folder). When it goes, every mount below `scope` is unmounted, wherever a rename moved it.
+class FileBindMount {
+ public:
+  FileBindMount(const std::filesystem::path& source, const std::filesystem::path& target,
+                std::filesystem::path scope)
+      : scope_(std::move(scope)) {
+    mounted_ = ::mount(source.c_str(), target.c_str(), nullptr, MS_BIND, nullptr) == 0;
+    if (!mounted_) error_ = std::strerror(errno);
+  }
+  ~FileBindMount() {
+    if (!mounted_) return;
+    std::ifstream mounts("/proc/self/mounts");
+    std::vector<std::string> below;
+    for (std::string device, point, rest;
+         mounts >> device >> point && std::getline(mounts, rest);) {
+      if (point.rfind(scope_.string() + "/", 0) == 0) below.push_back(point);
+    }
+    for (auto it = below.rbegin(); it != below.rend(); ++it) ::umount2(it->c_str(), MNT_DETACH);
+  }
+  FileBindMount(const FileBindMount&) = delete;
+  FileBindMount& operator=(const FileBindMount&) = delete;
+  bool mounted() const { return mounted_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  std::filesystem::path scope_;
+  bool mounted_ = false;
+  std::string error_;
+};
+
 /// A tmpfs of `size` ("16k", "1m") in a fresh temporary folder, to fill up: a full disk.
 class SmallFileSystem {
  public:

@@ -327,6 +327,21 @@ MetricGrid metric_grid(const SweepOptions& options, const SweepOutcome& outcome)
   return grid;
 }
 
+// A sweep's overlay and metric plots in `dir`: "" or why they were not drawn.
+std::string draw_sweep_plots(const fs::path& dir, const std::vector<SweepPoint>& points,
+                             const SweepOptions& options, const SweepOutcome& outcome,
+                             const StopToken& stop) {
+  std::vector<SweepCurve> curves;
+  curves.reserve(points.size());
+  for (const SweepPoint& p : points) curves.push_back({p.label(options), p.folder});
+  std::string keys;
+  for (const SweepAxis& axis : options.axes) keys += (keys.empty() ? "" : " x ") + axis.param;
+  std::string problem =
+      write_sweep_plots(dir, points.front().scenario.name, keys, curves, options.plants, stop);
+  if (!problem.empty()) return problem;
+  return write_metric_plots(dir, points.front().scenario.name, metric_grid(options, outcome), stop);
+}
+
 int command_sweep(const CommonArgs& args, SweepOptions options, const std::string& shard,
                   std::ostream& out, std::ostream& err, const StopToken& stop) {
   if (!shard.empty()) parse_shard(shard, options);
@@ -351,38 +366,46 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   write_file(staged.path() / kResolvedScenarioName, resolved_scenario_yaml(base));
   const SweepOutcome outcome =
       run_sweep(points, options, staged.path(), stop, work_progress(err, args.quiet));
-  if (!args.no_plots && !points.empty() && !outcome.interrupted) {
-    std::vector<SweepCurve> curves;
-    curves.reserve(points.size());
-    for (const SweepPoint& p : points) curves.push_back({p.label(options), p.folder});
-    std::string keys;
-    for (const SweepAxis& axis : options.axes) keys += (keys.empty() ? "" : " x ") + axis.param;
-    std::string problem = write_sweep_plots(staged.path(), points.front().scenario.name, keys,
-                                            curves, options.plants, stop);
-    if (problem.empty()) {
-      problem = write_metric_plots(staged.path(), points.front().scenario.name,
-                                   metric_grid(options, outcome), stop);
+  // A stop after the runs (while sweep.md is written, the plots drawn, or before the commit's
+  // swap) keeps what finished, as one that cut the runs short does.
+  int signal = outcome.interrupted ? outcome.signal : stop.signal();
+  if (!args.no_plots && !points.empty() && signal == 0) {
+    try {
+      const std::string problem = draw_sweep_plots(staged.path(), points, options, outcome, stop);
+      if (!problem.empty()) err << "wmr: " << problem << '\n';
+    } catch (const Interrupted& e) {
+      signal = e.signal();
     }
-    if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
-  if (outcome.interrupted) {
+  if (signal == 0) signal = stop.signal();
+  if (signal == 0) {
+    try {
+      staged.commit();
+    } catch (const InterruptedAfterCommit& e) {
+      err << "wmr: " << e.what() << '\n';
+      return 128 + e.signal();
+    } catch (const Interrupted& e) {
+      signal = e.signal();
+    }
+  }
+  if (signal != 0) {
     // An interrupted sweep keeps what finished (those folders are complete, and sweep.csv
     // says which values did not run), but never in place of a previous output.
     const std::size_t finished = points.size() - outcome.interrupted;
-    err << "wmr: " << Interrupted(outcome.signal).what() << ": " << finished << " of "
-        << points.size() << " sweep runs finished";
+    err << "wmr: " << Interrupted(signal).what() << ": " << finished << " of " << points.size()
+        << " sweep runs finished";
     if (staged.would_replace()) {
       err << "; the previous output in " << shown(dir.string(), 200)
           << "/ was kept and the unfinished sweep was removed\n";
     } else {
       staged.commit(true);
-      err << " and were kept in " << shown(dir.string(), 200)
-          << "/; sweep.csv marks the rest interrupted\n";
+      err << " and were kept in " << shown(dir.string(), 200) << "/; "
+          << (outcome.interrupted ? "sweep.csv marks the rest interrupted"
+                                  : "the plots not drawn before the signal are missing")
+          << '\n';
     }
-    return 128 + outcome.signal;
+    return 128 + signal;
   }
-  stop.throw_if_stopped();
-  staged.commit();
   if (!args.quiet) {
     out << "sweep of " << swept_keys(options) << ": " << points.size() << " runs";
     if (options.shard_count > 1) {
@@ -743,6 +766,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   } catch (const InputError& e) {
     err << one_line(std::string("wmr: ") + e.what()) << '\n';
     return kExitBadInput;
+  } catch (const InterruptedAfterCommit& e) {
+    // The new output stands; what is left of the old one is for the next run to remove.
+    err << one_line(std::string("wmr: ") + e.what()) << '\n';
+    return 128 + e.signal();
   } catch (const Interrupted& e) {
     // Unwinding has removed the staged output: nothing half-written is left.
     err << "wmr: " << e.what() << "; the unfinished output was removed\n";

@@ -13,10 +13,12 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <optional>
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "core/stop.hpp"
 
 extern char** environ;
@@ -97,10 +99,21 @@ ProgramExit wait_for(pid_t pid, const StopToken& stop, bool end_now = false) {
 }
 
 // Starts `argv` (found on PATH, no shell) in `working_dir`, its stdout and stderr into
-// `log_file`, its stdin from `input` (or /dev/null when -1). Returns its pid, or -1.
+// `log_file`, its stdin from `input` (or /dev/null when -1). Returns its pid; throws
+// ExternalFailure, with the system's reason, when it cannot start it.
 pid_t spawn_logged(const std::vector<std::string>& argv, int input,
                    const std::filesystem::path& working_dir,
                    const std::filesystem::path& log_file) {
+  // The log is made here, not by the child, so that a failure to make it (a full disk, no
+  // inode left) is told apart from one of the program. O_NONBLOCK: a FIFO put in the log's
+  // place fails the start instead of blocking this thread past any look at a stop.
+  const int log =
+      ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (log < 0) {
+    const int error = errno;
+    throw ExternalFailure(argv[0] + ": cannot start it: cannot make its log file " +
+                          log_file.filename().string() + ": " + std::strerror(error));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (input >= 0) {
@@ -108,11 +121,8 @@ pid_t spawn_logged(const std::vector<std::string>& argv, int input,
   } else {
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   }
-  // O_NONBLOCK: a FIFO put in the log's place fails the start instead of blocking it, and
-  // with it this thread (posix_spawn waits for the child to exec), past any look at `stop`.
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, log, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
   posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
   std::vector<char*> args;
   args.reserve(argv.size() + 1);
@@ -121,7 +131,11 @@ pid_t spawn_logged(const std::vector<std::string>& argv, int input,
   pid_t pid = 0;
   const int started = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  return started == 0 ? pid : -1;
+  ::close(log);
+  if (started != 0) {
+    throw ExternalFailure(argv[0] + ": cannot start it: " + std::strerror(started));
+  }
+  return pid;
 }
 
 // A write to a pipe nobody reads raises SIGPIPE in the writing thread. This blocks it in the
@@ -155,28 +169,32 @@ class PipeSignalBlocked {
 
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
                 const std::filesystem::path& log_file, const StopToken& stop) {
-  const pid_t pid = spawn_logged(argv, -1, working_dir, log_file);
-  return pid > 0 ? wait_for(pid, stop).status : -1;
+  return wait_for(spawn_logged(argv, -1, working_dir, log_file), stop).status;
 }
 
 PipedProgram::PipedProgram(const std::vector<std::string>& argv,
                            const std::filesystem::path& working_dir,
                            const std::filesystem::path& log_file) {
-  if (argv.empty()) throw std::runtime_error("no program to start");
+  if (argv.empty()) throw std::logic_error("no program to start");
   // Close-on-exec, so that no other child inherits the pipe and keeps it open; the dup2 onto
   // the child's stdin clears the flag there. Our end does not block, so that a write can look
   // at its stop token while the pipe is full (the child's end is a file of its own).
   int ends[2];
-  if (::pipe2(ends, O_CLOEXEC) != 0) throw std::runtime_error(argv[0] + ": cannot make a pipe");
-  ::fcntl(ends[1], F_SETFL, ::fcntl(ends[1], F_GETFL) | O_NONBLOCK);
-  const pid_t pid = spawn_logged(argv, ends[0], working_dir, log_file);
-  ::close(ends[0]);
-  if (pid <= 0) {
-    ::close(ends[1]);
-    throw std::runtime_error(argv[0] + ": cannot start it");
+  if (::pipe2(ends, O_CLOEXEC) != 0) {
+    const int error = errno;
+    throw ExternalFailure(argv[0] +
+                          ": cannot start it: cannot make a pipe: " + std::strerror(error));
   }
+  ::fcntl(ends[1], F_SETFL, ::fcntl(ends[1], F_GETFL) | O_NONBLOCK);
+  try {
+    pid_ = spawn_logged(argv, ends[0], working_dir, log_file);
+  } catch (...) {
+    ::close(ends[0]);
+    ::close(ends[1]);
+    throw;
+  }
+  ::close(ends[0]);
   input_ = ends[1];
-  pid_ = pid;
 }
 
 PipedProgram::~PipedProgram() {

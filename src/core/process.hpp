@@ -20,9 +20,12 @@ struct ProgramExit {
 std::optional<std::filesystem::path> find_program(std::string_view name);
 
 /// Runs `argv` (argv[0] looked up on PATH) in `working_dir`, with its output and errors in
-/// `log_file`, and waits. Returns its exit status, or -1 if it could not start or was killed
-/// by a signal. `stop` is looked at every 100 ms of the wait; once it asks to stop, the program
-/// is ended as ~PipedProgram ends one, and the caller then finds `stop` raised.
+/// `log_file`, and waits. Returns its exit status, or -1 if it was killed by a signal or could
+/// not be waited for. A program that cannot be started (its log file cannot be made, the
+/// system refuses the fork or the exec, it is not there) throws ExternalFailure naming argv[0]
+/// and the system's reason: a full disk is not a fault of wmr's. `stop` is looked at every
+/// 100 ms of the wait; once it asks to stop, the program is ended as ~PipedProgram ends one,
+/// and the caller then finds `stop` raised.
 int run_program(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
                 const std::filesystem::path& log_file, const StopToken& stop = {});
 
@@ -31,7 +34,7 @@ int run_program(const std::vector<std::string>& argv, const std::filesystem::pat
 /// Not copyable; use it from one thread at a time.
 class PipedProgram {
  public:
-  /// Starts `argv`; throws std::runtime_error naming argv[0] when it cannot.
+  /// Starts `argv`; throws ExternalFailure as run_program does when it cannot.
   PipedProgram(const std::vector<std::string>& argv, const std::filesystem::path& working_dir,
                const std::filesystem::path& log_file);
   /// A program not finished is ended: sent SIGTERM, and SIGCONT so that a stopped one acts on

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -72,6 +73,9 @@ struct Manifest {
   // empty in manifests of wmr versions before they were recorded.
   std::string staging;
   std::string aside;
+  // In a staging folder's manifest, the output's path as the user gave it, for messages that
+  // another module's code writes (see output_path_of_staging_folder).
+  std::string output;
 };
 
 // A directory opened without following a final symbolic link, for flock() and for the
@@ -98,12 +102,13 @@ void lock_folder(int fd, int operation, const StopToken* stop) {
   }
 }
 
-// Whether `dir` is the root of a mount (another file system, or a bind mount of the same
-// one). It cannot be renamed, so an output cannot be swapped in its place; and removing what
-// is in it would empty a file system that is not wmr's.
-bool is_mount_point(const fs::path& dir) {
+// Whether `path`, a folder or a file, is the root of a mount (another file system, or a bind
+// mount of the same one). It cannot be renamed or removed, so an output cannot be swapped in its
+// place or removed whole; and removing what is in it would empty a file system that is not
+// wmr's.
+bool is_mount_point(const fs::path& path) {
   struct statx here {};
-  if (::statx(AT_FDCWD, dir.c_str(), AT_SYMLINK_NOFOLLOW | AT_NO_AUTOMOUNT, STATX_TYPE, &here) ==
+  if (::statx(AT_FDCWD, path.c_str(), AT_SYMLINK_NOFOLLOW | AT_NO_AUTOMOUNT, STATX_TYPE, &here) ==
           0 &&
       (here.stx_attributes_mask & STATX_ATTR_MOUNT_ROOT) != 0) {
     return (here.stx_attributes & STATX_ATTR_MOUNT_ROOT) != 0;
@@ -112,68 +117,8 @@ bool is_mount_point(const fs::path& dir) {
   // number, a bind mount of the same one cannot be seen.
   struct stat self {};
   struct stat parent {};
-  return ::lstat(dir.c_str(), &self) == 0 && ::stat(dir.parent_path().c_str(), &parent) == 0 &&
+  return ::lstat(path.c_str(), &self) == 0 && ::stat(path.parent_path().c_str(), &parent) == 0 &&
          self.st_dev != parent.st_dev;
-}
-
-// The staging folders of this process's StagedDirectory objects, each with its output's path as
-// the user gave it, so that an error in a file written there names the file as the user will
-// find it (`out/kinematic.csv`): the staging folder is gone by the time they read the message.
-class StagingFolders {
- public:
-  void add(const fs::path& staging, const fs::path& given) {
-    std::string name = given.string();
-    while (name.size() > 1 && name.back() == '/') name.pop_back();
-    const std::lock_guard lock(mutex_);
-    given_[staging.string()] = name;
-  }
-  void remove(const fs::path& staging) {
-    const std::lock_guard lock(mutex_);
-    given_.erase(staging.string());
-  }
-  // `file`, shown as inside the output it is written for when it is inside a staging folder.
-  // A name there that ends in kPartialSuffix is shown without it: that is the name the file or
-  // folder gets once whole, and it is removed when its writing fails.
-  std::string shown_file(const fs::path& file) const {
-    const std::string path = file.string();
-    const std::lock_guard lock(mutex_);
-    for (const auto& [staging, given] : given_) {
-      if (path.size() > staging.size() && path.compare(0, staging.size(), staging) == 0 &&
-          path[staging.size()] == '/') {
-        std::string named = given;
-        for (const fs::path& part : fs::path(path.substr(staging.size() + 1))) {
-          std::string name = part.string();
-          if (name.size() > kPartialSuffix.size() && name.ends_with(kPartialSuffix)) {
-            name.resize(name.size() - kPartialSuffix.size());
-          }
-          named += "/" + name;
-        }
-        return shown(named, 200);
-      }
-    }
-    return shown(path, 200);
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::map<std::string, std::string> given_;
-};
-
-StagingFolders& staging_folders() {
-  static StagingFolders folders;
-  return folders;
-}
-
-// Why the system refused to write `file` (`No space left on device`), naming the file as the
-// user will find it.
-std::string write_refusal(const fs::path& file, int error) {
-  return staging_folders().shown_file(file) + ": cannot write the file: " + std::strerror(error);
-}
-
-// A write refused in the middle of the work, into a folder that could be written at the start
-// (a full disk, a quota, an I/O error): not bad input, and not a fault of wmr's.
-ExternalFailure write_failure(const fs::path& file, int error) {
-  return ExternalFailure(write_refusal(file, error));
 }
 
 // The mixing step of the hashes below (multiply and xor-shift, as in splitmix64).
@@ -267,7 +212,7 @@ std::string walk(const fs::path& dir, std::string_view shown_dir, const StopToke
 
 std::string manifest_text(const std::string& command, const nlohmann::json& entries,
                           ManifestState state, const fs::path& staging = {},
-                          const fs::path& aside = {}) {
+                          const fs::path& aside = {}, const std::string& output = {}) {
   nlohmann::json manifest;
   manifest["wmr_output"] = kManifestVersion;
   manifest["command"] = command;
@@ -276,6 +221,7 @@ std::string manifest_text(const std::string& command, const nlohmann::json& entr
                                                             : "complete";
   if (!staging.empty()) manifest["staging"] = staging.filename().string();
   if (!aside.empty()) manifest["aside"] = aside.filename().string();
+  if (!output.empty()) manifest["output"] = output;
   manifest["entries"] = entries;
   return manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
@@ -309,7 +255,8 @@ std::optional<Manifest> read_manifest(const fs::path& dir, const StopToken* stop
   // Optional members: the folder names are read only when they are strings.
   for (const auto& [key, field] : {std::pair{"command", &manifest.command},
                                    {"staging", &manifest.staging},
-                                   {"aside", &manifest.aside}}) {
+                                   {"aside", &manifest.aside},
+                                   {"output", &manifest.output}}) {
     const nlohmann::json* value = member(json, key);
     if (value && value->is_string()) *field = value->get<std::string>();
   }
@@ -379,7 +326,7 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
     if (listed->second.directory ? !fs::is_directory(type) : !fs::is_regular_file(type)) {
       return refusing + shown(relative) + " is not what wmr wrote there";
     }
-    if (listed->second.directory && is_mount_point(entry.path())) {
+    if (is_mount_point(entry.path())) {
       return refusing + shown(relative) + " is a mount point";
     }
     if (!listed->second.directory && (entry.file_size(e) != listed->second.size ||
@@ -432,33 +379,54 @@ void mark_discarding(const fs::path& dir, const std::string& command) {
                    manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding));
 }
 
-// Whether `dir` or anything below it is a mount point, or the walk cannot tell (a folder it
-// cannot list).
-bool may_hold_a_mount_point(const fs::path& dir) {
+// How many entries a removal walks between two looks at its stop.
+constexpr std::size_t kEntriesBetweenStopChecks = 256;
+
+// Whether `dir` or anything below it (a folder or a file) is a mount point, or the walk cannot
+// tell (a folder it cannot list, or a stop asked for before it was done).
+bool may_hold_a_mount_point(const fs::path& dir, const StopToken* stop) {
   if (is_mount_point(dir)) return true;
   std::error_code ec;
   fs::recursive_directory_iterator it(dir, ec);
-  for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (fs::is_directory(it->symlink_status(ec)) && is_mount_point(it->path())) return true;
+  for (std::size_t seen = 1; !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec), ++seen) {
+    if (stop && seen % kEntriesBetweenStopChecks == 0 && stop->stop_requested()) return true;
+    if (is_mount_point(it->path())) return true;
   }
   return static_cast<bool>(ec);
 }
 
-// Removes a folder of wmr's with its manifest last, so that a removal cut short by SIGKILL
-// still leaves the manifest that lets the next run finish it. A folder with a mount point
-// inside (one made in a stale staging folder) is kept whole: fs::remove_all would go into it
-// and empty a file system that is not wmr's.
-void remove_with_manifest_last(const fs::path& dir) {
-  if (may_hold_a_mount_point(dir)) return;
+// Removes `path`, with all below it when it is a folder (never following a link); false, with
+// the rest left, once `stop` asks to stop. fs::remove_all would not look at it.
+bool remove_tree(const fs::path& path, const StopToken* stop, std::size_t& removed) {
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(path, ec))) {
+    for (fs::directory_iterator it(path, ec); !ec && it != fs::directory_iterator();
+         it.increment(ec)) {
+      if (!remove_tree(it->path(), stop, removed)) return false;
+    }
+  }
+  if (stop && ++removed % kEntriesBetweenStopChecks == 0 && stop->stop_requested()) return false;
+  fs::remove(path, ec);
+  return true;
+}
+
+// Removes a folder of wmr's with its manifest last, so that a removal cut short (by SIGKILL, or
+// by `stop`) still leaves the manifest that lets the next run finish it. A folder with a mount
+// point inside (one made in a stale staging folder) is kept whole: a removal would go into it
+// and empty a file system that is not wmr's. False if the folder was kept, or not all removed.
+bool remove_with_manifest_last(const fs::path& dir, const StopToken* stop = nullptr) {
+  if (may_hold_a_mount_point(dir, stop)) return false;
+  std::size_t removed = 0;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec); !ec && it != fs::directory_iterator();
        it.increment(ec)) {
-    if (it->path().filename() != kManifestName) {
-      std::error_code ignored;
-      fs::remove_all(it->path(), ignored);
+    if (it->path().filename() != kManifestName && !remove_tree(it->path(), stop, removed)) {
+      return false;
     }
   }
   fs::remove_all(dir, ec);
+  return !fs::exists(fs::symlink_status(dir, ec));
 }
 
 // The start of the names of the staging folders for the final name `final_name`: the name
@@ -491,6 +459,106 @@ bool is_staging_name(const std::string& name, const std::string& prefix) {
     if (i != dash && (rest[i] < '0' || rest[i] > '9')) return false;
   }
   return true;
+}
+
+// `relative`, a path inside an output, as "/a/b" named once it is whole: a name that ends in
+// kPartialSuffix is shown without it, that being the name the file or folder gets once whole
+// (it is removed when its writing fails).
+std::string as_committed(const fs::path& relative) {
+  std::string named;
+  for (const fs::path& part : relative) {
+    std::string name = part.string();
+    if (name.size() > kPartialSuffix.size() && name.ends_with(kPartialSuffix)) {
+      name.resize(name.size() - kPartialSuffix.size());
+    }
+    named += "/" + name;
+  }
+  return named;
+}
+
+// `given`, a path as the user gave it, without the slashes at its end.
+std::string without_final_slashes(const fs::path& given) {
+  std::string name = given.string();
+  while (name.size() > 1 && name.back() == '/') name.pop_back();
+  return name;
+}
+
+// The path of the output that `dir` is the staging folder of, if it is one (named
+// `<stem>.wmr-tmp-<pid>-<n>`, with a manifest that says so): as the user gave it, which the
+// manifest records, else the stem beside it (but for a shortened stem: see staging_stem).
+std::optional<std::string> output_path_of_staging_folder(const fs::path& dir) {
+  const std::string name = dir.filename().string();
+  const std::size_t infix = name.rfind(kStagingInfix);
+  if (infix == 0 || infix == std::string::npos) return std::nullopt;
+  const std::string stem = name.substr(0, infix);
+  if (!is_staging_name(name, stem + std::string(kStagingInfix))) return std::nullopt;
+  const std::optional<Manifest> manifest = read_manifest(dir, nullptr);
+  if (!manifest || manifest->state != ManifestState::kStaging) return std::nullopt;
+  if (staging_stem(fs::path(manifest->output).filename().string()) == stem) {
+    return manifest->output;
+  }
+  if (stem.size() > kLongestWholeStem) return std::nullopt;
+  return (dir.parent_path() / stem).string();
+}
+
+// The staging folders of this process's StagedDirectory objects, each with its output's path as
+// the user gave it, so that an error in a file written there names the file as the user will
+// find it (`out/kinematic.csv`): the staging folder is gone by the time they read the message.
+class StagingFolders {
+ public:
+  void add(const fs::path& staging, const fs::path& given) {
+    const std::lock_guard lock(mutex_);
+    given_[staging.string()] = without_final_slashes(given);
+  }
+  void remove(const fs::path& staging) {
+    const std::lock_guard lock(mutex_);
+    given_.erase(staging.string());
+  }
+  // `file`, shown as inside the output it is written for when it is inside a staging folder.
+  std::string shown_file(const fs::path& file) const {
+    const std::string path = file.string();
+    {
+      const std::lock_guard lock(mutex_);
+      for (const auto& [staging, given] : given_) {
+        if (path.size() > staging.size() && path.compare(0, staging.size(), staging) == 0 &&
+            path[staging.size()] == '/') {
+          return shown(given + as_committed(path.substr(staging.size() + 1)), 200);
+        }
+      }
+    }
+    // A module that links its own copy of this registry (the frames plugin) has none of the
+    // program's staging folders in it: a staging folder is then known by its name and manifest.
+    fs::path folder;
+    for (const fs::path& part : file) {
+      folder /= part;
+      if (folder == file) break;
+      if (const std::optional<std::string> output = output_path_of_staging_folder(folder)) {
+        return shown(*output + as_committed(file.lexically_relative(folder)), 200);
+      }
+    }
+    return shown(path, 200);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::string> given_;
+};
+
+StagingFolders& staging_folders() {
+  static StagingFolders folders;
+  return folders;
+}
+
+// Why the system refused to write `file` (`No space left on device`), naming the file as the
+// user will find it.
+std::string write_refusal(const fs::path& file, int error) {
+  return staging_folders().shown_file(file) + ": cannot write the file: " + std::strerror(error);
+}
+
+// A write refused in the middle of the work, into a folder that could be written at the start
+// (a full disk, a quota, an I/O error): not bad input, and not a fault of wmr's.
+ExternalFailure write_failure(const fs::path& file, int error) {
+  return ExternalFailure(write_refusal(file, error));
 }
 
 // Whether the process whose pid a staging folder's name holds (`<stem>.wmr-tmp-<pid>-<n>`)
@@ -574,15 +642,17 @@ void remove_stale_staging(const fs::path& final_dir, const StopToken& stop) {
     if (lock.get() < 0 || ::flock(lock.get(), LOCK_EX | LOCK_NB) != 0) continue;
     const std::optional<Manifest> manifest = read_manifest(candidate, &stop);
     if (manifest && manifest->state != ManifestState::kComplete) {
-      remove_with_manifest_last(candidate);
+      remove_with_manifest_last(candidate, &stop);
     } else if (!manifest) {
       remove_if_killed_before_its_manifest(candidate);
     } else if (left_by_a_killed_commit(candidate, *manifest, final_dir, stop)) {
       // Marked first, so that a removal cut short is finished by the next run even once the
       // final folder no longer names this one.
       mark_discarding(candidate, manifest->command);
-      remove_with_manifest_last(candidate);
+      remove_with_manifest_last(candidate, &stop);
     }
+    // What a stop cut short keeps its manifest, for the run after to finish.
+    stop.throw_if_stopped();
   }
 }
 
@@ -651,9 +721,18 @@ std::string replacement_refusal(const fs::path& dir, std::string_view shown_dir)
 
 StagedDirectory::StagedDirectory(const fs::path& final_dir, std::string command, StopToken stop)
     : shown_final_(shown(final_dir.string(), 200)), command_(std::move(command)), stop_(stop) {
+  // Checked before any work: the commit's rename would fail only after the whole run.
+  for (const fs::path& part : final_dir) {
+    if (part.string().size() > NAME_MAX) {
+      throw InputError(shown_final_ + ": the output path holds a name of " +
+                       std::to_string(part.string().size()) + " bytes (\"" + shown(part.string()) +
+                       "\"); the limit is " + std::to_string(NAME_MAX));
+    }
+  }
   std::error_code ec;
   final_ = output_path(final_dir, ec);
   if (ec) throw InputError(shown_final_ + ": cannot resolve the output path: " + ec.message());
+  check_room("");
   if (final_ == final_.root_path()) {
     throw InputError(shown_final_ + ": the root folder cannot be an output folder");
   }
@@ -703,9 +782,9 @@ StagedDirectory::StagedDirectory(const fs::path& final_dir, std::string command,
     keep_owner_and_mode();
     const std::string manifest(kManifestName);
     // Before any work, a folder that cannot be written is still about the --out given.
-    if (!write_new_file(
-            staging_lock_.get(), manifest.c_str(),
-            manifest_text(command_, nlohmann::json::array(), ManifestState::kStaging))) {
+    if (!write_new_file(staging_lock_.get(), manifest.c_str(),
+                        manifest_text(command_, nlohmann::json::array(), ManifestState::kStaging,
+                                      {}, {}, without_final_slashes(final_dir)))) {
       const int error = errno;
       throw InputError(write_refusal(staging_ / manifest, error));
     }
@@ -753,10 +832,16 @@ bool StagedDirectory::would_replace() const {
 }
 
 void StagedDirectory::check_room(std::string_view relative) const {
-  if (staging_.string().size() + 1 + relative.size() >= PATH_MAX ||
+  // Before the staging folder is named, the longest name it may get.
+  const std::size_t staging =
+      staging_.empty() ? final_.parent_path().string().size() + 1 +
+                             staging_stem(final_.filename().string()).size() + kLongestStagingSuffix
+                       : staging_.string().size();
+  if (staging + 1 + relative.size() >= PATH_MAX ||
       final_.string().size() + 1 + relative.size() >= PATH_MAX) {
-    throw InputError(shown_final_ + ": the output path is too long for " + shown(relative) +
-                     " (the limit is " + std::to_string(PATH_MAX - 1) + " bytes)");
+    throw InputError(shown_final_ + ": the output path is too long" +
+                     (relative.empty() ? "" : " for " + shown(relative)) + " (the limit is " +
+                     std::to_string(PATH_MAX - 1) + " bytes)");
   }
 }
 
@@ -794,7 +879,7 @@ void StagedDirectory::commit(bool after_interrupt) {
       }
     } else {
       if (rename2(staging_, final_, RENAME_EXCHANGE)) {
-        discard_previous(staging_);
+        discard_previous(staging_, stop);
         break;
       }
       error = errno;
@@ -803,7 +888,7 @@ void StagedDirectory::commit(bool after_interrupt) {
         // crash leaves it for the stale-folder cleanup), then the new one in.
         if (::rename(final_.c_str(), aside.c_str()) == 0) {
           if (::rename(staging_.c_str(), final_.c_str()) == 0) {
-            discard_previous(aside);
+            discard_previous(aside, stop);
             break;
           }
           error = errno;
@@ -820,11 +905,20 @@ void StagedDirectory::commit(bool after_interrupt) {
   committed_ = true;
 }
 
-void StagedDirectory::discard_previous(const fs::path& previous) {
-  // The previous output now sits at `previous`. It is checked once more, without stopping for
-  // Ctrl-C (the swap is done), and put back if something not wmr's appeared in it since the
-  // check under the lock; otherwise it is marked as being discarded, then removed.
-  const std::string late = refusal_of(previous, shown_final_, nullptr);
+void StagedDirectory::discard_previous(const fs::path& previous, const StopToken* stop) {
+  // The previous output now sits at `previous`. It is checked once more, and put back if
+  // something not wmr's appeared in it since the check under the lock; otherwise it is marked
+  // as being discarded, then removed. The new output stands once swapped in, so a stop (which
+  // a large previous output would otherwise keep waiting for seconds) ends the check or the
+  // removal and leaves the folder to the next run's cleanup; left unmarked by a check cut
+  // short, it is checked whole before it is removed, as the output a killed commit replaced is.
+  std::string late;
+  try {
+    late = refusal_of(previous, shown_final_, stop);
+  } catch (const Interrupted& e) {
+    committed_ = true;
+    throw left_for_the_next_run(e.signal(), previous);
+  }
   if (!late.empty()) {
     // The old output goes back in place, and the new one to its staging name to be discarded;
     // where that cannot be done, both are kept rather than lose what appeared.
@@ -836,7 +930,18 @@ void StagedDirectory::discard_previous(const fs::path& previous) {
   }
   committed_ = true;
   mark_discarding(previous, command_);
-  remove_with_manifest_last(previous);
+  if (!remove_with_manifest_last(previous, stop) && stop && stop->stop_requested()) {
+    throw left_for_the_next_run(stop->signal(), previous);
+  }
+}
+
+InterruptedAfterCommit StagedDirectory::left_for_the_next_run(int signal,
+                                                              const fs::path& previous) const {
+  return InterruptedAfterCommit(
+      signal, std::string(Interrupted(signal).what()) + " once the new output was in place: " +
+                  shown_final_ + " holds it, and the output it replaced, left beside it as " +
+                  shown(previous.filename().string()) + ", will be removed by the next run into " +
+                  shown_final_);
 }
 
 FileWriter::FileWriter(const fs::path& file, const StopToken& stop) : file_(file), stop_(stop) {
@@ -867,6 +972,22 @@ void make_output_folder(const fs::path& dir) {
     throw ExternalFailure(shown_output_path(dir) + ": cannot create the folder: " +
                           (ec ? ec.message() : std::string("it exists already")));
   }
+}
+
+std::string full_disk_note(const fs::path& path) {
+  // The file itself may be gone (removed for being cut short): its nearest folder that is there.
+  for (fs::path at = path; !at.empty(); at = at.parent_path()) {
+    struct statvfs room {};
+    if (::statvfs(at.c_str(), &room) == 0) {
+      if (room.f_bavail == 0) return "the disk holding it has no room left";
+      if (room.f_files != 0 && room.f_favail == 0) {
+        return "the disk holding it has no room left for another file (no free inodes)";
+      }
+      return "";
+    }
+    if (at == at.parent_path()) break;
+  }
+  return "";
 }
 
 void FileWriter::write(std::string_view bytes) {

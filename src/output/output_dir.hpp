@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/file_descriptor.hpp"
@@ -23,6 +24,19 @@ inline constexpr std::size_t kMaxOutputEntries = 2'000'000;
 /// frame) that is renamed without it once whole, and removed if its writing fails. Messages
 /// name it without the suffix, as the user will look for it.
 inline constexpr std::string_view kPartialSuffix = ".partial";
+
+/// What StagedDirectory::commit() throws for a stop that came once the new output was in
+/// place, while the output it replaced was checked or removed: that one is left beside it under
+/// its staging name, for the next run into the same folder to remove. The message says so.
+class InterruptedAfterCommit : public Interrupted {
+ public:
+  InterruptedAfterCommit(int signal, std::string message)
+      : Interrupted(signal), message_(std::move(message)) {}
+  const char* what() const noexcept override { return message_.c_str(); }
+
+ private:
+  std::string message_;
+};
 
 /// An output folder built under a temporary name beside its final place
 /// (`DIR.wmr-tmp-<pid>-<n>`, where a name DIR longer than 200 bytes is cut to about 200 and a
@@ -49,7 +63,8 @@ inline constexpr std::string_view kPartialSuffix = ".partial";
 /// Parent folders made for the output are removed again when it is not committed.
 class StagedDirectory {
  public:
-  /// Throws InputError when `final_dir` may not be replaced, or its parent cannot be written.
+  /// Throws InputError when `final_dir` may not be replaced, its parent cannot be written, or
+  /// its path is longer than the system allows (a name past NAME_MAX, the whole past PATH_MAX).
   /// `command` is recorded in the manifest ("run", "sweep", ...). Its checks of large folders
   /// stop for `stop`.
   StagedDirectory(const std::filesystem::path& final_dir, std::string command, StopToken stop = {});
@@ -73,13 +88,17 @@ class StagedDirectory {
   /// folder, so that concurrent commits into one folder each leave a whole output. Throws
   /// InputError if the final folder has meanwhile become something that may not be replaced,
   /// ExternalFailure if the system refuses to write the manifest (a full disk).
-  /// Ctrl-C stops it only before the folders are swapped, and not at all when `after_interrupt`
-  /// says that the signal has been taken already (an interrupted sweep keeping what finished).
+  /// Ctrl-C before the folders are swapped throws Interrupted, with nothing committed; after
+  /// the swap it stops the check and removal of the output replaced, and throws
+  /// InterruptedAfterCommit. It does not stop it at all when `after_interrupt` says that the
+  /// signal has been taken already (an interrupted sweep keeping what finished).
   void commit(bool after_interrupt = false);
 
  private:
   void discard();
-  void discard_previous(const std::filesystem::path& previous);
+  void discard_previous(const std::filesystem::path& previous, const StopToken* stop);
+  InterruptedAfterCommit left_for_the_next_run(int signal,
+                                               const std::filesystem::path& previous) const;
   void keep_owner_and_mode() const;
 
   std::filesystem::path final_;           // absolute and normal
@@ -129,13 +148,20 @@ class FileWriter {
 
 /// `path`, inside a staging folder, as the user will find it once it is committed
 /// (`out/kinematic.csv`, `out/000_x/kinematic.csv` for `out/000_x.partial/kinematic.csv`); any
-/// other path as it is. Escaped and bounded for a message.
+/// other path as it is. Escaped and bounded for a message. The staging folders of this module's
+/// StagedDirectory objects are known to it; one that another module made (the frames plugin
+/// links its own copy of this code) is known by its name and its manifest, which records the
+/// output's path as the user gave it.
 std::string shown_output_path(const std::filesystem::path& path);
 
 /// Makes the folder `dir` inside a staging folder. Throws ExternalFailure that names it as the
 /// user will find it, with the system's reason (a full disk is bad luck, not bad input nor an
 /// internal fault).
 void make_output_folder(const std::filesystem::path& dir);
+
+/// What the file system holding `path` lacks, when it is full, for a message about a file that
+/// was not written whole: "the disk holding it has no room left" (or no inode left), else "".
+std::string full_disk_note(const std::filesystem::path& path);
 
 /// Writes `content` to `file` through a FileWriter.
 void write_file(const std::filesystem::path& file, std::string_view content,

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/bytes.hpp"
+#include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
 #include "core/text.hpp"
@@ -103,20 +104,43 @@ std::optional<std::pair<std::string, std::string>> remove_broken_figures(
 std::string run_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
                         const PlotScript& script, const StopToken& stop) {
   if (!find_program("gnuplot")) return "gnuplot is not installed; no plots";
-  write_file(dir / script_name, script.text());
   const std::string log_name = script_name + ".log";
-  const int status = run_program({"gnuplot", script_name}, dir, dir / log_name, stop);
-  // Ctrl-C reaches gnuplot too; its death is then the interrupt, not a plotting failure.
-  stop.throw_if_stopped();
-  const auto broken = remove_broken_figures(dir, script.figures());
-  if (status != 0) return "gnuplot failed (see " + log_name + " in the output folder); no plots";
-  if (broken) {
-    return "gnuplot did not write a whole " + broken->first + " (" + broken->second + "; see " +
-           log_name + " in the output folder); the figures that are not whole were removed";
-  }
   std::error_code ec;
-  std::filesystem::remove(dir / log_name, ec);
-  return "";
+  int status = -1;
+  try {
+    write_file(dir / script_name, script.text());
+    status = run_program({"gnuplot", script_name}, dir, dir / log_name, stop);
+  } catch (const ExternalFailure& e) {
+    // No room for the script, or for gnuplot's log: plots never fail a run.
+    const std::string full = full_disk_note(dir);
+    return e.what() + (full.empty() ? "" : "; " + full) + "; no plots";
+  }
+  // Ctrl-C reaches gnuplot too; its death is then the interrupt, not a plotting failure. An
+  // interrupted sweep keeps its folder: without a figure cut short, or the log of the kill.
+  if (stop.stop_requested()) {
+    remove_broken_figures(dir, script.figures());
+    std::filesystem::remove(dir / log_name, ec);
+    stop.throw_if_stopped();
+  }
+  // Before the broken figures are removed, which frees their room.
+  const std::string full = full_disk_note(dir);
+  const auto broken = remove_broken_figures(dir, script.figures());
+  if (status == 0 && !broken) {
+    std::filesystem::remove(dir / log_name, ec);
+    return "";
+  }
+  // An empty log (gnuplot said nothing, or had no room to say it) is no help to point at.
+  std::string why;
+  if (std::filesystem::file_size(dir / log_name, ec) > 0 && !ec) {
+    why = "see " + log_name + " in the output folder";
+  } else {
+    std::filesystem::remove(dir / log_name, ec);
+  }
+  if (!full.empty()) why += (why.empty() ? "" : "; ") + full;
+  if (why.empty()) why = "gnuplot said nothing";
+  if (status != 0) return "gnuplot failed (" + why + "); no plots";
+  return "gnuplot did not write a whole " + broken->first + " (" + broken->second + "; " + why +
+         "); the figures that are not whole were removed";
 }
 
 // The viridis colour at `shade` in [0, 1], interpolated linearly.

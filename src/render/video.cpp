@@ -16,6 +16,7 @@
 #include "core/format.hpp"
 #include "core/read_file.hpp"
 #include "core/text.hpp"
+#include "output/output_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,14 +36,24 @@ double fastest_rate(VideoFormat format) { return format == VideoFormat::kGif ? 2
 
 std::string partial_name(VideoFormat format) { return video_name(format) + ".partial"; }
 
-// What ffmpeg said, shortened to one line: the log goes with the failed run's output folder.
+// What ffmpeg said, shortened to one line, or "": the log goes with the failed run's output
+// folder.
 std::string ffmpeg_said(const fs::path& log) {
   try {
     const std::string text = read_text_file(log, std::uintmax_t{1} << 20);
-    return text.empty() ? "no message" : shown(text, 300);
+    return text.empty() ? "" : shown(text, 300);
   } catch (const std::exception&) {
-    return "no message";
+    return "";
   }
+}
+
+// Why ffmpeg failed in `dir`, as far as can be told: what it said, and whether the disk is full
+// (which also leaves its log empty). Looked at before the video is removed, freeing its room.
+std::string why_ffmpeg_failed(const fs::path& dir) {
+  const std::string said = ffmpeg_said(dir / kLogName);
+  const std::string full = full_disk_note(dir);
+  if (said.empty()) return full.empty() ? "ffmpeg said nothing" : full;
+  return "ffmpeg said: " + said + (full.empty() ? "" : "; " + full);
 }
 
 // A terminal's Ctrl-C (or a SIGTERM or SIGHUP sent to the whole job) reaches ffmpeg too, which
@@ -278,8 +289,14 @@ std::string video_file_problem(const fs::path& file, VideoFormat format, std::si
 VideoStream::VideoStream(const fs::path& dir, const VideoPlan& plan, int width, int height,
                          VideoFormat format)
     : dir_(dir), format_(format), name_(video_name(format)) {
-  ffmpeg_ = std::make_unique<PipedProgram>(
-      ffmpeg_arguments(plan, width, height, format, partial_name(format)), dir, dir / kLogName);
+  try {
+    ffmpeg_ = std::make_unique<PipedProgram>(
+        ffmpeg_arguments(plan, width, height, format, partial_name(format)), dir, dir / kLogName);
+  } catch (const ExternalFailure& e) {
+    const std::string full = full_disk_note(dir);
+    throw ExternalFailure(shown_output_path(dir / name_) + ": " + e.what() +
+                          (full.empty() ? "" : "; " + full));
+  }
 }
 
 VideoStream::~VideoStream() {
@@ -297,22 +314,23 @@ void VideoStream::write(const Image& frame, const StopToken& stop) {
   // ffmpeg no longer reads: it has ended, or is ending, and how it ended says why.
   const ProgramExit exit = ffmpeg_->finish(stop);
   throw_if_interrupted(exit, stop);
-  throw ExternalFailure("ffmpeg stopped reading the frames (" + how_it_ended(exit) +
-                        "): " + ffmpeg_said(dir_ / kLogName));
+  throw ExternalFailure(shown_output_path(dir_ / name_) + ": ffmpeg stopped reading the frames (" +
+                        how_it_ended(exit) + "): " + why_ffmpeg_failed(dir_));
 }
 
 void VideoStream::finish(const StopToken& stop) {
   const ProgramExit exit = ffmpeg_->finish(stop);
   throw_if_interrupted(exit, stop);
   if (exit.status != 0) {
-    throw ExternalFailure("ffmpeg failed to write " + name_ + " (" + how_it_ended(exit) +
-                          "): " + ffmpeg_said(dir_ / kLogName));
+    throw ExternalFailure(shown_output_path(dir_ / name_) + ": ffmpeg failed to write it (" +
+                          how_it_ended(exit) + "): " + why_ffmpeg_failed(dir_));
   }
   const fs::path partial = dir_ / partial_name(format_);
   const std::string problem = video_file_problem(partial, format_, frames_sent_);
   if (!problem.empty()) {
-    throw ExternalFailure("ffmpeg did not write a whole " + name_ + " (" + problem +
-                          "): " + ffmpeg_said(dir_ / kLogName));
+    throw ExternalFailure(shown_output_path(dir_ / name_) +
+                          ": ffmpeg did not write a whole video (" + problem +
+                          "): " + why_ffmpeg_failed(dir_));
   }
   std::error_code ec;
   fs::rename(partial, dir_ / name_, ec);

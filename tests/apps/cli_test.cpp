@@ -697,5 +697,25 @@ TEST(CliSweep, CtrlCStopsTheValidationOfALargeSweep) {
       << "only the log";
 }
 
+// A 256-byte `--out` name (past NAME_MAX) was refused only after the whole run, at the commit
+// ("cannot move the output into place: File name too long"). It is refused before any work,
+// with exit 2, by run and sweep alike, and nothing is left.
+TEST(CliRun, AnOutputNamePastNameMaxIsRefusedBeforeTheRun) {
+  const test::TempDir dir;
+  const std::string name(256, 'n');
+  const std::string expected = ": the output path holds a name of 256 bytes (\"" +
+                               std::string(80, 'n') + "...\"); the limit is 255\n";
+  const CliResult r = cli({"run", scenario("line"), "--plant", "kinematic", "--no-plots", "-q",
+                           "--out", (dir / name).string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(r.err.ends_with(expected)) << r.err;
+  const CliResult s =
+      cli({"sweep", scenario("line"), "--plant", "kinematic", "--param", "controller.k_l",
+           "--values", "-1,-2", "--no-plots", "-q", "--out", (dir / name / "sweep").string()});
+  EXPECT_EQ(s.code, 2) << s.err;
+  EXPECT_TRUE(s.err.ends_with(expected)) << s.err;
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
 }  // namespace
 }  // namespace wmr

@@ -4,6 +4,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fstream>
@@ -13,7 +14,9 @@
 #include "apps/wmr_process.hpp"
 #include "control/controllers/carrot_iol.hpp"
 #include "core/stop.hpp"
+#include "output/output_dir.hpp"
 #include "plant/kinematic_plant.hpp"
+#include "plot/plots.hpp"
 #include "sim/metrics.hpp"
 #include "sim/scoped_check_hook.hpp"
 #include "sim/simulation.hpp"
@@ -360,6 +363,81 @@ TEST(Interrupt, SighupIgnoredAtTheStartStaysIgnored) {
   run.signal(SIGHUP, false);
   EXPECT_EQ(run.wait(), 0) << test::read_file(tmp / "log.txt");
   EXPECT_TRUE(fs::exists(tmp / "out/kinematic.csv"));
+}
+
+// A signal while the commit removed a large previous output (after the swap) waited for the
+// whole removal, seconds for a large sweep, and then exited 0. The new output stands; the
+// removal stops, leaves the old one beside it for the next run into the folder, and the run
+// exits with 143 within the 2 s any command has, saying so.
+TEST(Interrupt, SigtermWhileTheReplacedOutputIsRemovedLeavesItToTheNextRun) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "out";
+  {
+    StagedDirectory previous(out, "sweep");
+    for (int run = 0; run < 200; ++run) {
+      const fs::path folder = previous.path() / ("run_" + std::to_string(run));
+      fs::create_directory(folder);
+      for (int file = 0; file < 100; ++file) {
+        write_file(folder / (std::to_string(file) + ".csv"), "t,x\n" + std::to_string(file));
+      }
+    }
+    previous.commit();
+  }
+  test::WmrProcess run({"run", (test::source_dir() / "scenarios/line.yaml").string(), "--plant",
+                        "kinematic", "--no-plots", "-q", "--out", out.string()},
+                       tmp / "log.txt");
+  ASSERT_TRUE(run.wait_until([&] { return fs::exists(out / "kinematic.csv"); }));
+  const auto sent = std::chrono::steady_clock::now();
+  run.signal(SIGTERM, false);
+  EXPECT_EQ(run.wait(std::chrono::seconds(30)), 143) << test::read_file(tmp / "log.txt");
+  EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(2));
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_NE(log.find("interrupted by SIGTERM once the new output was in place: " + out.string() +
+                     " holds it, and the output it replaced, left beside it as out.wmr-tmp-"),
+            std::string::npos)
+      << log;
+  // The new output stands: nothing says it was removed.
+  EXPECT_EQ(log.find("the unfinished output was removed"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(out / "kinematic.csv"));
+  EXPECT_EQ(entries(tmp.path()).size(), 3u) << "log.txt, out and what it replaced";
+  ASSERT_EQ(test::run_wmr({"run", (test::source_dir() / "scenarios/line.yaml").string(), "--plant",
+                           "kinematic", "--no-plots", "-q", "--out", out.string()},
+                          tmp / "log.txt"),
+            0)
+      << test::read_file(tmp / "log.txt");
+  std::vector<std::string> left = entries(tmp.path());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"log.txt", "out"}));
+}
+
+// A sweep stopped after all its runs had finished (here while its plots are drawn, some half a
+// second for runs of 200 s) removed them all, though an interrupted sweep keeps the runs that
+// finished. It keeps them, without a figure cut short, and says so.
+TEST(Interrupt, SigtermAfterASweepsRunsKeepsThemAll) {
+  test::TempDir tmp;
+  std::string values;
+  for (int i = 0; i < 40; ++i) values += (i ? "," : "") + std::to_string(-1 - i * 0.25);
+  const int code = interrupted_run(
+      {"sweep", (test::source_dir() / "scenarios/mixed.yaml").string(), "--param",
+       "controller.k_theta", "--values", values, "--plant", "kinematic", "--set", "duration=200",
+       "--out", (tmp / "out").string()},
+      [&] { return staged_file_exists(tmp / "out", "sweep_plots.gp"); }, tmp / "log.txt", false,
+      SIGTERM);
+  const std::string log = test::read_file(tmp / "log.txt");
+  ASSERT_EQ(code, 143) << log;
+  EXPECT_NE(log.find("40 of 40 sweep runs finished and were kept in " + (tmp / "out").string()),
+            std::string::npos)
+      << log;
+  const auto lines = test::lines_of(test::read_file(tmp / "out/sweep.csv"));
+  ASSERT_EQ(lines.size(), 41u);
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(test::cells_of(lines[i]).back(), "ok");
+  EXPECT_TRUE(fs::exists(tmp / "out/sweep.md"));
+  for (const auto& e : fs::directory_iterator(tmp / "out")) {
+    if (e.path().extension() == ".png") {
+      EXPECT_EQ(png_file_problem(e.path()), "") << e.path();
+    }
+  }
+  EXPECT_EQ(entries(tmp.path()).size(), 2u);  // log.txt and out
 }
 
 }  // namespace

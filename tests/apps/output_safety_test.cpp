@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -400,6 +401,30 @@ TEST(OutputFolder, SummaryIsValidJsonForAScenarioPathThatIsNotUtf8) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto summary = nlohmann::json::parse(test::read_file(tmp / "out/summary.json"));
   EXPECT_NE(summary["source"].get<std::string>().find("caf\xef\xbf\xbd.yaml"), std::string::npos);
+}
+
+// The red team's case: a previous output with a copy of its own CSV bind-mounted over that CSV
+// passed the check (a mount point on a file went unseen), was swapped out, and could not be
+// removed: exit 0, and `out.wmr-tmp-<pid>-0`, marked as discarded, the mount still inside, left
+// for good. It is refused up front, exit 2, and nothing is left.
+TEST(OutputFolder, AnOutputWithAFileMountPointInsideIsRefusedUpFront) {
+  test::TempDir tmp;
+  const std::string out = (tmp / "out").string();
+  ASSERT_EQ(
+      cli({"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out", out}).code,
+      0);
+  fs::copy_file(tmp / "out/kinematic.csv", tmp / "copy.csv");
+  const test::FileBindMount bind(tmp / "copy.csv", tmp / "out/kinematic.csv", tmp.path());
+  WMR_NEEDS_MOUNT(bind);
+  const auto before = tree(tmp / "out");
+  const CliResult r =
+      cli({"run", shipped("line"), "--plant", "kinematic", "--no-plots", "-q", "--out", out});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "wmr: " + out +
+                       ": refusing to replace the output folder: kinematic.csv is a mount "
+                       "point\n");
+  EXPECT_EQ(names_in(tmp.path()), (std::vector<std::string>{"copy.csv", "out"}));
+  EXPECT_EQ(tree(tmp / "out"), before);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <future>
 #include <thread>
 
+#include "core/error.hpp"
 #include "core/stop.hpp"
 #include "test_support.hpp"
 
@@ -23,7 +24,44 @@ TEST(RunProgram, ReturnsTheExitStatus) {
   test::TempDir dir;
   EXPECT_EQ(run_program({"true"}, dir.path(), dir / "log"), 0);
   EXPECT_EQ(run_program({"false"}, dir.path(), dir / "log"), 1);
-  EXPECT_EQ(run_program({"wmr-no-such-program"}, dir.path(), dir / "log"), -1);
+}
+
+// The message of the ExternalFailure that `start` throws, or "" if it throws none.
+template <class Start>
+std::string start_failure(Start start) {
+  try {
+    start();
+  } catch (const ExternalFailure& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A program that could not be started (no room for its log on a full disk, a failed exec) was
+// an internal error without a reason ("ffmpeg: cannot start it"), or for run_program a -1 that
+// read as the program's own failure. It is an ExternalFailure with the system's reason.
+TEST(RunProgram, AProgramThatCannotStartIsAnExternalFailureWithTheReason) {
+  test::TempDir dir;
+  for (const bool piped : {false, true}) {
+    SCOPED_TRACE(piped ? "PipedProgram" : "run_program");
+    const auto start = [&](const std::vector<std::string>& argv, const fs::path& log) {
+      return start_failure([&] {
+        if (piped) {
+          PipedProgram program(argv, dir.path(), log);
+        } else {
+          run_program(argv, dir.path(), log);
+        }
+      });
+    };
+    EXPECT_EQ(start({"wmr-no-such-program"}, dir / "log"),
+              "wmr-no-such-program: cannot start it: No such file or directory");
+    EXPECT_EQ(start({"true"}, dir / "no/log"),
+              "true: cannot start it: cannot make its log file log: No such file or directory");
+  }
+  const test::ScopedMount full("tmpfs", dir / "disk", "tmpfs", 0, "size=1m,nr_inodes=1");
+  if (!full.mounted()) GTEST_SKIP() << "cannot mount a tmpfs: " << full.error();
+  EXPECT_EQ(start_failure([&] { run_program({"true"}, dir.path(), dir / "disk/log"); }),
+            "true: cannot start it: cannot make its log file log: No space left on device");
 }
 
 // With SIGCHLD ignored the child is reaped by the kernel and waitpid fails with ECHILD; the
@@ -50,7 +88,7 @@ TEST(RunProgram, AFifoInPlaceOfTheLogFailsTheStart) {
     ::close(reader);
     FAIL() << "the start blocked on the FIFO";
   }
-  EXPECT_EQ(status.get(), -1);
+  EXPECT_THROW(status.get(), ExternalFailure);
 }
 
 // What is written into the pipe is what the program reads: tee copies it to a file.
@@ -63,7 +101,7 @@ TEST(PipedProgram, FeedsItsInputAndReturnsTheStatus) {
   EXPECT_EQ(exit.status, 0);
   EXPECT_EQ(exit.signal, 0);
   EXPECT_EQ(test::read_file(dir / "copy"), text);
-  EXPECT_THROW(PipedProgram({"wmr-no-such-program"}, dir.path(), dir / "log"), std::runtime_error);
+  EXPECT_THROW(PipedProgram({"wmr-no-such-program"}, dir.path(), dir / "log"), ExternalFailure);
 }
 
 // A program that ends without reading: the write fails instead of SIGPIPE ending the test.

@@ -3,19 +3,24 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
+#include <fstream>
 #include <future>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "core/error.hpp"
 #include "core/stop.hpp"
+#include "core/text.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -903,6 +908,85 @@ TEST(WriteFile, AStopRaisedElsewhereEndsTheWaitForAFifosReader) {
     EXPECT_TRUE(stopped && done.get()) << "the wait went on after the stop";
     if (reader >= 0) ::close(reader);
   }
+}
+
+// The cleanup looked for mount points on folders only: a file bind-mounted in a stale staging
+// folder went unseen, the rest of the folder (its manifest too) was removed around it, and what
+// was left could never be cleaned up. A mount point on a file keeps the folder whole, as one on
+// a folder does.
+TEST(StagedDirectory, TheCleanupKeepsAStaleStagingFolderWithAFileMountPointInside) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  const std::string killed = leave_a_killed_run(out);
+  ASSERT_FALSE(killed.empty());
+  test::write_text(tmp / "theirs.txt", "not wmr's");
+  test::write_text(tmp / killed / "summary.json", "{}");
+  const test::FileBindMount bind(tmp / "theirs.txt", tmp / killed / "kinematic.csv", tmp.path());
+  if (!bind.mounted()) GTEST_SKIP() << "cannot bind-mount a file: " << bind.error();
+  { StagedDirectory next(out, "run"); }
+  EXPECT_EQ(test::read_file(tmp / killed / "kinematic.csv"), "not wmr's");
+  EXPECT_TRUE(fs::exists(tmp / killed / "summary.json"));
+  EXPECT_TRUE(fs::exists(tmp / killed / ".wmr-manifest.json"));
+}
+
+// A previous output with a file bind-mounted over one it lists (of the same content) passed the
+// check, was swapped out, and could not be removed: the commit left it for good. A mount point
+// on a listed file is refused like one on a folder, before any work.
+TEST(StagedDirectory, RefusesAnOutputWithAFileMountPointInside) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "out";
+  commit_output(out);
+  fs::copy_file(out / "kinematic.csv", tmp / "copy.csv");
+  const test::FileBindMount bind(tmp / "copy.csv", out / "kinematic.csv", tmp.path());
+  if (!bind.mounted()) GTEST_SKIP() << "cannot bind-mount a file: " << bind.error();
+  EXPECT_EQ(replacement_refusal(out, "out"),
+            "out: refusing to replace the output folder: kinematic.csv is a mount point");
+  EXPECT_THROW(StagedDirectory(out, "run"), InputError);
+  EXPECT_EQ(entries(tmp.path()), (std::vector<std::string>{"copy.csv", "out"}));
+}
+
+// The frames plugin links its own copy of this code, whose list of staging folders is empty, so
+// its messages named the staging folder (`out.wmr-tmp-<pid>-<n>/.../frame_00003.png.partial`).
+// A staging folder made elsewhere (here by a child process) is known by its name and manifest,
+// and named as the user gave its output; the shortened names of long outputs too.
+TEST(StagedDirectory, NamesAFileInAStagingFolderMadeElsewhereAsTheUserWillFindIt) {
+  std::vector<std::string> names = long_names();
+  names.emplace_back("run");
+  for (const std::string& name : names) {
+    SCOPED_TRACE(std::to_string(name.size()) + " bytes: " + name.substr(0, 3));
+    test::TempDir tmp;
+    const fs::path out = tmp / name;
+    const std::string killed = leave_a_killed_run(out);
+    ASSERT_FALSE(killed.empty());
+    EXPECT_EQ(shown_output_path(tmp / killed / "kinematic/frame_00003.png.partial"),
+              shown(out.string() + "/kinematic/frame_00003.png", 200));
+    EXPECT_EQ(shown_output_path(tmp / killed), shown((tmp / killed).string(), 200));
+  }
+  // Without its manifest, a staging-named folder is not taken for one; without the path in the
+  // manifest, it is named by the final name its own name holds.
+  test::TempDir tmp;
+  fs::create_directories(tmp / "out.wmr-tmp-4000000-0");
+  EXPECT_EQ(shown_output_path(tmp / "out.wmr-tmp-4000000-0/a.csv"),
+            (tmp / "out.wmr-tmp-4000000-0/a.csv").string());
+  test::write_text(tmp / "out.wmr-tmp-4000000-0/.wmr-manifest.json",
+                   R"({"wmr_output": 1, "command": "run", "state": "staging", "entries": []})");
+  EXPECT_EQ(shown_output_path(tmp / "out.wmr-tmp-4000000-0/a.csv"), (tmp / "out/a.csv").string());
+}
+
+// A 256-byte final name (past NAME_MAX) was refused only at the commit, after all the work
+// ("File name too long"). Every name in the path is checked when the staging folder is made.
+TEST(StagedDirectory, RefusesANamePastNameMaxBeforeTheWork) {
+  test::TempDir tmp;
+  for (const fs::path& out : {tmp / std::string(256, 'n'), tmp / std::string(300, 'n') / "out"}) {
+    try {
+      StagedDirectory staged(out, "run");
+      FAIL() << "took a name of more than 255 bytes";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("the limit is 255"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(tmp.path()));
+  EXPECT_NO_THROW(StagedDirectory(tmp / std::string(255, 'n'), "run"));
 }
 
 }  // namespace

@@ -233,7 +233,8 @@ TEST(PngCheck, PassesAWholeFigureAndFailsCutOnes) {
 
 // gnuplot exits with 0 when a full disk cuts its figures short, so that a run kept a broken
 // paths.png. Here the disk has room for the script but not for the figures: the run must say
-// so, naming the figure, and keep no broken one.
+// so, naming the figure, and keep no broken one. It pointed at plots.gp.log, empty for want of
+// room: it says that the disk is full instead, and keeps no empty log.
 TEST(RunPlots, AFigureCutShortByAFullDiskIsReportedAndRemoved) {
   if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   const test::SmallFileSystem disk("1m");
@@ -251,6 +252,12 @@ TEST(RunPlots, AFigureCutShortByAFullDiskIsReportedAndRemoved) {
   const std::string problem =
       write_run_plots(disk.path(), {s.name, describe_controller(s.controller), {}}, {"kinematic"});
   EXPECT_NE(problem.find("gnuplot did not write a whole paths.png"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("; the disk holding it has no room left); the figures that are not "
+                         "whole were removed"),
+            std::string::npos)
+      << problem;
+  EXPECT_EQ(problem.find("see plots.gp.log"), std::string::npos) << problem;
+  EXPECT_FALSE(std::filesystem::exists(disk.path() / "plots.gp.log"));
   EXPECT_FALSE(std::filesystem::exists(disk.path() / "paths.png"));
   EXPECT_FALSE(std::filesystem::exists(disk.path() / "errors.png"));
 }
@@ -276,6 +283,21 @@ TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
             std::string::npos)
       << script;
   EXPECT_NE(script.find("set arrow from 10, graph 0 to 10, graph 1"), std::string::npos);
+}
+
+// A gnuplot that could not be started (here its log cannot be made, as on a disk without a
+// free inode) was reported as "gnuplot failed (see plots.gp.log ...)", a log that is not there.
+// The plots say why they were not drawn, and the run goes on.
+TEST(RunPlots, AGnuplotThatCannotStartSaysWhy) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  const Scenario s = load_scenario(test::source_dir() / "scenarios/line.yaml", {{"duration", "4"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
+  test::TempDir dir;
+  write_run_files(dir.path(), s, run);
+  std::filesystem::create_directory(dir / "plots.gp.log");
+  EXPECT_EQ(
+      write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {}}, {"kinematic"}),
+      "gnuplot: cannot start it: cannot make its log file plots.gp.log: Is a directory; no plots");
 }
 
 }  // namespace

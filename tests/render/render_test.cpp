@@ -578,7 +578,8 @@ TEST(VideoCheck, PassesWholeVideosAndFailsCutOnes) {
 
 // ffmpeg 5.1 exits with 0 when a full disk cut its output short, so that a run committed an
 // unplayable video. The video, larger than the file system, must fail with a message that
-// names it, and leave nothing of it.
+// names it, and leave nothing of it. The message said "no message" (ffmpeg had no room for
+// its log either): it says that the disk is full.
 TEST(VideoStream, AVideoCutShortByAFullDiskFails) {
   if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
   for (const VideoFormat format : {VideoFormat::kMp4, VideoFormat::kGif}) {
@@ -586,7 +587,8 @@ TEST(VideoStream, AVideoCutShortByAFullDiskFails) {
     if (!disk.mounted()) GTEST_SKIP() << disk.why();
     const std::string failure = stream_clip(disk.path(), format);
     const std::string name = video_name(format);
-    EXPECT_NE(failure.find("ffmpeg did not write a whole " + name), std::string::npos) << failure;
+    EXPECT_EQ(failure.rfind((disk.path() / name).string() + ": ffmpeg ", 0), 0u) << failure;
+    EXPECT_TRUE(failure.ends_with(": the disk holding it has no room left")) << failure;
     EXPECT_FALSE(fs::exists(disk.path() / name));
     EXPECT_FALSE(fs::exists(disk.path() / (name + ".partial")));
   }
@@ -620,8 +622,54 @@ TEST(RenderFrames, AVideoOntoAFullDiskFailsTheRunAndCommitsNothing) {
   const int code = test::run_wmr(with_video, tmp / "log.txt");
   const std::string log = test::read_file(tmp / "log.txt");
   EXPECT_EQ(code, 1) << log;
-  EXPECT_NE(log.find("video.mp4"), std::string::npos) << log;
+  EXPECT_EQ(
+      log.rfind("wmr: " + (disk.path() / "out/kinematic/video.mp4").string() + ": ffmpeg ", 0), 0u)
+      << log;
+  EXPECT_TRUE(log.ends_with(": the disk holding it has no room left\n")) << log;
   EXPECT_EQ(listing(disk.path()), std::vector<std::string>{}) << log;
+}
+
+// Frames are written by the frames plugin, which links its own copy of the output code and knew
+// none of the program's staging folders: a full disk named `o.wmr-tmp-<pid>-0/kinematic/
+// frame_00003.png.partial`. The message names the frame as the user gave the output.
+TEST(RenderFrames, AFullDiskNamesTheFrameAsTheUserWillFindIt) {
+  WMR_NEEDS_FRAMES();
+  const test::SmallFileSystem disk("300k");
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const fs::path log = disk.path().parent_path() / "log.txt";
+  const int code = test::run_wmr(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--no-plots", "-q", "--render", "--set", "render.fps=2", "--out", "mnt/o"},
+      log, disk.path().parent_path());
+  const std::string text = test::read_file(log);
+  EXPECT_EQ(code, 1) << text;
+  const std::string start = "wmr: mnt/o/kinematic/frame_";
+  const std::string end = ".png: cannot write the file: No space left on device\n";
+  EXPECT_EQ(text.rfind(start, 0), 0u) << text;
+  EXPECT_TRUE(text.ends_with(end)) << text;
+  EXPECT_EQ(text.size(), start.size() + 5 + end.size()) << text;
+  EXPECT_EQ(listing(disk.path()), std::vector<std::string>{}) << text;
+}
+
+// With no inode left for ffmpeg's log, the run ended in "internal error: ffmpeg: cannot start
+// it". A program that the system does not let start is an external failure, exit 1, saying why.
+TEST(RenderFrames, AVideoOntoADiskWithoutInodesSaysWhyFfmpegCannotStart) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  test::TempDir tmp;
+  const test::ScopedMount disk("tmpfs", tmp / "disk", "tmpfs", 0, "size=50m,nr_inodes=7");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs: " << disk.error();
+  const int code = test::run_wmr(
+      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
+       "--no-plots", "-q", "--video", "--out", (tmp / "disk/o").string()},
+      tmp / "log.txt");
+  const std::string log = test::read_file(tmp / "log.txt");
+  EXPECT_EQ(code, 1) << log;
+  EXPECT_EQ(log, "wmr: " + (tmp / "disk/o/kinematic/video.mp4").string() +
+                     ": ffmpeg: cannot start it: cannot make its log file ffmpeg.log: No space "
+                     "left on device; the disk holding it has no room left for another file (no "
+                     "free inodes)\n");
+  EXPECT_EQ(listing(tmp / "disk"), std::vector<std::string>{}) << log;
 }
 
 // PATH set for the test's life (for the programs the real binary starts), restored after.
