@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace wmr {
 
@@ -62,6 +63,22 @@ std::string format_significant(double value, int digits) {
                     std::chars_format::general, std::clamp(digits, 1, kMaxDecimals));
   if (error != std::errc()) return format_number(value);
   return {buffer.data(), end};
+}
+
+std::string format_past(double value, double limit, int digits) {
+  const auto reads_past = [&](const std::string& text) {
+    const double read = std::strtod(text.c_str(), nullptr);
+    return value > limit ? read > limit : read < limit;
+  };
+  std::string text = format_decimal(value, digits);
+  if (!std::isfinite(value) || !std::isfinite(limit) || value == limit || reads_past(text)) {
+    return text;
+  }
+  for (int significant = 3; significant < kMaxDecimals; ++significant) {
+    text = format_significant(value, significant);
+    if (reads_past(text)) return text;
+  }
+  return format_number(value);  // the shortest text that reads back as the value itself
 }
 
 std::string format_fixed(double value, int digits) {

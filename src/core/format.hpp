@@ -28,6 +28,12 @@ std::string format_decimal(double value, int digits);
 /// It cannot fail either.
 std::string format_significant(double value, int digits);
 
+/// `value`, which is past `limit`, for a message that shows the two side by side (`limit` as
+/// format_number writes it): with `digits` decimals where they read as past the limit, and
+/// otherwise with as many significant digits as that takes ("moves at 0.25000012 m/s (limit
+/// 0.2500001 m/s)", not "0.25"; "tilted 5.8e-08 deg", not "0").
+std::string format_past(double value, double limit, int digits);
+
 /// format_decimal for tables: "-" when `value` is not finite.
 std::string format_fixed(double value, int digits);
 

@@ -36,17 +36,50 @@ std::size_t sequence_length(std::string_view text) {
   return first_invalid_utf8(text.substr(0, length)) ? 0 : length;
 }
 
-// Appends `text` escaped, stopping after `limit` characters; returns whether it stopped early.
+// The code point of the well-formed `length`-byte UTF-8 sequence at the start of `text`.
+char32_t code_point(std::string_view text, std::size_t length) {
+  constexpr unsigned char kLeadBits[] = {0x7f, 0x1f, 0x0f, 0x07};
+  char32_t point = static_cast<unsigned char>(text[0]) & kLeadBits[length - 1];
+  for (std::size_t k = 1; k < length; ++k) {
+    point = (point << 6) | (static_cast<unsigned char>(text[k]) & 0x3f);
+  }
+  return point;
+}
+
+// C0 controls, DEL, C1 controls (U+0085 ends a line in some terminals, U+009B starts an escape
+// sequence in others) and the bidirectional embeddings, overrides and isolates, which reorder
+// what a terminal shows (U+202E).
+bool is_unsafe(char32_t point) {
+  return point < 0x20 || (point >= 0x7f && point <= 0x9f) || (point >= 0x202a && point <= 0x202e) ||
+         (point >= 0x2066 && point <= 0x2069);
+}
+
+void append_escaped_point(std::string& out, char32_t point) {
+  if (point < 0x80) {
+    append_escaped_byte(out, static_cast<unsigned char>(point));
+    return;
+  }
+  out += "\\u";
+  for (int shift = 12; shift >= 0; shift -= 4) out += kHex[(point >> shift) & 15];
+}
+
+// Appends `text` escaped, stopping after `limit` characters or twice as many bytes (so that a
+// path of four-byte characters leaves room for the rest of its message); returns whether it
+// stopped early.
 bool append_escaped(std::string& out, std::string_view text, std::size_t limit) {
+  const std::size_t start = out.size();
   std::size_t characters = 0;
   std::size_t i = 0;
   while (i < text.size()) {
-    if (characters == limit) return true;
+    if (characters == limit || out.size() - start >= 2 * limit) return true;
     const auto byte = static_cast<unsigned char>(text[i]);
     const std::size_t length = sequence_length(text.substr(i));
-    if (byte < 0x20 || byte == 0x7f || length == 0) {
+    if (length == 0) {
       append_escaped_byte(out, byte);
       ++i;
+    } else if (const char32_t point = code_point(text.substr(i), length); is_unsafe(point)) {
+      append_escaped_point(out, point);
+      i += length;
     } else {
       out.append(text.substr(i, length));
       i += length;
@@ -78,9 +111,15 @@ std::string one_line(std::string_view message) {
 }
 
 bool has_control_character(std::string_view text) {
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) return true;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t length = sequence_length(text.substr(i));
+    if (length == 0) {
+      ++i;  // not UTF-8: its own check's to refuse
+      continue;
+    }
+    if (is_unsafe(code_point(text.substr(i), length))) return true;
+    i += length;
   }
   return false;
 }

@@ -12,16 +12,18 @@ inline constexpr std::size_t kShownValueLength = 80;
 /// How long a whole one-line error message may get [bytes].
 inline constexpr std::size_t kMaxMessageLength = 600;
 
-/// User text as an error message may echo it: control characters and bytes that are not
-/// UTF-8 become escapes (`\n`, `\x1b`), so the message stays one line and valid UTF-8, and
-/// anything past `limit` characters is cut and marked with "...".
+/// User text as an error message may echo it: control characters (C0, DEL and C1), the
+/// bidirectional overrides and bytes that are not UTF-8 become escapes (`\n`, `\x1b`,
+/// `\u009b`, `\u202e`), so the message stays one line, valid UTF-8 and shown in its order, and
+/// anything past `limit` characters (or twice as many bytes) is cut and marked with "...".
 std::string shown(std::string_view text, std::size_t limit = kShownValueLength);
 
 /// A whole message made safe for one line of a terminal: escaped as shown() does, and at most
 /// kMaxMessageLength bytes. The last resort for messages built from many pieces.
 std::string one_line(std::string_view message);
 
-/// Whether `text` holds a control character (below 0x20, or 0x7f).
+/// Whether `text` holds a control character (C0, DEL, C1) or a bidirectional override: what
+/// shown() escapes, and what a value that names a folder may not hold.
 bool has_control_character(std::string_view text);
 
 /// The last part of a dotted key: "k_theta" for "controller.k_theta".

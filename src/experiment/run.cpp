@@ -208,11 +208,14 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
   }
 }
 
-void check_plants_build(const Scenario& scenario, const std::vector<std::string>& plants) {
+void check_plants_build(const Scenario& scenario, const std::vector<std::string>& plants,
+                        const StopToken& stop) {
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
-    if (kind && kind->check) kind->check(plant_setup(scenario, {}));
+    if (kind && kind->check) kind->check(plant_setup(scenario, stop));
   }
+  // A check that ended as the stop came must not pass for a whole one.
+  stop.throw_if_stopped();
 }
 
 ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string>& plants,

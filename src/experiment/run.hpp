@@ -49,7 +49,9 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
 
 /// Throws InputError where an engine refuses the robot as the scenario describes it (a plant's
 /// PlantEntry::check): what `wmr validate` and `wmr run` check before any work.
-void check_plants_build(const Scenario& scenario, const std::vector<std::string>& plants);
+/// A check stops for `stop` (Interrupted): MuJoCo's compile of a large robot takes seconds.
+void check_plants_build(const Scenario& scenario, const std::vector<std::string>& plants,
+                        const StopToken& stop = {});
 
 /// Runs the scenario on each plant (after check_run_budget), and the gap of every pair of them.
 /// Advances `progress` once per controller step of each plant: progress_units() in all.

@@ -142,7 +142,10 @@ std::pair<double, std::string> shown_in(double value, const std::string& unit) {
 
 std::string metric_cell(double value, const std::string& unit) {
   if (!std::isfinite(value)) return "-";
-  return format_significant(shown_in(value, unit).first, 4);
+  const auto [shown, shown_unit] = shown_in(value, unit);
+  // A length past 1.8e305 m overflows in mm: that one cell says its unit.
+  if (!std::isfinite(shown)) return format_significant(value, 4) + " " + unit;
+  return format_significant(shown, 4);
 }
 
 }  // namespace
@@ -284,7 +287,7 @@ std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
     point.scenario = load(with_values);
     check_run_budget(point.scenario, options.plants);
     // A value may change what an engine builds (the model, its physics keys).
-    check_plants_build(point.scenario, options.plants);
+    check_plants_build(point.scenario, options.plants, stop);
     if (index % options.shard_count == options.shard_index) points.push_back(std::move(point));
   }
   return points;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/format.hpp"
 
@@ -23,16 +24,39 @@ RunawayLimits runaway_limits(const RobotDescription& robot, const PhysicsParams&
   return limits;
 }
 
+namespace {
+
+std::string first_seen(double t) { return "; first seen at t = " + format_decimal(t, 3) + " s)"; }
+
+}  // namespace
+
 std::optional<std::string> runaway_fault(const RunawayLimits& limits, double speed, double spin,
                                          double t) {
-  const std::string when = "; first seen at t = " + format_decimal(t, 3) + " s)";
   if (!(speed <= limits.speed)) {
-    return "the robot ran away: the chassis moves at " + format_decimal(speed, 2) + " m/s (limit " +
-           format_number(limits.speed) + " m/s" + when;
+    return "the robot ran away: the chassis moves at " + format_past(speed, limits.speed, 2) +
+           " m/s (limit " + format_number(limits.speed) + " m/s" + first_seen(t);
   }
   if (!(spin <= limits.spin)) {
-    return "the robot ran away: the chassis turns at " + format_decimal(spin, 2) +
-           " rad/s (limit " + format_number(limits.spin) + " rad/s" + when;
+    return "the robot ran away: the chassis turns at " + format_past(spin, limits.spin, 2) +
+           " rad/s (limit " + format_number(limits.spin) + " rad/s" + first_seen(t);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> posture_fault(double tilt, double rise, const PhysicsParams& physics,
+                                         double t) {
+  if (!(tilt <= physics.max_tilt)) {
+    const double degrees = 180.0 / std::numbers::pi;
+    return "the robot flipped: the chassis is tilted " +
+           format_past(tilt * degrees, physics.max_tilt * degrees, 0) + " deg (limit " +
+           format_number(physics.max_tilt * degrees) + " deg" + first_seen(t);
+  }
+  if (!(std::abs(rise) <= physics.max_height_change)) {
+    return std::string(rise > 0.0 ? "the robot left the ground"
+                                  : "the robot sank into the ground") +
+           ": R is " + format_past(std::abs(rise), physics.max_height_change, 3) + " m " +
+           (rise > 0.0 ? "above" : "below") + " its resting height (limit " +
+           format_number(physics.max_height_change) + " m" + first_seen(t);
   }
   return std::nullopt;
 }

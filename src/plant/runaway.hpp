@@ -25,4 +25,11 @@ RunawayLimits runaway_limits(const RobotDescription& robot, const PhysicsParams&
 std::optional<std::string> runaway_fault(const RunawayLimits& limits, double speed, double spin,
                                          double t);
 
+/// "the robot flipped: ..." when the chassis's `tilt` [rad] from upright is past
+/// physics.max_tilt, or "the robot left the ground" / "sank into the ground" when R's `rise`
+/// [m] from its resting height is past physics.max_height_change, with the time [s] it was
+/// first seen; otherwise nothing. The same words on every physics plant.
+std::optional<std::string> posture_fault(double tilt, double rise, const PhysicsParams& physics,
+                                         double t);
+
 }  // namespace wmr

@@ -96,6 +96,8 @@ constexpr std::chrono::milliseconds kSignalPoll{20};
 // fires, the worker unwinds, and KeyboardInterrupt propagates.
 template <class Result>
 Result watched(InterruptWatch& watch, const std::function<Result(const StopToken&)>& work) {
+  // A Ctrl-C already counted (since a sweep's start), or the interpreter exiting: no work.
+  if (watch.raise_if_any()) throw py::error_already_set();
   StopSource source;
   std::optional<Result> result;
   std::exception_ptr error;
@@ -218,12 +220,13 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
   const Scenario& scenario = *loaded.scenario;
   const std::vector<std::string> plants = parse_plant_names(plant_words);
   check_run_budget(scenario, plants);
-  check_plants_build(scenario, plants);
   const ActiveCall active;
   InterruptWatch watch(interrupts_since);
   if (controller.is_none()) {
-    const ScenarioRun result = watched<ScenarioRun>(
-        watch, [&](const StopToken& stop) { return run_scenario(scenario, plants, false, stop); });
+    const ScenarioRun result = watched<ScenarioRun>(watch, [&](const StopToken& stop) {
+      check_plants_build(scenario, plants, stop);
+      return run_scenario(scenario, plants, false, stop);
+    });
     return run_dict(scenario, result);
   }
   if (!is_python_controller(controller)) {
@@ -239,8 +242,10 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
   };
   // The run stays on this thread: the controller takes the GIL back at each step and checks
   // for Ctrl-C there; the plant steps without it.
-  const ScenarioRun result =
-      without_gil([&] { return run_scenario(scenario, plants, false, {}, {}, make); });
+  const ScenarioRun result = without_gil([&] {
+    check_plants_build(scenario, plants);
+    return run_scenario(scenario, plants, false, {}, {}, make);
+  });
   return run_dict(scenario, result);
 }
 
@@ -251,11 +256,13 @@ py::dict compare(const LoadedScenario& loaded, const std::vector<std::string>& c
   const std::vector<std::string> types = parse_controller_list(controller_words);
   const std::vector<std::string> plants = parse_plant_names(plant_words);
   check_run_budget(base, plants);
-  check_plants_build(base, plants);
   const ActiveCall active;
   InterruptWatch watch(interrupts_since);
-  const std::vector<ControllerRun> runs = watched<std::vector<ControllerRun>>(
-      watch, [&](const StopToken& stop) { return run_comparison(base, types, plants, stop); });
+  const std::vector<ControllerRun> runs =
+      watched<std::vector<ControllerRun>>(watch, [&](const StopToken& stop) {
+        check_plants_build(base, plants, stop);
+        return run_comparison(base, types, plants, stop);
+      });
   const std::vector<CompareRow> rows = compare_rows(runs);
   py::list run_list;
   for (const ControllerRun& r : runs)

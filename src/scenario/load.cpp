@@ -200,10 +200,9 @@ void check_render_work(YamlFields& top, const Scenario& scenario) {
   // 10^6 s (a rate of 1e-6) and takes one of 10^4 s. A rate of a frame a minute is slow enough.
   constexpr double kSlowestVideoRate = 1.0 / 60.0;  // [frames per second of video]
   if (r.video && !(r.fps * r.speed >= kSlowestVideoRate)) {
-    top.fail("render.speed", "the video would play " + format_number(r.fps * r.speed) +
-                                 " frames a second (render.fps x render.speed); the least is "
-                                 "one a minute, " +
-                                 format_number(kSlowestVideoRate));
+    top.fail("render", "the video would play " + format_number(r.fps * r.speed) +
+                           " frames a second (render.fps x render.speed); the least is one a "
+                           "minute");
   }
   const double samples =
       (scenario.timing.duration * r.fps + 1) * r.width * r.height * r.supersample * r.supersample;
@@ -251,6 +250,14 @@ void check_reference(YamlFields& top, const Scenario& scenario, const StopToken&
       top.fail("render", "the reference reaches " + format_decimal(far, 0) +
                              " m from the origin; frames can show at most " +
                              format_fixed(kMaxRenderExtent, 0) + " m");
+    }
+    // The robot starts where the scenario puts it, which may be far from its reference.
+    const Pose2& start = scenario.initial_pose;
+    const double start_far = std::max(std::abs(start.x), std::abs(start.y));
+    if (!(start_far <= kMaxRenderExtent)) {
+      top.fail("initial_pose", "the robot starts " + format_decimal(start_far, 0) +
+                                   " m from the origin; frames can show at most " +
+                                   format_fixed(kMaxRenderExtent, 0) + " m");
     }
   }
 }
@@ -445,7 +452,7 @@ void check_whole_scenario(YamlFields& top, const Scenario& scenario, const StopT
   if (steps < 1.0) top.fail("duration", "is shorter than one controller period (controller.dt)");
   if (!(steps <= static_cast<double>(kMaxSteps))) {
     top.fail("duration", "needs " + describe_count(steps) + " controller steps; the limit is " +
-                             std::to_string(kMaxSteps));
+                             std::to_string(kMaxSteps) + " (duration over controller.dt)");
   }
   if (scenario.render.enabled &&
       frame_count_limit_exceeded(scenario.timing.duration, scenario.render.fps)) {

@@ -169,6 +169,12 @@ bool YamlFields::has(std::string_view key) const {
 void YamlFields::require(std::string_view key) {
   if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
   if (!has(key)) source_.fail(node_, qualified(key), "required key is missing");
+  for (const auto& entry : node_) {
+    if (entry.first.Scalar() == key && entry.second.IsNull()) {
+      source_.fail(entry.first, qualified(key),
+                   "is empty (null); give it a value (the key is required)");
+    }
+  }
 }
 
 std::optional<YAML::Node> YamlFields::take(std::string_view key, Null null) {

@@ -84,7 +84,11 @@ class YamlReader {
     const std::string path = fields_.qualified(info.name);
     items.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
-      YamlFields item_fields(fields_.source(), list[i], path + "[" + std::to_string(i) + "]");
+      const std::string item_path = path + "[" + std::to_string(i) + "]";
+      // A blank or `~` item would read as an empty map, every key of it missing.
+      if (list[i].IsNull())
+        fields_.source().fail(list[i], item_path, "is empty (null); give it a value");
+      YamlFields item_fields(fields_.source(), list[i], item_path);
       YamlReader reader(item_fields, context_);
       T item;
       T::fields(item, reader);

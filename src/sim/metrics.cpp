@@ -27,12 +27,23 @@ std::atomic<CrossTrackCheckHook> check_hook{nullptr};
 
 void RmsAndMax::add(double x) {
   sum_sq_ += x * x;
-  max_abs_ = std::max(max_abs_, std::abs(x));
+  const double magnitude = std::abs(x);
+  if (magnitude > max_abs_) {
+    scaled_sum_sq_ = 1.0 + scaled_sum_sq_ * (max_abs_ / magnitude) * (max_abs_ / magnitude);
+    max_abs_ = magnitude;
+  } else if (magnitude > 0.0) {
+    scaled_sum_sq_ += (magnitude / max_abs_) * (magnitude / max_abs_);
+  }
   ++count_;
 }
 
 double RmsAndMax::rms() const {
-  return count_ ? std::sqrt(sum_sq_ / static_cast<double>(count_)) : kAbsent;
+  if (!count_) return kAbsent;
+  const auto count = static_cast<double>(count_);
+  // The plain sum, bit for bit as it always was, unless its squares overflowed (errors past
+  // 1e154 m): then the same mean from squares scaled by the largest.
+  if (std::isfinite(sum_sq_) || !std::isfinite(max_abs_)) return std::sqrt(sum_sq_ / count);
+  return max_abs_ * std::sqrt(scaled_sum_sq_ / count);
 }
 
 double RmsAndMax::max() const { return count_ ? max_abs_ : kAbsent; }

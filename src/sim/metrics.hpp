@@ -43,6 +43,7 @@ class RmsAndMax {
 
  private:
   double sum_sq_ = 0.0;
+  double scaled_sum_sq_ = 0.0;  // the squares over max_abs_'s, for values whose squares overflow
   double max_abs_ = 0.0;
   std::size_t count_ = 0;
 };

@@ -163,6 +163,11 @@ class HostileFiles {
     put("farther_render.yaml",
         "duration: 10\ninitial_pose: [0, 0, 0]\n"
         "trajectory: { type: line, start: [1e100, 0] }\nrender: {}\n");
+    put("far_start.yaml",
+        "duration: 10\ninitial_pose: [2e6, 0, 0]\ntrajectory: { type: line }\nrender: {}\n");
+    put("null_segment.yaml",
+        "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: mixed, speed: 1, segments: [~] "
+        "}\n");
     put("null_duration.yaml", "duration:\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n");
     put("null_velocity.yaml",
         "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line, velocity: null }\n");
@@ -367,17 +372,24 @@ std::vector<Hostile> hostile_inputs() {
        {"far_render.yaml", "render: the reference reaches 1.00e+16 m from the origin"}},
       {"render_1e100_metres_away",
        {"farther_render.yaml", "render: the reference reaches 1.00e+100 m from the origin"}},
+      {"render_of_a_robot_that_starts_2e6_metres_away",
+       {"far_start.yaml",
+        "far_start.yaml:2:15: initial_pose: the robot starts 2000000 m from the origin; frames "
+        "can show at most 1000000 m"}},
+      {"null_list_item",
+       {"null_segment.yaml",
+        "null_segment.yaml:3:49: trajectory.segments[0]: is empty (null); give it a value"}},
       {"null_duration",
        {"null_duration.yaml",
-        "null_duration.yaml:1:1: duration: is empty (null); give it a value, or leave the key "
-        "out for its default"}},
+        "null_duration.yaml:1:1: duration: is empty (null); give it a value (the key is "
+        "required)"}},
       {"null_trajectory_key",
        {"null_velocity.yaml", "trajectory.velocity: is empty (null); give it a value"}},
       {"null_section", {"null_section.yaml", "physics: is empty (null); give it a value"}},
       {"video_at_5e_324_times_real_time",
        {"slow_video.yaml",
-        "render.speed: the video would play 1e-322 frames a second (render.fps x "
-        "render.speed); the least is one a minute"}},
+        "slow_video.yaml:4:9: render: the video would play 1e-322 frames a second (render.fps "
+        "x render.speed); the least is one a minute"}},
       // 1000 s at 240 steps a second and the 0.2 s settle (48 steps), 10,000 iterations each,
       // against 30 iterations of the 50,000,200-step limit.
       {"ten_thousand_solver_iterations",

@@ -71,6 +71,24 @@ TEST(FormatSignificant, WritesAsPercentGWouldInTheCLocale) {
   EXPECT_EQ(format_significant(-0.0, 3), "0");
 }
 
+// A value past a limit never reads as within it: "moves at 0.25 m/s (limit 0.2500001 m/s)" and
+// "tilted 0 deg (limit 0 deg)" once said so.
+TEST(FormatPast, ShowsAsManyDigitsAsItTakesToReadPastTheLimit) {
+  EXPECT_EQ(format_past(66.666, 60.0, 2), "66.67");
+  EXPECT_EQ(format_past(0.25000012, 0.2500001, 2), "0.25000012");
+  EXPECT_EQ(format_past(1.2e-7, 5.7e-8, 0), "1.2e-07");
+  EXPECT_EQ(format_past(-0.051, -0.05, 3), "-0.051");
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mantissa(0.1, 1.0);
+  std::uniform_int_distribution<int> exponent(-1070, 1020);
+  for (int i = 0; i < 20000; ++i) {
+    const double limit = std::ldexp(mantissa(rng), exponent(rng));
+    const double value = std::nextafter(limit, i % 2 ? 2 * limit : 0.0);
+    const double read = std::strtod(format_past(value, limit, i % 4).c_str(), nullptr);
+    ASSERT_TRUE(i % 2 ? read > limit : read < limit) << value << " against " << limit;
+  }
+}
+
 TEST(FormatDecimal, ReadsBackAsTheValueForEveryMagnitudeAndDigitCount) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);

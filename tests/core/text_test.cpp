@@ -20,6 +20,30 @@ TEST(Shown, CutsAfterTheLimitInCharactersNotBytes) {
   EXPECT_EQ(shown("\xc3\xa9\xc3\xa9\xc3\xa9", 2), "\xc3\xa9\xc3\xa9...");
 }
 
+// C1 controls and the bidirectional overrides once reached the terminal raw: U+009B begins an
+// escape sequence in some terminals, U+0085 ends a line in others, U+202E shows text reversed.
+TEST(Shown, EscapesC1ControlsAndBidirectionalOverrides) {
+  EXPECT_EQ(shown("x\xc2\x9b"
+                  "31my\xc2\x85z"),
+            "x\\u009b31my\\u0085z");
+  EXPECT_EQ(shown("a\xe2\x80\xae"
+                  "b\xe2\x81\xa6"
+                  "c"),
+            "a\\u202eb\\u2066c");
+  EXPECT_EQ(shown("\xc2\xa0\xe2\x80\x8f"), "\xc2\xa0\xe2\x80\x8f");  // no-break space, RLM kept
+  EXPECT_TRUE(has_control_character("x\xc2\x9by"));
+  EXPECT_TRUE(has_control_character("x\xe2\x80\xaey"));
+  EXPECT_TRUE(has_control_character("\x7f"));
+  EXPECT_FALSE(has_control_character("caf\xc3\xa9 \xf0\x9f\x99\x82"));
+}
+
+// A path of four-byte characters once filled a whole message, key and reason cut away.
+TEST(Shown, CutsAfterTwiceTheLimitInBytesToo) {
+  std::string emoji;
+  for (int i = 0; i < 100; ++i) emoji += "\xf0\x9f\x99\x82";
+  EXPECT_EQ(shown(emoji, 80), emoji.substr(0, 160) + "...");
+}
+
 TEST(OneLine, IsOneBoundedLineOfValidUtf8) {
   std::string message = "file.yaml: ";
   for (int i = 0; i < 1000; ++i) message += "\xc3\xa9\n";

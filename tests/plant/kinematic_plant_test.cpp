@@ -93,6 +93,24 @@ TEST(KinematicPlant, NamesAHugeRunawaySpeedInScientificNotation) {
             "at t = 0.000 s)");
 }
 
+// Every physics plant's words for a fault: the measured value always reads as past its limit.
+TEST(PlantFaults, NameTheValueWithTheDigitsThatShowItPastTheLimit) {
+  EXPECT_EQ(*runaway_fault({0.2500001, 60.0}, 0.25000012, 0.0, 1.0),
+            "the robot ran away: the chassis moves at 0.25000012 m/s (limit 0.2500001 m/s; first "
+            "seen at t = 1.000 s)");
+  PhysicsParams physics;
+  physics.max_tilt = 1e-9;
+  EXPECT_EQ(*posture_fault(2e-9, 0.0, physics, 0.5),
+            "the robot flipped: the chassis is tilted 1.15e-07 deg (limit 5.7295779513082324e-08 "
+            "deg; first seen at t = 0.500 s)");
+  physics = PhysicsParams{};
+  physics.max_height_change = 1e-12;
+  EXPECT_EQ(*posture_fault(0.0, -2e-12, physics, 0.0),
+            "the robot sank into the ground: R is 2e-12 m below its resting height (limit 1e-12 m; "
+            "first seen at t = 0.000 s)");
+  EXPECT_FALSE(posture_fault(0.1, 0.01, PhysicsParams{}, 0.0));
+}
+
 // The lag's closed forms from rest toward a constant target c, over time t with tau:
 // w(t) = c (1 - e^(-t/tau)), and its integral c (t - tau (1 - e^(-t/tau))).
 double lagged_speed(double c, double t, double tau) { return c * -std::expm1(-t / tau); }

@@ -5,11 +5,14 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "apps/cli.hpp"
@@ -444,6 +447,40 @@ TEST(MujocoPlant, BuildsTheDeepestTreeTheLoaderTakes) {
                               kGeometry, {}));
   // One level more is the loader's to refuse, before any engine sees it.
   EXPECT_THROW(robot_of_depth(kMaxUrdfTreeDepth + 1), InputError);
+}
+
+// MuJoCo compiles a large valid robot in one call that cannot be interrupted (1,000 links of
+// 60 shapes take it 11 s here): the compile runs on a thread of its own that a stop gives up.
+// Here 600 links of 40 spheres, about 1.6 s of compile, stopped 0.2 s in.
+TEST(MujocoPlant, AStopGivesUpTheCompileOfALargeRobotAtOnce) {
+  WMR_NEEDS_MUJOCO();
+  std::string links;
+  for (int i = 0; i < 600; ++i) {
+    const std::string name = "g" + std::to_string(i);
+    links += "<link name=\"" + name +
+             "\"><inertial><mass value=\"0.001\"/><inertia ixx=\"1e-6\" ixy=\"0\" ixz=\"0\" "
+             "iyy=\"1e-6\" iyz=\"0\" izz=\"1e-6\"/></inertial>";
+    for (int j = 0; j < 40; ++j) {
+      links += "<collision><origin xyz=\"" + format_number(0.001 * j) + " 0 " +
+               format_number(0.3 + 0.001 * i) +
+               "\"/><geometry><sphere radius=\"0.01\"/></geometry></collision>";
+    }
+    links += "</link>\n<joint name=\"j" + name + "\" type=\"fixed\"><parent link=\"" +
+             (i < 10 ? std::string("base_link") : "g" + std::to_string((i - 10) / 10)) +
+             "\"/><child link=\"" + name + "\"/></joint>\n";
+  }
+  const RobotDescription large = parse_robot_description(
+      replaced(shipped_urdf(), "</robot>", links + "</robot>"), "large.urdf");
+  StopSource stop;
+  std::thread asker([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop.request(SIGINT);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(MujocoPlant(large, PhysicsParams{}, MujocoParams{}, kGeometry, stop.token()),
+               Interrupted);
+  asker.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(700));
 }
 
 // A diverging MuJoCo run once wrote MUJOCO_LOG.TXT into the working folder and printed its

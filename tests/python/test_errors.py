@@ -85,8 +85,8 @@ def test_none_is_refused_where_a_key_needs_a_value(cli, tmp_path):
     bad = tmp_path / "null.yaml"
     bad.write_text("duration:\ntrajectory: {type: mixed}\n")
     expected = cli_message(cli, "validate", bad)
-    assert expected.endswith("duration: is empty (null); give it a value, or leave the key out "
-                             "for its default"), expected
+    assert expected.endswith("duration: is empty (null); give it a value (the key is "
+                             "required)"), expected
     with pytest.raises(wmr.ScenarioError, match=r"duration: is empty \(null\)"):
         wmr.load("scenarios/mixed.yaml", set={"duration": None})
     with pytest.raises(wmr.ScenarioError, match="is empty"):

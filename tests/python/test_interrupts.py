@@ -57,6 +57,16 @@ def interrupt_after_start(process, signals=1, pause_s=0.3):
     return sent, out, err
 
 
+def expect_interrupted_in_time(process, pause_s=0.3):
+    """Interrupts `process` once it started, and checks that it caught KeyboardInterrupt
+    within WITHIN_S: the body prints "interrupted" and time.monotonic() when it does."""
+    sent, out, err = interrupt_after_start(process, pause_s=pause_s)
+    assert process.returncode == 0, err
+    word, at = out.split()
+    assert word == "interrupted", out
+    assert float(at) - sent < WITHIN_S
+
+
 ON_A_THREAD = """
 outcome = {{}}
 over = threading.Event()
@@ -144,15 +154,12 @@ except KeyboardInterrupt:
 def test_ctrl_c_stops_a_sweep_without_waiting_for_its_runs(signals):
     # 40 runs of about half a second on two threads: waiting for them would take 10 s.
     process = child(SWEEP.format())
-    sent, out, err = interrupt_after_start(process, signals=signals)
-    ended = time.monotonic()
-    assert "terminate called" not in err
     if signals == 1:
-        assert process.returncode == 0, err
-        word, at = out.split()
-        assert word == "interrupted", out
-        assert float(at) - sent < WITHIN_S
+        expect_interrupted_in_time(process)
     else:
+        sent, _, err = interrupt_after_start(process, signals=signals)
+        ended = time.monotonic()
+        assert "terminate called" not in err
         # The second Ctrl-C may land in the except clause (an uncaught KeyboardInterrupt, which
         # Python ends by SIGINT to itself), but it never aborts, and the process is gone soon.
         assert process.returncode in (0, -signal.SIGINT), err
@@ -169,11 +176,7 @@ def test_ctrl_c_stops_the_validation_of_a_large_sweep():
         except KeyboardInterrupt:
             print("interrupted", time.monotonic())
         """)
-    sent, out, err = interrupt_after_start(process, pause_s=0.5)
-    assert process.returncode == 0, err
-    word, at = out.split()
-    assert word == "interrupted", out
-    assert float(at) - sent < WITHIN_S
+    expect_interrupted_in_time(process, pause_s=0.5)
 
 
 def test_the_thread_pool_pattern_of_the_docs_stops_within_a_second():
@@ -196,11 +199,7 @@ def test_the_thread_pool_pattern_of_the_docs_stops_within_a_second():
             pool.shutdown(cancel_futures=True)
             print("interrupted", time.monotonic())
         """)
-    sent, out, err = interrupt_after_start(process, pause_s=0.2)
-    assert process.returncode == 0, err
-    word, at = out.split()
-    assert word == "interrupted", out
-    assert float(at) - sent < WITHIN_S
+    expect_interrupted_in_time(process, pause_s=0.2)
 
 
 def test_runs_on_daemon_threads_are_stopped_before_the_interpreter_shuts_down():
@@ -227,6 +226,26 @@ def test_runs_on_daemon_threads_are_stopped_before_the_interpreter_shuts_down():
     out, err = process.communicate(timeout=60)
     assert process.returncode == 0, err
     assert "stopped: wmr: the run stopped because the interpreter exits" in out, out + err
+
+
+def test_a_sweep_on_a_daemon_thread_does_not_hold_the_exit():
+    # The sweep's workers were a ThreadPoolExecutor's, which the interpreter joins at exit: a
+    # sweep on a daemon thread held it until its last run (58 s). Its workers are daemon
+    # threads now, stopped at exit with every other run.
+    process = child("""
+        values = [-1 - i / 10 for i in range(40)]
+        worker = threading.Thread(target=wmr.sweep, daemon=True,
+                                  args=(LONG.with_set({"duration": 200}), "controller.k_l",
+                                        values, "kinematic"))
+        worker.start()
+        started()
+        time.sleep(0.3)
+        """)
+    assert process.stdout.readline() == "started\n"
+    began = time.monotonic()
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 0, err
+    assert time.monotonic() - began < 0.3 + 3 * WITHIN_S, err
 
 
 def test_ctrl_c_is_left_to_a_handler_of_the_users_and_to_chained_handlers():

@@ -108,18 +108,14 @@ INSTANTIATE_TEST_SUITE_P(
     AllClasses, BadScenario,
     ::testing::Values(
         BadCase{"null_blank", "duration:\n" + kValid.substr(13),
-                "x.yaml:1:1: duration: is empty (null); give it a value, or leave the key out for "
-                "its default"},
+                "x.yaml:1:1: duration: is empty (null); give it a value (the key is required)"},
         BadCase{"null_tilde", "duration: ~\n" + kValid.substr(13),
-                "x.yaml:1:1: duration: is empty (null); give it a value, or leave the key out for "
-                "its default"},
+                "x.yaml:1:1: duration: is empty (null); give it a value (the key is required)"},
         BadCase{"null_word", "duration: null\n" + kValid.substr(13),
-                "x.yaml:1:1: duration: is empty (null); give it a value, or leave the key out for "
-                "its default"},
+                "x.yaml:1:1: duration: is empty (null); give it a value (the key is required)"},
         BadCase{"null_override",
                 kValid,
-                "x.yaml: --set duration: is empty (null); give it a value, or leave the key out "
-                "for its default",
+                "x.yaml: --set duration: is empty (null); give it a value (the key is required)",
                 {{"duration", "null", "--set"}}},
         BadCase{"null_trajectory_key",
                 "duration: 10\ninitial_pose: [0, 0, 0]\n"
@@ -127,14 +123,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "x.yaml:3:42: trajectory.velocity: is empty (null); give it a value, or leave the "
                 "key out for its default"},
         BadCase{"null_pose", "duration: 10\ninitial_pose: null\ntrajectory: { type: line }\n",
-                "x.yaml:2:1: initial_pose: is empty (null); give it a value, or leave the key out "
-                "for its default"},
+                "x.yaml:2:1: initial_pose: is empty (null); give it a value (the key is required)"},
         BadCase{"null_section", kValid + "controller:\n",
                 "x.yaml:4:1: controller: is empty (null); give it a value, or leave the key out "
                 "for its default"},
         BadCase{"null_trajectory", "duration: 10\ninitial_pose: [0, 0, 0]\ntrajectory:\n",
-                "x.yaml:3:1: trajectory: is empty (null); give it a value, or leave the key out "
-                "for its default"},
+                "x.yaml:3:1: trajectory: is empty (null); give it a value (the key is required)"},
         BadCase{"unknown_key_with_suggestion", kValid + "durations: 5\n",
                 "x.yaml:4:1: durations: unknown key; did you mean \"duration\"?"},
         BadCase{"unknown_nested_key", kValid + "controller:\n  k_thetta: -2\n",
@@ -172,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "x.yaml:1:11: duration: must be positive, got -4"},
         BadCase{"too_many_steps", "duration: 1e12\n" + kValid.substr(13),
                 "x.yaml:1:11: duration: needs 20000000000000 controller steps; the limit is "
-                "1000000"},
+                "1000000 (duration over controller.dt)"},
         BadCase{"positive_gain", kValid + "controller: { k_l: 0 }\n",
                 "x.yaml:4:20: controller.k_l: must be negative for the error dynamics de/dt = K e "
                 "to converge (got 0); set controller.allow_unstable_gains: true to allow it"},

@@ -63,6 +63,18 @@ TEST(Metrics, MatchTheHandWorkedValues) {
   EXPECT_DOUBLE_EQ(m.guarded_fraction, 0.2);
 }
 
+// Errors past 1e154 m overflow their squares: the RMS was absent (infinite) where every value
+// was finite. Its closed form: the RMS of {a, a, 2a} is a sqrt(2).
+TEST(Metrics, TheRmsOfHugeErrorsIsFinite) {
+  RmsAndMax huge;
+  for (const double x : {1e307, -1e307, 2e307}) huge.add(x);
+  EXPECT_DOUBLE_EQ(huge.rms(), 1e307 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(huge.max(), 2e307);
+  RmsAndMax plain;  // and bit for bit the plain sum where it does not overflow
+  for (const double x : {0.1, -0.3, 0.2}) plain.add(x);
+  EXPECT_EQ(plain.rms(), std::sqrt((0.1 * 0.1 + 0.3 * 0.3 + 0.2 * 0.2) / 3.0));
+}
+
 TEST(Metrics, EndingOutsideTheBandMeansNeverSettled) {
   RunLog log = small_log();
   log.rows.back().command.errors.e_l = 0.5;

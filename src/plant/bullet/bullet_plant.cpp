@@ -529,31 +529,13 @@ std::optional<std::string> BulletPlant::physical_fault() const {
   const World& w = *world_;
   const btMultiBody& body = *w.body;
   const Eigen::Isometry3d root = w.root_pose();
-  // Built only for a fault: this runs after every physics step.
-  const auto when = [&] {
-    return "; first seen at t = " +
-           format_decimal(static_cast<double>(w.steps_since_start) * physics_.dt, 3) + " s)";
-  };
+  const double t = static_cast<double>(w.steps_since_start) * physics_.dt;  // [s]
   // The chassis's up axis against the world's: the tilt whatever the heading.
   const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
-  const auto degrees = [](double radians) {
-    return format_decimal(radians * 180.0 / std::numbers::pi, 0);
-  };
-  if (!(tilt <= physics_.max_tilt)) {
-    return "the robot flipped: the chassis is tilted " + degrees(tilt) + " deg (limit " +
-           degrees(physics_.max_tilt) + " deg" + when();
-  }
   const double rise = (root * robot_.drive.axle_midpoint).z() - w.rest_height;
-  if (!(std::abs(rise) <= physics_.max_height_change)) {
-    return std::string(rise > 0.0 ? "the robot left the ground"
-                                  : "the robot sank into the ground") +
-           ": R is " + format_decimal(std::abs(rise), 3) + " m " +
-           (rise > 0.0 ? "above" : "below") + " its resting height (limit " +
-           format_number(physics_.max_height_change) + " m" + when();
-  }
+  if (auto fault = posture_fault(tilt, rise, physics_, t)) return fault;
   return runaway_fault(w.runaway, to_eigen(body.getBaseVel()).norm(),
-                       to_eigen(body.getBaseOmega()).norm(),
-                       static_cast<double>(w.steps_since_start) * physics_.dt);
+                       to_eigen(body.getBaseOmega()).norm(), t);
 }
 
 std::vector<std::string> BulletPlant::extra_channel_names() const {

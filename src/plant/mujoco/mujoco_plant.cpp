@@ -5,14 +5,19 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -66,32 +71,85 @@ void quiet_mujoco() {
 }
 
 // MJCF text into a compiled model, through a virtual file system (MuJoCo 2.2 has no API to
-// build a model in memory). Throws InputError naming `source` with MuJoCo's reason.
-std::unique_ptr<mjModel, ModelDeleter> load_mjcf(const std::string& text,
-                                                 const std::string& source) {
-  quiet_mujoco();
+// build a model in memory): the model, or nothing with MuJoCo's reason in `error`.
+mjModel* compile_mjcf(const std::string& text, std::string& error) {
   // mjVFS holds its file table inline (about 2 MB): never on the stack.
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
-  const auto fail = [&](std::string why) {
-    // MuJoCo's reasons run over several lines: one line of them, not escaped newlines.
-    std::replace(why.begin(), why.end(), '\n', ' ');
-    return InputError(shown(source, 200) + ": MuJoCo cannot build the robot: " + one_line(why));
-  };
   if (mj_makeEmptyFileVFS(vfs.get(), kModelFile, static_cast<int>(text.size())) != 0) {
-    throw fail("no room for the model in its virtual file system");
+    error = "no room for the model in its virtual file system";
+    return nullptr;
   }
   const int file = mj_findFileVFS(vfs.get(), kModelFile);
   std::copy(text.begin(), text.end(), static_cast<char*>(vfs->filedata[file]));
-  std::array<char, 1000> error{};
+  std::array<char, 1000> reason{};
   // Sweeps build plants on several threads; MuJoCo 2.2 does not promise that its XML parser
-  // and compiler may run concurrently, so one model is compiled at a time.
-  static std::mutex compiling;
-  std::unique_lock lock(compiling);
-  std::unique_ptr<mjModel, ModelDeleter> model(
-      mj_loadXML(kModelFile, vfs.get(), error.data(), static_cast<int>(error.size())));
-  lock.unlock();
-  if (!model) throw fail(error.data());
+  // and compiler may run concurrently, so one model is compiled at a time. Never destroyed: a
+  // compile that was given up may still hold it when the process exits.
+  static std::mutex& compiling = *new std::mutex;
+  const std::lock_guard lock(compiling);
+  mjModel* model =
+      mj_loadXML(kModelFile, vfs.get(), reason.data(), static_cast<int>(reason.size()));
+  if (!model) error = reason.data();
+  return model;
+}
+
+// A compile on a thread of its own, shared with the caller that waits for it: the caller may
+// give it up on a stop, and the compile then deletes what it made.
+struct Compile {
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  bool given_up = false;
+  mjModel* model = nullptr;
+  std::string error;
+  std::exception_ptr fault;  // one of MuJoCo's errors (throw_mujoco_error)
+};
+
+// The compiled model of MJCF `text`. A robot within every stated limit (1,000 links with 60
+// shapes each) takes MuJoCo 15 s, in one call that cannot be interrupted: the compile runs on
+// a thread of its own and a stop gives it up at once (Interrupted), leaving it to finish alone.
+// Throws InputError naming `source` with MuJoCo's reason.
+std::unique_ptr<mjModel, ModelDeleter> load_mjcf(const std::string& text, const std::string& source,
+                                                 const StopToken& stop) {
+  quiet_mujoco();
+  const auto compile = std::make_shared<Compile>();
+  std::thread([compile, text] {
+    std::string error;
+    mjModel* model = nullptr;
+    std::exception_ptr fault;
+    try {
+      model = compile_mjcf(text, error);
+    } catch (...) {
+      fault = std::current_exception();
+    }
+    const std::lock_guard lock(compile->mutex);
+    if (compile->given_up) {
+      if (model) mj_deleteModel(model);
+      return;
+    }
+    compile->model = model;
+    compile->error = std::move(error);
+    compile->fault = fault;
+    compile->done = true;
+    compile->finished.notify_all();
+  }).detach();
+  constexpr std::chrono::milliseconds kStopPoll{50};
+  std::unique_lock lock(compile->mutex);
+  while (!compile->finished.wait_for(lock, kStopPoll, [&] { return compile->done; })) {
+    if (stop.stop_requested()) {
+      compile->given_up = true;
+      throw Interrupted(stop.signal());
+    }
+  }
+  if (compile->fault) std::rethrow_exception(compile->fault);
+  std::unique_ptr<mjModel, ModelDeleter> model(compile->model);
+  if (!model) {
+    // MuJoCo's reasons run over several lines: one line of them, not escaped newlines.
+    std::string why = compile->error;
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    throw InputError(shown(source, 200) + ": MuJoCo cannot build the robot: " + one_line(why));
+  }
   return model;
 }
 
@@ -238,7 +296,8 @@ MujocoPlant::MujocoPlant(const RobotDescription& robot, const PhysicsParams& phy
                          StopToken stop)
     : robot_(robot), physics_(physics), mujoco_(mujoco), stop_(stop) {
   world_ = std::make_unique<World>(
-      load_mjcf(robot_mjcf(robot_, physics_, mujoco_), robot_.source.string()), odometry_geometry);
+      load_mjcf(robot_mjcf(robot_, physics_, mujoco_), robot_.source.string(), stop_),
+      odometry_geometry);
   world_->find_joints(robot_, physics_);
   reset({});
 }
@@ -367,30 +426,17 @@ std::optional<std::string> MujocoPlant::fault() const { return world_->fault; }
 std::optional<std::string> MujocoPlant::physical_fault() const {
   const World& w = *world_;
   const double t = static_cast<double>(w.steps_since_start) * mujoco_.timestep;  // [s]
-  // Built only for a fault: this runs after every physics step.
-  const auto when = [&] { return "; first seen at t = " + format_decimal(t, 3) + " s)"; };
   if (w.diverged()) {
     // MuJoCo resets the state of a simulation that produced bad numbers; the run is void.
-    return "the MuJoCo simulation diverged (bad positions, speeds or accelerations" + when();
+    return "the MuJoCo simulation diverged (bad positions, speeds or accelerations; first seen "
+           "at t = " +
+           format_decimal(t, 3) + " s)";
   }
   const Eigen::Isometry3d root = w.root_pose();
   // The chassis's up axis against the world's: the tilt whatever the heading.
   const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
-  const auto degrees = [](double radians) {
-    return format_decimal(radians * 180.0 / std::numbers::pi, 0);
-  };
-  if (!(tilt <= physics_.max_tilt)) {
-    return "the robot flipped: the chassis is tilted " + degrees(tilt) + " deg (limit " +
-           degrees(physics_.max_tilt) + " deg" + when();
-  }
   const double rise = (root * robot_.drive.axle_midpoint).z() - w.rest_height;
-  if (!(std::abs(rise) <= physics_.max_height_change)) {
-    return std::string(rise > 0.0 ? "the robot left the ground"
-                                  : "the robot sank into the ground") +
-           ": R is " + format_decimal(std::abs(rise), 3) + " m " +
-           (rise > 0.0 ? "above" : "below") + " its resting height (limit " +
-           format_number(physics_.max_height_change) + " m" + when();
-  }
+  if (auto fault = posture_fault(tilt, rise, physics_, t)) return fault;
   // The chassis's centre of mass, as the Bullet plant measures it.
   const Eigen::Vector3d com_offset = root.linear() * robot_.links[0].inertial_origin.translation();
   const Eigen::Vector3d omega = w.root_omega();
@@ -471,7 +517,7 @@ void check_mjcf_builds(const PlantSetup& setup) {
     const std::lock_guard lock(mutex);
     if (compiled.count(key) != 0) return;
   }
-  load_mjcf(mjcf, setup.model->source.string());
+  load_mjcf(mjcf, setup.model->source.string(), setup.stop);
   const std::lock_guard lock(mutex);
   if (compiled.size() < kRemembered) compiled.insert(key);
 }

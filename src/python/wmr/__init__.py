@@ -18,10 +18,9 @@ import math
 import numbers
 import os
 import re
-from collections.abc import Mapping
-from concurrent.futures import ThreadPoolExecutor
-
 import sys
+import threading
+from collections.abc import Mapping
 
 try:
     import numpy  # noqa: F401  (the native half needs it; imported first, as it must be)
@@ -235,6 +234,57 @@ def _default_jobs():
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
 
 
+def _run_on_threads(work, items, workers):
+    """[work(item) for item in items] on `workers` daemon threads; the first item's error (in
+    their order) is raised once every thread has stopped. Daemon threads, not a
+    ThreadPoolExecutor's: the interpreter joins those at exit, so a sweep on a daemon thread
+    held the exit until its last run; these are stopped at exit with the module's other runs.
+    On Ctrl-C (or any error) no further item starts, and running ones stop (they count Ctrl-C
+    from the sweep's start)."""
+    results = [None] * len(items)
+    errors = {}
+    taken = iter(range(len(items)))
+    lock = threading.Lock()
+    stop = threading.Event()
+    ended = threading.Semaphore(0)
+
+    def worker():
+        try:
+            while not stop.is_set():
+                with lock:
+                    index = next(taken, None)
+                if index is None:
+                    return
+                try:
+                    results[index] = work(items[index])
+                except BaseException as error:  # noqa: B902  (carried to the caller)
+                    errors[index] = error
+                    stop.set()
+        finally:
+            ended.release()
+
+    threads = [threading.Thread(target=worker, daemon=True, name=f"wmr-sweep-{i}")
+               for i in range(workers)]
+    for thread in threads:
+        thread.start()
+    waited = 0
+    try:
+        # A semaphore, not join(): Python 3.11 takes a thread whose join() was interrupted
+        # by Ctrl-C for ended.
+        while waited < len(threads):
+            ended.acquire()
+            waited += 1
+    except BaseException:
+        stop.set()
+        while waited < len(threads):
+            ended.acquire()
+            waited += 1
+        raise
+    if errors:
+        raise errors[min(errors)]
+    return results
+
+
 def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
     """One run per value of the key `param` (as `wmr sweep --param --values`), every value
     validated before any runs, on `jobs` threads (default: one per core). Returns a
@@ -253,15 +303,7 @@ def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
         _, _, native = point
         return Result(_wmr.run(native, words, controller, since), Scenario(native))
 
-    pool = ThreadPoolExecutor(max_workers=max(1, min(workers, len(points))))
-    try:
-        results = list(pool.map(one, points))
-    except BaseException:
-        # Ctrl-C stops the running runs at their next step (they count from `since`); after a
-        # run's error they finish. Either way the queued ones must not start.
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True)
+    results = _run_on_threads(one, points, max(1, min(workers, len(points))))
     return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)})
 
 
