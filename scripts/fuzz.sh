@@ -24,7 +24,7 @@ cmake --build --preset fuzz
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/wmr_fuzz.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
-export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp"
+export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1"
 status=0
 for target in scenario samples_csv urdf; do
