@@ -49,6 +49,7 @@ add_library(wmr_core STATIC
   plant/kinematic_plant.cpp
   plant/odometry.cpp
   plant/registry.cpp
+  plant/rigid_body_plant.cpp
   plant/runaway.cpp
   plant/sensed_plant.cpp
   sim/metrics.cpp

@@ -18,10 +18,7 @@
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
 #include "core/format.hpp"
-#include "model/standing_pose.hpp"
 #include "plant/bullet/wheel_contact_solver.hpp"
-#include "plant/odometry.hpp"
-#include "plant/physics_channels.hpp"
 #include "plant/runaway.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
@@ -81,7 +78,7 @@ constexpr double kContactProcessing = 0.001;  // [m]
 
 // [J], of every link: Bullet gives each link's velocities in its own principal frame, where
 // the inertia is diagonal.
-double kinetic_energy(const btMultiBody& body) {
+double link_kinetic_energy(const btMultiBody& body) {
   const int links = body.getNumLinks();
   std::vector<btVector3> omega(static_cast<std::size_t>(links) + 1);
   std::vector<btVector3> velocity(static_cast<std::size_t>(links) + 1);
@@ -112,18 +109,12 @@ btDefaultCollisionConstructionInfo small_pools() {
   return info;
 }
 
-}  // namespace
-
-// Everything Bullet owns for one run; rebuilt by every reset() so that runs repeat exactly.
-struct BulletPlant::World {
+// Everything Bullet owns for one run; rebuilt by every place() so that runs repeat exactly.
+struct World {
   struct Motor {
     std::unique_ptr<btMultiBodyJointMotor> motor;
-    int link = 0;                 // Bullet link index of the wheel
-    double sign = 1.0;            // +1 when positive joint speed drives the robot forward
-    double max_speed = 0.0;       // [rad/s], the joint's velocity limit (0: none)
-    double max_impulse = 0.0;     // [N m s], effort * dt
-    double torque_sum = 0.0;      // [N m s], over the current controller period
-    double previous_angle = 0.0;  // [rad], forward-positive, for odometry
+    int link = 0;              // Bullet link index of the wheel
+    double max_impulse = 0.0;  // [N m s], effort * dt
   };
   struct PassiveJoint {
     int link = 0;
@@ -131,15 +122,13 @@ struct BulletPlant::World {
     std::unique_ptr<btMultiBodyJointMotor> friction;  // a zero-speed motor capped at friction
   };
 
-  World(const DiffDriveGeometry& odometry_geometry, const PhysicsParams& physics,
-        double breaking_threshold)
+  World(const PhysicsParams& physics, double breaking_threshold)
       : dt(physics.dt),
         configuration(small_pools()),
         dispatcher(&configuration, breaking_threshold),
-        solver(physics.contact_frame, physics.warm_start),
-        odometry(odometry_geometry) {}
+        solver(physics.contact_frame, physics.warm_start) {}
 
-  // The steps of BulletPlant::reset, in order.
+  // The steps of BulletPlant::place, in order.
   void build_body(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
                   const PhysicsParams& physics);
   void add_colliders(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
@@ -147,8 +136,6 @@ struct BulletPlant::World {
   void add_ground();
   void add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics);
   btCollisionShape* make_shape(const ShapeDescription& shape);
-  // After settling: the resting height and the limits; faults are watched from now on.
-  void start_watch(const RobotDescription& robot, const PhysicsParams& physics);
 
   // One physics step of dt: the passive joints' damping torques, then Bullet's step.
   void step() {
@@ -158,13 +145,6 @@ struct BulletPlant::World {
     // maxSubSteps = 0: exactly one step of dt, with no interpolation or accumulated time.
     world.stepSimulation(dt, 0, dt);
   }
-
-  // The state clearly within every fault limit, by a margin far above the rounding in which
-  // this test and physical_fault() differ; otherwise physical_fault() decides alone. It runs
-  // after every physics step, so it reads Bullet's base state as it is and compares the
-  // chassis's up axis with a precomputed cosine and squared speeds with squared limits: no
-  // isometry, acos or square root.
-  bool clearly_sound() const;
 
   double dt;  // [s], the physics step
   btDefaultCollisionConfiguration configuration;
@@ -177,31 +157,16 @@ struct BulletPlant::World {
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<MassFrame> mass_frames;
-  Motor left, right;
+  std::array<Motor, 2> motors;  // by Wheel
   std::vector<PassiveJoint> passive;
-  int period_steps = 0;
-  int saturated_steps = 0;  // physics steps of the period in which a motor hit its limit
-  Odometry odometry;
-  double rest_height = 0.0;  // [m], R's height once settled
-  RunawayLimits runaway;
-  // Faults are looked for after every physics step from t = 0 on; the first one is kept.
-  bool watching = false;
-  long long steps_since_start = 0;
-  std::optional<std::string> fault;
-
-  // The fault watch's quick test after every step, its limits set by start_watch().
-  struct QuickWatch {
-    btVector3 up_in_com;    // the root frame's z axis, in the base's COM frame
-    btVector3 axle_in_com;  // R, in the base's COM frame [m]
-    double min_up_z = 0.0;  // of the root's z axis in the world: cos(max_tilt) and the margin
-    double max_rise = 0.0;  // [m], of R above or below its resting height
-    double max_speed_squared = 0.0;  // [m^2/s^2]
-    double max_spin_squared = 0.0;   // [rad^2/s^2]
-  } quick;
+  // The quick fault test's geometry (clearly_sound), in the base's COM frame, where Bullet
+  // keeps the base's state.
+  btVector3 up_in_com;    // the root frame's z axis
+  btVector3 axle_in_com;  // R [m]
 
   ~World() {
-    for (Motor* m : {&left, &right}) {
-      if (m->motor) world.removeMultiBodyConstraint(m->motor.get());
+    for (Motor& m : motors) {
+      if (m.motor) world.removeMultiBodyConstraint(m.motor.get());
     }
     for (PassiveJoint& p : passive) {
       if (p.friction) world.removeMultiBodyConstraint(p.friction.get());
@@ -216,17 +181,8 @@ struct BulletPlant::World {
   }
 };
 
-BulletPlant::BulletPlant(const RobotDescription& robot, const PhysicsParams& physics,
-                         const DiffDriveGeometry& odometry_geometry, StopToken stop)
-    : robot_(robot), physics_(physics), odometry_geometry_(odometry_geometry), stop_(stop) {
-  reset({});
-}
-
-BulletPlant::~BulletPlant() = default;
-
-void BulletPlant::World::build_body(const RobotDescription& robot,
-                                    const Eigen::Isometry3d& world_from_root,
-                                    const PhysicsParams& physics) {
+void World::build_body(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
+                       const PhysicsParams& physics) {
   const std::size_t link_count = robot.links.size();
   for (const LinkDescription& link : robot.links) mass_frames.push_back(principal_frame(link));
   body = std::make_unique<btMultiBody>(static_cast<int>(link_count - 1), robot.links[0].mass,
@@ -268,7 +224,7 @@ void BulletPlant::World::build_body(const RobotDescription& robot,
   world.getSolverInfo().m_numIterations = physics.solver_iterations;
 }
 
-btCollisionShape* BulletPlant::World::make_shape(const ShapeDescription& s) {
+btCollisionShape* World::make_shape(const ShapeDescription& s) {
   std::unique_ptr<btCollisionShape> shape;
   switch (s.kind) {
     case ShapeDescription::Kind::kBox:
@@ -287,9 +243,8 @@ btCollisionShape* BulletPlant::World::make_shape(const ShapeDescription& s) {
   return shapes.back().get();
 }
 
-void BulletPlant::World::add_colliders(const RobotDescription& robot,
-                                       const Eigen::Isometry3d& world_from_root,
-                                       const PhysicsParams& physics) {
+void World::add_colliders(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
+                          const PhysicsParams& physics) {
   const std::size_t left_link = *robot.link_index(robot.joints[robot.drive.left_joint].child);
   const std::size_t right_link = *robot.link_index(robot.joints[robot.drive.right_joint].child);
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
@@ -332,7 +287,7 @@ void BulletPlant::World::add_colliders(const RobotDescription& robot,
   }
 }
 
-void BulletPlant::World::add_ground() {
+void World::add_ground() {
   // Bullet multiplies the two bodies' coefficients; the ground's are 1 for sliding and 0 for
   // rolling and spinning, so each link's own settings apply as they are.
   auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0);
@@ -345,20 +300,18 @@ void BulletPlant::World::add_ground() {
   world.addCollisionObject(ground.get());
 }
 
-void BulletPlant::World::add_joint_constraints(const RobotDescription& robot,
-                                               const PhysicsParams& physics) {
-  auto setup_motor = [&](Motor& m, std::size_t joint_index) {
+void World::add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics) {
+  auto setup_motor = [&](Wheel wheel, std::size_t joint_index) {
     const JointDescription& joint = robot.joints[joint_index];
+    Motor& m = motors[static_cast<std::size_t>(wheel)];
     m.link = static_cast<int>(*robot.link_index(joint.child)) - 1;
-    m.sign = (joint.origin.linear() * joint.axis).y() > 0.0 ? 1.0 : -1.0;
-    m.max_speed = joint.max_velocity;
     // The motor's impulse limit is per step: torque times the step.
-    m.max_impulse = physics.wheel_effort.value_or(joint.effort) * physics.dt;
+    m.max_impulse = wheel_motor_effort(joint, physics) * physics.dt;
     m.motor = std::make_unique<btMultiBodyJointMotor>(body.get(), m.link, 0, 0.0, m.max_impulse);
     world.addMultiBodyConstraint(m.motor.get());
   };
-  setup_motor(left, robot.drive.left_joint);
-  setup_motor(right, robot.drive.right_joint);
+  setup_motor(Wheel::kLeft, robot.drive.left_joint);
+  setup_motor(Wheel::kRight, robot.drive.right_joint);
   for (std::size_t j = 0; j < robot.joints.size(); ++j) {
     const JointDescription& joint = robot.joints[j];
     if (joint.type == JointDescription::Type::kFixed || j == robot.drive.left_joint ||
@@ -377,8 +330,6 @@ void BulletPlant::World::add_joint_constraints(const RobotDescription& robot,
   }
 }
 
-namespace {
-
 // [m]: how far a contact point may move over its shape between two steps and still replace
 // its cached point. A rolling wheel's contact moves over it at that wheel's ground speed, which
 // stays under the runaway speed (three times the top rim speed unless set) while a run goes on,
@@ -387,206 +338,96 @@ double contact_breaking_threshold(const RunawayLimits& limits, double dt) {
   return limits.speed * dt;
 }
 
+// Bullet's calls for RigidBodyPlant.
+class BulletEngine final : public RigidBodyEngine {
+ public:
+  BulletEngine(const RobotDescription& robot, const PhysicsParams& physics)
+      : robot_(robot), physics_(physics) {}
+
+  double step_size() const override { return physics_.dt; }
+
+  void place(const Eigen::Isometry3d& world_from_root) override {
+    world_ = std::make_unique<World>(
+        physics_, contact_breaking_threshold(runaway_limits(robot_, physics_), physics_.dt));
+    World& w = *world_;
+    w.build_body(robot_, world_from_root, physics_);
+    w.add_colliders(robot_, world_from_root, physics_);
+    w.add_ground();
+    w.add_joint_constraints(robot_, physics_);
+    // The root is the base's COM frame turned by com.inverse(): its z axis there is the COM
+    // frame's rotation's last row.
+    const Eigen::Isometry3d& com = w.mass_frames[0].com;
+    w.up_in_com = to_bt(Eigen::Vector3d(com.linear().row(2).transpose()));
+    w.axle_in_com = to_bt(com.inverse() * robot_.drive.axle_midpoint);
+  }
+
+  void step() override { world_->step(); }
+
+  void set_motor_target(Wheel wheel, double joint_speed) override {
+    world_->motors[static_cast<std::size_t>(wheel)].motor->setVelocityTarget(joint_speed);
+  }
+
+  MotorStep motor_step(Wheel wheel) const override {
+    const World::Motor& m = world_->motors[static_cast<std::size_t>(wheel)];
+    const double impulse = m.motor->getAppliedImpulse(0);
+    return {impulse, std::abs(impulse) >= m.max_impulse * (1.0 - 1e-9)};
+  }
+
+  // joints[j] has links[j + 1] as its child, Bullet's link j.
+  double joint_position(std::size_t joint) const override {
+    return world_->body->getJointPos(static_cast<int>(joint));
+  }
+  double joint_velocity(std::size_t joint) const override {
+    return world_->body->getJointVel(static_cast<int>(joint));
+  }
+
+  Eigen::Isometry3d root_pose() const override { return world_->root_pose(); }
+
+  Eigen::Vector3d chassis_com() const override {
+    return to_eigen(world_->body->getBaseWorldTransform().getOrigin());
+  }
+
+  Eigen::Vector3d point_velocity(const Eigen::Vector3d& point) const override {
+    return to_eigen(world_->body->getBaseVel()) + chassis_omega().cross(point - chassis_com());
+  }
+
+  Eigen::Vector3d chassis_omega() const override { return to_eigen(world_->body->getBaseOmega()); }
+
+  double kinetic_energy() const override { return link_kinetic_energy(*world_->body); }
+
+  bool clearly_sound(const QuickWatchLimits& limits) const override {
+    const World& w = *world_;
+    const btMultiBody& body = *w.body;
+    // Every comparison is false for NaN, which physical_fault() then reports.
+    const btMatrix3x3 rotation(body.getWorldToBaseRot().inverse());  // world from base COM
+    const btVector3 z_row = rotation.getRow(2);
+    const double rise =
+        body.getBasePos().z() + z_row.dot(w.axle_in_com) - limits.rest_height;  // [m], of R
+    return z_row.dot(w.up_in_com) >= limits.min_up_z && std::abs(rise) <= limits.max_rise &&
+           body.getBaseVel().length2() <= limits.max_speed_squared &&
+           body.getBaseOmega().length2() <= limits.max_spin_squared;
+  }
+
+  // The physics alone, for the benchmark's baseline.
+  void step_bare(long long steps) {
+    for (long long s = 0; s < steps; ++s) world_->step();
+  }
+
+ private:
+  RobotDescription robot_;
+  PhysicsParams physics_;
+  std::unique_ptr<World> world_;
+};
+
 }  // namespace
 
-void BulletPlant::reset(const Pose2& pose) {
-  world_ = std::make_unique<World>(
-      odometry_geometry_, physics_,
-      contact_breaking_threshold(runaway_limits(robot_, physics_), physics_.dt));
-  World& w = *world_;
-  const Eigen::Isometry3d world_from_root = standing_pose(robot_, pose);
-  w.build_body(robot_, world_from_root, physics_);
-  w.add_colliders(robot_, world_from_root, physics_);
-  w.add_ground();
-  w.add_joint_constraints(robot_, physics_);
-
-  // Settle on the wheels with the motors holding still, then start the clock, the odometry
-  // and the fault watch.
-  step_physics(std::llround(physics_.settle_time / physics_.dt));
-  w.odometry.reset(this->pose());
-  w.start_watch(robot_, physics_);
-  for (World::Motor* m : {&w.left, &w.right}) {
-    m->previous_angle = m->sign * w.body->getJointPos(m->link);
-    m->torque_sum = 0.0;
-  }
-  w.period_steps = 0;
-  w.saturated_steps = 0;
-}
-
-void BulletPlant::World::start_watch(const RobotDescription& robot, const PhysicsParams& physics) {
-  rest_height = (root_pose() * robot.drive.axle_midpoint).z();
-  runaway = runaway_limits(robot, physics);
-  // The root is the base's COM frame turned by com.inverse(): its z axis there is the COM
-  // frame's rotation's last row.
-  const Eigen::Isometry3d& com = mass_frames[0].com;
-  quick.up_in_com = to_bt(Eigen::Vector3d(com.linear().row(2).transpose()));
-  quick.axle_in_com = to_bt(com.inverse() * robot.drive.axle_midpoint);
-  // 1e-9 (as a cosine, in metres and as a fraction of the limits) is millions of times the
-  // rounding of either computation; within it of a limit, physical_fault() decides.
-  constexpr double kMargin = 1e-9;
-  quick.min_up_z = std::cos(physics.max_tilt) + kMargin;
-  quick.max_rise = physics.max_height_change - kMargin;
-  const auto squared = [](double limit) {
-    const double below = limit * (1.0 - kMargin);
-    return below * below;
-  };
-  quick.max_speed_squared = squared(runaway.speed);
-  quick.max_spin_squared = squared(runaway.spin);
-  watching = true;
-}
-
-bool BulletPlant::World::clearly_sound() const {
-  // Every comparison is false for NaN, which physical_fault() then reports.
-  const btMatrix3x3 rotation(body->getWorldToBaseRot().inverse());  // world from base COM
-  const btVector3 z_row = rotation.getRow(2);
-  const double rise =
-      body->getBasePos().z() + z_row.dot(quick.axle_in_com) - rest_height;  // [m], of R
-  return z_row.dot(quick.up_in_com) >= quick.min_up_z && std::abs(rise) <= quick.max_rise &&
-         body->getBaseVel().length2() <= quick.max_speed_squared &&
-         body->getBaseOmega().length2() <= quick.max_spin_squared;
-}
-
-void BulletPlant::apply(const WheelSpeeds& target) {
-  World& w = *world_;
-  auto set = [](World::Motor& m, double speed) {
-    if (m.max_speed > 0.0) speed = std::clamp(speed, -m.max_speed, m.max_speed);
-    m.motor->setVelocityTarget(m.sign * speed);
-  };
-  set(w.left, target.left);
-  set(w.right, target.right);
-  w.period_steps = 0;
-  w.saturated_steps = 0;
-  w.left.torque_sum = 0.0;
-  w.right.torque_sum = 0.0;
-}
-
-void BulletPlant::step_physics(long long steps) {
-  World& w = *world_;
-  btMultiBody& body = *w.body;
-  for (long long s = 0; s < steps; ++s) {
-    stop_.throw_if_stopped();
-    w.step();
-    ++w.period_steps;
-    if (w.watching) {
-      ++w.steps_since_start;
-      if (!w.fault && !w.clearly_sound()) w.fault = physical_fault();
-    }
-    double travel[2];  // forward wheel travel over the step [rad]
-    int side = 0;
-    bool saturated = false;
-    for (World::Motor* m : {&w.left, &w.right}) {
-      const double impulse = m->motor->getAppliedImpulse(0);
-      m->torque_sum += m->sign * impulse;
-      saturated |= std::abs(impulse) >= m->max_impulse * (1.0 - 1e-9);
-      const double angle = m->sign * body.getJointPos(m->link);
-      travel[side++] = angle - m->previous_angle;
-      m->previous_angle = angle;
-    }
-    w.saturated_steps += saturated;
-    // Dead reckoning with the robot's believed geometry, at the encoder rate.
-    w.odometry.update(travel[1], travel[0]);
-  }
-}
+BulletPlant::BulletPlant(const RobotDescription& robot, const PhysicsParams& physics,
+                         const DiffDriveGeometry& odometry_geometry, StopToken stop)
+    : RigidBodyPlant("bullet", robot, physics, odometry_geometry, stop,
+                     std::make_unique<BulletEngine>(robot, physics)) {}
 
 void BulletPlant::step_bullet_only(long long steps) {
-  for (long long s = 0; s < steps; ++s) world_->step();
-}
-
-void BulletPlant::advance(double dt) { step_physics(std::llround(dt / physics_.dt)); }
-
-Pose2 BulletPlant::pose() const {
-  const Eigen::Isometry3d root = world_->root_pose();
-  const Eigen::Vector3d r = root * robot_.drive.axle_midpoint;
-  const Eigen::Matrix3d& rot = root.linear();
-  return {r.x(), r.y(), std::atan2(rot(1, 0), rot(0, 0))};
-}
-
-std::optional<WheelAngles> BulletPlant::wheel_angles() const {
-  // The angles of the last physics step, as its odometry read them.
-  return WheelAngles{world_->right.previous_angle, world_->left.previous_angle};
-}
-
-Pose2 BulletPlant::feedback_pose() const {
-  return physics_.feedback == Feedback::kOdometry ? world_->odometry.pose() : pose();
-}
-
-RobotSnapshot BulletPlant::snapshot() const {
-  RobotSnapshot s;
-  s.root = world_->root_pose();
-  s.joints.assign(robot_.joints.size(), 0.0);
-  for (std::size_t j = 0; j < robot_.joints.size(); ++j) {
-    if (robot_.joints[j].type != JointDescription::Type::kFixed) {
-      // joints[j] has links[j + 1] as its child, Bullet's link j; a wheel's sign is its own.
-      s.joints[j] = world_->body->getJointPos(static_cast<int>(j));
-    }
-  }
-  return s;
-}
-
-std::optional<std::string> BulletPlant::fault() const { return world_->fault; }
-
-std::optional<std::string> BulletPlant::physical_fault() const {
-  const World& w = *world_;
-  const btMultiBody& body = *w.body;
-  const Eigen::Isometry3d root = w.root_pose();
-  const double t = static_cast<double>(w.steps_since_start) * physics_.dt;  // [s]
-  // The chassis's up axis against the world's: the tilt whatever the heading.
-  const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
-  const double rise = (root * robot_.drive.axle_midpoint).z() - w.rest_height;
-  if (auto fault = posture_fault(tilt, rise, physics_, t)) return fault;
-  return runaway_fault(w.runaway, to_eigen(body.getBaseVel()).norm(),
-                       to_eigen(body.getBaseOmega()).norm(), t);
-}
-
-std::vector<std::string> BulletPlant::extra_channel_names() const {
-  return physics_channel_names();
-}
-
-void BulletPlant::extra_channels(std::span<double> out) const {
-  const World& w = *world_;
-  const btMultiBody& body = *w.body;
-  const Eigen::Isometry3d root = w.root_pose();
-  const Eigen::Matrix3d& rot = root.linear();
-  const Eigen::Vector3d r = root * robot_.drive.axle_midpoint;
-  const Eigen::Vector3d forward{rot(0, 0), rot(1, 0), 0.0};
-  const Eigen::Vector3d left{-forward.y(), forward.x(), 0.0};
-  const Eigen::Vector3d com = to_eigen(body.getBaseWorldTransform().getOrigin());
-  const Eigen::Vector3d velocity = to_eigen(body.getBaseVel());
-  const Eigen::Vector3d omega = to_eigen(body.getBaseOmega());
-  auto point_velocity = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    return velocity + omega.cross(p - com);
-  };
-  auto wheel = [&](const World::Motor& m, std::size_t joint) {
-    const double speed = m.sign * body.getJointVel(m.link);
-    const Eigen::Vector3d centre = root * robot_.joints[joint].origin.translation();
-    // Slip [m/s]: how much faster the tread turns than the wheel centre moves forward.
-    const double slip =
-        robot_.drive.wheel_radius * speed - point_velocity(centre).dot(forward.normalized());
-    const double torque = w.period_steps ? m.torque_sum / (w.period_steps * physics_.dt) : 0.0;
-    return std::array<double, 3>{speed, torque, slip};
-  };
-  const auto right_wheel = wheel(w.right, robot_.drive.right_joint);
-  const auto left_wheel = wheel(w.left, robot_.drive.left_joint);
-  const Pose2 truth = pose();
-  const double values[] = {
-      r.z(),
-      std::atan2(rot(2, 1), rot(2, 2)),
-      std::asin(std::clamp(-rot(2, 0), -1.0, 1.0)),
-      right_wheel[0],
-      left_wheel[0],
-      right_wheel[1],
-      left_wheel[1],
-      w.period_steps ? static_cast<double>(w.saturated_steps) / w.period_steps : 0.0,
-      right_wheel[2],
-      left_wheel[2],
-      point_velocity(r).dot(left.normalized()),
-      w.odometry.pose().x,
-      w.odometry.pose().y,
-      w.odometry.pose().theta,
-      std::hypot(w.odometry.pose().x - truth.x, w.odometry.pose().y - truth.y),
-      velocity.norm(),
-      kinetic_energy(body)};
-  std::copy(std::begin(values), std::end(values), out.begin());
+  static_cast<BulletEngine&>(engine()).step_bare(steps);
 }
 
 void register_bullet_plant(PlantRegistry& registry) {

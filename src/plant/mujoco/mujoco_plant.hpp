@@ -1,25 +1,23 @@
 #pragma once
 
-#include <memory>
-
 #include "core/stop.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
-#include "plant/plant.hpp"
 #include "plant/registry.hpp"
+#include "plant/rigid_body_plant.hpp"
 
 namespace wmr {
 
 /// The robot of a URDF in MuJoCo, a second physics engine beside Bullet: the same robot (built
 /// in memory as MJCF from the same RobotDescription, plant/mujoco/mjcf.hpp), the same settling,
-/// feedback, fault checks and extra log channels as BulletPlant, so that a difference between
-/// the two plants' logs is an engine's artifact, not the robot's.
+/// feedback, fault checks and extra log channels as BulletPlant (RigidBodyPlant's), so that a
+/// difference between the two plants' logs is an engine's artifact, not the robot's.
 ///
 /// MuJoCo steps at MujocoParams::timestep inside each advance(). The drive wheels are velocity
 /// motors of gain MujocoParams::wheel_kv whose torque is clamped to the joints' effort.
-class MujocoPlant final : public Plant {
+class MujocoPlant final : public RigidBodyPlant {
  public:
   /// Builds the MuJoCo model; throws InputError naming the URDF when MuJoCo refuses it.
   /// `odometry_geometry` is what the robot believes its r and b are (the controller's). The
@@ -27,41 +25,11 @@ class MujocoPlant final : public Plant {
   MujocoPlant(const RobotDescription& robot, const PhysicsParams& physics,
               const MujocoParams& mujoco, const DiffDriveGeometry& odometry_geometry,
               StopToken stop = {});
-  ~MujocoPlant() override;
-  MujocoPlant(const MujocoPlant&) = delete;
-  MujocoPlant& operator=(const MujocoPlant&) = delete;
-
-  std::string_view name() const override { return "mujoco"; }
-  void reset(const Pose2& pose) override;
-  void apply(const WheelSpeeds& target) override;
-  void advance(double dt) override;
-  Pose2 pose() const override;
-  Pose2 feedback_pose() const override;
-  std::optional<WheelAngles> wheel_angles() const override;
-  RobotSnapshot snapshot() const override;
-  std::optional<std::string> fault() const override;
-  std::vector<std::string> extra_channel_names() const override;
-  void extra_channels(std::span<double> out) const override;
-
-  /// Advances by exactly `steps` MuJoCo steps with the current targets.
-  void step_physics(long long steps);
-
-  /// The fault of the robot's state right now, if any (fault() keeps the first one seen
-  /// after any physics step since t = 0).
-  std::optional<std::string> physical_fault() const;
 
   /// The benchmark baseline: `steps` bare calls of mj_step on this model, without the plant's
   /// torque, odometry and fault bookkeeping. Leaves the plant's own state stale; reset()
   /// before using it as a plant again.
   void step_mujoco_only(long long steps);
-
- private:
-  struct World;
-  std::unique_ptr<World> world_;
-  RobotDescription robot_;
-  PhysicsParams physics_;
-  MujocoParams mujoco_;
-  StopToken stop_;
 };
 
 /// The MuJoCo library's version, "MuJoCo 2.2.2".
