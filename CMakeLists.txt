@@ -10,17 +10,7 @@ option(WMR_WERROR "Treat compiler warnings as errors" OFF)
 option(WMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WMR_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WMR_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
-option(WMR_WITH_BULLET "Build the Bullet physics plant (needs Bullet's float64 build)" ON)
 option(WMR_WITH_FRAMES "Build the off-screen frames (needs OSMesa and stb)" ON)
-# MuJoCo is built in by default wherever its library is found (Debian's libmujoco-dev).
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
-find_library(MUJOCO_LIBRARY mujoco)
-if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-  set(wmr_mujoco_found ON)
-else()
-  set(wmr_mujoco_found OFF)
-endif()
-option(WMR_WITH_MUJOCO "Build the MuJoCo physics plant (needs libmujoco)" ${wmr_mujoco_found})
 # The Python module is built by default wherever pybind11, Python's headers and numpy are found
 # (Debian's pybind11-dev, python3-dev, python3-numpy). The system interpreter is preferred to
 # any other python3 on PATH (a pyenv one may lack numpy).
@@ -83,20 +73,10 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(urdfdom REQUIRED IMPORTED_TARGET urdfdom tinyxml)
-if(WMR_WITH_BULLET)
-  pkg_check_modules(bullet REQUIRED IMPORTED_TARGET bullet-float64)
-endif()
-if(WMR_WITH_MUJOCO)
-  if(NOT wmr_mujoco_found)
-    message(FATAL_ERROR "WMR_WITH_MUJOCO is ON but MuJoCo (mujoco/mujoco.h, libmujoco) is not "
-                        "found: install libmujoco-dev or configure with -DWMR_WITH_MUJOCO=OFF")
-  endif()
-  # Debian's mujocoConfig.cmake names an include folder it does not install (libqhull_r),
-  # which CMake refuses, so the target is made here from the header and the library.
-  add_library(wmr_mujoco_library INTERFACE IMPORTED)
-  target_include_directories(wmr_mujoco_library SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(wmr_mujoco_library INTERFACE ${MUJOCO_LIBRARY})
-endif()
+# The plants (src/plant/list.cmake): each folder's plant.cmake declares its option
+# (WMR_WITH_BULLET, WMR_WITH_MUJOCO) and finds what its engine needs.
+include(cmake/plant_set.cmake)
+wmr_plant_set_declare(${PROJECT_SOURCE_DIR}/src/plant)
 if(WMR_WITH_FRAMES)
   pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
   pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)

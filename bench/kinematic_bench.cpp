@@ -10,7 +10,7 @@
 #include "core/diff_drive.hpp"
 #include "experiment/run.hpp"
 #include "output/log_csv.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"

@@ -1,11 +1,11 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
-foreach(part BULLET MUJOCO FRAMES)
-  if(WMR_WITH_${part})
-    set(WMR_WITH_${part}_VALUE 1)
-  else()
-    set(WMR_WITH_${part}_VALUE 0)
-  endif()
-endforeach()
+if(WMR_WITH_FRAMES)
+  set(WMR_WITH_FRAMES_VALUE 1)
+else()
+  set(WMR_WITH_FRAMES_VALUE 0)
+endif()
+# The plants' options, one line each, and the core sources of the plants built in.
+wmr_plant_set_sources(wmr_plant_core_sources WMR_PLANT_FEATURES)
 configure_file(wmr_features.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/wmr_features.hpp @ONLY)
 # The commit, looked up at every build; the header changes only with it.
 add_custom_target(wmr_git_commit
@@ -46,7 +46,8 @@ add_library(wmr_core STATIC
   control/controller_spec.cpp
   control/sampled_data.cpp
   control/drive_limits.cpp
-  plant/kinematic_plant.cpp
+  ${wmr_plant_core_sources}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/plant/plant_set.cpp
   plant/odometry.cpp
   plant/registry.cpp
   plant/rigid_body_plant.cpp
@@ -84,27 +85,10 @@ endif()
 target_link_libraries(wmr_core PUBLIC Eigen3::Eigen ${wmr_yaml_cpp} Threads::Threads ${CMAKE_DL_LIBS}
                                PRIVATE PkgConfig::urdfdom nlohmann_json::nlohmann_json wmr_warnings)
 
-# The physics plant: the only code that includes Bullet (float64 build). Programs load it as
-# the plugin libwmr_plant_bullet.so, from <build or install root>/lib/wmr, when a run uses it.
-if(WMR_WITH_BULLET)
-  add_library(wmr_bullet STATIC plant/bullet/bullet_plant.cpp plant/bullet/wheel_contact_solver.cpp)
-  target_link_libraries(wmr_bullet PUBLIC wmr_core PRIVATE PkgConfig::bullet wmr_warnings)
-  add_library(wmr_plant_bullet MODULE plant/bullet/plugin.cpp)
-  target_link_libraries(wmr_plant_bullet PRIVATE wmr_bullet wmr_warnings)
-  set_target_properties(wmr_plant_bullet PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
-                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/wmr)
-endif()
-
-# The second physics plant, MuJoCo: the only code that includes it. Loaded as the plugin
-# libwmr_plant_mujoco.so like the Bullet plant.
-if(WMR_WITH_MUJOCO)
-  add_library(wmr_mujoco STATIC plant/mujoco/mjcf.cpp plant/mujoco/mujoco_plant.cpp)
-  target_link_libraries(wmr_mujoco PUBLIC wmr_core PRIVATE wmr_mujoco_library wmr_warnings)
-  add_library(wmr_plant_mujoco MODULE plant/mujoco/plugin.cpp)
-  target_link_libraries(wmr_plant_mujoco PRIVATE wmr_mujoco wmr_warnings)
-  set_target_properties(wmr_plant_mujoco PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
-                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/wmr)
-endif()
+# The plants with an engine (src/plant/<name>/plant.cmake: ENGINE_SOURCES): each the static
+# library wmr_<name> and the plugin libwmr_plant_<name>.so, which programs load from <build or
+# install root>/lib/wmr when a run uses it; and the registry, plant/plant_set.{hpp,cpp}.
+wmr_plant_set_targets(${CMAKE_CURRENT_BINARY_DIR}/generated ${PROJECT_BINARY_DIR}/lib/wmr)
 
 # Plots through gnuplot (an external program; no GL).
 add_library(wmr_plot STATIC plot/plots.cpp plot/gnuplot.cpp)
@@ -141,7 +125,7 @@ add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experi
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS}
                                      PRIVATE nlohmann_json::nlohmann_json wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.
-foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
+foreach(plugin ${WMR_PLANT_PLUGINS} wmr_frames)
   if(TARGET ${plugin})
     add_dependencies(wmr_experiment ${plugin})
   endif()
@@ -191,7 +175,7 @@ include(CMakePackageConfigHelpers)
 # private to wmr, not libraries for others, so a multiarch CMAKE_INSTALL_LIBDIR
 # (lib/x86_64-linux-gnu) must not move them; only the public core library follows it.
 install(TARGETS wmr RUNTIME DESTINATION bin)
-foreach(plugin wmr_plant_bullet wmr_plant_mujoco wmr_frames)
+foreach(plugin ${WMR_PLANT_PLUGINS} wmr_frames)
   if(TARGET ${plugin})
     install(TARGETS ${plugin} LIBRARY DESTINATION lib/wmr)
   endif()
@@ -200,10 +184,13 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenarios
         DESTINATION share/wmr)
 install(TARGETS wmr_core wmr_warnings EXPORT wmrTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(wmr_engine_patterns "")
+foreach(folder ${WMR_PLANT_ENGINE_FOLDERS})
+  list(APPEND wmr_engine_patterns PATTERN ${folder} EXCLUDE)
+endforeach()
 foreach(layer core model trajectory control plant sim scenario output)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} DESTINATION include/wmr
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "bullet" EXCLUDE
-          PATTERN "mujoco" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" ${wmr_engine_patterns})
 endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp
               ${CMAKE_CURRENT_BINARY_DIR}/generated/wmr_features.hpp

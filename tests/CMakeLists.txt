@@ -95,6 +95,12 @@ add_test(NAME controller_registry
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/controller_registry_work
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_set/check.cmake)
+# A plant is its folder plus its line in src/plant/list.cmake.
+add_test(NAME plant_registry
+         COMMAND ${CMAKE_COMMAND} -DWMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plant_registry_work
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/plant_set/check.cmake)
 # Includes point down the layers only (see tests/layering.cmake).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                                -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)

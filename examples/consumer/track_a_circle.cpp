@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "core/paths.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/simulation.hpp"
 

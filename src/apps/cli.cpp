@@ -188,18 +188,32 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
   out << scenario.name << ": " << step_count(scenario.timing) + 1
       << " rows at dt = " << format_number(scenario.timing.dt) << " s, "
       << describe_controller(scenario.controller) << "\n";
-  out << std::left << std::setw(32) << "metric";
-  for (const PlantRun& p : run.plants) out << std::setw(16) << p.log.plant;
-  out << '\n';
-  const std::size_t count = run.plants.front().metrics.fields().size();
-  for (std::size_t i = 0; i < count; ++i) {
-    const MetricField head = run.plants.front().metrics.fields()[i];
-    const std::string label = head.unit.empty() ? head.name : head.name + " [" + head.unit + "]";
-    out << std::setw(32) << label;
-    for (const PlantRun& p : run.plants) {
-      const double v = p.metrics.fields()[i].value;
-      out << std::setw(16) << (std::isfinite(v) ? format_significant(v, 4) : "-");
+  // Columns of 32 and 16 characters, wider where a label, a plant's name or a value needs it,
+  // so that two columns always stay apart.
+  const auto& heads = run.plants.front().metrics.fields();
+  const auto label_of = [](const MetricField& head) {
+    return head.unit.empty() ? head.name : head.name + " [" + head.unit + "]";
+  };
+  const auto cell = [](double v) { return std::isfinite(v) ? format_significant(v, 4) : "-"; };
+  std::size_t label_width = 32;
+  std::size_t column_width = 16;
+  for (const MetricField& head : heads)
+    label_width = std::max(label_width, label_of(head).size() + 2);
+  for (const PlantRun& p : run.plants) {
+    column_width = std::max(column_width, p.log.plant.size() + 2);
+    for (const MetricField& f : p.metrics.fields()) {
+      column_width = std::max(column_width, cell(f.value).size() + 2);
     }
+  }
+  const auto label_column = static_cast<int>(label_width);
+  const auto plant_column = static_cast<int>(column_width);
+  out << std::left << std::setw(label_column) << "metric";
+  for (const PlantRun& p : run.plants) out << std::setw(plant_column) << p.log.plant;
+  out << '\n';
+  for (std::size_t i = 0; i < heads.size(); ++i) {
+    out << std::setw(label_column) << label_of(heads[i]);
+    for (const PlantRun& p : run.plants)
+      out << std::setw(plant_column) << cell(p.metrics.fields()[i].value);
     out << '\n';
   }
   for (const PlantPair& pair : run.pairs) {

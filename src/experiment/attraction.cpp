@@ -6,7 +6,7 @@
 #include "core/stop.hpp"
 #include "experiment/claims.hpp"
 #include "experiment/parallel.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
 

@@ -1,18 +1,15 @@
 #include "experiment/run.hpp"
 
 #include <algorithm>
-#include <map>
-#include <mutex>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "core/plugin.hpp"
 #include "core/text.hpp"
+#include "plant/plant_set.hpp"
 #include "plant/sensed_plant.hpp"
 #include "sim/physics_warnings.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
-#include "wmr_features.hpp"
 
 namespace wmr {
 
@@ -22,35 +19,6 @@ namespace {
 // distance: at 0.25 m/s and dt = 0.05 s that is a vertex every 3 mm, so cutting a sharp
 // corner costs under 2 mm.
 constexpr int kPathSamplesPerStep = 4;
-
-// The plants of a plugin library, loaded once (sweeps make plants on several threads).
-const PlantRegistry& plugin_plants(const std::string& library) {
-  static std::mutex mutex;
-  static std::map<std::string, PlantRegistry> loaded;
-  const std::lock_guard lock(mutex);
-  const auto found = loaded.find(library);
-  if (found != loaded.end()) return found->second;
-  using Register = void (*)(PlantRegistry*);
-  const auto add_plants = reinterpret_cast<Register>(plugin_symbol(library, "wmr_plants_v1"));
-  PlantRegistry registry;
-  add_plants(&registry);
-  return loaded.emplace(library, std::move(registry)).first->second;
-}
-
-// A plant of a plugin library, known by name and kind before the library is loaded.
-[[maybe_unused]] PlantEntry plugin_plant(const std::string& name, bool physics,
-                                         const std::string& library) {
-  const auto real = [=]() -> const PlantEntry& {
-    const PlantEntry* entry = plugin_plants(library).find(name);
-    if (!entry) throw InputError(library + " has no plant called " + name);
-    return *entry;
-  };
-  return {name, physics, [=] { return real().engine(); },
-          [=](const PlantSetup& setup) { return real().make(setup); },
-          [=](const PlantSetup& setup) {
-            if (real().check) real().check(setup);
-          }};
-}
 
 PlantSetup plant_setup(const Scenario& scenario, const StopToken& stop) {
   return {scenario.model.get(),
@@ -64,22 +32,6 @@ PlantSetup plant_setup(const Scenario& scenario, const StopToken& stop) {
 
 }  // namespace
 
-const PlantRegistry& builtin_plants() {
-  // One line per plant library built in.
-  static const PlantRegistry registry = [] {
-    PlantRegistry r;
-    register_kinematic_plant(r);
-#if WMR_WITH_BULLET
-    r.add(plugin_plant("bullet", true, "libwmr_plant_bullet.so"));
-#endif
-#if WMR_WITH_MUJOCO
-    r.add(plugin_plant("mujoco", true, "libwmr_plant_mujoco.so"));
-#endif
-    return r;
-  }();
-  return registry;
-}
-
 std::vector<std::string> plant_choices() {
   std::vector<std::string> choices;
   for (const PlantEntry& kind : builtin_plants().kinds()) choices.push_back(kind.name);
@@ -91,26 +43,28 @@ std::vector<std::string> plant_choices() {
 std::vector<std::string> parse_plant_names(const std::vector<std::string>& names) {
   const PlantRegistry& registry = builtin_plants();
   std::vector<bool> chosen(registry.kinds().size(), false);
-  const auto choose = [&](const std::string& name) {
+  const auto choose = [&](std::string_view name) {
     const PlantEntry* kind = registry.find(name);
     if (!kind) {
       std::string known;
       for (const std::string& choice : plant_choices())
         known += (known.empty() ? "" : ", ") + choice;
-      const bool missing = name == "bullet" || name == "mujoco";
+      const bool listed = find_plant_declaration(name) != nullptr;
       throw InputError("--plant: " +
-                       (missing ? "the " + name + " plant is not built into this wmr"
-                                : "unknown plant \"" + shown(name) + "\"") +
+                       (listed ? "the " + std::string(name) + " plant is not built into this wmr"
+                               : "unknown plant \"" + shown(std::string(name)) + "\"") +
                        "; expected one of " + known);
     }
     chosen[static_cast<std::size_t>(kind - registry.kinds().data())] = true;
   };
   for (const std::string& name : names) {
     if (name == "all") {
-      std::fill(chosen.begin(), chosen.end(), true);
+      for (std::size_t i = 0; i < chosen.size(); ++i) {
+        const PlantDeclaration* declared = find_plant_declaration(registry.kinds()[i].name);
+        if (declared && declared->in_all) chosen[i] = true;
+      }
     } else if (name == "both") {
-      choose("kinematic");
-      choose("bullet");
+      for (std::string_view part : kBothPlants) choose(part);
     } else {
       choose(name);
     }

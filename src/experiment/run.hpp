@@ -14,11 +14,9 @@
 
 namespace wmr {
 
-/// The plants built into this program (see plant/registry.hpp), in the order runs use them.
-const PlantRegistry& builtin_plants();
-
-/// The plants a --plant list names, in the registry's order, without repeats. Besides the
-/// plants' names it takes `both` (kinematic and bullet) and `all` (every plant built in).
+/// The plants a --plant list names, in the registry's order (builtin_plants(), plant/registry.hpp),
+/// without repeats. Besides the plants' names it takes `both` (the pair src/plant/list.cmake
+/// names, the ideal and the first physics robot) and `all` (every plant built in that joins it).
 /// Throws InputError on an unknown or missing plant.
 std::vector<std::string> parse_plant_names(const std::vector<std::string>& names);
 

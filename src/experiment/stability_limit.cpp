@@ -5,7 +5,7 @@
 
 #include "core/angles.hpp"
 #include "experiment/run.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
 #include "trajectory/mixed.hpp"

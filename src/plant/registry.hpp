@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -27,6 +28,21 @@ struct PlantSetup {
   std::optional<double> motor_time_constant;  // [s], the kinematic plant's wheel lag, if any
 };
 
+/// A plant of src/plant/list.cmake as its folder's plant.cmake declares it (the generated
+/// plant/plant_set.hpp holds them all): known by name whether or not this build has it.
+struct PlantDeclaration {
+  std::string_view name;          // what --plant and the files call it
+  std::string_view doc;           // what it is, one line
+  bool built = false;             // this build has it (its CMake option is on)
+  bool physics = false;           // steps a physics engine
+  bool in_all = true;             // --plant all runs it
+  std::array<float, 3> colour{};  // [0, 1] RGB of its body and trail in frames
+  std::string_view plugin;        // its engine's plugin library, or "" when built into wmr_core
+};
+
+/// The declaration of the listed plant called `name`, or null.
+const PlantDeclaration* find_plant_declaration(std::string_view name);
+
 /// One kind of plant a run can use, by name.
 struct PlantEntry {
   std::string name;      // "kinematic", "bullet", "mujoco": what --plant and the files call it
@@ -40,9 +56,9 @@ struct PlantEntry {
 };
 
 /// The closed set of plants built into this program, in the order runs use them (the ideal
-/// one first, the reference the others are compared with). Each plant library adds itself
-/// through one registration function (register_kinematic_plant, register_bullet_plant, ...);
-/// an engine's library is a plugin, loaded the first time one of its plants is made.
+/// one first, the reference the others are compared with): src/plant/list.cmake's. Each plant
+/// adds itself through its registration function, register_<name>_plant; an engine's plant
+/// lives in a plugin, loaded the first time one of its plants is made (plugin_plant).
 class PlantRegistry {
  public:
   void add(PlantEntry kind) { kinds_.push_back(std::move(kind)); }
@@ -54,7 +70,12 @@ class PlantRegistry {
   std::vector<PlantEntry> kinds_;
 };
 
-/// Adds the ideal kinematic unicycle, "kinematic".
-void register_kinematic_plant(PlantRegistry& registry);
+/// The entry of a plant that lives in a plugin (declaration.plugin), known by name and kind
+/// before the plugin is loaded: it loads the plugin when first asked for the engine, a plant
+/// or a check.
+PlantEntry plugin_plant(const PlantDeclaration& declaration);
+
+/// The plants built in (src/plant/list.cmake), made once.
+const PlantRegistry& builtin_plants();
 
 }  // namespace wmr

@@ -239,7 +239,7 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
     const LogRow& a = log.rows[row];
     const LogRow& b = log.rows[next];
     const Vec2 r = (1.0 - s) * a.pose.position() + s * b.pose.position();
-    const Eigen::Vector3f& colour = scene_colour::of_plant(log.plant);
+    const Eigen::Vector3f colour = scene_colour::of_plant(log.plant);
     if (!log.snapshots.empty()) {
       frame.robots.push_back(
           {job.model, blend(log.snapshots[row], log.snapshots[next], s), plant.ghost, colour});

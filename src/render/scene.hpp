@@ -3,11 +3,13 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "model/robot_snapshot.hpp"
+#include "plant/registry.hpp"
 
 namespace wmr {
 
@@ -60,17 +62,13 @@ inline const Eigen::Vector3f kTrail{0.10f, 0.25f, 0.95f};
 inline const Eigen::Vector3f kCarrot{1.00f, 0.55f, 0.00f};
 inline const Eigen::Vector3f kPanel{1.00f, 1.00f, 1.00f};  // the text panel below the scene
 inline const Eigen::Vector3f kText{0.10f, 0.10f, 0.10f};
-// One body and trail colour per plant, far from each other, the reference and the carrot.
-inline const Eigen::Vector3f kKinematic{0.60f, 0.30f, 0.80f};   // purple
-inline const Eigen::Vector3f kBullet{0.10f, 0.25f, 0.95f};      // blue
-inline const Eigen::Vector3f kMujoco{0.05f, 0.60f, 0.30f};      // green
-inline const Eigen::Vector3f kOtherPlant{0.40f, 0.40f, 0.40f};  // a plant not named above
-/// The body and trail colour of the plant called `plant`.
-inline const Eigen::Vector3f& of_plant(const std::string& plant) {
-  if (plant == "kinematic") return kKinematic;
-  if (plant == "bullet") return kBullet;
-  if (plant == "mujoco") return kMujoco;
-  return kOtherPlant;
+inline const Eigen::Vector3f kOtherPlant{0.40f, 0.40f, 0.40f};  // a plant not listed
+/// The body and trail colour of the plant called `plant`: its declaration's (src/plant/<name>/
+/// plant.cmake), each far from the others', the reference's and the carrot's.
+inline Eigen::Vector3f of_plant(std::string_view plant) {
+  const PlantDeclaration* declared = find_plant_declaration(plant);
+  if (!declared) return kOtherPlant;
+  return {declared->colour[0], declared->colour[1], declared->colour[2]};
 }
 }  // namespace scene_colour
 

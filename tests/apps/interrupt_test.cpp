@@ -15,7 +15,7 @@
 #include "control/controllers/carrot_iol.hpp"
 #include "core/stop.hpp"
 #include "output/output_dir.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "plot/plots.hpp"
 #include "sim/metrics.hpp"
 #include "sim/scoped_check_hook.hpp"

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "core/diff_drive.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
 

@@ -5,7 +5,7 @@
 #include "control/controller_spec.hpp"
 #include "core/diff_drive.hpp"
 #include "experiment/run.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "scenario/load.hpp"
 #include "sim/simulation.hpp"
 #include "test_support.hpp"

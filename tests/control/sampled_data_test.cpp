@@ -6,7 +6,7 @@
 
 #include "control/controllers/carrot_iol.hpp"
 #include "experiment/claims.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
 

@@ -6,6 +6,7 @@
 # WMR_SOURCE_DIR is the repository root, WORK_DIR a scratch folder of this test's own, GENERATOR
 # the CMake generator to configure the fixtures with.
 set(fixture ${CMAKE_CURRENT_LIST_DIR})
+include(${CMAKE_CURRENT_LIST_DIR}/../configure_fixtures.cmake)
 
 function(configure_fixture name list_text files out_result out_log)
   set(dir ${WORK_DIR}/${name})
@@ -15,29 +16,16 @@ function(configure_fixture name list_text files out_result out_log)
   foreach(file ${files})
     file(WRITE ${dir}/controllers/${file} "// fixture\n")
   endforeach()
-  execute_process(COMMAND ${CMAKE_COMMAND} -G ${GENERATOR} -S ${fixture} -B ${dir}/build
-                          -DWMR_SOURCE_DIR=${WMR_SOURCE_DIR} -DCONTROLLERS_DIR=${dir}/controllers
-                  RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  configure_project(${fixture} ${dir}/build result log -DWMR_SOURCE_DIR=${WMR_SOURCE_DIR}
+                    -DCONTROLLERS_DIR=${dir}/controllers)
   set(${out_result} ${result} PARENT_SCOPE)
-  string(REGEX REPLACE "[ \n]+" " " output "${output}")  # CMake wraps long messages
-  set(${out_log} "${output}" PARENT_SCOPE)
-endfunction()
-
-# Stops unless `text` holds `part`; `what` says what was looked for.
-function(expect_in text part what)
-  string(FIND "${text}" "${part}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "${what}:\n${text}")
-  endif()
+  set(${out_log} "${log}" PARENT_SCOPE)
 endfunction()
 
 # A fixture whose configure must stop with a message holding `part`.
 function(expect_refused name list_text files part)
   configure_fixture(${name} "${list_text}" "${files}" result log)
-  if(result EQUAL 0)
-    message(FATAL_ERROR "the fixture ${name} configured; it should stop with '${part}'")
-  endif()
-  expect_in("${log}" "${part}" "the fixture ${name}'s message does not say '${part}'")
+  expect_stopped(${name} "${result}" "${log}" "${part}")
 endfunction()
 
 # Two controllers, one of them a single header: both reach the tuple, in the list's order.

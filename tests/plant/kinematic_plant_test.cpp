@@ -1,4 +1,4 @@
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@
 #include "control/controllers/carrot_iol.hpp"
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
 

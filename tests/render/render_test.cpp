@@ -19,7 +19,7 @@
 #include "core/format.hpp"
 #include "core/process.hpp"
 #include "experiment/run.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "render/camera.hpp"
 #include "render/font.hpp"
 #include "render/frames.hpp"
@@ -313,7 +313,7 @@ TEST(Font, DrawsDejaVuSansCapitalsAtTheirSize) {
 TEST(TextPanel, SitsBelowTheSceneAndIsReadableAtTheFrameSize) {
   FrameContent frame;
   frame.time_text = "t = 12.35 s";
-  frame.labels = {{"bullet:  e_l = +0.012 m", scene_colour::kBullet, false}};
+  frame.labels = {{"bullet:  e_l = +0.012 m", scene_colour::of_plant("bullet"), false}};
   for (const int height : {480, 1080}) {
     const PanelLayout layout = panel_layout(frame, height);
     const int em = static_cast<int>(std::lround(height / 34.0));
@@ -376,8 +376,9 @@ TEST(FrameContentColours, EveryPlantHasItsOwnBodyTrailAndLegendColour) {
   const FrameContent frame = frame_content(three.job, *trajectory, 20.0);
   ASSERT_EQ(frame.robots.size(), 3u);
   ASSERT_EQ(frame.labels.size(), 3u);
-  const std::vector<Eigen::Vector3f> expected{scene_colour::kMujoco, scene_colour::kBullet,
-                                              scene_colour::kKinematic};
+  const std::vector<Eigen::Vector3f> expected{scene_colour::of_plant("mujoco"),
+                                              scene_colour::of_plant("bullet"),
+                                              scene_colour::of_plant("kinematic")};
   for (std::size_t i = 0; i < 3; ++i) {
     ASSERT_TRUE(frame.robots[i].body_colour.has_value());
     EXPECT_EQ(*frame.robots[i].body_colour, expected[i]) << i;
@@ -444,7 +445,8 @@ TEST(RenderFrames, TheTopCameraFramesEveryPathAboveThePanel) {
   for (const char* name : {"frame_00000.png", "frame_00020.png"}) {
     const Decoded image = decode(test::read_file(dir / name));
     for (const Eigen::Vector3f& colour :
-         {scene_colour::kReference, scene_colour::kBullet, scene_colour::kMujoco}) {
+         {scene_colour::kReference, scene_colour::of_plant("bullet"),
+          scene_colour::of_plant("mujoco")}) {
       const ColourBox box = colour_box(image, colour, 10, layout);
       EXPECT_GT(box.count, 50) << name << " " << colour.transpose();
       EXPECT_EQ(box.in_panel, 0) << name << " " << colour.transpose();

@@ -4,7 +4,7 @@
 
 #include "control/controllers/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 #include "trajectory/analytic.hpp"
 
 namespace wmr {

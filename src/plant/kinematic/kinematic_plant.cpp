@@ -1,4 +1,4 @@
-#include "plant/kinematic_plant.hpp"
+#include "plant/kinematic/kinematic_plant.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -71,6 +71,17 @@ RobotSnapshot KinematicPlant::snapshot() const {
     s.joints[model_->drive.right_joint] = right_angle_;
   }
   return s;
+}
+
+void register_kinematic_plant(PlantRegistry& registry) {
+  registry.add({"kinematic", false, [] { return std::string(); },
+                [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
+                  // The ideal robot has the model's true geometry; the controller may believe
+                  // otherwise.
+                  return std::make_unique<KinematicPlant>(
+                      setup.geometry, setup.model, runaway_limits(*setup.model, setup.physics),
+                      setup.motor_time_constant);
+                }});
 }
 
 }  // namespace wmr

@@ -3,6 +3,7 @@
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
 #include "plant/plant.hpp"
+#include "plant/registry.hpp"
 #include "plant/runaway.hpp"
 
 namespace wmr {
@@ -55,5 +56,8 @@ class KinematicPlant final : public Plant {
   double left_angle_ = 0.0;           // [rad]
   double right_angle_ = 0.0;          // [rad]
 };
+
+/// Adds the ideal kinematic unicycle, "kinematic".
+void register_kinematic_plant(PlantRegistry& registry);
 
 }  // namespace wmr

@@ -1,0 +1,12 @@
+# A project of nothing but cmake/plant_set.cmake, configured by check.cmake on fixture folders.
+cmake_minimum_required(VERSION 3.22)
+project(plant_set_fixture CXX)
+include(${WMR_SOURCE_DIR}/cmake/plant_set.cmake)
+add_library(wmr_core INTERFACE)
+add_library(wmr_warnings INTERFACE)
+wmr_plant_set_declare(${PLANTS_DIR})
+wmr_plant_set_sources(core_sources features)
+wmr_plant_set_targets(${CMAKE_BINARY_DIR}/generated ${CMAKE_BINARY_DIR}/lib)
+file(WRITE ${CMAKE_BINARY_DIR}/sources.txt "${core_sources}")
+file(WRITE ${CMAKE_BINARY_DIR}/features.txt "${features}")
+file(WRITE ${CMAKE_BINARY_DIR}/plugins.txt "${WMR_PLANT_PLUGINS}")
