@@ -12,18 +12,34 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Each phase's wall time goes to stderr, for docs/testing.md.
+phase_start=$SECONDS
+phase() {
+  echo "test.sh: $1 took $((SECONDS - phase_start)) s (total $SECONDS s)" >&2
+  phase_start=$SECONDS
+}
+
 scripts/setup.sh
+phase setup
 cmake --preset dev
 cmake --build --preset dev
+phase "dev build"
 ctest --preset dev
+phase "dev tests"
 scripts/lint.sh
+phase lint
 
 cmake --preset minimal
 cmake --build --preset minimal
+phase "minimal build"
 ctest --preset minimal
+phase "minimal tests"
 
 cmake --preset asan
 cmake --build --preset asan
+phase "asan build"
 ctest --preset asan
+phase "asan tests"
 
 scripts/fuzz.sh "${WMR_TEST_FUZZ_RUNS:-50000}"
+phase fuzz
