@@ -28,13 +28,14 @@ const Scenario& mixed() {
 constexpr double kSimulated = 40.0;  // [s], the mixed scenario's duration
 
 MujocoPlant mujoco_plant() {
-  return MujocoPlant(*mixed().model, mixed().physics, mixed().mujoco, mixed().controller_geometry);
+  return MujocoPlant(*mixed().model, mixed().physics, std::get<MujocoParams>(mixed().plants),
+                     mixed().controller_geometry);
 }
 
 // 40 s of bare mj_step calls at constant wheel speeds after one reset (0.2 s of settling).
 void BM_MujocoRawSteps40s(benchmark::State& state) {
   MujocoPlant plant = mujoco_plant();
-  const auto steps = std::llround(kSimulated / mixed().mujoco.timestep);
+  const auto steps = std::llround(kSimulated / std::get<MujocoParams>(mixed().plants).timestep);
   for (auto _ : state) {
     plant.reset(mixed().initial_pose);
     plant.apply({2.6, 2.4});

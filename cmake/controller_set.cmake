@@ -1,6 +1,8 @@
 # Writes <generated>/control/controller_set.hpp from src/control/controllers/list.cmake: the
 # controllers' includes and the tuple of their parameter structs, so that adding a controller
 # is its file plus its line in the list. Sets WMR_CONTROLLER_SOURCES to the sources to compile.
+include(${CMAKE_CURRENT_LIST_DIR}/names.cmake)
+
 function(wmr_controller_set controllers_dir generated_dir)
   include(${controllers_dir}/list.cmake)  # an included file reconfigures when it changes
   # A file nobody listed would be a controller, or part of one, that silently does not exist;
@@ -25,15 +27,8 @@ function(wmr_controller_set controllers_dir generated_dir)
     if(NOT EXISTS ${controllers_dir}/${name}.hpp)
       message(FATAL_ERROR "${controllers_dir}/list.cmake: ${name} has no header ${name}.hpp")
     endif()
-    # snake_case to CamelCase: carrot_iol gives CarrotIolParams.
-    string(REPLACE "_" ";" words "${name}")
-    set(type "")
-    foreach(word ${words})
-      string(SUBSTRING "${word}" 0 1 first)
-      string(SUBSTRING "${word}" 1 -1 rest)
-      string(TOUPPER "${first}" first)
-      string(APPEND type "${first}${rest}")
-    endforeach()
+    # carrot_iol gives CarrotIolParams.
+    wmr_camel_case(${name} type)
     string(APPEND type "Params")
     string(APPEND includes "#include \"control/controllers/${name}.hpp\"\n")
     list(APPEND types "${type}")

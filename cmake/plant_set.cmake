@@ -1,3 +1,5 @@
+include(${CMAKE_CURRENT_LIST_DIR}/names.cmake)
+
 # The plants of src/plant/list.cmake, as controller_set.cmake does it for the controllers: a plant
 # is its folder src/plant/<name>/ plus its line in the list. The folder's plant.cmake declares
 # the plant with wmr_plant(); this file checks the declarations, makes the libraries and writes
@@ -15,7 +17,11 @@
 #                              libwmr_plant_<name>.so that programs load when a run uses it
 #   [ENGINE_LIBRARIES t ...]   what the engine code links (PRIVATE)
 # )
-# Its header <name>/<name>_plant.hpp declares register_<name>_plant(PlantRegistry&).
+# Its header <name>/<name>_plant.hpp declares register_<name>_plant(PlantRegistry&). A plant with
+# settings of its own (a scenario section named after it) has <name>/<name>_params.hpp, which
+# declares <Name>Params (kName, kDoc, fields(); its own step: kStepKey, step(), default_step(),
+# and kIterationsKey, iterations_per_step()); it is compiled into every layer that reads
+# scenarios, so it holds no engine code.
 
 # Pass 1, at the top level before the options are used: reads the list and every declaration.
 macro(wmr_plant_set_declare plants_dir)
@@ -33,6 +39,10 @@ macro(wmr_plant_set_declare plants_dir)
     message(FATAL_ERROR "${plants_dir}/list.cmake: WMR_PLANTS lists no plant")
   endif()
   set(WMR_PLANTS_DIR ${plants_dir})
+  if(NOT WMR_PLANT_BOTH)
+    message(FATAL_ERROR "${plants_dir}/list.cmake: WMR_PLANT_BOTH (the plants --plant both "
+                        "stands for) is not set")
+  endif()
   foreach(wmr_plant_name ${WMR_PLANT_BOTH})
     if(NOT wmr_plant_name IN_LIST WMR_PLANTS)
       message(FATAL_ERROR "${plants_dir}/list.cmake: WMR_PLANT_BOTH names ${wmr_plant_name}, "
@@ -136,8 +146,9 @@ function(wmr_plant_set_sources out_sources out_features)
 endfunction()
 
 # Pass 2, in src/: the engine libraries and plugins, and the generated registry. Sets
-# WMR_PLANT_PLUGINS to the plugin targets and WMR_PLANT_ENGINE_FOLDERS to the folders of the
-# plants with an engine (whose headers are no part of the installed core).
+# WMR_PLANT_PLUGINS to the plugin targets, WMR_PLANT_ENGINE_FOLDERS to the folders of the
+# plants with an engine (whose headers are no part of the installed core, but for their
+# settings) and WMR_PLANT_SETTINGS to the plants with settings of their own.
 function(wmr_plant_set_targets generated_dir plugin_dir)
   set(plugins "")
   set(engine_folders "")
@@ -202,6 +213,42 @@ extern \"C\" __attribute__((visibility(\"default\"))) void wmr_plants_v1(wmr::Pl
       string(APPEND registrations "  register_${name}_plant(registry);\n")
     endif()
   endforeach()
+  # Every listed plant's settings, built in or not, so that a scenario reads the same keys in
+  # every build (a plant not built in is refused by --plant, not by its keys).
+  set(settings_plants "")
+  set(settings_includes "")
+  set(settings_types "")
+  set(settings_checks "")
+  foreach(name ${WMR_PLANTS})
+    if(NOT EXISTS ${WMR_PLANTS_DIR}/${name}/${name}_params.hpp)
+      continue()
+    endif()
+    wmr_camel_case(${name} type)
+    string(APPEND type "Params")
+    list(APPEND settings_plants ${name})
+    string(APPEND settings_includes "#include \"plant/${name}/${name}_params.hpp\"\n")
+    list(APPEND settings_types ${type})
+    string(APPEND settings_checks
+           "static_assert(${type}::kName == std::string_view(\"${name}\"),\n"
+           "              \"${name}_params.hpp: ${type}::kName must be its plant's name\");\n")
+  endforeach()
+  list(JOIN settings_types ", " settings_list)
+  file(CONFIGURE OUTPUT ${generated_dir}/plant/plant_settings.hpp @ONLY CONTENT
+"#pragma once
+// Written by CMake (cmake/plant_set.cmake) from src/plant/list.cmake.
+
+#include <string_view>
+#include <tuple>
+
+@settings_includes@
+namespace wmr {
+
+/// The plants' own settings, one scenario section each, in the list's order.
+using PlantParamsSet = std::tuple<@settings_list@>;
+
+@settings_checks@
+}  // namespace wmr
+")
   list(LENGTH WMR_PLANTS count)
   list(LENGTH WMR_PLANT_BOTH both_count)
   list(JOIN WMR_PLANT_BOTH "\", \"" both)
@@ -243,4 +290,5 @@ void register_builtin_plants(PlantRegistry& registry) {
 ")
   set(WMR_PLANT_PLUGINS ${plugins} PARENT_SCOPE)
   set(WMR_PLANT_ENGINE_FOLDERS ${engine_folders} PARENT_SCOPE)
+  set(WMR_PLANT_SETTINGS ${settings_plants} PARENT_SCOPE)
 endfunction()

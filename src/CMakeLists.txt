@@ -198,6 +198,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp
         DESTINATION include/wmr)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/control/controller_set.hpp
         DESTINATION include/wmr/control)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/plant/plant_settings.hpp
+        DESTINATION include/wmr/plant)
+foreach(plant ${WMR_PLANT_SETTINGS})
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/plant/${plant}/${plant}_params.hpp
+          DESTINATION include/wmr/plant/${plant})
+endforeach()
 install(EXPORT wmrTargets NAMESPACE wmr:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wmr)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/wmrConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/wmrConfig.cmake

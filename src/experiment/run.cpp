@@ -26,7 +26,7 @@ PlantSetup plant_setup(const Scenario& scenario, const StopToken& stop) {
           scenario.controller_geometry,
           scenario.physics,
           stop,
-          scenario.mujoco,
+          scenario.plants,
           scenario.robot_params.motor_time_constant};
 }
 
@@ -119,17 +119,49 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
 
 namespace {
 
-// A run of `plant` that needs `steps` physics steps, `key` [s] apart, past the budget.
-[[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant, const char* key,
-                                double steps) {
-  throw InputError(
-      shown(scenario.source.string(), 200) + ": " + key + ": the " + plant + " run needs " +
-      describe_count(steps) + " physics steps (physics.settle_time and duration over " + key +
-      "); the limit is " + std::to_string(kMaxPhysicsSteps) +
-      (plant == "mujoco" ? "; mujoco.timestep is " + format_number(scenario.mujoco.timestep) +
-                               " s, by default shorter where the wheels may slide "
-                               "(wmr keys)"
-                         : std::string()));
+// The physics step of plant `name` and its budgets' keys: its own settings' step
+// (plant/<name>/<name>_params.hpp: kStepKey, kIterationsKey), or physics.dt and
+// physics.solver_iterations.
+struct PlantStep {
+  double step = 0.0;  // [s]
+  std::string step_key;
+  int iterations = 0;  // solver iterations that every step runs
+  std::string iterations_key;
+  bool own = false;  // the plant's own step, whose default depends on the robot
+};
+
+PlantStep plant_step(const Scenario& scenario, std::string_view name) {
+  PlantStep found{scenario.physics.dt, "physics.dt", scenario.physics.solver_iterations,
+                  "physics.solver_iterations"};
+  std::apply(
+      [&](const auto&... own) {
+        const auto look = [&](const auto& settings) {
+          using Settings = std::decay_t<decltype(settings)>;
+          if constexpr (requires { Settings::kStepKey; }) {
+            if (Settings::kName != name) return;
+            const std::string section(Settings::kName);
+            found = {settings.step(), section + "." + std::string(Settings::kStepKey),
+                     settings.iterations_per_step(),
+                     section + "." + std::string(Settings::kIterationsKey), true};
+          }
+        };
+        (look(own), ...);
+      },
+      scenario.plants);
+  return found;
+}
+
+// A run of `plant` that needs `steps` physics steps of `step` past the budget.
+[[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant,
+                                const PlantStep& step, double steps) {
+  throw InputError(shown(scenario.source.string(), 200) + ": " + step.step_key + ": the " + plant +
+                   " run needs " + describe_count(steps) +
+                   " physics steps (physics.settle_time and duration over " + step.step_key +
+                   "); the limit is " + std::to_string(kMaxPhysicsSteps) +
+                   (step.own ? "; " + step.step_key + " is " + format_number(step.step) +
+                                   " s, by default shorter where the wheels may slide "
+                                   "(wmr keys)"
+                             : std::string()));
 }
 
 }  // namespace
@@ -138,25 +170,15 @@ void check_run_budget(const Scenario& scenario, const std::vector<std::string>& 
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
     if (!kind || !kind->physics) continue;
-    // MuJoCo steps at its own mujoco.timestep, every other engine at physics.dt.
-    const bool own_step = name == "mujoco";
-    const char* key = own_step ? "mujoco.timestep" : "physics.dt";
-    const double steps =
-        physics_step_count(scenario.physics, scenario.timing.duration,
-                           own_step ? scenario.mujoco.timestep : scenario.physics.dt);
+    const PlantStep step = plant_step(scenario, name);
+    const double steps = physics_step_count(scenario.physics, scenario.timing.duration, step.step);
     if (!(steps <= static_cast<double>(kMaxPhysicsSteps)))
-      refuse_budget(scenario, name, key, steps);
-    // Each step's solver iterations (MuJoCo's main solver stops at its tolerance; its no-slip
-    // pass runs every iteration it is given).
-    const char* iterations_key =
-        own_step ? "mujoco.noslip_iterations" : "physics.solver_iterations";
-    const int per_step =
-        own_step ? scenario.mujoco.noslip_iterations : scenario.physics.solver_iterations;
-    if (!(steps * per_step <= kMaxSolverIterations)) {
-      throw InputError(shown(scenario.source.string(), 200) + ": " + iterations_key + ": the " +
-                       name + " run needs " + describe_count(steps * per_step) +
+      refuse_budget(scenario, name, step, steps);
+    if (!(steps * step.iterations <= kMaxSolverIterations)) {
+      throw InputError(shown(scenario.source.string(), 200) + ": " + step.iterations_key +
+                       ": the " + name + " run needs " + describe_count(steps * step.iterations) +
                        " solver iterations (" + describe_count(steps) + " physics steps of " +
-                       std::to_string(per_step) + "); the limit is " +
+                       std::to_string(step.iterations) + "); the limit is " +
                        describe_count(kMaxSolverIterations));
     }
   }

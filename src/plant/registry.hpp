@@ -11,9 +11,9 @@
 #include "core/stop.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
-#include "plant/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
 #include "plant/plant.hpp"
+#include "plant/plant_settings.hpp"
 
 namespace wmr {
 
@@ -23,8 +23,8 @@ struct PlantSetup {
   DiffDriveGeometry geometry;               // the true r and b, the model's
   DiffDriveGeometry believed_geometry;      // what the controller (and odometry) believe
   PhysicsParams physics;
-  StopToken stop;       // long physics work (settling, sub-steps) stops for it
-  MujocoParams mujoco;  // the MuJoCo plant's own settings
+  StopToken stop;           // long physics work (settling, sub-steps) stops for it
+  PlantParamsSet settings;  // each plant's own settings (plant/<name>/<name>_params.hpp)
   std::optional<double> motor_time_constant;  // [s], the kinematic plant's wheel lag, if any
 };
 

@@ -169,7 +169,7 @@ std::optional<std::string> RigidBodyPlant::physical_fault() const {
   const double tilt = std::acos(std::clamp(root.linear()(2, 2), -1.0, 1.0));
   const double rise = (root * robot_.drive.axle_midpoint).z() - quick_.rest_height;
   if (auto fault = posture_fault(tilt, rise, physics_, t)) return fault;
-  return runaway_fault(runaway_, engine_->point_velocity(engine_->chassis_com()).norm(),
+  return runaway_fault(runaway_, engine_->chassis_com_velocity().norm(),
                        engine_->chassis_omega().norm(), t);
 }
 

@@ -74,6 +74,9 @@ class RigidBodyEngine {
   virtual Eigen::Vector3d chassis_com() const = 0;
   /// The velocity [m/s] of the chassis's point now at world position `point`.
   virtual Eigen::Vector3d point_velocity(const Eigen::Vector3d& point) const = 0;
+  /// The velocity of the chassis's centre of mass [m/s], as the engine keeps it (the fault
+  /// watch's speed; point_velocity(chassis_com()) may differ from it in the last bits).
+  virtual Eigen::Vector3d chassis_com_velocity() const = 0;
   /// The chassis's angular velocity in the world [rad/s].
   virtual Eigen::Vector3d chassis_omega() const = 0;
   /// The kinetic energy of every link [J].

@@ -173,17 +173,28 @@ bool divides(double period, double step) {
   return std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio && ratio >= 1.0;
 }
 
-// The controller periods must hold a whole number of physics steps, of each engine.
+// The controller periods must hold a whole number of physics steps, of each engine: physics.dt,
+// and the step of each plant that has its own.
 void check_physics_steps(YamlFields& top, const Scenario& scenario) {
-  const auto check_step = [&](const char* section, const char* key, double step) {
+  const auto check_step = [&](std::string_view section, std::string_view key, double step) {
     if (!divides(scenario.timing.dt, step)) {
-      top.fail(section, std::string(key) + " (" + format_number(step) +
+      top.fail(section, std::string(section) + "." + std::string(key) + " (" + format_number(step) +
                             " s) must divide controller.dt (" + format_number(scenario.timing.dt) +
                             " s) a whole number of times");
     }
   };
-  check_step("physics", "physics.dt", scenario.physics.dt);
-  check_step("mujoco", "mujoco.timestep", scenario.mujoco.timestep);
+  check_step("physics", "dt", scenario.physics.dt);
+  std::apply(
+      [&](const auto&... own) {
+        const auto check = [&](const auto& settings) {
+          using Settings = std::decay_t<decltype(settings)>;
+          if constexpr (requires { Settings::kStepKey; }) {
+            check_step(Settings::kName, Settings::kStepKey, settings.step());
+          }
+        };
+        (check(own), ...);
+      },
+      scenario.plants);
 }
 
 // Each cap of the frames holds alone, but their product is the work: bound it up front.
@@ -383,37 +394,6 @@ ReadContext read_context(const YAML::Node& root) {
   return context;
 }
 
-// [s], the MuJoCo step the scenario's robot needs by default. MuJoCo's velocity servo is
-// integrated explicitly, stable only while wheel_kv step / I < 2 for the inertia I it drives:
-// a gripping wheel drives the robot's mass behind it, but a sliding one only its own (0.33 ms
-// at most on the shipped robot, against the 2.5 ms default), and at the default step it
-// chatters at full torque and seldom grips again. Measured on the mixed path
-// (docs/physics-mujoco.md), the default step is 5 mm RMS or more off a 0.1 ms run at friction
-// up to 1.1 times the grip limit, 2 to 4 mm at 1.25 to 1.45 times, 0.6 mm at 1.8 times (the
-// default friction). Below kSlidingFrictionMargin times the limit, the step is cut to 3/4 of
-// the free wheel's stability limit, which stays within 2 mm of the 0.1 ms run at every friction.
-double default_mujoco_step(const Scenario& scenario) {
-  constexpr double kShareOfStabilityLimit = 0.75;
-  const double preferred = MujocoParams{}.timestep;
-  const PhysicsParams& physics = scenario.physics;
-  // Values that the checks after this refuse leave the default for them to name.
-  if (!scenario.model || !(physics.friction >= 0.0) || !(scenario.mujoco.wheel_kv > 0.0)) {
-    return preferred;
-  }
-  const RobotDescription& robot = *scenario.model;
-  double grip_limit = 0.0;
-  try {
-    grip_limit = wheels_grip_limit(scenario);
-  } catch (const std::logic_error&) {
-    return preferred;  // no contact behind the axle: no prediction; the slip warning remains
-  }
-  if (!(physics.friction < kSlidingFrictionMargin * grip_limit)) return preferred;
-  const double wheel_inertia = std::min(axle_inertia(robot, robot.drive.left_joint),
-                                        axle_inertia(robot, robot.drive.right_joint));
-  const double stable = 2.0 * wheel_inertia / scenario.mujoco.wheel_kv;  // [s]
-  return std::min(preferred, kShareOfStabilityLimit * stable);
-}
-
 // An engine step that the scenario leaves to its default becomes the largest step, at most
 // the default, that divides controller.dt: a 0.01 s controller period gets Bullet steps of
 // 1/300 s instead of a refusal. A step the scenario gives is checked, never changed.
@@ -427,8 +407,21 @@ void fit_default_steps(const YAML::Node& root, Scenario& scenario) {
     return scenario.timing.dt / std::ceil(scenario.timing.dt / preferred);
   };
   if (!given("physics", "dt")) scenario.physics.dt = fitted(scenario.physics.dt);
-  if (!given("mujoco", "timestep"))
-    scenario.mujoco.timestep = fitted(default_mujoco_step(scenario));
+  // A plant with a step of its own (plant/<name>/<name>_params.hpp) chooses its default.
+  std::apply(
+      [&](auto&... own) {
+        const auto fit = [&](auto& settings) {
+          using Settings = std::decay_t<decltype(settings)>;
+          if constexpr (requires { Settings::kStepKey; }) {
+            if (!given(Settings::kName.data(), Settings::kStepKey.data())) {
+              settings.step() =
+                  fitted(settings.default_step(scenario.model.get(), scenario.physics));
+            }
+          }
+        };
+        (fit(own), ...);
+      },
+      scenario.plants);
 }
 
 // The name and the start pose, checked before the robot and the trajectory are loaded.

@@ -34,8 +34,4 @@ double drive_wheel_effort(const Scenario& scenario);
 /// contact behind its axle.
 double wheels_grip_limit(const Scenario& scenario);
 
-/// Below this many times wheels_grip_limit, a wheel may slide in the corners, and MuJoCo's
-/// default step is cut to what a sliding wheel's servo needs (docs/physics-mujoco.md).
-inline constexpr double kSlidingFrictionMargin = 1.5;
-
 }  // namespace wmr

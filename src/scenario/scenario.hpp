@@ -10,8 +10,8 @@
 #include "core/params.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
-#include "plant/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
+#include "plant/plant_settings.hpp"
 #include "plant/sensor_params.hpp"
 #include "scenario/render_params.hpp"
 #include "sim/metrics.hpp"
@@ -98,7 +98,7 @@ struct Scenario {
   bool allow_unstable_gains = false;  // lets gains have the sign that does not converge
   TrajectoryParams trajectory;
   PhysicsParams physics;  // the physics plant's settings, and every plant's runaway limits
-  MujocoParams mujoco;    // the MuJoCo plant's own settings
+  PlantParamsSet plants;  // each plant's own settings, a section each (plant/<name>/)
   SensorParams sensors;   // latency and encoders between every plant and the controller
   MetricsParams metrics;
   RenderParams render;  // frames; enabled by a `render:` section or --render
@@ -136,7 +136,14 @@ struct Scenario {
                                   .doc = "the time-parametrised reference of the carrot",
                                   .required = true});
     nested(v, s.physics, {.name = "physics", .doc = "the physics plants"});
-    nested(v, s.mujoco, {.name = "mujoco", .doc = "the MuJoCo plant's own settings"});
+    std::apply(
+        [&](auto&... own) {
+          (nested(v, own,
+                  {.name = std::decay_t<decltype(own)>::kName,
+                   .doc = std::decay_t<decltype(own)>::kDoc}),
+           ...);
+        },
+        s.plants);
     nested(v, s.sensors,
            {.name = "sensors",
             .doc = "feedback latency and wheel encoders, on every plant; none by default"});

@@ -258,7 +258,7 @@ std::vector<Pose2> turned_mixed_in_own_frame(double angle, const std::string& ef
                             format_number(angle) + "]"},
        {"duration", "12"},
        {"physics.wheel_effort", effort}});
-  MujocoPlant plant(*scenario.model, scenario.physics, scenario.mujoco,
+  MujocoPlant plant(*scenario.model, scenario.physics, std::get<MujocoParams>(scenario.plants),
                     scenario.controller_geometry);
   const PlantRun run = run_plant(scenario, plant);
   EXPECT_FALSE(run.log.failure);

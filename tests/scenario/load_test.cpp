@@ -314,9 +314,9 @@ TEST(LoadScenario, DefaultEngineStepsFitTheControllerPeriod) {
   EXPECT_EQ(parse(kValid).physics.dt, 1.0 / 240.0);
   const Scenario fast = parse(kValid, {{"controller.dt", "0.01"}});
   EXPECT_DOUBLE_EQ(fast.physics.dt, 0.01 / 3.0);
-  EXPECT_EQ(fast.mujoco.timestep, 0.0025);  // 4 steps: the default divides
+  EXPECT_EQ(std::get<MujocoParams>(fast.plants).timestep, 0.0025);  // 4 steps: the default divides
   const Scenario odd = parse(kValid, {{"controller.dt", "0.007"}});
-  EXPECT_DOUBLE_EQ(odd.mujoco.timestep, 0.007 / 3.0);
+  EXPECT_DOUBLE_EQ(std::get<MujocoParams>(odd.plants).timestep, 0.007 / 3.0);
   EXPECT_DOUBLE_EQ(odd.physics.dt, 0.007 / 2.0);
 }
 
@@ -336,10 +336,10 @@ TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
   const double grip =
       1.0 / (0.5 * (5.05 - (3.9 * 0.10 + 0.05 * 0.295 + 0.1 * 0.31) / 0.31) * 9.81 * 0.1);
   const double limit = 0.75 * 2.0 * 0.0025;  // over wheel_kv [s]
-  EXPECT_EQ(parse(kValid).mujoco.timestep, 0.0025);
+  EXPECT_EQ(std::get<MujocoParams>(parse(kValid).plants).timestep, 0.0025);
   const auto at = [](double friction, std::vector<Override> more = {}) {
     more.push_back({"physics.friction", format_number(friction)});
-    return parse(kValid, more).mujoco.timestep;
+    return std::get<MujocoParams>(parse(kValid, more).plants).timestep;
   };
   EXPECT_EQ(at(1.5 * grip * 1.001), 0.0025);
   EXPECT_DOUBLE_EQ(at(1.5 * grip * 0.999), limit / 15.0);

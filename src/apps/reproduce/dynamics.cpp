@@ -7,6 +7,7 @@
 #include "core/format.hpp"
 #include "model/static_load.hpp"
 #include "output/output_dir.hpp"
+#include "plant/mujoco/mujoco_params.hpp"
 #include "sim/engine_agreement.hpp"
 
 namespace wmr::reproduce {
@@ -116,7 +117,9 @@ TemplateValues grip_values(const ReportContext& ctx) {
   // MuJoCo's default step where a wheel may slide (scenario/load.cpp), as a scenario far
   // below the grip limit shows it.
   const double sliding_step =
-      load_scenario(ctx.scenarios / "mixed.yaml", {{"physics.friction", "0.01"}}).mujoco.timestep;
+      std::get<MujocoParams>(
+          load_scenario(ctx.scenarios / "mixed.yaml", {{"physics.friction", "0.01"}}).plants)
+          .timestep;
   return {{"sliding_mujoco_step_ms", format_number(1e3 * sliding_step)},
           {"wheel_load_n", format_number(std::round(10 * load) / 10)},
           {"wheel_radius_m", format_number(radius)},

@@ -391,6 +391,11 @@ class BulletEngine final : public RigidBodyEngine {
     return to_eigen(world_->body->getBaseVel()) + chassis_omega().cross(point - chassis_com());
   }
 
+  // Bullet keeps the base's state at its centre of mass.
+  Eigen::Vector3d chassis_com_velocity() const override {
+    return to_eigen(world_->body->getBaseVel());
+  }
+
   Eigen::Vector3d chassis_omega() const override { return to_eigen(world_->body->getBaseOmega()); }
 
   double kinetic_energy() const override { return link_kinetic_energy(*world_->body); }

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "model/robot_description.hpp"
-#include "plant/mujoco_params.hpp"
+#include "plant/mujoco/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
 
 namespace wmr {

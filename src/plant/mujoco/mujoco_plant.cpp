@@ -240,6 +240,13 @@ class MujocoEngine final : public RigidBodyEngine {
     return Eigen::Vector3d(qvel[0], qvel[1], qvel[2]) + chassis_omega().cross(point - origin);
   }
 
+  Eigen::Vector3d chassis_com_velocity() const override {
+    // The free joint's origin velocity plus the turn of the centre of mass about it.
+    const mjtNum* qvel = data_->qvel;
+    const Eigen::Vector3d com_offset = quaternion_at(data_->qpos + 3).toRotationMatrix() * com_;
+    return Eigen::Vector3d(qvel[0], qvel[1], qvel[2]) + chassis_omega().cross(com_offset);
+  }
+
   Eigen::Vector3d chassis_omega() const override {
     // A free joint's angular velocity is in the body's own frame.
     const mjtNum* qvel = data_->qvel;
@@ -334,7 +341,8 @@ void check_mjcf_builds(const PlantSetup& setup) {
   constexpr std::size_t kRemembered = 4096;
   static std::mutex mutex;
   static std::set<std::size_t> compiled;
-  const std::string mjcf = robot_mjcf(*setup.model, setup.physics, setup.mujoco);
+  const std::string mjcf =
+      robot_mjcf(*setup.model, setup.physics, std::get<MujocoParams>(setup.settings));
   const std::size_t key = std::hash<std::string>{}(mjcf);
   {
     const std::lock_guard lock(mutex);
@@ -350,7 +358,8 @@ void check_mjcf_builds(const PlantSetup& setup) {
 void register_mujoco_plant(PlantRegistry& registry) {
   registry.add({"mujoco", true, [] { return mujoco_engine_version(); },
                 [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
-                  return std::make_unique<MujocoPlant>(*setup.model, setup.physics, setup.mujoco,
+                  return std::make_unique<MujocoPlant>(*setup.model, setup.physics,
+                                                       std::get<MujocoParams>(setup.settings),
                                                        setup.believed_geometry, setup.stop);
                 },
                 [](const PlantSetup& setup) { check_mjcf_builds(setup); }});

@@ -3,7 +3,7 @@
 #include "core/stop.hpp"
 #include "core/types.hpp"
 #include "model/robot_description.hpp"
-#include "plant/mujoco_params.hpp"
+#include "plant/mujoco/mujoco_params.hpp"
 #include "plant/physics_params.hpp"
 #include "plant/registry.hpp"
 #include "plant/rigid_body_plant.hpp"

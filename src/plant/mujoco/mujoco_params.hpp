@@ -1,8 +1,14 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <stdexcept>
+#include <string_view>
 
 #include "core/params.hpp"
+#include "model/robot_description.hpp"
+#include "model/static_load.hpp"
+#include "plant/physics_params.hpp"
 
 namespace wmr {
 
@@ -23,10 +29,26 @@ constexpr auto enum_names(MujocoCone) {
                     EnumName<MujocoCone>{MujocoCone::kElliptic, "elliptic"}};
 }
 
+/// Below this many times the wheels' grip limit (grip_limit_friction), a wheel may slide in
+/// the corners, and MuJoCo's default step is cut to what a sliding wheel's servo needs
+/// (docs/physics-mujoco.md).
+inline constexpr double kSlidingFrictionMargin = 1.5;
+
 /// Settings of the MuJoCo plant that have no Bullet counterpart (scenario key `mujoco`). The
 /// rest (gravity, friction, settling, feedback, fault limits) come from `physics`. The
 /// defaults are the measured choices of docs/physics-mujoco.md.
+///
+/// As a plant's settings (src/plant/<name>/<name>_params.hpp) it names its section (kName,
+/// kDoc) and its own physics step: the key (kStepKey) that must divide controller.dt and
+/// bounds the run's work, the solver iterations every step runs (kIterationsKey), and the
+/// step a scenario that leaves it out gets (default_step).
 struct MujocoParams {
+  static constexpr std::string_view kName = "mujoco";
+  static constexpr std::string_view kDoc = "the MuJoCo plant's own settings";
+  static constexpr std::string_view kStepKey = "timestep";
+  // MuJoCo's main solver stops at its tolerance; its no-slip pass runs every iteration given.
+  static constexpr std::string_view kIterationsKey = "noslip_iterations";
+
   double timestep = 0.0025;  // [s], MuJoCo's step; it must divide controller.dt
   MujocoIntegrator integrator = MujocoIntegrator::kEuler;
   // [N m s/rad], gain of the wheels' velocity motors. Euler is stable up to about
@@ -37,6 +59,40 @@ struct MujocoParams {
   double contact_timeconst = 0.01;  // [s], solref: how fast a contact's penetration recovers
   double contact_dampratio = 1.0;   // solref: its damping ratio (1: critical)
   int noslip_iterations = 0;        // of MuJoCo's no-slip solver, after the main one
+
+  double& step() { return timestep; }
+  double step() const { return timestep; }
+  int iterations_per_step() const { return noslip_iterations; }
+
+  /// [s], the step `robot` needs by default (before it is fitted into controller.dt).
+  /// MuJoCo's velocity servo is integrated explicitly, stable only while wheel_kv step / I < 2
+  /// for the inertia I it drives: a gripping wheel drives the robot's mass behind it, but a
+  /// sliding one only its own (0.33 ms at most on the shipped robot, against the 2.5 ms
+  /// default), and at the default step it chatters at full torque and seldom grips again.
+  /// Measured on the mixed path (docs/physics-mujoco.md), the default step is 5 mm RMS or more
+  /// off a 0.1 ms run at friction up to 1.1 times the grip limit, 2 to 4 mm at 1.25 to 1.45
+  /// times, 0.6 mm at 1.8 times (the default friction). Below kSlidingFrictionMargin times the
+  /// limit, the step is cut to 3/4 of the free wheel's stability limit, which stays within 2 mm
+  /// of the 0.1 ms run at every friction.
+  double default_step(const RobotDescription* robot, const PhysicsParams& physics) const {
+    constexpr double kShareOfStabilityLimit = 0.75;
+    const double preferred = MujocoParams{}.timestep;
+    // Values that the checks after this refuse leave the default for them to name.
+    if (!robot || !(physics.friction >= 0.0) || !(wheel_kv > 0.0)) return preferred;
+    const double effort =
+        physics.wheel_effort.value_or(robot->joints[robot->drive.left_joint].effort);
+    double grip_limit = 0.0;
+    try {
+      grip_limit = grip_limit_friction(*robot, physics.gravity, effort);
+    } catch (const std::logic_error&) {
+      return preferred;  // no contact behind the axle: no prediction; the slip warning remains
+    }
+    if (!(physics.friction < kSlidingFrictionMargin * grip_limit)) return preferred;
+    const double wheel_inertia = std::min(axle_inertia(*robot, robot->drive.left_joint),
+                                          axle_inertia(*robot, robot->drive.right_joint));
+    const double stable = 2.0 * wheel_inertia / wheel_kv;  // [s]
+    return std::min(preferred, kShareOfStabilityLimit * stable);
+  }
 
   template <class S, class V>
   static void fields(S& s, V& v) {
