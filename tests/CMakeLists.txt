@@ -1,80 +1,100 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(wmr_tests
-  core/angles_test.cpp
-  core/diff_drive_test.cpp
-  core/format_test.cpp
-  core/progress_test.cpp
-  core/utf8_test.cpp
-  core/text_test.cpp
-  core/template_text_test.cpp
-  trajectory/trajectory_test.cpp
-  trajectory/mixed_test.cpp
-  trajectory/mixed_rounded_test.cpp
-  trajectory/samples_test.cpp
-  trajectory/polyline_test.cpp
-  control/carrot_iol_test.cpp
+# One test program per library, each linking only what its tests need, so that a test process
+# (ctest runs every test as its own) loads only that: the core's tests start without Bullet,
+# MuJoCo, OSMesa or LLVM (docs/testing.md, "How the tests are run").
+function(wmr_test_program name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES")
+  add_executable(${name} ${arg_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
+                                             WMR_BINARY="$<TARGET_FILE:wmr>")
+  # Tests start the real wmr (and its plugins) as a user would.
+  add_dependencies(${name} wmr)
+  target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} nlohmann_json::nlohmann_json
+                                        GTest::gtest GTest::gtest_main wmr_warnings)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The kinematic core: every layer up to output/.
+wmr_test_program(wmr_core_tests
+  SOURCES
+    core/angles_test.cpp
+    core/diff_drive_test.cpp
+    core/format_test.cpp
+    core/process_test.cpp
+    core/progress_test.cpp
+    core/template_text_test.cpp
+    core/text_test.cpp
+    core/utf8_test.cpp
+    model/static_load_test.cpp
+    model/urdf_loader_test.cpp
+    model/xml_depth_test.cpp
+    trajectory/mixed_rounded_test.cpp
+    trajectory/mixed_test.cpp
+    trajectory/polyline_test.cpp
+    trajectory/samples_test.cpp
+    trajectory/trajectory_test.cpp
+    control/carrot_iol_test.cpp
+    control/drive_limits_test.cpp
+    plant/kinematic_plant_test.cpp
+    plant/odometry_test.cpp
+    plant/sensed_plant_test.cpp
+    sim/effort_metrics_test.cpp
+    sim/engine_agreement_test.cpp
+    sim/metrics_test.cpp
+    sim/physics_warnings_test.cpp
+    sim/simulation_test.cpp
+    scenario/keys_test.cpp
+    scenario/load_test.cpp
+    scenario/samples_csv_test.cpp
+    output/log_csv_test.cpp
+    output/output_dir_test.cpp
+    fuzz/replay_test.cpp
+  LIBRARIES wmr_core)
+
+# Runs, sweeps, the paper's claims, plots and the command line (which start the plants'
+# plugins as wmr does: by name, when a run needs them).
+set(wmr_experiment_test_sources
   control/classic_test.cpp
-  control/drive_limits_test.cpp
   control/sampled_data_test.cpp
-  model/static_load_test.cpp
-  model/urdf_loader_test.cpp
-  model/xml_depth_test.cpp
-  plant/kinematic_plant_test.cpp
-  plant/odometry_test.cpp
-  plant/sensed_plant_test.cpp
-  sim/simulation_test.cpp
-  sim/metrics_test.cpp
-  sim/physics_warnings_test.cpp
-  sim/engine_agreement_test.cpp
-  sim/effort_metrics_test.cpp
-  scenario/load_test.cpp
-  scenario/samples_csv_test.cpp
-  scenario/keys_test.cpp
-  output/log_csv_test.cpp
-  output/output_dir_test.cpp
-  core/process_test.cpp
-  experiment/run_test.cpp
-  experiment/sweep_test.cpp
-  experiment/claims_test.cpp
-  experiment/tuning_test.cpp
-  experiment/parallel_test.cpp
-  experiment/stability_limit_test.cpp
   experiment/attraction_test.cpp
+  experiment/claims_test.cpp
+  experiment/parallel_test.cpp
+  experiment/run_test.cpp
+  experiment/stability_limit_test.cpp
+  experiment/sweep_test.cpp
+  experiment/tuning_test.cpp
   apps/cli_test.cpp
-  apps/interrupt_test.cpp
   apps/hostile_input_test.cpp
+  apps/interrupt_test.cpp
   apps/output_safety_test.cpp
-  plot/gnuplot_test.cpp
-  fuzz/replay_test.cpp
-)
+  plot/gnuplot_test.cpp)
+set(wmr_experiment_test_libraries wmr_cli wmr_plot)
+if(TARGET PkgConfig::stb)
+  list(APPEND wmr_experiment_test_sources plot/plots_test.cpp)
+  list(APPEND wmr_experiment_test_libraries PkgConfig::stb)
+endif()
+wmr_test_program(wmr_experiment_tests SOURCES ${wmr_experiment_test_sources}
+                 LIBRARIES ${wmr_experiment_test_libraries})
+
+# Each engine's plant, linked in, and the frames.
 if(WMR_WITH_BULLET)
-  target_sources(wmr_tests PRIVATE plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp
-                                   plant/bullet_contact_test.cpp
-                                   experiment/bullet_run_test.cpp)
-  target_link_libraries(wmr_tests PRIVATE wmr_bullet)
+  wmr_test_program(wmr_bullet_tests
+    SOURCES plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp plant/bullet_contact_test.cpp
+            experiment/bullet_run_test.cpp
+    LIBRARIES wmr_bullet wmr_experiment)
 endif()
 if(WMR_WITH_MUJOCO)
-  target_sources(wmr_tests PRIVATE plant/mujoco_plant_test.cpp)
-  target_link_libraries(wmr_tests PRIVATE wmr_mujoco)
+  wmr_test_program(wmr_mujoco_tests SOURCES plant/mujoco_plant_test.cpp
+                   LIBRARIES wmr_mujoco wmr_cli)
 endif()
 if(WMR_WITH_FRAMES)
-  target_sources(wmr_tests PRIVATE render/render_test.cpp)
-  target_link_libraries(wmr_tests PRIVATE wmr_render)
+  wmr_test_program(wmr_render_tests SOURCES render/render_test.cpp
+                   LIBRARIES wmr_render wmr_experiment PkgConfig::stb)
 endif()
-if(TARGET PkgConfig::stb)
-  target_sources(wmr_tests PRIVATE plot/plots_test.cpp)
-  target_link_libraries(wmr_tests PRIVATE PkgConfig::stb)
-endif()
-target_include_directories(wmr_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(wmr_tests PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                            WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
-                                            WMR_BINARY="$<TARGET_FILE:wmr>")
-add_dependencies(wmr_tests wmr)
-target_link_libraries(wmr_tests PRIVATE wmr_cli wmr_plot nlohmann_json::nlohmann_json GTest::gtest
-                                        GTest::gtest_main wmr_warnings)
-gtest_discover_tests(wmr_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The real executable, as a user runs it: version, help, and a bad scenario's exit code.
 add_test(NAME wmr_cli.version COMMAND wmr --version)
@@ -123,7 +143,7 @@ if(WMR_WITH_PYTHON)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  add_dependencies(wmr_tests wmr_python)
+  add_dependencies(wmr_experiment_tests wmr_python)
   set_tests_properties(python_module PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WMR_BINARY=$<TARGET_FILE:wmr>;WMR_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg"
     TIMEOUT 300 SKIP_REGULAR_EXPRESSION "No module named pytest")
