@@ -29,7 +29,6 @@ add_library(wmr_core STATIC
   core/progress.cpp
   core/read_file.cpp
   core/stop.cpp
-  core/template_text.cpp
   core/text.cpp
   model/deep_stack.cpp
   model/standing_pose.cpp
@@ -44,7 +43,6 @@ add_library(wmr_core STATIC
   ${WMR_CONTROLLER_SOURCES}
   control/controller.cpp
   control/controller_spec.cpp
-  control/sampled_data.cpp
   control/drive_limits.cpp
   ${wmr_plant_core_sources}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/plant/plant_set.cpp
@@ -118,10 +116,9 @@ add_custom_target(wmr_data ALL
           ${PROJECT_BINARY_DIR}/share/wmr/scenarios
   COMMENT "wmr: models and scenarios into share/wmr")
 
-# Runs of scenarios on the plants, sweeps, comparisons and tuning.
-add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/claims.cpp
-                                   experiment/compare.cpp experiment/tuning.cpp experiment/parallel.cpp
-                                   experiment/stability_limit.cpp experiment/attraction.cpp)
+# Runs of scenarios on the plants, sweeps and comparisons.
+add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/compare.cpp
+                                   experiment/parallel.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS}
                                      PRIVATE nlohmann_json::nlohmann_json wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.
@@ -144,26 +141,33 @@ if(WMR_WITH_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The paper's analysis, above the runs (src/paper/): the held step's linearisation, the claims'
+# verdicts, the stability limit, the region of attraction, the grid search and the reports'
+# templates.
+add_library(wmr_paper STATIC paper/sampled_data.cpp paper/claims.cpp paper/stability_limit.cpp
+                             paper/attraction.cpp paper/tuning.cpp paper/template_text.cpp)
+target_link_libraries(wmr_paper PUBLIC wmr_experiment PRIVATE wmr_warnings)
+
 # Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
-# scripts/reproduce.sh); it needs both physics plants.
+# scripts/reproduce.sh); it needs both physics plants. Its reports are src/paper/report/.
 if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
   add_executable(wmr_reproduce
     apps/reproduce/main.cpp
-    apps/reproduce/runs.cpp
-    apps/reproduce/tables.cpp
-    apps/reproduce/figures.cpp
-    apps/reproduce/geometry_figure.cpp
-    apps/reproduce/stability.cpp
-    apps/reproduce/attraction.cpp
-    apps/reproduce/paper_form.cpp
-    apps/reproduce/sensitivity.cpp
-    apps/reproduce/statistics.cpp
-    apps/reproduce/robustness.cpp
-    apps/reproduce/singularity.cpp
-    apps/reproduce/internal_dynamics.cpp
-    apps/reproduce/dynamics.cpp
-    apps/reproduce/comparison.cpp)
-  target_link_libraries(wmr_reproduce PRIVATE wmr_experiment wmr_plot wmr_cli wmr_warnings)
+    paper/report/runs.cpp
+    paper/report/tables.cpp
+    paper/report/figures.cpp
+    paper/report/geometry_figure.cpp
+    paper/report/stability.cpp
+    paper/report/attraction.cpp
+    paper/report/paper_form.cpp
+    paper/report/sensitivity.cpp
+    paper/report/statistics.cpp
+    paper/report/robustness.cpp
+    paper/report/singularity.cpp
+    paper/report/internal_dynamics.cpp
+    paper/report/dynamics.cpp
+    paper/report/comparison.cpp)
+  target_link_libraries(wmr_reproduce PRIVATE wmr_paper wmr_plot wmr_cli wmr_warnings)
 endif()
 
 # cmake --install: the program, its plugins, models and scenarios, and the kinematic core as a

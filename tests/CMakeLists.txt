@@ -26,7 +26,6 @@ wmr_test_program(wmr_core_tests
     core/format_test.cpp
     core/process_test.cpp
     core/progress_test.cpp
-    core/template_text_test.cpp
     core/text_test.cpp
     core/utf8_test.cpp
     model/static_load_test.cpp
@@ -59,14 +58,9 @@ wmr_test_program(wmr_core_tests
 # plugins as wmr does: by name, when a run needs them).
 set(wmr_experiment_test_sources
   control/classic_test.cpp
-  control/sampled_data_test.cpp
-  experiment/attraction_test.cpp
-  experiment/claims_test.cpp
   experiment/parallel_test.cpp
   experiment/run_test.cpp
-  experiment/stability_limit_test.cpp
   experiment/sweep_test.cpp
-  experiment/tuning_test.cpp
   apps/cli_test.cpp
   apps/hostile_input_test.cpp
   apps/interrupt_test.cpp
@@ -79,6 +73,12 @@ if(TARGET PkgConfig::stb)
 endif()
 wmr_test_program(wmr_experiment_tests SOURCES ${wmr_experiment_test_sources}
                  LIBRARIES ${wmr_experiment_test_libraries})
+
+# The paper's analysis (src/paper/).
+wmr_test_program(wmr_paper_tests
+  SOURCES paper/attraction_test.cpp paper/claims_test.cpp paper/sampled_data_test.cpp
+          paper/stability_limit_test.cpp paper/template_text_test.cpp paper/tuning_test.cpp
+  LIBRARIES wmr_paper)
 
 # Each engine's plant, linked in, and the frames.
 if(WMR_WITH_BULLET)

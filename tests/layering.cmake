@@ -1,17 +1,17 @@
 # The include rules of src/, checked on every test run (cmake -P tests/layering.cmake):
 # - layers, bottom to top: core, model, trajectory, control, plant, sim, scenario, output,
-#   render and plot (side by side), experiment, apps and python (side by side: the command line
-#   and the Python module). A file includes headers of its own folder
+#   render and plot (side by side), experiment, paper (the paper's analysis and reports), apps
+#   and python (side by side: the command line and the Python module). A file includes headers of its own folder
 #   and of lower layers only; render and plot do not include each other;
 # - render and plot are fed their own inputs: they never include the whole Scenario;
 # - only plant/bullet includes Bullet, only plant/mujoco includes MuJoCo, only render includes
 #   GL, OSMesa, stb, FreeType, fontconfig or zlib;
 # - an engine's knowledge stays in its plant's folder: outside src/plant/<engine>/ (and the
-#   paper's reports, apps/reproduce/) no code names an engine plant (a folder of src/plant/ whose
+#   paper's analysis and reports, src/paper/) no code names an engine plant (a folder of src/plant/ whose
 #   plant.cmake has ENGINE_SOURCES): no identifier holds its name and no string literal starts
 #   with it ("mujoco", "mujoco.timestep"). Comments and prose inside strings may name it.
 # SOURCE_DIR is the repository root.
-set(layers core model trajectory control plant sim scenario output render plot experiment apps python)
+set(layers core model trajectory control plant sim scenario output render plot experiment paper apps python)
 set(rank_core 0)
 set(rank_model 1)
 set(rank_trajectory 2)
@@ -23,8 +23,9 @@ set(rank_output 7)
 set(rank_render 8)
 set(rank_plot 8)
 set(rank_experiment 9)
-set(rank_apps 10)
-set(rank_python 10)
+set(rank_paper 10)
+set(rank_apps 11)
+set(rank_python 11)
 
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}/src" "${SOURCE_DIR}/src/*.hpp"
      "${SOURCE_DIR}/src/*.cpp")
@@ -78,7 +79,7 @@ if(NOT engines)
   list(APPEND problems "no engine plant found under ${SOURCE_DIR}/src/plant")
 endif()
 foreach(source ${sources})
-  if(source MATCHES "^apps/reproduce/")
+  if(source MATCHES "^paper/")
     continue()
   endif()
   set(inside OFF)

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "apps/reproduce/report.hpp"
 #include "apps/signals.hpp"
 #include "core/format.hpp"
 #include "core/progress.hpp"
@@ -15,6 +14,7 @@
 #include "experiment/run.hpp"
 #include "git_commit.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
 #include "trajectory/mixed.hpp"
 #include "version.hpp"
 

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
+#include "paper/report/report.hpp"
 
 namespace wmr::reproduce {
 

@@ -1,4 +1,4 @@
-#include "experiment/claims.hpp"
+#include "paper/claims.hpp"
 
 #include <algorithm>
 #include <cmath>

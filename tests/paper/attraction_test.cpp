@@ -1,4 +1,4 @@
-#include "experiment/attraction.hpp"
+#include "paper/attraction.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
-#include "control/sampled_data.hpp"
 #include "core/format.hpp"
-#include "experiment/stability_limit.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
+#include "paper/sampled_data.hpp"
+#include "paper/stability_limit.hpp"
 
 namespace wmr::reproduce {
 

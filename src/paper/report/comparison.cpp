@@ -8,11 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
-#include "experiment/tuning.hpp"
+#include "paper/report/report.hpp"
+#include "paper/tuning.hpp"
 #include "plot/plots.hpp"
 #include "sim/effort_metrics.hpp"
 #include "sim/engine_agreement.hpp"

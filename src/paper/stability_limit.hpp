@@ -4,8 +4,8 @@
 #include <functional>
 
 #include "control/controllers/carrot_iol.hpp"
-#include "control/sampled_data.hpp"
 #include "core/stop.hpp"
+#include "paper/sampled_data.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/run_log.hpp"
 

@@ -3,9 +3,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
 
 namespace wmr::reproduce {
 

@@ -1,10 +1,10 @@
-#include "experiment/stability_limit.hpp"
+#include "paper/stability_limit.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "control/sampled_data.hpp"
+#include "paper/sampled_data.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 

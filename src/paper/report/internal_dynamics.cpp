@@ -2,9 +2,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
 #include "core/angles.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
 #include "trajectory/mixed.hpp"
 
 namespace wmr::reproduce {

@@ -3,10 +3,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
 #include "model/static_load.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
 #include "plant/mujoco/mujoco_params.hpp"
 #include "sim/engine_agreement.hpp"
 

@@ -1,4 +1,4 @@
-#include "control/sampled_data.hpp"
+#include "paper/sampled_data.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>

@@ -1,11 +1,11 @@
-#include "experiment/attraction.hpp"
+#include "paper/attraction.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "core/stop.hpp"
-#include "experiment/claims.hpp"
 #include "experiment/parallel.hpp"
+#include "paper/claims.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"

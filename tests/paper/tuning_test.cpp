@@ -1,4 +1,4 @@
-#include "experiment/tuning.hpp"
+#include "paper/tuning.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include <functional>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
+#include "paper/report/report.hpp"
 
 namespace wmr::reproduce {
 

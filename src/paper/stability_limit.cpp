@@ -1,4 +1,4 @@
-#include "experiment/stability_limit.hpp"
+#include "paper/stability_limit.hpp"
 
 #include <algorithm>
 #include <cmath>

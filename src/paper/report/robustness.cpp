@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
+#include "paper/report/report.hpp"
 
 namespace wmr::reproduce {
 

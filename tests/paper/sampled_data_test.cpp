@@ -1,11 +1,11 @@
-#include "control/sampled_data.hpp"
+#include "paper/sampled_data.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "control/controllers/carrot_iol.hpp"
-#include "experiment/claims.hpp"
+#include "paper/claims.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"

@@ -1,9 +1,9 @@
-#include "apps/reproduce/report.hpp"
-#include "control/sampled_data.hpp"
 #include "core/format.hpp"
 #include "core/text.hpp"
 #include "experiment/run.hpp"
 #include "output/run_files.hpp"
+#include "paper/report/report.hpp"
+#include "paper/sampled_data.hpp"
 #include "trajectory/mixed.hpp"
 
 namespace fs = std::filesystem;

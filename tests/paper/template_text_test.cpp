@@ -1,4 +1,4 @@
-#include "core/template_text.hpp"
+#include "paper/template_text.hpp"
 
 #include <gtest/gtest.h>
 

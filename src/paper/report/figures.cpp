@@ -1,8 +1,8 @@
 #include <stdexcept>
 
-#include "apps/reproduce/report.hpp"
 #include "core/process.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
 #include "plot/plots.hpp"
 
 namespace fs = std::filesystem;

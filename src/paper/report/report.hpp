@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/stop.hpp"
-#include "core/template_text.hpp"
-#include "experiment/claims.hpp"
+#include "paper/claims.hpp"
+#include "paper/template_text.hpp"
 #include "scenario/load.hpp"
 #include "sim/plant_run.hpp"
 

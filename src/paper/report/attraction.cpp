@@ -1,13 +1,13 @@
-#include "experiment/attraction.hpp"
+#include "paper/attraction.hpp"
 
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
 #include "core/format.hpp"
 #include "output/output_dir.hpp"
+#include "paper/report/report.hpp"
 
 namespace wmr::reproduce {
 

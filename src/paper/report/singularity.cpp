@@ -1,7 +1,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "apps/reproduce/report.hpp"
+#include "paper/report/report.hpp"
 
 namespace wmr::reproduce {
 
