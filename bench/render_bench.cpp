@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "apps/frames_plugin.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
 #include "experiment/run.hpp"
@@ -43,7 +44,7 @@ const Fixture& fixture() {
     x.job.model = x.scenario.model.get();
     x.job.trajectory = x.scenario.trajectory;
     x.job.timing = x.scenario.timing;
-    x.job.params = x.scenario.render;
+    x.job.params = frame_settings(x.scenario.render);
     x.job.plants = {{&x.run.plants[1].log, false}, {&x.run.plants[0].log, true}};
     x.frame = frame_content(x.job, *trajectory, 20.0);
     x.camera = top_camera(x.backdrop.reference, 640, 400, 0.5);  // above the text panel
@@ -130,7 +131,7 @@ void video_run(benchmark::State& state, double speed, bool streamed) {
   }
   const Fixture& f = fixture();
   const auto dir = std::filesystem::temp_directory_path() / "wmr_bench_video";
-  const VideoPlan plan = video_plan(801, f.job.params.fps, speed, VideoFormat::kMp4);
+  const VideoPlan plan = video_plan(801, f.job.params.fps, speed, VideoContainer::kMp4);
   for (auto _ : state) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
@@ -149,7 +150,7 @@ void video_run(benchmark::State& state, double speed, bool streamed) {
           "ffmpeg", "-loglevel",     "error", "-framerate", format_number(plan.rate),
           "-i",     "frame_%05d.png"};
       std::vector<std::string> encode =
-          ffmpeg_arguments(plan, 640, 480, VideoFormat::kMp4, "v.mp4");
+          ffmpeg_arguments(plan, 640, 480, VideoContainer::kMp4, "v.mp4");
       // Its output options: everything after the raw input's "-i pipe:0".
       const auto input = std::find(encode.begin(), encode.end(), "pipe:0");
       argv.insert(argv.end(), input + 1, encode.end());

@@ -3,7 +3,7 @@
 #   render and plot (side by side), experiment, paper (the paper's analysis and reports), apps
 #   and python (side by side: the command line and the Python module). A file includes headers of its own folder
 #   and of lower layers only; render and plot do not include each other;
-# - render and plot are fed their own inputs: they never include the whole Scenario;
+# - render and plot are fed their own inputs: they include nothing of scenario/;
 # - only plant/bullet includes Bullet, only plant/mujoco includes MuJoCo, only render includes
 #   GL, OSMesa, stb, FreeType, fontconfig or zlib;
 # - an engine's knowledge stays in its plant's folder: outside src/plant/<engine>/ (and the
@@ -46,7 +46,7 @@ foreach(source ${sources})
       elseif(NOT target STREQUAL layer AND NOT rank_${target} LESS rank_${layer})
         list(APPEND problems "${source} (${layer}) includes a layer above or beside it: ${line}")
       endif()
-      if(layer MATCHES "^(render|plot)$" AND line MATCHES "scenario/(scenario|load)\\.hpp")
+      if(layer MATCHES "^(render|plot)$" AND line MATCHES "\"scenario/")
         list(APPEND problems "${source}: ${layer} must be fed its own inputs, not: ${line}")
       endif()
     elseif(line MATCHES "^#include <(Bullet|bt|LinearMath)")

@@ -113,7 +113,7 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
   job.model = scenario.model.get();
   job.trajectory = scenario.trajectory;
   job.timing = scenario.timing;
-  job.params = scenario.render;
+  job.params = frame_settings(scenario.render);
   job.progress = progress_reporter(err, quiet);
   job.stop = stop;
   render_frames_with_plugin(job);

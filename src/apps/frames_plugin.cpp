@@ -17,7 +17,7 @@ RenderEntry load_entry() {
   static const RenderEntry entry = [] {
     try {
       return reinterpret_cast<RenderEntry>(
-          plugin_symbol("libwmr_frames.so", "wmr_render_frames_v2"));
+          plugin_symbol("libwmr_frames.so", "wmr_render_frames_v3"));
     } catch (const InputError& e) {
       throw InputError(std::string("frames: ") + e.what());
     }

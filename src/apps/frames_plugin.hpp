@@ -1,8 +1,22 @@
 #pragma once
 
 #include "render/frames.hpp"
+#include "scenario/render_params.hpp"
 
 namespace wmr {
+
+/// The renderer's own settings (render/frame_settings.hpp), from the scenario's render section.
+inline FrameSettings frame_settings(const RenderParams& render) {
+  return {render.fps,
+          render.width,
+          render.height,
+          render.supersample,
+          render.camera == CameraKind::kChase ? FrameCamera::kChase : FrameCamera::kTop,
+          render.png,
+          render.video,
+          render.video_format == VideoFormat::kGif ? VideoContainer::kGif : VideoContainer::kMp4,
+          render.speed};
+}
 
 /// Renders the job's frames through the frames plugin (libwmr_frames.so in
 /// `<root>/lib/wmr/`, core/paths.hpp), which it loads on first use: a wmr that draws no

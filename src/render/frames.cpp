@@ -105,15 +105,15 @@ class FrameQueue {
 class FrameWriters {
  public:
   FrameWriters(const std::filesystem::path& dir, unsigned encoders, const VideoPlan* plan,
-               const RenderParams& params, const StopToken& stop)
+               const FrameSettings& params, const StopToken& stop)
       : dir_(dir),
         stop_(stop),
         writing_(stop),
         png_queue_(2 * std::size_t{std::max(encoders, 1u)}),
         video_queue_(4) {
     if (plan) {
-      video_ = std::make_unique<VideoStream>(dir, *plan, params.width, params.height,
-                                             params.video_format);
+      video_ =
+          std::make_unique<VideoStream>(dir, *plan, params.width, params.height, params.container);
     }
     for (unsigned i = 0; i < encoders; ++i) {
       threads_.emplace_back([this] {
@@ -261,10 +261,10 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
 }
 
 void render_frames(const FrameJob& job) {
-  const RenderParams& params = job.params;
+  const FrameSettings& params = job.params;
   const std::size_t total = frame_count(job.timing.duration, params.fps);
   std::optional<VideoPlan> plan;
-  if (params.video) plan = video_plan(total, params.fps, params.speed, params.video_format);
+  if (params.video) plan = video_plan(total, params.fps, params.speed, params.container);
   // Without PNGs only the video's frames are drawn.
   const auto wanted = [&](std::size_t k) { return params.png || (plan && k % plan->stride == 0); };
   const std::size_t drawn = params.png ? total : plan ? plan->frames : 0;
@@ -291,7 +291,7 @@ void render_frames(const FrameJob& job) {
       const double t = static_cast<double>(k) / params.fps;
       const FrameContent frame = frame_content(job, *trajectory, t);
       Camera camera = top;
-      if (params.camera == CameraKind::kChase && !job.plants.empty() &&
+      if (params.camera == FrameCamera::kChase && !job.plants.empty() &&
           !job.plants[0].log->rows.empty()) {
         const RunLog& lead = *job.plants[0].log;
         const auto [row, s] = locate(lead, job.timing.dt, t);

@@ -7,8 +7,8 @@
 
 #include "core/stop.hpp"
 #include "model/robot_description.hpp"
+#include "render/frame_settings.hpp"
 #include "render/scene.hpp"
-#include "scenario/render_params.hpp"
 #include "sim/run_log.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/trajectory.hpp"
@@ -31,7 +31,7 @@ struct FrameJob {
   TrajectoryParams trajectory;              // the reference, drawn whole and as the carrot
   SimulationTiming timing;                  // the run's duration and controller period
   std::vector<PlantToDraw> plants;          // the first one leads the chase camera
-  RenderParams params;
+  FrameSettings params;
   FrameProgress progress;  // may be empty
   StopToken stop;          // checked before every frame
   unsigned encoders = 0;   // threads that encode and write; 0: one per core

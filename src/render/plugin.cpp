@@ -6,7 +6,7 @@
 
 #include "render/frames.hpp"
 
-extern "C" __attribute__((visibility("default"))) void wmr_render_frames_v2(
+extern "C" __attribute__((visibility("default"))) void wmr_render_frames_v3(
     const wmr::FrameJob* job, std::exception_ptr* failure) {
   try {
     wmr::render_frames(*job);

@@ -32,9 +32,9 @@ constexpr const char* kGifFilter =
     "split[frames][copy];[copy]palettegen=stats_mode=full[palette];"
     "[frames][palette]paletteuse=dither=bayer:bayer_scale=4";
 
-double fastest_rate(VideoFormat format) { return format == VideoFormat::kGif ? 25.0 : 60.0; }
+double fastest_rate(VideoContainer format) { return format == VideoContainer::kGif ? 25.0 : 60.0; }
 
-std::string partial_name(VideoFormat format) { return video_name(format) + ".partial"; }
+std::string partial_name(VideoContainer format) { return video_name(format) + ".partial"; }
 
 // What ffmpeg said, shortened to one line, or "": the log goes with the failed run's output
 // folder.
@@ -237,7 +237,7 @@ std::string gif_problem(const fs::path& file, std::size_t frames) {
 
 }  // namespace
 
-VideoPlan video_plan(std::size_t total_frames, double fps, double speed, VideoFormat format) {
+VideoPlan video_plan(std::size_t total_frames, double fps, double speed, VideoContainer format) {
   VideoPlan plan;
   const double shown_rate = fps * speed;
   // The 1e-9 keeps an exact multiple (80 / 40) from rounding up to the next stride.
@@ -248,12 +248,12 @@ VideoPlan video_plan(std::size_t total_frames, double fps, double speed, VideoFo
   return plan;
 }
 
-std::string video_name(VideoFormat format) {
-  return format == VideoFormat::kGif ? "video.gif" : "video.mp4";
+std::string video_name(VideoContainer format) {
+  return format == VideoContainer::kGif ? "video.gif" : "video.mp4";
 }
 
 std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int height,
-                                          VideoFormat format, const std::string& output) {
+                                          VideoContainer format, const std::string& output) {
   std::vector<std::string> argv{"ffmpeg",
                                 "-hide_banner",
                                 "-nostats",
@@ -269,7 +269,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int 
                                 format_number(plan.rate),
                                 "-i",
                                 "pipe:0"};
-  if (format == VideoFormat::kGif) {
+  if (format == VideoContainer::kGif) {
     argv.insert(argv.end(), {"-vf", kGifFilter, "-loop", "0", "-f", "gif"});
   } else {
     // yuv420p, which every player plays, needs even sides: pad an odd one by a pixel.
@@ -282,12 +282,12 @@ std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int 
   return argv;
 }
 
-std::string video_file_problem(const fs::path& file, VideoFormat format, std::size_t frames) {
-  return format == VideoFormat::kGif ? gif_problem(file, frames) : mp4_problem(file, frames);
+std::string video_file_problem(const fs::path& file, VideoContainer format, std::size_t frames) {
+  return format == VideoContainer::kGif ? gif_problem(file, frames) : mp4_problem(file, frames);
 }
 
 VideoStream::VideoStream(const fs::path& dir, const VideoPlan& plan, int width, int height,
-                         VideoFormat format)
+                         VideoContainer format)
     : dir_(dir), format_(format), name_(video_name(format)) {
   try {
     ffmpeg_ = std::make_unique<PipedProgram>(

@@ -8,8 +8,8 @@
 
 #include "core/process.hpp"
 #include "core/stop.hpp"
+#include "render/frame_settings.hpp"
 #include "render/image.hpp"
-#include "scenario/render_params.hpp"
 
 namespace wmr {
 
@@ -23,15 +23,15 @@ struct VideoPlan {
 };
 
 /// The plan for a run of `total_frames` frames at `fps` frames per simulated second.
-VideoPlan video_plan(std::size_t total_frames, double fps, double speed, VideoFormat format);
+VideoPlan video_plan(std::size_t total_frames, double fps, double speed, VideoContainer format);
 
 /// `video.mp4` or `video.gif`.
-std::string video_name(VideoFormat format);
+std::string video_name(VideoContainer format);
 
 /// ffmpeg's arguments (argv[0] included) to read `width` x `height` RGB frames from its
 /// standard input and write `output` in `format`. Only numbers vary; no user text goes in.
 std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int height,
-                                          VideoFormat format, const std::string& output);
+                                          VideoContainer format, const std::string& output);
 
 /// Why `file` is not a whole video of `frames` frames in `format` as ffmpeg writes one, or ""
 /// when it is. ffmpeg 5.1 exits with 0 when its output could not be written whole (a full
@@ -39,7 +39,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoPlan& plan, int width, int 
 /// the first an ftyp, a moov and an mdat among them, and its video track's sample sizes (stsz)
 /// count the frames; a GIF must hold its header, one image per frame, and its trailer as its
 /// last byte.
-std::string video_file_problem(const std::filesystem::path& file, VideoFormat format,
+std::string video_file_problem(const std::filesystem::path& file, VideoContainer format,
                                std::size_t frames);
 
 /// A video being written by ffmpeg from frames piped to it: to a temporary name in `dir`,
@@ -51,7 +51,7 @@ std::string video_file_problem(const std::filesystem::path& file, VideoFormat fo
 class VideoStream {
  public:
   VideoStream(const std::filesystem::path& dir, const VideoPlan& plan, int width, int height,
-              VideoFormat format);
+              VideoContainer format);
   ~VideoStream();
   VideoStream(const VideoStream&) = delete;
   VideoStream& operator=(const VideoStream&) = delete;
@@ -66,7 +66,7 @@ class VideoStream {
 
  private:
   std::filesystem::path dir_;
-  VideoFormat format_;
+  VideoContainer format_;
   std::string name_;
   std::unique_ptr<PipedProgram> ffmpeg_;
   std::size_t frames_sent_ = 0;

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/frames_plugin.hpp"
 #include "apps/wmr_process.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -216,7 +217,7 @@ FrameJob job_of(const fs::path& dir, const Scenario& s, const ScenarioRun& run,
   job.trajectory = s.trajectory;
   job.timing = s.timing;
   job.plants = {{&run.plants[0].log, false}};
-  job.params = s.render;
+  job.params = frame_settings(s.render);
   job.encoders = encoders;
   return job;
 }
@@ -358,7 +359,7 @@ struct ThreePlants {
     job.model = scenario.model.get();
     job.trajectory = scenario.trajectory;
     job.timing = scenario.timing;
-    job.params = scenario.render;
+    job.params = frame_settings(scenario.render);
     job.plants = {{&mujoco, false}, {&bullet, false}, {&run.plants[0].log, true}};
   }
   static RunLog shifted(const RunLog& log, const std::string& name, double dy) {
@@ -461,20 +462,20 @@ TEST(RenderFrames, TheTopCameraFramesEveryPathAboveThePanel) {
 TEST(VideoPlan, ShowsSpeedTimesRealTimeWithinTheFormatsRate) {
   // 801 frames at 20 fps, 4x: 80 frames per second of video, more than MP4's 60: every
   // second frame at 40 fps, 401 frames, 10.025 s.
-  const VideoPlan mp4 = video_plan(801, 20.0, 4.0, VideoFormat::kMp4);
+  const VideoPlan mp4 = video_plan(801, 20.0, 4.0, VideoContainer::kMp4);
   EXPECT_EQ(mp4.stride, 2u);
   EXPECT_DOUBLE_EQ(mp4.rate, 40.0);
   EXPECT_EQ(mp4.frames, 401u);
   // GIF at most 25: every fourth at 20 fps.
-  const VideoPlan gif = video_plan(801, 20.0, 4.0, VideoFormat::kGif);
+  const VideoPlan gif = video_plan(801, 20.0, 4.0, VideoContainer::kGif);
   EXPECT_EQ(gif.stride, 4u);
   EXPECT_DOUBLE_EQ(gif.rate, 20.0);
   EXPECT_EQ(gif.frames, 201u);
   // Real time at 20 fps: every frame.
-  const VideoPlan real = video_plan(801, 20.0, 1.0, VideoFormat::kMp4);
+  const VideoPlan real = video_plan(801, 20.0, 1.0, VideoContainer::kMp4);
   EXPECT_EQ(real.stride, 1u);
   EXPECT_EQ(real.frames, 801u);
-  const std::vector<std::string> argv = ffmpeg_arguments(mp4, 640, 480, VideoFormat::kMp4, "v");
+  const std::vector<std::string> argv = ffmpeg_arguments(mp4, 640, 480, VideoContainer::kMp4, "v");
   EXPECT_EQ(argv.front(), "ffmpeg");
   EXPECT_EQ(argv.back(), "v");
 }
@@ -502,8 +503,8 @@ std::pair<long, double> probe(const fs::path& video) {
 // (11 frames, 0.55 s). No PNG is written, and no partial file or log is left.
 TEST(RenderFrames, StreamsAVideoOfTheRightLengthWithoutPngs) {
   if (!find_program("ffmpeg") || !find_program("ffprobe")) GTEST_SKIP() << "no ffmpeg";
-  for (const auto& [format, frames, duration] :
-       {std::tuple{VideoFormat::kMp4, 21L, 0.525}, std::tuple{VideoFormat::kGif, 11L, 0.55}}) {
+  for (const auto& [format, frames, duration] : {std::tuple{VideoContainer::kMp4, 21L, 0.525},
+                                                 std::tuple{VideoContainer::kGif, 11L, 0.55}}) {
     const Scenario s = load_scenario(test::source_dir() / "scenarios/circle.yaml",
                                      {{"duration", "2.0"}, {"render.enabled", "true"}});
     const ScenarioRun run = run_scenario(s, {"kinematic"}, true);
@@ -511,7 +512,7 @@ TEST(RenderFrames, StreamsAVideoOfTheRightLengthWithoutPngs) {
     FrameJob job = job_of(dir.path(), s, run);
     job.params.png = false;
     job.params.video = true;
-    job.params.video_format = format;
+    job.params.container = format;
     render_frames(job);
     const std::string name = video_name(format);
     EXPECT_EQ(listing(dir.path()), std::vector<std::string>{name});
@@ -539,7 +540,7 @@ Image clip_frame(std::size_t k) {
 constexpr std::size_t kClipFrames = 30;
 
 // The clip of kClipFrames frames streamed into a video in `dir`; what finish() threw, or "".
-std::string stream_clip(const fs::path& dir, VideoFormat format) {
+std::string stream_clip(const fs::path& dir, VideoContainer format) {
   try {
     VideoStream video(dir, VideoPlan{1, kClipFrames, 20.0}, 160, 120, format);
     for (std::size_t k = 0; k < kClipFrames; ++k) video.write(clip_frame(k), {});
@@ -554,7 +555,7 @@ std::string stream_clip(const fs::path& dir, VideoFormat format) {
 // anywhere, or with a byte more, or held to another count of frames, they fail.
 TEST(VideoCheck, PassesWholeVideosAndFailsCutOnes) {
   if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
-  for (const VideoFormat format : {VideoFormat::kMp4, VideoFormat::kGif}) {
+  for (const VideoContainer format : {VideoContainer::kMp4, VideoContainer::kGif}) {
     test::TempDir dir;
     ASSERT_EQ(stream_clip(dir.path(), format), "");
     const std::string name = video_name(format);
@@ -584,7 +585,7 @@ TEST(VideoCheck, PassesWholeVideosAndFailsCutOnes) {
 // its log either): it says that the disk is full.
 TEST(VideoStream, AVideoCutShortByAFullDiskFails) {
   if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
-  for (const VideoFormat format : {VideoFormat::kMp4, VideoFormat::kGif}) {
+  for (const VideoContainer format : {VideoContainer::kMp4, VideoContainer::kGif}) {
     const test::SmallFileSystem disk("16k");
     if (!disk.mounted()) GTEST_SKIP() << disk.why();
     const std::string failure = stream_clip(disk.path(), format);
@@ -768,7 +769,8 @@ TEST(VideoStream, FfmpegSignalledAloneFailsAndSignalledWithWmrIsTheInterrupt) {
     std::string failure;
     int interrupted = 0;
     try {
-      VideoStream video(dir.path(), VideoPlan{1, kClipFrames, 20.0}, 160, 120, VideoFormat::kMp4);
+      VideoStream video(dir.path(), VideoPlan{1, kClipFrames, 20.0}, 160, 120,
+                        VideoContainer::kMp4);
       for (std::size_t k = 0; k < 3; ++k) video.write(clip_frame(k), source.token());
       const pid_t ffmpeg = child_named(::getpid(), "ffmpeg");
       ASSERT_GT(ffmpeg, 0);

@@ -1,0 +1,31 @@
+#pragma once
+
+namespace wmr {
+
+/// Which view the frames show.
+enum class FrameCamera {
+  kTop,    // orthographic, from above, fitted to the reference path with a margin
+  kChase,  // perspective, behind and above the robot, following it
+};
+
+/// The container a video is streamed into.
+enum class VideoContainer {
+  kMp4,  // H.264 in MP4
+  kGif,  // an animated GIF, at most 25 frames per second
+};
+
+/// How the renderer draws and writes a run's frames: the renderer's own copy of the scenario's
+/// `render` section (the command line fills it), so that render/ knows nothing of scenarios.
+struct FrameSettings {
+  double fps = 20.0;    // frames per second of simulated time
+  int width = 640;      // [px]
+  int height = 480;     // [px]
+  int supersample = 2;  // each output pixel averages supersample^2 rendered samples
+  FrameCamera camera = FrameCamera::kTop;
+  bool png = true;     // write every frame as a PNG
+  bool video = false;  // also stream the frames into a video with ffmpeg
+  VideoContainer container = VideoContainer::kMp4;
+  double speed = 4.0;  // simulated seconds shown per second of video
+};
+
+}  // namespace wmr
