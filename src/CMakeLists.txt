@@ -129,7 +129,9 @@ foreach(plugin ${WMR_PLANT_PLUGINS} wmr_frames)
 endforeach()
 add_dependencies(wmr_experiment wmr_data)
 
-add_library(wmr_cli STATIC apps/cli.cpp apps/signals.cpp apps/frames_plugin.cpp)
+add_library(wmr_cli STATIC apps/cli.cpp apps/command_args.cpp apps/command_run.cpp
+                           apps/command_sweep.cpp apps/command_compare.cpp apps/console.cpp
+                           apps/parse_messages.cpp apps/signals.cpp apps/frames_plugin.cpp)
 target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI11 wmr_warnings)
 
 add_executable(wmr apps/main.cpp)

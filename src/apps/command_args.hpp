@@ -1,0 +1,47 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/load.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace wmr {
+
+/// What run, sweep, compare and validate share on the command line: the scenario, its --set
+/// overrides, the output folder, the plants and the frame shorthands.
+struct CommonArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string out;
+  std::vector<std::string> plants{"all"};
+  bool quiet = false;
+  bool no_plots = false;
+  // Frame options; each is a shorthand for a --set of the scenario's render section.
+  bool render = false;  // --render or --frames: PNG frames
+  std::string camera;
+  std::string fps;
+  bool video = false;
+  bool gif = false;
+  std::string speed;
+};
+
+/// The scenario overrides the arguments give: each --set, then the frame options' shorthands.
+std::vector<Override> overrides_of(const CommonArgs& args);
+
+/// The plants --plant names (experiment/run.hpp, parse_plant_names).
+std::vector<std::string> plants_of(const CommonArgs& args);
+
+/// Adds the scenario file and --set to `command`.
+void add_scenario_options(CLI::App& command, CommonArgs& args);
+
+/// Adds --plant to `command`.
+void add_plant_option(CLI::App& command, CommonArgs& args);
+
+/// Refuses `--out ""`: a mistake, not a request for the default folder.
+void check_out(const CLI::App& command, const CommonArgs& args);
+
+}  // namespace wmr

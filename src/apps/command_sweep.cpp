@@ -1,0 +1,153 @@
+#include "apps/command_sweep.hpp"
+
+#include <ostream>
+
+#include "apps/cli.hpp"
+#include "apps/console.hpp"
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/text.hpp"
+#include "output/output_dir.hpp"
+#include "output/resolved_scenario.hpp"
+#include "plot/plots.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+// The swept keys' last parts joined by "_", for a folder name: "k_theta" or "k_theta_k_l".
+std::string swept_keys(const SweepOptions& options) {
+  std::string keys;
+  for (const SweepAxis& axis : options.axes)
+    keys += (keys.empty() ? "" : "_") + leaf_key(axis.param);
+  return keys;
+}
+
+// The metric's value on every plant over the product of the axes, for the metric plots; the
+// runs of other shards are absent (NaN).
+MetricGrid metric_grid(const SweepOptions& options, const SweepOutcome& outcome) {
+  const SweepMetric metric = parse_sweep_metric(options);
+  MetricGrid grid;
+  grid.metric = metric.name + (metric.unit == "m"    ? " [mm]"
+                               : metric.unit.empty() ? ""
+                                                     : " [" + metric.unit + "]");
+  const double scale = metric.unit == "m" ? 1e3 : 1.0;
+  std::size_t total = 1;
+  for (const SweepAxis& axis : options.axes) {
+    grid.axes.push_back({leaf_key(axis.param), axis.values});
+    total *= axis.values.size();
+  }
+  grid.plants = options.plants;
+  grid.values.assign(options.plants.size(), std::vector<double>(total, std::nan("")));
+  for (const SweepRow& row : outcome.rows) {
+    if (row.status != "ok") continue;
+    for (std::size_t p = 0; p < row.metric.size(); ++p) {
+      grid.values[p][row.index] = scale * row.metric[p];
+    }
+  }
+  return grid;
+}
+
+// A sweep's overlay and metric plots in `dir`: "" or why they were not drawn.
+std::string draw_sweep_plots(const fs::path& dir, const std::vector<SweepPoint>& points,
+                             const SweepOptions& options, const SweepOutcome& outcome,
+                             const StopToken& stop) {
+  std::vector<SweepCurve> curves;
+  curves.reserve(points.size());
+  for (const SweepPoint& p : points) curves.push_back({p.label(options), p.folder});
+  std::string keys;
+  for (const SweepAxis& axis : options.axes) keys += (keys.empty() ? "" : " x ") + axis.param;
+  std::string problem =
+      write_sweep_plots(dir, points.front().scenario.name, keys, curves, options.plants, stop);
+  if (!problem.empty()) return problem;
+  return write_metric_plots(dir, points.front().scenario.name, metric_grid(options, outcome), stop);
+}
+
+}  // namespace
+
+int command_sweep(const CommonArgs& args, SweepOptions options, const std::string& shard,
+                  std::ostream& out, std::ostream& err, const StopToken& stop) {
+  if (!shard.empty()) parse_shard(shard, options);
+  options.plants = plants_of(args);
+  const std::vector<SweepPoint> points =
+      prepare_sweep(args.scenario, overrides_of(args), options, stop);
+  // The scenario before the swept keys (a shard may hold no values to take it from).
+  const Scenario base = load_scenario(args.scenario, overrides_of(args));
+  fs::path dir = args.out;
+  if (dir.empty()) {
+    // The base scenario's name; the swept keys cannot change it and keep one folder.
+    dir = fs::path("renders") / (base.name + "_sweep_" + swept_keys(options));
+    if (options.shard_count > 1) {
+      dir /= "shard-" + std::to_string(options.shard_index) + "-of-" +
+             std::to_string(options.shard_count);
+    }
+  }
+  StagedDirectory staged(dir, "sweep", stop);
+  for (const SweepPoint& p : points) staged.check_room(p.folder + ".partial/comparison.csv");
+  // What every run starts from: `wmr sweep` on it with the same --param and --values sweeps
+  // again; each run's folder holds its own, with its values.
+  write_file(staged.path() / kResolvedScenarioName, resolved_scenario_yaml(base));
+  const SweepOutcome outcome =
+      run_sweep(points, options, staged.path(), stop, work_progress(err, args.quiet));
+  // A stop after the runs (while sweep.md is written, the plots drawn, or before the commit's
+  // swap) keeps what finished, as one that cut the runs short does.
+  int signal = outcome.interrupted ? outcome.signal : stop.signal();
+  if (!args.no_plots && !points.empty() && signal == 0) {
+    try {
+      const std::string problem = draw_sweep_plots(staged.path(), points, options, outcome, stop);
+      if (!problem.empty()) err << "wmr: " << problem << '\n';
+    } catch (const Interrupted& e) {
+      signal = e.signal();
+    }
+  }
+  if (signal == 0) signal = stop.signal();
+  if (signal == 0) {
+    try {
+      staged.commit();
+    } catch (const InterruptedAfterCommit& e) {
+      err << "wmr: " << e.what() << '\n';
+      return 128 + e.signal();
+    } catch (const Interrupted& e) {
+      signal = e.signal();
+    }
+  }
+  if (signal != 0) {
+    // An interrupted sweep keeps what finished (those folders are complete, and sweep.csv
+    // says which values did not run), but never in place of a previous output.
+    const std::size_t finished = points.size() - outcome.interrupted;
+    err << "wmr: " << Interrupted(signal).what() << ": " << finished << " of " << points.size()
+        << " sweep runs finished";
+    if (staged.would_replace()) {
+      err << "; the previous output in " << shown(dir.string(), 200)
+          << "/ was kept and the unfinished sweep was removed\n";
+    } else {
+      staged.commit(true);
+      err << " and were kept in " << shown(dir.string(), 200) << "/; "
+          << (outcome.interrupted ? "sweep.csv marks the rest interrupted"
+                                  : "the plots not drawn before the signal are missing")
+          << '\n';
+    }
+    return 128 + signal;
+  }
+  if (!args.quiet) {
+    out << "sweep of " << swept_keys(options) << ": " << points.size() << " runs";
+    if (options.shard_count > 1) {
+      out << " (shard " << options.shard_index << " of " << options.shard_count << ")";
+    }
+    out << ", " << outcome.failed << " failed; " << sweep_table(outcome.rows, options, false)
+        << "outputs: " << shown(dir.string(), 200) << "/sweep.md, sweep.csv\n";
+  }
+  if (outcome.warned && !args.quiet) {
+    err << "wmr: warning: " << outcome.warned
+        << " sweep runs left the physics' assumptions (see \"warnings\" in their summary.json)\n";
+  }
+  if (outcome.failed) {
+    err << "wmr: " << outcome.failed << " sweep runs stopped early on a fault (see sweep.csv)\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace wmr
