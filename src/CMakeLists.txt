@@ -63,6 +63,7 @@ add_library(wmr_core STATIC
   scenario/yaml_fields.cpp
   scenario/yaml_reader.cpp
   output/log_csv.cpp
+  output/folder_ops.cpp
   output/output_dir.cpp
   output/resolved_scenario.cpp
   output/run_files.cpp

@@ -29,10 +29,24 @@
 #include "core/read_file.hpp"
 #include "core/stop.hpp"
 #include "core/text.hpp"
+#include "output/folder_ops.hpp"
 
 namespace fs = std::filesystem;
 
 namespace wmr {
+
+using folder_ops::content_hash;
+using folder_ops::hex;
+using folder_ops::is_mount_point;
+using folder_ops::kHashSeed;
+using folder_ops::lock_folder;
+using folder_ops::may_hold_a_mount_point;
+using folder_ops::mix;
+using folder_ops::open_directory;
+using folder_ops::remove_tree;
+using folder_ops::rename2;
+using folder_ops::walk;
+using folder_ops::write_new_file;
 
 namespace {
 
@@ -77,138 +91,6 @@ struct Manifest {
   // another module's code writes (see output_path_of_staging_folder).
   std::string output;
 };
-
-// A directory opened without following a final symbolic link, for flock() and for the
-// *at() calls that write its manifest.
-int open_directory(const fs::path& dir) {
-  return ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-}
-
-// The walks below stop for Ctrl-C through `stop`, a null pointer meaning never. After the
-// folders have been swapped they must not: the swap is finished (or undone) first.
-
-// Takes the flock `operation` on the folder open at `fd`, waiting while another process holds
-// it, and stopping for `stop` meanwhile, or waiting on where it may not stop (null). The wait
-// polls rather than block in flock(): a signal interrupts a blocked call only in the thread
-// that takes it, and with other threads alive (a render's, a sweep's workers) that may be any
-// of them. Without a descriptor, or where the file system has no flock, it goes on unlocked.
-void lock_folder(int fd, int operation, const StopToken* stop) {
-  if (fd < 0) return;
-  // Short sleeps first, so that commits taking turns lose little time, then kStopPollMs.
-  for (int sleep_ms = 1;; sleep_ms = std::min(2 * sleep_ms, kStopPollMs)) {
-    if (stop) stop->throw_if_stopped();
-    if (::flock(fd, operation | LOCK_NB) == 0 || (errno != EWOULDBLOCK && errno != EINTR)) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms));
-  }
-}
-
-// Whether `path`, a folder or a file, is the root of a mount (another file system, or a bind
-// mount of the same one). It cannot be renamed or removed, so an output cannot be swapped in its
-// place or removed whole; and removing what is in it would empty a file system that is not
-// wmr's.
-bool is_mount_point(const fs::path& path) {
-  struct statx here {};
-  if (::statx(AT_FDCWD, path.c_str(), AT_SYMLINK_NOFOLLOW | AT_NO_AUTOMOUNT, STATX_TYPE, &here) ==
-          0 &&
-      (here.stx_attributes_mask & STATX_ATTR_MOUNT_ROOT) != 0) {
-    return (here.stx_attributes & STATX_ATTR_MOUNT_ROOT) != 0;
-  }
-  // A kernel that does not say (before Linux 5.8): another file system shows in the device
-  // number, a bind mount of the same one cannot be seen.
-  struct stat self {};
-  struct stat parent {};
-  return ::lstat(path.c_str(), &self) == 0 && ::stat(path.parent_path().c_str(), &parent) == 0 &&
-         self.st_dev != parent.st_dev;
-}
-
-// The mixing step of the hashes below (multiply and xor-shift, as in splitmix64).
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ull;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-constexpr std::uint64_t kHashSeed = 0x9e3779b97f4a7c15ull;
-
-std::string hex(std::uint64_t value) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
-  return text;
-}
-
-// A 64-bit hash of the file's bytes, in hex; nothing if it is not a regular file or cannot be
-// read. It mixes eight bytes at a time, with the length, so a megabyte takes well under a
-// millisecond. It guards against edits, not against forgery: a user who forges a manifest can
-// have wmr delete their file.
-std::optional<std::string> content_hash(const fs::path& file, const StopToken* stop) {
-  // Never a FIFO (whose open waits for a writer, for good if none comes) or a device, even one
-  // put in the file's place since it was listed.
-  FileDescriptor fd;
-  try {
-    fd = open_regular_file(file, FinalLink::refuse);
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-  std::uint64_t hash = kHashSeed;
-  std::uint64_t length = 0;
-  // 16 KiB: the stack pages a larger buffer touches cost more page faults (tens of
-  // microseconds each on a virtual machine) than the extra reads cost.
-  std::array<unsigned char, 1 << 14> buffer{};
-  std::size_t blocks = 0;
-  while (true) {
-    ssize_t got = 0;
-    // Fill the buffer whole, so that words never straddle two reads.
-    while (got < static_cast<ssize_t>(buffer.size())) {
-      const ssize_t part = ::read(fd.get(), buffer.data() + got, buffer.size() - got);
-      if (part < 0 && errno == EINTR) continue;
-      if (part < 0) return std::nullopt;
-      if (part == 0) break;
-      got += part;
-    }
-    if (got == 0) break;
-    length += static_cast<std::uint64_t>(got);
-    const auto bytes = static_cast<std::size_t>(got);
-    std::size_t i = 0;
-    for (; i + 8 <= bytes; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, buffer.data() + i, 8);
-      hash = mix(hash ^ word);
-    }
-    if (i < bytes) {
-      std::uint64_t word = 0;
-      std::memcpy(&word, buffer.data() + i, bytes - i);
-      hash = mix(hash ^ word);
-    }
-    if (got < static_cast<ssize_t>(buffer.size())) break;
-    if (++blocks % 256 == 0 && stop) stop->throw_if_stopped();  // every 4 MiB
-  }
-  return hex(mix(hash ^ length));
-}
-
-// Every entry below `dir` (not following links), relative to it, with at most
-// kMaxOutputEntries of them. Calls `visit(relative path, entry)` for each; stops at the first
-// non-empty string `visit` returns and returns it.
-template <class Visit>
-std::string walk(const fs::path& dir, std::string_view shown_dir, const StopToken* stop,
-                 Visit visit) {
-  std::error_code ec;
-  fs::recursive_directory_iterator it(dir, fs::directory_options::none, ec);
-  std::size_t count = 0;
-  for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (++count > kMaxOutputEntries) {
-      return std::string(shown_dir) + ": holds more than " + std::to_string(kMaxOutputEntries) +
-             " entries";
-    }
-    if (count % 4096 == 0 && stop) stop->throw_if_stopped();
-    const std::string relative = it->path().lexically_relative(dir).generic_string();
-    std::string problem = visit(relative, *it);
-    if (!problem.empty()) return problem;
-  }
-  if (ec) return std::string(shown_dir) + ": cannot list it: " + ec.message();
-  return "";
-}
 
 std::string manifest_text(const std::string& command, const nlohmann::json& entries,
                           ManifestState state, const fs::path& staging = {},
@@ -337,25 +219,6 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
   });
 }
 
-// Writes `text` into a new file `name` in the folder open at `dir_fd`: never into a file that
-// exists (O_EXCL), nor through a symbolic link. False if the system refused, with errno saying
-// why; what was begun is removed again.
-bool write_new_file(int dir_fd, const char* name, std::string_view text) {
-  const int fd = ::openat(dir_fd, name, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd < 0) return false;
-  bool written = write_all(fd, text);
-  int error = errno;
-  if (::close(fd) != 0 && written) {
-    written = false;
-    error = errno;
-  }
-  if (!written) {
-    ::unlinkat(dir_fd, name, 0);
-    errno = error;
-  }
-  return written;
-}
-
 // Replaces the manifest of the folder open at `dir_fd` with `text`: written as a new file and
 // renamed over the old name, never into the old file, whose inode a hard link (a `cp -al`
 // snapshot of the output) may share and must keep as it was. rename() replaces a symbolic link
@@ -377,38 +240,6 @@ void mark_discarding(const fs::path& dir, const std::string& command) {
   if (folder.get() < 0) return;
   replace_manifest(folder.get(),
                    manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding));
-}
-
-// How many entries a removal walks between two looks at its stop.
-constexpr std::size_t kEntriesBetweenStopChecks = 256;
-
-// Whether `dir` or anything below it (a folder or a file) is a mount point, or the walk cannot
-// tell (a folder it cannot list, or a stop asked for before it was done).
-bool may_hold_a_mount_point(const fs::path& dir, const StopToken* stop) {
-  if (is_mount_point(dir)) return true;
-  std::error_code ec;
-  fs::recursive_directory_iterator it(dir, ec);
-  for (std::size_t seen = 1; !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec), ++seen) {
-    if (stop && seen % kEntriesBetweenStopChecks == 0 && stop->stop_requested()) return true;
-    if (is_mount_point(it->path())) return true;
-  }
-  return static_cast<bool>(ec);
-}
-
-// Removes `path`, with all below it when it is a folder (never following a link); false, with
-// the rest left, once `stop` asks to stop. fs::remove_all would not look at it.
-bool remove_tree(const fs::path& path, const StopToken* stop, std::size_t& removed) {
-  std::error_code ec;
-  if (fs::is_directory(fs::symlink_status(path, ec))) {
-    for (fs::directory_iterator it(path, ec); !ec && it != fs::directory_iterator();
-         it.increment(ec)) {
-      if (!remove_tree(it->path(), stop, removed)) return false;
-    }
-  }
-  if (stop && ++removed % kEntriesBetweenStopChecks == 0 && stop->stop_requested()) return false;
-  fs::remove(path, ec);
-  return true;
 }
 
 // Removes a folder of wmr's with its manifest last, so that a removal cut short (by SIGKILL, or
@@ -662,10 +493,6 @@ fs::path staging_path_for(const fs::path& final_dir) {
   return final_dir.parent_path() /
          (staging_stem(final_dir.filename().string()) + std::string(kStagingInfix) +
           std::to_string(::getpid()) + "-" + std::to_string(counter++));
-}
-
-bool rename2(const fs::path& from, const fs::path& to, unsigned flags) {
-  return ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), flags) == 0;
 }
 
 // The absolute path of `given`, with `..` resolved through the file system as the kernel would
