@@ -64,6 +64,7 @@ add_library(wmr_core STATIC
   scenario/yaml_reader.cpp
   output/log_csv.cpp
   output/folder_ops.cpp
+  output/manifest.cpp
   output/output_dir.cpp
   output/resolved_scenario.cpp
   output/run_files.cpp

@@ -30,6 +30,7 @@
 #include "core/stop.hpp"
 #include "core/text.hpp"
 #include "output/folder_ops.hpp"
+#include "output/manifest.hpp"
 
 namespace fs = std::filesystem;
 
@@ -40,20 +41,20 @@ using folder_ops::hex;
 using folder_ops::is_mount_point;
 using folder_ops::kHashSeed;
 using folder_ops::lock_folder;
-using folder_ops::may_hold_a_mount_point;
 using folder_ops::mix;
 using folder_ops::open_directory;
-using folder_ops::remove_tree;
 using folder_ops::rename2;
 using folder_ops::walk;
 using folder_ops::write_new_file;
+using manifest::Manifest;
+using manifest::manifest_text;
+using manifest::ManifestState;
+using manifest::mark_discarding;
+using manifest::read_manifest;
+using manifest::remove_with_manifest_last;
+using manifest::replace_manifest;
 
 namespace {
-
-// A manifest lists at most kMaxOutputEntries entries of about 100 bytes each.
-constexpr std::uintmax_t kMaxManifestBytes = 256u << 20;
-
-constexpr int kManifestVersion = 1;
 
 // The infix of staging folders: `DIR.wmr-tmp-<pid>-<n>`. "wmr" in it keeps a user's own
 // folder (`results.tmp-2024-06`) from ever looking like one.
@@ -66,110 +67,6 @@ constexpr std::size_t kLongestStagingSuffix = kStagingInfix.size() + 10 + 1 + 10
 // so that the suffix always fits in NAME_MAX.
 constexpr std::size_t kLongestWholeStem = 200;
 static_assert(kLongestWholeStem + 1 + 16 + kLongestStagingSuffix <= NAME_MAX);
-
-// Where a new manifest is written before it is renamed over the old one.
-constexpr const char* kManifestDraftName = ".wmr-manifest.json.new";
-
-enum class ManifestState { kStaging, kComplete, kDiscarding };
-
-struct ListedEntry {
-  bool directory = false;
-  std::uintmax_t size = 0;  // [bytes], files only
-  std::string hash;         // of the content, files only
-};
-
-struct Manifest {
-  ManifestState state = ManifestState::kComplete;
-  std::map<std::string, ListedEntry> entries;
-  std::string command;
-  // The names, beside the final folder, of the staging folder this output was built in and of
-  // the one the output it replaced was moved to (they are one when the folders were swapped);
-  // empty in manifests of wmr versions before they were recorded.
-  std::string staging;
-  std::string aside;
-  // In a staging folder's manifest, the output's path as the user gave it, for messages that
-  // another module's code writes (see output_path_of_staging_folder).
-  std::string output;
-};
-
-std::string manifest_text(const std::string& command, const nlohmann::json& entries,
-                          ManifestState state, const fs::path& staging = {},
-                          const fs::path& aside = {}, const std::string& output = {}) {
-  nlohmann::json manifest;
-  manifest["wmr_output"] = kManifestVersion;
-  manifest["command"] = command;
-  manifest["state"] = state == ManifestState::kStaging      ? "staging"
-                      : state == ManifestState::kDiscarding ? "discarding"
-                                                            : "complete";
-  if (!staging.empty()) manifest["staging"] = staging.filename().string();
-  if (!aside.empty()) manifest["aside"] = aside.filename().string();
-  if (!output.empty()) manifest["output"] = output;
-  manifest["entries"] = entries;
-  return manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-}
-
-// The manifest of `dir`, or nothing if it has none, or one that does not read as wmr's (a
-// symbolic link, a FIFO, malformed JSON).
-std::optional<Manifest> read_manifest(const fs::path& dir, const StopToken* stop) {
-  std::string text;
-  try {
-    text = read_text_file(dir / kManifestName, kMaxManifestBytes, FinalLink::refuse,
-                          stop ? *stop : StopToken{});
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
-  // Every member is checked for its type before it is read: a malformed manifest is simply
-  // not wmr's.
-  const auto member = [&](const nlohmann::json& object, const char* key) -> const nlohmann::json* {
-    const auto it = object.find(key);
-    return it == object.end() ? nullptr : &*it;
-  };
-  if (!json.is_object()) return std::nullopt;
-  const nlohmann::json* version = member(json, "wmr_output");
-  const nlohmann::json* state = member(json, "state");
-  const nlohmann::json* entries = member(json, "entries");
-  if (!version || !version->is_number_integer() || *version != kManifestVersion || !state ||
-      !state->is_string() || !entries || !entries->is_array()) {
-    return std::nullopt;
-  }
-  Manifest manifest;
-  // Optional members: the folder names are read only when they are strings.
-  for (const auto& [key, field] : {std::pair{"command", &manifest.command},
-                                   {"staging", &manifest.staging},
-                                   {"aside", &manifest.aside},
-                                   {"output", &manifest.output}}) {
-    const nlohmann::json* value = member(json, key);
-    if (value && value->is_string()) *field = value->get<std::string>();
-  }
-  const std::string& name = state->get_ref<const std::string&>();
-  if (name == "staging") {
-    manifest.state = ManifestState::kStaging;
-  } else if (name == "discarding") {
-    manifest.state = ManifestState::kDiscarding;
-  } else if (name != "complete") {
-    return std::nullopt;
-  }
-  for (const nlohmann::json& e : *entries) {
-    if (!e.is_object()) return std::nullopt;
-    const nlohmann::json* path = member(e, "path");
-    const nlohmann::json* type = member(e, "type");
-    if (!path || !path->is_string() || !type || !type->is_string()) return std::nullopt;
-    ListedEntry listed;
-    listed.directory = *type == "dir";
-    if (!listed.directory) {
-      const nlohmann::json* size = member(e, "size");
-      const nlohmann::json* hash = member(e, "hash");
-      if (*type != "file" || !size || !size->is_number_unsigned() || !hash || !hash->is_string()) {
-        return std::nullopt;
-      }
-      listed.size = size->get<std::uintmax_t>();
-      listed.hash = hash->get<std::string>();
-    }
-    manifest.entries[path->get<std::string>()] = std::move(listed);
-  }
-  return manifest;
-}
 
 std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const StopToken* stop) {
   std::error_code ec;
@@ -217,47 +114,6 @@ std::string refusal_of(const fs::path& dir, std::string_view shown_dir, const St
     }
     return std::string();
   });
-}
-
-// Replaces the manifest of the folder open at `dir_fd` with `text`: written as a new file and
-// renamed over the old name, never into the old file, whose inode a hard link (a `cp -al`
-// snapshot of the output) may share and must keep as it was. rename() replaces a symbolic link
-// at the name, and follows none. False if the system refused, with errno saying why.
-bool replace_manifest(int dir_fd, std::string_view text) {
-  if (!write_new_file(dir_fd, kManifestDraftName, text)) return false;
-  const std::string name(kManifestName);
-  if (::renameat(dir_fd, kManifestDraftName, dir_fd, name.c_str()) == 0) return true;
-  const int error = errno;
-  ::unlinkat(dir_fd, kManifestDraftName, 0);
-  errno = error;
-  return false;
-}
-
-// Marks the wmr folder `dir` as being discarded, so that a removal cut short is finished by
-// the next run.
-void mark_discarding(const fs::path& dir, const std::string& command) {
-  const FileDescriptor folder(open_directory(dir));
-  if (folder.get() < 0) return;
-  replace_manifest(folder.get(),
-                   manifest_text(command, nlohmann::json::array(), ManifestState::kDiscarding));
-}
-
-// Removes a folder of wmr's with its manifest last, so that a removal cut short (by SIGKILL, or
-// by `stop`) still leaves the manifest that lets the next run finish it. A folder with a mount
-// point inside (one made in a stale staging folder) is kept whole: a removal would go into it
-// and empty a file system that is not wmr's. False if the folder was kept, or not all removed.
-bool remove_with_manifest_last(const fs::path& dir, const StopToken* stop = nullptr) {
-  if (may_hold_a_mount_point(dir, stop)) return false;
-  std::size_t removed = 0;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec); !ec && it != fs::directory_iterator();
-       it.increment(ec)) {
-    if (it->path().filename() != kManifestName && !remove_tree(it->path(), stop, removed)) {
-      return false;
-    }
-  }
-  fs::remove_all(dir, ec);
-  return !fs::exists(fs::symlink_status(dir, ec));
 }
 
 // The start of the names of the staging folders for the final name `final_name`: the name
