@@ -33,7 +33,9 @@ add_library(wmr_core STATIC
   model/deep_stack.cpp
   model/standing_pose.cpp
   model/static_load.cpp
+  model/robot_description.cpp
   model/urdf_loader.cpp
+  model/urdf_xml.cpp
   model/xml_depth.cpp
   trajectory/analytic.cpp
   trajectory/mixed.cpp

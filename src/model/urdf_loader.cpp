@@ -19,6 +19,7 @@
 #include "model/deep_stack.hpp"
 #include "model/robot_description.hpp"
 #include "model/urdf_parse.hpp"
+#include "model/urdf_xml.hpp"
 #include "model/xml_depth.hpp"
 
 namespace wmr {
@@ -52,28 +53,6 @@ class ConsoleCapture final : public console_bridge::OutputHandler {
   }
   std::lock_guard<std::mutex> lock_;
   std::string first_error_;
-};
-
-// Line numbers of the <link> and <joint> elements, for messages.
-class ElementLines {
- public:
-  ElementLines(const TiXmlDocument& doc) {
-    const TiXmlElement* robot = doc.RootElement();
-    for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
-      links_ += std::string_view(e->Value()) == "link";
-      const char* name = e->Attribute("name");
-      if (name) lines_[std::string(e->Value()) + ":" + name] = e->Row();
-    }
-  }
-  std::size_t links() const { return links_; }
-  int line(const std::string& kind, const std::string& name) const {
-    const auto it = lines_.find(kind + ":" + name);
-    return it == lines_.end() ? 0 : it->second;
-  }
-
- private:
-  std::map<std::string, int> lines_;
-  std::size_t links_ = 0;
 };
 
 class Checker {
@@ -161,82 +140,6 @@ void check_inertia(const LinkDescription& link, const Checker& check) {
                    format_number(moments(0)) + ", " + format_number(moments(1)) + ", " +
                    format_number(moments(2)) + ")");
   }
-}
-
-// urdfdom reads a number it cannot parse (nan, 1e400, abc) as a missing element, so that a
-// bad mass surfaces as "mass must be positive, got 0". Every numeric attribute of the URDF
-// elements is checked first, against the text as written.
-void check_numbers(const TiXmlDocument& doc, const std::string& file) {
-  static const std::map<std::string, std::vector<std::string>> kNumeric = {
-      {"mass", {"value"}},
-      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
-      {"origin", {"xyz", "rpy"}},
-      {"axis", {"xyz"}},
-      {"box", {"size"}},
-      {"cylinder", {"radius", "length"}},
-      {"sphere", {"radius"}},
-      {"limit", {"effort", "velocity", "lower", "upper"}},
-      {"dynamics", {"damping", "friction"}},
-      {"color", {"rgba"}}};
-  std::vector<const TiXmlElement*> stack{doc.RootElement()};  // nesting is bounded already
-  while (!stack.empty()) {
-    const TiXmlElement* e = stack.back();
-    stack.pop_back();
-    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      stack.push_back(c);
-    }
-    const auto numeric = kNumeric.find(e->Value());
-    if (numeric == kNumeric.end()) continue;
-    for (const std::string& attribute : numeric->second) {
-      const char* text = e->Attribute(attribute.c_str());
-      if (!text) continue;
-      std::string_view rest = text;
-      while (!rest.empty()) {
-        const std::size_t start = rest.find_first_not_of(" \t\r\n");
-        if (start == std::string_view::npos) break;
-        rest.remove_prefix(start);
-        const std::size_t end = std::min(rest.find_first_of(" \t\r\n"), rest.size());
-        std::string_view token = rest.substr(0, end);
-        rest.remove_prefix(end);
-        if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-        double value = 0.0;
-        const auto [at, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-        if (error != std::errc() || at != token.data() + token.size() || !std::isfinite(value)) {
-          throw InputError(shown(file, 200) + ":" + std::to_string(e->Row()) + ": <" + e->Value() +
-                           "> " + attribute + ": \"" + shown(text) +
-                           "\" is not a list of finite numbers");
-        }
-      }
-    }
-  }
-}
-
-// The refusal of XML nested deeper than kMaxXmlDepth from `line` of the file shown as `name`.
-InputError nested_too_deep(const std::string& name, long line) {
-  return InputError(name + ":" + std::to_string(line) + ": XML nested deeper than " +
-                    std::to_string(kMaxXmlDepth) + " elements");
-}
-
-// The line of the first element, in document order, that lies deeper than `max_depth` in the
-// tree TinyXML built, walked without recursion.
-std::optional<int> row_nested_deeper_than(const TiXmlDocument& doc, std::size_t max_depth) {
-  const TiXmlElement* e = doc.FirstChildElement();
-  std::size_t depth = 1;
-  while (e) {
-    if (depth > max_depth) return e->Row();
-    if (const TiXmlElement* child = e->FirstChildElement()) {
-      e = child;
-      ++depth;
-      continue;
-    }
-    while (e && !e->NextSiblingElement()) {
-      const TiXmlNode* parent = e->Parent();
-      e = parent ? parent->ToElement() : nullptr;  // the document itself is no element
-      --depth;
-    }
-    if (e) e = e->NextSiblingElement();
-  }
-  return std::nullopt;
 }
 
 // add_subtree() recurses once per level of the tree: refuse a tree deeper than the limit
@@ -434,105 +337,11 @@ void describe_drive(RobotDescription& robot, const DriveJointNames& names, const
 
 }  // namespace
 
-std::optional<std::size_t> RobotDescription::link_index(const std::string& link_name) const {
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    if (links[i].name == link_name) return i;
-  }
-  return std::nullopt;
-}
-
-std::size_t RobotDescription::parent_of(std::size_t link) const {
-  return *link_index(joints[link - 1].parent);
-}
-
-Eigen::Isometry3d RobotDescription::rest_pose(std::size_t link) const {
-  if (link == 0) return Eigen::Isometry3d::Identity();
-  return rest_pose(parent_of(link)) * joints[link - 1].origin;
-}
-
-std::vector<Eigen::Isometry3d> RobotDescription::link_poses(
-    const Eigen::Isometry3d& root, const std::vector<double>& angles) const {
-  std::vector<Eigen::Isometry3d> poses(links.size(), root);
-  for (std::size_t i = 1; i < links.size(); ++i) {
-    const JointDescription& joint = joints[i - 1];
-    const double angle = angles.empty() ? 0.0 : angles[i - 1];
-    // Links are ordered parents first, so the parent's pose is already known.
-    poses[i] = poses[parent_of(i)] * joint.origin * Eigen::AngleAxisd(angle, joint.axis);
-  }
-  return poses;
-}
-
-double RobotDescription::total_mass() const {
-  double mass = 0.0;
-  for (const LinkDescription& l : links) mass += l.mass;
-  return mass;
-}
-
 std::size_t urdf_parse_stack_bytes(std::string_view urdf_text) {
   const auto tags = static_cast<std::size_t>(std::count(urdf_text.begin(), urdf_text.end(), '<'));
   const std::size_t levels = std::min(tags, urdf_text.size() / 3 + 1);
   return kUrdfStackBase + levels * kUrdfStackPerLevel;
 }
-
-namespace {
-
-// A xacro file (macros, ${...} and $(...) substitutions) is a program that writes a URDF, not
-// one: say so, rather than fail on the first number it has not expanded. A namespace
-// declaration alone is no xacro (TurtleBot3's published URDFs keep xmlns:xacro).
-void refuse_xacro(const TiXmlDocument& doc, const std::string& name) {
-  const auto refuse = [&](const TiXmlElement& e, const std::string& what) {
-    throw InputError(name + ":" + std::to_string(e.Row()) + ": " + what +
-                     " is xacro, not URDF: expand it first (xacro robot.urdf.xacro > robot.urdf)");
-  };
-  // In document order, so that the first is named; without recursion (the nesting is held to
-  // kMaxXmlDepth before this, but a walk needs no stack at all).
-  for (const TiXmlElement* e = doc.RootElement(); e;) {
-    const std::string_view element = e->Value();
-    if (element.starts_with("xacro:")) refuse(*e, "<" + shown(element) + ">");
-    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      const std::string_view value = a->Value();
-      if (value.find("${") != std::string_view::npos ||
-          value.find("$(") != std::string_view::npos) {
-        refuse(*e, "the value \"" + shown(value) + "\"");
-      }
-    }
-    if (const TiXmlElement* child = e->FirstChildElement()) {
-      e = child;
-      continue;
-    }
-    while (e && !e->NextSiblingElement()) {
-      const TiXmlNode* parent = e->Parent();
-      e = parent ? parent->ToElement() : nullptr;  // the document itself is no element
-    }
-    if (e) e = e->NextSiblingElement();
-  }
-}
-
-// TinyXML's reading of the text: its checks, and the elements' lines for the messages. The
-// tree goes before urdfdom parses the text again, which so reuses its memory (fresh pages
-// are what a short run's start-up mostly pays for).
-ElementLines checked_xml(const std::string& urdf_text, const std::string& display_name) {
-  const std::string name = shown(display_name, 200);
-  TiXmlDocument doc;
-  doc.Parse(urdf_text.c_str());
-  // TinyXML's own tree, whatever the scan made of the text: past this check nothing (this
-  // loader, urdfdom's second parse of the same text) meets more than kMaxXmlDepth levels.
-  if (const auto row = row_nested_deeper_than(doc, kMaxXmlDepth)) {
-    throw nested_too_deep(name, *row);
-  }
-  if (doc.Error()) {
-    throw InputError(name + ":" + std::to_string(std::max(1, doc.ErrorRow())) +
-                     ": XML error: " + doc.ErrorDesc());
-  }
-  if (!doc.RootElement() || std::string(doc.RootElement()->Value()) != "robot") {
-    throw InputError(name + ": expected a <robot> element at the top");
-  }
-  refuse_xacro(doc, name);
-  check_numbers(doc, display_name);
-  return ElementLines(doc);
-}
-
-}  // namespace
 
 RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
                                            const std::string& display_name,
