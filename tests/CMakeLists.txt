@@ -38,6 +38,7 @@ wmr_test_program(wmr_core_tests
     trajectory/trajectory_test.cpp
     control/carrot_iol_test.cpp
     control/drive_limits_test.cpp
+    control/tuning_window_test.cpp
     plant/kinematic_plant_test.cpp
     plant/odometry_test.cpp
     plant/sensed_plant_test.cpp

@@ -122,6 +122,24 @@ bool is_controller_name(std::string_view name) {
          kControllerNames.end();
 }
 
+std::vector<TuningAxis> tuning_window(std::string_view name) {
+  std::vector<TuningAxis> window;
+  bool found = false;
+  std::apply(
+      [&](const auto&... each) {
+        const auto look = [&](const auto& params) {
+          using Params = std::decay_t<decltype(params)>;
+          if (Params::kName != name) return;
+          window.assign(Params::kTuningWindow.begin(), Params::kTuningWindow.end());
+          found = true;
+        };
+        (look(each), ...);
+      },
+      ControllerParamsSet{});
+  if (!found) throw std::logic_error("no controller called " + std::string(name));
+  return window;
+}
+
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             const DiffDriveGeometry& geometry,
                                             const Trajectory& trajectory) {

@@ -6,11 +6,13 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <vector>
 
 #include "control/controller.hpp"
 #include "control/controller_set.hpp"
 #include "control/controllers/carrot_iol.hpp"
 #include "control/drive_limits.hpp"
+#include "control/tuning_window.hpp"
 #include "core/params.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -36,6 +38,24 @@ inline constexpr auto kControllerNames =
 // controllers share (see shared()): it stays first in list.cmake.
 static_assert(kControllerNames.front() == CarrotIolParams::kName,
               "carrot_iol must be the first line of src/control/controllers/list.cmake");
+
+namespace detail {
+template <class... P>
+constexpr bool every_controller_has_a_tuning_window(std::tuple<P...>*) {
+  return (requires { P::kTuningWindow; } && ...);
+}
+}  // namespace detail
+
+// Every controller declares the window its gains are tuned in (control/tuning_window.hpp),
+// beside its parameters, so that the comparison can tune a new controller as it does the others.
+static_assert(
+    detail::every_controller_has_a_tuning_window(static_cast<ControllerParamsSet*>(nullptr)),
+    "each controller's parameter struct must declare kTuningWindow "
+    "(control/tuning_window.hpp)");
+
+/// The tuning window of the controller `name` (its kTuningWindow); throws std::logic_error for
+/// a name that is no controller.
+std::vector<TuningAxis> tuning_window(std::string_view name);
 
 /// Whether `name` is a controller of the set.
 bool is_controller_name(std::string_view name);

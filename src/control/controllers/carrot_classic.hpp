@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "control/controller.hpp"
+#include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
 namespace wmr {
@@ -23,6 +24,9 @@ constexpr auto enum_names(CarrotSpeed) {
 struct CarrotClassicParams {
   static constexpr std::string_view kName = "carrot_classic";
   static constexpr std::string_view kDoc = "Barton's Follow-the-Carrot: w = k_heading e_theta";
+  // The window the comparison tunes the gains in (control/tuning_window.hpp).
+  static constexpr std::array kTuningWindow{TuningAxis{{"k_heading"}, 1.25, 2.0, 4, 2},
+                                            TuningAxis{{"k_distance"}, 0.625, 2.0, 4, 3}};
   double k_heading = 2.0;  // [1/s], w = k_heading * e_theta
   CarrotSpeed speed = CarrotSpeed::kDistance;
   double k_distance = 1.0;  // [1/s], for CarrotSpeed::kDistance

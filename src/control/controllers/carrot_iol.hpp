@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "control/controller.hpp"
+#include "control/tuning_window.hpp"
 #include "core/params.hpp"
 #include "core/types.hpp"
 #include "trajectory/trajectory.hpp"
@@ -30,6 +31,11 @@ struct CarrotIolParams {
   static constexpr std::string_view kSection = "";
   // The printed gains, in the paper's notation; each {name} is a field's value.
   static constexpr std::string_view kGainsFormat = "K = diag({k_l}, {k_theta})";
+  // The window the comparison tunes the gains in (control/tuning_window.hpp).
+  // k_theta's window reaches one rung past the held step's limit 2/dt = 40, so that the search
+  // sees the instability rather than stops short of it.
+  static constexpr std::array kTuningWindow{TuningAxis{{"k_l"}, -0.25, 2.0, 4, 3},
+                                            TuningAxis{{"k_theta"}, -2.5, 2.0, 4, 2}};
   double rho = 0.05;      // [m], the distance gap held between R and the carrot
   double k_l = -0.1;      // [1/s], gain on e_l
   double k_theta = -2.0;  // [1/s], gain on e_theta

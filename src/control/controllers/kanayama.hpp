@@ -1,9 +1,11 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 
 #include "control/controller.hpp"
+#include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
 namespace wmr {
@@ -14,6 +16,10 @@ namespace wmr {
 struct KanayamaParams {
   static constexpr std::string_view kName = "kanayama";
   static constexpr std::string_view kDoc = "Kanayama's tracking law on the reference pose";
+  // The window the comparison tunes the gains in (control/tuning_window.hpp).
+  static constexpr std::array kTuningWindow{TuningAxis{{"k_x"}, 2.5, 2.0, 3, 3},
+                                            TuningAxis{{"k_y"}, 25.0, 2.0, 3, 3},
+                                            TuningAxis{{"k_theta"}, 4.0, 2.0, 3, 3}};
   double k_x = 1.0;      // [1/s]
   double k_y = 10.0;     // [1/m^2]
   double k_theta = 4.0;  // [1/m]

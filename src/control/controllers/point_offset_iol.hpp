@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 // A controller in one file: the parameters, the law and its factory. (The longer laws keep a
 // source beside their header; both forms are picked up from list.cmake.)
 
@@ -7,6 +8,7 @@
 #include <memory>
 
 #include "control/controller.hpp"
+#include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
 namespace wmr {
@@ -17,6 +19,9 @@ struct PointOffsetIolParams {
   static constexpr std::string_view kName = "point_offset_iol";
   static constexpr std::string_view kDoc =
       "input-output linearisation of a point ahead of the axle";
+  // The window the comparison tunes the gains in (control/tuning_window.hpp).
+  static constexpr std::array kTuningWindow{TuningAxis{{"b_offset"}, 0.025, 2.0, 4, 2},
+                                            TuningAxis{{"k_x", "k_y"}, 0.5, 2.0, 4, 3}};
   double b_offset = 0.1;  // [m], how far B is ahead of the axle
   double k_x = 1.0;       // [1/s], gain on the world-x error of B
   double k_y = 1.0;       // [1/s], gain on the world-y error of B

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "control/controller.hpp"
+#include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
 namespace wmr {
@@ -14,6 +16,9 @@ namespace wmr {
 struct PurePursuitParams {
   static constexpr std::string_view kName = "pure_pursuit";
   static constexpr std::string_view kDoc = "Coulter's pure pursuit of the geometric path";
+  // The window the comparison tunes the gains in (control/tuning_window.hpp).
+  static constexpr std::array kTuningWindow{TuningAxis{{"lookahead"}, 0.1, 2.0, 4, 2},
+                                            TuningAxis{{"k_speed"}, 0.25, 2.0, 4, 3}};
   double lookahead = 0.3;  // L [m]
   double k_speed = 1.0;    // [1/s]
 

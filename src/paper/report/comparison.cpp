@@ -27,31 +27,21 @@ namespace {
 // gains. Two-gain controllers start from a 4 x 4 grid, Kanayama's three from 3 x 3 x 3.
 constexpr std::size_t kTuningBudget = 48;
 
-// The ladders each controller is tuned on: the report's experiment design. The keys come from
-// the controllers' declarations, so they cannot name a field that does not exist. Every axis
-// doubles per rung; the initial grids hold the old grids' middles, and the widening bounds
-// reach the discrete-time limit 2/dt = 40 of the carrot and classic gains (carrot_iol's
-// k_theta one rung past it), so that the search sees the instability rather than stops short.
+// The ladders each controller is tuned on: the windows the controllers declare beside their
+// parameters (kTuningWindow), as keys. Every axis doubles per rung; the initial grids hold the
+// old grids' middles, and the widening bounds reach the discrete-time limit 2/dt = 40 of the
+// carrot and classic gains, so that the search sees the instability rather than stops short.
+// controller_key refuses a field the declaration does not have.
 std::vector<LadderAxis> ladders(const std::string& type) {
-  const auto key = [&](std::string_view field) { return controller_key(type, field); };
-  if (type == "carrot_iol") {
-    return {{{key("k_l")}, -0.25, 2.0, 4, 3}, {{key("k_theta")}, -2.5, 2.0, 4, 2}};
+  std::vector<LadderAxis> axes;
+  for (const TuningAxis& axis : tuning_window(type)) {
+    LadderAxis ladder{{}, axis.first, axis.ratio, axis.count, axis.max_widening};
+    for (std::string_view field : axis.fields) {
+      if (!field.empty()) ladder.keys.push_back(controller_key(type, field));
+    }
+    axes.push_back(std::move(ladder));
   }
-  if (type == "carrot_classic") {
-    return {{{key("k_heading")}, 1.25, 2.0, 4, 2}, {{key("k_distance")}, 0.625, 2.0, 4, 3}};
-  }
-  if (type == "pure_pursuit") {
-    return {{{key("lookahead")}, 0.1, 2.0, 4, 2}, {{key("k_speed")}, 0.25, 2.0, 4, 3}};
-  }
-  if (type == "point_offset_iol") {
-    return {{{key("b_offset")}, 0.025, 2.0, 4, 2}, {{key("k_x"), key("k_y")}, 0.5, 2.0, 4, 3}};
-  }
-  if (type == "kanayama") {
-    return {{{key("k_x")}, 2.5, 2.0, 3, 3},
-            {{key("k_y")}, 25.0, 2.0, 3, 3},
-            {{key("k_theta")}, 4.0, 2.0, 3, 3}};
-  }
-  throw std::logic_error("no tuning ladder for " + type);
+  return axes;
 }
 
 // The trajectories of the tables, by scenario file; mixed_rounded is the mixed path with its
