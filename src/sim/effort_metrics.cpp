@@ -1,7 +1,8 @@
 #include "sim/effort_metrics.hpp"
 
 #include <cmath>
-#include <limits>
+
+#include "sim/metrics.hpp"
 
 namespace wmr {
 
@@ -17,7 +18,6 @@ int held_sign(double speed, int previous) {
 }  // namespace
 
 EffortMetrics effort_metrics(const RunLog& log, double from) {
-  constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
   double sum_sq_acceleration = 0.0;
   std::size_t accelerations = 0;
   std::size_t rows = 0;

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "sim/metrics.hpp"
 
 namespace wmr {
 
 namespace {
-
-constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
 
 const PlantPair* find_pair(const ScenarioRun& run, std::size_t a, std::size_t b) {
   for (const PlantPair& pair : run.pairs) {

@@ -12,8 +12,6 @@ namespace wmr {
 
 namespace {
 
-constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
-
 // Long runs' metrics take seconds; Ctrl-C is honoured between blocks of rows, and within the
 // cross-track distances also between blocks of tests (kCrossTrackTestsBetweenStopChecks).
 constexpr std::size_t kRowsBetweenInterruptChecks = 4096;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,10 @@ struct MetricsParams {
                             .range = positive()});
   }
 };
+
+/// The value of a metric that has none (no rows, a run that ended early): NaN, written as
+/// null in JSON and empty in CSV.
+inline constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
 
 /// Running RMS and maximum of |x|; both NaN before the first value.
 class RmsAndMax {

@@ -13,6 +13,9 @@
 
 namespace wmr {
 
+/// [m/s]: below this speed a reference is taken as standing still: it has no heading.
+inline constexpr double kStandingSpeed = 1e-9;
+
 /// Where the carrot is at one instant, and how fast it moves.
 struct ReferenceSample {
   Vec2 position = Vec2::Zero();      // [m]

@@ -6,12 +6,7 @@
 
 namespace wmr {
 
-namespace {
-
-// Below this speed [m/s] the reference is taken as standing still: it has no heading.
-constexpr double kStandingSpeed = 1e-9;
-
-}  // namespace
+namespace {}  // namespace
 
 ReferenceMotion reference_motion(const ReferenceSample& reference, double held_heading) {
   const Vec2& v = reference.velocity;

@@ -18,8 +18,6 @@ constexpr double kNearestWindow = 2.0;  // [s]
 // Where no path point lies a lookahead away (the path stops), the goal is the farthest one
 // found within this much path time.
 constexpr double kLookaheadHorizon = 20.0;  // [s]
-// Below this speed [m/s] the reference is taken as standing still: it has no heading.
-constexpr double kStandingSpeed = 1e-9;
 
 // A unit vector along the reference's motion, or along the robot where it stands still.
 Vec2 along_track(const ReferenceSample& reference, const Pose2& pose) {
