@@ -18,7 +18,7 @@ namespace wmr {
 // rate times dt: c = a in the exact form, c = V d dt / e_l^2 in the paper's form, where w
 // divides by e_l^2 in place of d^2. Jury's test gives stability iff c - 2 < b < 0 (with a > 0),
 // i.e. -2/dt + V/d < k_theta < 0 in the exact form. The derivation is in docs/design.md's
-// notation; tests/control/sampled_data_test.cpp checks the map against a finite-difference
+// notation; tests/paper/sampled_data_test.cpp checks the map against a finite-difference
 // Jacobian of the simulator's own step.
 
 /// The dimensionless numbers of one held step.

@@ -11,7 +11,7 @@
 
 namespace wmr {
 
-// The measured side of the held step's stability limit (control/sampled_data.hpp gives the
+// The measured side of the held step's stability limit (paper/sampled_data.hpp gives the
 // analytic side): a reading of a run's settled part, a bisection over k_theta, and the ZOH
 // size of the corner peaks.
 

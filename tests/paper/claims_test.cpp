@@ -1,5 +1,5 @@
 // The paper's claims as regression tests on the kinematic plant (and one on Bullet), with the
-// verdict rules of experiment/claims.hpp. A claim that does not hold is tested as not holding.
+// verdict rules of paper/claims.hpp. A claim that does not hold is tested as not holding.
 #include "paper/claims.hpp"
 
 #include <gtest/gtest.h>
