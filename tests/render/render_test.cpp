@@ -726,6 +726,16 @@ TEST(RenderFrames, AFailedRenderEndsTheVideoWriteIntoAStuckFfmpeg) {
   EXPECT_EQ(listing(disk.path()), std::vector<std::string>{}) << log;
 }
 
+// The arguments of `wmr run` on the mixed path's kinematic plant, streaming a video into `out`
+// with nothing else (no plots, no PNGs, no console output).
+std::vector<std::string> video_run_args(const fs::path& out) {
+  return {"run",       (test::source_dir() / "scenarios/mixed.yaml").string(),
+          "--plant",   "kinematic",
+          "--video",   "--no-plots",
+          "-q",        "--out",
+          out.string()};
+}
+
 // Whether the staging folder of a run in `dir` holds the start of its video: ffmpeg writes its
 // first boxes once it has the first frame.
 bool streaming_a_video(const fs::path& dir) {
@@ -807,10 +817,7 @@ TEST(RenderFrames, FfmpegInterruptedAloneFailsTheRunWithExit1) {
   WMR_NEEDS_FRAMES();
   if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
   test::TempDir tmp;
-  test::WmrProcess wmr(
-      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
-       "--video", "--no-plots", "-q", "--out", (tmp / "out").string()},
-      tmp / "log.txt");
+  test::WmrProcess wmr(video_run_args(tmp / "out"), tmp / "log.txt");
   ASSERT_TRUE(wmr.wait_until([&] { return streaming_a_video(tmp.path()); }))
       << test::read_file(tmp / "log.txt");
   const pid_t ffmpeg = child_named(wmr.pid(), "ffmpeg");
@@ -832,10 +839,7 @@ TEST(RenderFrames, SigtermEndsARunWhoseFfmpegIsStopped) {
   WMR_NEEDS_FRAMES();
   if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
   test::TempDir tmp;
-  test::WmrProcess wmr(
-      {"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "kinematic",
-       "--video", "--no-plots", "-q", "--out", (tmp / "out").string()},
-      tmp / "log.txt");
+  test::WmrProcess wmr(video_run_args(tmp / "out"), tmp / "log.txt");
   ASSERT_TRUE(wmr.wait_until([&] { return streaming_a_video(tmp.path()); }))
       << test::read_file(tmp / "log.txt");
   const pid_t ffmpeg = child_named(wmr.pid(), "ffmpeg");
@@ -859,9 +863,7 @@ TEST(RenderFrames, CtrlCWhileAVideoIsStreamedExitsWith130AndLeavesNothing) {
   for (int attempt = 0; attempt < 5; ++attempt) {
     test::TempDir tmp;
     const fs::path out = tmp / "out";
-    test::WmrProcess wmr({"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant",
-                          "kinematic", "--video", "--no-plots", "-q", "--out", out.string()},
-                         tmp / "log.txt");
+    test::WmrProcess wmr(video_run_args(out), tmp / "log.txt");
     ASSERT_TRUE(wmr.wait_until([&] { return streaming_a_video(tmp.path()); }))
         << test::read_file(tmp / "log.txt");
     const auto signalled = std::chrono::steady_clock::now();
