@@ -38,9 +38,10 @@ long long steps_per_40s() { return std::llround(40.0 / mixed().physics.dt); }
 // The scenario's whole 40 s closed loop on `plant` (built for it), which it resets first.
 RunLog closed_loop_40s(const Scenario& scenario, BulletPlant& plant) {
   const auto trajectory = make_trajectory(scenario.trajectory);
-  CarrotIolController controller(scenario.controller.get<CarrotIolParams>(),
-                                 scenario.controller_geometry);
-  return simulate(*trajectory, controller, plant, scenario.initial_pose, scenario.timing);
+  CarrotIolController controller(scenario.controller.get<CarrotIolParams>());
+  return simulate(*trajectory, controller,
+                  scenario.controller.command_settings(scenario.controller_geometry), plant,
+                  scenario.initial_pose, scenario.timing);
 }
 
 // Every benchmark here includes one reset (building the world and settling it for 0.2 s, 200
@@ -73,12 +74,12 @@ BENCHMARK(BM_BulletPlantSteps40s)->Unit(benchmark::kMillisecond);
 // 1/240 s and the 801-row log with the plant's channels.
 void BM_BulletMixedClosedLoop40s(benchmark::State& state) {
   const auto trajectory = make_trajectory(mixed().trajectory);
-  CarrotIolController controller(mixed().controller.get<CarrotIolParams>(),
-                                 mixed().controller_geometry);
+  CarrotIolController controller(mixed().controller.get<CarrotIolParams>());
   BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        simulate(*trajectory, controller, plant, mixed().initial_pose, mixed().timing));
+    benchmark::DoNotOptimize(simulate(
+        *trajectory, controller, mixed().controller.command_settings(mixed().controller_geometry),
+        plant, mixed().initial_pose, mixed().timing));
   }
 }
 BENCHMARK(BM_BulletMixedClosedLoop40s)->Unit(benchmark::kMillisecond);

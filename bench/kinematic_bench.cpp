@@ -27,11 +27,13 @@ const Scenario& mixed() {
 const Pose2 kPose{0.3, -0.2, 0.4};
 const ReferenceSample kReference{{1.2, 0.5}, {0.2, -0.1}};
 
-// One control step in closed form (what the loop runs).
+// One control step in closed form through the command stage (what the loop runs).
 void BM_ControllerStep(benchmark::State& state) {
   const CarrotIolParams params = mixed().controller.get<CarrotIolParams>();
+  CommandStage stage(mixed().controller.command_settings(mixed().robot), mixed().timing.dt);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(carrot_iol_step(params, mixed().robot, kPose, kReference));
+    benchmark::DoNotOptimize(
+        stage.command(carrot_iol_decision(params, kPose, kReference), kPose, kReference));
   }
 }
 BENCHMARK(BM_ControllerStep);
@@ -60,11 +62,12 @@ BENCHMARK(BM_PlantOnly40s)->Unit(benchmark::kMicrosecond);
 // The whole 40 s mixed scenario (801 rows): reference, controller, plant and in-memory log.
 void BM_KinematicRun40s(benchmark::State& state) {
   const auto trajectory = make_trajectory(mixed().trajectory);
-  CarrotIolController controller(mixed().controller.get<CarrotIolParams>(), mixed().robot);
+  CarrotIolController controller(mixed().controller.get<CarrotIolParams>());
   KinematicPlant plant(mixed().robot);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        simulate(*trajectory, controller, plant, mixed().initial_pose, mixed().timing));
+    benchmark::DoNotOptimize(simulate(*trajectory, controller,
+                                      mixed().controller.command_settings(mixed().robot), plant,
+                                      mixed().initial_pose, mixed().timing));
   }
 }
 BENCHMARK(BM_KinematicRun40s)->Unit(benchmark::kMicrosecond);
@@ -97,9 +100,10 @@ LongRun long_mixed_run(std::int64_t steps) {
   Scenario s = mixed();
   s.timing.duration = static_cast<double>(steps) * s.timing.dt;
   const auto trajectory = make_trajectory(s.trajectory);
-  CarrotIolController controller(s.controller.get<CarrotIolParams>(), s.robot);
+  CarrotIolController controller(s.controller.get<CarrotIolParams>());
   KinematicPlant plant(s.robot);
-  return {simulate(*trajectory, controller, plant, s.initial_pose, s.timing),
+  return {simulate(*trajectory, controller, s.controller.command_settings(s.robot), plant,
+                   s.initial_pose, s.timing),
           Polyline::sample(*trajectory, s.timing.duration, s.timing.dt / 4)};
 }
 

@@ -159,8 +159,9 @@ int soak(int argc, char** argv) {
   std::cout << "soak: " << scenario.name << " repeated for " << duration << " s of simulated time ("
             << std::llround(duration / scenario.physics.dt) << " physics steps), "
             << describe_controller(scenario.controller) << "\n";
-  const auto failure =
-      run_loop(*trajectory, *controller, plant, scenario.initial_pose, scenario.timing, sink);
+  const auto failure = run_loop(*trajectory, *controller,
+                                scenario.controller.command_settings(scenario.controller_geometry),
+                                plant, scenario.initial_pose, scenario.timing, sink);
   std::vector<Window>& windows = sink.windows();
 
   std::cout << "window  resident[MB]  max|dz|[um]  max KE[J]  mean KE[J]  max cross-track[mm]  "

@@ -43,6 +43,7 @@ add_library(wmr_core STATIC
   trajectory/samples.cpp
   trajectory/trajectory.cpp
   ${WMR_CONTROLLER_SOURCES}
+  control/command_stage.cpp
   control/controller.cpp
   control/controller_spec.cpp
   control/drive_limits.cpp

@@ -37,6 +37,7 @@ wmr_test_program(wmr_core_tests
     trajectory/samples_test.cpp
     trajectory/trajectory_test.cpp
     control/carrot_iol_test.cpp
+    control/command_stage_test.cpp
     control/drive_limits_test.cpp
     control/tuning_window_test.cpp
     plant/kinematic_plant_test.cpp

@@ -13,8 +13,9 @@ int main(int argc, char** argv) {
     const auto trajectory = wmr::make_trajectory(s.trajectory);
     const auto controller = wmr::make_controller(s.controller, s.controller_geometry, *trajectory);
     wmr::KinematicPlant plant(s.robot, s.model.get());
-    const wmr::RunLog log =
-        wmr::simulate(*trajectory, *controller, plant, s.initial_pose, s.timing);
+    const wmr::RunLog log = wmr::simulate(*trajectory, *controller,
+                                          s.controller.command_settings(s.controller_geometry),
+                                          plant, s.initial_pose, s.timing);
     const wmr::LogRow& last = log.rows.back();
     std::cout << "rows " << log.rows.size() << " e_l " << last.command.errors.e_l << " e_theta "
               << last.command.errors.e_theta << "\n";

@@ -1,7 +1,6 @@
 #pragma once
 
-#include <optional>
-#include <string_view>
+#include <variant>
 
 #include "core/types.hpp"
 #include "trajectory/trajectory.hpp"
@@ -22,11 +21,20 @@ struct CarrotErrors {
 /// The errors of R = pose relative to the carrot.
 CarrotErrors carrot_errors(const Pose2& pose, const Vec2& carrot, double rho);
 
-/// Everything a controller decided at one step, for the log.
+/// What a controller asks for at one step, before the command stage (control/command_stage.hpp)
+/// limits it and fills in what the log needs.
+struct ControlDecision {
+  // A twist [m/s, rad/s], or wheel speeds [rad/s] for a law that decides those directly.
+  std::variant<Twist, WheelSpeeds> request = Twist{};
+  bool guard_cos = false;       // the paper's controller: the |cos e_theta| guard acted
+  bool guard_distance = false;  // the paper's controller: the distance guard acted
+};
+
+/// Everything decided at one step, after the command stage, for the plant and the log.
 struct ControlCommand {
   CarrotErrors errors;          // the paper's errors, whatever the controller acts on
-  Twist twist;                  // [m/s, rad/s], after the wheel-speed limit
-  WheelSpeeds wheels;           // [rad/s], after the wheel-speed limit
+  Twist twist;                  // [m/s, rad/s], after the limits
+  WheelSpeeds wheels;           // [rad/s], after the limits
   double limit_scale = 1.0;     // factor applied by the wheel-speed limit (1 when inactive)
   bool guard_cos = false;       // the paper's controller: the |cos e_theta| guard acted
   bool guard_distance = false;  // the paper's controller: the distance guard acted
@@ -34,33 +42,12 @@ struct ControlCommand {
   bool limited() const { return limit_scale < 1.0; }
 };
 
-/// Scales both wheel speeds by one factor so that neither exceeds `max_speed` [rad/s].
-/// Returns the factor, which is 1 when no wheel was over the limit. Keeps the curvature.
-double limit_wheel_speeds(WheelSpeeds& wheels, double max_speed);
-
-/// Turns a twist into wheel speeds through the one wheel-speed limit every controller shares,
-/// and sets the command's twist, wheels and limit_scale from them.
-void command_wheels(const DiffDriveGeometry& geometry, const Twist& twist,
-                    const std::optional<double>& max_wheel_speed, ControlCommand& command);
-
-/// What every controller shares: the wheel-speed limit and the gap used for the logged errors.
-struct SharedControl {
-  double rho = 0.05;                      // [m], the carrot gap of the logged e_l
-  std::optional<double> max_wheel_speed;  // [rad/s]
-};
-
 /// What a controller is built with besides its own parameters.
 struct ControllerContext {
-  SharedControl shared;
+  double rho = 0.05;                       // [m], the carrot gap of the logged e_l
   DiffDriveGeometry geometry;              // what the controller believes r and b are
   const Trajectory* trajectory = nullptr;  // the reference, for controllers that search it
 };
-
-/// The command for `twist` at `pose`: the paper's errors toward the reference (for the log),
-/// then the wheels through the shared limit. The classic controllers end each step with it.
-ControlCommand command_for_twist(const Twist& twist, const SharedControl& shared,
-                                 const DiffDriveGeometry& geometry, const Pose2& pose,
-                                 const ReferenceSample& reference);
 
 /// A tracking controller as the simulation loop sees it: one call per controller period.
 class Controller {
@@ -71,8 +58,9 @@ class Controller {
   /// before each run.
   virtual void reset() {}
 
-  /// The command at time `t` [s] for the robot at `pose` and the reference at that instant.
-  virtual ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) = 0;
+  /// What to do at time `t` [s] for the robot at `pose` and the reference at that instant.
+  /// The command stage after it applies the limits every controller shares.
+  virtual ControlDecision decide(double t, const Pose2& pose, const ReferenceSample& reference) = 0;
 };
 
 }  // namespace wmr

@@ -143,7 +143,7 @@ std::vector<TuningAxis> tuning_window(std::string_view name) {
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
                                             const DiffDriveGeometry& geometry,
                                             const Trajectory& trajectory) {
-  const ControllerContext context{spec.shared(), geometry, &trajectory};
+  const ControllerContext context{spec.get<CarrotIolParams>().rho, geometry, &trajectory};
   return with_active(spec, [&](const auto& params) { return make_controller(params, context); });
 }
 

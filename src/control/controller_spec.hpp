@@ -8,6 +8,7 @@
 #include <tuple>
 #include <vector>
 
+#include "control/command_stage.hpp"
 #include "control/controller.hpp"
 #include "control/controller_set.hpp"
 #include "control/controllers/carrot_iol.hpp"
@@ -34,8 +35,8 @@ constexpr std::array<std::string_view, sizeof...(P)> controller_names_of(std::tu
 inline constexpr auto kControllerNames =
     detail::controller_names_of(static_cast<ControllerParamsSet*>(nullptr));
 
-// The paper's controller is the default `controller.type`, and its parameters hold what all
-// controllers share (see shared()): it stays first in list.cmake.
+// The paper's controller is the default `controller.type`, and its rho is the gap of every
+// controller's logged e_l (see command_settings()): it stays first in list.cmake.
 static_assert(kControllerNames.front() == CarrotIolParams::kName,
               "carrot_iol must be the first line of src/control/controllers/list.cmake");
 
@@ -61,11 +62,14 @@ std::vector<TuningAxis> tuning_window(std::string_view name);
 bool is_controller_name(std::string_view name);
 
 /// Every controller's parameters, so that one scenario can run any of them (`wmr compare`),
-/// and which one runs. The paper's parameters hold what all controllers share: the gap rho of
-/// the logged e_l, and the wheel-speed limit.
+/// which one runs, and the command stage after it (control/command_stage.hpp): the wheel-speed
+/// limit and the drive's limits. The paper's rho is also the gap of every logged e_l.
 struct ControllerSpec {
   std::string type{kControllerNames.front()};
   ControllerParamsSet params;
+  // [rad/s], the command stage's wheel-speed limit. Its key stays `controller.max_wheel_speed`,
+  // where scenarios have always set it, beside the paper's gains.
+  std::optional<double> max_wheel_speed;
   DriveLimits limits;  // between whichever controller runs and the plant
 
   template <class P>
@@ -76,16 +80,27 @@ struct ControllerSpec {
   const P& get() const {
     return std::get<P>(params);
   }
-  SharedControl shared() const {
-    const CarrotIolParams& paper = get<CarrotIolParams>();
-    return {paper.rho, paper.max_wheel_speed};
+  /// The command stage for the controller, which believes the robot to be `geometry`.
+  CommandSettings command_settings(const DiffDriveGeometry& geometry) const {
+    return {geometry, get<CarrotIolParams>().rho, max_wheel_speed, limits};
   }
 
-  /// The paper's fields directly, each other controller's under its name. (`type` is declared
-  /// by the scenario, beside the period and allow_unstable_gains.)
+  /// The paper's fields directly, then the wheel-speed limit, each other controller's under its
+  /// name. (`type` is declared by the scenario, beside the period and allow_unstable_gains.)
   template <class S, class V>
   static void fields(S& s, V& v) {
-    std::apply([&](auto&... each) { (declare(each, v), ...); }, s.params);
+    std::apply(
+        [&](auto& paper, auto&... others) {
+          declare(paper, v);
+          v.field(s.max_wheel_speed, {.name = "max_wheel_speed",
+                                      .unit = "rad/s",
+                                      .doc = "wheel-speed limit of every controller: both wheels "
+                                             "scaled by one factor, keeping the curvature; none "
+                                             "when absent",
+                                      .range = positive()});
+          (declare(others, v), ...);
+        },
+        s.params);
     nested(v, s.limits,
            {.name = "limits",
             .doc = "the drive's velocity, acceleration and jerk limits (as ros2_control's "

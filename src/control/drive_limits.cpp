@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/diff_drive.hpp"
-
 namespace wmr {
 
 namespace {
@@ -69,62 +67,6 @@ double AxisLimiter::follow(double target, double dt) const {
     acceleration = clamp_magnitude(acceleration, *limits_.max_acceleration);
   }
   return previous_ + acceleration * dt;
-}
-
-namespace {
-
-class LimitedController final : public Controller {
- public:
-  LimitedController(std::unique_ptr<Controller> inner, const DriveLimits& limits,
-                    const DiffDriveGeometry& geometry, const std::optional<double>& max_wheel_speed,
-                    double dt)
-      : inner_(std::move(inner)),
-        linear_(limits.linear),
-        angular_(limits.angular),
-        geometry_(geometry),
-        max_wheel_speed_(max_wheel_speed),
-        dt_(dt) {}
-
-  void reset() override {
-    inner_->reset();
-    linear_.reset();
-    angular_.reset();
-  }
-
-  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override {
-    ControlCommand command = inner_->step(t, pose, reference);
-    const Twist asked = command.twist;
-    const Twist allowed{linear_.limit(asked.linear, dt_), angular_.limit(asked.angular, dt_)};
-    // Relative to the twist's size, so that rounding in the conversions does not count.
-    const double tolerance = 1e-12 * (1.0 + std::abs(asked.linear) + std::abs(asked.angular));
-    command.drive_limited = std::abs(allowed.linear - asked.linear) > tolerance ||
-                            std::abs(allowed.angular - asked.angular) > tolerance;
-    if (command.drive_limited) {
-      const double scale = command.limit_scale;
-      command_wheels(geometry_, allowed, max_wheel_speed_, command);
-      command.limit_scale *= scale;
-    }
-    return command;
-  }
-
- private:
-  std::unique_ptr<Controller> inner_;
-  AxisLimiter linear_, angular_;
-  DiffDriveGeometry geometry_;
-  std::optional<double> max_wheel_speed_;
-  double dt_;  // [s], the controller period
-};
-
-}  // namespace
-
-std::unique_ptr<Controller> with_drive_limits(std::unique_ptr<Controller> inner,
-                                              const DriveLimits& limits,
-                                              const DiffDriveGeometry& geometry,
-                                              const std::optional<double>& max_wheel_speed,
-                                              double dt) {
-  if (!limits.any()) return inner;
-  return std::make_unique<LimitedController>(std::move(inner), limits, geometry, max_wheel_speed,
-                                             dt);
 }
 
 }  // namespace wmr

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <memory>
 #include <optional>
+#include <string_view>
 
-#include "control/controller.hpp"
 #include "core/params.hpp"
 #include "core/types.hpp"
 
@@ -86,13 +85,5 @@ class AxisLimiter {
   double previous_ = 0.0;         // the command let through one period ago
   double before_previous_ = 0.0;  // ... and two periods ago
 };
-
-/// `inner` with its twist passed through the drive limits, then the wheel-speed limit again,
-/// at the controller period `dt` [s]. The command says whether the limits changed it.
-std::unique_ptr<Controller> with_drive_limits(std::unique_ptr<Controller> inner,
-                                              const DriveLimits& limits,
-                                              const DiffDriveGeometry& geometry,
-                                              const std::optional<double>& max_wheel_speed,
-                                              double dt);
 
 }  // namespace wmr

@@ -96,15 +96,14 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
                    const StopToken& stop, const Progress& progress,
                    const ControllerFactory& make_own) {
   const auto trajectory = make_trajectory(scenario.trajectory);
-  // Every plant gets the command after the drive's limits, as a real robot's motors would.
-  const auto controller = with_drive_limits(
+  const auto controller =
       make_own ? make_own(scenario, *trajectory)
-               : make_controller(scenario.controller, scenario.controller_geometry, *trajectory),
-      scenario.controller.limits, scenario.controller_geometry,
-      scenario.controller.shared().max_wheel_speed, scenario.timing.dt);
+               : make_controller(scenario.controller, scenario.controller_geometry, *trajectory);
   PlantRun run;
-  run.log = simulate(*trajectory, *controller, plant, scenario.initial_pose, scenario.timing,
-                     record_snapshots, stop, progress);
+  // Every plant gets the command after the drive's limits, as a real robot's motors would.
+  run.log = simulate(*trajectory, *controller,
+                     scenario.controller.command_settings(scenario.controller_geometry), plant,
+                     scenario.initial_pose, scenario.timing, record_snapshots, stop, progress);
   const Polyline path = Polyline::sample(*trajectory, scenario.timing.duration,
                                          scenario.timing.dt / kPathSamplesPerStep);
   CrossTrack track = cross_track_distances(run.log, path, stop);

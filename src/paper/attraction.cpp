@@ -14,7 +14,7 @@ namespace wmr {
 
 bool converges(const AttractionSetup& setup, const AttractionStart& start, const StopToken& stop) {
   const DiffDriveGeometry geometry{0.1, 0.3};  // the paper's robot
-  CarrotIolController controller(setup.params, geometry);
+  CarrotIolController controller(setup.params);
   KinematicPlant plant(geometry);
   const LineTrajectory carrot({{0.0, 0.0}, {setup.speed, 0.0}});
   // R - C = -d (cos phi, sin phi) puts R at hitch angle phi behind the eastbound carrot; the
@@ -23,7 +23,8 @@ bool converges(const AttractionSetup& setup, const AttractionStart& start, const
   const Pose2 pose{-distance * std::cos(start.hitch0), -distance * std::sin(start.hitch0),
                    start.hitch0 - start.e_theta0};
   const RunLog log =
-      simulate(carrot, controller, plant, pose, {setup.duration, setup.dt}, false, stop);
+      simulate(carrot, controller, {geometry, setup.params.rho, setup.max_wheel_speed, {}}, plant,
+               pose, {setup.duration, setup.dt}, false, stop);
   if (log.failure || log.rows.empty()) return false;
   const double last_second = log.rows.back().t - 1.0;
   for (const LogRow& row : log.rows) {

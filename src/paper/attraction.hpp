@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,10 @@ struct AttractionStart {
 /// run's length.
 struct AttractionSetup {
   CarrotIolParams params;
-  double speed = 0.25;     // [m/s]
-  double dt = 0.05;        // [s]
-  double duration = 15.0;  // [s]
+  std::optional<double> max_wheel_speed;  // [rad/s]
+  double speed = 0.25;                    // [m/s]
+  double dt = 0.05;                       // [s]
+  double duration = 15.0;                 // [s]
 };
 
 /// Converged: the run did not stop early, and over its last second |e_theta| and |phi| stay

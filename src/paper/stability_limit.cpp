@@ -82,16 +82,17 @@ StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unsta
   return bracket;
 }
 
-RunLog straight_carrot_run(const CarrotIolParams& params, double speed, double dt, double duration,
-                           double e_l0, double e_theta0, const StopToken& stop) {
+RunLog straight_carrot_run(const CarrotIolParams& params,
+                           const std::optional<double>& max_wheel_speed, double speed, double dt,
+                           double duration, double e_l0, double e_theta0, const StopToken& stop) {
   const DiffDriveGeometry geometry{0.1, 0.3};  // the paper's robot; the map does not depend on it
-  CarrotIolController controller(params, geometry);
+  CarrotIolController controller(params);
   KinematicPlant plant(geometry);
   const LineTrajectory carrot({{0.0, 0.0}, {speed, 0.0}});
   // R at (-rho - e_l0, 0) sees the carrot straight ahead at bearing 0; its heading -e_theta0
   // makes the heading error e_theta0.
-  return simulate(carrot, controller, plant, {-params.rho - e_l0, 0.0, -e_theta0}, {duration, dt},
-                  false, stop);
+  return simulate(carrot, controller, {geometry, params.rho, max_wheel_speed, {}}, plant,
+                  {-params.rho - e_l0, 0.0, -e_theta0}, {duration, dt}, false, stop);
 }
 
 double mean_corner_peak(const Scenario& mixed, double dt, double window, const StopToken& stop) {
@@ -170,8 +171,8 @@ LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
         params.k_l = k_l;
         constexpr double kDuration = 6.0;     // [s]: 60 steps at dt = 0.1 s, 240 at 0.025 s
         constexpr double kStartError = 1e-3;  // [m]
-        const RunLog log =
-            straight_carrot_run(params, speed, dt, kDuration, kStartError, 0.0, stop);
+        const RunLog log = straight_carrot_run(params, mixed.controller.max_wheel_speed, speed, dt,
+                                               kDuration, kStartError, 0.0, stop);
         return read_stability(log, kDuration / 3.0).unstable();
       },
       -0.1, past_resting_limit, kTolerance, kMaxBisections, stop);

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 
 #include "control/controllers/carrot_iol.hpp"
 #include "core/stop.hpp"
@@ -60,9 +61,12 @@ StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unsta
 
 /// A straight carrot moving east at `speed` [m/s] from the origin, R at the pulled equilibrium
 /// (trailing at d = rho, aligned) but for a distance error `e_l0` [m] and a heading error
-/// `e_theta0` [rad]: the linearised map's own setting, on the kinematic plant.
-RunLog straight_carrot_run(const CarrotIolParams& params, double speed, double dt, double duration,
-                           double e_l0, double e_theta0, const StopToken& stop = {});
+/// `e_theta0` [rad]: the linearised map's own setting, on the kinematic plant, with the wheel
+/// limit `max_wheel_speed` [rad/s] when there is one.
+RunLog straight_carrot_run(const CarrotIolParams& params,
+                           const std::optional<double>& max_wheel_speed, double speed, double dt,
+                           double duration, double e_l0, double e_theta0,
+                           const StopToken& stop = {});
 
 /// The mean of the largest |e_theta| [rad] over the first `window` [s] after each corner of a
 /// mixed-trajectory scenario, on the kinematic plant at controller period dt.

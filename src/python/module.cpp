@@ -235,10 +235,9 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
         "with step(t, pose, reference)");
   }
   // The caller's reference keeps the controller alive for the run.
-  const ControllerFactory make = [target = py::handle(controller), &watch](const Scenario& s,
+  const ControllerFactory make = [target = py::handle(controller), &watch](const Scenario&,
                                                                            const Trajectory&) {
-    return std::make_unique<PythonController>(target, s.controller.shared(), s.controller_geometry,
-                                              watch);
+    return std::make_unique<PythonController>(target, watch);
   };
   // The run stays on this thread: the controller takes the GIL back at each step and checks
   // for Ctrl-C there; the plant steps without it.

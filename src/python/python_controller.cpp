@@ -2,8 +2,6 @@
 
 #include <string>
 
-#include "core/diff_drive.hpp"
-
 namespace py = pybind11;
 
 namespace wmr {
@@ -37,9 +35,8 @@ bool is_python_controller(const py::handle& target) {
   return has_method(target, "step") || PyCallable_Check(target.ptr()) != 0;
 }
 
-PythonController::PythonController(const py::handle& target, const SharedControl& shared,
-                                   const DiffDriveGeometry& geometry, InterruptWatch& interrupts)
-    : target_(target), shared_(shared), geometry_(geometry), interrupts_(interrupts) {
+PythonController::PythonController(const py::handle& target, InterruptWatch& interrupts)
+    : target_(target), interrupts_(interrupts) {
   const py::gil_scoped_acquire gil;
   has_step_ = has_method(target, "step");
   has_reset_ = has_step_ && has_method(target, "reset");
@@ -56,8 +53,8 @@ void PythonController::reset() {
   }
 }
 
-ControlCommand PythonController::step(double t, const Pose2& pose,
-                                      const ReferenceSample& reference) {
+ControlDecision PythonController::decide(double t, const Pose2& pose,
+                                         const ReferenceSample& reference) {
   const py::gil_scoped_acquire gil;
   try {
     return call(t, pose, reference);
@@ -67,8 +64,8 @@ ControlCommand PythonController::step(double t, const Pose2& pose,
   }
 }
 
-ControlCommand PythonController::call(double t, const Pose2& pose,
-                                      const ReferenceSample& reference) {
+ControlDecision PythonController::call(double t, const Pose2& pose,
+                                       const ReferenceSample& reference) {
   // Ctrl-C arrives as a flag that only Python code reads: read it once per controller period.
   if (interrupts_.raise_if_any()) throw py::error_already_set();
   const PythonReference seen{reference.position.x(),     reference.position.y(),
@@ -78,7 +75,7 @@ ControlCommand PythonController::call(double t, const Pose2& pose,
   const py::object out =
       has_step_ ? target_.attr("step")(t, measured, seen) : target_(t, measured, seen);
   if (py::isinstance<Twist>(out)) {
-    return command_for_twist(out.cast<Twist>(), shared_, geometry_, pose, reference);
+    return {.request = out.cast<Twist>()};
   }
   if (!py::isinstance<py::sequence>(out) || py::len(out) != 2) {
     throw py::type_error(
@@ -86,14 +83,8 @@ ControlCommand PythonController::call(double t, const Pose2& pose,
         std::string(py::str(py::type::of(out).attr("__name__"))));
   }
   const auto wheel = py::reinterpret_borrow<py::sequence>(out);
-  ControlCommand command;
-  command.errors = carrot_errors(pose, reference.position, shared_.rho);
-  command.wheels = {wheel_speed(wheel[0], "omega_r"), wheel_speed(wheel[1], "omega_l")};
-  if (shared_.max_wheel_speed) {
-    command.limit_scale = limit_wheel_speeds(command.wheels, *shared_.max_wheel_speed);
-  }
-  command.twist = wheels_to_twist(geometry_, command.wheels);
-  return command;
+  return {.request =
+              WheelSpeeds{wheel_speed(wheel[0], "omega_r"), wheel_speed(wheel[1], "omega_l")}};
 }
 
 }  // namespace wmr

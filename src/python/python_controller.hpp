@@ -31,21 +31,18 @@ struct PythonReference {
 /// interpreter shuts down, when asking for the GIL ends the thread).
 class PythonController final : public Controller {
  public:
-  PythonController(const pybind11::handle& target, const SharedControl& shared,
-                   const DiffDriveGeometry& geometry, InterruptWatch& interrupts);
+  PythonController(const pybind11::handle& target, InterruptWatch& interrupts);
 
   void reset() override;
-  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+  ControlDecision decide(double t, const Pose2& pose, const ReferenceSample& reference) override;
 
  private:
-  // step() with the GIL held; a Python error comes out as pybind11::error_already_set.
-  ControlCommand call(double t, const Pose2& pose, const ReferenceSample& reference);
+  // decide() with the GIL held; a Python error comes out as pybind11::error_already_set.
+  ControlDecision call(double t, const Pose2& pose, const ReferenceSample& reference);
 
   pybind11::handle target_;
   bool has_step_ = false;   // an object with step(); otherwise target_ is the function
   bool has_reset_ = false;  // and with reset()
-  SharedControl shared_;
-  DiffDriveGeometry geometry_;
   InterruptWatch& interrupts_;
 };
 

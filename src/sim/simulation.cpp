@@ -32,11 +32,13 @@ std::size_t step_count(const SimulationTiming& timing) {
 }
 
 std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
-                                    Plant& plant, const Pose2& initial_pose,
-                                    const SimulationTiming& timing, RowSink& sink,
-                                    const StopToken& stop, const Progress& progress) {
+                                    const CommandSettings& command_settings, Plant& plant,
+                                    const Pose2& initial_pose, const SimulationTiming& timing,
+                                    RowSink& sink, const StopToken& stop,
+                                    const Progress& progress) {
   const std::size_t steps = step_count(timing);
   std::vector<double> extras(plant.extra_channel_names().size());
+  CommandStage stage(command_settings, timing.dt);
   plant.reset(initial_pose);
   controller.reset();
   for (std::size_t k = 0; k <= steps; ++k) {
@@ -52,7 +54,8 @@ std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& co
       return fault_message(fault->c_str(), k, t);
     }
     const ReferenceSample reference = trajectory.at(t);
-    const ControlCommand command = controller.step(t, feedback, reference);
+    const ControlCommand command =
+        stage.command(controller.decide(t, feedback, reference), feedback, reference);
     if (!finite(command)) {
       return fault_message("the controller produced a non-finite command", k, t);
     }
@@ -85,9 +88,10 @@ class LogSink final : public RowSink {
 
 }  // namespace
 
-RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
-                const Pose2& initial_pose, const SimulationTiming& timing, bool record_snapshots,
-                const StopToken& stop, const Progress& progress) {
+RunLog simulate(const Trajectory& trajectory, Controller& controller,
+                const CommandSettings& command, Plant& plant, const Pose2& initial_pose,
+                const SimulationTiming& timing, bool record_snapshots, const StopToken& stop,
+                const Progress& progress) {
   const std::size_t steps = step_count(timing);
   RunLog log;
   log.plant = std::string(plant.name());
@@ -95,7 +99,8 @@ RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& pla
   log.rows.reserve(steps + 1);
   log.extras.reserve((steps + 1) * log.extra_names.size());
   LogSink sink(log, record_snapshots);
-  log.failure = run_loop(trajectory, controller, plant, initial_pose, timing, sink, stop, progress);
+  log.failure =
+      run_loop(trajectory, controller, command, plant, initial_pose, timing, sink, stop, progress);
   return log;
 }
 

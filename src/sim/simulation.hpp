@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "control/command_stage.hpp"
 #include "control/controller.hpp"
 #include "core/progress.hpp"
 #include "core/stop.hpp"
@@ -34,21 +35,23 @@ class RowSink {
 /// The loop of simulate() without the log: every row goes to `sink` and nothing is kept, so
 /// memory stays flat however long the run. Returns why the run stopped early, if it did.
 std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& controller,
-                                    Plant& plant, const Pose2& initial_pose,
-                                    const SimulationTiming& timing, RowSink& sink,
-                                    const StopToken& stop = {}, const Progress& progress = {});
+                                    const CommandSettings& command, Plant& plant,
+                                    const Pose2& initial_pose, const SimulationTiming& timing,
+                                    RowSink& sink, const StopToken& stop = {},
+                                    const Progress& progress = {});
 
 /// Runs the closed loop of the discrete-time contract. At each t_k = k dt, k = 0..N: measure
-/// the pose, evaluate the reference at t_k, compute and limit the wheel speeds, log the row,
-/// then (for k < N) hold the wheel speeds and advance the plant by dt.
+/// the pose, evaluate the reference at t_k, let the controller decide and the command stage set
+/// up by `command` limit its decision, log the row, then (for k < N) hold the wheel speeds and
+/// advance the plant by dt.
 ///
-/// The controller is reset first. A non-finite pose or command stops the run at that step; the log
-/// keeps the rows before it and records the failure. With `record_snapshots`, the log also keeps
-/// the robot's configuration at every row. Before each step it checks `stop`, and throws
+/// The controller and the stage are reset first. A non-finite pose or command stops the run at that
+/// step; the log keeps the rows before it and records the failure. With `record_snapshots`, the log
+/// also keeps the robot's configuration at every row. Before each step it checks `stop`, and throws
 /// Interrupted when a stop was asked for. Each step advances `progress` by one.
-RunLog simulate(const Trajectory& trajectory, Controller& controller, Plant& plant,
-                const Pose2& initial_pose, const SimulationTiming& timing,
-                bool record_snapshots = false, const StopToken& stop = {},
-                const Progress& progress = {});
+RunLog simulate(const Trajectory& trajectory, Controller& controller,
+                const CommandSettings& command, Plant& plant, const Pose2& initial_pose,
+                const SimulationTiming& timing, bool record_snapshots = false,
+                const StopToken& stop = {}, const Progress& progress = {});
 
 }  // namespace wmr

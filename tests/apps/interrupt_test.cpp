@@ -30,19 +30,21 @@ namespace {
 
 TEST(Interrupt, StopsTheLoopAtTheNextStep) {
   const LineTrajectory line({{0.0, 0.0}, {0.2, 0.0}});
-  CarrotIolController controller(CarrotIolParams{}, {0.1, 0.3});
+  CarrotIolController controller(CarrotIolParams{});
+  const CommandSettings command{{0.1, 0.3}, 0.05, std::nullopt, {}};
   KinematicPlant plant({0.1, 0.3});
   StopSource source;
   source.request(SIGINT);
   try {
-    simulate(line, controller, plant, {}, {10.0, 0.05}, false, source.token());
+    simulate(line, controller, command, plant, {}, {10.0, 0.05}, false, source.token());
     FAIL() << "the loop ran through the interrupt";
   } catch (const Interrupted& e) {
     EXPECT_EQ(e.signal(), SIGINT);
     EXPECT_STREQ(e.what(), "interrupted by SIGINT (Ctrl-C)");
   }
   source.clear();
-  EXPECT_NO_THROW(simulate(line, controller, plant, {}, {1.0, 0.05}, false, source.token()));
+  EXPECT_NO_THROW(
+      simulate(line, controller, command, plant, {}, {1.0, 0.05}, false, source.token()));
 }
 
 // Whether a staging folder of `out` (named `out.wmr-tmp-<pid>-<n>` beside it) holds `file`.

@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
+#include "control/command_stage.hpp"
 #include "core/diff_drive.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
@@ -27,6 +29,18 @@ State make_state(const Pose2& pose, double distance, double heading_error, const
   const double bearing = pose.theta + heading_error;
   return {pose,
           {pose.position() + distance * Vec2(std::cos(bearing), std::sin(bearing)), velocity}};
+}
+
+// One step of the paper's controller through the command stage, as the loop runs it.
+ControlCommand paper_step(const CarrotIolParams& params, const State& s,
+                          const std::optional<double>& max_wheel_speed = std::nullopt) {
+  CommandStage stage({kPaperRobot, params.rho, max_wheel_speed, {}}, 0.05);
+  return stage.command(carrot_iol_decision(params, s.pose, s.reference), s.pose, s.reference);
+}
+
+// The command stage of the paper's robot with no limit.
+CommandSettings unlimited(const CarrotIolParams& params) {
+  return {kPaperRobot, params.rho, {}, {}};
 }
 
 // The true error rates of the unicycle (docs/design.md, the exact form, with d), for a given twist.
@@ -63,7 +77,7 @@ TEST(CarrotIol, ClosedFormEqualsMatrixFormOnRandomStates) {
       const Pose2 pose{2 * unit(rng), 2 * unit(rng), kPi * unit(rng)};
       const State s =
           make_state(pose, 1.6 + 1.4 * unit(rng), 1.3 * unit(rng), {unit(rng), unit(rng)});
-      const ControlCommand closed = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+      const ControlCommand closed = paper_step(params, s);
       const WheelSpeeds matrix = carrot_iol_matrix_form(params, kPaperRobot, s.pose, s.reference);
       ASSERT_FALSE(closed.guard_cos || closed.guard_distance);
       const double scale = 1.0 + std::abs(matrix.right) + std::abs(matrix.left);
@@ -80,7 +94,7 @@ TEST(CarrotIol, ExactFormImposesLinearErrorDynamics) {
   params.k_l = -0.4;
   params.k_theta = -2.5;
   const State s = make_state({0.3, -0.2, 0.4}, 1.2, 0.7, {0.2, -0.3});
-  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = paper_step(params, s);
   const Eigen::Vector2d rates = true_error_rates(s, c.twist);
   EXPECT_NEAR(rates.x(), params.k_l * c.errors.e_l, 1e-13);
   EXPECT_NEAR(rates.y(), params.k_theta * c.errors.e_theta, 1e-13);
@@ -93,7 +107,7 @@ TEST(CarrotIol, PaperFormDoesNotImposeTheLinearDynamics) {
   params.k_l = -0.4;
   params.k_theta = -2.5;
   const State s = make_state({0.3, -0.2, 0.4}, 1.2, 0.7, {0.2, -0.3});
-  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = paper_step(params, s);
   const Eigen::Vector2d rates = true_error_rates(s, c.twist);
   EXPECT_GT(std::abs(rates.x() - params.k_l * c.errors.e_l), 1e-3);
   EXPECT_GT(std::abs(rates.y() - params.k_theta * c.errors.e_theta), 1e-3);
@@ -106,8 +120,8 @@ TEST(CarrotIol, PaperAndExactFormsAgreeWhenRhoIsZero) {
   CarrotIolParams paper = exact;
   paper.derivative_form = DerivativeForm::kPaper;
   const State s = make_state({1.0, 1.0, -0.5}, 0.8, -0.9, {0.4, 0.1});
-  const ControlCommand a = carrot_iol_step(exact, kPaperRobot, s.pose, s.reference);
-  const ControlCommand b = carrot_iol_step(paper, kPaperRobot, s.pose, s.reference);
+  const ControlCommand a = paper_step(exact, s);
+  const ControlCommand b = paper_step(paper, s);
   EXPECT_NEAR(a.wheels.right, b.wheels.right, 1e-12);
   EXPECT_NEAR(a.wheels.left, b.wheels.left, 1e-12);
 }
@@ -119,7 +133,7 @@ TEST(CarrotIol, PaperFormBlowsUpAsTheLinearErrorVanishes) {
     CarrotIolParams params;
     params.derivative_form = form;
     const State s = make_state({0.0, 0.0, 0.0}, params.rho + e_l, 0.3, {0.1, 0.25});
-    return std::abs(carrot_iol_step(params, kPaperRobot, s.pose, s.reference).twist.angular);
+    return std::abs(paper_step(params, s).twist.angular);
   };
   EXPECT_GT(turn_rate(DerivativeForm::kPaper, 2e-3) / turn_rate(DerivativeForm::kPaper, 2e-2),
             50.0);
@@ -131,7 +145,7 @@ TEST(CarrotIol, PaperFormBlowsUpAsTheLinearErrorVanishes) {
 TEST(CarrotIol, CosineGuardActsWhenTheCarrotIsAbeam) {
   CarrotIolParams params;
   const State s = make_state({0.0, 0.0, 0.0}, 1.0, kPi / 2, {0.3, 0.0});
-  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = paper_step(params, s);
   EXPECT_TRUE(c.guard_cos);
   EXPECT_FALSE(c.guard_distance);
   // v = (along - k_l e_l d) / (d * guard_min_cos); along = e_x * 0.3 = ~0 here.
@@ -142,28 +156,17 @@ TEST(CarrotIol, CosineGuardActsWhenTheCarrotIsAbeam) {
 TEST(CarrotIol, DistanceGuardActsWhenTheRobotSitsOnTheCarrot) {
   CarrotIolParams params;
   const State s{{1.0, 1.0, 0.2}, {{1.0, 1.0}, {0.3, 0.1}}};
-  const ControlCommand c = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand c = paper_step(params, s);
   EXPECT_TRUE(c.guard_distance);
   EXPECT_TRUE(std::isfinite(c.wheels.right));
   EXPECT_TRUE(std::isfinite(c.wheels.left));
 }
 
-TEST(LimitWheelSpeeds, ScalesBothWheelsByOneFactor) {
-  WheelSpeeds wheels{40.0, -10.0};
-  EXPECT_DOUBLE_EQ(limit_wheel_speeds(wheels, 20.0), 0.5);
-  EXPECT_DOUBLE_EQ(wheels.right, 20.0);
-  EXPECT_DOUBLE_EQ(wheels.left, -5.0);
-  WheelSpeeds slow{3.0, 2.0};
-  EXPECT_DOUBLE_EQ(limit_wheel_speeds(slow, 20.0), 1.0);
-  EXPECT_DOUBLE_EQ(slow.right, 3.0);
-}
-
 TEST(LimitWheelSpeeds, KeepsTheCurvatureOfTheCommand) {
   CarrotIolParams params;
   const State s = make_state({0.0, 0.0, 0.0}, 3.0, 0.6, {1.5, 0.5});
-  const ControlCommand free = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
-  params.max_wheel_speed = 5.0;
-  const ControlCommand limited = carrot_iol_step(params, kPaperRobot, s.pose, s.reference);
+  const ControlCommand free = paper_step(params, s);
+  const ControlCommand limited = paper_step(params, s, 5.0);
   ASSERT_TRUE(limited.limited());
   EXPECT_DOUBLE_EQ(std::max(std::abs(limited.wheels.right), std::abs(limited.wheels.left)), 5.0);
   EXPECT_NEAR(limited.twist.angular / limited.twist.linear, free.twist.angular / free.twist.linear,
@@ -178,10 +181,11 @@ TEST(CarrotIolClosedLoop, TinyStepFollowsTheExponential) {
   params.k_l = -0.5;
   params.k_theta = -2.0;
   constexpr double kDt = 1e-4;  // [s]
-  CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params);
   const LineTrajectory line({{1.0, 0.5}, {0.2, 0.1}});
   KinematicPlant plant(kPaperRobot);
-  const RunLog log = simulate(line, controller, plant, {0.0, 0.0, -0.2}, {3.0, kDt});
+  const RunLog log =
+      simulate(line, controller, unlimited(params), plant, {0.0, 0.0, -0.2}, {3.0, kDt});
   const double e_l0 = log.rows.front().command.errors.e_l;
   const double e_theta0 = log.rows.front().command.errors.e_theta;
   ASSERT_GT(std::abs(e_theta0), 0.5);
@@ -198,10 +202,11 @@ TEST(CarrotIolClosedLoop, TinyStepFollowsTheExponential) {
 TEST(CarrotIolClosedLoop, OneStepRatioOfTheLinearErrorIsOnePlusKdt) {
   CarrotIolParams params;
   params.k_l = -4.0;
-  CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params);
   const LineTrajectory resting({{2.0, 0.0}, {0.0, 0.0}});
   KinematicPlant plant(kPaperRobot);
-  const RunLog log = simulate(resting, controller, plant, {0.0, 0.0, 0.0}, {0.05, 0.05});
+  const RunLog log =
+      simulate(resting, controller, unlimited(params), plant, {0.0, 0.0, 0.0}, {0.05, 0.05});
   ASSERT_EQ(log.rows.size(), 2u);
   EXPECT_NEAR(log.rows[1].command.errors.e_l / log.rows[0].command.errors.e_l,
               1.0 + params.k_l * 0.05, 1e-12);
@@ -214,11 +219,12 @@ TEST(CarrotIolClosedLoop, OneStepRatioOfTheHeadingErrorIsOnePlusKdt) {
   for (const double k_theta : {-10.0, -35.0}) {
     CarrotIolParams params;
     params.k_theta = k_theta;
-    CarrotIolController controller(params, kPaperRobot);
+    CarrotIolController controller(params);
     const State s = make_state({0.0, 0.0, 0.0}, params.rho, 0.4, {0.0, 0.0});
     const LineTrajectory resting({s.reference.position, {0.0, 0.0}});
     KinematicPlant plant(kPaperRobot);
-    const RunLog log = simulate(resting, controller, plant, s.pose, {0.15, 0.05});
+    const RunLog log =
+        simulate(resting, controller, unlimited(params), plant, s.pose, {0.15, 0.05});
     for (std::size_t k = 0; k + 1 < log.rows.size(); ++k) {
       EXPECT_NEAR(log.rows[k + 1].command.errors.e_theta / log.rows[k].command.errors.e_theta,
                   1.0 + k_theta * 0.05, 1e-9)

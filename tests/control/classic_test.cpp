@@ -16,19 +16,22 @@ namespace {
 
 constexpr DiffDriveGeometry kRobot{0.1, 0.3};
 
+// The twist a controller asked for; every law here asks for a twist.
+Twist twist_of(const ControlDecision& decision) { return std::get<Twist>(decision.request); }
+
 // On a circle of radius R at angular speed w the reference twist is (R |w|, w), whatever the
 // sign of w; Kanayama's law must output exactly that when the robot sits on the reference.
 TEST(Kanayama, OnTheReferenceOutputsTheReferenceTwist) {
   for (const double w : {0.15, -0.15, 0.4}) {
     const CircleTrajectory circle({{1.0, 2.0}, 2.0, w, 0.4});
-    KanayamaController controller(KanayamaParams{}, SharedControl{}, kRobot);
+    KanayamaController controller(KanayamaParams{});
     for (double t = 0.0; t < 30.0; t += 2.7) {
       const ReferenceSample r = circle.at(t);
       const Pose2 on_reference{r.position.x(), r.position.y(),
                                std::atan2(r.velocity.y(), r.velocity.x())};
-      const ControlCommand c = controller.step(t, on_reference, r);
-      EXPECT_NEAR(c.twist.linear, 2.0 * std::abs(w), 1e-12) << "w=" << w << " t=" << t;
-      EXPECT_NEAR(c.twist.angular, w, 1e-12) << "w=" << w << " t=" << t;
+      const Twist twist = twist_of(controller.decide(t, on_reference, r));
+      EXPECT_NEAR(twist.linear, 2.0 * std::abs(w), 1e-12) << "w=" << w << " t=" << t;
+      EXPECT_NEAR(twist.angular, w, 1e-12) << "w=" << w << " t=" << t;
     }
   }
 }
@@ -84,14 +87,14 @@ TEST(PurePursuit, FindsTheGoalOnAStraightPath) {
   const LineTrajectory line({{-0.2, offset}, {0.2, 0.0}});
   PurePursuitParams params;
   params.lookahead = 0.5;
-  PurePursuitController controller(params, SharedControl{}, kRobot, line);
+  PurePursuitController controller(params, line);
   controller.reset();
-  const ControlCommand c = controller.step(1.0, {0.0, 0.0, 0.0}, line.at(1.0));
+  const Twist twist = twist_of(controller.decide(1.0, {0.0, 0.0, 0.0}, line.at(1.0)));
   EXPECT_NEAR(controller.goal().x(), std::sqrt(0.25 - offset * offset), 4e-6);
   EXPECT_NEAR(controller.goal().y(), offset, 1e-12);
   // R is abeam of r(1 s), so the speed is the reference's, 0.2 m/s.
-  EXPECT_NEAR(c.twist.linear, 0.2, 1e-12);
-  EXPECT_NEAR(c.twist.angular / c.twist.linear, 2.0 * offset / 0.25, 2e-5);
+  EXPECT_NEAR(twist.linear, 0.2, 1e-12);
+  EXPECT_NEAR(twist.angular / twist.linear, 2.0 * offset / 0.25, 2e-5);
 }
 
 // B = R + b (cos, sin) with B_dot = r_dot + K (r - B) makes each world component of
@@ -103,9 +106,10 @@ TEST(PointOffsetIol, PointBFollowsItsLinearErrorDynamics) {
   params.k_x = 1.0;
   params.k_y = 2.5;
   const CircleTrajectory circle({{0.0, 0.0}, 1.0, 0.2, 0.0});
-  PointOffsetIolController controller(params, SharedControl{}, kRobot);
+  PointOffsetIolController controller(params);
   KinematicPlant plant(kRobot);
-  const RunLog log = simulate(circle, controller, plant, {0.3, -0.4, 0.5}, {4.0, 0.001});
+  const RunLog log =
+      simulate(circle, controller, {kRobot, 0.05, {}, {}}, plant, {0.3, -0.4, 0.5}, {4.0, 0.001});
   ASSERT_FALSE(log.failure);
   const Vec2 e0 = log.rows.front().reference.position - offset_point(params, log.rows.front().pose);
   ASSERT_GT(e0.norm(), 0.3);
@@ -121,20 +125,20 @@ TEST(CarrotClassic, SteersByTheBearingAndDrivesByTheDistance) {
   CarrotClassicParams params;
   params.k_heading = 1.5;
   params.k_distance = 0.8;
-  const SharedControl shared{0.05, std::nullopt};
-  CarrotClassicController controller(params, shared, kRobot);
+  constexpr double kRho = 0.05;  // [m]
+  CarrotClassicController controller(params, kRho);
   const ReferenceSample carrot{{1.0, 1.0}, {0.2, 0.0}, Vec2::Zero()};
   const Pose2 pose{0.0, 0.0, 0.2};
-  const ControlCommand c = controller.step(0.0, pose, carrot);
-  EXPECT_NEAR(c.twist.angular, 1.5 * (M_PI / 4 - 0.2), 1e-12);
-  EXPECT_NEAR(c.twist.linear, 0.8 * (std::sqrt(2.0) - 0.05), 1e-12);
+  const Twist twist = twist_of(controller.decide(0.0, pose, carrot));
+  EXPECT_NEAR(twist.angular, 1.5 * (M_PI / 4 - 0.2), 1e-12);
+  EXPECT_NEAR(twist.linear, 0.8 * (std::sqrt(2.0) - kRho), 1e-12);
 
   params.speed = CarrotSpeed::kReference;
-  CarrotClassicController at_reference_speed(params, shared, kRobot);
-  EXPECT_NEAR(at_reference_speed.step(0.0, pose, carrot).twist.linear, 0.2, 1e-15);
+  CarrotClassicController at_reference_speed(params, kRho);
+  EXPECT_NEAR(twist_of(at_reference_speed.decide(0.0, pose, carrot)).linear, 0.2, 1e-15);
   // Closer than rho it stops rather than backs up.
   const ReferenceSample close{{0.01, 0.0}, {0.2, 0.0}, Vec2::Zero()};
-  EXPECT_EQ(controller.step(0.0, pose, close).twist.linear, 0.0);
+  EXPECT_EQ(twist_of(controller.decide(0.0, pose, close)).linear, 0.0);
 }
 
 TEST(SharedLimit, EveryControllerGoesThroughTheSameWheelSpeedLimit) {
@@ -142,10 +146,13 @@ TEST(SharedLimit, EveryControllerGoesThroughTheSameWheelSpeedLimit) {
   for (const std::string_view type : kControllerNames) {
     ControllerSpec spec;
     spec.type = type;
-    spec.get<CarrotIolParams>().max_wheel_speed = 0.5;
+    spec.max_wheel_speed = 0.5;
     const auto controller = make_controller(spec, kRobot, line);
+    CommandStage stage(spec.command_settings(kRobot), 0.05);
     // Far off the path: every law asks for more than 0.5 rad/s.
-    const ControlCommand c = controller->step(0.0, {-1.0, 1.5, 2.0}, line.at(0.0));
+    const Pose2 pose{-1.0, 1.5, 2.0};
+    const ControlCommand c =
+        stage.command(controller->decide(0.0, pose, line.at(0.0)), pose, line.at(0.0));
     EXPECT_TRUE(c.limited()) << type;
     EXPECT_NEAR(std::max(std::abs(c.wheels.right), std::abs(c.wheels.left)), 0.5, 1e-12) << type;
     const Twist back = wheels_to_twist(kRobot, c.wheels);

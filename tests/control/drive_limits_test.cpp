@@ -97,51 +97,5 @@ TEST(AxisLimiter, ResetForgetsThePreviousCommands) {
   EXPECT_NEAR(limiter.limit(1.0, kDt), 0.05, 1e-12);
 }
 
-// A controller that always asks for the same twist.
-class ConstantTwist final : public Controller {
- public:
-  explicit ConstantTwist(Twist twist) : twist_(twist) {}
-  ControlCommand step(double, const Pose2&, const ReferenceSample&) override {
-    ControlCommand command;
-    command_wheels(kGeometry, twist_, std::nullopt, command);
-    return command;
-  }
-  static constexpr DiffDriveGeometry kGeometry{0.1, 0.3};
-
- private:
-  Twist twist_;
-};
-
-TEST(DriveLimits, ALimitedControllerRampsBothAxesAndSaysSo) {
-  DriveLimits limits;
-  limits.linear.max_acceleration = 1.0;   // 0.1 m/s a step
-  limits.angular.max_acceleration = 2.0;  // 0.2 rad/s a step
-  auto controller = with_drive_limits(std::make_unique<ConstantTwist>(Twist{0.3, 0.4}), limits,
-                                      ConstantTwist::kGeometry, std::nullopt, kDt);
-  controller->reset();
-  const ControlCommand first = controller->step(0.0, {}, {});
-  EXPECT_TRUE(first.drive_limited);
-  EXPECT_NEAR(first.twist.linear, 0.1, 1e-12);
-  EXPECT_NEAR(first.twist.angular, 0.2, 1e-12);
-  // The wheels follow the limited twist: v = r (w_r + w_l) / 2, omega = r (w_r - w_l) / b.
-  EXPECT_NEAR(0.1 * (first.wheels.right + first.wheels.left) / 2, 0.1, 1e-12);
-  EXPECT_NEAR(0.1 * (first.wheels.right - first.wheels.left) / 0.3, 0.2, 1e-12);
-  const ControlCommand second = controller->step(0.1, {}, {});
-  EXPECT_TRUE(second.drive_limited);  // the linear axis still ramps; the angular one arrives
-  EXPECT_NEAR(second.twist.linear, 0.2, 1e-12);
-  EXPECT_NEAR(second.twist.angular, 0.4, 1e-12);
-  const ControlCommand third = controller->step(0.2, {}, {});
-  EXPECT_FALSE(third.drive_limited);  // 0.3 m/s is one step's ramp away: nothing is cut
-  EXPECT_NEAR(third.twist.linear, 0.3, 1e-12);
-}
-
-TEST(DriveLimits, NoLimitsMeansTheSameController) {
-  auto inner = std::make_unique<ConstantTwist>(Twist{0.3, 0.4});
-  const Controller* address = inner.get();
-  const auto controller =
-      with_drive_limits(std::move(inner), DriveLimits{}, ConstantTwist::kGeometry, 30.0, kDt);
-  EXPECT_EQ(controller.get(), address);
-}
-
 }  // namespace
 }  // namespace wmr

@@ -27,7 +27,7 @@ TEST(Attraction, GridSitsAtCellMidpointsInOrder) {
 TEST(Attraction, ConvergesInsideTheLimitOnly) {
   AttractionSetup setup;
   setup.params.k_l = -1.0;
-  setup.params.max_wheel_speed = 30.0;
+  setup.max_wheel_speed = 30.0;
   const AttractionStart start{0.05, 0.2, 0.1};
   setup.params.k_theta = -30.0;
   EXPECT_TRUE(converges(setup, start));
@@ -42,7 +42,7 @@ TEST(Attraction, StartsFacingTheCarrotConvergeAndThreadsAgree) {
   AttractionSetup setup;
   setup.params.k_l = -1.0;
   setup.params.k_theta = -2.0;
-  setup.params.max_wheel_speed = 30.0;
+  setup.max_wheel_speed = 30.0;
   const std::vector<AttractionStart> grid = attraction_grid({0.1}, 8);
   const std::vector<bool> converged = converged_starts(setup, grid, 2);
   ASSERT_EQ(converged.size(), grid.size());

@@ -23,10 +23,11 @@ Eigen::Vector3d simulated_step(const CarrotIolParams& params, double speed, doub
   const double bearing = start.z();  // the hitch angle is the bearing of C from R here
   const Pose2 pose{-distance * std::cos(bearing), -distance * std::sin(bearing),
                    bearing - start.y()};
-  CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params);
   KinematicPlant plant(kPaperRobot);
   const LineTrajectory carrot({{0.0, 0.0}, {speed, 0.0}});
-  const RunLog log = simulate(carrot, controller, plant, pose, {dt, dt});
+  const RunLog log =
+      simulate(carrot, controller, {kPaperRobot, params.rho, {}, {}}, plant, pose, {dt, dt});
   const LogRow& row = log.rows.at(1);
   return {row.command.errors.e_l, row.command.errors.e_theta, hitch_angle(row)};
 }
@@ -151,9 +152,10 @@ TEST(SampledData, PaperFormDistanceFollowsItsAlgebraicLaw) {
   const std::vector<Case> cases{{&line, {-params.rho - e_l0, 0.0, 0.0}},
                                 {&circle, {1.0 - 0.2, -0.28, 1.4}}};
   for (const Case& c : cases) {
-    CarrotIolController controller(params, kPaperRobot);
+    CarrotIolController controller(params);
     KinematicPlant plant(kPaperRobot);
-    const RunLog log = simulate(*c.carrot, controller, plant, c.start, {5.0, dt});
+    const RunLog log = simulate(*c.carrot, controller, {kPaperRobot, params.rho, {}, {}}, plant,
+                                c.start, {5.0, dt});
     const double start = log.rows.front().command.errors.e_l;
     ASSERT_GT(start, 0.1);
     for (std::size_t k = 500; k < log.rows.size(); k += 500) {

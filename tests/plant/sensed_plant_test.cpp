@@ -223,10 +223,11 @@ HeadingRun heading_at_rest(int latency, double k_theta, double seconds) {
   const LineTrajectory carrot({{0.0, 0.0}, {0.0, 0.0}});
   CarrotIolParams params;
   params.k_theta = k_theta;
-  CarrotIolController controller(params, kRobot);
+  CarrotIolController controller(params);
   const auto plant = sensed(with_latency(latency), false);
   // R at rho = 0.05 m behind the carrot, looking 0.3 rad away from it.
-  const RunLog log = simulate(carrot, controller, *plant, {-0.05, 0.0, 0.3}, {seconds, kDt});
+  const RunLog log = simulate(carrot, controller, {kRobot, params.rho, {}, {}}, *plant,
+                              {-0.05, 0.0, 0.3}, {seconds, kDt});
   HeadingRun run;
   // The true heading error, of the true pose: the log's errors are those of the late one.
   for (const LogRow& row : log.rows) {

@@ -36,7 +36,7 @@ TEST(LoadScenario, AppliesThePapersSettingByDefault) {
   EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().rho, 0.05);
   EXPECT_EQ(describe_gains(s.controller), "K = diag(-0.1, -2)");
   EXPECT_EQ(s.controller.get<CarrotIolParams>().derivative_form, DerivativeForm::kExact);
-  EXPECT_FALSE(s.controller.get<CarrotIolParams>().max_wheel_speed);
+  EXPECT_FALSE(s.controller.max_wheel_speed);
   EXPECT_DOUBLE_EQ(s.robot.wheel_radius, 0.1);
   EXPECT_DOUBLE_EQ(s.robot.track_width, 0.3);
 }
@@ -66,7 +66,7 @@ TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
                                     {"initial_pose", "[1, 2, 0.5]"},
                                     {"controller.derivative_form", "paper"}});
   EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_theta, -35.0);
-  EXPECT_DOUBLE_EQ(*s.controller.get<CarrotIolParams>().max_wheel_speed, 20.0);
+  EXPECT_DOUBLE_EQ(*s.controller.max_wheel_speed, 20.0);
   EXPECT_DOUBLE_EQ(s.initial_pose.y, 2.0);
   EXPECT_EQ(s.controller.get<CarrotIolParams>().derivative_form, DerivativeForm::kPaper);
 }
@@ -265,7 +265,7 @@ TEST(LoadScenario, AnOptionalKeyTakesNullAsUnset) {
   for (const char* null : {"~", "null"}) {
     const Scenario s = parse(kValid + "controller: { max_wheel_speed: 30 }\n",
                              {{"controller.max_wheel_speed", null}});
-    EXPECT_FALSE(s.controller.get<CarrotIolParams>().max_wheel_speed) << null;
+    EXPECT_FALSE(s.controller.max_wheel_speed) << null;
   }
   EXPECT_FALSE(parse(kValid + "robot:\n  motor_time_constant:\n").robot_params.motor_time_constant);
 }

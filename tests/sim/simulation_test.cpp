@@ -21,12 +21,13 @@ TEST(StepCount, RoundsDurationOverDt) {
 TEST(Simulate, FollowsTheDiscreteTimeContract) {
   const CircleTrajectory circle({{0.0, 0.0}, 2.0, 0.15, 0.0});
   CarrotIolParams params;
-  params.max_wheel_speed = 3.0;  // low enough to act in the start-up
-  CarrotIolController controller(params, kPaperRobot);
+  CarrotIolController controller(params);
+  // A wheel limit low enough to act in the start-up.
+  const CommandSettings limit{kPaperRobot, params.rho, 3.0, {}};
   KinematicPlant plant(kPaperRobot);
   const Pose2 start{1.5, -0.3, 0.0};
   const SimulationTiming timing{2.03, 0.05};  // N = round(40.6) = 41
-  const RunLog log = simulate(circle, controller, plant, start, timing);
+  const RunLog log = simulate(circle, controller, limit, plant, start, timing);
 
   ASSERT_EQ(log.rows.size(), 42u);
   EXPECT_FALSE(log.failure);
@@ -42,7 +43,9 @@ TEST(Simulate, FollowsTheDiscreteTimeContract) {
     EXPECT_EQ(row.pose.theta, expected.theta);
     EXPECT_EQ(row.reference.position, circle.at(row.t).position);
     EXPECT_EQ(row.reference.velocity, circle.at(row.t).velocity);
-    const ControlCommand command = controller.step(row.t, expected, circle.at(row.t));
+    CommandStage stage(limit, timing.dt);
+    const ControlCommand command = stage.command(
+        controller.decide(row.t, expected, circle.at(row.t)), expected, circle.at(row.t));
     EXPECT_EQ(row.command.wheels.right, command.wheels.right);
     EXPECT_EQ(row.command.wheels.left, command.wheels.left);
     EXPECT_LE(std::max(std::abs(row.command.wheels.right), std::abs(row.command.wheels.left)),
@@ -73,9 +76,10 @@ class FaultyPlant final : public Plant {
 
 TEST(Simulate, StopsAtTheFirstNonFinitePose) {
   const LineTrajectory line({{1.0, 0.0}, {0.1, 0.0}});
-  CarrotIolController controller(CarrotIolParams{}, kPaperRobot);
+  CarrotIolController controller(CarrotIolParams{});
   FaultyPlant plant;
-  const RunLog log = simulate(line, controller, plant, {}, {1.0, 0.05});
+  const RunLog log =
+      simulate(line, controller, {kPaperRobot, 0.05, {}, {}}, plant, {}, {1.0, 0.05});
   ASSERT_TRUE(log.failure);
   EXPECT_EQ(log.rows.size(), 3u);
   EXPECT_NE(log.failure->find("step 3"), std::string::npos) << *log.failure;

@@ -37,7 +37,7 @@ TEST(MixedRounded, TurnRateStaysWithinHalfTheWheelSpeedHeadroom) {
   const double speed = std::get<MixedParams>(s.trajectory).speed;
   const double r = s.robot.wheel_radius;
   const double b = s.robot.track_width;
-  const double omega_max = *s.controller.shared().max_wheel_speed;
+  const double omega_max = *s.controller.max_wheel_speed;
   const double max_turn_rate = (r * omega_max - speed) / b;  // 2.5 rad/s
   double largest = 0.0;
   for (double t = 0.0; t <= s.timing.duration; t += 0.001) {

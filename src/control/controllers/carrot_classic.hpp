@@ -51,15 +51,14 @@ struct CarrotClassicParams {
 
 class CarrotClassicController final : public Controller {
  public:
-  CarrotClassicController(const CarrotClassicParams& params, const SharedControl& shared,
-                          const DiffDriveGeometry& geometry)
-      : params_(params), shared_(shared), geometry_(geometry) {}
-  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+  /// `rho` [m] is the gap the distance speed closes to.
+  CarrotClassicController(const CarrotClassicParams& params, double rho)
+      : params_(params), rho_(rho) {}
+  ControlDecision decide(double t, const Pose2& pose, const ReferenceSample& reference) override;
 
  private:
   CarrotClassicParams params_;
-  SharedControl shared_;
-  DiffDriveGeometry geometry_;
+  double rho_;  // [m]
 };
 
 std::unique_ptr<Controller> make_controller(const CarrotClassicParams& params,

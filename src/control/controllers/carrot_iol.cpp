@@ -25,8 +25,9 @@ double derivative_divisor(DerivativeForm form, const CarrotErrors& errors) {
 
 }  // namespace
 
-void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
-                       const Vec2& carrot_velocity, ControlCommand& command) {
+ControlDecision linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
+                                  const Vec2& carrot_velocity) {
+  ControlDecision decision;
   // With D the divisor of the chosen form, eq. (6)-(9) read
   //   de_l/dt     = (e_x xr' + e_y yr') / D   - v d cos(e_theta) / D
   //   de_theta/dt = (e_x yr' - e_y xr') / D^2 + v d sin(e_theta) / D^2 - w
@@ -34,27 +35,25 @@ void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors
   // factors are 1.
   double divisor = derivative_divisor(params.derivative_form, errors);
   double distance = errors.distance;
-  command.guard_distance = hold_away_from_zero(divisor, params.guard_min_distance);
-  command.guard_distance |= hold_away_from_zero(distance, params.guard_min_distance);
+  decision.guard_distance = hold_away_from_zero(divisor, params.guard_min_distance);
+  decision.guard_distance |= hold_away_from_zero(distance, params.guard_min_distance);
 
   double cos_heading = std::cos(errors.e_theta);
-  command.guard_cos = hold_away_from_zero(cos_heading, params.guard_min_cos);
+  decision.guard_cos = hold_away_from_zero(cos_heading, params.guard_min_cos);
 
   const double along = errors.e_x * carrot_velocity.x() + errors.e_y * carrot_velocity.y();
   const double across = errors.e_x * carrot_velocity.y() - errors.e_y * carrot_velocity.x();
   const double v = (along - params.k_l * errors.e_l * divisor) / (distance * cos_heading);
   const double w = (across + v * distance * std::sin(errors.e_theta)) / (divisor * divisor) -
                    params.k_theta * errors.e_theta;
-  command.twist = {v, w};
+  decision.request = Twist{v, w};
+  return decision;
 }
 
-ControlCommand carrot_iol_step(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
-                               const Pose2& pose, const ReferenceSample& reference) {
-  ControlCommand command;
-  command.errors = carrot_errors(pose, reference.position, params.rho);
-  linearizing_twist(params, command.errors, reference.velocity, command);
-  command_wheels(geometry, command.twist, params.max_wheel_speed, command);
-  return command;
+ControlDecision carrot_iol_decision(const CarrotIolParams& params, const Pose2& pose,
+                                    const ReferenceSample& reference) {
+  return linearizing_twist(params, carrot_errors(pose, reference.position, params.rho),
+                           reference.velocity);
 }
 
 CarrotMatrices carrot_matrices(DerivativeForm form, const DiffDriveGeometry& geometry,
@@ -86,8 +85,8 @@ WheelSpeeds carrot_iol_matrix_form(const CarrotIolParams& params, const DiffDriv
 }
 
 std::unique_ptr<Controller> make_controller(const CarrotIolParams& params,
-                                            const ControllerContext& context) {
-  return std::make_unique<CarrotIolController>(params, context.geometry);
+                                            const ControllerContext& /*context*/) {
+  return std::make_unique<CarrotIolController>(params);
 }
 
 }  // namespace wmr

@@ -24,8 +24,8 @@ constexpr auto enum_names(DerivativeForm) {
 }
 
 /// Parameters of the Follow-the-Carrot input-output linearising controller. Its keys sit
-/// directly under `controller:` (kSection is empty); rho and the wheel-speed limit are shared
-/// by every controller.
+/// directly under `controller:` (kSection is empty); rho is also the gap of every controller's
+/// logged e_l.
 struct CarrotIolParams {
   static constexpr std::string_view kName = "carrot_iol";
   static constexpr std::string_view kSection = "";
@@ -40,7 +40,6 @@ struct CarrotIolParams {
   double k_l = -0.1;      // [1/s], gain on e_l
   double k_theta = -2.0;  // [1/s], gain on e_theta
   DerivativeForm derivative_form = DerivativeForm::kExact;
-  std::optional<double> max_wheel_speed;  // [rad/s], both wheels scaled by one factor
   // Guard for the singularity of f2 at |e_theta| = pi/2: |cos e_theta| is not allowed below
   // this in the division, which bounds the forward speed there.
   double guard_min_cos = 0.1;
@@ -65,12 +64,6 @@ struct CarrotIolParams {
                         .doc = "gain on e_theta: de_theta/dt = k_theta e_theta",
                         .range = negative_gain(),
                         .gain = true});
-    v.field(s.max_wheel_speed, {.name = "max_wheel_speed",
-                                .unit = "rad/s",
-                                .doc = "wheel-speed limit of every controller: both wheels "
-                                       "scaled by one factor, keeping the curvature; none "
-                                       "when absent",
-                                .range = positive()});
     v.field(s.derivative_form, {.name = "derivative_form",
                                 .doc = "exact: d divides the error derivatives; paper: e_l, as "
                                        "the paper prints them"});
@@ -84,14 +77,14 @@ struct CarrotIolParams {
   }
 };
 
-/// The linearising twist in closed form (docs/design.md), with the two guards.
-/// Sets the guard flags of `command` and its twist; leaves the wheels untouched.
-void linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
-                       const Vec2& carrot_velocity, ControlCommand& command);
+/// The linearising twist in closed form (docs/design.md), with the two guards, and which of
+/// them acted.
+ControlDecision linearizing_twist(const CarrotIolParams& params, const CarrotErrors& errors,
+                                  const Vec2& carrot_velocity);
 
-/// The full control step: errors, linearising twist, wheel speeds, limit.
-ControlCommand carrot_iol_step(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
-                               const Pose2& pose, const ReferenceSample& reference);
+/// The control law at one step: the errors toward the carrot, then the linearising twist.
+ControlDecision carrot_iol_decision(const CarrotIolParams& params, const Pose2& pose,
+                                    const ReferenceSample& reference);
 
 /// The matrices of eq. (7)-(9): de/dt = f1R r_dot + f2 u, with the chosen derivative form.
 struct CarrotMatrices {
@@ -106,19 +99,18 @@ CarrotMatrices carrot_matrices(DerivativeForm form, const DiffDriveGeometry& geo
 WheelSpeeds carrot_iol_matrix_form(const CarrotIolParams& params, const DiffDriveGeometry& geometry,
                                    const Pose2& pose, const ReferenceSample& reference);
 
-/// The paper's controller in the loop: fixed parameters and geometry, no state.
+/// The paper's controller in the loop: fixed parameters, no state.
 class CarrotIolController final : public Controller {
  public:
-  CarrotIolController(const CarrotIolParams& params, const DiffDriveGeometry& geometry)
-      : params_(params), geometry_(geometry) {}
+  explicit CarrotIolController(const CarrotIolParams& params) : params_(params) {}
 
-  ControlCommand step(double /*t*/, const Pose2& pose, const ReferenceSample& reference) override {
-    return carrot_iol_step(params_, geometry_, pose, reference);
+  ControlDecision decide(double /*t*/, const Pose2& pose,
+                         const ReferenceSample& reference) override {
+    return carrot_iol_decision(params_, pose, reference);
   }
 
  private:
   CarrotIolParams params_;
-  DiffDriveGeometry geometry_;
 };
 
 std::unique_ptr<Controller> make_controller(const CarrotIolParams& params,

@@ -35,17 +35,16 @@ Twist kanayama_twist(const KanayamaParams& params, const Pose2& pose,
           reference.twist.angular + v_r * (params.k_y * e_y + params.k_theta * std::sin(e_theta))};
 }
 
-ControlCommand KanayamaController::step(double /*t*/, const Pose2& pose,
-                                        const ReferenceSample& reference) {
+ControlDecision KanayamaController::decide(double /*t*/, const Pose2& pose,
+                                           const ReferenceSample& reference) {
   const ReferenceMotion motion = reference_motion(reference, held_heading_.value_or(pose.theta));
   held_heading_ = motion.pose.theta;
-  return command_for_twist(kanayama_twist(params_, pose, motion), shared_, geometry_, pose,
-                           reference);
+  return {.request = kanayama_twist(params_, pose, motion)};
 }
 
 std::unique_ptr<Controller> make_controller(const KanayamaParams& params,
-                                            const ControllerContext& context) {
-  return std::make_unique<KanayamaController>(params, context.shared, context.geometry);
+                                            const ControllerContext& /*context*/) {
+  return std::make_unique<KanayamaController>(params);
 }
 
 }  // namespace wmr

@@ -58,16 +58,12 @@ Twist kanayama_twist(const KanayamaParams& params, const Pose2& pose,
 
 class KanayamaController final : public Controller {
  public:
-  KanayamaController(const KanayamaParams& params, const SharedControl& shared,
-                     const DiffDriveGeometry& geometry)
-      : params_(params), shared_(shared), geometry_(geometry) {}
+  explicit KanayamaController(const KanayamaParams& params) : params_(params) {}
   void reset() override { held_heading_.reset(); }
-  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+  ControlDecision decide(double t, const Pose2& pose, const ReferenceSample& reference) override;
 
  private:
   KanayamaParams params_;
-  SharedControl shared_;
-  DiffDriveGeometry geometry_;
   std::optional<double> held_heading_;  // [rad], the reference heading last seen moving
 };
 

@@ -64,23 +64,19 @@ inline Twist point_offset_twist(const PointOffsetIolParams& params, const Pose2&
 
 class PointOffsetIolController final : public Controller {
  public:
-  PointOffsetIolController(const PointOffsetIolParams& params, const SharedControl& shared,
-                           const DiffDriveGeometry& geometry)
-      : params_(params), shared_(shared), geometry_(geometry) {}
-  ControlCommand step(double /*t*/, const Pose2& pose, const ReferenceSample& reference) override {
-    return command_for_twist(point_offset_twist(params_, pose, reference), shared_, geometry_, pose,
-                             reference);
+  explicit PointOffsetIolController(const PointOffsetIolParams& params) : params_(params) {}
+  ControlDecision decide(double /*t*/, const Pose2& pose,
+                         const ReferenceSample& reference) override {
+    return {.request = point_offset_twist(params_, pose, reference)};
   }
 
  private:
   PointOffsetIolParams params_;
-  SharedControl shared_;
-  DiffDriveGeometry geometry_;
 };
 
 inline std::unique_ptr<Controller> make_controller(const PointOffsetIolParams& params,
-                                                   const ControllerContext& context) {
-  return std::make_unique<PointOffsetIolController>(params, context.shared, context.geometry);
+                                                   const ControllerContext& /*context*/) {
+  return std::make_unique<PointOffsetIolController>(params);
 }
 
 }  // namespace wmr

@@ -37,8 +37,8 @@ double pursuit_curvature(const Pose2& pose, const Vec2& goal) {
   return 2.0 * (lateral / distance) / distance;
 }
 
-ControlCommand PurePursuitController::step(double t, const Pose2& pose,
-                                           const ReferenceSample& reference) {
+ControlDecision PurePursuitController::decide(double t, const Pose2& pose,
+                                              const ReferenceSample& reference) {
   const Vec2 robot = pose.position();
   const auto path_at = [&](double s) { return path_.at(s).position; };
 
@@ -86,14 +86,12 @@ ControlCommand PurePursuitController::step(double t, const Pose2& pose,
 
   const double lag = (reference.position - robot).dot(along_track(reference, pose));
   const double v = std::max(0.0, reference.velocity.norm() + params_.k_speed * lag);
-  return command_for_twist({v, pursuit_curvature(pose, goal_) * v}, shared_, geometry_, pose,
-                           reference);
+  return {.request = Twist{v, pursuit_curvature(pose, goal_) * v}};
 }
 
 std::unique_ptr<Controller> make_controller(const PurePursuitParams& params,
                                             const ControllerContext& context) {
-  return std::make_unique<PurePursuitController>(params, context.shared, context.geometry,
-                                                 *context.trajectory);
+  return std::make_unique<PurePursuitController>(params, *context.trajectory);
 }
 
 }  // namespace wmr

@@ -44,19 +44,16 @@ double pursuit_curvature(const Pose2& pose, const Vec2& goal);
 class PurePursuitController final : public Controller {
  public:
   /// `path` must outlive the controller; its positions are the geometric path.
-  PurePursuitController(const PurePursuitParams& params, const SharedControl& shared,
-                        const DiffDriveGeometry& geometry, const Trajectory& path)
-      : params_(params), shared_(shared), geometry_(geometry), path_(path) {}
+  PurePursuitController(const PurePursuitParams& params, const Trajectory& path)
+      : params_(params), path_(path) {}
   void reset() override { nearest_time_ = 0.0; }
-  ControlCommand step(double t, const Pose2& pose, const ReferenceSample& reference) override;
+  ControlDecision decide(double t, const Pose2& pose, const ReferenceSample& reference) override;
 
   /// The goal point of the last step, for tests.
   const Vec2& goal() const { return goal_; }
 
  private:
   PurePursuitParams params_;
-  SharedControl shared_;
-  DiffDriveGeometry geometry_;
   const Trajectory& path_;
   double nearest_time_ = 0.0;  // [s], path parameter of the nearest path point, never decreasing
   Vec2 goal_ = Vec2::Zero();

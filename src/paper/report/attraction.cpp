@@ -80,7 +80,7 @@ TemplateValues attraction_values(const ReportContext& ctx) {
       setup.params.k_l = kDistanceGain;
       setup.params.k_theta = k_theta;
       setup.params.guard_min_cos = c.guard_min_cos;
-      if (c.wheel_limit) setup.params.max_wheel_speed = kWheelLimit;
+      if (c.wheel_limit) setup.max_wheel_speed = kWheelLimit;
       const std::vector<bool> converged = converged_starts(setup, starts, 0, ctx.stop);
       std::size_t all = 0, inside = 0, inside_count = 0, outside = 0, outside_count = 0;
       std::vector<std::size_t> by_distance(kStartDistances.size(), 0);
