@@ -10,6 +10,8 @@ option(WMR_WERROR "Treat compiler warnings as errors" OFF)
 option(WMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WMR_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WMR_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(WMR_TEST_FOURTH_PLANT "Test a fourth plant added as a folder and a line (builds a copy of wmr)"
+       OFF)
 option(WMR_WITH_FRAMES "Build the off-screen frames (needs OSMesa and stb)" ON)
 # The Python module is built by default wherever pybind11, Python's headers and numpy are found
 # (Debian's pybind11-dev, python3-dev, python3-numpy). The system interpreter is preferred to

@@ -123,6 +123,16 @@ add_test(NAME plant_registry
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plant_registry_work
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/plant_set/check.cmake)
+# ... and a fourth plant added that way builds, registers, runs and shows in `wmr keys`. It
+# builds its own copy of wmr (about 100 s on 2 cores), so it runs in one configuration only.
+if(WMR_TEST_FOURTH_PLANT)
+  add_test(NAME fourth_plant
+           COMMAND ${CMAKE_COMMAND} -DWMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fourth_plant_work
+                   -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/plant_fixture/fourth_plant.cmake)
+  set_tests_properties(fourth_plant PROPERTIES PROCESSORS 2 TIMEOUT 900)
+endif()
 # Includes point down the layers only (see tests/layering.cmake).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                                -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
