@@ -1,3 +1,12 @@
+# Each library is compiled as unity sources of a few files each rather than one object a file:
+# the headers its files share (Eigen, yaml-cpp, the standard library) are then parsed once a
+# batch, which cuts the build of each of scripts/test.sh's configurations and clang-tidy's pass
+# (docs/testing.md). Names at file scope must therefore differ between a library's files.
+if(WMR_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.hpp @ONLY)
 if(WMR_WITH_FRAMES)
   set(WMR_WITH_FRAMES_VALUE 1)

@@ -8,6 +8,13 @@ function(wmr_test_program name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES")
   add_executable(${name} ${arg_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The test code itself is compiled unoptimised, on one precompiled header of what most test
+  # files read: at -O2 a test file took twice as long to build, and the run time is the
+  # libraries' (built as the preset says), not the tests' (docs/testing.md).
+  target_compile_options(${name} PRIVATE -O0)
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
+                            <algorithm> <cmath> <filesystem> <functional> <map> <optional>
+                            <string> <vector>)
   target_compile_definitions(${name} PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
                                              WMR_BINARY="$<TARGET_FILE:wmr>")
@@ -33,6 +40,7 @@ wmr_test_program(wmr_core_tests
     model/xml_depth_test.cpp
     trajectory/mixed_rounded_test.cpp
     trajectory/mixed_test.cpp
+    trajectory/path_fixtures.cpp
     trajectory/polyline_test.cpp
     trajectory/samples_test.cpp
     trajectory/trajectory_test.cpp
@@ -55,6 +63,10 @@ wmr_test_program(wmr_core_tests
     output/output_dir_test.cpp
     fuzz/replay_test.cpp
   LIBRARIES wmr_core)
+
+# The brute-force scans the path tests compare with run optimised (the test files do not).
+set_source_files_properties(trajectory/path_fixtures.cpp PROPERTIES COMPILE_OPTIONS -O2
+                                                                SKIP_PRECOMPILE_HEADERS ON)
 
 # Runs, sweeps, the paper's claims, plots and the command line (which start the plants'
 # plugins as wmr does: by name, when a run needs them).

@@ -1,42 +1,22 @@
 #pragma once
 
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
-#include <limits>
-#include <numbers>
-#include <vector>
 
 #include "core/types.hpp"
 #include "trajectory/polyline.hpp"
 
 namespace wmr::test {
 
+// Compiled optimised (tests/CMakeLists.txt), unlike the test files: the scans are the slow part
+// of the tests that use them.
+
 /// The distance [m] from `point` to `path` by a plain scan of every segment: the answer the
 /// pruned tree search must give.
-inline double brute_force_distance(const Polyline& path, const Vec2& point) {
-  const std::vector<Vec2>& v = path.vertices();
-  double best = (point - v.front()).norm();
-  for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-    const Vec2 ab = v[k + 1] - v[k];
-    const double along = std::clamp((point - v[k]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (point - v[k] - along * ab).norm());
-  }
-  return best;
-}
+double brute_force_distance(const Polyline& path, const Vec2& point);
 
 /// `laps` laps of a 2 m circle about the origin in `segments` segments, that never quite close
 /// (a samples file's, with no period to sample once): the cross-track search's worst case for
 /// a point near the centre, where every box and segment is about as far as the nearest.
-inline Polyline laps_of_a_circle(std::size_t segments, double laps) {
-  const double step = 2.0 * std::numbers::pi * laps / (static_cast<double>(segments) + 0.5);
-  std::vector<Vec2> vertices;
-  vertices.reserve(segments + 1);
-  for (std::size_t k = 0; k <= segments; ++k) {
-    const double angle = step * static_cast<double>(k);
-    vertices.push_back({2.0 * std::cos(angle), 2.0 * std::sin(angle)});
-  }
-  return Polyline(std::move(vertices));
-}
+Polyline laps_of_a_circle(std::size_t segments, double laps);
 
 }  // namespace wmr::test

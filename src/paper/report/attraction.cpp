@@ -25,7 +25,7 @@ constexpr std::array<Configuration, 4> kConfigurations{
      {"guard 0.1, no wheel limit", 0.1, false},
      {"guard 1e-9, wheel limit 30 rad/s", 1e-9, true},
      {"guard 1e-9, no wheel limit", 1e-9, false}}};
-constexpr double kWheelLimit = 30.0;                         // [rad/s], the scenarios'
+constexpr double kScenarioWheelLimit = 30.0;                 // [rad/s], the scenarios'
 const std::vector<double> kStartDistances{-0.03, 0.1, 0.5};  // e_l0 [m]
 constexpr std::size_t kPerAngle = 24;
 // The gains compared: the mixed path's k_theta, and one just inside the held step's limit
@@ -80,7 +80,7 @@ TemplateValues attraction_values(const ReportContext& ctx) {
       setup.params.k_l = kDistanceGain;
       setup.params.k_theta = k_theta;
       setup.params.guard_min_cos = c.guard_min_cos;
-      if (c.wheel_limit) setup.max_wheel_speed = kWheelLimit;
+      if (c.wheel_limit) setup.max_wheel_speed = kScenarioWheelLimit;
       const std::vector<bool> converged = converged_starts(setup, starts, 0, ctx.stop);
       std::size_t all = 0, inside = 0, inside_count = 0, outside = 0, outside_count = 0;
       std::vector<std::size_t> by_distance(kStartDistances.size(), 0);

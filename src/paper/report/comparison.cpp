@@ -49,7 +49,7 @@ std::vector<LadderAxis> ladders(const std::string& type) {
 const char* const kTrajectories[] = {"line",   "circle", "sinusoid",
                                      "spiral", "mixed",  "mixed_rounded"};
 // [rad/s], the comparison's wheel-speed limit; scenarios/training.yaml has the same.
-const char* const kWheelLimit = "10";
+const char* const kComparisonWheelLimit = "10";
 // The label of the paper's controller with the paper's own gains (each scenario file's K).
 const char* const kPaperRow = "carrot_iol, paper's K";
 
@@ -185,7 +185,7 @@ std::vector<TuningResult> tune_all(const ReportContext& ctx, const std::vector<s
 // The scenario `name` with `settings` and the comparison's wheel-speed limit.
 Scenario comparison_scenario(const ReportContext& ctx, const std::string& name,
                              std::vector<Override> settings) {
-  settings.push_back({"controller.max_wheel_speed", kWheelLimit});
+  settings.push_back({"controller.max_wheel_speed", kComparisonWheelLimit});
   return load_scenario(ctx.scenarios / (name + ".yaml"), settings);
 }
 
@@ -425,7 +425,7 @@ TemplateValues comparison_values(const ReportContext& ctx) {
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t start_cpu = std::clock();
   const std::vector<std::string> plants = comparison_plants();
-  TemplateValues values{{"wheel_limit", kWheelLimit}};
+  TemplateValues values{{"wheel_limit", kComparisonWheelLimit}};
   std::string plant_list;
   for (const std::string& p : plants) plant_list += (plant_list.empty() ? "" : ", ") + p;
   values["plants"] = plant_list;
