@@ -76,6 +76,7 @@ set(wmr_experiment_test_sources
   experiment/run_test.cpp
   experiment/sweep_test.cpp
   apps/cli_test.cpp
+  apps/in_process_cli.cpp
   apps/hostile_input_test.cpp
   apps/interrupt_test.cpp
   apps/output_safety_test.cpp
@@ -97,12 +98,12 @@ wmr_test_program(wmr_paper_tests
 # Each engine's plant, linked in, and the frames.
 if(WMR_WITH_BULLET)
   wmr_test_program(wmr_bullet_tests
-    SOURCES plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp plant/bullet_contact_test.cpp
+    SOURCES plant/open_loop.cpp plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp plant/bullet_contact_test.cpp
             experiment/bullet_run_test.cpp
     LIBRARIES wmr_bullet wmr_experiment)
 endif()
 if(WMR_WITH_MUJOCO)
-  wmr_test_program(wmr_mujoco_tests SOURCES plant/mujoco_plant_test.cpp
+  wmr_test_program(wmr_mujoco_tests SOURCES plant/open_loop.cpp plant/mujoco_plant_test.cpp
                    LIBRARIES wmr_mujoco wmr_cli)
 endif()
 if(WMR_WITH_FRAMES)

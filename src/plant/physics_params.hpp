@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/params.hpp"
+#include "model/robot_description.hpp"
 
 namespace wmr {
 
@@ -119,6 +120,17 @@ struct PhysicsParams {
                          .range = positive()});
   }
 };
+
+/// The torque limit [N m] of a drive wheel's motor: physics.wheel_effort, else the joint's
+/// URDF effort.
+inline double wheel_motor_effort(const JointDescription& joint, const PhysicsParams& physics) {
+  return physics.wheel_effort.value_or(joint.effort);
+}
+
+/// The same for the robot's left drive wheel, which every plant's motors share with the right.
+inline double drive_wheel_effort(const RobotDescription& robot, const PhysicsParams& physics) {
+  return wheel_motor_effort(robot.joints[robot.drive.left_joint], physics);
+}
 
 /// The most physics steps (settling included) one run of a physics plant may take: the
 /// longest scenario (1,000,000 controller steps of 0.05 s) at a 1 ms physics step, the finest

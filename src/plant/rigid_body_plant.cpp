@@ -27,10 +27,6 @@ std::vector<std::string> rigid_body_channel_names() {
           "kinetic_energy"};
 }
 
-double wheel_motor_effort(const JointDescription& joint, const PhysicsParams& physics) {
-  return physics.wheel_effort.value_or(joint.effort);
-}
-
 RigidBodyPlant::RigidBodyPlant(std::string_view name, const RobotDescription& robot,
                                const PhysicsParams& physics,
                                const DiffDriveGeometry& odometry_geometry, StopToken stop,

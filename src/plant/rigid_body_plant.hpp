@@ -23,10 +23,6 @@ namespace wmr {
 /// the engines' CSVs have the same columns and can be read side by side.
 std::vector<std::string> rigid_body_channel_names();
 
-/// The torque limit [N m] of a drive wheel's motor: physics.wheel_effort, else the joint's
-/// URDF effort.
-double wheel_motor_effort(const JointDescription& joint, const PhysicsParams& physics);
-
 /// A drive wheel, as RigidBodyPlant addresses it.
 enum class Wheel { kLeft = 0, kRight = 1 };
 

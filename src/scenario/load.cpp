@@ -495,7 +495,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<Over
 
 double drive_wheel_effort(const Scenario& scenario) {
   const RobotDescription& robot = *scenario.model;
-  return scenario.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
+  return drive_wheel_effort(robot, scenario.physics);
 }
 
 double wheels_grip_limit(const Scenario& scenario) {

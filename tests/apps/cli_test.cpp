@@ -13,6 +13,7 @@
 #include <thread>
 #include <tuple>
 
+#include "apps/in_process_cli.hpp"
 #include "apps/wmr_process.hpp"
 #include "core/process.hpp"
 #include "scenario/load.hpp"
@@ -29,20 +30,8 @@ std::string frame_name(std::size_t index) {
   return name;
 }
 
-struct CliResult {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-CliResult cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "wmr");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using test::cli;
+using test::CliResult;
 
 std::string scenario(const char* name) {
   return (test::source_dir() / "scenarios" / (std::string(name) + ".yaml")).string();

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "apps/cli.hpp"
+#include "apps/in_process_cli.hpp"
 #include "apps/wmr_process.hpp"
 #include "core/error.hpp"
 #include "output/output_dir.hpp"
@@ -24,21 +25,8 @@ namespace fs = std::filesystem;
 namespace wmr {
 namespace {
 
-struct CliResult {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-CliResult cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "wmr");
-  std::vector<const char*> argv;
-  argv.reserve(args.size());
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using test::cli;
+using test::CliResult;
 
 std::string shipped(const char* name) {
   return (test::source_dir() / "scenarios" / (std::string(name) + ".yaml")).string();

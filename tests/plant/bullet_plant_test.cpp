@@ -8,6 +8,7 @@
 
 #include "core/angles.hpp"
 #include "model/robot_description.hpp"
+#include "plant/open_loop.hpp"
 #include "test_support.hpp"
 
 namespace wmr {
@@ -23,43 +24,9 @@ const RobotDescription& model() {
 
 const DiffDriveGeometry kGeometry{0.1, 0.3};
 
-// Drives the plant open loop with constant wheel speeds, sampling the pose every 0.05 s.
-std::vector<Pose2> drive(BulletPlant& plant, const WheelSpeeds& wheels, double duration) {
-  plant.apply(wheels);
-  std::vector<Pose2> poses{plant.pose()};
-  for (int k = 0; k < std::lround(duration / 0.05); ++k) {
-    plant.advance(0.05);
-    poses.push_back(plant.pose());
-  }
-  return poses;
-}
-
-struct Circle {
-  Vec2 centre;
-  double radius;
-  double residual_rms;  // RMS of |p - centre| - radius
-};
-
-// Algebraic (Kasa) least-squares circle: x^2 + y^2 + D x + E y + F = 0.
-Circle fit_circle(const std::vector<Pose2>& poses) {
-  Eigen::MatrixXd a(poses.size(), 3);
-  Eigen::VectorXd rhs(poses.size());
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    a.row(i) << poses[i].x, poses[i].y, 1.0;
-    rhs(i) = -(poses[i].x * poses[i].x + poses[i].y * poses[i].y);
-  }
-  const Eigen::Vector3d def = a.colPivHouseholderQr().solve(rhs);
-  Circle c;
-  c.centre = {-def(0) / 2, -def(1) / 2};
-  c.radius = std::sqrt(c.centre.squaredNorm() - def(2));
-  double sum = 0.0;
-  for (const Pose2& p : poses) {
-    const double e = (p.position() - c.centre).norm() - c.radius;
-    sum += e * e;
-  }
-  c.residual_rms = std::sqrt(sum / static_cast<double>(poses.size()));
-  return c;
-}
+using test::Circle;
+using test::drive;
+using test::fit_circle;
 
 TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
   BulletPlant plant(model(), PhysicsParams{}, kGeometry);

@@ -197,7 +197,7 @@ void write_actuators(MjcfWriter& w, const RobotDescription& robot, const Physics
   w.text() += "<actuator>\n";
   for (const std::size_t j : {robot.drive.left_joint, robot.drive.right_joint}) {
     const JointDescription& joint = robot.joints[j];
-    const double effort = physics.wheel_effort.value_or(joint.effort);  // [N m]
+    const double effort = wheel_motor_effort(joint, physics);  // [N m]
     w.text() += "<velocity";
     w.attribute("name", joint.name);
     w.attribute("joint", joint.name);

@@ -79,8 +79,7 @@ struct MujocoParams {
     const double preferred = MujocoParams{}.timestep;
     // Values that the checks after this refuse leave the default for them to name.
     if (!robot || !(physics.friction >= 0.0) || !(wheel_kv > 0.0)) return preferred;
-    const double effort =
-        physics.wheel_effort.value_or(robot->joints[robot->drive.left_joint].effort);
+    const double effort = drive_wheel_effort(*robot, physics);
     double grip_limit = 0.0;
     try {
       grip_limit = grip_limit_friction(*robot, physics.gravity, effort);

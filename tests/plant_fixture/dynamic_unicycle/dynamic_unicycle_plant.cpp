@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "plant/dynamic_unicycle/dynamic_unicycle_params.hpp"
+#include "plant/physics_params.hpp"
 #include "plant/plant.hpp"
 
 namespace wmr {
@@ -120,8 +121,7 @@ void register_dynamic_unicycle_plant(PlantRegistry& registry) {
   registry.add({"dynamic_unicycle", false, [] { return std::string(); },
                 [](const PlantSetup& setup) -> std::unique_ptr<Plant> {
                   const RobotDescription& model = *setup.model;
-                  const double effort = setup.physics.wheel_effort.value_or(
-                      model.joints[model.drive.left_joint].effort);  // [N m]
+                  const double effort = drive_wheel_effort(model, setup.physics);  // [N m]
                   return std::make_unique<DynamicUnicyclePlant>(
                       model, setup.geometry, std::get<DynamicUnicycleParams>(setup.settings),
                       effort / setup.geometry.wheel_radius);

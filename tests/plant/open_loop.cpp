@@ -1,0 +1,38 @@
+#include "plant/open_loop.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace wmr::test {
+
+std::vector<Pose2> drive(Plant& plant, const WheelSpeeds& wheels, double duration) {
+  plant.apply(wheels);
+  std::vector<Pose2> poses{plant.pose()};
+  for (long k = 0; k < std::lround(duration / 0.05); ++k) {
+    plant.advance(0.05);
+    poses.push_back(plant.pose());
+  }
+  return poses;
+}
+
+Circle fit_circle(const std::vector<Pose2>& poses) {
+  Eigen::MatrixXd a(poses.size(), 3);
+  Eigen::VectorXd rhs(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    a.row(static_cast<Eigen::Index>(i)) << poses[i].x, poses[i].y, 1.0;
+    rhs(static_cast<Eigen::Index>(i)) = -(poses[i].x * poses[i].x + poses[i].y * poses[i].y);
+  }
+  const Eigen::Vector3d def = a.colPivHouseholderQr().solve(rhs);
+  Circle c;
+  c.centre = {-def(0) / 2, -def(1) / 2};
+  c.radius = std::sqrt(c.centre.squaredNorm() - def(2));
+  double sum = 0.0;
+  for (const Pose2& p : poses) {
+    const double e = (p.position() - c.centre).norm() - c.radius;
+    sum += e * e;
+  }
+  c.residual_rms = std::sqrt(sum / static_cast<double>(poses.size()));
+  return c;
+}
+
+}  // namespace wmr::test

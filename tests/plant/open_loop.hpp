@@ -1,0 +1,24 @@
+#pragma once
+
+#include <vector>
+
+#include "core/types.hpp"
+#include "plant/plant.hpp"
+
+namespace wmr::test {
+
+/// Drives `plant` open loop with constant wheel speeds [rad/s] for `duration` [s], sampling
+/// the pose every 0.05 s (the first sample before any step).
+std::vector<Pose2> drive(Plant& plant, const WheelSpeeds& wheels, double duration);
+
+/// A circle fitted to poses' positions.
+struct Circle {
+  Vec2 centre;
+  double radius = 0.0;        // [m]
+  double residual_rms = 0.0;  // [m], RMS of |p - centre| - radius
+};
+
+/// The algebraic (Kasa) least-squares circle x^2 + y^2 + D x + E y + F = 0 through the poses.
+Circle fit_circle(const std::vector<Pose2>& poses);
+
+}  // namespace wmr::test
