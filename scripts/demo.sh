@@ -6,11 +6,13 @@ cd "$(dirname "$0")/.."
 
 scripts/setup.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
+# Only what the run needs (wmr, its plugins and data); scripts/test.sh builds the tests.
+cmake --build --preset release --target wmr_programs
 build/release/src/wmr run scenarios/mixed.yaml --out renders/mixed --render
 echo
 echo "Logs:       renders/mixed/kinematic.csv, bullet.csv, mujoco.csv  (one row per controller step)"
 echo "Comparison: renders/mixed/comparison.csv  (gap between the ideal and the Bullet robot)"
 echo "Summary:    renders/mixed/summary.json"
 echo "Plots:      renders/mixed/paths.png, renders/mixed/errors.png"
-echo "Frames:     renders/mixed/all/frame_00000.png ... frame_00800.png  (Bullet's trail orange, MuJoCo's blue, the ideal robot the ghost)"
+echo "Frames:     renders/mixed/all/frame_00000.png ... frame_00800.png  (Bullet blue, MuJoCo green,"
+echo "            the ideal robot a dashed purple ghost: src/plant/*/plant.cmake's COLOUR; the legend names them)"

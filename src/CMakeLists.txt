@@ -151,6 +151,10 @@ target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI1
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)
 set_target_properties(wmr PROPERTIES WMR_STATIC_YAML_CPP ON)
+# What a run needs and nothing else (the program, its plugins and data, through wmr_experiment):
+# scripts/demo.sh builds this, not the tests and benchmarks.
+add_custom_target(wmr_programs)
+add_dependencies(wmr_programs wmr)
 
 # The Python module `wmr` (src/python/), beside the programs.
 if(WMR_WITH_PYTHON)
