@@ -149,7 +149,7 @@ void load_samples(const YamlFields& trajectory_fields, const std::filesystem::pa
   std::filesystem::path resolved = samples->file;
   if (resolved.is_relative()) resolved = base_dir / resolved;
   try {
-    const SamplesParams read = read_samples_csv(resolved);
+    const SamplesParams read = read_samples_csv(resolved, {samples->speed, samples->closed});
     std::error_code ec;
     const std::filesystem::path absolute = std::filesystem::absolute(resolved, ec);
     samples->file = (ec ? resolved : absolute).lexically_normal().string();

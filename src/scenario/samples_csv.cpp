@@ -1,7 +1,11 @@
 #include "scenario/samples_csv.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/read_file.hpp"
@@ -10,6 +14,10 @@
 namespace wmr {
 
 namespace {
+
+constexpr const char* kHeaderExpected =
+    "expected a header naming the columns x and y (or x_m, y_m), and t unless "
+    "trajectory.speed is given, e.g. \"t,x,y\"";
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -44,13 +52,93 @@ double parse_cell(std::string_view cell, const std::string& file, std::size_t li
   return value;
 }
 
+// The columns a header names, by their index in each row.
+struct Columns {
+  std::optional<std::size_t> t, x, y;
+  std::size_t count = 0;
+};
+
+// Whether a header cell is a column name (a letter or _, then letters, digits, _, spaces or
+// brackets), not a number: what tells a header from a row.
+bool is_name(std::string_view cell) {
+  if (cell.empty() ||
+      !(std::isalpha(static_cast<unsigned char>(cell.front())) != 0 || cell.front() == '_')) {
+    return false;
+  }
+  return std::all_of(cell.begin(), cell.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == ' ' || c == '[' ||
+           c == ']';
+  });
+}
+
+// Splits a line at its commas into at most `limit` trimmed cells; returns how many the line
+// has, up to limit + 1 (one more means "more than the limit").
+std::size_t split_cells(std::string_view line, std::vector<std::string_view>& cells,
+                        std::size_t limit) {
+  cells.clear();
+  for (std::string_view rest = line;;) {
+    const std::size_t comma = rest.find(',');
+    if (cells.size() == limit) return limit + 1;
+    cells.push_back(trim(rest.substr(0, comma)));
+    if (comma == std::string_view::npos) return cells.size();
+    rest = rest.substr(comma + 1);
+  }
+}
+
+// The columns of a header line (its '#' already removed), or nothing when it names no x and y:
+// `t`, `t_s` or `time`, `x` or `x_m`, `y` or `y_m`, in any order; other columns are read past.
+std::optional<Columns> header_columns(std::string_view line, const std::string& file,
+                                      std::size_t line_number) {
+  std::vector<std::string_view> cells;
+  if (split_cells(line, cells, kMaxSampleColumns) > kMaxSampleColumns) {
+    fail(file, line_number, "", "more than " + std::to_string(kMaxSampleColumns) + " columns");
+  }
+  if (!std::all_of(cells.begin(), cells.end(), is_name)) return std::nullopt;
+  Columns columns;
+  columns.count = cells.size();
+  const auto claim = [&](std::optional<std::size_t>& column, std::size_t index) {
+    if (column) {
+      fail(file, line_number, cells[index],
+           "names the column of \"" + shown(cells[*column]) + "\" again");
+    }
+    column = index;
+  };
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i] == "t" || cells[i] == "t_s" || cells[i] == "time") claim(columns.t, i);
+    if (cells[i] == "x" || cells[i] == "x_m") claim(columns.x, i);
+    if (cells[i] == "y" || cells[i] == "y_m") claim(columns.y, i);
+  }
+  if (!columns.x || !columns.y) return std::nullopt;
+  return columns;
+}
+
+// The times of a path of points driven at `speed` [m/s]: arc length over speed, from 0.
+void time_by_arc_length(SamplesParams& samples, double speed, const std::string& file,
+                        const std::vector<std::size_t>& lines) {
+  samples.t.assign(samples.x.size(), 0.0);
+  for (std::size_t i = 1; i < samples.x.size(); ++i) {
+    const double step =
+        std::hypot(samples.x[i] - samples.x[i - 1], samples.y[i] - samples.y[i - 1]);
+    const double t = samples.t[i - 1] + step / speed;
+    if (!(t > samples.t[i - 1])) {
+      fail(file, lines[i], "",
+           "repeats the point before it (a path of points needs distinct "
+           "neighbours to be timed by its length)");
+    }
+    samples.t[i] = t;
+  }
+}
+
 }  // namespace
 
-SamplesParams parse_samples_csv(std::string_view text, const std::string& display_name) {
-  constexpr std::string_view kColumns[] = {"t", "x", "y"};
+SamplesParams parse_samples_csv(std::string_view text, const std::string& display_name,
+                                const PathTiming& timing) {
   SamplesParams samples;
+  std::optional<Columns> columns;
+  std::vector<std::size_t> lines;  // the file's line of each sample
+  std::vector<std::string_view> cells;
   std::size_t line_number = 0;
-  bool header_seen = false;
+  bool any_line = false;  // a line that is not blank
   while (!text.empty()) {
     const std::size_t newline = text.find('\n');
     std::string_view line = text.substr(0, newline);
@@ -58,52 +146,76 @@ SamplesParams parse_samples_csv(std::string_view text, const std::string& displa
     ++line_number;
     line = trim(line);
     if (line.empty()) continue;
+    any_line = true;
     if (line.find('\0') != std::string_view::npos) {
       fail(display_name, line_number, "", "binary data in a text file");
     }
-    std::string_view cells[3];
-    std::size_t count = 0;
-    for (std::string_view rest = line;;) {
-      const std::size_t comma = rest.find(',');
-      if (count == 3) fail(display_name, line_number, "", "expected 3 columns (t,x,y), got more");
-      cells[count++] = rest.substr(0, comma);
-      if (comma == std::string_view::npos) break;
-      rest = rest.substr(comma + 1);
-    }
-    if (!header_seen) {
-      if (count != 3 || trim(cells[0]) != "t" || trim(cells[1]) != "x" || trim(cells[2]) != "y") {
-        fail(display_name, line_number, "", "expected the header \"t,x,y\"");
+    const bool comment = line.front() == '#';
+    if (!columns) {
+      // A header may stand in a comment (`# x_m,y_m,...`, as track databases write it); any
+      // other comment before it is read past.
+      columns = header_columns(comment ? trim(line.substr(1)) : line, display_name, line_number);
+      if (!columns && !comment) {
+        fail(display_name, line_number, "", kHeaderExpected);
       }
-      header_seen = true;
+      if (columns && !columns->t && !timing.speed) {
+        fail(display_name, line_number, "",
+             "no t column: give trajectory.speed to drive the points at a constant speed");
+      }
+      if (columns && columns->t && timing.speed) {
+        fail(display_name, line_number, "",
+             "has a t column, so trajectory.speed (for files of points without times) "
+             "does not apply");
+      }
       continue;
     }
-    if (count != 3) {
+    if (comment) continue;
+    const std::size_t count = split_cells(line, cells, columns->count);
+    if (count != columns->count) {
       fail(display_name, line_number, "",
-           "expected 3 columns (t,x,y), got " + std::to_string(count));
+           "expected " + std::to_string(columns->count) + " columns, as the header names, got " +
+               (count > columns->count ? std::string("more") : std::to_string(count)));
     }
-    if (samples.t.size() == kMaxSampleRows) {
+    if (samples.x.size() == kMaxSampleRows) {
       fail(display_name, line_number, "",
            "too many rows (the limit is " + std::to_string(kMaxSampleRows) + ")");
     }
-    const double t = parse_cell(cells[0], display_name, line_number, kColumns[0]);
-    if (!samples.t.empty() && !(t > samples.t.back())) {
-      fail(display_name, line_number, "t", "times must strictly increase");
+    if (columns->t) {
+      const double t = parse_cell(cells[*columns->t], display_name, line_number, "t");
+      if (!samples.t.empty() && !(t > samples.t.back())) {
+        fail(display_name, line_number, "t", "times must strictly increase");
+      }
+      samples.t.push_back(t);
     }
-    samples.t.push_back(t);
-    samples.x.push_back(parse_cell(cells[1], display_name, line_number, kColumns[1]));
-    samples.y.push_back(parse_cell(cells[2], display_name, line_number, kColumns[2]));
+    samples.x.push_back(parse_cell(cells[*columns->x], display_name, line_number, "x"));
+    samples.y.push_back(parse_cell(cells[*columns->y], display_name, line_number, "y"));
+    lines.push_back(line_number);
   }
-  if (!header_seen)
-    throw InputError(shown(display_name, 200) + ": empty file, expected the header \"t,x,y\"");
-  if (samples.t.size() < 2) {
+  if (!columns) {
+    throw InputError(shown(display_name, 200) + (any_line ? ": no header: " : ": empty file, ") +
+                     kHeaderExpected);
+  }
+  if (timing.closed && !samples.x.empty() &&
+      (samples.x.back() != samples.x.front() || samples.y.back() != samples.y.front())) {
+    if (columns->t) {
+      throw InputError(shown(display_name, 200) +
+                       ": trajectory.closed needs a file without a t column (times close no "
+                       "loop)");
+    }
+    samples.x.push_back(samples.x.front());
+    samples.y.push_back(samples.y.front());
+    lines.push_back(lines.front());
+  }
+  if (samples.x.size() < 2) {
     throw InputError(shown(display_name, 200) + ": needs at least two samples, got " +
-                     std::to_string(samples.t.size()));
+                     std::to_string(samples.x.size()));
   }
+  if (!columns->t) time_by_arc_length(samples, *timing.speed, display_name, lines);
   return samples;
 }
 
-SamplesParams read_samples_csv(const std::filesystem::path& file) {
-  return parse_samples_csv(read_text_file(file, kMaxSampleBytes), file.string());
+SamplesParams read_samples_csv(const std::filesystem::path& file, const PathTiming& timing) {
+  return parse_samples_csv(read_text_file(file, kMaxSampleBytes), file.string(), timing);
 }
 
 }  // namespace wmr

@@ -168,7 +168,9 @@ struct MixedParams {
 /// Carrot positions sampled at strictly increasing times, interpolated with a C1 cubic.
 struct SamplesParams {
   static constexpr std::string_view kType = "samples";
-  std::string file = {};       // the CSV they were read from (absolute once loaded)
+  std::string file = {};             // the CSV they were read from (absolute once loaded)
+  std::optional<double> speed = {};  // [m/s], drives a file of points (no t column) at this speed
+  bool closed = false;         // with speed: the path returns from its last point to its first
   std::vector<double> t = {};  // [s]
   std::vector<double> x = {};  // [m]
   std::vector<double> y = {};  // [m]
@@ -176,8 +178,17 @@ struct SamplesParams {
   template <class S, class V>
   static void fields(S& s, V& v) {
     v.field(s.file, {.name = "file",
-                     .doc = "a CSV of t,x,y rows, relative to the scenario's folder",
+                     .doc = "a CSV with a header naming its columns t, x, y (or t_s, x_m, y_m; "
+                            "others are read past), relative to the scenario's folder",
                      .required = true});
+    v.field(s.speed, {.name = "speed",
+                      .unit = "m/s",
+                      .doc = "for a file with no t column: its points are driven at this "
+                             "constant speed, timed by their arc length",
+                      .range = positive()});
+    v.field(s.closed, {.name = "closed",
+                       .doc = "for a file with no t column: the path goes on from its last "
+                              "point back to its first"});
   }
 };
 

@@ -328,7 +328,10 @@ std::vector<Hostile> hostile_inputs() {
       {"csv_with_a_million_rows", {"million.yaml", "too many rows (the limit is 1000000)"}},
       {"csv_with_repeated_times",
        {"repeated.yaml", "repeated.csv:4: t: times must strictly increase"}},
-      {"empty_csv", {"empty_csv.yaml", "empty.csv: empty file, expected the header \"t,x,y\""}},
+      {"empty_csv",
+       {"empty_csv.yaml",
+        "empty.csv: empty file, expected a header naming the columns x and y (or x_m, y_m), "
+        "and t unless trajectory.speed is given, e.g. \"t,x,y\""}},
       {"binary_csv", {"binary_csv.yaml", "binary.csv:3: binary data in a text file"}},
       {"csv_with_nan", {"nan_csv.yaml", "nan.csv:3: x: expected a finite number, got \"nan\""}},
       {"csv_with_one_row", {"one_row.yaml", "one_row.csv: needs at least two samples, got 1"}},

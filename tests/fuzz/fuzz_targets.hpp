@@ -43,12 +43,17 @@ inline void scenario(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+// Each input twice: as a file with times, and as points driven at a speed (closed or not, by
+// the input's length), so that timing by arc length is fuzzed too.
 inline void samples_csv(const std::uint8_t* data, std::size_t size) {
-  try {
-    const SamplesParams p = parse_samples_csv(as_text(data, size), "fuzz.csv");
-    require(p.t.size() >= 2 && p.t.size() == p.x.size() && p.t.size() == p.y.size());
-    for (std::size_t i = 1; i < p.t.size(); ++i) require(p.t[i] > p.t[i - 1]);
-  } catch (const InputError&) {
+  for (const PathTiming& timing :
+       {PathTiming{}, PathTiming{.speed = 0.5, .closed = size % 2 == 1}}) {
+    try {
+      const SamplesParams p = parse_samples_csv(as_text(data, size), "fuzz.csv", timing);
+      require(p.t.size() >= 2 && p.t.size() == p.x.size() && p.t.size() == p.y.size());
+      for (std::size_t i = 1; i < p.t.size(); ++i) require(p.t[i] > p.t[i - 1]);
+    } catch (const InputError&) {
+    }
   }
 }
 

@@ -88,6 +88,30 @@ TEST(LoadScenario, SamplesFileResolvesFromTheScenarioFolder) {
   EXPECT_EQ(std::get<SamplesParams>(s.trajectory).t.size(), 3u);
 }
 
+// A track of points (header in a comment, metres, widths wmr does not use), driven at a speed
+// and closed: sides of 5, 4 and 3 m at 2 m/s, so t = 0, 2.5, 4.5 and 6 s back at the start.
+TEST(LoadScenario, AClosedTrackOfPointsIsTimedByItsLength) {
+  test::TempDir dir;
+  test::write_text(dir / "track.csv",
+                   "# x_m,y_m,w_tr_right_m,w_tr_left_m\n0,0,2,2\n3,4,2,2\n3,0,2,2\n");
+  test::write_text(dir / "s.yaml",
+                   "duration: 8\ninitial_pose: [0, 0, 0]\n"
+                   "trajectory: { type: samples, file: track.csv, speed: 2, closed: true }\n");
+  const Scenario s = load_scenario(dir / "s.yaml");
+  const SamplesParams& samples = std::get<SamplesParams>(s.trajectory);
+  ASSERT_EQ(samples.t.size(), 4u);
+  EXPECT_DOUBLE_EQ(samples.t[1], 2.5);
+  EXPECT_DOUBLE_EQ(samples.t[2], 4.5);
+  EXPECT_DOUBLE_EQ(samples.t[3], 6.0);
+  EXPECT_EQ(samples.x[3], 0.0);
+  // A file with times and a speed is refused, naming the file, its line and the scenario key.
+  test::write_text(dir / "timed.csv", "t,x,y\n0,0,0\n1,1,0\n");
+  test::write_text(dir / "t.yaml",
+                   "duration: 1\ninitial_pose: [0, 0, 0]\n"
+                   "trajectory: { type: samples, file: timed.csv, speed: 2 }\n");
+  EXPECT_THROW(load_scenario(dir / "t.yaml"), InputError);
+}
+
 // Every class of bad input, with the exact message: file, line and column (1-based), key.
 struct BadCase {
   const char* label;
