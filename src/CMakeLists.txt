@@ -131,7 +131,7 @@ add_custom_target(wmr_data ALL
   COMMENT "wmr: models and scenarios into share/wmr")
 
 # Runs of scenarios on the plants, sweeps and comparisons.
-add_library(wmr_experiment STATIC experiment/run.cpp experiment/sweep.cpp experiment/compare.cpp
+add_library(wmr_experiment STATIC experiment/run.cpp experiment/scenario_checks.cpp experiment/sweep.cpp experiment/compare.cpp
                                    experiment/parallel.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS}
                                      PRIVATE nlohmann_json::nlohmann_json wmr_warnings)

@@ -74,6 +74,7 @@ set(wmr_experiment_test_sources
   control/classic_test.cpp
   experiment/parallel_test.cpp
   experiment/run_test.cpp
+  experiment/scenario_checks_test.cpp
   experiment/sweep_test.cpp
   apps/cli_test.cpp
   apps/in_process_cli.cpp

@@ -159,7 +159,7 @@ int dispatch(CommandLine& cl, std::ostream& out, std::ostream& err, const StopTo
     out << (cl.markdown ? keys_markdown(rows) : keys_text(rows));
     return kExitOk;
   }
-  return command_validate(cl.validate_args, out, stop);
+  return command_validate(cl.validate_args, out, err, stop);
 }
 
 // The examples at the end of each --help page.

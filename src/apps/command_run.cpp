@@ -9,6 +9,7 @@
 #include "core/process.hpp"
 #include "core/text.hpp"
 #include "experiment/run.hpp"
+#include "experiment/scenario_checks.hpp"
 #include "output/output_dir.hpp"
 #include "output/run_files.hpp"
 #include "plot/plots.hpp"
@@ -111,10 +112,12 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   return kExitOk;
 }
 
-int command_validate(const CommonArgs& args, std::ostream& out, const StopToken& stop) {
+int command_validate(const CommonArgs& args, std::ostream& out, std::ostream& err,
+                     const StopToken& stop) {
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   check_before_run(scenario, plants_of(args));
   if (!args.quiet) {
+    for (const std::string& w : scenario_warnings(scenario)) err << "wmr: warning: " << w << '\n';
     out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", "
         << step_count(scenario.timing) << " steps, trajectory "
         << trajectory_type_name(scenario.trajectory) << ")\n";

@@ -13,6 +13,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
                 const StopToken& stop);
 
 /// `wmr validate`: loads the scenario and makes the checks `wmr run` makes before any work.
-int command_validate(const CommonArgs& args, std::ostream& out, const StopToken& stop);
+int command_validate(const CommonArgs& args, std::ostream& out, std::ostream& err,
+                     const StopToken& stop);
 
 }  // namespace wmr

@@ -115,6 +115,7 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
 }
 
 void print_warnings(std::ostream& err, const ScenarioRun& run, const std::string& what) {
+  for (const std::string& w : run.warnings) err << "wmr: warning: " << what << w << '\n';
   for (const PlantRun& p : run.plants) {
     for (const std::string& w : p.warnings) {
       err << "wmr: warning: " << what << p.log.plant << ": " << w << '\n';

@@ -147,6 +147,17 @@ std::unique_ptr<Controller> make_controller(const ControllerSpec& spec,
   return with_active(spec, [&](const auto& params) { return make_controller(params, context); });
 }
 
+std::vector<GainLimit> held_step_limits(const ControllerSpec& spec, double dt, double speed) {
+  return with_active(spec, [&](const auto& params) {
+    using Params = std::remove_cvref_t<decltype(params)>;
+    if constexpr (requires { Params::held_step_limits(params, dt, speed); }) {
+      return Params::held_step_limits(params, dt, speed);
+    } else {
+      return std::vector<GainLimit>{};
+    }
+  });
+}
+
 std::string describe_gains(const ControllerSpec& spec) {
   return with_active(spec, [](const auto& params) { return gains_of(params); });
 }

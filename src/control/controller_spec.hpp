@@ -13,6 +13,7 @@
 #include "control/controller_set.hpp"
 #include "control/controllers/carrot_iol.hpp"
 #include "control/drive_limits.hpp"
+#include "control/gain_limit.hpp"
 #include "control/tuning_window.hpp"
 #include "core/params.hpp"
 #include "trajectory/trajectory.hpp"
@@ -118,6 +119,11 @@ struct ControllerSpec {
     }
   }
 };
+
+/// The active controller's gains beside the limits the held step puts on them, at controller
+/// period `dt` [s] and reference speed `speed` [m/s] (its held_step_limits(), when it declares
+/// one; none otherwise).
+std::vector<GainLimit> held_step_limits(const ControllerSpec& spec, double dt, double speed);
 
 /// The scenario key of `field` of the controller `controller`: "controller.k_l" for the
 /// paper's, "controller.pure_pursuit.lookahead" for the others. Throws std::logic_error when

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/text.hpp"
+#include "experiment/scenario_checks.hpp"
 #include "plant/plant_set.hpp"
 #include "plant/sensed_plant.hpp"
 #include "sim/physics_warnings.hpp"
@@ -198,6 +199,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
                          const ControllerFactory& controller) {
   check_run_budget(scenario, plants);
   ScenarioRun run;
+  run.warnings = scenario_warnings(scenario);
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
     run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop, progress, controller));

@@ -122,8 +122,10 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   nlohmann::json plants = nlohmann::json::object();
   for (const PlantRun& p : run.plants) plants[p.log.plant] = plant_json(p);
   json["plants"] = std::move(plants);
-  // Every plant's warnings in one list, "<plant>: <warning>"; empty for a run within bounds.
+  // The scenario's warnings ("scenario: <warning>"), then every plant's ("<plant>: <warning>");
+  // empty for a run within bounds.
   nlohmann::json warnings = nlohmann::json::array();
+  for (const std::string& w : run.warnings) warnings.push_back("scenario: " + w);
   for (const PlantRun& p : run.plants) {
     for (const std::string& w : p.warnings) warnings.push_back(p.log.plant + ": " + w);
   }

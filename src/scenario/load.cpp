@@ -442,7 +442,10 @@ void check_whole_scenario(YamlFields& top, const Scenario& scenario, const StopT
   // Step counts are worked out in floating point and bounded before any becomes an integer,
   // so that no duration or step size can overflow them.
   const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
-  if (steps < 1.0) top.fail("duration", "is shorter than one controller period (controller.dt)");
+  if (steps < 1.0 || scenario.timing.dt > scenario.timing.duration) {
+    top.fail("duration", "is shorter than one controller period (controller.dt = " +
+                             format_number(scenario.timing.dt) + " s)");
+  }
   if (!(steps <= static_cast<double>(kMaxSteps))) {
     top.fail("duration", "needs " + describe_count(steps) + " controller steps; the limit is " +
                              std::to_string(kMaxSteps) + " (duration over controller.dt)");

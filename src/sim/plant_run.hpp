@@ -46,6 +46,8 @@ struct PlantPair {
 /// All the plants' runs of one scenario and the gap of every pair of them.
 struct ScenarioRun {
   std::vector<PlantRun> plants;
+  /// What the scenario is likely to get wrong, found before the run (scenario_checks.hpp).
+  std::vector<std::string> warnings;
   /// Every pair of plants, in the plants' order: (0, 1), (0, 2), ..., (1, 2), ...; with the
   /// three plants kinematic-bullet, kinematic-mujoco, bullet-mujoco.
   std::vector<PlantPair> pairs;

@@ -396,7 +396,9 @@ TEST(CliRun, CrossTrackPastItsBudgetIsAbsentWithAWarning) {
                        "summary.json, nan in kinematic.csv)"),
             std::string::npos)
       << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // The robot creeps at 1e-6 rad/s on purpose, which the checks before the run also say.
+  EXPECT_NE(r.err.find("wmr: warning: the reference reaches"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
   const auto summary = nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
   const auto& kinematic = summary["plants"]["kinematic"];
   for (const char* metric : {"rms_cross_track", "max_cross_track", "rms_cross_track_settled",
@@ -404,7 +406,9 @@ TEST(CliRun, CrossTrackPastItsBudgetIsAbsentWithAWarning) {
     EXPECT_TRUE(kinematic[metric].is_null()) << metric;
   }
   EXPECT_TRUE(kinematic["rms_e_l"].is_number());
-  EXPECT_EQ(summary["warnings"].size(), 1u);
+  ASSERT_EQ(summary["warnings"].size(), 2u);
+  EXPECT_EQ(summary["warnings"][0].get<std::string>().substr(0, 30),
+            "scenario: the reference reache");
   const auto lines = test::lines_of(test::read_file(tmp / "o/kinematic.csv"));
   ASSERT_EQ(lines.size(), 5002u);
   const auto header = test::cells_of(lines[0]);

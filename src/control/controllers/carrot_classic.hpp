@@ -2,8 +2,10 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "control/controller.hpp"
+#include "control/gain_limit.hpp"
 #include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
@@ -30,6 +32,13 @@ struct CarrotClassicParams {
   double k_heading = 2.0;  // [1/s], w = k_heading * e_theta
   CarrotSpeed speed = CarrotSpeed::kDistance;
   double k_distance = 1.0;  // [1/s], for CarrotSpeed::kDistance
+
+  // Each error decays as e' = (1 - k dt) e over a held step: past 2/dt it alternates and grows.
+  static std::vector<GainLimit> held_step_limits(const CarrotClassicParams& p, double dt,
+                                                 double /*speed*/) {
+    return {{"k_heading", p.k_heading, 2.0 / dt, "2/dt"},
+            {"k_distance", p.k_distance, 2.0 / dt, "2/dt"}};
+  }
 
   template <class S, class V>
   static void fields(S& s, V& v) {

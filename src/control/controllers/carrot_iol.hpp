@@ -4,8 +4,10 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "control/controller.hpp"
+#include "control/gain_limit.hpp"
 #include "control/tuning_window.hpp"
 #include "core/params.hpp"
 #include "core/types.hpp"
@@ -46,6 +48,14 @@ struct CarrotIolParams {
   // Guard for d -> 0 (and, in the paper's form, e_l -> 0) [m]: the divisor is held at least
   // this far from zero, keeping its sign.
   double guard_min_distance = 1e-3;
+
+  // The held step's limits (docs/design.md, discrete time): e_l' = (1 + k_l dt) e_l at rest,
+  // and the heading loop's -2/dt + V/d at the pulled equilibrium, d = rho.
+  static std::vector<GainLimit> held_step_limits(const CarrotIolParams& p, double dt,
+                                                 double speed) {
+    return {{"k_l", p.k_l, -2.0 / dt, "-2/dt"},
+            {"k_theta", p.k_theta, -2.0 / dt + speed / p.rho, "-2/dt + V/rho"}};
+  }
 
   template <class S, class V>
   static void fields(S& s, V& v) {

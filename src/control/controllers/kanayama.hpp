@@ -3,8 +3,10 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "control/controller.hpp"
+#include "control/gain_limit.hpp"
 #include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
@@ -23,6 +25,12 @@ struct KanayamaParams {
   double k_x = 1.0;      // [1/s]
   double k_y = 10.0;     // [1/m^2]
   double k_theta = 4.0;  // [1/m]
+
+  // The along-track error decays as e_x' = (1 - k_x dt) e_x over a held step.
+  static std::vector<GainLimit> held_step_limits(const KanayamaParams& p, double dt,
+                                                 double /*speed*/) {
+    return {{"k_x", p.k_x, 2.0 / dt, "2/dt"}};
+  }
 
   template <class S, class V>
   static void fields(S& s, V& v) {

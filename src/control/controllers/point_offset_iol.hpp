@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "control/controller.hpp"
+#include "control/gain_limit.hpp"
 #include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
@@ -25,6 +27,12 @@ struct PointOffsetIolParams {
   double b_offset = 0.1;  // [m], how far B is ahead of the axle
   double k_x = 1.0;       // [1/s], gain on the world-x error of B
   double k_y = 1.0;       // [1/s], gain on the world-y error of B
+
+  // Each component of B's error decays as e' = (1 - k dt) e over a held step.
+  static std::vector<GainLimit> held_step_limits(const PointOffsetIolParams& p, double dt,
+                                                 double /*speed*/) {
+    return {{"k_x", p.k_x, 2.0 / dt, "2/dt"}, {"k_y", p.k_y, 2.0 / dt, "2/dt"}};
+  }
 
   template <class S, class V>
   static void fields(S& s, V& v) {

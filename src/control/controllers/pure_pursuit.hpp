@@ -2,8 +2,10 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "control/controller.hpp"
+#include "control/gain_limit.hpp"
 #include "control/tuning_window.hpp"
 #include "core/params.hpp"
 
@@ -21,6 +23,12 @@ struct PurePursuitParams {
                                             TuningAxis{{"k_speed"}, 0.25, 2.0, 4, 3}};
   double lookahead = 0.3;  // L [m]
   double k_speed = 1.0;    // [1/s]
+
+  // The lag behind r(t) decays as lag' = (1 - k_speed dt) lag over a held step.
+  static std::vector<GainLimit> held_step_limits(const PurePursuitParams& p, double dt,
+                                                 double /*speed*/) {
+    return {{"k_speed", p.k_speed, 2.0 / dt, "2/dt"}};
+  }
 
   template <class S, class V>
   static void fields(S& s, V& v) {

@@ -1,0 +1,102 @@
+#include "experiment/scenario_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "control/controller_spec.hpp"
+#include "core/format.hpp"
+#include "model/static_load.hpp"
+#include "sim/simulation.hpp"
+
+namespace wmr {
+
+namespace {
+
+// [m/s], the reference's largest speed at the controller's instants: what the loop sees. The
+// scenario is validated, so its step count is bounded.
+double fastest_reference(const Scenario& scenario) {
+  const auto trajectory = make_trajectory(scenario.trajectory);
+  const std::size_t steps = step_count(scenario.timing);
+  double fastest = 0.0;
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * scenario.timing.dt;
+    fastest = std::max(fastest, trajectory->at(t).velocity.norm());
+  }
+  return fastest;
+}
+
+void check_gains(const Scenario& scenario, double speed, std::vector<std::string>& out) {
+  const double dt = scenario.timing.dt;
+  for (const GainLimit& gain : held_step_limits(scenario.controller, dt, speed)) {
+    if (!gain.past()) continue;
+    out.push_back(controller_key(scenario.controller.type, gain.name) + " = " +
+                  format_number(gain.value) + " is past the held step's stability limit " +
+                  format_significant(gain.limit, 3) + " (" + std::string(gain.rule) +
+                  " at dt = " + format_number(dt) + " s, V = " + format_significant(speed, 3) +
+                  " m/s): its error will alternate in sign and grow");
+  }
+}
+
+void check_wheel_limit(const Scenario& scenario, double speed, std::vector<std::string>& out) {
+  const auto& limit = scenario.controller.max_wheel_speed;
+  if (!limit) return;
+  const double top_speed = *limit * scenario.controller_geometry.wheel_radius;  // [m/s]
+  if (speed > top_speed) {
+    out.push_back("the reference reaches " + format_significant(speed, 3) +
+                  " m/s, faster than controller.max_wheel_speed lets the robot drive (" +
+                  format_significant(top_speed, 3) + " m/s straight ahead): it will fall behind");
+  }
+}
+
+void check_steps(const Scenario& scenario, std::vector<std::string>& out) {
+  const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
+  if (steps < kFewestSteps) {
+    out.push_back("controller.dt = " + format_number(scenario.timing.dt) + " s leaves " +
+                  format_number(steps) + " controller steps in the " +
+                  format_number(scenario.timing.duration) + " s run (fewer than " +
+                  format_number(kFewestSteps) + ")");
+  }
+}
+
+void check_heading(const Scenario& scenario, std::vector<std::string>& out) {
+  const double heading = scenario.initial_pose.theta;
+  if (std::abs(heading) > 2.0 * std::numbers::pi) {
+    out.push_back("initial_pose's heading " + format_number(heading) +
+                  " is more than 2 pi: headings are in radians (degrees given?)");
+  }
+}
+
+void check_wheel_load(const Scenario& scenario, std::vector<std::string>& out) {
+  if (!scenario.model || !(scenario.physics.gravity > 0.0)) return;
+  const RobotDescription& robot = *scenario.model;
+  const double weight = robot.total_mass() * scenario.physics.gravity;  // [N]
+  double load = 0.0;
+  try {
+    load = static_drive_wheel_load(robot, scenario.physics.gravity);
+  } catch (const std::logic_error&) {
+    return;  // no contact behind the axle: the loader and the plants say so
+  }
+  if (weight > 0.0 && load < kLightestWheelShare * weight) {
+    out.push_back("each drive wheel carries " + format_decimal(100.0 * load / weight, 1) +
+                  " % of the robot's weight at rest (less than " +
+                  format_number(100.0 * kLightestWheelShare) +
+                  " %): on the physics plants it will slip; check the caster and the masses "
+                  "of robot.model");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> scenario_warnings(const Scenario& scenario) {
+  std::vector<std::string> out;
+  const double speed = fastest_reference(scenario);
+  check_gains(scenario, speed, out);
+  check_wheel_limit(scenario, speed, out);
+  check_steps(scenario, out);
+  check_heading(scenario, out);
+  check_wheel_load(scenario, out);
+  return out;
+}
+
+}  // namespace wmr

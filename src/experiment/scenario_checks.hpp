@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.hpp"
+
+namespace wmr {
+
+/// What a valid scenario is likely to get wrong, from what the tool knows before it runs: a
+/// gain past the held step's stability limit, a reference faster than the wheel limit lets the
+/// robot follow, a controller period that leaves fewer than kFewestSteps steps, a heading over
+/// 2 pi (degrees given for radians?), a drive wheel that carries less than kLightestWheelShare
+/// of the weight. Each is one sentence that names its key; none stops the run. `wmr run`,
+/// `validate`, `sweep` and `compare` print them, and summary.json lists them.
+std::vector<std::string> scenario_warnings(const Scenario& scenario);
+
+inline constexpr double kFewestSteps = 20;
+inline constexpr double kLightestWheelShare = 0.05;
+
+}  // namespace wmr

@@ -1,0 +1,99 @@
+#include "experiment/scenario_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "model/static_load.hpp"
+#include "scenario/load.hpp"
+#include "test_support.hpp"
+
+namespace wmr {
+namespace {
+
+Scenario mixed(const std::vector<Override>& overrides = {}) {
+  return load_scenario(test::source_dir() / "scenarios/mixed.yaml", overrides);
+}
+
+// The one warning of `s`, which must have exactly one.
+std::string only_warning(const Scenario& s) {
+  const std::vector<std::string> warnings = scenario_warnings(s);
+  EXPECT_EQ(warnings.size(), 1u);
+  return warnings.empty() ? std::string() : warnings.front();
+}
+
+TEST(ScenarioChecks, TheShippedScenariosHaveNone) {
+  for (const char* name : {"mixed", "line", "circle", "sinusoid", "spiral", "abeam", "reversing",
+                           "training", "mixed_rounded"}) {
+    const Scenario s =
+        load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml"));
+    EXPECT_TRUE(scenario_warnings(s).empty()) << name << ": " << scenario_warnings(s).front();
+  }
+}
+
+// The held step's heading limit at d = rho: -2/dt + V/rho = -40 + 0.25 / 0.05 = -35 on the mixed
+// path; -34.9 is inside it, -35.1 past it.
+TEST(ScenarioChecks, AGainPastTheHeldStepsLimitIsNamed) {
+  EXPECT_TRUE(scenario_warnings(mixed({{"controller.k_theta", "-34.9"}})).empty());
+  EXPECT_EQ(only_warning(mixed({{"controller.k_theta", "-35.1"}})),
+            "controller.k_theta = -35.1 is past the held step's stability limit -35 (-2/dt + "
+            "V/rho at dt = 0.05 s, V = 0.25 m/s): its error will alternate in sign and grow");
+  EXPECT_EQ(only_warning(mixed({{"controller.k_l", "-41"}})).substr(0, 54),
+            "controller.k_l = -41 is past the held step's stability");
+  // Another controller's gains, by its own rule: 2/dt = 40 for Barton's heading gain.
+  EXPECT_EQ(only_warning(mixed({{"controller.type", "carrot_classic"},
+                                {"controller.carrot_classic.k_heading", "41"}}))
+                .substr(0, 41),
+            "controller.carrot_classic.k_heading = 41 ");
+}
+
+// 0.25 m/s needs 2.5 rad/s of a 0.1 m wheel: a limit of 2 rad/s cannot follow.
+TEST(ScenarioChecks, AReferenceFasterThanTheWheelLimitIsNamed) {
+  EXPECT_TRUE(scenario_warnings(mixed({{"controller.max_wheel_speed", "2.5"}})).empty());
+  EXPECT_EQ(only_warning(mixed({{"controller.max_wheel_speed", "2"}})),
+            "the reference reaches 0.25 m/s, faster than controller.max_wheel_speed lets the "
+            "robot drive (0.2 m/s straight ahead): it will fall behind");
+}
+
+TEST(ScenarioChecks, FewerThanTwentyStepsAndADegreeHeadingAreNamed) {
+  EXPECT_TRUE(scenario_warnings(mixed({{"controller.dt", "2"}})).empty());  // 20 steps
+  EXPECT_EQ(only_warning(mixed({{"controller.dt", "2.5"}})),
+            "controller.dt = 2.5 s leaves 16 controller steps in the 40 s run (fewer than 20)");
+  EXPECT_EQ(only_warning(mixed({{"initial_pose", "[0, -0.05, 90]"}})),
+            "initial_pose's heading 90 is more than 2 pi: headings are in radians (degrees "
+            "given?)");
+  EXPECT_TRUE(scenario_warnings(mixed({{"initial_pose", "[0, -0.05, 6.2]"}})).empty());
+}
+
+// A controller period longer than the run is an error, not a run of one step.
+TEST(ScenarioChecks, APeriodLongerThanTheRunIsRefused) {
+  try {
+    mixed({{"controller.dt", "50"}});
+    FAIL() << "controller.dt = 50 s was accepted for a 40 s run";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "duration: is shorter than one controller period (controller.dt = 50 s)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A heavy chassis (30 kg) over the caster's contact, 0.31 m behind the axle: the caster then
+// carries the chassis, and each drive wheel little more than its own 0.5 kg, 1.6 % of the whole.
+TEST(ScenarioChecks, ADriveWheelThatCarriesAlmostNothingIsNamed) {
+  Scenario s = mixed();
+  RobotDescription robot = *s.model;
+  robot.links.front().mass = 30.0;                                // [kg]
+  robot.links.front().inertial_origin.translation().x() = -0.31;  // [m]
+  s.model = std::make_shared<const RobotDescription>(robot);
+  const double share = static_drive_wheel_load(robot, 9.81) / (robot.total_mass() * 9.81);
+  ASSERT_LT(share, kLightestWheelShare);
+  const std::string warning = only_warning(s);
+  EXPECT_NE(warning.find("of the robot's weight at rest (less than 5 %)"), std::string::npos)
+      << warning;
+}
+
+}  // namespace
+}  // namespace wmr
