@@ -141,7 +141,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   }
   if (outcome.warned && !args.quiet) {
     err << "wmr: warning: " << outcome.warned
-        << " sweep runs left the physics' assumptions (see \"warnings\" in their summary.json)\n";
+        << " sweep runs have warnings (see \"warnings\" in their summary.json)\n";
   }
   if (outcome.failed) {
     err << "wmr: " << outcome.failed << " sweep runs stopped early on a fault (see sweep.csv)\n";

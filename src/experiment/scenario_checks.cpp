@@ -33,8 +33,8 @@ void check_gains(const Scenario& scenario, double speed, std::vector<std::string
     out.push_back(controller_key(scenario.controller.type, gain.name) + " = " +
                   format_number(gain.value) + " is past the held step's stability limit " +
                   format_significant(gain.limit, 3) + " (" + std::string(gain.rule) +
-                  " at dt = " + format_number(dt) + " s, V = " + format_significant(speed, 3) +
-                  " m/s): its error will alternate in sign and grow");
+                  "; dt = " + format_number(dt) + " s, V = " + format_significant(speed, 3) +
+                  " m/s): near the reference its error alternates in sign and grows");
   }
 }
 

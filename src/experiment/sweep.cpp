@@ -64,7 +64,7 @@ struct SweepResult {
   // Each pair's gap: with two plants one pair named "", with more named "<a>_<b>".
   std::vector<std::pair<std::string, std::vector<MetricField>>> gaps;
   bool failed = false;
-  bool warned = false;    // a plant has a physics warning
+  bool warned = false;    // the scenario or a plant has a warning
   bool finished = false;  // false: a signal stopped it or kept it from starting
 };
 
@@ -76,8 +76,9 @@ SweepResult summarise(const ScenarioRun& run) {
     result.gaps.emplace_back(name, pair.gap.fields());
   }
   result.failed = run.failed();
-  result.warned = std::any_of(run.plants.begin(), run.plants.end(),
-                              [](const PlantRun& p) { return !p.warnings.empty(); });
+  result.warned =
+      !run.warnings.empty() || std::any_of(run.plants.begin(), run.plants.end(),
+                                           [](const PlantRun& p) { return !p.warnings.empty(); });
   result.finished = true;
   return result;
 }

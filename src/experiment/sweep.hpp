@@ -86,7 +86,7 @@ struct SweepOutcome {
   std::size_t failed = 0;       // runs that stopped early on a fault
   std::size_t interrupted = 0;  // runs that a signal stopped or kept from starting
   int signal = 0;               // the signal, when interrupted > 0
-  std::size_t warned = 0;       // finished runs with a physics warning (in their summary.json)
+  std::size_t warned = 0;       // finished runs with a warning (in their summary.json)
   std::vector<SweepRow> rows;   // in the order of the points
 };
 

@@ -117,6 +117,23 @@ TEST(CliSweep, WritesOneRowPerValue) {
   EXPECT_EQ(test::lines_of(test::read_file(tmp / "s/sweep.csv")).size(), 5u);
 }
 
+// A value past the held step's limit at d = rho (-35 on the mixed path) warns in its run's
+// summary.json, and the sweep counts it on stderr.
+TEST(CliSweep, CountsTheRunsWithWarnings) {
+  test::TempDir tmp;
+  const CliResult r =
+      cli({"sweep", scenario("mixed"), "--param", "controller.k_theta", "--values", "-2,-35.5",
+           "--plant", "kinematic", "--no-plots", "--out", (tmp / "s").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("wmr: warning: 1 sweep runs have warnings"), std::string::npos) << r.err;
+  const auto past =
+      nlohmann::json::parse(test::read_file(tmp / "s/001_k_theta=-35.5/summary.json"));
+  ASSERT_EQ(past["warnings"].size(), 1u);
+  EXPECT_EQ(past["warnings"][0].get<std::string>().substr(0, 28), "scenario: controller.k_theta");
+  const auto inside = nlohmann::json::parse(test::read_file(tmp / "s/000_k_theta=-2/summary.json"));
+  EXPECT_TRUE(inside["warnings"].empty());
+}
+
 // The sweep's folder holds the scenario every run started from, before the swept key: read
 // back, it has the --set value and the file's own k_l, and sweeping it again gives the same
 // runs byte for byte.

@@ -39,7 +39,8 @@ TEST(ScenarioChecks, AGainPastTheHeldStepsLimitIsNamed) {
   EXPECT_TRUE(scenario_warnings(mixed({{"controller.k_theta", "-34.9"}})).empty());
   EXPECT_EQ(only_warning(mixed({{"controller.k_theta", "-35.1"}})),
             "controller.k_theta = -35.1 is past the held step's stability limit -35 (-2/dt + "
-            "V/rho at dt = 0.05 s, V = 0.25 m/s): its error will alternate in sign and grow");
+            "V/rho, at d = rho; dt = 0.05 s, V = 0.25 m/s): near the reference its error "
+            "alternates in sign and grows");
   EXPECT_EQ(only_warning(mixed({{"controller.k_l", "-41"}})).substr(0, 54),
             "controller.k_l = -41 is past the held step's stability");
   // Another controller's gains, by its own rule: 2/dt = 40 for Barton's heading gain.

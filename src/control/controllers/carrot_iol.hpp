@@ -54,7 +54,7 @@ struct CarrotIolParams {
   static std::vector<GainLimit> held_step_limits(const CarrotIolParams& p, double dt,
                                                  double speed) {
     return {{"k_l", p.k_l, -2.0 / dt, "-2/dt"},
-            {"k_theta", p.k_theta, -2.0 / dt + speed / p.rho, "-2/dt + V/rho"}};
+            {"k_theta", p.k_theta, -2.0 / dt + speed / p.rho, "-2/dt + V/rho, at d = rho"}};
   }
 
   template <class S, class V>
