@@ -117,7 +117,8 @@ int command_validate(const CommonArgs& args, std::ostream& out, std::ostream& er
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   check_before_run(scenario, plants_of(args));
   if (!args.quiet) {
-    for (const std::string& w : scenario_warnings(scenario)) err << "wmr: warning: " << w << '\n';
+    for (const std::string& w : scenario_warnings(scenario, stop))
+      err << "wmr: warning: " << w << '\n';
     out << shown(args.scenario, 200) << ": ok (" << scenario.name << ", "
         << step_count(scenario.timing) << " steps, trajectory "
         << trajectory_type_name(scenario.trajectory) << ")\n";

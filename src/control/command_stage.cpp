@@ -22,14 +22,17 @@ CommandStage::CommandStage(const CommandSettings& settings, double dt)
       angular_(settings.limits.angular),
       dt_(dt) {}
 
+void CommandStage::limit_wheels(ControlCommand& command) const {
+  command.limit_scale = settings_.max_wheel_speed
+                            ? limit_wheel_speeds(command.wheels, *settings_.max_wheel_speed)
+                            : 1.0;
+}
+
 void CommandStage::drive_twist(const Twist& twist, ControlCommand& command) const {
   command.twist = twist;
   command.wheels = twist_to_wheels(settings_.geometry, twist);
-  command.limit_scale = 1.0;
-  if (settings_.max_wheel_speed) {
-    command.limit_scale = limit_wheel_speeds(command.wheels, *settings_.max_wheel_speed);
-    if (command.limited()) command.twist = wheels_to_twist(settings_.geometry, command.wheels);
-  }
+  limit_wheels(command);
+  if (command.limited()) command.twist = wheels_to_twist(settings_.geometry, command.wheels);
 }
 
 ControlCommand CommandStage::command(const ControlDecision& decision, const Pose2& pose,
@@ -40,9 +43,7 @@ ControlCommand CommandStage::command(const ControlDecision& decision, const Pose
   command.guard_distance = decision.guard_distance;
   if (const auto* wheels = std::get_if<WheelSpeeds>(&decision.request)) {
     command.wheels = *wheels;
-    if (settings_.max_wheel_speed) {
-      command.limit_scale = limit_wheel_speeds(command.wheels, *settings_.max_wheel_speed);
-    }
+    limit_wheels(command);
     command.twist = wheels_to_twist(settings_.geometry, command.wheels);
   } else {
     drive_twist(std::get<Twist>(decision.request), command);

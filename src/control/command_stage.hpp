@@ -34,6 +34,8 @@ class CommandStage {
                          const ReferenceSample& reference);
 
  private:
+  // Scales the command's wheels to the wheel-speed limit and sets its limit_scale.
+  void limit_wheels(ControlCommand& command) const;
   // Sets the command's twist, wheels and limit_scale from `twist`, through the wheel limit.
   void drive_twist(const Twist& twist, ControlCommand& command) const;
 

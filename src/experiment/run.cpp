@@ -199,7 +199,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
                          const ControllerFactory& controller) {
   check_run_budget(scenario, plants);
   ScenarioRun run;
-  run.warnings = scenario_warnings(scenario);
+  run.warnings = scenario_warnings(scenario, stop);
   for (const std::string& name : plants) {
     const auto plant = make_plant(name, scenario, stop);
     run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop, progress, controller));

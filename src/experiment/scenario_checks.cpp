@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "control/controller_spec.hpp"
 #include "core/format.hpp"
@@ -14,12 +15,13 @@ namespace wmr {
 namespace {
 
 // [m/s], the reference's largest speed at the controller's instants: what the loop sees. The
-// scenario is validated, so its step count is bounded.
-double fastest_reference(const Scenario& scenario) {
+// scenario is validated, so its step count is bounded (kMaxSteps); a stop ends the scan.
+double fastest_reference(const Scenario& scenario, const StopToken& stop) {
   const auto trajectory = make_trajectory(scenario.trajectory);
   const std::size_t steps = step_count(scenario.timing);
   double fastest = 0.0;
   for (std::size_t k = 0; k <= steps; ++k) {
+    if (k % 4096 == 0) stop.throw_if_stopped();
     const double t = static_cast<double>(k) * scenario.timing.dt;
     fastest = std::max(fastest, trajectory->at(t).velocity.norm());
   }
@@ -50,10 +52,10 @@ void check_wheel_limit(const Scenario& scenario, double speed, std::vector<std::
 }
 
 void check_steps(const Scenario& scenario, std::vector<std::string>& out) {
-  const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
-  if (steps < kFewestSteps) {
+  const std::size_t steps = step_count(scenario.timing);
+  if (static_cast<double>(steps) < kFewestSteps) {
     out.push_back("controller.dt = " + format_number(scenario.timing.dt) + " s leaves " +
-                  format_number(steps) + " controller steps in the " +
+                  std::to_string(steps) + " controller steps in the " +
                   format_number(scenario.timing.duration) + " s run (fewer than " +
                   format_number(kFewestSteps) + ")");
   }
@@ -88,9 +90,9 @@ void check_wheel_load(const Scenario& scenario, std::vector<std::string>& out) {
 
 }  // namespace
 
-std::vector<std::string> scenario_warnings(const Scenario& scenario) {
+std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopToken& stop) {
   std::vector<std::string> out;
-  const double speed = fastest_reference(scenario);
+  const double speed = fastest_reference(scenario, stop);
   check_gains(scenario, speed, out);
   check_wheel_limit(scenario, speed, out);
   check_steps(scenario, out);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stop.hpp"
 #include "scenario/scenario.hpp"
 
 namespace wmr {
@@ -12,8 +13,9 @@ namespace wmr {
 /// robot follow, a controller period that leaves fewer than kFewestSteps steps, a heading over
 /// 2 pi (degrees given for radians?), a drive wheel that carries less than kLightestWheelShare
 /// of the weight. Each is one sentence that names its key; none stops the run. `wmr run`,
-/// `validate`, `sweep` and `compare` print them, and summary.json lists them.
-std::vector<std::string> scenario_warnings(const Scenario& scenario);
+/// `validate` and `compare` print them, a sweep counts the runs that have any, and summary.json
+/// lists them. It scans the reference once (at most kMaxSteps samples), checking `stop`.
+std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopToken& stop = {});
 
 inline constexpr double kFewestSteps = 20;
 inline constexpr double kLightestWheelShare = 0.05;

@@ -442,7 +442,7 @@ void check_whole_scenario(YamlFields& top, const Scenario& scenario, const StopT
   // Step counts are worked out in floating point and bounded before any becomes an integer,
   // so that no duration or step size can overflow them.
   const double steps = std::round(scenario.timing.duration / scenario.timing.dt);
-  if (steps < 1.0 || scenario.timing.dt > scenario.timing.duration) {
+  if (scenario.timing.dt > scenario.timing.duration) {
     top.fail("duration", "is shorter than one controller period (controller.dt = " +
                              format_number(scenario.timing.dt) + " s)");
   }

@@ -112,21 +112,45 @@ std::optional<Columns> header_columns(std::string_view line, const std::string& 
   return columns;
 }
 
-// The times of a path of points driven at `speed` [m/s]: arc length over speed, from 0.
-void time_by_arc_length(SamplesParams& samples, double speed, const std::string& file,
-                        const std::vector<std::size_t>& lines) {
-  samples.t.assign(samples.x.size(), 0.0);
-  for (std::size_t i = 1; i < samples.x.size(); ++i) {
-    const double step =
-        std::hypot(samples.x[i] - samples.x[i - 1], samples.y[i] - samples.y[i - 1]);
-    const double t = samples.t[i - 1] + step / speed;
-    if (!(t > samples.t[i - 1])) {
-      fail(file, lines[i], "",
+// The columns of the line before any header, or nothing for a comment that is no header. A
+// header may stand in a comment (`# x_m,y_m,...`, as track databases write it); any other
+// comment before it is read past. The header must fit `timing`.
+std::optional<Columns> header_line(std::string_view line, bool comment, const PathTiming& timing,
+                                   const std::string& file, std::size_t line_number) {
+  const std::optional<Columns> columns =
+      header_columns(comment ? trim(line.substr(1)) : line, file, line_number);
+  if (!columns) {
+    if (!comment) fail(file, line_number, "", kHeaderExpected);
+    return columns;
+  }
+  if (!columns->t && !timing.speed) {
+    fail(file, line_number, "",
+         "no t column: give trajectory.speed to drive the points at a constant speed");
+  }
+  if (columns->t && timing.speed) {
+    fail(file, line_number, "",
+         "has a t column, so trajectory.speed (for files of points without times) "
+         "does not apply");
+  }
+  return columns;
+}
+
+// Appends a point of a path driven at `speed` [m/s], timed by the arc length from the point
+// before it (the first at t = 0); `line` names it in an error.
+void append_point(SamplesParams& samples, double x, double y, double speed, const std::string& file,
+                  std::size_t line) {
+  double t = 0.0;
+  if (!samples.x.empty()) {
+    t = samples.t.back() + std::hypot(x - samples.x.back(), y - samples.y.back()) / speed;
+    if (!(t > samples.t.back())) {
+      fail(file, line, "",
            "repeats the point before it (a path of points needs distinct "
            "neighbours to be timed by its length)");
     }
-    samples.t[i] = t;
   }
+  samples.t.push_back(t);
+  samples.x.push_back(x);
+  samples.y.push_back(y);
 }
 
 }  // namespace
@@ -135,7 +159,7 @@ SamplesParams parse_samples_csv(std::string_view text, const std::string& displa
                                 const PathTiming& timing) {
   SamplesParams samples;
   std::optional<Columns> columns;
-  std::vector<std::size_t> lines;  // the file's line of each sample
+  std::size_t last_row = 0;  // the file's line of the last sample
   std::vector<std::string_view> cells;
   std::size_t line_number = 0;
   bool any_line = false;  // a line that is not blank
@@ -152,21 +176,7 @@ SamplesParams parse_samples_csv(std::string_view text, const std::string& displa
     }
     const bool comment = line.front() == '#';
     if (!columns) {
-      // A header may stand in a comment (`# x_m,y_m,...`, as track databases write it); any
-      // other comment before it is read past.
-      columns = header_columns(comment ? trim(line.substr(1)) : line, display_name, line_number);
-      if (!columns && !comment) {
-        fail(display_name, line_number, "", kHeaderExpected);
-      }
-      if (columns && !columns->t && !timing.speed) {
-        fail(display_name, line_number, "",
-             "no t column: give trajectory.speed to drive the points at a constant speed");
-      }
-      if (columns && columns->t && timing.speed) {
-        fail(display_name, line_number, "",
-             "has a t column, so trajectory.speed (for files of points without times) "
-             "does not apply");
-      }
+      columns = header_line(line, comment, timing, display_name, line_number);
       continue;
     }
     if (comment) continue;
@@ -180,37 +190,39 @@ SamplesParams parse_samples_csv(std::string_view text, const std::string& displa
       fail(display_name, line_number, "",
            "too many rows (the limit is " + std::to_string(kMaxSampleRows) + ")");
     }
-    if (columns->t) {
-      const double t = parse_cell(cells[*columns->t], display_name, line_number, "t");
-      if (!samples.t.empty() && !(t > samples.t.back())) {
-        fail(display_name, line_number, "t", "times must strictly increase");
-      }
-      samples.t.push_back(t);
+    last_row = line_number;
+    if (!columns->t) {
+      append_point(samples, parse_cell(cells[*columns->x], display_name, line_number, "x"),
+                   parse_cell(cells[*columns->y], display_name, line_number, "y"), *timing.speed,
+                   display_name, line_number);
+      continue;
     }
+    const double t = parse_cell(cells[*columns->t], display_name, line_number, "t");
+    if (!samples.t.empty() && !(t > samples.t.back())) {
+      fail(display_name, line_number, "t", "times must strictly increase");
+    }
+    samples.t.push_back(t);
     samples.x.push_back(parse_cell(cells[*columns->x], display_name, line_number, "x"));
     samples.y.push_back(parse_cell(cells[*columns->y], display_name, line_number, "y"));
-    lines.push_back(line_number);
   }
   if (!columns) {
     throw InputError(shown(display_name, 200) + (any_line ? ": no header: " : ": empty file, ") +
                      kHeaderExpected);
   }
+  if (timing.closed && columns->t) {
+    throw InputError(shown(display_name, 200) +
+                     ": trajectory.closed needs a file without a t column (times close no "
+                     "loop)");
+  }
   if (timing.closed && !samples.x.empty() &&
       (samples.x.back() != samples.x.front() || samples.y.back() != samples.y.front())) {
-    if (columns->t) {
-      throw InputError(shown(display_name, 200) +
-                       ": trajectory.closed needs a file without a t column (times close no "
-                       "loop)");
-    }
-    samples.x.push_back(samples.x.front());
-    samples.y.push_back(samples.y.front());
-    lines.push_back(lines.front());
+    append_point(samples, samples.x.front(), samples.y.front(), *timing.speed, display_name,
+                 last_row);
   }
   if (samples.x.size() < 2) {
     throw InputError(shown(display_name, 200) + ": needs at least two samples, got " +
                      std::to_string(samples.x.size()));
   }
-  if (!columns->t) time_by_arc_length(samples, *timing.speed, display_name, lines);
   return samples;
 }
 

@@ -6,8 +6,6 @@
 
 namespace wmr {
 
-namespace {}  // namespace
-
 ReferenceMotion reference_motion(const ReferenceSample& reference, double held_heading) {
   const Vec2& v = reference.velocity;
   const Vec2& a = reference.acceleration;
