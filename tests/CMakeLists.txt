@@ -8,13 +8,19 @@ function(wmr_test_program name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES")
   add_executable(${name} ${arg_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # The test code itself is compiled unoptimised, on one precompiled header of what most test
-  # files read: at -O2 a test file took twice as long to build, and the run time is the
-  # libraries' (built as the preset says), not the tests' (docs/testing.md).
+  # The test code itself is compiled unoptimised, as unity sources of six files (as src/ is,
+  # with WMR_UNITY_BUILD), on one precompiled header of what most test files read, built once
+  # for every test program: at -O2 a test file took twice as long to build, and the run time
+  # is the libraries' (built as the preset says), not the tests' (docs/testing.md).
   target_compile_options(${name} PRIVATE -O0)
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
-                            <algorithm> <cmath> <filesystem> <functional> <map> <optional>
-                            <string> <vector>)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${WMR_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 6)
+  if(name STREQUAL "wmr_core_tests")
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
+                              <algorithm> <cmath> <filesystem> <functional> <map> <optional>
+                              <string> <vector>)
+  else()
+    target_precompile_headers(${name} REUSE_FROM wmr_core_tests)
+  endif()
   target_compile_definitions(${name} PRIVATE WMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              WMR_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
                                              WMR_BINARY="$<TARGET_FILE:wmr>")

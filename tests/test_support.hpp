@@ -24,6 +24,9 @@
 
 namespace wmr::test {
 
+/// The wheel geometry of the shipped robot (models/diff_drive.urdf), which most tests drive.
+inline constexpr DiffDriveGeometry kShippedGeometry{0.1, 0.3};  // r [m], b [m]
+
 /// The repository root, for shipped scenarios.
 inline std::filesystem::path source_dir() { return WMR_SOURCE_DIR; }
 

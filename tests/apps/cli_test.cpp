@@ -441,7 +441,7 @@ TEST(CliCompare, PlotsRunsWhoseCrossTrackIsAbsent) {
   if (!find_program("gnuplot")) GTEST_SKIP() << "no gnuplot";
   test::TempDir tmp;
   const CliResult r =
-      cli({"compare", centre_of_laps(tmp.path()), "--controllers", "carrot_iol,pure_pursuit",
+      cli({"compare", centre_of_laps(tmp.path()), "--controllers", "carrot_iol,kanayama",
            "--plant", "kinematic", "-q", "--out", (tmp / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err.find("gnuplot failed"), std::string::npos) << r.err;

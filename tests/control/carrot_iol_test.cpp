@@ -11,13 +11,14 @@
 #include "core/diff_drive.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
+#include "test_support.hpp"
 #include "trajectory/analytic.hpp"
 
 namespace wmr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-const DiffDriveGeometry kPaperRobot{0.1, 0.3};
+using std::numbers::pi;
+using test::kShippedGeometry;
 
 // A pose and a carrot placed at `distance` and bearing `heading_error` from it.
 struct State {
@@ -34,13 +35,13 @@ State make_state(const Pose2& pose, double distance, double heading_error, const
 // One step of the paper's controller through the command stage, as the loop runs it.
 ControlCommand paper_step(const CarrotIolParams& params, const State& s,
                           const std::optional<double>& max_wheel_speed = std::nullopt) {
-  CommandStage stage({kPaperRobot, params.rho, max_wheel_speed, {}}, 0.05);
+  CommandStage stage({kShippedGeometry, params.rho, max_wheel_speed, {}}, 0.05);
   return stage.command(carrot_iol_decision(params, s.pose, s.reference), s.pose, s.reference);
 }
 
 // The command stage of the paper's robot with no limit.
 CommandSettings unlimited(const CarrotIolParams& params) {
-  return {kPaperRobot, params.rho, {}, {}};
+  return {kShippedGeometry, params.rho, {}, {}};
 }
 
 // The true error rates of the unicycle (docs/design.md, the exact form, with d), for a given twist.
@@ -58,7 +59,7 @@ TEST(CarrotErrors, UsesAtan2AndWraps) {
   // 6.0 rad, which wraps to 6.0 - 2 pi.
   const Pose2 pose{0.0, 0.0, -3.0};
   const CarrotErrors e = carrot_errors(pose, 2.0 * Vec2(std::cos(3.0), std::sin(3.0)), 0.05);
-  EXPECT_NEAR(e.e_theta, 6.0 - 2 * kPi, 1e-14);
+  EXPECT_NEAR(e.e_theta, 6.0 - 2 * pi, 1e-14);
   EXPECT_NEAR(e.distance, 2.0, 1e-15);
   EXPECT_NEAR(e.e_l, 1.95, 1e-15);
 }
@@ -74,11 +75,12 @@ TEST(CarrotIol, ClosedFormEqualsMatrixFormOnRandomStates) {
     for (int i = 0; i < 2000; ++i) {
       // Away from both singularities: |e_theta| <= 1.3 rad keeps |cos| >= 0.27, and
       // d >= 0.2 m keeps e_l >= 0.15 m.
-      const Pose2 pose{2 * unit(rng), 2 * unit(rng), kPi * unit(rng)};
+      const Pose2 pose{2 * unit(rng), 2 * unit(rng), pi * unit(rng)};
       const State s =
           make_state(pose, 1.6 + 1.4 * unit(rng), 1.3 * unit(rng), {unit(rng), unit(rng)});
       const ControlCommand closed = paper_step(params, s);
-      const WheelSpeeds matrix = carrot_iol_matrix_form(params, kPaperRobot, s.pose, s.reference);
+      const WheelSpeeds matrix =
+          carrot_iol_matrix_form(params, kShippedGeometry, s.pose, s.reference);
       ASSERT_FALSE(closed.guard_cos || closed.guard_distance);
       const double scale = 1.0 + std::abs(matrix.right) + std::abs(matrix.left);
       EXPECT_NEAR(closed.wheels.right, matrix.right, 1e-11 * scale);
@@ -144,7 +146,7 @@ TEST(CarrotIol, PaperFormBlowsUpAsTheLinearErrorVanishes) {
 
 TEST(CarrotIol, CosineGuardActsWhenTheCarrotIsAbeam) {
   CarrotIolParams params;
-  const State s = make_state({0.0, 0.0, 0.0}, 1.0, kPi / 2, {0.3, 0.0});
+  const State s = make_state({0.0, 0.0, 0.0}, 1.0, pi / 2, {0.3, 0.0});
   const ControlCommand c = paper_step(params, s);
   EXPECT_TRUE(c.guard_cos);
   EXPECT_FALSE(c.guard_distance);
@@ -183,7 +185,7 @@ TEST(CarrotIolClosedLoop, TinyStepFollowsTheExponential) {
   constexpr double kDt = 1e-4;  // [s]
   CarrotIolController controller(params);
   const LineTrajectory line({{1.0, 0.5}, {0.2, 0.1}});
-  KinematicPlant plant(kPaperRobot);
+  KinematicPlant plant(kShippedGeometry);
   const RunLog log =
       simulate(line, controller, unlimited(params), plant, {0.0, 0.0, -0.2}, {3.0, kDt});
   const double e_l0 = log.rows.front().command.errors.e_l;
@@ -204,7 +206,7 @@ TEST(CarrotIolClosedLoop, OneStepRatioOfTheLinearErrorIsOnePlusKdt) {
   params.k_l = -4.0;
   CarrotIolController controller(params);
   const LineTrajectory resting({{2.0, 0.0}, {0.0, 0.0}});
-  KinematicPlant plant(kPaperRobot);
+  KinematicPlant plant(kShippedGeometry);
   const RunLog log =
       simulate(resting, controller, unlimited(params), plant, {0.0, 0.0, 0.0}, {0.05, 0.05});
   ASSERT_EQ(log.rows.size(), 2u);
@@ -222,7 +224,7 @@ TEST(CarrotIolClosedLoop, OneStepRatioOfTheHeadingErrorIsOnePlusKdt) {
     CarrotIolController controller(params);
     const State s = make_state({0.0, 0.0, 0.0}, params.rho, 0.4, {0.0, 0.0});
     const LineTrajectory resting({s.reference.position, {0.0, 0.0}});
-    KinematicPlant plant(kPaperRobot);
+    KinematicPlant plant(kShippedGeometry);
     const RunLog log =
         simulate(resting, controller, unlimited(params), plant, s.pose, {0.15, 0.05});
     for (std::size_t k = 0; k + 1 < log.rows.size(); ++k) {

@@ -14,7 +14,7 @@
 namespace wmr {
 namespace {
 
-constexpr DiffDriveGeometry kRobot{0.1, 0.3};
+using test::kShippedGeometry;
 
 // The twist a controller asked for; every law here asks for a twist.
 Twist twist_of(const ControlDecision& decision) { return std::get<Twist>(decision.request); }
@@ -107,9 +107,9 @@ TEST(PointOffsetIol, PointBFollowsItsLinearErrorDynamics) {
   params.k_y = 2.5;
   const CircleTrajectory circle({{0.0, 0.0}, 1.0, 0.2, 0.0});
   PointOffsetIolController controller(params);
-  KinematicPlant plant(kRobot);
-  const RunLog log =
-      simulate(circle, controller, {kRobot, 0.05, {}, {}}, plant, {0.3, -0.4, 0.5}, {4.0, 0.001});
+  KinematicPlant plant(kShippedGeometry);
+  const RunLog log = simulate(circle, controller, {kShippedGeometry, 0.05, {}, {}}, plant,
+                              {0.3, -0.4, 0.5}, {4.0, 0.001});
   ASSERT_FALSE(log.failure);
   const Vec2 e0 = log.rows.front().reference.position - offset_point(params, log.rows.front().pose);
   ASSERT_GT(e0.norm(), 0.3);
@@ -147,15 +147,15 @@ TEST(SharedLimit, EveryControllerGoesThroughTheSameWheelSpeedLimit) {
     ControllerSpec spec;
     spec.type = type;
     spec.max_wheel_speed = 0.5;
-    const auto controller = make_controller(spec, kRobot, line);
-    CommandStage stage(spec.command_settings(kRobot), 0.05);
+    const auto controller = make_controller(spec, kShippedGeometry, line);
+    CommandStage stage(spec.command_settings(kShippedGeometry), 0.05);
     // Far off the path: every law asks for more than 0.5 rad/s.
     const Pose2 pose{-1.0, 1.5, 2.0};
     const ControlCommand c =
         stage.command(controller->decide(0.0, pose, line.at(0.0)), pose, line.at(0.0));
     EXPECT_TRUE(c.limited()) << type;
     EXPECT_NEAR(std::max(std::abs(c.wheels.right), std::abs(c.wheels.left)), 0.5, 1e-12) << type;
-    const Twist back = wheels_to_twist(kRobot, c.wheels);
+    const Twist back = wheels_to_twist(kShippedGeometry, c.wheels);
     EXPECT_NEAR(back.linear, c.twist.linear, 1e-12);
     EXPECT_NEAR(back.angular, c.twist.angular, 1e-12);
   }

@@ -5,12 +5,13 @@
 #include <cmath>
 
 #include "core/diff_drive.hpp"
+#include "test_support.hpp"
 
 namespace wmr {
 namespace {
 
-constexpr double kDt = 0.1;  // [s]
-constexpr DiffDriveGeometry kGeometry{0.1, 0.3};
+constexpr double kCommandStep = 0.1;  // [s]
+using test::kShippedGeometry;
 
 // A carrot 1 m ahead of R at the origin, at rest.
 const ReferenceSample kAhead{{1.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
@@ -28,7 +29,7 @@ TEST(LimitWheelSpeeds, ScalesBothWheelsByOneFactor) {
 }
 
 TEST(CommandStage, WithoutLimitsPassesTheTwistAndLogsThePapersErrors) {
-  CommandStage stage({kGeometry, 0.25, std::nullopt, {}}, kDt);
+  CommandStage stage({kShippedGeometry, 0.25, std::nullopt, {}}, kCommandStep);
   const Pose2 pose{0.0, 0.0, 0.5};
   const ControlCommand c = stage.command(asking({0.3, 0.4}), pose, kAhead);
   EXPECT_EQ(c.twist.linear, 0.3);
@@ -43,7 +44,7 @@ TEST(CommandStage, WithoutLimitsPassesTheTwistAndLogsThePapersErrors) {
 }
 
 TEST(CommandStage, CarriesTheControllersGuardFlags) {
-  CommandStage stage({kGeometry, 0.05, std::nullopt, {}}, kDt);
+  CommandStage stage({kShippedGeometry, 0.05, std::nullopt, {}}, kCommandStep);
   ControlDecision decision = asking({0.1, 0.0});
   decision.guard_cos = true;
   const ControlCommand c = stage.command(decision, {}, kAhead);
@@ -52,7 +53,7 @@ TEST(CommandStage, CarriesTheControllersGuardFlags) {
 }
 
 TEST(CommandStage, WheelSpeedsGoThroughTheSameLimitAndGiveTheirTwist) {
-  CommandStage stage({kGeometry, 0.05, 10.0, {}}, kDt);
+  CommandStage stage({kShippedGeometry, 0.05, 10.0, {}}, kCommandStep);
   const ControlCommand c = stage.command({.request = WheelSpeeds{20.0, 5.0}}, {}, kAhead);
   EXPECT_DOUBLE_EQ(c.limit_scale, 0.5);
   EXPECT_DOUBLE_EQ(c.wheels.right, 10.0);
@@ -66,7 +67,7 @@ TEST(CommandStage, DriveLimitsRampBothAxesAndSaySo) {
   DriveLimits limits;
   limits.linear.max_acceleration = 1.0;   // 0.1 m/s a step
   limits.angular.max_acceleration = 2.0;  // 0.2 rad/s a step
-  CommandStage stage({kGeometry, 0.05, std::nullopt, limits}, kDt);
+  CommandStage stage({kShippedGeometry, 0.05, std::nullopt, limits}, kCommandStep);
   const ControlCommand first = stage.command(asking({0.3, 0.4}), {}, kAhead);
   EXPECT_TRUE(first.drive_limited);
   EXPECT_NEAR(first.twist.linear, 0.1, 1e-12);
@@ -88,7 +89,7 @@ TEST(CommandStage, DriveLimitsActOnWhatTheWheelLimitLetThrough) {
   // 0.5, and the scale logged is the product of the two.
   DriveLimits limits;
   limits.linear.max_velocity = 0.5;  // [m/s]
-  CommandStage stage({kGeometry, 0.05, 10.0, limits}, kDt);
+  CommandStage stage({kShippedGeometry, 0.05, 10.0, limits}, kCommandStep);
   const ControlCommand c = stage.command(asking({2.0, 0.0}), {}, kAhead);
   EXPECT_TRUE(c.drive_limited);
   EXPECT_NEAR(c.twist.linear, 0.5, 1e-12);

@@ -5,22 +5,24 @@
 #include <cmath>
 #include <numbers>
 
+#include "test_support.hpp"
+
 namespace wmr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-const DiffDriveGeometry kPaperRobot{0.1, 0.3};
+using std::numbers::pi;
+using test::kShippedGeometry;
 
 TEST(WheelsToTwist, MatchesEquationTwo) {
   // v = r (wr + wl) / 2 = 0.1 * 9 / 2 = 0.45 m/s; w = r (wr - wl) / b = 0.1 / 0.3 rad/s.
-  const Twist twist = wheels_to_twist(kPaperRobot, {5.0, 4.0});
+  const Twist twist = wheels_to_twist(kShippedGeometry, {5.0, 4.0});
   EXPECT_DOUBLE_EQ(twist.linear, 0.45);
   EXPECT_DOUBLE_EQ(twist.angular, 0.1 / 0.3);
 }
 
 TEST(WheelsToTwist, RoundTripsThroughTheInverse) {
   const WheelSpeeds wheels =
-      twist_to_wheels(kPaperRobot, wheels_to_twist(kPaperRobot, {-3.5, 7.25}));
+      twist_to_wheels(kShippedGeometry, wheels_to_twist(kShippedGeometry, {-3.5, 7.25}));
   EXPECT_NEAR(wheels.right, -3.5, 1e-14);
   EXPECT_NEAR(wheels.left, 7.25, 1e-14);
 }
@@ -42,10 +44,10 @@ TEST(IntegrateUnicycle, SpinInPlaceOnlyTurns) {
 TEST(IntegrateUnicycle, QuarterCircleEndsWhereGeometrySays) {
   // v = 1 m/s, w = 0.5 rad/s: radius 2 m about (0, 2). A turn of pi/2 takes pi s and ends
   // at (2, 2) heading north.
-  const Pose2 end = integrate_unicycle({0.0, 0.0, 0.0}, {1.0, 0.5}, kPi);
+  const Pose2 end = integrate_unicycle({0.0, 0.0, 0.0}, {1.0, 0.5}, pi);
   EXPECT_NEAR(end.x, 2.0, 1e-14);
   EXPECT_NEAR(end.y, 2.0, 1e-14);
-  EXPECT_NEAR(end.theta, kPi / 2.0, 1e-15);
+  EXPECT_NEAR(end.theta, pi / 2.0, 1e-15);
 }
 
 TEST(IntegrateUnicycle, ManySmallStepsEqualOneBigArc) {

@@ -81,7 +81,7 @@ std::string robot_text(const std::string& left_joint_extra = "",
          wheel("right_wheel", right_name, "-0.15", "0 1 0") + "</robot>\n";
 }
 
-std::string error_of(const std::string& text) {
+std::string urdf_error(const std::string& text) {
   try {
     parse_robot_description(text, "m.urdf");
   } catch (const InputError& e) {
@@ -96,60 +96,60 @@ TEST(UrdfLoader, MinimalRobotIsValid) {
 }
 
 TEST(UrdfLoader, BadModelsNameTheFileLineAndElement) {
-  EXPECT_EQ(error_of("<robot name=\"r\"><link name=\"a\"></robot>"),
+  EXPECT_EQ(urdf_error("<robot name=\"r\"><link name=\"a\"></robot>"),
             "m.urdf:1: XML error: Error reading end tag.");
-  EXPECT_EQ(error_of("<robt/>"), "m.urdf: expected a <robot> element at the top");
-  EXPECT_EQ(error_of("<robot name=\"r\"/>"),
+  EXPECT_EQ(urdf_error("<robt/>"), "m.urdf: expected a <robot> element at the top");
+  EXPECT_EQ(urdf_error("<robot name=\"r\"/>"),
             "m.urdf: URDF error: No link elements found in urdf file");
-  EXPECT_EQ(error_of(robot_text("", "0")),
+  EXPECT_EQ(urdf_error(robot_text("", "0")),
             "m.urdf:6: link \"left_wheel\": mass must be positive, got 0");
-  EXPECT_EQ(error_of(robot_text("", "-1")),
+  EXPECT_EQ(urdf_error(robot_text("", "-1")),
             "m.urdf:6: link \"left_wheel\": mass must be positive, got -1");
-  EXPECT_EQ(error_of(robot_text("", "0.5", "<sphere radius=\"0\"/>")),
+  EXPECT_EQ(urdf_error(robot_text("", "0.5", "<sphere radius=\"0\"/>")),
             "m.urdf:6: link \"left_wheel\": collision sphere radius must be positive");
-  EXPECT_EQ(error_of(robot_text("", "0.5", "<mesh filename=\"wheel.stl\"/>")),
+  EXPECT_EQ(urdf_error(robot_text("", "0.5", "<mesh filename=\"wheel.stl\"/>")),
             "m.urdf:6: link \"left_wheel\": collision meshes are not supported; use box, "
             "cylinder or sphere");
-  EXPECT_EQ(error_of(robot_text("", "0.5", "<box size=\"0.1 0.1 0.1\"/>")),
+  EXPECT_EQ(urdf_error(robot_text("", "0.5", "<box size=\"0.1 0.1 0.1\"/>")),
             "m.urdf:6: link \"left_wheel\": a driven wheel's collision shape must be a sphere or "
             "a cylinder");
-  EXPECT_EQ(error_of(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "1 0 0")),
+  EXPECT_EQ(urdf_error(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "1 0 0")),
             "m.urdf:10: joint \"left_wheel_joint\": a driven wheel must turn about the chassis y "
             "axis");
-  EXPECT_EQ(error_of(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "0 1 0", "wheel_2")),
+  EXPECT_EQ(urdf_error(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "0 1 0", "wheel_2")),
             "m.urdf: no right wheel joint \"right_wheel_joint\" (name it with "
             "robot.right_wheel_joint)");
-  EXPECT_EQ(error_of(robot_text("<dynamics damping=\"-1\"/>")),
+  EXPECT_EQ(urdf_error(robot_text("<dynamics damping=\"-1\"/>")),
             "m.urdf:10: joint \"left_wheel_joint\": limits and dynamics must not be negative");
 }
 
 // What the plants do not simulate is refused, not ignored: a joint that mimics another, a
 // revolute joint's limits, and xacro that was never expanded. Each loaded in silence once.
 TEST(UrdfLoader, RefusesWhatThePlantsDoNotSimulate) {
-  EXPECT_EQ(error_of(robot_text("<mimic joint=\"right_wheel_joint\"/>")),
+  EXPECT_EQ(urdf_error(robot_text("<mimic joint=\"right_wheel_joint\"/>")),
             "m.urdf:10: joint \"left_wheel_joint\": <mimic> is not simulated: the joint would "
             "move on its own instead of following \"right_wheel_joint\"; remove it, or fix the "
             "joint");
   std::string revolute = robot_text();
   revolute.replace(revolute.find("type=\"continuous\""), 17, "type=\"revolute\"");
   const std::size_t limit = revolute.find("<limit effort=\"1\"");
-  EXPECT_EQ(error_of(std::string(revolute).insert(limit + 7, "lower=\"-3.14\" upper=\"3.14\" ")),
+  EXPECT_EQ(urdf_error(std::string(revolute).insert(limit + 7, "lower=\"-3.14\" upper=\"3.14\" ")),
             "m.urdf:10: joint \"left_wheel_joint\": a revolute joint stops at its limits (-3.14 "
             "to 3.14 rad), which the plants do not simulate; make it continuous, or fixed");
   // Limits a million radians apart are no limits: it loads as a continuous joint would.
-  EXPECT_EQ(error_of(std::string(revolute).insert(limit + 7, "lower=\"-1e6\" upper=\"1e6\" ")),
+  EXPECT_EQ(urdf_error(std::string(revolute).insert(limit + 7, "lower=\"-1e6\" upper=\"1e6\" ")),
             "(no error)");
   // Xacro: its elements and substitutions; a namespace declaration alone is no xacro.
   std::string xacro = robot_text();
   xacro.replace(xacro.find("<robot name=\"r\">"), 15,
                 "<robot name=\"r\" xmlns:xacro=\"http://ros.org/wiki/xacro\">");
-  EXPECT_EQ(error_of(xacro), "(no error)");
-  EXPECT_EQ(error_of(std::string(xacro).replace(
+  EXPECT_EQ(urdf_error(xacro), "(no error)");
+  EXPECT_EQ(urdf_error(std::string(xacro).replace(
                 xacro.find("</robot>"), 8, "<xacro:property name=\"r\" value=\"1\"/></robot>")),
             "m.urdf:" + std::to_string(std::count(xacro.begin(), xacro.end(), '\n')) +
                 ": <xacro:property> is xacro, not URDF: expand it first (xacro robot.urdf.xacro > "
                 "robot.urdf)");
-  EXPECT_EQ(error_of(robot_text("", "${wheel_mass}")),
+  EXPECT_EQ(urdf_error(robot_text("", "${wheel_mass}")),
             "m.urdf:7: the value \"${wheel_mass}\" is xacro, not URDF: expand it first (xacro "
             "robot.urdf.xacro > robot.urdf)");
 }
@@ -161,7 +161,7 @@ TEST(UrdfLoader, RefusesALinkWithTwoParents) {
   two.replace(two.find("</robot>"), 8,
               "  <joint name=\"second\" type=\"fixed\"><parent link=\"right_wheel\"/>"
               "<child link=\"left_wheel\"/></joint>\n</robot>");
-  EXPECT_EQ(error_of(two),
+  EXPECT_EQ(urdf_error(two),
             "m.urdf:" + std::to_string(std::count(two.begin(), two.end(), '\n') - 1) +
                 ": joint \"second\": its child link \"left_wheel\" already hangs from joint "
                 "\"left_wheel_joint\"; a link has one parent");
@@ -173,15 +173,15 @@ TEST(UrdfLoader, RefusesTextThatIsNotUtf8) {
   // The bad byte sits on the line after the robot's last one.
   const std::string robot = robot_text();
   const auto last_line = std::count(robot.begin(), robot.end(), '\n') + 1;
-  EXPECT_EQ(error_of(robot + "<!-- each\xe0"
-                             "0"),
+  EXPECT_EQ(urdf_error(robot + "<!-- each\xe0"
+                               "0"),
             "m.urdf:" + std::to_string(last_line) + ": not UTF-8 text (byte 0xe0)");
-  EXPECT_EQ(error_of("<robot name=\"r\xff\"/>"), "m.urdf:1: not UTF-8 text (byte 0xff)");
+  EXPECT_EQ(urdf_error("<robot name=\"r\xff\"/>"), "m.urdf:1: not UTF-8 text (byte 0xff)");
   constexpr char kWithNul[] = "<robot name=\"r\"/>\0<x/>";
-  EXPECT_EQ(error_of(std::string(kWithNul, sizeof kWithNul - 1)),
+  EXPECT_EQ(urdf_error(std::string(kWithNul, sizeof kWithNul - 1)),
             "m.urdf: binary data (a NUL byte), not a URDF");
   // Well-formed UTF-8 passes on to the XML parser.
-  EXPECT_EQ(error_of("<robot name=\"r\xc3\xb6\"/>"),
+  EXPECT_EQ(urdf_error("<robot name=\"r\xc3\xb6\"/>"),
             "m.urdf: URDF error: No link elements found in urdf file");
 }
 
@@ -191,7 +191,8 @@ TEST(UrdfLoader, RejectsCyclesAndUnreadableFiles) {
   cyclic.replace(cyclic.find("</robot>"), 8,
                  "  <joint name=\"loop\" type=\"fixed\"><parent link=\"left_wheel\"/>"
                  "<child link=\"base_link\"/></joint>\n</robot>");
-  EXPECT_NE(error_of(cyclic).find("m.urdf: URDF error: "), std::string::npos) << error_of(cyclic);
+  EXPECT_NE(urdf_error(cyclic).find("m.urdf: URDF error: "), std::string::npos)
+      << urdf_error(cyclic);
   test::TempDir dir;
   EXPECT_THROW(load_robot_description(dir / "missing.urdf"), InputError);
   EXPECT_THROW(load_robot_description(dir.path()), InputError);

@@ -8,16 +8,16 @@
 namespace wmr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
 TEST(Attraction, GridSitsAtCellMidpointsInOrder) {
   const std::vector<AttractionStart> grid = attraction_grid({0.1, 0.2}, 4);
   ASSERT_EQ(grid.size(), 32u);
-  EXPECT_DOUBLE_EQ(grid[0].e_theta0, -3.0 * kPi / 4.0);
-  EXPECT_DOUBLE_EQ(grid[0].hitch0, -3.0 * kPi / 4.0);
-  EXPECT_DOUBLE_EQ(grid[1].hitch0, -kPi / 4.0);
-  EXPECT_DOUBLE_EQ(grid[4].e_theta0, -kPi / 4.0);
-  EXPECT_DOUBLE_EQ(grid[15].e_theta0, 3.0 * kPi / 4.0);
+  EXPECT_DOUBLE_EQ(grid[0].e_theta0, -3.0 * pi / 4.0);
+  EXPECT_DOUBLE_EQ(grid[0].hitch0, -3.0 * pi / 4.0);
+  EXPECT_DOUBLE_EQ(grid[1].hitch0, -pi / 4.0);
+  EXPECT_DOUBLE_EQ(grid[4].e_theta0, -pi / 4.0);
+  EXPECT_DOUBLE_EQ(grid[15].e_theta0, 3.0 * pi / 4.0);
   EXPECT_DOUBLE_EQ(grid[16].e_l0, 0.2);
 }
 
@@ -48,7 +48,7 @@ TEST(Attraction, StartsFacingTheCarrotConvergeAndThreadsAgree) {
   ASSERT_EQ(converged.size(), grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
     EXPECT_EQ(converged[i], converges(setup, grid[i])) << i;
-    if (std::abs(grid[i].e_theta0) < kPi / 2.0) {
+    if (std::abs(grid[i].e_theta0) < pi / 2.0) {
       EXPECT_TRUE(converged[i]) << i;
     }
   }

@@ -8,12 +8,13 @@
 #include "paper/claims.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
+#include "test_support.hpp"
 #include "trajectory/analytic.hpp"
 
 namespace wmr {
 namespace {
 
-const DiffDriveGeometry kPaperRobot{0.1, 0.3};
+using test::kShippedGeometry;
 
 // The errors (e_l, e_theta, phi) after one held step of the simulator from the errors `start`,
 // with the carrot at the origin moving east at `speed`.
@@ -24,10 +25,10 @@ Eigen::Vector3d simulated_step(const CarrotIolParams& params, double speed, doub
   const Pose2 pose{-distance * std::cos(bearing), -distance * std::sin(bearing),
                    bearing - start.y()};
   CarrotIolController controller(params);
-  KinematicPlant plant(kPaperRobot);
+  KinematicPlant plant(kShippedGeometry);
   const LineTrajectory carrot({{0.0, 0.0}, {speed, 0.0}});
   const RunLog log =
-      simulate(carrot, controller, {kPaperRobot, params.rho, {}, {}}, plant, pose, {dt, dt});
+      simulate(carrot, controller, {kShippedGeometry, params.rho, {}, {}}, plant, pose, {dt, dt});
   const LogRow& row = log.rows.at(1);
   return {row.command.errors.e_l, row.command.errors.e_theta, hitch_angle(row)};
 }
@@ -153,9 +154,9 @@ TEST(SampledData, PaperFormDistanceFollowsItsAlgebraicLaw) {
                                 {&circle, {1.0 - 0.2, -0.28, 1.4}}};
   for (const Case& c : cases) {
     CarrotIolController controller(params);
-    KinematicPlant plant(kPaperRobot);
-    const RunLog log = simulate(*c.carrot, controller, {kPaperRobot, params.rho, {}, {}}, plant,
-                                c.start, {5.0, dt});
+    KinematicPlant plant(kShippedGeometry);
+    const RunLog log = simulate(*c.carrot, controller, {kShippedGeometry, params.rho, {}, {}},
+                                plant, c.start, {5.0, dt});
     const double start = log.rows.front().command.errors.e_l;
     ASSERT_GT(start, 0.1);
     for (std::size_t k = 500; k < log.rows.size(); k += 500) {

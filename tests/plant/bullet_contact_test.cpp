@@ -17,18 +17,12 @@
 namespace wmr {
 namespace {
 
-const DiffDriveGeometry kGeometry{0.1, 0.3};
-
-const RobotDescription& model() {
-  static const RobotDescription robot =
-      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
-  return robot;
-}
+using test::kShippedGeometry;
 
 // Equal wheel speeds of 5 rad/s are 0.5 m/s: 20 s cover 10 m. Returns how far R ends to the
 // left of the line it started on [m].
 double straight_run_drift(const PhysicsParams& physics, double heading) {
-  BulletPlant plant(model(), physics, kGeometry);
+  BulletPlant plant(test::shipped_robot(), physics, kShippedGeometry);
   plant.reset({0.0, 0.0, heading});
   plant.apply({5.0, 5.0});
   plant.advance(20.0);

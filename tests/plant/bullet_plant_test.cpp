@@ -14,22 +14,16 @@
 namespace wmr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 
-const RobotDescription& model() {
-  static const RobotDescription robot =
-      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
-  return robot;
-}
-
-const DiffDriveGeometry kGeometry{0.1, 0.3};
+using test::kShippedGeometry;
 
 using test::Circle;
 using test::drive;
 using test::fit_circle;
 
 TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
-  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  BulletPlant plant(test::shipped_robot(), PhysicsParams{}, kShippedGeometry);
   plant.reset({1.0, -2.0, 0.7});
   const Pose2 p = plant.pose();
   // After settling, R has not moved more than a millimetre and the chassis stands level,
@@ -52,7 +46,7 @@ TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
 // 1.2 rad at 1/240 s, shrinking in proportion to the step; Bullet's world-fixed rows at this
 // step: -0.27 % to -1.4 % cold and -0.005 % to -0.009 % warm, depending on the heading).
 TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
-  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  BulletPlant plant(test::shipped_robot(), PhysicsParams{}, kShippedGeometry);
   for (const double heading : {0.0, 0.3, 0.7, 1.2}) {
     plant.reset({0.0, 0.0, heading});
     const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
@@ -71,7 +65,7 @@ TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
 
 // Equal wheel speeds: 5 rad/s is 0.5 m/s, so 20 s cover 10 m along the initial heading.
 TEST(BulletPlantOpenLoop, EqualWheelSpeedsDriveStraight) {
-  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  BulletPlant plant(test::shipped_robot(), PhysicsParams{}, kShippedGeometry);
   plant.reset({0.0, 0.0, 0.3});
   const std::vector<Pose2> poses = drive(plant, {5.0, 5.0}, 20.0);
   const Vec2 heading{std::cos(0.3), std::sin(0.3)};
@@ -85,7 +79,7 @@ TEST(BulletPlantOpenLoop, EqualWheelSpeedsDriveStraight) {
 
 // Opposite wheel speeds of 3 rad/s: w = r (wr - wl) / b = 0.1 * 6 / 0.3 = 2 rad/s in place.
 TEST(BulletPlantOpenLoop, OppositeWheelSpeedsSpinInPlace) {
-  BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+  BulletPlant plant(test::shipped_robot(), PhysicsParams{}, kShippedGeometry);
   plant.reset({0.5, 0.5, 0.0});
   const std::vector<Pose2> poses = drive(plant, {3.0, -3.0}, 6.0);
   // The yaw rate after a 1 s spin-up, from the unwrapped heading.
@@ -110,7 +104,7 @@ TEST(BulletPlantOpenLoop, WorldFrameSlidingWheelsDependOnTheWorldHeading) {
   strong.wheel_effort = 2.0;
   strong.contact_frame = ContactFrame::kWorld;
   auto lateral_drift = [&](double heading) {
-    BulletPlant plant(model(), strong, kGeometry);
+    BulletPlant plant(test::shipped_robot(), strong, kShippedGeometry);
     plant.reset({0.0, 0.0, heading});
     const Pose2 end = drive(plant, {5.0, 5.0}, 10.0).back();
     return std::abs(std::cos(heading) * end.y - std::sin(heading) * end.x);
@@ -121,7 +115,7 @@ TEST(BulletPlantOpenLoop, WorldFrameSlidingWheelsDependOnTheWorldHeading) {
 
 TEST(BulletPlant, TwoRunsAreIdentical) {
   auto run = [] {
-    BulletPlant plant(model(), PhysicsParams{}, kGeometry);
+    BulletPlant plant(test::shipped_robot(), PhysicsParams{}, kShippedGeometry);
     plant.reset({0.0, 0.0, 0.0});
     return drive(plant, {4.0, 2.0}, 2.0);
   };

@@ -6,16 +6,17 @@
 #include <numbers>
 
 #include "plant/runaway.hpp"
+#include "test_support.hpp"
 
 namespace wmr {
 namespace {
 
-const DiffDriveGeometry kPaperRobot{0.1, 0.3};
+using test::kShippedGeometry;
 
 TEST(KinematicPlant, ConstantWheelSpeedsDriveACircle) {
   // w_r = 5, w_l = 4 rad/s: v = 0.45 m/s, w = 1/3 rad/s, radius (b/2)(wr+wl)/(wr-wl) = 1.35 m
   // about (0, 1.35). A full turn takes 2 pi / w = 6 pi s.
-  KinematicPlant plant(kPaperRobot);
+  KinematicPlant plant(kShippedGeometry);
   plant.reset({0.0, 0.0, 0.0});
   plant.apply({5.0, 4.0});
   for (int i = 0; i < 100; ++i) {
@@ -23,7 +24,7 @@ TEST(KinematicPlant, ConstantWheelSpeedsDriveACircle) {
     const Pose2 p = plant.pose();
     EXPECT_NEAR(std::hypot(p.x, p.y - 1.35), 1.35, 1e-12);
   }
-  KinematicPlant lap(kPaperRobot);
+  KinematicPlant lap(kShippedGeometry);
   lap.reset({0.0, 0.0, 0.0});
   lap.apply({5.0, 4.0});
   lap.advance(6.0 * std::numbers::pi);
@@ -32,7 +33,7 @@ TEST(KinematicPlant, ConstantWheelSpeedsDriveACircle) {
 }
 
 TEST(KinematicPlant, ResetStopsTheWheels) {
-  KinematicPlant plant(kPaperRobot);
+  KinematicPlant plant(kShippedGeometry);
   plant.reset({0.0, 0.0, 0.0});
   plant.apply({5.0, 5.0});
   plant.reset({1.0, 2.0, 0.5});
@@ -44,7 +45,7 @@ TEST(KinematicPlant, ResetStopsTheWheels) {
 
 TEST(KinematicPlant, OppositeWheelsSpinInPlace) {
   // w = r (wr - wl) / b = 0.1 * 4 / 0.3 rad/s.
-  KinematicPlant plant(kPaperRobot);
+  KinematicPlant plant(kShippedGeometry);
   plant.reset({0.5, 0.5, 0.0});
   plant.apply({2.0, -2.0});
   plant.advance(0.75);
@@ -62,7 +63,7 @@ namespace {
 // The runaway fault of the physics plants, on the ideal one: a command past the limit is
 // reported once, with the time it was applied, and the first report is kept.
 TEST(KinematicPlant, ReportsARunawayCommandAsTheFirstFault) {
-  KinematicPlant plant(kPaperRobot, nullptr, RunawayLimits{9.0, 60.0});
+  KinematicPlant plant(kShippedGeometry, nullptr, RunawayLimits{9.0, 60.0});
   plant.reset({});
   plant.apply({50.0, 50.0});  // v = r w = 5 m/s, under 9
   plant.advance(0.05);
@@ -84,7 +85,7 @@ TEST(KinematicPlant, ReportsARunawayCommandAsTheFirstFault) {
 // A huge command is named in readable digits: fixed notation once ran out of room for 1e100
 // and let garbage bytes into the message ("moves at 0.000").
 TEST(KinematicPlant, NamesAHugeRunawaySpeedInScientificNotation) {
-  KinematicPlant plant(kPaperRobot, nullptr, RunawayLimits{9.0, 60.0});
+  KinematicPlant plant(kShippedGeometry, nullptr, RunawayLimits{9.0, 60.0});
   plant.reset({});
   plant.apply({1e101, 1e101});  // v = r w = 1e100 m/s
   ASSERT_TRUE(plant.fault());
@@ -121,7 +122,7 @@ double lagged_angle(double c, double t, double tau) {
 // A motor time constant as large as a double holds is valid (the wheels barely move); the
 // mean over a sub-step once overflowed to infinity and made the pose NaN at the first step.
 TEST(KinematicPlant, StaysFiniteWithTheLargestMotorTimeConstant) {
-  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, 1e308);
+  KinematicPlant plant(kShippedGeometry, nullptr, std::nullopt, 1e308);
   plant.reset({});
   plant.apply({10.0, 10.0});
   plant.advance(0.05);
@@ -134,7 +135,7 @@ TEST(KinematicPlant, StaysFiniteWithTheLargestMotorTimeConstant) {
 
 TEST(KinematicPlant, LaggingWheelsFollowTheFirstOrderStepResponse) {
   constexpr double kTau = 0.2;  // [s]
-  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, kTau);
+  KinematicPlant plant(kShippedGeometry, nullptr, std::nullopt, kTau);
   plant.reset({0.0, 0.0, 0.0});
   plant.apply({4.0, 4.0});
   for (int k = 1; k <= 40; ++k) {
@@ -150,7 +151,7 @@ TEST(KinematicPlant, LaggingWheelsFollowTheFirstOrderStepResponse) {
 TEST(KinematicPlant, LaggingWheelsTurnInPlaceByTheIntegratedRate) {
   // theta = (r / b) (angle_r - angle_l), exact whatever the sub-steps.
   constexpr double kTau = 0.05;  // [s]
-  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, kTau);
+  KinematicPlant plant(kShippedGeometry, nullptr, std::nullopt, kTau);
   plant.reset({1.0, 2.0, 0.0});
   plant.apply({3.0, -3.0});
   plant.advance(0.3);
@@ -164,8 +165,8 @@ TEST(KinematicPlant, ALaggingArcConvergesToTheFineStepIntegral) {
   // Unequal wheels: no closed form for the position. Its sub-step integration must agree
   // with the same lag integrated in steps a hundred times finer.
   constexpr double kTau = 0.1;  // [s]
-  KinematicPlant plant(kPaperRobot, nullptr, std::nullopt, kTau);
-  KinematicPlant fine(kPaperRobot, nullptr, std::nullopt, kTau);
+  KinematicPlant plant(kShippedGeometry, nullptr, std::nullopt, kTau);
+  KinematicPlant fine(kShippedGeometry, nullptr, std::nullopt, kTau);
   plant.reset({});
   fine.reset({});
   plant.apply({5.0, 2.0});

@@ -31,13 +31,7 @@
 namespace wmr {
 namespace {
 
-const RobotDescription& model() {
-  static const RobotDescription robot =
-      load_robot_description(test::source_dir() / "models/diff_drive.urdf");
-  return robot;
-}
-
-const DiffDriveGeometry kGeometry{0.1, 0.3};
+using test::kShippedGeometry;
 
 std::string shipped_urdf() {
   return test::read_file(test::source_dir() / "models/diff_drive.urdf");
@@ -57,7 +51,7 @@ using test::fit_circle;
 
 TEST(MujocoPlant, StartsAtRestOnTheGroundWherePlaced) {
   WMR_NEEDS_MUJOCO();
-  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  MujocoPlant plant(test::shipped_robot(), PhysicsParams{}, MujocoParams{}, kShippedGeometry);
   plant.reset({1.0, -2.0, 0.7});
   const Pose2 p = plant.pose();
   EXPECT_NEAR(p.x, 1.0, 1e-3);
@@ -81,7 +75,7 @@ TEST(MujocoPlant, StartsAtRestOnTheGroundWherePlaced) {
 // contact costs.
 TEST(MujocoPlant, ConstantWheelSpeedsTraceTheKinematicCircle) {
   WMR_NEEDS_MUJOCO();
-  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  MujocoPlant plant(test::shipped_robot(), PhysicsParams{}, MujocoParams{}, kShippedGeometry);
   plant.reset({0.0, 0.0, 0.0});
   drive(plant, {5.0, 4.0}, 1.0);  // the start-up transient is left out of the fit
   const Circle c = fit_circle(drive(plant, {5.0, 4.0}, 20.0));
@@ -97,7 +91,7 @@ TEST(MujocoPlant, ConstantWheelSpeedsTraceTheKinematicCircle) {
 // Measured: 0.00 mm at each heading; the pyramidal cone gives 2.4 mm at 0.3 rad.
 TEST(MujocoPlant, DrivesTenMetresStraightWithoutDrift) {
   WMR_NEEDS_MUJOCO();
-  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  MujocoPlant plant(test::shipped_robot(), PhysicsParams{}, MujocoParams{}, kShippedGeometry);
   for (const double heading : {0.0, 0.3, 0.785, 1.2}) {
     plant.reset({0.0, 0.0, heading});
     const Pose2 end = drive(plant, {5.0, 5.0}, 20.0).back();
@@ -115,7 +109,7 @@ TEST(MujocoPlant, ReportsTheFirstFaultWithItsTime) {
   WMR_NEEDS_MUJOCO();
   PhysicsParams fast_is_runaway;
   fast_is_runaway.max_speed = 0.2;  // [m/s]; the wheels below drive at 0.5 m/s
-  MujocoPlant plant(model(), fast_is_runaway, MujocoParams{}, kGeometry);
+  MujocoPlant plant(test::shipped_robot(), fast_is_runaway, MujocoParams{}, kShippedGeometry);
   plant.reset({});
   EXPECT_FALSE(plant.fault());
   drive(plant, {5.0, 5.0}, 1.0);
@@ -126,7 +120,7 @@ TEST(MujocoPlant, ReportsTheFirstFaultWithItsTime) {
 
   PhysicsParams level_only;
   level_only.max_tilt = 1e-5;  // [rad]: the pitch of starting at full torque is more
-  MujocoPlant tilting(model(), level_only, MujocoParams{}, kGeometry);
+  MujocoPlant tilting(test::shipped_robot(), level_only, MujocoParams{}, kShippedGeometry);
   tilting.reset({});
   drive(tilting, {-20.0, 20.0}, 0.5);
   ASSERT_TRUE(tilting.fault());
@@ -142,7 +136,7 @@ template <class SetLimit>
 void expect_fault_at_first_step_past(const std::string& channel, SetLimit set_limit) {
   const auto run = [&](const PhysicsParams& physics, std::optional<std::string>* fault,
                        long long* fault_step) {
-    MujocoPlant plant(model(), physics, MujocoParams{}, kGeometry);
+    MujocoPlant plant(test::shipped_robot(), physics, MujocoParams{}, kShippedGeometry);
     plant.reset({});
     const std::vector<std::string> names = plant.extra_channel_names();
     const auto index =
@@ -198,7 +192,7 @@ TEST(MujocoPlant, ALimitJustBelowTheRunsLargestHeightChangeIsCaughtAtItsFirstSte
 // A run repeats exactly, bit for bit, after a reset.
 TEST(MujocoPlant, ResetRepeatsTheRunExactly) {
   WMR_NEEDS_MUJOCO();
-  MujocoPlant plant(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  MujocoPlant plant(test::shipped_robot(), PhysicsParams{}, MujocoParams{}, kShippedGeometry);
   plant.reset({0.5, 0.2, 0.1});
   const std::vector<Pose2> first = drive(plant, {3.0, -2.0}, 2.0);
   plant.reset({0.5, 0.2, 0.1});
@@ -273,7 +267,7 @@ TEST(MujocoPlant, ModelMujocoRefusesIsAClearInputError) {
   const std::string urdf = replaced(shipped_urdf(), "\"caster_fork\"", "\"world\"");
   const RobotDescription robot = parse_robot_description(urdf, "impossible.urdf");
   try {
-    MujocoPlant plant(robot, PhysicsParams{}, MujocoParams{}, kGeometry);
+    MujocoPlant plant(robot, PhysicsParams{}, MujocoParams{}, kShippedGeometry);
     FAIL() << "MuJoCo accepted a second body called world";
   } catch (const InputError& e) {
     const std::string message = e.what();
@@ -308,8 +302,8 @@ TEST(Mjcf, HostileNamesReachMujocoUnchanged) {
   EXPECT_EQ(mjcf.find("\"/><body"), std::string::npos);
   EXPECT_NE(mjcf.find("base_link&quot;/&gt;&lt;body name=&quot;x&amp;&apos;"), std::string::npos);
 
-  MujocoPlant hostile(robot, PhysicsParams{}, MujocoParams{}, kGeometry);
-  MujocoPlant plain(model(), PhysicsParams{}, MujocoParams{}, kGeometry);
+  MujocoPlant hostile(robot, PhysicsParams{}, MujocoParams{}, kShippedGeometry);
+  MujocoPlant plain(test::shipped_robot(), PhysicsParams{}, MujocoParams{}, kShippedGeometry);
   hostile.reset({});
   plain.reset({});
   const Pose2 a = drive(hostile, {4.0, 3.0}, 1.0).back();
@@ -411,7 +405,7 @@ RobotDescription robot_of_depth(std::size_t levels) {
 TEST(MujocoPlant, BuildsTheDeepestTreeTheLoaderTakes) {
   WMR_NEEDS_MUJOCO();
   EXPECT_NO_THROW(MujocoPlant(robot_of_depth(kMaxUrdfTreeDepth), PhysicsParams{}, MujocoParams{},
-                              kGeometry, {}));
+                              kShippedGeometry, {}));
   // One level more is the loader's to refuse, before any engine sees it.
   EXPECT_THROW(robot_of_depth(kMaxUrdfTreeDepth + 1), InputError);
 }
@@ -444,7 +438,7 @@ TEST(MujocoPlant, AStopGivesUpTheCompileOfALargeRobotAtOnce) {
     stop.request(SIGINT);
   });
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_THROW(MujocoPlant(large, PhysicsParams{}, MujocoParams{}, kGeometry, stop.token()),
+  EXPECT_THROW(MujocoPlant(large, PhysicsParams{}, MujocoParams{}, kShippedGeometry, stop.token()),
                Interrupted);
   asker.join();
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(700));

@@ -5,14 +5,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "test_support.hpp"
+
 namespace wmr {
 namespace {
 
-const DiffDriveGeometry kRobot{0.1, 0.3};  // r [m], b [m]
+using test::kShippedGeometry;
 
 // Equal travel: a straight line of r * travel along the heading.
 TEST(Odometry, EqualTravelGoesStraightAlongTheHeading) {
-  Odometry odometry(kRobot);
+  Odometry odometry(kShippedGeometry);
   odometry.reset({1.0, 2.0, std::numbers::pi / 6});
   odometry.update(4.0, 4.0);  // 0.4 m
   EXPECT_NEAR(odometry.pose().x, 1.0 + 0.4 * std::cos(std::numbers::pi / 6), 1e-15);
@@ -22,7 +24,7 @@ TEST(Odometry, EqualTravelGoesStraightAlongTheHeading) {
 
 // Opposite travel: a turn in place by r (right - left) / b.
 TEST(Odometry, OppositeTravelTurnsInPlace) {
-  Odometry odometry(kRobot);
+  Odometry odometry(kShippedGeometry);
   odometry.reset({});
   odometry.update(0.75, -0.75);  // 0.1 * 1.5 / 0.3 = 0.5 rad
   EXPECT_NEAR(odometry.pose().x, 0.0, 1e-15);
@@ -33,11 +35,11 @@ TEST(Odometry, OppositeTravelTurnsInPlace) {
 // A steady ratio of travels is an arc of radius (b/2)(R + L)/(R - L) about (0, rho): after a
 // turn phi the pose is (rho sin phi, rho (1 - cos phi), phi), however the travel is split.
 TEST(Odometry, SteadyRatioFollowsTheClosedFormArc) {
-  const double right = 5.0, left = 4.0;                            // [rad] per update
-  const double rho = 0.15 * (right + left) / (right - left);       // 1.35 m
-  const double turn = kRobot.wheel_radius * (right - left) / 0.3;  // [rad] per update
+  const double right = 5.0, left = 4.0;                                      // [rad] per update
+  const double rho = 0.15 * (right + left) / (right - left);                 // 1.35 m
+  const double turn = kShippedGeometry.wheel_radius * (right - left) / 0.3;  // [rad] per update
   for (const int updates : {1, 10, 1000}) {
-    Odometry odometry(kRobot);
+    Odometry odometry(kShippedGeometry);
     odometry.reset({});
     for (int k = 0; k < updates; ++k) {
       odometry.update(right * 20.0 / updates, left * 20.0 / updates);

@@ -3,7 +3,15 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "test_support.hpp"
+
 namespace wmr::test {
+
+const RobotDescription& shipped_robot() {
+  static const RobotDescription robot =
+      load_robot_description(source_dir() / "models/diff_drive.urdf");
+  return robot;
+}
 
 std::vector<Pose2> drive(Plant& plant, const WheelSpeeds& wheels, double duration) {
   plant.apply(wheels);

@@ -3,9 +3,13 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "model/robot_description.hpp"
 #include "plant/plant.hpp"
 
 namespace wmr::test {
+
+/// models/diff_drive.urdf, loaded once.
+const RobotDescription& shipped_robot();
 
 /// Drives `plant` open loop with constant wheel speeds [rad/s] for `duration` [s], sampling
 /// the pose every 0.05 s (the first sample before any step).

@@ -13,18 +13,19 @@
 #include "core/diff_drive.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
+#include "test_support.hpp"
 #include "trajectory/analytic.hpp"
 
 namespace wmr {
 namespace {
 
-const DiffDriveGeometry kRobot{0.1, 0.3};  // r [m], b [m]
-constexpr double kDt = 0.05;               // [s], the controller period
+using test::kShippedGeometry;
+constexpr double kControlStep = 0.05;  // [s], the controller period
 
 std::unique_ptr<SensedPlant> sensed(const SensorParams& sensors, bool read_encoders,
-                                    const DiffDriveGeometry& believed = kRobot) {
-  return std::make_unique<SensedPlant>(std::make_unique<KinematicPlant>(kRobot), sensors, believed,
-                                       read_encoders);
+                                    const DiffDriveGeometry& believed = kShippedGeometry) {
+  return std::make_unique<SensedPlant>(std::make_unique<KinematicPlant>(kShippedGeometry), sensors,
+                                       believed, read_encoders);
 }
 
 SensorParams with_latency(int samples) {
@@ -43,7 +44,7 @@ TEST(SensedPlant, LatencyGivesThePoseOfNStepsEarlier) {
     std::vector<Pose2> truth{plant->pose()};
     for (int k = 1; k <= 40; ++k) {
       plant->apply({3.0 + 0.1 * k, 2.0 - 0.05 * k});
-      plant->advance(kDt);
+      plant->advance(kControlStep);
       truth.push_back(plant->pose());
       const Pose2& expected = truth[static_cast<std::size_t>(std::max(0, k - latency))];
       EXPECT_EQ(plant->feedback_pose().x, expected.x) << "latency " << latency << " step " << k;
@@ -71,12 +72,12 @@ TEST(SensedPlant, QuantisationErrorIsUnderOneTick) {
 TEST(SensedPlant, QuantisedOdometryOnALineIsWithinOneTicksArc) {
   SensorParams sensors;
   sensors.encoder_resolution = 1024;
-  const double tick_arc = kRobot.wheel_radius * 2.0 * std::numbers::pi / 1024;
+  const double tick_arc = kShippedGeometry.wheel_radius * 2.0 * std::numbers::pi / 1024;
   const auto plant = sensed(sensors, true);
   plant->reset({0.0, 0.0, 0.4});
   for (int k = 0; k < 400; ++k) {
     plant->apply({2.345, 2.345});
-    plant->advance(kDt);
+    plant->advance(kControlStep);
     const double along = plant->pose().position().norm() - plant->feedback_pose().position().norm();
     EXPECT_GE(along, -1e-12);
     EXPECT_LT(along, tick_arc);
@@ -96,20 +97,21 @@ TEST(SensedPlant, QuantisationDriftGrowsAsTheHeadingErrorPredicts) {
   sensors.encoder_resolution = resolution;
   const auto plant = sensed(sensors, true);
   plant->reset({});
-  plant->apply({0.3 * tick / kDt, -0.3 * tick / kDt});
-  plant->advance(kDt);
+  plant->apply({0.3 * tick / kControlStep, -0.3 * tick / kControlStep});
+  plant->advance(kControlStep);
   // The believed arc: v = r (0 - tick) / 2, w = r tick / b over unit time.
-  const double v = -kRobot.wheel_radius * tick / 2.0;
-  const double w = kRobot.wheel_radius * tick / kRobot.track_width;
+  const double v = -kShippedGeometry.wheel_radius * tick / 2.0;
+  const double w = kShippedGeometry.wheel_radius * tick / kShippedGeometry.track_width;
   const Vec2 believed_start{v / w * std::sin(w), v / w * (1.0 - std::cos(w))};
   EXPECT_NEAR(plant->feedback_pose().theta, w, 1e-12);
   EXPECT_NEAR(plant->pose().theta, 0.6 * w, 1e-12);
   EXPECT_NEAR((plant->feedback_pose().position() - believed_start).norm(), 0.0, 1e-12);
   const double true_heading = 0.6 * w;
   for (int k = 1; k <= 100; ++k) {
-    plant->apply({3.0 * tick / kDt, 3.0 * tick / kDt});  // three whole ticks a step
-    plant->advance(kDt);
-    const double distance = k * 3.0 * tick * kRobot.wheel_radius;
+    plant->apply(
+        {3.0 * tick / kControlStep, 3.0 * tick / kControlStep});  // three whole ticks a step
+    plant->advance(kControlStep);
+    const double distance = k * 3.0 * tick * kShippedGeometry.wheel_radius;
     const Vec2 believed = believed_start + distance * Vec2{std::cos(w), std::sin(w)};
     const Vec2 truth = distance * Vec2{std::cos(true_heading), std::sin(true_heading)};
     EXPECT_NEAR((plant->feedback_pose().position() - believed).norm(), 0.0, 1e-10) << k;
@@ -117,7 +119,7 @@ TEST(SensedPlant, QuantisationDriftGrowsAsTheHeadingErrorPredicts) {
   }
   // So the drift is the start's offset plus 2 sin(0.2 w) per metre driven.
   const double drift = (plant->feedback_pose().position() - plant->pose().position()).norm();
-  const double driven = 300.0 * tick * kRobot.wheel_radius;
+  const double driven = 300.0 * tick * kShippedGeometry.wheel_radius;
   EXPECT_NEAR(drift,
               (believed_start + driven * Vec2{std::cos(w), std::sin(w)} -
                driven * Vec2{std::cos(true_heading), std::sin(true_heading)})
@@ -180,7 +182,7 @@ TEST(SensedPlant, NoiseRestartsWithTheRun) {
 // b / b' and the distance exactly; a believed r' scales both by r' / r.
 TEST(SensedPlant, MiscalibratedGeometryScalesTheReportedMotion) {
   const WheelSpeeds wheels{5.0, 4.0};
-  const Twist truth = wheels_to_twist(kRobot, wheels);
+  const Twist truth = wheels_to_twist(kShippedGeometry, wheels);
   for (const DiffDriveGeometry believed :
        {DiffDriveGeometry{0.1, 0.306}, DiffDriveGeometry{0.1, 0.294}, DiffDriveGeometry{0.102, 0.3},
         DiffDriveGeometry{0.098, 0.306}}) {
@@ -191,7 +193,7 @@ TEST(SensedPlant, MiscalibratedGeometryScalesTheReportedMotion) {
     const int steps = 100;
     for (int k = 0; k < steps; ++k) {
       plant->apply(wheels);
-      plant->advance(kDt);
+      plant->advance(kControlStep);
       const Pose2 now = plant->feedback_pose();
       // The chord of each step's arc, turned back into its length.
       const double turn = wrap_angle(now.theta - previous.theta);
@@ -199,9 +201,9 @@ TEST(SensedPlant, MiscalibratedGeometryScalesTheReportedMotion) {
           (now.position() - previous.position()).norm() * turn / (2.0 * std::sin(turn / 2.0));
       previous = now;
     }
-    const double r_ratio = believed.wheel_radius / kRobot.wheel_radius;
-    const double b_ratio = kRobot.track_width / believed.track_width;
-    const double time = steps * kDt;
+    const double r_ratio = believed.wheel_radius / kShippedGeometry.wheel_radius;
+    const double b_ratio = kShippedGeometry.track_width / believed.track_width;
+    const double time = steps * kControlStep;
     EXPECT_NEAR(plant->feedback_pose().theta, truth.angular * time * r_ratio * b_ratio, 1e-12);
     EXPECT_NEAR(believed_distance, truth.linear * time * r_ratio, 1e-9);
     EXPECT_NEAR(plant->pose().theta, truth.angular * time, 1e-12);
@@ -226,8 +228,8 @@ HeadingRun heading_at_rest(int latency, double k_theta, double seconds) {
   CarrotIolController controller(params);
   const auto plant = sensed(with_latency(latency), false);
   // R at rho = 0.05 m behind the carrot, looking 0.3 rad away from it.
-  const RunLog log = simulate(carrot, controller, {kRobot, params.rho, {}, {}}, *plant,
-                              {-0.05, 0.0, 0.3}, {seconds, kDt});
+  const RunLog log = simulate(carrot, controller, {kShippedGeometry, params.rho, {}, {}}, *plant,
+                              {-0.05, 0.0, 0.3}, {seconds, kControlStep});
   HeadingRun run;
   // The true heading error, of the true pose: the log's errors are those of the late one.
   for (const LogRow& row : log.rows) {
@@ -237,20 +239,20 @@ HeadingRun heading_at_rest(int latency, double k_theta, double seconds) {
 }
 
 double latency_bound(int latency) {
-  return -2.0 * std::sin(std::numbers::pi / (4.0 * latency + 2.0)) / kDt;
+  return -2.0 * std::sin(std::numbers::pi / (4.0 * latency + 2.0)) / kControlStep;
 }
 
 TEST(SensedPlant, LatencyBoundsMatchTheirJuryDerivations) {
-  EXPECT_NEAR(latency_bound(0), -2.0 / kDt, 1e-12);
-  EXPECT_NEAR(latency_bound(1), -1.0 / kDt, 1e-12);
-  EXPECT_NEAR(latency_bound(2), -(std::sqrt(5.0) - 1.0) / 2.0 / kDt, 1e-12);
+  EXPECT_NEAR(latency_bound(0), -2.0 / kControlStep, 1e-12);
+  EXPECT_NEAR(latency_bound(1), -1.0 / kControlStep, 1e-12);
+  EXPECT_NEAR(latency_bound(2), -(std::sqrt(5.0) - 1.0) / 2.0 / kControlStep, 1e-12);
 }
 
 TEST(SensedPlant, HeadingAtRestFollowsTheDelayedRecursion) {
   for (const int latency : {0, 1, 2}) {
     const double k_theta = -9.0;
     const HeadingRun run = heading_at_rest(latency, k_theta, 2.0);
-    const double b = k_theta * kDt;
+    const double b = k_theta * kControlStep;
     std::vector<double> expected{run.e_theta.front()};
     for (std::size_t k = 0; k + 1 < run.e_theta.size(); ++k) {
       const std::size_t delayed = k >= static_cast<std::size_t>(latency) ? k - latency : 0;

@@ -18,7 +18,7 @@ Scenario parse(const std::string& text, const std::vector<Override>& overrides =
   return parse_scenario(text, "x.yaml", test::source_dir(), overrides);
 }
 
-std::string error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
+std::string scenario_error(const std::string& text, const std::vector<Override>& overrides = {}) {
   try {
     parse(text, overrides);
   } catch (const InputError& e) {
@@ -72,7 +72,7 @@ TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
 }
 
 TEST(LoadScenario, UnstableGainsNeedTheExplicitSwitch) {
-  EXPECT_NE(error_of(kValid + "controller: { k_theta: 2 }\n").find("must be negative"),
+  EXPECT_NE(scenario_error(kValid + "controller: { k_theta: 2 }\n").find("must be negative"),
             std::string::npos);
   const Scenario s = parse(kValid + "controller: { k_theta: 2, allow_unstable_gains: true }\n");
   EXPECT_DOUBLE_EQ(s.controller.get<CarrotIolParams>().k_theta, 2.0);
@@ -125,7 +125,7 @@ void PrintTo(const BadCase& c, std::ostream* os) { *os << c.label; }
 class BadScenario : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadScenario, IsRejectedWithItsLocationAndKey) {
-  EXPECT_EQ(error_of(GetParam().text, GetParam().overrides), GetParam().message);
+  EXPECT_EQ(scenario_error(GetParam().text, GetParam().overrides), GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -345,7 +345,7 @@ TEST(LoadScenario, DefaultEngineStepsFitTheControllerPeriod) {
 }
 
 TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
-  EXPECT_EQ(error_of(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.004"}}),
+  EXPECT_EQ(scenario_error(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.004"}}),
             "x.yaml: physics: physics.dt (0.004 s) must divide controller.dt (0.01 s) a "
             "whole number of times");
   EXPECT_EQ(parse(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.002"}}).physics.dt, 0.002);

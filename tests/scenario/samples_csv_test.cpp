@@ -7,7 +7,7 @@
 namespace wmr {
 namespace {
 
-std::string error_of(const std::string& text, const PathTiming& timing = {}) {
+std::string samples_error(const std::string& text, const PathTiming& timing = {}) {
   try {
     parse_samples_csv(text, "p.csv", timing);
   } catch (const InputError& e) {
@@ -28,24 +28,26 @@ TEST(SamplesCsv, RejectsBadFilesWithLineAndColumn) {
   const std::string expected_header =
       "expected a header naming the columns x and y (or x_m, y_m), and t unless "
       "trajectory.speed is given, e.g. \"t,x,y\"";
-  EXPECT_EQ(error_of(""), "p.csv: empty file, " + expected_header);
-  EXPECT_EQ(error_of("# only a comment\n"), "p.csv: no header: " + expected_header);
-  EXPECT_EQ(error_of("a,b,c\n0,0,0\n"), "p.csv:1: " + expected_header);
-  EXPECT_EQ(error_of("0,0,0\n1,1,1\n"), "p.csv:1: " + expected_header);
-  EXPECT_EQ(error_of("t,x,x_m,y\n"), "p.csv:1: x_m: names the column of \"x\" again");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n"), "p.csv: needs at least two samples, got 1");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n1,abc,0\n"), "p.csv:3: x: expected a number, got \"abc\"");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n1,nan,0\n"),
+  EXPECT_EQ(samples_error(""), "p.csv: empty file, " + expected_header);
+  EXPECT_EQ(samples_error("# only a comment\n"), "p.csv: no header: " + expected_header);
+  EXPECT_EQ(samples_error("a,b,c\n0,0,0\n"), "p.csv:1: " + expected_header);
+  EXPECT_EQ(samples_error("0,0,0\n1,1,1\n"), "p.csv:1: " + expected_header);
+  EXPECT_EQ(samples_error("t,x,x_m,y\n"), "p.csv:1: x_m: names the column of \"x\" again");
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n"), "p.csv: needs at least two samples, got 1");
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n1,abc,0\n"), "p.csv:3: x: expected a number, got \"abc\"");
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n1,nan,0\n"),
             "p.csv:3: x: expected a finite number, got \"nan\"");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n1,0,inf\n"),
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n1,0,inf\n"),
             "p.csv:3: y: expected a finite number, got \"inf\"");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n0,1,0\n"), "p.csv:3: t: times must strictly increase");
-  EXPECT_EQ(error_of("t,x,y\n1,0,0\n0.5,1,0\n"), "p.csv:3: t: times must strictly increase");
-  EXPECT_EQ(error_of("t,x,y\n0,0\n"), "p.csv:2: expected 3 columns, as the header names, got 2");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0,0\n"),
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n0,1,0\n"), "p.csv:3: t: times must strictly increase");
+  EXPECT_EQ(samples_error("t,x,y\n1,0,0\n0.5,1,0\n"), "p.csv:3: t: times must strictly increase");
+  EXPECT_EQ(samples_error("t,x,y\n0,0\n"),
+            "p.csv:2: expected 3 columns, as the header names, got 2");
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0,0\n"),
             "p.csv:2: expected 3 columns, as the header names, got more");
-  EXPECT_EQ(error_of("t,x,y\n0,1e999,0\n"), "p.csv:2: x: number out of range: \"1e999\"");
-  EXPECT_EQ(error_of(std::string("t,x,y\n0,0\0,0\n", 13)), "p.csv:2: binary data in a text file");
+  EXPECT_EQ(samples_error("t,x,y\n0,1e999,0\n"), "p.csv:2: x: number out of range: \"1e999\"");
+  EXPECT_EQ(samples_error(std::string("t,x,y\n0,0\0,0\n", 13)),
+            "p.csv:2: binary data in a text file");
 }
 
 // The racetrack-database style: the header in a comment, in metres, with columns wmr does not
@@ -84,14 +86,14 @@ TEST(SamplesCsv, AClosedPathOfPointsReturnsToItsStart) {
 }
 
 TEST(SamplesCsv, RefusesTimingThatDoesNotFitTheFile) {
-  EXPECT_EQ(error_of("x,y\n0,0\n1,0\n"),
+  EXPECT_EQ(samples_error("x,y\n0,0\n1,0\n"),
             "p.csv:1: no t column: give trajectory.speed to drive the points at a constant speed");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n1,1,0\n", {.speed = 1.0}),
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n1,1,0\n", {.speed = 1.0}),
             "p.csv:1: has a t column, so trajectory.speed (for files of points without times) "
             "does not apply");
-  EXPECT_EQ(error_of("t,x,y\n0,0,0\n1,1,0\n", {.closed = true}),
+  EXPECT_EQ(samples_error("t,x,y\n0,0,0\n1,1,0\n", {.closed = true}),
             "p.csv: trajectory.closed needs a file without a t column (times close no loop)");
-  EXPECT_EQ(error_of("x,y\n0,0\n1,0\n1,0\n", {.speed = 1.0}),
+  EXPECT_EQ(samples_error("x,y\n0,0\n1,0\n1,0\n", {.speed = 1.0}),
             "p.csv:4: repeats the point before it (a path of points needs distinct neighbours "
             "to be timed by its length)");
 }
@@ -99,7 +101,7 @@ TEST(SamplesCsv, RefusesTimingThatDoesNotFitTheFile) {
 TEST(SamplesCsv, RefusesMoreRowsThanTheLimit) {
   std::string text = "t,x,y\n";
   for (std::size_t i = 0; i <= kMaxSampleRows; ++i) text += std::to_string(i) + ",0,0\n";
-  EXPECT_EQ(error_of(text), "p.csv:1000002: too many rows (the limit is 1000000)");
+  EXPECT_EQ(samples_error(text), "p.csv:1000002: too many rows (the limit is 1000000)");
 }
 
 }  // namespace

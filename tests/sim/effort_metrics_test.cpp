@@ -8,24 +8,24 @@
 namespace wmr {
 namespace {
 
-constexpr double kDt = 0.05;         // [s]
-constexpr double kFrequency = 0.25;  // f [Hz]
-constexpr double kAmplitude = 4.0;   // A [rad/s]
-constexpr double kPhase = 0.3;       // [rad], keeps the zero crossings off the sample times
-constexpr int kPeriods = 2;          // M
-constexpr double kLeftSpeed = 3.0;   // [rad/s], constant
-constexpr double kWarmUp = 1.0;      // [s] of rows before the window, with a wild wheel
+constexpr double kSampleStep = 0.05;  // [s]
+constexpr double kFrequency = 0.25;   // f [Hz]
+constexpr double kAmplitude = 4.0;    // A [rad/s]
+constexpr double kPhase = 0.3;        // [rad], keeps the zero crossings off the sample times
+constexpr int kPeriods = 2;           // M
+constexpr double kLeftSpeed = 3.0;    // [rad/s], constant
+constexpr double kWarmUp = 1.0;       // [s] of rows before the window, with a wild wheel
 
 // omega_r = A sin(2 pi f t + phase) over M whole periods from t = kWarmUp, omega_l constant,
 // the wheel-speed limit acting on every fourth row; before kWarmUp the right wheel jumps
 // between +-100 rad/s, which the window must leave out.
 RunLog sinusoid_log() {
   RunLog log;
-  const int warm_rows = static_cast<int>(std::lround(kWarmUp / kDt));
-  const int rows = static_cast<int>(std::lround(kPeriods / (kFrequency * kDt))) + 1;
+  const int warm_rows = static_cast<int>(std::lround(kWarmUp / kSampleStep));
+  const int rows = static_cast<int>(std::lround(kPeriods / (kFrequency * kSampleStep))) + 1;
   for (int k = -warm_rows; k < rows; ++k) {
     LogRow row;
-    row.t = kWarmUp + k * kDt;
+    row.t = kWarmUp + k * kSampleStep;
     const double phase = 2 * std::numbers::pi * kFrequency * (row.t - kWarmUp) + kPhase;
     row.command.wheels = {k < 0 ? (k % 2 ? 100.0 : -100.0) : kAmplitude * std::sin(phase),
                           kLeftSpeed};
@@ -40,7 +40,8 @@ TEST(EffortMetrics, MatchTheClosedFormsOfASinusoidalWheel) {
   // The difference of A sin(a k + c) is 2 A sin(a / 2) cos(a (k + 1/2) + c), a = 2 pi f dt;
   // over whole periods its square averages 2 A^2 sin^2(a / 2). The left wheel's rate is 0,
   // so the RMS over both wheels is A sin(pi f dt) / dt.
-  const double expected = kAmplitude * std::sin(std::numbers::pi * kFrequency * kDt) / kDt;
+  const double expected =
+      kAmplitude * std::sin(std::numbers::pi * kFrequency * kSampleStep) / kSampleStep;
   EXPECT_NEAR(m.rms_wheel_acceleration, expected, 1e-9 * expected);
   // A sine crosses zero twice a period; the constant left wheel never.
   EXPECT_EQ(m.wheel_reversals, 2u * kPeriods);

@@ -5,12 +5,13 @@
 #include "control/controllers/carrot_iol.hpp"
 #include "core/diff_drive.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
+#include "test_support.hpp"
 #include "trajectory/analytic.hpp"
 
 namespace wmr {
 namespace {
 
-const DiffDriveGeometry kPaperRobot{0.1, 0.3};
+using test::kShippedGeometry;
 
 TEST(StepCount, RoundsDurationOverDt) {
   EXPECT_EQ(step_count({40.0, 0.05}), 800u);
@@ -23,8 +24,8 @@ TEST(Simulate, FollowsTheDiscreteTimeContract) {
   CarrotIolParams params;
   CarrotIolController controller(params);
   // A wheel limit low enough to act in the start-up.
-  const CommandSettings limit{kPaperRobot, params.rho, 3.0, {}};
-  KinematicPlant plant(kPaperRobot);
+  const CommandSettings limit{kShippedGeometry, params.rho, 3.0, {}};
+  KinematicPlant plant(kShippedGeometry);
   const Pose2 start{1.5, -0.3, 0.0};
   const SimulationTiming timing{2.03, 0.05};  // N = round(40.6) = 41
   const RunLog log = simulate(circle, controller, limit, plant, start, timing);
@@ -52,7 +53,7 @@ TEST(Simulate, FollowsTheDiscreteTimeContract) {
               3.0 + 1e-12);
     any_limited |= row.command.limited();
     expected =
-        integrate_unicycle(expected, wheels_to_twist(kPaperRobot, command.wheels), timing.dt);
+        integrate_unicycle(expected, wheels_to_twist(kShippedGeometry, command.wheels), timing.dt);
   }
   EXPECT_TRUE(any_limited);
 }
@@ -79,7 +80,7 @@ TEST(Simulate, StopsAtTheFirstNonFinitePose) {
   CarrotIolController controller(CarrotIolParams{});
   FaultyPlant plant;
   const RunLog log =
-      simulate(line, controller, {kPaperRobot, 0.05, {}, {}}, plant, {}, {1.0, 0.05});
+      simulate(line, controller, {kShippedGeometry, 0.05, {}, {}}, plant, {}, {1.0, 0.05});
   ASSERT_TRUE(log.failure);
   EXPECT_EQ(log.rows.size(), 3u);
   EXPECT_NE(log.failure->find("step 3"), std::string::npos) << *log.failure;

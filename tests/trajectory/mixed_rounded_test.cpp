@@ -7,11 +7,12 @@
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 #include "trajectory/mixed.hpp"
+#include "trajectory/path_fixtures.hpp"
 
 namespace wmr {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 constexpr double kCornerWindow = 0.7;  // T [s], the rounded turn centred on each corner time
 
 MixedTrajectory shipped(const char* file) {
@@ -19,7 +20,7 @@ MixedTrajectory shipped(const char* file) {
   return MixedTrajectory(std::get<MixedParams>(s.trajectory));
 }
 
-double direction(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+using test::direction;
 
 // The reference's turn rate [rad/s]: (v x a) / |v|^2.
 double turn_rate(const ReferenceSample& r) {
@@ -47,7 +48,7 @@ TEST(MixedRounded, TurnRateStaysWithinHalfTheWheelSpeedHeadroom) {
   }
   EXPECT_LE(largest, max_turn_rate);
   // The tightest turn is corner + left arc: pi / (2 T) + 0.157 rad/s.
-  EXPECT_NEAR(largest, kPi / (2 * kCornerWindow) + kPi / 20, 1e-9);
+  EXPECT_NEAR(largest, pi / (2 * kCornerWindow) + pi / 20, 1e-9);
   EXPECT_LE((speed + 0.5 * b * largest) / r, omega_max);
   // Its curvature bound: a radius of at least v / max_turn_rate = 0.1 m.
   EXPECT_GE(speed / largest, speed / max_turn_rate);
@@ -63,8 +64,8 @@ TEST(MixedRounded, PassesTheSharpCornersAtTheirTimes) {
   const MixedTrajectory rounded = shipped("mixed_rounded.yaml");
   EXPECT_TRUE(rounded.corner_times().empty());
   const double speed = sharp.at(0.0).velocity.norm();
-  const double corner_rate = kPi / (2 * kCornerWindow);                      // w_c [rad/s]
-  const double shift = 8 * (speed / corner_rate) * (1 - std::cos(kPi / 8));  // 0.068 m
+  const double corner_rate = pi / (2 * kCornerWindow);                      // w_c [rad/s]
+  const double shift = 8 * (speed / corner_rate) * (1 - std::cos(pi / 8));  // 0.068 m
   int k = 0;
   for (const double corner : sharp.corner_times()) {
     ++k;
@@ -85,7 +86,7 @@ TEST(MixedRounded, PassesTheSharpCornersAtTheirTimes) {
   const double first = sharp.corner_times().front();
   const double corner_radius = speed / corner_rate;
   const double mid_turn =
-      corner_radius * std::hypot(std::sin(kPi / 4) - kPi / 4, 1 - std::cos(kPi / 4));
+      corner_radius * std::hypot(std::sin(pi / 4) - pi / 4, 1 - std::cos(pi / 4));
   EXPECT_NEAR((rounded.at(first).position - sharp.at(first).position).norm(), mid_turn, 1e-3);
 }
 

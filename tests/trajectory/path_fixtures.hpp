@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 #include "core/types.hpp"
@@ -9,6 +10,9 @@ namespace wmr::test {
 
 // Compiled optimised (tests/CMakeLists.txt), unlike the test files: the scans are the slow part
 // of the tests that use them.
+
+/// The direction [rad] of a vector in the plane.
+inline double direction(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
 /// The distance [m] from `point` to `path` by a plain scan of every segment: the answer the
 /// pruned tree search must give.
