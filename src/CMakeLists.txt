@@ -40,6 +40,10 @@ add_library(wmr_core STATIC
   core/stop.cpp
   core/text.cpp
   model/deep_stack.cpp
+  model/drive_joints.cpp
+  model/fixed_links.cpp
+  model/mesh_paths.cpp
+  model/model_error.cpp
   model/standing_pose.cpp
   model/static_load.cpp
   model/robot_description.cpp

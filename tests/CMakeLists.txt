@@ -41,6 +41,7 @@ wmr_test_program(wmr_core_tests
     core/progress_test.cpp
     core/text_test.cpp
     core/utf8_test.cpp
+    model/published_robots_test.cpp
     model/static_load_test.cpp
     model/urdf_loader_test.cpp
     model/xml_depth_test.cpp
@@ -87,6 +88,7 @@ set(wmr_experiment_test_sources
   apps/hostile_input_test.cpp
   apps/interrupt_test.cpp
   apps/output_safety_test.cpp
+  apps/published_robot_run_test.cpp
   plot/gnuplot_test.cpp)
 set(wmr_experiment_test_libraries wmr_cli wmr_plot)
 if(TARGET PkgConfig::stb)

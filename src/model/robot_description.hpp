@@ -8,21 +8,25 @@
 
 namespace wmr {
 
-/// A primitive shape of a link, placed in the link's frame.
+/// A shape of a link, placed in the link's frame: a primitive, or (visuals only) a mesh file.
 struct ShapeDescription {
-  enum class Kind { kBox, kCylinder, kSphere };
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
   Kind kind = Kind::kBox;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // link frame to shape frame
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();        // [m], full edge lengths
   double radius = 0.0;                                       // [m], cylinder and sphere
   double length = 0.0;                                       // [m], cylinder, along its z
   Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1.0};                  // visual colour
+  std::string mesh_uri;                                  // the mesh's filename as the URDF has it
+  std::filesystem::path mesh_file;                       // where it was found; empty if nowhere
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  // per axis, mesh units to metres
 };
 
 /// One rigid link: mass properties and shapes, all in the link frame.
 struct LinkDescription {
   std::string name;
-  double mass = 0.0;                                                  // [kg]
+  int line = 0;       // of its <link> element in the URDF, 0 where unknown
+  double mass = 0.0;  // [kg]
   Eigen::Isometry3d inertial_origin = Eigen::Isometry3d::Identity();  // link frame to COM frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();                  // [kg m^2], about the COM
   std::vector<ShapeDescription> visuals;
@@ -42,6 +46,15 @@ struct JointDescription {
   double max_velocity = 0.0;                                 // [rad/s], 0 when not given
   double damping = 0.0;                                      // [N m s/rad]
   double friction = 0.0;                                     // [N m]
+  int line = 0;  // of its <joint> element in the URDF, 0 where unknown
+};
+
+/// A link the loader merged into another across a fixed joint: a frame (base_footprint,
+/// imu_link) or a part welded to its parent, as Gazebo and MuJoCo merge them.
+struct MergedLink {
+  std::string name;
+  std::string into;   // the link that now carries its mass and shapes
+  double mass = 0.0;  // [kg], what it brought
 };
 
 /// The two motorised wheels and what the controller needs of them.
@@ -62,6 +75,9 @@ struct RobotDescription {
   std::vector<LinkDescription> links;
   std::vector<JointDescription> joints;  // joints[i] has links[i + 1] as its child
   DriveDescription drive;
+  std::vector<MergedLink> merged;  // in the order of the file's tree
+  // What the loader read but does not use, or took a default for, one sentence each.
+  std::vector<std::string> notes;
 
   /// Index of the link called `name`, if there is one.
   std::optional<std::size_t> link_index(const std::string& name) const;
@@ -84,22 +100,37 @@ inline constexpr std::size_t kMaxXmlDepth = 64;
 inline constexpr std::size_t kMaxUrdfLinks = 1000;
 inline constexpr std::size_t kMaxUrdfTreeDepth = 90;
 
-/// The names of the two driven wheel joints.
+/// The names of the two driven wheel joints; where neither is given, the two wheels are
+/// found by their place (find_drive_joints in model/drive_joints.hpp).
 struct DriveJointNames {
-  std::string left = "left_wheel_joint";
-  std::string right = "right_wheel_joint";
+  std::optional<std::string> left;
+  std::optional<std::string> right;
+};
+
+/// How a URDF is read besides its text.
+struct UrdfOptions {
+  DriveJointNames drive;
+  // Folders where `package://NAME/...` meshes are looked for, as ROS_PACKAGE_PATH's: a
+  // package is the folder NAME in one of them, or one of them called NAME.
+  std::vector<std::filesystem::path> package_path;
+  // The folder relative mesh paths start from; load_robot_description takes the file's.
+  std::filesystem::path base_dir;
 };
 
 /// Reads a URDF file into a RobotDescription and checks it can be driven as a differential
-/// drive: a tree of revolute, continuous and fixed joints; positive masses and inertias; two
-/// wheel joints on the root link turning about its y axis, with effort limits and round
-/// collision shapes of one radius. Throws InputError naming the file, the line and the element.
+/// drive: a tree of revolute, continuous and fixed joints; every link joined by a fixed joint
+/// merged into its parent, so that the root becomes the chassis; positive masses and
+/// inertias; two wheel joints on the chassis turning about its y axis, with round collision
+/// shapes of one radius. Throws InputError naming the file, the line and the element.
 RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
-                                        const DriveJointNames& drive = {});
+                                        UrdfOptions options = {});
 
 /// The same for URDF text in memory; `display_name` names it in messages.
 RobotDescription parse_robot_description(const std::string& urdf_text,
                                          const std::string& display_name,
-                                         const DriveJointNames& drive = {});
+                                         const UrdfOptions& options = {});
+
+/// The package path of the environment: ROS_PACKAGE_PATH's folders, in order.
+std::vector<std::filesystem::path> ros_package_path();
 
 }  // namespace wmr

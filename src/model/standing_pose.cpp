@@ -26,6 +26,8 @@ double lowest_point(const ShapeDescription& shape, const Eigen::Isometry3d& pose
       }
       return low;
     }
+    case ShapeDescription::Kind::kMesh:  // visuals only: the loader keeps no collision mesh
+      break;
   }
   return centre.z();
 }

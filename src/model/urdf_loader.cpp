@@ -17,6 +17,9 @@
 #include "core/text.hpp"
 #include "core/utf8.hpp"
 #include "model/deep_stack.hpp"
+#include "model/drive_joints.hpp"
+#include "model/fixed_links.hpp"
+#include "model/mesh_paths.hpp"
 #include "model/robot_description.hpp"
 #include "model/urdf_parse.hpp"
 #include "model/urdf_xml.hpp"
@@ -69,6 +72,9 @@ class Checker {
   [[noreturn]] void fail(const std::string& problem) const {
     throw InputError(file_ + ": " + problem);
   }
+  int line(const std::string& kind, const std::string& name) const {
+    return lines_.line(kind, name);
+  }
 
  private:
   std::string file_;
@@ -119,9 +125,18 @@ ShapeDescription to_shape(const urdf::GeometrySharedPtr& geometry, const urdf::P
       }
       break;
     }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(*geometry);
+      shape.kind = ShapeDescription::Kind::kMesh;
+      shape.mesh_uri = mesh.filename;
+      shape.mesh_scale = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
+      if (!(shape.mesh_scale.minCoeff() > 0.0)) {
+        check.fail("link", link, std::string(role) + " mesh scale must be positive");
+      }
+      break;
+    }
     default:
-      check.fail("link", link,
-                 std::string(role) + " meshes are not supported; use box, cylinder or sphere");
+      check.fail("link", link, std::string(role) + " geometry of an unknown kind");
   }
   return shape;
 }
@@ -198,13 +213,16 @@ void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
                  const Checker& check) {
   LinkDescription out;
   out.name = link->name;
+  out.line = check.line("link", link->name);
   if (link->inertial) {
     out.mass = link->inertial->mass;
     out.inertial_origin = to_isometry(link->inertial->origin);
     const urdf::Inertial& i = *link->inertial;
     out.inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+    // A link without <inertial>, or with a zero one, is a frame, merged away if it is fixed
+    // (merge_fixed_links); one with a mass must be a real body whatever becomes of it.
+    if (out.mass != 0.0 || !out.inertia.isZero(0.0)) check_inertia(out, check);
   }
-  check_inertia(out, check);
   for (const auto& visual : link->visual_array) {
     ShapeDescription shape =
         to_shape(visual->geometry, visual->origin, link->name, "visual", check);
@@ -215,6 +233,12 @@ void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
     out.visuals.push_back(shape);
   }
   for (const auto& collision : link->collision_array) {
+    if (collision->geometry && collision->geometry->type == urdf::Geometry::MESH) {
+      robot.notes.push_back("link \"" + shown(link->name) +
+                            "\": its collision mesh is not used (the plants collide boxes, "
+                            "cylinders and spheres)");
+      continue;
+    }
     out.collisions.push_back(
         to_shape(collision->geometry, collision->origin, link->name, "collision", check));
   }
@@ -224,6 +248,7 @@ void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
     refuse_unsimulated(*joint, check);
     JointDescription j;
     j.name = joint->name;
+    j.line = check.line("joint", joint->name);
     switch (joint->type) {
       case urdf::Joint::REVOLUTE:
         j.type = JointDescription::Type::kRevolute;
@@ -264,75 +289,29 @@ void add_subtree(const urdf::LinkConstSharedPtr& link, RobotDescription& robot,
   }
 }
 
-// The radius of a wheel: its collision shape must be a sphere, or a cylinder whose axis is
-// the joint axis.
-double wheel_radius(const RobotDescription& robot, const JointDescription& joint,
-                    const Checker& check) {
-  const LinkDescription& wheel = robot.links[*robot.link_index(joint.child)];
-  if (wheel.collisions.empty())
-    check.fail("link", wheel.name, "a driven wheel needs a collision shape");
-  const ShapeDescription& shape = wheel.collisions.front();
-  if (shape.kind == ShapeDescription::Kind::kSphere) return shape.radius;
-  if (shape.kind == ShapeDescription::Kind::kCylinder) {
-    const Eigen::Vector3d cylinder_axis = shape.origin.linear() * Eigen::Vector3d::UnitZ();
-    if (std::abs(std::abs(cylinder_axis.dot(joint.axis)) - 1.0) > 1e-6) {
-      check.fail("link", wheel.name, "the wheel cylinder's axis is not the joint axis");
-    }
-    return shape.radius;
-  }
-  check.fail("link", wheel.name, "a driven wheel's collision shape must be a sphere or a cylinder");
+// Every link that moves must be a body: a frame link (no <inertial>) can only be merged.
+void check_bodies(const RobotDescription& robot, const Checker& check) {
+  for (const LinkDescription& link : robot.links) check_inertia(link, check);
 }
 
-void describe_drive(RobotDescription& robot, const DriveJointNames& names, const Checker& check) {
-  auto find_wheel = [&](const std::string& name, const char* side) {
-    const auto it = std::find_if(robot.joints.begin(), robot.joints.end(),
-                                 [&](const JointDescription& j) { return j.name == name; });
-    if (it == robot.joints.end()) {
-      check.fail(std::string("no ") + side + " wheel joint \"" + name + "\" (name it with robot." +
-                 side + "_wheel_joint)");
+// Each visual mesh found, or noted as missing (drawn as the link's collision shapes).
+void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
+  std::size_t missing = 0;
+  std::string first_missing;
+  for (LinkDescription& link : robot.links) {
+    for (ShapeDescription& shape : link.visuals) {
+      if (shape.kind != ShapeDescription::Kind::kMesh) continue;
+      shape.mesh_file = find_mesh(shape.mesh_uri, options.base_dir, options.package_path);
+      if (shape.mesh_file.empty() && missing++ == 0) first_missing = shape.mesh_uri;
     }
-    const JointDescription& j = *it;
-    if (j.type == JointDescription::Type::kFixed) {
-      check.fail("joint", j.name, "a driven wheel must be a continuous or revolute joint");
-    }
-    if (j.parent != robot.links.front().name) {
-      check.fail(
-          "joint", j.name,
-          "a driven wheel must hang from the root link \"" + robot.links.front().name + "\"");
-    }
-    const Eigen::Vector3d axis_in_root = j.origin.linear() * j.axis;
-    if (std::abs(std::abs(axis_in_root.y()) - 1.0) > 1e-6) {
-      check.fail("joint", j.name, "a driven wheel must turn about the chassis y axis");
-    }
-    if (!(j.effort > 0.0)) {
-      check.fail("joint", j.name, "a driven wheel needs <limit effort=...> greater than zero");
-    }
-    return static_cast<std::size_t>(it - robot.joints.begin());
-  };
-  DriveDescription& drive = robot.drive;
-  drive.left_joint = find_wheel(names.left, "left");
-  drive.right_joint = find_wheel(names.right, "right");
-  const JointDescription& left = robot.joints[drive.left_joint];
-  const JointDescription& right = robot.joints[drive.right_joint];
-  if (drive.left_joint == drive.right_joint)
-    check.fail("the left and right wheel joints are the same");
-  const Eigen::Vector3d left_centre = left.origin.translation();
-  const Eigen::Vector3d right_centre = right.origin.translation();
-  if (!(left_centre.y() > right_centre.y())) {
-    check.fail("joint", left.name, "the left wheel must be on the +y side of the right one");
   }
-  if (std::abs(left_centre.x() - right_centre.x()) > 1e-6 ||
-      std::abs(left_centre.z() - right_centre.z()) > 1e-6) {
-    check.fail("joint", left.name, "the two wheel centres must lie on one axle along y");
+  if (missing > 0) {
+    robot.notes.push_back(
+        std::to_string(missing) + " visual mesh" + (missing == 1 ? "" : "es") +
+        " not found (the first: " + shown(first_missing) +
+        "); frames draw those links' collision shapes (robot.mesh_path or ROS_PACKAGE_PATH "
+        "says where packages are)");
   }
-  const double r_left = wheel_radius(robot, left, check);
-  const double r_right = wheel_radius(robot, right, check);
-  if (std::abs(r_left - r_right) > 1e-9 * r_left) {
-    check.fail("link", left.child, "the two driven wheels must have the same radius");
-  }
-  drive.wheel_radius = r_left;
-  drive.track_width = left_centre.y() - right_centre.y();
-  drive.axle_midpoint = 0.5 * (left_centre + right_centre);
 }
 
 }  // namespace
@@ -345,7 +324,7 @@ std::size_t urdf_parse_stack_bytes(std::string_view urdf_text) {
 
 RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
                                            const std::string& display_name,
-                                           const DriveJointNames& drive) {
+                                           const UrdfOptions& options) {
   const ElementLines lines = checked_xml(urdf_text, display_name);
   const Checker check(display_name, lines);
   if (lines.links() > kMaxUrdfLinks) {
@@ -370,17 +349,20 @@ RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
   robot.name = model->getName();
   robot.source = display_name;
   add_subtree(model->getRoot(), robot, check);
-  describe_drive(robot, drive, check);
+  merge_fixed_links(robot);
+  check_bodies(robot, check);
+  describe_drive(robot, options.drive);
+  find_meshes(robot, options);
   return robot;
 }
 
 RobotDescription parse_urdf_on_deep_stack(const std::string& urdf_text,
                                           const std::string& display_name,
-                                          const DriveJointNames& drive) {
+                                          const UrdfOptions& options) {
   std::optional<RobotDescription> robot;
   try {
     run_with_stack(urdf_parse_stack_bytes(urdf_text),
-                   [&] { robot = parse_urdf_on_this_thread(urdf_text, display_name, drive); });
+                   [&] { robot = parse_urdf_on_this_thread(urdf_text, display_name, options); });
   } catch (const StackUnavailable& e) {
     throw InputError(shown(display_name, 200) +
                      ": no room for the stack its parse may need: " + e.what());
@@ -390,7 +372,7 @@ RobotDescription parse_urdf_on_deep_stack(const std::string& urdf_text,
 
 RobotDescription parse_robot_description(const std::string& urdf_text,
                                          const std::string& display_name,
-                                         const DriveJointNames& drive) {
+                                         const UrdfOptions& options) {
   const std::string name = shown(display_name, 200);
   const auto line_at = [&](std::size_t offset) {
     return std::to_string(line_of(urdf_text, offset));
@@ -418,13 +400,14 @@ RobotDescription parse_robot_description(const std::string& urdf_text,
   if (const auto line = line_nested_deeper_than(urdf_text, kMaxXmlDepth)) {
     throw nested_too_deep(name, static_cast<long>(*line));
   }
-  return parse_urdf_on_deep_stack(urdf_text, display_name, drive);
+  return parse_urdf_on_deep_stack(urdf_text, display_name, options);
 }
 
 RobotDescription load_robot_description(const std::filesystem::path& urdf_file,
-                                        const DriveJointNames& drive) {
+                                        UrdfOptions options) {
+  if (options.base_dir.empty()) options.base_dir = urdf_file.parent_path();
   return parse_robot_description(read_text_file(urdf_file, kMaxUrdfBytes), urdf_file.string(),
-                                 drive);
+                                 options);
 }
 
 }  // namespace wmr

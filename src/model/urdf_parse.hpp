@@ -35,7 +35,7 @@ std::size_t urdf_parse_stack_bytes(std::string_view urdf_text);
 /// then urdfdom's and the loader's checks.
 RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
                                            const std::string& display_name,
-                                           const DriveJointNames& drive);
+                                           const UrdfOptions& options);
 
 /// parse_urdf_on_this_thread where urdf_parse_stack_bytes(urdf_text) of stack are sure to be
 /// there (run_with_stack: the calling thread when its stack has the room, else a thread of its
@@ -43,6 +43,6 @@ RobotDescription parse_urdf_on_this_thread(const std::string& urdf_text,
 /// TinyXML has parsed it, and cannot overflow the caller's stack.
 RobotDescription parse_urdf_on_deep_stack(const std::string& urdf_text,
                                           const std::string& display_name,
-                                          const DriveJointNames& drive);
+                                          const UrdfOptions& options);
 
 }  // namespace wmr

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/params.hpp"
+#include "model/model_error.hpp"
 #include "model/robot_description.hpp"
 
 namespace wmr {
@@ -122,14 +123,22 @@ struct PhysicsParams {
 };
 
 /// The torque limit [N m] of a drive wheel's motor: physics.wheel_effort, else the joint's
-/// URDF effort.
-inline double wheel_motor_effort(const JointDescription& joint, const PhysicsParams& physics) {
-  return physics.wheel_effort.value_or(joint.effort);
+/// URDF effort. Many published URDFs give none (TurtleBot3): then a physics plant cannot be
+/// built, and the InputError names the joint and the key that supplies the limit.
+inline double wheel_motor_effort(const RobotDescription& robot, const JointDescription& joint,
+                                 const PhysicsParams& physics) {
+  const double effort = physics.wheel_effort.value_or(joint.effort);
+  if (!(effort > 0.0)) {
+    refuse(robot, "joint", joint.name, joint.line,
+           "a driven wheel needs a torque limit for the physics plants' motors, and the URDF "
+           "gives no <limit effort=...>; set physics.wheel_effort [N m]");
+  }
+  return effort;
 }
 
 /// The same for the robot's left drive wheel, which every plant's motors share with the right.
 inline double drive_wheel_effort(const RobotDescription& robot, const PhysicsParams& physics) {
-  return wheel_motor_effort(robot.joints[robot.drive.left_joint], physics);
+  return wheel_motor_effort(robot, robot.joints[robot.drive.left_joint], physics);
 }
 
 /// The most physics steps (settling included) one run of a physics plant may take: the

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "render/camera.hpp"
+#include "render/drawn_shapes.hpp"
 #include "render/overlay.hpp"
 #include "render/png.hpp"
 #include "render/scene_renderer.hpp"
@@ -187,7 +188,7 @@ double footprint_radius(const RobotDescription& model) {
   const std::vector<Eigen::Isometry3d> poses = model.link_poses(Eigen::Isometry3d::Identity(), {});
   double radius = 0.0;
   for (std::size_t i = 0; i < model.links.size() && i < poses.size(); ++i) {
-    for (const ShapeDescription& shape : model.links[i].visuals) {
+    for (const ShapeDescription& shape : drawn_shapes(model.links[i])) {
       const Eigen::Vector3d centre = (poses[i] * shape.origin).translation();
       double extent = shape.radius;
       if (shape.kind == ShapeDescription::Kind::kBox) extent = 0.5 * shape.box_size.norm();

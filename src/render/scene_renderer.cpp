@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "render/drawn_shapes.hpp"
 #include "render/font.hpp"
 #include "render/overlay.hpp"
 
@@ -133,7 +134,7 @@ void draw_robot(const RobotInScene& robot) {
   const std::vector<Eigen::Isometry3d> poses =
       robot.model->link_poses(robot.state.root, robot.state.joints);
   for (std::size_t i = 0; i < robot.model->links.size(); ++i) {
-    for (const ShapeDescription& shape : robot.model->links[i].visuals) {
+    for (const ShapeDescription& shape : drawn_shapes(robot.model->links[i])) {
       glPushMatrix();
       multiply(poses[i] * shape.origin);
       if (robot.body_colour && shape.kind == ShapeDescription::Kind::kBox) {
@@ -151,6 +152,8 @@ void draw_robot(const RobotInScene& robot) {
           break;
         case ShapeDescription::Kind::kSphere:
           draw_sphere(shape.radius);
+          break;
+        case ShapeDescription::Kind::kMesh:  // drawn_shapes() has put primitives in its place
           break;
       }
       glPopMatrix();

@@ -14,6 +14,7 @@
 #include "core/read_file.hpp"
 #include "core/text.hpp"
 #include "core/utf8.hpp"
+#include "model/mesh_paths.hpp"
 #include "model/robot_description.hpp"
 #include "model/static_load.hpp"
 #include "scenario/samples_csv.hpp"
@@ -112,16 +113,29 @@ std::filesystem::path resolve_model(const std::string& model,
 void load_robot(YamlFields robot_fields, const std::filesystem::path& base_dir,
                 Scenario& scenario) {
   const RobotParams& params = scenario.robot_params;
-  const DriveJointNames joints{params.left_wheel_joint, params.right_wheel_joint};
+  const auto named = [](const std::string& name) {
+    return name.empty() ? std::nullopt : std::optional<std::string>(name);
+  };
+  UrdfOptions options;
+  options.drive = {named(params.left_wheel_joint), named(params.right_wheel_joint)};
+  for (const std::filesystem::path& folder : split_search_path(params.mesh_path)) {
+    options.package_path.push_back(folder.is_absolute() ? folder : base_dir / folder);
+  }
+  for (const std::filesystem::path& folder : ros_package_path()) {
+    options.package_path.push_back(folder);
+  }
   try {
     scenario.model = std::make_shared<const RobotDescription>(
-        load_robot_description(resolve_model(params.model, base_dir), joints));
+        load_robot_description(resolve_model(params.model, base_dir), options));
   } catch (const InputError& e) {
     if (!robot_fields.has("model")) throw;  // the default model: its own message says it all
     robot_fields.fail("model", e.what());
   }
   const DriveDescription& drive = scenario.model->drive;
   scenario.robot = {drive.wheel_radius, drive.track_width};
+  // The resolved scenario names the wheels it drives, found or named.
+  scenario.robot_params.left_wheel_joint = scenario.model->joints[drive.left_joint].name;
+  scenario.robot_params.right_wheel_joint = scenario.model->joints[drive.right_joint].name;
   // From here on the scenario names the file it loaded, so that its resolved copy runs anywhere.
   std::error_code ec;
   const std::filesystem::path loaded = std::filesystem::absolute(scenario.model->source, ec);
@@ -412,6 +426,14 @@ void fit_default_steps(const YAML::Node& root, Scenario& scenario) {
       [&](auto&... own) {
         const auto fit = [&](auto& settings) {
           using Settings = std::decay_t<decltype(settings)>;
+          const auto own_given = [&](const char* key) {
+            return given(Settings::kName.data(), key);
+          };
+          if constexpr (requires {
+                          settings.follow_robot(*scenario.model, scenario.physics, own_given);
+                        }) {
+            if (scenario.model) settings.follow_robot(*scenario.model, scenario.physics, own_given);
+          }
           if constexpr (requires { Settings::kStepKey; }) {
             if (!given(Settings::kName.data(), Settings::kStepKey.data())) {
               settings.step() =

@@ -49,8 +49,9 @@ struct RobotParams {
   std::string model = "models/diff_drive.urdf";
   std::optional<double> wheel_radius;  // [m], if given it must agree with the model
   std::optional<double> track_width;   // [m]
-  std::string left_wheel_joint = "left_wheel_joint";
-  std::string right_wheel_joint = "right_wheel_joint";
+  std::string left_wheel_joint;        // empty: the drive wheels found by their place
+  std::string right_wheel_joint;
+  std::string mesh_path;  // colon-separated folders where package:// meshes are looked for
   std::optional<double> motor_time_constant;  // [s], the kinematic plant's wheel lag
   CalibrationParams calibration;
 
@@ -70,8 +71,20 @@ struct RobotParams {
                             .doc = "b, restated: it must agree with the model",
                             .range = positive(),
                             .default_text = "the model's"});
-    v.field(s.left_wheel_joint, {.name = "left_wheel_joint", .doc = "the left driven joint"});
-    v.field(s.right_wheel_joint, {.name = "right_wheel_joint", .doc = "the right driven joint"});
+    v.field(s.left_wheel_joint,
+            {.name = "left_wheel_joint",
+             .doc = "the left driven joint; name both or neither",
+             .default_text = "found by place: the two round wheels on the chassis about its y "
+                             "axis, the left one on +y"});
+    v.field(s.right_wheel_joint, {.name = "right_wheel_joint",
+                                  .doc = "the right driven joint",
+                                  .default_text = "found by place"});
+    v.field(s.mesh_path,
+            {.name = "mesh_path",
+             .doc = "folders (colon-separated, relative ones from the scenario's) that hold the "
+                    "packages of package:// meshes, searched before ROS_PACKAGE_PATH; frames "
+                    "draw a mesh that is not found as its link's collision shapes",
+             .default_text = "none: ROS_PACKAGE_PATH, then the folders that hold the URDF"});
     v.field(s.motor_time_constant,
             {.name = "motor_time_constant",
              .unit = "s",

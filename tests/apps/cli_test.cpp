@@ -441,8 +441,8 @@ TEST(CliCompare, PlotsRunsWhoseCrossTrackIsAbsent) {
   if (!find_program("gnuplot")) GTEST_SKIP() << "no gnuplot";
   test::TempDir tmp;
   const CliResult r =
-      cli({"compare", centre_of_laps(tmp.path()), "--controllers", "carrot_iol,kanayama",
-           "--plant", "kinematic", "-q", "--out", (tmp / "o").string()});
+      cli({"compare", centre_of_laps(tmp.path()), "--controllers", "carrot_iol,kanayama", "--plant",
+           "kinematic", "-q", "--out", (tmp / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err.find("gnuplot failed"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(tmp / "o/cross_track_kinematic.png"));
@@ -610,7 +610,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "bad.urdf:1: XML error: Error reading end tag."},
         BadCall{"urdf_without_wheels",
                 {"validate", "@in/no_wheels.yaml"},
-                "no_wheels.urdf: no left wheel joint \"left_wheel_joint\""},
+                "no_wheels.urdf: found 0 of the two drive wheels"},
         BadCall{"compare_unknown_controller",
                 {"compare", scenario("line"), "--controllers", "carrot_iol,lqr", "--out", "@out/c"},
                 "--controllers: unknown controller \"lqr\""},

@@ -135,8 +135,9 @@ class HostileFiles {
                                          "link=\"left_wheel\"/><child link=\"base_link\"/>"
                                          "</joint>\n</robot>"));
     put("cycle.yaml", model_scenario("cycle.urdf"));
-    put("mesh.urdf", shipped_model_with("<geometry><box size=\"0.42 0.22 0.10\"/></geometry>",
-                                        "<geometry><mesh filename=\"missing.stl\"/></geometry>"));
+    put("mesh.urdf",
+        shipped_model_with("<geometry><box size=\"0.42 0.22 0.10\"/></geometry>",
+                           "<geometry><mesh filename=\"base.stl\" scale=\"0 1 1\"/></geometry>"));
     put("mesh.yaml", model_scenario("mesh.urdf"));
     put("massless_wheel.urdf", shipped_model_with("<mass value=\"0.5\"/>", "<mass value=\"0\"/>"));
     put("massless_wheel.yaml", model_scenario("massless_wheel.urdf"));
@@ -339,8 +340,8 @@ std::vector<Hostile> hostile_inputs() {
       {"urdf_without_links",
        {"no_links.yaml", "no_links.urdf: URDF error: No link elements found"}},
       {"urdf_with_a_cycle", {"cycle.yaml", "cycle.urdf: URDF error: "}},
-      {"urdf_with_a_missing_mesh",
-       {"mesh.yaml", "link \"base_link\": visual meshes are not supported"}},
+      {"urdf_with_a_flat_mesh",
+       {"mesh.yaml", "link \"base_link\": visual mesh scale must be positive"}},
       {"urdf_with_a_massless_wheel",
        {"massless_wheel.yaml", "link \"left_wheel\": mass must be positive, got 0"}},
       {"urdf_with_a_wheel_on_the_wrong_axis",

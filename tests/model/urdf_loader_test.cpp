@@ -81,9 +81,9 @@ std::string robot_text(const std::string& left_joint_extra = "",
          wheel("right_wheel", right_name, "-0.15", "0 1 0") + "</robot>\n";
 }
 
-std::string urdf_error(const std::string& text) {
+std::string urdf_error(const std::string& text, const UrdfOptions& options = {}) {
   try {
-    parse_robot_description(text, "m.urdf");
+    parse_robot_description(text, "m.urdf", options);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -107,18 +107,25 @@ TEST(UrdfLoader, BadModelsNameTheFileLineAndElement) {
             "m.urdf:6: link \"left_wheel\": mass must be positive, got -1");
   EXPECT_EQ(urdf_error(robot_text("", "0.5", "<sphere radius=\"0\"/>")),
             "m.urdf:6: link \"left_wheel\": collision sphere radius must be positive");
+  // A collision mesh is not used (the robot's notes say so), which leaves this wheel none.
   EXPECT_EQ(urdf_error(robot_text("", "0.5", "<mesh filename=\"wheel.stl\"/>")),
-            "m.urdf:6: link \"left_wheel\": collision meshes are not supported; use box, "
-            "cylinder or sphere");
+            "m.urdf:6: link \"left_wheel\": a driven wheel needs a collision shape");
   EXPECT_EQ(urdf_error(robot_text("", "0.5", "<box size=\"0.1 0.1 0.1\"/>")),
             "m.urdf:6: link \"left_wheel\": a driven wheel's collision shape must be a sphere or "
             "a cylinder");
   EXPECT_EQ(urdf_error(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "1 0 0")),
             "m.urdf:10: joint \"left_wheel_joint\": a driven wheel must turn about the chassis y "
             "axis");
-  EXPECT_EQ(urdf_error(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "0 1 0", "wheel_2")),
-            "m.urdf: no right wheel joint \"right_wheel_joint\" (name it with "
-            "robot.right_wheel_joint)");
+  UrdfOptions named;
+  named.drive = {"left_wheel_joint", "right_wheel_joint"};
+  EXPECT_EQ(
+      urdf_error(robot_text("", "0.5", "<sphere radius=\"0.1\"/>", "0 1 0", "wheel_2"), named),
+      "m.urdf: no right wheel joint \"right_wheel_joint\" (name it with "
+      "robot.right_wheel_joint)");
+  named.drive.right = std::nullopt;
+  EXPECT_EQ(urdf_error(robot_text(), named),
+            "m.urdf: robot.right_wheel_joint is not given: name both drive wheels, or neither "
+            "to have them found by their place");
   EXPECT_EQ(urdf_error(robot_text("<dynamics damping=\"-1\"/>")),
             "m.urdf:10: joint \"left_wheel_joint\": limits and dynamics must not be negative");
 }
@@ -242,7 +249,8 @@ TEST(UrdfLimits, RefusesATreeDeeperThanTheLimitBeforeRecursing) {
   EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth + 1)),
             "deep.urdf:93: link \"l90\": the tree of links is deeper than 90 levels");
   // At the limit the loader goes on, to the next problem: this chain has no wheels.
-  EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth)).find("deep.urdf: no left wheel joint"), 0u);
+  EXPECT_EQ(load_error(chain_urdf(kMaxUrdfTreeDepth)).find("deep.urdf: found 0 of the two drive"),
+            0u);
 }
 
 TEST(UrdfLimits, RefusesXmlNestedDeeperThanTheLimit) {

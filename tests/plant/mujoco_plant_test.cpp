@@ -294,9 +294,9 @@ TEST(Mjcf, HostileNamesReachMujocoUnchanged) {
     urdf = replaced(urdf, "\"" + std::string(name) + "\"",
                     "\"" + std::string(name) + "&quot;/&gt;&lt;body name=&quot;x&amp;'\"");
   }
-  const DriveJointNames drive_names{"left_wheel_joint\"/><body name=\"x&'",
-                                    "right_wheel_joint\"/><body name=\"x&'"};
-  const RobotDescription robot = parse_robot_description(urdf, "hostile.urdf", drive_names);
+  UrdfOptions options;
+  options.drive = {"left_wheel_joint\"/><body name=\"x&'", "right_wheel_joint\"/><body name=\"x&'"};
+  const RobotDescription robot = parse_robot_description(urdf, "hostile.urdf", options);
   ASSERT_EQ(robot.links[0].name, "base_link\"/><body name=\"x&'");
   const std::string mjcf = robot_mjcf(robot, PhysicsParams{}, MujocoParams{});
   EXPECT_EQ(mjcf.find("\"/><body"), std::string::npos);

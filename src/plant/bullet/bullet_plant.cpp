@@ -14,6 +14,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/angles.hpp"
 #include "core/diff_drive.hpp"
@@ -238,6 +239,8 @@ btCollisionShape* World::make_shape(const ShapeDescription& s) {
     case ShapeDescription::Kind::kSphere:
       shape = std::make_unique<btSphereShape>(s.radius);
       break;
+    case ShapeDescription::Kind::kMesh:  // visuals only: the loader keeps no collision mesh
+      throw std::logic_error("a collision mesh reached the Bullet plant");
   }
   shapes.push_back(std::move(shape));
   return shapes.back().get();
@@ -306,7 +309,7 @@ void World::add_joint_constraints(const RobotDescription& robot, const PhysicsPa
     Motor& m = motors[static_cast<std::size_t>(wheel)];
     m.link = static_cast<int>(*robot.link_index(joint.child)) - 1;
     // The motor's impulse limit is per step: torque times the step.
-    m.max_impulse = wheel_motor_effort(joint, physics) * physics.dt;
+    m.max_impulse = wheel_motor_effort(robot, joint, physics) * physics.dt;
     m.motor = std::make_unique<btMultiBodyJointMotor>(body.get(), m.link, 0, 0.0, m.max_impulse);
     world.addMultiBodyConstraint(m.motor.get());
   };

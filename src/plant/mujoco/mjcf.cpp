@@ -1,6 +1,7 @@
 #include "plant/mujoco/mjcf.hpp"
 
 #include <Eigen/Geometry>
+#include <stdexcept>
 #include <vector>
 
 #include "core/format.hpp"
@@ -123,6 +124,8 @@ void write_geom(MjcfWriter& w, const ShapeDescription& shape, double sliding,
       w.attribute("type", "sphere");
       w.attribute("size", {shape.radius});
       break;
+    case ShapeDescription::Kind::kMesh:  // visuals only: the loader keeps no collision mesh
+      throw std::logic_error("a collision mesh reached the MJCF writer");
   }
   w.placement(shape.origin);
   w.attribute("friction", {sliding, physics.spinning_friction, physics.rolling_friction});
@@ -197,7 +200,7 @@ void write_actuators(MjcfWriter& w, const RobotDescription& robot, const Physics
   w.text() += "<actuator>\n";
   for (const std::size_t j : {robot.drive.left_joint, robot.drive.right_joint}) {
     const JointDescription& joint = robot.joints[j];
-    const double effort = wheel_motor_effort(joint, physics);  // [N m]
+    const double effort = wheel_motor_effort(robot, joint, physics);  // [N m]
     w.text() += "<velocity";
     w.attribute("name", joint.name);
     w.attribute("joint", joint.name);

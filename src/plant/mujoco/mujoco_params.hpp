@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string_view>
 
@@ -33,6 +34,24 @@ constexpr auto enum_names(MujocoCone) {
 /// the corners, and MuJoCo's default step is cut to what a sliding wheel's servo needs
 /// (docs/physics-mujoco.md).
 inline constexpr double kSlidingFrictionMargin = 1.5;
+
+/// The wheel servo's time constant on a gripping wheel the default wheel_kv aims at [s]: what
+/// the default 15 N m s/rad gives the shipped robot or less (1.9 ms there), so that a light
+/// robot's servo is as stiff for its mass as the shipped robot's is for its own.
+inline constexpr double kServoTimeConstant = 0.0015;
+
+/// The default wheel_kv is at least this many times the drive joints' URDF damping, so that
+/// the servo's speed droops by 1 % or less (ros2_control's diffbot has 0.2 N m s/rad).
+inline constexpr double kServoOverDamping = 100.0;
+
+/// Below this Euler step [s] a run crawls (a 40 s run needs 400,000 steps or more); where the
+/// robot's wheels would force the default step below it, the default integrator is implicit.
+inline constexpr double kSlowestEulerStep = 1e-4;
+
+/// The implicit integrator's default step [s] where a wheel may slide: on the TurtleBot3
+/// Burger's circle it stays within 0.5 mm RMS of Euler at 0.05 ms, where 2.5 ms is 10 mm off
+/// (measured 2026-12-24, docs/your-robot.md).
+inline constexpr double kImplicitSlidingStep = 0.0005;
 
 /// Settings of the MuJoCo plant that have no Bullet counterpart (scenario key `mujoco`). The
 /// rest (gravity, friction, settling, feedback, fault limits) come from `physics`. The
@@ -74,23 +93,72 @@ struct MujocoParams {
   /// times, 0.6 mm at 1.8 times (the default friction). Below kSlidingFrictionMargin times the
   /// limit, the step is cut to 3/4 of the free wheel's stability limit, which stays within 2 mm
   /// of the 0.1 ms run at every friction.
+  /// With the implicit integrator, the servo's feedback is stable at any step, and a wheel
+  /// that may slide gets kImplicitSlidingStep.
   double default_step(const RobotDescription* robot, const PhysicsParams& physics) const {
     constexpr double kShareOfStabilityLimit = 0.75;
     const double preferred = MujocoParams{}.timestep;
-    // Values that the checks after this refuse leave the default for them to name.
-    if (!robot || !(physics.friction >= 0.0) || !(wheel_kv > 0.0)) return preferred;
-    const double effort = drive_wheel_effort(*robot, physics);
-    double grip_limit = 0.0;
-    try {
-      grip_limit = grip_limit_friction(*robot, physics.gravity, effort);
-    } catch (const std::logic_error&) {
-      return preferred;  // no contact behind the axle: no prediction; the slip warning remains
+    if (!robot || !(wheel_kv > 0.0)) return preferred;
+    const bool sliding = may_slide(*robot, physics);
+    if (integrator == MujocoIntegrator::kImplicit) {
+      return sliding ? kImplicitSlidingStep : preferred;
     }
-    if (!(physics.friction < kSlidingFrictionMargin * grip_limit)) return preferred;
-    const double wheel_inertia = std::min(axle_inertia(*robot, robot->drive.left_joint),
-                                          axle_inertia(*robot, robot->drive.right_joint));
-    const double stable = 2.0 * wheel_inertia / wheel_kv;  // [s]
+    // A gripping wheel's servo drives the robot too; a sliding one its own inertia only.
+    const double driven = sliding ? free_wheel_inertia(*robot) : gripping_inertia(*robot);
+    const double stable = 2.0 * driven / wheel_kv;  // [s]
     return std::min(preferred, kShareOfStabilityLimit * stable);
+  }
+
+  /// The defaults that follow the robot, for the keys the scenario leaves out (`given` says
+  /// which it sets): wheel_kv is min(15, J / kServoTimeConstant) for the inertia J a gripping
+  /// wheel drives (its own about the axle and half the robot's mass at r), so that a 28 g
+  /// TurtleBot3 wheel gets 0.41 and the shipped robot keeps 15; and the integrator is implicit
+  /// where Euler would need a step below kSlowestEulerStep.
+  template <class Given>
+  void follow_robot(const RobotDescription& robot, const PhysicsParams& physics,
+                    const Given& given) {
+    if (!given("wheel_kv")) {
+      const double gripping = gripping_inertia(robot);
+      if (std::isfinite(gripping) && gripping > 0.0) {
+        wheel_kv = std::min(MujocoParams{}.wheel_kv, gripping / kServoTimeConstant);
+      }
+      // A velocity servo loses kv / (kv + c) of its speed to a joint damping c, which a drive
+      // that holds its speed (Bullet's motor, a real wheel's speed loop) does not.
+      const double damping = std::max(robot.joints[robot.drive.left_joint].damping,
+                                      robot.joints[robot.drive.right_joint].damping);
+      wheel_kv = std::max(wheel_kv, kServoOverDamping * damping);
+    }
+    if (!given("integrator") && !given("timestep") &&
+        default_step(&robot, physics) < kSlowestEulerStep) {
+      integrator = MujocoIntegrator::kImplicit;
+    }
+  }
+
+  /// Below kSlidingFrictionMargin times the wheels' grip limit, a wheel may slide in the
+  /// corners (and its servo then drives only the wheel's own inertia).
+  static bool may_slide(const RobotDescription& robot, const PhysicsParams& physics) {
+    // Values that the checks after this refuse leave the default for them to name.
+    if (!(physics.friction >= 0.0)) return false;
+    const double effort =
+        physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
+    if (!(effort > 0.0)) return false;
+    try {
+      return physics.friction <
+             kSlidingFrictionMargin * grip_limit_friction(robot, physics.gravity, effort);
+    } catch (const std::logic_error&) {
+      return false;  // no contact behind the axle: no prediction; the slip warning remains
+    }
+  }
+
+  /// [kg m^2] about a wheel's axle: its own, and half the robot's mass at the wheel radius.
+  static double gripping_inertia(const RobotDescription& robot) {
+    const double r = robot.drive.wheel_radius;
+    return free_wheel_inertia(robot) + 0.5 * robot.total_mass() * r * r;
+  }
+
+  static double free_wheel_inertia(const RobotDescription& robot) {
+    return std::min(axle_inertia(robot, robot.drive.left_joint),
+                    axle_inertia(robot, robot.drive.right_joint));
   }
 
   template <class S, class V>

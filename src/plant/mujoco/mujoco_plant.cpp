@@ -177,9 +177,9 @@ class MujocoEngine final : public RigidBodyEngine {
     }
     // robot_mjcf writes the left wheel's motor first.
     motors_[static_cast<std::size_t>(Wheel::kLeft)] = {
-        0, wheel_motor_effort(robot.joints[robot.drive.left_joint], physics)};
+        0, wheel_motor_effort(robot, robot.joints[robot.drive.left_joint], physics)};
     motors_[static_cast<std::size_t>(Wheel::kRight)] = {
-        1, wheel_motor_effort(robot.joints[robot.drive.right_joint], physics)};
+        1, wheel_motor_effort(robot, robot.joints[robot.drive.right_joint], physics)};
   }
 
   double step_size() const override { return timestep_; }

@@ -1,0 +1,79 @@
+// A published robot (the TurtleBot3s, tests/robots/README.md) runs on every plant as wmr
+// ships it: the physics robots track as the ideal one does, and the two engines agree.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "apps/in_process_cli.hpp"
+#include "test_support.hpp"
+
+namespace wmr {
+namespace {
+
+using test::cli;
+using test::CliResult;
+
+// scenarios/turtlebot3_circle.yaml on `model`, every plant: summary.json.
+nlohmann::json circle_run(const std::string& model, const test::TempDir& tmp) {
+  const CliResult r = cli(
+      {"run", (test::source_dir() / "scenarios/turtlebot3_circle.yaml").string(), "--plant", "all",
+       "--no-plots", "-q", "--set", "robot.model=" + model, "--out", (tmp / "o").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no warning: no slip, no step the robot forces down
+  return nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+}
+
+// Within 2 cm RMS of the path after the transient on every plant, and the engines within
+// 1 cm RMS of each other. (ros2_control's diffbot is not here: on MuJoCo its first step
+// throws it off the ground, a known fault in docs/your-robot.md.)
+TEST(PublishedRobotRun, TurtleBotsTrackACircleOnEveryPlant) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  for (const std::string& model :
+       {(test::source_dir() / "models/turtlebot3_burger.urdf").string(),
+        (test::source_dir() / "tests/robots/turtlebot3_waffle.urdf").string()}) {
+    test::TempDir tmp;
+    const nlohmann::json summary = circle_run(model, tmp);
+    for (const char* plant : {"kinematic", "bullet", "mujoco"}) {
+      EXPECT_LT(summary["plants"][plant]["rms_cross_track_settled"].get<double>(), 0.02)
+          << model << " " << plant;
+    }
+    bool compared = false;
+    for (const auto& c : summary["comparisons"]) {
+      if (c["a"] == "bullet" && c["b"] == "mujoco") {
+        compared = true;
+        EXPECT_LT(c["rms_position_gap_settled"].get<double>(), 0.01) << model;
+      }
+    }
+    EXPECT_TRUE(compared) << model;
+  }
+}
+
+// The Burger's URDF gives its wheels no torque limit: a kinematic run needs none, a physics
+// run is refused up front, naming the joint, its line and the key that supplies one.
+TEST(PublishedRobotRun, AWheelWithoutAnEffortNamesTheKey) {
+  WMR_NEEDS_BULLET();
+  test::TempDir tmp;
+  test::write_text(tmp / "s.yaml",
+                   "duration: 2\ninitial_pose: [1, 0, 1.5708]\n"
+                   "robot: { model: " +
+                       (test::source_dir() / "models/turtlebot3_burger.urdf").string() +
+                       " }\ncontroller: { max_wheel_speed: 6.6 }\n"
+                       "trajectory: { type: circle, radius: 1.0, angular_speed: 0.15 }\n");
+  const CliResult kinematic = cli({"run", (tmp / "s.yaml").string(), "--plant", "kinematic",
+                                   "--no-plots", "-q", "--out", (tmp / "k").string()});
+  EXPECT_EQ(kinematic.code, 0) << kinematic.err;
+  const CliResult bullet = cli({"run", (tmp / "s.yaml").string(), "--plant", "bullet", "--no-plots",
+                                "-q", "--out", (tmp / "b").string()});
+  EXPECT_EQ(bullet.code, 2);
+  EXPECT_NE(bullet.err.find("turtlebot3_burger.urdf:"), std::string::npos) << bullet.err;
+  EXPECT_NE(bullet.err.find("joint \"wheel_left_joint\": a driven wheel needs a torque limit"),
+            std::string::npos)
+      << bullet.err;
+  EXPECT_NE(bullet.err.find("set physics.wheel_effort"), std::string::npos) << bullet.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "b"));
+}
+
+}  // namespace
+}  // namespace wmr

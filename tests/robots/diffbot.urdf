@@ -1,0 +1,107 @@
+<?xml version="1.0"?>
+<!--
+  ros2_control demo "diffbot" (example 2), copied unedited (below this comment) from ros-controls/ros2_control_demos (https://github.com/ros-controls/ros2_control_demos), example_2/description/urdf/diffbot.urdf.xacro and the files it includes, with the xacro macros expanded by hand.
+  Copyright its authors; licensed under the Apache License, Version 2.0
+  (models/licenses/Apache-2.0.txt).
+-->
+<!-- Basic differential drive mobile base (ros2_control_demos example_2, xacro expanded by hand) -->
+<robot name="diffdrive_robot">
+  <material name="black"><color rgba="0 0 0 1"/></material>
+  <material name="orange"><color rgba="1 0.3 0.1 1"/></material>
+  <material name="white"><color rgba="1 1 1 1"/></material>
+  <link name="base_link">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.05"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.05"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.3"/>
+      <inertia ixx="0.00031250000000000006" ixy="0.0" ixz="0.0"
+        iyy="0.00031250000000000006" iyz="0.0"
+        izz="0.0005"/>
+    </inertial>
+  </link>
+
+    <joint name="left_wheel_joint" type="continuous">
+      <parent link="base_link"/>
+      <child link="left_wheel"/>
+      <origin xyz="0 -0.05 -0.025" rpy="0 0 0"/>
+      <axis xyz="0 1 0"/>
+      <dynamics damping="0.2"/>
+    </joint>
+    <link name="left_wheel">
+      <collision>
+        <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+        <geometry><cylinder length="0.02" radius="0.015"/></geometry>
+      </collision>
+      <visual>
+        <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+        <geometry><cylinder length="0.02" radius="0.015"/></geometry>
+        <material name="black"/>
+      </visual>
+      <inertial>
+        <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+        <mass value="0.3"/>
+        <inertia ixx="2.6875e-05" ixy="0.0" ixz="0.0" iyy="2.6875e-05" iyz="0.0" izz="3.375e-05"/>
+      </inertial>
+    </link>
+
+    <joint name="right_wheel_joint" type="continuous">
+      <parent link="base_link"/>
+      <child link="right_wheel"/>
+      <origin xyz="0 0.05 -0.025" rpy="0 0 0"/>
+      <axis xyz="0 1 0"/>
+      <dynamics damping="0.2"/>
+    </joint>
+    <link name="right_wheel">
+      <collision>
+        <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+        <geometry><cylinder length="0.02" radius="0.015"/></geometry>
+      </collision>
+      <visual>
+        <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+        <geometry><cylinder length="0.02" radius="0.015"/></geometry>
+        <material name="black"/>
+      </visual>
+      <inertial>
+        <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
+        <mass value="0.3"/>
+        <inertia ixx="2.6875e-05" ixy="0.0" ixz="0.0" iyy="2.6875e-05" iyz="0.0" izz="3.375e-05"/>
+      </inertial>
+    </link>
+
+    <joint name="caster_frontal_wheel_joint" type="fixed">
+      <parent link="base_link"/>
+      <child link="caster_frontal_wheel"/>
+      <origin xyz="0.035 0 -0.025" rpy="0 0 0"/>
+    </joint>
+    <link name="caster_frontal_wheel">
+      <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.015"/></geometry></collision>
+      <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.015"/></geometry><material name="white"/></visual>
+      <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.1"/>
+        <inertia ixx="9.000000000000002e-06" ixy="0.0" ixz="0.0" iyy="9.000000000000002e-06" iyz="0.0" izz="9.000000000000002e-06"/></inertial>
+    </link>
+
+    <joint name="caster_rear_wheel_joint" type="fixed">
+      <parent link="base_link"/>
+      <child link="caster_rear_wheel"/>
+      <origin xyz="-0.035 0 -0.025" rpy="0 0 0"/>
+    </joint>
+    <link name="caster_rear_wheel">
+      <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.015"/></geometry></collision>
+      <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.015"/></geometry><material name="white"/></visual>
+      <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.1"/>
+        <inertia ixx="9.000000000000002e-06" ixy="0.0" ixz="0.0" iyy="9.000000000000002e-06" iyz="0.0" izz="9.000000000000002e-06"/></inertial>
+    </link>
+  <ros2_control name="DiffBot" type="system">
+    <hardware><plugin>ros2_control_demo_example_2/DiffBotSystemHardware</plugin></hardware>
+    <joint name="left_wheel_joint"><command_interface name="velocity"/><state_interface name="position"/><state_interface name="velocity"/></joint>
+    <joint name="right_wheel_joint"><command_interface name="velocity"/><state_interface name="position"/><state_interface name="velocity"/></joint>
+  </ros2_control>
+</robot>
