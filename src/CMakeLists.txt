@@ -83,6 +83,7 @@ add_library(wmr_core STATIC
   output/manifest.cpp
   output/output_dir.cpp
   output/resolved_scenario.cpp
+  output/robot_report.cpp
   output/run_files.cpp
 )
 add_dependencies(wmr_core wmr_git_commit)
@@ -147,7 +148,7 @@ foreach(plugin ${WMR_PLANT_PLUGINS} wmr_frames)
 endforeach()
 add_dependencies(wmr_experiment wmr_data)
 
-add_library(wmr_cli STATIC apps/cli.cpp apps/command_args.cpp apps/command_run.cpp
+add_library(wmr_cli STATIC apps/cli.cpp apps/command_args.cpp apps/command_inspect.cpp apps/command_run.cpp
                            apps/command_sweep.cpp apps/command_compare.cpp apps/console.cpp
                            apps/parse_messages.cpp apps/signals.cpp apps/frames_plugin.cpp)
 target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI11 wmr_warnings)

@@ -5,6 +5,7 @@
 
 #include "apps/command_args.hpp"
 #include "apps/command_compare.hpp"
+#include "apps/command_inspect.hpp"
 #include "apps/command_run.hpp"
 #include "apps/command_sweep.hpp"
 #include "apps/parse_messages.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 // Every subcommand's arguments, filled by CLI11's parse.
 struct CommandLine {
-  CommonArgs run_args, sweep_args, compare_args, validate_args;
+  CommonArgs run_args, sweep_args, compare_args, validate_args, inspect_args;
   SweepOptions sweep_options;
   std::string shard;
   // --param and --values, paired in order: the i-th --values lists the i-th key's values.
@@ -30,7 +31,7 @@ struct CommandLine {
   std::vector<std::string> controller_names{kControllerNames.begin(), kControllerNames.end()};
   bool markdown = false;
   CLI::App *run = nullptr, *sweep = nullptr, *compare = nullptr, *validate = nullptr,
-           *keys = nullptr;
+           *keys = nullptr, *inspect = nullptr;
 };
 
 void add_run_command(CLI::App& app, CommandLine& cl) {
@@ -126,6 +127,16 @@ void add_other_commands(CLI::App& app, CommandLine& cl) {
   add_scenario_options(*cl.validate, cl.validate_args);
   add_plant_option(*cl.validate, cl.validate_args);
   cl.validate->add_flag("--quiet,-q", cl.validate_args.quiet, "Print nothing on success");
+  cl.inspect = app.add_subcommand("inspect",
+                                  "Print what wmr makes of a robot: a URDF, or a scenario's robot");
+  cl.inspect->add_option("file", cl.inspect_args.scenario, "URDF (.urdf, .xml) or scenario file")
+      ->required()
+      ->type_name("FILE");
+  cl.inspect
+      ->add_option("--set", cl.inspect_args.sets,
+                   "Override a scenario key, e.g. physics.wheel_effort=1.4")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   cl.keys = app.add_subcommand(
       "keys", "List every scenario key with its type, unit, default, range and meaning");
   cl.keys->add_flag("--markdown", cl.markdown, "As the Markdown page docs/scenario-keys.md");
@@ -154,6 +165,7 @@ int dispatch(CommandLine& cl, std::ostream& out, std::ostream& err, const StopTo
     return command_sweep(cl.sweep_args, cl.sweep_options, cl.shard, out, err, stop);
   }
   if (*cl.compare) return command_compare(cl.compare_args, cl.controller_names, out, err, stop);
+  if (*cl.inspect) return command_inspect(cl.inspect_args, out, stop);
   if (*cl.keys) {
     const std::vector<KeyRow> rows = scenario_keys();
     out << (cl.markdown ? keys_markdown(rows) : keys_text(rows));
@@ -169,6 +181,7 @@ constexpr const char* kMainExamples = R"(Examples:
   wmr sweep scenarios/mixed.yaml --param controller.k_theta --values -1,-5,-10,-35
   wmr compare scenarios/circle.yaml --controllers carrot_iol,pure_pursuit
   wmr keys                                         every scenario key
+  wmr inspect models/turtlebot3_burger.urdf        what wmr makes of a robot
 See `wmr <command> --help` for a command's options.)";
 
 constexpr const char* kRunExamples = R"(Examples:
@@ -191,6 +204,10 @@ constexpr const char* kCompareExamples = R"(Examples:
 constexpr const char* kValidateExamples = R"(Example:
   wmr validate scenarios/mixed.yaml --set controller.rho=0.3)";
 
+constexpr const char* kInspectExamples = R"(Examples:
+  wmr inspect models/turtlebot3_burger.urdf --set physics.wheel_effort=1.4
+  wmr inspect scenarios/mixed.yaml)";
+
 constexpr const char* kKeysExamples = R"(Examples:
   wmr keys
   wmr keys --markdown > docs/scenario-keys.md)";
@@ -202,6 +219,7 @@ void add_examples(CLI::App& app, const CommandLine& cl) {
   cl.compare->footer(kCompareExamples);
   cl.validate->footer(kValidateExamples);
   cl.keys->footer(kKeysExamples);
+  cl.inspect->footer(kInspectExamples);
 }
 
 }  // namespace

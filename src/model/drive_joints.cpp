@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/format.hpp"
 #include "core/text.hpp"
 #include "model/model_error.hpp"
 
@@ -170,6 +171,15 @@ void describe_drive(RobotDescription& robot, const DriveJointNames& names) {
   if (std::abs(r_left - r_right) > 1e-9 * r_left) {
     refuse(robot, "link", left.child, child_of(robot, left).line,
            "the two driven wheels must have the same radius");
+  }
+  for (const JointDescription* wheel : {&left, &right}) {
+    if (wheel->damping > 0.0 || wheel->friction > 0.0) {
+      robot.notes.push_back("joint \"" + shown(wheel->name) + "\": its damping (" +
+                            format_number(wheel->damping) + " N m s/rad) and friction (" +
+                            format_number(wheel->friction) +
+                            " N m) are not simulated on a driven wheel: its motor holds the "
+                            "commanded speed, as a velocity-controlled drive does");
+    }
   }
   drive.wheel_radius = r_left;
   drive.track_width = left_centre.y() - right_centre.y();

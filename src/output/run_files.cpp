@@ -8,6 +8,7 @@
 #include "output/output_dir.hpp"
 #include "output/param_json.hpp"
 #include "output/resolved_scenario.hpp"
+#include "output/robot_report.hpp"
 #include "sim/engine_agreement.hpp"
 #include "sim/simulation.hpp"
 #include "version.hpp"
@@ -110,11 +111,10 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   json["overrides"] = std::move(overrides);
   json["controller"] = {{"type", scenario.controller.type},
                         {"gains", describe_gains(scenario.controller)}};
-  json["robot"] = {{"model", scenario.model->source.string()},
-                   {"wheel_radius", number(scenario.robot.wheel_radius)},
-                   {"track_width", number(scenario.robot.track_width)},
-                   {"controller_wheel_radius", number(scenario.controller_geometry.wheel_radius)},
-                   {"controller_track_width", number(scenario.controller_geometry.track_width)}};
+  // What wmr made of the robot (as `wmr inspect` prints it), and what the controller believes.
+  json["robot"] = robot_report_json(scenario);
+  json["robot"]["controller_wheel_radius"] = number(scenario.controller_geometry.wheel_radius);
+  json["robot"]["controller_track_width"] = number(scenario.controller_geometry.track_width);
   nlohmann::json parameters = nlohmann::json::object();
   JsonParams writer(parameters);
   Scenario::fields(scenario, writer);

@@ -2,6 +2,7 @@
 // ships it: the physics robots track as the ideal one does, and the two engines agree.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -73,6 +74,48 @@ TEST(PublishedRobotRun, AWheelWithoutAnEffortNamesTheKey) {
       << bullet.err;
   EXPECT_NE(bullet.err.find("set physics.wheel_effort"), std::string::npos) << bullet.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "b"));
+}
+
+// `wmr inspect` prints r and b as the URDF gives them, the links it merged, the wheels it
+// found, and what the MuJoCo plant's defaults became for this robot; summary.json's "robot"
+// holds the same.
+TEST(Inspect, NamesWhatItMakesOfTheBurger) {
+  const std::string burger = (test::source_dir() / "models/turtlebot3_burger.urdf").string();
+  const CliResult r = cli({"inspect", burger, "--set", "physics.wheel_effort=1.4"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("  r, b:         0.033 m, 0.16 m\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("chassis:      base_footprint (the robot 1.002 kg in all)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("base_link into base_footprint (0.8257"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("imu_link into base_footprint (a frame)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("left wheel:   wheel_left_joint -> wheel_left_link at y = 0.08 m"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("wheel effort: 1.4 N m (physics.wheel_effort)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("other links:  none that move"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("note: 4 visual meshes not found"), std::string::npos) << r.out;
+  // Without the key, it says what the physics plants will need.
+  const CliResult bare = cli({"inspect", burger});
+  EXPECT_NE(bare.out.find("none in the URDF: the physics plants need physics.wheel_effort"),
+            std::string::npos)
+      << bare.out;
+  // A scenario's robot: the shipped one, whose wheels are named as the shipped model names them.
+  const CliResult shipped =
+      cli({"inspect", (test::source_dir() / "scenarios/mixed.yaml").string()});
+  ASSERT_EQ(shipped.code, 0) << shipped.err;
+  EXPECT_NE(shipped.out.find("  r, b:         0.1 m, 0.3 m\n"), std::string::npos) << shipped.out;
+  EXPECT_NE(shipped.out.find("caster_fork (caster_swivel_joint)"), std::string::npos)
+      << shipped.out;
+}
+
+TEST(Inspect, ABadFileExitsTwoWithOneLine) {
+  test::TempDir tmp;
+  const CliResult r = cli({"inspect", (tmp / "missing.urdf").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("missing.urdf"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
 }
 
 }  // namespace

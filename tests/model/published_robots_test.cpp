@@ -63,9 +63,12 @@ TEST(PublishedRobots, DiffbotWheelsAreTakenByTheirPlace) {
   EXPECT_DOUBLE_EQ(robot.drive.wheel_radius, 0.015);
   EXPECT_NEAR(robot.drive.track_width, 0.1, 1e-12);
   EXPECT_EQ(robot.joints[robot.drive.left_joint].damping, 0.2);
-  ASSERT_FALSE(robot.notes.empty());
-  EXPECT_NE(robot.notes.back().find("\"right_wheel_joint\" is on the chassis's left"),
-            std::string::npos);
+  const auto noted = [&](const std::string& text) {
+    return std::any_of(robot.notes.begin(), robot.notes.end(),
+                       [&](const std::string& n) { return n.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(noted("\"right_wheel_joint\" is on the chassis's left"));
+  EXPECT_TRUE(noted("joint \"left_wheel_joint\": its damping (0.2 N m s/rad)"));
 }
 
 // Two 1 kg point-like cubes welded 0.5 m either side of a frame root: one body of 2 kg whose

@@ -140,14 +140,17 @@ struct BodyContext {
   std::size_t right_link = 0;
 };
 
-void write_joint(MjcfWriter& w, const JointDescription& joint) {
+// A drive wheel's URDF damping and friction are left to its motor's speed loop, as the
+// Bullet plant leaves them (docs/your-robot.md): a servo of finite gain would lose speed to
+// them that a drive holding its speed does not.
+void write_joint(MjcfWriter& w, const JointDescription& joint, bool driven) {
   if (joint.type == JointDescription::Type::kFixed) return;  // a body without joints is welded
   w.text() += "<joint";
   w.attribute("name", joint.name);
   w.attribute("type", "hinge");
   w.attribute("axis", {joint.axis.x(), joint.axis.y(), joint.axis.z()});
-  w.attribute("damping", {joint.damping});
-  w.attribute("frictionloss", {joint.friction});
+  w.attribute("damping", {driven ? 0.0 : joint.damping});
+  w.attribute("frictionloss", {driven ? 0.0 : joint.friction});
   w.text() += "/>\n";
 }
 
@@ -161,7 +164,8 @@ void write_body(MjcfWriter& w, const BodyContext& context, std::size_t link_inde
   } else {
     w.placement(context.robot.joints[link_index - 1].origin);
     w.text() += ">\n";
-    write_joint(w, context.robot.joints[link_index - 1]);
+    write_joint(w, context.robot.joints[link_index - 1],
+                link_index == context.left_link || link_index == context.right_link);
   }
   write_inertial(w, link);
   // The drive wheels and the chassis take the wheel friction, every other link the caster's,

@@ -40,10 +40,6 @@ inline constexpr double kSlidingFrictionMargin = 1.5;
 /// robot's servo is as stiff for its mass as the shipped robot's is for its own.
 inline constexpr double kServoTimeConstant = 0.0015;
 
-/// The default wheel_kv is at least this many times the drive joints' URDF damping, so that
-/// the servo's speed droops by 1 % or less (ros2_control's diffbot has 0.2 N m s/rad).
-inline constexpr double kServoOverDamping = 100.0;
-
 /// Below this Euler step [s] a run crawls (a 40 s run needs 400,000 steps or more); where the
 /// robot's wheels would force the default step below it, the default integrator is implicit.
 inline constexpr double kSlowestEulerStep = 1e-4;
@@ -122,11 +118,6 @@ struct MujocoParams {
       if (std::isfinite(gripping) && gripping > 0.0) {
         wheel_kv = std::min(MujocoParams{}.wheel_kv, gripping / kServoTimeConstant);
       }
-      // A velocity servo loses kv / (kv + c) of its speed to a joint damping c, which a drive
-      // that holds its speed (Bullet's motor, a real wheel's speed loop) does not.
-      const double damping = std::max(robot.joints[robot.drive.left_joint].damping,
-                                      robot.joints[robot.drive.right_joint].damping);
-      wheel_kv = std::max(wheel_kv, kServoOverDamping * damping);
     }
     if (!given("integrator") && !given("timestep") &&
         default_step(&robot, physics) < kSlowestEulerStep) {

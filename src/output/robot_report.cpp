@@ -1,0 +1,152 @@
+#include "output/robot_report.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/format.hpp"
+#include "core/text.hpp"
+#include "model/static_load.hpp"
+#include "output/param_json.hpp"
+
+namespace wmr {
+
+namespace {
+
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json wheel_json(const RobotDescription& robot, std::size_t joint) {
+  const JointDescription& j = robot.joints[joint];
+  const LinkDescription& wheel = robot.links[*robot.link_index(j.child)];
+  return {{"joint", j.name},
+          {"link", wheel.name},
+          {"y", finite_or_null(j.origin.translation().y())},
+          {"mass", finite_or_null(wheel.mass)},
+          {"axle_inertia", finite_or_null(axle_inertia(robot, joint))},
+          {"urdf_effort", j.effort > 0.0 ? nlohmann::json(j.effort) : nlohmann::json(nullptr)},
+          {"damping", j.damping},
+          {"friction", j.friction}};
+}
+
+// The load on a drive wheel at rest and the grip limit, or why they cannot be predicted.
+nlohmann::json grip_json(const Scenario& scenario) {
+  const RobotDescription& robot = *scenario.model;
+  nlohmann::json out = nlohmann::json::object();
+  try {
+    out["drive_wheel_load"] =
+        finite_or_null(static_drive_wheel_load(robot, scenario.physics.gravity));  // [N]
+    out["weight"] = finite_or_null(robot.total_mass() * scenario.physics.gravity);
+    const double effort =
+        scenario.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
+    out["grip_limit_friction"] =
+        effort > 0.0 ? finite_or_null(grip_limit_friction(robot, scenario.physics.gravity, effort))
+                     : nlohmann::json(nullptr);
+  } catch (const std::logic_error& e) {
+    out["unpredicted"] = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json robot_report_json(const Scenario& scenario) {
+  const RobotDescription& robot = *scenario.model;
+  nlohmann::json merged = nlohmann::json::array();
+  for (const MergedLink& m : robot.merged) {
+    merged.push_back({{"link", m.name}, {"into", m.into}, {"mass", m.mass}});
+  }
+  nlohmann::json others = nlohmann::json::array();
+  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+    if (j == robot.drive.left_joint || j == robot.drive.right_joint) continue;
+    others.push_back({{"joint", robot.joints[j].name}, {"link", robot.joints[j].child}});
+  }
+  const std::optional<double>& given = scenario.physics.wheel_effort;
+  const double urdf_effort = robot.joints[robot.drive.left_joint].effort;
+  nlohmann::json effort = {
+      {"value", given
+                    ? nlohmann::json(*given)
+                    : (urdf_effort > 0.0 ? nlohmann::json(urdf_effort) : nlohmann::json(nullptr))},
+      {"from", given ? "physics.wheel_effort" : (urdf_effort > 0.0 ? "urdf" : "nowhere")}};
+  return {{"name", robot.name},
+          {"model", robot.source.string()},
+          {"chassis", robot.links.front().name},
+          {"total_mass", finite_or_null(robot.total_mass())},
+          {"merged", std::move(merged)},
+          {"left_wheel", wheel_json(robot, robot.drive.left_joint)},
+          {"right_wheel", wheel_json(robot, robot.drive.right_joint)},
+          {"wheel_radius", finite_or_null(robot.drive.wheel_radius)},
+          {"track_width", finite_or_null(robot.drive.track_width)},
+          {"other_moving_links", std::move(others)},
+          {"wheel_effort", std::move(effort)},
+          {"at_rest", grip_json(scenario)},
+          {"notes", robot.notes}};
+}
+
+std::string robot_report_text(const Scenario& scenario) {
+  const RobotDescription& robot = *scenario.model;
+  const nlohmann::json report = robot_report_json(scenario);
+  const auto num = [](const nlohmann::json& value, const char* unit) {
+    return value.is_number() ? format_significant(value.get<double>(), 4) + unit : std::string("-");
+  };
+  std::string out =
+      "robot \"" + shown(robot.name) + "\" from " + shown(robot.source.string(), 200) + "\n";
+  out += "  chassis:      " + shown(robot.links.front().name) + " (the robot " +
+         num(report["total_mass"], " kg") + " in all)\n";
+  if (!robot.merged.empty()) {
+    std::string list;
+    for (const MergedLink& m : robot.merged) {
+      list += (list.empty() ? "" : ", ") + shown(m.name) + " into " + shown(m.into) + " (" +
+              (m.mass > 0.0 ? format_significant(m.mass, 4) + " kg" : std::string("a frame")) + ")";
+    }
+    out += "  merged:       " + list + "\n";
+  }
+  for (const char* side : {"left_wheel", "right_wheel"}) {
+    const nlohmann::json& w = report[side];
+    out += std::string("  ") + (side[0] == 'l' ? "left wheel:   " : "right wheel:  ") +
+           shown(w["joint"].get<std::string>()) + " -> " + shown(w["link"].get<std::string>()) +
+           " at y = " + num(w["y"], " m") + ", " + num(w["mass"], " kg") + ", " +
+           num(w["axle_inertia"], " kg m^2") + " about its axle\n";
+  }
+  out += "  r, b:         " + num(report["wheel_radius"], " m") + ", " +
+         num(report["track_width"], " m") + "\n";
+  std::string others;
+  for (const auto& o : report["other_moving_links"]) {
+    others += (others.empty() ? "" : ", ") + shown(o["link"].get<std::string>()) + " (" +
+              shown(o["joint"].get<std::string>()) + ")";
+  }
+  out += "  other links:  " + (others.empty() ? std::string("none that move") : others) + "\n";
+  const nlohmann::json& effort = report["wheel_effort"];
+  out += "  wheel effort: " +
+         (effort["value"].is_number()
+              ? num(effort["value"], " N m") + " (" + effort["from"].get<std::string>() + ")"
+              : std::string("none in the URDF: the physics plants need physics.wheel_effort")) +
+         "\n";
+  const nlohmann::json& rest = report["at_rest"];
+  if (rest.contains("unpredicted")) {
+    out += "  at rest:      no prediction (" + rest["unpredicted"].get<std::string>() + ")\n";
+  } else {
+    out += "  at rest:      " + num(rest["drive_wheel_load"], " N") + " on each drive wheel of " +
+           num(rest["weight"], " N") + "; it slides under full torque below friction " +
+           num(rest["grip_limit_friction"], "") + "\n";
+  }
+  nlohmann::json parameters = nlohmann::json::object();
+  JsonParams writer(parameters);
+  Scenario::fields(scenario, writer);
+  std::apply(
+      [&](const auto&... own) {
+        const auto line = [&](const auto& settings) {
+          const std::string name(std::decay_t<decltype(settings)>::kName);
+          out += "  " + name + ": " + parameters[name].dump() + "\n";
+        };
+        (line(own), ...);
+      },
+      scenario.plants);
+  out += "  physics: dt " + num(parameters["physics"]["dt"], " s") + ", friction " +
+         num(parameters["physics"]["friction"], "") + ", caster_friction " +
+         num(parameters["physics"]["caster_friction"], "") + "\n";
+  for (const std::string& note : robot.notes) out += "  note: " + note + "\n";
+  return out;
+}
+
+}  // namespace wmr
