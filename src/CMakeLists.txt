@@ -44,6 +44,7 @@ add_library(wmr_core STATIC
   model/fixed_links.cpp
   model/mesh_paths.cpp
   model/model_error.cpp
+  model/stl_mesh.cpp
   model/standing_pose.cpp
   model/static_load.cpp
   model/robot_description.cpp

@@ -43,6 +43,7 @@ wmr_test_program(wmr_core_tests
     core/utf8_test.cpp
     model/published_robots_test.cpp
     model/static_load_test.cpp
+    model/stl_mesh_test.cpp
     model/urdf_loader_test.cpp
     model/xml_depth_test.cpp
     trajectory/mixed_rounded_test.cpp

@@ -2,9 +2,12 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "model/stl_mesh.hpp"
 
 namespace wmr {
 
@@ -20,6 +23,7 @@ struct ShapeDescription {
   std::string mesh_uri;                                  // the mesh's filename as the URDF has it
   std::filesystem::path mesh_file;                       // where it was found; empty if nowhere
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  // per axis, mesh units to metres
+  std::shared_ptr<const TriangleMesh> mesh;              // its triangles, where they were read
 };
 
 /// One rigid link: mass properties and shapes, all in the link frame.

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -294,7 +295,15 @@ void check_bodies(const RobotDescription& robot, const Checker& check) {
   for (const LinkDescription& link : robot.links) check_inertia(link, check);
 }
 
-// Each visual mesh found, or noted as missing (drawn as the link's collision shapes).
+bool is_stl(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".stl";
+}
+
+// Each visual mesh found and read, or noted as missing or unreadable: the frames then draw the
+// link's collision shapes instead. A visual is only drawn, so no mesh stops a run.
 void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
   std::size_t missing = 0;
   std::string first_missing;
@@ -302,7 +311,21 @@ void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
     for (ShapeDescription& shape : link.visuals) {
       if (shape.kind != ShapeDescription::Kind::kMesh) continue;
       shape.mesh_file = find_mesh(shape.mesh_uri, options.base_dir, options.package_path);
-      if (shape.mesh_file.empty() && missing++ == 0) first_missing = shape.mesh_uri;
+      if (shape.mesh_file.empty()) {
+        if (missing++ == 0) first_missing = shape.mesh_uri;
+      } else if (!is_stl(shape.mesh_file)) {
+        robot.notes.push_back("link \"" + shown(link.name) + "\": its mesh " +
+                              shown(shape.mesh_uri) +
+                              " is not STL, which is all the frames draw; they draw the link's "
+                              "collision shapes instead");
+      } else {
+        try {
+          shape.mesh = std::make_shared<const TriangleMesh>(read_stl(shape.mesh_file));
+        } catch (const InputError& e) {
+          robot.notes.push_back(std::string("a visual mesh could not be read (") + e.what() +
+                                "); frames draw the link's collision shapes instead");
+        }
+      }
     }
   }
   if (missing > 0) {

@@ -6,14 +6,15 @@
 
 namespace wmr {
 
-/// The shapes the frames draw for a link: its visual primitives; and where a visual is a mesh,
-/// which the frames do not draw yet, the link's collision shapes in that visual's colour, so
-/// that a robot described by meshes (TurtleBot3) is seen in the shape its physics has.
+/// The shapes the frames draw for a link: its visual primitives and the meshes that were read;
+/// and where a visual's mesh was not found or not read, the link's collision shapes in that
+/// visual's colour, so that a robot described by meshes (TurtleBot3) is seen all the same, in
+/// the shape its physics has.
 inline std::vector<ShapeDescription> drawn_shapes(const LinkDescription& link) {
   std::vector<ShapeDescription> shapes;
   const ShapeDescription* mesh = nullptr;
   for (const ShapeDescription& shape : link.visuals) {
-    if (shape.kind == ShapeDescription::Kind::kMesh) {
+    if (shape.kind == ShapeDescription::Kind::kMesh && !shape.mesh) {
       if (!mesh) mesh = &shape;
     } else {
       shapes.push_back(shape);

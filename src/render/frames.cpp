@@ -195,6 +195,11 @@ double footprint_radius(const RobotDescription& model) {
       if (shape.kind == ShapeDescription::Kind::kCylinder) {
         extent = std::hypot(shape.radius, 0.5 * shape.length);
       }
+      if (shape.kind == ShapeDescription::Kind::kMesh) {
+        for (const Eigen::Vector3f& corner : shape.mesh->corners) {
+          extent = std::max(extent, shape.mesh_scale.cwiseProduct(corner.cast<double>()).norm());
+        }
+      }
       radius = std::max(radius, centre.head<2>().norm() + extent);
     }
   }

@@ -112,6 +112,22 @@ void draw_sphere(double radius) {
   }
 }
 
+void draw_mesh(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
+  // A mesh scaled unevenly turns its normals too; GL_NORMALIZE makes them unit again.
+  glPushAttrib(GL_ENABLE_BIT);
+  glEnable(GL_NORMALIZE);
+  glPushMatrix();
+  glScaled(scale.x(), scale.y(), scale.z());
+  glBegin(GL_TRIANGLES);
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
+    glNormal3fv(mesh.normals[i].data());
+    for (std::size_t k = 0; k < 3; ++k) glVertex3fv(mesh.corners[3 * i + k].data());
+  }
+  glEnd();
+  glPopMatrix();
+  glPopAttrib();
+}
+
 void draw_polyline(const std::vector<Vec2>& points, double z) {
   glBegin(GL_LINE_STRIP);
   for (const Vec2& p : points) glVertex3d(p.x(), p.y(), z);
@@ -153,7 +169,8 @@ void draw_robot(const RobotInScene& robot) {
         case ShapeDescription::Kind::kSphere:
           draw_sphere(shape.radius);
           break;
-        case ShapeDescription::Kind::kMesh:  // drawn_shapes() has put primitives in its place
+        case ShapeDescription::Kind::kMesh:  // drawn_shapes() keeps only meshes that were read
+          draw_mesh(*shape.mesh, shape.mesh_scale);
           break;
       }
       glPopMatrix();

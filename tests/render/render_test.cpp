@@ -20,6 +20,7 @@
 #include "core/format.hpp"
 #include "core/process.hpp"
 #include "experiment/run.hpp"
+#include "model/robot_description.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "render/camera.hpp"
 #include "render/font.hpp"
@@ -197,6 +198,89 @@ std::vector<std::string> listing(const fs::path& dir) {
 // A reference far beyond 2^53 m once made the grid loop `x += 1` run for ever (x + 1 == x).
 // The scenario validator refuses such a render; the renderer itself must still end, drawing
 // a grid of bounded line count, for a path as far away and as wide as a double allows.
+// The pixels where a frame with `model` standing at the origin differs from the same frame
+// without it, seen from above over a 1.2 m square; `metre_px` is the scale.
+struct RobotPixels {
+  std::vector<Eigen::Vector2d> pixels;
+  Eigen::Vector2d origin_px;
+  double metre_px = 0.0;
+};
+RobotPixels robot_pixels(const RobotDescription& model, const DiffDriveGeometry& geometry) {
+  SceneBackdrop backdrop;
+  backdrop.reference = {{-0.6, -0.6}, {0.6, -0.6}, {0.6, 0.6}, {-0.6, 0.6}, {-0.6, -0.6}};
+  const Camera camera = top_camera(backdrop.reference, 640, 480, 0.1);
+  KinematicPlant plant(geometry, &model);
+  plant.reset({0.0, 0.0, 0.0});
+  FrameContent with;
+  with.robots.push_back({&model, plant.snapshot(), false, std::nullopt});
+  SceneRenderer renderer(640, 480, 2);
+  const Decoded bare = decode(encode_png(renderer.render(backdrop, FrameContent{}, camera)));
+  const Decoded drawn = decode(encode_png(renderer.render(backdrop, with, camera)));
+  RobotPixels out;
+  out.origin_px = camera.project({0.0, 0.0, 0.0});
+  out.metre_px = (camera.project({1.0, 0.0, 0.0}) - out.origin_px).norm();
+  for (int y = 0; y < drawn.height; ++y) {
+    for (int x = 0; x < drawn.width; ++x) {
+      if (!near_colour(drawn.at(x, y), bare.at(x, y), 8)) out.pixels.emplace_back(x + 0.5, y + 0.5);
+    }
+  }
+  return out;
+}
+
+// The TurtleBot3 Burger's visuals are meshes that are not shipped: the frames draw its
+// collision shapes instead (the 0.14 m base box, its lidar puck of r = 0.055 m, its wheels), so
+// the robot shows, about the size its physics has, where it stands.
+TEST(RobotInFrames, TheBurgerShowsThoughItsMeshesAreMissing) {
+  WMR_NEEDS_FRAMES();
+  const RobotDescription burger =
+      load_robot_description(test::source_dir() / "models/turtlebot3_burger.urdf");
+  const RobotPixels seen = robot_pixels(burger, {0.033, 0.160});
+  const double px2 = seen.metre_px * seen.metre_px;
+  // The base box's top, 0.14 x 0.14 m, most of it in view (the lidar on top covers part).
+  EXPECT_GT(static_cast<double>(seen.pixels.size()), 0.8 * 0.14 * 0.14 * px2);
+  // Nothing farther from R than the box's corner (0.032 m behind it, half-diagonal 0.099 m).
+  for (const Eigen::Vector2d& p : seen.pixels) {
+    EXPECT_LT((p - seen.origin_px).norm(), (0.032 + 0.099) * seen.metre_px + 3.0);
+  }
+}
+
+// A mesh that is found is drawn: the Burger with its base's mesh replaced by a cube of 300 mm
+// (scaled by the URDF's 0.001) shows a 0.3 m square, twice the collision box's side.
+TEST(RobotInFrames, AFoundStlMeshIsDrawnAtItsScale) {
+  WMR_NEEDS_FRAMES();
+  test::TempDir tmp;
+  std::string cube = "solid cube\n";
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double side : {-150.0, 150.0}) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const auto corner = [&](double a, double b) {
+        Eigen::Vector3d p;
+        p[axis] = side;
+        p[u] = a;
+        p[v] = b;
+        return "vertex " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+               std::to_string(p.z()) + "\n";
+      };
+      cube += corner(-150, -150) + corner(150, -150) + corner(150, 150);
+      cube += corner(-150, -150) + corner(150, 150) + corner(-150, 150);
+    }
+  }
+  test::write_text(tmp / "cube.stl", cube + "endsolid cube\n");
+  std::string urdf = test::read_file(test::source_dir() / "models/turtlebot3_burger.urdf");
+  const std::string base = "package://turtlebot3_description/meshes/bases/burger_base.stl";
+  urdf.replace(urdf.find(base), base.size(), "cube.stl");
+  test::write_text(tmp / "robot.urdf", urdf);
+  const RobotDescription robot = load_robot_description(tmp / "robot.urdf");
+  const RobotPixels seen = robot_pixels(robot, {0.033, 0.160});
+  const double px2 = seen.metre_px * seen.metre_px;
+  EXPECT_GT(static_cast<double>(seen.pixels.size()), 0.85 * 0.3 * 0.3 * px2);
+  EXPECT_LT(static_cast<double>(seen.pixels.size()), 1.3 * 0.3 * 0.3 * px2);
+  // Its centre is 0.032 m behind R (the visual's origin); its corners 0.212 m from there.
+  for (const Eigen::Vector2d& p : seen.pixels) {
+    EXPECT_LT((p - seen.origin_px).norm(), (0.032 + 0.213) * seen.metre_px + 3.0);
+  }
+}
+
 TEST(SceneRenderer, EndsForAPathFarBeyondTwoToTheFiftyThreeMetres) {
   for (const double far : {1e16, 1e300, 1.7e308}) {
     SceneBackdrop backdrop;
