@@ -158,6 +158,17 @@ std::vector<GainLimit> held_step_limits(const ControllerSpec& spec, double dt, d
   });
 }
 
+std::vector<TimeConstant> time_constants(const ControllerSpec& spec) {
+  return with_active(spec, [&](const auto& params) {
+    using Params = std::remove_cvref_t<decltype(params)>;
+    if constexpr (requires { Params::time_constants(params); }) {
+      return Params::time_constants(params);
+    } else {
+      return std::vector<TimeConstant>{};
+    }
+  });
+}
+
 std::string describe_gains(const ControllerSpec& spec) {
   return with_active(spec, [](const auto& params) { return gains_of(params); });
 }

@@ -125,6 +125,10 @@ struct ControllerSpec {
 /// one; none otherwise).
 std::vector<GainLimit> held_step_limits(const ControllerSpec& spec, double dt, double speed);
 
+/// The active controller's error time constants (its time_constants(), when it declares
+/// them; none otherwise).
+std::vector<TimeConstant> time_constants(const ControllerSpec& spec);
+
 /// The scenario key of `field` of the controller `controller`: "controller.k_l" for the
 /// paper's, "controller.pure_pursuit.lookahead" for the others. Throws std::logic_error when
 /// the declaration has no such field, so that code naming keys cannot drift from it.

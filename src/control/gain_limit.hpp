@@ -17,4 +17,13 @@ struct GainLimit {
   bool past() const { return limit < 0.0 ? value < limit : value > limit; }
 };
 
+/// A time constant of a controller's error dynamics, for the check that a run lasts long enough
+/// to show its errors settle: a parameter struct whose loop is linear in its errors (the
+/// linearising laws) may declare `static std::vector<TimeConstant> time_constants(const
+/// Params&)`, each error's 1/|gain|.
+struct TimeConstant {
+  std::string_view gain;  // the gain's field
+  double seconds = 0.0;   // [s]
+};
+
 }  // namespace wmr

@@ -61,6 +61,22 @@ void check_steps(const Scenario& scenario, std::vector<std::string>& out) {
   }
 }
 
+// Three time constants take an error to 5 % of its start: a shorter run ends in its transient.
+void check_duration(const Scenario& scenario, std::vector<std::string>& out) {
+  const std::vector<TimeConstant> constants = time_constants(scenario.controller);
+  const auto slowest = std::max_element(
+      constants.begin(), constants.end(),
+      [](const TimeConstant& a, const TimeConstant& b) { return a.seconds < b.seconds; });
+  if (slowest == constants.end() || !std::isfinite(slowest->seconds)) return;
+  if (scenario.timing.duration < kSettlingTimeConstants * slowest->seconds) {
+    out.push_back("duration = " + format_number(scenario.timing.duration) +
+                  " s is shorter than three time constants of " +
+                  controller_key(scenario.controller.type, slowest->gain) +
+                  " (1/|gain| = " + format_significant(slowest->seconds, 3) +
+                  " s): the run ends before its errors can settle");
+  }
+}
+
 void check_heading(const Scenario& scenario, std::vector<std::string>& out) {
   const double heading = scenario.initial_pose.theta;
   if (std::abs(heading) > 2.0 * std::numbers::pi) {
@@ -96,8 +112,13 @@ std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopT
   check_gains(scenario, speed, out);
   check_wheel_limit(scenario, speed, out);
   check_steps(scenario, out);
+  check_duration(scenario, out);
   check_heading(scenario, out);
   check_wheel_load(scenario, out);
+  // What the frames cannot draw as described, said once, where frames are drawn.
+  if (scenario.render.enabled && scenario.model) {
+    for (const std::string& note : scenario.model->drawing_notes) out.push_back(note);
+  }
   return out;
 }
 

@@ -80,8 +80,10 @@ struct RobotDescription {
   std::vector<JointDescription> joints;  // joints[i] has links[i + 1] as its child
   DriveDescription drive;
   std::vector<MergedLink> merged;  // in the order of the file's tree
-  // What the loader read but does not use, or took a default for, one sentence each.
+  // What the loader read but does not use, or took a default for, one sentence each; and apart,
+  // what the frames cannot draw as described (meshes not found, not read, not STL).
   std::vector<std::string> notes;
+  std::vector<std::string> drawing_notes;
 
   /// Index of the link called `name`, if there is one.
   std::optional<std::size_t> link_index(const std::string& name) const;

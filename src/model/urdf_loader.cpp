@@ -314,22 +314,23 @@ void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
       if (shape.mesh_file.empty()) {
         if (missing++ == 0) first_missing = shape.mesh_uri;
       } else if (!is_stl(shape.mesh_file)) {
-        robot.notes.push_back("link \"" + shown(link.name) + "\": its mesh " +
-                              shown(shape.mesh_uri) +
-                              " is not STL, which is all the frames draw; they draw the link's "
-                              "collision shapes instead");
+        robot.drawing_notes.push_back(
+            "link \"" + shown(link.name) + "\": its mesh " + shown(shape.mesh_uri) +
+            " is not STL, which is all the frames draw; they draw the link's "
+            "collision shapes instead");
       } else {
         try {
           shape.mesh = std::make_shared<const TriangleMesh>(read_stl(shape.mesh_file));
         } catch (const InputError& e) {
-          robot.notes.push_back(std::string("a visual mesh could not be read (") + e.what() +
-                                "); frames draw the link's collision shapes instead");
+          robot.drawing_notes.push_back(std::string("a visual mesh could not be read (") +
+                                        e.what() +
+                                        "); frames draw the link's collision shapes instead");
         }
       }
     }
   }
   if (missing > 0) {
-    robot.notes.push_back(
+    robot.drawing_notes.push_back(
         std::to_string(missing) + " visual mesh" + (missing == 1 ? "" : "es") +
         " not found (the first: " + shown(first_missing) +
         "); frames draw those links' collision shapes (robot.mesh_path or ROS_PACKAGE_PATH "

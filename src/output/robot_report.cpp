@@ -80,7 +80,8 @@ nlohmann::json robot_report_json(const Scenario& scenario) {
           {"other_moving_links", std::move(others)},
           {"wheel_effort", std::move(effort)},
           {"at_rest", grip_json(scenario)},
-          {"notes", robot.notes}};
+          {"notes", robot.notes},
+          {"drawing_notes", robot.drawing_notes}};
 }
 
 std::string robot_report_text(const Scenario& scenario) {
@@ -146,6 +147,7 @@ std::string robot_report_text(const Scenario& scenario) {
          num(parameters["physics"]["friction"], "") + ", caster_friction " +
          num(parameters["physics"]["caster_friction"], "") + "\n";
   for (const std::string& note : robot.notes) out += "  note: " + note + "\n";
+  for (const std::string& note : robot.drawing_notes) out += "  note: " + note + "\n";
   return out;
 }
 

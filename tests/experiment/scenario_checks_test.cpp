@@ -26,7 +26,7 @@ std::string only_warning(const Scenario& s) {
 
 TEST(ScenarioChecks, TheShippedScenariosHaveNone) {
   for (const char* name : {"mixed", "line", "circle", "sinusoid", "spiral", "abeam", "reversing",
-                           "training", "mixed_rounded"}) {
+                           "training", "mixed_rounded", "turtlebot3_circle"}) {
     const Scenario s =
         load_scenario(test::source_dir() / "scenarios" / (std::string(name) + ".yaml"));
     EXPECT_TRUE(scenario_warnings(s).empty()) << name << ": " << scenario_warnings(s).front();
@@ -94,6 +94,34 @@ TEST(ScenarioChecks, ADriveWheelThatCarriesAlmostNothingIsNamed) {
   const std::string warning = only_warning(s);
   EXPECT_NE(warning.find("of the robot's weight at rest (less than 5 %)"), std::string::npos)
       << warning;
+}
+
+// The carrot law's errors decay as e' = k e: a run shorter than three of its slowest time
+// constants, 1/|k|, ends in its transient. mixed.yaml's k_l = -1 gives 1 s; -0.05 gives 20 s,
+// and the 30 s run is shorter than 60 s.
+TEST(ScenarioChecks, ARunShorterThanThreeTimeConstantsIsNamed) {
+  EXPECT_TRUE(scenario_warnings(mixed({{"duration", "3.1"}, {"controller.k_l", "-1"}})).empty());
+  EXPECT_EQ(only_warning(mixed({{"duration", "30"}, {"controller.k_l", "-0.05"}})),
+            "duration = 30 s is shorter than three time constants of controller.k_l (1/|gain| "
+            "= 20 s): the run ends before its errors can settle");
+  // A controller without a linear error loop (pure pursuit) declares none: no such check.
+  for (const std::string& w :
+       scenario_warnings(mixed({{"duration", "30"}, {"controller.type", "pure_pursuit"}}))) {
+    EXPECT_EQ(w.find("time constants"), std::string::npos) << w;
+  }
+}
+
+// A Burger whose meshes are not here is drawn as its collision shapes: said once, where frames
+// are drawn, and not otherwise.
+TEST(ScenarioChecks, MeshesDrawnAsCollisionShapesAreSaidWhereFramesAreDrawn) {
+  const auto burger = test::source_dir() / "scenarios/turtlebot3_circle.yaml";
+  EXPECT_TRUE(scenario_warnings(load_scenario(burger)).empty());
+  const std::string warning = only_warning(load_scenario(burger, {{"render.enabled", "true"}}));
+  EXPECT_EQ(warning.find("4 visual meshes not found (the first: "
+                         "package://turtlebot3_description/meshes/bases/burger_base.stl)"),
+            0u)
+      << warning;
+  EXPECT_NE(warning.find("frames draw those links' collision shapes"), std::string::npos);
 }
 
 }  // namespace

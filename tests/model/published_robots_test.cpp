@@ -40,9 +40,9 @@ TEST(PublishedRobots, TurtleBot3BurgerLoadsAsPublished) {
   // The wheel centres in the root frame: 0.010 m (base_joint) + 0.023 m up.
   EXPECT_NEAR(robot.drive.axle_midpoint.z(), 0.033, 1e-12);
   // Its visuals are meshes that are not here: noted, drawn as collision shapes.
-  const bool noted = std::any_of(robot.notes.begin(), robot.notes.end(), [](const auto& n) {
-    return n.find("visual meshes not found") != std::string::npos;
-  });
+  const bool noted = std::any_of(
+      robot.drawing_notes.begin(), robot.drawing_notes.end(),
+      [](const auto& n) { return n.find("visual meshes not found") != std::string::npos; });
   EXPECT_TRUE(noted);
 }
 

@@ -56,6 +56,11 @@ struct CarrotIolParams {
             {"k_theta", p.k_theta, -2.0 / dt + speed / p.rho, "-2/dt + V/rho, at d = rho"}};
   }
 
+  // The linearised errors decay as e_l' = k_l e_l and e_theta' = k_theta e_theta.
+  static std::vector<TimeConstant> time_constants(const CarrotIolParams& p) {
+    return {{"k_l", 1.0 / std::abs(p.k_l)}, {"k_theta", 1.0 / std::abs(p.k_theta)}};
+  }
+
   template <class S, class V>
   static void fields(S& s, V& v) {
     v.field(s.rho, {.name = "rho",

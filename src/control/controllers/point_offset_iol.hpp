@@ -34,6 +34,11 @@ struct PointOffsetIolParams {
     return {{"k_x", p.k_x, 2.0 / dt, "2/dt"}, {"k_y", p.k_y, 2.0 / dt, "2/dt"}};
   }
 
+  // Each component of B's error decays as e' = -k e.
+  static std::vector<TimeConstant> time_constants(const PointOffsetIolParams& p) {
+    return {{"k_x", 1.0 / std::abs(p.k_x)}, {"k_y", 1.0 / std::abs(p.k_y)}};
+  }
+
   template <class S, class V>
   static void fields(S& s, V& v) {
     v.field(s.b_offset, {.name = "b_offset",
