@@ -512,10 +512,22 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   return scenario;
 }
 
+std::filesystem::path find_scenario(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (file.is_absolute() || std::filesystem::exists(file, ec)) return file;
+  const std::filesystem::path shipped = data_dir();
+  if (shipped.empty()) return file;
+  for (const std::filesystem::path& candidate : {shipped / file, shipped / "scenarios" / file}) {
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+  }
+  return file;
+}
+
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides,
                        const StopToken& stop) {
-  const std::string text = read_text_file(file, kMaxScenarioBytes);
-  return parse_scenario(text, file.string(), file.parent_path(), overrides, stop);
+  const std::filesystem::path found = find_scenario(file);
+  const std::string text = read_text_file(found, kMaxScenarioBytes);
+  return parse_scenario(text, found.string(), found.parent_path(), overrides, stop);
 }
 
 double drive_wheel_effort(const Scenario& scenario) {

@@ -14,8 +14,13 @@ namespace wmr {
 /// Splits `KEY=VALUE`. Throws InputError on a missing '=' or an empty key.
 Override parse_override(std::string_view assignment);
 
-/// Reads, overrides and validates a scenario file. Throws InputError with a message of the
-/// form `file:line:col: key: problem`.
+/// Where a scenario named `file` is: `file` itself when it is absolute or exists from the
+/// working folder, else one of wmr's shipped scenarios (`mixed.yaml` or `scenarios/mixed.yaml`
+/// in data_dir()) when there is one of that name, else `file`, for the error to name.
+std::filesystem::path find_scenario(const std::filesystem::path& file);
+
+/// Reads, overrides and validates a scenario file (found by find_scenario). Throws InputError
+/// with a message of the form `file:line:col: key: problem`.
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<Override>& overrides = {}, const StopToken& stop = {});
 

@@ -109,6 +109,18 @@ TEST(Inspect, NamesWhatItMakesOfTheBurger) {
       << shipped.out;
 }
 
+// A shipped scenario is found by its name from any folder (here the repository root, which
+// has no mixed.yaml of its own), and a name that is nowhere is still named as given.
+TEST(ShippedScenarios, AreFoundByTheirNameFromAnywhere) {
+  ASSERT_FALSE(std::filesystem::exists("mixed.yaml"));
+  const CliResult found = cli({"validate", "mixed.yaml"});
+  EXPECT_EQ(found.code, 0) << found.err;
+  EXPECT_NE(found.out.find("mixed.yaml: ok (mixed, 800 steps"), std::string::npos) << found.out;
+  const CliResult missing = cli({"validate", "no_such_scenario.yaml"});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.err, "wmr: no_such_scenario.yaml: no such file\n");
+}
+
 TEST(Inspect, ABadFileExitsTwoWithOneLine) {
   test::TempDir tmp;
   const CliResult r = cli({"inspect", (tmp / "missing.urdf").string()});
