@@ -1,8 +1,10 @@
 #include "apps/command_inspect.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <ostream>
 
+#include "apps/cli.hpp"
 #include "core/error.hpp"
 #include "output/robot_report.hpp"
 #include "scenario/load.hpp"
@@ -17,8 +19,21 @@ constexpr const char* kAroundARobot =
     "name: inspect\nduration: 40\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n";
 
 bool is_urdf(const std::filesystem::path& file) {
-  const std::string extension = file.extension().string();
-  return extension == ".urdf" || extension == ".URDF" || extension == ".xml";
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".urdf" || extension == ".xml";
+}
+
+// An override's value is read as YAML (so that `--set initial_pose=[0,0,0]` works): a file
+// name goes in as a double-quoted scalar, its quotes and backslashes escaped, so that
+// `my bot #2.urdf` stays one name (overrides refuse control characters before this matters).
+std::string yaml_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
 }
 
 }  // namespace
@@ -27,9 +42,12 @@ int command_inspect(const CommonArgs& args, std::ostream& out, const StopToken& 
   const Scenario scenario = [&] {
     std::vector<Override> overrides = overrides_of(args);
     if (!is_urdf(args.scenario)) return load_scenario(args.scenario, overrides, stop);
-    overrides.insert(overrides.begin(), Override{"robot.model", args.scenario, "inspect"});
-    return parse_scenario(kAroundARobot, args.scenario, std::filesystem::current_path(), overrides,
-                          stop);
+    overrides.insert(overrides.begin(),
+                     Override{"robot.model", yaml_quoted(args.scenario), "inspect"});
+    std::error_code ec;
+    const std::filesystem::path here = std::filesystem::current_path(ec);
+    return parse_scenario(kAroundARobot, args.scenario, ec ? std::filesystem::path(".") : here,
+                          overrides, stop);
   }();
   out << robot_report_text(scenario);
   return kExitOk;

@@ -66,7 +66,8 @@ std::pair<std::size_t, std::size_t> found_by_place(const RobotDescription& robot
     refuse(robot, "found " + std::to_string(found.size()) +
                       " of the two drive wheels: joints on the chassis \"" +
                       shown(robot.links.front().name) +
-                      "\" (or links fixed to it) that turn about its y axis, with a sphere or a "
+                      "\" (with the frames merged into it) that turn about its y axis, with a "
+                      "sphere or a "
                       "cylinder about the axle as collision shape" +
                       (found.empty() ? "" : " (" + joint_list(robot, found) + ")") + "; " + keys);
   }
@@ -96,8 +97,7 @@ void check_wheel(const RobotDescription& robot, const JointDescription& j) {
   if (j.parent != robot.links.front().name) {
     refuse(robot, "joint", j.name, j.line,
            "a driven wheel must hang from the chassis \"" + shown(robot.links.front().name) +
-               "\" or a link fixed to it, not from \"" + shown(j.parent) +
-               "\", which moves on a joint of its own");
+               "\" (with the frames merged into it), not from \"" + shown(j.parent) + "\"");
   }
   if (!turns_about_chassis_y(j)) {
     refuse(robot, "joint", j.name, j.line, "a driven wheel must turn about the chassis y axis");

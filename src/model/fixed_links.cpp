@@ -6,30 +6,15 @@ namespace wmr {
 
 namespace {
 
-// A body's mass properties in one frame: mass [kg], centre of mass [m] and the inertia about
-// it [kg m^2], all in that frame.
-struct MassProperties {
-  double mass = 0.0;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-};
-
-MassProperties in_frame(const LinkDescription& link, const Eigen::Isometry3d& frame_from_link) {
-  const Eigen::Isometry3d com = frame_from_link * link.inertial_origin;
-  return {link.mass, com.translation(), com.linear() * link.inertia * com.linear().transpose()};
-}
-
-// The two bodies as one, by the parallel axis theorem.
-MassProperties combined(const MassProperties& a, const MassProperties& b) {
-  MassProperties sum;
-  sum.mass = a.mass + b.mass;
-  sum.centre = (a.mass * a.centre + b.mass * b.centre) / sum.mass;
-  sum.inertia = a.inertia + b.inertia;
-  for (const MassProperties* part : {&a, &b}) {
-    const Eigen::Vector3d d = part->centre - sum.centre;
-    sum.inertia += part->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  return sum;
+// A link's mass properties moved into another frame: the centre of mass placed, the inertia
+// turned into that frame's axes.
+void move_into(LinkDescription& whole, const LinkDescription& part,
+               const Eigen::Isometry3d& whole_from_part) {
+  const Eigen::Isometry3d com = whole_from_part * part.inertial_origin;
+  whole.mass = part.mass;
+  whole.inertial_origin = Eigen::Isometry3d::Identity();
+  whole.inertial_origin.translation() = com.translation();
+  whole.inertia = com.linear() * part.inertia * com.linear().transpose();
 }
 
 }  // namespace
@@ -40,19 +25,27 @@ void merge_fixed_links(RobotDescription& robot) {
   // so a parent's answer is known before its children ask.
   std::vector<std::size_t> body(count, 0);
   std::vector<Eigen::Isometry3d> in_body(count, Eigen::Isometry3d::Identity());
-  bool any_fixed = false;
+  std::vector<double> body_mass(count, 0.0);  // [kg], of each body as merged so far
+  body_mass[0] = robot.links[0].mass;
+  bool any_merged = false;
   for (std::size_t i = 1; i < count; ++i) {
     const JointDescription& joint = robot.joints[i - 1];
-    if (joint.type != JointDescription::Type::kFixed) {
+    const std::size_t parent = robot.parent_of(i);
+    const double mass = robot.links[i].mass;
+    // Two bodies welded together stay two (each engine welds them, and each keeps its own
+    // contact friction: a caster is not the chassis); a frame joins the body it is fixed to.
+    if (joint.type != JointDescription::Type::kFixed ||
+        (mass > 0.0 && body_mass[body[parent]] > 0.0)) {
       body[i] = i;
+      body_mass[i] = mass;
       continue;
     }
-    any_fixed = true;
-    const std::size_t parent = robot.parent_of(i);
+    any_merged = true;
     body[i] = body[parent];
+    body_mass[body[i]] += mass;
     in_body[i] = in_body[parent] * joint.origin;  // a URDF child frame is its joint's frame
   }
-  if (!any_fixed) return;
+  if (!any_merged) return;
 
   std::vector<LinkDescription> links;
   std::vector<JointDescription> joints;
@@ -82,16 +75,8 @@ void merge_fixed_links(RobotDescription& robot) {
       shape.origin = in_body[i] * shape.origin;
       whole.collisions.push_back(std::move(shape));
     }
-    if (part.mass > 0.0) {
-      const MassProperties sum =
-          whole.mass > 0.0
-              ? combined(in_frame(whole, Eigen::Isometry3d::Identity()), in_frame(part, in_body[i]))
-              : in_frame(part, in_body[i]);
-      whole.mass = sum.mass;
-      whole.inertial_origin = Eigen::Isometry3d::Identity();
-      whole.inertial_origin.translation() = sum.centre;
-      whole.inertia = sum.inertia;
-    }
+    // At most one side of a merge has mass: a massive part joins a frame.
+    if (part.mass > 0.0) move_into(whole, part, in_body[i]);
   }
   robot.links = std::move(links);
   robot.joints = std::move(joints);

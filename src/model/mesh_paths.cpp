@@ -20,7 +20,10 @@ std::filesystem::path in_package(const std::string& package, const std::filesyst
     if (is_file(folder / package / rest)) return folder / package / rest;
     if (folder.filename() == package && is_file(folder / rest)) return folder / rest;
   }
-  for (std::filesystem::path folder = base_dir; !folder.empty(); folder = folder.parent_path()) {
+  std::error_code ec;
+  const std::filesystem::path start = std::filesystem::absolute(base_dir, ec);
+  for (std::filesystem::path folder = ec ? base_dir : start; !folder.empty();
+       folder = folder.parent_path()) {
     if (folder.filename() == package && is_file(folder / rest)) return folder / rest;
     if (folder == folder.parent_path()) break;
   }

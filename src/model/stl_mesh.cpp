@@ -13,8 +13,10 @@ namespace wmr {
 
 namespace {
 
-constexpr std::size_t kBinaryHeader = 84;    // 80 bytes of text, then the triangle count
-constexpr std::size_t kBinaryTriangle = 50;  // normal, three corners (float32 x 3 each), 2 bytes
+constexpr std::size_t kBinaryHeader = 84;  // 80 bytes of text, then the triangle count
+constexpr std::size_t kBinaryTriangle = 50;
+// Far beyond any part in any unit (1e9 mm is 1000 km), and far from float's overflow.
+constexpr float kLargestStlCoordinate = 1e9f;  // normal, three corners (float32 x 3 each), 2 bytes
 
 [[noreturn]] void refuse(const std::string& name, const std::string& problem) {
   throw InputError(shown(name, 200) + ": " + problem);
@@ -25,6 +27,9 @@ void add_triangle(TriangleMesh& mesh, const Eigen::Vector3f& a, const Eigen::Vec
                   const Eigen::Vector3f& c, const std::string& name) {
   for (const Eigen::Vector3f* corner : {&a, &b, &c}) {
     if (!corner->allFinite()) refuse(name, "a corner that is not a finite number");
+    if (corner->cwiseAbs().maxCoeff() > kLargestStlCoordinate) {
+      refuse(name, "a corner farther than 1e9 units from the origin");
+    }
   }
   if (mesh.normals.size() >= kMaxStlTriangles) {
     refuse(name, "more than " + std::to_string(kMaxStlTriangles) + " triangles");

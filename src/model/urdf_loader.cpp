@@ -30,6 +30,12 @@ namespace wmr {
 
 namespace {
 
+// A mesh's scale turns its units into metres: 1e-3 for millimetres, 1 for metres.
+constexpr double kSmallestMeshScale = 1e-6;
+constexpr double kLargestMeshScale = 1e3;
+// All the triangles the frames hold for one robot's meshes (each file read once).
+constexpr std::size_t kMaxRobotTriangles = 4'000'000;
+
 // URDF files of real robots are small; a larger one is a mistake.
 constexpr std::uintmax_t kMaxUrdfBytes = 8u << 20;
 
@@ -131,8 +137,11 @@ ShapeDescription to_shape(const urdf::GeometrySharedPtr& geometry, const urdf::P
       shape.kind = ShapeDescription::Kind::kMesh;
       shape.mesh_uri = mesh.filename;
       shape.mesh_scale = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
-      if (!(shape.mesh_scale.minCoeff() > 0.0)) {
-        check.fail("link", link, std::string(role) + " mesh scale must be positive");
+      // A negative scale mirrors the mesh (published left and right wheels share one file).
+      const Eigen::Vector3d size = shape.mesh_scale.cwiseAbs();
+      if (!(size.minCoeff() >= kSmallestMeshScale && size.maxCoeff() <= kLargestMeshScale)) {
+        check.fail("link", link,
+                   std::string(role) + " mesh scale must be between 1e-6 and 1e3 in size");
       }
       break;
     }
@@ -145,6 +154,9 @@ ShapeDescription to_shape(const urdf::GeometrySharedPtr& geometry, const urdf::P
 void check_inertia(const LinkDescription& link, const Checker& check) {
   if (!(link.mass > 0.0) || !std::isfinite(link.mass)) {
     check.fail("link", link.name, "mass must be positive, got " + format_number(link.mass));
+  }
+  if (!link.inertia.allFinite()) {
+    check.fail("link", link.name, "inertia must be finite numbers");
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(link.inertia);
   const Eigen::Vector3d& moments = solver.eigenvalues();  // ascending
@@ -307,6 +319,8 @@ bool is_stl(const std::filesystem::path& file) {
 void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
   std::size_t missing = 0;
   std::string first_missing;
+  std::map<std::filesystem::path, std::shared_ptr<const TriangleMesh>> read;
+  std::size_t triangles = 0;
   for (LinkDescription& link : robot.links) {
     for (ShapeDescription& shape : link.visuals) {
       if (shape.kind != ShapeDescription::Kind::kMesh) continue;
@@ -320,7 +334,17 @@ void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
             "collision shapes instead");
       } else {
         try {
-          shape.mesh = std::make_shared<const TriangleMesh>(read_stl(shape.mesh_file));
+          auto& mesh = read[std::filesystem::weakly_canonical(shape.mesh_file)];
+          if (!mesh) {
+            mesh = std::make_shared<const TriangleMesh>(read_stl(shape.mesh_file));
+            triangles += mesh->normals.size();
+            if (triangles > kMaxRobotTriangles) {
+              throw InputError(shown(shape.mesh_file.string(), 200) +
+                               ": the robot's meshes hold more than " +
+                               std::to_string(kMaxRobotTriangles) + " triangles");
+            }
+          }
+          shape.mesh = mesh;
         } catch (const InputError& e) {
           robot.drawing_notes.push_back(std::string("a visual mesh could not be read (") +
                                         e.what() +

@@ -59,7 +59,9 @@ nlohmann::json robot_report_json(const Scenario& scenario) {
   nlohmann::json others = nlohmann::json::array();
   for (std::size_t j = 0; j < robot.joints.size(); ++j) {
     if (j == robot.drive.left_joint || j == robot.drive.right_joint) continue;
-    others.push_back({{"joint", robot.joints[j].name}, {"link", robot.joints[j].child}});
+    others.push_back({{"joint", robot.joints[j].name},
+                      {"link", robot.joints[j].child},
+                      {"welded", robot.joints[j].type == JointDescription::Type::kFixed}});
   }
   const std::optional<double>& given = scenario.physics.wheel_effort;
   const double urdf_effort = robot.joints[robot.drive.left_joint].effort;
@@ -77,7 +79,7 @@ nlohmann::json robot_report_json(const Scenario& scenario) {
           {"right_wheel", wheel_json(robot, robot.drive.right_joint)},
           {"wheel_radius", finite_or_null(robot.drive.wheel_radius)},
           {"track_width", finite_or_null(robot.drive.track_width)},
-          {"other_moving_links", std::move(others)},
+          {"other_links", std::move(others)},
           {"wheel_effort", std::move(effort)},
           {"at_rest", grip_json(scenario)},
           {"notes", robot.notes},
@@ -112,11 +114,12 @@ std::string robot_report_text(const Scenario& scenario) {
   out += "  r, b:         " + num(report["wheel_radius"], " m") + ", " +
          num(report["track_width"], " m") + "\n";
   std::string others;
-  for (const auto& o : report["other_moving_links"]) {
-    others += (others.empty() ? "" : ", ") + shown(o["link"].get<std::string>()) + " (" +
+  for (const auto& o : report["other_links"]) {
+    others += (others.empty() ? "" : ", ") + shown(o["link"].get<std::string>()) +
+              (o["welded"].get<bool>() ? " (welded by " : " (") +
               shown(o["joint"].get<std::string>()) + ")";
   }
-  out += "  other links:  " + (others.empty() ? std::string("none that move") : others) + "\n";
+  out += "  other links:  " + (others.empty() ? std::string("none") : others) + "\n";
   const nlohmann::json& effort = report["wheel_effort"];
   out += "  wheel effort: " +
          (effort["value"].is_number()
@@ -128,8 +131,12 @@ std::string robot_report_text(const Scenario& scenario) {
     out += "  at rest:      no prediction (" + rest["unpredicted"].get<std::string>() + ")\n";
   } else {
     out += "  at rest:      " + num(rest["drive_wheel_load"], " N") + " on each drive wheel of " +
-           num(rest["weight"], " N") + "; it slides under full torque below friction " +
-           num(rest["grip_limit_friction"], "") + "\n";
+           num(rest["weight"], " N") +
+           (rest["grip_limit_friction"].is_number()
+                ? "; it slides under full torque below friction " +
+                      num(rest["grip_limit_friction"], "")
+                : std::string("; no torque limit, no grip limit")) +
+           "\n";
   }
   nlohmann::json parameters = nlohmann::json::object();
   JsonParams writer(parameters);

@@ -114,8 +114,9 @@ void draw_sphere(double radius) {
 
 void draw_mesh(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
   // A mesh scaled unevenly turns its normals too; GL_NORMALIZE makes them unit again.
-  glPushAttrib(GL_ENABLE_BIT);
+  glPushAttrib(GL_ENABLE_BIT | GL_POLYGON_BIT);
   glEnable(GL_NORMALIZE);
+  if (scale.prod() < 0.0) glFrontFace(GL_CW);  // a mirrored mesh turns its triangles over
   glPushMatrix();
   glScaled(scale.x(), scale.y(), scale.z());
   glBegin(GL_TRIANGLES);

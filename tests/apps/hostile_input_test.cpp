@@ -341,7 +341,7 @@ std::vector<Hostile> hostile_inputs() {
        {"no_links.yaml", "no_links.urdf: URDF error: No link elements found"}},
       {"urdf_with_a_cycle", {"cycle.yaml", "cycle.urdf: URDF error: "}},
       {"urdf_with_a_flat_mesh",
-       {"mesh.yaml", "link \"base_link\": visual mesh scale must be positive"}},
+       {"mesh.yaml", "link \"base_link\": visual mesh scale must be between 1e-6 and 1e3 in size"}},
       {"urdf_with_a_massless_wheel",
        {"massless_wheel.yaml", "link \"left_wheel\": mass must be positive, got 0"}},
       {"urdf_with_a_wheel_on_the_wrong_axis",

@@ -93,7 +93,10 @@ TEST(Inspect, NamesWhatItMakesOfTheBurger) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("wheel effort: 1.4 N m (physics.wheel_effort)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("other links:  none that move"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("other links:  caster_back_link (welded by caster_back_joint), base_scan "
+                       "(welded by scan_joint)"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("note: 4 visual meshes not found"), std::string::npos) << r.out;
   // Without the key, it says what the physics plants will need.
   const CliResult bare = cli({"inspect", burger});

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,7 @@ TEST(ScenarioChecks, ARunShorterThanThreeTimeConstantsIsNamed) {
 // A Burger whose meshes are not here is drawn as its collision shapes: said once, where frames
 // are drawn, and not otherwise.
 TEST(ScenarioChecks, MeshesDrawnAsCollisionShapesAreSaidWhereFramesAreDrawn) {
+  ::unsetenv("ROS_PACKAGE_PATH");  // a machine with the TurtleBot3 packages would find them
   const auto burger = test::source_dir() / "scenarios/turtlebot3_circle.yaml";
   EXPECT_TRUE(scenario_warnings(load_scenario(burger)).empty());
   const std::string warning = only_warning(load_scenario(burger, {{"render.enabled", "true"}}));

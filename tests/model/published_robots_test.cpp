@@ -21,15 +21,18 @@ bool merged(const RobotDescription& robot, const std::string& link) {
                      [&](const MergedLink& m) { return m.name == link; });
 }
 
-// The Burger's frames and welded parts join base_footprint, its root; its wheels are found by
-// their place (wheel_left_joint at +0.08 m, wheel_right_joint at -0.08 m, both about z turned
-// by rpy -1.57 about x), r = 0.033 m and b = 0.160 m as the URDF gives them.
+// The Burger's frames join base_footprint, its root, and base_link with them; its wheels are found
+// by their place (wheel_left_joint at +0.08 m, wheel_right_joint at -0.08 m, both about z turned by
+// rpy -1.57 about x), r = 0.033 m and b = 0.160 m as the URDF gives them.
 TEST(PublishedRobots, TurtleBot3BurgerLoadsAsPublished) {
   const RobotDescription robot = published("models/turtlebot3_burger.urdf");
   EXPECT_EQ(robot.links.front().name, "base_footprint");
-  ASSERT_EQ(robot.links.size(), 3u);  // the chassis and two wheels
-  for (const char* link : {"base_link", "caster_back_link", "imu_link", "base_scan"}) {
-    EXPECT_TRUE(merged(robot, link)) << link;
+  // The chassis, its wheels, and its two welded parts with masses of their own.
+  ASSERT_EQ(robot.links.size(), 5u);
+  for (const char* link : {"base_link", "imu_link"}) EXPECT_TRUE(merged(robot, link)) << link;
+  for (const char* link : {"caster_back_link", "base_scan"}) {
+    EXPECT_FALSE(merged(robot, link)) << link;
+    EXPECT_EQ(robot.joints[*robot.link_index(link) - 1].parent, "base_footprint") << link;
   }
   EXPECT_EQ(robot.joints[robot.drive.left_joint].name, "wheel_left_joint");
   EXPECT_EQ(robot.joints[robot.drive.right_joint].name, "wheel_right_joint");
@@ -71,43 +74,54 @@ TEST(PublishedRobots, DiffbotWheelsAreTakenByTheirPlace) {
   EXPECT_TRUE(noted("joint \"left_wheel_joint\": its damping (0.2 N m s/rad)"));
 }
 
-// Two 1 kg point-like cubes welded 0.5 m either side of a frame root: one body of 2 kg whose
-// yaw inertia is each cube's own (1/6 kg m^2 for 1 m edges) plus 2 m d^2 = 0.5 kg m^2.
-TEST(PublishedRobots, FixedLinksMergeByTheParallelAxisTheorem) {
-  const auto cube = [](const char* name, const char* x) {
+// A massless root "frame" with the chassis "a" fixed 0.5 m ahead, 0.1 m up and turned a
+// quarter turn about z: "a" merges into the frame. Its centre of mass, 0.1 m along its own x,
+// lands at (0.5, 0.1, 0.1); its inertia diag(1, 2, 3) turns into diag(2, 1, 3). The wheels hang
+// from "a" about its x axis at x = +-0.2: in the frame, about y at y = +-0.2. The caster "c",
+// with a mass of its own and welded to "a", stays a link of its own, now hanging from "frame".
+TEST(PublishedRobots, AFrameRootTakesItsChassisTurnedIntoItsAxes) {
+  const auto wheel = [](const char* name, const char* x) {
     return std::string("<link name=\"") + name +
-           "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1666666666666667\" ixy=\"0\" "
-           "ixz=\"0\" iyy=\"0.1666666666666667\" iyz=\"0\" izz=\"0.1666666666666667\"/>"
-           "</inertial></link><joint name=\"" +
-           name + "_weld\" type=\"fixed\"><parent link=\"frame\"/><child link=\"" + name +
-           "\"/><origin xyz=\"" + x + " 0 0\"/></joint>";
+           "\"><inertial><mass value=\"0.1\"/><inertia ixx=\"2e-4\" ixy=\"0\" ixz=\"0\" "
+           "iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial><collision><geometry><sphere "
+           "radius=\"0.1\"/></geometry></collision></link><joint name=\"" +
+           name + "_joint\" type=\"continuous\"><parent link=\"a\"/><child link=\"" + name +
+           "\"/><origin xyz=\"" + x + " 0 0\"/><axis xyz=\"1 0 0\"/></joint>";
   };
-  const std::string wheel =
-      "<link name=\"w_SIDE\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" ixy=\"0\" "
-      "ixz=\"0\" iyy=\"2e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial><collision><geometry>"
-      "<sphere radius=\"0.1\"/></geometry></collision></link><joint name=\"j_SIDE\" "
-      "type=\"continuous\"><parent link=\"a\"/><child link=\"w_SIDE\"/><origin xyz=\"0 Y 0\"/>"
-      "<axis xyz=\"0 1 0\"/></joint>";
-  auto side = [&](const char* name, const char* y) {
-    std::string text = wheel;
-    for (std::size_t at; (at = text.find("SIDE")) != std::string::npos;) text.replace(at, 4, name);
-    text.replace(text.find("0 Y 0"), 5, std::string("0 ") + y + " 0");
-    return text;
-  };
-  const RobotDescription robot = parse_robot_description(
-      "<robot name=\"r\"><link name=\"frame\"/>" + cube("a", "0.5") + cube("b", "-0.5") +
-          side("l", "0.2") + side("r", "-0.2") + "</robot>",
-      "welded.urdf");
-  ASSERT_EQ(robot.links.size(), 3u);
+  const std::string urdf =
+      "<robot name=\"r\"><link name=\"frame\"/>"
+      "<link name=\"a\"><inertial><origin xyz=\"0.1 0 0\"/><mass value=\"1\"/><inertia "
+      "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"2\" iyz=\"0\" izz=\"3\"/></inertial></link>"
+      "<joint name=\"weld\" type=\"fixed\"><parent link=\"frame\"/><child link=\"a\"/>"
+      "<origin xyz=\"0.5 0 0.1\" rpy=\"0 0 1.5707963267948966\"/></joint>"
+      "<link name=\"c\"><inertial><mass value=\"0.05\"/><inertia ixx=\"1e-5\" ixy=\"0\" "
+      "ixz=\"0\" iyy=\"1e-5\" iyz=\"0\" izz=\"1e-5\"/></inertial><collision><geometry>"
+      "<sphere radius=\"0.05\"/></geometry></collision></link><joint name=\"caster\" "
+      "type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/><origin xyz=\"0.3 0 -0.05\"/>"
+      "</joint>" +
+      wheel("left", "0.2") + wheel("right", "-0.2") + "</robot>";
+  const RobotDescription robot = parse_robot_description(urdf, "welded.urdf");
+  ASSERT_EQ(robot.links.size(), 4u);  // frame (with a), c, left, right
+  ASSERT_EQ(robot.merged.size(), 1u);
+  EXPECT_EQ(robot.merged[0].name, "a");
   const LinkDescription& chassis = robot.links.front();
   EXPECT_EQ(chassis.name, "frame");
-  EXPECT_DOUBLE_EQ(chassis.mass, 2.0);
-  EXPECT_NEAR(chassis.inertial_origin.translation().norm(), 0.0, 1e-15);
-  EXPECT_NEAR(chassis.inertia(2, 2), 2.0 / 6.0 + 2.0 * 0.25, 1e-12);
-  EXPECT_NEAR(chassis.inertia(0, 0), 2.0 / 6.0, 1e-12);  // the offset is along x
-  // The wheels hung from "a": now from the chassis, 0.5 m ahead.
-  EXPECT_NEAR(robot.drive.axle_midpoint.x(), 0.5, 1e-15);
-  EXPECT_NEAR(robot.drive.track_width, 0.4, 1e-15);
+  EXPECT_DOUBLE_EQ(chassis.mass, 1.0);
+  EXPECT_TRUE(
+      chassis.inertial_origin.translation().isApprox(Eigen::Vector3d(0.5, 0.1, 0.1), 1e-12));
+  EXPECT_TRUE(
+      chassis.inertia.isApprox(Eigen::Vector3d(2, 1, 3).asDiagonal().toDenseMatrix(), 1e-12))
+      << chassis.inertia;
+  // The caster keeps its mass and hangs from the frame, 0.3 m along a's x: (0.5, 0.3, 0.05).
+  const std::size_t caster = *robot.link_index("c");
+  EXPECT_DOUBLE_EQ(robot.links[caster].mass, 0.05);
+  EXPECT_EQ(robot.joints[caster - 1].parent, "frame");
+  EXPECT_TRUE(robot.joints[caster - 1].origin.translation().isApprox(
+      Eigen::Vector3d(0.5, 0.3, 0.05), 1e-12));
+  EXPECT_EQ(robot.joints[robot.drive.left_joint].name, "left_joint");
+  EXPECT_NEAR(robot.drive.track_width, 0.4, 1e-12);
+  EXPECT_TRUE(robot.drive.axle_midpoint.isApprox(Eigen::Vector3d(0.5, 0, 0.1), 1e-12));
+  EXPECT_NEAR(robot.total_mass(), 1.25, 1e-12);
 }
 
 }  // namespace

@@ -195,14 +195,12 @@ std::vector<std::string> listing(const fs::path& dir) {
   return names;
 }
 
-// A reference far beyond 2^53 m once made the grid loop `x += 1` run for ever (x + 1 == x).
-// The scenario validator refuses such a render; the renderer itself must still end, drawing
-// a grid of bounded line count, for a path as far away and as wide as a double allows.
 // The pixels where a frame with `model` standing at the origin differs from the same frame
 // without it, seen from above over a 1.2 m square; `metre_px` is the scale.
 struct RobotPixels {
   std::vector<Eigen::Vector2d> pixels;
   Eigen::Vector2d origin_px;
+  Eigen::Vector2d behind_px;  // where (-1, 0, 0) projects: 1 m behind R
   double metre_px = 0.0;
 };
 RobotPixels robot_pixels(const RobotDescription& model, const DiffDriveGeometry& geometry) {
@@ -218,6 +216,7 @@ RobotPixels robot_pixels(const RobotDescription& model, const DiffDriveGeometry&
   const Decoded drawn = decode(encode_png(renderer.render(backdrop, with, camera)));
   RobotPixels out;
   out.origin_px = camera.project({0.0, 0.0, 0.0});
+  out.behind_px = camera.project({-1.0, 0.0, 0.0});
   out.metre_px = (camera.project({1.0, 0.0, 0.0}) - out.origin_px).norm();
   for (int y = 0; y < drawn.height; ++y) {
     for (int x = 0; x < drawn.width; ++x) {
@@ -275,12 +274,22 @@ TEST(RobotInFrames, AFoundStlMeshIsDrawnAtItsScale) {
   const double px2 = seen.metre_px * seen.metre_px;
   EXPECT_GT(static_cast<double>(seen.pixels.size()), 0.85 * 0.3 * 0.3 * px2);
   EXPECT_LT(static_cast<double>(seen.pixels.size()), 1.3 * 0.3 * 0.3 * px2);
-  // Its centre is 0.032 m behind R (the visual's origin); its corners 0.212 m from there.
+  // Its centre is 0.032 m behind R (the visual's origin); its corners 0.212 m from there. The
+  // pixels' centroid is there too (the lidar and the wheels on it are nearly symmetric about
+  // it), within 1.5 cm: a cube drawn about R or the link's origin would be 3 cm off.
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& p : seen.pixels) {
     EXPECT_LT((p - seen.origin_px).norm(), (0.032 + 0.213) * seen.metre_px + 3.0);
+    centroid += p / static_cast<double>(seen.pixels.size());
   }
+  const Eigen::Vector2d behind_px = (seen.behind_px - seen.origin_px) * 0.032;
+  EXPECT_LT((centroid - (seen.origin_px + behind_px)).norm(), 0.015 * seen.metre_px)
+      << centroid.transpose() << " against " << (seen.origin_px + behind_px).transpose();
 }
 
+// A reference far beyond 2^53 m once made the grid loop `x += 1` run for ever (x + 1 == x).
+// The scenario validator refuses such a render; the renderer itself must still end, drawing
+// a grid of bounded line count, for a path as far away and as wide as a double allows.
 TEST(SceneRenderer, EndsForAPathFarBeyondTwoToTheFiftyThreeMetres) {
   for (const double far : {1e16, 1e300, 1.7e308}) {
     SceneBackdrop backdrop;

@@ -108,7 +108,7 @@ struct MujocoParams {
   /// The defaults that follow the robot, for the keys the scenario leaves out (`given` says
   /// which it sets): wheel_kv is min(15, J / kServoTimeConstant) for the inertia J a gripping
   /// wheel drives (its own about the axle and half the robot's mass at r), so that a 28 g
-  /// TurtleBot3 wheel gets 0.41 and the shipped robot keeps 15; and the integrator is implicit
+  /// TurtleBot3 wheel gets 0.38 and the shipped robot keeps 15; and the integrator is implicit
   /// where Euler would need a step below kSlowestEulerStep.
   template <class Given>
   void follow_robot(const RobotDescription& robot, const PhysicsParams& physics,
