@@ -26,8 +26,8 @@ nlohmann::json circle_run(const std::string& model, const test::TempDir& tmp) {
 }
 
 // Within 2 cm RMS of the path after the transient on every plant, and the engines within
-// 1 cm RMS of each other. (ros2_control's diffbot is not here: on MuJoCo its first step
-// throws it off the ground, a known fault in docs/your-robot.md.)
+// 1 cm RMS of each other. (ros2_control's diffbot is not here: its Bullet robot does not
+// track, a known fault in docs/your-robot.md.)
 TEST(PublishedRobotRun, TurtleBotsTrackACircleOnEveryPlant) {
   WMR_NEEDS_BULLET();
   WMR_NEEDS_MUJOCO();
