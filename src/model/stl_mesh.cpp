@@ -1,5 +1,6 @@
 #include "model/stl_mesh.hpp"
 
+#include <Eigen/Geometry>
 #include <charconv>
 #include <cmath>
 #include <cstring>
