@@ -86,5 +86,51 @@ void BM_MujocoMixedRunRealTimeFactor(benchmark::State& state) {
 }
 BENCHMARK(BM_MujocoMixedRunRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(20);
 
+// The TurtleBot3 Burger (a 28 g wheel, MuJoCo's defaults following it: implicit at 0.5 ms)
+// on its 40 s circle, as the CPU milliseconds of one run on each engine, each paired with the
+// shipped robot on the same scenario (its own model swapped in) so that `burger_over_shipped`
+// says what the light robot costs against the robot the defaults were first made for. The
+// target (docs/your-robot.md) is under 1 s of CPU per engine for the 40 s.
+const Scenario& burger() {
+  static const Scenario s =
+      load_scenario(std::string(WMR_SOURCE_DIR) + "/scenarios/turtlebot3_circle.yaml");
+  return s;
+}
+const Scenario& shipped_on_the_circle() {
+  static const Scenario s =
+      load_scenario(std::string(WMR_SOURCE_DIR) + "/scenarios/turtlebot3_circle.yaml",
+                    {{"robot.model", "models/diff_drive.urdf"},
+                     {"controller.max_wheel_speed", "30"},
+                     {"physics.wheel_effort", "1"}});
+  return s;
+}
+
+template <class Run>
+void paired_against_shipped(benchmark::State& state, const Run& run) {
+  bench::PairedRatio pairs;
+  for (auto _ : state) {
+    pairs.time_pair([&] { run(burger()); }, [&] { run(shipped_on_the_circle()); });
+  }
+  pairs.report(state, "burger_over_shipped", "burger_ms", "shipped_ms");
+}
+
+void BM_TurtleBot3CircleMujoco40s(benchmark::State& state) {
+  paired_against_shipped(state, [](const Scenario& s) {
+    MujocoPlant plant(*s.model, s.physics, std::get<MujocoParams>(s.plants), s.controller_geometry);
+    benchmark::DoNotOptimize(run_plant(s, plant));
+  });
+}
+BENCHMARK(BM_TurtleBot3CircleMujoco40s)->Unit(benchmark::kMillisecond)->Iterations(6);
+
+#if WMR_WITH_BULLET
+void BM_TurtleBot3CircleBullet40s(benchmark::State& state) {
+  paired_against_shipped(state, [](const Scenario& s) {
+    BulletPlant plant(*s.model, s.physics, s.controller_geometry);
+    benchmark::DoNotOptimize(run_plant(s, plant));
+  });
+}
+BENCHMARK(BM_TurtleBot3CircleBullet40s)->Unit(benchmark::kMillisecond)->Iterations(6);
+#endif
+
 }  // namespace
 }  // namespace wmr

@@ -45,9 +45,10 @@ inline constexpr double kServoTimeConstant = 0.0015;
 inline constexpr double kSlowestEulerStep = 1e-4;
 
 /// The implicit integrator's default step [s] where a wheel may slide: on the TurtleBot3
-/// Burger's circle it stays within 0.5 mm RMS of Euler at 0.05 ms, where 2.5 ms is 10 mm off
-/// (measured 2026-12-24, docs/your-robot.md).
-inline constexpr double kImplicitSlidingStep = 0.0005;
+/// Burger's circle it stays within 0.73 mm RMS (3 mm at most) of Euler at 0.05 ms over the
+/// whole run, where 2.5 ms is 6.3 mm off, at 0.68 s of CPU for the 40 s (measured
+/// 2026-12-24, docs/your-robot.md).
+inline constexpr double kImplicitSlidingStep = 0.001;
 
 /// Settings of the MuJoCo plant that have no Bullet counterpart (scenario key `mujoco`). The
 /// rest (gravity, friction, settling, feedback, fault limits) come from `physics`. The
