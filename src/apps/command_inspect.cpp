@@ -6,6 +6,7 @@
 
 #include "apps/cli.hpp"
 #include "core/error.hpp"
+#include "output/resolved_scenario.hpp"
 #include "output/robot_report.hpp"
 #include "scenario/load.hpp"
 
@@ -13,8 +14,8 @@ namespace wmr {
 
 namespace {
 
-// A URDF's robot gets this scenario around it; the model arrives as an override, a value and
-// never YAML text, whatever its file name holds.
+// A URDF's robot gets this scenario around it; the model arrives as an override (quoted), never
+// as part of this text, whatever its file name holds.
 constexpr const char* kAroundARobot =
     "name: inspect\nduration: 40\ninitial_pose: [0, 0, 0]\ntrajectory: { type: line }\n";
 
@@ -24,24 +25,14 @@ bool is_urdf(const std::filesystem::path& file) {
   return extension == ".urdf" || extension == ".xml";
 }
 
-// An override's value is read as YAML (so that `--set initial_pose=[0,0,0]` works): a file
-// name goes in as a double-quoted scalar, its quotes and backslashes escaped, so that
-// `my bot #2.urdf` stays one name (overrides refuse control characters before this matters).
-std::string yaml_quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 int command_inspect(const CommonArgs& args, std::ostream& out, const StopToken& stop) {
   const Scenario scenario = [&] {
     std::vector<Override> overrides = overrides_of(args);
     if (!is_urdf(args.scenario)) return load_scenario(args.scenario, overrides, stop);
+    // An override's value is read as YAML (so that `--set initial_pose=[0,0,0]` works): the
+    // file name goes in quoted, so that `my bot #2.urdf` stays one name.
     overrides.insert(overrides.begin(),
                      Override{"robot.model", yaml_quoted(args.scenario), "inspect"});
     std::error_code ec;

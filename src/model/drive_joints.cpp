@@ -59,8 +59,8 @@ std::string joint_list(const RobotDescription& robot, const std::vector<std::siz
   return text;
 }
 
-std::pair<std::size_t, std::size_t> found_by_place(const RobotDescription& robot) {
-  const std::vector<std::size_t> found = wheel_candidates(robot);
+std::pair<std::size_t, std::size_t> found_by_place(const RobotDescription& robot,
+                                                   const std::vector<std::size_t>& found) {
   const std::string keys = "name them with robot.left_wheel_joint and robot.right_wheel_joint";
   if (found.size() < 2) {
     refuse(robot, "found " + std::to_string(found.size()) +
@@ -121,18 +121,19 @@ void check_wheel(const RobotDescription& robot, const JointDescription& j) {
 
 void describe_drive(RobotDescription& robot, const DriveJointNames& names) {
   DriveDescription& drive = robot.drive;
+  const std::vector<std::size_t> candidates = wheel_candidates(robot);
   const auto has_joint = [&](const char* name) {
     return std::any_of(robot.joints.begin(), robot.joints.end(),
                        [&](const JointDescription& j) { return j.name == name; });
   };
-  if (!names.left && !names.right && wheel_candidates(robot).size() != 2 && has_joint(kLeftName) &&
+  if (!names.left && !names.right && candidates.size() != 2 && has_joint(kLeftName) &&
       has_joint(kRightName)) {
     // No two wheels by their place, but the shipped robot's names: taken as named, so that
     // the fault in one of them is named.
     drive.left_joint = named_wheel(robot, kLeftName, "left");
     drive.right_joint = named_wheel(robot, kRightName, "right");
   } else if (!names.left && !names.right) {
-    std::tie(drive.left_joint, drive.right_joint) = found_by_place(robot);
+    std::tie(drive.left_joint, drive.right_joint) = found_by_place(robot, candidates);
     const std::string& left_name = robot.joints[drive.left_joint].name;
     if (left_name.find("right") != std::string::npos) {
       robot.notes.push_back("the joint \"" + shown(left_name) +

@@ -333,23 +333,28 @@ void find_meshes(RobotDescription& robot, const UrdfOptions& options) {
             " is not STL, which is all the frames draw; they draw the link's "
             "collision shapes instead");
       } else {
-        try {
-          auto& mesh = read[std::filesystem::weakly_canonical(shape.mesh_file)];
-          if (!mesh) {
-            mesh = std::make_shared<const TriangleMesh>(read_stl(shape.mesh_file));
-            triangles += mesh->normals.size();
-            if (triangles > kMaxRobotTriangles) {
+        // Each file is read once, and one that failed is not tried (or noted) again.
+        std::error_code ec;
+        const std::filesystem::path canonical =
+            std::filesystem::weakly_canonical(shape.mesh_file, ec);
+        const auto [known, fresh] = read.try_emplace(ec ? shape.mesh_file : canonical);
+        if (fresh) {
+          try {
+            auto mesh = std::make_shared<const TriangleMesh>(read_stl(shape.mesh_file));
+            if (triangles + mesh->normals.size() > kMaxRobotTriangles) {
               throw InputError(shown(shape.mesh_file.string(), 200) +
                                ": the robot's meshes hold more than " +
                                std::to_string(kMaxRobotTriangles) + " triangles");
             }
+            triangles += mesh->normals.size();
+            known->second = std::move(mesh);
+          } catch (const InputError& e) {
+            robot.drawing_notes.push_back(std::string("a visual mesh could not be read (") +
+                                          e.what() +
+                                          "); frames draw the link's collision shapes instead");
           }
-          shape.mesh = mesh;
-        } catch (const InputError& e) {
-          robot.drawing_notes.push_back(std::string("a visual mesh could not be read (") +
-                                        e.what() +
-                                        "); frames draw the link's collision shapes instead");
         }
+        shape.mesh = known->second;
       }
     }
   }

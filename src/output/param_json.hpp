@@ -12,6 +12,11 @@
 
 namespace wmr {
 
+/// A number for JSON, which has no NaN or infinity: null when it is not finite.
+inline nlohmann::json json_number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
 /// The parameter visitor that writes declared fields (core/params.hpp) into a JSON object:
 /// numbers (null when not finite or absent), flags, texts, enum names, [x, y] and
 /// [x, y, theta], nested objects, arrays of objects, and alternatives with their "type".
@@ -75,9 +80,7 @@ class JsonParams {
   }
 
  private:
-  static nlohmann::json number(double value) {
-    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-  }
+  static nlohmann::json number(double value) { return json_number(value); }
 
   nlohmann::json& out_;
 };

@@ -8,11 +8,7 @@
 
 namespace wmr {
 
-namespace {
-
-// A text as a double-quoted YAML scalar: quotes and backslashes escaped, control characters as
-// \xNN, and bytes that are not UTF-8 as U+FFFD (YAML is UTF-8).
-std::string quoted(const std::string& text) {
+std::string yaml_quoted(const std::string& text) {
   std::string out = "\"";
   for (const char c : valid_utf8(text)) {
     const auto byte = static_cast<unsigned char>(c);
@@ -30,6 +26,8 @@ std::string quoted(const std::string& text) {
   }
   return out + "\"";
 }
+
+namespace {
 
 // Writes declared fields as YAML: block maps, one key a line, and the items of a sequence as
 // flow maps (`- { type: arc, duration: 10, turn_rate: 0.3 }`).
@@ -116,7 +114,7 @@ class YamlText {
     } else if constexpr (std::is_same_v<T, bool>) {
       return value ? "true" : "false";
     } else if constexpr (std::is_same_v<T, std::string>) {
-      return quoted(value);
+      return yaml_quoted(value);
     } else if constexpr (std::is_enum_v<T>) {
       return std::string(enum_name(value));
     } else if constexpr (std::is_same_v<T, Vec2>) {

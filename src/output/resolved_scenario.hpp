@@ -15,4 +15,9 @@ inline constexpr const char* kResolvedScenarioName = "scenario.resolved.yaml";
 /// run, and the same resolved scenario, again.
 std::string resolved_scenario_yaml(const Scenario& scenario);
 
+/// A text as a double-quoted YAML scalar: quotes and backslashes escaped, control characters as
+/// \xNN, and bytes that are not UTF-8 as U+FFFD (YAML is UTF-8). What lets user text (a file
+/// name) into YAML that wmr reads back, as one scalar whatever it holds.
+std::string yaml_quoted(const std::string& text);
+
 }  // namespace wmr

@@ -12,18 +12,14 @@ namespace wmr {
 
 namespace {
 
-nlohmann::json finite_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
 nlohmann::json wheel_json(const RobotDescription& robot, std::size_t joint) {
   const JointDescription& j = robot.joints[joint];
   const LinkDescription& wheel = robot.links[*robot.link_index(j.child)];
   return {{"joint", j.name},
           {"link", wheel.name},
-          {"y", finite_or_null(j.origin.translation().y())},
-          {"mass", finite_or_null(wheel.mass)},
-          {"axle_inertia", finite_or_null(axle_inertia(robot, joint))},
+          {"y", json_number(j.origin.translation().y())},
+          {"mass", json_number(wheel.mass)},
+          {"axle_inertia", json_number(axle_inertia(robot, joint))},
           {"urdf_effort", j.effort > 0.0 ? nlohmann::json(j.effort) : nlohmann::json(nullptr)},
           {"damping", j.damping},
           {"friction", j.friction}};
@@ -35,12 +31,12 @@ nlohmann::json grip_json(const Scenario& scenario) {
   nlohmann::json out = nlohmann::json::object();
   try {
     out["drive_wheel_load"] =
-        finite_or_null(static_drive_wheel_load(robot, scenario.physics.gravity));  // [N]
-    out["weight"] = finite_or_null(robot.total_mass() * scenario.physics.gravity);
+        json_number(static_drive_wheel_load(robot, scenario.physics.gravity));  // [N]
+    out["weight"] = json_number(robot.total_mass() * scenario.physics.gravity);
     const double effort =
         scenario.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
     out["grip_limit_friction"] =
-        effort > 0.0 ? finite_or_null(grip_limit_friction(robot, scenario.physics.gravity, effort))
+        effort > 0.0 ? json_number(grip_limit_friction(robot, scenario.physics.gravity, effort))
                      : nlohmann::json(nullptr);
   } catch (const std::logic_error& e) {
     out["unpredicted"] = e.what();
@@ -73,12 +69,12 @@ nlohmann::json robot_report_json(const Scenario& scenario) {
   return {{"name", robot.name},
           {"model", robot.source.string()},
           {"chassis", robot.links.front().name},
-          {"total_mass", finite_or_null(robot.total_mass())},
+          {"total_mass", json_number(robot.total_mass())},
           {"merged", std::move(merged)},
           {"left_wheel", wheel_json(robot, robot.drive.left_joint)},
           {"right_wheel", wheel_json(robot, robot.drive.right_joint)},
-          {"wheel_radius", finite_or_null(robot.drive.wheel_radius)},
-          {"track_width", finite_or_null(robot.drive.track_width)},
+          {"wheel_radius", json_number(robot.drive.wheel_radius)},
+          {"track_width", json_number(robot.drive.track_width)},
           {"other_links", std::move(others)},
           {"wheel_effort", std::move(effort)},
           {"at_rest", grip_json(scenario)},

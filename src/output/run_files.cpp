@@ -17,9 +17,7 @@ namespace wmr {
 
 namespace {
 
-nlohmann::json number(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
+nlohmann::json number(double value) { return json_number(value); }
 
 nlohmann::json metrics_json(const std::vector<MetricField>& fields) {
   nlohmann::json out = nlohmann::json::object();

@@ -116,21 +116,19 @@ void load_robot(YamlFields robot_fields, const std::filesystem::path& base_dir,
   const auto named = [](const std::string& name) {
     return name.empty() ? std::nullopt : std::optional<std::string>(name);
   };
+  UrdfOptions options;
+  options.drive = {named(params.left_wheel_joint), named(params.right_wheel_joint)};
   // The resolved scenario names the folders absolutely, so that its copy finds them anywhere.
   std::string absolute_folders;
   for (const std::filesystem::path& folder : split_search_path(params.mesh_path)) {
     const std::filesystem::path full = folder.is_absolute() ? folder : base_dir / folder;
     std::error_code ec;
-    const std::filesystem::path shown_folder = std::filesystem::absolute(full, ec);
-    absolute_folders += (absolute_folders.empty() ? "" : ":") +
-                        (ec ? full : shown_folder).lexically_normal().string();
+    const std::filesystem::path absolute = std::filesystem::absolute(full, ec);
+    options.package_path.push_back((ec ? full : absolute).lexically_normal());
+    absolute_folders +=
+        (absolute_folders.empty() ? "" : ":") + options.package_path.back().string();
   }
   scenario.robot_params.mesh_path = absolute_folders;
-  UrdfOptions options;
-  options.drive = {named(params.left_wheel_joint), named(params.right_wheel_joint)};
-  for (const std::filesystem::path& folder : split_search_path(absolute_folders)) {
-    options.package_path.push_back(folder);
-  }
   for (const std::filesystem::path& folder : ros_package_path()) {
     options.package_path.push_back(folder);
   }
