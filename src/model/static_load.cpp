@@ -1,42 +1,119 @@
 #include "model/static_load.hpp"
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "model/standing_pose.hpp"
 
 namespace wmr {
+namespace {
 
-double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
-  const auto drive_link = [&](std::size_t link) {
-    return link == robot.drive.left_joint + 1 || link == robot.drive.right_joint + 1;
+/// [m]: a shape whose lowest point is this close to the lowest shape that is not a drive wheel
+/// stands on the ground with it. URDFs put supports meant to touch at one height to well within
+/// this, and the engines' contacts sink about as far (MuJoCo's about 0.1 mm).
+constexpr double kSupportHeightTolerance = 1e-4;
+
+struct Support {
+  Eigen::Vector2d place;  // [m], where it touches, from the axle's midpoint in the chassis frame
+  bool drive_wheel = false;
+};
+
+/// The supports of `robot` at rest: the two drive wheels under their centres, and every other
+/// collision shape that reaches as low as the lowest of them, under the shape's centre (a
+/// caster wheel, a ball, a skid).
+std::vector<Support> supports_at_rest(const RobotDescription& robot) {
+  const Eigen::Vector3d axle = robot.drive.axle_midpoint;
+  const auto flat = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d(p.x() - axle.x(), p.y() - axle.y());
   };
-  const double axle_x = robot.drive.axle_midpoint.x();
-  double moment = 0.0;  // [kg m], of the masses about the axle, positive behind it
-  double caster_x = 0.0;
-  double lowest = 0.0;
-  bool found = false;
+  std::vector<Support> supports;
+  struct Candidate {
+    Eigen::Vector2d place;
+    double height;  // [m], of its lowest point
+  };
+  std::vector<Candidate> others;
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const Eigen::Isometry3d pose = robot.rest_pose(i);
-    const LinkDescription& link = robot.links[i];
-    moment += link.mass * (axle_x - (pose * link.inertial_origin).translation().x());
-    if (drive_link(i)) continue;
-    for (const ShapeDescription& shape : link.collisions) {
+    if (i == robot.drive.left_joint + 1 || i == robot.drive.right_joint + 1) {
+      supports.push_back({flat(pose.translation()), true});
+      continue;
+    }
+    for (const ShapeDescription& shape : robot.links[i].collisions) {
       const Eigen::Isometry3d placed = pose * shape.origin;
-      const double height = lowest_point(shape, placed);
-      if (!found || height < lowest) {
-        found = true;
-        lowest = height;
-        caster_x = placed.translation().x();
-      }
+      others.push_back({flat(placed.translation()), lowest_point(shape, placed)});
     }
   }
-  const double caster_arm = axle_x - caster_x;  // [m], behind the axle
-  if (!found || caster_arm <= 0.0) {
-    throw std::logic_error(robot.name + ": no contact behind the axle to share the weight");
+  if (others.empty()) return supports;
+  const double lowest =
+      std::min_element(others.begin(), others.end(), [](const Candidate& a, const Candidate& b) {
+        return a.height < b.height;
+      })->height;
+  for (const Candidate& c : others) {
+    if (c.height <= lowest + kSupportHeightTolerance) supports.push_back({c.place, false});
   }
-  const double caster_share = moment / caster_arm;  // [kg]
-  return 0.5 * (robot.total_mass() - caster_share) * gravity;
+  return supports;
+}
+
+/// [N], each support's share of `weight` [N] standing at `centre` (of mass, in the supports'
+/// frame), if every support were an equal spring: the chassis then sinks along a plane, which
+/// is the least-squares (minimum-norm) solution of the three equilibrium equations. On three
+/// supports it is the statics' unique answer; on more it decides what rigid statics leave
+/// open. Empty if the supports lie on one line (the robot would tip).
+std::vector<double> elastic_shares(const std::vector<Support>& supports,
+                                   const Eigen::Vector2d& centre, double weight) {
+  const auto n = static_cast<Eigen::Index>(supports.size());
+  Eigen::MatrixXd equilibrium(3, n);  // force, moment about y, moment about x
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = supports[static_cast<std::size_t>(i)].place;
+    equilibrium.col(i) << 1.0, p.x(), p.y();
+  }
+  const Eigen::Vector3d load(weight, weight * centre.x(), weight * centre.y());
+  const Eigen::Matrix3d normal = equilibrium * equilibrium.transpose();
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
+  if (lu.rank() < 3) return {};
+  const Eigen::VectorXd shares = equilibrium.transpose() * lu.solve(load);
+  return {shares.data(), shares.data() + n};
+}
+
+}  // namespace
+
+double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
+  const Eigen::Vector3d axle = robot.drive.axle_midpoint;
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();  // [kg m], of the masses about the axle
+  for (std::size_t i = 0; i < robot.links.size(); ++i) {
+    const LinkDescription& link = robot.links[i];
+    const Eigen::Vector3d com = (robot.rest_pose(i) * link.inertial_origin).translation();
+    moment += link.mass * Eigen::Vector2d(com.x() - axle.x(), com.y() - axle.y());
+  }
+  const double mass = robot.total_mass();
+  const Eigen::Vector2d centre = moment / mass;
+  std::vector<Support> supports = supports_at_rest(robot);
+  // A support that would have to pull lifts off the ground: drop the one that pulls hardest
+  // and share again, until every share pushes (each pass drops one, so this ends).
+  while (true) {
+    const std::vector<double> shares = elastic_shares(supports, centre, mass * gravity);
+    if (shares.empty()) {
+      throw std::logic_error(robot.name +
+                             ": no contact besides the drive wheels holds up its centre of mass");
+    }
+    const auto pulling = std::min_element(shares.begin(), shares.end());
+    if (*pulling >= 0.0) {
+      double lighter = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < supports.size(); ++i) {
+        if (supports[i].drive_wheel) lighter = std::min(lighter, shares[i]);
+      }
+      return lighter;
+    }
+    const auto index = static_cast<std::size_t>(pulling - shares.begin());
+    if (supports[index].drive_wheel) {
+      throw std::logic_error(robot.name + ": its centre of mass is not over its supports, and " +
+                             "it would tip off a drive wheel");
+    }
+    supports.erase(supports.begin() + static_cast<std::ptrdiff_t>(index));
+  }
 }
 
 double grip_limit_friction(const RobotDescription& robot, double gravity, double effort) {
@@ -45,7 +122,6 @@ double grip_limit_friction(const RobotDescription& robot, double gravity, double
   if (grip_per_unit_friction <= 0.0) return std::numeric_limits<double>::infinity();
   return effort / grip_per_unit_friction;
 }
-
 double axle_inertia(const RobotDescription& robot, std::size_t joint) {
   const JointDescription& axle = robot.joints.at(joint);
   const LinkDescription& link = robot.links.at(joint + 1);

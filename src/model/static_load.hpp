@@ -6,12 +6,15 @@
 
 namespace wmr {
 
-/// [N], the load on each drive wheel of `robot` standing at rest on level ground under
-/// `gravity` [m/s^2]: the weight is shared between the axle and the caster by the balance of
-/// moments about the axle, and the axle's share halved. The caster's contact is taken under
-/// the centre of the lowest collision shape that is not a drive wheel (the caster wheel); the
-/// swivel at rest trails straight behind. Throws std::logic_error for a robot without a
-/// contact behind the axle.
+/// [N], the load on the lighter-loaded drive wheel of `robot` standing at rest on level ground
+/// under `gravity` [m/s^2]. The supports are the drive wheels, under their centres, and every
+/// other collision shape that reaches as low as the lowest of them (0.1 mm), under the shape's
+/// centre (the caster wheel at rest trails straight behind its swivel). On three supports the
+/// moments decide; on more (two fixed casters, a skid with four corners) rigid statics leave the
+/// shares open, and they are taken as on equal springs, the chassis sinking along a plane. That
+/// is how both engines' compliant contacts share them (docs/physics.md). A support that would
+/// have to pull is dropped. Throws std::logic_error for a robot whose centre of mass no
+/// contact besides the drive wheels holds up.
 double static_drive_wheel_load(const RobotDescription& robot, double gravity);
 
 /// The Coulomb coefficient below which a drive wheel of `robot`, loaded as at rest under

@@ -42,7 +42,11 @@ struct PhysicsParams {
   double rolling_friction = 0.0;   // [m], Bullet's rolling friction of the wheels
   double spinning_friction = 0.0;  // [m], torsional friction of the wheel contacts
   double caster_friction = 0.3;    // coefficient of the caster's contacts
-  int solver_iterations = 5;       // constraint solver iterations per step
+  // [m], how far a contact point carrying the whole robot would sink into Bullet's ground,
+  // whose stiffness is the weight over it (0: rigid). Rigid contacts leave the shares of a robot
+  // on four or more supports to the solver's order (docs/physics-bullet-contacts.md).
+  double contact_sink = 1e-5;
+  int solver_iterations = 5;                          // constraint solver iterations per step
   ContactFrame contact_frame = ContactFrame::kWheel;  // of the contacts' friction rows
   bool warm_start = true;              // solver rows start from the last step's impulses
   double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
@@ -80,6 +84,12 @@ struct PhysicsParams {
     v.field(s.caster_friction, {.name = "caster_friction",
                                 .doc = "Coulomb coefficient of the caster's links",
                                 .range = non_negative()});
+    v.field(s.contact_sink, {.name = "contact_sink",
+                             .unit = "m",
+                             .doc = "Bullet's ground: how far a contact carrying the robot's "
+                                    "weight would sink; it shares the weight of a robot on four "
+                                    "or more supports (0: rigid)",
+                             .range = non_negative()});
     v.field(s.solver_iterations, {.name = "solver_iterations",
                                   .doc = "constraint solver iterations per step",
                                   .range = whole(1, 10000)});

@@ -26,8 +26,7 @@ nlohmann::json circle_run(const std::string& model, const test::TempDir& tmp) {
 }
 
 // Within 2 cm RMS of the path after the transient on every plant, and the engines within
-// 1 cm RMS of each other. (ros2_control's diffbot is not here: its Bullet robot does not
-// track, a known fault in docs/your-robot.md.)
+// 1 cm RMS of each other. (ros2_control's diffbot is in the next test.)
 TEST(PublishedRobotRun, TurtleBotsTrackACircleOnEveryPlant) {
   WMR_NEEDS_BULLET();
   WMR_NEEDS_MUJOCO();
@@ -49,6 +48,28 @@ TEST(PublishedRobotRun, TurtleBotsTrackACircleOnEveryPlant) {
     }
     EXPECT_TRUE(compared) << model;
   }
+}
+
+// ros2_control's diffbot stands on its two wheels and two welded casters at one height. On
+// Bullet's stiff but not rigid ground its weight is shared as on equal springs, its wheels grip
+// and its robot stays within 1 cm RMS of the ideal one. (On rigid contacts it stood on its
+// casters and its wheels spun in place.) MuJoCo's robot is not held to it here: its soft
+// contacts put most of the weight on the casters and its wheels slide (docs/your-robot.md).
+TEST(PublishedRobotRun, TheDiffbotTracksACircleOnBullet) {
+  WMR_NEEDS_BULLET();
+  test::TempDir tmp;
+  const CliResult r =
+      cli({"run", (test::source_dir() / "scenarios/turtlebot3_circle.yaml").string(), "--plant",
+           "kinematic,bullet", "--no-plots", "-q", "--set",
+           "robot.model=" + (test::source_dir() / "tests/robots/diffbot.urdf").string(), "--set",
+           "controller.max_wheel_speed=20", "--set", "physics.wheel_effort=0.2", "--out",
+           (tmp / "o").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no slip warning
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+  EXPECT_LT(summary["plants"]["bullet"]["rms_cross_track_settled"].get<double>(), 0.02);
+  ASSERT_EQ(summary["comparisons"].size(), 1u);
+  EXPECT_LT(summary["comparisons"][0]["rms_position_gap_settled"].get<double>(), 0.01);
 }
 
 // The Burger's URDF gives its wheels no torque limit: a kinematic run needs none, a physics

@@ -34,6 +34,51 @@ TEST(StaticLoad, MassOverTheAxleIsAllOnTheWheels) {
   EXPECT_NEAR(static_drive_wheel_load(robot, 1.62), 0.5 * total * 1.62, 1e-6);
 }
 
+// ros2_control's diffbot stands on four points at one height: its wheels on the axle and two
+// welded sphere casters 35 mm ahead of it and behind, its 1.1 kg centred over the axle. Rigid
+// statics leave the shares open; on equal springs, by symmetry, each point carries a quarter.
+TEST(StaticLoad, FourSupportsAtOneHeightShareAsEqualSprings) {
+  const RobotDescription robot =
+      load_robot_description(test::source_dir() / "tests/robots/diffbot.urdf");
+  EXPECT_NEAR(static_drive_wheel_load(robot, 9.81), 0.25 * 1.1 * 9.81, 1e-9);
+}
+
+// Move the diffbot's front caster to 50 mm ahead and its chassis's centre 10 mm back. On equal
+// springs of stiffness k the ground pushes k (p + q x) at each support x (ahead of the axle);
+// the force and moment balances are two equations in p and q, solved here by Cramer's rule.
+TEST(StaticLoad, FourSupportsOffCentreShareAsASinkingPlane) {
+  RobotDescription robot = load_robot_description(test::source_dir() / "tests/robots/diffbot.urdf");
+  const auto joint = [&](const std::string& name) -> JointDescription& {
+    for (JointDescription& j : robot.joints) {
+      if (j.name == name) return j;
+    }
+    throw std::logic_error(name);
+  };
+  joint("caster_frontal_wheel_joint").origin.translation().x() = 0.05;
+  robot.links.front().inertial_origin.translation().x() = -0.01;
+  const double weight = 1.1 * 9.81;                                       // [N]
+  const double centre = (0.3 * -0.01 + 0.1 * 0.05 + 0.1 * -0.035) / 1.1;  // [m]
+  const double xs[] = {0.0, 0.0, 0.05, -0.035};
+  double sum = 0.0;
+  double sum_squares = 0.0;
+  for (double x : xs) {
+    sum += x;
+    sum_squares += x * x;
+  }
+  // 4 p + q sum = W / k and p sum + q sum_squares = W centre / k: a wheel carries k p.
+  const double det = 4.0 * sum_squares - sum * sum;
+  const double wheel = (weight * sum_squares - sum * weight * centre) / det;
+  EXPECT_NEAR(static_drive_wheel_load(robot, 9.81), wheel, 1e-9);
+}
+
+// With its centre of mass ahead of the axle and no contact there, the shipped robot would tip
+// forward: no prediction.
+TEST(StaticLoad, ARobotThatWouldTipHasNoPrediction) {
+  RobotDescription robot = load_robot_description(test::source_dir() / "models/diff_drive.urdf");
+  robot.links.front().inertial_origin.translation().x() = 0.3;
+  EXPECT_THROW(static_drive_wheel_load(robot, 9.81), std::logic_error);
+}
+
 // The grip limit of the shipped robot: 1 N m against the load above times the 0.1 m radius,
 // 0.56; none without gravity.
 TEST(StaticLoad, TheGripLimitIsTheTorqueOverTheGripPerUnitFriction) {

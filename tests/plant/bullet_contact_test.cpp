@@ -10,6 +10,7 @@
 #include "core/angles.hpp"
 #include "core/format.hpp"
 #include "experiment/run.hpp"
+#include "model/static_load.hpp"
 #include "plant/bullet/bullet_plant.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -129,6 +130,32 @@ TEST(BulletContacts, TheDefaultsStayWithinFiveMillimetresOfAConvergedRun) {
     sum_squares += (a[k].position() - b[k].position()).squaredNorm();
   }
   EXPECT_LT(std::sqrt(sum_squares / static_cast<double>(a.size())), 5e-3);
+}
+
+// [m], the axle's height over the ground once the shipped robot has settled at rest.
+double resting_axle_height(const PhysicsParams& physics) {
+  BulletPlant plant(test::shipped_robot(), physics, kShippedGeometry);
+  plant.reset({0.0, 0.0, 0.0});
+  plant.apply({0.0, 0.0});
+  plant.advance(1.0);
+  std::vector<double> channels(plant.extra_channel_names().size());
+  plant.extra_channels(channels);
+  return channels[0];  // "z"
+}
+
+// physics.contact_sink makes the ground a spring of stiffness W / sink under each contact, so
+// a sphere wheel carrying F sinks F / k = sink F / W, with F as the moments share the weight
+// (static_drive_wheel_load). A 1 mm sink makes it measurable against rigid contact.
+TEST(BulletContacts, AWheelSinksInProportionToItsShareOfTheWeight) {
+  PhysicsParams rigid;
+  rigid.contact_sink = 0.0;
+  PhysicsParams soft;
+  soft.contact_sink = 1e-3;
+  const RobotDescription& robot = test::shipped_robot();
+  const double share =
+      static_drive_wheel_load(robot, soft.gravity) / (robot.total_mass() * soft.gravity);
+  EXPECT_NEAR(resting_axle_height(rigid) - resting_axle_height(soft), soft.contact_sink * share,
+              0.01 * soft.contact_sink * share);
 }
 
 }  // namespace

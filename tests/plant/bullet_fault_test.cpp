@@ -63,14 +63,17 @@ void expect_stopped_at(const PlantRun& p, const Scenario& s, double t_fault,
       << m;
 }
 
-// At 1/1000 of the Earth's gravity the robot bounces off the ground as it drives.
+// At 1/1000 of the Earth's gravity, on rigid contacts (whose position correction pushes out
+// harder than that gravity pulls back), the robot bounces off the ground as it drives.
 TEST(BulletFault, LeavingTheGroundStopsTheRunAtTheFirstBadStep) {
   const fs::path line = test::source_dir() / "scenarios/line.yaml";
-  const Scenario faulting = load_scenario(line, {{"physics.gravity", "0.01"}});
+  const Scenario faulting =
+      load_scenario(line, {{"physics.gravity", "0.01"}, {"physics.contact_sink", "0"}});
   const ScenarioRun run = run_scenario(faulting, {"bullet"});
 
-  const Scenario free =
-      load_scenario(line, {{"physics.gravity", "0.01"}, {"physics.max_height_change", "100"}});
+  const Scenario free = load_scenario(line, {{"physics.gravity", "0.01"},
+                                             {"physics.contact_sink", "0"},
+                                             {"physics.max_height_change", "100"}});
   // Without the height limit the floating robot meets another limit later; the replay needs
   // only the rows up to the fault.
   const ScenarioRun reference = run_scenario(free, {"bullet"});

@@ -134,7 +134,7 @@ struct World {
                   const PhysicsParams& physics);
   void add_colliders(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
                      const PhysicsParams& physics);
-  void add_ground();
+  void add_ground(double robot_mass, const PhysicsParams& physics);
   void add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics);
   btCollisionShape* make_shape(const ShapeDescription& shape);
 
@@ -290,7 +290,7 @@ void World::add_colliders(const RobotDescription& robot, const Eigen::Isometry3d
   }
 }
 
-void World::add_ground() {
+void World::add_ground(double robot_mass, const PhysicsParams& physics) {
   // Bullet multiplies the two bodies' coefficients; the ground's are 1 for sliding and 0 for
   // rolling and spinning, so each link's own settings apply as they are.
   auto plane = std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0);
@@ -299,6 +299,17 @@ void World::add_ground() {
   ground->setFriction(1.0);
   ground->setRollingFriction(0.0);
   ground->setSpinningFriction(0.0);
+  if (physics.contact_sink > 0.0) {
+    // A robot on four points at one height (two wheels, two fixed casters) can share its weight
+    // in many ways that all balance; a rigid solver settles on whichever its row order favours,
+    // and ros2_control's diffbot stood on its casters with its wheels spinning. A stiff spring
+    // makes the share that of equal springs, as MuJoCo's soft contacts give, while on three
+    // supports it changes only the sink.
+    const double stiffness = robot_mass * physics.gravity / physics.contact_sink;  // [N/m]
+    // Critically damped for the whole robot on one such contact: it does not bounce.
+    const double damping = 2.0 * std::sqrt(stiffness * robot_mass);  // [N s/m]
+    ground->setContactStiffnessAndDamping(stiffness, damping);
+  }
   shapes.push_back(std::move(plane));
   world.addCollisionObject(ground.get());
 }
@@ -355,7 +366,7 @@ class BulletEngine final : public RigidBodyEngine {
     World& w = *world_;
     w.build_body(robot_, world_from_root, physics_);
     w.add_colliders(robot_, world_from_root, physics_);
-    w.add_ground();
+    w.add_ground(robot_.total_mass(), physics_);
     w.add_joint_constraints(robot_, physics_);
     // The root is the base's COM frame turned by com.inverse(): its z axis there is the COM
     // frame's rotation's last row.
