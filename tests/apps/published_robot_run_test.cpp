@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "apps/in_process_cli.hpp"
 #include "test_support.hpp"
@@ -70,6 +74,82 @@ TEST(PublishedRobotRun, TheDiffbotTracksACircleOnBullet) {
   EXPECT_LT(summary["plants"]["bullet"]["rms_cross_track_settled"].get<double>(), 0.02);
   ASSERT_EQ(summary["comparisons"].size(), 1u);
   EXPECT_LT(summary["comparisons"][0]["rms_position_gap_settled"].get<double>(), 0.01);
+}
+
+// The shipped URDF with every mass, inertia, torque limit and joint damping times `scale`.
+std::string scaled_urdf(double scale) {
+  const std::string text = test::read_file(test::source_dir() / "models/diff_drive.urdf");
+  const std::regex number_attribute(
+      R"re(\b(value|ixx|ixy|ixz|iyy|iyz|izz|effort|damping)="([^"]+)")re");
+  std::string out;
+  std::size_t copied = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), number_attribute);
+       it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    out += text.substr(copied, static_cast<std::size_t>(m.position(0)) - copied);
+    std::ostringstream scaled;
+    scaled.precision(17);
+    scaled << m[1] << "=\"" << std::stod(m[2]) * scale << '"';
+    out += scaled.str();
+    copied = static_cast<std::size_t>(m.position(0) + m.length(0));
+  }
+  return out + text.substr(copied);
+}
+
+// [m], RMS distance between the (x, y) columns of two plant logs of one scenario.
+double rms_position_gap(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::istringstream in_a(test::read_file(a));
+  std::istringstream in_b(test::read_file(b));
+  std::string line_a;
+  std::string line_b;
+  std::getline(in_a, line_a);  // the headers: t,x,y,...
+  std::getline(in_b, line_b);
+  double sum_squares = 0.0;
+  int rows = 0;
+  while (std::getline(in_a, line_a) && std::getline(in_b, line_b)) {
+    std::vector<double> xy[2];
+    for (int k = 0; k < 2; ++k) {
+      std::istringstream fields(k == 0 ? line_a : line_b);
+      std::string field;
+      for (int column = 0; column < 3 && std::getline(fields, field, ','); ++column) {
+        xy[k].push_back(std::stod(field));
+      }
+    }
+    sum_squares += std::pow(xy[0][1] - xy[1][1], 2) + std::pow(xy[0][2] - xy[1][2], 2);
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
+  return std::sqrt(sum_squares / rows);
+}
+
+// A second method for robots from 20 g to 20 kg wheels: the shipped robot with every mass,
+// inertia, torque and damping scaled by s has the same accelerations, so its run on the mixed
+// path is the shipped robot's. Bullet's rigid-body physics, with its ground stiffness scaled to
+// the weight, is invariant to rounding (measured 1.2e-9 m RMS; bound 1 um). MuJoCo's settings
+// follow the robot (its wheel servo as stiff for the robot's mass, its step kept stable): it
+// stays within 0.067 mm (20 g) and 0.014 mm (20 kg) RMS; bound 0.5 mm. Before the servo
+// followed heavy robots, the 20 kg one was 3.4 cm off.
+TEST(PublishedRobotRun, ScaledRobotsRunAsTheShippedOne) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  test::TempDir tmp;
+  const auto run = [&](const std::string& name, const std::string& model) {
+    const CliResult r = cli({"run", (test::source_dir() / "scenarios/mixed.yaml").string(),
+                             "--plant", "bullet,mujoco", "--no-plots", "-q", "--set",
+                             "robot.model=" + model, "--out", (tmp / name).string()});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "") << name;
+  };
+  run("shipped", (test::source_dir() / "models/diff_drive.urdf").string());
+  for (const double scale : {0.04, 40.0}) {  // 20 g and 20 kg wheels
+    const std::string name = "scaled_" + std::to_string(scale);
+    test::write_text(tmp / (name + ".urdf"), scaled_urdf(scale));
+    run(name, (tmp / (name + ".urdf")).string());
+    EXPECT_LT(rms_position_gap(tmp / "shipped/bullet.csv", tmp / name / "bullet.csv"), 1e-6)
+        << scale;
+    EXPECT_LT(rms_position_gap(tmp / "shipped/mujoco.csv", tmp / name / "mujoco.csv"), 5e-4)
+        << scale;
+  }
 }
 
 // The Burger's URDF gives its wheels no torque limit: a kinematic run needs none, a physics

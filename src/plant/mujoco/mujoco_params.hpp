@@ -35,10 +35,13 @@ constexpr auto enum_names(MujocoCone) {
 /// (docs/physics-mujoco.md).
 inline constexpr double kSlidingFrictionMargin = 1.5;
 
-/// The wheel servo's time constant on a gripping wheel the default wheel_kv aims at [s]: what
-/// the default 15 N m s/rad gives the shipped robot or less (1.9 ms there), so that a light
-/// robot's servo is as stiff for its mass as the shipped robot's is for its own.
-inline constexpr double kServoTimeConstant = 0.0015;
+/// The range of the wheel servo's time constant J / wheel_kv on a gripping wheel [s] that the
+/// default wheel_kv keeps: 15 N m s/rad where that falls inside it (1.85 ms on the shipped
+/// robot), else the nearer end. A light robot's servo is as stiff for its mass as the shipped
+/// robot's, and so is a heavy one's: a fixed 15 left a robot with 20 kg wheels a 74 ms servo,
+/// 3.4 cm RMS from Bullet on the mixed path.
+inline constexpr double kFastestServo = 0.0015;
+inline constexpr double kSlowestServo = 0.002;
 
 /// Below this Euler step [s] a run crawls (a 40 s run needs 400,000 steps or more); where the
 /// robot's wheels would force the default step below it, the default integrator is implicit.
@@ -107,17 +110,18 @@ struct MujocoParams {
   }
 
   /// The defaults that follow the robot, for the keys the scenario leaves out (`given` says
-  /// which it sets): wheel_kv is min(15, J / kServoTimeConstant) for the inertia J a gripping
-  /// wheel drives (its own about the axle and half the robot's mass at r), so that a 28 g
-  /// TurtleBot3 wheel gets 0.38 and the shipped robot keeps 15; and the integrator is implicit
-  /// where Euler would need a step below kSlowestEulerStep.
+  /// which it sets): wheel_kv is 15 clamped to [J / kSlowestServo, J / kFastestServo] for the
+  /// inertia J a gripping wheel drives (its own about the axle and half the robot's mass at r),
+  /// so that the shipped robot keeps 15 and a 28 g TurtleBot3 wheel gets 0.38; and the
+  /// integrator is implicit where Euler would need a step below kSlowestEulerStep.
   template <class Given>
   void follow_robot(const RobotDescription& robot, const PhysicsParams& physics,
                     const Given& given) {
     if (!given("wheel_kv")) {
       const double gripping = gripping_inertia(robot);
       if (std::isfinite(gripping) && gripping > 0.0) {
-        wheel_kv = std::min(MujocoParams{}.wheel_kv, gripping / kServoTimeConstant);
+        wheel_kv =
+            std::clamp(MujocoParams{}.wheel_kv, gripping / kSlowestServo, gripping / kFastestServo);
       }
     }
     if (!given("integrator") && !given("timestep") &&
@@ -170,7 +174,9 @@ struct MujocoParams {
                          .unit = "N m s/rad",
                          .doc = "gain of the wheels' velocity motors, torque-limited to their "
                                 "effort",
-                         .range = positive()});
+                         .range = positive(),
+                         .default_text = "15, or what keeps the servo's time constant on a "
+                                         "gripping wheel within 1.5 to 2 ms"});
     v.field(s.cone, {.name = "cone", .doc = "the friction cone: pyramidal or elliptic"});
     v.field(s.impratio, {.name = "impratio",
                          .doc = "friction-to-normal impedance ratio of the contacts",
