@@ -104,6 +104,24 @@ void check_wheel_load(const Scenario& scenario, std::vector<std::string>& out) {
   }
 }
 
+// Where rigid statics leave the wheels' load open, the engines' contact models fill it in, each
+// its own way; the comparison between them then measures that, not the robot.
+void check_drive_share(const Scenario& scenario, std::vector<std::string>& out) {
+  if (!scenario.model) return;
+  std::size_t supports = 0;
+  try {
+    supports = indeterminate_drive_supports(*scenario.model);
+  } catch (const std::logic_error&) {
+    return;  // no prediction: the checks above and the plants say so
+  }
+  if (supports == 0) return;
+  out.push_back("robot.model stands on " + std::to_string(supports) +
+                " points at one height, and the balance of forces and moments does not fix how "
+                "much of its weight the drive wheels carry: each physics engine's contact model "
+                "decides it (Bullet's as on equal springs), and with it the wheels' grip; where "
+                "the engines part, this may be why (docs/your-robot.md)");
+}
+
 }  // namespace
 
 std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopToken& stop) {
@@ -115,6 +133,7 @@ std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopT
   check_duration(scenario, out);
   check_heading(scenario, out);
   check_wheel_load(scenario, out);
+  check_drive_share(scenario, out);
   // What the frames cannot draw as described, said once, where frames are drawn.
   if (scenario.render.enabled && scenario.model) {
     for (const std::string& note : scenario.model->drawing_notes) out.push_back(note);

@@ -78,9 +78,14 @@ std::vector<double> elastic_shares(const std::vector<Support>& supports,
   return {shares.data(), shares.data() + n};
 }
 
-}  // namespace
+/// The supports that bear the weight of `robot` at rest and their shares [N] of its weight
+/// under `gravity`, as static_drive_wheel_load describes.
+struct RestingShares {
+  std::vector<Support> supports;
+  std::vector<double> shares;
+};
 
-double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
+RestingShares resting_shares(const RobotDescription& robot, double gravity) {
   const Eigen::Vector3d axle = robot.drive.axle_midpoint;
   Eigen::Vector2d moment = Eigen::Vector2d::Zero();  // [kg m], of the masses about the axle
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
@@ -94,19 +99,13 @@ double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
   // A support that would have to pull lifts off the ground: drop the one that pulls hardest
   // and share again, until every share pushes (each pass drops one, so this ends).
   while (true) {
-    const std::vector<double> shares = elastic_shares(supports, centre, mass * gravity);
+    std::vector<double> shares = elastic_shares(supports, centre, mass * gravity);
     if (shares.empty()) {
       throw std::logic_error(robot.name +
                              ": no contact besides the drive wheels holds up its centre of mass");
     }
     const auto pulling = std::min_element(shares.begin(), shares.end());
-    if (*pulling >= 0.0) {
-      double lighter = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < supports.size(); ++i) {
-        if (supports[i].drive_wheel) lighter = std::min(lighter, shares[i]);
-      }
-      return lighter;
-    }
+    if (*pulling >= 0.0) return {std::move(supports), std::move(shares)};
     const auto index = static_cast<std::size_t>(pulling - shares.begin());
     if (supports[index].drive_wheel) {
       throw std::logic_error(robot.name + ": its centre of mass is not over its supports, and " +
@@ -114,6 +113,35 @@ double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
     }
     supports.erase(supports.begin() + static_cast<std::ptrdiff_t>(index));
   }
+}
+
+}  // namespace
+
+double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
+  const RestingShares rest = resting_shares(robot, gravity);
+  double lighter = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < rest.supports.size(); ++i) {
+    if (rest.supports[i].drive_wheel) lighter = std::min(lighter, rest.shares[i]);
+  }
+  return lighter;
+}
+
+std::size_t indeterminate_drive_supports(const RobotDescription& robot) {
+  const std::vector<Support> supports = resting_shares(robot, 1.0).supports;
+  if (supports.size() <= 3) return 0;
+  // The drive wheels' total is fixed by the three balances exactly when the functional that
+  // sums it is a combination of them: the least-squares combination then leaves no residual.
+  const auto n = static_cast<Eigen::Index>(supports.size());
+  Eigen::MatrixXd balances(n, 3);  // each row: a support's part in the force and two moments
+  Eigen::VectorXd drive_sum(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Support& s = supports[static_cast<std::size_t>(i)];
+    balances.row(i) << 1.0, s.place.x(), s.place.y();
+    drive_sum(i) = s.drive_wheel ? 1.0 : 0.0;
+  }
+  const Eigen::Vector3d combination = balances.colPivHouseholderQr().solve(drive_sum);
+  constexpr double kTolerance = 1e-9;  // of a residual of order 1: exact up to rounding
+  return (balances * combination - drive_sum).norm() > kTolerance ? supports.size() : 0;
 }
 
 double grip_limit_friction(const RobotDescription& robot, double gravity, double effort) {

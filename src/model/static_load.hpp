@@ -17,6 +17,15 @@ namespace wmr {
 /// contact besides the drive wheels holds up.
 double static_drive_wheel_load(const RobotDescription& robot, double gravity);
 
+/// How many points `robot` stands on at rest if the drive wheels' total share of its weight is
+/// statically indeterminate there, else 0. On three supports, or on four where two casters
+/// stand side by side behind the axle (the TurtleBot3 Waffle: only the split between left and
+/// right is open), the balances fix the wheels' total. Where casters stand at two distances
+/// from the axle (ros2_control's diffbot: one ahead, one behind), they do not: the engines'
+/// contact models then decide how much the wheels carry, and with it their grip. Throws
+/// std::logic_error as static_drive_wheel_load does.
+std::size_t indeterminate_drive_supports(const RobotDescription& robot);
+
 /// The Coulomb coefficient below which a drive wheel of `robot`, loaded as at rest under
 /// `gravity` [m/s^2], slides when its motor applies `effort` [N m]: effort / (load r). Infinite
 /// without gravity. Throws std::logic_error as static_drive_wheel_load does.

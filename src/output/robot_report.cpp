@@ -33,6 +33,8 @@ nlohmann::json grip_json(const Scenario& scenario) {
     out["drive_wheel_load"] =
         json_number(static_drive_wheel_load(robot, scenario.physics.gravity));  // [N]
     out["weight"] = json_number(robot.total_mass() * scenario.physics.gravity);
+    // 0 where the balances fix the wheels' load; else the points that leave it open.
+    out["indeterminate_supports"] = indeterminate_drive_supports(robot);
     const double effort =
         scenario.physics.wheel_effort.value_or(robot.joints[robot.drive.left_joint].effort);
     out["grip_limit_friction"] =
@@ -133,6 +135,11 @@ std::string robot_report_text(const Scenario& scenario) {
                       num(rest["grip_limit_friction"], "")
                 : std::string("; no torque limit, no grip limit")) +
            "\n";
+    if (rest["indeterminate_supports"].get<std::size_t>() > 0) {
+      out += "                (as on equal springs: on its " +
+             std::to_string(rest["indeterminate_supports"].get<std::size_t>()) +
+             " points the balances leave the wheels' load open, and each engine decides it)\n";
+    }
   }
   nlohmann::json parameters = nlohmann::json::object();
   JsonParams writer(parameters);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/format.hpp"
 
@@ -16,6 +19,68 @@ std::size_t channel_index(const RunLog& log, const std::string& name) {
 }
 
 std::string percent(double share) { return format_decimal(100 * share, 0) + " %"; }
+
+struct Slide {
+  double start = 0.0;     // [s]
+  double duration = 0.0;  // [s]
+  double peak = 0.0;      // [m/s], the largest slip in it
+};
+
+// The slides of the wheel whose slip is in column `column`: runs of rows over `speed` [m/s].
+// A row stands for the time to the next row (the last one for as long as the one before).
+std::vector<Slide> slides(const RunLog& log, std::size_t column, double speed) {
+  std::vector<Slide> out;
+  const std::size_t rows = log.rows.size();
+  bool sliding = false;
+  for (std::size_t i = 0; i < rows; ++i) {
+    const double slip = std::abs(log.extras_of(i)[column]);
+    if (!(slip > speed)) {
+      sliding = false;
+      continue;
+    }
+    const double t = log.rows[i].t;
+    const double span =
+        i + 1 < rows ? log.rows[i + 1].t - t : (i > 0 ? t - log.rows[i - 1].t : 0.0);
+    if (!sliding) out.push_back({t, 0.0, 0.0});
+    sliding = true;
+    out.back().duration += span;
+    out.back().peak = std::max(out.back().peak, slip);
+  }
+  return out;
+}
+
+// One warning for the slides of both drive wheels that last slide_time or longer.
+void warn_slides(const RunLog& log, std::size_t slip_r, std::size_t slip_l,
+                 const PhysicsWarningThresholds& thresholds, std::vector<std::string>& out) {
+  const Slide* longest = nullptr;
+  const char* wheel = "";
+  std::size_t count = 0;
+  double total = 0.0;  // [s]
+  const std::vector<Slide> right = slides(log, slip_r, thresholds.slide_speed);
+  const std::vector<Slide> left = slides(log, slip_l, thresholds.slide_speed);
+  for (const auto& [side, list] : {std::pair{"right", &right}, std::pair{"left", &left}}) {
+    for (const Slide& s : *list) {
+      // A small tolerance, so that rows exactly slide_time long count despite rounding.
+      if (s.duration < thresholds.slide_time - 1e-9) continue;
+      ++count;
+      total += s.duration;
+      if (!longest || s.duration > longest->duration) {
+        longest = &s;
+        wheel = side;
+      }
+    }
+  }
+  if (!longest) return;
+  out.push_back("the " + std::string(wheel) + " wheel slid faster than " +
+                format_number(thresholds.slide_speed) + " m/s for " +
+                format_decimal(longest->duration, 2) +
+                " s from t = " + format_decimal(longest->start, 2) + " s, up to " +
+                format_decimal(longest->peak, 3) + " m/s" +
+                (count > 1 ? " (the longest of " + std::to_string(count) + " such slides, " +
+                                 format_decimal(total, 2) + " s in all)"
+                           : std::string()) +
+                "; the controller assumes rolling without slip");
+}
 
 }  // namespace
 
@@ -46,6 +111,9 @@ std::vector<std::string> physics_warnings(const PlantRun& run,
                          percent(thresholds.slip_share) +
                          "); the controller assumes rolling without slip");
     }
+  }
+  if (rows > 0 && slip_r < width && slip_l < width) {
+    warn_slides(log, slip_r, slip_l, thresholds, warnings);
   }
   if (rows > 0 && saturation < width) {
     double sum = 0.0;

@@ -25,8 +25,11 @@ nlohmann::json circle_run(const std::string& model, const test::TempDir& tmp) {
       {"run", (test::source_dir() / "scenarios/turtlebot3_circle.yaml").string(), "--plant", "all",
        "--no-plots", "-q", "--set", "robot.model=" + model, "--out", (tmp / "o").string()});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.err, "");  // no warning: no slip, no step the robot forces down
-  return nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+  // No warning (-q keeps them off stderr, not out of summary.json): no slip, no slide, no
+  // step the robot forces down.
+  EXPECT_EQ(summary["warnings"], nlohmann::json::array()) << model;
+  return summary;
 }
 
 // Within 2 cm RMS of the path after the transient on every plant, and the engines within
@@ -69,8 +72,13 @@ TEST(PublishedRobotRun, TheDiffbotTracksACircleOnBullet) {
            "controller.max_wheel_speed=20", "--set", "physics.wheel_effort=0.2", "--out",
            (tmp / "o").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.err, "");  // no slip warning
   const nlohmann::json summary = nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+  // No slip or slide warning; only the check that the wheels' share of the weight is open.
+  ASSERT_EQ(summary["warnings"].size(), 1u) << summary["warnings"];
+  EXPECT_EQ(summary["warnings"][0].get<std::string>().rfind(
+                "scenario: robot.model stands on 4 points at one height", 0),
+            0u)
+      << summary["warnings"];
   EXPECT_LT(summary["plants"]["bullet"]["rms_cross_track_settled"].get<double>(), 0.02);
   ASSERT_EQ(summary["comparisons"].size(), 1u);
   EXPECT_LT(summary["comparisons"][0]["rms_position_gap_settled"].get<double>(), 0.01);
@@ -138,7 +146,9 @@ TEST(PublishedRobotRun, ScaledRobotsRunAsTheShippedOne) {
                              "--plant", "bullet,mujoco", "--no-plots", "-q", "--set",
                              "robot.model=" + model, "--out", (tmp / name).string()});
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(r.err, "") << name;
+    const nlohmann::json summary =
+        nlohmann::json::parse(test::read_file(tmp / name / "summary.json"));
+    EXPECT_EQ(summary["warnings"], nlohmann::json::array()) << name;
   };
   run("shipped", (test::source_dir() / "models/diff_drive.urdf").string());
   for (const double scale : {0.04, 40.0}) {  // 20 g and 20 kg wheels

@@ -97,6 +97,28 @@ TEST(ScenarioChecks, ADriveWheelThatCarriesAlmostNothingIsNamed) {
       << warning;
 }
 
+// ros2_control's diffbot stands on its wheels and two casters, one ahead of the axle and one
+// behind: the balances leave the wheels' load open, and the check says so. The TurtleBot3s
+// (a box skid; the Waffle's two casters side by side) and the shipped robot fix it.
+TEST(ScenarioChecks, AnIndeterminateWheelLoadIsNamed) {
+  const std::string diffbot = only_warning(
+      load_scenario(test::source_dir() / "scenarios/turtlebot3_circle.yaml",
+                    {{"robot.model", (test::source_dir() / "tests/robots/diffbot.urdf").string()},
+                     {"controller.max_wheel_speed", "20"},
+                     {"physics.wheel_effort", "0.2"}}));
+  EXPECT_EQ(diffbot.rfind("robot.model stands on 4 points at one height, and the balance of "
+                          "forces and moments does not fix how much of its weight the drive "
+                          "wheels carry",
+                          0),
+            0u)
+      << diffbot;
+  for (const char* model : {"models/turtlebot3_burger.urdf", "tests/robots/turtlebot3_waffle.urdf",
+                            "models/diff_drive.urdf"}) {
+    const RobotDescription robot = load_robot_description(test::source_dir() / model);
+    EXPECT_EQ(indeterminate_drive_supports(robot), 0u) << model;
+  }
+}
+
 // The carrot law's errors decay as e' = k e: a run shorter than three of its slowest time
 // constants, 1/|k|, ends in its transient. mixed.yaml's k_l = -1 gives 1 s; -0.05 gives 20 s,
 // and the 30 s run is shorter than 60 s.

@@ -41,6 +41,31 @@ TEST(PhysicsWarnings, ARobotAtRestIsMeasuredAgainstTheSpeedFloor) {
   EXPECT_EQ(physics_warnings(physics_run(5, 0.003, 0.0, 0.0, 0.0)).size(), 1u);
 }
 
+// A run of 200 rows 0.05 s apart (10 s) at 0.25 m/s. Its left wheel slides at 0.3 m/s on rows
+// 40 to 49 (0.5 s from t = 2 s, peaking at 0.45 on row 45) and at 0.1 m/s on rows 100 to 105
+// (0.3 s); its right wheel at 0.15 m/s on rows 150 to 153, 0.2 s, too short to count. The mean
+// slip stays under its share: (9 x 0.3 + 0.45 + 6 x 0.1 + 4 x 0.15) / 200 = 0.022 m/s, 8.7 %.
+TEST(PhysicsWarnings, TheLongestSlideIsNamedWithWhenAndHowMuch) {
+  PlantRun run = physics_run(200, 0.0, 0.0, 0.25, 0.0);
+  for (std::size_t i = 0; i < 200; ++i) run.log.rows[i].t = 0.05 * static_cast<double>(i);
+  const auto set = [&](std::size_t row, std::size_t column, double slip) {
+    run.log.extras[row * 4 + column] = slip;
+  };
+  for (std::size_t i = 40; i < 50; ++i) set(i, 1, i == 45 ? -0.45 : 0.3);
+  for (std::size_t i = 100; i < 106; ++i) set(i, 1, 0.1);
+  for (std::size_t i = 150; i < 154; ++i) set(i, 0, 0.15);
+  const auto warnings = physics_warnings(run);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "the left wheel slid faster than 0.05 m/s for 0.50 s from t = 2.00 s, up to 0.450 "
+            "m/s (the longest of 2 such slides, 0.80 s in all); the controller assumes rolling "
+            "without slip");
+  // The same slides, cut to four rows each (0.2 s): none lasts the 0.25 s.
+  for (std::size_t i = 44; i < 50; ++i) set(i, 1, 0.0);
+  for (std::size_t i = 104; i < 106; ++i) set(i, 1, 0.0);
+  EXPECT_TRUE(physics_warnings(run).empty());
+}
+
 TEST(PhysicsWarnings, SaturatedMotorsAndAnOffPathRobotAreNamed) {
   PlantRun run = physics_run(4, 0.0, 0.0, 0.25, 0.75);
   run.metrics.max_cross_track_settled = 0.8;
