@@ -24,9 +24,10 @@ std::string with_unit(double value, const std::string& unit) {
 // One line per gap metric: each engine's gap to the ideal plant, and whether they agree.
 void print_agreement(std::ostream& out, const EngineAgreement& agreement) {
   const AgreementTolerance& t = kEngineAgreementTolerance;
-  out << "do the engines agree on their gap to " << agreement.reference << "? (tolerance max("
+  out << "is the gap to " << agreement.reference
+      << " physics? (only if the engines are closer to each other than max("
       << format_number(1000 * t.length) << " mm or " << format_number(1000 * t.angle) << " mrad, "
-      << format_number(100 * t.relative) << " % of the larger))\n";
+      << format_number(100 * t.relative) << " % of the larger gap))\n";
   for (const MetricAgreement& m : agreement.metrics) {
     out << "  " << m.name << ": ";
     for (std::size_t k = 0; k < m.engines.size(); ++k) {
@@ -34,12 +35,15 @@ void print_agreement(std::ostream& out, const EngineAgreement& agreement) {
           << with_unit(m.engines[k].second, m.unit);
     }
     if (m.verdict == "physics") {
-      out << ": engines agree within " << with_unit(m.tolerance, m.unit);
+      out << "; the engines are " << with_unit(m.engines_gap, m.unit) << " apart, within "
+          << with_unit(m.tolerance, m.unit) << ": physics";
     } else if (m.verdict == "engine effect") {
-      out << ": engines differ by " << with_unit(m.difference, m.unit) << ", over "
-          << with_unit(m.tolerance, m.unit);
+      out << "; the engines disagree, " << with_unit(m.engines_gap, m.unit) << " apart, over "
+          << with_unit(m.tolerance, m.unit) << ": engine effect";
+    } else {
+      out << ": unknown";
     }
-    out << " (engines' own gap " << with_unit(m.engines_gap, m.unit) << "): " << m.verdict << '\n';
+    out << '\n';
   }
 }
 

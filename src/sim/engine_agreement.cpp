@@ -37,7 +37,8 @@ MetricAgreement agree_on(const std::string& name, const std::string& unit,
                          const std::vector<std::pair<std::string, double>>& engines,
                          double engines_gap, const AgreementTolerance& tolerance) {
   MetricAgreement out{name, unit, engines, 0.0, 0.0, engines_gap, "unknown"};
-  const bool all_finite = std::all_of(engines.begin(), engines.end(),
+  const bool all_finite = std::isfinite(engines_gap) &&
+                          std::all_of(engines.begin(), engines.end(),
                                       [](const auto& e) { return std::isfinite(e.second); });
   if (engines.size() < 2 || !all_finite) {
     out.difference = out.tolerance = kAbsent;
@@ -48,7 +49,7 @@ MetricAgreement agree_on(const std::string& name, const std::string& unit,
                           [](const auto& x, const auto& y) { return x.second < y.second; });
   out.difference = high->second - low->second;
   out.tolerance = agreement_tolerance(unit, high->second, tolerance);
-  out.verdict = out.difference < out.tolerance ? "physics" : "engine effect";
+  out.verdict = engines_gap < out.tolerance ? "physics" : "engine effect";
   return out;
 }
 

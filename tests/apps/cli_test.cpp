@@ -91,11 +91,47 @@ TEST(CliRun, AllPlantsPrintEveryPairAndTheEnginesVerdict) {
   EXPECT_TRUE(kb < km && km < bm && bm != std::string::npos) << r.out;
   EXPECT_EQ(count_of(r.out, ": physics\n") + count_of(r.out, ": engine effect\n"), 6u) << r.out;
   EXPECT_NE(r.out.find("  rms_position_gap_settled: bullet "), std::string::npos) << r.out;
-  EXPECT_GT(r.out.find("do the engines agree"), bm);
+  EXPECT_GT(r.out.find("physics? (only if the engines are closer to each other than"), bm);
   for (const char* file : {"comparison.csv", "comparison_kinematic_bullet.csv",
                            "comparison_kinematic_mujoco.csv", "comparison_bullet_mujoco.csv"}) {
     EXPECT_TRUE(fs::exists(tmp / "o" / file)) << file;
   }
+}
+
+// At friction 0.3 on the mixed path both engines' robots slide in the corners, each about
+// 10 cm RMS from the ideal one after the transient (Bullet 105 mm, MuJoCo 100 mm: they agree on
+// the size of the gap), but 33 mm RMS from each other. The verdict is physics only where the
+// engines are closer to each other than max(5 mm or 5 mrad, 10 % of the larger gap); the rule
+// is worked out here from summary.json's figures, and the printed line names the engines' gap.
+TEST(CliRun, TheVerdictAsksTheEnginesToBeCloseToEachOther) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  test::TempDir tmp;
+  const CliResult r =
+      cli({"run", (test::source_dir() / "scenarios/mixed.yaml").string(), "--plant", "all", "--set",
+           "physics.friction=0.3", "--out", (tmp / "o").string(), "--no-plots"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(tmp / "o/summary.json"));
+  const nlohmann::json& metrics = summary["engine_agreement"]["metrics"];
+  ASSERT_EQ(metrics.size(), 6u);
+  for (const auto& [name, m] : metrics.items()) {
+    const double larger =
+        std::max(m["values"]["bullet"].get<double>(), m["values"]["mujoco"].get<double>());
+    const double tolerance = std::max(0.005, 0.1 * larger);
+    EXPECT_NEAR(m["tolerance"].get<double>(), tolerance, 1e-15) << name;
+    EXPECT_EQ(m["verdict"],
+              m["engines_gap"].get<double>() < tolerance ? "physics" : "engine effect")
+        << name;
+  }
+  const nlohmann::json& settled = metrics["rms_position_gap_settled"];
+  EXPECT_NEAR(settled["values"]["bullet"].get<double>(), 0.105, 0.005);
+  EXPECT_NEAR(settled["values"]["mujoco"].get<double>(), 0.100, 0.005);
+  EXPECT_GT(settled["engines_gap"].get<double>(), 0.02);
+  EXPECT_EQ(settled["verdict"], "engine effect");
+  EXPECT_NE(r.out.find("  rms_position_gap_settled: bullet 0.105 m, mujoco 0.1 m; the engines "
+                       "disagree, 0.0326 m apart, over 0.0105 m: engine effect\n"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(CliRun, TwoPlantsPrintOneGapAndNoVerdict) {

@@ -79,7 +79,20 @@ TEST(EngineAgreement, EnginesThatDisagreeGiveAnEngineEffect) {
   EXPECT_EQ(metric(*a, "rms_heading_gap").verdict, "physics");
 }
 
-// "Differ by less than" the tolerance: exactly the tolerance is an engine effect.
+// Bullet 10 cm to one side of the ideal robot and MuJoCo 10 cm to the other: equal gaps (a
+// difference of 0), but the engines are 20 cm apart, twice the effect: an engine effect.
+TEST(EngineAgreement, EqualGapsOnEitherSideAreAnEngineEffect) {
+  const auto a = engine_agreement(three_plants(0.1, -0.1));
+  ASSERT_TRUE(a);
+  const MetricAgreement& rms = metric(*a, "rms_position_gap_settled");
+  EXPECT_NEAR(rms.difference, 0.0, 1e-12);
+  EXPECT_NEAR(rms.engines_gap, 0.2, 1e-12);
+  EXPECT_NEAR(rms.tolerance, 0.01, 1e-12);
+  EXPECT_EQ(rms.verdict, "engine effect");
+}
+
+// The engines' own gap "less than" the tolerance: exactly the tolerance is an engine effect,
+// whatever the difference of the two gaps to the ideal plant.
 TEST(EngineAgreement, TheBoundaryIsAnEngineEffect) {
   EXPECT_EQ(agree_on("g", "m", {{"bullet", 0.0}, {"mujoco", 0.005}}, 0.005).verdict,
             "engine effect");
@@ -102,6 +115,7 @@ TEST(EngineAgreement, AnAbsentValueIsUnknown) {
   const MetricAgreement m = agree_on("g", "m", {{"bullet", NAN}, {"mujoco", 0.1}}, 0.1);
   EXPECT_EQ(m.verdict, "unknown");
   EXPECT_TRUE(std::isnan(m.tolerance));
+  EXPECT_EQ(agree_on("g", "m", {{"bullet", 0.1}, {"mujoco", 0.1}}, NAN).verdict, "unknown");
 }
 
 TEST(EngineAgreement, NeedsTheIdealPlantAndTwoEngines) {
