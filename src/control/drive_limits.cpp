@@ -1,72 +1,80 @@
 #include "control/drive_limits.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace wmr {
 
 namespace {
 
-double clamp_magnitude(double value, double limit) { return std::clamp(value, -limit, limit); }
+// ROS's defaults for the limits not given (control_toolbox's RateLimiter::set_params): each
+// min_* (here, the reverse magnitude) is its max_*; braking forwards defaults to speeding up
+// backwards, and braking backwards to speeding up forwards. The second is what the code does;
+// ROS's parameter description promises max_deceleration instead (ros2_controllers issue
+// 2029). Without its max_* a family of limits is off, whatever else is given.
+AxisLimits with_ros_defaults(AxisLimits limits) {
+  if (limits.max_velocity) {
+    limits.min_velocity = limits.min_velocity.value_or(*limits.max_velocity);
+  }
+  if (limits.max_acceleration) {
+    limits.max_acceleration_reverse =
+        limits.max_acceleration_reverse.value_or(*limits.max_acceleration);
+    limits.max_deceleration = limits.max_deceleration.value_or(*limits.max_acceleration_reverse);
+    limits.max_deceleration_reverse =
+        limits.max_deceleration_reverse.value_or(*limits.max_acceleration);
+  }
+  if (limits.max_jerk) limits.min_jerk = limits.min_jerk.value_or(*limits.max_jerk);
+  return limits;
+}
 
 }  // namespace
 
+AxisLimiter::AxisLimiter(const AxisLimits& limits) : limits_(with_ros_defaults(limits)) {}
+
 double AxisLimiter::limit(double desired, double dt) {
-  double target = desired;
-  if (limits_.max_velocity) target = clamp_magnitude(target, *limits_.max_velocity);
-  const double command = target * previous_ < 0.0 ? reverse(target, dt) : follow(target, dt);
+  double command = desired;
+  if (limits_.max_jerk) command = limit_jerk(command, dt);
+  if (limits_.max_acceleration) command = limit_acceleration(command, dt);
+  if (limits_.max_velocity) command = limit_velocity(command);
   before_previous_ = previous_;
   previous_ = command;
   return command;
 }
 
-double AxisLimiter::reverse(double target, double dt) const {
-  // Braking to zero first, under the deceleration limit; then, for what is left of the period,
-  // speeding up the other way under the acceleration limit. (A margin of rounding, so that
-  // braking steps that sum to the speed reach zero, not 1e-17.)
-  constexpr double kRounding = 1.0 + 1e-9;
-  const double braking_time =
-      limits_.max_deceleration ? std::abs(previous_) / *limits_.max_deceleration : 0.0;  // [s]
-  if (braking_time > dt * kRounding) {
-    return previous_ - std::copysign(*limits_.max_deceleration * dt, previous_);
-  }
-  // With a jerk limit the other side starts from rest, with the next period.
-  if (limits_.max_jerk) return 0.0;
-  const double left = std::max(dt - braking_time, 0.0);  // [s] of the period after the stop
-  if (!limits_.max_acceleration || std::abs(target) <= *limits_.max_acceleration * left) {
-    return target;
-  }
-  return std::copysign(*limits_.max_acceleration * left, target);
+double AxisLimiter::limit_jerk(double command, double dt) const {
+  const double step = command - previous_;                // [m/s] this period's change, as asked
+  const double last_step = previous_ - before_previous_;  // [m/s] the last period's change
+  const double step_change = step - last_step;            // [m/s] jerk * dt^2
+  // Only while the acceleration moves away from zero or changes sign: ROS leaves its fall
+  // toward zero free (control_toolbox issue 240: a jerk-limited fall made closed loops
+  // oscillate), so a ramp may end, or braking stop, within one period.
+  if (step_change * step <= 0.0) return command;
+  const double most_rise = *limits_.max_jerk * dt * dt;  // [m/s]
+  const double most_fall = *limits_.min_jerk * dt * dt;  // [m/s]
+  // No factor 2: the jerk is the change of the acceleration over one period. (The Humble-era
+  // SpeedLimiter had 2 dt^2 here.)
+  return previous_ + last_step + std::clamp(step_change, -most_fall, most_rise);
 }
 
-double AxisLimiter::follow(double target, double dt) const {
-  double acceleration = (target - previous_) / dt;
-  // The speed grows when the command moves away from zero (from rest, any move does).
-  const bool speeding_up = previous_ > 0.0   ? acceleration > 0.0
-                           : previous_ < 0.0 ? acceleration < 0.0
-                                             : acceleration != 0.0;
-  if (!speeding_up) {
-    if (limits_.max_deceleration) {
-      acceleration = clamp_magnitude(acceleration, *limits_.max_deceleration);
-    }
-    return previous_ + acceleration * dt;
+double AxisLimiter::limit_acceleration(double command, double dt) const {
+  // The sign of the previous command alone picks the pair of bounds, so that a step may pass
+  // through zero at the rate of the side it starts from; from rest, speeding up either way.
+  double lowest = 0.0, highest = 0.0;  // [m/s] the change allowed this period
+  if (previous_ > 0.0) {
+    lowest = -*limits_.max_deceleration * dt;
+    highest = *limits_.max_acceleration * dt;
+  } else if (previous_ < 0.0) {
+    lowest = -*limits_.max_acceleration_reverse * dt;
+    highest = *limits_.max_deceleration_reverse * dt;
+  } else {
+    lowest = -*limits_.max_acceleration_reverse * dt;
+    highest = *limits_.max_acceleration * dt;
   }
-  const double direction = acceleration > 0.0 ? 1.0 : -1.0;
-  if (limits_.max_jerk) {
-    // The acceleration may grow by max_jerk dt a step, from the last step's acceleration in
-    // this direction (or from none, after braking). No factor 2: the jerk is the change of
-    // the acceleration over one period.
-    // Only a last step that already moved away from zero this way counts: the step that
-    // braked to zero before a reversal points the same way, but it was braking.
-    const bool moving_this_way = direction * previous_ > 0.0 && direction * before_previous_ >= 0.0;
-    const double last = moving_this_way ? direction * (previous_ - before_previous_) / dt : 0.0;
-    const double allowed = std::max(last, 0.0) + *limits_.max_jerk * dt;
-    acceleration = direction * std::min(direction * acceleration, allowed);
-  }
-  if (limits_.max_acceleration) {
-    acceleration = clamp_magnitude(acceleration, *limits_.max_acceleration);
-  }
-  return previous_ + acceleration * dt;
+  return previous_ + std::clamp(command - previous_, lowest, highest);
+}
+
+double AxisLimiter::limit_velocity(double command) const {
+  // 0 - x, not -x: a min_velocity of 0 gives the bound +0, not -0, which a log would print.
+  return std::clamp(command, 0.0 - *limits_.min_velocity, *limits_.max_velocity);
 }
 
 }  // namespace wmr

@@ -9,48 +9,97 @@
 namespace wmr {
 
 /// The limits of one axis of the drive (the linear speed of R, or the yaw rate), with the
-/// meaning of ros2_control's diff_drive_controller. An absent limit does not limit.
+/// meaning of ros2_controllers' diff_drive_controller (its SpeedLimiter, which is
+/// control_toolbox's RateLimiter; docs/physics.md says which versions). The names are ROS's;
+/// every value here is a magnitude (> 0, or >= 0 for min_velocity), where ROS gives
+/// min_velocity, max_deceleration, max_acceleration_reverse and min_jerk as negative numbers.
+/// An absent limit takes ROS's default; as in ROS, the reverse and braking limits act only
+/// beside their max_velocity, max_acceleration or max_jerk.
 struct AxisLimits {
-  std::optional<double> max_velocity;      // [m/s] or [rad/s], either way
-  std::optional<double> max_acceleration;  // [m/s^2] or [rad/s^2], while the speed grows
-  std::optional<double> max_deceleration;  // [m/s^2] or [rad/s^2], while it shrinks (> 0)
-  std::optional<double> max_jerk;          // [m/s^3] or [rad/s^3], while the speed grows only
+  // Velocities in [m/s] or [rad/s], accelerations in [m/s^2] or [rad/s^2], jerks in
+  // [m/s^3] or [rad/s^3], all magnitudes; "ROS: -" marks those ROS gives negative.
+  // "Positive" is forwards for the speed of R and counterclockwise for the yaw rate.
+  std::optional<double> max_velocity = {};              // positive
+  std::optional<double> min_velocity = {};              // negative (ROS: -)
+  std::optional<double> max_acceleration = {};          // speeding up positive, from rest too
+  std::optional<double> max_deceleration = {};          // slowing down from positive (ROS: -)
+  std::optional<double> max_acceleration_reverse = {};  // speeding up negative (ROS: -)
+  std::optional<double> max_deceleration_reverse = {};  // slowing down from negative
+  std::optional<double> max_jerk = {};                  // the acceleration's rise
+  std::optional<double> min_jerk = {};                  // its fall (ROS: -)
 
-  bool any() const { return max_velocity || max_acceleration || max_deceleration || max_jerk; }
+  bool any() const {
+    return max_velocity || min_velocity || max_acceleration || max_deceleration ||
+           max_acceleration_reverse || max_deceleration_reverse || max_jerk || min_jerk;
+  }
 
-  /// The four fields, in `unit` (m or rad) per second to the first, second and third power.
+  /// The eight fields, in `unit` (m or rad) per second to the first, second and third power.
   template <class S, class V>
   static void declare(S& s, V& v, std::string_view velocity_unit,
                       std::string_view acceleration_unit, std::string_view jerk_unit) {
-    v.field(s.max_velocity, {.name = "max_velocity",
-                             .unit = velocity_unit,
-                             .doc = "largest speed either way",
-                             .range = positive(),
-                             .default_text = "none"});
-    v.field(s.max_acceleration, {.name = "max_acceleration",
-                                 .unit = acceleration_unit,
-                                 .doc = "largest rate of change while the speed grows",
-                                 .range = positive(),
-                                 .default_text = "none"});
-    v.field(s.max_deceleration, {.name = "max_deceleration",
-                                 .unit = acceleration_unit,
-                                 .doc = "largest rate of change while the speed shrinks",
-                                 .range = positive(),
-                                 .default_text = "none"});
+    v.field(
+        s.max_velocity,
+        {.name = "max_velocity",
+         .unit = velocity_unit,
+         .doc = "largest speed in the positive direction (forwards, counterclockwise), and in the "
+                "negative one without min_velocity",
+         .range = positive(),
+         .default_text = "none"});
+    v.field(s.min_velocity,
+            {.name = "min_velocity",
+             .unit = velocity_unit,
+             .doc = "largest speed in the negative direction, as a magnitude (ROS "
+                    "gives it negative); 0 forbids that direction; acts only with max_velocity",
+             .range = non_negative(),
+             .default_text = "as max_velocity"});
+    v.field(s.max_acceleration,
+            {.name = "max_acceleration",
+             .unit = acceleration_unit,
+             .doc = "largest rate of speeding up in the positive direction, from rest too; "
+                    "without it no acceleration limit acts",
+             .range = positive(),
+             .default_text = "none"});
+    v.field(s.max_deceleration,
+            {.name = "max_deceleration",
+             .unit = acceleration_unit,
+             .doc = "largest rate of slowing down while moving in the positive direction, as a "
+                    "magnitude (ROS gives it negative); acts only with max_acceleration",
+             .range = positive(),
+             .default_text = "as max_acceleration_reverse"});
+    v.field(s.max_acceleration_reverse,
+            {.name = "max_acceleration_reverse",
+             .unit = acceleration_unit,
+             .doc = "largest rate of speeding up in the negative direction, from rest too, as a "
+                    "magnitude (ROS gives it negative); acts only with max_acceleration",
+             .range = positive(),
+             .default_text = "as max_acceleration"});
+    v.field(s.max_deceleration_reverse,
+            {.name = "max_deceleration_reverse",
+             .unit = acceleration_unit,
+             .doc = "largest rate of slowing down while moving in the negative direction; acts "
+                    "only with max_acceleration",
+             .range = positive(),
+             .default_text = "as max_acceleration"});
     v.field(s.max_jerk, {.name = "max_jerk",
                          .unit = jerk_unit,
-                         .doc = "largest change of the acceleration while the speed grows; "
-                                "braking is never held back by it",
+                         .doc = "largest rise of the acceleration, applied only while the "
+                                "acceleration moves away from zero or changes sign",
                          .range = positive(),
                          .default_text = "none"});
+    v.field(s.min_jerk, {.name = "min_jerk",
+                         .unit = jerk_unit,
+                         .doc = "largest fall of the acceleration, as a magnitude (ROS gives it "
+                                "negative), applied as max_jerk is; acts only with max_jerk",
+                         .range = positive(),
+                         .default_text = "as max_jerk"});
   }
 };
 
 /// The drive's limits (`controller.limits`), put between every controller and every plant,
-/// as a real drive's velocity smoother is.
+/// as diff_drive_controller's limiter is between cmd_vel and the wheels.
 struct DriveLimits {
-  AxisLimits linear;   // the speed v of R
-  AxisLimits angular;  // the yaw rate omega
+  AxisLimits linear;   // the speed v of R (ROS: linear.x)
+  AxisLimits angular;  // the yaw rate omega (ROS: angular.z)
 
   bool any() const { return linear.any() || angular.any(); }
 
@@ -64,11 +113,13 @@ struct DriveLimits {
   }
 };
 
-/// Limits one axis's command, step by step. It remembers the commands it let through, not the
-/// ones it was asked for, so that a limited step is the base of the next.
+/// Limits one axis's command, step by step, as ROS's limiter does: first the jerk, then the
+/// acceleration, then the velocity, each on what the one before let through. It remembers the
+/// commands it let through, not the ones it was asked for, so that a limited step is the base
+/// of the next (diff_drive_controller keeps the last two limited commands the same way).
 class AxisLimiter {
  public:
-  explicit AxisLimiter(const AxisLimits& limits) : limits_(limits) {}
+  explicit AxisLimiter(const AxisLimits& limits);
 
   /// Back to rest: the last two commands were 0.
   void reset() { previous_ = before_previous_ = 0.0; }
@@ -78,10 +129,11 @@ class AxisLimiter {
   double limit(double desired, double dt);
 
  private:
-  double reverse(double target, double dt) const;  // toward a target across zero
-  double follow(double target, double dt) const;   // toward a target on the same side
+  double limit_jerk(double command, double dt) const;
+  double limit_acceleration(double command, double dt) const;
+  double limit_velocity(double command) const;
 
-  AxisLimits limits_;
+  AxisLimits limits_;             // with ROS's defaults filled in where a max_* is given
   double previous_ = 0.0;         // the command let through one period ago
   double before_previous_ = 0.0;  // ... and two periods ago
 };

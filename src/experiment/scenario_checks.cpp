@@ -122,6 +122,35 @@ void check_drive_share(const Scenario& scenario, std::vector<std::string>& out) 
                 "the engines part, this may be why (docs/your-robot.md)");
 }
 
+// As in ROS, a braking, reverse or falling-jerk limit acts only beside the max_* of its family;
+// given alone it limits nothing, which a user porting a ROS configuration may not expect.
+void check_drive_limits(const Scenario& scenario, std::vector<std::string>& out) {
+  const auto check_axis = [&](const AxisLimits& axis, const std::string& name) {
+    struct Family {
+      bool given;
+      bool active;
+      const char* keys;
+      const char* needs;
+    };
+    const Family families[] = {
+        {axis.max_deceleration || axis.max_acceleration_reverse || axis.max_deceleration_reverse,
+         axis.max_acceleration.has_value(),
+         "max_deceleration, max_acceleration_reverse or max_deceleration_reverse",
+         "max_acceleration"},
+        {axis.min_velocity.has_value(), axis.max_velocity.has_value(), "min_velocity",
+         "max_velocity"},
+        {axis.min_jerk.has_value(), axis.max_jerk.has_value(), "min_jerk", "max_jerk"}};
+    for (const Family& f : families) {
+      if (f.given && !f.active) {
+        out.push_back("controller.limits." + name + ": " + f.keys + " acts only with " + f.needs +
+                      ", as in ROS's limiter, and limits nothing without it");
+      }
+    }
+  };
+  check_axis(scenario.controller.limits.linear, "linear");
+  check_axis(scenario.controller.limits.angular, "angular");
+}
+
 }  // namespace
 
 std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopToken& stop) {
@@ -134,6 +163,7 @@ std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopT
   check_heading(scenario, out);
   check_wheel_load(scenario, out);
   check_drive_share(scenario, out);
+  check_drive_limits(scenario, out);
   // What the frames cannot draw as described, said once, where frames are drawn.
   if (scenario.render.enabled && scenario.model) {
     for (const std::string& note : scenario.model->drawing_notes) out.push_back(note);

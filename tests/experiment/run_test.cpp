@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "control/controllers/carrot_iol.hpp"
+#include "core/error.hpp"
 #include "core/format.hpp"
 #include "output/run_files.hpp"
 #include "scenario/load.hpp"
@@ -300,9 +302,10 @@ TEST(KinematicRun, UnstableGainsStopAtTheRunawayLimit) {
 TEST(DriveLimitsRun, EveryPlantCommandKeepsWithinTheRampsAndTheShareIsReported) {
   // 0.5 m/s^2 and 3 rad/s^2 at the 0.05 s period: the logged twist may change by at most
   // 0.025 m/s and 0.15 rad/s a step, whatever the controller asks at the start and the corners.
+  // The linear axis gives max_acceleration alone: as in ROS, its braking (max_deceleration,
+  // and max_deceleration_reverse) then defaults to max_acceleration too, not to unlimited.
   const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml",
                                    {{"controller.limits.linear.max_acceleration", "0.5"},
-                                    {"controller.limits.linear.max_deceleration", "0.5"},
                                     {"controller.limits.angular.max_acceleration", "3"},
                                     {"controller.limits.angular.max_deceleration", "3"}});
   const ScenarioRun run = run_scenario(s, {"kinematic"});
@@ -321,6 +324,22 @@ TEST(DriveLimitsRun, EveryPlantCommandKeepsWithinTheRampsAndTheShareIsReported) 
   const ScenarioRun free =
       run_scenario(load_scenario(test::source_dir() / "scenarios/mixed.yaml"), {"kinematic"});
   EXPECT_EQ(free.plants[0].metrics.drive_limited_fraction, 0.0);
+}
+
+// ROS writes the braking and reverse limits as negative numbers (max_deceleration: -1.0);
+// wmr takes magnitudes, and a ROS value copied as it is must fail, not flip the limit.
+TEST(DriveLimitsRun, ANegativeRosStyleLimitIsRejected) {
+  for (const char* key :
+       {"controller.limits.linear.max_deceleration",
+        "controller.limits.angular.max_acceleration_reverse", "controller.limits.linear.min_jerk",
+        "controller.limits.linear.min_velocity"}) {
+    try {
+      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{key, "-1"}});
+      ADD_FAILURE() << key << " = -1 was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(MotorLagRun, OnlyTheKinematicPlantLagsAndTheLagCostsTracking) {

@@ -119,6 +119,21 @@ TEST(ScenarioChecks, AnIndeterminateWheelLoadIsNamed) {
   }
 }
 
+// ROS's limiter applies a braking limit only beside max_acceleration, and a reverse speed limit
+// only beside max_velocity: given alone, each limits nothing, and the check says so.
+TEST(ScenarioChecks, ALimitThatActsOnlyWithItsMaxIsNamedWhenAlone) {
+  EXPECT_EQ(only_warning(mixed({{"controller.limits.linear.max_deceleration", "0.5"}})),
+            "controller.limits.linear: max_deceleration, max_acceleration_reverse or "
+            "max_deceleration_reverse acts only with max_acceleration, as in ROS's limiter, and "
+            "limits nothing without it");
+  EXPECT_EQ(only_warning(mixed({{"controller.limits.angular.min_velocity", "0"}})),
+            "controller.limits.angular: min_velocity acts only with max_velocity, as in ROS's "
+            "limiter, and limits nothing without it");
+  EXPECT_TRUE(scenario_warnings(mixed({{"controller.limits.linear.max_deceleration", "0.5"},
+                                       {"controller.limits.linear.max_acceleration", "1"}}))
+                  .empty());
+}
+
 // The carrot law's errors decay as e' = k e: a run shorter than three of its slowest time
 // constants, 1/|k|, ends in its transient. mixed.yaml's k_l = -1 gives 1 s; -0.05 gives 20 s,
 // and the 30 s run is shorter than 60 s.
