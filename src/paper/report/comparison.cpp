@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <iostream>
 #include <limits>
@@ -377,10 +378,14 @@ void add_engine_tables(const EntriesByTrajectory& entries, TemplateValues& value
       ++judged;
       agree += same;
       if (!same) disagreements.push_back(label + " on " + t);
-      md << " " << cell
-         << (same                        ? " agree"
-             : gap->verdict == "unknown" ? " unknown"
-                                         : " **differ**")
+      // The engines' own gap beside the verdict it decides.
+      const std::string apart = std::isfinite(gap->engines_gap)
+                                    ? ", " + format_fixed(1e3 * gap->engines_gap, 1) + " apart"
+                                    : std::string();
+      md << " " << cell << apart
+         << (same                        ? ": agree"
+             : gap->verdict == "unknown" ? ": unknown"
+                                         : ": **differ**")
          << " |";
     }
     md << "\n";
