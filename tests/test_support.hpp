@@ -3,6 +3,7 @@
 #include <sys/mount.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -147,6 +148,24 @@ inline std::vector<std::string> cells_of(const std::string& line) {
   std::istringstream in(line);
   for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
   return cells;
+}
+
+/// [m], the RMS distance between the (x, y) columns (the second and third) of two plant logs of
+/// one scenario, over their common rows after the header.
+inline double rms_position_gap(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::vector<std::string> rows_a = lines_of(read_file(a));
+  const std::vector<std::string> rows_b = lines_of(read_file(b));
+  double sum_squares = 0.0;
+  std::size_t rows = 0;
+  for (std::size_t i = 1; i < rows_a.size() && i < rows_b.size(); ++i) {
+    const std::vector<std::string> ca = cells_of(rows_a[i]);
+    const std::vector<std::string> cb = cells_of(rows_b[i]);
+    const double dx = std::stod(ca.at(1)) - std::stod(cb.at(1));
+    const double dy = std::stod(ca.at(2)) - std::stod(cb.at(2));
+    sum_squares += dx * dx + dy * dy;
+    ++rows;
+  }
+  return rows == 0 ? std::nan("") : std::sqrt(sum_squares / static_cast<double>(rows));
 }
 
 }  // namespace wmr::test

@@ -44,6 +44,9 @@ void add_run_command(CLI::App& app, CommandLine& cl) {
   add_plant_option(*run, args);
   run->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   run->add_flag("--no-plots", args.no_plots, "Do not draw plots with gnuplot");
+  run->add_flag("--check-steps", args.check_steps,
+                "Run each physics plant again at half its physics step and report how far its "
+                "run moves (a warning past 2 mm RMS)");
   run->add_flag("--render,--frames", args.render,
                 "Render PNG frames (as render.enabled: true, render.png: true)");
   run->add_option("--camera", args.camera, "Frame camera: top or chase (render.camera)")

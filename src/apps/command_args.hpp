@@ -20,6 +20,7 @@ struct CommonArgs {
   std::vector<std::string> plants{"all"};
   bool quiet = false;
   bool no_plots = false;
+  bool check_steps = false;  // run only: each physics plant again at half its step
   // Frame options; each is a shorthand for a --set of the scenario's render section.
   bool render = false;  // --render or --frames: PNG frames
   std::string camera;

@@ -82,8 +82,9 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   staged.check_room("kinematic/frame_00000.png.partial");
   const Progress progress = work_progress(err, args.quiet);
   progress.start(progress_units(scenario, plants), "run");
-  const ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled, stop, progress);
+  ScenarioRun run = run_scenario(scenario, plants, scenario.render.enabled, stop, progress);
   progress.finish();
+  if (args.check_steps) check_steps(scenario, run, stop);
   write_run_files(staged.path(), scenario, run, stop);
   if (!args.no_plots) {
     const std::string problem = write_run_plots(

@@ -112,6 +112,14 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     }
   }
   if (const auto agreement = engine_agreement(run)) print_agreement(out, *agreement);
+  for (const StepCheck& c : run.step_checks) {
+    out << "step check: " << c.plant << " at half its step (" << c.step_key << " = "
+        << format_significant(0.5 * c.step, 4) << " s) moves by "
+        << format_significant(c.rms_position_gap, 3) << " m RMS, "
+        << format_significant(c.max_position_gap, 3) << " m at most ("
+        << (c.rms_position_gap <= kStepCheckTolerance ? "within " : "over ")
+        << format_number(kStepCheckTolerance) << " m)\n";
+  }
   for (const PlantRun& p : run.plants) {
     if (p.log.failure) out << p.log.plant << " FAILED: " << *p.log.failure << '\n';
   }

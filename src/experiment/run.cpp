@@ -211,6 +211,49 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   return run;
 }
 
+void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& stop) {
+  for (PlantRun& original : run.plants) {
+    if (!original.physics) continue;
+    const std::string& name = original.log.plant;
+    const PlantStep step = plant_step(scenario, name);
+    Scenario halved = scenario;
+    // The same place plant_step reads: the plant's own step, or physics.dt.
+    bool own = false;
+    std::apply(
+        [&](auto&... settings) {
+          const auto halve = [&](auto& s) {
+            using Settings = std::decay_t<decltype(s)>;
+            if constexpr (requires { Settings::kStepKey; }) {
+              if (Settings::kName == name) {
+                s.step() = 0.5 * step.step;
+                own = true;
+              }
+            }
+          };
+          (halve(settings), ...);
+        },
+        halved.plants);
+    if (!own) halved.physics.dt = 0.5 * step.step;
+    check_run_budget(halved, {name});
+    const auto plant = make_plant(name, halved, stop);
+    const PlantRun finer = run_plant(halved, *plant, false, stop);
+    const PlantGap gap = compare_runs(original, finer, original.metrics.transient);
+    StepCheck check{name, step.step_key, step.step, 0.0, 0.0};
+    for (const MetricField& f : gap.fields()) {
+      if (f.name == "rms_position_gap") check.rms_position_gap = f.value;
+      if (f.name == "max_position_gap") check.max_position_gap = f.value;
+    }
+    if (!(check.rms_position_gap <= kStepCheckTolerance)) {
+      original.warnings.push_back(
+          "at half its step (" + step.step_key + " = " + format_significant(0.5 * step.step, 4) +
+          " s) the run moves by " + format_significant(check.rms_position_gap, 3) +
+          " m RMS (over " + format_number(kStepCheckTolerance) +
+          " m): its step is not converged here; a smaller " + step.step_key + " gives a truer run");
+    }
+    run.step_checks.push_back(check);
+  }
+}
+
 std::size_t progress_units(const Scenario& scenario, const std::vector<std::string>& plants) {
   return step_count(scenario.timing) * plants.size();
 }

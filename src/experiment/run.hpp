@@ -57,6 +57,12 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
                          bool record_snapshots = false, const StopToken& stop = {},
                          const Progress& progress = {}, const ControllerFactory& controller = {});
 
+/// Reruns each physics plant of `run` (run_scenario's, of `scenario`) at half its physics step
+/// and fills run.step_checks with how far each run moved; a plant that moved more than
+/// kStepCheckTolerance RMS gets a warning naming its step's key. The reruns are checked against
+/// the step budget first (a half step doubles the steps).
+void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& stop = {});
+
 /// The units of work run_scenario() reports: the controller steps of every plant.
 std::size_t progress_units(const Scenario& scenario, const std::vector<std::string>& plants);
 

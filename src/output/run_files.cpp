@@ -136,6 +136,19 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   }
   if (const auto agreement = engine_agreement(run))
     json["engine_agreement"] = agreement_json(*agreement);
+  if (!run.step_checks.empty()) {
+    nlohmann::json checks = nlohmann::json::array();
+    for (const StepCheck& c : run.step_checks) {
+      checks.push_back({{"plant", c.plant},
+                        {"step_key", c.step_key},
+                        {"step", json_number(c.step)},
+                        {"half_step", json_number(0.5 * c.step)},
+                        {"rms_position_gap", json_number(c.rms_position_gap)},
+                        {"max_position_gap", json_number(c.max_position_gap)},
+                        {"tolerance", json_number(kStepCheckTolerance)}});
+    }
+    json["step_checks"] = std::move(checks);
+  }
   // UTF-8 whatever the paths hold: a byte of another encoding becomes U+FFFD.
   return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }

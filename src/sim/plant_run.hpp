@@ -43,6 +43,20 @@ struct PlantPair {
   PlantGap gap;
 };
 
+/// How far a physics plant's run moves when its physics step is halved (`wmr run
+/// --check-steps`): a run that moves more than the tolerance is an artifact of its step.
+struct StepCheck {
+  std::string plant;
+  std::string step_key;           // the scenario key of the plant's step ("physics.dt")
+  double step = 0.0;              // [s], the run's
+  double rms_position_gap = 0.0;  // [m], between the run and the half-step run, whole run
+  double max_position_gap = 0.0;  // [m]
+};
+
+/// [m], the RMS a half-step run may move by before its step is said not to be converged: what
+/// the defaults are held to (docs/physics.md).
+inline constexpr double kStepCheckTolerance = 0.002;
+
 /// All the plants' runs of one scenario and the gap of every pair of them.
 struct ScenarioRun {
   std::vector<PlantRun> plants;
@@ -51,6 +65,7 @@ struct ScenarioRun {
   /// Every pair of plants, in the plants' order: (0, 1), (0, 2), ..., (1, 2), ...; with the
   /// three plants kinematic-bullet, kinematic-mujoco, bullet-mujoco.
   std::vector<PlantPair> pairs;
+  std::vector<StepCheck> step_checks;  // one per physics plant, when asked for
   bool failed() const;
   /// The first pair's gap (plants 0 and 1), or null with fewer than two plants.
   const PlantGap* gap() const;

@@ -15,6 +15,7 @@
 
 #include "apps/in_process_cli.hpp"
 #include "apps/wmr_process.hpp"
+#include "core/format.hpp"
 #include "core/process.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -132,6 +133,61 @@ TEST(CliRun, TheVerdictAsksTheEnginesToBeCloseToEachOther) {
                        "disagree, 0.0326 m apart, over 0.0105 m: engine effect\n"),
             std::string::npos)
       << r.out;
+}
+
+// --check-steps reruns each physics plant at half its step. The second method: the same run
+// made by hand with that step set, and the RMS distance between the two logs' positions.
+// Bullet at friction 0.3 with 0.5 N m motors is not converged at its default step (it moves by
+// 4.1 mm RMS): a warning names physics.dt. MuJoCo's step is its own key, mujoco.timestep.
+TEST(CliRun, CheckStepsReportsWhatAHalfStepRunMoves) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  test::TempDir tmp;
+  const auto run = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"run", (test::source_dir() / "scenarios/mixed.yaml").string(),
+                                     "--no-plots", "--out", (tmp / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return cli(args);
+  };
+  const std::vector<std::string> sliding = {
+      "--plant", "bullet", "--set", "physics.friction=0.3", "--set", "physics.wheel_effort=0.5"};
+  const std::vector<std::string> short_run = {"--plant", "mujoco", "--set", "duration=10"};
+  for (const auto& [name, settings] :
+       {std::pair{"bullet", sliding}, std::pair{"mujoco", short_run}}) {
+    std::vector<std::string> checked_args = settings;
+    checked_args.push_back("--check-steps");
+    const CliResult checked = run(std::string(name) + "_checked", checked_args);
+    ASSERT_EQ(checked.code, 0) << checked.err;
+    const nlohmann::json summary = nlohmann::json::parse(
+        test::read_file(tmp / (std::string(name) + "_checked") / "summary.json"));
+    ASSERT_EQ(summary["step_checks"].size(), 1u) << name;
+    const nlohmann::json& c = summary["step_checks"][0];
+    EXPECT_EQ(c["plant"], name);
+    std::vector<std::string> half_args = settings;
+    half_args.insert(half_args.end(),
+                     {"--set", c["step_key"].get<std::string>() + "=" +
+                                   format_significant(c["half_step"].get<double>(), 17)});
+    ASSERT_EQ(run(std::string(name) + "_half", half_args).code, 0) << name;
+    EXPECT_NEAR(c["rms_position_gap"].get<double>(),
+                test::rms_position_gap(
+                    tmp / (std::string(name) + "_checked") / (std::string(name) + ".csv"),
+                    tmp / (std::string(name) + "_half") / (std::string(name) + ".csv")),
+                1e-12)
+        << name;
+    if (std::string(name) == "bullet") {
+      EXPECT_EQ(c["step_key"], "physics.dt");
+      EXPECT_GT(c["rms_position_gap"].get<double>(), 0.002);
+      EXPECT_NE(checked.err.find("wmr: warning: bullet: at half its step (physics.dt = 0.002083 "
+                                 "s) the run moves by"),
+                std::string::npos)
+          << checked.err;
+    } else {
+      EXPECT_EQ(c["step_key"], "mujoco.timestep");
+      EXPECT_NE(checked.out.find("step check: mujoco at half its step (mujoco.timestep = "),
+                std::string::npos)
+          << checked.out;
+    }
+  }
 }
 
 TEST(CliRun, TwoPlantsPrintOneGapAndNoVerdict) {

@@ -104,32 +104,6 @@ std::string scaled_urdf(double scale) {
   return out + text.substr(copied);
 }
 
-// [m], RMS distance between the (x, y) columns of two plant logs of one scenario.
-double rms_position_gap(const std::filesystem::path& a, const std::filesystem::path& b) {
-  std::istringstream in_a(test::read_file(a));
-  std::istringstream in_b(test::read_file(b));
-  std::string line_a;
-  std::string line_b;
-  std::getline(in_a, line_a);  // the headers: t,x,y,...
-  std::getline(in_b, line_b);
-  double sum_squares = 0.0;
-  int rows = 0;
-  while (std::getline(in_a, line_a) && std::getline(in_b, line_b)) {
-    std::vector<double> xy[2];
-    for (int k = 0; k < 2; ++k) {
-      std::istringstream fields(k == 0 ? line_a : line_b);
-      std::string field;
-      for (int column = 0; column < 3 && std::getline(fields, field, ','); ++column) {
-        xy[k].push_back(std::stod(field));
-      }
-    }
-    sum_squares += std::pow(xy[0][1] - xy[1][1], 2) + std::pow(xy[0][2] - xy[1][2], 2);
-    ++rows;
-  }
-  EXPECT_GT(rows, 0);
-  return std::sqrt(sum_squares / rows);
-}
-
 // A second method for robots from 20 g to 20 kg wheels: the shipped robot with every mass,
 // inertia, torque and damping scaled by s has the same accelerations, so its run on the mixed
 // path is the shipped robot's. Bullet's rigid-body physics, with its ground stiffness scaled to
@@ -155,9 +129,9 @@ TEST(PublishedRobotRun, ScaledRobotsRunAsTheShippedOne) {
     const std::string name = "scaled_" + std::to_string(scale);
     test::write_text(tmp / (name + ".urdf"), scaled_urdf(scale));
     run(name, (tmp / (name + ".urdf")).string());
-    EXPECT_LT(rms_position_gap(tmp / "shipped/bullet.csv", tmp / name / "bullet.csv"), 1e-6)
+    EXPECT_LT(test::rms_position_gap(tmp / "shipped/bullet.csv", tmp / name / "bullet.csv"), 1e-6)
         << scale;
-    EXPECT_LT(rms_position_gap(tmp / "shipped/mujoco.csv", tmp / name / "mujoco.csv"), 5e-4)
+    EXPECT_LT(test::rms_position_gap(tmp / "shipped/mujoco.csv", tmp / name / "mujoco.csv"), 5e-4)
         << scale;
   }
 }
