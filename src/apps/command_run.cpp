@@ -76,6 +76,7 @@ int command_run(const CommonArgs& args, std::ostream& out, std::ostream& err,
   const Scenario scenario = load_scenario(args.scenario, overrides_of(args), stop);
   const std::vector<std::string> plants = plants_of(args);
   check_before_run(scenario, plants);
+  if (args.check_steps) check_step_budgets(scenario, plants);
   const fs::path dir = args.out.empty() ? fs::path("renders") / scenario.name : fs::path(args.out);
   StagedDirectory staged(dir, "run", stop);
   // The longest name a run writes: a frame in its plant's folder, while it is written.

@@ -24,8 +24,8 @@ std::string with_unit(double value, const std::string& unit) {
 // One line per gap metric: each engine's gap to the ideal plant, and whether they agree.
 void print_agreement(std::ostream& out, const EngineAgreement& agreement) {
   const AgreementTolerance& t = kEngineAgreementTolerance;
-  out << "is the gap to " << agreement.reference
-      << " physics? (only if the engines are closer to each other than max("
+  out << "is the gap to the " << agreement.reference
+      << " plant physics? (only if the engines are closer to each other than max("
       << format_number(1000 * t.length) << " mm or " << format_number(1000 * t.angle) << " mrad, "
       << format_number(100 * t.relative) << " % of the larger gap))\n";
   for (const MetricAgreement& m : agreement.metrics) {
@@ -112,6 +112,9 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     }
   }
   if (const auto agreement = engine_agreement(run)) print_agreement(out, *agreement);
+  if (run.step_checks.empty() && run.checked_steps) {
+    out << "step check: no physics plant in this run, so no step to check\n";
+  }
   for (const StepCheck& c : run.step_checks) {
     out << "step check: " << c.plant << " at half its step (" << c.step_key << " = "
         << format_significant(0.5 * c.step, 4) << " s) moves by "

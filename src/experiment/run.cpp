@@ -211,32 +211,51 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   return run;
 }
 
+Scenario with_half_step(const Scenario& scenario, const std::string& plant) {
+  Scenario halved = scenario;
+  const PlantStep step = plant_step(scenario, plant);
+  if (!step.own) {
+    halved.physics.dt = 0.5 * step.step;
+    return halved;
+  }
+  std::apply(
+      [&](auto&... settings) {
+        const auto halve = [&](auto& s) {
+          using Settings = std::decay_t<decltype(s)>;
+          if constexpr (requires { Settings::kStepKey; }) {
+            if (Settings::kName == plant) s.step() = 0.5 * step.step;
+          }
+        };
+        (halve(settings), ...);
+      },
+      halved.plants);
+  return halved;
+}
+
+void check_step_budgets(const Scenario& scenario, const std::vector<std::string>& plants) {
+  for (const std::string& name : plants) {
+    const PlantEntry* kind = builtin_plants().find(name);
+    if (kind && kind->physics) check_run_budget(with_half_step(scenario, name), {name});
+  }
+}
+
 void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& stop) {
+  run.checked_steps = true;
   for (PlantRun& original : run.plants) {
     if (!original.physics) continue;
     const std::string& name = original.log.plant;
     const PlantStep step = plant_step(scenario, name);
-    Scenario halved = scenario;
-    // The same place plant_step reads: the plant's own step, or physics.dt.
-    bool own = false;
-    std::apply(
-        [&](auto&... settings) {
-          const auto halve = [&](auto& s) {
-            using Settings = std::decay_t<decltype(s)>;
-            if constexpr (requires { Settings::kStepKey; }) {
-              if (Settings::kName == name) {
-                s.step() = 0.5 * step.step;
-                own = true;
-              }
-            }
-          };
-          (halve(settings), ...);
-        },
-        halved.plants);
-    if (!own) halved.physics.dt = 0.5 * step.step;
+    const Scenario halved = with_half_step(scenario, name);
     check_run_budget(halved, {name});
     const auto plant = make_plant(name, halved, stop);
     const PlantRun finer = run_plant(halved, *plant, false, stop);
+    const std::string where = "at half its step (" + step.step_key + " = " +
+                              format_significant(0.5 * step.step, 4) + " s) the run ";
+    if (finer.log.failure) {
+      // Only the rows both runs have could be compared: no figure that would look like one.
+      original.warnings.push_back(where + "stopped early: " + *finer.log.failure);
+      continue;
+    }
     const PlantGap gap = compare_runs(original, finer, original.metrics.transient);
     StepCheck check{name, step.step_key, step.step, 0.0, 0.0};
     for (const MetricField& f : gap.fields()) {
@@ -245,10 +264,9 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
     }
     if (!(check.rms_position_gap <= kStepCheckTolerance)) {
       original.warnings.push_back(
-          "at half its step (" + step.step_key + " = " + format_significant(0.5 * step.step, 4) +
-          " s) the run moves by " + format_significant(check.rms_position_gap, 3) +
-          " m RMS (over " + format_number(kStepCheckTolerance) +
-          " m): its step is not converged here; a smaller " + step.step_key + " gives a truer run");
+          where + "moves by " + format_significant(check.rms_position_gap, 3) + " m RMS (over " +
+          format_number(kStepCheckTolerance) + " m): its step is not converged here; a smaller " +
+          step.step_key + " gives a truer run");
     }
     run.step_checks.push_back(check);
   }

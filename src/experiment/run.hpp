@@ -57,10 +57,17 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
                          bool record_snapshots = false, const StopToken& stop = {},
                          const Progress& progress = {}, const ControllerFactory& controller = {});
 
+/// `scenario` with the physics step of `plant` halved (physics.dt, or the plant's own step key).
+Scenario with_half_step(const Scenario& scenario, const std::string& plant);
+
+/// check_run_budget for the half-step reruns of check_steps (a half step doubles the steps):
+/// called before any work, so that a run is not made only to be refused afterwards.
+void check_step_budgets(const Scenario& scenario, const std::vector<std::string>& plants);
+
 /// Reruns each physics plant of `run` (run_scenario's, of `scenario`) at half its physics step
 /// and fills run.step_checks with how far each run moved; a plant that moved more than
-/// kStepCheckTolerance RMS gets a warning naming its step's key. The reruns are checked against
-/// the step budget first (a half step doubles the steps).
+/// kStepCheckTolerance RMS gets a warning naming its step's key, and one whose rerun stopped
+/// early a warning saying so (and no figure).
 void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& stop = {});
 
 /// The units of work run_scenario() reports: the controller steps of every plant.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "control/controller_spec.hpp"
@@ -93,10 +94,11 @@ void check_wheel_load(const Scenario& scenario, std::vector<std::string>& out) {
   try {
     load = static_drive_wheel_load(robot, scenario.physics.gravity);
   } catch (const std::logic_error&) {
-    return;  // no contact behind the axle: the loader and the plants say so
+    return;  // the robot would tip: no prediction; the plants' own checks remain
   }
   if (weight > 0.0 && load < kLightestWheelShare * weight) {
-    out.push_back("each drive wheel carries " + format_decimal(100.0 * load / weight, 1) +
+    out.push_back("the lighter-loaded drive wheel carries " +
+                  format_decimal(100.0 * load / weight, 1) +
                   " % of the robot's weight at rest (less than " +
                   format_number(100.0 * kLightestWheelShare) +
                   " %): on the physics plants it will slip; check the caster and the masses "
@@ -118,7 +120,8 @@ void check_drive_share(const Scenario& scenario, std::vector<std::string>& out) 
   out.push_back("robot.model stands on " + std::to_string(supports) +
                 " points at one height, and the balance of forces and moments does not fix how "
                 "much of its weight the drive wheels carry: each physics engine's contact model "
-                "decides it (Bullet's as on equal springs), and with it the wheels' grip; where "
+                "decides it (Bullet's, with physics.contact_sink > 0, as on equal springs), and "
+                "with it the wheels' grip; where "
                 "the engines part, this may be why (docs/your-robot.md)");
 }
 
@@ -126,24 +129,25 @@ void check_drive_share(const Scenario& scenario, std::vector<std::string>& out) 
 // given alone it limits nothing, which a user porting a ROS configuration may not expect.
 void check_drive_limits(const Scenario& scenario, std::vector<std::string>& out) {
   const auto check_axis = [&](const AxisLimits& axis, const std::string& name) {
-    struct Family {
-      bool given;
-      bool active;
-      const char* keys;
-      const char* needs;
+    // Each limit that needs a max_*, with that max_*; the keys given are named.
+    struct Dependent {
+      const std::optional<double>& limit;
+      const char* key;
+      const std::optional<double>& needs;
+      const char* needed_key;
     };
-    const Family families[] = {
-        {axis.max_deceleration || axis.max_acceleration_reverse || axis.max_deceleration_reverse,
-         axis.max_acceleration.has_value(),
-         "max_deceleration, max_acceleration_reverse or max_deceleration_reverse",
+    const Dependent dependents[] = {
+        {axis.max_deceleration, "max_deceleration", axis.max_acceleration, "max_acceleration"},
+        {axis.max_acceleration_reverse, "max_acceleration_reverse", axis.max_acceleration,
          "max_acceleration"},
-        {axis.min_velocity.has_value(), axis.max_velocity.has_value(), "min_velocity",
-         "max_velocity"},
-        {axis.min_jerk.has_value(), axis.max_jerk.has_value(), "min_jerk", "max_jerk"}};
-    for (const Family& f : families) {
-      if (f.given && !f.active) {
-        out.push_back("controller.limits." + name + ": " + f.keys + " acts only with " + f.needs +
-                      ", as in ROS's limiter, and limits nothing without it");
+        {axis.max_deceleration_reverse, "max_deceleration_reverse", axis.max_acceleration,
+         "max_acceleration"},
+        {axis.min_velocity, "min_velocity", axis.max_velocity, "max_velocity"},
+        {axis.min_jerk, "min_jerk", axis.max_jerk, "max_jerk"}};
+    for (const Dependent& d : dependents) {
+      if (d.limit && !d.needs) {
+        out.push_back("controller.limits." + name + "." + d.key + " acts only with " +
+                      d.needed_key + ", as in ROS's limiter, and limits nothing without it");
       }
     }
   };

@@ -105,7 +105,12 @@ RestingShares resting_shares(const RobotDescription& robot, double gravity) {
                              ": no contact besides the drive wheels holds up its centre of mass");
     }
     const auto pulling = std::min_element(shares.begin(), shares.end());
-    if (*pulling >= 0.0) return {std::move(supports), std::move(shares)};
+    // A support that should carry exactly nothing (a centre of mass over the axle) comes out
+    // a rounding error below 0: that is not pulling.
+    if (*pulling >= -1e-12 * mass * gravity) {
+      for (double& share : shares) share = std::max(share, 0.0);
+      return {std::move(supports), std::move(shares)};
+    }
     const auto index = static_cast<std::size_t>(pulling - shares.begin());
     if (supports[index].drive_wheel) {
       throw std::logic_error(robot.name + ": its centre of mass is not over its supports, and " +

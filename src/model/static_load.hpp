@@ -10,11 +10,12 @@ namespace wmr {
 /// under `gravity` [m/s^2]. The supports are the drive wheels, under their centres, and every
 /// other collision shape that reaches as low as the lowest of them (0.1 mm), under the shape's
 /// centre (the caster wheel at rest trails straight behind its swivel). On three supports the
-/// moments decide; on more (two fixed casters, a skid with four corners) rigid statics leave the
-/// shares open, and they are taken as on equal springs, the chassis sinking along a plane. That
-/// is how both engines' compliant contacts share them (docs/physics.md). A support that would
-/// have to pull is dropped. Throws std::logic_error for a robot whose centre of mass no
-/// contact besides the drive wheels holds up.
+/// moments decide; on more (two fixed casters, a caster ahead and one behind) rigid statics leave
+/// the shares open, and they are taken as on equal springs, the chassis sinking along a plane.
+/// Bullet's stiff ground (physics.contact_sink) shares them so; MuJoCo's soft contacts do not
+/// quite (docs/your-robot.md). Each shape is one support, under its centre (a box skid too). A
+/// support that would have to pull is dropped. Throws std::logic_error for a robot whose centre of
+/// mass no contact besides the drive wheels holds up.
 double static_drive_wheel_load(const RobotDescription& robot, double gravity);
 
 /// How many points `robot` stands on at rest if the drive wheels' total share of its weight is

@@ -128,8 +128,8 @@ std::string robot_report_text(const Scenario& scenario) {
   if (rest.contains("unpredicted")) {
     out += "  at rest:      no prediction (" + rest["unpredicted"].get<std::string>() + ")\n";
   } else {
-    out += "  at rest:      " + num(rest["drive_wheel_load"], " N") + " on each drive wheel of " +
-           num(rest["weight"], " N") +
+    out += "  at rest:      " + num(rest["drive_wheel_load"], " N") +
+           " on the lighter-loaded drive wheel of " + num(rest["weight"], " N") +
            (rest["grip_limit_friction"].is_number()
                 ? "; it slides under full torque below friction " +
                       num(rest["grip_limit_friction"], "")

@@ -49,7 +49,7 @@ struct MetricAgreement {
   std::string verdict;
 };
 
-/// Do the physics engines agree on their gap to the ideal plant?
+/// Is each gap to the ideal plant physics (the engines close to each other) or an engine effect?
 struct EngineAgreement {
   std::string reference;                 // the first plant without physics ("kinematic")
   std::vector<std::string> engines;      // the physics plants, in the run's order

@@ -76,8 +76,9 @@ void warn_slides(const RunLog& log, std::size_t slip_r, std::size_t slip_l,
                 format_decimal(longest->duration, 2) +
                 " s from t = " + format_decimal(longest->start, 2) + " s, up to " +
                 format_decimal(longest->peak, 3) + " m/s" +
-                (count > 1 ? " (the longest of " + std::to_string(count) + " such slides, " +
-                                 format_decimal(total, 2) + " s in all)"
+                (count > 1 ? " (the longest of " + std::to_string(count) +
+                                 " such slides of the two wheels, " + format_decimal(total, 2) +
+                                 " s in all, added over both)"
                            : std::string()) +
                 "; the controller assumes rolling without slip");
 }

@@ -53,8 +53,9 @@ struct StepCheck {
   double max_position_gap = 0.0;  // [m]
 };
 
-/// [m], the RMS a half-step run may move by before its step is said not to be converged: what
-/// the defaults are held to (docs/physics.md).
+/// [m], the RMS a half-step run may move by before its step is said not to be converged. A half
+/// step's distance is a lower bound on the distance to a converged run; 2 mm is what MuJoCo's
+/// sliding-wheel step is held to against a 0.1 ms run (docs/physics-mujoco.md).
 inline constexpr double kStepCheckTolerance = 0.002;
 
 /// All the plants' runs of one scenario and the gap of every pair of them.
@@ -66,6 +67,7 @@ struct ScenarioRun {
   /// three plants kinematic-bullet, kinematic-mujoco, bullet-mujoco.
   std::vector<PlantPair> pairs;
   std::vector<StepCheck> step_checks;  // one per physics plant, when asked for
+  bool checked_steps = false;          // check_steps ran (with or without a physics plant)
   bool failed() const;
   /// The first pair's gap (plants 0 and 1), or null with fewer than two plants.
   const PlantGap* gap() const;

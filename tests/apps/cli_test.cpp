@@ -182,7 +182,11 @@ TEST(CliRun, CheckStepsReportsWhatAHalfStepRunMoves) {
                 std::string::npos)
           << checked.err;
     } else {
+      // The mixed path's first 10 s at the defaults: within the tolerance (0.28 mm on the whole
+      // 40 s, measured 2026-12-24), so no warning.
       EXPECT_EQ(c["step_key"], "mujoco.timestep");
+      EXPECT_LT(c["rms_position_gap"].get<double>(), 0.002);
+      EXPECT_EQ(checked.err.find("at half its step"), std::string::npos) << checked.err;
       EXPECT_NE(checked.out.find("step check: mujoco at half its step (mujoco.timestep = "),
                 std::string::npos)
           << checked.out;

@@ -123,11 +123,10 @@ TEST(ScenarioChecks, AnIndeterminateWheelLoadIsNamed) {
 // only beside max_velocity: given alone, each limits nothing, and the check says so.
 TEST(ScenarioChecks, ALimitThatActsOnlyWithItsMaxIsNamedWhenAlone) {
   EXPECT_EQ(only_warning(mixed({{"controller.limits.linear.max_deceleration", "0.5"}})),
-            "controller.limits.linear: max_deceleration, max_acceleration_reverse or "
-            "max_deceleration_reverse acts only with max_acceleration, as in ROS's limiter, and "
-            "limits nothing without it");
+            "controller.limits.linear.max_deceleration acts only with max_acceleration, as in "
+            "ROS's limiter, and limits nothing without it");
   EXPECT_EQ(only_warning(mixed({{"controller.limits.angular.min_velocity", "0"}})),
-            "controller.limits.angular: min_velocity acts only with max_velocity, as in ROS's "
+            "controller.limits.angular.min_velocity acts only with max_velocity, as in ROS's "
             "limiter, and limits nothing without it");
   EXPECT_TRUE(scenario_warnings(mixed({{"controller.limits.linear.max_deceleration", "0.5"},
                                        {"controller.limits.linear.max_acceleration", "1"}}))

@@ -3,6 +3,7 @@
 // robot's place in the world.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -138,9 +139,11 @@ double resting_axle_height(const PhysicsParams& physics) {
   plant.reset({0.0, 0.0, 0.0});
   plant.apply({0.0, 0.0});
   plant.advance(1.0);
-  std::vector<double> channels(plant.extra_channel_names().size());
+  const std::vector<std::string> names = plant.extra_channel_names();
+  std::vector<double> channels(names.size());
   plant.extra_channels(channels);
-  return channels[0];  // "z"
+  return channels.at(
+      static_cast<std::size_t>(std::find(names.begin(), names.end(), "z") - names.begin()));
 }
 
 // physics.contact_sink makes the ground a spring of stiffness W / sink under each contact, so

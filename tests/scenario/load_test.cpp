@@ -376,5 +376,23 @@ TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
   EXPECT_DOUBLE_EQ(at(1.0, {{"physics.wheel_effort", "2"}}), limit / 15.0);
 }
 
+// The TurtleBot3 Burger's 28 g wheels would need Euler steps of about 2 us (its servo's
+// stability limit 2 I / wheel_kv for a sliding wheel), far under 0.1 ms: its scenario gets the
+// implicit integrator at 1 ms. A step the scenario sets keeps the integrator the robot needs,
+// so that a smaller step (as --check-steps tries) does not bring Euler back; an integrator the
+// scenario sets stays. The shipped robot keeps Euler.
+TEST(LoadScenario, MujocosIntegratorFollowsTheRobotWhateverTheStep) {
+  const auto burger = [](std::vector<Override> more) {
+    return std::get<MujocoParams>(
+        load_scenario(test::source_dir() / "scenarios/turtlebot3_circle.yaml", more).plants);
+  };
+  EXPECT_EQ(burger({}).integrator, MujocoIntegrator::kImplicit);
+  EXPECT_EQ(burger({}).timestep, kImplicitSlidingStep);
+  EXPECT_EQ(burger({{"mujoco.timestep", "0.0005"}}).integrator, MujocoIntegrator::kImplicit);
+  EXPECT_EQ(burger({{"mujoco.integrator", "euler"}}).integrator, MujocoIntegrator::kEuler);
+  EXPECT_EQ(std::get<MujocoParams>(parse(kValid, {{"mujoco.timestep", "0.001"}}).plants).integrator,
+            MujocoIntegrator::kEuler);
+}
+
 }  // namespace
 }  // namespace wmr

@@ -58,8 +58,8 @@ TEST(PhysicsWarnings, TheLongestSlideIsNamedWithWhenAndHowMuch) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0],
             "the left wheel slid faster than 0.05 m/s for 0.50 s from t = 2.00 s, up to 0.450 "
-            "m/s (the longest of 2 such slides, 0.80 s in all); the controller assumes rolling "
-            "without slip");
+            "m/s (the longest of 2 such slides of the two wheels, 0.80 s in all, added over both); "
+            "the controller assumes rolling without slip");
   // The same slides, cut to four rows each (0.2 s): none lasts the 0.25 s.
   for (std::size_t i = 44; i < 50; ++i) set(i, 1, 0.0);
   for (std::size_t i = 104; i < 106; ++i) set(i, 1, 0.0);

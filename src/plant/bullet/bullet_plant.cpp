@@ -303,8 +303,8 @@ void World::add_ground(double robot_mass, const PhysicsParams& physics) {
     // A robot on four points at one height (two wheels, two fixed casters) can share its weight
     // in many ways that all balance; a rigid solver settles on whichever its row order favours,
     // and ros2_control's diffbot stood on its casters with its wheels spinning. A stiff spring
-    // makes the share that of equal springs, as MuJoCo's soft contacts give, while on three
-    // supports it changes only the sink.
+    // makes the share that of equal springs (one per contact point), while on three supports
+    // it changes only the sink.
     const double stiffness = robot_mass * physics.gravity / physics.contact_sink;  // [N/m]
     // Critically damped for the whole robot on one such contact: it does not bounce.
     const double damping = 2.0 * std::sqrt(stiffness * robot_mass);  // [N s/m]

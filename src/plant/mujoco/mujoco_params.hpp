@@ -40,8 +40,8 @@ inline constexpr double kSlidingFrictionMargin = 1.5;
 /// robot), else the nearer end. A light robot's servo is as stiff for its mass as the shipped
 /// robot's, and so is a heavy one's: a fixed 15 left a robot with 20 kg wheels a 74 ms servo,
 /// 3.4 cm RMS from Bullet on the mixed path.
-inline constexpr double kFastestServo = 0.0015;
-inline constexpr double kSlowestServo = 0.002;
+inline constexpr double kShortestServoTimeConstant = 0.0015;
+inline constexpr double kLongestServoTimeConstant = 0.002;
 
 /// Below this Euler step [s] a run crawls (a 40 s run needs 400,000 steps or more); where the
 /// robot's wheels would force the default step below it, the default integrator is implicit.
@@ -110,22 +110,25 @@ struct MujocoParams {
   }
 
   /// The defaults that follow the robot, for the keys the scenario leaves out (`given` says
-  /// which it sets): wheel_kv is 15 clamped to [J / kSlowestServo, J / kFastestServo] for the
+  /// which it sets): wheel_kv is 15 clamped to [J / kLongestServoTimeConstant,
+  /// J / kShortestServoTimeConstant] for the
   /// inertia J a gripping wheel drives (its own about the axle and half the robot's mass at r),
   /// so that the shipped robot keeps 15 and a 28 g TurtleBot3 wheel gets 0.38; and the
-  /// integrator is implicit where Euler would need a step below kSlowestEulerStep.
+  /// integrator is implicit where Euler's default step would be below kSlowestEulerStep, even
+  /// where the scenario sets the step.
   template <class Given>
   void follow_robot(const RobotDescription& robot, const PhysicsParams& physics,
                     const Given& given) {
     if (!given("wheel_kv")) {
       const double gripping = gripping_inertia(robot);
       if (std::isfinite(gripping) && gripping > 0.0) {
-        wheel_kv =
-            std::clamp(MujocoParams{}.wheel_kv, gripping / kSlowestServo, gripping / kFastestServo);
+        wheel_kv = std::clamp(MujocoParams{}.wheel_kv, gripping / kLongestServoTimeConstant,
+                              gripping / kShortestServoTimeConstant);
       }
     }
-    if (!given("integrator") && !given("timestep") &&
-        default_step(&robot, physics) < kSlowestEulerStep) {
+    // Whether or not the scenario sets the step: a smaller step than the default (as
+    // --check-steps and its advice use) must not bring back the Euler step the robot forbids.
+    if (!given("integrator") && default_step(&robot, physics) < kSlowestEulerStep) {
       integrator = MujocoIntegrator::kImplicit;
     }
   }
@@ -142,7 +145,7 @@ struct MujocoParams {
       return physics.friction <
              kSlidingFrictionMargin * grip_limit_friction(robot, physics.gravity, effort);
     } catch (const std::logic_error&) {
-      return false;  // no contact behind the axle: no prediction; the slip warning remains
+      return false;  // the robot would tip: no prediction; the slip warning remains
     }
   }
 
