@@ -86,7 +86,7 @@ void BM_MujocoMixedRunRealTimeFactor(benchmark::State& state) {
 }
 BENCHMARK(BM_MujocoMixedRunRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(20);
 
-// The TurtleBot3 Burger (a 28 g wheel, MuJoCo's defaults following it: implicit at 0.5 ms)
+// The TurtleBot3 Burger (a 28 g wheel, MuJoCo's defaults following it: implicit at 1 ms)
 // on its 40 s circle, as the CPU milliseconds of one run on each engine, each paired with the
 // shipped robot on the same scenario (its own model swapped in) so that `burger_over_shipped`
 // says what the light robot costs against the robot the defaults were first made for. The

@@ -57,6 +57,17 @@ std::vector<Support> supports_at_rest(const RobotDescription& robot) {
   return supports;
 }
 
+/// The three balances of the supports' loads, one row per support: its part in the force and
+/// in the moments about the y and x axes.
+Eigen::MatrixXd balance_rows(const std::vector<Support>& supports) {
+  Eigen::MatrixXd rows(static_cast<Eigen::Index>(supports.size()), 3);
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    const Eigen::Vector2d& p = supports[static_cast<std::size_t>(i)].place;
+    rows.row(i) << 1.0, p.x(), p.y();
+  }
+  return rows;
+}
+
 /// [N], each support's share of `weight` [N] standing at `centre` (of mass, in the supports'
 /// frame), if every support were an equal spring: the chassis then sinks along a plane, which
 /// is the least-squares (minimum-norm) solution of the three equilibrium equations. On three
@@ -64,12 +75,8 @@ std::vector<Support> supports_at_rest(const RobotDescription& robot) {
 /// open. Empty if the supports lie on one line (the robot would tip).
 std::vector<double> elastic_shares(const std::vector<Support>& supports,
                                    const Eigen::Vector2d& centre, double weight) {
-  const auto n = static_cast<Eigen::Index>(supports.size());
-  Eigen::MatrixXd equilibrium(3, n);  // force, moment about y, moment about x
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Vector2d& p = supports[static_cast<std::size_t>(i)].place;
-    equilibrium.col(i) << 1.0, p.x(), p.y();
-  }
+  const Eigen::MatrixXd equilibrium = balance_rows(supports).transpose();  // 3 x supports
+  const Eigen::Index n = equilibrium.cols();
   const Eigen::Vector3d load(weight, weight * centre.x(), weight * centre.y());
   const Eigen::Matrix3d normal = equilibrium * equilibrium.transpose();
   const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
@@ -136,13 +143,10 @@ std::size_t indeterminate_drive_supports(const RobotDescription& robot) {
   if (supports.size() <= 3) return 0;
   // The drive wheels' total is fixed by the three balances exactly when the functional that
   // sums it is a combination of them: the least-squares combination then leaves no residual.
-  const auto n = static_cast<Eigen::Index>(supports.size());
-  Eigen::MatrixXd balances(n, 3);  // each row: a support's part in the force and two moments
-  Eigen::VectorXd drive_sum(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Support& s = supports[static_cast<std::size_t>(i)];
-    balances.row(i) << 1.0, s.place.x(), s.place.y();
-    drive_sum(i) = s.drive_wheel ? 1.0 : 0.0;
+  const Eigen::MatrixXd balances = balance_rows(supports);
+  Eigen::VectorXd drive_sum(balances.rows());
+  for (Eigen::Index i = 0; i < drive_sum.size(); ++i) {
+    drive_sum(i) = supports[static_cast<std::size_t>(i)].drive_wheel ? 1.0 : 0.0;
   }
   const Eigen::Vector3d combination = balances.colPivHouseholderQr().solve(drive_sum);
   constexpr double kTolerance = 1e-9;  // of a residual of order 1: exact up to rounding
@@ -155,6 +159,7 @@ double grip_limit_friction(const RobotDescription& robot, double gravity, double
   if (grip_per_unit_friction <= 0.0) return std::numeric_limits<double>::infinity();
   return effort / grip_per_unit_friction;
 }
+
 double axle_inertia(const RobotDescription& robot, std::size_t joint) {
   const JointDescription& axle = robot.joints.at(joint);
   const LinkDescription& link = robot.links.at(joint + 1);

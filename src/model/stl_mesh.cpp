@@ -14,10 +14,10 @@ namespace wmr {
 
 namespace {
 
-constexpr std::size_t kBinaryHeader = 84;  // 80 bytes of text, then the triangle count
-constexpr std::size_t kBinaryTriangle = 50;
+constexpr std::size_t kBinaryHeader = 84;    // 80 bytes of text, then the triangle count
+constexpr std::size_t kBinaryTriangle = 50;  // normal, three corners (float32 x 3 each), 2 bytes
 // Far beyond any part in any unit (1e9 mm is 1000 km), and far from float's overflow.
-constexpr float kLargestStlCoordinate = 1e9f;  // normal, three corners (float32 x 3 each), 2 bytes
+constexpr float kLargestStlCoordinate = 1e9f;
 
 [[noreturn]] void refuse(const std::string& name, const std::string& problem) {
   throw InputError(shown(name, 200) + ": " + problem);

@@ -17,11 +17,9 @@ namespace wmr {
 
 namespace {
 
-nlohmann::json number(double value) { return json_number(value); }
-
 nlohmann::json metrics_json(const std::vector<MetricField>& fields) {
   nlohmann::json out = nlohmann::json::object();
-  for (const MetricField& f : fields) out[f.name] = number(f.value);
+  for (const MetricField& f : fields) out[f.name] = json_number(f.value);
   return out;
 }
 
@@ -35,8 +33,9 @@ nlohmann::json plant_json(const PlantRun& p) {
   if (!p.channels.empty()) {
     nlohmann::json channels = nlohmann::json::object();
     for (const ChannelSummary& c : p.channels) {
-      channels[c.name] = {
-          {"max_abs", number(c.max_abs)}, {"mean", number(c.mean)}, {"final", number(c.final)}};
+      channels[c.name] = {{"max_abs", json_number(c.max_abs)},
+                          {"mean", json_number(c.mean)},
+                          {"final", json_number(c.final)}};
     }
     out["channels"] = std::move(channels);
   }
@@ -72,12 +71,12 @@ nlohmann::json agreement_json(const EngineAgreement& agreement) {
   nlohmann::json metrics = nlohmann::json::object();
   for (const MetricAgreement& m : agreement.metrics) {
     nlohmann::json values = nlohmann::json::object();
-    for (const auto& [plant, value] : m.engines) values[plant] = number(value);
+    for (const auto& [plant, value] : m.engines) values[plant] = json_number(value);
     metrics[m.name] = {{"unit", m.unit},
                        {"values", std::move(values)},
-                       {"difference", number(m.difference)},
-                       {"tolerance", number(m.tolerance)},
-                       {"engines_gap", number(m.engines_gap)},
+                       {"difference", json_number(m.difference)},
+                       {"tolerance", json_number(m.tolerance)},
+                       {"engines_gap", json_number(m.engines_gap)},
                        {"verdict", m.verdict}};
   }
   const AgreementTolerance& t = kEngineAgreementTolerance;
@@ -111,8 +110,8 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
                         {"gains", describe_gains(scenario.controller)}};
   // What wmr made of the robot (as `wmr inspect` prints it), and what the controller believes.
   json["robot"] = robot_report_json(scenario);
-  json["robot"]["controller_wheel_radius"] = number(scenario.controller_geometry.wheel_radius);
-  json["robot"]["controller_track_width"] = number(scenario.controller_geometry.track_width);
+  json["robot"]["controller_wheel_radius"] = json_number(scenario.controller_geometry.wheel_radius);
+  json["robot"]["controller_track_width"] = json_number(scenario.controller_geometry.track_width);
   nlohmann::json parameters = nlohmann::json::object();
   JsonParams writer(parameters);
   Scenario::fields(scenario, writer);

@@ -26,15 +26,15 @@ struct Slide {
   double peak = 0.0;      // [m/s], the largest slip in it
 };
 
-// The slides of the wheel whose slip is in column `column`: runs of rows over `speed` [m/s].
-// A row stands for the time to the next row (the last one for as long as the one before).
-std::vector<Slide> slides(const RunLog& log, std::size_t column, double speed) {
+// The slides of the wheel whose slip is in column `column`: runs of rows over `threshold`
+// [m/s]. A row stands for the time to the next row (the last one for as long as the one before).
+std::vector<Slide> slides(const RunLog& log, std::size_t column, double threshold) {
   std::vector<Slide> out;
   const std::size_t rows = log.rows.size();
   bool sliding = false;
   for (std::size_t i = 0; i < rows; ++i) {
     const double slip = std::abs(log.extras_of(i)[column]);
-    if (!(slip > speed)) {
+    if (!(slip > threshold)) {
       sliding = false;
       continue;
     }

@@ -111,11 +111,10 @@ struct MujocoParams {
 
   /// The defaults that follow the robot, for the keys the scenario leaves out (`given` says
   /// which it sets): wheel_kv is 15 clamped to [J / kLongestServoTimeConstant,
-  /// J / kShortestServoTimeConstant] for the
-  /// inertia J a gripping wheel drives (its own about the axle and half the robot's mass at r),
-  /// so that the shipped robot keeps 15 and a 28 g TurtleBot3 wheel gets 0.38; and the
-  /// integrator is implicit where Euler's default step would be below kSlowestEulerStep, even
-  /// where the scenario sets the step.
+  /// J / kShortestServoTimeConstant] for the inertia J a gripping wheel drives (its own about
+  /// the axle and half the robot's mass at r), so that the shipped robot keeps 15 and a 28 g
+  /// TurtleBot3 wheel gets 0.38; and the integrator is implicit where Euler's default step would be
+  /// below kSlowestEulerStep, even where the scenario sets the step.
   template <class Given>
   void follow_robot(const RobotDescription& robot, const PhysicsParams& physics,
                     const Given& given) {
