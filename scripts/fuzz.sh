@@ -26,20 +26,32 @@ scratch=$(mktemp -d "${TMPDIR:-/tmp}/wmr_fuzz.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1"
-status=0
-for target in scenario samples_csv urdf; do
+# Each target is one single-threaded process: they run side by side, and report in order.
+fuzz_one() {
+  local target=$1
   mkdir -p "$scratch/$target"
+  build/fuzz/tests/fuzz/fuzz_$target -runs="$runs" -seed=1 -max_len="$max_len" \
+    -dict="tests/fuzz/dict/$target.dict" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$scratch/$target-" \
+    "$scratch/$target" "tests/fuzz/corpus/$target" 2>"$scratch/$target.log"
+}
+targets=(scenario samples_csv urdf)
+declare -A pids
+for target in "${targets[@]}"; do
   echo "fuzz.sh: fuzz_$target, $runs inputs of up to $max_len bytes" >&2
-  if ! build/fuzz/tests/fuzz/fuzz_$target -runs="$runs" -seed=1 -max_len="$max_len" \
-      -dict="tests/fuzz/dict/$target.dict" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-      -artifact_prefix="$scratch/$target-" \
-      "$scratch/$target" "tests/fuzz/corpus/$target" 2>"$scratch/$target.log"; then
+  fuzz_one "$target" &
+  pids[$target]=$!
+done
+status=0
+for target in "${targets[@]}"; do
+  if ! wait "${pids[$target]}"; then
     tail -n 40 "$scratch/$target.log" >&2
     keep=$(mktemp -d "${TMPDIR:-/tmp}/wmr_fuzz_crash.XXXXXX")
     cp "$scratch/$target"-* "$keep/" 2>/dev/null || true
     echo "fuzz.sh: fuzz_$target failed; its input is in $keep/" >&2
     status=1
   else
+    echo "fuzz.sh: fuzz_$target:" >&2
     grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$scratch/$target.log" >&2 || true
   fi
 done

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set-up, then the whole test suite four ways, and the lint:
+# Set-up, then the whole test suite four ways, and the lint. Each test program runs as a few
+# shard processes (the `shard` label, tests/CMakeLists.txt), not a process per test:
 #   1. the `dev` preset (optimised, with debug info): every test, then scripts/lint.sh
 #      (clang-format and clang-tidy on the sources);
 #   2. the `minimal` preset: the kinematic core alone, built without Bullet and OSMesa
@@ -19,12 +20,20 @@ phase() {
   phase_start=$SECONDS
 }
 
+# The sharded runs pass with skipped tests inside them; say how many, and where the reasons are.
+skips() {
+  local log=build/$1/Testing/Temporary/LastTest.log count
+  count=$(grep -Eo '^\[  SKIPPED \] [A-Za-z0-9_/]+\.[A-Za-z0-9_/]+ \(' "$log" | sort -u | wc -l)
+  echo "test.sh: $1: $count tests skipped (why: $log)" >&2
+}
+
 scripts/setup.sh
 phase setup
 cmake --preset dev
 cmake --build --preset dev
 phase "dev build"
-ctest --preset dev
+ctest --preset dev-sharded
+skips dev
 phase "dev tests"
 scripts/lint.sh
 phase lint
@@ -33,12 +42,14 @@ cmake --preset minimal
 cmake --build --preset minimal
 phase "minimal build"
 ctest --preset minimal
+skips minimal
 phase "minimal tests"
 
 cmake --preset asan
 cmake --build --preset asan
 phase "asan build"
 ctest --preset asan
+skips asan
 phase "asan tests"
 
 scripts/fuzz.sh "${WMR_TEST_FUZZ_RUNS:-50000}"

@@ -2,10 +2,19 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per library, each linking only what its tests need, so that a test process
-# (ctest runs every test as its own) loads only that: the core's tests start without Bullet,
-# MuJoCo, OSMesa or LLVM (docs/testing.md, "How the tests are run").
+# loads only that: the core's tests start without Bullet, MuJoCo, OSMesa or LLVM (docs/testing.md,
+# "How the tests are run"). Each program is registered twice over:
+# - label `per_test`: one ctest entry per GoogleTest test, each its own process (the inner loop:
+#   `ctest --preset dev -R Name`);
+# - label `shard`: the program's tests dealt round-robin into SHARDS processes (GoogleTest's
+#   GTEST_TOTAL_SHARDS), which is how scripts/test.sh runs them: a process start costs as much as
+#   a typical test, ten times that under the sanitizers.
+# The test presets pick one label or the other, never both.
 function(wmr_test_program name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SHARDS" "SOURCES;LIBRARIES")
+  if(NOT arg_SHARDS GREATER 0)
+    message(FATAL_ERROR "wmr_test_program(${name}) needs SHARDS, a positive count")
+  endif()
   add_executable(${name} ${arg_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The test code itself is compiled unoptimised, as unity sources of six files (as src/ is,
@@ -28,7 +37,15 @@ function(wmr_test_program name)
   add_dependencies(${name} wmr)
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} nlohmann_json::nlohmann_json
                                         GTest::gtest GTest::gtest_main wmr_warnings)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS per_test)
+  math(EXPR last_shard "${arg_SHARDS} - 1")
+  foreach(shard RANGE ${last_shard})
+    set(test ${name}.shard_${shard}_of_${arg_SHARDS})
+    add_test(NAME ${test} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${test} PROPERTIES LABELS shard ENVIRONMENT
+                         "GTEST_TOTAL_SHARDS=${arg_SHARDS};GTEST_SHARD_INDEX=${shard}")
+  endforeach()
 endfunction()
 
 # The kinematic core: every layer up to output/.
@@ -70,7 +87,7 @@ wmr_test_program(wmr_core_tests
     output/log_csv_test.cpp
     output/output_dir_test.cpp
     fuzz/replay_test.cpp
-  LIBRARIES wmr_core)
+  LIBRARIES wmr_core SHARDS 3)
 
 # The brute-force scans the path tests compare with run optimised (the test files do not).
 set_source_files_properties(trajectory/path_fixtures.cpp PROPERTIES COMPILE_OPTIONS -O2
@@ -97,28 +114,28 @@ if(TARGET PkgConfig::stb)
   list(APPEND wmr_experiment_test_libraries PkgConfig::stb)
 endif()
 wmr_test_program(wmr_experiment_tests SOURCES ${wmr_experiment_test_sources}
-                 LIBRARIES ${wmr_experiment_test_libraries})
+                 LIBRARIES ${wmr_experiment_test_libraries} SHARDS 8)
 
 # The paper's analysis (src/paper/).
 wmr_test_program(wmr_paper_tests
   SOURCES paper/attraction_test.cpp paper/claims_test.cpp paper/sampled_data_test.cpp
           paper/stability_limit_test.cpp paper/template_text_test.cpp paper/tuning_test.cpp
-  LIBRARIES wmr_paper)
+  LIBRARIES wmr_paper SHARDS 1)
 
 # Each engine's plant, linked in, and the frames.
 if(WMR_WITH_BULLET)
   wmr_test_program(wmr_bullet_tests
     SOURCES plant/open_loop.cpp plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp plant/bullet_contact_test.cpp
             experiment/bullet_run_test.cpp
-    LIBRARIES wmr_bullet wmr_experiment)
+    LIBRARIES wmr_bullet wmr_experiment SHARDS 2)
 endif()
 if(WMR_WITH_MUJOCO)
   wmr_test_program(wmr_mujoco_tests SOURCES plant/open_loop.cpp plant/mujoco_plant_test.cpp
-                   LIBRARIES wmr_mujoco wmr_cli)
+                   LIBRARIES wmr_mujoco wmr_cli SHARDS 2)
 endif()
 if(WMR_WITH_FRAMES)
   wmr_test_program(wmr_render_tests SOURCES render/render_test.cpp
-                   LIBRARIES wmr_render wmr_experiment PkgConfig::stb)
+                   LIBRARIES wmr_render wmr_experiment PkgConfig::stb SHARDS 3)
 endif()
 
 # The real executable, as a user runs it: version, help, and a bad scenario's exit code.
