@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "apps/in_process_cli.hpp"
+#include "core/format.hpp"
 #include "test_support.hpp"
 
 namespace wmr {
@@ -58,16 +61,18 @@ TEST(PublishedRobotRun, TurtleBotsTrackACircleOnEveryPlant) {
 }
 
 // ros2_control's diffbot stands on its two wheels and two welded casters at one height. On
-// Bullet's stiff but not rigid ground its weight is shared as on equal springs, its wheels grip
-// and its robot stays within 1 cm RMS of the ideal one. (On rigid contacts it stood on its
-// casters and its wheels spun in place.) MuJoCo's robot is not held to it here: its soft
-// contacts put most of the weight on the casters and its wheels slide (docs/your-robot.md).
-TEST(PublishedRobotRun, TheDiffbotTracksACircleOnBullet) {
+// Bullet's stiff but not rigid ground its weight is shared as on equal springs; MuJoCo's
+// contacts share it per contact point (below). On both its wheels grip, and its casters glide
+// with Coulomb's drag: within 2 cm RMS of the path on every plant, and the engines within 1 cm.
+// (On rigid contacts it stood on its casters and its wheels spun in place; with MuJoCo's own
+// friction on its casters it hopped on them, and its wheels slid: 29 mm from Bullet.)
+TEST(PublishedRobotRun, TheDiffbotTracksACircleOnEveryPlant) {
   WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
   test::TempDir tmp;
   const CliResult r =
       cli({"run", (test::source_dir() / "scenarios/turtlebot3_circle.yaml").string(), "--plant",
-           "kinematic,bullet", "--no-plots", "-q", "--set",
+           "all", "--no-plots", "-q", "--set",
            "robot.model=" + (test::source_dir() / "tests/robots/diffbot.urdf").string(), "--set",
            "controller.max_wheel_speed=20", "--set", "physics.wheel_effort=0.2", "--out",
            (tmp / "o").string()});
@@ -79,9 +84,85 @@ TEST(PublishedRobotRun, TheDiffbotTracksACircleOnBullet) {
                 "scenario: robot.model stands on 4 points at one height", 0),
             0u)
       << summary["warnings"];
-  EXPECT_LT(summary["plants"]["bullet"]["rms_cross_track_settled"].get<double>(), 0.02);
-  ASSERT_EQ(summary["comparisons"].size(), 1u);
-  EXPECT_LT(summary["comparisons"][0]["rms_position_gap_settled"].get<double>(), 0.01);
+  for (const char* plant : {"kinematic", "bullet", "mujoco"}) {
+    EXPECT_LT(summary["plants"][plant]["rms_cross_track_settled"].get<double>(), 0.02) << plant;
+  }
+  bool compared = false;
+  for (const auto& c : summary["comparisons"]) {
+    if (c["a"] == "bullet" && c["b"] == "mujoco") {
+      compared = true;
+      EXPECT_LT(c["rms_position_gap_settled"].get<double>(), 0.01);
+    }
+  }
+  EXPECT_TRUE(compared);
+}
+
+// The mean of `column` in a run's CSV over the rows from `from` [s] on.
+double mean_from(const std::filesystem::path& csv, const std::string& column, double from) {
+  const std::vector<std::string> lines = test::lines_of(test::read_file(csv));
+  std::vector<std::string> names;
+  std::stringstream header(lines.front());
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const auto index =
+      static_cast<std::size_t>(std::find(names.begin(), names.end(), column) - names.begin());
+  double sum = 0.0;
+  int rows = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::vector<double> values;
+    std::stringstream row(lines[i]);
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+    if (values.at(0) < from) continue;
+    sum += values.at(index);
+    ++rows;
+  }
+  return rows > 0 ? sum / rows : std::nan("");
+}
+
+// The diffbot's fixed casters only slide, so on a straight line at constant speed the wheels'
+// torques balance Coulomb's drag on them: (torque_r + torque_l) / r = caster_friction x N,
+// with N the casters' normal force. In steady motion every horizontal force acts at the
+// ground, so none pitches the robot: N is its share at rest, whatever the friction. Tripling
+// the casters' friction must triple the drag on each engine (within 1 %), and N must be what
+// each engine's contact model gives at rest: Bullet's equal springs on four points, W / 2 on
+// the casters; MuJoCo's equal stiffness per contact point, of which a cylinder wheel lying on
+// the ground has two (its rims), W / 3 (2 %). With MuJoCo's own friction on the casters they
+// hopped, and N at friction 0.3 came out near 2 W / 3.
+TEST(PublishedRobotRun, TheDiffbotsCastersDragAsCoulombSays) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  test::TempDir tmp;
+  const std::filesystem::path scenario = tmp / "diffbot_line.yaml";
+  test::write_text(scenario,
+                   "name: diffbot_line\nduration: 20.0\ninitial_pose: [0.0, 0.0, 0.0]\n"
+                   "robot: { model: " +
+                       (test::source_dir() / "tests/robots/diffbot.urdf").string() +
+                       " }\n"
+                       "controller: { dt: 0.05, rho: 0.05, k_l: -1.0, k_theta: -2.0, "
+                       "max_wheel_speed: 20.0 }\n"
+                       "physics: { wheel_effort: 0.2 }\n"
+                       "trajectory: { type: line, start: [0.05, 0.0], velocity: [0.15, 0.0] }\n");
+  constexpr double kWheelRadius = 0.015;  // [m], the URDF's
+  // [N]: the URDF's chassis and two wheels of 0.3 kg, two casters of 0.1 kg
+  constexpr double kWeight = (0.3 + 2 * 0.3 + 2 * 0.1) * 9.81;
+  std::map<std::string, std::vector<double>> caster_load;  // [N], per engine, per friction
+  for (const double friction : {0.15, 0.45}) {
+    const std::filesystem::path out = tmp / ("o" + std::to_string(caster_load["bullet"].size()));
+    const CliResult r =
+        cli({"run", scenario.string(), "--plant", "bullet,mujoco", "--no-plots", "-q", "--set",
+             "physics.caster_friction=" + format_decimal(friction, 2), "--out", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* plant : {"bullet", "mujoco"}) {
+      const std::filesystem::path csv = out / (std::string(plant) + ".csv");
+      const double drag =
+          (mean_from(csv, "torque_r", 10.0) + mean_from(csv, "torque_l", 10.0)) / kWheelRadius;
+      caster_load[plant].push_back(drag / friction);
+    }
+  }
+  for (const auto& [plant, load] : caster_load) {
+    EXPECT_NEAR(load[1] / load[0], 1.0, 0.01) << plant;
+  }
+  EXPECT_NEAR(caster_load["bullet"][0], kWeight / 2, 0.02 * kWeight / 2);
+  EXPECT_NEAR(caster_load["mujoco"][0], kWeight / 3, 0.02 * kWeight / 3);
 }
 
 // The shipped URDF with every mass, inertia, torque limit and joint damping times `scale`.

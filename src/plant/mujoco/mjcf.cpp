@@ -107,7 +107,13 @@ void write_inertial(MjcfWriter& w, const LinkDescription& link) {
   w.text() += "/>\n";
 }
 
-void write_geom(MjcfWriter& w, const ShapeDescription& shape, double sliding,
+// How a robot geom touches the ground.
+enum class GeomContact {
+  kFrictional,  // MuJoCo's own friction, with the rows the physics settings ask for
+  kGliding,     // normal force only: MujocoEngine applies the Coulomb drag (kGlidingCondim)
+};
+
+void write_geom(MjcfWriter& w, const ShapeDescription& shape, double sliding, GeomContact contact,
                 const PhysicsParams& physics) {
   w.text() += "<geom";
   switch (shape.kind) {
@@ -128,7 +134,10 @@ void write_geom(MjcfWriter& w, const ShapeDescription& shape, double sliding,
       throw std::logic_error("a collision mesh reached the MJCF writer");
   }
   w.placement(shape.origin);
+  // A gliding geom keeps its coefficient, which MuJoCo ignores at condim 1, for the engine's
+  // drag to read.
   w.attribute("friction", {sliding, physics.spinning_friction, physics.rolling_friction});
+  if (contact == GeomContact::kGliding) w.attribute("condim", {double(kGlidingCondim)});
   w.text() += "/>\n";
 }
 
@@ -138,6 +147,7 @@ struct BodyContext {
   std::vector<std::vector<std::size_t>> children;  // link indices, per link
   std::size_t left_link = 0;
   std::size_t right_link = 0;
+  std::vector<bool> welded;  // per link: joined to the chassis by fixed joints only
 };
 
 // A drive wheel's URDF damping and friction are left to its motor's speed loop, as the
@@ -174,8 +184,17 @@ void write_body(MjcfWriter& w, const BodyContext& context, std::size_t link_inde
       link_index == 0 || link_index == context.left_link || link_index == context.right_link;
   const double sliding =
       drive_or_chassis ? context.physics.friction : context.physics.caster_friction;
+  // A link welded to the chassis (a fixed caster, a skid) can only slide. MuJoCo's convex
+  // contact model lifts a contact that slides for good: the dual cone asks for a separating
+  // acceleration of about friction x the tangential reference acceleration, and ros2_control's
+  // diffbot hopped on its fixed casters (in contact 60 % of its steps, 3.9 N each instead of
+  // the 1.8 N they bear at rest), so that its wheels slid. Such a contact keeps MuJoCo's normal
+  // force and takes Coulomb's drag from the engine instead (docs/physics-mujoco.md).
+  const GeomContact contact = !drive_or_chassis && context.welded[link_index]
+                                  ? GeomContact::kGliding
+                                  : GeomContact::kFrictional;
   for (const ShapeDescription& shape : link.collisions) {
-    write_geom(w, shape, sliding, context.physics);
+    write_geom(w, shape, sliding, contact, context.physics);
   }
   for (const std::size_t child : context.children[link_index]) write_body(w, context, child);
   w.text() += "</body>\n";
@@ -221,12 +240,18 @@ void write_actuators(MjcfWriter& w, const RobotDescription& robot, const Physics
 
 std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physics,
                        const MujocoParams& mujoco) {
-  BodyContext context{robot, physics, std::vector<std::vector<std::size_t>>(robot.links.size())};
+  BodyContext context{robot, physics, std::vector<std::vector<std::size_t>>(robot.links.size()),
+                      0,     0,       std::vector<bool>(robot.links.size(), true)};
   for (std::size_t i = 1; i < robot.links.size(); ++i) {
     context.children[robot.parent_of(i)].push_back(i);
   }
   context.left_link = *robot.link_index(robot.joints[robot.drive.left_joint].child);
   context.right_link = *robot.link_index(robot.joints[robot.drive.right_joint].child);
+  // Parents come before their children in robot.links.
+  for (std::size_t i = 1; i < robot.links.size(); ++i) {
+    context.welded[i] = robot.joints[i - 1].type == JointDescription::Type::kFixed &&
+                        context.welded[robot.parent_of(i)];
+  }
 
   MjcfWriter w;
   w.text() += "<mujoco";
@@ -234,10 +259,11 @@ std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physi
   w.text() += ">\n";
   write_options(w, physics, mujoco);
   w.text() += "<worldbody>\n<geom";
-  // The ground: its friction is 0 so that each contact takes the robot link's (MuJoCo uses
-  // the larger of the two geoms' coefficients).
+  // The ground: its friction is 0 and its condim the least, so that each contact takes the
+  // robot geom's (MuJoCo uses the larger of the two geoms' values).
   w.attribute("type", "plane");
   w.attribute("size", {0.0, 0.0, 1.0});
+  w.attribute("condim", {double(kGlidingCondim)});
   w.attribute("contype", {0.0});
   w.attribute("conaffinity", {1.0});
   w.attribute("friction", {0.0, 0.0, 0.0});

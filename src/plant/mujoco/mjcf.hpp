@@ -20,6 +20,10 @@ std::string xml_attribute_escape(std::string_view text);
 /// torque-limited to its effort; a ground plane at z = 0. No robot geom collides with another
 /// (as in the Bullet plant). Friction, gravity and the motors' limits come from `physics`, the
 /// rest from `mujoco`. Names are the URDF's, escaped.
+/// The contact dimension of a gliding geom: a link welded to the chassis, other than a drive
+/// wheel, whose contacts carry a normal force only; MujocoEngine applies their Coulomb drag.
+inline constexpr int kGlidingCondim = 1;
+
 std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physics,
                        const MujocoParams& mujoco);
 

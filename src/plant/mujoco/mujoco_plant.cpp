@@ -180,6 +180,14 @@ class MujocoEngine final : public RigidBodyEngine {
         0, wheel_motor_effort(robot, robot.joints[robot.drive.left_joint], physics)};
     motors_[static_cast<std::size_t>(Wheel::kRight)] = {
         1, wheel_motor_effort(robot, robot.joints[robot.drive.right_joint], physics)};
+    gliding_.assign(static_cast<std::size_t>(m.ngeom), false);
+    for (int g = 0; g < m.ngeom; ++g) {
+      gliding_[static_cast<std::size_t>(g)] =
+          m.geom_bodyid[g] != 0 && m.geom_condim[g] == kGlidingCondim;
+    }
+    jacobian_.resize(3 * static_cast<std::size_t>(m.nv));
+    along_.resize(static_cast<std::size_t>(m.nv));
+    response_.resize(static_cast<std::size_t>(m.nv));
   }
 
   double step_size() const override { return timestep_; }
@@ -206,7 +214,10 @@ class MujocoEngine final : public RigidBodyEngine {
     std::copy(std::begin(placement), std::end(placement), d.qpos);
   }
 
-  void step() override { mj_step(model_.get(), data_.get()); }
+  void step() override {
+    apply_gliding_drag();
+    mj_step(model_.get(), data_.get());
+  }
 
   void set_motor_target(Wheel wheel, double joint_speed) override {
     data_->ctrl[motors_[static_cast<std::size_t>(wheel)].actuator] = joint_speed;
@@ -303,6 +314,63 @@ class MujocoEngine final : public RigidBodyEngine {
     double effort = 0.0;  // [N m], the motor's torque limit
   };
 
+  // The robot geom of a contact with the ground, if it glides; -1 otherwise.
+  int gliding_geom(const mjContact& contact) const {
+    for (const int g : {contact.geom1, contact.geom2}) {
+      if (gliding_[static_cast<std::size_t>(g)]) return g;
+    }
+    return -1;
+  }
+
+  // Coulomb's drag on each gliding contact of the last step, as a generalised force for the
+  // next: friction x its normal force, against the sliding velocity of the contact point. It
+  // never exceeds half the force that stops that point within one step, so that a glider
+  // comes to rest instead of chattering about it (two gliders on one body may brake one
+  // motion). The drag lags the normal force by a step, as the servo's torque does.
+  void apply_gliding_drag() {
+    const mjModel& m = *model_;
+    mjData& d = *data_;
+    mju_zero(d.qfrc_applied, m.nv);
+    const auto nv = static_cast<std::size_t>(m.nv);
+    std::vector<mjtNum>& along = along_;
+    std::vector<mjtNum>& response = response_;
+    for (int c = 0; c < d.ncon; ++c) {
+      const mjContact& contact = d.contact[c];
+      const int geom = gliding_geom(contact);
+      if (geom < 0) continue;
+      std::array<mjtNum, 6> wrench{};
+      mj_contactForce(&m, &d, c, wrench.data());
+      const double normal_force = wrench[0];  // [N]
+      if (!(normal_force > 0.0)) continue;
+      const int body = m.geom_bodyid[geom];
+      mj_jac(&m, &d, jacobian_.data(), nullptr, contact.pos, body);
+      Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // of the contact point [m/s]
+      for (std::size_t row = 0; row < 3; ++row) {
+        for (std::size_t j = 0; j < nv; ++j) velocity[row] += jacobian_[row * nv + j] * d.qvel[j];
+      }
+      const Eigen::Vector3d normal(contact.frame[0], contact.frame[1], contact.frame[2]);
+      const Eigen::Vector3d sliding = velocity - velocity.dot(normal) * normal;
+      const double speed = sliding.norm();
+      if (!(speed > 0.0)) continue;
+      const Eigen::Vector3d direction = sliding / speed;
+      // The point's inverse mass along its sliding direction: u' J M^-1 J' u.
+      for (std::size_t j = 0; j < nv; ++j) {
+        along[j] = jacobian_[j] * direction.x() + jacobian_[nv + j] * direction.y() +
+                   jacobian_[2 * nv + j] * direction.z();
+      }
+      mj_solveM(&m, &d, response.data(), along.data(), 1);
+      double inverse_mass = 0.0;  // [1/kg]
+      for (std::size_t j = 0; j < nv; ++j) inverse_mass += along[j] * response[j];
+      const double coulomb =
+          m.geom_friction[3 * static_cast<std::ptrdiff_t>(geom)] * normal_force;  // [N]
+      const double stopping = 0.5 * speed / (inverse_mass * timestep_);
+      const Eigen::Vector3d drag = -std::min(coulomb, stopping) * direction;
+      const mjtNum force[3] = {drag.x(), drag.y(), drag.z()};
+      const mjtNum torque[3] = {0.0, 0.0, 0.0};
+      mj_applyFT(&m, &d, force, torque, contact.pos, body, d.qfrc_applied);
+    }
+  }
+
   bool diverged() const {
     return data_->warning[mjWARN_BADQPOS].number > 0 || data_->warning[mjWARN_BADQVEL].number > 0 ||
            data_->warning[mjWARN_BADQACC].number > 0;
@@ -314,8 +382,12 @@ class MujocoEngine final : public RigidBodyEngine {
   std::array<Motor, 2> motors_;  // by Wheel
   std::vector<int> joint_qpos_;  // per URDF joint, its angle's address in qpos (-1: fixed)
   std::vector<int> joint_dof_;   // per URDF joint, its speed's address in qvel (-1: fixed)
-  Eigen::Vector3d axle_;         // R, in the root frame [m]
-  Eigen::Vector3d com_;          // the chassis's centre of mass, in the root frame [m]
+  std::vector<bool> gliding_;    // per geom: its contacts take apply_gliding_drag()'s drag
+  // Scratch for apply_gliding_drag(): a contact point's 3 x nv Jacobian, its row along the
+  // sliding direction, and M^-1 times that row.
+  std::vector<mjtNum> jacobian_, along_, response_;
+  Eigen::Vector3d axle_;  // R, in the root frame [m]
+  Eigen::Vector3d com_;   // the chassis's centre of mass, in the root frame [m]
 };
 
 }  // namespace
