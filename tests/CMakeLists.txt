@@ -10,6 +10,12 @@ include(GoogleTest)
 #   GTEST_TOTAL_SHARDS), which is how scripts/test.sh runs them: a process start costs as much as
 #   a typical test, ten times that under the sanitizers.
 # The test presets pick one label or the other, never both.
+# The test code's own flags, after the preset's. -O0 by default: at -O2 a test file took twice
+# as long to build, and the run time is the libraries' (built as the preset says). The asan
+# preset (clang) clears it: an inline function the libraries call without inlining (Eigen's, at
+# clang's -O1) may be linked from a test object's -O0 copy, and the budgeted cross-track tests
+# then ran 10 times slower.
+set(WMR_TEST_CODE_FLAGS -O0 CACHE STRING "Compile flags of the test code itself (not the libraries)")
 function(wmr_test_program name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "SHARDS" "SOURCES;LIBRARIES")
   if(NOT arg_SHARDS GREATER 0)
@@ -17,11 +23,10 @@ function(wmr_test_program name)
   endif()
   add_executable(${name} ${arg_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # The test code itself is compiled unoptimised, as unity sources of six files (as src/ is,
-  # with WMR_UNITY_BUILD), on one precompiled header of what most test files read, built once
-  # for every test program: at -O2 a test file took twice as long to build, and the run time
-  # is the libraries' (built as the preset says), not the tests' (docs/testing.md).
-  target_compile_options(${name} PRIVATE -O0)
+  # The test code is compiled as unity sources of six files (as src/ is, with WMR_UNITY_BUILD),
+  # on one precompiled header of what most test files read, built once for every test program
+  # (docs/testing.md).
+  target_compile_options(${name} PRIVATE ${WMR_TEST_CODE_FLAGS})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${WMR_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 6)
   if(name STREQUAL "wmr_core_tests")
     target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
