@@ -10,6 +10,7 @@ option(WMR_WERROR "Treat compiler warnings as errors" OFF)
 option(WMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WMR_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WMR_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(WMR_BUILD_REPRODUCE "Build wmr_reproduce, which regenerates the reports (needs both engines)" ON)
 option(WMR_UNITY_BUILD "Compile each library of src/ as unity sources of a few files each" ON)
 option(WMR_TEST_FOURTH_PLANT "Test a fourth plant added as a folder and a line (builds a copy of wmr)"
        OFF)

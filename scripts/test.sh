@@ -27,9 +27,17 @@ skips() {
   echo "test.sh: $1: $count tests skipped (why: $log)" >&2
 }
 
+# A preset whose compiler differs from the one a build folder was made with makes CMake drop
+# the folder's cache and configure again without the preset's other variables: the second
+# configure puts them back.
+configure() {
+  cmake --preset "$1" >/dev/null
+  cmake --preset "$1"
+}
+
 scripts/setup.sh
 phase setup
-cmake --preset dev
+configure dev
 cmake --build --preset dev
 phase "dev build"
 ctest --preset dev-sharded
@@ -38,14 +46,14 @@ phase "dev tests"
 scripts/lint.sh
 phase lint
 
-cmake --preset minimal
+configure minimal
 cmake --build --preset minimal
 phase "minimal build"
 ctest --preset minimal
 skips minimal
 phase "minimal tests"
 
-cmake --preset asan
+configure asan
 cmake --build --preset asan
 phase "asan build"
 ctest --preset asan

@@ -176,7 +176,7 @@ target_link_libraries(wmr_paper PUBLIC wmr_experiment PRIVATE wmr_warnings)
 
 # Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
 # scripts/reproduce.sh); it needs both physics plants. Its reports are src/paper/report/.
-if(WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
+if(WMR_BUILD_REPRODUCE AND WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
   add_executable(wmr_reproduce
     apps/reproduce/main.cpp
     paper/report/runs.cpp

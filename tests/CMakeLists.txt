@@ -9,7 +9,10 @@ include(GoogleTest)
 # - label `shard`: the program's tests dealt round-robin into SHARDS processes (GoogleTest's
 #   GTEST_TOTAL_SHARDS), which is how scripts/test.sh runs them: a process start costs as much as
 #   a typical test, ten times that under the sanitizers.
-# The test presets pick one label or the other, never both.
+# The test presets pick one label or the other, never both. The per-test entries are listed by
+# running each program once after it is built (WMR_TEST_PER_TEST; the asan and minimal presets,
+# which only scripts/test.sh runs, go without).
+option(WMR_TEST_PER_TEST "Register every GoogleTest test as a ctest entry of its own" ON)
 # The test code's own flags, after the preset's. -O0 by default: at -O2 a test file took twice
 # as long to build, and the run time is the libraries' (built as the preset says). The asan
 # preset (clang) clears it: an inline function the libraries call without inlining (Eigen's, at
@@ -42,8 +45,10 @@ function(wmr_test_program name)
   add_dependencies(${name} wmr)
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES} nlohmann_json::nlohmann_json
                                         GTest::gtest GTest::gtest_main wmr_warnings)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS per_test)
+  if(WMR_TEST_PER_TEST)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS per_test)
+  endif()
   math(EXPR last_shard "${arg_SHARDS} - 1")
   foreach(shard RANGE ${last_shard})
     set(test ${name}.shard_${shard}_of_${arg_SHARDS})

@@ -23,11 +23,11 @@ if(listed EQUAL -1)
 endif()
 file(WRITE ${tree}/src/plant/list.cmake "${list_text}")
 
-# Only the core and the command-line program, unoptimised: the test is about the wiring. One
-# object a file, as WMR_UNITY_BUILD=OFF builds: every other build joins files into unity
-# sources, where a file that lacks an include can borrow it from the file before it.
+# Only the core and the command-line program, unoptimised, as unity sources: the test is about
+# the wiring. (scripts/check-includes.sh builds one object a file, on demand: it took 73 s of
+# this test's 75, 2026-12-24.)
 configure_project(${tree} ${build} result log -DCMAKE_CXX_COMPILER=${CXX}
-                  -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS=-O0 -DWMR_WERROR=ON -DWMR_UNITY_BUILD=OFF
+                  -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS=-O0 -DWMR_WERROR=ON -DWMR_UNITY_BUILD=ON
                   -DWMR_WITH_BULLET=OFF -DWMR_WITH_MUJOCO=OFF -DWMR_WITH_FRAMES=OFF
                   -DWMR_WITH_PYTHON=OFF -DWMR_BUILD_TESTS=OFF -DWMR_BUILD_BENCH=OFF)
 if(NOT result EQUAL 0)
