@@ -1,7 +1,8 @@
 // Benchmarks of the Bullet plant. The baseline is Bullet's own stepping of the same model in
 // the same run; the closed loop is reported against it. The default physics is also timed
 // against the configuration it replaced (1 ms, 30 iterations, Bullet's world-fixed friction
-// rows, no warm starting). Both ratios are medians of per-pair ratios of CPU time, the two
+// rows, no warm starting), and the Coulomb friction block against Bullet's row-by-row update.
+// The ratios are medians of per-pair ratios of CPU time, the two
 // sides of each pair run one after the other in alternating order (bench/paired_timing.hpp).
 #include <benchmark/benchmark.h>
 
@@ -29,6 +30,13 @@ const Scenario& mixed_old_physics() {
                                            {"physics.solver_iterations", "30"},
                                            {"physics.contact_frame", "world"},
                                            {"physics.warm_start", "false"}});
+  return s;
+}
+
+// The default physics with Bullet's own row-by-row friction update instead of the Coulomb block.
+const Scenario& mixed_row_friction() {
+  static const Scenario s = load_scenario(std::string(WMR_SOURCE_DIR) + "/scenarios/mixed.yaml",
+                                          {{"physics.friction_solve", "rows"}});
   return s;
 }
 
@@ -100,6 +108,23 @@ void BM_BulletMixedDefaultVsOldPhysics40s(benchmark::State& state) {
 }
 // An even number of pairs, so that each side runs first equally often.
 BENCHMARK(BM_BulletMixedDefaultVsOldPhysics40s)->Unit(benchmark::kMillisecond)->Iterations(8);
+
+// The 40 s mixed closed loop with the Coulomb friction block (the default) and with Bullet's
+// row-by-row update, one pair per iteration: cost_ratio is the median of the per-pair ratios of
+// CPU time (the target is at most 1.2).
+void BM_BulletMixedCoulombVsRowFriction40s(benchmark::State& state) {
+  BulletPlant plant(*mixed().model, mixed().physics, mixed().controller_geometry);
+  BulletPlant rows_plant(*mixed_row_friction().model, mixed_row_friction().physics,
+                         mixed_row_friction().controller_geometry);
+  bench::PairedRatio pairs;
+  for (auto _ : state) {
+    pairs.time_pair(
+        [&] { benchmark::DoNotOptimize(closed_loop_40s(mixed(), plant)); },
+        [&] { benchmark::DoNotOptimize(closed_loop_40s(mixed_row_friction(), rows_plant)); });
+  }
+  pairs.report(state, "cost_ratio", "coulomb_ms", "rows_ms");
+}
+BENCHMARK(BM_BulletMixedCoulombVsRowFriction40s)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 // The 40 s mixed closed loop against Bullet's bare stepSimulation driven by the same wheel
 // commands: the closed loop's own, logged once before the timing, held for a controller period

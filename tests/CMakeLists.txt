@@ -135,12 +135,13 @@ wmr_test_program(wmr_paper_tests
 # Each engine's plant, linked in, and the frames.
 if(WMR_WITH_BULLET)
   wmr_test_program(wmr_bullet_tests
-    SOURCES plant/open_loop.cpp plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp plant/bullet_contact_test.cpp
+    SOURCES plant/open_loop.cpp plant/spin_slide_oracle.cpp plant/bullet_plant_test.cpp plant/bullet_fault_test.cpp plant/bullet_contact_test.cpp
             experiment/bullet_run_test.cpp
     LIBRARIES wmr_bullet wmr_experiment SHARDS 2)
 endif()
 if(WMR_WITH_MUJOCO)
-  wmr_test_program(wmr_mujoco_tests SOURCES plant/open_loop.cpp plant/mujoco_plant_test.cpp
+  wmr_test_program(wmr_mujoco_tests SOURCES plant/open_loop.cpp plant/spin_slide_oracle.cpp
+                                             plant/mujoco_plant_test.cpp
                    LIBRARIES wmr_mujoco wmr_cli SHARDS 2)
 endif()
 if(WMR_WITH_FRAMES)

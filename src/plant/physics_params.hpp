@@ -32,6 +32,16 @@ constexpr auto enum_names(ContactFrame) {
                     EnumName<ContactFrame>{ContactFrame::kWheel, "wheel"}};
 }
 
+/// How the physics solver updates a contact point's two friction rows.
+enum class FrictionSolve {
+  kRows,     // the engine's stock update: each row on its own, then the pair scaled onto the disc
+  kCoulomb,  // as one 2x2 block, projected onto the disc in its own metric (Coulomb's law)
+};
+constexpr auto enum_names(FrictionSolve) {
+  return std::array{EnumName<FrictionSolve>{FrictionSolve::kRows, "rows"},
+                    EnumName<FrictionSolve>{FrictionSolve::kCoulomb, "coulomb"}};
+}
+
 /// Settings of the physics plant (scenario key `physics`), and the runaway limits of every
 /// plant. The defaults are measured (docs/physics-bullet-contacts.md): wheel-frame friction rows
 /// and warm starting let 5 iterations at 1/240 s stay within millimetres of a converged 1 ms run.
@@ -46,8 +56,9 @@ struct PhysicsParams {
   // whose stiffness is the weight over it (0: rigid). Rigid contacts leave the shares of a robot
   // on four or more supports to the solver's order (docs/physics-bullet-contacts.md).
   double contact_sink = 1e-5;
-  int solver_iterations = 5;                          // constraint solver iterations per step
-  ContactFrame contact_frame = ContactFrame::kWheel;  // of the contacts' friction rows
+  int solver_iterations = 5;                               // constraint solver iterations per step
+  ContactFrame contact_frame = ContactFrame::kWheel;       // of the contacts' friction rows
+  FrictionSolve friction_solve = FrictionSolve::kCoulomb;  // of each point's friction pair
   bool warm_start = true;              // solver rows start from the last step's impulses
   double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
   std::optional<double> wheel_effort;  // [N m], overrides the URDF's <limit effort>
@@ -97,6 +108,11 @@ struct PhysicsParams {
             {.name = "contact_frame",
              .doc = "friction rows of a wheel contact: along its rolling direction "
                     "and axle (wheel), or Bullet's world-fixed pair (world)"});
+    v.field(s.friction_solve,
+            {.name = "friction_solve",
+             .doc = "a contact point's two friction rows: one block whose sliding friction "
+                    "opposes the slip (coulomb), or the engine's row by row, scaled onto the "
+                    "disc (rows)"});
     v.field(s.warm_start, {.name = "warm_start",
                            .doc = "contact, friction and motor rows start from the last step's "
                                   "impulses"});

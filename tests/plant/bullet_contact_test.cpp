@@ -13,6 +13,8 @@
 #include "experiment/run.hpp"
 #include "model/static_load.hpp"
 #include "plant/bullet/bullet_plant.hpp"
+#include "plant/open_loop.hpp"
+#include "plant/spin_slide_oracle.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 
@@ -43,6 +45,30 @@ TEST(BulletContacts, AStraightRunDriftsLessThanATenthOfAMillimetreOverTenMetres)
     for (const double heading : {0.0, 0.3, 0.785, 1.2}) {
       EXPECT_LT(std::abs(straight_run_drift(physics, heading)), 1e-4)
           << effort << " N m, heading " << heading << " rad";
+    }
+  }
+}
+
+// Coulomb's steady spin-slide (test::coulomb_spin_slide, from the balances alone) against
+// Bullet's: the yaw rate within 3 %, R's circle within 8 % (measured 2026-12-24: within 0.4 %
+// and 0.1 %). Bullet's own friction update (each row with its own effective mass, then scaled
+// onto the disc; physics.friction_solve: rows) was 13-32 % low in yaw rate and 52-61 % small
+// in radius.
+TEST(BulletContacts, ASteadySpinSlideIsCoulombs) {
+  for (const double friction : {0.1, 0.3}) {
+    PhysicsParams physics;
+    physics.friction = friction;
+    BulletPlant plant(test::shipped_robot(), physics, kShippedGeometry);
+    for (const auto& [left, right] : test::kSpinSlideWheelSpeeds) {
+      const test::SpinSlide exact =
+          test::coulomb_spin_slide(test::shipped_robot(), friction, left, right);
+      const test::SteadyTurn turn = test::steady_turn(plant, {right, left}, 8.0, 4.0);
+      EXPECT_NEAR(turn.yaw_rate / exact.yaw_rate, 1.0, 0.03)
+          << friction << " (" << left << ", " << right << "): " << turn.yaw_rate << " against "
+          << exact.yaw_rate;
+      EXPECT_NEAR(turn.circle.radius / exact.radius(), 1.0, 0.08)
+          << friction << " (" << left << ", " << right << "): " << turn.circle.radius << " against "
+          << exact.radius();
     }
   }
 }

@@ -64,11 +64,13 @@ void expect_stopped_at(const PlantRun& p, const Scenario& s, double t_fault,
 }
 
 // At 1/1000 of the Earth's gravity, on rigid contacts (whose position correction pushes out
-// harder than that gravity pulls back), the robot bounces off the ground as it drives.
+// harder than that gravity pulls back), the robot bounces off the ground as it drives: R rises
+// 43 mm within the run (measured 2026-12-24), past a 20 mm limit.
 TEST(BulletFault, LeavingTheGroundStopsTheRunAtTheFirstBadStep) {
   const fs::path line = test::source_dir() / "scenarios/line.yaml";
-  const Scenario faulting =
-      load_scenario(line, {{"physics.gravity", "0.01"}, {"physics.contact_sink", "0"}});
+  const Scenario faulting = load_scenario(line, {{"physics.gravity", "0.01"},
+                                                 {"physics.contact_sink", "0"},
+                                                 {"physics.max_height_change", "0.02"}});
   const ScenarioRun run = run_scenario(faulting, {"bullet"});
 
   const Scenario free = load_scenario(line, {{"physics.gravity", "0.01"},
@@ -81,10 +83,10 @@ TEST(BulletFault, LeavingTheGroundStopsTheRunAtTheFirstBadStep) {
   const double t_fault =
       first_bad_physics_time(free, reference.plants[0].log,
                              [&](const std::vector<double>& now, const std::vector<double>& start) {
-                               return std::abs(now[z] - start[z]) > 0.05;
+                               return std::abs(now[z] - start[z]) > 0.02;
                              });
   expect_stopped_at(run.plants[0], faulting, t_fault, "the robot left the ground: R is ");
-  EXPECT_NE(run.plants[0].log.failure->find("above its resting height (limit 0.05 m"),
+  EXPECT_NE(run.plants[0].log.failure->find("above its resting height (limit 0.02 m"),
             std::string::npos);
 }
 

@@ -97,12 +97,14 @@ TEST(BulletPlantOpenLoop, OppositeWheelSpeedsSpinInPlace) {
 // The artifact that physics.contact_frame: wheel removes, kept selectable and tested so that
 // the comparison stays real: when the wheels slide (here a 2 N m motor, over the tyres' ~1.8
 // N m grip, spins them at a step start), Bullet 3.24's own friction rows follow the world x
-// and y axes, and the friction cone clips them together, so the same start that keeps
-// straight at heading 0 veers off at 0.3 rad (measured: 0.1 mm and 279 mm over 10 m).
+// and y axes, and its row-by-row friction update clips them together, so the same start that
+// keeps straight at heading 0 veers off at 0.3 rad (measured: 0.1 mm and 279 mm over 10 m).
+// (The Coulomb block, physics.friction_solve: coulomb, does not depend on the rows' basis.)
 TEST(BulletPlantOpenLoop, WorldFrameSlidingWheelsDependOnTheWorldHeading) {
   PhysicsParams strong;
   strong.wheel_effort = 2.0;
   strong.contact_frame = ContactFrame::kWorld;
+  strong.friction_solve = FrictionSolve::kRows;
   auto lateral_drift = [&](double heading) {
     BulletPlant plant(test::shipped_robot(), strong, kShippedGeometry);
     plant.reset({0.0, 0.0, heading});

@@ -25,6 +25,7 @@
 #include "output/run_files.hpp"
 #include "plant/mujoco/mjcf.hpp"
 #include "plant/open_loop.hpp"
+#include "plant/spin_slide_oracle.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
 
@@ -100,6 +101,36 @@ TEST(MujocoPlant, DrivesTenMetresStraightWithoutDrift) {
     EXPECT_NEAR(along, 10.0, 0.05) << "heading " << heading;
     EXPECT_LT(std::abs(across), 1e-4) << "heading " << heading;
     EXPECT_NEAR(end.theta, heading, 1e-4);
+  }
+}
+
+// Coulomb's steady spin-slide (test::coulomb_spin_slide, from the balances alone) against
+// MuJoCo's, at the step its rule picks for sliding wheels. MuJoCo's soft friction is not quite
+// Coulomb's: measured 2026-12-24, its yaw rate is within 0.5 % at friction 0.1 but 5.1 % high
+// at (-4, 12), and up to 3.9 % high at 0.3; R's circle within 4 %, but 25 % (0.1) and 10 %
+// (0.3) large at (-4, 12), where it is 2 to 3 cm. It is held to 6 % and 30 %, to catch it
+// getting worse; the Bullet plant is within 0.4 % and 0.5 % (BulletContacts).
+TEST(MujocoPlant, ASteadySpinSlideIsNearlyCoulombs) {
+  WMR_NEEDS_MUJOCO();
+  constexpr double kSample = 0.05;  // [s], test::drive's period, which the step must divide
+  for (const double friction : {0.1, 0.3}) {
+    PhysicsParams physics;
+    physics.friction = friction;
+    MujocoParams mujoco;
+    const double step = mujoco.default_step(&test::shipped_robot(), physics);
+    mujoco.timestep = kSample / std::ceil(kSample / step - 1e-9);
+    MujocoPlant plant(test::shipped_robot(), physics, mujoco, kShippedGeometry);
+    for (const auto& [left, right] : test::kSpinSlideWheelSpeeds) {
+      const test::SpinSlide exact =
+          test::coulomb_spin_slide(test::shipped_robot(), friction, left, right);
+      const test::SteadyTurn turn = test::steady_turn(plant, {right, left}, 8.0, 4.0);
+      EXPECT_NEAR(turn.yaw_rate / exact.yaw_rate, 1.0, 0.06)
+          << friction << " (" << left << ", " << right << "): " << turn.yaw_rate << " against "
+          << exact.yaw_rate;
+      EXPECT_NEAR(turn.circle.radius / exact.radius(), 1.0, 0.3)
+          << friction << " (" << left << ", " << right << "): " << turn.circle.radius << " against "
+          << exact.radius();
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "core/angles.hpp"
 #include "test_support.hpp"
 
 namespace wmr::test {
@@ -41,6 +42,17 @@ Circle fit_circle(const std::vector<Pose2>& poses) {
   }
   c.residual_rms = std::sqrt(sum / static_cast<double>(poses.size()));
   return c;
+}
+
+SteadyTurn steady_turn(Plant& plant, const WheelSpeeds& wheels, double settle, double measure) {
+  plant.reset({0.0, 0.0, 0.0});
+  drive(plant, wheels, settle);
+  const std::vector<Pose2> poses = drive(plant, wheels, measure);
+  double turned = 0.0;  // [rad], unwrapped
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    turned += wrap_angle(poses[i].theta - poses[i - 1].theta);
+  }
+  return {turned / measure, fit_circle(poses)};
 }
 
 }  // namespace wmr::test

@@ -25,4 +25,14 @@ struct Circle {
 /// The algebraic (Kasa) least-squares circle x^2 + y^2 + D x + E y + F = 0 through the poses.
 Circle fit_circle(const std::vector<Pose2>& poses);
 
+/// A steady turn measured on a plant: its mean yaw rate [rad/s] and R's circle.
+struct SteadyTurn {
+  double yaw_rate = 0.0;
+  Circle circle;
+};
+
+/// Drives `plant` from rest at the origin with constant wheel speeds: `settle` [s], then
+/// measures over `measure` [s].
+SteadyTurn steady_turn(Plant& plant, const WheelSpeeds& wheels, double settle, double measure);
+
 }  // namespace wmr::test

@@ -127,7 +127,7 @@ struct World {
       : dt(physics.dt),
         configuration(small_pools()),
         dispatcher(&configuration, breaking_threshold),
-        solver(physics.contact_frame, physics.warm_start) {}
+        solver(physics.contact_frame, physics.friction_solve, physics.warm_start) {}
 
   // The steps of BulletPlant::place, in order.
   void build_body(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,

@@ -5,6 +5,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -46,13 +48,82 @@ std::optional<btVector3> wheel_axle(const btPersistentManifold& manifold) {
   return std::nullopt;
 }
 
+// The impulse in the disc |lambda| <= radius nearest to `target` in the metric of the SPD block
+// K = [aa ab; ab bb]: the minimiser of (lambda - target)' K (lambda - target) / 2. On the rim,
+// K (target - lambda) is parallel to lambda: the velocity the point keeps opposes its friction.
+// Outside the disc lambda = (K + kappa I)^-1 K target for the kappa >= 0 that puts it on the rim,
+// found by Newton's method on 1/radius - 1/|lambda(kappa)| (nearly linear in kappa), kept in a
+// bracket by bisection.
+std::array<btScalar, 2> nearest_in_disc(btScalar aa, btScalar ab, btScalar bb,
+                                        std::array<btScalar, 2> target, btScalar radius) {
+  const btScalar target_norm = std::hypot(target[0], target[1]);
+  if (target_norm <= radius) return target;
+  if (!(radius > 0)) return {0, 0};
+  // K's eigenvalues k and unit eigenvectors q, and the target's coordinates c along them.
+  const btScalar mean = 0.5 * (aa + bb);
+  const btScalar spread = std::hypot(0.5 * (aa - bb), ab);
+  const std::array<btScalar, 2> k = {mean + spread, mean - spread};
+  std::array<btScalar, 2> q0 = {1, 0};
+  if (spread > 0) {
+    q0 = aa >= bb ? std::array<btScalar, 2>{k[0] - bb, ab} : std::array<btScalar, 2>{ab, k[0] - aa};
+    const btScalar n = std::hypot(q0[0], q0[1]);
+    q0 = {q0[0] / n, q0[1] / n};
+  }
+  const std::array<btScalar, 2> q1 = {-q0[1], q0[0]};
+  if (!(k[1] > 0)) {
+    // Not positive definite (a degenerate point): Bullet's own scaling onto the rim.
+    return {target[0] * radius / target_norm, target[1] * radius / target_norm};
+  }
+  const std::array<btScalar, 2> c = {q0[0] * target[0] + q0[1] * target[1],
+                                     q1[0] * target[0] + q1[1] * target[1]};
+  const auto norm_at = [&](btScalar kappa) {
+    return std::hypot(c[0] * k[0] / (k[0] + kappa), c[1] * k[1] / (k[1] + kappa));
+  };
+  constexpr int kMaxIterations = 60;
+  constexpr btScalar kRelativeTolerance = 1e-12;
+  btScalar low = 0;
+  btScalar high = k[0] * target_norm / radius;  // |lambda(high)| <= radius
+  btScalar kappa = 0;
+  for (int i = 0; i < kMaxIterations; ++i) {
+    const btScalar norm = norm_at(kappa);
+    if (std::abs(norm - radius) <= kRelativeTolerance * radius) break;
+    (norm > radius ? low : high) = kappa;
+    const btScalar slope_of_norm2 = -2 * (c[0] * c[0] * k[0] * k[0] / std::pow(k[0] + kappa, 3) +
+                                          c[1] * c[1] * k[1] * k[1] / std::pow(k[1] + kappa, 3));
+    const btScalar value = 1 / radius - 1 / norm;
+    const btScalar slope = 0.5 * slope_of_norm2 / (norm * norm * norm);
+    btScalar next = slope < 0 ? kappa - value / slope : 0.5 * (low + high);
+    if (!(next > low && next < high)) next = 0.5 * (low + high);
+    kappa = next;
+  }
+  const btScalar along0 = c[0] * k[0] / (k[0] + kappa);
+  const btScalar along1 = c[1] * k[1] / (k[1] + kappa);
+  std::array<btScalar, 2> lambda = {along0 * q0[0] + along1 * q1[0],
+                                    along0 * q0[1] + along1 * q1[1]};
+  const btScalar scale = radius / std::hypot(lambda[0], lambda[1]);
+  return {lambda[0] * scale, lambda[1] * scale};
+}
+
 }  // namespace
 
-WheelContactSolver::WheelContactSolver(ContactFrame frame, bool warm_start)
-    : frame_(frame), warm_start_(warm_start) {}
+WheelContactSolver::WheelContactSolver(ContactFrame frame, FrictionSolve friction, bool warm_start)
+    : frame_(frame), friction_(friction), warm_start_(warm_start) {}
 
 void WheelContactSolver::convertContacts(btPersistentManifold** manifolds, int manifold_count,
                                          const btContactSolverInfo& info) {
+  convert_all(manifolds, manifold_count, info);
+  blocks_.clear();
+  if (coulomb_blocks(info)) {
+    // The blocks depend on the configuration only, not on the impulses: once a step.
+    for (int k = 0; k + 1 < m_multiBodyFrictionContactConstraints.size(); k += 2) {
+      blocks_.push_back(friction_block(m_multiBodyFrictionContactConstraints[k],
+                                       m_multiBodyFrictionContactConstraints[k + 1]));
+    }
+  }
+}
+
+void WheelContactSolver::convert_all(btPersistentManifold** manifolds, int manifold_count,
+                                     const btContactSolverInfo& info) {
   if (frame_ == ContactFrame::kWorld && !warm_start_) {
     btMultiBodyConstraintSolver::convertContacts(manifolds, manifold_count, info);
     return;
@@ -74,6 +145,122 @@ void WheelContactSolver::convertContacts(btPersistentManifold** manifolds, int m
     }
   }
   add_joint_rows(info);
+}
+
+bool WheelContactSolver::coulomb_blocks(const btContactSolverInfo& info) const {
+  return friction_ == FrictionSolve::kCoulomb &&
+         (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) &&
+         !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
+}
+
+btScalar WheelContactSolver::solveSingleIteration(
+    int iteration, btCollisionObject** bodies, int body_count, btPersistentManifold** manifolds,
+    int manifold_count, btTypedConstraint** constraints, int constraint_count,
+    const btContactSolverInfo& info, btIDebugDraw* debug) {
+  if (!coulomb_blocks(info)) {
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, body_count,
+                                                             manifolds, manifold_count, constraints,
+                                                             constraint_count, info, debug);
+  }
+  // Bullet's iteration for every other row, in its order, without the friction rows; then the
+  // friction pairs, last, as Bullet solves them.
+  parked_friction_.copyFromArray(m_multiBodyFrictionContactConstraints);
+  m_multiBodyFrictionContactConstraints.resize(0);
+  btScalar residual = btMultiBodyConstraintSolver::solveSingleIteration(
+      iteration, bodies, body_count, manifolds, manifold_count, constraints, constraint_count, info,
+      debug);
+  m_multiBodyFrictionContactConstraints.copyFromArray(parked_friction_);
+  if (iteration >= info.m_numIterations) return residual;
+  btMultiBodyConstraintArray& rows = m_multiBodyFrictionContactConstraints;
+  for (int k = 0; k + 1 < rows.size(); k += 2) {
+    residual = std::max(residual, solve_friction_pair(rows[k], rows[k + 1],
+                                                      blocks_[static_cast<std::size_t>(k / 2)]));
+  }
+  return residual;
+}
+
+WheelContactSolver::FrictionBlock WheelContactSolver::friction_block(
+    const btMultiBodySolverConstraint& a, const btMultiBodySolverConstraint& b) const {
+  // a's Jacobian times b's velocity response to a unit impulse, on both sides.
+  btScalar coupling = 0;
+  if (a.m_multiBodyA) {
+    for (int i = 0; i < a.m_multiBodyA->getNumDofs() + 6; ++i) {
+      coupling += m_data.m_jacobians[a.m_jacAindex + i] *
+                  m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex + i];
+    }
+  } else if (a.m_solverBodyIdA >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdA];
+    coupling += a.m_contactNormal1.dot(body.m_invMass * b.m_contactNormal1) +
+                a.m_relpos1CrossNormal.dot(b.m_angularComponentA);
+  }
+  if (a.m_multiBodyB) {
+    for (int i = 0; i < a.m_multiBodyB->getNumDofs() + 6; ++i) {
+      coupling += m_data.m_jacobians[a.m_jacBindex + i] *
+                  m_data.m_deltaVelocitiesUnitImpulse[b.m_jacBindex + i];
+    }
+  } else if (a.m_solverBodyIdB >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdB];
+    coupling += a.m_contactNormal2.dot(body.m_invMass * b.m_contactNormal2) +
+                a.m_relpos2CrossNormal.dot(b.m_angularComponentB);
+  }
+  // The diagonal as Bullet's own row update has it: with the row's softness and relaxation.
+  return {1 / a.m_jacDiagABInv, coupling, 1 / b.m_jacDiagABInv};
+}
+
+btScalar WheelContactSolver::solve_friction_pair(btMultiBodySolverConstraint& a,
+                                                 btMultiBodySolverConstraint& b,
+                                                 const FrictionBlock& block) {
+  const btScalar normal = m_multiBodyNormalContactConstraints[a.m_frictionIndex].m_appliedImpulse;
+  const btScalar radius = normal > 0 ? a.m_friction * normal : 0;  // [N s]
+  // The velocity each row still has to remove [m/s], as Bullet's row update reads it.
+  const btScalar want_a =
+      (a.m_rhs - a.m_appliedImpulse * a.m_cfm) / a.m_jacDiagABInv - row_velocity_change(a);
+  const btScalar want_b =
+      (b.m_rhs - b.m_appliedImpulse * b.m_cfm) / b.m_jacDiagABInv - row_velocity_change(b);
+  // The pair's impulse that removes both, K^-1 (want) more than the current one.
+  const btScalar det = block.aa * block.bb - block.ab * block.ab;
+  std::array<btScalar, 2> target = {a.m_appliedImpulse, b.m_appliedImpulse};
+  if (det > 0) {
+    target[0] += (block.bb * want_a - block.ab * want_b) / det;
+    target[1] += (block.aa * want_b - block.ab * want_a) / det;
+  } else {
+    target[0] += want_a * a.m_jacDiagABInv;
+    target[1] += want_b * b.m_jacDiagABInv;
+  }
+  const std::array<btScalar, 2> lambda =
+      nearest_in_disc(block.aa, block.ab, block.bb, target, radius);
+  const btScalar delta_a = lambda[0] - a.m_appliedImpulse;
+  const btScalar delta_b = lambda[1] - b.m_appliedImpulse;
+  apply_row_delta(a, delta_a);
+  apply_row_delta(b, delta_b);
+  const btScalar change_a = delta_a / a.m_jacDiagABInv;
+  const btScalar change_b = delta_b / b.m_jacDiagABInv;
+  return std::max(change_a * change_a, change_b * change_b);
+}
+
+btScalar WheelContactSolver::row_velocity_change(const btMultiBodySolverConstraint& row) {
+  btScalar velocity = 0;
+  if (row.m_multiBodyA) {
+    for (int i = 0; i < row.m_multiBodyA->getNumDofs() + 6; ++i) {
+      velocity += m_data.m_jacobians[row.m_jacAindex + i] *
+                  m_data.m_deltaVelocities[row.m_deltaVelAindex + i];
+    }
+  } else if (row.m_solverBodyIdA >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    velocity += row.m_contactNormal1.dot(body.internalGetDeltaLinearVelocity()) +
+                row.m_relpos1CrossNormal.dot(body.internalGetDeltaAngularVelocity());
+  }
+  if (row.m_multiBodyB) {
+    for (int i = 0; i < row.m_multiBodyB->getNumDofs() + 6; ++i) {
+      velocity += m_data.m_jacobians[row.m_jacBindex + i] *
+                  m_data.m_deltaVelocities[row.m_deltaVelBindex + i];
+    }
+  } else if (row.m_solverBodyIdB >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    velocity += row.m_contactNormal2.dot(body.internalGetDeltaLinearVelocity()) +
+                row.m_relpos2CrossNormal.dot(body.internalGetDeltaAngularVelocity());
+  }
+  return velocity;
 }
 
 void WheelContactSolver::convert_multibody_manifold(btPersistentManifold& manifold,
@@ -205,31 +392,30 @@ void WheelContactSolver::add_joint_rows(const btContactSolverInfo& info) {
 }
 
 void WheelContactSolver::warm_start_row(btMultiBodySolverConstraint& row, btScalar impulse) {
-  row.m_appliedImpulse = impulse;
-  if (impulse == 0) return;
+  row.m_appliedImpulse = 0;
+  apply_row_delta(row, impulse);
+}
+
+void WheelContactSolver::apply_row_delta(btMultiBodySolverConstraint& row, btScalar delta) {
+  row.m_appliedImpulse += delta;
+  if (delta == 0) return;
   if (row.m_multiBodyA) {
     btScalar* unit_response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(unit_response, impulse);
-    applyDeltaVee(unit_response, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
+    row.m_multiBodyA->applyDeltaVeeMultiDof2(unit_response, delta);
+    applyDeltaVee(unit_response, delta, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
   } else if (row.m_solverBodyIdA >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    if (body.m_originalBody) {
-      body.internalApplyImpulse(
-          row.m_contactNormal1 * body.internalGetInvMass() * body.m_originalBody->getLinearFactor(),
-          row.m_angularComponentA, impulse);
-    }
+    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
+                              row.m_angularComponentA, delta);
   }
   if (row.m_multiBodyB) {
     btScalar* unit_response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(unit_response, impulse);
-    applyDeltaVee(unit_response, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
+    row.m_multiBodyB->applyDeltaVeeMultiDof2(unit_response, delta);
+    applyDeltaVee(unit_response, delta, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
   } else if (row.m_solverBodyIdB >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    if (body.m_originalBody) {
-      body.internalApplyImpulse(-row.m_contactNormal2 * body.internalGetInvMass() *
-                                    body.m_originalBody->getLinearFactor(),
-                                -row.m_angularComponentB, -impulse);
-    }
+    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),
+                              row.m_angularComponentB, delta);
   }
 }
 

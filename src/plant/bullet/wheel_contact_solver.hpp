@@ -28,16 +28,49 @@ namespace wmr {
 ///   during its iterations (DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS), a starting
 ///   impulse goes both into the solver's delta-velocity buffer and onto the body.
 ///
-/// ContactFrame::kWorld without warm starting is Bullet's own conversion, unchanged.
+/// - FrictionSolve::kCoulomb: each point's two friction rows are solved as one
+///   2x2 block with their full effective-mass matrix W (the rows' Delassus block), and the
+///   block's unconstrained impulse is projected onto the friction disc in W's metric. At the
+///   fixed point the velocity a sliding point keeps is then opposite its friction, as Coulomb
+///   says. Bullet 3.24 solves each row with its own effective mass and scales the pair back onto
+///   the disc, so that friction opposes (m_1 s_1, m_2 s_2) instead of the slip s: on a sphere
+///   wheel the rolling row's effective mass is 0.226 kg and the axle row's 1.450 kg, and a
+///   spinning robot's yaw rate came out 13-32 % low (docs/physics-bullet-contacts.md).
+///
+/// ContactFrame::kWorld without warm starting is Bullet's own conversion, and
+/// FrictionSolve::kRows its own friction update, unchanged.
 class WheelContactSolver final : public btMultiBodyConstraintSolver {
  public:
-  WheelContactSolver(ContactFrame frame, bool warm_start);
+  WheelContactSolver(ContactFrame frame, FrictionSolve friction, bool warm_start);
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int manifold_count,
                        const btContactSolverInfo& info) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int body_count,
+                                btPersistentManifold** manifolds, int manifold_count,
+                                btTypedConstraint** constraints, int constraint_count,
+                                const btContactSolverInfo& info, btIDebugDraw* debug) override;
 
  private:
+  // The symmetric 2x2 effective-inverse-mass block of one point's two friction rows [1/kg].
+  struct FrictionBlock {
+    btScalar aa = 0, ab = 0, bb = 0;
+  };
+  // Whether this step's friction rows are solved as Coulomb blocks.
+  bool coulomb_blocks(const btContactSolverInfo& info) const;
+  FrictionBlock friction_block(const btMultiBodySolverConstraint& a,
+                               const btMultiBodySolverConstraint& b) const;
+  // One Gauss-Seidel update of a point's friction pair; the squared velocity change [m^2/s^2].
+  btScalar solve_friction_pair(btMultiBodySolverConstraint& a, btMultiBodySolverConstraint& b,
+                               const FrictionBlock& block);
+  // J dv of `row`: the velocity the impulses so far add along it [m/s].
+  btScalar row_velocity_change(const btMultiBodySolverConstraint& row);
+  // Adds `delta` to `row`'s impulse and applies it, as Bullet's own row update does.
+  void apply_row_delta(btMultiBodySolverConstraint& row, btScalar delta);
+
+  // This step's rows, as ContactFrame and warm starting ask.
+  void convert_all(btPersistentManifold** manifolds, int manifold_count,
+                   const btContactSolverInfo& info);
   void convert_multibody_manifold(btPersistentManifold& manifold, const btContactSolverInfo& info);
   void add_normal_row(btPersistentManifold& manifold, btManifoldPoint& point,
                       const btContactSolverInfo& info, btScalar& relaxation);
@@ -51,8 +84,11 @@ class WheelContactSolver final : public btMultiBodyConstraintSolver {
   void warm_start_row(btMultiBodySolverConstraint& row, btScalar impulse);
 
   ContactFrame frame_;
+  FrictionSolve friction_;
   bool warm_start_;
   std::vector<btPersistentManifold*> ordered_;  // this step's manifolds in link order
+  std::vector<FrictionBlock> blocks_;           // per friction pair (rows 2k, 2k + 1) this step
+  btMultiBodyConstraintArray parked_friction_;  // the friction rows while Bullet's loop runs
 };
 
 /// Bullet's collision dispatcher, except that every new contact manifold keeps its points
