@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/setup.sh
-cmake --preset release >/dev/null
+scripts/configure.sh release
 # Only what the run needs (wmr, its plugins and data); scripts/test.sh builds the tests.
 cmake --build --preset release --target wmr_programs
 build/release/src/wmr run scenarios/mixed.yaml --out renders/mixed --render

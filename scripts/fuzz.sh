@@ -9,18 +9,30 @@
 #   scripts/fuzz.sh [RUNS] [MAX_LEN]   # RUNS per target (default 20000), MAX_LEN bytes (4096)
 #   scripts/fuzz.sh --deep             # on demand: 2,000,000 inputs of up to 1 MiB per target,
 #                                      # deep enough for nesting and size limits (hours)
+#   scripts/fuzz.sh --built DIR RUNS   # the targets an existing build folder made (scripts/test.sh
+#                                      # uses the asan build's, with edge coverage only)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if [[ ${1:-} == --deep ]]; then
-  runs=2000000
-  max_len=1048576
+build=build/fuzz
+if [[ ${1:-} == --built ]]; then
+  build=$2
+  runs=$3
+  max_len=4096
+  for target in scenario samples_csv urdf; do
+    [[ -x $build/tests/fuzz/fuzz_$target ]] || { echo "fuzz.sh: $build has no fuzz_$target" >&2; exit 1; }
+  done
 else
-  runs=${1:-20000}
-  max_len=${2:-4096}
+  if [[ ${1:-} == --deep ]]; then
+    runs=2000000
+    max_len=1048576
+  else
+    runs=${1:-20000}
+    max_len=${2:-4096}
+  fi
+  scripts/configure.sh fuzz
+  cmake --build --preset fuzz
 fi
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/wmr_fuzz.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
@@ -30,7 +42,7 @@ export UBSAN_OPTIONS="print_stacktrace=1"
 fuzz_one() {
   local target=$1
   mkdir -p "$scratch/$target"
-  build/fuzz/tests/fuzz/fuzz_$target -runs="$runs" -seed=1 -max_len="$max_len" \
+  "$build/tests/fuzz/fuzz_$target" -runs="$runs" -seed=1 -max_len="$max_len" \
     -dict="tests/fuzz/dict/$target.dict" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$scratch/$target-" \
     "$scratch/$target" "tests/fuzz/corpus/$target" 2>"$scratch/$target.log"

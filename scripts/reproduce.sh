@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/setup.sh
-cmake --preset release >/dev/null
+scripts/configure.sh release
 cmake --build --preset release
 build/release/src/wmr_reproduce "$(pwd)"

@@ -5,10 +5,11 @@
 #      (clang-format and clang-tidy on the sources);
 #   2. the `minimal` preset: the kinematic core alone, built without Bullet and OSMesa
 #      (WMR_WITH_BULLET=OFF, WMR_WITH_FRAMES=OFF); the tests of those parts skip, saying so;
-#   3. the `asan` preset: every test again under AddressSanitizer and UndefinedBehaviorSanitizer
+#   3. the `asan` preset (clang): every test again under AddressSanitizer and UndefinedBehaviorSanitizer
 #      (any report fails the run; tests/lsan.supp names the third-party leaks it ignores);
-#   4. the libFuzzer targets (`fuzz` preset, clang), each for a fixed number of inputs from
-#      its seed corpus (scripts/fuzz.sh).
+#   4. the libFuzzer targets, built in the asan folder with edge coverage (the `fuzz` preset has
+#      the full instrumentation, for scripts/fuzz.sh on its own), each for a fixed number of
+#      inputs from its seed corpus (scripts/fuzz.sh --built).
 # WMR_TEST_FUZZ_RUNS sets the inputs per fuzz target (default 50000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,17 +28,9 @@ skips() {
   echo "test.sh: $1: $count tests skipped (why: $log)" >&2
 }
 
-# A preset whose compiler differs from the one a build folder was made with makes CMake drop
-# the folder's cache and configure again without the preset's other variables: the second
-# configure puts them back.
-configure() {
-  cmake --preset "$1" >/dev/null
-  cmake --preset "$1"
-}
-
 scripts/setup.sh
 phase setup
-configure dev
+scripts/configure.sh dev
 cmake --build --preset dev
 phase "dev build"
 ctest --preset dev-sharded
@@ -46,19 +39,19 @@ phase "dev tests"
 scripts/lint.sh
 phase lint
 
-configure minimal
+scripts/configure.sh minimal
 cmake --build --preset minimal
 phase "minimal build"
 ctest --preset minimal
 skips minimal
 phase "minimal tests"
 
-configure asan
+scripts/configure.sh asan
 cmake --build --preset asan
 phase "asan build"
 ctest --preset asan
 skips asan
 phase "asan tests"
 
-scripts/fuzz.sh "${WMR_TEST_FUZZ_RUNS:-50000}"
+scripts/fuzz.sh --built build/asan "${WMR_TEST_FUZZ_RUNS:-50000}"
 phase fuzz

@@ -177,10 +177,13 @@ add_test(NAME plant_registry
 # ... and a fourth plant added that way builds, registers, runs and shows in `wmr keys`. It
 # builds its own copy of wmr (about 100 s on 2 cores), so it runs in one configuration only.
 if(WMR_TEST_FOURTH_PLANT)
+  # The copy's compiler: the minimal preset gives g++, so that gcc builds the kinematic core and
+  # the command line with warnings as errors in scripts/test.sh, where every preset uses clang.
+  set(WMR_FOURTH_PLANT_CXX ${CMAKE_CXX_COMPILER} CACHE STRING "C++ compiler of the fourth-plant copy")
   add_test(NAME fourth_plant
            COMMAND ${CMAKE_COMMAND} -DWMR_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fourth_plant_work
-                   -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${WMR_FOURTH_PLANT_CXX}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/plant_fixture/fourth_plant.cmake)
   set_tests_properties(fourth_plant PROPERTIES PROCESSORS 2 TIMEOUT 900)
 endif()
@@ -197,7 +200,6 @@ add_test(NAME install_and_consume
                  "-DPYTHON=$<$<BOOL:${WMR_WITH_PYTHON}>:${Python3_EXECUTABLE}>"
                  "-DPYTHON_DIR=${WMR_PYTHON_INSTALL_DIR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-set_tests_properties(install_and_consume PROPERTIES RUN_SERIAL TRUE)
 
 # The Python module (tests/python/, pytest) on this build's module and wmr program, and the
 # notebook examples/notebook.ipynb. Skipped, saying so, where pytest is missing.

@@ -203,13 +203,18 @@ WheelContactSolver::FrictionBlock WheelContactSolver::friction_block(
     coupling += a.m_contactNormal2.dot(body.m_invMass * b.m_contactNormal2) +
                 a.m_relpos2CrossNormal.dot(b.m_angularComponentB);
   }
-  // The diagonal as Bullet's own row update has it: with the row's softness and relaxation.
-  return {1 / a.m_jacDiagABInv, coupling, 1 / b.m_jacDiagABInv};
+  // The diagonal as Bullet's own row update has it: with the row's softness and relaxation (0
+  // where Bullet found no effective mass; solve_friction_pair skips such a pair).
+  const auto diagonal = [](btScalar inverse) { return inverse > 0 ? 1 / inverse : btScalar(0); };
+  return {diagonal(a.m_jacDiagABInv), coupling, diagonal(b.m_jacDiagABInv)};
 }
 
 btScalar WheelContactSolver::solve_friction_pair(btMultiBodySolverConstraint& a,
                                                  btMultiBodySolverConstraint& b,
                                                  const FrictionBlock& block) {
+  // A row Bullet found no effective mass for (its inverse left at 0) takes no friction update,
+  // as it takes none from Bullet's own rows.
+  if (!(a.m_jacDiagABInv > 0) || !(b.m_jacDiagABInv > 0)) return 0;
   const btScalar normal = m_multiBodyNormalContactConstraints[a.m_frictionIndex].m_appliedImpulse;
   const btScalar radius = normal > 0 ? a.m_friction * normal : 0;  // [N s]
   // The velocity each row still has to remove [m/s], as Bullet's row update reads it.
