@@ -9,6 +9,17 @@ set(out ${WORK_DIR}/runs)
 
 # wmr's sources, and then the two steps of adding a plant: its folder, and its line in the list.
 file(REMOVE_RECURSE ${tree} ${out})
+# A copy built before by another compiler would make CMake drop its cache and configure again
+# without the -D arguments below: that build starts afresh.
+set(compiler_stamp ${WORK_DIR}/compiler.txt)
+if(EXISTS ${compiler_stamp})
+  file(READ ${compiler_stamp} built_with)
+  if(NOT built_with STREQUAL CXX)
+    file(REMOVE_RECURSE ${build})
+  endif()
+endif()
+file(MAKE_DIRECTORY ${WORK_DIR})
+file(WRITE ${compiler_stamp} "${CXX}")
 file(MAKE_DIRECTORY ${tree} ${out})
 foreach(part CMakeLists.txt cmake src models scenarios)
   file(COPY ${WMR_SOURCE_DIR}/${part} DESTINATION ${tree})
