@@ -48,6 +48,27 @@ std::optional<btVector3> wheel_axle(const btPersistentManifold& manifold) {
   return std::nullopt;
 }
 
+// One side (A or B) of a solver row: the multibody it acts on, with the row's slots in the
+// solver's Jacobian and delta-velocity buffers, or else the solver body it acts on, with the
+// row's linear and angular terms for that body.
+struct RowSide {
+  btMultiBody* multibody;
+  int jacobian_index;
+  int delta_velocity_index;
+  int solver_body_id;
+  const btVector3& contact_normal;
+  const btVector3& relpos_cross_normal;
+  const btVector3& angular_component;
+};
+
+// A row's side A and side B, in that order.
+std::array<RowSide, 2> sides_of(const btMultiBodySolverConstraint& row) {
+  return {{{row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA,
+            row.m_contactNormal1, row.m_relpos1CrossNormal, row.m_angularComponentA},
+           {row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB,
+            row.m_contactNormal2, row.m_relpos2CrossNormal, row.m_angularComponentB}}};
+}
+
 // The impulse in the disc |lambda| <= radius nearest to `target` in the metric of the SPD block
 // K = [aa ab; ab bb]: the minimiser of (lambda - target)' K (lambda - target) / 2. On the rim,
 // K (target - lambda) is parallel to lambda: the velocity the point keeps opposes its friction.
@@ -183,25 +204,21 @@ WheelContactSolver::FrictionBlock WheelContactSolver::friction_block(
     const btMultiBodySolverConstraint& a, const btMultiBodySolverConstraint& b) const {
   // a's Jacobian times b's velocity response to a unit impulse, on both sides.
   btScalar coupling = 0;
-  if (a.m_multiBodyA) {
-    for (int i = 0; i < a.m_multiBodyA->getNumDofs() + 6; ++i) {
-      coupling += m_data.m_jacobians[a.m_jacAindex + i] *
-                  m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex + i];
+  const std::array<RowSide, 2> a_sides = sides_of(a);
+  const std::array<RowSide, 2> b_sides = sides_of(b);
+  for (std::size_t s = 0; s < 2; ++s) {
+    const RowSide& from = a_sides[s];
+    const RowSide& to = b_sides[s];
+    if (from.multibody) {
+      for (int i = 0; i < from.multibody->getNumDofs() + 6; ++i) {
+        coupling += m_data.m_jacobians[from.jacobian_index + i] *
+                    m_data.m_deltaVelocitiesUnitImpulse[to.jacobian_index + i];
+      }
+    } else if (from.solver_body_id >= 0) {
+      const btSolverBody& body = m_tmpSolverBodyPool[from.solver_body_id];
+      coupling += from.contact_normal.dot(body.m_invMass * to.contact_normal) +
+                  from.relpos_cross_normal.dot(to.angular_component);
     }
-  } else if (a.m_solverBodyIdA >= 0) {
-    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdA];
-    coupling += a.m_contactNormal1.dot(body.m_invMass * b.m_contactNormal1) +
-                a.m_relpos1CrossNormal.dot(b.m_angularComponentA);
-  }
-  if (a.m_multiBodyB) {
-    for (int i = 0; i < a.m_multiBodyB->getNumDofs() + 6; ++i) {
-      coupling += m_data.m_jacobians[a.m_jacBindex + i] *
-                  m_data.m_deltaVelocitiesUnitImpulse[b.m_jacBindex + i];
-    }
-  } else if (a.m_solverBodyIdB >= 0) {
-    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdB];
-    coupling += a.m_contactNormal2.dot(body.m_invMass * b.m_contactNormal2) +
-                a.m_relpos2CrossNormal.dot(b.m_angularComponentB);
   }
   // The diagonal as Bullet's own row update has it: with the row's softness and relaxation (0
   // where Bullet found no effective mass; solve_friction_pair skips such a pair).
@@ -245,25 +262,17 @@ btScalar WheelContactSolver::solve_friction_pair(btMultiBodySolverConstraint& a,
 
 btScalar WheelContactSolver::row_velocity_change(const btMultiBodySolverConstraint& row) {
   btScalar velocity = 0;
-  if (row.m_multiBodyA) {
-    for (int i = 0; i < row.m_multiBodyA->getNumDofs() + 6; ++i) {
-      velocity += m_data.m_jacobians[row.m_jacAindex + i] *
-                  m_data.m_deltaVelocities[row.m_deltaVelAindex + i];
+  for (const RowSide& side : sides_of(row)) {
+    if (side.multibody) {
+      for (int i = 0; i < side.multibody->getNumDofs() + 6; ++i) {
+        velocity += m_data.m_jacobians[side.jacobian_index + i] *
+                    m_data.m_deltaVelocities[side.delta_velocity_index + i];
+      }
+    } else if (side.solver_body_id >= 0) {
+      btSolverBody& body = m_tmpSolverBodyPool[side.solver_body_id];
+      velocity += side.contact_normal.dot(body.internalGetDeltaLinearVelocity()) +
+                  side.relpos_cross_normal.dot(body.internalGetDeltaAngularVelocity());
     }
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    velocity += row.m_contactNormal1.dot(body.internalGetDeltaLinearVelocity()) +
-                row.m_relpos1CrossNormal.dot(body.internalGetDeltaAngularVelocity());
-  }
-  if (row.m_multiBodyB) {
-    for (int i = 0; i < row.m_multiBodyB->getNumDofs() + 6; ++i) {
-      velocity += m_data.m_jacobians[row.m_jacBindex + i] *
-                  m_data.m_deltaVelocities[row.m_deltaVelBindex + i];
-    }
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    velocity += row.m_contactNormal2.dot(body.internalGetDeltaLinearVelocity()) +
-                row.m_relpos2CrossNormal.dot(body.internalGetDeltaAngularVelocity());
   }
   return velocity;
 }
@@ -404,23 +413,17 @@ void WheelContactSolver::warm_start_row(btMultiBodySolverConstraint& row, btScal
 void WheelContactSolver::apply_row_delta(btMultiBodySolverConstraint& row, btScalar delta) {
   row.m_appliedImpulse += delta;
   if (delta == 0) return;
-  if (row.m_multiBodyA) {
-    btScalar* unit_response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(unit_response, delta);
-    applyDeltaVee(unit_response, delta, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
-                              row.m_angularComponentA, delta);
-  }
-  if (row.m_multiBodyB) {
-    btScalar* unit_response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(unit_response, delta);
-    applyDeltaVee(unit_response, delta, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),
-                              row.m_angularComponentB, delta);
+  for (const RowSide& side : sides_of(row)) {
+    if (side.multibody) {
+      btScalar* unit_response = &m_data.m_deltaVelocitiesUnitImpulse[side.jacobian_index];
+      side.multibody->applyDeltaVeeMultiDof2(unit_response, delta);
+      applyDeltaVee(unit_response, delta, side.delta_velocity_index,
+                    side.multibody->getNumDofs() + 6);
+    } else if (side.solver_body_id >= 0) {
+      btSolverBody& body = m_tmpSolverBodyPool[side.solver_body_id];
+      body.internalApplyImpulse(side.contact_normal * body.internalGetInvMass(),
+                                side.angular_component, delta);
+    }
   }
 }
 
