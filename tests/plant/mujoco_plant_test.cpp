@@ -120,17 +120,7 @@ TEST(MujocoPlant, ASteadySpinSlideIsNearlyCoulombs) {
     const double step = mujoco.default_step(&test::shipped_robot(), physics);
     mujoco.timestep = kSample / std::ceil(kSample / step - 1e-9);
     MujocoPlant plant(test::shipped_robot(), physics, mujoco, kShippedGeometry);
-    for (const auto& [left, right] : test::kSpinSlideWheelSpeeds) {
-      const test::SpinSlide exact =
-          test::coulomb_spin_slide(test::shipped_robot(), friction, left, right);
-      const test::SteadyTurn turn = test::steady_turn(plant, {right, left}, 8.0, 4.0);
-      EXPECT_NEAR(turn.yaw_rate / exact.yaw_rate, 1.0, 0.06)
-          << friction << " (" << left << ", " << right << "): " << turn.yaw_rate << " against "
-          << exact.yaw_rate;
-      EXPECT_NEAR(turn.circle.radius / exact.radius(), 1.0, 0.3)
-          << friction << " (" << left << ", " << right << "): " << turn.circle.radius << " against "
-          << exact.radius();
-    }
+    test::expect_steady_spin_slides(plant, friction, 0.06, 0.3);
   }
 }
 

@@ -1,9 +1,13 @@
 #include "plant/spin_slide_oracle.hpp"
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
+
+#include "plant/open_loop.hpp"
 
 namespace wmr::test {
 
@@ -165,7 +169,6 @@ SpinSlide coulomb_spin_slide(const RobotDescription& robot, double friction, dou
   const double third = robot.total_mass() * gravity / 3.0;
   x << u, 0.0, r, third, third, third, 0.0;
   {
-    std::vector<double> angles(robot.joints.size(), 0.0);
     const Eigen::Vector3d pivot = robot.rest_pose(parts.swivel_joint + 1).translation();
     const Eigen::Vector3d velocity = Motion{u, 0.0, r}.velocity(pivot);
     x[6] = std::atan2(velocity.y(), velocity.x());
@@ -209,6 +212,20 @@ SpinSlide coulomb_spin_slide(const RobotDescription& robot, double friction, dou
   s.caster_angle = x[6];
   s.residual = value.lpNorm<Eigen::Infinity>();
   return s;
+}
+
+void expect_steady_spin_slides(Plant& plant, double friction, double yaw_tolerance,
+                               double radius_tolerance) {
+  for (const auto& [left, right] : kSpinSlideWheelSpeeds) {
+    const SpinSlide exact = coulomb_spin_slide(shipped_robot(), friction, left, right);
+    const SteadyTurn turn = steady_turn(plant, {right, left}, 8.0, 4.0);
+    EXPECT_NEAR(turn.yaw_rate / exact.yaw_rate, 1.0, yaw_tolerance)
+        << plant.name() << ", " << friction << " (" << left << ", " << right
+        << "): " << turn.yaw_rate << " against " << exact.yaw_rate;
+    EXPECT_NEAR(turn.circle.radius / exact.radius(), 1.0, radius_tolerance)
+        << plant.name() << ", " << friction << " (" << left << ", " << right
+        << "): " << turn.circle.radius << " against " << exact.radius();
+  }
 }
 
 }  // namespace wmr::test

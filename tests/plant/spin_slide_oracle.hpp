@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/robot_description.hpp"
+#include "plant/plant.hpp"
 
 namespace wmr::test {
 
@@ -43,5 +44,13 @@ inline constexpr double kSpinSlideWheelSpeeds[4][2] = {
 /// [m/s^2]. Throws std::runtime_error if it does not converge to 1e-10.
 SpinSlide coulomb_spin_slide(const RobotDescription& robot, double friction, double omega_left,
                              double omega_right, double gravity = 9.81);
+
+/// Holds `plant`, the shipped robot at `friction`, to coulomb_spin_slide at every pair of
+/// kSpinSlideWheelSpeeds: its steady turn (steady_turn, from rest at the origin: 8 s to settle,
+/// 4 s measured) must have the oracle's yaw rate and R's circle the oracle's radius, each as a
+/// ratio within `yaw_tolerance` and `radius_tolerance` of 1. A failure (a GoogleTest
+/// expectation) names the plant, the friction and the wheel speeds, with both values.
+void expect_steady_spin_slides(Plant& plant, double friction, double yaw_tolerance,
+                               double radius_tolerance);
 
 }  // namespace wmr::test
