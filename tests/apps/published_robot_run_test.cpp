@@ -100,19 +100,15 @@ TEST(PublishedRobotRun, TheDiffbotTracksACircleOnEveryPlant) {
 // The mean of `column` in a run's CSV over the rows from `from` [s] on.
 double mean_from(const std::filesystem::path& csv, const std::string& column, double from) {
   const std::vector<std::string> lines = test::lines_of(test::read_file(csv));
-  std::vector<std::string> names;
-  std::stringstream header(lines.front());
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const std::vector<std::string> names = test::cells_of(lines.front());
   const auto index =
       static_cast<std::size_t>(std::find(names.begin(), names.end(), column) - names.begin());
   double sum = 0.0;
   int rows = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    std::vector<double> values;
-    std::stringstream row(lines[i]);
-    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
-    if (values.at(0) < from) continue;
-    sum += values.at(index);
+    const std::vector<std::string> cells = test::cells_of(lines[i]);
+    if (std::stod(cells.at(0)) < from) continue;
+    sum += std::stod(cells.at(index));
     ++rows;
   }
   return rows > 0 ? sum / rows : std::nan("");
