@@ -116,8 +116,7 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     out << "step check: no physics plant in this run, so no step to check\n";
   }
   for (const StepCheck& c : run.step_checks) {
-    out << "step check: " << c.plant << " at half its step (" << c.step_key << " = "
-        << format_significant(0.5 * c.step, 4) << " s) moves by "
+    out << "step check: " << c.plant << " " << c.half_step_setting() << " moves by "
         << format_significant(c.rms_position_gap, 3) << " m RMS, "
         << format_significant(c.max_position_gap, 3) << " m at most ("
         << (c.rms_position_gap <= kStepCheckTolerance ? "within " : "over ")

@@ -249,15 +249,14 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
     check_run_budget(halved, {name});
     const auto plant = make_plant(name, halved, stop);
     const PlantRun finer = run_plant(halved, *plant, false, stop);
-    const std::string where = "at half its step (" + step.step_key + " = " +
-                              format_significant(0.5 * step.step, 4) + " s) the run ";
+    StepCheck check{name, step.step_key, step.step, 0.0, 0.0};
+    const std::string where = check.half_step_setting() + " the run ";
     if (finer.log.failure) {
       // Only the rows both runs have could be compared: no figure that would look like one.
       original.warnings.push_back(where + "stopped early: " + *finer.log.failure);
       continue;
     }
     const PlantGap gap = compare_runs(original, finer, original.metrics.transient);
-    StepCheck check{name, step.step_key, step.step, 0.0, 0.0};
     for (const MetricField& f : gap.fields()) {
       if (f.name == "rms_position_gap") check.rms_position_gap = f.value;
       if (f.name == "max_position_gap") check.max_position_gap = f.value;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "core/format.hpp"
 
 namespace wmr {
 
@@ -12,6 +13,10 @@ const ChannelSummary* PlantRun::channel(std::string_view name) const {
     if (c.name == name) return &c;
   }
   return nullptr;
+}
+
+std::string StepCheck::half_step_setting() const {
+  return "at half its step (" + step_key + " = " + format_significant(0.5 * step, 4) + " s)";
 }
 
 std::vector<MetricField> PlantGap::fields() const {

@@ -51,6 +51,10 @@ struct StepCheck {
   double step = 0.0;              // [s], the run's
   double rms_position_gap = 0.0;  // [m], between the run and the half-step run, whole run
   double max_position_gap = 0.0;  // [m]
+
+  /// Where the half-step run was made, as the messages say it: "at half its step
+  /// (mujoco.timestep = 0.00125 s)", the half step to 4 significant digits.
+  std::string half_step_setting() const;
 };
 
 /// [m], the RMS a half-step run may move by before its step is said not to be converged. A half
