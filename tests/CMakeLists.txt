@@ -107,6 +107,7 @@ set_source_files_properties(trajectory/path_fixtures.cpp PROPERTIES COMPILE_OPTI
 # plugins as wmr does: by name, when a run needs them).
 set(wmr_experiment_test_sources
   control/classic_test.cpp
+  experiment/motor_law_test.cpp
   experiment/parallel_test.cpp
   experiment/run_test.cpp
   experiment/scenario_checks_test.cpp
@@ -117,6 +118,7 @@ set(wmr_experiment_test_sources
   apps/interrupt_test.cpp
   apps/output_safety_test.cpp
   apps/published_robot_run_test.cpp
+  plant/open_loop.cpp
   plot/gnuplot_test.cpp)
 set(wmr_experiment_test_libraries wmr_cli wmr_plot)
 if(TARGET PkgConfig::stb)

@@ -19,6 +19,7 @@ constexpr double kSupportHeightTolerance = 1e-4;
 struct Support {
   Eigen::Vector2d place;  // [m], where it touches, from the axle's midpoint in the chassis frame
   bool drive_wheel = false;
+  std::size_t link = 0;  // of a drive wheel
 };
 
 /// The supports of `robot` at rest: the two drive wheels under their centres, and every other
@@ -38,7 +39,7 @@ std::vector<Support> supports_at_rest(const RobotDescription& robot) {
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const Eigen::Isometry3d pose = robot.rest_pose(i);
     if (i == robot.drive.left_joint + 1 || i == robot.drive.right_joint + 1) {
-      supports.push_back({flat(pose.translation()), true});
+      supports.push_back({flat(pose.translation()), true, i});
       continue;
     }
     for (const ShapeDescription& shape : robot.links[i].collisions) {
@@ -52,7 +53,7 @@ std::vector<Support> supports_at_rest(const RobotDescription& robot) {
         return a.height < b.height;
       })->height;
   for (const Candidate& c : others) {
-    if (c.height <= lowest + kSupportHeightTolerance) supports.push_back({c.place, false});
+    if (c.height <= lowest + kSupportHeightTolerance) supports.push_back({c.place, false, 0});
   }
   return supports;
 }
@@ -136,6 +137,14 @@ double static_drive_wheel_load(const RobotDescription& robot, double gravity) {
     if (rest.supports[i].drive_wheel) lighter = std::min(lighter, rest.shares[i]);
   }
   return lighter;
+}
+
+double static_wheel_load(const RobotDescription& robot, double gravity, std::size_t joint) {
+  const RestingShares rest = resting_shares(robot, gravity);
+  for (std::size_t i = 0; i < rest.supports.size(); ++i) {
+    if (rest.supports[i].drive_wheel && rest.supports[i].link == joint + 1) return rest.shares[i];
+  }
+  throw std::logic_error(robot.joints.at(joint).name + " is not a drive wheel's joint");
 }
 
 std::size_t indeterminate_drive_supports(const RobotDescription& robot) {

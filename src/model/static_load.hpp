@@ -18,6 +18,11 @@ namespace wmr {
 /// mass no contact besides the drive wheels holds up.
 double static_drive_wheel_load(const RobotDescription& robot, double gravity);
 
+/// [N], the load at rest, as static_drive_wheel_load shares it, on the drive wheel that turns
+/// about `robot.joints[joint]`. Throws std::logic_error as static_drive_wheel_load does, and for
+/// a joint that is not a drive wheel's.
+double static_wheel_load(const RobotDescription& robot, double gravity, std::size_t joint);
+
 /// How many points `robot` stands on at rest if the drive wheels' total share of its weight is
 /// statically indeterminate there, else 0. On three supports, or on four where two casters
 /// stand side by side behind the axle (the TurtleBot3 Waffle: only the split between left and

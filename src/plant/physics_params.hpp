@@ -8,6 +8,8 @@
 #include "core/params.hpp"
 #include "model/model_error.hpp"
 #include "model/robot_description.hpp"
+#include "model/static_load.hpp"
+#include "plant/motor_params.hpp"
 
 namespace wmr {
 
@@ -62,6 +64,7 @@ struct PhysicsParams {
   bool warm_start = true;              // solver rows start from the last step's impulses
   double settle_time = 0.2;            // [s], the robot settles on its wheels before t = 0
   std::optional<double> wheel_effort;  // [N m], overrides the URDF's <limit effort>
+  MotorParams motor;                   // the drive wheels' motor law, in every engine
   Feedback feedback = Feedback::kGroundTruth;
   // When the run stops on a physical fault (BulletPlant::fault()).
   double max_tilt = 1.0471975511965976;  // [rad], 60 deg: past it the robot has flipped
@@ -124,6 +127,8 @@ struct PhysicsParams {
                              .unit = "N m",
                              .doc = "motor torque limit; the URDF's <limit effort> when absent",
                              .range = positive()});
+    v.section({.name = "motor", .doc = "the drive wheels' motors, the same in every engine"},
+              [&](auto& sub) { MotorParams::fields(s.motor, sub); });
     v.field(s.feedback, {.name = "feedback",
                          .doc = "the pose fed back: the truth, or dead reckoning from the wheel "
                                 "joint angles (on every plant)"});
@@ -165,6 +170,25 @@ inline double wheel_motor_effort(const RobotDescription& robot, const JointDescr
 /// The same for the robot's left drive wheel, which every plant's motors share with the right.
 inline double drive_wheel_effort(const RobotDescription& robot, const PhysicsParams& physics) {
   return wheel_motor_effort(robot, robot.joints[robot.drive.left_joint], physics);
+}
+
+/// The motor law of the drive wheel that turns about `robot.joints[joint]`: physics.motor with
+/// that joint's effort (wheel_motor_effort) and its rolling resistance from its load at rest.
+inline MotorLaw motor_law(const RobotDescription& robot, std::size_t joint,
+                          const PhysicsParams& physics) {
+  const MotorParams& motor = physics.motor;
+  MotorLaw law;
+  law.servo_gain = servo_gain(robot, motor);
+  law.effort = wheel_motor_effort(robot, robot.joints[joint], physics);
+  law.stall_torque = motor.stall_torque;
+  law.no_load_speed = motor.no_load_speed;
+  law.reflected_inertia = motor.reflected_inertia();
+  if (motor.rolling_resistance > 0.0) {
+    law.friction_torque = motor.rolling_resistance *
+                          static_wheel_load(robot, physics.gravity, joint) *
+                          robot.drive.wheel_radius;
+  }
+  return law;
 }
 
 /// The most physics steps (settling included) one run of a physics plant may take: the

@@ -429,6 +429,9 @@ void fit_default_steps(const YAML::Node& root, Scenario& scenario) {
     return scenario.timing.dt / std::ceil(scenario.timing.dt / preferred);
   };
   if (!given("physics", "dt")) scenario.physics.dt = fitted(scenario.physics.dt);
+  // The servo gain that follows the robot, written out so that the resolved scenario shows it.
+  MotorParams& motor = scenario.physics.motor;
+  if (scenario.model && !motor.servo_gain) motor.servo_gain = servo_gain(*scenario.model, motor);
   // A plant with a step of its own (plant/<name>/<name>_params.hpp) chooses its default.
   std::apply(
       [&](auto&... own) {

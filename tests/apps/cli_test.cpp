@@ -100,9 +100,9 @@ TEST(CliRun, AllPlantsPrintEveryPairAndTheEnginesVerdict) {
 }
 
 // At friction 0.3 on the mixed path both engines' robots slide in the corners, each about
-// 10 cm RMS from the ideal one after the transient (Bullet 113 mm, MuJoCo 100 mm: they agree on
+// 10 cm RMS from the ideal one after the transient (Bullet 113 mm, MuJoCo 102 mm: they agree on
 // the size of the gap), but 21 mm RMS from each other (33 mm before Bullet's friction became
-// Coulomb's; at friction 0.15 and 0.5 they are 7 and 8 mm apart, and the verdict is physics). The
+// Coulomb's; at friction 0.15 they are 9 mm apart, physics, and at 0.5, 10 mm: just over). The
 // verdict is physics only where the engines are closer to each other than max(5 mm or 5 mrad, 10 %
 // of the larger gap); the rule is worked out here from summary.json's figures, and the printed line
 // names the engines' gap.
@@ -128,10 +128,10 @@ TEST(CliRun, TheVerdictAsksTheEnginesToBeCloseToEachOther) {
   }
   const nlohmann::json& settled = metrics["rms_position_gap_settled"];
   EXPECT_NEAR(settled["values"]["bullet"].get<double>(), 0.113, 0.005);
-  EXPECT_NEAR(settled["values"]["mujoco"].get<double>(), 0.100, 0.005);
+  EXPECT_NEAR(settled["values"]["mujoco"].get<double>(), 0.102, 0.005);
   EXPECT_GT(settled["engines_gap"].get<double>(), 0.02);
   EXPECT_EQ(settled["verdict"], "engine effect");
-  EXPECT_NE(r.out.find("  rms_position_gap_settled: bullet 0.113 m, mujoco 0.1 m; the engines "
+  EXPECT_NE(r.out.find("  rms_position_gap_settled: bullet 0.113 m, mujoco 0.102 m; the engines "
                        "disagree, 0.0215 m apart, over 0.0113 m: engine effect\n"),
             std::string::npos)
       << r.out;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -183,33 +184,49 @@ std::string scaled_urdf(double scale) {
 
 // A second method for robots from 20 g to 20 kg wheels: the shipped robot with every mass,
 // inertia, torque and damping scaled by s has the same accelerations, so its run on the mixed
-// path is the shipped robot's. Bullet's rigid-body physics, with its ground stiffness scaled to
-// the weight, is invariant to rounding (measured 1.2e-9 m RMS; bound 1 um). MuJoCo's settings
-// follow the robot (its wheel servo as stiff for the robot's mass, its step kept stable): it
-// stays within 0.067 mm (20 g) and 0.014 mm (20 kg) RMS; bound 0.5 mm. Before the servo
-// followed heavy robots, the 20 kg one was 3.4 cm off.
+// path is the shipped robot's, given a servo gain (torque per rad/s) scaled by s too: Bullet's
+// rigid-body physics, with its ground stiffness scaled to the weight, is then invariant to
+// rounding, and so is MuJoCo's, whose contacts are set by accelerations and whose step follows
+// the servo's time constant (measured: Bullet 8.9e-10 and 3.6e-11 m RMS at 20 g and 20 kg,
+// MuJoCo 1.4e-15 and 7.4e-14 m; bound 1 um). With the servo
+// gain left to follow the robot (15 clamped to a 1.5-2 ms time constant: 0.74 instead of 0.6
+// at 20 g, 555 instead of 600 at 20 kg) both engines must stay within 0.5 mm RMS. Before the servo
+// followed heavy robots, the 20 kg one was 3.4 cm off in MuJoCo.
 TEST(PublishedRobotRun, ScaledRobotsRunAsTheShippedOne) {
   WMR_NEEDS_BULLET();
   WMR_NEEDS_MUJOCO();
   test::TempDir tmp;
-  const auto run = [&](const std::string& name, const std::string& model) {
-    const CliResult r = cli({"run", (test::source_dir() / "scenarios/mixed.yaml").string(),
-                             "--plant", "bullet,mujoco", "--no-plots", "-q", "--set",
-                             "robot.model=" + model, "--out", (tmp / name).string()});
+  const auto run = [&](const std::string& name, const std::string& model,
+                       std::optional<double> gain) {
+    std::vector<std::string> args = {
+        "run",        (test::source_dir() / "scenarios/mixed.yaml").string(),
+        "--plant",    "bullet,mujoco",
+        "--no-plots", "-q",
+        "--set",      "robot.model=" + model,
+        "--out",      (tmp / name).string()};
+    if (gain) {
+      args.insert(args.end(), {"--set", "physics.motor.servo_gain=" + format_number(*gain)});
+    }
+    const CliResult r = cli(args);
     EXPECT_EQ(r.code, 0) << r.err;
     const nlohmann::json summary =
         nlohmann::json::parse(test::read_file(tmp / name / "summary.json"));
     EXPECT_EQ(summary["warnings"], nlohmann::json::array()) << name;
   };
-  run("shipped", (test::source_dir() / "models/diff_drive.urdf").string());
+  run("shipped", (test::source_dir() / "models/diff_drive.urdf").string(), std::nullopt);
   for (const double scale : {0.04, 40.0}) {  // 20 g and 20 kg wheels
-    const std::string name = "scaled_" + std::to_string(scale);
+    const std::string name = "scaled_" + format_number(scale);
     test::write_text(tmp / (name + ".urdf"), scaled_urdf(scale));
-    run(name, (tmp / (name + ".urdf")).string());
-    EXPECT_LT(test::rms_position_gap(tmp / "shipped/bullet.csv", tmp / name / "bullet.csv"), 1e-6)
-        << scale;
-    EXPECT_LT(test::rms_position_gap(tmp / "shipped/mujoco.csv", tmp / name / "mujoco.csv"), 5e-4)
-        << scale;
+    run(name, (tmp / (name + ".urdf")).string(), 15.0 * scale);
+    run(name + "_default_gain", (tmp / (name + ".urdf")).string(), std::nullopt);
+    for (const char* engine : {"bullet.csv", "mujoco.csv"}) {
+      EXPECT_LT(test::rms_position_gap(tmp / "shipped" / engine, tmp / name / engine), 1e-6)
+          << scale << ' ' << engine;
+      EXPECT_LT(
+          test::rms_position_gap(tmp / "shipped" / engine, tmp / (name + "_default_gain") / engine),
+          5e-4)
+          << scale << ' ' << engine << ", the servo gain following the robot";
+    }
   }
 }
 

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "model/robot_description.hpp"
@@ -40,19 +43,35 @@ TEST(BulletPlant, StartsAtRestOnTheGroundWherePlaced) {
 }
 
 // w_r = 5, w_l = 4 rad/s: v = r (wr + wl) / 2 = 0.45 m/s and a circle of radius
-// (b/2)(wr + wl)/(wr - wl) = 1.35 m. A rounded rectangle (friction snapping to the world axes)
-// would leave a residual of centimetres around the best circle. The radius must be the
-// kinematic one within 0.01 % from every start heading (measured: -0.00514 % at 0, 0.3, 0.7 and
-// 1.2 rad at 1/240 s, shrinking in proportion to the step; Bullet's world-fixed rows at this
-// step: -0.27 % to -1.4 % cold and -0.005 % to -0.009 % warm, depending on the heading).
+// (b/2)(wr + wl)/(wr - wl) = 1.35 m for wheels that hold their targets. The servos (gain k,
+// physics.motor) hold each wheel at target - torque / k: in the steady turn the inner wheel
+// drives and the outer one brakes against the rest of the robot, so the radius the logged
+// torques predict, with the wheels rolling, is under 1.35 m (by 0.27 % at k = 15, as in the
+// MuJoCo plant; measured 0.264 %). The fitted circle must be that one within 0.02 % from every
+// start heading (measured: -0.0093 % at 0, 0.3, 0.7 and 1.2 rad at 1/240 s). A rounded rectangle
+// (friction snapping to the world axes) would leave a residual of centimetres around the best
+// circle.
 TEST(BulletPlantOpenLoop, ConstantWheelSpeedsDriveACircle) {
   BulletPlant plant(test::shipped_robot(), PhysicsParams{}, kShippedGeometry);
+  const double gain = servo_gain(test::shipped_robot(), PhysicsParams{}.motor);
+  const std::vector<std::string> names = plant.extra_channel_names();
+  const auto channel = [&](const std::string& name) {
+    std::vector<double> values(names.size());
+    plant.extra_channels(values);
+    return values[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) -
+                                           names.begin())];
+  };
   for (const double heading : {0.0, 0.3, 0.7, 1.2}) {
     plant.reset({0.0, 0.0, heading});
     const std::vector<Pose2> poses = drive(plant, {5.0, 4.0}, 22.0);    // more than one lap
     const std::vector<Pose2> settled(poses.begin() + 40, poses.end());  // after 2 s
+    const double right = 5.0 - channel("torque_r") / gain;              // [rad/s]
+    const double left = 4.0 - channel("torque_l") / gain;
+    const double predicted = 0.5 * kShippedGeometry.track_width * (right + left) / (right - left);
     const Circle c = fit_circle(settled);
-    EXPECT_NEAR(c.radius, 1.35, 1e-4 * 1.35) << "heading " << heading;
+    EXPECT_NEAR(c.radius, predicted, 2e-4 * predicted) << "heading " << heading;
+    EXPECT_LT(predicted, 1.35);
+    EXPECT_GT(predicted, 1.35 * (1.0 - 0.004));
     EXPECT_LT(c.residual_rms, 1e-3) << "heading " << heading;
     double path = 0.0;
     for (std::size_t i = 1; i < settled.size(); ++i) {

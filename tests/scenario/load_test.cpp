@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "test_support.hpp"
@@ -332,16 +334,27 @@ TEST(LoadScenario, RejectsAnUnknownKeyInAControllersSection) {
   }
 }
 
+// The shipped robot's wheel servo drives J = 0.0025 + 5.05 x 0.1^2 / 2 = 0.02775 kg m^2 while
+// its wheel grips: at 15 N m s/rad its time constant is 1.85 ms, and MuJoCo's default step is
+// at most 2/3 of that, 1.233 ms.
+constexpr double kMujocoGrippingStep = 2.0 / 3.0 * 0.02775 / 15.0;  // [s]
+
 TEST(LoadScenario, DefaultEngineStepsFitTheControllerPeriod) {
   // 1/240 s divides 0.05 s (12 steps) and stays exactly the default; 0.01 s holds 2.4 of
-  // them, so the default becomes the largest step below it that divides: 0.01 / 3 s.
+  // them, so the default becomes the largest step below it that divides: 0.01 / 3 s. MuJoCo's
+  // 1.233 ms fits 40.5 times into 0.05 s, 8.1 into 0.01 s and 5.7 into 0.007 s.
   EXPECT_EQ(parse(kValid).physics.dt, 1.0 / 240.0);
+  EXPECT_DOUBLE_EQ(std::get<MujocoParams>(parse(kValid).plants).timestep, 0.05 / 41.0);
   const Scenario fast = parse(kValid, {{"controller.dt", "0.01"}});
   EXPECT_DOUBLE_EQ(fast.physics.dt, 0.01 / 3.0);
-  EXPECT_EQ(std::get<MujocoParams>(fast.plants).timestep, 0.0025);  // 4 steps: the default divides
+  EXPECT_DOUBLE_EQ(std::get<MujocoParams>(fast.plants).timestep, 0.01 / 9.0);
   const Scenario odd = parse(kValid, {{"controller.dt", "0.007"}});
-  EXPECT_DOUBLE_EQ(std::get<MujocoParams>(odd.plants).timestep, 0.007 / 3.0);
+  EXPECT_DOUBLE_EQ(std::get<MujocoParams>(odd.plants).timestep, 0.007 / 6.0);
   EXPECT_DOUBLE_EQ(odd.physics.dt, 0.007 / 2.0);
+  // A servo of twice the gain halves its time constant and the step.
+  EXPECT_DOUBLE_EQ(
+      std::get<MujocoParams>(parse(kValid, {{"physics.motor.servo_gain", "30"}}).plants).timestep,
+      0.05 / std::ceil(0.05 / (kMujocoGrippingStep / 2.0)));
 }
 
 TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
@@ -352,24 +365,24 @@ TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
 }
 
 // Below 1.5 times the grip limit (1 N m / (17.9 N x 0.1 m) = 0.56 on the shipped robot) a
-// wheel may slide, and MuJoCo's default step becomes 3/4 of 2 I / wheel_kv for the wheel's
-// own inertia I = 0.0025 kg m^2: 0.25 ms at wheel_kv 15, half that at twice the gain, fitted
+// wheel may slide, and MuJoCo's default step becomes 3/4 of 2 I / servo_gain for the wheel's
+// own inertia I = 0.0025 kg m^2: 0.25 ms at servo_gain 15, half that at twice the gain, fitted
 // to the controller period as before. A step the scenario gives stays; at the default
-// friction, and just above the margin, the default is as it was.
+// friction, and just above the margin, the default is the gripping wheel's.
 TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
   const double grip =
       1.0 / (0.5 * (5.05 - (3.9 * 0.10 + 0.05 * 0.295 + 0.1 * 0.31) / 0.31) * 9.81 * 0.1);
-  const double limit = 0.75 * 2.0 * 0.0025;  // over wheel_kv [s]
-  EXPECT_EQ(std::get<MujocoParams>(parse(kValid).plants).timestep, 0.0025);
+  const double limit = 0.75 * 2.0 * 0.0025;  // over servo_gain [s]
+  const double gripping = 0.05 / std::ceil(0.05 / kMujocoGrippingStep);
   const auto at = [](double friction, std::vector<Override> more = {}) {
     more.push_back({"physics.friction", format_number(friction)});
     return std::get<MujocoParams>(parse(kValid, more).plants).timestep;
   };
-  EXPECT_EQ(at(1.5 * grip * 1.001), 0.0025);
+  EXPECT_EQ(at(1.5 * grip * 1.001), gripping);
   EXPECT_DOUBLE_EQ(at(1.5 * grip * 0.999), limit / 15.0);
   EXPECT_DOUBLE_EQ(at(0.1), limit / 15.0);
   EXPECT_DOUBLE_EQ(at(0.0), limit / 15.0);  // no grip at all: every wheel slides
-  EXPECT_DOUBLE_EQ(at(0.1, {{"mujoco.wheel_kv", "30"}}), limit / 30.0);
+  EXPECT_DOUBLE_EQ(at(0.1, {{"physics.motor.servo_gain", "30"}}), limit / 30.0);
   EXPECT_DOUBLE_EQ(at(0.1, {{"controller.dt", "0.007"}}), 0.007 / 28.0);
   EXPECT_EQ(at(0.1, {{"mujoco.timestep", "0.001"}}), 0.001);
   // Twice the motor torque doubles the grip limit: friction 1 may then slide.
@@ -377,7 +390,7 @@ TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
 }
 
 // The TurtleBot3 Burger's 28 g wheels would need Euler steps of about 2 us (its servo's
-// stability limit 2 I / wheel_kv for a sliding wheel), far under 0.1 ms: its scenario gets the
+// stability limit 2 I / servo_gain for a sliding wheel), far under 0.1 ms: its scenario gets the
 // implicit integrator at 1 ms. A step the scenario sets keeps the integrator the robot needs,
 // so that a smaller step (as --check-steps tries) does not bring Euler back; an integrator the
 // scenario sets stays. The shipped robot keeps Euler.

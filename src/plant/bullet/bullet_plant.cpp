@@ -20,6 +20,7 @@
 #include "core/diff_drive.hpp"
 #include "core/format.hpp"
 #include "plant/bullet/wheel_contact_solver.hpp"
+#include "plant/bullet/wheel_servo.hpp"
 #include "plant/runaway.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double), "the Bullet plant needs Bullet's float64 build");
@@ -113,9 +114,10 @@ btDefaultCollisionConstructionInfo small_pools() {
 // Everything Bullet owns for one run; rebuilt by every place() so that runs repeat exactly.
 struct World {
   struct Motor {
-    std::unique_ptr<btMultiBodyJointMotor> motor;
-    int link = 0;              // Bullet link index of the wheel
-    double max_impulse = 0.0;  // [N m s], effort * dt
+    std::unique_ptr<WheelServo> motor;
+    int link = 0;  // Bullet link index of the wheel
+    // A zero-speed motor capped at the rolling resistance's impulse, or none.
+    std::unique_ptr<btMultiBodyJointMotor> rolling;
   };
   struct PassiveJoint {
     int link = 0;
@@ -135,11 +137,14 @@ struct World {
   void add_colliders(const RobotDescription& robot, const Eigen::Isometry3d& world_from_root,
                      const PhysicsParams& physics);
   void add_ground(double robot_mass, const PhysicsParams& physics);
-  void add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics);
+  void add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics,
+                             const std::array<MotorLaw, 2>& laws);
   btCollisionShape* make_shape(const ShapeDescription& shape);
 
-  // One physics step of dt: the passive joints' damping torques, then Bullet's step.
+  // One physics step of dt: the motors' torque ranges at the wheels' speeds now, the passive
+  // joints' damping torques, then Bullet's step.
   void step() {
+    for (const Motor& m : motors) m.motor->set_speed(body->getJointVel(m.link));
     for (const PassiveJoint& p : passive) {
       if (p.damping > 0.0) body->addJointTorque(p.link, -p.damping * body->getJointVel(p.link));
     }
@@ -168,6 +173,7 @@ struct World {
   ~World() {
     for (Motor& m : motors) {
       if (m.motor) world.removeMultiBodyConstraint(m.motor.get());
+      if (m.rolling) world.removeMultiBodyConstraint(m.rolling.get());
     }
     for (PassiveJoint& p : passive) {
       if (p.friction) world.removeMultiBodyConstraint(p.friction.get());
@@ -314,15 +320,21 @@ void World::add_ground(double robot_mass, const PhysicsParams& physics) {
   world.addCollisionObject(ground.get());
 }
 
-void World::add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics) {
+void World::add_joint_constraints(const RobotDescription& robot, const PhysicsParams& physics,
+                                  const std::array<MotorLaw, 2>& laws) {
   auto setup_motor = [&](Wheel wheel, std::size_t joint_index) {
     const JointDescription& joint = robot.joints[joint_index];
+    const MotorLaw& law = laws[static_cast<std::size_t>(wheel)];
     Motor& m = motors[static_cast<std::size_t>(wheel)];
     m.link = static_cast<int>(*robot.link_index(joint.child)) - 1;
-    // The motor's impulse limit is per step: torque times the step.
-    m.max_impulse = wheel_motor_effort(robot, joint, physics) * physics.dt;
-    m.motor = std::make_unique<btMultiBodyJointMotor>(body.get(), m.link, 0, 0.0, m.max_impulse);
+    m.motor = std::make_unique<WheelServo>(body.get(), m.link, law, physics.dt);
     world.addMultiBodyConstraint(m.motor.get());
+    if (law.friction_torque > 0.0) {
+      // Its impulse limit is per step: torque times the step.
+      m.rolling = std::make_unique<btMultiBodyJointMotor>(body.get(), m.link, 0, 0.0,
+                                                          law.friction_torque * physics.dt);
+      world.addMultiBodyConstraint(m.rolling.get());
+    }
   };
   setup_motor(Wheel::kLeft, robot.drive.left_joint);
   setup_motor(Wheel::kRight, robot.drive.right_joint);
@@ -352,11 +364,33 @@ double contact_breaking_threshold(const RunawayLimits& limits, double dt) {
   return limits.speed * dt;
 }
 
+// `robot` with each drive wheel's rotor, reflected through the gear, added to the wheel link's
+// inertia about its axle. MuJoCo takes it as the joint's armature, which adds the same inertia
+// to the wheel's own turning; only the gyroscopic torque of the wheel's spin as the robot yaws
+// differs (Bullet's includes the reflected inertia, a real rotor's is gear_ratio times smaller,
+// MuJoCo's is none: under 1 % of a wheel's load on the shipped robot at 1 rad/s of yaw).
+RobotDescription with_motor_rotors(RobotDescription robot, const MotorParams& motor) {
+  const double reflected = motor.reflected_inertia();
+  if (reflected <= 0.0) return robot;
+  for (const std::size_t j : {robot.drive.left_joint, robot.drive.right_joint}) {
+    LinkDescription& wheel = robot.links[j + 1];  // joints[j] has links[j + 1] as its child
+    // The joint axis is in the link's frame; the inertia in its inertial frame.
+    const Eigen::Vector3d axis =
+        wheel.inertial_origin.linear().transpose() * robot.joints[j].axis.normalized();
+    wheel.inertia += reflected * axis * axis.transpose();
+  }
+  return robot;
+}
+
 // Bullet's calls for RigidBodyPlant.
 class BulletEngine final : public RigidBodyEngine {
  public:
+  // The motor laws come from the robot as described; the engine builds it with the rotors.
   BulletEngine(const RobotDescription& robot, const PhysicsParams& physics)
-      : robot_(robot), physics_(physics) {}
+      : robot_(with_motor_rotors(robot, physics.motor)),
+        physics_(physics),
+        laws_{motor_law(robot, robot.drive.left_joint, physics),
+              motor_law(robot, robot.drive.right_joint, physics)} {}
 
   double step_size() const override { return physics_.dt; }
 
@@ -367,7 +401,7 @@ class BulletEngine final : public RigidBodyEngine {
     w.build_body(robot_, world_from_root, physics_);
     w.add_colliders(robot_, world_from_root, physics_);
     w.add_ground(robot_.total_mass(), physics_);
-    w.add_joint_constraints(robot_, physics_);
+    w.add_joint_constraints(robot_, physics_, laws_);
     // The root is the base's COM frame turned by com.inverse(): its z axis there is the COM
     // frame's rotation's last row.
     const Eigen::Isometry3d& com = w.mass_frames[0].com;
@@ -384,7 +418,10 @@ class BulletEngine final : public RigidBodyEngine {
   MotorStep motor_step(Wheel wheel) const override {
     const World::Motor& m = world_->motors[static_cast<std::size_t>(wheel)];
     const double impulse = m.motor->getAppliedImpulse(0);
-    return {impulse, std::abs(impulse) >= m.max_impulse * (1.0 - 1e-9)};
+    // Within a part in 1e9 of the effort's impulse of either limit.
+    const double tolerance = 1e-9 * laws_[static_cast<std::size_t>(wheel)].effort * physics_.dt;
+    return {impulse, impulse >= m.motor->upper_impulse() - tolerance ||
+                         impulse <= m.motor->lower_impulse() + tolerance};
   }
 
   // joints[j] has links[j + 1] as its child, Bullet's link j.
@@ -433,8 +470,9 @@ class BulletEngine final : public RigidBodyEngine {
   }
 
  private:
-  RobotDescription robot_;
+  RobotDescription robot_;  // with the motors' rotors in the wheels
   PhysicsParams physics_;
+  std::array<MotorLaw, 2> laws_;  // by Wheel
   std::unique_ptr<World> world_;
 };
 

@@ -9,6 +9,6 @@ wmr_plant(
   OPTION WMR_WITH_BULLET
   PHYSICS
   COLOUR 0.10 0.25 0.95
-  ENGINE_SOURCES bullet_plant.cpp wheel_contact_solver.cpp
+  ENGINE_SOURCES bullet_plant.cpp wheel_contact_solver.cpp wheel_servo.cpp
   ENGINE_LIBRARIES PkgConfig::bullet
 )

@@ -144,6 +144,7 @@ void write_geom(MjcfWriter& w, const ShapeDescription& shape, double sliding, Ge
 struct BodyContext {
   const RobotDescription& robot;
   const PhysicsParams& physics;
+  std::array<MotorLaw, 2> laws;                    // of the left and the right drive wheel
   std::vector<std::vector<std::size_t>> children;  // link indices, per link
   std::size_t left_link = 0;
   std::size_t right_link = 0;
@@ -151,16 +152,18 @@ struct BodyContext {
 };
 
 // A drive wheel's URDF damping and friction are left to its motor's speed loop, as the
-// Bullet plant leaves them (docs/your-robot.md): a servo of finite gain would lose speed to
-// them that a drive holding its speed does not.
-void write_joint(MjcfWriter& w, const JointDescription& joint, bool driven) {
+// Bullet plant leaves them (docs/your-robot.md): a real drive's speed loop makes up for them.
+// Its dry friction is the motor law's rolling resistance (`law`), as in the Bullet plant.
+void write_joint(MjcfWriter& w, const JointDescription& joint, const MotorLaw* law) {
   if (joint.type == JointDescription::Type::kFixed) return;  // a body without joints is welded
   w.text() += "<joint";
   w.attribute("name", joint.name);
   w.attribute("type", "hinge");
   w.attribute("axis", {joint.axis.x(), joint.axis.y(), joint.axis.z()});
-  w.attribute("damping", {driven ? 0.0 : joint.damping});
-  w.attribute("frictionloss", {driven ? 0.0 : joint.friction});
+  w.attribute("damping", {law ? 0.0 : joint.damping});
+  w.attribute("frictionloss", {law ? law->friction_torque : joint.friction});
+  // The motor's rotor, reflected through its gear (MotorParams::reflected_inertia).
+  w.attribute("armature", {law ? law->reflected_inertia : 0.0});
   w.text() += "/>\n";
 }
 
@@ -174,8 +177,10 @@ void write_body(MjcfWriter& w, const BodyContext& context, std::size_t link_inde
   } else {
     w.placement(context.robot.joints[link_index - 1].origin);
     w.text() += ">\n";
-    write_joint(w, context.robot.joints[link_index - 1],
-                link_index == context.left_link || link_index == context.right_link);
+    const MotorLaw* law = link_index == context.left_link    ? &context.laws[0]
+                          : link_index == context.right_link ? &context.laws[1]
+                                                             : nullptr;
+    write_joint(w, context.robot.joints[link_index - 1], law);
   }
   write_inertial(w, link);
   // The drive wheels and the chassis take the wheel friction, every other link the caster's,
@@ -214,23 +219,28 @@ void write_options(MjcfWriter& w, const PhysicsParams& physics, const MujocoPara
   w.attribute("contype", {1.0});
   w.attribute("conaffinity", {0.0});
   w.attribute("condim", {static_cast<double>(contact_dimension(physics))});
-  w.attribute("solref", {mujoco.contact_timeconst, mujoco.contact_dampratio});
+  w.attribute("solref", {mujoco.contact_time_constant(), mujoco.contact_dampratio});
+  // The same impedance at every depth: MuJoCo's width and shape then do not matter.
+  w.attribute("solimp", {mujoco.contact_impedance, mujoco.contact_impedance, 0.001});
   w.text() += "/>\n</default>\n";
 }
 
-void write_actuators(MjcfWriter& w, const RobotDescription& robot, const PhysicsParams& physics,
-                     const MujocoParams& mujoco) {
+// The left wheel's motor first. The force range is the law's at rest; the plant moves it with
+// the wheel's speed where the law has a torque-speed line.
+void write_actuators(MjcfWriter& w, const RobotDescription& robot,
+                     const std::array<MotorLaw, 2>& laws) {
   w.text() += "<actuator>\n";
-  for (const std::size_t j : {robot.drive.left_joint, robot.drive.right_joint}) {
-    const JointDescription& joint = robot.joints[j];
-    const double effort = wheel_motor_effort(robot, joint, physics);  // [N m]
+  for (const std::size_t wheel : {0U, 1U}) {
+    const JointDescription& joint =
+        robot.joints[wheel == 0 ? robot.drive.left_joint : robot.drive.right_joint];
+    const TorqueRange range = laws[wheel].range(0.0);  // [N m]
     w.text() += "<velocity";
     w.attribute("name", joint.name);
     w.attribute("joint", joint.name);
-    w.attribute("kv", {mujoco.wheel_kv});
+    w.attribute("kv", {laws[wheel].servo_gain});
     w.attribute("ctrllimited", "false");
     w.attribute("forcelimited", "true");
-    w.attribute("forcerange", {-effort, effort});
+    w.attribute("forcerange", {range.lower, range.upper});
     w.text() += "/>\n";
   }
   w.text() += "</actuator>\n";
@@ -238,10 +248,20 @@ void write_actuators(MjcfWriter& w, const RobotDescription& robot, const Physics
 
 }  // namespace
 
+std::array<MotorLaw, 2> motor_laws(const RobotDescription& robot, const PhysicsParams& physics) {
+  return {motor_law(robot, robot.drive.left_joint, physics),
+          motor_law(robot, robot.drive.right_joint, physics)};
+}
+
 std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physics,
                        const MujocoParams& mujoco) {
-  BodyContext context{robot, physics, std::vector<std::vector<std::size_t>>(robot.links.size()),
-                      0,     0,       std::vector<bool>(robot.links.size(), true)};
+  BodyContext context{robot,
+                      physics,
+                      motor_laws(robot, physics),
+                      std::vector<std::vector<std::size_t>>(robot.links.size()),
+                      0,
+                      0,
+                      std::vector<bool>(robot.links.size(), true)};
   for (std::size_t i = 1; i < robot.links.size(); ++i) {
     context.children[robot.parent_of(i)].push_back(i);
   }
@@ -270,7 +290,7 @@ std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physi
   w.text() += "/>\n";
   write_body(w, context, 0);
   w.text() += "</worldbody>\n";
-  write_actuators(w, robot, physics, mujoco);
+  write_actuators(w, robot, context.laws);
   w.text() += "</mujoco>\n";
   return std::move(w.text());
 }

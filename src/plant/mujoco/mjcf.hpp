@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -14,16 +15,20 @@ namespace wmr {
 /// unchanged and cannot end the attribute or start an element.
 std::string xml_attribute_escape(std::string_view text);
 
-/// The robot as MuJoCo's MJCF: the root link a free body standing at the origin, every other
-/// link a body welded (fixed joint) or hinged (revolute, continuous) to its parent as the URDF
-/// says, with the URDF's inertials and collision shapes; a velocity motor on each drive wheel,
-/// torque-limited to its effort; a ground plane at z = 0. No robot geom collides with another
-/// (as in the Bullet plant). Friction, gravity and the motors' limits come from `physics`, the
-/// rest from `mujoco`. Names are the URDF's, escaped.
 /// The contact dimension of a gliding geom: a link welded to the chassis, other than a drive
 /// wheel, whose contacts carry a normal force only; MujocoEngine applies their Coulomb drag.
 inline constexpr int kGlidingCondim = 1;
 
+/// The motor laws of the left and the right drive wheel of `robot`.
+std::array<MotorLaw, 2> motor_laws(const RobotDescription& robot, const PhysicsParams& physics);
+
+/// The robot as MuJoCo's MJCF: the root link a free body standing at the origin, every other
+/// link a body welded (fixed joint) or hinged (revolute, continuous) to its parent as the URDF
+/// says, with the URDF's inertials and collision shapes; on each drive wheel a velocity servo by
+/// physics.motor's law (gain, torque range at rest, the rotor as the joint's armature, rolling
+/// resistance as its dry friction); a ground plane at z = 0. No robot geom
+/// collides with another (as in the Bullet plant). Friction, gravity and the motors come from
+/// `physics`, the rest from `mujoco`. Names are the URDF's, escaped.
 std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physics,
                        const MujocoParams& mujoco);
 

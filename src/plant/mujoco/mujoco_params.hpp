@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -35,13 +36,9 @@ constexpr auto enum_names(MujocoCone) {
 /// (docs/physics-mujoco.md).
 inline constexpr double kSlidingFrictionMargin = 1.5;
 
-/// The range of the wheel servo's time constant J / wheel_kv on a gripping wheel [s] that the
-/// default wheel_kv keeps: 15 N m s/rad where that falls inside it (1.85 ms on the shipped
-/// robot), else the nearer end. A light robot's servo is as stiff for its mass as the shipped
-/// robot's, and so is a heavy one's: a fixed 15 left a robot with 20 kg wheels a 74 ms servo,
-/// 3.4 cm RMS from Bullet on the mixed path.
-inline constexpr double kShortestServoTimeConstant = 0.0015;
-inline constexpr double kLongestServoTimeConstant = 0.002;
+/// The largest share of the wheel servo's time constant that MuJoCo's Euler step takes where
+/// the wheels grip (MujocoParams::default_step): 1.23 ms on the shipped robot.
+inline constexpr double kGrippingServoShare = 2.0 / 3.0;
 
 /// Below this Euler step [s] a run crawls (a 40 s run needs 400,000 steps or more); where the
 /// robot's wheels would force the default step below it, the default integrator is implicit.
@@ -52,6 +49,18 @@ inline constexpr double kSlowestEulerStep = 1e-4;
 /// whole run, where 2.5 ms is 6.3 mm off, at 0.68 s of CPU for the 40 s (measured
 /// 2026-12-24, docs/your-robot.md).
 inline constexpr double kImplicitSlidingStep = 0.001;
+
+/// The contacts' default time constant [s]: kContactTimeconstSteps MuJoCo steps (the stiffest
+/// MuJoCo integrates: it raises a smaller one to that), but not under kShortestContactTimeconst.
+/// A soft contact at rest under gravity g sinks (1 - d) / d x g x (d tc zeta)^2 for impedance d,
+/// time constant tc and damping ratio zeta, whatever its load: MuJoCo's old default of 0.01 s at
+/// d = 0.9 sank the shipped robot's wheels 0.098 mm, which shortened their rolling radius and
+/// put 1.3 mm between the engines on a 10 m line; at 5 ms and d = 0.99 they sink 2.4 um. A
+/// stiffer contact lifts a wheel that slides (MuJoCo's convex model asks a sliding contact to
+/// separate in proportion to its friction's reference acceleration): at 0.5 ms the steady
+/// spin-slide's yaw rate came out 16 % under Coulomb's (docs/physics-mujoco.md).
+inline constexpr double kContactTimeconstSteps = 2.0;
+inline constexpr double kShortestContactTimeconst = 0.005;
 
 /// Settings of the MuJoCo plant that have no Bullet counterpart (scenario key `mujoco`). The
 /// rest (gravity, friction, settling, feedback, fault limits) come from `physics`. The
@@ -68,63 +77,69 @@ struct MujocoParams {
   // MuJoCo's main solver stops at its tolerance; its no-slip pass runs every iteration given.
   static constexpr std::string_view kIterationsKey = "noslip_iterations";
 
-  double timestep = 0.0025;  // [s], MuJoCo's step; it must divide controller.dt
+  // [s], MuJoCo's step, at most this by default (default_step); it must divide controller.dt
+  double timestep = 0.0025;
   MujocoIntegrator integrator = MujocoIntegrator::kEuler;
-  // [N m s/rad], gain of the wheels' velocity motors. Euler is stable up to about
-  // wheel_kv * timestep = 0.04 on this robot; the lag behind the target is torque / wheel_kv.
-  double wheel_kv = 15.0;
   MujocoCone cone = MujocoCone::kElliptic;
-  double impratio = 10.0;           // friction-to-normal impedance ratio of the contacts
-  double contact_timeconst = 0.01;  // [s], solref: how fast a contact's penetration recovers
-  double contact_dampratio = 1.0;   // solref: its damping ratio (1: critical)
-  int noslip_iterations = 0;        // of MuJoCo's no-slip solver, after the main one
+  double impratio = 10.0;  // friction-to-normal impedance ratio of the contacts
+  // [s], solref: how fast a contact's penetration recovers; unset, 2 timesteps and at least
+  // 5 ms (contact_time_constant()).
+  std::optional<double> contact_timeconst;
+  double contact_dampratio = 1.0;  // solref: its damping ratio (1: critical)
+  // solimp's impedance d at every depth: the share of a contact's force the constraint gives
+  // at once (MuJoCo's default is 0.9 to 0.95 over 1 mm).
+  double contact_impedance = 0.99;
+  int noslip_iterations = 0;  // of MuJoCo's no-slip solver, after the main one
+
+  /// [s], the contacts' solref time constant: as given, else as kContactTimeconstSteps says.
+  double contact_time_constant() const {
+    return contact_timeconst.value_or(
+        std::max(kContactTimeconstSteps * timestep, kShortestContactTimeconst));
+  }
 
   double& step() { return timestep; }
   double step() const { return timestep; }
   int iterations_per_step() const { return noslip_iterations; }
 
   /// [s], the step `robot` needs by default (before it is fitted into controller.dt).
-  /// MuJoCo's velocity servo is integrated explicitly, stable only while wheel_kv step / I < 2
-  /// for the inertia I it drives: a gripping wheel drives the robot's mass behind it, but a
-  /// sliding one only its own (0.33 ms at most on the shipped robot, against the 2.5 ms
-  /// default), and at the default step it chatters at full torque and seldom grips again.
-  /// Measured on the mixed path (docs/physics-mujoco.md), the default step is 5 mm RMS or more
+  /// MuJoCo's velocity servo (physics.motor.servo_gain, k) is integrated explicitly: each step
+  /// closes k step / I of its speed error for the inertia I it drives, stable only below 2. A
+  /// gripping wheel drives the robot's mass behind it, but a sliding one only its own (0.33 ms at
+  /// most on the shipped robot), and at a larger step it chatters at full torque and seldom
+  /// grips again. Measured on the mixed path (docs/physics-mujoco.md), 2.5 ms is 5 mm RMS or more
   /// off a 0.1 ms run at friction up to 1.1 times the grip limit, 2 to 4 mm at 1.25 to 1.45
-  /// times, 0.6 mm at 1.8 times (the default friction). Below kSlidingFrictionMargin times the
-  /// limit, the step is cut to 3/4 of the free wheel's stability limit, which stays within 2 mm
-  /// of the 0.1 ms run at every friction.
+  /// times. Below kSlidingFrictionMargin times the limit, the step is cut to 3/4 of the free
+  /// wheel's stability limit, which stays within 2 mm of the 0.1 ms run at every friction.
+  /// Where the wheels grip, the step is at most kGrippingServoShare of the servo's time constant
+  /// I / k, so that a step closes that share of the speed error and never overshoots: at 2.5 ms
+  /// (1.35 of it) the servo's error changed sign every step, and the engines were 0.41 mm RMS
+  /// apart on the spiral of Fig. 5 where they are 0.16 mm apart at 0.3 ms.
   /// With the implicit integrator, the servo's feedback is stable at any step, and a wheel
   /// that may slide gets kImplicitSlidingStep.
   double default_step(const RobotDescription* robot, const PhysicsParams& physics) const {
     constexpr double kShareOfStabilityLimit = 0.75;
     const double preferred = MujocoParams{}.timestep;
-    if (!robot || !(wheel_kv > 0.0)) return preferred;
+    if (!robot) return preferred;
+    const double gain = servo_gain(*robot, physics.motor);  // [N m s/rad]
+    if (!(gain > 0.0)) return preferred;
     const bool sliding = may_slide(*robot, physics);
     if (integrator == MujocoIntegrator::kImplicit) {
       return sliding ? kImplicitSlidingStep : preferred;
     }
-    // A gripping wheel's servo drives the robot too; a sliding one its own inertia only.
-    const double driven = sliding ? free_wheel_inertia(*robot) : gripping_inertia(*robot);
-    const double stable = 2.0 * driven / wheel_kv;  // [s]
-    return std::min(preferred, kShareOfStabilityLimit * stable);
+    if (sliding) {
+      const double stable = 2.0 * free_wheel_inertia(*robot, physics.motor) / gain;  // [s]
+      return std::min(preferred, kShareOfStabilityLimit * stable);
+    }
+    const double time_constant = gripping_inertia(*robot, physics.motor) / gain;  // [s]
+    return std::min(preferred, kGrippingServoShare * time_constant);
   }
 
   /// The defaults that follow the robot, for the keys the scenario leaves out (`given` says
-  /// which it sets): wheel_kv is 15 clamped to [J / kLongestServoTimeConstant,
-  /// J / kShortestServoTimeConstant] for the inertia J a gripping wheel drives (its own about
-  /// the axle and half the robot's mass at r), so that the shipped robot keeps 15 and a 28 g
-  /// TurtleBot3 wheel gets 0.38; and the integrator is implicit where Euler's default step would be
-  /// below kSlowestEulerStep, even where the scenario sets the step.
+  /// which it sets): the integrator is implicit where Euler's default step would be below
+  /// kSlowestEulerStep, even where the scenario sets the step.
   template <class Given>
   void follow_robot(const RobotDescription& robot, const PhysicsParams& physics,
                     const Given& given) {
-    if (!given("wheel_kv")) {
-      const double gripping = gripping_inertia(robot);
-      if (std::isfinite(gripping) && gripping > 0.0) {
-        wheel_kv = std::clamp(MujocoParams{}.wheel_kv, gripping / kLongestServoTimeConstant,
-                              gripping / kShortestServoTimeConstant);
-      }
-    }
     // Whether or not the scenario sets the step: a smaller step than the default (as
     // --check-steps and its advice use) must not bring back the Euler step the robot forbids.
     if (!given("integrator") && default_step(&robot, physics) < kSlowestEulerStep) {
@@ -148,37 +163,21 @@ struct MujocoParams {
     }
   }
 
-  /// [kg m^2] about a wheel's axle: its own, and half the robot's mass at the wheel radius.
-  static double gripping_inertia(const RobotDescription& robot) {
-    const double r = robot.drive.wheel_radius;
-    return free_wheel_inertia(robot) + 0.5 * robot.total_mass() * r * r;
-  }
-
-  static double free_wheel_inertia(const RobotDescription& robot) {
-    return std::min(axle_inertia(robot, robot.drive.left_joint),
-                    axle_inertia(robot, robot.drive.right_joint));
-  }
-
   template <class S, class V>
   static void fields(S& s, V& v) {
     v.field(s.timestep, {.name = "timestep",
                          .unit = "s",
                          .doc = "MuJoCo's step; it must divide controller.dt",
                          .range = positive(),
-                         .default_text = "0.0025 s; below 1.5 times the wheels' grip limit "
-                                         "in physics.friction, 3/4 of a sliding wheel's servo "
-                                         "stability limit 2 I / wheel_kv (0.25 ms on the "
-                                         "shipped robot); then the largest step below that "
-                                         "divides controller.dt"});
+                         .default_text = "2/3 of the wheel servo's time constant I / servo_gain on "
+                                         "a gripping wheel, at most 0.0025 s; below 1.5 times "
+                                         "the wheels' grip limit in physics.friction, 3/4 of a "
+                                         "sliding wheel's servo stability limit 2 I / "
+                                         "servo_gain; then the largest step below that "
+                                         "divides controller.dt (1.22 and 0.25 ms on the "
+                                         "shipped robot)"});
     v.field(s.integrator,
             {.name = "integrator", .doc = "euler (semi-implicit) or implicit in velocity"});
-    v.field(s.wheel_kv, {.name = "wheel_kv",
-                         .unit = "N m s/rad",
-                         .doc = "gain of the wheels' velocity motors, torque-limited to their "
-                                "effort",
-                         .range = positive(),
-                         .default_text = "15, or what keeps the servo's time constant on a "
-                                         "gripping wheel within 1.5 to 2 ms"});
     v.field(s.cone, {.name = "cone", .doc = "the friction cone: pyramidal or elliptic"});
     v.field(s.impratio, {.name = "impratio",
                          .doc = "friction-to-normal impedance ratio of the contacts",
@@ -187,10 +186,15 @@ struct MujocoParams {
             {.name = "contact_timeconst",
              .unit = "s",
              .doc = "solref time constant of the contacts; MuJoCo keeps it at least 2 timesteps",
-             .range = positive()});
+             .range = positive(),
+             .default_text = "2 timesteps, at least 0.005 s"});
     v.field(s.contact_dampratio, {.name = "contact_dampratio",
                                   .doc = "solref damping ratio of the contacts (1: critical)",
                                   .range = positive()});
+    v.field(s.contact_impedance,
+            {.name = "contact_impedance",
+             .doc = "solimp impedance of the contacts at every depth: near 1 is stiff",
+             .range = open_interval(0.0, 1.0)});
     v.field(s.noslip_iterations,
             {.name = "noslip_iterations",
              .doc = "iterations of the no-slip solver, which removes the soft contacts' creep",

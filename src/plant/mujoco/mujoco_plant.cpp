@@ -176,10 +176,14 @@ class MujocoEngine final : public RigidBodyEngine {
       joint_dof_[j] = m.jnt_dofadr[id];
     }
     // robot_mjcf writes the left wheel's motor first.
-    motors_[static_cast<std::size_t>(Wheel::kLeft)] = {
-        0, wheel_motor_effort(robot, robot.joints[robot.drive.left_joint], physics)};
-    motors_[static_cast<std::size_t>(Wheel::kRight)] = {
-        1, wheel_motor_effort(robot, robot.joints[robot.drive.right_joint], physics)};
+    const std::array<MotorLaw, 2> laws = motor_laws(robot, physics);
+    for (const Wheel wheel : {Wheel::kLeft, Wheel::kRight}) {
+      const auto index = static_cast<std::size_t>(wheel);
+      const std::size_t joint =
+          wheel == Wheel::kLeft ? robot.drive.left_joint : robot.drive.right_joint;
+      motors_[index] = {static_cast<int>(index), joint_dof_[joint], laws[index],
+                        laws[index].range(0.0)};
+    }
     gliding_.assign(static_cast<std::size_t>(m.ngeom), false);
     for (int g = 0; g < m.ngeom; ++g) {
       gliding_[static_cast<std::size_t>(g)] =
@@ -212,10 +216,12 @@ class MujocoEngine final : public RigidBodyEngine {
                                 q.y(),
                                 q.z()};
     std::copy(std::begin(placement), std::end(placement), d.qpos);
+    for (Motor& motor : motors_) set_torque_range(motor);  // at rest
   }
 
   void step() override {
     apply_gliding_drag();
+    for (Motor& motor : motors_) set_torque_range(motor);
     mj_step(model_.get(), data_.get());
   }
 
@@ -227,7 +233,9 @@ class MujocoEngine final : public RigidBodyEngine {
     const Motor& motor = motors_[static_cast<std::size_t>(wheel)];
     // The torque this step applied: computed from the state it started from, clamped.
     const double torque = data_->actuator_force[motor.actuator];
-    return {torque * timestep_, std::abs(torque) >= motor.effort * (1.0 - 1e-9)};
+    const double tolerance = 1e-9 * motor.law.effort;  // [N m]
+    return {torque * timestep_,
+            torque >= motor.range.upper - tolerance || torque <= motor.range.lower + tolerance};
   }
 
   double joint_position(std::size_t joint) const override {
@@ -311,8 +319,20 @@ class MujocoEngine final : public RigidBodyEngine {
  private:
   struct Motor {
     int actuator = 0;
-    double effort = 0.0;  // [N m], the motor's torque limit
+    int dof = 0;  // of the wheel's joint
+    MotorLaw law;
+    TorqueRange range;  // [N m], of the last step
   };
+
+  // The law's torque range at the wheel's speed at the start of the step, as the Bullet plant
+  // takes it; a fixed range (no torque-speed line) stays as the MJCF wrote it.
+  void set_torque_range(Motor& motor) {
+    if (!motor.law.stall_torque) return;
+    motor.range = motor.law.range(data_->qvel[motor.dof]);
+    mjtNum* range = model_->actuator_forcerange + 2 * static_cast<std::ptrdiff_t>(motor.actuator);
+    range[0] = motor.range.lower;
+    range[1] = motor.range.upper;
+  }
 
   // The robot geom of a contact with the ground, if it glides; -1 otherwise.
   int gliding_geom(const mjContact& contact) const {
@@ -332,8 +352,6 @@ class MujocoEngine final : public RigidBodyEngine {
     mjData& d = *data_;
     mju_zero(d.qfrc_applied, m.nv);
     const auto nv = static_cast<std::size_t>(m.nv);
-    std::vector<mjtNum>& along = along_;
-    std::vector<mjtNum>& response = response_;
     for (int c = 0; c < d.ncon; ++c) {
       const mjContact& contact = d.contact[c];
       const int geom = gliding_geom(contact);
@@ -355,12 +373,12 @@ class MujocoEngine final : public RigidBodyEngine {
       const Eigen::Vector3d direction = sliding / speed;
       // The point's inverse mass along its sliding direction: u' J M^-1 J' u.
       for (std::size_t j = 0; j < nv; ++j) {
-        along[j] = jacobian_[j] * direction.x() + jacobian_[nv + j] * direction.y() +
-                   jacobian_[2 * nv + j] * direction.z();
+        along_[j] = jacobian_[j] * direction.x() + jacobian_[nv + j] * direction.y() +
+                    jacobian_[2 * nv + j] * direction.z();
       }
-      mj_solveM(&m, &d, response.data(), along.data(), 1);
+      mj_solveM(&m, &d, response_.data(), along_.data(), 1);
       double inverse_mass = 0.0;  // [1/kg]
-      for (std::size_t j = 0; j < nv; ++j) inverse_mass += along[j] * response[j];
+      for (std::size_t j = 0; j < nv; ++j) inverse_mass += along_[j] * response_[j];
       const double coulomb =
           m.geom_friction[3 * static_cast<std::ptrdiff_t>(geom)] * normal_force;  // [N]
       const double stopping = 0.5 * speed / (inverse_mass * timestep_);

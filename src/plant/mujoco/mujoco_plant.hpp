@@ -15,8 +15,9 @@ namespace wmr {
 /// feedback, fault checks and extra log channels as BulletPlant (RigidBodyPlant's), so that a
 /// difference between the two plants' logs is an engine's artifact, not the robot's.
 ///
-/// MuJoCo steps at MujocoParams::timestep inside each advance(). The drive wheels are velocity
-/// motors of gain MujocoParams::wheel_kv whose torque is clamped to the joints' effort.
+/// MuJoCo steps at MujocoParams::timestep inside each advance(). The drive wheels' motors follow
+/// the law the Bullet plant's do (physics.motor, MotorLaw): MuJoCo velocity actuators of the
+/// servo's gain, their force range moved each step along the DC line where there is one.
 class MujocoPlant final : public RigidBodyPlant {
  public:
   /// Builds the MuJoCo model; throws InputError naming the URDF when MuJoCo refuses it.

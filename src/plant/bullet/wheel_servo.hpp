@@ -1,0 +1,38 @@
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+
+#include "plant/motor_params.hpp"
+
+namespace wmr {
+
+/// A drive wheel's motor in Bullet, by the law both engines share (MotorLaw): a velocity servo
+/// whose torque servo_gain (target - w) is implicit in the wheel speed w at the step's end and
+/// clamped to the law's range at the step's start.
+///
+/// Bullet's btMultiBodyJointMotor is a rigid velocity constraint (infinite gain) with a
+/// symmetric impulse limit. This one softens its row: with the gain k and step h, the servo's
+/// impulse p = k h (target - w_end) is the constraint w_end + p / (k h) = target, which the
+/// solver takes as a constraint-force mixing of 1 / (k h) on the row; MuJoCo's implicit
+/// velocity actuator solves the same equation.
+class WheelServo final : public btMultiBodyJointMotor {
+ public:
+  WheelServo(btMultiBody* body, int link, const MotorLaw& law, double step);
+
+  /// The torque range for the next step, from the wheel's joint speed [rad/s] now.
+  void set_speed(double joint_speed);
+  /// The impulse limits [N m s] of the last step.
+  double lower_impulse() const { return lower_impulse_; }
+  double upper_impulse() const { return upper_impulse_; }
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override;
+
+ private:
+  MotorLaw law_;
+  double step_;  // [s]
+  double lower_impulse_ = 0.0;
+  double upper_impulse_ = 0.0;
+};
+
+}  // namespace wmr
