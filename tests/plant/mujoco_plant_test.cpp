@@ -60,7 +60,12 @@ TEST(MujocoPlant, StartsAtRestOnTheGroundWherePlaced) {
   EXPECT_NEAR(p.theta, 0.7, 1e-3);
   std::vector<double> extras(plant.extra_channel_names().size());
   plant.extra_channels(extras);
-  EXPECT_NEAR(extras[0], 0.1, 1e-3);  // z: the soft contacts sink the wheels < 1 mm
+  // z of R: the soft contacts sink (1 - d) / d g (d tc)^2 at impedance d = 0.99 and time
+  // constant tc = 5 ms, 2.4 um, under the 0.01 mm of the step's default rule (measured 2.2 um;
+  // MuJoCo's own defaults sank 98 um).
+  const double sink = 0.1 - extras[0];
+  EXPECT_NEAR(sink, 0.01 / 0.99 * 9.81 * std::pow(0.99 * 0.005, 2), 0.5e-6);
+  EXPECT_LT(sink, 1e-5);
   EXPECT_NEAR(extras[1], 0.0, 1e-3);  // roll
   EXPECT_NEAR(extras[2], 0.0, 1e-3);  // pitch
   EXPECT_NEAR(extras[3], 0.0, 1e-3);  // omega_r_measured
