@@ -154,6 +154,35 @@ TEST_P(FigureFiveOnBothEngines, TheEnginesAgreeWithinAThirdOfAMillimetre) {
   EXPECT_LT(std::sqrt(sum / static_cast<double>(gap.position.size())), 3e-4) << GetParam();
 }
 
+// An open-loop sharp turn with 2 N m motors: 2 s straight at 5 rad/s, then the wheels at
+// (12, -4) rad/s for 2 s; below friction 1.1 (the grip limit) the wheels slide through the turn.
+Pose2 sharp_turn_end(const std::string& engine, double friction) {
+  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/line.yaml",
+                                          {{"physics.friction", format_number(friction)},
+                                           {"physics.wheel_effort", "2"}});
+  const auto plant = make_plant(engine, scenario);
+  plant->reset({0.0, 0.0, 0.0});
+  test::drive(*plant, {5.0, 5.0}, 2.0);
+  return test::drive(*plant, {12.0, -4.0}, 2.0).back();
+}
+
+// Where the engines still part: sliding. Bullet's sliding friction is Coulomb's (held to the
+// exact spin-slide by BulletContacts.ASteadySpinSlideIsCoulombs), MuJoCo's is within 5 % of its
+// yaw rate and 25 % of its radius. Measured 2026-12-24, the turn's ends are 15, 42 and 24 mm
+// apart at friction 0.15, 0.3 and 1.0, and 18, 43 and 27 mm at a tenth of both engines' steps,
+// where each engine is within 2-8 mm of its own default run: the gap is the contact models',
+// not the steps', and MuJoCo's impratio (1 to 100) and no-slip solver do not move it. The
+// issue's 2 cm at friction 0.3 is not met; this holds the gap where it is.
+TEST(SharpTurn, TheEnginesEndWithinFiveCentimetresWhereTheWheelsSlide) {
+  WMR_NEEDS_BULLET();
+  WMR_NEEDS_MUJOCO();
+  for (const double friction : {0.15, 0.3}) {
+    const Pose2 bullet = sharp_turn_end("bullet", friction);
+    const Pose2 mujoco = sharp_turn_end("mujoco", friction);
+    EXPECT_LT((bullet.position() - mujoco.position()).norm(), 0.05) << "friction " << friction;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Paper, FigureFiveOnBothEngines,
                          testing::Values("line", "circle", "sinusoid", "spiral"));
 
