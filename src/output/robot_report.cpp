@@ -7,6 +7,7 @@
 #include "core/text.hpp"
 #include "model/static_load.hpp"
 #include "output/param_json.hpp"
+#include "plant/motor_params.hpp"
 
 namespace wmr {
 
@@ -46,6 +47,19 @@ nlohmann::json grip_json(const Scenario& scenario) {
   return out;
 }
 
+// The drive wheels' motor law as both engines apply it (physics.motor).
+nlohmann::json motor_json(const Scenario& scenario) {
+  const RobotDescription& robot = *scenario.model;
+  const MotorParams& motor = scenario.physics.motor;
+  const double gain = servo_gain(robot, motor);  // [N m s/rad]
+  return {{"servo_gain", json_number(gain)},
+          {"servo_time_constant", json_number(gripping_inertia(robot, motor) / gain)},
+          {"stall_torque", motor.stall_torque ? nlohmann::json(*motor.stall_torque) : nullptr},
+          {"no_load_speed", motor.no_load_speed ? nlohmann::json(*motor.no_load_speed) : nullptr},
+          {"reflected_inertia", json_number(motor.reflected_inertia())},
+          {"rolling_resistance", json_number(motor.rolling_resistance)}};
+}
+
 }  // namespace
 
 nlohmann::json robot_report_json(const Scenario& scenario) {
@@ -79,6 +93,7 @@ nlohmann::json robot_report_json(const Scenario& scenario) {
           {"track_width", json_number(robot.drive.track_width)},
           {"other_links", std::move(others)},
           {"wheel_effort", std::move(effort)},
+          {"motor", motor_json(scenario)},
           {"at_rest", grip_json(scenario)},
           {"notes", robot.notes},
           {"drawing_notes", robot.drawing_notes}};
@@ -123,6 +138,20 @@ std::string robot_report_text(const Scenario& scenario) {
          (effort["value"].is_number()
               ? num(effort["value"], " N m") + " (" + effort["from"].get<std::string>() + ")"
               : std::string("none in the URDF: the physics plants need physics.wheel_effort")) +
+         "\n";
+  const nlohmann::json& motor = report["motor"];
+  out += "  wheel servo:  " + num(motor["servo_gain"], " N m s/rad") + ", a time constant of " +
+         num(motor["servo_time_constant"], " s") + " on a gripping wheel" +
+         (motor["stall_torque"].is_number() && motor["no_load_speed"].is_number()
+              ? "; DC line " + num(motor["stall_torque"], " N m") + " at stall, " +
+                    num(motor["no_load_speed"], " rad/s") + " at no load"
+              : std::string()) +
+         (motor["reflected_inertia"].get<double>() > 0.0
+              ? "; rotor " + num(motor["reflected_inertia"], " kg m^2") + " at the wheel"
+              : std::string()) +
+         (motor["rolling_resistance"].get<double>() > 0.0
+              ? "; rolling resistance " + num(motor["rolling_resistance"], "")
+              : std::string()) +
          "\n";
   const nlohmann::json& rest = report["at_rest"];
   if (rest.contains("unpredicted")) {

@@ -277,6 +277,10 @@ TEST(Inspect, NamesWhatItMakesOfTheBurger) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("note: 4 visual meshes not found"), std::string::npos) << r.out;
+  // Its 28 g wheels' servo: 15 N m s/rad would be a 0.04 ms time constant, so the default gain
+  // is the one that keeps it at the 1.5 ms end of its range.
+  EXPECT_NE(r.out.find("time constant of 0.0015 s on a gripping wheel"), std::string::npos)
+      << r.out;
   // Without the key, it says what the physics plants will need.
   const CliResult bare = cli({"inspect", burger});
   EXPECT_NE(bare.out.find("none in the URDF: the physics plants need physics.wheel_effort"),
@@ -288,6 +292,11 @@ TEST(Inspect, NamesWhatItMakesOfTheBurger) {
   ASSERT_EQ(shipped.code, 0) << shipped.err;
   EXPECT_NE(shipped.out.find("  r, b:         0.1 m, 0.3 m\n"), std::string::npos) << shipped.out;
   EXPECT_NE(shipped.out.find("caster_fork (caster_swivel_joint)"), std::string::npos)
+      << shipped.out;
+  // Its servo drives 0.0025 + 5.05 x 0.1^2 / 2 = 0.02775 kg m^2 at 15 N m s/rad: 1.85 ms.
+  EXPECT_NE(shipped.out.find("wheel servo:  15 N m s/rad, a time constant of 0.00185 s on a "
+                             "gripping wheel\n"),
+            std::string::npos)
       << shipped.out;
 }
 
