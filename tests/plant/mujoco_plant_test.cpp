@@ -73,9 +73,9 @@ TEST(MujocoPlant, StartsAtRestOnTheGroundWherePlaced) {
 }
 
 // Wheel speeds (5, 4) rad/s give the kinematic radius (b / 2) (5 + 4) / (5 - 4) = 1.35 m.
-// The velocity motors are off their targets by torque / wheel_kv: in the steady turn the
+// The velocity motors are off their targets by torque / servo_gain: in the steady turn the
 // inner wheel drives (+0.022 N m) and the outer one brakes (-0.018 N m) against the rest of
-// the robot, which tightens the turn. At wheel_kv = 15 the speed difference grows by 0.27 %
+// the robot, which tightens the turn. At servo_gain = 15 the speed difference grows by 0.27 %
 // and the radius shrinks by as much (docs/physics-mujoco.md). The tolerance, 0.4 %, is that
 // lag with room for a change of MuJoCo's solver, and below the 1 % that a cylinder-edge
 // contact costs.

@@ -13,8 +13,9 @@ namespace wmr {
 /// Bullet's btMultiBodyJointMotor is a rigid velocity constraint (infinite gain) with a
 /// symmetric impulse limit. This one softens its row: with the gain k and step h, the servo's
 /// impulse p = k h (target - w_end) is the constraint w_end + p / (k h) = target, which the
-/// solver takes as a constraint-force mixing of 1 / (k h) on the row; MuJoCo's implicit
-/// velocity actuator solves the same equation.
+/// solver takes as a constraint-force mixing of 1 / (k h) on the row. MuJoCo's velocity
+/// actuator applies the same law; under its Euler integrator it takes the torque from the
+/// speed at the step's start, which is why its step stays under the servo's time constant.
 class WheelServo final : public btMultiBodyJointMotor {
  public:
   WheelServo(btMultiBody* body, int link, const MotorLaw& law, double step);

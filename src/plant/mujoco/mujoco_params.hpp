@@ -52,9 +52,10 @@ inline constexpr double kImplicitSlidingStep = 0.001;
 
 /// The contacts' default time constant [s]: kContactTimeconstSteps MuJoCo steps (the stiffest
 /// MuJoCo integrates: it raises a smaller one to that), but not under kShortestContactTimeconst.
-/// A soft contact at rest under gravity g sinks (1 - d) / d x g x (d tc zeta)^2 for impedance d,
-/// time constant tc and damping ratio zeta, whatever its load: MuJoCo's old default of 0.01 s at
-/// d = 0.9 sank the shipped robot's wheels 0.098 mm, which shortened their rolling radius and
+/// A soft contact at rest under gravity g sinks (1 - d) / d x g x (d_max tc zeta)^2 for the
+/// impedance d at its depth (d_max at 1 mm and more), time constant tc and damping ratio zeta,
+/// whatever its load: MuJoCo's old defaults (0.01 s, d = 0.9 to 0.95) sank the shipped robot's
+/// wheels 0.098 mm, which shortened their rolling radius and
 /// put 1.3 mm between the engines on a 10 m line; at 5 ms and d = 0.99 they sink 2.4 um. A
 /// stiffer contact lifts a wheel that slides (MuJoCo's convex model asks a sliding contact to
 /// separate in proportion to its friction's reference acceleration): at 0.5 ms the steady
