@@ -157,9 +157,9 @@ TEST_P(FigureFiveOnBothEngines, TheEnginesAgreeWithinAThirdOfAMillimetre) {
 // An open-loop sharp turn with 2 N m motors: 2 s straight at 5 rad/s, then the wheels at
 // (12, -4) rad/s for 2 s; below friction 1.1 (the grip limit) the wheels slide through the turn.
 Pose2 sharp_turn_end(const std::string& engine, double friction) {
-  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/line.yaml",
-                                          {{"physics.friction", format_number(friction)},
-                                           {"physics.wheel_effort", "2"}});
+  const Scenario scenario =
+      load_scenario(test::source_dir() / "scenarios/line.yaml",
+                    {{"physics.friction", format_number(friction)}, {"physics.wheel_effort", "2"}});
   const auto plant = make_plant(engine, scenario);
   plant->reset({0.0, 0.0, 0.0});
   test::drive(*plant, {5.0, 5.0}, 2.0);
