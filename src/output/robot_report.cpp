@@ -60,6 +60,29 @@ nlohmann::json motor_json(const Scenario& scenario) {
           {"rolling_resistance", json_number(motor.rolling_resistance)}};
 }
 
+// A figure of the report with its unit, or "-" where it has none.
+std::string figure(const nlohmann::json& value, const char* unit) {
+  return value.is_number() ? format_significant(value.get<double>(), 4) + unit : std::string("-");
+}
+
+// The text report's line on the wheel servo and the motor's extras (motor_json's block).
+std::string motor_line(const nlohmann::json& motor) {
+  std::string line = "  wheel servo:  " + figure(motor["servo_gain"], " N m s/rad") +
+                     ", a time constant of " + figure(motor["servo_time_constant"], " s") +
+                     " on a gripping wheel";
+  if (motor["stall_torque"].is_number() && motor["no_load_speed"].is_number()) {
+    line += "; DC line " + figure(motor["stall_torque"], " N m") + " at stall, " +
+            figure(motor["no_load_speed"], " rad/s") + " at no load";
+  }
+  if (motor["reflected_inertia"].get<double>() > 0.0) {
+    line += "; rotor " + figure(motor["reflected_inertia"], " kg m^2") + " at the wheel";
+  }
+  if (motor["rolling_resistance"].get<double>() > 0.0) {
+    line += "; rolling resistance " + figure(motor["rolling_resistance"], "");
+  }
+  return line + "\n";
+}
+
 }  // namespace
 
 nlohmann::json robot_report_json(const Scenario& scenario) {
@@ -102,13 +125,10 @@ nlohmann::json robot_report_json(const Scenario& scenario) {
 std::string robot_report_text(const Scenario& scenario) {
   const RobotDescription& robot = *scenario.model;
   const nlohmann::json report = robot_report_json(scenario);
-  const auto num = [](const nlohmann::json& value, const char* unit) {
-    return value.is_number() ? format_significant(value.get<double>(), 4) + unit : std::string("-");
-  };
   std::string out =
       "robot \"" + shown(robot.name) + "\" from " + shown(robot.source.string(), 200) + "\n";
   out += "  chassis:      " + shown(robot.links.front().name) + " (the robot " +
-         num(report["total_mass"], " kg") + " in all)\n";
+         figure(report["total_mass"], " kg") + " in all)\n";
   if (!robot.merged.empty()) {
     std::string list;
     for (const MergedLink& m : robot.merged) {
@@ -121,11 +141,11 @@ std::string robot_report_text(const Scenario& scenario) {
     const nlohmann::json& w = report[side];
     out += std::string("  ") + (side[0] == 'l' ? "left wheel:   " : "right wheel:  ") +
            shown(w["joint"].get<std::string>()) + " -> " + shown(w["link"].get<std::string>()) +
-           " at y = " + num(w["y"], " m") + ", " + num(w["mass"], " kg") + ", " +
-           num(w["axle_inertia"], " kg m^2") + " about its axle\n";
+           " at y = " + figure(w["y"], " m") + ", " + figure(w["mass"], " kg") + ", " +
+           figure(w["axle_inertia"], " kg m^2") + " about its axle\n";
   }
-  out += "  r, b:         " + num(report["wheel_radius"], " m") + ", " +
-         num(report["track_width"], " m") + "\n";
+  out += "  r, b:         " + figure(report["wheel_radius"], " m") + ", " +
+         figure(report["track_width"], " m") + "\n";
   std::string others;
   for (const auto& o : report["other_links"]) {
     others += (others.empty() ? "" : ", ") + shown(o["link"].get<std::string>()) +
@@ -136,32 +156,19 @@ std::string robot_report_text(const Scenario& scenario) {
   const nlohmann::json& effort = report["wheel_effort"];
   out += "  wheel effort: " +
          (effort["value"].is_number()
-              ? num(effort["value"], " N m") + " (" + effort["from"].get<std::string>() + ")"
+              ? figure(effort["value"], " N m") + " (" + effort["from"].get<std::string>() + ")"
               : std::string("none in the URDF: the physics plants need physics.wheel_effort")) +
          "\n";
-  const nlohmann::json& motor = report["motor"];
-  out += "  wheel servo:  " + num(motor["servo_gain"], " N m s/rad") + ", a time constant of " +
-         num(motor["servo_time_constant"], " s") + " on a gripping wheel" +
-         (motor["stall_torque"].is_number() && motor["no_load_speed"].is_number()
-              ? "; DC line " + num(motor["stall_torque"], " N m") + " at stall, " +
-                    num(motor["no_load_speed"], " rad/s") + " at no load"
-              : std::string()) +
-         (motor["reflected_inertia"].get<double>() > 0.0
-              ? "; rotor " + num(motor["reflected_inertia"], " kg m^2") + " at the wheel"
-              : std::string()) +
-         (motor["rolling_resistance"].get<double>() > 0.0
-              ? "; rolling resistance " + num(motor["rolling_resistance"], "")
-              : std::string()) +
-         "\n";
+  out += motor_line(report["motor"]);
   const nlohmann::json& rest = report["at_rest"];
   if (rest.contains("unpredicted")) {
     out += "  at rest:      no prediction (" + rest["unpredicted"].get<std::string>() + ")\n";
   } else {
-    out += "  at rest:      " + num(rest["drive_wheel_load"], " N") +
-           " on the lighter-loaded drive wheel of " + num(rest["weight"], " N") +
+    out += "  at rest:      " + figure(rest["drive_wheel_load"], " N") +
+           " on the lighter-loaded drive wheel of " + figure(rest["weight"], " N") +
            (rest["grip_limit_friction"].is_number()
                 ? "; it slides under full torque below friction " +
-                      num(rest["grip_limit_friction"], "")
+                      figure(rest["grip_limit_friction"], "")
                 : std::string("; no torque limit, no grip limit")) +
            "\n";
     if (rest["indeterminate_supports"].get<std::size_t>() > 0) {
@@ -182,9 +189,9 @@ std::string robot_report_text(const Scenario& scenario) {
         (line(own), ...);
       },
       scenario.plants);
-  out += "  physics: dt " + num(parameters["physics"]["dt"], " s") + ", friction " +
-         num(parameters["physics"]["friction"], "") + ", caster_friction " +
-         num(parameters["physics"]["caster_friction"], "") + "\n";
+  out += "  physics: dt " + figure(parameters["physics"]["dt"], " s") + ", friction " +
+         figure(parameters["physics"]["friction"], "") + ", caster_friction " +
+         figure(parameters["physics"]["caster_friction"], "") + "\n";
   for (const std::string& note : robot.notes) out += "  note: " + note + "\n";
   for (const std::string& note : robot.drawing_notes) out += "  note: " + note + "\n";
   return out;

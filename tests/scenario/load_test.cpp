@@ -364,7 +364,7 @@ TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
   EXPECT_EQ(parse(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.002"}}).physics.dt, 0.002);
 }
 
-// Below 1.5 times the grip limit (1 N m / (17.9 N x 0.1 m) = 0.56 on the shipped robot) a
+// Below 1.7 times the grip limit (1 N m / (17.9 N x 0.1 m) = 0.56 on the shipped robot) a
 // wheel may slide, and MuJoCo's default step becomes 3/4 of 2 I / servo_gain for the wheel's
 // own inertia I = 0.0025 kg m^2: 0.25 ms at servo_gain 15, half that at twice the gain, fitted
 // to the controller period as before. A step the scenario gives stays; at the default
@@ -378,8 +378,8 @@ TEST(LoadScenario, MujocosDefaultStepIsCutWhereTheWheelsMaySlide) {
     more.push_back({"physics.friction", format_number(friction)});
     return std::get<MujocoParams>(parse(kValid, more).plants).timestep;
   };
-  EXPECT_EQ(at(1.5 * grip * 1.001), gripping);
-  EXPECT_DOUBLE_EQ(at(1.5 * grip * 0.999), limit / 15.0);
+  EXPECT_EQ(at(1.7 * grip * 1.001), gripping);
+  EXPECT_DOUBLE_EQ(at(1.7 * grip * 0.999), limit / 15.0);
   EXPECT_DOUBLE_EQ(at(0.1), limit / 15.0);
   EXPECT_DOUBLE_EQ(at(0.0), limit / 15.0);  // no grip at all: every wheel slides
   EXPECT_DOUBLE_EQ(at(0.1, {{"physics.motor.servo_gain", "30"}}), limit / 30.0);

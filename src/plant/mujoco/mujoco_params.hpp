@@ -31,10 +31,14 @@ constexpr auto enum_names(MujocoCone) {
                     EnumName<MujocoCone>{MujocoCone::kElliptic, "elliptic"}};
 }
 
-/// Below this many times the wheels' grip limit (grip_limit_friction), a wheel may slide in
-/// the corners, and MuJoCo's default step is cut to what a sliding wheel's servo needs
-/// (docs/physics-mujoco.md).
-inline constexpr double kSlidingFrictionMargin = 1.5;
+/// Below this many times the wheels' grip limit (grip_limit_friction, the static one), a wheel
+/// may slide in the corners, and MuJoCo's default step is cut to what a sliding wheel's servo
+/// needs (docs/physics-mujoco.md). The load moves between the wheels and the caster as the robot
+/// speeds up, brakes and turns: on the mixed path with 1 N m motors the wheels still slid
+/// 0.17-0.3 m/s in the corners at friction 0.9 (1.61 times the limit; MuJoCo's gripping step was
+/// then 2.4 mm RMS off a run at a tenth of it, its sliding step 0.18 mm), and under 0.015 m/s at
+/// 1.2 (2.1 times).
+inline constexpr double kSlidingFrictionMargin = 1.7;
 
 /// The largest share of the wheel servo's time constant that MuJoCo's Euler step takes where
 /// the wheels grip (MujocoParams::default_step): 1.23 ms on the shipped robot.
@@ -171,7 +175,7 @@ struct MujocoParams {
                          .doc = "MuJoCo's step; it must divide controller.dt",
                          .range = positive(),
                          .default_text = "2/3 of the wheel servo's time constant I / servo_gain on "
-                                         "a gripping wheel, at most 0.0025 s; below 1.5 times "
+                                         "a gripping wheel, at most 0.0025 s; below 1.7 times "
                                          "the wheels' grip limit in physics.friction, 3/4 of a "
                                          "sliding wheel's servo stability limit 2 I / "
                                          "servo_gain; then the largest step below that "
