@@ -114,13 +114,18 @@ TemplateValues grip_values(const ReportContext& ctx) {
   const double load = static_drive_wheel_load(robot, s.physics.gravity);
   const double radius = robot.drive.wheel_radius;
   const double grip_limit = wheels_grip_limit(s);
-  // MuJoCo's default step where a wheel may slide (scenario/load.cpp), as a scenario far
-  // below the grip limit shows it.
-  const double sliding_step =
-      std::get<MujocoParams>(
-          load_scenario(ctx.scenarios / "mixed.yaml", {{"physics.friction", "0.01"}}).plants)
-          .timestep;
+  // MuJoCo's default steps where a wheel may slide and where the wheels grip
+  // (scenario/load.cpp), as scenarios far below and far above the grip limit show them.
+  const auto mujoco_step = [&](const char* friction) {
+    return std::get<MujocoParams>(
+               load_scenario(ctx.scenarios / "mixed.yaml", {{"physics.friction", friction}}).plants)
+        .timestep;
+  };
+  const double sliding_step = mujoco_step("0.01");
+  const double gripping_step = mujoco_step("100");
   return {{"sliding_mujoco_step_ms", format_number(1e3 * sliding_step)},
+          {"gripping_mujoco_step_ms", format_significant(1e3 * gripping_step, 3)},
+          {"sliding_margin", format_number(kSlidingFrictionMargin)},
           {"wheel_load_n", format_number(std::round(10 * load) / 10)},
           {"wheel_radius_m", format_number(radius)},
           {"wheel_effort_nm", format_number(drive_wheel_effort(s))},
