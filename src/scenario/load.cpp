@@ -470,6 +470,28 @@ void check_name_and_pose(YamlFields& top, const Scenario& scenario) {
   }
 }
 
+// The DC line needs both of its ends, and the rolling resistance each drive wheel's load.
+void check_motor(YamlFields& top, const Scenario& scenario) {
+  const MotorParams& motor = scenario.physics.motor;
+  if (motor.stall_torque.has_value() != motor.no_load_speed.has_value()) {
+    top.fail("physics", std::string("physics.motor.") +
+                            (motor.stall_torque ? "stall_torque" : "no_load_speed") +
+                            " needs physics.motor." +
+                            (motor.stall_torque ? "no_load_speed" : "stall_torque") +
+                            ": the DC motor's torque-speed line takes both");
+  }
+  if (motor.rolling_resistance > 0.0 && scenario.model) {
+    try {
+      static_wheel_load(*scenario.model, scenario.physics.gravity,
+                        scenario.model->drive.left_joint);
+    } catch (const std::logic_error& e) {
+      top.fail("physics", std::string("physics.motor.rolling_resistance needs each drive "
+                                      "wheel's load at rest, and there is none: ") +
+                              e.what());
+    }
+  }
+}
+
 // The checks that span several keys, once every key has been read.
 void check_whole_scenario(YamlFields& top, const Scenario& scenario, const StopToken& stop) {
   // Step counts are worked out in floating point and bounded before any becomes an integer,
@@ -490,6 +512,7 @@ void check_whole_scenario(YamlFields& top, const Scenario& scenario, const StopT
   if (scenario.render.enabled) check_render_work(top, scenario);
   check_reference(top, scenario, stop);
   check_physics_steps(top, scenario);
+  check_motor(top, scenario);
 }
 
 }  // namespace

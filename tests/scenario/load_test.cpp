@@ -357,6 +357,21 @@ TEST(LoadScenario, DefaultEngineStepsFitTheControllerPeriod) {
       0.05 / std::ceil(0.05 / (kMujocoGrippingStep / 2.0)));
 }
 
+// A DC motor's line needs both its ends: one alone would be silently no line at all.
+TEST(LoadScenario, AHalfGivenDcMotorIsRefusedWithTheMissingKey) {
+  EXPECT_EQ(scenario_error(kValid, {{"physics.motor.stall_torque", "0.5"}}),
+            "x.yaml: physics: physics.motor.stall_torque needs physics.motor.no_load_speed: the "
+            "DC motor's torque-speed line takes both");
+  EXPECT_EQ(scenario_error(kValid, {{"physics.motor.no_load_speed", "8"}}),
+            "x.yaml: physics: physics.motor.no_load_speed needs physics.motor.stall_torque: the "
+            "DC motor's torque-speed line takes both");
+  const Scenario both =
+      parse(kValid, {{"physics.motor.stall_torque", "0.5"}, {"physics.motor.no_load_speed", "8"}});
+  EXPECT_TRUE(both.physics.motor.dc_motor());
+  // The servo gain that follows the robot is written into the scenario: 15 on the shipped one.
+  EXPECT_EQ(both.physics.motor.servo_gain, 15.0);
+}
+
 TEST(LoadScenario, AnEngineStepTheScenarioGivesIsCheckedNotChanged) {
   EXPECT_EQ(scenario_error(kValid, {{"controller.dt", "0.01"}, {"physics.dt", "0.004"}}),
             "x.yaml: physics: physics.dt (0.004 s) must divide controller.dt (0.01 s) a "
