@@ -74,10 +74,10 @@ std::string motor_line(const nlohmann::json& motor) {
     line += "; DC line " + figure(motor["stall_torque"], " N m") + " at stall, " +
             figure(motor["no_load_speed"], " rad/s") + " at no load";
   }
-  if (motor["reflected_inertia"].get<double>() > 0.0) {
+  if (motor["reflected_inertia"].is_number() && motor["reflected_inertia"].get<double>() > 0.0) {
     line += "; rotor " + figure(motor["reflected_inertia"], " kg m^2") + " at the wheel";
   }
-  if (motor["rolling_resistance"].get<double>() > 0.0) {
+  if (motor["rolling_resistance"].is_number() && motor["rolling_resistance"].get<double>() > 0.0) {
     line += "; rolling resistance " + figure(motor["rolling_resistance"], "");
   }
   return line + "\n";

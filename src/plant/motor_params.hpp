@@ -41,7 +41,8 @@ struct MotorParams {
 
   bool dc_motor() const { return stall_torque.has_value() && no_load_speed.has_value(); }
 
-  /// [kg m^2], the rotor's inertia as the wheel feels it.
+  /// [kg m^2], the rotor's inertia as the wheel feels it (the scenario loader refuses one that
+  /// is not finite).
   double reflected_inertia() const { return rotor_inertia * gear_ratio * gear_ratio; }
 
   template <class S, class V>
@@ -97,10 +98,12 @@ struct MotorLaw {
   double friction_torque = 0.0;             // [N m], the rolling resistance at this wheel
   double reflected_inertia = 0.0;           // [kg m^2], the rotor's, at the wheel
 
+  bool dc_motor() const { return stall_torque.has_value() && no_load_speed.has_value(); }
+
   /// The torques the motor can give at joint speed `speed` [rad/s].
   TorqueRange range(double speed) const {
     TorqueRange r{-effort, effort};
-    if (stall_torque && no_load_speed) {
+    if (dc_motor()) {
       const double back_emf = speed / *no_load_speed;  // share of the supply voltage
       r.upper = std::clamp(*stall_torque * (1.0 - back_emf), -effort, effort);
       r.lower = std::clamp(-*stall_torque * (1.0 + back_emf), -effort, effort);

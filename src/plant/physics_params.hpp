@@ -191,6 +191,13 @@ inline MotorLaw motor_law(const RobotDescription& robot, std::size_t joint,
   return law;
 }
 
+/// The motor laws of `robot`'s left and right drive wheels, in that order (Wheel's).
+inline std::array<MotorLaw, 2> motor_laws(const RobotDescription& robot,
+                                          const PhysicsParams& physics) {
+  return {motor_law(robot, robot.drive.left_joint, physics),
+          motor_law(robot, robot.drive.right_joint, physics)};
+}
+
 /// The most physics steps (settling included) one run of a physics plant may take: the
 /// longest scenario (1,000,000 controller steps of 0.05 s) at a 1 ms physics step, the finest
 /// step this project measures with (the default 1/240 s needs a quarter of it); about 15

@@ -480,6 +480,11 @@ void check_motor(YamlFields& top, const Scenario& scenario) {
                             (motor.stall_torque ? "no_load_speed" : "stall_torque") +
                             ": the DC motor's torque-speed line takes both");
   }
+  if (!std::isfinite(motor.reflected_inertia())) {
+    top.fail("physics",
+             "physics.motor.rotor_inertia x gear_ratio^2, the rotor's inertia at the "
+             "wheel, is not a finite number");
+  }
   if (motor.rolling_resistance > 0.0 && scenario.model) {
     try {
       static_wheel_load(*scenario.model, scenario.physics.gravity,

@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/format.hpp"
 #include "experiment/run.hpp"
+#include "plant/mujoco/mujoco_params.hpp"
 #include "plant/open_loop.hpp"
 #include "scenario/load.hpp"
 #include "test_support.hpp"
@@ -39,15 +41,18 @@ struct StraightStart {
 };
 
 // Both wheels commanded to `target` [rad/s] from rest, for `duration` [s], with `motor` keys,
-// at each engine's default step divided by `refinement`.
+// at each engine's default step (for this robot and motor) divided by `refinement`.
 StraightStart straight_start(const std::string& engine, double target, double duration,
                              std::vector<Override> motor, int refinement) {
+  const std::filesystem::path line = test::source_dir() / "scenarios/line.yaml";
   motor.push_back({"duration", "5"});
   if (refinement > 1) {
-    motor.push_back({"physics.dt", format_number(1.0 / (240.0 * refinement))});
-    motor.push_back({"mujoco.timestep", format_number(0.0025 / refinement)});
+    const Scenario defaults = load_scenario(line, motor);
+    const double mujoco_step = std::get<MujocoParams>(defaults.plants).timestep;
+    motor.push_back({"physics.dt", format_number(defaults.physics.dt / refinement)});
+    motor.push_back({"mujoco.timestep", format_number(mujoco_step / refinement)});
   }
-  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/line.yaml", motor);
+  const Scenario scenario = load_scenario(line, motor);
   const auto plant = make_plant(engine, scenario);
   plant->reset({0.0, 0.0, 0.0});
   const std::vector<Pose2> poses = test::drive(*plant, {target, target}, duration);
@@ -74,7 +79,7 @@ double worst_gap(const StraightStart& run, double top, double lag) {
   return worst;
 }
 
-class MotorLaw : public testing::TestWithParam<const char*> {
+class MotorLawOnEachEngine : public testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
     if (std::string(GetParam()) == "bullet") {
@@ -87,11 +92,11 @@ class MotorLaw : public testing::TestWithParam<const char*> {
 
 // A weak servo (0.05 N m s/rad) never reaches the 1 N m limit on a 5 rad/s step (it asks at
 // most 0.25 N m), so 2 tau / r = M_eff v' with tau = k (target - v / r) gives v = r target
-// (1 - exp(-t / T)), T = M_eff r^2 / (2 k) = 0.56 s. A rigid velocity constraint (Bullet's own
-// motor) would be at 0.5 m/s within one step. Over 3 s (1.2 m) the engines stay within 2 mm of
-// the closed form at their default steps and 0.2 mm at a tenth of them: the gap is the steps'
-// (measured 2026-12-24: Bullet 0.38 and 0.038 mm, MuJoCo 1.2 and 0.11 mm).
-TEST_P(MotorLaw, AServoBelowItsLimitClosesItsSpeedErrorAtItsTimeConstant) {
+// (1 - exp(-t / T)), T = M_eff r^2 / (2 k) = 0.56 s. A rigid velocity constraint with the
+// 1 N m limit (Bullet's own motor) would be at 0.5 m/s within 0.14 s. Over 3 s (1.2 m) the engines
+// stay within 2 mm of the closed form at their default steps and 0.2 mm at a tenth of them: the gap
+// is the steps' (measured 2026-12-24: Bullet 0.38 and 0.038 mm, MuJoCo 1.2 and 0.11 mm).
+TEST_P(MotorLawOnEachEngine, AServoBelowItsLimitClosesItsSpeedErrorAtItsTimeConstant) {
   const double gain = 0.05;  // [N m s/rad]
   const double lag = effective_mass(0.0) * kWheelRadius * kWheelRadius / (2.0 * gain);  // [s]
   for (const auto& [refinement, tolerance] : {std::pair{1, 2e-3}, std::pair{10, 2e-4}}) {
@@ -109,10 +114,11 @@ TEST_P(MotorLaw, AServoBelowItsLimitClosesItsSpeedErrorAtItsTimeConstant) {
 // tau_s (1 - w / w_0) - tau_rr. With w = v / r that is first order again: v rises to
 // r w_0 (1 - tau_rr / tau_s) = 0.743 m/s with T = M_eff r^2 w_0 / (2 tau_s) = 0.59 s. Over 4 s
 // (2.5 m) both engines stay within 5 mm of it at their default steps and 0.5 mm at a tenth of
-// them (measured 2026-12-24: Bullet 3.1 and 0.31 mm, MuJoCo 1.8 and 0.17 mm). A motor without
-// the line would run to 3 m/s, one without the rotor would be 0.06 m ahead after 1 s, one
-// without the resistance 0.2 m ahead after 4 s.
-TEST_P(MotorLaw, ADcMotorAcceleratesAlongItsTorqueSpeedLine) {
+// them (measured 2026-12-24: Bullet 3.1 and 0.31 mm, MuJoCo 0.95 and 0.081 mm; MuJoCo's
+// default step is 1.32 ms here, the rotor's inertia raising the default servo gain to 18.4). A
+// motor without the line would run to 3 m/s, one without the rotor would be 0.06 m ahead after
+// 1 s, one without the resistance 0.2 m ahead after 4 s.
+TEST_P(MotorLawOnEachEngine, ADcMotorAcceleratesAlongItsTorqueSpeedLine) {
   const double stall = 0.5;                                                // [N m]
   const double no_load = 8.0;                                              // [rad/s]
   const double reflected = 1e-5 * 30.0 * 30.0;                             // [kg m^2]
@@ -133,7 +139,7 @@ TEST_P(MotorLaw, ADcMotorAcceleratesAlongItsTorqueSpeedLine) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, MotorLaw, testing::Values("bullet", "mujoco"));
+INSTANTIATE_TEST_SUITE_P(Engines, MotorLawOnEachEngine, testing::Values("bullet", "mujoco"));
 
 // On the paper's four Fig. 5 paths at full grip the engines, with one motor law, contacts that
 // sink microns and steps that resolve the servo, agree within 0.3 mm RMS over the whole run

@@ -368,6 +368,11 @@ TEST(LoadScenario, AHalfGivenDcMotorIsRefusedWithTheMissingKey) {
   const Scenario both =
       parse(kValid, {{"physics.motor.stall_torque", "0.5"}, {"physics.motor.no_load_speed", "8"}});
   EXPECT_TRUE(both.physics.motor.dc_motor());
+  // Each rotor key is finite, but the inertia they make at the wheel overflows.
+  EXPECT_EQ(scenario_error(kValid, {{"physics.motor.rotor_inertia", "1"},
+                                    {"physics.motor.gear_ratio", "1e200"}}),
+            "x.yaml: physics: physics.motor.rotor_inertia x gear_ratio^2, the rotor's inertia at "
+            "the wheel, is not a finite number");
   // The servo gain that follows the robot is written into the scenario: 15 on the shipped one.
   EXPECT_EQ(both.physics.motor.servo_gain, 15.0);
 }

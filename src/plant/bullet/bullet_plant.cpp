@@ -368,7 +368,8 @@ double contact_breaking_threshold(const RunawayLimits& limits, double dt) {
 // inertia about its axle. MuJoCo takes it as the joint's armature, which adds the same inertia
 // to the wheel's own turning; only the gyroscopic torque of the wheel's spin as the robot yaws
 // differs (Bullet's includes the reflected inertia, a real rotor's is gear_ratio times smaller,
-// MuJoCo's is none: under 1 % of a wheel's load on the shipped robot at 1 rad/s of yaw).
+// MuJoCo's is none). It moves J x wheel speed x yaw rate / track width of load between the
+// wheels: 0.8 % of a shipped wheel's load with a 0.009 kg m^2 rotor at 5 rad/s and 1 rad/s.
 RobotDescription with_motor_rotors(RobotDescription robot, const MotorParams& motor) {
   const double reflected = motor.reflected_inertia();
   if (reflected <= 0.0) return robot;
@@ -389,8 +390,7 @@ class BulletEngine final : public RigidBodyEngine {
   BulletEngine(const RobotDescription& robot, const PhysicsParams& physics)
       : robot_(with_motor_rotors(robot, physics.motor)),
         physics_(physics),
-        laws_{motor_law(robot, robot.drive.left_joint, physics),
-              motor_law(robot, robot.drive.right_joint, physics)} {}
+        laws_(motor_laws(robot, physics)) {}
 
   double step_size() const override { return physics_.dt; }
 

@@ -248,11 +248,6 @@ void write_actuators(MjcfWriter& w, const RobotDescription& robot,
 
 }  // namespace
 
-std::array<MotorLaw, 2> motor_laws(const RobotDescription& robot, const PhysicsParams& physics) {
-  return {motor_law(robot, robot.drive.left_joint, physics),
-          motor_law(robot, robot.drive.right_joint, physics)};
-}
-
 std::string robot_mjcf(const RobotDescription& robot, const PhysicsParams& physics,
                        const MujocoParams& mujoco) {
   BodyContext context{robot,

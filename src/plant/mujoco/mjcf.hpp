@@ -19,9 +19,6 @@ std::string xml_attribute_escape(std::string_view text);
 /// wheel, whose contacts carry a normal force only; MujocoEngine applies their Coulomb drag.
 inline constexpr int kGlidingCondim = 1;
 
-/// The motor laws of the left and the right drive wheel of `robot`.
-std::array<MotorLaw, 2> motor_laws(const RobotDescription& robot, const PhysicsParams& physics);
-
 /// The robot as MuJoCo's MJCF: the root link a free body standing at the origin, every other
 /// link a body welded (fixed joint) or hinged (revolute, continuous) to its parent as the URDF
 /// says, with the URDF's inertials and collision shapes; on each drive wheel a velocity servo by

@@ -327,7 +327,7 @@ class MujocoEngine final : public RigidBodyEngine {
   // The law's torque range at the wheel's speed at the start of the step, as the Bullet plant
   // takes it; a fixed range (no torque-speed line) stays as the MJCF wrote it.
   void set_torque_range(Motor& motor) {
-    if (!motor.law.stall_torque) return;
+    if (!motor.law.dc_motor()) return;
     motor.range = motor.law.range(data_->qvel[motor.dof]);
     mjtNum* range = model_->actuator_forcerange + 2 * static_cast<std::ptrdiff_t>(motor.actuator);
     range[0] = motor.range.lower;
