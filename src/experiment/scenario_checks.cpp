@@ -5,10 +5,13 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
+#include <type_traits>
 
 #include "control/controller_spec.hpp"
 #include "core/format.hpp"
 #include "model/static_load.hpp"
+#include "plant/motor_params.hpp"
 #include "sim/simulation.hpp"
 
 namespace wmr {
@@ -125,6 +128,35 @@ void check_drive_share(const Scenario& scenario, std::vector<std::string>& out) 
                 "the engines part, this may be why (docs/your-robot.md)");
 }
 
+// Both engines take a DC motor's torque range at the wheel speed of each step's start: the line's
+// slope (stall / no-load) acts as an explicit damping, whose step x slope / J must stay under 1
+// for the torque not to alternate from step to step (J the inertia it drives), and under 2 to
+// be stable. A sliding wheel drives only its own inertia and rotor.
+void check_dc_line(const Scenario& scenario, std::vector<std::string>& out) {
+  const MotorParams& motor = scenario.physics.motor;
+  if (!scenario.model || !motor.dc_motor()) return;
+  double step = scenario.physics.dt;  // [s], the largest engine step
+  std::apply(
+      [&](const auto&... own) {
+        const auto widen = [&](const auto& settings) {
+          using Settings = std::decay_t<decltype(settings)>;
+          if constexpr (requires { Settings::kStepKey; }) step = std::max(step, settings.step());
+        };
+        (widen(own), ...);
+      },
+      scenario.plants);
+  const double slope = *motor.stall_torque / *motor.no_load_speed;  // [N m s/rad]
+  const double sliding = step * slope / free_wheel_inertia(*scenario.model, motor);
+  const double gripping = step * slope / gripping_inertia(*scenario.model, motor);
+  if (!(sliding >= 1.0)) return;
+  out.push_back("physics.motor's DC line (slope " + format_significant(slope, 3) +
+                " N m s/rad) is taken at each " + format_significant(1e3 * step, 3) +
+                " ms step's start: step x slope / J is " + format_significant(gripping, 3) +
+                " on a gripping wheel and " + format_significant(sliding, 3) +
+                " on a sliding one, where over 1 the torque alternates from step to step and "
+                "over 2 it grows; a shorter step keeps it under 1");
+}
+
 // As in ROS, a braking, reverse or falling-jerk limit acts only beside the max_* of its family;
 // given alone it limits nothing, which a user porting a ROS configuration may not expect.
 void check_drive_limits(const Scenario& scenario, std::vector<std::string>& out) {
@@ -168,6 +200,7 @@ std::vector<std::string> scenario_warnings(const Scenario& scenario, const StopT
   check_wheel_load(scenario, out);
   check_drive_share(scenario, out);
   check_drive_limits(scenario, out);
+  check_dc_line(scenario, out);
   // What the frames cannot draw as described, said once, where frames are drawn.
   if (scenario.render.enabled && scenario.model) {
     for (const std::string& note : scenario.model->drawing_notes) out.push_back(note);

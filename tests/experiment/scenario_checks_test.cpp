@@ -70,6 +70,24 @@ TEST(ScenarioChecks, FewerThanTwentyStepsAndADegreeHeadingAreNamed) {
 }
 
 // A controller period longer than the run is an error, not a run of one step.
+// A DC line's slope acts explicitly at each step's start: on the shipped robot, whose free wheel
+// has 0.0025 kg m^2 about its axle, the test's 0.5 N m / 8 rad/s line gives 1/240 s x 0.0625 /
+// 0.0025 = 0.10 and no warning; a 5 N m / 1 rad/s line gives 8.3 (and 0.75 on a gripping wheel,
+// 0.02775 kg m^2), named with its figures. MuJoCo's steps are shorter than Bullet's here.
+TEST(ScenarioChecks, ADcLineTooSteepForTheStepIsNamed) {
+  EXPECT_TRUE(scenario_warnings(mixed({{"physics.motor.stall_torque", "0.5"},
+                                       {"physics.motor.no_load_speed", "8"}}))
+                  .empty());
+  const std::vector<std::string> steep = scenario_warnings(
+      mixed({{"physics.motor.stall_torque", "5"}, {"physics.motor.no_load_speed", "1"}}));
+  ASSERT_EQ(steep.size(), 1u);
+  EXPECT_EQ(steep[0],
+            "physics.motor's DC line (slope 5 N m s/rad) is taken at each 4.17 ms step's start: "
+            "step x slope / J is 0.751 on a gripping wheel and 8.33 on a sliding one, where over 1 "
+            "the torque alternates from step to step and over 2 it grows; a shorter step keeps it "
+            "under 1");
+}
+
 TEST(ScenarioChecks, APeriodLongerThanTheRunIsRefused) {
   try {
     mixed({{"controller.dt", "50"}});
