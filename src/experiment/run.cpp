@@ -7,6 +7,7 @@
 #include "core/text.hpp"
 #include "experiment/scenario_checks.hpp"
 #include "plant/plant_set.hpp"
+#include "plant/plant_steps.hpp"
 #include "plant/sensed_plant.hpp"
 #include "sim/physics_warnings.hpp"
 #include "sim/simulation.hpp"
@@ -133,21 +134,14 @@ struct PlantStep {
 PlantStep plant_step(const Scenario& scenario, std::string_view name) {
   PlantStep found{scenario.physics.dt, "physics.dt", scenario.physics.solver_iterations,
                   "physics.solver_iterations"};
-  std::apply(
-      [&](const auto&... own) {
-        const auto look = [&](const auto& settings) {
-          using Settings = std::decay_t<decltype(settings)>;
-          if constexpr (requires { Settings::kStepKey; }) {
-            if (Settings::kName != name) return;
-            const std::string section(Settings::kName);
-            found = {settings.step(), section + "." + std::string(Settings::kStepKey),
-                     settings.iterations_per_step(),
-                     section + "." + std::string(Settings::kIterationsKey), true};
-          }
-        };
-        (look(own), ...);
-      },
-      scenario.plants);
+  for_each_stepped_plant(scenario.plants, [&](const auto& settings) {
+    using Settings = std::decay_t<decltype(settings)>;
+    if (Settings::kName != name) return;
+    const std::string section(Settings::kName);
+    found = {settings.step(), section + "." + std::string(Settings::kStepKey),
+             settings.iterations_per_step(), section + "." + std::string(Settings::kIterationsKey),
+             true};
+  });
   return found;
 }
 
@@ -218,17 +212,9 @@ Scenario with_half_step(const Scenario& scenario, const std::string& plant) {
     halved.physics.dt = 0.5 * step.step;
     return halved;
   }
-  std::apply(
-      [&](auto&... settings) {
-        const auto halve = [&](auto& s) {
-          using Settings = std::decay_t<decltype(s)>;
-          if constexpr (requires { Settings::kStepKey; }) {
-            if (Settings::kName == plant) s.step() = 0.5 * step.step;
-          }
-        };
-        (halve(settings), ...);
-      },
-      halved.plants);
+  for_each_stepped_plant(halved.plants, [&](auto& settings) {
+    if (std::decay_t<decltype(settings)>::kName == plant) settings.step() = 0.5 * step.step;
+  });
   return halved;
 }
 

@@ -5,13 +5,12 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
-#include <tuple>
-#include <type_traits>
 
 #include "control/controller_spec.hpp"
 #include "core/format.hpp"
 #include "model/static_load.hpp"
 #include "plant/motor_params.hpp"
+#include "plant/plant_steps.hpp"
 #include "sim/simulation.hpp"
 
 namespace wmr {
@@ -136,15 +135,8 @@ void check_dc_line(const Scenario& scenario, std::vector<std::string>& out) {
   const MotorParams& motor = scenario.physics.motor;
   if (!scenario.model || !motor.dc_motor()) return;
   double step = scenario.physics.dt;  // [s], the largest engine step
-  std::apply(
-      [&](const auto&... own) {
-        const auto widen = [&](const auto& settings) {
-          using Settings = std::decay_t<decltype(settings)>;
-          if constexpr (requires { Settings::kStepKey; }) step = std::max(step, settings.step());
-        };
-        (widen(own), ...);
-      },
-      scenario.plants);
+  for_each_stepped_plant(scenario.plants,
+                         [&](const auto& settings) { step = std::max(step, settings.step()); });
   const double slope = *motor.stall_torque / *motor.no_load_speed;  // [N m s/rad]
   const double sliding = step * slope / free_wheel_inertia(*scenario.model, motor);
   const double gripping = step * slope / gripping_inertia(*scenario.model, motor);

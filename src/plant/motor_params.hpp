@@ -100,6 +100,12 @@ struct MotorLaw {
 
   bool dc_motor() const { return stall_torque.has_value() && no_load_speed.has_value(); }
 
+  /// Whether `torque` [N m] is at either end of `range`, within a part in 1e9 of the effort.
+  bool at_limit(double torque, const TorqueRange& range) const {
+    const double tolerance = 1e-9 * effort;  // [N m]
+    return torque >= range.upper - tolerance || torque <= range.lower + tolerance;
+  }
+
   /// The torques the motor can give at joint speed `speed` [rad/s].
   TorqueRange range(double speed) const {
     TorqueRange r{-effort, effort};

@@ -17,6 +17,7 @@
 #include "model/mesh_paths.hpp"
 #include "model/robot_description.hpp"
 #include "model/static_load.hpp"
+#include "plant/plant_steps.hpp"
 #include "scenario/samples_csv.hpp"
 #include "scenario/yaml_fields.hpp"
 #include "scenario/yaml_reader.hpp"
@@ -206,17 +207,10 @@ void check_physics_steps(YamlFields& top, const Scenario& scenario) {
     }
   };
   check_step("physics", "dt", scenario.physics.dt);
-  std::apply(
-      [&](const auto&... own) {
-        const auto check = [&](const auto& settings) {
-          using Settings = std::decay_t<decltype(settings)>;
-          if constexpr (requires { Settings::kStepKey; }) {
-            check_step(Settings::kName, Settings::kStepKey, settings.step());
-          }
-        };
-        (check(own), ...);
-      },
-      scenario.plants);
+  for_each_stepped_plant(scenario.plants, [&](const auto& settings) {
+    using Settings = std::decay_t<decltype(settings)>;
+    check_step(Settings::kName, Settings::kStepKey, settings.step());
+  });
 }
 
 // Each cap of the frames holds alone, but their product is the work: bound it up front.

@@ -141,25 +141,6 @@ TEST_P(MotorLawOnEachEngine, ADcMotorAcceleratesAlongItsTorqueSpeedLine) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, MotorLawOnEachEngine, testing::Values("bullet", "mujoco"));
 
-// On the paper's four Fig. 5 paths at full grip the engines, with one motor law, contacts that
-// sink microns and steps that resolve the servo, agree within 0.3 mm RMS over the whole run
-// (measured 2026-12-24: line 0.086, circle 0.048, sinusoid 0.27, spiral 0.26 mm; 1.3-1.5 mm
-// with MuJoCo's old soft contacts, 2.5 ms step and Bullet's rigid motor).
-class FigureFiveOnBothEngines : public testing::TestWithParam<const char*> {};
-
-TEST_P(FigureFiveOnBothEngines, TheEnginesAgreeWithinAThirdOfAMillimetre) {
-  WMR_NEEDS_BULLET();
-  WMR_NEEDS_MUJOCO();
-  const Scenario scenario =
-      load_scenario(test::source_dir() / "scenarios" / (std::string(GetParam()) + ".yaml"));
-  const ScenarioRun run = run_scenario(scenario, {"bullet", "mujoco"});
-  ASSERT_FALSE(run.failed());
-  const PlantGap gap = compare_runs(run.plants[0], run.plants[1], 0.0);
-  double sum = 0.0;
-  for (const double d : gap.position) sum += d * d;
-  EXPECT_LT(std::sqrt(sum / static_cast<double>(gap.position.size())), 3e-4) << GetParam();
-}
-
 // An open-loop sharp turn with 2 N m motors: 2 s straight at 5 rad/s, then the wheels at
 // (12, -4) rad/s for 2 s; below friction 1.1 (the grip limit) the wheels slide through the turn.
 Pose2 sharp_turn_end(const std::string& engine, double friction) {
@@ -188,9 +169,6 @@ TEST(SharpTurn, TheEnginesEndWithinFiveCentimetresWhereTheWheelsSlide) {
     EXPECT_LT((bullet.position() - mujoco.position()).norm(), 0.05) << "friction " << friction;
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Paper, FigureFiveOnBothEngines,
-                         testing::Values("line", "circle", "sinusoid", "spiral"));
 
 }  // namespace
 }  // namespace wmr

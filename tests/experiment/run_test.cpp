@@ -357,6 +357,10 @@ TEST(MotorLagRun, OnlyTheKinematicPlantLagsAndTheLagCostsTracking) {
 // integrators): where they agree, their shared gap to the ideal robot is physics. On the
 // paper's Fig. 5 paths and the mixed one they stay within 5 mm RMS of each other after the
 // transient (measured 2026-12-24: 1.2 mm on the mixed path, 0.3 mm or less on the smooth ones).
+// On the four Fig. 5 paths at full grip, with one motor law, contacts that sink microns and
+// steps that resolve the servo, they agree within 0.3 mm RMS over the whole run (measured
+// 2026-12-24: line 0.086, circle 0.048, sinusoid 0.27, spiral 0.26 mm; 1.3-1.5 mm with
+// MuJoCo's old soft contacts, 2.5 ms step and Bullet's rigid motor).
 class EnginesAgree : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EnginesAgree, BulletAndMujocoWithinFiveMillimetresAfterTheTransient) {
@@ -369,11 +373,17 @@ TEST_P(EnginesAgree, BulletAndMujocoWithinFiveMillimetresAfterTheTransient) {
   const PlantGap* gap = run.gap_between("bullet", "mujoco");
   ASSERT_NE(gap, nullptr);
   double rms_settled = -1.0;
+  double rms = -1.0;
   for (const MetricField& f : gap->fields()) {
     if (f.name == "rms_position_gap_settled") rms_settled = f.value;
+    if (f.name == "rms_position_gap") rms = f.value;
   }
   EXPECT_GE(rms_settled, 0.0);
   EXPECT_LT(rms_settled, 0.005);
+  if (std::string(GetParam()) != "mixed") {
+    EXPECT_GE(rms, 0.0);
+    EXPECT_LT(rms, 3e-4) << GetParam() << ", over the whole run";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperPaths, EnginesAgree,

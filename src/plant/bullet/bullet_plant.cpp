@@ -418,10 +418,8 @@ class BulletEngine final : public RigidBodyEngine {
   MotorStep motor_step(Wheel wheel) const override {
     const World::Motor& m = world_->motors[static_cast<std::size_t>(wheel)];
     const double impulse = m.motor->getAppliedImpulse(0);
-    // Within a part in 1e9 of the effort's impulse of either limit.
-    const double tolerance = 1e-9 * laws_[static_cast<std::size_t>(wheel)].effort * physics_.dt;
-    return {impulse, impulse >= m.motor->upper_impulse() - tolerance ||
-                         impulse <= m.motor->lower_impulse() + tolerance};
+    return {impulse, laws_[static_cast<std::size_t>(wheel)].at_limit(impulse / physics_.dt,
+                                                                     m.motor->range())};
   }
 
   // joints[j] has links[j + 1] as its child, Bullet's link j.

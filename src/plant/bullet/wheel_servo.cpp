@@ -7,11 +7,7 @@ WheelServo::WheelServo(btMultiBody* body, int link, const MotorLaw& law, double 
   set_speed(0.0);
 }
 
-void WheelServo::set_speed(double joint_speed) {
-  const TorqueRange range = law_.range(joint_speed);
-  lower_impulse_ = range.lower * step_;
-  upper_impulse_ = range.upper * step_;
-}
+void WheelServo::set_speed(double joint_speed) { range_ = law_.range(joint_speed); }
 
 void WheelServo::createConstraintRows(btMultiBodyConstraintArray& rows,
                                       btMultiBodyJacobianData& data,
@@ -30,8 +26,9 @@ void WheelServo::createConstraintRows(btMultiBodyConstraintArray& rows,
     row.m_jacDiagABInv = soft;
     row.m_rhs = speed_error * soft;
     row.m_cfm = compliance * soft;
-    row.m_lowerLimit = lower_impulse_;
-    row.m_upperLimit = upper_impulse_;
+    // The impulse limits are per step: torque times the step.
+    row.m_lowerLimit = range_.lower * step_;
+    row.m_upperLimit = range_.upper * step_;
   }
 }
 

@@ -22,9 +22,8 @@ class WheelServo final : public btMultiBodyJointMotor {
 
   /// The torque range for the next step, from the wheel's joint speed [rad/s] now.
   void set_speed(double joint_speed);
-  /// The impulse limits [N m s] of the last step.
-  double lower_impulse() const { return lower_impulse_; }
-  double upper_impulse() const { return upper_impulse_; }
+  /// The torque range [N m] of the last step.
+  const TorqueRange& range() const { return range_; }
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
@@ -32,8 +31,7 @@ class WheelServo final : public btMultiBodyJointMotor {
  private:
   MotorLaw law_;
   double step_;  // [s]
-  double lower_impulse_ = 0.0;
-  double upper_impulse_ = 0.0;
+  TorqueRange range_;
 };
 
 }  // namespace wmr

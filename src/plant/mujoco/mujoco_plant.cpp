@@ -233,9 +233,7 @@ class MujocoEngine final : public RigidBodyEngine {
     const Motor& motor = motors_[static_cast<std::size_t>(wheel)];
     // The torque this step applied: computed from the state it started from, clamped.
     const double torque = data_->actuator_force[motor.actuator];
-    const double tolerance = 1e-9 * motor.law.effort;  // [N m]
-    return {torque * timestep_,
-            torque >= motor.range.upper - tolerance || torque <= motor.range.lower + tolerance};
+    return {torque * timestep_, motor.law.at_limit(torque, motor.range)};
   }
 
   double joint_position(std::size_t joint) const override {
