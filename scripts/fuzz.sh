@@ -36,6 +36,8 @@ fi
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/wmr_fuzz.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
+# intercept_tls_get_addr=0: docs/hardening.md#sanitizers-and-fuzzing (LeakSanitizer's own crash).
+export ASAN_OPTIONS="intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1"
 # Each target is one single-threaded process: they run side by side, and report in order.
