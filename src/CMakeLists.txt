@@ -170,7 +170,8 @@ endif()
 # The paper's analysis, above the runs (src/paper/): the held step's linearisation, the claims'
 # verdicts, the stability limit, the region of attraction, the grid search and the reports'
 # templates.
-add_library(wmr_paper STATIC paper/sampled_data.cpp paper/claims.cpp paper/stability_limit.cpp
+add_library(wmr_paper STATIC paper/sampled_data.cpp paper/delayed_loop.cpp paper/claims.cpp
+                             paper/stability_limit.cpp
                              paper/attraction.cpp paper/tuning.cpp paper/template_text.cpp)
 target_link_libraries(wmr_paper PUBLIC wmr_experiment PRIVATE wmr_warnings)
 

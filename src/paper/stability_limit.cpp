@@ -6,6 +6,7 @@
 #include "core/angles.hpp"
 #include "experiment/run.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
+#include "plant/sensed_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
 #include "trajectory/mixed.hpp"
@@ -65,8 +66,9 @@ StabilityReading read_stability(const RunLog& log, double from) {
 
 StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unstable_at,
                                         double stable, double unstable, double tolerance,
-                                        int max_iterations, const StopToken& stop) {
-  StabilityBracket bracket{stable, unstable, 0, false};
+                                        int max_iterations, const StopToken& stop,
+                                        int interior_checks) {
+  StabilityBracket bracket{stable, unstable, 0, false, false};
   stop.throw_if_stopped();
   if (unstable_at(stable)) return bracket;
   stop.throw_if_stopped();
@@ -79,20 +81,50 @@ StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unsta
     (unstable_at(middle) ? bracket.unstable : bracket.stable) = middle;
     ++bracket.iterations;
   }
+  bracket.monotone = true;
+  for (int i = 1; i <= interior_checks && bracket.monotone; ++i) {
+    const double share = static_cast<double>(i) / (interior_checks + 1);
+    stop.throw_if_stopped();
+    bracket.monotone = !unstable_at(stable + share * (bracket.stable - stable));
+    stop.throw_if_stopped();
+    bracket.monotone =
+        bracket.monotone && unstable_at(bracket.unstable + share * (unstable - bracket.unstable));
+  }
   return bracket;
 }
 
 RunLog straight_carrot_run(const CarrotIolParams& params,
-                           const std::optional<double>& max_wheel_speed, double speed, double dt,
-                           double duration, double e_l0, double e_theta0, const StopToken& stop) {
+                           const std::optional<double>& max_wheel_speed,
+                           const StraightCarrot& setting, const StopToken& stop) {
   const DiffDriveGeometry geometry{0.1, 0.3};  // the paper's robot; the map does not depend on it
   CarrotIolController controller(params);
-  KinematicPlant plant(geometry);
-  const LineTrajectory carrot({{0.0, 0.0}, {speed, 0.0}});
-  // R at (-rho - e_l0, 0) sees the carrot straight ahead at bearing 0; its heading -e_theta0
-  // makes the heading error e_theta0.
-  return simulate(carrot, controller, {geometry, params.rho, max_wheel_speed, {}}, plant,
-                  {-params.rho - e_l0, 0.0, -e_theta0}, {duration, dt}, false, stop);
+  std::unique_ptr<Plant> plant = std::make_unique<KinematicPlant>(geometry);
+  if (setting.latency > 0) {
+    SensorParams sensors;
+    sensors.latency = setting.latency;
+    plant = std::make_unique<SensedPlant>(std::move(plant), sensors, geometry, false);
+  }
+  const LineTrajectory carrot({{0.0, 0.0}, {setting.speed, 0.0}});
+  // R on the x axis behind the carrot sees it straight ahead at bearing 0; its heading
+  // -e_theta0 makes the heading error e_theta0.
+  const double behind = params.rho - setting.speed * setting.latency * setting.dt + setting.e_l0;
+  return simulate(carrot, controller, {geometry, params.rho, max_wheel_speed, {}}, *plant,
+                  {-behind, 0.0, -setting.e_theta0}, {setting.duration, setting.dt}, false, stop);
+}
+
+StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
+                                       const std::optional<double>& max_wheel_speed,
+                                       const StraightCarrot& setting, double tolerance,
+                                       const StopToken& stop) {
+  constexpr int kInteriorChecks = 8;
+  return bisect_stability_limit(
+      [&](double k_theta) {
+        CarrotIolParams gains = params;
+        gains.k_theta = k_theta;
+        const RunLog log = straight_carrot_run(gains, max_wheel_speed, setting, stop);
+        return read_stability(log, setting.duration / 3.0).unstable();
+      },
+      -0.5, -2.5 / setting.dt, tolerance, kMaxBisections, stop, kInteriorChecks);
 }
 
 double mean_corner_peak(const Scenario& mixed, double dt, double window, const StopToken& stop) {
@@ -171,8 +203,8 @@ LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
         params.k_l = k_l;
         constexpr double kDuration = 6.0;     // [s]: 60 steps at dt = 0.1 s, 240 at 0.025 s
         constexpr double kStartError = 1e-3;  // [m]
-        const RunLog log = straight_carrot_run(params, mixed.controller.max_wheel_speed, speed, dt,
-                                               kDuration, kStartError, 0.0, stop);
+        const RunLog log = straight_carrot_run(params, mixed.controller.max_wheel_speed,
+                                               {speed, dt, kDuration, kStartError, 0.0}, stop);
         return read_stability(log, kDuration / 3.0).unstable();
       },
       -0.1, past_resting_limit, kTolerance, kMaxBisections, stop);

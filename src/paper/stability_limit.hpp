@@ -48,25 +48,46 @@ struct StabilityBracket {
   double stable = 0.0;
   double unstable = 0.0;
   int iterations = 0;
-  bool valid = false;  // the starting ends were stable and unstable as given
+  bool valid = false;     // the starting ends were stable and unstable as given
+  bool monotone = false;  // every checked gain inside the ends read as its side of the bracket
   double midpoint() const { return 0.5 * (stable + unstable); }
 };
 
 /// Bisects between a stable and an unstable k_theta until they are `tolerance` apart, at most
-/// `max_iterations` times; `unstable_at(k)` runs and judges one gain. Checks `stop` before each
-/// run (Interrupted).
+/// `max_iterations` times; `unstable_at(k)` runs and judges one gain. A bisection finds a
+/// boundary only if the verdict changes once: with `interior_checks` > 0 it then judges that
+/// many evenly spaced gains between the stable start and the bracket (each must be stable)
+/// and as many between the bracket and the unstable start (each must be unstable), and says
+/// in `monotone` whether they all were. Checks `stop` before each run (Interrupted).
 StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unstable_at,
                                         double stable, double unstable, double tolerance,
-                                        int max_iterations, const StopToken& stop = {});
+                                        int max_iterations, const StopToken& stop = {},
+                                        int interior_checks = 0);
 
 /// A straight carrot moving east at `speed` [m/s] from the origin, R at the pulled equilibrium
-/// (trailing at d = rho, aligned) but for a distance error `e_l0` [m] and a heading error
-/// `e_theta0` [rad]: the linearised map's own setting, on the kinematic plant, with the wheel
-/// limit `max_wheel_speed` [rad/s] when there is one.
+/// (trailing it, aligned: at the distance rho that the controller measures, which with a
+/// feedback latency of n samples puts R at rho - V n dt, paper/delayed_loop.hpp) but for a
+/// distance error `e_l0` [m] and a heading error `e_theta0` [rad]: the linearised map's own
+/// setting, on the kinematic plant.
+struct StraightCarrot {
+  double speed = 0.0;     // [m/s]
+  double dt = 0.0;        // [s]
+  double duration = 0.0;  // [s]
+  double e_l0 = 0.0;      // [m]
+  double e_theta0 = 0.0;  // [rad]
+  int latency = 0;        // [controller samples] of the pose fed back (sensors.latency)
+};
 RunLog straight_carrot_run(const CarrotIolParams& params,
-                           const std::optional<double>& max_wheel_speed, double speed, double dt,
-                           double duration, double e_l0, double e_theta0,
-                           const StopToken& stop = {});
+                           const std::optional<double>& max_wheel_speed,
+                           const StraightCarrot& setting, const StopToken& stop = {});
+
+/// The k_theta limit of the straight carrot `setting` (its gain is the bisected one; the
+/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -2.5/dt, each run
+/// read from a third of its duration on (read_stability), with 8 interior checks per side.
+StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
+                                       const std::optional<double>& max_wheel_speed,
+                                       const StraightCarrot& setting, double tolerance,
+                                       const StopToken& stop = {});
 
 /// The mean of the largest |e_theta| [rad] over the first `window` [s] after each corner of a
 /// mixed-trajectory scenario, on the kinematic plant at controller period dt.

@@ -1,12 +1,14 @@
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/format.hpp"
+#include "paper/delayed_loop.hpp"
 #include "paper/report/report.hpp"
+#include "paper/stability_limit.hpp"
+#include "trajectory/trajectory.hpp"
 
 namespace wmr::reproduce {
 
@@ -22,47 +24,50 @@ const std::vector<std::string> kQuoted{"none",         "latency_1",   "latency_2
 constexpr double kMovedFraction = 0.05;
 
 // One sensor setting of the table: its overrides of mixed.yaml and the heading loop's analytic
-// stability bound at rest [1/s].
+// limit [1/s] at the pulled equilibrium (NaN where the linearisation has none to give).
 struct SensorSetting {
   std::string key;  // names its placeholders: robustness_limit_<key>, robustness_rms_<key>
   std::string label;
   std::vector<Override> overrides;
-  double analytic_bound = 0.0;
+  double analytic_limit = 0.0;
 };
 
-// The heading loop at rest with a latency of n samples, e[k+1] = e[k] + k_theta dt e[k-n], is
-// stable iff k_theta dt > -2 sin(pi / (4 n + 2)) (Jury's test; tests/plant/sensed_plant_test).
-// `dt` [s] is the controller period.
-double latency_bound(int samples, double dt) {
-  return -2.0 * std::sin(std::numbers::pi / (4.0 * samples + 2.0)) / dt;
+// The loop the mixed path settles to: its carrot speed [m/s], rho [m] and period [s].
+struct PulledLoop {
+  double speed = 0.0, rho = 0.0, dt = 0.0;
+  // P_n's limit (paper/delayed_loop.hpp) with `samples` of latency and the turn ratio g.
+  double limit(int samples, double turn_ratio = 1.0) const {
+    return delayed_k_theta_limit(samples, speed, rho, dt, turn_ratio).k_theta;
+  }
+};
+
+// A controller that believes the track width b' turns the true robot b'/b as fast as it means
+// to (both its feedforward and its feedback), which is P_n's turn ratio when the true pose is
+// fed back. A wrong r also makes it drive at r/r' of its command, which moves the equilibrium
+// to D = rho + V (1 - r'/r) / k_l (0 or 2 rho here) and changes one feedforward term: no limit
+// of this linearisation. Odometry with the same belief undoes either: it reports the motion the
+// controller asked for.
+double miscalibrated_limit(const PulledLoop& loop, bool radius, double scale, bool odometry) {
+  if (odometry) return loop.limit(0);
+  return radius ? std::nan("") : loop.limit(0, scale);
 }
 
-// A controller that believes r' and b' commands the true robot to turn (r / r') (b' / b) as
-// fast as it means to, which scales its k_theta by that factor when the true pose is fed back;
-// odometry with the same belief undoes it.
-double miscalibrated_bound(double radius_scale, double width_scale, bool odometry, double dt) {
-  return odometry ? latency_bound(0, dt) : latency_bound(0, dt) * radius_scale / width_scale;
-}
-
-std::vector<SensorSetting> sensor_settings(double dt) {
+std::vector<SensorSetting> sensor_settings(const PulledLoop& loop) {
   const Override odometry{"physics.feedback", "odometry"};
   std::vector<SensorSetting> settings{
-      {"none", "none (the true pose)", {}, latency_bound(0, dt)},
-      {"latency_1", "latency 1 sample", {{"sensors.latency", "1"}}, latency_bound(1, dt)},
-      {"latency_2", "latency 2 samples", {{"sensors.latency", "2"}}, latency_bound(2, dt)},
-      {"odometry", "odometry, ideal encoders", {odometry}, latency_bound(0, dt)},
+      {"none", "none (the true pose)", {}, loop.limit(0)},
+      {"latency_1", "latency 1 sample", {{"sensors.latency", "1"}}, loop.limit(1)},
+      {"latency_2", "latency 2 samples", {{"sensors.latency", "2"}}, loop.limit(2)},
+      {"odometry", "odometry, ideal encoders", {odometry}, loop.limit(0)},
       {"ticks_1024",
        "encoders 1024 ticks/rev",
        {{"sensors.encoder_resolution", "1024"}},
-       latency_bound(0, dt)},
+       loop.limit(0)},
       {"ticks_4096",
        "encoders 4096 ticks/rev",
        {{"sensors.encoder_resolution", "4096"}},
-       latency_bound(0, dt)},
-      {"noise",
-       "encoder noise 0.003 rad",
-       {{"sensors.encoder_noise", "0.003"}},
-       latency_bound(0, dt)},
+       loop.limit(0)},
+      {"noise", "encoder noise 0.003 rad", {{"sensors.encoder_noise", "0.003"}}, loop.limit(0)},
   };
   for (const bool with_odometry : {false, true}) {
     for (const auto& [key, name] :
@@ -71,13 +76,11 @@ std::vector<SensorSetting> sensor_settings(double dt) {
         std::vector<Override> o{{std::string("robot.calibration.") + key, format_number(scale)}};
         if (with_odometry) o.push_back(odometry);
         const bool radius = std::string(key) == "wheel_radius_scale";
-        settings.push_back(
-            {std::string(name) + (scale > 1.0 ? "_plus" : "_minus") +
-                 (with_odometry ? "_odometry" : "_true"),
-             std::string(name) + (scale > 1.0 ? " +2 %" : " -2 %") +
-                 (with_odometry ? ", odometry" : ", true pose"),
-             std::move(o),
-             miscalibrated_bound(radius ? scale : 1.0, radius ? 1.0 : scale, with_odometry, dt)});
+        settings.push_back({std::string(name) + (scale > 1.0 ? "_plus" : "_minus") +
+                                (with_odometry ? "_odometry" : "_true"),
+                            std::string(name) + (scale > 1.0 ? " +2 %" : " -2 %") +
+                                (with_odometry ? ", odometry" : ", true pose"),
+                            std::move(o), miscalibrated_limit(loop, radius, scale, with_odometry)});
       }
     }
   }
@@ -117,26 +120,24 @@ constexpr double kMostStable = -2.0;    // [1/s], Fig. 5's gain, far inside ever
 constexpr double kLeastStable = -80.0;  // [1/s], twice the ideal loop's bound at dt = 0.05 s
 constexpr double kResolution = 0.1;     // [1/s]
 constexpr int kMaxBisections = 12;      // (78 / 0.1) < 2^10
+constexpr int kInteriorChecks = 8;      // gains judged on each side of the bracket
 
-// The most negative stable k_theta on the kinematic plant, found by bisection to kResolution,
-// as text: "< -80" when the whole range is stable, "> -2" when none of it is.
+// The most negative k_theta that passes stable_at on the kinematic plant, found by bisection to
+// kResolution, as text: "< -80" when the whole range passes, "> -2" when none of it does, and
+// "not monotone" when a gain checked inside the range reads as the other side of the bracket
+// (the criterion then has no one boundary for a bisection to find).
 std::string stability_limit(const ReportContext& ctx, const SensorSetting& setting, double& limit) {
-  if (!stable_at(ctx, setting, kMostStable)) {
-    limit = std::nan("");
-    return "> " + format_number(kMostStable);
+  const StabilityBracket bracket = bisect_stability_limit(
+      [&](double k_theta) { return !stable_at(ctx, setting, k_theta); }, kMostStable, kLeastStable,
+      kResolution, kMaxBisections, ctx.stop, kInteriorChecks);
+  limit = std::nan("");
+  if (!bracket.valid) {
+    return stable_at(ctx, setting, kMostStable) ? "< " + format_number(kLeastStable)
+                                                : "> " + format_number(kMostStable);
   }
-  if (stable_at(ctx, setting, kLeastStable)) {
-    limit = std::nan("");
-    return "< " + format_number(kLeastStable);
-  }
-  double stable = kMostStable, unstable = kLeastStable;
-  for (int i = 0; i < kMaxBisections && stable - unstable > kResolution; ++i) {
-    ctx.stop.throw_if_stopped();
-    const double middle = 0.5 * (stable + unstable);
-    (stable_at(ctx, setting, middle) ? stable : unstable) = middle;
-  }
-  limit = stable;
-  return fixed(stable, 1);
+  if (!bracket.monotone) return "not monotone";
+  limit = bracket.stable;
+  return fixed(bracket.stable, 1);
 }
 
 std::string error_cells(const PlantRun& p) {
@@ -159,13 +160,16 @@ std::string joined(const std::vector<std::string>& labels) {
 // The mixed path at the report's gains under each sensor setting: the tracking error on the
 // report plants and the stability limit in k_theta on the kinematic plant.
 TemplateValues robustness_values(const ReportContext& ctx) {
-  const double dt = load_scenario(ctx.scenarios / "mixed.yaml").timing.dt;
-  const std::vector<SensorSetting> settings = sensor_settings(dt);
+  const Scenario mixed = load_scenario(ctx.scenarios / "mixed.yaml");
+  const PulledLoop loop{std::get<MixedParams>(mixed.trajectory).speed,
+                        mixed.controller.get<CarrotIolParams>().rho, mixed.timing.dt};
+  const std::vector<SensorSetting> settings = sensor_settings(loop);
   std::ostringstream table;
   // The error columns are read after the metrics' transient (10 s of mixed.yaml's 40 s).
   table << "| sensors | kinematic: RMS cross-track [m] | kinematic: max abs(e_theta) [rad] | "
-           "Bullet: RMS cross-track [m] | Bullet: max abs(e_theta) [rad] | k_theta limit, "
-           "measured [1/s] | bound at rest [1/s] |\n|---|---|---|---|---|---|---|\n";
+           "Bullet: RMS cross-track [m] | Bullet: max abs(e_theta) [rad] | most negative k_theta "
+           "whose last-corner response decays [1/s] | analytic limit at D = rho (P_n) [1/s] "
+           "|\n|---|---|---|---|---|---|---|\n";
   TemplateValues values;
   double ideal_limit = std::nan("");
   std::vector<std::string> moved, kept;
@@ -179,7 +183,8 @@ TemplateValues robustness_values(const ReportContext& ctx) {
     const double moved_by = kMovedFraction * std::abs(ideal_limit);
     table << "| " << setting.label << " | " << error_cells(run.plants[0]) << " | "
           << error_cells(run.plants[1]) << " | " << limit_text << " | "
-          << fixed(setting.analytic_bound, 1) << " |\n";
+          << (std::isnan(setting.analytic_limit) ? "-" : fixed(setting.analytic_limit, 2))
+          << " |\n";
     if (i > 0) {
       // An unmeasured limit (NaN) compares as moved: the prose then says so.
       (std::abs(limit - ideal_limit) <= moved_by ? kept : moved).push_back(setting.label);
@@ -194,7 +199,9 @@ TemplateValues robustness_values(const ReportContext& ctx) {
   values["robustness_moved"] = joined(moved);
   values["robustness_kept"] = joined(kept);
   for (const int samples : {0, 1, 2}) {
-    values["robustness_bound_" + std::to_string(samples)] = fixed(latency_bound(samples, dt), 1);
+    values["robustness_bound_" + std::to_string(samples)] =
+        fixed(delayed_recursion_limit(samples, loop.dt), 1);
+    values["robustness_pn_" + std::to_string(samples)] = fixed(loop.limit(samples), 2);
   }
   values["robustness_moved_tolerance"] = format_number(100 * kMovedFraction) + " %";
   return values;

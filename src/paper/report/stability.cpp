@@ -4,6 +4,7 @@
 
 #include "core/format.hpp"
 #include "output/output_dir.hpp"
+#include "paper/delayed_loop.hpp"
 #include "paper/report/report.hpp"
 #include "paper/sampled_data.hpp"
 #include "paper/stability_limit.hpp"
@@ -73,6 +74,55 @@ std::string bound_table(const ReportContext& ctx, const Scenario& mixed) {
   return table.str();
 }
 
+// The straight carrot at d = rho, where the linearisation is exact to first order: P_n's limit
+// against the simulator's bisection, with its pose fed back 0, 1 and 2 samples late, at three
+// speeds and periods. A setting whose latency would put R on the carrot (V n dt >= rho) has no
+// equilibrium and is said so.
+struct StraightCarrotTable {
+  std::string table;
+  double worst_difference = 0.0;  // [1/s], of a midpoint from P_n's limit
+  bool every_bracket_monotone = true;
+};
+StraightCarrotTable straight_carrot_table(const ReportContext& ctx, const Scenario& mixed) {
+  const CarrotIolParams& gains = mixed.controller.get<CarrotIolParams>();
+  constexpr double kTolerance = 0.01;     // [1/s]
+  constexpr double kDuration = 30.0;      // [s]
+  constexpr double kStartHeading = 1e-3;  // [rad]: the linear map's regime
+  StraightCarrotTable out;
+  std::ostringstream table;
+  table << "| latency [samples] | carrot speed V [m/s] | dt [s] | P_n limit [1/s] | bisection: "
+           "stable / unstable k_theta [1/s] | midpoint - P_n [1/s] |\n|---|---|---|---|---|---|\n";
+  for (const int latency : {0, 1, 2}) {
+    for (const double speed : {0.15, kMixedSpeed, 0.4}) {
+      for (const double dt : {0.1, 0.05, 0.025}) {
+        ctx.stop.throw_if_stopped();
+        table << "| " << latency << " | " << format_number(speed) << " | " << format_number(dt)
+              << " | ";
+        if (speed * latency * dt >= gains.rho) {
+          table << "- | no equilibrium: R would sit on the carrot (V n dt >= rho) | - |\n";
+          continue;
+        }
+        const double analytic = delayed_k_theta_limit(latency, speed, gains.rho, dt).k_theta;
+        const StabilityBracket bracket = straight_carrot_limit(
+            gains, mixed.controller.max_wheel_speed,
+            {speed, dt, kDuration, 0.0, kStartHeading, latency}, kTolerance, ctx.stop);
+        if (!bracket.valid) {
+          throw std::runtime_error(
+              "the straight carrot's bisection ends are not stable and unstable");
+        }
+        out.every_bracket_monotone = out.every_bracket_monotone && bracket.monotone;
+        const double difference = bracket.midpoint() - analytic;
+        out.worst_difference = std::max(out.worst_difference, std::abs(difference));
+        table << fixed(analytic, 3) << " | " << fixed(bracket.stable, 3) << " / "
+              << fixed(bracket.unstable, 3) << (bracket.monotone ? "" : " (not monotone)") << " | "
+              << fixed(difference, 4) << " |\n";
+      }
+    }
+  }
+  out.table = table.str();
+  return out;
+}
+
 }  // namespace
 
 // The held step's stability limit: bisected on the simulator against -2/dt + V/d, at three
@@ -107,12 +157,30 @@ TemplateValues stability_values(const ReportContext& ctx) {
     }
     points << "\n\n";
   }
+  const StraightCarrotTable straight = straight_carrot_table(ctx, mixed);
   write_file(ctx.data / "stability.dat", points.str());
   draw_figure(ctx, ctx.data, "stability", kBoundaryScript, "stability_map.png");
   return {{"stability_table", as_block(table.str())},
           {"stability_worst_difference", fixed(worst_difference, 2)},
           {"stability_limit_mixed", fixed(limit_at_mixed_speed, 1)},
-          {"stability_bound_table", as_block(bound_table(ctx, mixed))}};
+          {"stability_bound_table", as_block(bound_table(ctx, mixed))},
+          {"straight_carrot_table", as_block(straight.table)},
+          {"straight_carrot_worst_difference", fixed(straight.worst_difference, 4)},
+          {"straight_carrot_monotone", straight.every_bracket_monotone
+                                           ? "in every bracket the verdict changed once (8 gains "
+                                             "checked on each side)"
+                                           : "in some brackets the verdict did not change once "
+                                             "(marked)"},
+          {"latency_limit_1",
+           fixed(delayed_k_theta_limit(1, kMixedSpeed, mixed.controller.get<CarrotIolParams>().rho,
+                                       mixed.timing.dt)
+                     .k_theta,
+                 2)},
+          {"latency_limit_2",
+           fixed(delayed_k_theta_limit(2, kMixedSpeed, mixed.controller.get<CarrotIolParams>().rho,
+                                       mixed.timing.dt)
+                     .k_theta,
+                 2)}};
 }
 
 }  // namespace wmr::reproduce
