@@ -250,7 +250,7 @@ std::string verdict_label(const ClaimResult& result) {
     sampling += (sampling.empty() ? "" : "; ") + e;
   }
   if (!sampling.empty()) {
-    notes += (notes.empty() ? "" : "; ") + std::string("sampling effect: ") + sampling;
+    notes += (notes.empty() ? "" : "; ") + std::string("sampling effect, not counted: ") + sampling;
   }
   return notes.empty() ? label : label + " (" + notes + ")";
 }
@@ -324,7 +324,8 @@ ClaimResult claim_e_theta_small_growing_at_corners(const std::vector<LabelledRun
   };
   const Halving h = halving(runs, last_peak, th);
   std::vector<std::string> sampling;
-  if (h.all_sampling && growing == n) {
+  const bool growth_is_sampling = h.all_sampling && growing == n;
+  if (growth_is_sampling) {
     sampling.push_back("the corner peaks halve with dt (last peak at dt/2 over at dt: " +
                        ratios_text(h.ratios) + "); they grow as d shrinks");
   }
@@ -334,7 +335,8 @@ ClaimResult claim_e_theta_small_growing_at_corners(const std::vector<LabelledRun
       d_text += (d_text.empty() ? "" : ", ") + number(d, 2);
     }
   }
-  const int parts = (small == n) + (growing == n) + (oscillating == n);
+  // A part that is the hold's error is reported, but is not the law's and does not count.
+  const int parts = (small == n) + (growing == n && !growth_is_sampling) + (oscillating == n);
   return {combine(parts, 3),
           "below 0.5 rad in " + std::to_string(small) + "/" + std::to_string(n) +
               " runs, corner peaks growing in " + std::to_string(growing) + "/" +
@@ -364,16 +366,16 @@ bool chatters(const LabelledRun& r, const std::vector<double>& corners, const Cl
   return visible_alternation(*r.log, corners, th) >= th.chatter_run;
 }
 
-// Whether chattering at dt is gone at dt / 2 (the step-to-step alternation of a held step),
-// as a note for the verdict.
-void note_chatter_halving(const LabelledRun& r, const std::vector<double>& corners,
+// Whether chattering at dt is gone at dt / 2 (the step-to-step alternation of a held step);
+// if so, it is noted for the verdict.
+bool note_chatter_halving(const LabelledRun& r, const std::vector<double>& corners,
                           const ClaimThresholds& th, std::vector<std::string>& sampling) {
-  if (r.halved_dt == nullptr || !chatters(r, corners, th)) return;
+  if (r.halved_dt == nullptr || !chatters(r, corners, th)) return false;
   const std::size_t halved = visible_alternation(*r.halved_dt, corners, th);
-  if (halved < th.chatter_run) {
-    sampling.push_back(r.label + "'s chattering is gone at dt/2 (" + std::to_string(halved) +
-                       " steps)");
-  }
+  if (halved >= th.chatter_run) return false;
+  sampling.push_back(r.label + "'s chattering is gone at dt/2 (" + std::to_string(halved) +
+                     " steps)");
+  return true;
 }
 
 }  // namespace
@@ -388,8 +390,12 @@ ClaimResult claim_k_theta_effect(const std::vector<LabelledRun>& runs,
     others_smooth &= !chatters(runs[i], corners, th);
   const bool largest_chatters = !runs.empty() && chatters(runs.back(), corners, th);
   std::vector<std::string> sampling;
-  if (!runs.empty()) note_chatter_halving(runs.back(), corners, th, sampling);
-  return {combine(smaller + (largest_chatters && others_smooth), 2), evidence, {}, sampling};
+  const bool chatter_is_sampling =
+      !runs.empty() && note_chatter_halving(runs.back(), corners, th, sampling);
+  return {combine(smaller + (largest_chatters && others_smooth && !chatter_is_sampling), 2),
+          evidence,
+          {},
+          sampling};
 }
 
 ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs) {
@@ -418,16 +424,24 @@ ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs,
   std::vector<std::string> sampling;
   const auto rms_after_1s = [](const RunLog& log) { return rms_e_theta_from(log, 1.0); };
   const Halving h = halving(runs, rms_after_1s, th);
-  if (larger && h.all_sampling) {
+  const bool growth_is_sampling = larger && h.all_sampling;
+  if (growth_is_sampling) {
     sampling.push_back("RMS e_theta halves with dt (at dt/2 over at dt: " + ratios_text(h.ratios) +
                        ")");
   }
+  bool chatter_is_sampling = false;
   for (std::size_t i = n >= 2 ? n - 2 : 0; i < n; ++i) {
-    note_chatter_halving(runs[i], corners, th, sampling);
+    chatter_is_sampling |= note_chatter_halving(runs[i], corners, th, sampling);
   }
   evidence += " oscillating after every corner in " + std::to_string(oscillating) + "/" +
               std::to_string(n) + ";";
-  return {combine(larger + all_oscillate + chatter, 3), evidence, {}, sampling};
+  // Parts that are the hold's errors are reported, but are not the law's and do not count.
+  return {
+      combine((larger && !growth_is_sampling) + all_oscillate + (chatter && !chatter_is_sampling),
+              3),
+      evidence,
+      {},
+      sampling};
 }
 
 namespace {

@@ -65,13 +65,14 @@ struct ClaimResult {
   /// The measures that fell within the marginal band of their threshold, each as "what,
   /// value against threshold": a verdict that a few per cent would flip.
   std::vector<std::string> marginal;
-  /// The effects the verdict counts that shrink to about half when dt halves: errors of the
-  /// zero-order hold, which vanish in continuous time, as "what (ratio at dt/2)".
+  /// The effects of the runs that shrink to about half when dt halves: errors of the
+  /// zero-order hold, which vanish in continuous time, as "what (ratio at dt/2)". They are
+  /// reported, but the part of the claim they would make hold does not count as held.
   std::vector<std::string> sampling_effects;
 };
 
 /// The verdict with its labels: "holds", "holds (marginal: ...)", "does not hold (sampling
-/// effect: ...)".
+/// effect, not counted: ...)".
 std::string verdict_label(const ClaimResult& result);
 
 /// A run labelled by what differs between the runs of a figure (a trajectory, a gain value),

@@ -21,15 +21,16 @@ bool StabilityReading::unstable() const {
   return failed || heading_grew || distance_grew || later_limited_share > 0.0;
 }
 
-StabilityReading read_stability(const RunLog& log, double from) {
+StabilityReading read_stability(const RunLog& log, double from, double to) {
   StabilityReading reading;
   reading.failed = log.failure.has_value();
   if (log.rows.size() < 3) return reading;
-  const double middle = 0.5 * (from + log.rows.back().t);
+  const double middle = 0.5 * (from + std::min(to, log.rows.back().t));
   std::size_t rows = 0, limited = 0, guarded = 0, later_rows = 0, later_limited = 0;
   for (std::size_t k = 1; k + 1 < log.rows.size(); ++k) {
     const LogRow& row = log.rows[k];
     if (row.t < from) continue;
+    if (row.t > to) break;
     // Wrapped increments, so that an oscillation across +-pi reads as its size.
     const double after =
         wrap_angle(log.rows[k + 1].command.errors.e_theta - row.command.errors.e_theta);
@@ -122,7 +123,12 @@ StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
         CarrotIolParams gains = params;
         gains.k_theta = k_theta;
         const RunLog log = straight_carrot_run(gains, max_wheel_speed, setting, stop);
-        return read_stability(log, setting.duration / 3.0).unstable();
+        const auto left_linear = std::find_if(
+            log.rows.begin(), log.rows.end(),
+            [](const LogRow& r) { return std::abs(r.command.errors.e_theta) > kLinearHeading; });
+        const double from = setting.duration / 3.0;
+        if (left_linear == log.rows.end()) return read_stability(log, from).unstable();
+        return left_linear->t < from || read_stability(log, from, left_linear->t).unstable();
       },
       -0.5, -2.5 / setting.dt, tolerance, kMaxBisections, stop, kInteriorChecks);
 }

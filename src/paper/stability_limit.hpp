@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include "control/controllers/carrot_iol.hpp"
@@ -39,8 +40,11 @@ struct StabilityReading {
   double later_limited_share = 0.0;  // rows of the second half where the wheel limit acted
 };
 constexpr double kRoundingAlternation = 1e-12;  // [rad] on e_theta, [m] on e_l
+constexpr double kLinearHeading = 1e-3;         // [rad], where a straight-carrot reading stops
 
-StabilityReading read_stability(const RunLog& log, double from);
+/// Reads the rows from `from` to `to` [s].
+StabilityReading read_stability(const RunLog& log, double from,
+                                double to = std::numeric_limits<double>::infinity());
 
 /// A bracket of the k_theta limit [1/s]: `stable` is stable, `unstable` is not, and they are
 /// at most the asked tolerance apart (unless `iterations` ran out).
@@ -82,8 +86,12 @@ RunLog straight_carrot_run(const CarrotIolParams& params,
                            const StraightCarrot& setting, const StopToken& stop = {});
 
 /// The k_theta limit of the straight carrot `setting` (its gain is the bisected one; the
-/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -2.5/dt, each run
-/// read from a third of its duration on (read_stability), with 8 interior checks per side.
+/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -2.5/dt, with 8
+/// interior checks per side. Each run is read in the linear map's regime only: from a third
+/// of its duration on (read_stability), up to the first row where abs(e_theta) exceeds
+/// kLinearHeading; a run that exceeds it before a third of its duration has grown from its
+/// start (give `setting` a start far below it, such as 1e-9 rad) and is unstable. Read past
+/// that point, a loop that has grown onto a bounded nonlinear orbit would pass for stable.
 StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
                                        const std::optional<double>& max_wheel_speed,
                                        const StraightCarrot& setting, double tolerance,

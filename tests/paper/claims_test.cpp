@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
@@ -162,6 +163,27 @@ TEST(PaperClaims, LinearGainChatteringComesFromThePapersForm) {
               100u)
         << paper.labels[i];
   }
+}
+
+// A part of a claim that holds only as an error of the hold does not make the claim hold. On
+// the ideal robot claim 7's one holding part, an RMS e_theta that grows with |k_l|, halves
+// with dt: it is reported as a sampling effect, and the claim does not hold.
+TEST(PaperClaims, APartThatIsTheHoldsErrorDoesNotCount) {
+  const Runs fig8 =
+      sweep("controller.k_l", {"-0.1", "-0.2", "-0.5", "-1.0"}, {{"controller.k_theta", "-10"}});
+  const Runs half = halved(fig8, "controller.k_l", {{"controller.k_theta", "-10"}});
+  const std::vector<LabelledRun> runs = with_halved(fig8, half);
+  std::vector<double> rms;
+  for (const LabelledRun& r : runs) {
+    rms.push_back(rms_e_theta_from(*r.log, 1.0));
+    EXPECT_LT(rms_e_theta_from(*r.halved_dt, 1.0) / rms.back(), kThresholds.halved_ratio)
+        << r.label;
+  }
+  EXPECT_TRUE(std::is_sorted(rms.begin(), rms.end()));  // the part, as measured
+  const ClaimResult r = claim_k_l_e_theta(runs, corners(), kThresholds);
+  EXPECT_EQ(r.verdict, Verdict::kDoesNotHold) << verdict_label(r);
+  ASSERT_EQ(r.sampling_effects.size(), 1u) << verdict_label(r);
+  EXPECT_NE(verdict_label(r).find("sampling effect, not counted"), std::string::npos);
 }
 
 // Claim 8: at dt = 0.05 s, V = 0.25 m/s and d -> rho = 0.05 m the pulled loop's limit is

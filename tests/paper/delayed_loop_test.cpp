@@ -118,7 +118,7 @@ TEST(DelayedLoop, OneAndTwoSamplesOfLatencyGiveTheRefereesLimits) {
 }
 
 // The simulator with its pose fed back n samples late (SensedPlant) on a straight carrot from
-// a 1 mrad heading error: bisected to 0.01 1/s, its bracket holds P_n's limit (the midpoint
+// a 1 nrad heading error: bisected to 0.01 1/s, its bracket holds P_n's limit (the midpoint
 // within half of that, and 1e-3 1/s of linearisation error), for n = 0, 1, 2 at
 // two speeds and two periods, and the verdict changes once in the bracket.
 TEST(DelayedLoop, TheSimulatorsLimitWithLatencyIsPnsLimit) {
@@ -126,11 +126,11 @@ TEST(DelayedLoop, TheSimulatorsLimitWithLatencyIsPnsLimit) {
   params.k_l = -0.1;
   for (const int n : {0, 1, 2}) {
     for (const double speed : {0.15, 0.25}) {
-      // The true distance rho - V n dt stays positive (at 0.25 m/s, n = 2 and dt = 0.1 s R
-      // would sit on the carrot).
-      for (const double dt : {0.05, 0.025}) {
-        constexpr double kDuration = 30.0;  // [s]
-        const StraightCarrot setting{speed, dt, kDuration, 0.0, 1e-3, n};
+      for (const double dt : {0.1, 0.05}) {
+        // At 0.25 m/s, n = 2 and dt = 0.1 s R would sit on the carrot: no equilibrium.
+        if (speed * n * dt >= params.rho) continue;
+        constexpr double kSteps = 600.0;  // enough for a slowly growing mode to show
+        const StraightCarrot setting{speed, dt, kSteps * dt, 0.0, 1e-9, n};
         const StabilityBracket bracket = straight_carrot_limit(params, 30.0, setting, 0.01);
         const double analytic = delayed_k_theta_limit(n, speed, params.rho, dt).k_theta;
         ASSERT_TRUE(bracket.valid) << "n=" << n;

@@ -86,8 +86,8 @@ struct StraightCarrotTable {
 StraightCarrotTable straight_carrot_table(const ReportContext& ctx, const Scenario& mixed) {
   const CarrotIolParams& gains = mixed.controller.get<CarrotIolParams>();
   constexpr double kTolerance = 0.01;     // [1/s]
-  constexpr double kDuration = 30.0;      // [s]
-  constexpr double kStartHeading = 1e-3;  // [rad]: the linear map's regime
+  constexpr double kSteps = 600.0;        // per run: enough for a slowly growing mode to show
+  constexpr double kStartHeading = 1e-9;  // [rad]: far inside the linear map's regime
   StraightCarrotTable out;
   std::ostringstream table;
   table << "| latency [samples] | carrot speed V [m/s] | dt [s] | P_n limit [1/s] | bisection: "
@@ -105,7 +105,7 @@ StraightCarrotTable straight_carrot_table(const ReportContext& ctx, const Scenar
         const double analytic = delayed_k_theta_limit(latency, speed, gains.rho, dt).k_theta;
         const StabilityBracket bracket = straight_carrot_limit(
             gains, mixed.controller.max_wheel_speed,
-            {speed, dt, kDuration, 0.0, kStartHeading, latency}, kTolerance, ctx.stop);
+            {speed, dt, kSteps * dt, 0.0, kStartHeading, latency}, kTolerance, ctx.stop);
         if (!bracket.valid) {
           throw std::runtime_error(
               "the straight carrot's bisection ends are not stable and unstable");
