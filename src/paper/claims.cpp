@@ -444,26 +444,88 @@ ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs,
       sampling};
 }
 
-namespace {
+bool ConvergenceReading::converged(const ClaimThresholds& th) const { return why_not(th).empty(); }
 
-// Whether a run settled: over its last convergence window the wheel limit never acted, and no
-// visible alternation lasted a quarter of the window.
-bool settled(const RunLog& log, const ClaimThresholds& th) {
-  if (log.rows.empty()) return false;
-  const double from = log.rows.back().t - th.convergence_window;
-  bool limited = false;
-  for (const LogRow& row : log.rows) limited |= row.t >= from && row.command.limit_scale < 1.0;
-  const double dt = log.rows.size() > 1 ? log.rows[1].t - log.rows[0].t : 0.0;
-  const double alternating =
-      dt * static_cast<double>(longest_alternation(log, from, th.visible_e_theta));
-  return !limited && alternating < th.convergence_window / 4 && !log.failure;
+std::string ConvergenceReading::why_not(const ClaimThresholds& th) const {
+  std::vector<std::string> reasons;
+  if (failed) reasons.push_back("the run stopped");
+  if (limited_share > 0.0) {
+    reasons.push_back("the wheel limit acts in " + number(100 * limited_share, 2) +
+                      " % of the rows");
+  }
+  if (saturated_share > 0.0) {
+    reasons.push_back("the motors are at their torque limit in " +
+                      number(100 * saturated_share, 2) + " % of the rows");
+  }
+  if (!(final_e_l < th.tracked_final_e_l)) {
+    reasons.push_back("|e_l| reaches " + number(final_e_l) + " m");
+  }
+  if (!(final_e_theta < th.settled_e_theta)) {
+    reasons.push_back("|e_theta| reaches " + number(final_e_theta) + " rad");
+  }
+  if (e_l_trend > th.visible_e_l)
+    reasons.push_back("mean |e_l| grows by " + number(e_l_trend) + " m");
+  if (e_theta_trend > th.visible_e_theta) {
+    reasons.push_back("mean |e_theta| grows by " + number(e_theta_trend) + " rad");
+  }
+  if (alternation >= th.convergence_window / 4) {
+    reasons.push_back("e_theta alternates visibly for " + number(alternation) + " s");
+  }
+  std::string text;
+  for (std::size_t i = 0; i < reasons.size(); ++i) text += (i ? ", " : "") + reasons[i];
+  return text;
 }
 
-}  // namespace
+ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th) {
+  ConvergenceReading r;
+  r.failed = log.failure.has_value();
+  if (log.rows.empty()) {
+    r.failed = true;
+    return r;
+  }
+  const double end = log.rows.back().t;
+  const double from = end - th.convergence_window;
+  const double middle = end - th.convergence_window / 2;
+  const auto saturation =
+      std::find(log.extra_names.begin(), log.extra_names.end(), std::string("torque_saturation"));
+  const auto saturation_column = static_cast<std::size_t>(saturation - log.extra_names.begin());
+  double sum_e_l[2] = {0, 0}, sum_e_theta[2] = {0, 0};
+  std::size_t rows[2] = {0, 0}, limited = 0, saturated = 0;
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    const LogRow& row = log.rows[k];
+    if (row.t < from) continue;
+    const int half = row.t >= middle ? 1 : 0;
+    ++rows[half];
+    sum_e_l[half] += std::abs(row.command.errors.e_l);
+    sum_e_theta[half] += std::abs(row.command.errors.e_theta);
+    if (half == 0) continue;
+    r.final_e_l = std::max(r.final_e_l, std::abs(row.command.errors.e_l));
+    r.final_e_theta = std::max(r.final_e_theta, std::abs(row.command.errors.e_theta));
+    limited += row.command.limited() ? 1 : 0;
+    if (saturation != log.extra_names.end()) saturated += log.extras_of(k)[saturation_column] > 0.0;
+  }
+  if (rows[0] == 0 || rows[1] == 0) {
+    r.failed = true;  // too short to read
+    return r;
+  }
+  const auto mean = [&](const double* sums, int half) {
+    return sums[half] / static_cast<double>(rows[half]);
+  };
+  r.e_l_trend = mean(sum_e_l, 1) - mean(sum_e_l, 0);
+  r.e_theta_trend = mean(sum_e_theta, 1) - mean(sum_e_theta, 0);
+  r.limited_share = static_cast<double>(limited) / static_cast<double>(rows[1]);
+  r.saturated_share = static_cast<double>(saturated) / static_cast<double>(rows[1]);
+  const double dt = log.rows.size() > 1 ? log.rows[1].t - log.rows[0].t : 0.0;
+  r.alternation = dt * static_cast<double>(longest_alternation(log, from, th.visible_e_theta));
+  return r;
+}
 
 ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const ClaimThresholds& th) {
-  const bool inside = settled(*runs.inside.log, th);
-  const bool outside = settled(*runs.outside.log, th);
+  const ConvergenceReading inside = read_convergence(*runs.inside.log, th);
+  const ConvergenceReading outside = read_convergence(*runs.outside.log, th);
+  const auto verdict_of = [&](const std::string& label, const ConvergenceReading& r) {
+    return label + (r.converged(th) ? " converges" : " does not converge (" + r.why_not(th) + ")");
+  };
   // Pushed, R starts ahead of the carrot (hitch angle pi); the robot has turned round once R
   // trails it again.
   double trails_again = kNaN;
@@ -474,21 +536,39 @@ ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const Clai
     }
   }
   const double e_after = max_abs_e_theta_from(*runs.pushed.log, runs.reversal + 1.0);
-  const std::string evidence =
-      "analytic discrete-time limit k_theta > " + number(runs.limit) + " 1/s; " +
-      runs.inside.label + (inside ? " settles" : " does not settle") + ", " + runs.outside.label +
-      (outside ? " settles" : " does not settle") + " (last " + number(th.convergence_window) +
-      " s: wheel limit or lasting alternation); " +
-      "pushed by the reversed carrot, the errors stay converged (max |e_theta| " + number(e_after) +
-      " rad after the reversal) while the hitch angle leaves pi: R, ahead of the carrot at "
-      "the reversal (" +
-      number(runs.reversal) + " s), trails it again from " + number(trails_again) +
-      " s, the robot having turned round";
-  // The claim says every negative K converges: a negative K past the limit that does not
-  // settle refutes its "if"; a settled run inside the limit is what its "only if" direction
-  // leaves intact.
-  const Verdict v =
-      !outside ? Verdict::kDoesNotHold : (inside ? Verdict::kHolds : Verdict::kQualified);
+  std::string evidence = "analytic discrete-time limit k_theta > " + number(runs.limit) +
+                         " 1/s at d = rho; over the last " + number(th.convergence_window) +
+                         " s of " + number(runs.inside.log->rows.back().t) + ": " +
+                         verdict_of(runs.inside.label, inside) + ", " +
+                         verdict_of(runs.outside.label, outside) + "; ";
+  bool refuted = !outside.converged(th);
+  if (const PlantLimit* p = runs.plant_limit; p != nullptr) {
+    if (p->found && p->monotone) {
+      refuted = true;
+      evidence += "this plant's own limit lies between k_theta = " + number(p->converges) +
+                  " (converges, d settling at " + number(p->settled_distance) + " m) and " +
+                  number(p->fails) + " (" + p->failing.why_not(th) +
+                  "); at that d the held step's limit is " + number(p->pulled_limit);
+      if (p->wheel_lag > 0.0) {
+        evidence += ", and with the wheels' " + number(1000 * p->wheel_lag, 2) + " ms lag " +
+                    number(p->lagged_limit);
+      }
+      evidence += "; ";
+    } else if (p->found) {
+      evidence += "bisected between " + number(p->converges) + " and " + number(p->fails) +
+                  ", the verdict does not change once in the bracket; ";
+    }
+  }
+  evidence += "pushed by the reversed carrot, the errors stay converged (max |e_theta| " +
+              number(e_after) +
+              " rad after the reversal) while the hitch angle leaves pi: R, ahead of the carrot "
+              "at the reversal (" +
+              number(runs.reversal) + " s), trails it again from " + number(trails_again) +
+              " s, the robot having turned round";
+  // The claim says every negative K converges: a negative K that does not converge refutes
+  // its "if"; a converging run inside the limit is what its "only if" direction leaves intact.
+  const Verdict v = refuted ? Verdict::kDoesNotHold
+                            : (inside.converged(th) ? Verdict::kHolds : Verdict::kQualified);
   return {v, evidence, {}, {}};
 }
 

@@ -99,7 +99,11 @@ struct ClaimThresholds {
   double marginal_band = 0.05;  // a measure within 5 % of its threshold marks the verdict
   double halved_ratio = 0.6;    // at most this share left at dt / 2: a sampling effect
   double corner_window = 2.0;   // [s] after each corner in which its peak and oscillation are read
-  double convergence_window = 10.0;  // [s] at the end of a run in which it must have settled
+  // Claim 8 reads a run's convergence over its last convergence_window, in two halves.
+  double convergence_window = 20.0;  // [s]
+  double settled_e_theta = 0.05;     // [rad], a tenth of the paper's bound: the largest of a
+                                     // converged run's second half
+  double visible_e_l = 1e-3;         // [m], the smallest growth of mean |e_l| that is a trend
 };
 
 /// Claim 1: every Fig. 5 trajectory is tracked (cross-track and final e_l below thresholds).
@@ -125,16 +129,55 @@ ClaimResult claim_k_l_faster(const std::vector<LabelledRun>& runs);
 ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs,
                               const std::vector<double>& corners, const ClaimThresholds& th);
 
+/// How a run ends, for claim 8: its last convergence window, read in two halves.
+struct ConvergenceReading {
+  bool failed = false;           // the run stopped early (a fault, a runaway)
+  double limited_share = 0.0;    // rows of the second half where the wheel-speed limit acted
+  double saturated_share = 0.0;  // rows of the second half with a motor at its torque limit
+                                 // (the torque_saturation channel; 0 without it)
+  double final_e_l = 0.0;        // [m], the largest |e_l| over the second half
+  double final_e_theta = 0.0;    // [rad], the largest |e_theta| over the second half
+  double e_l_trend = 0.0;        // [m], mean |e_l| over the second half minus over the first
+  double e_theta_trend = 0.0;    // [rad], the same for |e_theta|
+  double alternation = 0.0;      // [s], the longest visible alternation over the window
+  /// Converged: the run did not stop; in the second half neither the wheel limit nor a torque
+  /// limit acted, |e_l| stayed below tracked_final_e_l and |e_theta| below settled_e_theta;
+  /// neither mean grew from the first half by more than its visible step; and no visible
+  /// alternation lasted a quarter of the window.
+  bool converged(const ClaimThresholds& th) const;
+  /// What kept it from converging, in words; "" when it converged.
+  std::string why_not(const ClaimThresholds& th) const;
+};
+ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th);
+
+/// A negative gain's verdict on one plant, bisected: the most negative k_theta that converges
+/// and the least negative that does not, with what the run there shows.
+struct PlantLimit {
+  double converges = 0.0;         // [1/s]
+  double fails = 0.0;             // [1/s]
+  bool found = false;             // the bracket's ends read as converging and failing
+  bool monotone = false;          // every gain checked inside the ends read as its side
+  double settled_distance = 0.0;  // [m], mean d over the last window at `converges`
+  ConvergenceReading failing;     // the run at `fails`
+  // What explains it: the held step's limit -2/dt + V/d at the settled d, and the same with
+  // the plant's wheel lag (its servo's time constant; 0 on the ideal robot), both [1/s].
+  double pulled_limit = 0.0;
+  double wheel_lag = 0.0;  // [s]
+  double lagged_limit = 0.0;
+};
+
 /// What claim 8 reads: runs at a k_theta just inside and just outside the discrete-time
-/// stability limit (both negative), and a run whose carrot reverses and pushes the robot.
+/// stability limit (both negative), a run whose carrot reverses and pushes the robot, and,
+/// where the report bisected it, the plant's own limit.
 struct ConvergenceRuns {
   LabelledRun inside, outside, pushed;
   double limit = 0.0;     // [1/s], the analytic limit on k_theta the two gains straddle
   double reversal = 0.0;  // [s], when the pushed run's carrot reverses
+  const PlantLimit* plant_limit = nullptr;
 };
 /// Claim 8, eq. (11): the errors converge if and only if K < 0. Does not hold when a negative K
-/// past the discrete-time limit fails to converge; the pushed run shows what converging errors
-/// leave free.
+/// fails to converge (the gain past the discrete-time limit, or the plant's bisected limit);
+/// the pushed run shows what converging errors leave free.
 ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const ClaimThresholds& th);
 /// Claim 9, the conclusion: e_theta's performance worsens (RMS e_theta grows) with |k_theta|.
 /// `runs` by increasing |k_theta|.

@@ -47,26 +47,21 @@ double root_radius(const Polynomial& polynomial) {
   return radius;
 }
 
-DelayedLimit delayed_k_theta_limit(int samples, double speed, double distance, double dt,
-                                   double turn_ratio) {
+namespace {
+
+void check_loop(double distance, double dt) {
   if (!(distance > 0.0) || !(dt > 0.0)) {
     throw std::invalid_argument("the delayed loop needs a positive distance and period");
   }
-  const double feedforward = speed * dt / distance;
-  const auto converges = [&](double k_theta) {
-    Polynomial p = delayed_heading_polynomial(samples, feedforward, k_theta * dt, turn_ratio);
-    if (feedforward == 0.0) {
-      // At rest P_n = (z - 1) (z^n (z - 1) - g b): the hitch root stays at 1 whatever the
-      // gain, so the limit is the other factor's.
-      p = Polynomial(static_cast<std::size_t>(samples) + 2, 0.0);
-      p[0] = -turn_ratio * k_theta * dt;
-      p[p.size() - 2] -= 1.0;
-      p.back() += 1.0;
-    }
-    return root_radius(p) < 1.0;
-  };
-  // Any loop of this form leaves the unit circle before b = -4: at V = 0 the limit is
-  // -2 sin(pi / (4 n + 2)) >= -2, and the pull moves it toward zero.
+}
+
+// The first gain below 0 at which `converges` turns false, on a grid of 1000 gains over
+// (0, -4/dt], bisected to 1e-10 1/s; and whether a gain past it on the grid converges again.
+// Any loop of this form leaves the unit circle before k_theta dt = -4: at V = 0 the limit is
+// -2 sin(pi / (4 n + 2)) >= -2, the pull moves it toward zero, and a lag short of the step
+// moves it out by a factor dt / (dt - 2 tau).
+template <class Converges>
+DelayedLimit first_divergent_gain(double dt, const Converges& converges) {
   constexpr int kGrid = 1000;
   const double step = 4.0 / dt / kGrid;  // [1/s]
   DelayedLimit limit{std::nan(""), false};
@@ -85,6 +80,87 @@ DelayedLimit delayed_k_theta_limit(int samples, double speed, double distance, d
   limit.k_theta = 0.5 * (stable + unstable);
   for (++k; k <= kGrid && !limit.reenters; ++k) limit.reenters = converges(-step * k);
   return limit;
+}
+
+}  // namespace
+
+DelayedLimit delayed_k_theta_limit(int samples, double speed, double distance, double dt,
+                                   double turn_ratio) {
+  check_loop(distance, dt);
+  const double feedforward = speed * dt / distance;
+  return first_divergent_gain(dt, [&](double k_theta) {
+    Polynomial p = delayed_heading_polynomial(samples, feedforward, k_theta * dt, turn_ratio);
+    if (feedforward == 0.0) {
+      // At rest P_n = (z - 1) (z^n (z - 1) - g b): the hitch root stays at 1 whatever the
+      // gain, so the limit is the other factor's.
+      p = Polynomial(static_cast<std::size_t>(samples) + 2, 0.0);
+      p[0] = -turn_ratio * k_theta * dt;
+      p[p.size() - 2] -= 1.0;
+      p.back() += 1.0;
+    }
+    return root_radius(p) < 1.0;
+  });
+}
+
+double lagged_spectral_radius(int samples, double speed, double distance, double dt, double lag,
+                              double k_theta, double turn_ratio) {
+  check_loop(distance, dt);
+  if (samples < 0 || !(lag >= 0.0)) throw std::invalid_argument("a negative latency or lag");
+  const double true_distance = distance - speed * samples * dt;
+  const double a = speed * dt / true_distance;  // the plant's pull over a step
+  const double c = speed * dt / distance;       // the controller's feedforward over a step
+  const double b = k_theta * dt;
+  // Over a held step of w from the rate omega: the turn is w dt + (omega - w) lag_turn, and
+  // the integral of the turn over the step w dt^2 / 2 + (omega - w) lag_area.
+  const double decay = lag > 0.0 ? std::exp(-dt / lag) : 0.0;
+  const double lag_turn = lag * (1.0 - decay);
+  const double lag_area = lag * (dt - lag_turn);
+  // The commanded rate w = law . (s, phi) of the pose `samples` steps old.
+  const double law_s = turn_ratio * (c - b) / dt;
+  const double law_phi = -turn_ratio * b * (true_distance / distance) / dt;
+  const auto n = static_cast<Eigen::Index>(samples);
+  const Eigen::Index size = 3 + 2 * n;
+  // The state: s, phi, omega, then (s, phi) of 1 ... n steps before.
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(size, size);
+  const Eigen::Index oldest_s = n == 0 ? 0 : 3 + 2 * (n - 1);
+  const Eigen::Index oldest_phi = oldest_s + 1;
+  // s' = s - w (dt - lag_turn) - omega lag_turn
+  m(0, 0) += 1.0;
+  m(0, 2) -= lag_turn;
+  m(0, oldest_s) -= law_s * (dt - lag_turn);
+  m(0, oldest_phi) -= law_phi * (dt - lag_turn);
+  // phi' = phi + a s - (a / dt) (w (dt^2 / 2 - lag_area) + omega lag_area)
+  m(1, 1) += 1.0;
+  m(1, 0) += a;
+  m(1, 2) -= a / dt * lag_area;
+  m(1, oldest_s) -= a / dt * law_s * (dt * dt / 2.0 - lag_area);
+  m(1, oldest_phi) -= a / dt * law_phi * (dt * dt / 2.0 - lag_area);
+  // omega' = decay omega + (1 - decay) w
+  m(2, 2) += decay;
+  m(2, oldest_s) += (1.0 - decay) * law_s;
+  m(2, oldest_phi) += (1.0 - decay) * law_phi;
+  for (Eigen::Index j = 1; j <= n; ++j) {
+    const Eigen::Index to = 3 + 2 * (j - 1), from = j == 1 ? 0 : 3 + 2 * (j - 2);
+    m(to, from) = 1.0;
+    m(to + 1, from + 1) = 1.0;
+  }
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < size; ++i) {
+    // At rest phi keeps its value (root 1 whatever the gain) and moves nothing else's rate
+    // of growth: the radius is that of the rest.
+    const bool hitch = i == 1 || (i >= 3 && (i - 3) % 2 == 1);
+    if (!(speed == 0.0 && hitch)) kept.push_back(i);
+  }
+  const Eigen::MatrixXd reduced = m(kept, kept);
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(reduced, false);
+  return solver.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+DelayedLimit lagged_k_theta_limit(int samples, double speed, double distance, double dt, double lag,
+                                  double turn_ratio) {
+  return first_divergent_gain(dt, [&](double k_theta) {
+    return lagged_spectral_radius(samples, speed, distance, dt, lag, k_theta, turn_ratio) < 1.0;
+  });
 }
 
 double delayed_recursion_limit(int samples, double dt) {

@@ -52,6 +52,23 @@ struct DelayedLimit {
 DelayedLimit delayed_k_theta_limit(int samples, double speed, double distance, double dt,
                                    double turn_ratio = 1.0);
 
+/// The delayed loop with a wheel lag: the robot's turn rate follows the commanded one as a
+/// first-order lag of time constant `lag` [s] (robot.motor_time_constant on the kinematic
+/// plant; a physics plant's wheel servo, to first order). Over a held step of w the rate
+/// omega goes to w + (omega - w) e^(-dt/tau), so the step turns the robot by
+/// w dt + (omega - w) tau (1 - e^(-dt/tau)), and phi moves with the mean of s over the step
+/// (docs/design.md). The state is (s, phi, omega) and the n delayed poses; its largest
+/// eigenvalue magnitude [-] at gain k_theta [1/s].
+double lagged_spectral_radius(int samples, double speed, double distance, double dt, double lag,
+                              double k_theta, double turn_ratio = 1.0);
+
+/// The first k_theta [1/s] below 0 at which the lagged loop stops converging, found as
+/// delayed_k_theta_limit finds its own. With lag = 0 it is P_n's limit; at rest without delay
+/// it is -2 (1 + q) / (dt (1 + q) - 2 tau (1 - q)), q = e^(-dt/tau): about -2/(dt - 2 tau) for
+/// a lag much shorter than the step, further out than the unlagged -2/dt.
+DelayedLimit lagged_k_theta_limit(int samples, double speed, double distance, double dt, double lag,
+                                  double turn_ratio = 1.0);
+
 /// The k_l [1/s] limit of the distance loop with the same delay, e_l[k+1] = e_l[k] + k_l dt
 /// e_l[k-n]: stable iff k_l dt > -2 sin(pi / (4 n + 2)) (Jury's test; the heading error at rest
 /// obeys the same recursion, with g k_theta for k_l).

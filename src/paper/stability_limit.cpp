@@ -99,7 +99,8 @@ RunLog straight_carrot_run(const CarrotIolParams& params,
                            const StraightCarrot& setting, const StopToken& stop) {
   const DiffDriveGeometry geometry{0.1, 0.3};  // the paper's robot; the map does not depend on it
   CarrotIolController controller(params);
-  std::unique_ptr<Plant> plant = std::make_unique<KinematicPlant>(geometry);
+  std::unique_ptr<Plant> plant = std::make_unique<KinematicPlant>(geometry, nullptr, std::nullopt,
+                                                                  setting.motor_time_constant);
   if (setting.latency > 0) {
     SensorParams sensors;
     sensors.latency = setting.latency;
@@ -130,7 +131,7 @@ StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
         if (left_linear == log.rows.end()) return read_stability(log, from).unstable();
         return left_linear->t < from || read_stability(log, from, left_linear->t).unstable();
       },
-      -0.5, -2.5 / setting.dt, tolerance, kMaxBisections, stop, kInteriorChecks);
+      -0.5, -4.0 / setting.dt, tolerance, kMaxBisections, stop, kInteriorChecks);
 }
 
 double mean_corner_peak(const Scenario& mixed, double dt, double window, const StopToken& stop) {
@@ -209,8 +210,9 @@ LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
         params.k_l = k_l;
         constexpr double kDuration = 6.0;     // [s]: 60 steps at dt = 0.1 s, 240 at 0.025 s
         constexpr double kStartError = 1e-3;  // [m]
-        const RunLog log = straight_carrot_run(params, mixed.controller.max_wheel_speed,
-                                               {speed, dt, kDuration, kStartError, 0.0}, stop);
+        const RunLog log = straight_carrot_run(
+            params, mixed.controller.max_wheel_speed,
+            {.speed = speed, .dt = dt, .duration = kDuration, .e_l0 = kStartError}, stop);
         return read_stability(log, kDuration / 3.0).unstable();
       },
       -0.1, past_resting_limit, kTolerance, kMaxBisections, stop);

@@ -41,6 +41,10 @@ struct StabilityReading {
 };
 constexpr double kRoundingAlternation = 1e-12;  // [rad] on e_theta, [m] on e_l
 constexpr double kLinearHeading = 1e-3;         // [rad], where a straight-carrot reading stops
+/// The steps of a straight-carrot run that straight_carrot_limit reads: near the limit a mode
+/// grows by a part in 10^4 a step, and at 600 steps a wheel lag's limits read 0.01-0.06 1/s
+/// too far out; at 2400 they are within 0.006.
+constexpr double kStraightCarrotSteps = 2400.0;
 
 /// Reads the rows from `from` to `to` [s].
 StabilityReading read_stability(const RunLog& log, double from,
@@ -80,18 +84,20 @@ struct StraightCarrot {
   double e_l0 = 0.0;      // [m]
   double e_theta0 = 0.0;  // [rad]
   int latency = 0;        // [controller samples] of the pose fed back (sensors.latency)
+  std::optional<double> motor_time_constant;  // [s], the wheels' first-order lag, if any
 };
 RunLog straight_carrot_run(const CarrotIolParams& params,
                            const std::optional<double>& max_wheel_speed,
                            const StraightCarrot& setting, const StopToken& stop = {});
 
 /// The k_theta limit of the straight carrot `setting` (its gain is the bisected one; the
-/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -2.5/dt, with 8
-/// interior checks per side. Each run is read in the linear map's regime only: from a third
-/// of its duration on (read_stability), up to the first row where abs(e_theta) exceeds
-/// kLinearHeading; a run that exceeds it before a third of its duration has grown from its
-/// start (give `setting` a start far below it, such as 1e-9 rad) and is unstable. Read past
-/// that point, a loop that has grown onto a bounded nonlinear orbit would pass for stable.
+/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -4/dt (a lag moves the
+/// limit out, to about -2/(dt - 2 tau) at rest), with 8 interior checks per side. Each run is read
+/// in the linear map's regime only: from a third of its duration on (read_stability), up to the
+/// first row where abs(e_theta) exceeds kLinearHeading; a run that exceeds it before a third of its
+/// duration has grown from its start (give `setting` a start far below it, such as 1e-9 rad) and is
+/// unstable. Read past that point, a loop that has grown onto a bounded nonlinear orbit would pass
+/// for stable.
 StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
                                        const std::optional<double>& max_wheel_speed,
                                        const StraightCarrot& setting, double tolerance,

@@ -187,10 +187,11 @@ TEST(PaperClaims, APartThatIsTheHoldsErrorDoesNotCount) {
 }
 
 // Claim 8: at dt = 0.05 s, V = 0.25 m/s and d -> rho = 0.05 m the pulled loop's limit is
-// k_theta > -2/dt + V/d = -35. Five inside it the run settles; five outside, with K still
-// negative, the alternation grows until the wheel limit holds it: eq. (11)'s "if" fails.
+// k_theta > -2/dt + V/d = -35. Run to 90 s, five inside it the run converges; five outside,
+// with K still negative, the alternation grows until the wheel limit holds it: eq. (11)'s "if"
+// fails.
 TEST(PaperClaims, ANegativeGainPastTheDiscreteLimitDoesNotConverge) {
-  const Runs straddling = sweep("controller.k_theta", {"-30", "-40"});
+  const Runs straddling = sweep("controller.k_theta", {"-30", "-40"}, {{"duration", "90"}});
   // The labels are the values: "-30", "-40".
   const ScenarioRun pushed =
       run_scenario(load_scenario(test::source_dir() / "scenarios/reversing.yaml"), {"kinematic"});
@@ -202,8 +203,56 @@ TEST(PaperClaims, ANegativeGainPastTheDiscreteLimitDoesNotConverge) {
                                     10.0},
                                    kThresholds);
   EXPECT_EQ(r.verdict, Verdict::kDoesNotHold) << r.evidence;
-  EXPECT_NE(r.evidence.find("-30 settles"), std::string::npos) << r.evidence;
-  EXPECT_NE(r.evidence.find("-40 does not settle"), std::string::npos) << r.evidence;
+  EXPECT_NE(r.evidence.find("-30 converges"), std::string::npos) << r.evidence;
+  EXPECT_NE(r.evidence.find("-40 does not converge (the wheel limit acts"), std::string::npos)
+      << r.evidence;
+}
+
+// A run of rows at dt = 0.05 s with e_l and e_theta given as functions of t.
+RunLog synthetic_log(double duration, double (*e_l)(double), double (*e_theta)(double)) {
+  RunLog log;
+  for (int k = 0; k * 0.05 <= duration; ++k) {
+    LogRow row;
+    row.t = k * 0.05;
+    row.command.errors.e_l = e_l(row.t);
+    row.command.errors.e_theta = e_theta(row.t);
+    log.rows.push_back(row);
+  }
+  return log;
+}
+
+// The convergence reading sees size, trend and the torque limit, each on its own: a run that
+// decays converges; one that drifts behind the carrot by 2 mm/s (within the size bound for
+// the whole window) does not; nor one that stays at 6 cm; nor one whose motors touch their
+// torque limit in a single row of the second half.
+TEST(ConvergenceReading, SeesSizeTrendAndTheTorqueLimit) {
+  const ClaimThresholds th;
+  const auto decaying = [](double t) { return 0.03 * std::exp(-t / 10.0); };
+  const auto level = [](double) { return 0.0; };
+  const RunLog settled = synthetic_log(90.0, decaying, level);
+  EXPECT_TRUE(read_convergence(settled, th).converged(th))
+      << read_convergence(settled, th).why_not(th);
+
+  const RunLog drifting = synthetic_log(
+      90.0, [](double t) { return 0.002 * (t - 70.0); }, level);
+  const ConvergenceReading d = read_convergence(drifting, th);
+  EXPECT_LT(d.final_e_l, th.tracked_final_e_l);
+  EXPECT_NEAR(d.e_l_trend, 0.002 * 10.0, 1e-3);  // the halves' means are 10 s apart
+  EXPECT_NE(d.why_not(th).find("mean |e_l| grows"), std::string::npos) << d.why_not(th);
+
+  const RunLog behind = synthetic_log(
+      90.0, [](double) { return 0.06; }, level);
+  EXPECT_NE(read_convergence(behind, th).why_not(th).find("|e_l| reaches 0.06"), std::string::npos);
+
+  RunLog clipped = settled;
+  clipped.extra_names = {"torque_saturation"};
+  clipped.extras.assign(clipped.rows.size(), 0.0);
+  clipped.extras[clipped.rows.size() - 3] = 0.5;  // half the physics steps of one period
+  const ConvergenceReading c = read_convergence(clipped, th);
+  const auto second_half = std::count_if(clipped.rows.begin(), clipped.rows.end(),
+                                         [](const LogRow& row) { return row.t >= 80.0; });
+  EXPECT_DOUBLE_EQ(c.saturated_share, 1.0 / static_cast<double>(second_half));  // one row
+  EXPECT_FALSE(c.converged(th));
 }
 
 // Claim 9: the conclusion says e_theta gets worse with |k_theta|; Section 4 (claim 5) and the

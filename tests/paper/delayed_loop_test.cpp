@@ -129,8 +129,11 @@ TEST(DelayedLoop, TheSimulatorsLimitWithLatencyIsPnsLimit) {
       for (const double dt : {0.1, 0.05}) {
         // At 0.25 m/s, n = 2 and dt = 0.1 s R would sit on the carrot: no equilibrium.
         if (speed * n * dt >= params.rho) continue;
-        constexpr double kSteps = 600.0;  // enough for a slowly growing mode to show
-        const StraightCarrot setting{speed, dt, kSteps * dt, 0.0, 1e-9, n};
+        const StraightCarrot setting{.speed = speed,
+                                     .dt = dt,
+                                     .duration = kStraightCarrotSteps * dt,
+                                     .e_theta0 = 1e-9,
+                                     .latency = n};
         const StabilityBracket bracket = straight_carrot_limit(params, 30.0, setting, 0.01);
         const double analytic = delayed_k_theta_limit(n, speed, params.rho, dt).k_theta;
         ASSERT_TRUE(bracket.valid) << "n=" << n;
@@ -138,6 +141,50 @@ TEST(DelayedLoop, TheSimulatorsLimitWithLatencyIsPnsLimit) {
         EXPECT_NEAR(bracket.midpoint(), analytic, 0.006)
             << "n=" << n << " V=" << speed << " dt=" << dt;
       }
+    }
+  }
+}
+
+// Without a lag the lagged loop, built state by state with the true distance kept, has P_n's
+// limit (a second computation of the same number); at rest and without delay its limit is the
+// closed form of Jury's test on (e, omega): -2 (1 + q) / (dt (1 + q) - 2 tau (1 - q)).
+TEST(LaggedLoop, ItsLimitIsPnsWithoutALagAndTheClosedFormAtRest) {
+  for (const int n : {0, 1, 2}) {
+    for (const double speed : {0.15, 0.25}) {
+      EXPECT_NEAR(lagged_k_theta_limit(n, speed, 0.05, 0.05, 0.0).k_theta,
+                  delayed_k_theta_limit(n, speed, 0.05, 0.05).k_theta, 1e-8)
+          << "n=" << n << " V=" << speed;
+    }
+  }
+  // (For a lag past about dt / 4 a complex pair leaves the unit circle first, and the closed
+  // form, where the real root reaches -1, no longer is the limit.)
+  for (const double tau : {0.002, 0.01}) {
+    const double dt = 0.05, q = std::exp(-dt / tau);
+    EXPECT_NEAR(lagged_k_theta_limit(0, 0.0, 0.05, dt, tau).k_theta,
+                -2.0 * (1.0 + q) / (dt * (1.0 + q) - 2.0 * tau * (1.0 - q)), 1e-8)
+        << "tau=" << tau;
+  }
+}
+
+// The kinematic plant with a wheel lag (robot.motor_time_constant) on a straight carrot: its
+// bisected limit holds the lagged loop's, with and without a sample of latency.
+TEST(LaggedLoop, TheSimulatorsLimitWithAWheelLagIsTheLaggedLoops) {
+  CarrotIolParams params;  // rho = 0.05 m
+  params.k_l = -0.1;
+  for (const int n : {0, 1}) {
+    for (const double tau : {0.002, 0.01}) {
+      constexpr double dt = 0.05, speed = 0.25;
+      const StraightCarrot setting{.speed = speed,
+                                   .dt = dt,
+                                   .duration = kStraightCarrotSteps * dt,
+                                   .e_theta0 = 1e-9,
+                                   .latency = n,
+                                   .motor_time_constant = tau};
+      const StabilityBracket bracket = straight_carrot_limit(params, 30.0, setting, 0.01);
+      const double analytic = lagged_k_theta_limit(n, speed, params.rho, dt, tau).k_theta;
+      ASSERT_TRUE(bracket.valid);
+      EXPECT_TRUE(bracket.monotone) << "n=" << n << " tau=" << tau;
+      EXPECT_NEAR(bracket.midpoint(), analytic, 0.006) << "n=" << n << " tau=" << tau;
     }
   }
 }

@@ -20,8 +20,8 @@ StabilityBracket straight_line_limit(double speed, double dt) {
     CarrotIolParams params;
     params.k_theta = k_theta;
     params.k_l = -1.0;
-    const RunLog log =
-        straight_carrot_run(params, 30.0, {speed, dt, kDuration, 0.0, kHeadingError});
+    const RunLog log = straight_carrot_run(
+        params, 30.0, {.speed = speed, .dt = dt, .duration = kDuration, .e_theta0 = kHeadingError});
     return read_stability(log, kSettledFrom).unstable();
   };
   return bisect_stability_limit(unstable_at, -1.0, -2.5 / dt, 0.1, 40);
@@ -51,13 +51,17 @@ TEST(StabilityLimit, BisectionOnTheSimulatorFindsTheAnalyticLimit) {
 TEST(StabilityLimit, PastTheLimitTheWheelLimitHoldsTheOscillation) {
   CarrotIolParams params;
   params.k_theta = -45.0;  // past -2/0.05 + 0.25/0.05 = -35
-  const RunLog log = straight_carrot_run(params, 30.0, {0.25, 0.05, 6.0, 0.0, 0.01});
+  const RunLog log = straight_carrot_run(
+      params, 30.0, {.speed = 0.25, .dt = 0.05, .duration = 6.0, .e_theta0 = 0.01});
   const StabilityReading reading = read_stability(log, 2.0);
   EXPECT_TRUE(reading.unstable());
   EXPECT_GT(reading.limited_share, 0.5);
   EXPECT_EQ(reading.guard_share, 0.0);
   params.k_theta = -25.0;
-  EXPECT_FALSE(read_stability(straight_carrot_run(params, 30.0, {0.25, 0.05, 6.0, 0.0, 0.01}), 2.0)
+  EXPECT_FALSE(read_stability(straight_carrot_run(
+                                  params, 30.0,
+                                  {.speed = 0.25, .dt = 0.05, .duration = 6.0, .e_theta0 = 0.01}),
+                              2.0)
                    .unstable());
 }
 

@@ -84,7 +84,11 @@ void add_thresholds(TemplateValues& values, const ClaimThresholds& th) {
                {"visible_e_theta_mrad", format_number(1000 * th.visible_e_theta)},
                {"corner_window", format_number(th.corner_window)},
                {"halved_ratio_percent", format_number(100 * th.halved_ratio)},
-               {"marginal_percent", format_number(100 * th.marginal_band)}});
+               {"marginal_percent", format_number(100 * th.marginal_band)},
+               {"convergence_window", format_number(th.convergence_window)},
+               {"convergence_duration", format_number(kConvergenceDuration)},
+               {"settled_e_theta", format_number(th.settled_e_theta)},
+               {"visible_e_l_mm", format_number(1000 * th.visible_e_l)}});
 }
 
 // Every placeholder of docs/templates/reproduction.md.
@@ -100,8 +104,8 @@ TemplateValues reproduction_values(const ReportContext& ctx, const Progress& pro
   draw_paper_figures(ctx, exact, paper);
   draw_geometry_figure(ctx);
 
-  const ConvergenceVariants exact_convergence = run_convergence(ctx, ctx.data, "exact");
-  const ConvergenceVariants paper_convergence = run_convergence(ctx, ctx.data, "paper");
+  const ConvergenceVariants exact_convergence = run_convergence(ctx, ctx.data, "exact", th);
+  const ConvergenceVariants paper_convergence = run_convergence(ctx, ctx.data, "paper", th);
   TemplateValues values{{"claims_exact", claims_table(exact, exact_convergence, corners, th)},
                         {"claims_paper", claims_table(paper, paper_convergence, corners, th)},
                         {"metrics_fig5", metrics_table(exact.fig5)},

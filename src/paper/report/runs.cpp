@@ -2,8 +2,11 @@
 #include "core/text.hpp"
 #include "experiment/run.hpp"
 #include "output/run_files.hpp"
+#include "paper/delayed_loop.hpp"
 #include "paper/report/report.hpp"
 #include "paper/sampled_data.hpp"
+#include "paper/stability_limit.hpp"
+#include "plant/motor_params.hpp"
 #include "trajectory/mixed.hpp"
 
 namespace fs = std::filesystem;
@@ -98,9 +101,62 @@ FormResults run_form(const ReportContext& ctx, const fs::path& data, const std::
   return r;
 }
 
+namespace {
+
+// The plant's own limit on k_theta on claim 8's mixed path, bisected to kTolerance between a
+// converging -10 and -4/dt (past any limit a held loop can have: -2/dt at rest, and a lag
+// tau moves it only to about -2/(dt - 2 tau)), judged by claim 8's convergence reading, with
+// interior checks.
+PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
+                       const std::vector<Override>& base, const std::string& plant,
+                       const ClaimThresholds& th) {
+  constexpr double kTolerance = 0.25;  // [1/s]
+  constexpr int kInteriorChecks = 4;
+  const auto run_at = [&](double k_theta) {
+    std::vector<Override> o = base;
+    o.push_back({"controller.k_theta", format_number(k_theta)});
+    return std::move(
+        run_report_scenario(ctx, load_scenario(mixed_file, o), {plant}).plants.at(0).log);
+  };
+  const double dt = load_scenario(mixed_file, base).timing.dt;
+  const StabilityBracket bracket = bisect_stability_limit(
+      [&](double k_theta) { return !read_convergence(run_at(k_theta), th).converged(th); }, -10.0,
+      -4.0 / dt, kTolerance, kMaxBisections, ctx.stop, kInteriorChecks);
+  PlantLimit limit;
+  limit.converges = bracket.stable;
+  limit.fails = bracket.unstable;
+  limit.found = bracket.valid;
+  limit.monotone = bracket.monotone;
+  if (!bracket.valid) return limit;
+  const RunLog at_limit = run_at(bracket.stable);
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (const LogRow& row : at_limit.rows) {
+    if (row.t < at_limit.rows.back().t - th.convergence_window) continue;
+    sum += row.command.errors.distance;
+    ++count;
+  }
+  limit.settled_distance = count ? sum / static_cast<double>(count) : std::nan("");
+  limit.failing = read_convergence(run_at(bracket.unstable), th);
+  const Scenario s = load_scenario(mixed_file, base);
+  const double speed = std::get<MixedParams>(s.trajectory).speed;
+  limit.pulled_limit = held_step_gain_bounds(speed, limit.settled_distance, dt).k_theta_lower;
+  // The ideal robot's wheels lag only if the scenario says so; a physics robot's follow its
+  // servo, whose time constant on a gripping wheel is J / gain (plant/motor_params.hpp).
+  limit.wheel_lag = plant == "kinematic" ? s.robot_params.motor_time_constant.value_or(0.0)
+                                         : gripping_inertia(*s.model, s.physics.motor) /
+                                               servo_gain(*s.model, s.physics.motor);
+  limit.lagged_limit =
+      lagged_k_theta_limit(0, speed, limit.settled_distance, dt, limit.wheel_lag).k_theta;
+  return limit;
+}
+
+}  // namespace
+
 ConvergenceVariants run_convergence(const ReportContext& ctx, const fs::path& data,
-                                    const std::string& form) {
+                                    const std::string& form, const ClaimThresholds& th) {
   const Override f{"controller.derivative_form", form};
+  const Override longer{"duration", format_number(kConvergenceDuration)};
   const fs::path mixed_file = ctx.scenarios / "mixed.yaml";
   const Scenario mixed = load_scenario(mixed_file, {f});
   const double speed = std::get<MixedParams>(mixed.trajectory).speed;  // [m/s]
@@ -110,9 +166,13 @@ ConvergenceVariants run_convergence(const ReportContext& ctx, const fs::path& da
   c.limit = held_step_gain_bounds(speed, rho, mixed.timing.dt).k_theta_lower;
   const std::string inside = format_number(c.limit + 5.0);
   const std::string outside = format_number(c.limit - 5.0);
-  c.straddling = run_variants(ctx, data / form / "convergence", mixed_file,
-                              {{"k_theta = " + inside, {f, {"controller.k_theta", inside}}},
-                               {"k_theta = " + outside, {f, {"controller.k_theta", outside}}}});
+  c.straddling =
+      run_variants(ctx, data / form / "convergence", mixed_file,
+                   {{"k_theta = " + inside, {f, longer, {"controller.k_theta", inside}}},
+                    {"k_theta = " + outside, {f, longer, {"controller.k_theta", outside}}}});
+  for (const std::string& plant : kReportPlants) {
+    c.limits.push_back(plant_limit(ctx, mixed_file, {f, longer}, plant, th));
+  }
   const fs::path reversing = ctx.scenarios / "reversing.yaml";
   c.pushed = run_variants(ctx, data / form / "convergence", reversing, {{"reversing", {f}}});
   const MixedTrajectory path(std::get<MixedParams>(c.pushed.front().scenario.trajectory));

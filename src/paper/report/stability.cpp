@@ -86,7 +86,6 @@ struct StraightCarrotTable {
 StraightCarrotTable straight_carrot_table(const ReportContext& ctx, const Scenario& mixed) {
   const CarrotIolParams& gains = mixed.controller.get<CarrotIolParams>();
   constexpr double kTolerance = 0.01;     // [1/s]
-  constexpr double kSteps = 600.0;        // per run: enough for a slowly growing mode to show
   constexpr double kStartHeading = 1e-9;  // [rad]: far inside the linear map's regime
   StraightCarrotTable out;
   std::ostringstream table;
@@ -103,9 +102,14 @@ StraightCarrotTable straight_carrot_table(const ReportContext& ctx, const Scenar
           continue;
         }
         const double analytic = delayed_k_theta_limit(latency, speed, gains.rho, dt).k_theta;
-        const StabilityBracket bracket = straight_carrot_limit(
-            gains, mixed.controller.max_wheel_speed,
-            {speed, dt, kSteps * dt, 0.0, kStartHeading, latency}, kTolerance, ctx.stop);
+        const StabilityBracket bracket =
+            straight_carrot_limit(gains, mixed.controller.max_wheel_speed,
+                                  {.speed = speed,
+                                   .dt = dt,
+                                   .duration = kStraightCarrotSteps * dt,
+                                   .e_theta0 = kStartHeading,
+                                   .latency = latency},
+                                  kTolerance, ctx.stop);
         if (!bracket.valid) {
           throw std::runtime_error(
               "the straight carrot's bisection ends are not stable and unstable");
@@ -165,6 +169,7 @@ TemplateValues stability_values(const ReportContext& ctx) {
           {"stability_limit_mixed", fixed(limit_at_mixed_speed, 1)},
           {"stability_bound_table", as_block(bound_table(ctx, mixed))},
           {"straight_carrot_table", as_block(straight.table)},
+          {"straight_carrot_steps", format_number(kStraightCarrotSteps)},
           {"straight_carrot_worst_difference", fixed(straight.worst_difference, 4)},
           {"straight_carrot_monotone", straight.every_bracket_monotone
                                            ? "in every bracket the verdict changed once (8 gains "

@@ -113,7 +113,8 @@ ClaimResult judge_convergence(const ConvergenceVariants& c, std::size_t plant,
                               const ClaimThresholds& th) {
   const std::vector<LabelledRun> straddling = labelled(c.straddling, plant);
   return claim_converges_iff_negative(
-      {straddling.at(0), straddling.at(1), labelled(c.pushed, plant).at(0), c.limit, c.reversal},
+      {straddling.at(0), straddling.at(1), labelled(c.pushed, plant).at(0), c.limit, c.reversal,
+       plant < c.limits.size() ? &c.limits[plant] : nullptr},
       th);
 }
 
