@@ -444,6 +444,15 @@ ClaimResult claim_k_l_e_theta(const std::vector<LabelledRun>& runs,
       sampling};
 }
 
+namespace {
+
+// A share of rows as a percentage: whole per cent, with a decimal below 10 %.
+std::string percent_text(double share) {
+  return format_fixed(100 * share, 100 * share < 10 ? 1 : 0);
+}
+
+}  // namespace
+
 bool ConvergenceReading::converged(const ClaimThresholds& th) const { return why_not(th).empty(); }
 
 std::string ConvergenceReading::why_not(const ClaimThresholds& th) const {
@@ -454,8 +463,8 @@ std::string ConvergenceReading::why_not(const ClaimThresholds& th) const {
                       " % of the rows");
   }
   if (saturated_share > 0.0) {
-    reasons.push_back("the motors are at their torque limit in " +
-                      number(100 * saturated_share, 2) + " % of the rows");
+    reasons.push_back("the motors are at their torque limit in " + percent_text(saturated_share) +
+                      " % of the rows");
   }
   if (!(final_e_l < th.tracked_final_e_l)) {
     reasons.push_back("|e_l| reaches " + number(final_e_l) + " m");
@@ -557,6 +566,10 @@ ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const Clai
     } else if (p->found) {
       evidence += "bisected between " + number(p->converges) + " and " + number(p->fails) +
                   ", the verdict does not change once in the bracket; ";
+    } else if (p->gentle_gain_fails) {
+      refuted = true;
+      evidence += "on this plant even k_theta = " + number(p->converges) + " does not converge (" +
+                  p->failing.why_not(th) + "); ";
     }
   }
   evidence += "pushed by the reversed carrot, the errors stay converged (max |e_theta| " +

@@ -153,12 +153,13 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
 /// A negative gain's verdict on one plant, bisected: the most negative k_theta that converges
 /// and the least negative that does not, with what the run there shows.
 struct PlantLimit {
-  double converges = 0.0;         // [1/s]
-  double fails = 0.0;             // [1/s]
-  bool found = false;             // the bracket's ends read as converging and failing
-  bool monotone = false;          // every gain checked inside the ends read as its side
-  double settled_distance = 0.0;  // [m], mean d over the last window at `converges`
-  ConvergenceReading failing;     // the run at `fails`
+  double converges = 0.0;          // [1/s]
+  double fails = 0.0;              // [1/s]
+  bool found = false;              // the bracket's ends read as converging and failing
+  bool monotone = false;           // every gain checked inside the ends read as its side
+  bool gentle_gain_fails = false;  // the bracket's converging end did not (`failing` is its)
+  double settled_distance = 0.0;   // [m], mean d over the last window at `converges`
+  ConvergenceReading failing;      // the run at `fails`
   // What explains it: the held step's limit -2/dt + V/d at the settled d, and the same with
   // the plant's wheel lag (its servo's time constant; 0 on the ideal robot), both [1/s].
   double pulled_limit = 0.0;

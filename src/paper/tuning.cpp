@@ -1,6 +1,7 @@
 #include "paper/tuning.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -8,6 +9,8 @@
 
 #include "core/format.hpp"
 #include "experiment/parallel.hpp"
+#include "paper/claims.hpp"
+#include "paper/sampled_data.hpp"
 
 namespace wmr {
 
@@ -234,6 +237,35 @@ double tuning_objective(const PlantRun& run) {
   return std::isfinite(score) ? score : kFailed;
 }
 
+std::string unfit_gains(const Scenario& scenario, const PlantRun& run) {
+  const RunLog& log = run.log;
+  const double from = run.metrics.transient;
+  std::size_t rows = 0, limited = 0;
+  double fastest = 0.0;  // [m/s], the carrot's
+  for (const LogRow& row : log.rows) {
+    fastest = std::max(fastest, row.reference.velocity.norm());
+    if (row.t < from) continue;
+    ++rows;
+    limited += row.command.limited() ? 1 : 0;
+  }
+  if (scenario.controller.type == CarrotIolParams::kName) {
+    const CarrotIolParams& k = scenario.controller.get<CarrotIolParams>();
+    const GainBounds bounds = held_step_gain_bounds(fastest, k.rho, scenario.timing.dt);
+    if (k.k_theta <= bounds.k_theta_lower) return "k_theta is past the held step's limit";
+    if (k.k_l <= bounds.k_l_lower) return "k_l is past the held step's limit";
+  }
+  if (rows > 0 && 2 * limited > rows) {
+    return "the wheel limit acts in " +
+           format_number(100.0 * static_cast<double>(limited) / static_cast<double>(rows)) +
+           " % of the rows";
+  }
+  const ClaimThresholds th;
+  if (longest_alternation(log, from, th.visible_e_theta) >= kUnfitChatterSteps) {
+    return "e_theta chatters";
+  }
+  return "";
+}
+
 std::vector<Override> ladder_settings(const std::string& type, const std::vector<LadderAxis>& axes,
                                       const std::vector<double>& values) {
   std::vector<Override> settings{{"controller.type", type}};
@@ -247,11 +279,18 @@ TuningResult tune_controller(const std::filesystem::path& training, const std::s
                              const std::vector<LadderAxis>& axes,
                              const std::vector<std::string>& plants, std::size_t budget,
                              const StopToken& stop) {
+  std::atomic<std::size_t> unfit = 0;
   const GainScore score = [&](const std::vector<double>& values) {
-    const ScenarioRun run = run_scenario(
-        load_scenario(training, ladder_settings(type, axes, values)), plants, false, stop);
+    const Scenario s = load_scenario(training, ladder_settings(type, axes, values));
+    const ScenarioRun run = run_scenario(s, plants, false, stop);
     double worst = 0.0;
-    for (const PlantRun& p : run.plants) worst = std::max(worst, tuning_objective(p));
+    for (const PlantRun& p : run.plants) {
+      if (!unfit_gains(s, p).empty()) {
+        ++unfit;
+        return kFailed;
+      }
+      worst = std::max(worst, tuning_objective(p));
+    }
     return worst;
   };
   TuningResult result;
@@ -260,6 +299,7 @@ TuningResult tune_controller(const std::filesystem::path& training, const std::s
   result.search = search_ladders(axes, budget, score, stop);
   result.best = ladder_settings(type, axes, result.search.best);
   result.best_objective = result.search.best_score;
+  result.unfit = unfit;
   return result;
 }
 

@@ -76,6 +76,15 @@ SearchResult search_ladders(const std::vector<LadderAxis>& axes, std::size_t bud
 /// scores +infinity.
 double tuning_objective(const PlantRun& run);
 
+/// Why a run's gains are unfit to be chosen, however small its error, or "" when they are
+/// fit: after the transient the wheel-speed limit acted in more than half the rows (the law
+/// is not what steers), or e_theta chattered (kUnfitChatterSteps consecutive visible sign
+/// changes of its increment, the claims' definition); or, for carrot_iol, k_theta or k_l lies
+/// past the held step's analytic limit (-2/dt + V/rho and -2/dt, V the run's fastest carrot):
+/// a loop that alternates and is held by the wheel limit can score a few millimetres.
+std::string unfit_gains(const Scenario& scenario, const PlantRun& run);
+inline constexpr std::size_t kUnfitChatterSteps = 5;
+
 /// One controller's tuning.
 struct TuningResult {
   std::string type;             // the controller's name
@@ -83,10 +92,12 @@ struct TuningResult {
   double best_objective = 0.0;  // [m], the worst plant's
   SearchResult search;
   std::vector<LadderAxis> axes;  // the axes searched
+  std::size_t unfit = 0;         // gain sets scored as failed by unfit_gains
 };
 
 /// Searches `axes` for `type` on the training scenario, each gain set run on every one of
-/// `plants` and scored by the worst plant's objective, within `budget` evaluations.
+/// `plants` and scored by the worst plant's objective (+infinity when unfit_gains says so on
+/// any plant), within `budget` evaluations.
 TuningResult tune_controller(const std::filesystem::path& training, const std::string& type,
                              const std::vector<LadderAxis>& axes,
                              const std::vector<std::string>& plants, std::size_t budget,

@@ -97,8 +97,11 @@ TEST(Tuning, PicksTheLowestScoringCandidateByDirectRuns) {
       const std::vector<Override> settings = {{"controller.type", "pure_pursuit"},
                                               {"controller.pure_pursuit.lookahead", lookahead},
                                               {"controller.pure_pursuit.k_speed", k_speed}};
-      const ScenarioRun run = run_scenario(load_scenario(tmp / "t.yaml", settings), {"kinematic"});
-      const double score = tuning_objective(run.plants.front());
+      const Scenario scenario = load_scenario(tmp / "t.yaml", settings);
+      const ScenarioRun run = run_scenario(scenario, {"kinematic"});
+      const double score = unfit_gains(scenario, run.plants.front()).empty()
+                               ? tuning_objective(run.plants.front())
+                               : std::numeric_limits<double>::infinity();
       if (score < best) {
         best = score;
         best_settings = settings;
@@ -127,6 +130,24 @@ TEST(Tuning, AFailedRunScoresInfinity) {
   failed.log.rows.resize(3);
   failed.log.failure = "the plant's pose became non-finite at step 3";
   EXPECT_EQ(tuning_objective(failed), std::numeric_limits<double>::infinity());
+}
+
+// The tuner's guard against gains that score well for the wrong reason, on the mixed path:
+// the paper's gains are fit; k_theta = -40 lies past the held step's limit -2/dt + V/rho = -35
+// (its loop alternates, held by the wheel limit); a wheel limit of 2 rad/s holds every gain
+// set's command (v = 0.25 m/s needs 2.5 rad/s before any turn); the paper's form at
+// k_l = -1 chatters from 4.3 s on and is held by the wheel limit in most rows.
+TEST(Tuning, GainsPastTheLimitOrHeldByTheWheelLimitAreUnfit) {
+  const auto unfit = [](const std::vector<Override>& o) {
+    const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml", o);
+    return unfit_gains(s, run_scenario(s, {"kinematic"}).plants.front());
+  };
+  EXPECT_EQ(unfit({}), "");
+  EXPECT_EQ(unfit({{"controller.k_theta", "-40"}}), "k_theta is past the held step's limit");
+  EXPECT_EQ(unfit({{"controller.k_theta", "-34"}}), "");
+  EXPECT_NE(unfit({{"controller.max_wheel_speed", "2"}}).find("the wheel limit acts"),
+            std::string::npos);
+  EXPECT_NE(unfit({{"controller.derivative_form", "paper"}, {"controller.k_l", "-1.0"}}), "");
 }
 
 }  // namespace

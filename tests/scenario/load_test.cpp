@@ -62,6 +62,34 @@ TEST(LoadScenario, EveryShippedScenarioValidates) {
   EXPECT_GE(count, 7);
 }
 
+// The reproduction report's family of paths, written out as scenarios: each loads, and lies in
+// the ranges the report states (start offsets of 0.2 m about mixed.yaml's, heading within
+// 0.6 rad, corners of 60-120 degrees, speed 0.15-0.35 m/s), with mixed.yaml's segments.
+TEST(LoadScenario, TheReportsFamilyOfPathsLoadsWithinItsStatedRanges) {
+  const Scenario mixed = load_scenario(test::source_dir() / "scenarios/mixed.yaml");
+  const auto& mixed_segments = std::get<MixedParams>(mixed.trajectory).segments;
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(test::source_dir() / "docs/figures/family")) {
+    const Scenario s = load_scenario(entry.path());
+    EXPECT_LE(std::abs(s.initial_pose.x - mixed.initial_pose.x), 0.2) << entry.path();
+    EXPECT_LE(std::abs(s.initial_pose.y - mixed.initial_pose.y), 0.2) << entry.path();
+    EXPECT_LE(std::abs(s.initial_pose.theta), 0.6) << entry.path();
+    const MixedParams& path = std::get<MixedParams>(s.trajectory);
+    EXPECT_GE(path.speed, 0.15);
+    EXPECT_LE(path.speed, 0.35);
+    ASSERT_EQ(path.segments.size(), mixed_segments.size()) << entry.path();
+    for (std::size_t i = 0; i < path.segments.size(); ++i) {
+      EXPECT_EQ(path.segments[i].kind, mixed_segments[i].kind);
+      if (path.segments[i].kind != MixedSegment::Kind::kCorner) continue;
+      EXPECT_GE(std::abs(path.segments[i].angle), 1.0472 - 1e-9);
+      EXPECT_LE(std::abs(path.segments[i].angle), 2.0944 + 1e-9);
+    }
+    ++count;
+  }
+  EXPECT_EQ(count, 20);
+}
+
 TEST(LoadScenario, OverridesReplaceAndAddScalarKeys) {
   const Scenario s = parse(kValid, {{"controller.k_theta", "-35"},
                                     {"controller.max_wheel_speed", "20"},

@@ -145,8 +145,8 @@ std::string cell_mm(const CompareRow& r, double value) {
 std::vector<TuningResult> tune_all(const ReportContext& ctx, const std::vector<std::string>& plants,
                                    TemplateValues& values) {
   std::ostringstream table;
-  table << "| controller | initial grid, then the window searched | gain sets scored | "
-           "rungs added | chosen | score [mm] |\n|---|---|---:|---:|---|---:|\n";
+  table << "| controller | initial grid, then the window searched | gain sets scored | unfit "
+           "| rungs added | chosen | score [mm] |\n|---|---|---:|---:|---:|---|---:|\n";
   std::vector<TuningResult> tuned;
   std::vector<std::string> at_edge;
   for (const std::string& type : controller_types()) {
@@ -164,8 +164,9 @@ std::vector<TuningResult> tune_all(const ReportContext& ctx, const std::vector<s
                           (t.search.at_bound[a] ? "at the widening bound" : "out of budget") + ")");
       }
     }
-    table << "| " << type << " | " << axes << " | " << t.search.evaluated << " | " << added << " | "
-          << settings_text(t.best) << " | " << format_fixed(1e3 * t.best_objective, 2) << " |\n";
+    table << "| " << type << " | " << axes << " | " << t.search.evaluated << " | " << t.unfit
+          << " | " << added << " | " << settings_text(t.best) << " | "
+          << format_fixed(1e3 * t.best_objective, 2) << " |\n";
   }
   std::string edges =
       "Every chosen value lies inside its searched window: a rung beyond it on either side "

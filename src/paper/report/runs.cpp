@@ -127,7 +127,11 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   limit.fails = bracket.unstable;
   limit.found = bracket.valid;
   limit.monotone = bracket.monotone;
-  if (!bracket.valid) return limit;
+  if (!bracket.valid) {
+    limit.failing = read_convergence(run_at(bracket.stable), th);
+    limit.gentle_gain_fails = !limit.failing.converged(th);
+    return limit;
+  }
   const RunLog at_limit = run_at(bracket.stable);
   double sum = 0.0;
   std::size_t count = 0;

@@ -3,7 +3,11 @@
 #include <functional>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "paper/report/report.hpp"
+#include "paper/sampled_data.hpp"
+#include "paper/stability_limit.hpp"
+#include "trajectory/trajectory.hpp"
 
 namespace wmr::reproduce {
 
@@ -32,6 +36,49 @@ std::string changes_text(const std::vector<std::array<Verdict, kClaimsRead>>& by
                           : "the verdicts of claims " + changing + " change with the speed";
 }
 
+// The sweep of rho, the distance the controller keeps: the held step's limit at d = rho moves
+// by V/rho (analytic, and bisected on a straight carrot as the stability section does), and on
+// the mixed path at the report's gains the corner peaks of e_theta, which a carrot closer to R
+// turns by more.
+std::string rho_table(const ReportContext& ctx) {
+  const Scenario mixed = load_scenario(ctx.scenarios / "mixed.yaml");
+  const double speed = std::get<MixedParams>(mixed.trajectory).speed;
+  const double dt = mixed.timing.dt;
+  std::ostringstream table;
+  table << "| rho [m] | -2/dt + V/rho [1/s] | straight carrot: stable / unstable k_theta [1/s] | "
+           "mixed path: mean corner peak of abs(e_theta), kinematic [rad] |";
+  for (std::size_t p = 0; p < kReportPlants.size(); ++p) {
+    table << " " << plant_title(p) << ": RMS cross-track [mm] |";
+  }
+  table << "\n|---|---|---|---|";
+  for (std::size_t p = 0; p < kReportPlants.size(); ++p) table << "---|";
+  table << "\n";
+  constexpr double kCornerWindow = 1.0;  // [s], as corner_peak_ratio_on_halving reads them
+  for (const double rho : {0.025, 0.05, 0.1, 0.2}) {
+    ctx.stop.throw_if_stopped();
+    const Scenario s =
+        load_scenario(ctx.scenarios / "mixed.yaml", {{"controller.rho", format_number(rho)}});
+    CarrotIolParams gains = s.controller.get<CarrotIolParams>();
+    const StabilityBracket bracket = straight_carrot_limit(
+        gains, s.controller.max_wheel_speed,
+        {.speed = speed, .dt = dt, .duration = kStraightCarrotSteps * dt, .e_theta0 = 1e-9}, 0.01,
+        ctx.stop);
+    const ScenarioRun run = run_report_scenario(ctx, s);
+    table << "| " << format_number(rho) << " | "
+          << format_fixed(held_step_gain_bounds(speed, rho, dt).k_theta_lower, 2) << " | "
+          << format_fixed(bracket.stable, 3) << " / " << format_fixed(bracket.unstable, 3) << " | "
+          << format_fixed(mean_corner_peak(s, dt, kCornerWindow, ctx.stop), 4) << " |";
+    for (const PlantRun& p : run.plants) {
+      table << " "
+            << (p.log.failure ? std::string("failed")
+                              : format_fixed(1e3 * p.metrics.rms_cross_track_settled, 1))
+            << " |";
+    }
+    table << "\n";
+  }
+  return table.str();
+}
+
 }  // namespace
 
 // Claims 3-7 read the mixed trajectory, whose shape is ours; rerun them with the carrot at other
@@ -57,7 +104,8 @@ TemplateValues sensitivity_values(const ReportContext& ctx, const std::vector<do
   return {{"sensitivity_table", as_block(table.str())},
           {"sensitivity_kinematic", changes_text(by_plant[0])},
           {"sensitivity_bullet", changes_text(by_plant[1])},
-          {"sensitivity_mujoco", changes_text(by_plant[2])}};
+          {"sensitivity_mujoco", changes_text(by_plant[2])},
+          {"rho_table", as_block(rho_table(ctx))}};
 }
 
 }  // namespace wmr::reproduce

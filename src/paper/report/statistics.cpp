@@ -5,6 +5,7 @@
 
 #include "core/format.hpp"
 #include "experiment/parallel.hpp"
+#include "output/output_dir.hpp"
 #include "paper/report/report.hpp"
 
 namespace fs = std::filesystem;
@@ -89,6 +90,49 @@ Scenario drawn_scenario(const fs::path& mixed_file, const Scenario& base, const 
   return s;
 }
 
+// A scenario file of draw `index` (from 1) at the Fig. 6 gains, loadable by `wmr run`: the
+// family written out, so that a reader can run any draw without rebuilding the generator.
+std::string drawn_file(const Scenario& s, std::size_t index, const Draw& d) {
+  const MixedParams& path = std::get<MixedParams>(s.trajectory);
+  const CarrotIolParams& k = s.controller.get<CarrotIolParams>();
+  std::ostringstream y;
+  y << "# Draw " << index << " of " << kSamples << " of the reproduction report's family of paths "
+    << "(docs/reproduction.md,\n# \"How far the verdicts carry\"; seed " << kSeed
+    << "), at the Fig. 6 gains. Drawn: start offset (" << format_number(d.start_dx) << ", "
+    << format_number(d.start_dy) << ") m,\n# heading " << format_number(d.start_heading)
+    << " rad, corner angle " << format_number(d.corner_angle) << " rad, arc radius scale "
+    << format_number(d.arc_radius_scale) << ", speed " << format_number(d.speed)
+    << " m/s.\n# Written by scripts/reproduce.sh; the report's runs also vary the gains and dt.\n"
+    << "name: family_" << (index < 10 ? "0" : "") << index << "\n"
+    << "duration: " << format_number(s.timing.duration) << "\n"
+    << "initial_pose: [" << format_number(s.initial_pose.x) << ", "
+    << format_number(s.initial_pose.y) << ", " << format_number(s.initial_pose.theta) << "]\n"
+    << "robot: { wheel_radius: " << format_number(s.robot.wheel_radius)
+    << ", track_width: " << format_number(s.robot.track_width) << " }\n"
+    << "controller: { dt: " << format_number(s.timing.dt) << ", rho: " << format_number(k.rho)
+    << ", k_l: " << format_number(k.k_l) << ", k_theta: " << format_number(k.k_theta)
+    << ", max_wheel_speed: " << format_number(*s.controller.max_wheel_speed)
+    << ", derivative_form: exact }\n"
+    << "trajectory:\n  type: mixed\n  start: [" << format_number(path.start.x()) << ", "
+    << format_number(path.start.y()) << "]\n  heading: " << format_number(path.heading)
+    << "\n  speed: " << format_number(path.speed) << "\n  segments:\n";
+  for (const MixedSegment& segment : path.segments) {
+    switch (segment.kind) {
+      case MixedSegment::Kind::kStraight:
+        y << "    - { type: straight, duration: " << format_number(segment.duration) << " }\n";
+        break;
+      case MixedSegment::Kind::kArc:
+        y << "    - { type: arc, duration: " << format_number(segment.duration)
+          << ", turn_rate: " << format_number(segment.turn_rate) << " }\n";
+        break;
+      case MixedSegment::Kind::kCorner:
+        y << "    - { type: corner, angle: " << format_number(segment.angle) << " }\n";
+        break;
+    }
+  }
+  return y.str();
+}
+
 // Figs. 7 and 8 of one draw, and both at dt / 2, exact form.
 FormResults run_draw(const ReportContext& ctx, const Scenario& base, const Draw& d) {
   const fs::path mixed_file = ctx.scenarios / "mixed.yaml";
@@ -152,6 +196,14 @@ TemplateValues statistics_values(const ReportContext& ctx, const std::vector<dou
                                  const ClaimThresholds& th) {
   const std::vector<Draw> family = draws();
   const Scenario base = load_scenario(ctx.scenarios / "mixed.yaml");
+  fs::create_directories(ctx.figures / "family");
+  for (std::size_t i = 0; i < family.size(); ++i) {
+    const std::string name = std::string(i + 1 < 10 ? "draw_0" : "draw_") + std::to_string(i + 1);
+    write_file(ctx.figures / "family" / (name + ".yaml"),
+               drawn_file(drawn_scenario(ctx.scenarios / "mixed.yaml", base, family[i],
+                                         {{"controller.derivative_form", "exact"}}),
+                          i + 1, family[i]));
+  }
   std::vector<FormResults> results(family.size());
   const int signal = parallel_for(
       family.size(), 0, [&](std::size_t i) { results[i] = run_draw(ctx, base, family[i]); });
@@ -184,7 +236,9 @@ TemplateValues statistics_values(const ReportContext& ctx, const std::vector<dou
       range_text({kCornerAngle.low * kDegreesPerRadian, kCornerAngle.high * kDegreesPerRadian}, 0) +
       " degrees), the arcs' radii (" + range_text(kArcRadiusScale, 1) +
       " times ours) and the carrot's speed (" + range_text(kSpeed, 2) + " m/s), all uniform";
-  return {{"statistics_table", as_block(table.str())}, {"statistics_distribution", distribution}};
+  return {{"statistics_table", as_block(table.str())},
+          {"statistics_distribution", distribution},
+          {"statistics_samples", std::to_string(kSamples)}};
 }
 
 }  // namespace wmr::reproduce
