@@ -133,7 +133,7 @@ wmr_test_program(wmr_paper_tests
   SOURCES paper/attraction_test.cpp paper/claims_test.cpp paper/delayed_loop_test.cpp
           paper/sampled_data_test.cpp
           paper/stability_limit_test.cpp paper/template_text_test.cpp paper/tuning_test.cpp
-  LIBRARIES wmr_paper SHARDS 1)
+  LIBRARIES wmr_paper SHARDS 2)
 
 # Each engine's plant, linked in, and the frames.
 if(WMR_WITH_BULLET)

@@ -459,8 +459,7 @@ std::string ConvergenceReading::why_not(const ClaimThresholds& th) const {
   std::vector<std::string> reasons;
   if (failed) reasons.push_back("the run stopped");
   if (limited_share > 0.0) {
-    reasons.push_back("the wheel limit acts in " + number(100 * limited_share, 2) +
-                      " % of the rows");
+    reasons.push_back("the wheel limit acts in " + percent_text(limited_share) + " % of the rows");
   }
   if (saturated_share > 0.0) {
     reasons.push_back("the motors are at their torque limit in " + percent_text(saturated_share) +

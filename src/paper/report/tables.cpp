@@ -109,6 +109,32 @@ std::string engines_line(const std::vector<Verdict>& verdicts) {
                  "not the robot's.\n";
 }
 
+// Whether the engines put the loop's own limit in the same place: a verdict both share can
+// still rest on limits an engine moves.
+std::string engine_limits_line(const ConvergenceVariants& c) {
+  std::vector<const PlantLimit*> engines;
+  std::string text;
+  for (std::size_t plant = 0; plant < kReportPlants.size() && plant < c.limits.size(); ++plant) {
+    if (kReportPlants[plant] == "kinematic") continue;
+    const PlantLimit& limit = c.limits[plant];
+    if (!limit.found || !limit.monotone) return "";
+    engines.push_back(&limit);
+    text += (text.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
+            format_significant(limit.converges, 3);
+  }
+  if (engines.size() != 2) return "";
+  const double gap = std::abs(engines[0]->converges - engines[1]->converges);
+  // Each bracket is at most its bisection tolerance wide: a gap within two of them is none.
+  const double resolution = std::abs(engines[0]->fails - engines[0]->converges) +
+                            std::abs(engines[1]->fails - engines[1]->converges);
+  if (gap <= resolution) {
+    return "- the engines' own limits agree (" + text + ", within their brackets).\n";
+  }
+  return "- the engines' own limits differ by " + format_significant(gap, 2) + " 1/s (" + text +
+         "), more than their brackets: where the limit lies is an engine effect until the "
+         "difference is explained.\n";
+}
+
 ClaimResult judge_convergence(const ConvergenceVariants& c, std::size_t plant,
                               const ClaimThresholds& th) {
   const std::vector<LabelledRun> straddling = labelled(c.straddling, plant);
@@ -135,7 +161,9 @@ std::string claims_table(const FormResults& results, const ConvergenceVariants& 
          << result.evidence << "\n";
       verdicts.push_back(result.verdict);
     }
-    md << engines_line(verdicts) << "\n";
+    md << engines_line(verdicts);
+    if (claim == kConvergenceClaim) md << engine_limits_line(convergence);
+    md << "\n";
   }
   return as_block(md.str());
 }
