@@ -195,6 +195,7 @@ LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
   const double settled_from = mixed.timing.duration - kSettledWindow;
   LimitCheck check{speed, dt, 0.0, {}, {}, {}};
   constexpr double kTolerance = 0.1;  // [1/s]
+  constexpr int kInteriorChecks = 4;  // gains judged on each side of each bracket
   // Stable ends well inside the bounds, unstable ends past -2/dt (the resting carrot's limit,
   // which the moving carrot's only narrows): the brackets do not lean on the analytic value.
   const double past_resting_limit = -2.5 / dt;
@@ -203,7 +204,7 @@ LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
         const Scenario s = mixed_variant(mixed, speed, dt, k_theta, gains.k_l);
         return read_stability(kinematic_log(s, stop), settled_from).unstable();
       },
-      -1.0, past_resting_limit, kTolerance, kMaxBisections, stop);
+      -1.0, past_resting_limit, kTolerance, kMaxBisections, stop, kInteriorChecks);
   check.k_l = bisect_stability_limit(
       [&](double k_l) {
         CarrotIolParams params = gains;
@@ -215,7 +216,7 @@ LimitCheck mixed_path_limits(const Scenario& mixed, double speed, double dt,
             {.speed = speed, .dt = dt, .duration = kDuration, .e_l0 = kStartError}, stop);
         return read_stability(log, kDuration / 3.0).unstable();
       },
-      -0.1, past_resting_limit, kTolerance, kMaxBisections, stop);
+      -0.1, past_resting_limit, kTolerance, kMaxBisections, stop, kInteriorChecks);
   const Scenario at_limit = mixed_variant(mixed, speed, dt, check.k_theta.stable, gains.k_l);
   check.settled_distance = mean_distance_from(kinematic_log(at_limit, stop), settled_from);
   check.analytic = held_step_gain_bounds(speed, check.settled_distance, dt);

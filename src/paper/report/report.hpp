@@ -51,8 +51,8 @@ struct FormResults {
 struct ConvergenceVariants {
   std::vector<Variant> straddling;  // inside, outside
   std::vector<Variant> pushed;
-  double limit = 0.0;             // [1/s]
-  double reversal = 0.0;          // [s]
+  double limit = 0.0;              // [1/s]
+  double reversal = 0.0;           // [s]
   std::vector<PlantLimit> limits;  // each report plant's own, bisected (kReportPlants' order)
 };
 

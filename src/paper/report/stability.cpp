@@ -152,9 +152,10 @@ TemplateValues stability_values(const ReportContext& ctx) {
       table << "| " << format_number(speed) << " | " << format_number(dt) << " | "
             << format_number(-2.0 / dt) << " | " << fixed(c.settled_distance, 4) << " | "
             << fixed(c.analytic.k_theta_lower, 2) << " | " << fixed(c.k_theta.stable, 2) << " / "
-            << fixed(c.k_theta.unstable, 2) << " | " << fixed(difference, 2) << " | "
-            << format_number(c.analytic.k_l_lower) << " / " << fixed(c.k_l.stable, 2) << ", "
-            << fixed(c.k_l.unstable, 2) << " |\n";
+            << fixed(c.k_theta.unstable, 2) << (c.k_theta.monotone ? "" : " (not monotone)")
+            << " | " << fixed(difference, 2) << " | " << format_number(c.analytic.k_l_lower)
+            << " / " << fixed(c.k_l.stable, 2) << ", " << fixed(c.k_l.unstable, 2)
+            << (c.k_l.monotone ? "" : " (not monotone)") << " |\n";
       const double shift = 2.0 / dt;
       points << dt << " " << c.analytic.k_theta_lower + shift << " " << c.k_theta.stable + shift
              << " " << c.k_theta.unstable + shift << "\n";
