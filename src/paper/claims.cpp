@@ -550,25 +550,32 @@ ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const Clai
                          verdict_of(runs.inside.label, inside) + ", " +
                          verdict_of(runs.outside.label, outside) + "; ";
   bool refuted = !outside.converged(th);
-  if (const PlantLimit* p = runs.plant_limit; p != nullptr) {
-    if (p->found && p->monotone) {
+  if (const PlantLimit* p = runs.plant_limit; p != nullptr && p->scanned > 0) {
+    const std::string scan =
+        "scanned in steps of " + number(p->step) + " from " + number(p->last_converging) + " on";
+    if (p->gentle_gain_fails) {
       refuted = true;
-      evidence += "this plant's own limit lies between k_theta = " + number(p->converges) +
-                  " (converges, d settling at " + number(p->settled_distance) + " m) and " +
-                  number(p->fails) + " (" + p->failing.why_not(th) +
-                  "); at that d the held step's limit is " + number(p->pulled_limit);
+      evidence += "on this plant even k_theta = " + number(p->first_failing) +
+                  " does not converge (" + p->failing_run.why_not(th) + "); ";
+    } else if (p->failing == 0) {
+      evidence += "every gain " + scan + " converges; ";
+    } else {
+      refuted = true;
+      evidence += "on this plant's own scan the first gain that does not converge is " +
+                  number(p->first_failing) + " (" + p->failing_run.why_not(th) +
+                  "), the one before it converging with d settling at " +
+                  number(p->settled_distance) + " m, where the held step's limit is " +
+                  number(p->pulled_limit);
       if (p->wheel_lag > 0.0) {
-        evidence += ", and with the wheels' " + number(1000 * p->wheel_lag, 2) + " ms lag " +
+        evidence += " and, with the wheels' " + number(1000 * p->wheel_lag, 2) + " ms lag, " +
                     number(p->lagged_limit);
       }
-      evidence += "; ";
-    } else if (p->found) {
-      evidence += "bisected between " + number(p->converges) + " and " + number(p->fails) +
-                  ", the verdict does not change once in the bracket; ";
-    } else if (p->gentle_gain_fails) {
-      refuted = true;
-      evidence += "on this plant even k_theta = " + number(p->converges) + " does not converge (" +
-                  p->failing.why_not(th) + "); ";
+      evidence += p->monotone()
+                      ? "; every steeper gain of the scan fails too; "
+                      : "; past it " + std::to_string(p->failing) + " of " +
+                            std::to_string(p->scanned) + " gains fail, and gains as steep as " +
+                            number(p->steepest_converging) +
+                            " converge again: a chaotic band, not a boundary; ";
     }
   }
   evidence += "pushed by the reversed carrot, the errors stay converged (max |e_theta| " +

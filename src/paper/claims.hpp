@@ -150,21 +150,26 @@ struct ConvergenceReading {
 };
 ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th);
 
-/// A negative gain's verdict on one plant, bisected: the most negative k_theta that converges
-/// and the least negative that does not, with what the run there shows.
+/// A plant's own verdicts on negative gains, scanned from a gentle gain to steeper ones in
+/// fixed steps (a bisection would assume that the verdict changes once, and past the limit on
+/// a physics robot it does not: converging and failing gains interleave).
 struct PlantLimit {
-  double converges = 0.0;          // [1/s]
-  double fails = 0.0;              // [1/s]
-  bool found = false;              // the bracket's ends read as converging and failing
-  bool monotone = false;           // every gain checked inside the ends read as its side
-  bool gentle_gain_fails = false;  // the bracket's converging end did not (`failing` is its)
-  double settled_distance = 0.0;   // [m], mean d over the last window at `converges`
-  ConvergenceReading failing;      // the run at `fails`
-  // What explains it: the held step's limit -2/dt + V/d at the settled d, and the same with
-  // the plant's wheel lag (its servo's time constant; 0 on the ideal robot), both [1/s].
-  double pulled_limit = 0.0;
-  double wheel_lag = 0.0;  // [s]
-  double lagged_limit = 0.0;
+  std::size_t scanned = 0;           // gains run
+  std::size_t failing = 0;           // of which did not converge
+  bool gentle_gain_fails = false;    // the scan's first gain did not converge
+  double last_converging = 0.0;      // [1/s], the last gain before the first failing one
+  double first_failing = 0.0;        // [1/s], NaN when every gain converged
+  double steepest_converging = 0.0;  // [1/s], the steepest gain of the scan that converged
+  double step = 0.0;                 // [1/s], between scanned gains
+  double settled_distance = 0.0;     // [m], mean d over the last window at last_converging
+  ConvergenceReading failing_run;    // the reading at first_failing
+  // What explains the first failure: the held step's limit -2/dt + V/d at the settled d, and
+  // the same with the plant's wheel lag (its servo's time constant; 0 on the ideal robot).
+  double pulled_limit = 0.0;  // [1/s]
+  double wheel_lag = 0.0;     // [s]
+  double lagged_limit = 0.0;  // [1/s]
+  /// Every gain past the first failing one fails too: the converging gains are one interval.
+  bool monotone() const { return failing > 0 && steepest_converging > first_failing; }
 };
 
 /// What claim 8 reads: runs at a k_theta just inside and just outside the discrete-time

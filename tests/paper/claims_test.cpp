@@ -208,6 +208,36 @@ TEST(PaperClaims, ANegativeGainPastTheDiscreteLimitDoesNotConverge) {
       << r.evidence;
 }
 
+// A plant whose straddling gains both converge is still refuted by its own scan when any gain
+// of it fails; the evidence says whether the failing gains form one interval.
+TEST(PaperClaims, AnyFailingGainOfAPlantsScanRefutesClaimEight) {
+  const Runs inside = sweep("controller.k_theta", {"-30", "-34"}, {{"duration", "90"}});
+  const ScenarioRun pushed =
+      run_scenario(load_scenario(test::source_dir() / "scenarios/reversing.yaml"), {"kinematic"});
+  PlantLimit scan;
+  scan.scanned = 81;
+  scan.failing = 3;
+  scan.step = 0.25;
+  scan.last_converging = -37.5;
+  scan.first_failing = -37.75;
+  scan.steepest_converging = -41.0;  // past the first failure: the verdicts interleave
+  scan.failing_run.failed = true;
+  ConvergenceRuns runs{inside.labelled()[0],
+                       inside.labelled()[1],
+                       {"reversing", &pushed.plants[0].log, &pushed.plants[0].metrics},
+                       -35.0,
+                       10.0,
+                       &scan};
+  ClaimResult r = claim_converges_iff_negative(runs, kThresholds);
+  EXPECT_EQ(r.verdict, Verdict::kDoesNotHold) << r.evidence;
+  EXPECT_FALSE(scan.monotone());
+  EXPECT_NE(r.evidence.find("a chaotic band, not a boundary"), std::string::npos) << r.evidence;
+  scan.failing = 0;
+  scan.first_failing = std::nan("");
+  r = claim_converges_iff_negative(runs, kThresholds);
+  EXPECT_EQ(r.verdict, Verdict::kHolds) << r.evidence;
+}
+
 // A run of rows at dt = 0.05 s with e_l and e_theta given as functions of t.
 RunLog synthetic_log(double duration, double (*e_l)(double), double (*e_theta)(double)) {
   RunLog log;

@@ -53,15 +53,15 @@ struct ConvergenceVariants {
   std::vector<Variant> pushed;
   double limit = 0.0;              // [1/s]
   double reversal = 0.0;           // [s]
-  std::vector<PlantLimit> limits;  // each report plant's own, bisected (kReportPlants' order)
+  std::vector<PlantLimit> limits;  // each report plant's own scan (kReportPlants' order)
 };
 
 /// The mixed path's duration [s] in claim 8's runs: 55 s of straight after the last corner,
 /// long enough for e_l (time constant 10 s) to settle and for a slow growth to show.
 constexpr double kConvergenceDuration = 90.0;
 
-/// Runs claim 8's experiment in `form` ("exact", "paper"), and bisects each plant's own limit
-/// on k_theta with `th`'s convergence reading.
+/// Runs claim 8's experiment in `form` ("exact", "paper"), and scans each plant's own
+/// verdicts on k_theta with `th`'s convergence reading.
 ConvergenceVariants run_convergence(const ReportContext& ctx, const std::filesystem::path& data,
                                     const std::string& form, const ClaimThresholds& th);
 

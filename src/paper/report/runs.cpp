@@ -1,11 +1,12 @@
 #include "core/format.hpp"
+#include "core/stop.hpp"
 #include "core/text.hpp"
+#include "experiment/parallel.hpp"
 #include "experiment/run.hpp"
 #include "output/run_files.hpp"
 #include "paper/delayed_loop.hpp"
 #include "paper/report/report.hpp"
 #include "paper/sampled_data.hpp"
-#include "paper/stability_limit.hpp"
 #include "plant/motor_params.hpp"
 #include "trajectory/mixed.hpp"
 
@@ -103,47 +104,69 @@ FormResults run_form(const ReportContext& ctx, const fs::path& data, const std::
 
 namespace {
 
-// The plant's own limit on k_theta on claim 8's mixed path, bisected to kTolerance between a
-// converging -10 and -4/dt (past any limit a held loop can have: -2/dt at rest, and a lag
-// tau moves it only to about -2/(dt - 2 tau)), judged by claim 8's convergence reading, with
-// interior checks.
+// The plant's own verdicts on claim 8's mixed path, judged by claim 8's convergence reading
+// on a scan of k_theta from kGentlest (inside the held step's limit at d = rho, -35 here) to
+// kSteepest (past the lagged loop's limit for any servo this robot has) in kScanStep steps,
+// the runs on every core.
+constexpr double kGentlest = -30.0;  // [1/s]
+constexpr double kSteepest = -50.0;  // [1/s]
+constexpr double kScanStep = 0.25;   // [1/s]
 PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
                        const std::vector<Override>& base, const std::string& plant,
                        const ClaimThresholds& th) {
-  constexpr double kTolerance = 0.25;  // [1/s]
-  constexpr int kInteriorChecks = 4;
   const auto run_at = [&](double k_theta) {
     std::vector<Override> o = base;
     o.push_back({"controller.k_theta", format_number(k_theta)});
     return std::move(
         run_report_scenario(ctx, load_scenario(mixed_file, o), {plant}).plants.at(0).log);
   };
-  const double dt = load_scenario(mixed_file, base).timing.dt;
-  const StabilityBracket bracket = bisect_stability_limit(
-      [&](double k_theta) { return !read_convergence(run_at(k_theta), th).converged(th); }, -10.0,
-      -4.0 / dt, kTolerance, kMaxBisections, ctx.stop, kInteriorChecks);
+  const auto gain = [](std::size_t i) { return kGentlest - kScanStep * static_cast<double>(i); };
+  const auto count =
+      static_cast<std::size_t>(std::llround((kGentlest - kSteepest) / kScanStep)) + 1;
   PlantLimit limit;
-  limit.converges = bracket.stable;
-  limit.fails = bracket.unstable;
-  limit.found = bracket.valid;
-  limit.monotone = bracket.monotone;
-  if (!bracket.valid) {
-    limit.failing = read_convergence(run_at(bracket.stable), th);
-    limit.gentle_gain_fails = !limit.failing.converged(th);
+  limit.step = kScanStep;
+  limit.first_failing = std::nan("");
+  const RunLog gentlest = run_at(kGentlest);
+  if (!read_convergence(gentlest, th).converged(th)) {
+    limit.scanned = 1;
+    limit.failing = 1;
+    limit.gentle_gain_fails = true;
+    limit.first_failing = kGentlest;
+    limit.failing_run = read_convergence(gentlest, th);
     return limit;
   }
-  const RunLog at_limit = run_at(bracket.stable);
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (const LogRow& row : at_limit.rows) {
-    if (row.t < at_limit.rows.back().t - th.convergence_window) continue;
-    sum += row.command.errors.distance;
-    ++count;
+  std::vector<char> converged(count, 0);
+  converged[0] = 1;
+  const int signal = parallel_for(count - 1, 0, [&](std::size_t i) {
+    converged[i + 1] = read_convergence(run_at(gain(i + 1)), th).converged(th) ? 1 : 0;
+  });
+  if (signal != 0) throw Interrupted(signal);
+  limit.scanned = count;
+  std::size_t first = count;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (converged[i]) {
+      limit.steepest_converging = gain(i);
+    } else {
+      ++limit.failing;
+      first = std::min(first, i);
+    }
   }
-  limit.settled_distance = count ? sum / static_cast<double>(count) : std::nan("");
-  limit.failing = read_convergence(run_at(bracket.unstable), th);
+  limit.last_converging = gain(first == count ? count - 1 : first - 1);
+  if (first == count) return limit;
+  limit.first_failing = gain(first);
+  limit.failing_run = read_convergence(run_at(limit.first_failing), th);
+  const RunLog before = run_at(limit.last_converging);
+  double sum = 0.0;
+  std::size_t rows = 0;
+  for (const LogRow& row : before.rows) {
+    if (row.t < before.rows.back().t - th.convergence_window) continue;
+    sum += row.command.errors.distance;
+    ++rows;
+  }
+  limit.settled_distance = rows ? sum / static_cast<double>(rows) : std::nan("");
   const Scenario s = load_scenario(mixed_file, base);
   const double speed = std::get<MixedParams>(s.trajectory).speed;
+  const double dt = s.timing.dt;
   limit.pulled_limit = held_step_gain_bounds(speed, limit.settled_distance, dt).k_theta_lower;
   // The ideal robot's wheels lag only if the scenario says so; a physics robot's follow its
   // servo, whose time constant on a gripping wheel is J / gain (plant/motor_params.hpp).

@@ -109,30 +109,35 @@ std::string engines_line(const std::vector<Verdict>& verdicts) {
                  "not the robot's.\n";
 }
 
-// Whether the engines put the loop's own limit in the same place: a verdict both share can
-// still rest on limits an engine moves.
+// Whether the engines' scans fail first at the same gain: a verdict both share can still
+// rest on limits an engine moves.
 std::string engine_limits_line(const ConvergenceVariants& c) {
   std::vector<const PlantLimit*> engines;
   std::string text;
+  bool chaotic = false;
   for (std::size_t plant = 0; plant < kReportPlants.size() && plant < c.limits.size(); ++plant) {
     if (kReportPlants[plant] == "kinematic") continue;
     const PlantLimit& limit = c.limits[plant];
-    if (!limit.found || !limit.monotone) return "";
+    if (limit.gentle_gain_fails || limit.failing == 0) return "";
     engines.push_back(&limit);
+    chaotic = chaotic || !limit.monotone();
     text += (text.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
-            format_significant(limit.converges, 3);
+            format_significant(limit.first_failing, 3);
   }
   if (engines.size() != 2) return "";
-  const double gap = std::abs(engines[0]->converges - engines[1]->converges);
-  // Each bracket is at most its bisection tolerance wide: a gap within two of them is none.
-  const double resolution = std::abs(engines[0]->fails - engines[0]->converges) +
-                            std::abs(engines[1]->fails - engines[1]->converges);
-  if (gap <= resolution) {
-    return "- the engines' own limits agree (" + text + ", within their brackets).\n";
+  const double gap = std::abs(engines[0]->first_failing - engines[1]->first_failing);
+  std::string line = gap <= engines[0]->step
+                         ? "- the engines' scans fail first at the same gain (" + text + ")"
+                         : "- the engines' scans fail first " + format_significant(gap, 2) +
+                               " 1/s apart (" + text + ")";
+  if (chaotic) {
+    line +=
+        "; past it the verdicts interleave, so neither gain is a limit: where the loop "
+        "gives way on the physics robot is not a number this reading can give";
+  } else if (gap > engines[0]->step) {
+    line += ": where the limit lies is an engine effect until the difference is explained";
   }
-  return "- the engines' own limits differ by " + format_significant(gap, 2) + " 1/s (" + text +
-         "), more than their brackets: where the limit lies is an engine effect until the "
-         "difference is explained.\n";
+  return line + ".\n";
 }
 
 ClaimResult judge_convergence(const ConvergenceVariants& c, std::size_t plant,
