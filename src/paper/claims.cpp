@@ -502,6 +502,10 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     const LogRow& row = log.rows[k];
     if (row.t < from) continue;
+    if (!std::isfinite(row.command.errors.e_l) || !std::isfinite(row.command.errors.e_theta)) {
+      r.failed = true;  // a NaN would slip through every comparison below
+      return r;
+    }
     const int half = row.t >= middle ? 1 : 0;
     ++rows[half];
     sum_e_l[half] += std::abs(row.command.errors.e_l);
@@ -551,18 +555,18 @@ ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const Clai
                          verdict_of(runs.outside.label, outside) + "; ";
   bool refuted = !outside.converged(th);
   if (const PlantLimit* p = runs.plant_limit; p != nullptr && p->scanned > 0) {
-    const std::string scan =
-        "scanned in steps of " + number(p->step) + " from " + number(p->last_converging) + " on";
+    const std::string scan = "scanned in steps of " + format_number(p->step) + " from " +
+                             format_number(p->gentlest) + " on";
     if (p->gentle_gain_fails) {
       refuted = true;
-      evidence += "on this plant even k_theta = " + number(p->first_failing) +
+      evidence += "on this plant even k_theta = " + format_number(p->first_failing) +
                   " does not converge (" + p->failing_run.why_not(th) + "); ";
     } else if (p->failing == 0) {
       evidence += "every gain " + scan + " converges; ";
     } else {
       refuted = true;
       evidence += "on this plant's own scan the first gain that does not converge is " +
-                  number(p->first_failing) + " (" + p->failing_run.why_not(th) +
+                  format_number(p->first_failing) + " (" + p->failing_run.why_not(th) +
                   "), the one before it converging with d settling at " +
                   number(p->settled_distance) + " m, where the held step's limit is " +
                   number(p->pulled_limit);
@@ -574,7 +578,7 @@ ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const Clai
                       ? "; every steeper gain of the scan fails too; "
                       : "; past it " + std::to_string(p->failing) + " of " +
                             std::to_string(p->scanned) + " gains fail, and gains as steep as " +
-                            number(p->steepest_converging) +
+                            format_number(p->steepest_converging) +
                             " converge again: a chaotic band, not a boundary; ";
     }
   }

@@ -160,6 +160,7 @@ struct PlantLimit {
   double last_converging = 0.0;      // [1/s], the last gain before the first failing one
   double first_failing = 0.0;        // [1/s], NaN when every gain converged
   double steepest_converging = 0.0;  // [1/s], the steepest gain of the scan that converged
+  double gentlest = 0.0;             // [1/s], the scan's first gain
   double step = 0.0;                 // [1/s], between scanned gains
   double settled_distance = 0.0;     // [m], mean d over the last window at last_converging
   ConvergenceReading failing_run;    // the reading at first_failing

@@ -49,21 +49,28 @@ double root_radius(const Polynomial& polynomial) {
 
 namespace {
 
-void check_loop(double distance, double dt) {
-  if (!(distance > 0.0) || !(dt > 0.0)) {
+// The pulled equilibrium exists: a positive measured distance and period, and R still behind
+// the carrot once the latency's V n dt is taken off.
+void check_loop(int samples, double speed, double distance, double dt) {
+  if (!(distance > 0.0) || !(dt > 0.0) || samples < 0) {
     throw std::invalid_argument("the delayed loop needs a positive distance and period");
+  }
+  if (!(speed * samples * dt < distance)) {
+    throw std::invalid_argument("no equilibrium: with this latency R would sit on the carrot");
   }
 }
 
-// The first gain below 0 at which `converges` turns false, on a grid of 1000 gains over
-// (0, -4/dt], bisected to 1e-10 1/s; and whether a gain past it on the grid converges again.
-// Any loop of this form leaves the unit circle before k_theta dt = -4: at V = 0 the limit is
-// -2 sin(pi / (4 n + 2)) >= -2, the pull moves it toward zero, and a lag short of the step
-// moves it out by a factor dt / (dt - 2 tau).
+// The first gain below 0 at which `converges` turns false, on a grid of 2000 gains over
+// (0, -8/(g dt)], bisected to 1e-10 1/s; and whether a gain past it on the grid converges
+// again. NaN when the first gain of the grid already diverges (no gain converges: the pull
+// V/D is past 2/dt) or none on the grid does. The grid reaches past any loop of this form: at
+// V = 0 the limit is -2 sin(pi / (4 n + 2)) / (g dt) >= -2/(g dt), the pull moves it toward
+// zero, and a wheel lag moves it out by at most a factor of about 2 (-4.1/dt at rest with a
+// lag of 0.27 dt).
 template <class Converges>
-DelayedLimit first_divergent_gain(double dt, const Converges& converges) {
-  constexpr int kGrid = 1000;
-  const double step = 4.0 / dt / kGrid;  // [1/s]
+DelayedLimit first_divergent_gain(double dt, double turn_ratio, const Converges& converges) {
+  constexpr int kGrid = 2000;
+  const double step = 8.0 / (turn_ratio * dt) / kGrid;  // [1/s]
   DelayedLimit limit{std::nan(""), false};
   double last_stable = 0.0;
   int k = 1;
@@ -71,7 +78,7 @@ DelayedLimit first_divergent_gain(double dt, const Converges& converges) {
     if (!converges(-step * k)) break;
     last_stable = -step * k;
   }
-  if (k > kGrid) return limit;  // no limit within the grid
+  if (k == 1 || k > kGrid) return limit;
   double stable = last_stable, unstable = -step * k;
   while (stable - unstable > 1e-10) {
     const double middle = 0.5 * (stable + unstable);
@@ -86,26 +93,27 @@ DelayedLimit first_divergent_gain(double dt, const Converges& converges) {
 
 DelayedLimit delayed_k_theta_limit(int samples, double speed, double distance, double dt,
                                    double turn_ratio) {
-  check_loop(distance, dt);
+  check_loop(samples, speed, distance, dt);
   const double feedforward = speed * dt / distance;
-  return first_divergent_gain(dt, [&](double k_theta) {
-    Polynomial p = delayed_heading_polynomial(samples, feedforward, k_theta * dt, turn_ratio);
-    if (feedforward == 0.0) {
-      // At rest P_n = (z - 1) (z^n (z - 1) - g b): the hitch root stays at 1 whatever the
-      // gain, so the limit is the other factor's.
-      p = Polynomial(static_cast<std::size_t>(samples) + 2, 0.0);
-      p[0] = -turn_ratio * k_theta * dt;
-      p[p.size() - 2] -= 1.0;
-      p.back() += 1.0;
+  return first_divergent_gain(dt, turn_ratio, [&](double k_theta) {
+    if (feedforward != 0.0) {
+      return root_radius(
+                 delayed_heading_polynomial(samples, feedforward, k_theta * dt, turn_ratio)) < 1.0;
     }
-    return root_radius(p) < 1.0;
+    // At rest P_n = (z - 1) (z^n (z - 1) - g b): the hitch root stays at 1 whatever the gain,
+    // so the limit is the other factor's.
+    Polynomial heading(static_cast<std::size_t>(samples) + 2, 0.0);
+    heading[0] = -turn_ratio * k_theta * dt;
+    heading[heading.size() - 2] -= 1.0;
+    heading.back() += 1.0;
+    return root_radius(heading) < 1.0;
   });
 }
 
 double lagged_spectral_radius(int samples, double speed, double distance, double dt, double lag,
                               double k_theta, double turn_ratio) {
-  check_loop(distance, dt);
-  if (samples < 0 || !(lag >= 0.0)) throw std::invalid_argument("a negative latency or lag");
+  check_loop(samples, speed, distance, dt);
+  if (!(lag >= 0.0)) throw std::invalid_argument("a negative wheel lag");
   const double true_distance = distance - speed * samples * dt;
   const double a = speed * dt / true_distance;  // the plant's pull over a step
   const double c = speed * dt / distance;       // the controller's feedforward over a step
@@ -158,7 +166,7 @@ double lagged_spectral_radius(int samples, double speed, double distance, double
 
 DelayedLimit lagged_k_theta_limit(int samples, double speed, double distance, double dt, double lag,
                                   double turn_ratio) {
-  return first_divergent_gain(dt, [&](double k_theta) {
+  return first_divergent_gain(dt, turn_ratio, [&](double k_theta) {
     return lagged_spectral_radius(samples, speed, distance, dt, lag, k_theta, turn_ratio) < 1.0;
   });
 }

@@ -41,8 +41,10 @@ double root_radius(const Polynomial& polynomial);
 /// The k_theta [1/s] at which the delayed loop stops converging, at carrot speed V [m/s],
 /// measured distance D [m] (rho at the equilibrium), period dt [s] and turn ratio g: the
 /// first gain below 0 at which a root of P_n reaches the unit circle (found on a grid of
-/// 1000 gains over (0, -4/dt], then bisected to 1e-10 1/s). `reenters` says whether any more
-/// negative gain on the grid converges again (the stable set would then not be one interval).
+/// 2000 gains over (0, -8/(g dt)], then bisected to 1e-10 1/s); NaN when no gain converges.
+/// `reenters` says whether any more negative gain on the grid converges again (the stable
+/// set would then not be one interval). Throws std::invalid_argument when the equilibrium does
+/// not exist (D, dt not positive, or V n dt >= D: R would sit on the carrot).
 /// At V = 0 the hitch root stays at 1 for every gain: the limit is then the heading factor's,
 /// z^n (z - 1) - g b.
 struct DelayedLimit {
@@ -63,9 +65,10 @@ double lagged_spectral_radius(int samples, double speed, double distance, double
                               double k_theta, double turn_ratio = 1.0);
 
 /// The first k_theta [1/s] below 0 at which the lagged loop stops converging, found as
-/// delayed_k_theta_limit finds its own. With lag = 0 it is P_n's limit; at rest without delay
-/// it is -2 (1 + q) / (dt (1 + q) - 2 tau (1 - q)), q = e^(-dt/tau): about -2/(dt - 2 tau) for
-/// a lag much shorter than the step, further out than the unlagged -2/dt.
+/// delayed_k_theta_limit finds its own. With lag = 0 it is P_n's limit; at rest without delay,
+/// for a lag up to about dt/4 (past it a complex pair leaves the unit circle first), it is
+/// -2 (1 + q) / (g (dt (1 + q) - 2 tau (1 - q))), q = e^(-dt/tau): about -2/(g (dt - 2 tau))
+/// for a lag much shorter than the step, further out than the unlagged -2/(g dt).
 DelayedLimit lagged_k_theta_limit(int samples, double speed, double distance, double dt, double lag,
                                   double turn_ratio = 1.0);
 

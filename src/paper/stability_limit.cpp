@@ -82,7 +82,7 @@ StabilityBracket bisect_stability_limit(const std::function<bool(double)>& unsta
     (unstable_at(middle) ? bracket.unstable : bracket.stable) = middle;
     ++bracket.iterations;
   }
-  bracket.monotone = true;
+  bracket.monotone = interior_checks > 0;  // unchecked, it is not known to be
   for (int i = 1; i <= interior_checks && bracket.monotone; ++i) {
     const double share = static_cast<double>(i) / (interior_checks + 1);
     stop.throw_if_stopped();
@@ -131,7 +131,7 @@ StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
         if (left_linear == log.rows.end()) return read_stability(log, from).unstable();
         return left_linear->t < from || read_stability(log, from, left_linear->t).unstable();
       },
-      -0.5, -4.0 / setting.dt, tolerance, kMaxBisections, stop, kInteriorChecks);
+      -0.5, -8.0 / setting.dt, tolerance, kMaxBisections, stop, kInteriorChecks);
 }
 
 double mean_corner_peak(const Scenario& mixed, double dt, double window, const StopToken& stop) {
@@ -154,6 +154,17 @@ double mean_corner_peak(const Scenario& mixed, double dt, double window, const S
   return corners.empty() ? std::nan("") : sum / static_cast<double>(corners.size());
 }
 
+double mean_distance_from(const RunLog& log, double from) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (const LogRow& row : log.rows) {
+    if (row.t < from) continue;
+    sum += row.command.errors.distance;
+    ++count;
+  }
+  return count == 0 ? std::nan("") : sum / static_cast<double>(count);
+}
+
 double corner_peak_ratio_on_halving(const Scenario& mixed, double dt, const StopToken& stop) {
   constexpr double kWindow = 1.0;  // [s]: the corner transient decays within it at k_theta = -10
   return mean_corner_peak(mixed, dt / 2.0, kWindow, stop) /
@@ -174,17 +185,6 @@ namespace {
 
 RunLog kinematic_log(const Scenario& s, const StopToken& stop) {
   return std::move(run_scenario(s, {"kinematic"}, false, stop).plants.at(0).log);
-}
-
-double mean_distance_from(const RunLog& log, double from) {
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (const LogRow& row : log.rows) {
-    if (row.t < from) continue;
-    sum += row.command.errors.distance;
-    ++count;
-  }
-  return count == 0 ? std::nan("") : sum / static_cast<double>(count);
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ constexpr double kLinearHeading = 1e-3;         // [rad], where a straight-carro
 /// The steps of a straight-carrot run that straight_carrot_limit reads: near the limit a mode
 /// grows by a part in 10^4 a step, and at 600 steps a wheel lag's limits read 0.01-0.06 1/s
 /// too far out; at 2400 they are within 0.006.
-constexpr double kStraightCarrotSteps = 2400.0;
+constexpr int kStraightCarrotSteps = 2400;
 
 /// Reads the rows from `from` to `to` [s].
 StabilityReading read_stability(const RunLog& log, double from,
@@ -57,7 +57,7 @@ struct StabilityBracket {
   double unstable = 0.0;
   int iterations = 0;
   bool valid = false;     // the starting ends were stable and unstable as given
-  bool monotone = false;  // every checked gain inside the ends read as its side of the bracket
+  bool monotone = false;  // interior gains were checked, and each read as its side of the bracket
   double midpoint() const { return 0.5 * (stable + unstable); }
 };
 
@@ -91,7 +91,7 @@ RunLog straight_carrot_run(const CarrotIolParams& params,
                            const StraightCarrot& setting, const StopToken& stop = {});
 
 /// The k_theta limit of the straight carrot `setting` (its gain is the bisected one; the
-/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -4/dt (a lag moves the
+/// others are `params`'s), bisected to `tolerance` [1/s] between -0.5 and -8/dt (a lag moves the
 /// limit out, to about -2/(dt - 2 tau) at rest), with 8 interior checks per side. Each run is read
 /// in the linear map's regime only: from a third of its duration on (read_stability), up to the
 /// first row where abs(e_theta) exceeds kLinearHeading; a run that exceeds it before a third of its
@@ -102,6 +102,9 @@ StabilityBracket straight_carrot_limit(const CarrotIolParams& params,
                                        const std::optional<double>& max_wheel_speed,
                                        const StraightCarrot& setting, double tolerance,
                                        const StopToken& stop = {});
+
+/// The mean distance d [m] from R to the carrot over the rows at t >= `from` [s]; NaN without any.
+double mean_distance_from(const RunLog& log, double from);
 
 /// The mean of the largest |e_theta| [rad] over the first `window` [s] after each corner of a
 /// mixed-trajectory scenario, on the kinematic plant at controller period dt.

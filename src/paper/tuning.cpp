@@ -256,11 +256,11 @@ std::string unfit_gains(const Scenario& scenario, const PlantRun& run) {
   }
   if (rows > 0 && 2 * limited > rows) {
     return "the wheel limit acts in " +
-           format_number(100.0 * static_cast<double>(limited) / static_cast<double>(rows)) +
+           format_fixed(100.0 * static_cast<double>(limited) / static_cast<double>(rows), 0) +
            " % of the rows";
   }
   const ClaimThresholds th;
-  if (longest_alternation(log, from, th.visible_e_theta) >= kUnfitChatterSteps) {
+  if (longest_alternation(log, from, th.visible_e_theta) >= th.chatter_run) {
     return "e_theta chatters";
   }
   return "";

@@ -78,12 +78,12 @@ double tuning_objective(const PlantRun& run);
 
 /// Why a run's gains are unfit to be chosen, however small its error, or "" when they are
 /// fit: after the transient the wheel-speed limit acted in more than half the rows (the law
-/// is not what steers), or e_theta chattered (kUnfitChatterSteps consecutive visible sign
-/// changes of its increment, the claims' definition); or, for carrot_iol, k_theta or k_l lies
-/// past the held step's analytic limit (-2/dt + V/rho and -2/dt, V the run's fastest carrot):
-/// a loop that alternates and is held by the wheel limit can score a few millimetres.
+/// is not what steers), or e_theta chattered (visible sign changes of its increment on
+/// ClaimThresholds::chatter_run consecutive steps, the claims' definition); or, for carrot_iol,
+/// k_theta or k_l lies past the held step's analytic limit (-2/dt + V/rho and -2/dt, V the run's
+/// fastest carrot): a loop that alternates and is held by the wheel limit can score a few
+/// millimetres.
 std::string unfit_gains(const Scenario& scenario, const PlantRun& run);
-inline constexpr std::size_t kUnfitChatterSteps = 5;
 
 /// One controller's tuning.
 struct TuningResult {

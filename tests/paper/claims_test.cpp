@@ -234,6 +234,7 @@ TEST(PaperClaims, AnyFailingGainOfAPlantsScanRefutesClaimEight) {
   EXPECT_NE(r.evidence.find("a chaotic band, not a boundary"), std::string::npos) << r.evidence;
   scan.failing = 0;
   scan.first_failing = std::nan("");
+  scan.steepest_converging = -50.0;
   r = claim_converges_iff_negative(runs, kThresholds);
   EXPECT_EQ(r.verdict, Verdict::kHolds) << r.evidence;
 }
@@ -282,6 +283,12 @@ TEST(ConvergenceReading, SeesSizeTrendAndTheTorqueLimit) {
   const auto second_half = std::count_if(clipped.rows.begin(), clipped.rows.end(),
                                          [](const LogRow& row) { return row.t >= 80.0; });
   EXPECT_DOUBLE_EQ(c.saturated_share, 1.0 / static_cast<double>(second_half));  // one row
+  EXPECT_FALSE(c.converged(th));
+
+  // A NaN error in the window would pass every comparison: it reads as a stopped run.
+  RunLog broken = settled;
+  broken.rows[broken.rows.size() - 5].command.errors.e_l = std::nan("");
+  EXPECT_TRUE(read_convergence(broken, th).failed);
   EXPECT_FALSE(c.converged(th));
 }
 

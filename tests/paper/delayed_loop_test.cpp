@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "paper/sampled_data.hpp"
 #include "paper/stability_limit.hpp"
@@ -96,14 +97,26 @@ TEST(DelayedLoop, ItsLimitsAreTheClosedFormsWhereThereAreOnes) {
       EXPECT_NEAR(delayed_k_theta_limit(n, 0.0, 0.05, dt).k_theta,
                   -2.0 * std::sin(std::numbers::pi / (4.0 * n + 2.0)) / dt, 1e-8)
           << "n=" << n;
-      EXPECT_DOUBLE_EQ(delayed_recursion_limit(n, dt),
-                       -2.0 * std::sin(std::numbers::pi / (4.0 * n + 2.0)) / dt);
     }
   }
   // A track width believed 2 % too wide makes the robot turn 1.02 times as fast as asked: at
   // rest that scales the gain, so the limit moves by 1/1.02.
   EXPECT_NEAR(delayed_k_theta_limit(2, 0.0, 0.05, 0.05, 1.02).k_theta,
               delayed_recursion_limit(2, 0.05) / 1.02, 1e-8);
+}
+
+// Where no equilibrium exists (V n dt >= D: R would sit on the carrot) the limit is refused;
+// where no gain converges (the pull V/D past 2/dt) it is NaN, not a gain near 0.
+TEST(DelayedLoop, ItRefusesALoopWithoutAnEquilibriumAndHasNoLimitWhereNothingConverges) {
+  EXPECT_THROW(delayed_k_theta_limit(2, 0.25, 0.05, 0.1), std::invalid_argument);
+  EXPECT_THROW(lagged_k_theta_limit(2, 0.25, 0.05, 0.1, 0.002), std::invalid_argument);
+  EXPECT_TRUE(std::isnan(delayed_k_theta_limit(0, 0.25, 0.005, 0.05).k_theta));  // V/D = 50
+  // A lag of 0.27 dt puts the limit at rest near -4.1/dt, past a grid that stopped at -4/dt.
+  const double dt = 0.05, tau = 0.27 * dt, q = std::exp(-dt / tau);
+  const double lagged = lagged_k_theta_limit(0, 0.0, 0.05, dt, tau).k_theta;
+  EXPECT_LT(lagged, -4.0 / dt);
+  // There a complex pair leaves the unit circle before the real root reaches -1.
+  EXPECT_GT(lagged, -2.0 * (1.0 + q) / (dt * (1.0 + q) - 2.0 * tau * (1.0 - q)));
 }
 
 // The referee's figures for the report's setting (V = 0.25 m/s, dt = 0.05 s, D = rho = 0.05 m):

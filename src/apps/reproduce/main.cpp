@@ -87,6 +87,10 @@ void add_thresholds(TemplateValues& values, const ClaimThresholds& th) {
                {"marginal_percent", format_number(100 * th.marginal_band)},
                {"convergence_window", format_number(th.convergence_window)},
                {"convergence_duration", format_number(kConvergenceDuration)},
+               {"convergence_straight", format_number(kConvergenceDuration - 35.0)},
+               {"scan_gentlest", format_number(kScanGentlest)},
+               {"scan_steepest", format_number(kScanSteepest)},
+               {"scan_step", format_number(kScanStep)},
                {"settled_e_theta", format_number(th.settled_e_theta)},
                {"visible_e_l_mm", format_number(1000 * th.visible_e_l)}});
 }

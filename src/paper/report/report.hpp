@@ -60,6 +60,13 @@ struct ConvergenceVariants {
 /// long enough for e_l (time constant 10 s) to settle and for a slow growth to show.
 constexpr double kConvergenceDuration = 90.0;
 
+/// Claim 8's scan of each plant's own verdicts: k_theta from kScanGentlest (inside the held
+/// step's limit at d = rho, -35 here) to kScanSteepest (past the lagged loop's limit for any
+/// servo this robot has) in kScanStep steps [1/s].
+constexpr double kScanGentlest = -30.0;
+constexpr double kScanSteepest = -50.0;
+constexpr double kScanStep = 0.25;
+
 /// Runs claim 8's experiment in `form` ("exact", "paper"), and scans each plant's own
 /// verdicts on k_theta with `th`'s convergence reading.
 ConvergenceVariants run_convergence(const ReportContext& ctx, const std::filesystem::path& data,

@@ -172,7 +172,7 @@ TemplateValues robustness_values(const ReportContext& ctx) {
            "|\n|---|---|---|---|---|---|---|\n";
   TemplateValues values;
   double ideal_limit = std::nan("");
-  std::vector<std::string> moved, kept;
+  std::vector<std::string> moved, kept, unmeasured;
   for (std::size_t i = 0; i < settings.size(); ++i) {
     const SensorSetting& setting = settings[i];
     const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml", setting.overrides);
@@ -186,8 +186,11 @@ TemplateValues robustness_values(const ReportContext& ctx) {
           << (std::isnan(setting.analytic_limit) ? "-" : fixed(setting.analytic_limit, 2))
           << " |\n";
     if (i > 0) {
-      // An unmeasured limit (NaN) compares as moved: the prose then says so.
-      (std::abs(limit - ideal_limit) <= moved_by ? kept : moved).push_back(setting.label);
+      if (std::isnan(limit) || std::isnan(ideal_limit)) {
+        unmeasured.push_back(setting.label);  // no single boundary to compare
+      } else {
+        (std::abs(limit - ideal_limit) <= moved_by ? kept : moved).push_back(setting.label);
+      }
     }
     if (std::find(kQuoted.begin(), kQuoted.end(), setting.key) != kQuoted.end()) {
       values["robustness_limit_" + setting.key] = limit_text;
@@ -198,6 +201,7 @@ TemplateValues robustness_values(const ReportContext& ctx) {
   values["robustness_table"] = as_block(table.str());
   values["robustness_moved"] = joined(moved);
   values["robustness_kept"] = joined(kept);
+  values["robustness_unmeasured"] = joined(unmeasured);
   for (const int samples : {0, 1, 2}) {
     values["robustness_bound_" + std::to_string(samples)] =
         fixed(delayed_recursion_limit(samples, loop.dt), 1);

@@ -7,6 +7,7 @@
 #include "paper/delayed_loop.hpp"
 #include "paper/report/report.hpp"
 #include "paper/sampled_data.hpp"
+#include "paper/stability_limit.hpp"
 #include "plant/motor_params.hpp"
 #include "trajectory/mixed.hpp"
 
@@ -105,12 +106,7 @@ FormResults run_form(const ReportContext& ctx, const fs::path& data, const std::
 namespace {
 
 // The plant's own verdicts on claim 8's mixed path, judged by claim 8's convergence reading
-// on a scan of k_theta from kGentlest (inside the held step's limit at d = rho, -35 here) to
-// kSteepest (past the lagged loop's limit for any servo this robot has) in kScanStep steps,
-// the runs on every core.
-constexpr double kGentlest = -30.0;  // [1/s]
-constexpr double kSteepest = -50.0;  // [1/s]
-constexpr double kScanStep = 0.25;   // [1/s]
+// on the scan of k_theta that report.hpp states, the runs on every core.
 PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
                        const std::vector<Override>& base, const std::string& plant,
                        const ClaimThresholds& th) {
@@ -120,31 +116,39 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
     return std::move(
         run_report_scenario(ctx, load_scenario(mixed_file, o), {plant}).plants.at(0).log);
   };
-  const auto gain = [](std::size_t i) { return kGentlest - kScanStep * static_cast<double>(i); };
+  const auto gain = [](std::size_t i) { return kScanGentlest - kScanStep * static_cast<double>(i); };
   const auto count =
-      static_cast<std::size_t>(std::llround((kGentlest - kSteepest) / kScanStep)) + 1;
+      static_cast<std::size_t>(std::llround((kScanGentlest - kScanSteepest) / kScanStep)) + 1;
   PlantLimit limit;
+  limit.gentlest = kScanGentlest;
   limit.step = kScanStep;
   limit.first_failing = std::nan("");
-  const RunLog gentlest = run_at(kGentlest);
+  const RunLog gentlest = run_at(kScanGentlest);
   if (!read_convergence(gentlest, th).converged(th)) {
     limit.scanned = 1;
     limit.failing = 1;
     limit.gentle_gain_fails = true;
-    limit.first_failing = kGentlest;
+    limit.first_failing = kScanGentlest;
     limit.failing_run = read_convergence(gentlest, th);
     return limit;
   }
-  std::vector<char> converged(count, 0);
-  converged[0] = 1;
+  // Each gain's reading and settled distance, kept from the scan: on a chaotic band a rerun
+  // need not read the same.
+  std::vector<ConvergenceReading> readings(count);
+  std::vector<double> distances(count, std::nan(""));
+  readings[0] = read_convergence(gentlest, th);
+  const double window_from = gentlest.rows.back().t - th.convergence_window;
+  distances[0] = mean_distance_from(gentlest, window_from);
   const int signal = parallel_for(count - 1, 0, [&](std::size_t i) {
-    converged[i + 1] = read_convergence(run_at(gain(i + 1)), th).converged(th) ? 1 : 0;
+    const RunLog log = run_at(gain(i + 1));
+    readings[i + 1] = read_convergence(log, th);
+    distances[i + 1] = mean_distance_from(log, window_from);
   });
   if (signal != 0) throw Interrupted(signal);
   limit.scanned = count;
   std::size_t first = count;
   for (std::size_t i = 0; i < count; ++i) {
-    if (converged[i]) {
+    if (readings[i].converged(th)) {
       limit.steepest_converging = gain(i);
     } else {
       ++limit.failing;
@@ -154,16 +158,8 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   limit.last_converging = gain(first == count ? count - 1 : first - 1);
   if (first == count) return limit;
   limit.first_failing = gain(first);
-  limit.failing_run = read_convergence(run_at(limit.first_failing), th);
-  const RunLog before = run_at(limit.last_converging);
-  double sum = 0.0;
-  std::size_t rows = 0;
-  for (const LogRow& row : before.rows) {
-    if (row.t < before.rows.back().t - th.convergence_window) continue;
-    sum += row.command.errors.distance;
-    ++rows;
-  }
-  limit.settled_distance = rows ? sum / static_cast<double>(rows) : std::nan("");
+  limit.failing_run = readings[first];
+  limit.settled_distance = distances[first - 1];
   const Scenario s = load_scenario(mixed_file, base);
   const double speed = std::get<MixedParams>(s.trajectory).speed;
   const double dt = s.timing.dt;

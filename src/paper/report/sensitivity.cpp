@@ -66,8 +66,11 @@ std::string rho_table(const ReportContext& ctx) {
     const ScenarioRun run = run_report_scenario(ctx, s);
     table << "| " << format_number(rho) << " | "
           << format_fixed(held_step_gain_bounds(speed, rho, dt).k_theta_lower, 2) << " | "
-          << format_fixed(bracket.stable, 3) << " / " << format_fixed(bracket.unstable, 3) << " | "
-          << format_fixed(mean_corner_peak(s, dt, kCornerWindow, ctx.stop), 4) << " |";
+          << (bracket.valid
+                  ? format_fixed(bracket.stable, 3) + " / " + format_fixed(bracket.unstable, 3) +
+                        (bracket.monotone ? "" : " (not monotone)")
+                  : std::string("no bracket"))
+          << " | " << format_fixed(mean_corner_peak(s, dt, kCornerWindow, ctx.stop), 4) << " |";
     for (const PlantRun& p : run.plants) {
       table << " "
             << (p.log.failure ? std::string("failed")

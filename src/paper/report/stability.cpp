@@ -170,11 +170,11 @@ TemplateValues stability_values(const ReportContext& ctx) {
           {"stability_limit_mixed", fixed(limit_at_mixed_speed, 1)},
           {"stability_bound_table", as_block(bound_table(ctx, mixed))},
           {"straight_carrot_table", as_block(straight.table)},
-          {"straight_carrot_steps", format_number(kStraightCarrotSteps)},
+          {"straight_carrot_steps", std::to_string(kStraightCarrotSteps)},
           {"straight_carrot_worst_difference", fixed(straight.worst_difference, 4)},
           {"straight_carrot_monotone", straight.every_bracket_monotone
-                                           ? "in every bracket the verdict changed once (8 gains "
-                                             "checked on each side)"
+                                           ? "at the 8 gains judged on each side of every bracket, "
+                                             "each read as its side"
                                            : "in some brackets the verdict did not change once "
                                              "(marked)"},
           {"latency_limit_1",

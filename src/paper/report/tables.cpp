@@ -122,7 +122,7 @@ std::string engine_limits_line(const ConvergenceVariants& c) {
     engines.push_back(&limit);
     chaotic = chaotic || !limit.monotone();
     text += (text.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
-            format_significant(limit.first_failing, 3);
+            format_number(limit.first_failing);
   }
   if (engines.size() != 2) return "";
   const double gap = std::abs(engines[0]->first_failing - engines[1]->first_failing);
