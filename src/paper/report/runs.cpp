@@ -116,7 +116,9 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
     return std::move(
         run_report_scenario(ctx, load_scenario(mixed_file, o), {plant}).plants.at(0).log);
   };
-  const auto gain = [](std::size_t i) { return kScanGentlest - kScanStep * static_cast<double>(i); };
+  const auto gain = [](std::size_t i) {
+    return kScanGentlest - kScanStep * static_cast<double>(i);
+  };
   const auto count =
       static_cast<std::size_t>(std::llround((kScanGentlest - kScanSteepest) / kScanStep)) + 1;
   PlantLimit limit;
