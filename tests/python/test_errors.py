@@ -95,3 +95,39 @@ def test_none_is_refused_where_a_key_needs_a_value(cli, tmp_path):
     assert wmr.load("scenarios/mixed.yaml",
                     set={"controller.max_wheel_speed": None}).parameters["controller"][
                         "max_wheel_speed"] is None
+
+
+def _import_wmr_in(python_path, prelude=""):
+    """Imports wmr from `python_path` in a fresh interpreter; returns its stderr's last line."""
+    import subprocess
+    import sys
+    env = {"PATH": "/usr/bin:/bin", "PYTHONPATH": str(python_path), "PYTHONDONTWRITEBYTECODE": "1"}
+    done = subprocess.run([sys.executable, "-c", prelude + "import wmr"], env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode != 0, done.stdout
+    return done.stderr.strip().splitlines()[-1]
+
+
+def test_an_interpreter_without_numpy_is_told_what_to_install():
+    import os
+    here = os.path.dirname(os.path.dirname(wmr.__file__))
+    # numpy made unimportable, as in an interpreter that lacks it.
+    last = _import_wmr_in(here, "import sys; sys.modules['numpy'] = None; ")
+    assert last.startswith("ImportError: wmr needs numpy, which this Python"), last
+    assert "apt-get install python3-numpy" in last and "/usr/bin/python3" in last, last
+
+
+def test_a_module_built_for_another_python_says_which_to_use(tmp_path):
+    import os
+    import shutil
+    package = os.path.dirname(wmr.__file__)
+    copy = tmp_path / "wmr"
+    shutil.copytree(package, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    # The native module as another Python's build names it.
+    for name in os.listdir(copy):
+        if name.startswith("_wmr."):
+            os.rename(copy / name, copy / "_wmr.cpython-39-x86_64-linux-gnu.so")
+    last = _import_wmr_in(tmp_path)
+    assert last.startswith("ImportError: wmr's native module (_wmr.cpython-39-x86_64-linux-gnu.so)"
+                           " was built for another Python"), last
+    assert "-DPython3_EXECUTABLE" in last, last

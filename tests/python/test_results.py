@@ -109,3 +109,36 @@ def test_to_pandas_needs_pandas_or_gives_one_frame():
     frame = result.to_pandas()
     assert list(frame.columns[:2]) == ["plant", "t"]
     assert len(frame) == len(result["kinematic"]["t"])
+
+
+def test_sweep_results_are_keyed_as_the_values_were_given():
+    values = [-1, "-5", np.float64(-10.0)]
+    swept = wmr.sweep(wmr.load("scenarios/mixed.yaml", set=SHORT), "controller.k_theta", values,
+                      plants="kinematic")
+    assert list(swept) == ["-1", "-5", "-10.0"]  # the texts, as the command line names them
+    assert swept[-1] is swept["-1"]
+    assert swept[-1.0] is swept["-1"]  # any equal number
+    assert swept[-5] is swept["-5"]
+    assert swept[np.float64(-10.0)] is swept["-10.0"]
+    assert swept[np.int32(-10)] is swept["-10.0"]
+    assert -1 in swept and -2 not in swept
+    with pytest.raises(KeyError):
+        swept[-2]
+    # Each result is the run of its own value.
+    for text in swept:
+        assert swept[text].scenario.parameters["controller"]["k_theta"] == float(text)
+
+
+def test_numpy_scalars_and_arrays_are_scenario_values():
+    scenario = wmr.load("scenarios/mixed.yaml",
+                        set={"initial_pose": np.array([0.1, -0.2, 0.05]),
+                             "controller.k_theta": np.float64(-8.0),
+                             "controller.max_wheel_speed": np.int64(25)})
+    settings = scenario.parameters
+    assert settings["initial_pose"] == [0.1, -0.2, 0.05]
+    assert settings["controller"]["k_theta"] == -8.0
+    assert settings["controller"]["max_wheel_speed"] == 25
+    swept = wmr.sweep(scenario.with_set(SHORT), "controller.k_l", np.array([-0.1, -0.2]),
+                      plants="kinematic")
+    assert list(swept) == ["-0.1", "-0.2"]
+    assert swept[np.float64(-0.2)] is swept["-0.2"]

@@ -23,7 +23,7 @@ import threading
 from collections.abc import Mapping
 
 try:
-    import numpy  # noqa: F401  (the native half needs it; imported first, as it must be)
+    import numpy  # the native half needs it: imported first, as it must be
 except ImportError as missing:
     raise ImportError(
         f"wmr needs numpy, which this Python ({sys.executable}) cannot import ({missing}); "
@@ -36,8 +36,10 @@ def _native_module_problem(missing):
     import importlib.machinery
     here = os.path.dirname(os.path.abspath(__file__))
     built = [name for name in os.listdir(here) if name.startswith("_wmr.")]
-    if built and not any(name.endswith(suffix) for name in built
-                         for suffix in importlib.machinery.EXTENSION_SUFFIXES):
+    # The whole suffix must be one this Python loads: ".so" alone is one of them, and every
+    # other Python's "_wmr.cpython-39-....so" ends with it too.
+    ours = {"_wmr" + suffix for suffix in importlib.machinery.EXTENSION_SUFFIXES}
+    if built and not any(name in ours for name in built):
         return (f"wmr's native module ({', '.join(built)}) was built for another Python than "
                 f"this one ({sys.executable}, {sys.version.split()[0]}); use the interpreter it "
                 "was built for (usually Debian's /usr/bin/python3), or rebuild with "
@@ -86,7 +88,11 @@ def controllers():
 
 
 def _flow(value):
-    """A Python value as one line of YAML (flow style)."""
+    """A Python value (or a numpy scalar or array) as one line of YAML (flow style)."""
+    if isinstance(value, numpy.generic):
+        return _flow(value.item())
+    if isinstance(value, numpy.ndarray):
+        return _flow(value.tolist())
     if value is None:
         return "null"
     if isinstance(value, bool):
@@ -291,6 +297,7 @@ def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
     wmr.SweepResult of wmr.Result by value. With a Python `controller` the runs take turns,
     one at a time, since they share it."""
     scenario = _scenario_of(scenario)
+    values = list(values)  # a numpy array or a generator, once
     texts = [value if isinstance(value, str) else _flow(value) for value in values]
     points = _wmr.sweep_points(scenario._native, param, texts, _plant_words(plants))
     words = _plant_words(plants)
@@ -304,7 +311,8 @@ def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
         return Result(_wmr.run(native, words, controller, since), Scenario(native))
 
     results = _run_on_threads(one, points, max(1, min(workers, len(points))))
-    return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)})
+    return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)},
+                       zip(values, texts))
 
 
 def compare(scenario, controllers=None, plants=("all",), interrupts_since=None):

@@ -1,7 +1,10 @@
 """What wmr.run, wmr.sweep and wmr.compare return."""
 
 import json
+import numbers
 from collections.abc import Mapping
+
+import numpy
 
 
 def _pandas():
@@ -108,15 +111,48 @@ class Result(Mapping):
         return _stacked("plant", self._plants)
 
 
-class SweepResult(Mapping):
-    """A sweep's runs by value (as given), in the values' order."""
+def _plain(value):
+    """numpy's scalars and arrays as Python's numbers and lists, so that they compare."""
+    if isinstance(value, numpy.generic):
+        return value.item()
+    if isinstance(value, numpy.ndarray):
+        return value.tolist()
+    return value
 
-    def __init__(self, param, runs):
+
+def _number(value):
+    """The value as a float if it is a real number (not a bool), else None."""
+    if isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return float(value)
+    return None
+
+
+class SweepResult(Mapping):
+    """A sweep's runs by value, in the values' order. Iterating gives each value's text, as the
+    command line's folders name it ("-1"); a lookup takes that text, the value as it was given
+    (-1, a numpy scalar or array), or any number equal to it (sweep[-1.0] for "-1")."""
+
+    def __init__(self, param, runs, given=()):
         self.param = param
         self._runs = runs
+        self._given = list(given)  # (the value as given, its text)
 
     def __getitem__(self, value):
-        return self._runs[value]
+        if isinstance(value, str):
+            return self._runs[value]
+        wanted = _plain(value)
+        number = _number(wanted)
+        for given, text in self._given:
+            if _plain(given) == wanted:
+                return self._runs[text]
+        if number is not None:
+            for text in self._runs:
+                try:
+                    if float(text) == number:
+                        return self._runs[text]
+                except ValueError:
+                    continue
+        raise KeyError(value)
 
     def __iter__(self):
         return iter(self._runs)
