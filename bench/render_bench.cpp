@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "apps/frames_plugin.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
+#include "experiment/frames_plugin.hpp"
 #include "experiment/run.hpp"
 #include "render/camera.hpp"
 #include "render/frames.hpp"

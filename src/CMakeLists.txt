@@ -114,7 +114,7 @@ target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
 
 # Off-screen frames and videos: the only code that includes OSMesa, GL, FreeType and
 # fontconfig. wmr itself does not link them: it loads libwmr_frames.so from <build or install
-# root>/lib/wmr when frames are asked for (apps/frames_plugin.hpp).
+# root>/lib/wmr when frames are asked for (experiment/frames_plugin.hpp).
 if(WMR_WITH_FRAMES)
   add_library(wmr_render STATIC render/camera.cpp render/scene_renderer.cpp render/png.cpp
                                 render/font.cpp render/overlay.cpp render/video.cpp
@@ -149,10 +149,15 @@ foreach(plugin ${WMR_PLANT_PLUGINS} wmr_frames)
 endforeach()
 add_dependencies(wmr_experiment wmr_data)
 
+# A run's output folder as `wmr run --out` writes it (files, plots, frames through the frames
+# plugin), for the command line and the Python module alike.
+add_library(wmr_run_outputs STATIC experiment/run_outputs.cpp experiment/frames_plugin.cpp)
+target_link_libraries(wmr_run_outputs PUBLIC wmr_experiment wmr_plot PRIVATE wmr_warnings)
+
 add_library(wmr_cli STATIC apps/cli.cpp apps/command_args.cpp apps/command_inspect.cpp apps/command_run.cpp
                            apps/command_sweep.cpp apps/command_compare.cpp apps/console.cpp
-                           apps/parse_messages.cpp apps/signals.cpp apps/frames_plugin.cpp)
-target_link_libraries(wmr_cli PUBLIC wmr_experiment wmr_plot PRIVATE CLI11::CLI11 wmr_warnings)
+                           apps/parse_messages.cpp apps/signals.cpp)
+target_link_libraries(wmr_cli PUBLIC wmr_run_outputs PRIVATE CLI11::CLI11 wmr_warnings)
 
 add_executable(wmr apps/main.cpp)
 target_link_libraries(wmr PRIVATE wmr_cli wmr_warnings)

@@ -29,7 +29,9 @@
 #include "core/stop.hpp"
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
+#include "experiment/frames_plugin.hpp"
 #include "experiment/run.hpp"
+#include "experiment/run_outputs.hpp"
 #include "experiment/sweep.hpp"
 #include "output/log_csv.hpp"
 #include "output/param_json.hpp"
@@ -215,18 +217,47 @@ py::dict compare_row_dict(const CompareRow& row) {
   return out;
 }
 
+// The run, and with `out` its output folder as `wmr run --out` writes it (RunOutputs: staged
+// before the run, so that a folder that may not be replaced is refused before any work).
+// What kept the plots from being drawn goes to `plot_problem`.
+ScenarioRun run_into(const Scenario& scenario, const std::vector<std::string>& plants,
+                     const std::optional<std::string>& out, bool plots, const StopToken& stop,
+                     const ControllerFactory& make, std::string& plot_problem) {
+  std::optional<RunOutputs> outputs;
+  if (out) {
+    if (scenario.render.enabled) require_frames();
+    outputs.emplace(fs::path(*out), stop);
+  }
+  ScenarioRun result =
+      run_scenario(scenario, plants, out && scenario.render.enabled, stop, {}, make);
+  if (outputs) {
+    plot_problem = outputs->write(scenario, result, plants, plots);
+    outputs->commit();
+  }
+  return result;
+}
+
+// An output problem that is not an error (no gnuplot for the plots) as a Python warning, as
+// the command line prints it.
+void warn_if(const std::string& problem) {
+  if (!problem.empty()) py::module_::import("warnings").attr("warn")("wmr: " + problem);
+}
+
 py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant_words,
-             const py::object& controller, std::optional<std::uint64_t> interrupts_since) {
+             const py::object& controller, std::optional<std::uint64_t> interrupts_since,
+             const std::optional<std::string>& out, bool plots) {
   const Scenario& scenario = *loaded.scenario;
   const std::vector<std::string> plants = parse_plant_names(plant_words);
   check_run_budget(scenario, plants);
   const ActiveCall active;
   InterruptWatch watch(interrupts_since);
+  std::string plot_problem;
   if (controller.is_none()) {
     const ScenarioRun result = watched<ScenarioRun>(watch, [&](const StopToken& stop) {
       check_plants_build(scenario, plants, stop);
-      return run_scenario(scenario, plants, false, stop);
+      return run_into(scenario, plants, out, plots, stop, {}, plot_problem);
     });
+    warn_if(plot_problem);
     return run_dict(scenario, result);
   }
   if (!is_python_controller(controller)) {
@@ -243,8 +274,9 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
   // for Ctrl-C there; the plant steps without it.
   const ScenarioRun result = without_gil([&] {
     check_plants_build(scenario, plants);
-    return run_scenario(scenario, plants, false, {}, {}, make);
+    return run_into(scenario, plants, out, plots, {}, make, plot_problem);
   });
+  warn_if(plot_problem);
   return run_dict(scenario, result);
 }
 
@@ -441,7 +473,8 @@ PYBIND11_MODULE(_wmr, m) {
     return std::vector<std::string>(wmr::kControllerNames.begin(), wmr::kControllerNames.end());
   });
   m.def("run", &wmr::run, py::arg("scenario"), py::arg("plants"), py::arg("controller"),
-        py::arg("interrupts_since") = py::none());
+        py::arg("interrupts_since") = py::none(), py::arg("out") = py::none(),
+        py::arg("plots") = true);
   m.def("interrupt_mark", &wmr::interrupt_mark,
         "The count of Ctrl-Cs so far, for runs that count from a sweep's start");
   m.def("compare", &wmr::compare, py::arg("scenario"), py::arg("controllers"), py::arg("plants"),

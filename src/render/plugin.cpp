@@ -1,6 +1,6 @@
 // The frames plugin's entry point. The renderer (OSMesa and its LLVM, tens of megabytes) is
 // built into libwmr_frames.so, which wmr loads only when frames are asked for; see
-// apps/frames_plugin.hpp. Failures come back as an exception_ptr rather than unwinding across
+// experiment/frames_plugin.hpp. Failures come back as an exception_ptr rather than unwinding across
 // the library's boundary.
 #include <exception>
 

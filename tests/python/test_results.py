@@ -142,3 +142,43 @@ def test_numpy_scalars_and_arrays_are_scenario_values():
                       plants="kinematic")
     assert list(swept) == ["-0.1", "-0.2"]
     assert swept[np.float64(-0.2)] is swept["-0.2"]
+
+
+def _tree(folder):
+    """Every file under `folder` by its relative path, with its bytes; the manifest without
+    its creation time."""
+    files = {}
+    for path in sorted(folder.rglob("*")):
+        if path.is_file():
+            files[str(path.relative_to(folder))] = path.read_bytes()
+    return files
+
+
+@pytest.mark.parametrize("plots", [False, True], ids=["no-plots", "plots"])
+def test_run_out_writes_what_the_command_line_writes(cli, tmp_path, plots):
+    args = ["run", "scenarios/mixed.yaml", "--set", "duration=12", "--plant", "kinematic",
+            "--out", tmp_path / "cli", "--quiet"] + ([] if plots else ["--no-plots"])
+    code, _, err = cli(*args)
+    assert code == 0, err
+    result = wmr.run(wmr.load("scenarios/mixed.yaml", set=SHORT), plants="kinematic",
+                     out=tmp_path / "python", plots=plots)
+    assert not result.failed
+    ours, theirs = _tree(tmp_path / "python"), _tree(tmp_path / "cli")
+    assert sorted(ours) == sorted(theirs)
+    assert "kinematic.csv" in ours and "summary.json" in ours
+    assert any(name.endswith(".png") for name in ours) == plots
+    for name in ours:
+        if name == ".wmr-manifest.json":
+            continue  # names its own command line; its files are compared above
+        assert ours[name] == theirs[name], name
+
+
+def test_run_out_refuses_a_folder_wmr_did_not_write_before_the_run(tmp_path):
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("my own file\n")
+    with pytest.raises(wmr.ScenarioError) as raised:
+        wmr.run("scenarios/mixed.yaml", plants="kinematic", out=mine)
+    assert str(mine) in str(raised.value)
+    assert (mine / "notes.txt").read_text() == "my own file\n"
+    assert sorted(p.name for p in mine.iterdir()) == ["notes.txt"]

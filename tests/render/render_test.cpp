@@ -14,11 +14,11 @@
 #include <sstream>
 #include <thread>
 
-#include "apps/frames_plugin.hpp"
 #include "apps/wmr_process.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/process.hpp"
+#include "experiment/frames_plugin.hpp"
 #include "experiment/run.hpp"
 #include "model/robot_description.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"

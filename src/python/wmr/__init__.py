@@ -218,7 +218,8 @@ def _plant_words(plants):
     return [plants] if isinstance(plants, str) else list(plants)
 
 
-def run(scenario, plants=("all",), controller=None, interrupts_since=None):
+def run(scenario, plants=("all",), controller=None, interrupts_since=None, out=None,
+        plots=True):
     """Runs the scenario on each plant (names as `--plant` takes them: "kinematic", "bullet",
     "mujoco", "both", "all") and returns a wmr.Result.
 
@@ -229,10 +230,18 @@ def run(scenario, plants=("all",), controller=None, interrupts_since=None):
     same wheel limit, drive limits, logs and metrics as the built-in controllers. An exception
     it raises ends the run and propagates.
 
+    With `out` (a folder) the run also writes what `wmr run --out` writes there, through the
+    same guarded output folder: the CSVs, summary.json, scenario.resolved.yaml, the plots
+    unless `plots` is False (without gnuplot, a warning), and the frames when the scenario
+    renders. Only a folder that wmr wrote is replaced; another is refused (wmr.ScenarioError)
+    before the run.
+
     Ctrl-C stops the run with KeyboardInterrupt on any thread; `interrupts_since` (a
     wmr.interrupt_mark()) counts Ctrl-C from that mark instead of from the run's start."""
     scenario = _scenario_of(scenario)
-    native = _wmr.run(scenario._native, _plant_words(plants), controller, interrupts_since)
+    folder = None if out is None else os.fspath(out)
+    native = _wmr.run(scenario._native, _plant_words(plants), controller, interrupts_since,
+                      folder, bool(plots))
     return Result(native, scenario)
 
 

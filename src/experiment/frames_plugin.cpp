@@ -1,4 +1,4 @@
-#include "apps/frames_plugin.hpp"
+#include "experiment/frames_plugin.hpp"
 
 #include <exception>
 #include <string>
