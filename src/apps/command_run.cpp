@@ -5,9 +5,7 @@
 #include "apps/cli.hpp"
 #include "apps/console.hpp"
 #include "core/error.hpp"
-#include "core/process.hpp"
 #include "core/text.hpp"
-#include "experiment/frames_plugin.hpp"
 #include "experiment/run.hpp"
 #include "experiment/run_outputs.hpp"
 #include "experiment/scenario_checks.hpp"
@@ -18,21 +16,12 @@ namespace wmr {
 
 namespace {
 
-// A video needs ffmpeg: refused before any work when it is not on PATH.
-void require_ffmpeg(const RenderParams& render) {
-  if (!render.enabled || !render.video || find_program("ffmpeg")) return;
-  throw InputError(
-      "render.video: ffmpeg is not installed (not on PATH); install it with "
-      "`sudo apt-get install ffmpeg` (scripts/setup.sh does), or leave out --video");
-}
-
 // What `wmr run` checks before any work: the physics steps the plants would take, and what the
 // frames need. `wmr validate` checks the same, so that its ok means that the run would start.
 void check_before_run(const Scenario& scenario, const std::vector<std::string>& plants) {
   check_run_budget(scenario, plants);
   check_plants_build(scenario, plants);
-  if (scenario.render.enabled) require_frames();
-  require_ffmpeg(scenario.render);
+  require_output_tools(scenario);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "experiment/run_outputs.hpp"
 
+#include "core/error.hpp"
+#include "core/process.hpp"
 #include "experiment/frames_plugin.hpp"
 #include "output/run_files.hpp"
 #include "plot/plots.hpp"
@@ -44,6 +46,16 @@ void render_run(const fs::path& dir, const Scenario& scenario, const ScenarioRun
 }
 
 }  // namespace
+
+void require_output_tools(const Scenario& scenario) {
+  const RenderParams& render = scenario.render;
+  if (!render.enabled) return;
+  require_frames();
+  if (!render.video || find_program("ffmpeg")) return;
+  throw InputError(
+      "render.video: ffmpeg is not installed (not on PATH); install it with "
+      "`sudo apt-get install ffmpeg` (scripts/setup.sh does), or leave out --video");
+}
 
 RunOutputs::RunOutputs(const fs::path& dir, const StopToken& stop)
     : staged_(dir, "run", stop), stop_(stop) {

@@ -11,6 +11,11 @@
 
 namespace wmr {
 
+/// What the scenario's outputs need besides the run, checked before any work: the frames
+/// plugin when it renders, and ffmpeg on PATH for a video. Throws InputError naming what is
+/// missing.
+void require_output_tools(const Scenario& scenario);
+
 /// A run's output folder as `wmr run --out DIR` makes it, for the command line and the Python
 /// module alike: staged beside DIR under output_dir.hpp's guards (only a folder that wmr wrote
 /// is ever replaced), filled once the run is done, and put in place by commit().

@@ -29,7 +29,6 @@
 #include "core/stop.hpp"
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
-#include "experiment/frames_plugin.hpp"
 #include "experiment/run.hpp"
 #include "experiment/run_outputs.hpp"
 #include "experiment/sweep.hpp"
@@ -225,7 +224,7 @@ ScenarioRun run_into(const Scenario& scenario, const std::vector<std::string>& p
                      const ControllerFactory& make, std::string& plot_problem) {
   std::optional<RunOutputs> outputs;
   if (out) {
-    if (scenario.render.enabled) require_frames();
+    require_output_tools(scenario);
     outputs.emplace(fs::path(*out), stop);
   }
   ScenarioRun result =

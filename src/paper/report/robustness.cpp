@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -32,13 +33,27 @@ struct SensorSetting {
   double analytic_limit = 0.0;
 };
 
-// The loop the mixed path settles to: its carrot speed [m/s], rho [m] and period [s].
-struct PulledLoop {
-  double speed = 0.0, rho = 0.0, dt = 0.0;
+// The loop the mixed path settles to: its carrot speed [m/s], rho [m] and period [s], with
+// P_n's limits at the table's latencies found once (each is a search over 2000 gains).
+class PulledLoop {
+ public:
+  PulledLoop(double speed, double rho, double dt) : speed_(speed), rho_(rho), dt_(dt) {
+    for (std::size_t n = 0; n < by_latency_.size(); ++n) {
+      by_latency_[n] = delayed_k_theta_limit(static_cast<int>(n), speed, rho, dt).k_theta;
+    }
+  }
+  double dt() const { return dt_; }
   // P_n's limit (paper/delayed_loop.hpp) with `samples` of latency and the turn ratio g.
   double limit(int samples, double turn_ratio = 1.0) const {
-    return delayed_k_theta_limit(samples, speed, rho, dt, turn_ratio).k_theta;
+    if (turn_ratio == 1.0 && samples >= 0 && samples < static_cast<int>(by_latency_.size())) {
+      return by_latency_[static_cast<std::size_t>(samples)];
+    }
+    return delayed_k_theta_limit(samples, speed_, rho_, dt_, turn_ratio).k_theta;
   }
+
+ private:
+  double speed_, rho_, dt_;
+  std::array<double, 3> by_latency_{};  // n = 0, 1, 2
 };
 
 // A controller that believes the track width b' turns the true robot b'/b as fast as it means
@@ -204,7 +219,7 @@ TemplateValues robustness_values(const ReportContext& ctx) {
   values["robustness_unmeasured"] = joined(unmeasured);
   for (const int samples : {0, 1, 2}) {
     values["robustness_bound_" + std::to_string(samples)] =
-        fixed(delayed_recursion_limit(samples, loop.dt), 1);
+        fixed(delayed_recursion_limit(samples, loop.dt()), 1);
     values["robustness_pn_" + std::to_string(samples)] = fixed(loop.limit(samples), 2);
   }
   values["robustness_moved_tolerance"] = format_number(100 * kMovedFraction) + " %";

@@ -126,19 +126,20 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   limit.step = kScanStep;
   limit.first_failing = std::nan("");
   const RunLog gentlest = run_at(kScanGentlest);
-  if (!read_convergence(gentlest, th).converged(th)) {
+  const ConvergenceReading gentle = read_convergence(gentlest, th);
+  if (!gentle.converged(th)) {
     limit.scanned = 1;
     limit.failing = 1;
     limit.gentle_gain_fails = true;
     limit.first_failing = kScanGentlest;
-    limit.failing_run = read_convergence(gentlest, th);
+    limit.failing_run = gentle;
     return limit;
   }
   // Each gain's reading and settled distance, kept from the scan: on a chaotic band a rerun
   // need not read the same.
   std::vector<ConvergenceReading> readings(count);
   std::vector<double> distances(count, std::nan(""));
-  readings[0] = read_convergence(gentlest, th);
+  readings[0] = gentle;
   const double window_from = gentlest.rows.back().t - th.convergence_window;
   distances[0] = mean_distance_from(gentlest, window_from);
   const int signal = parallel_for(count - 1, 0, [&](std::size_t i) {

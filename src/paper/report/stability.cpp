@@ -176,17 +176,7 @@ TemplateValues stability_values(const ReportContext& ctx) {
                                            ? "at the 8 gains judged on each side of every bracket, "
                                              "each read as its side"
                                            : "in some brackets the verdict did not change once "
-                                             "(marked)"},
-          {"latency_limit_1",
-           fixed(delayed_k_theta_limit(1, kMixedSpeed, mixed.controller.get<CarrotIolParams>().rho,
-                                       mixed.timing.dt)
-                     .k_theta,
-                 2)},
-          {"latency_limit_2",
-           fixed(delayed_k_theta_limit(2, kMixedSpeed, mixed.controller.get<CarrotIolParams>().rho,
-                                       mixed.timing.dt)
-                     .k_theta,
-                 2)}};
+                                             "(marked)"}};
 }
 
 }  // namespace wmr::reproduce
