@@ -1,5 +1,9 @@
 #pragma once
 
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
 #include <variant>
 
 #include "core/types.hpp"
@@ -49,6 +53,14 @@ struct ControllerContext {
   const Trajectory* trajectory = nullptr;  // the reference, for controllers that search it
 };
 
+/// What a plant reports of itself at one step, for a controller that looks past the pose.
+struct PlantObservation {
+  std::string_view plant;                      // the plant's name ("bullet")
+  std::span<const std::string> channel_names;  // its own log channels, as its CSV names them
+  std::span<const double> channels;            // their values at t_k, as the log holds them
+  std::optional<WheelAngles> wheel_angles;     // [rad], the true ones; none without wheels
+};
+
 /// A tracking controller as the simulation loop sees it: one call per controller period.
 class Controller {
  public:
@@ -61,6 +73,13 @@ class Controller {
   /// What to do at time `t` [s] for the robot at `pose` and the reference at that instant.
   /// The command stage after it applies the limits every controller shares.
   virtual ControlDecision decide(double t, const Pose2& pose, const ReferenceSample& reference) = 0;
+
+  /// Whether the loop hands the plant's own state to observe() before each decide(). Off
+  /// unless asked for: the laws of the paper see only the pose.
+  virtual bool observes_plant() const { return false; }
+
+  /// The plant's state at the step that decide() is called for next.
+  virtual void observe(const PlantObservation& observation) { (void)observation; }
 };
 
 }  // namespace wmr

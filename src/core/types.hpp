@@ -21,6 +21,13 @@ struct WheelSpeeds {
   double left = 0.0;   // [rad/s]
 };
 
+/// The angles the two driven wheels have turned through [rad], forward-positive, as encoders
+/// on their axles would count them (from any fixed origin: only differences are used).
+struct WheelAngles {
+  double right = 0.0;
+  double left = 0.0;
+};
+
 /// Body twist of a unicycle.
 struct Twist {
   double linear = 0.0;   // v [m/s], along the robot's x axis

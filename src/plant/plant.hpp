@@ -11,13 +11,6 @@
 
 namespace wmr {
 
-/// The angles the two driven wheels have turned through [rad], forward-positive, as encoders
-/// on their axles would count them (from any fixed origin: only differences are used).
-struct WheelAngles {
-  double right = 0.0;
-  double left = 0.0;
-};
-
 /// A robot that the simulation loop drives. The loop sees only this interface.
 ///
 /// Each controller period the loop reads `pose()`, computes wheel-speed targets, calls

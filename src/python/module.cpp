@@ -37,6 +37,7 @@
 #include "output/resolved_scenario.hpp"
 #include "output/run_files.hpp"
 #include "python/interrupts.hpp"
+#include "python/path_bindings.hpp"
 #include "python/python_controller.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
@@ -146,12 +147,6 @@ Result watched(InterruptWatch& watch, const std::function<Result(const StopToken
   return std::move(*result);
 }
 
-py::array_t<double> array_of(const std::vector<double>& values) {
-  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
-  std::copy(values.begin(), values.end(), out.mutable_data());
-  return out;
-}
-
 // One plant's log as numpy arrays by the CSV's column names, with the same values.
 py::dict plant_dict(const PlantRun& run) {
   std::vector<std::string> names = common_log_columns();
@@ -244,7 +239,7 @@ void warn_if(const std::string& problem) {
 
 py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant_words,
              const py::object& controller, std::optional<std::uint64_t> interrupts_since,
-             const std::optional<std::string>& out, bool plots) {
+             const std::optional<std::string>& out, bool plots, bool give_path, bool give_plant) {
   const Scenario& scenario = *loaded.scenario;
   const std::vector<std::string> plants = parse_plant_names(plant_words);
   check_run_budget(scenario, plants);
@@ -264,10 +259,13 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
         "controller: give a function fn(t, pose, reference) or an object "
         "with step(t, pose, reference)");
   }
-  // The caller's reference keeps the controller alive for the run.
-  const ControllerFactory make = [target = py::handle(controller), &watch](const Scenario&,
-                                                                           const Trajectory&) {
-    return std::make_unique<PythonController>(target, watch);
+  // One path for every plant's run, with a trajectory of its own, so that the controller may
+  // keep it; this frame keeps it alive for the run, as the caller's reference the controller.
+  const py::object path = give_path ? make_path(scenario) : py::none();
+  const PythonControllerInputs inputs{give_path ? py::handle(path) : py::handle(), give_plant};
+  const ControllerFactory make = [target = py::handle(controller), &watch, inputs](
+                                     const Scenario&, const Trajectory&) {
+    return std::make_unique<PythonController>(target, watch, inputs);
   };
   // The run stays on this thread: the controller takes the GIL back at each step and checks
   // for Ctrl-C there; the plant steps without it.
@@ -393,13 +391,6 @@ void bind_types(py::module_& m) {
         return "Twist(v=" + std::string(py::repr(py::float_(t.linear))) +
                ", w=" + std::string(py::repr(py::float_(t.angular))) + ")";
       });
-  py::class_<PythonReference>(m, "Reference", "The reference (the carrot) at one instant")
-      .def_readonly("x", &PythonReference::x, "[m]")
-      .def_readonly("y", &PythonReference::y, "[m]")
-      .def_readonly("vx", &PythonReference::vx, "[m/s]")
-      .def_readonly("vy", &PythonReference::vy, "[m/s]")
-      .def_readonly("ax", &PythonReference::ax, "[m/s^2]")
-      .def_readonly("ay", &PythonReference::ay, "[m/s^2]");
   py::class_<LoadedScenario>(m, "NativeScenario")
       .def_property_readonly("name", [](const LoadedScenario& s) { return s.scenario->name; })
       .def_property_readonly("source",
@@ -435,6 +426,7 @@ void bind_types(py::module_& m) {
              robot["controller_track_width"] = s.scenario->controller_geometry.track_width;
              return robot;
            })
+      .def("path", [](const LoadedScenario& s) { return make_path(*s.scenario); })
       .def("resolved_yaml",
            [](const LoadedScenario& s) { return resolved_scenario_yaml(*s.scenario); })
       .def("with_overrides", [](const LoadedScenario& s, const OverrideTriples& more) {
@@ -459,6 +451,7 @@ PYBIND11_MODULE(_wmr, m) {
   wmr::find_install_root();
   wmr::translate_errors();
   wmr::bind_types(m);
+  wmr::bind_path_types(m);
   m.attr("version") = wmr::kWmrVersion;
   m.def("load", [](const std::string& path, const wmr::OverrideTriples& overrides) {
     return wmr::load_with({path, {}, {}, {}}, wmr::overrides_of(overrides));
@@ -473,7 +466,7 @@ PYBIND11_MODULE(_wmr, m) {
   });
   m.def("run", &wmr::run, py::arg("scenario"), py::arg("plants"), py::arg("controller"),
         py::arg("interrupts_since") = py::none(), py::arg("out") = py::none(),
-        py::arg("plots") = true);
+        py::arg("plots") = true, py::arg("give_path") = false, py::arg("give_plant") = false);
   m.def("interrupt_mark", &wmr::interrupt_mark,
         "The count of Ctrl-Cs so far, for runs that count from a sweep's start");
   m.def("compare", &wmr::compare, py::arg("scenario"), py::arg("controllers"), py::arg("plants"),

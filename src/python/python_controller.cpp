@@ -1,5 +1,6 @@
 #include "python/python_controller.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace py = pybind11;
@@ -31,12 +32,18 @@ double wheel_speed(const py::handle& value, const char* which) {
 
 }  // namespace
 
+PythonReference reference_of(const ReferenceSample& sample) {
+  return {sample.position.x(), sample.position.y(),     sample.velocity.x(),
+          sample.velocity.y(), sample.acceleration.x(), sample.acceleration.y()};
+}
+
 bool is_python_controller(const py::handle& target) {
   return has_method(target, "step") || PyCallable_Check(target.ptr()) != 0;
 }
 
-PythonController::PythonController(const py::handle& target, InterruptWatch& interrupts)
-    : target_(target), interrupts_(interrupts) {
+PythonController::PythonController(const py::handle& target, InterruptWatch& interrupts,
+                                   PythonControllerInputs inputs)
+    : target_(target), interrupts_(interrupts), inputs_(inputs) {
   const py::gil_scoped_acquire gil;
   has_step_ = has_method(target, "step");
   has_reset_ = has_step_ && has_method(target, "reset");
@@ -51,6 +58,16 @@ void PythonController::reset() {
     error.restore();
     throw PythonErrorPending();
   }
+}
+
+void PythonController::observe(const PlantObservation& observation) {
+  if (plant_.name != observation.plant) plant_.name = observation.plant;
+  if (!std::equal(plant_.channel_names.begin(), plant_.channel_names.end(),
+                  observation.channel_names.begin(), observation.channel_names.end())) {
+    plant_.channel_names.assign(observation.channel_names.begin(), observation.channel_names.end());
+  }
+  plant_.channels.assign(observation.channels.begin(), observation.channels.end());
+  plant_.wheel_angles = observation.wheel_angles;
 }
 
 ControlDecision PythonController::decide(double t, const Pose2& pose,
@@ -68,12 +85,15 @@ ControlDecision PythonController::call(double t, const Pose2& pose,
                                        const ReferenceSample& reference) {
   // Ctrl-C arrives as a flag that only Python code reads: read it once per controller period.
   if (interrupts_.raise_if_any()) throw py::error_already_set();
-  const PythonReference seen{reference.position.x(),     reference.position.y(),
-                             reference.velocity.x(),     reference.velocity.y(),
-                             reference.acceleration.x(), reference.acceleration.y()};
+  const PythonReference seen = reference_of(reference);
   const py::tuple measured = py::make_tuple(pose.x, pose.y, pose.theta);
-  const py::object out =
-      has_step_ ? target_.attr("step")(t, measured, seen) : target_(t, measured, seen);
+  py::dict keywords;
+  if (inputs_.path) keywords["path"] = inputs_.path;
+  // A copy: the controller may keep it past this step.
+  if (inputs_.plant) keywords["plant"] = py::cast(plant_);
+  const py::object function =
+      has_step_ ? target_.attr("step") : py::reinterpret_borrow<py::object>(target_);
+  const py::object out = function(t, measured, seen, **keywords);
   if (py::isinstance<Twist>(out)) {
     return {.request = out.cast<Twist>()};
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "core/stop.hpp"
@@ -37,7 +38,9 @@ std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& co
                                     RowSink& sink, const StopToken& stop,
                                     const Progress& progress) {
   const std::size_t steps = step_count(timing);
-  std::vector<double> extras(plant.extra_channel_names().size());
+  const std::vector<std::string> extra_names = plant.extra_channel_names();
+  std::vector<double> extras(extra_names.size());
+  const bool observes = controller.observes_plant();
   CommandStage stage(command_settings, timing.dt);
   plant.reset(initial_pose);
   controller.reset();
@@ -53,13 +56,18 @@ std::optional<std::string> run_loop(const Trajectory& trajectory, Controller& co
     if (const std::optional<std::string> fault = plant.fault()) {
       return fault_message(fault->c_str(), k, t);
     }
+    // Read before the controller decides, for one that observes them: the plant does not
+    // change in between, so the log's values are the same.
+    if (!extras.empty()) plant.extra_channels(extras);
+    if (observes) {
+      controller.observe({plant.name(), extra_names, extras, plant.wheel_angles()});
+    }
     const ReferenceSample reference = trajectory.at(t);
     const ControlCommand command =
         stage.command(controller.decide(t, feedback, reference), feedback, reference);
     if (!finite(command)) {
       return fault_message("the controller produced a non-finite command", k, t);
     }
-    if (!extras.empty()) plant.extra_channels(extras);
     sink.row({t, pose, reference, command}, extras, plant);
     if (k == steps) break;
     plant.apply(command.wheels);

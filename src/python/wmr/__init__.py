@@ -13,6 +13,7 @@ them. See docs/python.md.
 """
 
 import atexit
+import inspect
 import json
 import math
 import numbers
@@ -51,12 +52,12 @@ try:
     from . import _wmr
 except ImportError as missing:
     raise ImportError(_native_module_problem(missing)) from missing
-from ._wmr import Reference, Twist
+from ._wmr import Path, PathPoint, PlantState, Reference, Twist
 from .errors import ScenarioError
 from .results import CompareResult, PlantResult, Result, SweepResult
 
 __all__ = [
-    "Reference", "Twist", "ScenarioError", "Scenario", "Result", "PlantResult", "SweepResult",
+    "Path", "PathPoint", "PlantState", "Reference", "Twist", "ScenarioError", "Scenario", "Result", "PlantResult", "SweepResult",
     "CompareResult", "load", "run", "sweep", "compare", "plants", "controllers", "interrupt_mark",
     "__version__",
 ]
@@ -189,6 +190,12 @@ class Scenario:
         """The true r and b [m] (from the model) and what the controller believes of them."""
         return self._native.robot()
 
+    @property
+    def path(self):
+        """The reference as a wmr.Path: the carrot at any time, the geometric path, the
+        point of it nearest to a point (what a controller that takes `path` gets)."""
+        return self._native.path()
+
     def resolved_yaml(self):
         """The whole scenario with every default spelled out (scenario.resolved.yaml)."""
         return self._native.resolved_yaml()
@@ -227,8 +234,11 @@ def run(scenario, plants=("all",), controller=None, interrupts_since=None, out=N
     omega_l) [rad/s] (or a wmr.Twist), or an object with step(t, pose, reference) and
     optionally reset(). It is called once per controller period on every plant, with `pose`
     the tuple (x, y, theta) the robot measures and `reference` a wmr.Reference, and gets the
-    same wheel limit, drive limits, logs and metrics as the built-in controllers. An exception
-    it raises ends the run and propagates.
+    same wheel limit, drive limits, logs and metrics as the built-in controllers. A function
+    that also takes a keyword `path` gets the run's wmr.Path (the whole reference: samples at
+    any time, the polyline, the nearest point), and one that takes `plant` a wmr.PlantState
+    (the plant's own channels at this step: measured wheel speeds, slips, torques). An
+    exception it raises ends the run and propagates.
 
     With `out` (a folder) the run also writes what `wmr run --out` writes there, through the
     same guarded output folder: the CSVs, summary.json, scenario.resolved.yaml, the plots
@@ -240,9 +250,30 @@ def run(scenario, plants=("all",), controller=None, interrupts_since=None, out=N
     wmr.interrupt_mark()) counts Ctrl-C from that mark instead of from the run's start."""
     scenario = _scenario_of(scenario)
     folder = None if out is None else os.fspath(out)
+    give_path, give_plant = _inputs_taken(controller)
     native = _wmr.run(scenario._native, _plant_words(plants), controller, interrupts_since,
-                      folder, bool(plots))
+                      folder, bool(plots), give_path, give_plant)
     return Result(native, scenario)
+
+
+def _inputs_taken(controller):
+    """Whether a controller's function (its `step`, for an object) takes the keywords `path`
+    and `plant`; one that takes **keywords gets both."""
+    if controller is None:
+        return False, False
+    function = getattr(controller, "step", None)
+    if not callable(function):
+        function = controller
+    try:
+        parameters = inspect.signature(function).parameters.values()
+    except (TypeError, ValueError):  # a builtin without a signature: today's three arguments
+        return False, False
+    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters):
+        return True, True
+    named = {p.name for p in parameters
+             if p.kind in (inspect.Parameter.POSITIONAL_OR_KEYWORD,
+                           inspect.Parameter.KEYWORD_ONLY)}
+    return "path" in named, "plant" in named
 
 
 def _default_jobs():
@@ -315,9 +346,12 @@ def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
     # Every run counts Ctrl-C from here, so that one started after it stops at once.
     since = _wmr.interrupt_mark()
 
+    inputs = _inputs_taken(controller)
+
     def one(point):
         _, _, native = point
-        return Result(_wmr.run(native, words, controller, since), Scenario(native))
+        return Result(_wmr.run(native, words, controller, since, None, True, *inputs),
+                      Scenario(native))
 
     results = _run_on_threads(one, points, max(1, min(workers, len(points))))
     return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)},
