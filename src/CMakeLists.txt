@@ -151,7 +151,8 @@ add_dependencies(wmr_experiment wmr_data)
 
 # A run's output folder as `wmr run --out` writes it (files, plots, frames through the frames
 # plugin), for the command line and the Python module alike.
-add_library(wmr_run_outputs STATIC experiment/run_outputs.cpp experiment/frames_plugin.cpp)
+add_library(wmr_run_outputs STATIC experiment/run_outputs.cpp experiment/frames_plugin.cpp
+                            experiment/sweep_outputs.cpp)
 target_link_libraries(wmr_run_outputs PUBLIC wmr_experiment wmr_plot PRIVATE wmr_warnings)
 
 add_library(wmr_cli STATIC apps/cli.cpp apps/command_args.cpp apps/command_inspect.cpp apps/command_run.cpp

@@ -57,43 +57,17 @@ std::size_t parse_count(const std::string& text, const std::string& whole) {
   return value;
 }
 
-// What the sweep table keeps of a run once its files are written: the logs can be large,
-// and a sweep of thousands of values must not hold them all.
-struct SweepResult {
-  std::vector<std::pair<std::string, RunMetrics>> plants;  // plant name, metrics
-  // Each pair's gap: with two plants one pair named "", with more named "<a>_<b>".
-  std::vector<std::pair<std::string, std::vector<MetricField>>> gaps;
-  bool failed = false;
-  bool warned = false;    // the scenario or a plant has a warning
-  bool finished = false;  // false: a signal stopped it or kept it from starting
-};
-
-SweepResult summarise(const ScenarioRun& run) {
-  SweepResult result;
-  for (const PlantRun& p : run.plants) result.plants.emplace_back(p.log.plant, p.metrics);
-  for (const PlantPair& pair : run.pairs) {
-    const std::string name = run.pairs.size() == 1 ? "" : run.pair_name(pair, '_');
-    result.gaps.emplace_back(name, pair.gap.fields());
-  }
-  result.failed = run.failed();
-  result.warned =
-      !run.warnings.empty() || std::any_of(run.plants.begin(), run.plants.end(),
-                                           [](const PlantRun& p) { return !p.warnings.empty(); });
-  result.finished = true;
-  return result;
-}
-
 std::string sweep_csv(const std::vector<SweepPoint>& points,
-                      const std::vector<SweepResult>& results, const SweepOptions& options) {
+                      const std::vector<SweepRunSummary>& results, const SweepOptions& options) {
   // The columns come from a finished run; every finished run has the same ones.
-  const auto shape =
-      std::find_if(results.begin(), results.end(), [](const SweepResult& r) { return r.finished; });
+  const auto shape = std::find_if(results.begin(), results.end(),
+                                  [](const SweepRunSummary& r) { return r.finished; });
   std::size_t metric_cells = 0;
   std::string out = "index";
   for (const SweepAxis& axis : options.axes) out += "," + csv_field(axis.param);
   if (shape != results.end()) {
     for (const auto& [plant, metrics] : shape->plants) {
-      for (const MetricField& f : metrics.fields()) {
+      for (const MetricField& f : metrics) {
         out += "," + plant + "." + f.name;
         ++metric_cells;
       }
@@ -118,7 +92,7 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
       if (std::isfinite(value)) append_number(out, value);
     };
     for (const auto& entry : results[i].plants) {
-      for (const MetricField& f : entry.second.fields()) cell(f.value);
+      for (const MetricField& f : entry.second) cell(f.value);
     }
     for (const auto& entry : results[i].gaps) {
       for (const MetricField& f : entry.second) cell(f.value);
@@ -128,8 +102,8 @@ std::string sweep_csv(const std::vector<SweepPoint>& points,
   return out;
 }
 
-double metric_value(const RunMetrics& metrics, const std::string& name) {
-  for (const MetricField& f : metrics.fields()) {
+double metric_value(const std::vector<MetricField>& metrics, const std::string& name) {
+  for (const MetricField& f : metrics) {
     if (f.name == name) return f.value;
   }
   return std::nan("");
@@ -221,12 +195,9 @@ std::vector<SweepPoint> prepare_sweep(const fs::path& scenario_file,
       overrides, options, stop);
 }
 
-std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
-                                      const std::vector<Override>& overrides,
-                                      const SweepOptions& options, const StopToken& stop) {
+std::vector<SweepPoint> plan_sweep(const SweepOptions& options) {
   if (options.axes.empty()) throw InputError("--param: give at least one key to sweep");
   parse_sweep_metric(options);
-  // The values first, all of them: cheap, and wrong before any load.
   std::size_t total = 1;
   for (const SweepAxis& axis : options.axes) {
     const std::string which = "--values of " + shown(axis.param);
@@ -260,10 +231,9 @@ std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
     }
   }
   const std::size_t width = std::max<std::size_t>(3, std::to_string(total - 1).size());
-  std::vector<SweepPoint> points;
+  std::vector<SweepPoint> points(total);
   for (std::size_t index = 0; index < total; ++index) {
-    stop.throw_if_stopped();
-    SweepPoint point;
+    SweepPoint& point = points[index];
     point.index = index;
     // Row-major: the last axis varies fastest.
     std::size_t rest = index;
@@ -280,51 +250,86 @@ std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
                        std::to_string(point.folder.size()) + " bytes; the limit is " +
                        std::to_string(kMaxFolderName) + ")");
     }
-    // Every shard validates every run, so that all shards of a sweep fail alike.
-    std::vector<Override> with_values = overrides;
-    for (std::size_t a = 0; a < options.axes.size(); ++a) {
-      with_values.push_back({options.axes[a].param, point.values[a], "--values"});
-    }
-    point.scenario = load(with_values);
-    check_run_budget(point.scenario, options.plants);
-    // A value may change what an engine builds (the model, its physics keys).
-    check_plants_build(point.scenario, options.plants, stop);
-    if (index % options.shard_count == options.shard_index) points.push_back(std::move(point));
   }
   return points;
 }
 
-SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
-                       const fs::path& dir, const StopToken& stop, const Progress& progress) {
-  const SweepMetric metric = parse_sweep_metric(options);
-  std::vector<SweepResult> results(points.size());
-  progress.start(points.size(), "sweep");
+std::vector<Override> sweep_point_overrides(const std::vector<Override>& overrides,
+                                            const SweepOptions& options, const SweepPoint& point) {
+  std::vector<Override> with_values = overrides;
+  for (std::size_t a = 0; a < options.axes.size(); ++a) {
+    with_values.push_back({options.axes[a].param, point.values[a], "--values"});
+  }
+  return with_values;
+}
+
+void validate_sweep_point(const ScenarioLoader& load, const std::vector<Override>& overrides,
+                          const SweepOptions& options, SweepPoint& point, const StopToken& stop) {
+  point.scenario = load(sweep_point_overrides(overrides, options, point));
+  check_run_budget(point.scenario, options.plants);
+  // A value may change what an engine builds (the model, its physics keys).
+  check_plants_build(point.scenario, options.plants, stop);
+}
+
+std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options, const StopToken& stop) {
+  std::vector<SweepPoint> points = plan_sweep(options);
+  // Every shard validates every run, so that all shards of a sweep fail alike; on the sweep's
+  // threads, and the first bad value by index is the one reported, as one by one.
   const int signal = parallel_for(points.size(), options.jobs, [&](std::size_t i) {
     stop.throw_if_stopped();
-    const ScenarioRun run = run_scenario(points[i].scenario, options.plants, false, stop);
-    // Written under a temporary name and renamed when whole, so that a run stopped while
-    // writing leaves no folder at all.
-    const fs::path folder = dir / points[i].folder;
-    fs::path partial = folder;
-    partial += kPartialSuffix;
-    try {
-      make_output_folder(partial);
-      write_run_files(partial, points[i].scenario, run, stop);
-      fs::rename(partial, folder);
-    } catch (...) {
-      std::error_code ec;
-      fs::remove_all(partial, ec);
-      throw;
-    }
-    results[i] = summarise(run);
-    progress.advance();
+    validate_sweep_point(load, overrides, options, points[i], stop);
   });
-  progress.finish();
+  if (signal != 0) throw Interrupted(signal);
+  std::vector<SweepPoint> shard;
+  for (SweepPoint& point : points) {
+    if (point.index % options.shard_count == options.shard_index) shard.push_back(std::move(point));
+  }
+  return shard;
+}
+
+SweepRunSummary summarise_sweep_run(const ScenarioRun& run) {
+  SweepRunSummary result;
+  for (const PlantRun& p : run.plants) result.plants.emplace_back(p.log.plant, p.metrics.fields());
+  for (const PlantPair& pair : run.pairs) {
+    const std::string name = run.pairs.size() == 1 ? "" : run.pair_name(pair, '_');
+    result.gaps.emplace_back(name, pair.gap.fields());
+  }
+  result.failed = run.failed();
+  result.warned =
+      !run.warnings.empty() || std::any_of(run.plants.begin(), run.plants.end(),
+                                           [](const PlantRun& p) { return !p.warnings.empty(); });
+  result.finished = true;
+  return result;
+}
+
+void write_sweep_run(const fs::path& dir, const SweepPoint& point, const ScenarioRun& run,
+                     const StopToken& stop) {
+  // Written under a temporary name and renamed when whole, so that a run stopped while
+  // writing leaves no folder at all.
+  const fs::path folder = dir / point.folder;
+  fs::path partial = folder;
+  partial += kPartialSuffix;
+  try {
+    make_output_folder(partial);
+    write_run_files(partial, point.scenario, run, stop);
+    fs::rename(partial, folder);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(partial, ec);
+    throw;
+  }
+}
+
+SweepOutcome finish_sweep(const std::vector<SweepPoint>& points,
+                          const std::vector<SweepRunSummary>& results, const SweepOptions& options,
+                          const fs::path& dir) {
+  const SweepMetric metric = parse_sweep_metric(options);
   write_file(dir / "sweep.csv", sweep_csv(points, results, options));
   SweepOutcome outcome;
-  outcome.signal = signal;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const SweepResult& r = results[i];
+    const SweepRunSummary& r = results[i];
     outcome.failed += r.finished && r.failed;
     outcome.interrupted += !r.finished;
     outcome.warned += r.finished && r.warned;
@@ -339,6 +344,24 @@ SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions
     outcome.rows.push_back(std::move(row));
   }
   write_file(dir / "sweep.md", sweep_table(outcome.rows, options, true));
+  return outcome;
+}
+
+SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
+                       const fs::path& dir, const StopToken& stop, const Progress& progress) {
+  parse_sweep_metric(options);
+  std::vector<SweepRunSummary> results(points.size());
+  progress.start(points.size(), "sweep");
+  const int signal = parallel_for(points.size(), options.jobs, [&](std::size_t i) {
+    stop.throw_if_stopped();
+    const ScenarioRun run = run_scenario(points[i].scenario, options.plants, false, stop);
+    write_sweep_run(dir, points[i], run, stop);
+    results[i] = summarise_sweep_run(run);
+    progress.advance();
+  });
+  progress.finish();
+  SweepOutcome outcome = finish_sweep(points, results, options, dir);
+  outcome.signal = signal;
   return outcome;
 }
 

@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/progress.hpp"
 #include "experiment/run.hpp"
 #include "scenario/load.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/metrics.hpp"
 
 namespace wmr {
 
@@ -55,11 +57,37 @@ std::vector<std::string> split_values(const std::string& list);
 /// Parses `K/N` for --shard. Throws InputError.
 void parse_shard(const std::string& text, SweepOptions& options);
 
+/// Validates a scenario with these overrides, wherever its text comes from (a file, or the
+/// Python module's dictionaries).
+using ScenarioLoader = std::function<Scenario(const std::vector<Override>& overrides)>;
+
+/// Every combination's point, in index order, checked as values (none empty, none with a
+/// control character, none that two folder names would share, at most kMaxSweepRuns runs,
+/// folder names that fit) and --metric checked, but no scenario loaded: cheap, and wrong before
+/// any load. Throws InputError.
+std::vector<SweepPoint> plan_sweep(const SweepOptions& options);
+
+/// The overrides of one point: the scenario's, then its values (origin --values).
+std::vector<Override> sweep_point_overrides(const std::vector<Override>& overrides,
+                                            const SweepOptions& options, const SweepPoint& point);
+
+/// Loads and validates the point's scenario into `point.scenario`, with the run budget and the
+/// engines' checks of its plants. Throws InputError; the engines' checks stop for `stop`.
+void validate_sweep_point(const ScenarioLoader& load, const std::vector<Override>& overrides,
+                          const SweepOptions& options, SweepPoint& point,
+                          const StopToken& stop = {});
+
 /// Loads and validates the scenario for every combination, before anything runs, so that one
-/// bad value fails the whole sweep (every shard of it) with exit code 2 and no output. Also
-/// checks --metric. Returns the points of this shard. A validation of many values (about a
-/// millisecond each) stops for `stop` between two of them, throwing Interrupted.
+/// bad value fails the whole sweep (every shard of it) with exit code 2 and no output: on
+/// options.jobs threads, reporting the first bad value by index. Returns the points of this
+/// shard. A validation of many values (about a millisecond each) stops for `stop`, throwing
+/// Interrupted.
 std::vector<SweepPoint> prepare_sweep(const std::filesystem::path& scenario_file,
+                                      const std::vector<Override>& overrides,
+                                      const SweepOptions& options, const StopToken& stop = {});
+
+/// The same for a scenario that `load` reads.
+std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
                                       const std::vector<Override>& overrides,
                                       const SweepOptions& options, const StopToken& stop = {});
 
@@ -72,14 +100,23 @@ struct SweepRow {
   std::string status;          // ok, failed or interrupted
 };
 
-/// Validates a scenario with these overrides, wherever its text comes from (a file, or the
-/// Python module's dictionaries).
-using ScenarioLoader = std::function<Scenario(const std::vector<Override>& overrides)>;
+/// What the sweep table keeps of a run once its files are written: the logs can be large,
+/// and a sweep of thousands of values must not hold them all.
+struct SweepRunSummary {
+  std::vector<std::pair<std::string, std::vector<MetricField>>> plants;  // name, metrics
+  // Each pair's gap: with two plants one pair named "", with more named "<a>_<b>".
+  std::vector<std::pair<std::string, std::vector<MetricField>>> gaps;
+  bool failed = false;
+  bool warned = false;    // the scenario or a plant has a warning
+  bool finished = false;  // false: a signal stopped it or kept it from starting
+};
 
-/// The same for a scenario that `load` reads.
-std::vector<SweepPoint> prepare_sweep(const ScenarioLoader& load,
-                                      const std::vector<Override>& overrides,
-                                      const SweepOptions& options, const StopToken& stop = {});
+SweepRunSummary summarise_sweep_run(const ScenarioRun& run);
+
+/// Writes the run's files into `dir/<point.folder>/`, under a .partial name until whole, so
+/// that a run stopped while writing leaves no folder at all.
+void write_sweep_run(const std::filesystem::path& dir, const SweepPoint& point,
+                     const ScenarioRun& run, const StopToken& stop);
 
 /// How a sweep ended.
 struct SweepOutcome {
@@ -98,6 +135,12 @@ struct SweepOutcome {
 SweepOutcome run_sweep(const std::vector<SweepPoint>& points, const SweepOptions& options,
                        const std::filesystem::path& dir, const StopToken& stop = {},
                        const Progress& progress = {});
+
+/// sweep.csv (one row of metrics per point, `results[i]` being point i's; one not finished is
+/// marked interrupted) and sweep.md (the table sorted by the metric) in `dir`; their outcome.
+SweepOutcome finish_sweep(const std::vector<SweepPoint>& points,
+                          const std::vector<SweepRunSummary>& results, const SweepOptions& options,
+                          const std::filesystem::path& dir);
 
 /// The plant and RunMetrics field that --metric names, checked against `plants`.
 struct SweepMetric {

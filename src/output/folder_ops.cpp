@@ -11,7 +11,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <thread>
+#include <utility>
 
 #include "core/file_descriptor.hpp"
 #include "core/read_file.hpp"
@@ -70,6 +73,91 @@ std::string hex(std::uint64_t value) {
   return text;
 }
 
+void ContentHasher::add(std::string_view bytes) {
+  length_ += bytes.size();
+  std::size_t i = 0;
+  // A word begun by the last piece first.
+  while (pending_ > 0 && pending_ < 8 && i < bytes.size()) {
+    word_[pending_++] = static_cast<unsigned char>(bytes[i++]);
+  }
+  if (pending_ == 8) {
+    std::uint64_t word;
+    std::memcpy(&word, word_.data(), 8);
+    hash_ = mix(hash_ ^ word);
+    pending_ = 0;
+  }
+  for (; i + 8 <= bytes.size(); i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes.data() + i, 8);
+    hash_ = mix(hash_ ^ word);
+  }
+  for (; i < bytes.size(); ++i) word_[pending_++] = static_cast<unsigned char>(bytes[i]);
+}
+
+std::string ContentHasher::finish() const {
+  std::uint64_t hash = hash_;
+  if (pending_ > 0) {
+    // The last bytes as the low bytes of a word of zeros.
+    std::uint64_t word = 0;
+    std::memcpy(&word, word_.data(), pending_);
+    hash = mix(hash ^ word);
+  }
+  return hex(mix(hash ^ length_));
+}
+
+namespace {
+
+// What a file was when FileWriter closed it, and the hash of what it wrote.
+struct WrittenFile {
+  off_t size = 0;
+  timespec modified{};
+  timespec changed{};
+  std::string hash;
+};
+
+bool same_time(const timespec& a, const timespec& b) {
+  return a.tv_sec == b.tv_sec && a.tv_nsec == b.tv_nsec;
+}
+
+struct WrittenHashes {
+  std::mutex mutex;
+  std::map<std::pair<dev_t, ino_t>, WrittenFile> files;
+};
+
+WrittenHashes& written_hashes() {
+  // Never destroyed: a writer on another thread may still record at exit.
+  static WrittenHashes& hashes = *new WrittenHashes;
+  return hashes;
+}
+
+}  // namespace
+
+void remember_written_hash(int fd, const std::string& hash) {
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) return;
+  WrittenHashes& hashes = written_hashes();
+  const std::lock_guard lock(hashes.mutex);
+  // Bounded: past the cap the hashes are read again from the files, as before.
+  if (hashes.files.size() >= kMaxOutputEntries) hashes.files.clear();
+  hashes.files[{info.st_dev, info.st_ino}] = {info.st_size, info.st_mtim, info.st_ctim, hash};
+}
+
+std::optional<std::string> written_hash(const fs::path& file) {
+  struct stat info {};
+  if (::lstat(file.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return std::nullopt;
+  WrittenHashes& hashes = written_hashes();
+  const std::lock_guard lock(hashes.mutex);
+  const auto found = hashes.files.find({info.st_dev, info.st_ino});
+  if (found == hashes.files.end()) return std::nullopt;
+  const WrittenFile& was = found->second;
+  const bool unchanged = was.size == info.st_size && same_time(was.modified, info.st_mtim) &&
+                         same_time(was.changed, info.st_ctim);
+  std::optional<std::string> hash;
+  if (unchanged) hash = was.hash;
+  hashes.files.erase(found);
+  return hash;
+}
+
 std::optional<std::string> content_hash(const fs::path& file, const StopToken* stop) {
   // Never a FIFO (whose open waits for a writer, for good if none comes) or a device, even one
   // put in the file's place since it was listed.
@@ -79,40 +167,19 @@ std::optional<std::string> content_hash(const fs::path& file, const StopToken* s
   } catch (const InputError&) {
     return std::nullopt;
   }
-  std::uint64_t hash = kHashSeed;
-  std::uint64_t length = 0;
+  ContentHasher hasher;
   // 16 KiB: the stack pages a larger buffer touches cost more page faults (tens of
   // microseconds each on a virtual machine) than the extra reads cost.
-  std::array<unsigned char, 1 << 14> buffer{};
-  std::size_t blocks = 0;
-  while (true) {
-    ssize_t got = 0;
-    // Fill the buffer whole, so that words never straddle two reads.
-    while (got < static_cast<ssize_t>(buffer.size())) {
-      const ssize_t part = ::read(fd.get(), buffer.data() + got, buffer.size() - got);
-      if (part < 0 && errno == EINTR) continue;
-      if (part < 0) return std::nullopt;
-      if (part == 0) break;
-      got += part;
-    }
+  std::array<char, 1 << 14> buffer{};
+  for (std::size_t blocks = 1;; ++blocks) {
+    const ssize_t got = ::read(fd.get(), buffer.data(), buffer.size());
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return std::nullopt;
     if (got == 0) break;
-    length += static_cast<std::uint64_t>(got);
-    const auto bytes = static_cast<std::size_t>(got);
-    std::size_t i = 0;
-    for (; i + 8 <= bytes; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, buffer.data() + i, 8);
-      hash = mix(hash ^ word);
-    }
-    if (i < bytes) {
-      std::uint64_t word = 0;
-      std::memcpy(&word, buffer.data() + i, bytes - i);
-      hash = mix(hash ^ word);
-    }
-    if (got < static_cast<ssize_t>(buffer.size())) break;
-    if (++blocks % 256 == 0 && stop) stop->throw_if_stopped();  // every 4 MiB
+    hasher.add({buffer.data(), static_cast<std::size_t>(got)});
+    if (blocks % 256 == 0 && stop) stop->throw_if_stopped();  // every 4 MiB
   }
-  return hex(mix(hash ^ length));
+  return hasher.finish();
 }
 
 bool write_new_file(int dir_fd, const char* name, std::string_view text) {

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "core/stop.hpp"
+#include "output/content_hasher.hpp"
 #include "output/output_dir.hpp"
 
 namespace wmr::folder_ops {
@@ -36,11 +37,12 @@ void lock_folder(int fd, int operation, const StopToken* stop);
 /// not wmr's.
 bool is_mount_point(const std::filesystem::path& path);
 
-/// The mixing step of the hashes (multiply and xor-shift, as in splitmix64), their seed, and
-/// a hash as 16 hex digits.
-std::uint64_t mix(std::uint64_t x);
-inline constexpr std::uint64_t kHashSeed = 0x9e3779b97f4a7c15ull;
-std::string hex(std::uint64_t value);
+/// The hashes of the files this process wrote (FileWriter), so that a manifest lists them
+/// without reading them again: kept by device and inode (a rename keeps them), and taken only
+/// while the file's size, modification and change times are still those it had when closed.
+/// Anything else is hashed from its bytes. At most kMaxOutputEntries are kept.
+void remember_written_hash(int fd, const std::string& hash);
+std::optional<std::string> written_hash(const std::filesystem::path& file);
 
 /// A 64-bit hash of the file's bytes, in hex; nothing if it is not a regular file or cannot be
 /// read. It mixes eight bytes at a time, with the length, so a megabyte takes well under a

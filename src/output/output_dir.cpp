@@ -37,15 +37,18 @@ namespace fs = std::filesystem;
 namespace wmr {
 
 using folder_ops::content_hash;
+using folder_ops::ContentHasher;
 using folder_ops::hex;
 using folder_ops::is_mount_point;
 using folder_ops::kHashSeed;
 using folder_ops::lock_folder;
 using folder_ops::mix;
 using folder_ops::open_directory;
+using folder_ops::remember_written_hash;
 using folder_ops::rename2;
 using folder_ops::walk;
 using folder_ops::write_new_file;
+using folder_ops::written_hash;
 using manifest::Manifest;
 using manifest::manifest_text;
 using manifest::ManifestState;
@@ -378,8 +381,11 @@ nlohmann::json list_entries(const fs::path& dir, std::string_view shown_dir,
         if (fs::is_directory(type)) {
           entry["type"] = "dir";
         } else {
-          const std::optional<std::string> hash =
-              fs::is_regular_file(type) ? content_hash(e.path(), stop) : std::nullopt;
+          std::optional<std::string> hash;
+          if (fs::is_regular_file(type)) {
+            hash = written_hash(e.path());
+            if (!hash) hash = content_hash(e.path(), stop);
+          }
           if (!hash) {
             return staging_folders().shown_file(e.path()) +
                    ": cannot be listed in the output's manifest: it is not a regular file that "
@@ -679,12 +685,16 @@ void FileWriter::write(std::string_view bytes) {
     const std::size_t chunk =
         std::min(kWriteChunkBytes - written_ % kWriteChunkBytes, bytes.size() - done);
     if (!write_all(fd_.get(), bytes.substr(done, chunk), stop_)) throw failure(errno);
+    hasher_.add(bytes.substr(done, chunk));
     done += chunk;
     written_ += chunk;
   }
 }
 
 void FileWriter::close() {
+  // Recorded for the manifest before the close: a close that fails leaves a file that the
+  // record no longer matches (its times change when it is removed or rewritten).
+  remember_written_hash(fd_.get(), hasher_.finish());
   if (::close(fd_.release()) != 0) throw failure(errno);
 }
 

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/file_descriptor.hpp"
 #include "core/stop.hpp"
+#include "output/content_hasher.hpp"
 
 namespace wmr {
 
@@ -143,7 +144,8 @@ class FileWriter {
   std::filesystem::path file_;
   StopToken stop_;
   FileDescriptor fd_;
-  std::size_t written_ = 0;  // [bytes]
+  std::size_t written_ = 0;           // [bytes]
+  folder_ops::ContentHasher hasher_;  // of what was written, for the manifest
 };
 
 /// `path`, inside a staging folder, as the user will find it once it is committed

@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/stop.hpp"
 #include "core/text.hpp"
+#include "output/folder_ops.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -987,6 +988,62 @@ TEST(StagedDirectory, RefusesANamePastNameMaxBeforeTheWork) {
   }
   EXPECT_TRUE(fs::is_empty(tmp.path()));
   EXPECT_NO_THROW(StagedDirectory(tmp / std::string(255, 'n'), "run"));
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+TEST(ContentHasher, HashesPiecesOfAnySizeAsTheFileOfTheirBytes) {
+  test::TempDir tmp;
+  std::string bytes;
+  for (int i = 0; i < 41; ++i) bytes += static_cast<char>(i * 37 + 11);
+  for (std::size_t length = 0; length <= bytes.size(); ++length) {
+    const std::string text = bytes.substr(0, length);
+    const fs::path file = tmp / ("bytes_" + std::to_string(length));
+    std::ofstream(file, std::ios::binary) << text;
+    const std::optional<std::string> whole = folder_ops::content_hash(file, nullptr);
+    ASSERT_TRUE(whole);
+    for (std::size_t cut = 0; cut <= length; ++cut) {
+      for (std::size_t second = cut; second <= length; second += 3) {
+        folder_ops::ContentHasher hasher;
+        hasher.add(std::string_view(text).substr(0, cut));
+        hasher.add(std::string_view(text).substr(cut, second - cut));
+        hasher.add(std::string_view(text).substr(second));
+        EXPECT_EQ(hasher.finish(), *whole) << length << " cut at " << cut << ", " << second;
+      }
+    }
+  }
+}
+
+// The manifest takes the hash FileWriter worked out while writing only for a file that is
+// still as it was written; what another writer changed is read again.
+TEST(StagedDirectory, TheManifestHashesWhatTheFilesHoldAtTheCommit) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "run";
+  {
+    StagedDirectory staged(out, "run");
+    write_file(staged.path() / "kept.csv", std::string(100'000, 'k'));
+    write_file(staged.path() / "grown.csv", "t,x\n");
+    std::ofstream(staged.path() / "grown.csv", std::ios::app) << "0,0\n";
+    fs::create_directory(staged.path() / "sub.partial");
+    write_file(staged.path() / "sub.partial/moved.csv", "moved with its folder\n");
+    fs::rename(staged.path() / "sub.partial", staged.path() / "sub");
+    staged.commit();
+  }
+  const nlohmann::json manifest = nlohmann::json::parse(test::read_file(out / kManifestName));
+  std::size_t files = 0;
+  for (const nlohmann::json& entry : manifest.at("entries")) {
+    if (entry.at("type") != "file") continue;
+    ++files;
+    const std::string path = entry.at("path");
+    EXPECT_EQ(entry.at("hash"), *folder_ops::content_hash(out / path, nullptr)) << path;
+  }
+  EXPECT_EQ(files, 3u);
+  // And so a run into it replaces it, as a previous output of wmr's.
+  EXPECT_EQ(replacement_refusal(out, "run"), "");
 }
 
 }  // namespace

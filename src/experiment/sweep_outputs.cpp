@@ -1,0 +1,55 @@
+#include "experiment/sweep_outputs.hpp"
+
+#include <cmath>
+
+#include "core/text.hpp"
+#include "plot/plots.hpp"
+
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+// The metric's value on every plant over the product of the axes, for the metric plots; the
+// runs of other shards are absent (NaN).
+MetricGrid metric_grid(const SweepOptions& options, const SweepOutcome& outcome) {
+  const SweepMetric metric = parse_sweep_metric(options);
+  MetricGrid grid;
+  grid.metric = metric.name + (metric.unit == "m"    ? " [mm]"
+                               : metric.unit.empty() ? ""
+                                                     : " [" + metric.unit + "]");
+  const double scale = metric.unit == "m" ? 1e3 : 1.0;
+  std::size_t total = 1;
+  for (const SweepAxis& axis : options.axes) {
+    grid.axes.push_back({leaf_key(axis.param), axis.values});
+    total *= axis.values.size();
+  }
+  grid.plants = options.plants;
+  grid.values.assign(options.plants.size(), std::vector<double>(total, std::nan("")));
+  for (const SweepRow& row : outcome.rows) {
+    if (row.status != "ok") continue;
+    for (std::size_t p = 0; p < row.metric.size(); ++p) {
+      grid.values[p][row.index] = scale * row.metric[p];
+    }
+  }
+  return grid;
+}
+
+}  // namespace
+
+std::string draw_sweep_plots(const fs::path& dir, const std::vector<SweepPoint>& points,
+                             const SweepOptions& options, const SweepOutcome& outcome,
+                             const StopToken& stop) {
+  std::vector<SweepCurve> curves;
+  curves.reserve(points.size());
+  for (const SweepPoint& p : points) curves.push_back({p.label(options), p.folder});
+  std::string keys;
+  for (const SweepAxis& axis : options.axes) keys += (keys.empty() ? "" : " x ") + axis.param;
+  std::string problem =
+      write_sweep_plots(dir, points.front().scenario.name, keys, curves, options.plants, stop);
+  if (!problem.empty()) return problem;
+  return write_metric_plots(dir, points.front().scenario.name, metric_grid(options, outcome), stop);
+}
+
+}  // namespace wmr
