@@ -22,6 +22,8 @@ packages=(
   # the Python module (pybind11), its tests and the notebook (docs/python.md)
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   jupyter-nbconvert python3-nbconvert python3-ipykernel
+  # a sweep on a Dask cluster (the Python tests start a local one)
+  python3-distributed
 )
 
 missing=()

@@ -8,7 +8,7 @@ set(WMR_PYTHON_INSTALL_DIR
 
 # NO_EXTRAS: no link-time optimisation or stripping, which the static libraries are not built for.
 pybind11_add_module(wmr_python MODULE NO_EXTRAS module.cpp interrupts.cpp python_controller.cpp
-                    python_path.cpp path_bindings.cpp)
+                    python_path.cpp path_bindings.cpp native_run.cpp sweep_bindings.cpp)
 target_link_libraries(wmr_python PRIVATE wmr_run_outputs nlohmann_json::nlohmann_json wmr_warnings)
 set_target_properties(wmr_python PROPERTIES OUTPUT_NAME _wmr CXX_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/wmr)

@@ -37,8 +37,10 @@
 #include "output/resolved_scenario.hpp"
 #include "output/run_files.hpp"
 #include "python/interrupts.hpp"
+#include "python/native_run.hpp"
 #include "python/path_bindings.hpp"
 #include "python/python_controller.hpp"
+#include "python/sweep_bindings.hpp"
 #include "scenario/load.hpp"
 #include "version.hpp"
 
@@ -48,152 +50,6 @@ namespace fs = std::filesystem;
 namespace wmr {
 
 namespace {
-
-// Where the text of a scenario comes from, so that it can be validated again with more
-// overrides (a sweep's values, Scenario.with_set).
-struct ScenarioSource {
-  fs::path file;  // empty for text given in memory
-  std::string text;
-  std::string display_name;
-  fs::path base_dir;
-};
-
-Scenario load_from(const ScenarioSource& source, const std::vector<Override>& overrides) {
-  if (!source.file.empty()) return load_scenario(source.file, overrides);
-  return parse_scenario(source.text, source.display_name, source.base_dir, overrides);
-}
-
-// A validated scenario and where it came from: wmr.Scenario's native half.
-struct LoadedScenario {
-  std::shared_ptr<const Scenario> scenario;
-  ScenarioSource source;
-};
-
-LoadedScenario load_with(const ScenarioSource& source, const std::vector<Override>& overrides) {
-  return {std::make_shared<const Scenario>(load_from(source, overrides)), source};
-}
-
-// (key, value, origin) triples, checked as the command line checks KEY=VALUE.
-using OverrideTriples = std::vector<std::tuple<std::string, std::string, std::string>>;
-
-std::vector<Override> overrides_of(const OverrideTriples& triples) {
-  std::vector<Override> overrides;
-  overrides.reserve(triples.size());
-  for (const auto& [key, value, origin] : triples) {
-    std::string assignment = key;
-    assignment += '=';
-    assignment += value;
-    Override parsed = parse_override(assignment);
-    parsed.origin = origin;
-    overrides.push_back(std::move(parsed));
-  }
-  return overrides;
-}
-
-// How often the thread that waits for a run looks for Ctrl-C. A finished run is noticed at once.
-constexpr std::chrono::milliseconds kSignalPoll{20};
-
-// Runs `work` on a worker thread with the GIL released, while this thread looks for Ctrl-C
-// every kSignalPoll (InterruptWatch: on any Python thread): on one, the work's stop token
-// fires, the worker unwinds, and KeyboardInterrupt propagates.
-template <class Result>
-Result watched(InterruptWatch& watch, const std::function<Result(const StopToken&)>& work) {
-  // A Ctrl-C already counted (since a sweep's start), or the interpreter exiting: no work.
-  if (watch.raise_if_any()) throw py::error_already_set();
-  StopSource source;
-  std::optional<Result> result;
-  std::exception_ptr error;
-  std::mutex mutex;
-  std::condition_variable finished;
-  bool done = false;
-  std::thread worker([&] {
-    try {
-      result.emplace(work(source.token()));
-    } catch (...) {
-      error = std::current_exception();
-    }
-    const std::lock_guard lock(mutex);
-    done = true;
-    finished.notify_all();
-  });
-  // The worker is stopped and joined on every way out, the forced unwind of a thread that the
-  // shutting-down interpreter ends included: a joinable std::thread destroyed would abort.
-  struct StopAndJoin {
-    StopSource& source;
-    std::thread& worker;
-    StopAndJoin(StopSource& s, std::thread& w) : source(s), worker(w) {}
-    StopAndJoin(const StopAndJoin&) = delete;
-    StopAndJoin& operator=(const StopAndJoin&) = delete;
-    ~StopAndJoin() {
-      if (!worker.joinable()) return;
-      source.request(SIGINT);
-      worker.join();
-    }
-  } stop_and_join{source, worker};
-  for (;;) {
-    const bool over = without_gil([&] {
-      std::unique_lock lock(mutex);
-      return finished.wait_for(lock, kSignalPoll, [&] { return done; });
-    });
-    if (over) break;
-    if (watch.raise_if_any()) {
-      source.request(SIGINT);
-      without_gil([&] { worker.join(); });
-      throw py::error_already_set();
-    }
-  }
-  worker.join();
-  if (error) std::rethrow_exception(error);
-  return std::move(*result);
-}
-
-// One plant's log as numpy arrays by the CSV's column names, with the same values.
-py::dict plant_dict(const PlantRun& run) {
-  std::vector<std::string> names = common_log_columns();
-  names.insert(names.end(), run.log.extra_names.begin(), run.log.extra_names.end());
-  const std::size_t rows = run.log.rows.size();
-  std::vector<py::array_t<double>> arrays;
-  std::vector<double*> data;
-  arrays.reserve(names.size());
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    arrays.emplace_back(static_cast<py::ssize_t>(rows));
-    data.push_back(arrays.back().mutable_data());
-  }
-  std::vector<double> values;
-  for (std::size_t i = 0; i < rows; ++i) {
-    log_row_values(run.log, run.cross_track, i, values);
-    for (std::size_t j = 0; j < values.size(); ++j) data[j][i] = values[j];
-  }
-  py::dict columns;
-  for (std::size_t j = 0; j < names.size(); ++j) columns[py::str(names[j])] = arrays[j];
-  py::dict out;
-  out["name"] = run.log.plant;
-  out["engine"] = run.engine;
-  out["failure"] = run.log.failure ? py::object(py::str(*run.log.failure)) : py::none();
-  out["columns"] = columns;
-  return out;
-}
-
-// A scenario's run: its plants, the gap of every pair, and summary.json's text.
-py::dict run_dict(const Scenario& scenario, const ScenarioRun& run) {
-  py::list plants;
-  for (const PlantRun& p : run.plants) plants.append(plant_dict(p));
-  py::list gaps;
-  for (const PlantPair& pair : run.pairs) {
-    py::dict gap;
-    gap["a"] = run.plants[pair.a].log.plant;
-    gap["b"] = run.plants[pair.b].log.plant;
-    gap["t"] = array_of(pair.gap.t);
-    gap["position"] = array_of(pair.gap.position);
-    gap["heading"] = array_of(pair.gap.heading);
-    gaps.append(gap);
-  }
-  py::dict out;
-  out["plants"] = plants;
-  out["gaps"] = gaps;
-  out["summary_json"] = summary_json(scenario, run);
-  return out;
-}
 
 py::dict compare_row_dict(const CompareRow& row) {
   py::dict out;
@@ -231,12 +87,6 @@ ScenarioRun run_into(const Scenario& scenario, const std::vector<std::string>& p
   return result;
 }
 
-// An output problem that is not an error (no gnuplot for the plots) as a Python warning, as
-// the command line prints it.
-void warn_if(const std::string& problem) {
-  if (!problem.empty()) py::module_::import("warnings").attr("warn")("wmr: " + problem);
-}
-
 py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant_words,
              const py::object& controller, std::optional<std::uint64_t> interrupts_since,
              const std::optional<std::string>& out, bool plots, bool give_path, bool give_plant) {
@@ -254,19 +104,8 @@ py::dict run(const LoadedScenario& loaded, const std::vector<std::string>& plant
     warn_if(plot_problem);
     return run_dict(scenario, result);
   }
-  if (!is_python_controller(controller)) {
-    throw py::type_error(
-        "controller: give a function fn(t, pose, reference) or an object "
-        "with step(t, pose, reference)");
-  }
-  // One path for every plant's run, with a trajectory of its own, so that the controller may
-  // keep it; this frame keeps it alive for the run, as the caller's reference the controller.
-  const py::object path = give_path ? make_path(scenario) : py::none();
-  const PythonControllerInputs inputs{give_path ? py::handle(path) : py::handle(), give_plant};
-  const ControllerFactory make = [target = py::handle(controller), &watch, inputs](
-                                     const Scenario&, const Trajectory&) {
-    return std::make_unique<PythonController>(target, watch, inputs);
-  };
+  const PythonControllerRuns own(controller, scenario, watch, give_path, give_plant);
+  const ControllerFactory make = own.factory();
   // The run stays on this thread: the controller takes the GIL back at each step and checks
   // for Ctrl-C there; the plant steps without it.
   const ScenarioRun result = without_gil([&] {
@@ -452,6 +291,7 @@ PYBIND11_MODULE(_wmr, m) {
   wmr::translate_errors();
   wmr::bind_types(m);
   wmr::bind_path_types(m);
+  wmr::bind_sweep(m);
   m.attr("version") = wmr::kWmrVersion;
   m.def("load", [](const std::string& path, const wmr::OverrideTriples& overrides) {
     return wmr::load_with({path, {}, {}, {}}, wmr::overrides_of(overrides));

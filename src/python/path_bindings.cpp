@@ -115,6 +115,56 @@ void bind_path_point(py::module_& m) {
       });
 }
 
+// The positions at each of `t`: an (n, 2) array [m].
+py::array_t<double> positions_at(const PythonPath& p, const Times& t) {
+  const std::vector<ReferenceSample> samples = samples_at(p, t);
+  py::array_t<double> out({static_cast<py::ssize_t>(samples.size()), py::ssize_t{2}});
+  auto cells = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto row = static_cast<py::ssize_t>(i);
+    cells(row, 0) = samples[i].position.x();
+    cells(row, 1) = samples[i].position.y();
+  }
+  return out;
+}
+
+// Every quantity of the reference at each of `t`, by name.
+py::dict quantities_at(const PythonPath& p, const Times& t) {
+  const std::vector<ReferenceSample> samples = samples_at(p, t);
+  py::dict out;
+  out["x"] = column(samples, [](const ReferenceSample& s) { return s.position.x(); });
+  out["y"] = column(samples, [](const ReferenceSample& s) { return s.position.y(); });
+  out["vx"] = column(samples, [](const ReferenceSample& s) { return s.velocity.x(); });
+  out["vy"] = column(samples, [](const ReferenceSample& s) { return s.velocity.y(); });
+  out["ax"] = column(samples, [](const ReferenceSample& s) { return s.acceleration.x(); });
+  out["ay"] = column(samples, [](const ReferenceSample& s) { return s.acceleration.y(); });
+  out["heading"] = column(samples, &reference_heading);
+  out["curvature"] = column(samples, &reference_curvature);
+  return out;
+}
+
+// The geometric path every `step` over the window: t, points and s.
+py::dict polyline_of(PythonPath& p, double step, double t_from, const py::object& t_to) {
+  QueryWatch watch;
+  const PythonPath::Interrupted interrupted = watch.check();
+  const std::vector<double> times = p.sample_times(t_from, window_end(p, t_to), step, interrupted);
+  py::array_t<double> points({static_cast<py::ssize_t>(times.size()), py::ssize_t{2}});
+  auto cells = points.mutable_unchecked<2>();
+  std::vector<double> lengths(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const Vec2 at = p.at(times[i]).position;
+    const auto row = static_cast<py::ssize_t>(i);
+    cells(row, 0) = at.x();
+    cells(row, 1) = at.y();
+    lengths[i] = p.arc_length(times[i], interrupted);
+  }
+  py::dict out;
+  out["t"] = array_of(times);
+  out["points"] = points;
+  out["s"] = array_of(lengths);
+  return out;
+}
+
 void bind_path(py::module_& m) {
   py::class_<PythonPath>(m, "Path",
                          "A run's reference: the carrot at any time, and the geometric path")
@@ -124,40 +174,11 @@ void bind_path(py::module_& m) {
       .def(
           "at", [](const PythonPath& p, double t) { return reference_of(p.at(t)); }, py::arg("t"),
           "The reference at t [s], a wmr.Reference")
-      .def(
-          "positions",
-          [](const PythonPath& p, const Times& t) {
-            const std::vector<ReferenceSample> samples = samples_at(p, t);
-            py::array_t<double> out({static_cast<py::ssize_t>(samples.size()), py::ssize_t{2}});
-            auto cells = out.mutable_unchecked<2>();
-            for (std::size_t i = 0; i < samples.size(); ++i) {
-              const auto row = static_cast<py::ssize_t>(i);
-              cells(row, 0) = samples[i].position.x();
-              cells(row, 1) = samples[i].position.y();
-            }
-            return out;
-          },
-          py::arg("t"), "The positions at the times t [s] (an array): an (n, 2) array [m]")
-      .def(
-          "samples",
-          [](const PythonPath& p, const Times& t) {
-            const std::vector<ReferenceSample> samples = samples_at(p, t);
-            py::dict out;
-            out["x"] = column(samples, [](const ReferenceSample& s) { return s.position.x(); });
-            out["y"] = column(samples, [](const ReferenceSample& s) { return s.position.y(); });
-            out["vx"] = column(samples, [](const ReferenceSample& s) { return s.velocity.x(); });
-            out["vy"] = column(samples, [](const ReferenceSample& s) { return s.velocity.y(); });
-            out["ax"] =
-                column(samples, [](const ReferenceSample& s) { return s.acceleration.x(); });
-            out["ay"] =
-                column(samples, [](const ReferenceSample& s) { return s.acceleration.y(); });
-            out["heading"] = column(samples, &reference_heading);
-            out["curvature"] = column(samples, &reference_curvature);
-            return out;
-          },
-          py::arg("t"),
-          "Every quantity of the reference at the times t [s]: a dict of arrays x, y [m], vx, "
-          "vy [m/s], ax, ay [m/s^2], heading [rad], curvature [1/m]")
+      .def("positions", &positions_at, py::arg("t"),
+           "The positions at the times t [s] (an array): an (n, 2) array [m]")
+      .def("samples", &quantities_at, py::arg("t"),
+           "Every quantity of the reference at the times t [s]: a dict of arrays x, y [m], vx, "
+           "vy [m/s], ax, ay [m/s^2], heading [rad], curvature [1/m]")
       .def(
           "arc_length",
           [](PythonPath& p, double t) {
@@ -165,33 +186,10 @@ void bind_path(py::module_& m) {
             return p.arc_length(t, watch.check());
           },
           py::arg("t"), "The path's length [m] from t = 0 to t [s]")
-      .def(
-          "polyline",
-          [](PythonPath& p, double step, double t_from, const py::object& t_to) {
-            QueryWatch watch;
-            const PythonPath::Interrupted interrupted = watch.check();
-            const std::vector<double> times =
-                p.sample_times(t_from, window_end(p, t_to), step, interrupted);
-            py::array_t<double> points({static_cast<py::ssize_t>(times.size()), py::ssize_t{2}});
-            auto cells = points.mutable_unchecked<2>();
-            std::vector<double> lengths(times.size());
-            for (std::size_t i = 0; i < times.size(); ++i) {
-              const Vec2 at = p.at(times[i]).position;
-              const auto row = static_cast<py::ssize_t>(i);
-              cells(row, 0) = at.x();
-              cells(row, 1) = at.y();
-              lengths[i] = p.arc_length(times[i], interrupted);
-            }
-            py::dict out;
-            out["t"] = array_of(times);
-            out["points"] = points;
-            out["s"] = array_of(lengths);
-            return out;
-          },
-          py::arg("step") = PythonPath::kArcStep, py::arg("t_from") = 0.0,
-          py::arg("t_to") = py::none(),
-          "The geometric path sampled every `step` [s] from t_from to t_to (default: the "
-          "scenario's duration): a dict of t [s], points (n, 2) [m] and s, the arc length [m]")
+      .def("polyline", &polyline_of, py::arg("step") = PythonPath::kArcStep,
+           py::arg("t_from") = 0.0, py::arg("t_to") = py::none(),
+           "The geometric path sampled every `step` [s] from t_from to t_to (default: the "
+           "scenario's duration): a dict of t [s], points (n, 2) [m] and s, the arc length [m]")
       .def(
           "nearest",
           [](PythonPath& p, double x, double y, double t_from, const py::object& t_to,

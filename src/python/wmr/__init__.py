@@ -13,6 +13,7 @@ them. See docs/python.md.
 """
 
 import atexit
+import concurrent.futures
 import inspect
 import json
 import math
@@ -20,7 +21,7 @@ import numbers
 import os
 import re
 import sys
-import threading
+import warnings
 from collections.abc import Mapping
 
 try:
@@ -276,86 +277,101 @@ def _inputs_taken(controller):
     return "path" in named, "plant" in named
 
 
-def _default_jobs():
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None, out=None,
+          plots=True, executor=None):
+    """One run per value of the key `param` (as `wmr sweep --param --values`). Returns a
+    wmr.SweepResult of wmr.Result by value.
 
+    The values are validated on `jobs` threads (default: one per core) and the runs follow on
+    the same threads, each starting as soon as a thread has no value left to validate; one bad
+    value raises with the command line's message (the first bad one in order) and no result.
+    With a Python `controller` the runs take turns on the calling thread, since they share it.
 
-def _run_on_threads(work, items, workers):
-    """[work(item) for item in items] on `workers` daemon threads; the first item's error (in
-    their order) is raised once every thread has stopped. Daemon threads, not a
-    ThreadPoolExecutor's: the interpreter joins those at exit, so a sweep on a daemon thread
-    held the exit until its last run; these are stopped at exit with the module's other runs.
-    On Ctrl-C (or any error) no further item starts, and running ones stop (they count Ctrl-C
-    from the sweep's start)."""
-    results = [None] * len(items)
-    errors = {}
-    taken = iter(range(len(items)))
-    lock = threading.Lock()
-    stop = threading.Event()
-    ended = threading.Semaphore(0)
+    With `out` (a folder) the sweep also writes what `wmr sweep --out` writes there, through
+    the same guarded output folder: each run's folder, sweep.csv, sweep.md,
+    scenario.resolved.yaml and, unless `plots` is False, the plots.
 
-    def worker():
-        try:
-            while not stop.is_set():
-                with lock:
-                    index = next(taken, None)
-                if index is None:
-                    return
-                try:
-                    results[index] = work(items[index])
-                except BaseException as error:  # noqa: B902  (carried to the caller)
-                    errors[index] = error
-                    stop.set()
-        finally:
-            ended.release()
-
-    threads = [threading.Thread(target=worker, daemon=True, name=f"wmr-sweep-{i}")
-               for i in range(workers)]
-    for thread in threads:
-        thread.start()
-    waited = 0
-    try:
-        # A semaphore, not join(): Python 3.11 takes a thread whose join() was interrupted
-        # by Ctrl-C for ended.
-        while waited < len(threads):
-            ended.acquire()
-            waited += 1
-    except BaseException:
-        stop.set()
-        while waited < len(threads):
-            ended.acquire()
-            waited += 1
-        raise
-    if errors:
-        raise errors[min(errors)]
-    return results
-
-
-def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None):
-    """One run per value of the key `param` (as `wmr sweep --param --values`), every value
-    validated before any runs, on `jobs` threads (default: one per core). Returns a
-    wmr.SweepResult of wmr.Result by value. With a Python `controller` the runs take turns,
-    one at a time, since they share it."""
+    With `executor` (any concurrent.futures.Executor: a process pool, or a Dask cluster's
+    `client.get_executor()`) the values are validated here, then each run is a task for the
+    executor, which loads its scenario again where it runs; a `controller` then travels with
+    each task (it must pickle). With `out`, every worker writes its run's folder into the
+    staged output folder, which must be on a file system they all see; the folder is put in
+    place when every run is back. On Ctrl-C or an error the tasks not started are cancelled
+    and nothing is written."""
     scenario = _scenario_of(scenario)
     values = list(values)  # a numpy array or a generator, once
     texts = [value if isinstance(value, str) else _flow(value) for value in values]
-    points = _wmr.sweep_points(scenario._native, param, texts, _plant_words(plants))
     words = _plant_words(plants)
-    workers = 1 if controller is not None else (jobs or _default_jobs())
-
-    # Every run counts Ctrl-C from here, so that one started after it stops at once.
-    since = _wmr.interrupt_mark()
-
+    threads = jobs or 0  # 0: one per core, as --jobs
+    folder = None if out is None else os.fspath(out)
     inputs = _inputs_taken(controller)
+    if executor is not None:
+        runs = _sweep_on(executor, scenario, param, texts, words, threads, controller, inputs,
+                         folder, plots)
+    elif controller is None:
+        # Every run counts Ctrl-C from here, so that one started after it stops at once.
+        made = _wmr.sweep(scenario._native, param, texts, words, threads, _wmr.interrupt_mark(),
+                          folder, bool(plots))
+        runs = [(value, Result(run, Scenario(native))) for value, _, native, run in made]
+    else:
+        if folder is not None:
+            raise TypeError("out: a sweep with a Python controller writes its folder through "
+                            "an executor (executor=), or write each run with wmr.run(out=)")
+        points = _wmr.sweep_points(scenario._native, param, texts, words)
+        since = _wmr.interrupt_mark()
+        runs = [(value, Result(_wmr.run(native, words, controller, since, None, True, *inputs),
+                               Scenario(native)))
+                for value, _, native in points]
+    return SweepResult(param, dict(runs), zip(values, texts))
 
-    def one(point):
-        _, _, native = point
-        return Result(_wmr.run(native, words, controller, since, None, True, *inputs),
-                      Scenario(native))
 
-    results = _run_on_threads(one, points, max(1, min(workers, len(points))))
-    return SweepResult(param, {value: result for (value, _, _), result in zip(points, results)},
-                       zip(values, texts))
+def _sweep_task(task, controller=None, inputs=(False, False)):
+    """One run of an executor's sweep, where the executor runs it: (run, summary)."""
+    return _wmr.sweep_task(task, controller, *inputs)
+
+
+def _abandon(plan, futures):
+    """Cancels the tasks not started, waits for those under way (a second Ctrl-C stops the
+    wait), and removes the staged output folder, so that no worker writes into it after."""
+    for future in futures:
+        future.cancel()
+    try:
+        concurrent.futures.wait(futures)
+    finally:
+        plan.abandon()
+
+
+def _sweep_on(executor, scenario, param, texts, words, threads, controller, inputs, folder,
+              plots):
+    """The runs of a sweep as tasks of `executor`; (value, Result) per value, in order."""
+    plan = _wmr.SweepPlan(scenario._native, param, texts, words, threads, folder)
+    points = plan.points()
+    futures = [executor.submit(_sweep_task, task, controller, inputs) for task in plan.tasks()]
+    index = {future: i for i, future in enumerate(futures)}
+    made = [None] * len(futures)
+    errors = {}
+    try:
+        for future in concurrent.futures.as_completed(futures):
+            if future.cancelled():
+                continue
+            error = future.exception()
+            if error is None:
+                made[index[future]] = future.result()
+                continue
+            errors[index[future]] = error
+            for other in futures:
+                other.cancel()
+    except BaseException:
+        _abandon(plan, futures)
+        raise
+    if errors:
+        _abandon(plan, futures)
+        raise errors[min(errors)]
+    problem = plan.finish([summary for _, summary in made], bool(plots))
+    if problem:
+        warnings.warn("wmr: " + problem)
+    return [(value, Result(run, Scenario(native)))
+            for (value, _, native), (run, _) in zip(points, made)]
 
 
 def compare(scenario, controllers=None, plants=("all",), interrupts_since=None):

@@ -1,0 +1,435 @@
+#include "python/sweep_bindings.hpp"
+
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <cmath>
+#include <deque>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "experiment/parallel.hpp"
+#include "experiment/sweep.hpp"
+#include "experiment/sweep_outputs.hpp"
+#include "output/output_dir.hpp"
+#include "output/resolved_scenario.hpp"
+#include "output/run_files.hpp"
+#include "python/native_run.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace wmr {
+
+namespace {
+
+SweepOptions sweep_options(const std::string& param, const std::vector<std::string>& values,
+                           const std::vector<std::string>& plant_words, unsigned jobs) {
+  SweepOptions options;
+  options.axes = {{param, values}};
+  options.plants = parse_plant_names(plant_words);
+  options.jobs = jobs;
+  return options;
+}
+
+ScenarioLoader loader_of(const ScenarioSource& source) {
+  return [source](const std::vector<Override>& overrides) { return load_from(source, overrides); };
+}
+
+// A sweep's output folder as `wmr sweep --out DIR` makes it: staged, with the scenario every
+// run starts from, and room checked for every run's folder before any work.
+class SweepFolder {
+ public:
+  SweepFolder(const fs::path& dir, const Scenario& base, const std::vector<SweepPoint>& points,
+              const StopToken& stop)
+      : staged_(dir, "sweep", stop) {
+    for (const SweepPoint& p : points) staged_.check_room(p.folder + ".partial/comparison.csv");
+    write_file(staged_.path() / kResolvedScenarioName, resolved_scenario_yaml(base));
+  }
+
+  const fs::path& path() const { return staged_.path(); }
+
+  // sweep.csv, sweep.md and (with `plots`) the plots, then the commit. Returns what kept the
+  // plots from being drawn, or "".
+  std::string finish(const std::vector<SweepPoint>& points,
+                     const std::vector<SweepRunSummary>& summaries, const SweepOptions& options,
+                     bool plots, const StopToken& stop) {
+    const SweepOutcome outcome = finish_sweep(points, summaries, options, staged_.path());
+    std::string problem;
+    if (plots && !points.empty()) {
+      problem = draw_sweep_plots(staged_.path(), points, options, outcome, stop);
+    }
+    staged_.commit();
+    return problem;
+  }
+
+ private:
+  StagedDirectory staged_;
+};
+
+// What a worker hands the thread that holds the GIL.
+struct FinishedRun {
+  std::size_t index = 0;
+  RunTables run;
+};
+
+// The state the threads of a sweep share; the mutex guards every member below it.
+struct SweepBoard {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<bool> validated;             // by point index
+  std::deque<FinishedRun> finished;        // runs not yet taken by the GIL's thread
+  std::vector<std::exception_ptr> errors;  // by task: a value's validation, then its run
+  bool over = false;                       // every worker has stopped
+};
+
+// Runs the sweep's 2n tasks on `jobs` threads: the n validations first, in order, then the n
+// runs, so that a thread with no value left to validate starts a run while the others still
+// validate theirs. A refused value stops the runs (those in progress stop at once), and the
+// sweep reports the first refused value by index, as one validated after another would.
+void sweep_tasks(std::vector<SweepPoint>& points, const SweepOptions& options,
+                 const ScenarioSource& source, const std::vector<Override>& overrides,
+                 SweepFolder* folder, std::vector<SweepRunSummary>& summaries,
+                 const StopToken& interrupt, StopSource& cancel, SweepBoard& board) {
+  const std::size_t n = points.size();
+  const ScenarioLoader load = loader_of(source);
+  const StopToken runs = cancel.token();
+  std::atomic<std::size_t> first_refused{n};
+  const auto body = [&](std::size_t task) {
+    if (task < n) {
+      // Marked validated on every way out, for the run that waits for it.
+      struct MarkValidated {
+        SweepBoard& board;
+        std::size_t index;
+        MarkValidated(SweepBoard& b, std::size_t i) : board(b), index(i) {}
+        MarkValidated(const MarkValidated&) = delete;
+        MarkValidated& operator=(const MarkValidated&) = delete;
+        ~MarkValidated() {
+          const std::lock_guard lock(board.mutex);
+          board.validated[index] = true;
+          board.changed.notify_all();
+        }
+      } mark{board, task};
+      // Past a refused value no other can be the first refused.
+      if (task > first_refused.load()) return;
+      interrupt.throw_if_stopped();
+      try {
+        validate_sweep_point(load, overrides, options, points[task], interrupt);
+      } catch (const Interrupted&) {
+        throw;
+      } catch (...) {
+        {
+          const std::lock_guard lock(board.mutex);
+          board.errors[task] = std::current_exception();
+        }
+        for (std::size_t seen = first_refused.load();
+             task < seen && !first_refused.compare_exchange_weak(seen, task);) {
+        }
+        cancel.request(SIGINT);
+      }
+      return;
+    }
+    const std::size_t i = task - n;
+    {
+      // Its validation was taken before any run: it is done or under way on another thread.
+      std::unique_lock lock(board.mutex);
+      board.changed.wait(lock, [&] { return board.validated[i]; });
+    }
+    runs.throw_if_stopped();
+    ScenarioRun run = run_scenario(points[i].scenario, options.plants, false, runs);
+    if (folder != nullptr) {
+      write_sweep_run(folder->path(), points[i], run, runs);
+      summaries[i] = summarise_sweep_run(run);
+    }
+    RunTables tables = run_tables(points[i].scenario, run);
+    const std::lock_guard lock(board.mutex);
+    board.finished.push_back({i, std::move(tables)});
+    board.changed.notify_all();
+  };
+  try {
+    parallel_for(2 * n, options.jobs, [&](std::size_t task) {
+      try {
+        body(task);
+      } catch (const Interrupted&) {
+        throw;
+      } catch (...) {
+        {
+          const std::lock_guard lock(board.mutex);
+          board.errors[task] = std::current_exception();
+        }
+        cancel.request(SIGINT);
+      }
+    });
+  } catch (...) {
+    const std::lock_guard lock(board.mutex);
+    board.errors.back() = std::current_exception();
+  }
+  const std::lock_guard lock(board.mutex);
+  board.over = true;
+  board.changed.notify_all();
+}
+
+// wmr.sweep without a Python controller: every run on native threads, the GIL released but
+// for turning each finished run into numpy arrays on this thread while the others go on.
+// Returns (value, folder, scenario, run dict) per value, in order.
+py::list sweep(const LoadedScenario& loaded, const std::string& param,
+               const std::vector<std::string>& values, const std::vector<std::string>& plant_words,
+               unsigned jobs, std::optional<std::uint64_t> interrupts_since,
+               const std::optional<std::string>& out, bool plots) {
+  const SweepOptions options = sweep_options(param, values, plant_words, jobs);
+  std::vector<SweepPoint> points = plan_sweep(options);
+  const std::size_t n = points.size();
+  const ActiveCall active;
+  InterruptWatch watch(interrupts_since);
+  if (watch.raise_if_any()) throw py::error_already_set();
+  StopSource interrupt;
+  StopSource cancel(interrupt.token());
+  std::optional<SweepFolder> folder;
+  if (out) folder.emplace(fs::path(*out), *loaded.scenario, points, interrupt.token());
+  std::vector<SweepRunSummary> summaries(n);
+  SweepBoard board;
+  board.validated.assign(n, false);
+  board.errors.resize(2 * n + 1);
+  std::thread pool([&] {
+    sweep_tasks(points, options, loaded.source, loaded.scenario->overrides,
+                folder ? &*folder : nullptr, summaries, interrupt.token(), cancel, board);
+  });
+  // The pool is stopped and joined on every way out, as watched() does for one run.
+  struct StopAndJoin {
+    StopSource& source;
+    std::thread& thread;
+    StopAndJoin(StopSource& s, std::thread& t) : source(s), thread(t) {}
+    StopAndJoin(const StopAndJoin&) = delete;
+    StopAndJoin& operator=(const StopAndJoin&) = delete;
+    ~StopAndJoin() {
+      if (!thread.joinable()) return;
+      source.request(SIGINT);
+      thread.join();
+    }
+  } stop_and_join{interrupt, pool};
+
+  std::vector<py::object> dicts(n);
+  for (bool over = false; !over;) {
+    std::deque<FinishedRun> ready;
+    without_gil([&] {
+      std::unique_lock lock(board.mutex);
+      board.changed.wait_for(lock, kSignalPoll,
+                             [&] { return !board.finished.empty() || board.over; });
+      ready.swap(board.finished);
+      over = board.over;
+    });
+    for (FinishedRun& f : ready) dicts[f.index] = run_dict(std::move(f.run));
+    if (!over && watch.raise_if_any()) {
+      interrupt.request(SIGINT);
+      without_gil([&] { pool.join(); });
+      throw py::error_already_set();
+    }
+  }
+  pool.join();
+  for (const std::exception_ptr& error : board.errors) {
+    if (error) std::rethrow_exception(error);
+  }
+  if (folder) {
+    std::string problem;
+    without_gil(
+        [&] { problem = folder->finish(points, summaries, options, plots, interrupt.token()); });
+    warn_if(problem);
+  }
+  py::list out_list;
+  for (std::size_t i = 0; i < n; ++i) {
+    LoadedScenario scenario{std::make_shared<const Scenario>(std::move(points[i].scenario)),
+                            loaded.source};
+    out_list.append(
+        py::make_tuple(points[i].values.front(), points[i].folder, std::move(scenario), dicts[i]));
+  }
+  return out_list;
+}
+
+nlohmann::json fields_json(const std::vector<MetricField>& fields) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const MetricField& f : fields) {
+    // JSON has no NaN: an absent figure travels as null.
+    out.push_back({f.name, f.unit, std::isfinite(f.value) ? nlohmann::json(f.value) : nullptr});
+  }
+  return out;
+}
+
+std::vector<MetricField> fields_of(const nlohmann::json& json) {
+  std::vector<MetricField> out;
+  for (const nlohmann::json& f : json) {
+    out.push_back({f.at(0).get<std::string>(), f.at(1).get<std::string>(),
+                   f.at(2).is_null() ? std::nan("") : f.at(2).get<double>()});
+  }
+  return out;
+}
+
+// A run's sweep-table summary as text, for a run made in another process (an executor's).
+std::string summary_text(const SweepRunSummary& summary) {
+  nlohmann::json out;
+  for (const auto& [name, fields] : summary.plants)
+    out["plants"].push_back({name, fields_json(fields)});
+  out["gaps"] = nlohmann::json::array();
+  for (const auto& [name, fields] : summary.gaps)
+    out["gaps"].push_back({name, fields_json(fields)});
+  out["failed"] = summary.failed;
+  out["warned"] = summary.warned;
+  return out.dump();
+}
+
+SweepRunSummary summary_of(const std::string& text) {
+  const nlohmann::json json = nlohmann::json::parse(text);
+  SweepRunSummary summary;
+  for (const nlohmann::json& p : json.at("plants")) {
+    summary.plants.emplace_back(p.at(0).get<std::string>(), fields_of(p.at(1)));
+  }
+  for (const nlohmann::json& g : json.at("gaps")) {
+    summary.gaps.emplace_back(g.at(0).get<std::string>(), fields_of(g.at(1)));
+  }
+  summary.failed = json.at("failed").get<bool>();
+  summary.warned = json.at("warned").get<bool>();
+  summary.finished = true;
+  return summary;
+}
+
+// A sweep whose runs an executor makes (wmr.sweep(..., executor=)): every value validated here
+// first, on this process's threads, and the output folder staged; each task then loads its
+// scenario again where it runs, and the summaries come back for sweep.csv and the commit.
+class SweepPlan {
+ public:
+  SweepPlan(const LoadedScenario& loaded, const std::string& param,
+            const std::vector<std::string>& values, const std::vector<std::string>& plant_words,
+            unsigned jobs, const std::optional<std::string>& out)
+      : source_(loaded.source),
+        plant_words_(plant_words),
+        options_(sweep_options(param, values, plant_words, jobs)) {
+    // A worker may run in another folder: it reads the scenario file by its absolute name,
+    // and records it by the name it was given here, as the command line would.
+    if (!source_.file.empty()) {
+      shown_file_ = source_.file;
+      source_.file = fs::absolute(source_.file);
+    }
+    const ActiveCall active;
+    InterruptWatch watch;
+    points_ = watched<std::vector<SweepPoint>>(watch, [&](const StopToken& stop) {
+      return prepare_sweep(loader_of(loaded.source), loaded.scenario->overrides, options_, stop);
+    });
+    if (out) folder_.emplace(fs::path(*out), *loaded.scenario, points_, StopToken{});
+  }
+
+  // One picklable task per value: what sweep_task needs to make its run where it runs.
+  py::list tasks() const {
+    py::list out;
+    for (const SweepPoint& p : points_) {
+      py::dict task;
+      task["source"] = py::make_tuple(source_.file.string(), source_.text, source_.display_name,
+                                      source_.base_dir.string());
+      task["shown_file"] = shown_file_.string();
+      task["overrides"] = triples_of(p.scenario.overrides);
+      task["plants"] = plant_words_;
+      task["dir"] = folder_ ? py::object(py::str(folder_->path().string())) : py::none();
+      task["folder"] = p.folder;
+      out.append(task);
+    }
+    return out;
+  }
+
+  // Removes the staged output folder, once no task writes into it any more.
+  void abandon() {
+    without_gil([&] { folder_.reset(); });
+  }
+
+  // (value, folder, scenario) per value, in order.
+  py::list points() const {
+    py::list out;
+    for (const SweepPoint& p : points_) {
+      out.append(
+          py::make_tuple(p.values.front(), p.folder,
+                         LoadedScenario{std::make_shared<const Scenario>(p.scenario), source_}));
+    }
+    return out;
+  }
+
+  // With an output folder: sweep.csv, sweep.md and the plots from the runs' summaries (in the
+  // points' order), then the commit. Returns what kept the plots from being drawn, or "".
+  std::string finish(const std::vector<std::string>& summaries, bool plots) {
+    if (!folder_) return "";
+    if (summaries.size() != points_.size()) {
+      throw py::value_error("finish: one summary per value, in order");
+    }
+    std::vector<SweepRunSummary> parsed;
+    parsed.reserve(summaries.size());
+    for (const std::string& text : summaries) parsed.push_back(summary_of(text));
+    std::string problem;
+    without_gil([&] { problem = folder_->finish(points_, parsed, options_, plots, {}); });
+    folder_.reset();
+    return problem;
+  }
+
+ private:
+  ScenarioSource source_;
+  fs::path shown_file_;  // the scenario file as it was given
+  std::vector<std::string> plant_words_;
+  SweepOptions options_;
+  std::vector<SweepPoint> points_;
+  std::optional<SweepFolder> folder_;
+};
+
+// One run of an executor's sweep, in whichever process the executor runs it: (run dict,
+// summary text). With a folder, the run's files go to <dir>/<folder>/ as `wmr sweep` writes
+// them (on a cluster, `dir` must be on a file system every worker sees).
+py::tuple sweep_task(const py::dict& task, const py::object& controller, bool give_path,
+                     bool give_plant) {
+  const auto source_parts =
+      task["source"].cast<std::tuple<std::string, std::string, std::string, std::string>>();
+  const ScenarioSource source{std::get<0>(source_parts), std::get<1>(source_parts),
+                              std::get<2>(source_parts), std::get<3>(source_parts)};
+  const std::vector<Override> overrides = overrides_of(task["overrides"].cast<OverrideTriples>());
+  const std::vector<std::string> plants =
+      parse_plant_names(task["plants"].cast<std::vector<std::string>>());
+  const std::optional<std::string> dir = task["dir"].cast<std::optional<std::string>>();
+  SweepPoint point;
+  point.folder = task["folder"].cast<std::string>();
+  point.scenario = load_from(source, overrides);
+  if (const auto shown = task["shown_file"].cast<std::string>(); !shown.empty()) {
+    point.scenario.source = shown;
+  }
+  check_run_budget(point.scenario, plants);
+  const ActiveCall active;
+  InterruptWatch watch;
+  const auto made = [&](const StopToken& stop, const ControllerFactory& make) {
+    check_plants_build(point.scenario, plants, stop);
+    ScenarioRun run = run_scenario(point.scenario, plants, false, stop, {}, make);
+    if (dir) write_sweep_run(fs::path(*dir), point, run, stop);
+    return run;
+  };
+  ScenarioRun run;
+  if (controller.is_none()) {
+    run = watched<ScenarioRun>(watch, [&](const StopToken& stop) { return made(stop, {}); });
+  } else {
+    // As wmr.run with a Python controller: on this thread, which takes the GIL at each step.
+    const PythonControllerRuns own(controller, point.scenario, watch, give_path, give_plant);
+    run = without_gil([&] { return made({}, own.factory()); });
+  }
+  return py::make_tuple(run_dict(point.scenario, run), summary_text(summarise_sweep_run(run)));
+}
+
+}  // namespace
+
+void bind_sweep(py::module_& m) {
+  py::class_<SweepPlan>(m, "SweepPlan")
+      .def(py::init<const LoadedScenario&, const std::string&, const std::vector<std::string>&,
+                    const std::vector<std::string>&, unsigned, const std::optional<std::string>&>(),
+           py::arg("scenario"), py::arg("param"), py::arg("values"), py::arg("plants"),
+           py::arg("jobs"), py::arg("out") = py::none())
+      .def("tasks", &SweepPlan::tasks)
+      .def("points", &SweepPlan::points)
+      .def("finish", &SweepPlan::finish, py::arg("summaries"), py::arg("plots") = true)
+      .def("abandon", &SweepPlan::abandon);
+  m.def("sweep_task", &sweep_task, py::arg("task"), py::arg("controller") = py::none(),
+        py::arg("give_path") = false, py::arg("give_plant") = false);
+  m.def("sweep", &sweep, py::arg("scenario"), py::arg("param"), py::arg("values"),
+        py::arg("plants"), py::arg("jobs"), py::arg("interrupts_since") = py::none(),
+        py::arg("out") = py::none(), py::arg("plots") = true);
+}
+
+}  // namespace wmr
