@@ -44,6 +44,7 @@ void add_run_command(CLI::App& app, CommandLine& cl) {
   add_plant_option(*run, args);
   run->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   run->add_flag("--no-plots", args.no_plots, "Do not draw plots with gnuplot");
+  add_plot_formats_option(*run, args);
   run->add_flag("--check-steps", args.check_steps,
                 "Run each physics plant again at half its physics step and report how far its "
                 "run moves (a warning past 2 mm RMS)");
@@ -103,6 +104,7 @@ void add_sweep_command(CLI::App& app, CommandLine& cl) {
   add_plant_option(*sweep, args);
   sweep->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   sweep->add_flag("--no-plots", args.no_plots, "Do not draw the overlay plots");
+  add_plot_formats_option(*sweep, args);
 }
 
 void add_compare_command(CLI::App& app, CommandLine& cl) {
@@ -122,6 +124,7 @@ void add_compare_command(CLI::App& app, CommandLine& cl) {
   add_plant_option(*compare, args);
   compare->add_flag("--quiet,-q", args.quiet, "Print nothing on success");
   compare->add_flag("--no-plots", args.no_plots, "Do not draw the overlay plots");
+  add_plot_formats_option(*compare, args);
 }
 
 void add_other_commands(CLI::App& app, CommandLine& cl) {

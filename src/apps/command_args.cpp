@@ -1,8 +1,10 @@
 #include "apps/command_args.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "experiment/run.hpp"
 
 namespace wmr {
@@ -23,7 +25,33 @@ std::vector<Override> overrides_of(const CommonArgs& args) {
   }
   if (args.gif) overrides.push_back({"render.video_format", "gif"});
   if (!args.speed.empty()) overrides.push_back({"render.speed", args.speed});
+  if (!args.plots.empty()) {
+    for (const auto& [format, wanted] : plot_formats_of(args.plots)) {
+      overrides.push_back({"plots." + format, wanted ? "true" : "false", "--plots"});
+    }
+  }
   return overrides;
+}
+
+std::vector<std::pair<std::string, bool>> plot_formats_of(const std::string& list) {
+  std::vector<std::pair<std::string, bool>> formats{{"png", false}, {"pdf", false}, {"svg", false}};
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = list.find(',', start);
+    const std::string item = list.substr(start, comma - start);
+    const auto known = std::find_if(formats.begin(), formats.end(),
+                                    [&](const auto& f) { return f.first == item; });
+    if (known == formats.end()) {
+      throw InputError("--plots: \"" + shown(item) +
+                       "\" is not a format; give png, pdf or svg, "
+                       "comma-separated (--no-plots draws none)");
+    }
+    if (known->second) throw InputError("--plots: " + item + " is given twice");
+    known->second = true;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return formats;
 }
 
 std::vector<std::string> plants_of(const CommonArgs& args) {
@@ -48,9 +76,21 @@ void add_plant_option(CLI::App& command, CommonArgs& args) {
       ->capture_default_str();
 }
 
+void add_plot_formats_option(CLI::App& command, CommonArgs& args) {
+  command
+      .add_option("--plots", args.plots,
+                  "Draw every figure in these formats: png (the screen), pdf and svg (print, "
+                  "vector); as plots.png, plots.pdf, plots.svg")
+      ->type_name("png,pdf,svg");
+}
+
 void check_out(const CLI::App& command, const CommonArgs& args) {
   if (command.count("--out") > 0 && args.out.empty()) {
     throw InputError("--out: the output folder is empty");
+  }
+  if (command.get_option_no_throw("--plots") != nullptr && command.count("--plots") > 0 &&
+      args.plots.empty()) {
+    throw InputError("--plots: give at least one format: png, pdf or svg, comma-separated");
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario/load.hpp"
@@ -20,6 +21,7 @@ struct CommonArgs {
   std::vector<std::string> plants{"all"};
   bool quiet = false;
   bool no_plots = false;
+  std::string plots;         // --plots png,pdf,svg: a shorthand for the scenario's plots section
   bool check_steps = false;  // run only: each physics plant again at half its step
   // Frame options; each is a shorthand for a --set of the scenario's render section.
   bool render = false;  // --render or --frames: PNG frames
@@ -33,6 +35,10 @@ struct CommonArgs {
 /// The scenario overrides the arguments give: each --set, then the frame options' shorthands.
 std::vector<Override> overrides_of(const CommonArgs& args);
 
+/// `--plots png,pdf,svg` as each format and whether it is drawn. Throws InputError for an
+/// empty, unknown or repeated format.
+std::vector<std::pair<std::string, bool>> plot_formats_of(const std::string& list);
+
 /// The plants --plant names (experiment/run.hpp, parse_plant_names).
 std::vector<std::string> plants_of(const CommonArgs& args);
 
@@ -41,6 +47,9 @@ void add_scenario_options(CLI::App& command, CommonArgs& args);
 
 /// Adds --plant to `command`.
 void add_plant_option(CLI::App& command, CommonArgs& args);
+
+/// Adds --plots to `command`.
+void add_plot_formats_option(CLI::App& command, CommonArgs& args);
 
 /// Refuses `--out ""`: a mistake, not a request for the default folder.
 void check_out(const CLI::App& command, const CommonArgs& args);

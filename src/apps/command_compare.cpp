@@ -10,6 +10,7 @@
 #include "core/text.hpp"
 #include "experiment/compare.hpp"
 #include "experiment/run.hpp"
+#include "experiment/run_outputs.hpp"
 #include "output/output_dir.hpp"
 #include "output/resolved_scenario.hpp"
 #include "plot/plots.hpp"
@@ -39,7 +40,8 @@ int command_compare(const CommonArgs& args, const std::vector<std::string>& cont
   const std::vector<CompareRow> rows = write_comparison_files(staged.path(), runs, stop);
   if (!args.no_plots) {
     // Each controller's runs are in the folder of its name.
-    const std::string problem = write_compare_plots(staged.path(), base.name, types, plants, stop);
+    const std::string problem =
+        write_compare_plots(staged.path(), base.name, types, plants, stop, plot_formats_of(base));
     if (!problem.empty()) err << "wmr: " << problem << '\n';
   }
   stop.throw_if_stopped();

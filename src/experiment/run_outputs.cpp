@@ -57,6 +57,13 @@ void require_output_tools(const Scenario& scenario) {
       "`sudo apt-get install ffmpeg` (scripts/setup.sh does), or leave out --video");
 }
 
+PlotFormats plot_formats_of(const Scenario& scenario) {
+  return {.png = scenario.plots.png,
+          .pdf = scenario.plots.pdf,
+          .svg = scenario.plots.svg,
+          .page_width = scenario.plots.print_width == PrintWidth::kPage};
+}
+
 RunOutputs::RunOutputs(const fs::path& dir, const StopToken& stop)
     : staged_(dir, "run", stop), stop_(stop) {
   // The longest name a run writes: a frame in its plant's folder, while it is written.
@@ -72,7 +79,7 @@ std::string RunOutputs::write(const Scenario& scenario, const ScenarioRun& run,
     problem = write_run_plots(
         staged_.path(),
         {scenario.name, describe_controller(scenario.controller), corner_times(scenario)}, plants,
-        stop_);
+        stop_, plot_formats_of(scenario));
   }
   if (scenario.render.enabled) render_run(staged_.path(), scenario, run, frames, stop_);
   return problem;

@@ -7,6 +7,7 @@
 #include "core/stop.hpp"
 #include "experiment/run.hpp"
 #include "output/output_dir.hpp"
+#include "plot/plots.hpp"
 #include "render/frames.hpp"
 
 namespace wmr {
@@ -15,6 +16,9 @@ namespace wmr {
 /// plugin when it renders, and ffmpeg on PATH for a video. Throws InputError naming what is
 /// missing.
 void require_output_tools(const Scenario& scenario);
+
+/// The formats the scenario's plots are drawn in (its `plots` section).
+PlotFormats plot_formats_of(const Scenario& scenario);
 
 /// A run's output folder as `wmr run --out DIR` makes it, for the command line and the Python
 /// module alike: staged beside DIR under output_dir.hpp's guards (only a folder that wmr wrote

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/text.hpp"
+#include "experiment/run_outputs.hpp"
 #include "plot/plots.hpp"
 
 namespace fs = std::filesystem;
@@ -16,9 +17,8 @@ namespace {
 MetricGrid metric_grid(const SweepOptions& options, const SweepOutcome& outcome) {
   const SweepMetric metric = parse_sweep_metric(options);
   MetricGrid grid;
-  grid.metric = metric.name + (metric.unit == "m"    ? " [mm]"
-                               : metric.unit.empty() ? ""
-                                                     : " [" + metric.unit + "]");
+  grid.metric = metric.name;
+  grid.unit = metric.unit == "m" ? "mm" : metric.unit;
   const double scale = metric.unit == "m" ? 1e3 : 1.0;
   std::size_t total = 1;
   for (const SweepAxis& axis : options.axes) {
@@ -47,9 +47,11 @@ std::string draw_sweep_plots(const fs::path& dir, const std::vector<SweepPoint>&
   std::string keys;
   for (const SweepAxis& axis : options.axes) keys += (keys.empty() ? "" : " x ") + axis.param;
   std::string problem =
-      write_sweep_plots(dir, points.front().scenario.name, keys, curves, options.plants, stop);
+      write_sweep_plots(dir, points.front().scenario.name, keys, curves, options.plants, stop,
+                        plot_formats_of(points.front().scenario));
   if (!problem.empty()) return problem;
-  return write_metric_plots(dir, points.front().scenario.name, metric_grid(options, outcome), stop);
+  return write_metric_plots(dir, points.front().scenario.name, metric_grid(options, outcome), stop,
+                            plot_formats_of(points.front().scenario));
 }
 
 }  // namespace wmr

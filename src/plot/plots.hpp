@@ -24,13 +24,14 @@ struct PlotTitle {
 };
 
 /// The colour "#rrggbb" of curve `index` of `count`: a sequential map from dark blue through
-/// green to yellow-green (viridis without its palest end), so that any number of curves get
+/// green to light green (viridis without its palest fifth), so that any number of curves get
 /// distinct colours in the order of their values.
 std::string sequential_colour(std::size_t index, std::size_t count);
 
 /// A sweep's metric over the product of its axes, per plant, for write_metric_plots.
 struct MetricGrid {
-  std::string metric;  // axis label, e.g. "rms_cross_track_settled [mm]"
+  std::string metric;  // a RunMetrics field, e.g. "rms_cross_track_settled"
+  std::string unit;    // of the values, as drawn ("mm"); "" for a share
   struct Axis {
     std::string key;  // the key's last part, e.g. "k_theta"
     std::vector<std::string> values;
@@ -41,13 +42,37 @@ struct MetricGrid {
   std::vector<std::vector<double>> values;
 };
 
+/// The formats every figure is drawn in. PNG, for the screen, keeps each figure's size in pixels;
+/// PDF and SVG, vectors for print, are drawn print_width wide in the same proportions, with
+/// fonts that read at that width (7 pt in a column, 9 pt across a page).
+struct PlotFormats {
+  bool png = true;
+  bool pdf = false;
+  bool svg = false;
+  bool page_width = false;  // PDF and SVG kPageWidthCm wide instead of kColumnWidthCm
+};
+inline constexpr double kColumnWidthCm = 8.5;  // one column of a two-column paper
+inline constexpr double kPageWidthCm = 17.5;   // across such a page
+
+/// A metric's axis label: its name (a RunMetrics field) in words, with symbols in gnuplot's
+/// enhanced text, and its unit ("RMS cross-track error, settled [mm]"); a name it does not know
+/// as it is written.
+std::string metric_label(const std::string& metric, const std::string& unit);
+
 /// Why `file` is not a whole PNG, or "" when it is: PNG's signature, then chunks (length, type,
 /// data, CRC), the first IHDR, up to an IEND that ends the file. gnuplot exits with 0 when a
 /// full disk cut a figure short, so each figure it was asked for is read back with this.
 std::string png_file_problem(const std::filesystem::path& file);
 
-/// Plots are drawn by gnuplot (pngcairo) from a script written next to the CSVs, so that a
-/// user can edit and rerun it. Each returns an empty string on success, or why no plot was
+/// The same for any figure by its extension: a PNG as above, a PDF that begins with %PDF- and
+/// ends with %%EOF, an SVG that begins as XML and ends with </svg>.
+std::string figure_file_problem(const std::filesystem::path& file);
+
+/// Plots are drawn by gnuplot (pngcairo, pdfcairo, svg) from a script written next to the
+/// CSVs, so that a user can edit and rerun it: every figure once per format of `formats`
+/// (the script's `formats` line). Labels carry symbols (e_l, e_theta as e and theta with
+/// subscripts, log axes as powers of ten); text that comes from the user (names, values) is
+/// drawn as written. Each returns an empty string on success, or why no plot was
 /// made (gnuplot missing or failing, or a figure it did not write whole, which is removed);
 /// plots never fail a run. A raised `stop` (Ctrl-C, which also reaches gnuplot) throws
 /// Interrupted instead.
@@ -57,14 +82,16 @@ std::string png_file_problem(const std::filesystem::path& file);
 /// `dir`, from its `<plant>.csv` files. With two or more plants also `gaps.png`: the position
 /// and heading gap of every pair over time, from the comparison CSVs.
 std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& title,
-                            const std::vector<std::string>& plants, const StopToken& stop = {});
+                            const std::vector<std::string>& plants, const StopToken& stop = {},
+                            const PlotFormats& formats = {});
 
 /// `sweep_<plant>.png` per plant in `dir`: e_l(t) and e_theta(t), one curve per value (at most
 /// 12, evenly chosen) in sequential colours, with a legend, in the style of the paper's Fig. 7
 /// and 8. Every plant's figure has the same y ranges, so that they can be compared.
 std::string write_sweep_plots(const std::filesystem::path& dir, const std::string& scenario,
                               const std::string& param, const std::vector<SweepCurve>& curves,
-                              const std::vector<std::string>& plants, const StopToken& stop = {});
+                              const std::vector<std::string>& plants, const StopToken& stop = {},
+                              const PlotFormats& formats = {});
 
 /// Overlays of a comparison in `dir`, per plant: `paths_<plant>.png` (x-y paths and the
 /// reference), `cross_track_<plant>.png` and `wheels_<plant>.png` (both wheel speeds over
@@ -72,13 +99,15 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
 /// their scales.
 std::string write_compare_plots(const std::filesystem::path& dir, const std::string& scenario,
                                 const std::vector<std::string>& controllers,
-                                const std::vector<std::string>& plants, const StopToken& stop = {});
+                                const std::vector<std::string>& plants, const StopToken& stop = {},
+                                const PlotFormats& formats = {});
 
 /// The metric plots of a sweep in `dir`: with one axis `metric_vs_<key>.png` (the metric against
 /// the value, every plant on one axis; numeric values on a numeric axis, others in order), with
 /// two axes `heatmap_<plant>.png` (the metric over both keys, one colour scale for every
 /// plant). More axes draw nothing.
 std::string write_metric_plots(const std::filesystem::path& dir, const std::string& scenario,
-                               const MetricGrid& grid, const StopToken& stop = {});
+                               const MetricGrid& grid, const StopToken& stop = {},
+                               const PlotFormats& formats = {});
 
 }  // namespace wmr

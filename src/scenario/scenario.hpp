@@ -13,6 +13,7 @@
 #include "plant/physics_params.hpp"
 #include "plant/plant_settings.hpp"
 #include "plant/sensor_params.hpp"
+#include "scenario/plot_params.hpp"
 #include "scenario/render_params.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
@@ -115,6 +116,7 @@ struct Scenario {
   SensorParams sensors;   // latency and encoders between every plant and the controller
   MetricsParams metrics;
   RenderParams render;  // frames; enabled by a `render:` section or --render
+  PlotParams plots;     // the plots' formats
 
   // From the model file.
   std::shared_ptr<const RobotDescription> model;  // the URDF robot: the one source of r and b
@@ -162,6 +164,7 @@ struct Scenario {
             .doc = "feedback latency and wheel encoders, on every plant; none by default"});
     nested(v, s.metrics, {.name = "metrics", .doc = "how the metrics read a run"});
     nested(v, s.render, {.name = "render", .doc = "frames (the section turns them on)"});
+    nested(v, s.plots, {.name = "plots", .doc = "the formats the plots are drawn in"});
   }
 };
 

@@ -119,7 +119,8 @@ TEST(Colours, EveryCurveOfASweepHasItsOwnColourInOrder) {
 TEST(MetricPlots, OneKeyDrawsTheMetricAgainstItsValuesWithTheBestCircled) {
   test::TempDir dir;
   MetricGrid grid;
-  grid.metric = "rms_e_l [mm]";
+  grid.metric = "rms_e_l";
+  grid.unit = "mm";
   grid.axes = {{"k_theta", {"-1", "-35", "-5"}}};
   grid.plants = {"kinematic", "bullet"};
   grid.values = {{3.0, 1.0, 2.0}, {4.0, std::nan(""), 0.5}};
@@ -138,7 +139,8 @@ TEST(MetricPlots, OneKeyDrawsTheMetricAgainstItsValuesWithTheBestCircled) {
 TEST(MetricPlots, TwoKeysDrawAHeatMapPerPlant) {
   test::TempDir dir;
   MetricGrid grid;
-  grid.metric = "rms_e_l [mm]";
+  grid.metric = "rms_e_l";
+  grid.unit = "mm";
   grid.axes = {{"k_theta", {"-1", "-5"}}, {"k_l", {"a", "b", "c"}}};
   grid.plants = {"kinematic"};
   grid.values = {{1, 2, 3, 4, 5, 6}};
@@ -150,18 +152,21 @@ TEST(MetricPlots, TwoKeysDrawAHeatMapPerPlant) {
 }
 
 // The texts that a plot script's figures show, as gnuplot draws them: the script run again
-// with the svg terminal, whose files (under the PNGs' names) hold each text as it is drawn.
+// for SVG alone (its `formats` line edited, as a user would), whose files hold each text as
+// it is drawn.
 std::string drawn_texts(const std::filesystem::path& dir, const std::string& script_name,
                         const std::vector<std::string>& figures) {
   std::string script = test::read_file(dir / script_name);
-  for (std::size_t at = 0; (at = script.find("set terminal pngcairo", at)) != std::string::npos;) {
-    script.replace(at, 21, "set terminal svg");
-  }
+  const std::size_t at = script.find("formats = 'png'\n");
+  EXPECT_NE(at, std::string::npos) << script;
+  if (at != std::string::npos) script.replace(at, 16, "formats = 'svg'\n");
   test::write_text(dir / ("svg_" + script_name), script);
   EXPECT_EQ(run_program({"gnuplot", "svg_" + script_name}, dir, dir / "svg.log"), 0)
       << test::read_file(dir / "svg.log");
   std::string texts;
-  for (const std::string& figure : figures) texts += test::read_file(dir / figure);
+  for (const std::string& figure : figures) {
+    texts += test::read_file(dir / std::filesystem::path(figure).replace_extension(".svg"));
+  }
   return texts;
 }
 
@@ -193,7 +198,8 @@ TEST(MetricPlots, DrawValuesWithQuotesAndPercentSignsAsTheyAreWritten) {
   if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   test::TempDir dir;
   MetricGrid grid;
-  grid.metric = "rms_e_l [mm]";
+  grid.metric = "rms_e_l";
+  grid.unit = "mm";
   grid.axes = {{"model", {"a''b", "50%", "'x'", "%d%s"}}};
   grid.plants = {"kinematic"};
   grid.values = {{3.0, 1.0, 2.0, 4.0}};
@@ -212,7 +218,8 @@ TEST(PngCheck, PassesAWholeFigureAndFailsCutOnes) {
   if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   test::TempDir dir;
   MetricGrid grid;
-  grid.metric = "rms_e_l [mm]";
+  grid.metric = "rms_e_l";
+  grid.unit = "mm";
   grid.axes = {{"k", {"1", "2"}}};
   grid.plants = {"kinematic"};
   grid.values = {{1.0, 2.0}};
@@ -298,6 +305,71 @@ TEST(RunPlots, AGnuplotThatCannotStartSaysWhy) {
   EXPECT_EQ(
       write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {}}, {"kinematic"}),
       "gnuplot: cannot start it: cannot make its log file plots.gp.log: Is a directory; no plots");
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// Every figure in every format of the three, each a whole file of its kind; and the labels'
+// symbols are gnuplot's markup, never the ASCII names.
+TEST(RunPlots, DrawEveryFigureInEveryFormatWithSymbolsInTheLabels) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "6"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic"});
+  test::TempDir dir;
+  write_run_files(dir.path(), s, run);
+  const PlotFormats all{.png = true, .pdf = true, .svg = true};
+  ASSERT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {}},
+                            {"kinematic"}, {}, all),
+            "")
+      << test::read_file(dir / "plots.gp.log");
+  for (const char* figure : {"paths", "errors"}) {
+    for (const char* format : {".png", ".pdf", ".svg"}) {
+      const std::filesystem::path file = dir / (std::string(figure) + format);
+      EXPECT_EQ(figure_file_problem(file), "") << file;
+    }
+  }
+  EXPECT_EQ(census(dir / "errors.png").width, 800);
+  const std::string svg = test::read_file(dir / "errors.svg");
+  // 8.5 cm at 96 px per inch.
+  EXPECT_NE(svg.find("width=\"321\" height=\"281\""), std::string::npos) << svg.substr(0, 400);
+  const std::string script = test::read_file(dir / "plots.gp");
+  EXPECT_NE(script.find("formats = 'png pdf svg'"), std::string::npos);
+  EXPECT_NE(script.find("e_{θ} [rad]"), std::string::npos);
+  EXPECT_EQ(script.find("e_theta ["), std::string::npos);
+  EXPECT_EQ(script.find("'e_l"), std::string::npos);
+}
+
+TEST(FigureCheck, KnowsAWholePdfAndSvgFromACutOne) {
+  test::TempDir dir;
+  test::write_text(dir / "a.pdf", "%PDF-1.5\n...\n%%EOF\n");
+  test::write_text(dir / "b.pdf", "%PDF-1.5\n...\n");
+  test::write_text(dir / "c.svg", "<?xml version=\"1.0\"?>\n<svg>\n</svg>\n\n");
+  test::write_text(dir / "d.svg", "<?xml version=\"1.0\"?>\n<svg>\n<g>");
+  test::write_text(dir / "e.eps", "%!PS");
+  EXPECT_EQ(figure_file_problem(dir / "a.pdf"), "");
+  EXPECT_NE(figure_file_problem(dir / "b.pdf"), "");
+  EXPECT_EQ(figure_file_problem(dir / "c.svg"), "");
+  EXPECT_NE(figure_file_problem(dir / "d.svg"), "");
+  EXPECT_NE(figure_file_problem(dir / "e.eps"), "");
+  EXPECT_NE(figure_file_problem(dir / "missing.pdf"), "");
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+TEST(MetricLabel, SaysTheMetricInWordsWithSymbolsAndEscapesANameItDoesNotKnow) {
+  EXPECT_EQ(metric_label("rms_cross_track_settled", "mm"), "RMS cross-track error, settled [mm]");
+  EXPECT_EQ(metric_label("max_abs_e_theta", "rad"), "largest |e_{θ}| [rad]");
+  EXPECT_EQ(metric_label("limited_fraction", ""), "share of steps at the wheel-speed limit");
+  EXPECT_EQ(metric_label("gap.rms_position", "mm"), "gap.rms\\_position [mm]");
 }
 
 }  // namespace

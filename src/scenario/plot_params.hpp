@@ -1,0 +1,38 @@
+#pragma once
+
+#include <array>
+
+#include "core/params.hpp"
+
+namespace wmr {
+
+/// How wide the vector figures (PDF, SVG) are drawn, for the page they go on.
+enum class PrintWidth {
+  kColumn,  // 8.5 cm: one column of a two-column paper
+  kPage,    // 17.5 cm: across such a page
+};
+constexpr auto enum_names(PrintWidth) {
+  return std::array{EnumName<PrintWidth>{PrintWidth::kColumn, "column"},
+                    EnumName<PrintWidth>{PrintWidth::kPage, "page"}};
+}
+
+/// The formats the plots are drawn in (scenario key `plots`, or --plots png,pdf,svg). Every
+/// figure is drawn once in each; none at all is as --no-plots.
+struct PlotParams {
+  bool png = true;
+  bool pdf = false;
+  bool svg = false;
+  PrintWidth print_width = PrintWidth::kColumn;
+
+  template <class S, class V>
+  static void fields(S& s, V& v) {
+    v.field(s.png, {.name = "png", .doc = "draw each figure as a PNG, for the screen"});
+    v.field(s.pdf, {.name = "pdf", .doc = "and as a PDF: vector, for print"});
+    v.field(s.svg, {.name = "svg", .doc = "and as an SVG: vector, for the web and for editing"});
+    v.field(s.print_width, {.name = "print_width",
+                            .doc = "how wide PDF and SVG figures are: a column (8.5 cm) or a "
+                                   "page (17.5 cm)"});
+  }
+};
+
+}  // namespace wmr
