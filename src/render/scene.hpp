@@ -60,6 +60,8 @@ inline const Eigen::Vector3f kGrid{0.78f, 0.78f, 0.76f};
 inline const Eigen::Vector3f kReference{0.85f, 0.08f, 0.08f};
 inline const Eigen::Vector3f kTrail{0.10f, 0.25f, 0.95f};
 inline const Eigen::Vector3f kCarrot{1.00f, 0.55f, 0.00f};
+inline const Eigen::Vector3f kAxisX{0.90f, 0.10f, 0.10f};  // the world's x axis, red as in RViz
+inline const Eigen::Vector3f kAxisY{0.10f, 0.65f, 0.15f};  // and its y axis, green
 inline const Eigen::Vector3f kPanel{1.00f, 1.00f, 1.00f};  // the text panel below the scene
 inline const Eigen::Vector3f kText{0.10f, 0.10f, 0.10f};
 inline const Eigen::Vector3f kOtherPlant{0.40f, 0.40f, 0.40f};  // a plant not listed

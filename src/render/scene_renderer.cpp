@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "render/drawn_shapes.hpp"
 #include "render/font.hpp"
@@ -18,6 +19,11 @@ namespace wmr {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// Line widths at the output's scale [px].
+constexpr double kTrailPx = 2.0;        // the trail drawn last
+constexpr double kTrailStepPx = 2.5;    // each trail drawn before it, this much wider
+constexpr double kOutlineStepPx = 3.0;  // the robot outlined last; each before it this much wider
+constexpr double kAxisLabelAt = 1.15;   // [m] from the origin: where the x and y labels sit
 
 void colour(const Eigen::Vector3f& c, float alpha = 1.0f) { glColor4f(c.x(), c.y(), c.z(), alpha); }
 
@@ -236,12 +242,13 @@ void draw_ground_layer(const SceneBackdrop& backdrop, const FrameContent& frame,
   line(1.0);
   draw_grid(low, high);
   line(2.5);
-  colour({0.95f, 0.6f, 0.1f});  // x axis
+  // The world's axes, a metre long, in RViz's colours: x red, y green.
+  colour(scene_colour::kAxisX);
   glBegin(GL_LINES);
   glVertex3d(0, 0, 0);
   glVertex3d(1, 0, 0);
   glEnd();
-  colour({0.15f, 0.6f, 0.2f});  // y axis
+  colour(scene_colour::kAxisY);
   glBegin(GL_LINES);
   glVertex3d(0, 0, 0);
   glVertex3d(0, 1, 0);
@@ -249,9 +256,12 @@ void draw_ground_layer(const SceneBackdrop& backdrop, const FrameContent& frame,
   colour(scene_colour::kReference);
   line(2.5);
   draw_polyline(backdrop.reference, 0.0);
-  for (const TrailInScene& trail : frame.trails) {
+  for (std::size_t i = 0; i < frame.trails.size(); ++i) {
+    const TrailInScene& trail = frame.trails[i];
     colour(trail.colour);
-    line(2.0);
+    // Each trail wider than the ones drawn over it, so that where plants drive the same path
+    // each one's colour still shows, as a band beside the next.
+    line(kTrailPx + kTrailStepPx * static_cast<double>(frame.trails.size() - 1 - i));
     if (trail.dashed) {
       glEnable(GL_LINE_STIPPLE);
       glLineStipple(3 * ss, 0x0F0F);
@@ -298,6 +308,55 @@ void draw_robot_layer(const FrameContent& frame) {
   glDepthMask(GL_TRUE);
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
+}
+
+// Each plant's chassis (its box visuals) outlined in its colour over the robots, the first
+// drawn widest: where the plants' robots coincide (engines that agree within millimetres), the
+// one drawn last hides the others' bodies, but each colour still shows around it as a band.
+// Drawn only where two or more plants' robots are solid.
+void draw_robot_outlines(const FrameContent& frame, int ss) {
+  std::vector<const RobotInScene*> solid;
+  for (const RobotInScene& robot : frame.robots) {
+    if (!robot.ghost && robot.body_colour) solid.push_back(&robot);
+  }
+  if (solid.size() < 2) return;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  for (std::size_t k = 0; k < solid.size(); ++k) {
+    const RobotInScene& robot = *solid[k];
+    colour(*robot.body_colour);
+    glLineWidth(static_cast<float>(kOutlineStepPx * static_cast<double>(solid.size() - k) * ss));
+    const std::vector<Eigen::Isometry3d> poses =
+        robot.model->link_poses(robot.state.root, robot.state.joints);
+    for (std::size_t i = 0; i < robot.model->links.size(); ++i) {
+      for (const ShapeDescription& shape : drawn_shapes(robot.model->links[i])) {
+        if (shape.kind != ShapeDescription::Kind::kBox) continue;
+        glPushMatrix();
+        multiply(poses[i] * shape.origin);
+        draw_box(shape.box_size);
+        glPopMatrix();
+      }
+    }
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+// The world axes' names beside their tips, in their colours, where they fall in the scene.
+void draw_axis_labels(Image& image, const Camera& camera, const PanelLayout& layout, Font& font) {
+  const int px = layout.font_px;
+  for (const auto& [name, tip, shade] :
+       {std::tuple{"x", Eigen::Vector3d(kAxisLabelAt, 0.0, 0.0), scene_colour::kAxisX},
+        std::tuple{"y", Eigen::Vector3d(0.0, kAxisLabelAt, 0.0), scene_colour::kAxisY}}) {
+    const Eigen::Vector2d at = camera.project(tip);
+    // Centred on the point, and only where the whole label is in the scene.
+    const int x = static_cast<int>(std::lround(at.x())) - font.width(name, px) / 2;
+    const int baseline = static_cast<int>(std::lround(at.y())) + px / 3;
+    if (x < 0 || x + px > image.width || baseline - px < 0 || baseline > layout.scene_height) {
+      continue;
+    }
+    font.draw(image, x, baseline, px, name, shade);
+  }
 }
 
 }  // namespace
@@ -356,6 +415,7 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
   load(GL_MODELVIEW, camera.view);
   draw_ground_layer(backdrop, frame, from_above, ss);
   draw_robot_layer(frame);
+  draw_robot_outlines(frame, ss);
   glFinish();
   Image image = downsample();
   if (!frame.time_text.empty()) {
@@ -365,6 +425,7 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
       pixels_per_metre = (camera.project({1.0, 0.0, 0.0}) - camera.project({0.0, 0.0, 0.0})).norm();
     }
     draw_panel(image, frame, layout, *font_, pixels_per_metre);
+    if (from_above) draw_axis_labels(image, camera, layout, *font_);
   }
   return image;
 }

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "apps/wmr_process.hpp"
 #include "core/error.hpp"
@@ -140,18 +141,26 @@ TEST_F(KnownFrame, ShowsTheChassisWhereTheRobotIs) {
 
 // Every clearly red pixel lies within the line's half-width (2.5 px at the output, plus a
 // pixel of smoothing) of the projected reference, and the red line is there along all of it.
+// (The world's x axis, red as in RViz, is the one other red line.)
 TEST_F(KnownFrame, DrawsTheReferenceInRedOnItsProjection) {
   std::vector<Eigen::Vector2d> projected;
   for (const Vec2& p : backdrop.reference) projected.push_back(pixel_of(p.x(), p.y()));
+  const std::vector<Eigen::Vector2d> x_axis{pixel_of(0, 0), pixel_of(1, 0)};
   int red = 0;
+  int on_the_axis = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const Eigen::Vector3i c = image.at(x, y);
       if (!(c.x() > 150 && c.y() < 90 && c.z() < 90)) continue;
+      if (distance_to_polyline({x + 0.5, y + 0.5}, x_axis) < 3.0) {
+        ++on_the_axis;
+        continue;
+      }
       ++red;
       EXPECT_LT(distance_to_polyline({x + 0.5, y + 0.5}, projected), 3.0) << x << "," << y;
     }
   }
+  EXPECT_GT(on_the_axis, 0.8 * (pixel_of(1, 0) - pixel_of(0, 0)).norm());
   const double circumference_px =
       2 * std::numbers::pi * 2.0 * (pixel_of(1, 0) - pixel_of(0, 0)).norm();
   EXPECT_GT(red, 1.5 * circumference_px);
@@ -989,6 +998,90 @@ TEST(Camera, TopCameraKeepsMetresSquareAndFitsThePath) {
     EXPECT_LE(px.y(), 480);
   }
   EXPECT_LT(c.project({0, 1, 0}).y(), origin.y());  // +y is up in the image
+}
+
+}  // namespace
+}  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// Engines that agree within millimetres put their robots on one another: the plant drawn last
+// hid the others' bodies and trails (the MuJoCo robot was in the legend, never in the scene).
+// Two plants at one pose: both plants' colours show on the robots, and on the trail.
+TEST(RenderFrames, TwoPlantsAtOnePoseBothShowOnTheRobotsAndTheTrail) {
+  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
+  SceneBackdrop backdrop;
+  const auto circle = make_trajectory(scenario.trajectory);
+  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
+  const Camera camera = top_camera(backdrop.reference, 640, 480, 0.5);
+  KinematicPlant plant(scenario.robot, scenario.model.get());
+  const Pose2 pose{1.0, -1.2, 0.3};
+  plant.reset(pose);
+  FrameContent frame;
+  const std::vector<Vec2> trail{{-1.0, -1.8}, {0.0, -1.5}, {1.0, -1.2}};
+  for (const char* name : {"mujoco", "bullet"}) {
+    const Eigen::Vector3f shade = scene_colour::of_plant(name);
+    frame.robots.push_back({scenario.model.get(), plant.snapshot(), false, shade});
+    frame.trails.push_back({trail, shade, false});
+  }
+  SceneRenderer renderer(640, 480, 2);
+  const Decoded image = decode(encode_png(renderer.render(backdrop, frame, camera)));
+  const Eigen::Vector2d centre = camera.project(
+      {pose.x - 0.1 * std::cos(pose.theta), pose.y - 0.1 * std::sin(pose.theta), 0.2});
+  const double metre_px = (camera.project({1, 0, 0}) - camera.project({0, 0, 0})).norm();
+  std::vector<Eigen::Vector2d> trail_px;
+  for (const Vec2& p : trail) trail_px.push_back(camera.project({p.x(), p.y(), 0.0}));
+  for (const char* name : {"mujoco", "bullet"}) {
+    const Eigen::Vector3i target = to_bytes(scene_colour::of_plant(name));
+    int on_robot = 0;
+    int on_trail = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        if (!near_colour(image.at(x, y), target, 30)) continue;
+        const Eigen::Vector2d at{x + 0.5, y + 0.5};
+        if ((at - centre).norm() < 0.3 * metre_px) {
+          ++on_robot;
+        } else if (distance_to_polyline(at, trail_px) < 5.0) {
+          ++on_trail;
+        }
+      }
+    }
+    // The chassis' outline is 1.28 m round: a band of a pixel along half of it, at least.
+    EXPECT_GT(on_robot, 0.6 * metre_px) << name;
+    EXPECT_GT(on_trail, 0.5 * (trail_px.back() - trail_px.front()).norm()) << name;
+  }
+}
+
+// The world's axes in RViz's colours, x red and y green, each named at its tip.
+TEST(RenderFrames, TheAxesAreRedAndGreenAndNamed) {
+  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
+  SceneBackdrop backdrop;
+  const auto circle = make_trajectory(scenario.trajectory);
+  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
+  FrameContent frame;
+  frame.time_text = "t = 0.00 s";
+  const PanelLayout layout = panel_layout(frame, 480);
+  const Camera camera = top_camera(backdrop.reference, 640, layout.scene_height, 0.5);
+  SceneRenderer renderer(640, 480, 2);
+  const Decoded image = decode(encode_png(renderer.render(backdrop, frame, camera)));
+  for (const auto& [tip, label, shade] :
+       {std::tuple{Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(1.15, 0, 0), scene_colour::kAxisX},
+        std::tuple{Eigen::Vector3d(0, 0.5, 0), Eigen::Vector3d(0, 1.15, 0),
+                   scene_colour::kAxisY}}) {
+    const Eigen::Vector2d mid = camera.project(tip);
+    EXPECT_TRUE(near_colour(image.at(static_cast<int>(mid.x()), static_cast<int>(mid.y())),
+                            to_bytes(shade), 40));
+    // The name's glyph: pixels of the axis' colour about its tip, off the axis line.
+    const Eigen::Vector2d at = camera.project(label);
+    int glyph = 0;
+    for (int y = static_cast<int>(at.y()) - layout.font_px; y <= at.y() + layout.font_px; ++y) {
+      for (int x = static_cast<int>(at.x()) - layout.font_px; x <= at.x() + layout.font_px; ++x) {
+        glyph += near_colour(image.at(x, y), to_bytes(shade), 60);
+      }
+    }
+    EXPECT_GT(glyph, 4);
+  }
 }
 
 }  // namespace
