@@ -307,6 +307,45 @@ void gap_plots(PlotScript& gp, const PlotTitle& title, const std::vector<std::st
   gp << "unset multiplot\nset key inside top right box opaque\n";
 }
 
+// lag.png: each plant's error split along and across the reference's motion over time. The
+// lag behind r(t) along its direction of travel is what a corner adds most of, and the
+// cross-track distance to the path what it leaves; the x-y paths show neither over time.
+template <class Colour>
+void lag_plots(PlotScript& gp, const PlotTitle& title, const std::vector<std::string>& plants,
+               const Colour& solid_colour) {
+  const bool ghosted = plants.size() >= 2;
+  const auto column_of = [](const char* name) {
+    return "column(" + std::to_string(column(name)) + ")";
+  };
+  // (r(t) - R) . v / |v|, where the reference moves; none where it stands.
+  const std::string speed = "sqrt(" + column_of("vx_ref") + "**2 + " + column_of("vy_ref") + "**2)";
+  const std::string along = "(" + speed + " > 1e-9 ? ((" + column_of("x_ref") + " - " +
+                            column_of("x") + ") * " + column_of("vx_ref") + " + (" +
+                            column_of("y_ref") + " - " + column_of("y") + ") * " +
+                            column_of("vy_ref") + ") / " + speed + " : 1/0)";
+  gp << "eval terminal(800, 700)\n";
+  gp.output("lag");
+  // The corners' dotted lines are still set, from errors.png.
+  gp << "set multiplot layout 2,1 title "
+     << literal(title.scenario + ": lag along the reference and distance to the path, " +
+                title.controller + (title.corner_times.empty() ? "" : " (dotted: corners)"))
+     << "\n";
+  for (const auto& [values, label] :
+       {std::pair{along, std::string("along-track lag behind r(t) [m]")},
+        {column_of("cross_track"), std::string("cross-track distance to the path [m]")}}) {
+    gp << "set xlabel 't [s]'\nset ylabel " << gnuplot_quote(label) << "\nplot ";
+    for (std::size_t i = 0; i < plants.size(); ++i) {
+      const bool ghost = ghosted && i == 0;
+      gp << (i ? ", \\\n     " : "") << gnuplot_quote(plants[i] + ".csv") << " skip 1 using "
+         << column("t") << ":(" << values << ") with lines " << (ghost ? "lw 4 " : "lw 1.5 ")
+         << "lc rgb '" << (ghost ? kGhostColour : solid_colour(i)) << "' title "
+         << literal(plants[i]);
+    }
+    gp << "\nunset key\n";
+  }
+  gp << "unset multiplot\nset key inside top right box opaque\n";
+}
+
 bool parse_number(const std::string& text, double& value) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   return error == std::errc() && end == text.data() + text.size() && std::isfinite(value);
@@ -507,6 +546,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
     gp << "\nunset key\n";
   }
   gp << "unset multiplot\nset key inside top right box opaque\n";
+  lag_plots(gp, title, plants, solid_colour);
   if (plants.size() >= 2) gap_plots(gp, title, plants);
   gp << "unset arrow\n";
   return run_gnuplot(dir, "plots.gp", gp, stop);

@@ -78,8 +78,9 @@ std::string figure_file_problem(const std::filesystem::path& file);
 /// Interrupted instead.
 
 /// `paths.png` (reference red, the solid robot blue, the ghost dashed; start, end and corner
-/// marks) and `errors.png` (e_l and e_theta over time, one curve per plant, corners marked) in
-/// `dir`, from its `<plant>.csv` files. With two or more plants also `gaps.png`: the position
+/// marks), `errors.png` (e_l and e_theta over time, one curve per plant, corners marked) and
+/// `lag.png` (the along-track lag behind r(t) and the cross-track distance over time) in `dir`,
+/// from its `<plant>.csv` files. With two or more plants also `gaps.png`: the position
 /// and heading gap of every pair over time, from the comparison CSVs.
 std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& title,
                             const std::vector<std::string>& plants, const StopToken& stop = {},

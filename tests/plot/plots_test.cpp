@@ -327,7 +327,7 @@ TEST(RunPlots, DrawEveryFigureInEveryFormatWithSymbolsInTheLabels) {
                             {"kinematic"}, {}, all),
             "")
       << test::read_file(dir / "plots.gp.log");
-  for (const char* figure : {"paths", "errors"}) {
+  for (const char* figure : {"paths", "errors", "lag"}) {
     for (const char* format : {".png", ".pdf", ".svg"}) {
       const std::filesystem::path file = dir / (std::string(figure) + format);
       EXPECT_EQ(figure_file_problem(file), "") << file;

@@ -41,11 +41,11 @@ constexpr std::size_t kSliceDistance = 0;
 // lines to end the data block.
 constexpr const char* kAttractionScript =
     "set terminal pngcairo size 900,800 font 'Sans,10'\nset output 'attraction.png'\n"
-    "set multiplot layout 2,2 title 'Starts that converge (green) at e_l0 = -0.03 m, straight "
-    "carrot at 0.25 m/s, K = diag(-1, -34), dt = 0.05 s' noenhanced\n"
-    "set xlabel 'e_theta0 [rad]' noenhanced\nset ylabel 'hitch angle phi0 [rad]' noenhanced\n"
+    "set multiplot layout 2,2 title 'Starts that converge (blue; orange: do not) at e_{l,0} = "
+    "-0.03 m, straight carrot at 0.25 m/s, K = diag(-1, -34), dt = 0.05 s'\n"
+    "set xlabel 'e_{θ,0} [rad]'\nset ylabel 'hitch angle φ_{0} [rad]'\n"
     "set xrange [-3.2:3.2]\nset yrange [-3.2:3.2]\nset cbrange [0:1]\nunset colorbox\n"
-    "set palette defined (0 '#d73027', 1 '#1a9850')\nset arrow from -1.5708,-3.2 to "
+    "set palette defined (0 '#e66101', 1 '#2166ac')\nset arrow from -1.5708,-3.2 to "
     "-1.5708,3.2 nohead dt 2\nset arrow from 1.5708,-3.2 to 1.5708,3.2 nohead dt 2\n"
     "set title 'guard 0.1, wheel limit 30 rad/s' noenhanced\n"
     "plot 'attraction.dat' index 0 using 1:2:3 with points pt 5 ps 1.2 palette notitle\n"

@@ -137,14 +137,19 @@ TemplateValues grip_values(const ReportContext& ctx) {
 
 TemplateValues dynamics_values(const ReportContext& ctx) {
   std::ostringstream tables, gp;
-  gp << "set terminal pngcairo size 900,300 font 'Sans,10'\nset output 'dynamics.png'\n"
+  gp << "set terminal pngcairo size 1200,400 font 'Sans,10'\nset output 'dynamics.png'\n"
      << "set multiplot layout 1,3 title 'RMS gap between the plants after 10 s, mixed trajectory'\n"
      << "set grid\nset ylabel 'RMS gap [m]'\nset logscale y\nset key top left\n";
   int index = 0;
   for (const DynamicsSweep& sweep : dynamics_sweeps()) {
     const std::string data_file = "dynamics_" + std::to_string(index++) + ".dat";
     tables << sweep_table(ctx, sweep, data_file);
-    gp << "set xlabel '" << sweep.label << "' noenhanced\nplot '" << data_file
+    // A tick at each value swept, on a log axis (the values span a decade): the automatic
+    // ticks every 0.1 ran together in a panel a third of the figure wide.
+    std::string tics;
+    for (const std::string& value : sweep.values) tics += (tics.empty() ? "" : ", ") + value;
+    gp << "set logscale x\nset xtics (" << tics << ")\nset xlabel '" << sweep.label
+       << "' noenhanced\nplot '" << data_file
        << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2' title 'Bullet', '' "
           "using 1:3 with linespoints lw 2 pt 6 dt 2 lc rgb '#e07000' title 'MuJoCo', "
        << kGoodEnough << " with lines dt 2 lc rgb 'black' notitle\n";

@@ -38,9 +38,10 @@ std::string arc(Point centre, double radius, double from, double to, const char*
          colour + "' lw 2 front\n";
 }
 
+// A label of the figure's own, in gnuplot's enhanced text (subscripts and Greek letters).
 std::string label(const std::string& text, Point at, const char* colour) {
   return "set label '" + text + "' at " + xy(at) + " tc rgb '" + colour +
-         "' font 'Sans,13' center noenhanced front\n";
+         "' font 'Sans,13' center front\n";
 }
 
 // `head` is gnuplot's arrow head ("head filled", "heads", "nohead"); `dashes` its dash type.
@@ -68,27 +69,32 @@ void draw_geometry_figure(const ReportContext& ctx) {
         "unset xtics\nunset ytics\nunset border\nunset key\n";
   gp << "set object circle at " << xy(carrot) << " size " << format_number(kRho)
      << " fs empty border lc rgb '#999999' dt 2 lw 1\n";
+  // Each label beside what it names: at the tip of its arrow, beside the middle of its
+  // dimension line, or just outside the middle of its arc.
   gp << arrow(robot, along(robot, kRobotHeading, 0.9), "#1a40f2", "head filled")
-     << label("heading theta", along(robot, kRobotHeading - 0.2, 1.05), "#1a40f2");
+     << label("heading θ", along(robot, kRobotHeading - 0.12, 1.1), "#1a40f2");
   // Dimension lines beside the line from R to the carrot: e_l above it, d below it.
   const double normal = bearing + std::numbers::pi / 2;
   const auto beside = [&](Point p, double offset) { return along(p, normal, offset); };
   gp << arrow(beside(robot, 0.1), beside(on_circle, 0.1), "#d73027", "heads")
-     << label("e_l = d - rho", beside(along(robot, bearing, (distance - kRho) / 2), 0.25),
+     << label("e_{l} = d - ρ", beside(along(robot, bearing, (distance - kRho) / 2), 0.22),
               "#d73027");
   gp << arrow(beside(robot, -0.2), beside(carrot, -0.2), "#000000", "heads")
-     << label("d", beside(along(robot, bearing, 0.7 * distance), -0.32), "#000000");
+     << label("d", beside(along(robot, bearing, distance / 2), -0.3), "#000000");
   gp << arrow(robot, carrot, "#999999", "nohead", 2)
-     << label("rho", beside(along(carrot, carrot_to_robot, 0.42), 0.13), "#666666");
-  gp << arc(robot, 0.45, kRobotHeading, bearing, "#1a9850")
-     << label("e_theta", along(robot, (kRobotHeading + bearing) / 2, 0.68), "#1a9850");
+     << label("ρ", beside(along(carrot, carrot_to_robot, kRho / 2), 0.1), "#666666");
+  constexpr double kThetaArc = 0.45;  // [m], the radii of the two angles' arcs
+  constexpr double kHitchArc = 0.25;
+  gp << arc(robot, kThetaArc, kRobotHeading, bearing, "#1a9850")
+     << label("e_{θ}", along(robot, (kRobotHeading + bearing) / 2, kThetaArc + 0.13), "#1a9850");
   gp << arrow(carrot, along(carrot, kCarrotDirection, 0.8), "#e08214", "head filled")
-     << label("carrot velocity", along(carrot, kCarrotDirection - 0.3, 0.85), "#e08214");
+     << label("carrot velocity", along(carrot, kCarrotDirection - 0.18, 0.95), "#e08214");
   gp << arrow(carrot, along(carrot, behind, 0.7), "#e08214", "nohead", 3);
-  gp << arc(carrot, 0.25, behind, carrot_to_robot, "#9a4dcc")
-     << label("hitch phi", along(carrot, behind - 0.35, 0.7), "#9a4dcc");
-  gp << label("R", {robot.x - 0.15, robot.y - 0.12}, "#000000")
-     << label("carrot r(t)", {carrot.x + 0.25, carrot.y + 0.15}, "#000000");
+  gp << arc(carrot, kHitchArc, behind, carrot_to_robot, "#9a4dcc")
+     << label("hitch φ", along(carrot, (behind + carrot_to_robot) / 2, kHitchArc + 0.17),
+              "#9a4dcc");
+  gp << label("R", {robot.x - 0.12, robot.y - 0.1}, "#000000")
+     << label("carrot r(t)", {carrot.x + 0.2, carrot.y + 0.13}, "#000000");
   gp << "plot '-' using 1:2 with points pt 7 ps 2 lc rgb 'black'\n"
      << robot.x << " " << robot.y << "\n"
      << carrot.x << " " << carrot.y << "\ne\n";

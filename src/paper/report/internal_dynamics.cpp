@@ -51,11 +51,14 @@ std::string hitch_data(const ScenarioRun& run) {
 
 constexpr const char* kHitchScript =
     "set terminal pngcairo size 800,400 font 'Sans,10'\nset output 'hitch.png'\n"
-    "set title 'Hitch angle phi of R around the reversing carrot' noenhanced\n"
-    "set xlabel 't [s]'\nset ylabel 'phi [rad]'\nset grid\nset key top left\n"
-    "plot 'hitch.dat' using 1:2 with lines lw 2 dt 2 lc rgb '#9a4dcc' title 'kinematic', "
-    "'' using 1:3 with lines lw 2 lc rgb '#1a40f2' title 'bullet', "
-    "'' using 1:4 with lines lw 2 lc rgb '#e08214' title 'mujoco'\n";
+    "set title 'Size of the hitch angle φ of R around the reversing carrot (0: trailing, π: "
+    "pushed ahead)'\n"
+    "set xlabel 't [s]'\nset ylabel '|φ| [rad]'\nset grid\nset key top left\n"
+    "set yrange [0:3.3]\nset ytics ('0' 0, 'π/4' pi/4, 'π/2' pi/2, '3π/4' 3*pi/4, 'π' pi)\n"
+    // |phi|: phi wraps at +-pi, where a swing through the pushed position would draw a jump.
+    "plot 'hitch.dat' using 1:(abs($2)) with lines lw 2 dt 2 lc rgb '#9a4dcc' title 'kinematic', "
+    "'' using 1:(abs($3)) with lines lw 2 lc rgb '#1a40f2' title 'bullet', "
+    "'' using 1:(abs($4)) with lines lw 2 lc rgb '#e08214' title 'mujoco'\n";
 
 }  // namespace
 

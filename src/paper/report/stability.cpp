@@ -27,18 +27,21 @@ constexpr const char* kBoundaryScript =
     "set logscale x\nset xrange [0.02:0.12]\nset xtics (0.025, 0.05, 0.1)\nset yrange [0:*]\nset "
     "grid\n"
     "set key outside right noenhanced\n"
-    "plot 'stability.dat' index 0 using 1:2 with linespoints lw 2 pt 6 lc 1 "
-    "title 'V = 0.15 m/s: V/d', \\\n"
-    "     '' index 0 using 1:(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 7 lc 1 title 'V = 0.15 "
-    "m/s: bisection', "
-    "\\\n"
-    "     '' index 1 using 1:2 with linespoints lw 2 pt 6 lc 2 title 'V = 0.25 m/s: V/d', \\\n"
-    "     '' index 1 using 1:(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 7 lc 2 title 'V = 0.25 "
-    "m/s: bisection', "
-    "\\\n"
-    "     '' index 2 using 1:2 with linespoints lw 2 pt 6 lc 3 title 'V = 0.4 m/s: V/d', \\\n"
-    "     '' index 2 using 1:(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 7 lc 3 title 'V = 0.4 "
-    "m/s: bisection'\n";
+    // Each speed in its own colour (Okabe-Ito's, which colour-blind readers tell apart): the
+    // analytic V/d as open circles on a dashed line, the bisection as filled squares with its
+    // bracket, drawn 4 % to the right so that the two never hide each other.
+    "plot 'stability.dat' index 0 using 1:2 with linespoints dt 2 lw 2 pt 6 ps 1.3 "
+    "lc rgb '#0072b2' title 'V = 0.15 m/s: V/d (analytic)', \\\n"
+    "     '' index 0 using ($1 * 1.04):(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 5 "
+    "lc rgb '#0072b2' title 'V = 0.15 m/s: bisection', \\\n"
+    "     '' index 1 using 1:2 with linespoints dt 2 lw 2 pt 6 ps 1.3 lc rgb '#d55e00' "
+    "title 'V = 0.25 m/s: V/d (analytic)', \\\n"
+    "     '' index 1 using ($1 * 1.04):(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 5 "
+    "lc rgb '#d55e00' title 'V = 0.25 m/s: bisection', \\\n"
+    "     '' index 2 using 1:2 with linespoints dt 2 lw 2 pt 6 ps 1.3 lc rgb '#009e73' "
+    "title 'V = 0.4 m/s: V/d (analytic)', \\\n"
+    "     '' index 2 using ($1 * 1.04):(($3 + $4) / 2):4:3 with yerrorbars lw 2 pt 5 "
+    "lc rgb '#009e73' title 'V = 0.4 m/s: bisection'\n";
 
 // The share of rows [percent] as the report prints it.
 std::string percent(double share) { return fixed(100.0 * share, 1); }
