@@ -50,8 +50,8 @@ void add_run_command(CLI::App& app, CommandLine& cl) {
                 "run moves (a warning past 2 mm RMS)");
   run->add_flag("--render,--frames", args.render,
                 "Render PNG frames (as render.enabled: true, render.png: true)");
-  run->add_option("--camera", args.camera, "Frame camera: top or chase (render.camera)")
-      ->type_name("top|chase");
+  run->add_option("--camera", args.camera, "Frame camera: top, chase or follow (render.camera)")
+      ->type_name("top|chase|follow");
   run->add_option("--fps", args.fps, "Frames per second of simulated time (render.fps)")
       ->type_name("NUMBER>0");
   run->add_flag("--video", args.video,

@@ -11,7 +11,11 @@ inline FrameSettings frame_settings(const RenderParams& render) {
           render.width,
           render.height,
           render.supersample,
-          render.camera == CameraKind::kChase ? FrameCamera::kChase : FrameCamera::kTop,
+          render.camera == CameraKind::kChase    ? FrameCamera::kChase
+          : render.camera == CameraKind::kFollow ? FrameCamera::kFollow
+                                                 : FrameCamera::kTop,
+          render.view_width,
+          render.overview,
           render.png,
           render.video,
           render.video_format == VideoFormat::kGif ? VideoContainer::kGif : VideoContainer::kMp4,

@@ -81,6 +81,25 @@ Camera top_camera(const std::vector<Vec2>& path, int width, int height, double m
   return camera;  // the view is the identity: x right, y up, looking down -z
 }
 
+Camera follow_camera(const Vec2& centre, double view_width, int width, int height) {
+  const double half_w = 0.5 * view_width;
+  const double half_h = half_w * static_cast<double>(height) / width;
+  Camera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.projection = orthographic(centre.x() - half_w, centre.x() + half_w, centre.y() - half_h,
+                                   centre.y() + half_h, -10.0, 10.0);
+  return camera;
+}
+
+std::pair<Vec2, Vec2> ground_shown(const Camera& camera) {
+  // Clip x = -1 and 1 (y likewise) back through the orthographic map: x_clip = a x + b.
+  const Eigen::Matrix4d& p = camera.projection;
+  const auto world = [](double a, double b, double clip) { return (clip - b) / a; };
+  return {{world(p(0, 0), p(0, 3), -1.0), world(p(1, 1), p(1, 3), -1.0)},
+          {world(p(0, 0), p(0, 3), 1.0), world(p(1, 1), p(1, 3), 1.0)}};
+}
+
 Camera chase_camera(const Pose2& pose, int width, int height) {
   const Eigen::Vector3d forward{std::cos(pose.theta), std::sin(pose.theta), 0.0};
   const Eigen::Vector3d robot{pose.x, pose.y, 0.1};

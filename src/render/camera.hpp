@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -22,6 +23,14 @@ struct Camera {
 /// Orthographic, looking straight down, showing every point of `path` with `margin` [m] to
 /// spare and the image's aspect ratio kept (metres are square).
 Camera top_camera(const std::vector<Vec2>& path, int width, int height, double margin);
+
+/// Orthographic, looking straight down on `centre` [m], `view_width` [m] across, the image's
+/// aspect ratio kept: a robot stays the same readable size however long the path.
+Camera follow_camera(const Vec2& centre, double view_width, int width, int height);
+
+/// The ground [m] that an orthographic camera from above shows: its lower-left and
+/// upper-right corners.
+std::pair<Vec2, Vec2> ground_shown(const Camera& camera);
 
 /// Perspective, from behind and above the robot at `pose`, looking ahead of it.
 Camera chase_camera(const Pose2& pose, int width, int height);

@@ -266,6 +266,18 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
   return frame;
 }
 
+// The follow camera's overview: the top camera's view of everything, in the scene's top-right
+// corner, a third of its width and height.
+SceneOverview overview_of(const FrameJob& job, const SceneBackdrop& backdrop,
+                          const FrameSettings& params, int scene_height, double margin) {
+  constexpr double kShare = 1.0 / 3.0;
+  constexpr int kPadding = 6;  // [px] from the scene's edges
+  const int width = std::max(16, static_cast<int>(kShare * params.width));
+  const int height = std::max(16, static_cast<int>(kShare * scene_height));
+  return {top_camera(framed_points(job, backdrop), width, height, margin),
+          params.width - width - kPadding, kPadding};
+}
+
 void render_frames(const FrameJob& job) {
   const FrameSettings& params = job.params;
   const std::size_t total = frame_count(job.timing.duration, params.fps);
@@ -284,6 +296,10 @@ void render_frames(const FrameJob& job) {
       panel_layout(frame_content(job, *trajectory, 0.0), params.height).scene_height;
   const double margin = 0.3 + (job.model ? footprint_radius(*job.model) : 0.0);  // [m]
   const Camera top = top_camera(framed_points(job, backdrop), params.width, scene_height, margin);
+  std::optional<SceneOverview> corner;
+  if (params.camera == FrameCamera::kFollow && params.overview) {
+    corner = overview_of(job, backdrop, params, scene_height, margin);
+  }
 
   const unsigned encoders = !params.png    ? 0u
                             : job.encoders ? job.encoders
@@ -297,13 +313,21 @@ void render_frames(const FrameJob& job) {
       const double t = static_cast<double>(k) / params.fps;
       const FrameContent frame = frame_content(job, *trajectory, t);
       Camera camera = top;
-      if (params.camera == FrameCamera::kChase && !job.plants.empty() &&
+      const SceneOverview* overview = nullptr;
+      if (params.camera != FrameCamera::kTop && !job.plants.empty() &&
           !job.plants[0].log->rows.empty()) {
         const RunLog& lead = *job.plants[0].log;
         const auto [row, s] = locate(lead, job.timing.dt, t);
-        camera = chase_camera(lead.rows[row].pose, params.width, scene_height);
+        if (params.camera == FrameCamera::kChase) {
+          camera = chase_camera(lead.rows[row].pose, params.width, scene_height);
+        } else {
+          camera = follow_camera(lead.rows[row].pose.position(), params.view_width, params.width,
+                                 scene_height);
+          if (corner) overview = &*corner;
+        }
       }
-      const auto image = std::make_shared<const Image>(renderer.render(backdrop, frame, camera));
+      const auto image =
+          std::make_shared<const Image>(renderer.render(backdrop, frame, camera, overview));
       if (!writers.push(k, image, params.png, plan && k % plan->stride == 0)) break;
       if (job.progress) job.progress(++done, drawn);
     }

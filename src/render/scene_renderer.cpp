@@ -4,11 +4,13 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "render/drawn_shapes.hpp"
 #include "render/font.hpp"
@@ -359,6 +361,48 @@ void draw_axis_labels(Image& image, const Camera& camera, const PanelLayout& lay
   }
 }
 
+// The overview in its corner of the scene (`scene`: x, y from the bottom of the frame, width and
+// height [px at the output's scale]): cleared to the ground, the whole path and the robots,
+// the ground the main view shows as a dark rectangle, and a dark border.
+void draw_overview(const SceneBackdrop& backdrop, const FrameContent& frame,
+                   const SceneOverview& overview, const std::pair<Vec2, Vec2>& shown,
+                   const std::array<int, 4>& scene, int ss) {
+  const int width = overview.camera.width;
+  const int height = overview.camera.height;
+  const int left = (scene[0] + overview.x) * ss;
+  const int bottom = (scene[1] + scene[3] - overview.y - height) * ss;
+  glEnable(GL_SCISSOR_TEST);
+  glViewport(left, bottom, width * ss, height * ss);
+  glScissor(left, bottom, width * ss, height * ss);
+  const Eigen::Vector3f& ground = scene_colour::kBackground;
+  glClearColor(ground.x(), ground.y(), ground.z(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  load(GL_PROJECTION, overview.camera.projection);
+  load(GL_MODELVIEW, overview.camera.view);
+  draw_ground_layer(backdrop, frame, true, ss);
+  draw_robot_layer(frame);
+  colour(scene_colour::kText);
+  glLineWidth(static_cast<float>(1.5 * ss));
+  glBegin(GL_LINE_LOOP);
+  glVertex3d(shown.first.x(), shown.first.y(), 0.0);
+  glVertex3d(shown.second.x(), shown.first.y(), 0.0);
+  glVertex3d(shown.second.x(), shown.second.y(), 0.0);
+  glVertex3d(shown.first.x(), shown.second.y(), 0.0);
+  glEnd();
+  // The border, just inside the inset, in its own clip coordinates.
+  load(GL_PROJECTION, Eigen::Matrix4d::Identity());
+  load(GL_MODELVIEW, Eigen::Matrix4d::Identity());
+  glLineWidth(static_cast<float>(2.0 * ss));
+  constexpr double kEdge = 0.995;
+  glBegin(GL_LINE_LOOP);
+  glVertex3d(-kEdge, -kEdge, 0.0);
+  glVertex3d(kEdge, -kEdge, 0.0);
+  glVertex3d(kEdge, kEdge, 0.0);
+  glVertex3d(-kEdge, kEdge, 0.0);
+  glEnd();
+  glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
 // The OSMesa context and the buffer it draws into.
@@ -397,7 +441,7 @@ SceneRenderer::SceneRenderer(int width, int height, int supersample)
 SceneRenderer::~SceneRenderer() = default;
 
 Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& frame,
-                            const Camera& camera) {
+                            const Camera& camera, const SceneOverview* overview) {
   context_->make_current();
   const int ss = supersample_;
   // The scene above the text panel; GL counts rows from the bottom.
@@ -416,6 +460,10 @@ Image SceneRenderer::render(const SceneBackdrop& backdrop, const FrameContent& f
   draw_ground_layer(backdrop, frame, from_above, ss);
   draw_robot_layer(frame);
   draw_robot_outlines(frame, ss);
+  if (overview) {
+    draw_overview(backdrop, frame, *overview, ground_shown(camera),
+                  {0, panel_height, width_, layout.scene_height}, ss);
+  }
   glFinish();
   Image image = downsample();
   if (!frame.time_text.empty()) {

@@ -8,12 +8,14 @@ namespace wmr {
 
 /// Which view the frames show.
 enum class CameraKind {
-  kTop,    // orthographic, from above, fitted to the reference path with a margin
-  kChase,  // perspective, behind and above the robot, following it
+  kTop,     // orthographic, from above, fitted to the reference path with a margin
+  kChase,   // perspective, behind and above the robot, following it
+  kFollow,  // orthographic, from above, centred on the robot at a fixed scale
 };
 constexpr auto enum_names(CameraKind) {
   return std::array{EnumName<CameraKind>{CameraKind::kTop, "top"},
-                    EnumName<CameraKind>{CameraKind::kChase, "chase"}};
+                    EnumName<CameraKind>{CameraKind::kChase, "chase"},
+                    EnumName<CameraKind>{CameraKind::kFollow, "follow"}};
 }
 
 /// The container of the video (render.video).
@@ -34,8 +36,10 @@ struct RenderParams {
   int height = 480;      // [px]
   int supersample = 2;   // each output pixel averages supersample^2 rendered samples
   CameraKind camera = CameraKind::kTop;
-  bool png = true;     // write every frame as a PNG
-  bool video = false;  // also stream the frames into a video with ffmpeg
+  double view_width = 2.5;  // [m] across the scene, for the follow camera
+  bool overview = true;     // follow: the whole path in a corner, the view marked on it
+  bool png = true;          // write every frame as a PNG
+  bool video = false;       // also stream the frames into a video with ffmpeg
   VideoFormat video_format = VideoFormat::kMp4;
   double speed = 4.0;  // simulated seconds shown per second of video
 
@@ -56,7 +60,14 @@ struct RenderParams {
                             .doc = "each pixel averages supersample^2 drawn samples",
                             .range = whole(1, 4)});
     v.field(s.camera, {.name = "camera",
-                       .doc = "top: from above, fitted to the path; chase: behind the robot"});
+                       .doc = "top: from above, fitted to the path; chase: behind the robot; "
+                              "follow: from above, centred on the robot at view_width"});
+    v.field(s.view_width, {.name = "view_width",
+                           .unit = "m",
+                           .doc = "follow: how much ground the scene shows across",
+                           .range = left_open_interval(0.0, 1000.0)});
+    v.field(s.overview, {.name = "overview",
+                         .doc = "follow: the whole path in a corner, the view marked on it"});
     v.field(s.png, {.name = "png", .doc = "write every frame as a PNG (--video alone: false)"});
     v.field(s.video, {.name = "video", .doc = "also a video of the frames, with ffmpeg"});
     v.field(s.video_format, {.name = "video_format", .doc = "mp4 (H.264) or gif (for READMEs)"});

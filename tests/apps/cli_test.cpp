@@ -304,7 +304,7 @@ TEST(CliHelp, EveryPageHasExamplesAndShowsTypesAndChoices) {
     EXPECT_NE(r.out.find("  wmr "), std::string::npos) << page.front() << r.out;
   }
   const std::string run = cli({"run", "--help"}).out;
-  EXPECT_NE(run.find("--camera top|chase"), std::string::npos) << run;
+  EXPECT_NE(run.find("--camera top|chase|follow"), std::string::npos) << run;
   EXPECT_NE(run.find("--fps NUMBER>0"), std::string::npos) << run;
   const std::string sweep = cli({"sweep", "--help"}).out;
   EXPECT_NE(sweep.find("--metric [PLANT.]METRIC"), std::string::npos) << sweep;
@@ -722,7 +722,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "point_offset_iol, kanayama; got \"mpc\""},
         BadCall{"bad_camera",
                 {"run", scenario("line"), "--out", "@out/r", "--camera", "side"},
-                "line.yaml: --set render.camera: expected one of top, chase; got \"side\""},
+                "line.yaml: --set render.camera: expected one of top, chase, follow; got \"side\""},
         BadCall{"bad_fps",
                 {"run", scenario("line"), "--out", "@out/r", "--fps", "0"},
                 "line.yaml: --set render.fps: must be positive, got 0"},

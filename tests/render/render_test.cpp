@@ -1086,3 +1086,49 @@ TEST(RenderFrames, TheAxesAreRedAndGreenAndNamed) {
 
 }  // namespace
 }  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// From above, fitted to a 5 m path, a 0.42 m robot was about 25 px long in a 640 px frame. The
+// follow camera keeps it at view_width's scale (2.5 m across: about 100 px), and the overview
+// in the top-right corner shows the whole path with the view marked on it.
+TEST(RenderFrames, TheFollowCameraKeepsTheRobotReadableWithAnOverview) {
+  ThreePlants three;
+  three.job.params.camera = FrameCamera::kFollow;
+  test::TempDir dir;
+  three.job.dir = dir.path();
+  render_frames(three.job);
+  const auto trajectory = make_trajectory(three.scenario.trajectory);
+  const PanelLayout layout =
+      panel_layout(frame_content(three.job, *trajectory, 0.0), three.scenario.render.height);
+  const Decoded image = decode(test::read_file(dir / "frame_00010.png"));  // t = 20 s
+  const int inset_left = image.width - image.width / 3 - 6;
+  const int inset_bottom = 6 + layout.scene_height / 3;
+  // The lead plant's chassis (MuJoCo's, drawn first; shifted 0.5 m from the others) outside
+  // the overview: its outline is as long as the chassis, 0.42 m of 2.5 m across 640 px.
+  const Eigen::Vector3i mujoco = to_bytes(scene_colour::of_plant("mujoco"));
+  int left = image.width, right = -1;
+  for (int y = inset_bottom + 1; y < layout.scene_height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!near_colour(image.at(x, y), mujoco, 20)) continue;
+      left = std::min(left, x);
+      right = std::max(right, x);
+    }
+  }
+  EXPECT_GT(right - left, 0.8 * 0.42 / 2.5 * image.width);
+  // The overview: the reference's red and the mark of the view, dark, inside its border.
+  int red = 0, dark = 0;
+  for (int y = 7; y < inset_bottom - 1; ++y) {
+    for (int x = inset_left + 1; x < image.width - 7; ++x) {
+      const Eigen::Vector3i c = image.at(x, y);
+      red += c.x() > 150 && c.y() < 90 && c.z() < 90;
+      dark += near_colour(c, to_bytes(scene_colour::kText), 40);
+    }
+  }
+  EXPECT_GT(red, 20);
+  EXPECT_GT(dark, 40);
+}
+
+}  // namespace
+}  // namespace wmr

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -146,8 +147,18 @@ TemplateValues dynamics_values(const ReportContext& ctx) {
     tables << sweep_table(ctx, sweep, data_file);
     // A tick at each value swept, on a log axis (the values span a decade): the automatic
     // ticks every 0.1 ran together in a panel a third of the figure wide.
+    // A value closer than a factor kLabelRatio to the last labelled one is a tick without a
+    // label, so that labels never touch (0.35 beside 0.5).
+    constexpr double kLabelRatio = 1.6;
     std::string tics;
-    for (const std::string& value : sweep.values) tics += (tics.empty() ? "" : ", ") + value;
+    double labelled = 0.0;
+    for (const std::string& value : sweep.values) {
+      double at = 0.0;
+      std::from_chars(value.data(), value.data() + value.size(), at);
+      const bool shown = labelled == 0.0 || at >= kLabelRatio * labelled;
+      if (shown) labelled = at;
+      tics += (tics.empty() ? "" : ", ") + (shown ? "'" + value + "' " : "'' ") + value;
+    }
     gp << "set logscale x\nset xtics (" << tics << ")\nset xlabel '" << sweep.label
        << "' noenhanced\nplot '" << data_file
        << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2' title 'Bullet', '' "

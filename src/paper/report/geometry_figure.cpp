@@ -80,9 +80,9 @@ void draw_geometry_figure(const ReportContext& ctx) {
      << label("e_{l} = d - ρ", beside(along(robot, bearing, (distance - kRho) / 2), 0.22),
               "#d73027");
   gp << arrow(beside(robot, -0.2), beside(carrot, -0.2), "#000000", "heads")
-     << label("d", beside(along(robot, bearing, distance / 2), -0.3), "#000000");
+     << label("d", beside(along(robot, bearing, 0.7 * distance), -0.32), "#000000");
   gp << arrow(robot, carrot, "#999999", "nohead", 2)
-     << label("ρ", beside(along(carrot, carrot_to_robot, kRho / 2), 0.1), "#666666");
+     << label("ρ", beside(along(carrot, carrot_to_robot, 0.6 * kRho), -0.1), "#666666");
   constexpr double kThetaArc = 0.45;  // [m], the radii of the two angles' arcs
   constexpr double kHitchArc = 0.25;
   gp << arc(robot, kThetaArc, kRobotHeading, bearing, "#1a9850")
@@ -91,7 +91,7 @@ void draw_geometry_figure(const ReportContext& ctx) {
      << label("carrot velocity", along(carrot, kCarrotDirection - 0.18, 0.95), "#e08214");
   gp << arrow(carrot, along(carrot, behind, 0.7), "#e08214", "nohead", 3);
   gp << arc(carrot, kHitchArc, behind, carrot_to_robot, "#9a4dcc")
-     << label("hitch φ", along(carrot, (behind + carrot_to_robot) / 2, kHitchArc + 0.17),
+     << label("hitch φ", along(carrot, (behind + carrot_to_robot) / 2, kHitchArc + 0.36),
               "#9a4dcc");
   gp << label("R", {robot.x - 0.12, robot.y - 0.1}, "#000000")
      << label("carrot r(t)", {carrot.x + 0.2, carrot.y + 0.13}, "#000000");
