@@ -61,7 +61,10 @@ PlotFormats plot_formats_of(const Scenario& scenario) {
   return {.png = scenario.plots.png,
           .pdf = scenario.plots.pdf,
           .svg = scenario.plots.svg,
-          .page_width = scenario.plots.print_width == PrintWidth::kPage};
+          .page_width = scenario.plots.print_width == PrintWidth::kPage,
+          .log_colours = scenario.plots.log_colours == LogColours::kAuto
+                             ? std::nullopt
+                             : std::optional<bool>(scenario.plots.log_colours == LogColours::kOn)};
 }
 
 RunOutputs::RunOutputs(const fs::path& dir, const StopToken& stop)

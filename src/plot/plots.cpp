@@ -778,7 +778,8 @@ PlotScript metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
      << "]\nset yrange [-0.5:" << static_cast<double>(rows.values.size()) - 0.5 << "]\n";
   // Values over more than a decade (one outlier among small ones) on a log colour scale, so
   // that the rest do not all take one colour.
-  const bool log_colours = std::isfinite(lo) && lo > 0.0 && hi > kLogColourSpan * lo;
+  const bool log_colours =
+      std::isfinite(lo) && lo > 0.0 && formats.log_colours.value_or(hi > kLogColourSpan * lo);
   if (std::isfinite(lo)) {
     gp << "set cbrange [" << format_number(lo) << ":" << format_number(hi > lo ? hi : lo + 1e-9)
        << "]\n";

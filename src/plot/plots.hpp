@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,9 @@ struct PlotFormats {
   bool pdf = false;
   bool svg = false;
   bool page_width = false;  // PDF and SVG kPageWidthCm wide instead of kColumnWidthCm
+  // Heat maps' colours by the values' logarithm: where they span more than a decade when
+  // unset, else as set (never for a value that is not positive).
+  std::optional<bool> log_colours;
 };
 inline constexpr double kColumnWidthCm = 8.5;  // one column of a two-column paper
 inline constexpr double kPageWidthCm = 17.5;   // across such a page

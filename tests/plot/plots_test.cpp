@@ -374,3 +374,41 @@ TEST(MetricLabel, SaysTheMetricInWordsWithSymbolsAndEscapesANameItDoesNotKnow) {
 
 }  // namespace
 }  // namespace wmr
+
+namespace wmr {
+namespace {
+
+// One 400 mm outlier among values near 3 mm gave every other cell one colour: a span of more
+// than a decade goes to a log colour scale by itself, and plots.log_colours sets it either way.
+TEST(MetricPlots, AHeatMapTakesLogColoursWhereItsValuesSpanADecadeOrWhenAsked) {
+  if (!find_program("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  MetricGrid grid;
+  grid.metric = "rms_cross_track_settled";
+  grid.unit = "mm";
+  grid.axes = {{"k_theta", {"-1", "-5"}}, {"k_l", {"a", "b"}}};
+  grid.plants = {"kinematic"};
+  const auto script_for = [&](std::vector<double> values, std::optional<bool> log_colours) {
+    grid.values = {std::move(values)};
+    test::TempDir dir;
+    PlotFormats formats;
+    formats.log_colours = log_colours;
+    EXPECT_EQ(write_metric_plots(dir.path(), "mixed", grid, {}, formats), "");
+    EXPECT_EQ(figure_file_problem(dir / "heatmap_kinematic.png"), "");
+    return test::read_file(dir / "metric_plots.gp");
+  };
+  const std::string logged = "set logscale cb";
+  EXPECT_NE(script_for({3.1, 3.4, 2.9, 400.0}, std::nullopt).find(logged), std::string::npos);
+  EXPECT_EQ(script_for({3.1, 3.4, 2.9, 4.0}, std::nullopt).find(logged), std::string::npos);
+  EXPECT_NE(script_for({3.1, 3.4, 2.9, 4.0}, true).find(logged), std::string::npos);
+  EXPECT_EQ(script_for({3.1, 3.4, 2.9, 400.0}, false).find(logged), std::string::npos);
+  // Never for a value that is not positive, which has no logarithm.
+  EXPECT_EQ(script_for({0.0, 3.4, 2.9, 400.0}, true).find(logged), std::string::npos);
+  // Each cell's value is written in it, and the smallest is boxed.
+  const std::string script = script_for({3.1, 3.4, 2.9, 400.0}, std::nullopt);
+  EXPECT_NE(script.find("with labels tc rgb variable"), std::string::npos);
+  EXPECT_NE(script.find("set object rectangle from -0.5,0.5 to 0.5,1.5"), std::string::npos)
+      << script;
+}
+
+}  // namespace
+}  // namespace wmr
