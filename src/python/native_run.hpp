@@ -58,11 +58,13 @@ inline constexpr std::chrono::milliseconds kSignalPoll{20};
 /// Runs `work` on a worker thread with the GIL released, while this thread looks for Ctrl-C
 /// every kSignalPoll (InterruptWatch: on any Python thread): on one, the work's stop token
 /// fires, the worker unwinds, and KeyboardInterrupt propagates.
+/// The same with the stop of `source`, which other work may share (an output folder staged
+/// with its token stops at the same Ctrl-C).
 template <class Result>
-Result watched(InterruptWatch& watch, const std::function<Result(const StopToken&)>& work) {
+Result watched_on(InterruptWatch& watch, StopSource& source,
+                  const std::function<Result(const StopToken&)>& work) {
   // A Ctrl-C already counted (since a sweep's start), or the interpreter exiting: no work.
   if (watch.raise_if_any()) throw pybind11::error_already_set();
-  StopSource source;
   std::optional<Result> result;
   std::exception_ptr error;
   std::mutex mutex;
@@ -107,6 +109,12 @@ Result watched(InterruptWatch& watch, const std::function<Result(const StopToken
   worker.join();
   if (error) std::rethrow_exception(error);
   return std::move(*result);
+}
+
+template <class Result>
+Result watched(InterruptWatch& watch, const std::function<Result(const StopToken&)>& work) {
+  StopSource source;
+  return watched_on<Result>(watch, source, work);
 }
 
 /// What the runs of a Python controller need: the check that `controller` can be one (a

@@ -102,7 +102,8 @@ void bind_path_point(py::module_& m) {
           "y", [](const NearestPathPoint& p) { return p.position.y(); }, "[m]")
       .def_readonly("distance", &NearestPathPoint::distance, "[m], from the point asked about")
       .def_readonly("cross_track", &NearestPathPoint::cross_track,
-                    "[m], signed: positive when the point asked about is left of the path")
+                    "[m], signed: positive when the point asked about is left of the path (the "
+                    "distance, with no side, where the path stands still)")
       .def_readonly("s", &NearestPathPoint::arc_length, "[m], the path's length up to here")
       .def_readonly("heading", &NearestPathPoint::heading,
                     "[rad], of the path's direction of travel (NaN where it stands)")

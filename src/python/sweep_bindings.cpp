@@ -77,8 +77,9 @@ struct FinishedRun {
 struct SweepBoard {
   std::mutex mutex;
   std::condition_variable changed;
-  std::vector<bool> validated;             // by point index
-  std::deque<FinishedRun> finished;        // runs not yet taken by the GIL's thread
+  std::vector<bool> validated;       // by point index
+  std::vector<bool> valid;           // by point index: validated and accepted, so that it may run
+  std::deque<FinishedRun> finished;  // runs not yet taken by the GIL's thread
   std::vector<std::exception_ptr> errors;  // by task: a value's validation, then its run
   bool over = false;                       // every worker has stopped
 };
@@ -87,87 +88,122 @@ struct SweepBoard {
 // runs, so that a thread with no value left to validate starts a run while the others still
 // validate theirs. A refused value stops the runs (those in progress stop at once), and the
 // sweep reports the first refused value by index, as one validated after another would.
-void sweep_tasks(std::vector<SweepPoint>& points, const SweepOptions& options,
-                 const ScenarioSource& source, const std::vector<Override>& overrides,
-                 SweepFolder* folder, std::vector<SweepRunSummary>& summaries,
-                 const StopToken& interrupt, StopSource& cancel, SweepBoard& board) {
-  const std::size_t n = points.size();
-  const ScenarioLoader load = loader_of(source);
-  const StopToken runs = cancel.token();
-  std::atomic<std::size_t> first_refused{n};
-  const auto body = [&](std::size_t task) {
-    if (task < n) {
-      // Marked validated on every way out, for the run that waits for it.
-      struct MarkValidated {
-        SweepBoard& board;
-        std::size_t index;
-        MarkValidated(SweepBoard& b, std::size_t i) : board(b), index(i) {}
-        MarkValidated(const MarkValidated&) = delete;
-        MarkValidated& operator=(const MarkValidated&) = delete;
-        ~MarkValidated() {
-          const std::lock_guard lock(board.mutex);
-          board.validated[index] = true;
-          board.changed.notify_all();
+class SweepTasks {
+ public:
+  SweepTasks(std::vector<SweepPoint>& points, const SweepOptions& options,
+             const ScenarioSource& source, const std::vector<Override>& overrides,
+             SweepFolder* folder, std::vector<SweepRunSummary>& summaries,
+             const StopToken& interrupt, StopSource& cancel, SweepBoard& board)
+      : points_(points),
+        options_(options),
+        load_(loader_of(source)),
+        overrides_(overrides),
+        folder_(folder),
+        summaries_(summaries),
+        interrupt_(interrupt),
+        cancel_(cancel),
+        runs_(cancel.token()),
+        board_(board),
+        first_refused_(points.size()) {}
+
+  void run_all() {
+    const std::size_t n = points_.size();
+    try {
+      parallel_for(2 * n, options_.jobs, [&](std::size_t task) {
+        try {
+          if (task < n) {
+            validate(task);
+          } else {
+            run(task - n);
+          }
+        } catch (const Interrupted&) {
+          throw;
+        } catch (...) {
+          {
+            const std::lock_guard lock(board_.mutex);
+            board_.errors[task] = std::current_exception();
+          }
+          cancel_.request(SIGINT);
         }
-      } mark{board, task};
-      // Past a refused value no other can be the first refused.
-      if (task > first_refused.load()) return;
-      interrupt.throw_if_stopped();
-      try {
-        validate_sweep_point(load, overrides, options, points[task], interrupt);
-      } catch (const Interrupted&) {
-        throw;
-      } catch (...) {
-        {
-          const std::lock_guard lock(board.mutex);
-          board.errors[task] = std::current_exception();
-        }
-        for (std::size_t seen = first_refused.load();
-             task < seen && !first_refused.compare_exchange_weak(seen, task);) {
-        }
-        cancel.request(SIGINT);
-      }
-      return;
+      });
+    } catch (...) {
+      const std::lock_guard lock(board_.mutex);
+      board_.errors.back() = std::current_exception();
     }
-    const std::size_t i = task - n;
+    const std::lock_guard lock(board_.mutex);
+    board_.over = true;
+    board_.changed.notify_all();
+  }
+
+ private:
+  void validate(std::size_t index) {
+    // Marked validated on every way out, for the run that waits for it.
+    struct MarkValidated {
+      SweepBoard& board;
+      std::size_t index;
+      MarkValidated(SweepBoard& b, std::size_t i) : board(b), index(i) {}
+      MarkValidated(const MarkValidated&) = delete;
+      MarkValidated& operator=(const MarkValidated&) = delete;
+      ~MarkValidated() {
+        const std::lock_guard lock(board.mutex);
+        board.validated[index] = true;
+        board.changed.notify_all();
+      }
+    } mark{board_, index};
+    // Past a refused value no other can be the first refused.
+    if (index > first_refused_.load()) return;
+    interrupt_.throw_if_stopped();
+    try {
+      validate_sweep_point(load_, overrides_, options_, points_[index], interrupt_);
+      const std::lock_guard lock(board_.mutex);
+      board_.valid[index] = true;
+    } catch (const Interrupted&) {
+      throw;
+    } catch (...) {
+      {
+        const std::lock_guard lock(board_.mutex);
+        board_.errors[index] = std::current_exception();
+      }
+      for (std::size_t seen = first_refused_.load();
+           index < seen && !first_refused_.compare_exchange_weak(seen, index);) {
+      }
+      cancel_.request(SIGINT);
+    }
+  }
+
+  void run(std::size_t index) {
     {
       // Its validation was taken before any run: it is done or under way on another thread.
-      std::unique_lock lock(board.mutex);
-      board.changed.wait(lock, [&] { return board.validated[i]; });
+      std::unique_lock lock(board_.mutex);
+      board_.changed.wait(lock, [&] { return board_.validated[index]; });
+      // Refused, or skipped past a refused value: never run, whatever the stop says yet.
+      if (!board_.valid[index]) return;
     }
-    runs.throw_if_stopped();
-    ScenarioRun run = run_scenario(points[i].scenario, options.plants, false, runs);
-    if (folder != nullptr) {
-      write_sweep_run(folder->path(), points[i], run, runs);
-      summaries[i] = summarise_sweep_run(run);
+    runs_.throw_if_stopped();
+    const SweepPoint& point = points_[index];
+    ScenarioRun run = run_scenario(point.scenario, options_.plants, false, runs_);
+    if (folder_ != nullptr) {
+      write_sweep_run(folder_->path(), point, run, runs_);
+      summaries_[index] = summarise_sweep_run(run);
     }
-    RunTables tables = run_tables(points[i].scenario, run);
-    const std::lock_guard lock(board.mutex);
-    board.finished.push_back({i, std::move(tables)});
-    board.changed.notify_all();
-  };
-  try {
-    parallel_for(2 * n, options.jobs, [&](std::size_t task) {
-      try {
-        body(task);
-      } catch (const Interrupted&) {
-        throw;
-      } catch (...) {
-        {
-          const std::lock_guard lock(board.mutex);
-          board.errors[task] = std::current_exception();
-        }
-        cancel.request(SIGINT);
-      }
-    });
-  } catch (...) {
-    const std::lock_guard lock(board.mutex);
-    board.errors.back() = std::current_exception();
+    RunTables tables = run_tables(point.scenario, run);
+    const std::lock_guard lock(board_.mutex);
+    board_.finished.push_back({index, std::move(tables)});
+    board_.changed.notify_all();
   }
-  const std::lock_guard lock(board.mutex);
-  board.over = true;
-  board.changed.notify_all();
-}
+
+  std::vector<SweepPoint>& points_;
+  const SweepOptions& options_;
+  const ScenarioLoader load_;
+  const std::vector<Override>& overrides_;
+  SweepFolder* folder_;
+  std::vector<SweepRunSummary>& summaries_;
+  const StopToken interrupt_;
+  StopSource& cancel_;
+  const StopToken runs_;
+  SweepBoard& board_;
+  std::atomic<std::size_t> first_refused_;
+};
 
 // wmr.sweep without a Python controller: every run on native threads, the GIL released but
 // for turning each finished run into numpy arrays on this thread while the others go on.
@@ -189,10 +225,12 @@ py::list sweep(const LoadedScenario& loaded, const std::string& param,
   std::vector<SweepRunSummary> summaries(n);
   SweepBoard board;
   board.validated.assign(n, false);
+  board.valid.assign(n, false);
   board.errors.resize(2 * n + 1);
   std::thread pool([&] {
-    sweep_tasks(points, options, loaded.source, loaded.scenario->overrides,
-                folder ? &*folder : nullptr, summaries, interrupt.token(), cancel, board);
+    SweepTasks(points, options, loaded.source, loaded.scenario->overrides,
+               folder ? &*folder : nullptr, summaries, interrupt.token(), cancel, board)
+        .run_all();
   });
   // The pool is stopped and joined on every way out, as watched() does for one run.
   struct StopAndJoin {
@@ -230,10 +268,11 @@ py::list sweep(const LoadedScenario& loaded, const std::string& param,
     if (error) std::rethrow_exception(error);
   }
   if (folder) {
-    std::string problem;
-    without_gil(
-        [&] { problem = folder->finish(points, summaries, options, plots, interrupt.token()); });
-    warn_if(problem);
+    // Watched as the runs were: a Ctrl-C while sweep.csv and the plots are written, or before
+    // the commit's swap, stops it (the folder's stop is `interrupt`'s) and commits nothing.
+    warn_if(watched_on<std::string>(watch, interrupt, [&](const StopToken& stop) {
+      return folder->finish(points, summaries, options, plots, stop);
+    }));
   }
   py::list out_list;
   for (std::size_t i = 0; i < n; ++i) {
@@ -308,12 +347,14 @@ class SweepPlan {
       shown_file_ = source_.file;
       source_.file = fs::absolute(source_.file);
     }
+    // And the folder that a scenario given as text resolves its paths from, likewise.
+    if (!source_.base_dir.empty()) source_.base_dir = fs::absolute(source_.base_dir);
     const ActiveCall active;
     InterruptWatch watch;
     points_ = watched<std::vector<SweepPoint>>(watch, [&](const StopToken& stop) {
       return prepare_sweep(loader_of(loaded.source), loaded.scenario->overrides, options_, stop);
     });
-    if (out) folder_.emplace(fs::path(*out), *loaded.scenario, points_, StopToken{});
+    if (out) folder_.emplace(fs::path(*out), *loaded.scenario, points_, interrupt_.token());
   }
 
   // One picklable task per value: what sweep_task needs to make its run where it runs.
@@ -359,13 +400,18 @@ class SweepPlan {
     std::vector<SweepRunSummary> parsed;
     parsed.reserve(summaries.size());
     for (const std::string& text : summaries) parsed.push_back(summary_of(text));
-    std::string problem;
-    without_gil([&] { problem = folder_->finish(points_, parsed, options_, plots, {}); });
+    const ActiveCall active;
+    InterruptWatch watch;
+    const std::string problem =
+        watched_on<std::string>(watch, interrupt_, [&](const StopToken& stop) {
+          return folder_->finish(points_, parsed, options_, plots, stop);
+        });
     folder_.reset();
     return problem;
   }
 
  private:
+  StopSource interrupt_;  // the output folder's stop: a Ctrl-C while it is finished
   ScenarioSource source_;
   fs::path shown_file_;  // the scenario file as it was given
   std::vector<std::string> plant_words_;

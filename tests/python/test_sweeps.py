@@ -154,3 +154,26 @@ def test_a_failed_task_raises_and_leaves_no_folder_behind(tmp_path):
         wmr.sweep(wmr.load("scenarios/mixed.yaml", set=SHORT), "controller.k_theta", VALUES,
                   plants="kinematic", out=tmp_path / "sweep", executor=pool)
     assert os.listdir(tmp_path) == []
+
+
+class _CancelsItsThirdTask(concurrent.futures.ThreadPoolExecutor):
+    """An executor that cancels a task itself, as one shut down elsewhere would."""
+
+    submitted = 0
+
+    def submit(self, fn, /, *args, **kwargs):
+        self.submitted += 1
+        if self.submitted == 3:
+            cancelled = concurrent.futures.Future()
+            cancelled.cancel()
+            cancelled.set_running_or_notify_cancel()  # as an executor's worker does
+            return cancelled
+        return super().submit(fn, *args, **kwargs)
+
+
+def test_a_task_cancelled_in_the_executor_is_an_error_that_names_its_value(tmp_path):
+    with _CancelsItsThirdTask(max_workers=2) as pool, \
+            pytest.raises(concurrent.futures.CancelledError, match="k_theta = -35"):
+        wmr.sweep(wmr.load("scenarios/mixed.yaml", set=SHORT), "controller.k_theta", VALUES,
+                  plants="kinematic", out=tmp_path / "sweep", executor=pool)
+    assert os.listdir(tmp_path) == []

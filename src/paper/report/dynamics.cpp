@@ -157,7 +157,10 @@ TemplateValues dynamics_values(const ReportContext& ctx) {
       std::from_chars(value.data(), value.data() + value.size(), at);
       const bool shown = labelled == 0.0 || at >= kLabelRatio * labelled;
       if (shown) labelled = at;
-      tics += (tics.empty() ? "" : ", ") + (shown ? "'" + value + "' " : "'' ") + value;
+      if (!tics.empty()) tics += ", ";
+      tics += '\'';
+      if (shown) tics += value;
+      tics.append("' ").append(value);
     }
     gp << "set logscale x\nset xtics (" << tics << ")\nset xlabel '" << sweep.label
        << "' noenhanced\nplot '" << data_file

@@ -346,11 +346,16 @@ def _sweep_on(executor, scenario, param, texts, words, threads, controller, inpu
     """The runs of a sweep as tasks of `executor`; (value, Result) per value, in order."""
     plan = _wmr.SweepPlan(scenario._native, param, texts, words, threads, folder)
     points = plan.points()
-    futures = [executor.submit(_sweep_task, task, controller, inputs) for task in plan.tasks()]
-    index = {future: i for i, future in enumerate(futures)}
-    made = [None] * len(futures)
+    tasks = plan.tasks()
+    futures = []
+    made = [None] * len(tasks)
     errors = {}
     try:
+        # Submitted inside the guard: a Ctrl-C or a refused submit (Dask pickles there) part
+        # of the way cancels what went out before.
+        for task in tasks:
+            futures.append(executor.submit(_sweep_task, task, controller, inputs))
+        index = {future: i for i, future in enumerate(futures)}
         for future in concurrent.futures.as_completed(futures):
             if future.cancelled():
                 continue
@@ -364,6 +369,11 @@ def _sweep_on(executor, scenario, param, texts, words, threads, controller, inpu
     except BaseException:
         _abandon(plan, futures)
         raise
+    if not errors and any(run is None for run in made):
+        # Cancelled by someone else (the executor shut down): no run of that value to give.
+        lost = next(i for i, run in enumerate(made) if run is None)
+        errors[lost] = concurrent.futures.CancelledError(
+            f"the run of {param} = {points[lost][0]} was cancelled in the executor")
     if errors:
         _abandon(plan, futures)
         raise errors[min(errors)]
