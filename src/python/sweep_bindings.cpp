@@ -402,10 +402,9 @@ class SweepPlan {
     for (const std::string& text : summaries) parsed.push_back(summary_of(text));
     const ActiveCall active;
     InterruptWatch watch;
-    const std::string problem =
-        watched_on<std::string>(watch, interrupt_, [&](const StopToken& stop) {
-          return folder_->finish(points_, parsed, options_, plots, stop);
-        });
+    std::string problem = watched_on<std::string>(watch, interrupt_, [&](const StopToken& stop) {
+      return folder_->finish(points_, parsed, options_, plots, stop);
+    });
     folder_.reset();
     return problem;
   }
