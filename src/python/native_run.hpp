@@ -52,6 +52,24 @@ using OverrideTriples = std::vector<std::tuple<std::string, std::string, std::st
 std::vector<Override> overrides_of(const OverrideTriples& triples);
 OverrideTriples triples_of(const std::vector<Override>& overrides);
 
+/// Stops and joins `thread` on every way out of a scope, the forced unwind of a thread that the
+/// shutting-down interpreter ends included: a joinable std::thread destroyed would abort.
+class StopAndJoin {
+ public:
+  StopAndJoin(StopSource& source, std::thread& thread) : source_(source), thread_(thread) {}
+  StopAndJoin(const StopAndJoin&) = delete;
+  StopAndJoin& operator=(const StopAndJoin&) = delete;
+  ~StopAndJoin() {
+    if (!thread_.joinable()) return;
+    source_.request(SIGINT);
+    thread_.join();
+  }
+
+ private:
+  StopSource& source_;
+  std::thread& thread_;
+};
+
 /// How often the thread that waits for a run looks for Ctrl-C. A finished run is noticed at once.
 inline constexpr std::chrono::milliseconds kSignalPoll{20};
 
@@ -80,20 +98,7 @@ Result watched_on(InterruptWatch& watch, StopSource& source,
     done = true;
     finished.notify_all();
   });
-  // The worker is stopped and joined on every way out, the forced unwind of a thread that the
-  // shutting-down interpreter ends included: a joinable std::thread destroyed would abort.
-  struct StopAndJoin {
-    StopSource& source;
-    std::thread& worker;
-    StopAndJoin(StopSource& s, std::thread& w) : source(s), worker(w) {}
-    StopAndJoin(const StopAndJoin&) = delete;
-    StopAndJoin& operator=(const StopAndJoin&) = delete;
-    ~StopAndJoin() {
-      if (!worker.joinable()) return;
-      source.request(SIGINT);
-      worker.join();
-    }
-  } stop_and_join{source, worker};
+  const StopAndJoin stop_and_join{source, worker};
   for (;;) {
     const bool over = without_gil([&] {
       std::unique_lock lock(mutex);

@@ -233,18 +233,7 @@ py::list sweep(const LoadedScenario& loaded, const std::string& param,
         .run_all();
   });
   // The pool is stopped and joined on every way out, as watched() does for one run.
-  struct StopAndJoin {
-    StopSource& source;
-    std::thread& thread;
-    StopAndJoin(StopSource& s, std::thread& t) : source(s), thread(t) {}
-    StopAndJoin(const StopAndJoin&) = delete;
-    StopAndJoin& operator=(const StopAndJoin&) = delete;
-    ~StopAndJoin() {
-      if (!thread.joinable()) return;
-      source.request(SIGINT);
-      thread.join();
-    }
-  } stop_and_join{interrupt, pool};
+  const StopAndJoin stop_and_join{interrupt, pool};
 
   std::vector<py::object> dicts(n);
   for (bool over = false; !over;) {

@@ -464,6 +464,13 @@ struct ThreePlants {
     job.params = frame_settings(scenario.render);
     job.plants = {{&mujoco, false}, {&bullet, false}, {&run.plants[0].log, true}};
   }
+  // Renders the job's frames into `dir`; the layout its frames share.
+  PanelLayout render_into(const fs::path& dir) {
+    job.dir = dir;
+    render_frames(job);
+    const auto trajectory = make_trajectory(scenario.trajectory);
+    return panel_layout(frame_content(job, *trajectory, 0.0), scenario.render.height);
+  }
   static RunLog shifted(const RunLog& log, const std::string& name, double dy) {
     RunLog copy = log;
     copy.plant = name;
@@ -538,11 +545,7 @@ ColourBox colour_box(const Decoded& image, const Eigen::Vector3f& colour, int to
 TEST(RenderFrames, TheTopCameraFramesEveryPathAboveThePanel) {
   ThreePlants three;
   test::TempDir dir;
-  three.job.dir = dir.path();
-  render_frames(three.job);
-  const auto trajectory = make_trajectory(three.scenario.trajectory);
-  const PanelLayout layout =
-      panel_layout(frame_content(three.job, *trajectory, 0.0), three.scenario.render.height);
+  const PanelLayout layout = three.render_into(dir.path());
   ASSERT_LT(layout.scene_height, three.scenario.render.height);
   // 40 s at 0.5 frames per second: frames 0 to 20.
   for (const char* name : {"frame_00000.png", "frame_00020.png"}) {
@@ -1097,11 +1100,7 @@ TEST(RenderFrames, TheFollowCameraKeepsTheRobotReadableWithAnOverview) {
   ThreePlants three;
   three.job.params.camera = FrameCamera::kFollow;
   test::TempDir dir;
-  three.job.dir = dir.path();
-  render_frames(three.job);
-  const auto trajectory = make_trajectory(three.scenario.trajectory);
-  const PanelLayout layout =
-      panel_layout(frame_content(three.job, *trajectory, 0.0), three.scenario.render.height);
+  const PanelLayout layout = three.render_into(dir.path());
   const Decoded image = decode(test::read_file(dir / "frame_00010.png"));  // t = 20 s
   const int inset_left = image.width - image.width / 3 - 6;
   const int inset_bottom = 6 + layout.scene_height / 3;
