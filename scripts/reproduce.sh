@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/configure.sh release
 cmake --build --preset release
-build/release/src/wmr_reproduce "$(pwd)"
+build/release/src/wmr_reproduce "$(pwd)" "$@"

@@ -109,7 +109,7 @@ target_link_libraries(wmr_core PUBLIC Eigen3::Eigen ${wmr_yaml_cpp} Threads::Thr
 wmr_plant_set_targets(${CMAKE_CURRENT_BINARY_DIR}/generated ${PROJECT_BINARY_DIR}/lib/wmr)
 
 # Plots through gnuplot (an external program; no GL).
-add_library(wmr_plot STATIC plot/plots.cpp plot/gnuplot.cpp)
+add_library(wmr_plot STATIC plot/plots.cpp plot/figure_script.cpp plot/gnuplot.cpp)
 target_link_libraries(wmr_plot PUBLIC wmr_core PRIVATE wmr_warnings)
 
 # Off-screen frames and videos: the only code that includes OSMesa, GL, FreeType and
@@ -181,6 +181,10 @@ add_library(wmr_paper STATIC paper/sampled_data.cpp paper/delayed_loop.cpp paper
                              paper/attraction.cpp paper/tuning.cpp paper/template_text.cpp)
 target_link_libraries(wmr_paper PUBLIC wmr_experiment PRIVATE wmr_warnings)
 
+# How the report draws its figures, in each format asked for (tested on their own).
+add_library(wmr_report_figures STATIC paper/report/figures.cpp paper/report/geometry_figure.cpp)
+target_link_libraries(wmr_report_figures PUBLIC wmr_paper wmr_plot PRIVATE wmr_warnings)
+
 # Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
 # scripts/reproduce.sh); it needs both physics plants. Its reports are src/paper/report/.
 if(WMR_BUILD_REPRODUCE AND WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
@@ -188,8 +192,6 @@ if(WMR_BUILD_REPRODUCE AND WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     apps/reproduce/main.cpp
     paper/report/runs.cpp
     paper/report/tables.cpp
-    paper/report/figures.cpp
-    paper/report/geometry_figure.cpp
     paper/report/stability.cpp
     paper/report/attraction.cpp
     paper/report/paper_form.cpp
@@ -200,7 +202,7 @@ if(WMR_BUILD_REPRODUCE AND WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     paper/report/internal_dynamics.cpp
     paper/report/dynamics.cpp
     paper/report/comparison.cpp)
-  target_link_libraries(wmr_reproduce PRIVATE wmr_paper wmr_plot wmr_cli wmr_warnings)
+  target_link_libraries(wmr_reproduce PRIVATE wmr_report_figures wmr_cli wmr_warnings)
 endif()
 
 # cmake --install: the program, its plugins, models and scenarios, and the kinematic core as a

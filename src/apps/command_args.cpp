@@ -44,7 +44,7 @@ std::vector<std::pair<std::string, bool>> plot_formats_of(const std::string& lis
     if (known == formats.end()) {
       throw InputError("--plots: \"" + shown(item) +
                        "\" is not a format; give png, pdf or svg, "
-                       "comma-separated (--no-plots draws none)");
+                       "comma-separated");
     }
     if (known->second) throw InputError("--plots: " + item + " is given twice");
     known->second = true;

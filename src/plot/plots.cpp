@@ -4,19 +4,12 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdint>
-#include <fstream>
 #include <initializer_list>
-#include <iterator>
-#include <optional>
 #include <sstream>
 #include <string_view>
 #include <utility>
 
-#include "core/bytes.hpp"
-#include "core/error.hpp"
 #include "core/format.hpp"
-#include "core/process.hpp"
 #include "core/text.hpp"
 #include "output/log_csv.hpp"
 #include "output/output_dir.hpp"
@@ -71,135 +64,6 @@ std::string header(int width, int height) {
 // the terminals are enhanced, for the symbols of the labels, and would read `_`, `^`, `@`,
 // `&`, `~` and braces in it as markup.
 std::string literal(std::string_view text) { return gnuplot_quote(text) + " noenhanced"; }
-
-// The formats' names, in the order they are drawn.
-std::vector<std::string> format_names(const PlotFormats& formats) {
-  std::vector<std::string> names;
-  if (formats.png) names.emplace_back("png");
-  if (formats.pdf) names.emplace_back("pdf");
-  if (formats.svg) names.emplace_back("svg");
-  return names;
-}
-
-// A gnuplot script being written and the figures it draws. Each figure is named once, by
-// output(), without its extension: its `set output` line, drawn once per format, and its place
-// in the list that is read back after gnuplot ran, so that the two cannot disagree.
-class PlotScript {
- public:
-  explicit PlotScript(const PlotFormats& formats) : formats_(formats) {}
-  template <typename T>
-  PlotScript& operator<<(const T& piece) {
-    text_ << piece;
-    return *this;
-  }
-  void output(const std::string& figure) {
-    figures_.push_back(figure);
-    text_ << "set output " << gnuplot_quote(figure + ".") << ".figure_format\n";
-  }
-  // The whole script: the figures drawn once in each format (one edit of `formats` draws
-  // others), user text left as written (noenhanced) and symbols in the labels (enhanced).
-  std::string text() const {
-    std::string formats;
-    for (const std::string& name : format_names(formats_)) {
-      formats += (formats.empty() ? "" : " ") + name;
-    }
-    const double width_cm = formats_.page_width ? kPageWidthCm : kColumnWidthCm;
-    std::ostringstream gp;
-    gp << "# Every figure is drawn once in each of `formats`: png for the screen at the sizes\n"
-          "# in pixels given below; pdf and svg for print, print_width_cm wide, in the same\n"
-          "# proportions.\n"
-       << "formats = " << gnuplot_quote(formats) << "\n"
-       << "print_width_cm = " << format_number(width_cm) << "\n"
-       << "print_font = " << (formats_.page_width ? 9 : 7) << "\n"
-       << "print_height_cm(w, h) = print_width_cm * h / w\n"
-       << "svg_px(cm) = int(cm / 2.54 * 96 + 0.5)\n"
-       << "terminal(w, h) = figure_format eq 'png' ? sprintf(\"set terminal pngcairo enhanced "
-          "size %d,%d font 'Sans,10'\", w, h) : figure_format eq 'pdf' ? sprintf(\"set terminal "
-          "pdfcairo enhanced size %.3fcm,%.3fcm font 'Sans,%d'\", print_width_cm, "
-          "print_height_cm(w, h), print_font) : sprintf(\"set terminal svg enhanced size %d,%d "
-          "dynamic font 'Sans,%d' background '#ffffff'\", svg_px(print_width_cm), "
-          "svg_px(print_height_cm(w, h)), print_font)\n"
-       << "do for [figure_format in formats] {\n"
-       << text_.str() << "set output\n}\n";
-    return gp.str();
-  }
-  // Every file the script draws: each figure in each format.
-  std::vector<std::string> files() const {
-    std::vector<std::string> out;
-    for (const std::string& name : format_names(formats_)) {
-      for (const std::string& figure : figures_) {
-        std::string file = figure;
-        file.append(".").append(name);
-        out.push_back(std::move(file));
-      }
-    }
-    return out;
-  }
-
- private:
-  PlotFormats formats_;
-  std::ostringstream text_;
-  std::vector<std::string> figures_;
-};
-
-// Removes those of `figures` in `dir` that are not whole; returns the first, with why.
-std::optional<std::pair<std::string, std::string>> remove_broken_figures(
-    const std::filesystem::path& dir, const std::vector<std::string>& figures) {
-  std::optional<std::pair<std::string, std::string>> first;
-  for (const std::string& figure : figures) {
-    std::string problem = figure_file_problem(dir / figure);
-    if (problem.empty()) continue;
-    std::error_code ec;
-    std::filesystem::remove(dir / figure, ec);
-    if (!first) first.emplace(figure, std::move(problem));
-  }
-  return first;
-}
-
-// Runs gnuplot on `script` in `dir`; returns "" or why it did not draw. gnuplot exits with 0
-// when it could not write a figure whole (a full disk), so each of the script's figures is read
-// back; those that are not whole PNGs are removed, so that no broken file is kept.
-std::string run_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
-                        const PlotScript& script, const StopToken& stop) {
-  if (!find_program("gnuplot")) return "gnuplot is not installed; no plots";
-  const std::string log_name = script_name + ".log";
-  std::error_code ec;
-  int status = -1;
-  try {
-    write_file(dir / script_name, script.text());
-    status = run_program({"gnuplot", script_name}, dir, dir / log_name, stop);
-  } catch (const ExternalFailure& e) {
-    // No room for the script, or for gnuplot's log: plots never fail a run.
-    const std::string full = full_disk_note(dir);
-    return e.what() + (full.empty() ? "" : "; " + full) + "; no plots";
-  }
-  // Ctrl-C reaches gnuplot too; its death is then the interrupt, not a plotting failure. An
-  // interrupted sweep keeps its folder: without a figure cut short, or the log of the kill.
-  if (stop.stop_requested()) {
-    remove_broken_figures(dir, script.files());
-    std::filesystem::remove(dir / log_name, ec);
-    stop.throw_if_stopped();
-  }
-  // Before the broken figures are removed, which frees their room.
-  const std::string full = full_disk_note(dir);
-  const auto broken = remove_broken_figures(dir, script.files());
-  if (status == 0 && !broken) {
-    std::filesystem::remove(dir / log_name, ec);
-    return "";
-  }
-  // An empty log (gnuplot said nothing, or had no room to say it) is no help to point at.
-  std::string why;
-  if (std::filesystem::file_size(dir / log_name, ec) > 0 && !ec) {
-    why = "see " + log_name + " in the output folder";
-  } else {
-    std::filesystem::remove(dir / log_name, ec);
-  }
-  if (!full.empty()) why += (why.empty() ? "" : "; ") + full;
-  if (why.empty()) why = "gnuplot said nothing";
-  if (status != 0) return "gnuplot failed (" + why + "); no plots";
-  return "gnuplot did not write a whole " + broken->first + " (" + broken->second + "; " + why +
-         "); the figures that are not whole were removed";
-}
 
 // The viridis colour at `shade` in [0, 1], interpolated linearly.
 std::string viridis(double shade) {
@@ -288,7 +152,7 @@ std::vector<std::pair<std::string, std::string>> gap_files(const std::vector<std
 }
 
 // gaps.png: the position and heading gap of every pair of `plants` over time.
-void gap_plots(PlotScript& gp, const PlotTitle& title, const std::vector<std::string>& plants) {
+void gap_plots(FigureScript& gp, const PlotTitle& title, const std::vector<std::string>& plants) {
   const auto pairs = gap_files(plants);
   gp.output("gaps");
   gp << "set multiplot layout 2,1 title "
@@ -311,7 +175,7 @@ void gap_plots(PlotScript& gp, const PlotTitle& title, const std::vector<std::st
 // lag behind r(t) along its direction of travel is what a corner adds most of, and the
 // cross-track distance to the path what it leaves; the x-y paths show neither over time.
 template <class Colour>
-void lag_plots(PlotScript& gp, const PlotTitle& title, const std::vector<std::string>& plants,
+void lag_plots(FigureScript& gp, const PlotTitle& title, const std::vector<std::string>& plants,
                const Colour& solid_colour) {
   const bool ghosted = plants.size() >= 2;
   const auto column_of = [](const char* name) {
@@ -385,32 +249,113 @@ std::string equal_ticks_over_the_reference(const std::string& log) {
   return gp.str();
 }
 
-}  // namespace
-
-std::string png_file_problem(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "it is not there";
-  std::string signature(8, '\0');
-  in.read(signature.data(), 8);
-  if (!in || signature != "\x89PNG\r\n\x1a\n") return "it does not begin as a PNG does";
-  // Chunks: a 4-byte big-endian length, a 4-byte type, the data, a 4-byte CRC.
-  for (bool first = true;; first = false) {
-    std::string head(8, '\0');
-    in.read(head.data(), 8);
-    if (!in) return "it ends before its IEND chunk: it was cut short";
-    const std::uint64_t length = big_endian(std::string_view(head).substr(0, 4));
-    const std::string type = head.substr(4);
-    if (first && type != "IHDR") return "it does not begin with an IHDR chunk";
-    const auto skipped = static_cast<std::streamsize>(length + 4);
-    in.ignore(skipped);
-    if (in.gcount() != skipped) {
-      return "its " + type + " chunk runs past the end of the file: it was cut short";
-    }
-    if (type == "IEND") break;
+// gnuplot lines that find where two of `plants` are farthest apart: zoom_gap [m] and zoom_t [s]
+// (the time), zoom_x and zoom_y (the plants' mean position then [m]), from the comparison CSVs.
+std::string largest_gap(const std::vector<std::string>& plants) {
+  std::ostringstream gp;
+  gp << "zoom_gap = -1\nzoom_row = 0\n";
+  for (const auto& [file, label] : gap_files(plants)) {
+    gp << "undefine STATS_*\nstats " << gnuplot_quote(file) << " skip 1 using 2 nooutput\n"
+       << "if (exists(\"STATS_max\") && STATS_max > zoom_gap) { zoom_gap = STATS_max; "
+          "zoom_row = int(STATS_index_max) }\n";
   }
-  if (in.peek() != std::ifstream::traits_type::eof()) return "it goes on after its IEND chunk";
-  return "";
+  // The rows of the plants' logs are the comparison's (one per controller step).
+  gp << "zoom_x = 0\nzoom_y = 0\n";
+  for (const std::string& plant : plants) {
+    // One column at a time: two would make stats fit a line through a single point, and warn.
+    for (const char* axis : {"x", "y"}) {
+      gp << "stats " << gnuplot_quote(plant + ".csv") << " skip 1 every ::zoom_row::zoom_row using "
+         << column(axis) << " nooutput\nzoom_" << axis << " = zoom_" << axis << " + STATS_mean / "
+         << plants.size() << "\n";
+    }
+  }
+  gp << "stats " << gnuplot_quote(plants[0] + ".csv") << " skip 1 every ::zoom_row::zoom_row using "
+     << column("t") << " nooutput\nzoom_t = STATS_mean\n";
+  return gp.str();
 }
+
+// paths.png: the reference, each plant's path, the start, the end and the corners. With two or
+// more plants, whose paths lie on one another at the scale of the whole path, an inset beside
+// the plot zooms on where two of them are farthest apart (marked by a box on the plot).
+template <class Colour>
+void paths_plot(FigureScript& gp, const PlotTitle& title, const std::vector<std::string>& plants,
+                const Colour& solid_colour) {
+  const bool ghosted = plants.size() >= 2;
+  const std::string& last = plants.back();
+  const auto csv = [](const std::string& plant) { return gnuplot_quote(plant + ".csv"); };
+  const int x = column("x");
+  const int y = column("y");
+  std::ostringstream curves;
+  curves << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
+         << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference'";
+  for (std::size_t i = 0; i < plants.size(); ++i) {
+    const bool ghost = ghosted && i == 0;
+    curves << ", \\\n     " << csv(plants[i]) << " skip 1 using " << x << ":" << y
+           << " with lines " << (ghost ? "lw 6" : "lw 1.5") << " lc rgb '"
+           << (ghost ? kGhostColour : solid_colour(i))
+           << "' title " << literal(ghost ? plants[i] + " (ghost)" : plants[i]);
+  }
+  // In the inset, where each plant and the reference are at the time of the largest gap (each
+  // later plant a smaller dot, so that coinciding ones all show): most
+  // of a corner's gap is a lag along the path, which the paths alone do not show.
+  std::ostringstream at_gap;
+  at_gap << curves.str() << ", \\\n     " << csv(plants[0]) << " skip 1 every ::zoom_row::zoom_row using "
+         << column("x_ref") << ":" << column("y_ref") << " with points pt 6 ps 2 lw 2 lc rgb '"
+         << kReferenceColour << "' notitle";
+  for (std::size_t i = 0; i < plants.size(); ++i) {
+    const bool ghost = ghosted && i == 0;
+    at_gap << ", \\\n     " << csv(plants[i]) << " skip 1 every ::zoom_row::zoom_row using " << x
+           << ":" << y << " with points pt 7 ps "
+           << format_number(ghost ? 2.2 : std::max(0.6, 1.8 - 0.5 * static_cast<double>(i - 1)))
+           << " lc rgb '"
+           << (ghost ? kGhostColour : solid_colour(i)) << "' notitle";
+  }
+  curves << ", \\\n     " << csv(last) << " skip 1 using ($0 == 0 ? column(" << x << ") : 1/0):" << y
+         << " with points pt 7 ps 1.5 lc rgb '" << kMarkColour << "' title 'start'"
+         << ", \\\n     " << csv(last) << " skip 1 using ($0 == end_row ? column(" << x
+         << ") : 1/0):" << y << " with points pt 5 ps 1.5 lc rgb '" << kMarkColour
+         << "' title 'end'";
+  if (!title.corner_times.empty()) {
+    curves << ", \\\n     " << csv(plants[0]) << " skip 1 using ((" << near_a_corner(title.corner_times)
+           << ") ? column(" << column("x_ref") << ") : 1/0):" << column("y_ref")
+           << " with points pt 4 ps 1.5 lw 2 lc rgb '" << kReferenceColour
+           << "' title 'corners (reference)'";
+  }
+  gp.output("paths");
+  gp << "set key outside right top\n"
+     << "set title " << literal(title.scenario + ": x-y paths, " + title.controller) << "\n"
+     << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n";
+  if (!ghosted) {
+    gp << "plot " << curves.str() << "\n";
+    return;
+  }
+  // The inset shows a square kZoomSpan times the gap across (at least kZoomFloor [m]), so that
+  // the gap is a visible share of it.
+  constexpr double kZoomSpan = 6.0;
+  constexpr double kZoomFloor = 0.1;
+  gp << largest_gap(plants) << "zoom_half = (zoom_gap * " << kZoomSpan << " > " << kZoomFloor
+     << " ? zoom_gap * " << kZoomSpan << " : " << kZoomFloor << ") / 2\n"
+     << "set object 1 rect from zoom_x - zoom_half, zoom_y - zoom_half to zoom_x + zoom_half, "
+        "zoom_y + zoom_half fs empty border lc rgb '#000000' lw 1 front\n"
+     << "set multiplot\nset rmargin at screen 0.71\nplot " << curves.str() << "\n"
+     << "unset object 1\nunset title\nunset key\nunset xlabel\nunset ylabel\n"
+     << "set rmargin\nset origin 0.72, 0.04\nset size 0.27, 0.5\nset size ratio -1\n"
+     << "set xrange [zoom_x - zoom_half : zoom_x + zoom_half]\n"
+     << "set yrange [zoom_y - zoom_half : zoom_y + zoom_half]\n"
+     // About three ticks across, at a round step (1, 2 or 5 times a power of ten).
+     << "zoom_raw_tick = zoom_half * 2 / 3\nzoom_power = 10 ** floor(log10(zoom_raw_tick))\n"
+        "zoom_mantissa = zoom_raw_tick / zoom_power\n"
+        "zoom_tick = zoom_power * (zoom_mantissa < 1.5 ? 1 : zoom_mantissa < 3.5 ? 2 : "
+        "zoom_mantissa < 7.5 ? 5 : 10)\n"
+        "set xtics zoom_tick\nset ytics zoom_tick\n"
+     << "set label 1 sprintf(\"largest gap %.0f mm, at t = %.1f s\\ndots: each plant then; "
+        "circle: r(t)\", 1000 * zoom_gap, zoom_t) at graph 0.5, graph 1.17 center\n"
+     << "plot " << at_gap.str() << "\n"
+     << "unset label 1\nunset multiplot\nset origin 0, 0\nset size 1, 1\n"
+     << "set xrange [*:*]\nset yrange [*:*]\nset key\n";
+}
+
+}  // namespace
 
 std::string metric_label(const std::string& metric, const std::string& unit) {
   // Each metric's words, with e_l and e_theta as symbols; a settled one says so.
@@ -451,29 +396,6 @@ std::string metric_label(const std::string& metric, const std::string& unit) {
   return unit.empty() ? words : words + " [" + unit + "]";
 }
 
-std::string figure_file_problem(const std::filesystem::path& file) {
-  const std::string extension = file.extension().string();
-  if (extension == ".png") return png_file_problem(file);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "it is not there";
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto trimmed_end = bytes.find_last_not_of(" \t\r\n");
-  const std::string_view body = trimmed_end == std::string::npos
-                                    ? std::string_view()
-                                    : std::string_view(bytes).substr(0, trimmed_end + 1);
-  if (extension == ".pdf") {
-    if (!body.starts_with("%PDF-")) return "it does not begin as a PDF does";
-    if (!body.ends_with("%%EOF")) return "it does not end with %%EOF: it was cut short";
-    return "";
-  }
-  if (extension == ".svg") {
-    if (!body.starts_with("<?xml")) return "it does not begin as an SVG (XML) file does";
-    if (!body.ends_with("</svg>")) return "it does not end with </svg>: it was cut short";
-    return "";
-  }
-  return "it is not a figure wmr draws (png, pdf or svg)";
-}
-
 std::string sequential_colour(std::size_t index, std::size_t count) {
   const double shade =
       count <= 1 ? 0.0
@@ -494,37 +416,14 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   };
   const std::string& last = plants.back();
   const auto csv = [](const std::string& plant) { return gnuplot_quote(plant + ".csv"); };
-  const int x = column("x");
-  const int y = column("y");
-  PlotScript gp(formats);
+  FigureScript gp(formats);
   gp << header(900, 600);
   // The last plant's log: its step, for the corner marks, and its last row, for the end mark.
   gp << "stats " << csv(last) << " skip 1 using " << column("t") << " nooutput\n"
      << "run_dt = STATS_records > 1 ? (STATS_max - STATS_min) / (STATS_records - 1) : 1\n"
      << "end_row = STATS_records - 1\n";
   gp << equal_ticks_over_the_reference(csv(plants[0]));
-  gp.output("paths");
-  gp << "set key outside right top\n"
-     << "set title " << literal(title.scenario + ": x-y paths, " + title.controller) << "\n"
-     << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
-     << "plot " << csv(plants[0]) << " skip 1 using " << column("x_ref") << ":" << column("y_ref")
-     << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference'";
-  for (std::size_t i = 0; i < plants.size(); ++i) {
-    const bool ghost = ghosted && i == 0;
-    gp << ", \\\n     " << csv(plants[i]) << " skip 1 using " << x << ":" << y << " with lines "
-       << (ghost ? "lw 6" : "lw 1.5") << " lc rgb '" << (ghost ? kGhostColour : solid_colour(i))
-       << "' title " << literal(ghost ? plants[i] + " (ghost)" : plants[i]);
-  }
-  gp << ", \\\n     " << csv(last) << " skip 1 using ($0 == 0 ? column(" << x << ") : 1/0):" << y
-     << " with points pt 7 ps 1.5 lc rgb '" << kMarkColour << "' title 'start'"
-     << ", \\\n     " << csv(last) << " skip 1 using ($0 == end_row ? column(" << x
-     << ") : 1/0):" << y << " with points pt 5 ps 1.5 lc rgb '" << kMarkColour << "' title 'end'";
-  if (!title.corner_times.empty()) {
-    gp << ", \\\n     " << csv(plants[0]) << " skip 1 using ((" << near_a_corner(title.corner_times)
-       << ") ? column(" << column("x_ref") << ") : 1/0):" << column("y_ref")
-       << " with points pt 4 ps 1.5 lw 2 lc rgb '" << kReferenceColour
-       << "' title 'corners (reference)'";
-  }
+  paths_plot(gp, title, plants, solid_colour);
   gp << "\nset xtics autofreq\nset ytics autofreq\nset key inside top right box opaque\n";
   gp << "\nset size noratio\nunset title\n";
   gp << "eval terminal(800, 700)\n";
@@ -549,7 +448,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   lag_plots(gp, title, plants, solid_colour);
   if (plants.size() >= 2) gap_plots(gp, title, plants);
   gp << "unset arrow\n";
-  return run_gnuplot(dir, "plots.gp", gp, stop);
+  return run_figure_script(dir, "plots.gp", gp, stop);
 }
 
 // Heat maps: a colour scale over more than this ratio of its ends is logarithmic; more cells
@@ -575,7 +474,7 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
   }
   const std::vector<std::pair<std::string, std::string>> channels{{"e_l", "e_{l} [m]"},
                                                                   {"e_theta", "e_{θ} [rad]"}};
-  PlotScript gp(formats);
+  FigureScript gp(formats);
   gp << header(900, 1050) << "set key outside right top\n";
   // One y range per channel over every plant's curves.
   for (const auto& [name, label] : channels) {
@@ -621,7 +520,7 @@ std::string write_sweep_plots(const std::filesystem::path& dir, const std::strin
     gp << "unset logscale y\nset format y '% h'\nunset multiplot\nset yrange [*:*]\n"
        << "set key outside right top\n";
   }
-  return run_gnuplot(dir, "sweep_plots.gp", gp, stop);
+  return run_figure_script(dir, "sweep_plots.gp", gp, stop);
 }
 
 std::string write_compare_plots(const std::filesystem::path& dir, const std::string& scenario,
@@ -629,7 +528,7 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
                                 const std::vector<std::string>& plants, const StopToken& stop,
                                 const PlotFormats& formats) {
   if (controllers.empty()) return "";
-  PlotScript gp(formats);
+  FigureScript gp(formats);
   gp << header(900, 700) << "set key outside right top\n";
   const auto file = [&](std::size_t i, const std::string& plant) {
     return controllers[i] + "/" + plant + ".csv";
@@ -688,14 +587,14 @@ std::string write_compare_plots(const std::filesystem::path& dir, const std::str
     }
     gp << "unset multiplot\nset yrange [*:*]\nset key outside right top\n";
   }
-  return run_gnuplot(dir, "compare_plots.gp", gp, stop);
+  return run_figure_script(dir, "compare_plots.gp", gp, stop);
 }
 
 namespace {
 
 // metric_vs_<key>.png: the metric against the one key's values, a line per plant. Its data
 // file (name, contents) is added to `data`.
-PlotScript metric_line_plot(const std::string& scenario, const MetricGrid& grid,
+FigureScript metric_line_plot(const std::string& scenario, const MetricGrid& grid,
                             const PlotFormats& formats,
                             std::vector<std::pair<std::string, std::string>>& data) {
   const MetricGrid::Axis& axis = grid.axes.front();
@@ -721,7 +620,7 @@ PlotScript metric_line_plot(const std::string& scenario, const MetricGrid& grid,
   }
   const std::string name = "metric_vs_" + axis.key;
   data.emplace_back(name + ".csv", csv);
-  PlotScript gp(formats);
+  FigureScript gp(formats);
   gp << header(800, 550);
   gp.output(name);
   gp << "set title " << literal(scenario + ": " + axis.key + " swept (circled: the smallest)")
@@ -754,7 +653,7 @@ PlotScript metric_line_plot(const std::string& scenario, const MetricGrid& grid,
 
 // heatmap_<plant>.png: the metric over the two keys' values, one colour scale for all plants.
 // Their data files (name, contents) are added to `data`.
-PlotScript metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
+FigureScript metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
                             const PlotFormats& formats,
                             std::vector<std::pair<std::string, std::string>>& data) {
   const MetricGrid::Axis& rows = grid.axes[0];
@@ -769,7 +668,7 @@ PlotScript metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
       }
     }
   }
-  PlotScript gp(formats);
+  FigureScript gp(formats);
   gp << header(800, 650) << palette() << value_tics("x", cols.values)
      << value_tics("y", rows.values) << "set xlabel " << literal(cols.key) << "\nset ylabel "
      << literal(rows.key) << "\nset cblabel " << gnuplot_quote(metric_label(grid.metric, grid.unit))
@@ -839,10 +738,10 @@ std::string write_metric_plots(const std::filesystem::path& dir, const std::stri
   if (grid.plants.empty() || grid.axes.empty() || grid.axes.size() > 2) return "";
   // The data files that the script plots: their names and contents.
   std::vector<std::pair<std::string, std::string>> data;
-  const PlotScript script = grid.axes.size() == 1 ? metric_line_plot(scenario, grid, formats, data)
+  const FigureScript script = grid.axes.size() == 1 ? metric_line_plot(scenario, grid, formats, data)
                                                   : metric_heat_maps(scenario, grid, formats, data);
   for (const auto& [name, csv] : data) write_file(dir / name, csv);
-  return run_gnuplot(dir, "metric_plots.gp", script, stop);
+  return run_figure_script(dir, "metric_plots.gp", script, stop);
 }
 
 }  // namespace wmr

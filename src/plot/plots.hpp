@@ -1,11 +1,11 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/stop.hpp"
+#include "plot/figure_script.hpp"
 
 namespace wmr {
 
@@ -43,34 +43,12 @@ struct MetricGrid {
   std::vector<std::vector<double>> values;
 };
 
-/// The formats every figure is drawn in. PNG, for the screen, keeps each figure's size in pixels;
-/// PDF and SVG, vectors for print, are drawn print_width wide in the same proportions, with
-/// fonts that read at that width (7 pt in a column, 9 pt across a page).
-struct PlotFormats {
-  bool png = true;
-  bool pdf = false;
-  bool svg = false;
-  bool page_width = false;  // PDF and SVG kPageWidthCm wide instead of kColumnWidthCm
-  // Heat maps' colours by the values' logarithm: where they span more than a decade when
-  // unset, else as set (never for a value that is not positive).
-  std::optional<bool> log_colours;
-};
-inline constexpr double kColumnWidthCm = 8.5;  // one column of a two-column paper
-inline constexpr double kPageWidthCm = 17.5;   // across such a page
 
 /// A metric's axis label: its name (a RunMetrics field) in words, with symbols in gnuplot's
 /// enhanced text, and its unit ("RMS cross-track error, settled [mm]"); a name it does not know
 /// as it is written.
 std::string metric_label(const std::string& metric, const std::string& unit);
 
-/// Why `file` is not a whole PNG, or "" when it is: PNG's signature, then chunks (length, type,
-/// data, CRC), the first IHDR, up to an IEND that ends the file. gnuplot exits with 0 when a
-/// full disk cut a figure short, so each figure it was asked for is read back with this.
-std::string png_file_problem(const std::filesystem::path& file);
-
-/// The same for any figure by its extension: a PNG as above, a PDF that begins with %PDF- and
-/// ends with %%EOF, an SVG that begins as XML and ends with </svg>.
-std::string figure_file_problem(const std::filesystem::path& file);
 
 /// Plots are drawn by gnuplot (pngcairo, pdfcairo, svg) from a script written next to the
 /// CSVs, so that a user can edit and rerun it: every figure once per format of `formats`

@@ -27,13 +27,16 @@ struct Census {
   int red = 0, blue = 0;   // pixels of the reference and the robot curves
 };
 
-Census census(const std::filesystem::path& png) {
+// Pixels of the whole image, or of the part right of `from_x` and below `from_y` [share of
+// the width and height].
+Census census(const std::filesystem::path& png, double from_x = 0.0, double from_y = 0.0) {
   Census c;
   int channels = 0;
   unsigned char* data = stbi_load(png.c_str(), &c.width, &c.height, &channels, 3);
   if (!data) return c;
   int busy = 0;
   for (int i = 0; i < c.width * c.height; ++i) {
+    if (i % c.width < from_x * c.width || i / c.width < from_y * c.height) continue;
     const int r = data[3 * i], g = data[3 * i + 1], b = data[3 * i + 2];
     busy += r < 250 || g < 250 || b < 250;
     c.red += r > 180 && g < 60 && b < 60;
@@ -43,6 +46,9 @@ Census census(const std::filesystem::path& png) {
   c.not_white = static_cast<double>(busy) / (c.width * c.height);
   return c;
 }
+
+// Where paths.png's zoom on the largest gap between plants goes: right of the plot, below its key.
+constexpr double kInsetLeft = 0.72, kInsetTop = 0.46;
 
 TEST(RunPlots, ExistDecodeAndShowThePaths) {
   const Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml");
@@ -62,6 +68,8 @@ TEST(RunPlots, ExistDecodeAndShowThePaths) {
   EXPECT_GT(errors.not_white, 0.02);
   EXPECT_GT(errors.blue, 500);
   EXPECT_TRUE(std::filesystem::exists(dir / "plots.gp"));
+  // One plant has no gap to zoom on.
+  EXPECT_EQ(test::read_file(dir / "plots.gp").find("zoom"), std::string::npos);
 }
 
 TEST(SweepPlots, ExistDecodeAndHaveOneCurvePerValue) {
@@ -279,6 +287,8 @@ TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
   ASSERT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {5.0, 10.0}},
                             {"kinematic", "bullet"}),
             "");
+  // The zoom on the largest gap (at the start here): the robot's path and its dot.
+  EXPECT_GT(census(dir / "paths.png", kInsetLeft, kInsetTop).blue, 100);
   const Census gaps = census(dir / "gaps.png");
   EXPECT_EQ(gaps.height, 700);
   EXPECT_GT(gaps.not_white, 0.02);
@@ -290,6 +300,7 @@ TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
             std::string::npos)
       << script;
   EXPECT_NE(script.find("set arrow from 10, graph 0 to 10, graph 1"), std::string::npos);
+  EXPECT_NE(script.find("set object 1 rect from zoom_x - zoom_half"), std::string::npos);
 }
 
 // A gnuplot that could not be started (here its log cannot be made, as on a disk without a

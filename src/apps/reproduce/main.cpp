@@ -7,7 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "apps/command_args.hpp"
 #include "apps/signals.hpp"
+#include "core/error.hpp"
+#include "core/text.hpp"
 #include "core/format.hpp"
 #include "core/progress.hpp"
 #include "core/read_file.hpp"
@@ -156,14 +159,14 @@ void write_report(const fs::path& root, const std::string& name, const std::stri
   std::cerr << "reproduce: wrote " << report.string() << "\n";
 }
 
-int regenerate_reports(const fs::path& root, const StopToken& stop) {
+int regenerate_reports(const fs::path& root, const PlotFormats& formats, const StopToken& stop) {
   // Both templates are read before hours of runs, so that a broken one fails at once.
   for (const char* name : {"reproduction.md", "comparison.md"}) {
     read_text_file(root / "docs/templates" / name, kMaxTemplateBytes);
   }
   const ScratchFolder scratch;
   StagedDirectory figures_dir(root / "docs/figures", "reproduce");
-  const ReportContext ctx{root / "scenarios", scratch.path, figures_dir.path(), stop};
+  const ReportContext ctx{root / "scenarios", scratch.path, figures_dir.path(), stop, formats};
   // Plain lines, never a bar: the stage names are written between them.
   const Progress progress(std::cerr, ProgressStyle::lines, steady_seconds, kProgressInterval);
   progress.start(kStages, "reproduce: stages");
@@ -182,13 +185,57 @@ int regenerate_reports(const fs::path& root, const StopToken& stop) {
   return 0;
 }
 
+// What the command line asks for: the repository's root, and the figures' formats.
+struct Arguments {
+  fs::path root = fs::current_path();
+  PlotFormats formats;
+};
+
+constexpr const char* kUsage =
+    "usage: wmr_reproduce [ROOT] [--plots png,pdf,svg] [--print-width column|page]";
+
+// The arguments, or an InputError that names the one it cannot read.
+Arguments parse_arguments(int argc, char** argv) {
+  Arguments args;
+  bool root_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--plots" || arg == "--print-width") {
+      if (i + 1 == argc) throw InputError(arg + ": give a value; " + kUsage);
+      const std::string value = argv[++i];
+      if (arg == "--print-width") {
+        if (value != "column" && value != "page") {
+          throw InputError("--print-width: \"" + shown(value) + "\" is not column or page");
+        }
+        args.formats.page_width = value == "page";
+        continue;
+      }
+      for (const auto& [format, wanted] : plot_formats_of(value)) {
+        (format == "png" ? args.formats.png : format == "pdf" ? args.formats.pdf
+                                                               : args.formats.svg) = wanted;
+      }
+    } else if (arg.starts_with("-") || root_given) {
+      throw InputError("\"" + shown(arg) + "\" is not an argument wmr_reproduce takes; " +
+                       kUsage);
+    } else {
+      args.root = arg;
+      root_given = true;
+    }
+  }
+  return args;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   StopSource stop;
   install_signal_handlers(stop);
   try {
-    return regenerate_reports(argc > 1 ? fs::path(argv[1]) : fs::current_path(), stop.token());
+    const Arguments args = parse_arguments(argc, argv);
+    return regenerate_reports(args.root, args.formats, stop.token());
+  } catch (const InputError& e) {
+    std::cerr << "wmr_reproduce: " << e.what() << "\n";
+    return 2;
   } catch (const Interrupted& e) {
     std::cerr << "wmr_reproduce: " << e.what() << "; nothing was written\n";
     return 128 + e.signal();

@@ -40,7 +40,6 @@ constexpr std::size_t kSliceDistance = 0;
 // The slice of one configuration, as gnuplot rows e_theta0 phi0 converged, then two blank
 // lines to end the data block.
 constexpr const char* kAttractionScript =
-    "set terminal pngcairo size 900,800 font 'Sans,10'\nset output 'attraction.png'\n"
     "set multiplot layout 2,2 title 'Starts that converge (blue; orange: do not) at e_{l,0} = "
     "-0.03 m, straight carrot at 0.25 m/s, K = diag(-1, -34), dt = 0.05 s'\n"
     "set xlabel 'e_{θ,0} [rad]'\nset ylabel 'hitch angle φ_{0} [rad]'\n"
@@ -105,7 +104,7 @@ TemplateValues attraction_values(const ReportContext& ctx) {
     }
   }
   write_file(ctx.data / "attraction.dat", slice.str());
-  draw_figure(ctx, ctx.data, "attraction", kAttractionScript, "attraction.png");
+  draw_figure(ctx, ctx.data, "attraction", 900, 800, kAttractionScript);
   return {{"attraction_table", as_block(table.str())},
           {"attraction_starts", std::to_string(starts.size())},
           {"attraction_per_angle", std::to_string(kPerAngle)}};

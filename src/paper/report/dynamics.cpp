@@ -138,8 +138,7 @@ TemplateValues grip_values(const ReportContext& ctx) {
 
 TemplateValues dynamics_values(const ReportContext& ctx) {
   std::ostringstream tables, gp;
-  gp << "set terminal pngcairo size 1200,400 font 'Sans,10'\nset output 'dynamics.png'\n"
-     << "set multiplot layout 1,3 title 'RMS gap between the plants after 10 s, mixed trajectory'\n"
+  gp << "set multiplot layout 1,3 title 'RMS gap between the plants after 10 s, mixed trajectory'\n"
      << "set grid\nset ylabel 'RMS gap [m]'\nset logscale y\nset key top left\n";
   int index = 0;
   for (const DynamicsSweep& sweep : dynamics_sweeps()) {
@@ -152,9 +151,12 @@ TemplateValues dynamics_values(const ReportContext& ctx) {
     constexpr double kLabelRatio = 1.6;
     std::string tics;
     double labelled = 0.0;
+    double lowest = 0.0, highest = 0.0;
     for (const std::string& value : sweep.values) {
       double at = 0.0;
       std::from_chars(value.data(), value.data() + value.size(), at);
+      lowest = lowest == 0.0 ? at : std::min(lowest, at);
+      highest = std::max(highest, at);
       const bool shown = labelled == 0.0 || at >= kLabelRatio * labelled;
       if (shown) labelled = at;
       if (!tics.empty()) tics += ", ";
@@ -162,14 +164,19 @@ TemplateValues dynamics_values(const ReportContext& ctx) {
       if (shown) tics += value;
       tics.append("' ").append(value);
     }
-    gp << "set logscale x\nset xtics (" << tics << ")\nset xlabel '" << sweep.label
-       << "' noenhanced\nplot '" << data_file
+    // The axis ends a tenth of a decade past the values swept: autoscaled, a log axis runs on
+    // to the next power of ten.
+    constexpr double kMargin = 1.26;  // 10^0.1
+    gp << "set logscale x\nset xrange [" << format_number(lowest / kMargin) << ":"
+       << format_number(highest * kMargin) << "]\nset xtics (" << tics << ")\nset xlabel '"
+       << sweep.label << "' noenhanced\nplot '" << data_file
        << "' using 1:2 with linespoints lw 2 pt 7 lc rgb '#1a40f2' title 'Bullet', '' "
           "using 1:3 with linespoints lw 2 pt 6 dt 2 lc rgb '#e07000' title 'MuJoCo', "
-       << kGoodEnough << " with lines dt 2 lc rgb 'black' notitle\n";
+       << kGoodEnough << " with lines dt 2 lc rgb 'black' notitle\n"
+       << "unset key\n";  // one legend, in the first panel
   }
   gp << "unset multiplot\n";
-  draw_figure(ctx, ctx.data, "dynamics", gp.str(), "dynamics.png");
+  draw_figure(ctx, ctx.data, "dynamics", 1200, 400, gp.str());
   TemplateValues values = grip_values(ctx);
   values.insert({{"good_enough_cm", format_number(100 * kGoodEnough)},
                  {"dynamics_tables", as_block(tables.str())}});

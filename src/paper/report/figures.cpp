@@ -1,7 +1,6 @@
 #include <stdexcept>
+#include <utility>
 
-#include "core/process.hpp"
-#include "output/output_dir.hpp"
 #include "paper/report/report.hpp"
 #include "plot/plots.hpp"
 
@@ -11,35 +10,42 @@ namespace wmr::reproduce {
 
 namespace {
 
-void copy_figure(const fs::path& from, const fs::path& to) {
-  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+// `from`'s files in each of ctx.formats, copied to figures/`figure`.<format>.
+void copy_figure(const ReportContext& ctx, const fs::path& from, const std::string& figure) {
+  for (const auto& [format, wanted] : {std::pair{".png", ctx.formats.png},
+                                       {".pdf", ctx.formats.pdf},
+                                       {".svg", ctx.formats.svg}}) {
+    if (!wanted) continue;
+    fs::path file = from;
+    file += format;
+    fs::copy_file(file, ctx.figures / (figure + format), fs::copy_options::overwrite_existing);
+  }
 }
 
 }  // namespace
 
-void draw_figure(const ReportContext& ctx, const fs::path& data, const std::string& name,
-                 const std::string& script, const std::string& figure) {
+void draw_figure(const ReportContext& ctx, const fs::path& data, const std::string& figure,
+                 int width, int height, const std::string& commands) {
   ctx.stop.throw_if_stopped();
-  write_file(data / (name + ".gp"), script);
-  if (run_program({"gnuplot", name + ".gp"}, data, data / (name + ".log"), ctx.stop) != 0) {
-    ctx.stop.throw_if_stopped();  // gnuplot died of the user's Ctrl-C, not of the script
-    throw std::runtime_error("gnuplot failed on " + name + ".gp");
-  }
-  // gnuplot exits with 0 when a full disk cuts its figure short: the figure must be whole.
-  const std::string problem = png_file_problem(data / (name + ".png"));
-  if (!problem.empty()) throw std::runtime_error("gnuplot on " + name + ".gp: " + problem);
-  copy_figure(data / (name + ".png"), ctx.figures / figure);
+  FigureScript script(ctx.formats);
+  script << "reset\neval terminal(" << width << ", " << height << ")\n";
+  script.output(figure);
+  script << commands;
+  // The report's figures are its results: one that is not drawn fails the report.
+  const std::string problem = run_figure_script(data, figure + ".gp", script, ctx.stop);
+  if (!problem.empty()) throw std::runtime_error(figure + ".gp: " + problem);
+  copy_figure(ctx, data / figure, figure);
 }
 
 void figure_pair(const ReportContext& ctx, const fs::path& data, const Variant& v,
                  const std::string& stem) {
   const std::string problem = write_run_plots(
       data / v.folder, {v.scenario.name, describe_controller(v.scenario.controller), {}},
-      kReportPlants, ctx.stop);
+      kReportPlants, ctx.stop, ctx.formats);
   ctx.stop.throw_if_stopped();
   if (!problem.empty()) throw std::runtime_error(problem);
-  copy_figure(data / v.folder / "paths.png", ctx.figures / (stem + "_paths.png"));
-  copy_figure(data / v.folder / "errors.png", ctx.figures / (stem + "_errors.png"));
+  copy_figure(ctx, data / v.folder / "paths", stem + "_paths");
+  copy_figure(ctx, data / v.folder / "errors", stem + "_errors");
 }
 
 void sweep_figure(const ReportContext& ctx, const fs::path& data,
@@ -56,13 +62,11 @@ void sweep_figure(const ReportContext& ctx, const fs::path& data,
   const std::string title =
       first.name + (paper_form ? " (paper's form, e_l for d)" : " (exact form)");
   const std::string problem =
-      write_sweep_plots(data, title, param, curves, kReportPlants, ctx.stop);
+      write_sweep_plots(data, title, param, curves, kReportPlants, ctx.stop, ctx.formats);
   ctx.stop.throw_if_stopped();
   if (!problem.empty()) throw std::runtime_error(problem);
   for (const std::string& plant : kReportPlants) {
-    std::string figure = stem;
-    figure.append("_").append(plant).append(".png");
-    copy_figure(data / ("sweep_" + plant + ".png"), ctx.figures / figure);
+    copy_figure(ctx, data / ("sweep_" + plant), stem + "_" + plant);
   }
 }
 

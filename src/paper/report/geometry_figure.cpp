@@ -40,8 +40,9 @@ std::string arc(Point centre, double radius, double from, double to, const char*
 
 // A label of the figure's own, in gnuplot's enhanced text (subscripts and Greek letters).
 std::string label(const std::string& text, Point at, const char* colour) {
+  // 13 pt on the screen's 10 pt text; two points over the text in print.
   return "set label '" + text + "' at " + xy(at) + " tc rgb '" + colour +
-         "' font 'Sans,13' center front\n";
+         "' font sprintf('Sans,%d', figure_format eq 'png' ? 13 : print_font + 2) center front\n";
 }
 
 // `head` is gnuplot's arrow head ("head filled", "heads", "nohead"); `dashes` its dash type.
@@ -63,8 +64,7 @@ void draw_geometry_figure(const ReportContext& ctx) {
   const Point on_circle = along(carrot, carrot_to_robot, kRho);  // where e_l ends
 
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 900,620 font 'Sans,11'\nset output 'geometry.png'\n"
-        "set title 'The carrot controller''s geometry' noenhanced\n"
+  gp << "set title 'The carrot controller''s geometry' noenhanced\n"
         "set size ratio -1\nset xrange [-0.7:3.0]\nset yrange [-0.7:1.8]\n"
         "unset xtics\nunset ytics\nunset border\nunset key\n";
   gp << "set object circle at " << xy(carrot) << " size " << format_number(kRho)
@@ -95,10 +95,11 @@ void draw_geometry_figure(const ReportContext& ctx) {
               "#9a4dcc");
   gp << label("R", {robot.x - 0.12, robot.y - 0.1}, "#000000")
      << label("carrot r(t)", {carrot.x + 0.2, carrot.y + 0.13}, "#000000");
-  gp << "plot '-' using 1:2 with points pt 7 ps 2 lc rgb 'black'\n"
-     << robot.x << " " << robot.y << "\n"
-     << carrot.x << " " << carrot.y << "\ne\n";
-  draw_figure(ctx, ctx.data, "geometry", gp.str(), "geometry.png");
+  // The two points from a file: inline data ('-') is not read inside the formats' loop.
+  write_file(ctx.data / "geometry.dat", xy(robot) + "\n" + xy(carrot) + "\n");
+  gp << "set datafile separator ','\n"
+        "plot 'geometry.dat' using 1:2 with points pt 7 ps 2 lc rgb 'black'\n";
+  draw_figure(ctx, ctx.data, "geometry", 900, 620, gp.str());
 }
 
 }  // namespace wmr::reproduce

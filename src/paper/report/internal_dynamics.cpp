@@ -50,7 +50,6 @@ std::string hitch_data(const ScenarioRun& run) {
 }
 
 constexpr const char* kHitchScript =
-    "set terminal pngcairo size 800,400 font 'Sans,10'\nset output 'hitch.png'\n"
     "set title 'Size of the hitch angle φ of R around the reversing carrot (0: trailing, π: "
     "pushed ahead)'\n"
     "set xlabel 't [s]'\nset ylabel '|φ| [rad]'\nset grid\nset key top left\n"
@@ -85,7 +84,7 @@ TemplateValues internal_dynamics_values(const ReportContext& ctx) {
              ", pushed " + off(push, push_expected);
   }
   write_file(ctx.data / "hitch.dat", hitch_data(run));
-  draw_figure(ctx, ctx.data, "hitch", kHitchScript, "hitch_angle.png");
+  draw_figure(ctx, ctx.data, "hitch_angle", 800, 400, kHitchScript);
   return {{"internal_dynamics_table", as_block(table.str())}, {"internal_dynamics_rates", rates}};
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/stop.hpp"
+#include "plot/figure_script.hpp"
 #include "paper/claims.hpp"
 #include "paper/template_text.hpp"
 #include "scenario/load.hpp"
@@ -23,6 +24,7 @@ struct ReportContext {
   std::filesystem::path data;       // a scratch folder for the runs' files
   std::filesystem::path figures;    // the staged docs/figures/
   StopToken stop;
+  PlotFormats formats;  // every figure in each of these (wmr_reproduce --plots)
 };
 
 /// The plants every report experiment runs on, the reference first.
@@ -120,15 +122,18 @@ std::string claims_table(const FormResults& results, const ConvergenceVariants& 
 ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t plant,
                         const std::vector<double>& corners, const ClaimThresholds& th);
 
-/// Runs gnuplot on `script` in `data` and copies the PNG it draws to figures/`figure`.
+/// Draws one of the report's own figures: gnuplot runs `commands` in `data` (figure.gp) once per
+/// format of ctx.formats, on a terminal `width` x `height` px for PNG (the print formats in the
+/// same proportions), and each file it draws is copied to figures/`figure`.<format>. The
+/// commands may size their own text by `figure_format` and `print_font` (FigureScript).
 void draw_figure(const ReportContext& ctx, const std::filesystem::path& data,
-                 const std::string& name, const std::string& script, const std::string& figure);
+                 const std::string& figure, int width, int height, const std::string& commands);
 
-/// Plots a variant's paths and errors as figures/`stem`_paths.png and _errors.png.
+/// Plots a variant's paths and errors as figures/`stem`_paths and _errors, in each format.
 void figure_pair(const ReportContext& ctx, const std::filesystem::path& data, const Variant& v,
                  const std::string& stem);
 
-/// Plots a gain sweep's e_l and e_theta as figures/`stem`_<plant>.png.
+/// Plots a gain sweep's e_l and e_theta as figures/`stem`_<plant>, in each format.
 void sweep_figure(const ReportContext& ctx, const std::filesystem::path& data,
                   const std::vector<Variant>& variants, const std::string& param,
                   const std::string& stem);

@@ -19,11 +19,10 @@ constexpr double kMixedSpeed = 0.25;  // [m/s], scenarios/mixed.yaml's
 // limit and the bisection's stable and unstable ends, each plus 2/dt (so the analytic one is
 // V/d, the moving carrot's shift from the resting carrot's -2/dt).
 constexpr const char* kBoundaryScript =
-    "set terminal pngcairo size 800,550 font 'Sans,10'\nset output 'stability.png'\n"
-    "set title 'Stability limit of k_theta on the mixed path (kinematic plant), shifted by "
-    "2/dt' noenhanced\n"
-    "set xlabel 'controller dt [s]' noenhanced\n"
-    "set ylabel 'limit of k_theta + 2/dt [1/s]: 0 for a resting carrot' noenhanced\n"
+    "set title 'Stability limit of k_{θ} on the mixed path (kinematic plant), shifted by "
+    "2/dt'\n"
+    "set xlabel 'controller period dt [s]'\n"
+    "set ylabel 'limit of k_{θ} + 2/dt [1/s]: 0 for a resting carrot'\n"
     "set logscale x\nset xrange [0.02:0.12]\nset xtics (0.025, 0.05, 0.1)\nset yrange [0:*]\nset "
     "grid\n"
     "set key outside right noenhanced\n"
@@ -167,7 +166,7 @@ TemplateValues stability_values(const ReportContext& ctx) {
   }
   const StraightCarrotTable straight = straight_carrot_table(ctx, mixed);
   write_file(ctx.data / "stability.dat", points.str());
-  draw_figure(ctx, ctx.data, "stability", kBoundaryScript, "stability_map.png");
+  draw_figure(ctx, ctx.data, "stability_map", 800, 550, kBoundaryScript);
   return {{"stability_table", as_block(table.str())},
           {"stability_worst_difference", fixed(worst_difference, 2)},
           {"stability_limit_mixed", fixed(limit_at_mixed_speed, 1)},
