@@ -25,6 +25,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTrailPx = 2.0;        // the trail drawn last
 constexpr double kTrailStepPx = 2.5;    // each trail drawn before it, this much wider
 constexpr double kOutlineStepPx = 3.0;  // the robot outlined last; each before it this much wider
+// [m] each solid robot drawn over the one before it (draw_robot_layer): more than the few
+// millimetres that a small tilt moves a chassis' face.
+constexpr double kSolidLiftM = 0.005;
 constexpr double kAxisLabelAt = 1.15;   // [m] from the origin: where the x and y labels sit
 
 void colour(const Eigen::Vector3f& c, float alpha = 1.0f) { glColor4f(c.x(), c.y(), c.z(), alpha); }
@@ -303,8 +306,18 @@ void draw_robot_layer(const FrameContent& frame) {
   for (const bool ghosts : {false, true}) {
     glDepthMask(ghosts ? GL_FALSE : GL_TRUE);
     if (ghosts) glEnable(GL_BLEND);
+    // Solid robots that nearly coincide (engines a millimetre apart, tilted a little apart)
+    // would mix their colours in patches where their faces cross. Each solid robot is drawn
+    // kSolidLiftM above the one before it, so that the one drawn last covers the others; from
+    // above, the lift does not show.
+    double lift = 0.0;  // [m]
     for (const RobotInScene& robot : frame.robots) {
-      if (robot.ghost == ghosts) draw_robot(robot);
+      if (robot.ghost != ghosts) continue;
+      glPushMatrix();
+      glTranslated(0.0, 0.0, lift);
+      draw_robot(robot);
+      glPopMatrix();
+      if (!ghosts) lift += kSolidLiftM;
     }
   }
   glDepthMask(GL_TRUE);

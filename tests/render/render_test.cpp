@@ -1056,6 +1056,52 @@ TEST(RenderFrames, TwoPlantsAtOnePoseBothShowOnTheRobotsAndTheTrail) {
   }
 }
 
+// Engines a millimetre apart tilt their robots a little apart too: where two chassis' faces
+// crossed, their colours mixed in patches. The robot drawn last covers the chassis it lies on.
+TEST(RenderFrames, TwoSolidRobotsTiltedApartDoNotMixTheirColours) {
+  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
+  SceneBackdrop backdrop;
+  const auto circle = make_trajectory(scenario.trajectory);
+  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
+  const Camera camera = top_camera(backdrop.reference, 640, 480, 0.5);
+  KinematicPlant plant(scenario.robot, scenario.model.get());
+  const Pose2 pose{1.0, -1.2, 0.3};
+  plant.reset(pose);
+  // The first robot rolled half a degree about its x axis: its top face 1.3 mm above the
+  // second's on one side of the chassis and below it on the other.
+  RobotInScene tilted{scenario.model.get(), plant.snapshot(), false,
+                      scene_colour::of_plant("mujoco")};
+  tilted.state.root.rotate(Eigen::AngleAxisd(0.5 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()));
+  const RobotInScene flat{scenario.model.get(), plant.snapshot(), false,
+                          scene_colour::of_plant("bullet")};
+  SceneRenderer renderer(640, 480, 2);
+  const auto draw = [&](std::vector<RobotInScene> robots) {
+    FrameContent frame;
+    frame.robots = std::move(robots);
+    return decode(encode_png(renderer.render(backdrop, frame, camera)));
+  };
+  const Decoded first_alone = draw({tilted});
+  const Decoded last_alone = draw({flat});
+  const Decoded both = draw({tilted, flat});
+  // The chassis' middle, inside the outlines drawn around it.
+  const Eigen::Vector2d centre = camera.project(
+      {pose.x - 0.1 * std::cos(pose.theta), pose.y - 0.1 * std::sin(pose.theta), 0.2});
+  const double metre_px = (camera.project({1, 0, 0}) - camera.project({0, 0, 0})).norm();
+  int compared = 0;
+  int first_shows = 0;
+  for (int y = 0; y < both.height; ++y) {
+    for (int x = 0; x < both.width; ++x) {
+      if ((Eigen::Vector2d(x + 0.5, y + 0.5) - centre).norm() > 0.06 * metre_px) continue;
+      const Eigen::Vector3i a = first_alone.at(x, y), b = last_alone.at(x, y), c = both.at(x, y);
+      if ((a - b).cwiseAbs().maxCoeff() < 40) continue;  // the two robots look alike here
+      ++compared;
+      first_shows += (c - a).squaredNorm() < (c - b).squaredNorm();
+    }
+  }
+  EXPECT_GT(compared, 20);
+  EXPECT_EQ(first_shows, 0) << "of " << compared;
+}
+
 // The world's axes in RViz's colours, x red and y green, each named at its tip.
 TEST(RenderFrames, TheAxesAreRedAndGreenAndNamed) {
   const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
