@@ -1,5 +1,6 @@
-// Benchmarks of the frame pipeline at 640x480: drawing (OSMesa/llvmpipe), PNG encoding (zlib),
-// the whole 801-frame run, and its video. Baselines, measured in the same run: stb_image_write
+// Benchmarks of the frame pipeline at 640x480 (PNG frames' default size): drawing
+// (OSMesa/llvmpipe), PNG encoding (zlib), the whole 801-frame run, and its video; and the video
+// at 1280x720, a video's default size. Baselines, measured in the same run: stb_image_write
 // at its default and at its fastest PNG settings (wmr's encoder before), drawing without
 // supersampling, and a video assembled by ffmpeg from PNG frames (as wmr did before it
 // streamed them).
@@ -124,7 +125,8 @@ BENCHMARK(BM_RenderRun801Frames)->Unit(benchmark::kMillisecond)->Iterations(2)->
 
 // The run's video at `speed` times real time, either streamed into ffmpeg (no PNG) or, as the
 // baseline, from PNG frames of the same frames that ffmpeg then reads back.
-void video_run(benchmark::State& state, double speed, bool streamed) {
+void video_run(benchmark::State& state, double speed, bool streamed, int width = 640,
+               int height = 480) {
   if (!find_program("ffmpeg")) {
     state.SkipWithError("no ffmpeg");
     return;
@@ -138,6 +140,8 @@ void video_run(benchmark::State& state, double speed, bool streamed) {
     FrameJob job = f.job;
     job.dir = dir;
     job.params.speed = speed;
+    job.params.width = width;
+    job.params.height = height;
     if (streamed) {
       job.params.png = false;
       job.params.video = true;
@@ -150,7 +154,7 @@ void video_run(benchmark::State& state, double speed, bool streamed) {
           "ffmpeg", "-loglevel",     "error", "-framerate", format_number(plan.rate),
           "-i",     "frame_%05d.png"};
       std::vector<std::string> encode =
-          ffmpeg_arguments(plan, 640, 480, VideoContainer::kMp4, "v.mp4");
+          ffmpeg_arguments(plan, width, height, VideoContainer::kMp4, "v.mp4");
       // Its output options: everything after the raw input's "-i pipe:0".
       const auto input = std::find(encode.begin(), encode.end(), "pipe:0");
       argv.insert(argv.end(), input + 1, encode.end());
@@ -171,6 +175,13 @@ BENCHMARK(BM_VideoStreamedRealTime)->Unit(benchmark::kMillisecond)->Iterations(2
 BENCHMARK(BM_VideoFromPngsRealTime)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_VideoStreamed4x)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_VideoFromPngs4x)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+// The default video (1280x720, 4x), streamed; its baseline is BM_VideoStreamed4x at 640x480,
+// a quarter of the pixels.
+void BM_VideoStreamed4x720p(benchmark::State& state) {
+  video_run(state, 4.0, true, RenderParams::kVideoWidth, RenderParams::kVideoHeight);
+}
+BENCHMARK(BM_VideoStreamed4x720p)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 }  // namespace wmr

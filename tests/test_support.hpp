@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -135,6 +136,20 @@ inline void write_text(const std::filesystem::path& file, const std::string& tex
 }
 
 /// Lines of a text, without their newlines.
+/// A PNG's width and height [px], from its IHDR chunk (right after the 8-byte signature and the
+/// chunk's length and type); zeros for a file too short to hold one.
+inline std::pair<unsigned, unsigned> png_size(const std::filesystem::path& file) {
+  const std::string png = read_file(file);
+  const auto word = [&](std::size_t at) {
+    unsigned value = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      value = value << 8 | static_cast<unsigned char>(png[at + i]);
+    }
+    return value;
+  };
+  return png.size() < 24 ? std::pair{0u, 0u} : std::pair{word(16), word(20)};
+}
+
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

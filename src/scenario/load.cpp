@@ -410,6 +410,17 @@ ReadContext read_context(const YAML::Node& root) {
   return context;
 }
 
+// An MP4 video's frames are kVideoWidth x kVideoHeight (720p, for a talk's screen) where the
+// scenario sizes neither width nor height. PNG frames alone keep RenderParams' 640 x 480, which
+// a run of hundreds of them writes four times faster, and so does a GIF, for which ffmpeg holds
+// every frame in memory (a 40 s run's 201 frames: 180 MB at 640 x 480, 560 MB at 720p).
+void video_frame_size(const YAML::Node& render, RenderParams& params) {
+  if (!params.video || params.video_format != VideoFormat::kMp4 || !render.IsMap()) return;
+  if (member(render, "width").IsDefined() || member(render, "height").IsDefined()) return;
+  params.width = RenderParams::kVideoWidth;
+  params.height = RenderParams::kVideoHeight;
+}
+
 // An engine step that the scenario leaves to its default becomes the largest step, at most
 // the default, that divides controller.dt: a 0.01 s controller period gets Bullet steps of
 // 1/300 s instead of a refusal. A step the scenario gives is checked, never changed.
@@ -537,6 +548,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& display_n
   if (top.has("render")) {
     const YAML::Node render = member(root, "render");
     if (!(render.IsMap() && member(render, "enabled").IsDefined())) scenario.render.enabled = true;
+    video_frame_size(render, scenario.render);
   }
   load_robot(top.map("robot"), base_dir, scenario);
   load_samples(top.map("trajectory"), base_dir, scenario);

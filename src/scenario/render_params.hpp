@@ -30,10 +30,13 @@ constexpr auto enum_names(VideoFormat) {
 
 /// Settings of the frame renderer (scenario key `render`, or --render).
 struct RenderParams {
+  // [px] an MP4 video's frame size where the scenario gives neither width nor height
+  static constexpr int kVideoWidth = 1280;
+  static constexpr int kVideoHeight = 720;
   bool enabled = false;  // a `render:` section turns it on unless it says enabled: false
   double fps = 20.0;     // frames per second of simulated time
-  int width = 640;       // [px]
-  int height = 480;      // [px]
+  int width = 640;       // [px]; kVideoWidth for an MP4 video
+  int height = 480;      // [px]; kVideoHeight for an MP4 video
   int supersample = 2;   // each output pixel averages supersample^2 rendered samples
   CameraKind camera = CameraKind::kTop;
   double view_width = 2.5;  // [m] across the scene, for the follow camera
@@ -52,10 +55,16 @@ struct RenderParams {
                     .unit = "1/s",
                     .doc = "frames per second of simulated time",
                     .range = positive()});
-    v.field(s.width,
-            {.name = "width", .unit = "px", .doc = "frame width", .range = whole(16, 4096)});
-    v.field(s.height,
-            {.name = "height", .unit = "px", .doc = "frame height", .range = whole(16, 4096)});
+    v.field(s.width, {.name = "width",
+                      .unit = "px",
+                      .doc = "frame width",
+                      .range = whole(16, 4096),
+                      .default_text = "640; 1280 with an MP4 video, unless width or height is given"});
+    v.field(s.height, {.name = "height",
+                       .unit = "px",
+                       .doc = "frame height",
+                       .range = whole(16, 4096),
+                       .default_text = "480; 720 with an MP4 video, unless width or height is given"});
     v.field(s.supersample, {.name = "supersample",
                             .doc = "each pixel averages supersample^2 drawn samples",
                             .range = whole(1, 4)});

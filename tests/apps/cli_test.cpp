@@ -565,6 +565,35 @@ TEST(CliRun, VideoAloneWritesNoPngs) {
   EXPECT_TRUE(fs::exists(tmp / "p/kinematic" / frame_name(10)));
 }
 
+// An MP4 video is 720p, for a talk's screen, where the scenario sizes no frame; PNG frames alone
+// and a GIF (held in memory whole by ffmpeg) stay 640 x 480; a size the scenario gives is kept,
+// the other side at its plain default.
+TEST(CliRun, AVideoIs720pUnlessTheScenarioSizesItsFrames) {
+  WMR_NEEDS_FRAMES();
+  if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
+  test::TempDir tmp;
+  const auto frame_size = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> argv{"run",  scenario("line"), "--frames", "--plant", "kinematic",
+                                  "-q",   "--no-plots",     "--set",    "duration=0.1",
+                                  "--out", (tmp / out).string()};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const CliResult r = cli(argv);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return test::png_size(tmp / out / "kinematic" / frame_name(0));
+  };
+  EXPECT_EQ(frame_size("video", {"--video"}), std::pair(1280u, 720u));
+  EXPECT_EQ(frame_size("frames", {}), std::pair(640u, 480u));
+  EXPECT_EQ(frame_size("gif", {"--gif"}), std::pair(640u, 480u));
+  EXPECT_EQ(frame_size("wide", {"--video", "--set", "render.width=800"}), std::pair(800u, 480u));
+  // ffmpeg's own reading of the video's size.
+  const fs::path video = tmp / "video/kinematic/video.mp4";
+  ASSERT_EQ(run_program({"ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
+                         "stream=width,height", "-of", "csv=p=0", video.string()},
+                        tmp.path(), tmp / "probe.txt"),
+            0);
+  EXPECT_EQ(test::read_file(tmp / "probe.txt"), "1280,720\n");
+}
+
 // A build without an optional part says so before any work: exit 2, nothing written.
 TEST(CliRun, AMissingPartIsRefusedUpFront) {
   test::TempDir tmp;
