@@ -13,6 +13,6 @@ echo
 echo "Logs:       renders/mixed/kinematic.csv, bullet.csv, mujoco.csv  (one row per controller step)"
 echo "Comparison: renders/mixed/comparison.csv  (gap between the ideal and the Bullet robot)"
 echo "Summary:    renders/mixed/summary.json"
-echo "Plots:      renders/mixed/paths.png, renders/mixed/errors.png"
+echo "Plots:      renders/mixed/paths.png, errors.png, lag.png, gaps.png  (plots.gp drew them)"
 echo "Frames:     renders/mixed/all/frame_00000.png ... frame_00800.png  (Bullet blue, MuJoCo green,"
 echo "            the ideal robot a dashed purple ghost: src/plant/*/plant.cmake's COLOUR; the legend names them)"

@@ -214,11 +214,11 @@ void copy_figures(const ReportContext& ctx, const fs::path& dir, const std::stri
                   const std::vector<std::string>& plants) {
   for (const FigureChoice& f : kFigures) {
     if (f.trajectory != name) continue;
-    std::string file = std::string(f.plot) + "_" + f.plant + ".png";
+    std::string file = std::string(f.plot) + "_" + f.plant;
     if (std::find(plants.begin(), plants.end(), f.plant) == plants.end()) continue;
     std::string figure = "compare_";
     figure.append(name).append("_").append(file);
-    fs::copy_file(dir / file, ctx.figures / figure, fs::copy_options::overwrite_existing);
+    copy_figure(ctx, dir / file, figure);
   }
 }
 
@@ -240,7 +240,7 @@ EntriesByTrajectory compare_all(const ReportContext& ctx, const std::vector<Tuni
     fs::create_directories(dir);
     write_comparison_files(dir, runs, ctx.stop);
     const std::string problem =
-        write_compare_plots(dir, base.name, controller_types(), plants, ctx.stop);
+        write_compare_plots(dir, base.name, controller_types(), plants, ctx.stop, ctx.formats);
     ctx.stop.throw_if_stopped();
     if (!problem.empty()) throw std::runtime_error(problem);
     copy_figures(ctx, dir, name, plants);

@@ -8,9 +8,6 @@ namespace fs = std::filesystem;
 
 namespace wmr::reproduce {
 
-namespace {
-
-// `from`'s files in each of ctx.formats, copied to figures/`figure`.<format>.
 void copy_figure(const ReportContext& ctx, const fs::path& from, const std::string& figure) {
   for (const auto& [format, wanted] : {std::pair{".png", ctx.formats.png},
                                        {".pdf", ctx.formats.pdf},
@@ -21,8 +18,6 @@ void copy_figure(const ReportContext& ctx, const fs::path& from, const std::stri
     fs::copy_file(file, ctx.figures / (figure + format), fs::copy_options::overwrite_existing);
   }
 }
-
-}  // namespace
 
 void draw_figure(const ReportContext& ctx, const fs::path& data, const std::string& figure,
                  int width, int height, const std::string& commands) {

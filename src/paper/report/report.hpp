@@ -122,6 +122,11 @@ std::string claims_table(const FormResults& results, const ConvergenceVariants& 
 ClaimResult judge_claim(std::size_t claim, const FormResults& r, std::size_t plant,
                         const std::vector<double>& corners, const ClaimThresholds& th);
 
+/// `from`.<format> (a figure gnuplot drew) for each of ctx.formats, copied to
+/// figures/`figure`.<format>.
+void copy_figure(const ReportContext& ctx, const std::filesystem::path& from,
+                 const std::string& figure);
+
 /// Draws one of the report's own figures: gnuplot runs `commands` in `data` (figure.gp) once per
 /// format of ctx.formats, on a terminal `width` x `height` px for PNG (the print formats in the
 /// same proportions), and each file it draws is copied to figures/`figure`.<format>. The
