@@ -1,6 +1,9 @@
 #include "experiment/sweep.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
@@ -304,22 +307,62 @@ SweepRunSummary summarise_sweep_run(const ScenarioRun& run) {
   return result;
 }
 
+namespace {
+
+// A folder of this attempt's own for a run's files: `folder`.partial, or where another attempt
+// of the same run holds that name (an executor's retry of a task it thought lost),
+// `folder`.<pid>-<n>.partial.
+fs::path make_attempt_folder(const fs::path& folder) {
+  fs::path partial = folder;
+  partial += kPartialSuffix;
+  std::error_code ec;
+  if (fs::create_directory(partial, ec) && !ec) return partial;
+  static std::atomic<unsigned> attempts{0};
+  fs::path own = folder;
+  own += "." + std::to_string(::getpid()) + "-" + std::to_string(++attempts) +
+         std::string(kPartialSuffix);
+  make_output_folder(own);
+  return own;
+}
+
+}  // namespace
+
 void write_sweep_run(const fs::path& dir, const SweepPoint& point, const ScenarioRun& run,
                      const StopToken& stop) {
   // Written under a temporary name and renamed when whole, so that a run stopped while
   // writing leaves no folder at all.
   const fs::path folder = dir / point.folder;
-  fs::path partial = folder;
-  partial += kPartialSuffix;
+  const fs::path partial = make_attempt_folder(folder);
   try {
-    make_output_folder(partial);
     write_run_files(partial, point.scenario, run, stop);
-    fs::rename(partial, folder);
+    std::error_code ec;
+    fs::rename(partial, folder, ec);
+    if (ec) {
+      // Another attempt of this run got there first: its folder was renamed only when whole,
+      // and a run gives the same bytes every time, so this attempt's copy goes.
+      if (!fs::is_directory(folder)) fs::rename(partial, folder);  // throws with the reason
+      fs::remove_all(partial);
+    }
   } catch (...) {
     std::error_code ec;
-    fs::remove_all(partial, ec);
+    fs::remove_all(partial, ec);  // this attempt's own folder, never another's
     throw;
   }
+}
+
+void remove_lost_attempts(const fs::path& dir, const std::vector<SweepPoint>& points) {
+  std::vector<std::string> prefixes;
+  prefixes.reserve(points.size());
+  for (const SweepPoint& p : points) prefixes.push_back(p.folder + ".");
+  std::vector<fs::path> lost;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.ends_with(kPartialSuffix) || !entry.is_directory()) continue;
+    for (const std::string& prefix : prefixes) {
+      if (name.starts_with(prefix)) lost.push_back(entry.path());
+    }
+  }
+  for (const fs::path& folder : lost) fs::remove_all(folder);
 }
 
 SweepOutcome finish_sweep(const std::vector<SweepPoint>& points,

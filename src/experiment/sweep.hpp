@@ -114,9 +114,16 @@ struct SweepRunSummary {
 SweepRunSummary summarise_sweep_run(const ScenarioRun& run);
 
 /// Writes the run's files into `dir/<point.folder>/`, under a .partial name until whole, so
-/// that a run stopped while writing leaves no folder at all.
+/// that a run stopped while writing leaves no folder at all. An attempt of a run that another
+/// attempt is writing too (an executor's retry) writes under a name of its own, and finding
+/// the run's folder already whole leaves it as it is; an attempt removes only its own folder.
 void write_sweep_run(const std::filesystem::path& dir, const SweepPoint& point,
                      const ScenarioRun& run, const StopToken& stop);
+
+/// Removes from `dir` (a sweep's own staged folder) the partial folders of `points`' runs that
+/// attempts left behind: those of an attempt that died (an executor's lost worker) while another
+/// attempt of the same run finished it.
+void remove_lost_attempts(const std::filesystem::path& dir, const std::vector<SweepPoint>& points);
 
 /// How a sweep ended.
 struct SweepOutcome {

@@ -54,6 +54,8 @@ class SweepFolder {
   std::string finish(const std::vector<SweepPoint>& points,
                      const std::vector<SweepRunSummary>& summaries, const SweepOptions& options,
                      bool plots, const StopToken& stop) {
+    // Every run is whole by now: any attempt's folder still here belongs to one that died.
+    remove_lost_attempts(staged_.path(), points);
     const SweepOutcome outcome = finish_sweep(points, summaries, options, staged_.path());
     std::string problem;
     if (plots && !points.empty()) {
@@ -330,18 +332,23 @@ class SweepPlan {
       : source_(loaded.source),
         plant_words_(plant_words),
         options_(sweep_options(param, values, plant_words, jobs)) {
-    // A worker may run in another folder: it reads the scenario file by its absolute name,
-    // and records it by the name it was given here, as the command line would.
+    // The scenario file is read once, here, and its text goes to the workers: an edit to the
+    // file during a long sweep changes no run. Each run records the file by the name it was
+    // given here, as the command line would.
     if (!source_.file.empty()) {
       shown_file_ = source_.file;
-      source_.file = fs::absolute(source_.file);
+      const fs::path found = find_scenario(source_.file);
+      source_.text = read_scenario_text(found);
+      source_.display_name = found.string();
+      source_.base_dir = fs::absolute(found).parent_path();
+      source_.file.clear();
     }
-    // And the folder that a scenario given as text resolves its paths from, likewise.
+    // A worker may run in another folder: it resolves the scenario's paths from an absolute one.
     if (!source_.base_dir.empty()) source_.base_dir = fs::absolute(source_.base_dir);
     const ActiveCall active;
     InterruptWatch watch;
     points_ = watched<std::vector<SweepPoint>>(watch, [&](const StopToken& stop) {
-      return prepare_sweep(loader_of(loaded.source), loaded.scenario->overrides, options_, stop);
+      return prepare_sweep(loader_of(source_), loaded.scenario->overrides, options_, stop);
     });
     if (out) folder_.emplace(fs::path(*out), *loaded.scenario, points_, interrupt_.token());
   }

@@ -568,11 +568,15 @@ std::filesystem::path find_scenario(const std::filesystem::path& file) {
   return file;
 }
 
+std::string read_scenario_text(const std::filesystem::path& file) {
+  return read_text_file(file, kMaxScenarioBytes);
+}
+
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides,
                        const StopToken& stop) {
   const std::filesystem::path found = find_scenario(file);
-  const std::string text = read_text_file(found, kMaxScenarioBytes);
-  return parse_scenario(text, found.string(), found.parent_path(), overrides, stop);
+  return parse_scenario(read_scenario_text(found), found.string(), found.parent_path(), overrides,
+                        stop);
 }
 
 double drive_wheel_effort(const Scenario& scenario) {

@@ -19,6 +19,10 @@ Override parse_override(std::string_view assignment);
 /// in data_dir()) when there is one of that name, else `file`, for the error to name.
 std::filesystem::path find_scenario(const std::filesystem::path& file);
 
+/// The text of the scenario file `file` (as found), refused (InputError) past a size a
+/// scenario never needs.
+std::string read_scenario_text(const std::filesystem::path& file);
+
 /// Reads, overrides and validates a scenario file (found by find_scenario). Throws InputError
 /// with a message of the form `file:line:col: key: problem`.
 Scenario load_scenario(const std::filesystem::path& file,

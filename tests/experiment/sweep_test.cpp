@@ -7,6 +7,8 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "experiment/run.hpp"
+#include "scenario/load.hpp"
 #include "test_support.hpp"
 
 namespace wmr {
@@ -221,6 +223,35 @@ TEST(Sweep, TheBestRunIsTheSmallestOfItsCsvColumn) {
   EXPECT_EQ(sweep_ranking(outcome.rows, 0).front(), best);
   const std::string md = test::read_file(tmp / "sweep.md");
   EXPECT_NE(md.find("| 1 | " + points[best].folder + " |"), std::string::npos) << md;
+}
+
+// An executor may run a task again that it thought lost while the first attempt still runs,
+// or after it died. The second attempt of a run writes under a name of its own, and where the
+// run's folder is already whole it leaves that folder and its bytes as they are; an attempt
+// never removes another's folder; the finish removes what a dead attempt left.
+TEST(Sweep, ARunWrittenTwiceKeepsOneWholeFolderAndNoAttemptRemovesAnothers) {
+  test::TempDir tmp;
+  SweepOptions options;
+  options.axes = {{"controller.k_theta", {"-5"}}};
+  const auto points =
+      prepare_sweep(test::source_dir() / "scenarios/line.yaml", {{"duration", "1"}}, options);
+  const SweepPoint& point = points.at(0);
+  const ScenarioRun run = run_scenario(point.scenario, {"kinematic"});
+  // A dead first attempt's folder, with a file of its own.
+  const std::filesystem::path dead = tmp / (point.folder + ".partial");
+  std::filesystem::create_directory(dead);
+  test::write_text(dead / "kinematic.csv", "cut short");
+  write_sweep_run(tmp.path(), point, run, {});
+  const std::string first = test::read_file(tmp / point.folder / "kinematic.csv");
+  EXPECT_EQ(test::read_file(dead / "kinematic.csv"), "cut short");  // not this attempt's
+  write_sweep_run(tmp.path(), point, run, {});                       // the retry
+  EXPECT_EQ(test::read_file(tmp / point.folder / "kinematic.csv"), first);
+  remove_lost_attempts(tmp.path(), points);
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(tmp.path())) {
+    names.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(names, std::vector<std::string>{point.folder});
 }
 
 }  // namespace

@@ -177,3 +177,57 @@ def test_a_task_cancelled_in_the_executor_is_an_error_that_names_its_value(tmp_p
         wmr.sweep(wmr.load("scenarios/mixed.yaml", set=SHORT), "controller.k_theta", VALUES,
                   plants="kinematic", out=tmp_path / "sweep", executor=pool)
     assert os.listdir(tmp_path) == []
+
+
+class _RetriesEveryTask(concurrent.futures.ThreadPoolExecutor):
+    """An executor that runs every task again, as one does that thought a worker lost: the
+    first attempt of the first task dies after making its partial folder, every other first
+    attempt finishes."""
+
+    submitted = 0
+
+    def submit(self, fn, /, *args, **kwargs):
+        self.submitted += 1
+        task = args[0]
+        if self.submitted == 1:
+            dead = os.path.join(task["dir"], task["folder"] + ".partial")
+            os.mkdir(dead)
+            with open(os.path.join(dead, "kinematic.csv"), "w") as cut:
+                cut.write("cut short")
+        else:
+            fn(*args, **kwargs)
+        return super().submit(fn, *args, **kwargs)
+
+
+def test_tasks_run_again_give_the_command_lines_folder(cli, tmp_path):
+    _cli_sweep(cli, tmp_path / "cli", plots=False)
+    with _RetriesEveryTask(max_workers=2) as pool:
+        wmr.sweep(wmr.load("scenarios/mixed.yaml", set=SHORT), "controller.k_theta", VALUES,
+                  plants="kinematic", out=tmp_path / "python", plots=False, executor=pool)
+    assert_same_folders(tmp_path / "python", tmp_path / "cli")
+
+
+class _EditsTheFile(concurrent.futures.ThreadPoolExecutor):
+    """An executor before whose first task someone edits the scenario file."""
+
+    def __init__(self, scenario_file, **kwargs):
+        super().__init__(**kwargs)
+        self.scenario_file = scenario_file
+
+    def submit(self, fn, /, *args, **kwargs):
+        text = self.scenario_file.read_text()
+        self.scenario_file.write_text(text.replace("k_l: -0.1", "k_l: -0.9"))
+        return super().submit(fn, *args, **kwargs)
+
+
+def test_an_edit_to_the_scenario_file_during_a_sweep_changes_no_run(tmp_path):
+    scenario_file = tmp_path / "mixed.yaml"
+    scenario_file.write_text((SOURCE_DIR / "scenarios/mixed.yaml").read_text())
+    before = wmr.sweep(wmr.load(scenario_file, set=SHORT), "controller.k_theta", VALUES,
+                       plants="kinematic")
+    with _EditsTheFile(scenario_file, max_workers=2) as pool:
+        during = wmr.sweep(wmr.load(scenario_file, set=SHORT), "controller.k_theta", VALUES,
+                           plants="kinematic", executor=pool)
+    assert "k_l: -0.9" in scenario_file.read_text()
+    for value in VALUES:
+        assert np.array_equal(during[value]["kinematic"]["x"], before[value]["kinematic"]["x"])
