@@ -76,19 +76,11 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   if (signal != 0) {
     // An interrupted sweep keeps what finished (those folders are complete, and sweep.csv
     // says which values did not run), but never in place of a previous output.
-    const std::size_t finished = points.size() - outcome.interrupted;
-    err << "wmr: " << Interrupted(signal).what() << ": " << finished << " of " << points.size()
-        << " sweep runs finished";
-    if (staged.would_replace()) {
-      err << "; the previous output in " << shown(dir.string(), 200)
-          << "/ was kept and the unfinished sweep was removed\n";
-    } else {
-      staged.commit(true);
-      err << " and were kept in " << shown(dir.string(), 200) << "/; "
-          << (outcome.interrupted ? "sweep.csv marks the rest interrupted"
-                                  : "the plots not drawn before the signal are missing")
-          << '\n';
-    }
+    err << "wmr: " << Interrupted(signal).what() << ": "
+        << keep_interrupted_sweep(staged, shown(dir.string(), 200),
+                                  points.size() - outcome.interrupted, points.size(),
+                                  outcome.interrupted > 0)
+        << '\n';
     return 128 + signal;
   }
   if (!args.quiet) {

@@ -54,4 +54,18 @@ std::string draw_sweep_plots(const fs::path& dir, const std::vector<SweepPoint>&
                             plot_formats_of(points.front().scenario));
 }
 
+std::string keep_interrupted_sweep(StagedDirectory& staged, const std::string& shown_dir,
+                                   std::size_t finished, std::size_t runs, bool runs_cut_short) {
+  std::string note =
+      std::to_string(finished) + " of " + std::to_string(runs) + " sweep runs finished";
+  if (staged.would_replace()) {
+    return note + "; the previous output in " + shown_dir +
+           "/ was kept and the unfinished sweep was removed";
+  }
+  staged.commit(true);
+  return note + " and were kept in " + shown_dir + "/; " +
+         (runs_cut_short ? "sweep.csv marks the rest interrupted"
+                         : "the plots not drawn before the signal are missing");
+}
+
 }  // namespace wmr

@@ -38,11 +38,13 @@ ScenarioLoader loader_of(const ScenarioSource& source) {
 
 // A sweep's output folder as `wmr sweep --out DIR` makes it: staged, with the scenario every
 // run starts from, and room checked for every run's folder before any work.
+constexpr std::size_t kShownFolderLength = 200;  // as the command line shows an output folder
+
 class SweepFolder {
  public:
   SweepFolder(const fs::path& dir, const Scenario& base, const std::vector<SweepPoint>& points,
               const StopToken& stop)
-      : staged_(dir, "sweep", stop) {
+      : staged_(dir, "sweep", stop), shown_dir_(shown(dir.string(), kShownFolderLength)) {
     for (const SweepPoint& p : points) staged_.check_room(p.folder + ".partial/comparison.csv");
     write_file(staged_.path() / kResolvedScenarioName, resolved_scenario_yaml(base));
   }
@@ -65,9 +67,37 @@ class SweepFolder {
     return problem;
   }
 
+  // After a Ctrl-C, once no run writes any more: sweep.csv and sweep.md of the runs that
+  // finished (the rest marked interrupted), kept as the command line keeps them; what became
+  // of them, in words.
+  std::string keep_interrupted(const std::vector<SweepPoint>& points,
+                               const std::vector<SweepRunSummary>& summaries,
+                               const SweepOptions& options) {
+    remove_lost_attempts(staged_.path(), points);
+    const SweepOutcome outcome = finish_sweep(points, summaries, options, staged_.path());
+    return keep_interrupted_sweep(staged_, shown_dir_, points.size() - outcome.interrupted,
+                                  points.size(), outcome.interrupted > 0);
+  }
+
  private:
   StagedDirectory staged_;
+  std::string shown_dir_;  // the output folder as the user gave it
 };
+
+// With the GIL, while no exception is set (a KeyboardInterrupt is held meanwhile and raised
+// after): keeps what an interrupted sweep finished in `folder`, and says so in a Python
+// warning; one that cannot be kept (a full disk) is said so, and the staged folder goes.
+void keep_and_warn(SweepFolder& folder, const std::vector<SweepPoint>& points,
+                   const std::vector<SweepRunSummary>& summaries, const SweepOptions& options) {
+  std::string text = "wmr: interrupted: ";
+  try {
+    text += without_gil([&] { return folder.keep_interrupted(points, summaries, options); });
+  } catch (const std::exception& e) {
+    text += "the finished runs could not be kept: ";
+    text += e.what();
+  }
+  if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) PyErr_Clear();
+}
 
 // What a worker hands the thread that holds the GIL.
 struct FinishedRun {
@@ -249,9 +279,11 @@ py::list sweep(const LoadedScenario& loaded, const std::string& param,
     });
     for (FinishedRun& f : ready) dicts[f.index] = run_dict(std::move(f.run));
     if (!over && watch.raise_if_any()) {
+      py::error_already_set raised;  // held while the finished runs are kept
       interrupt.request(SIGINT);
       without_gil([&] { pool.join(); });
-      throw py::error_already_set();
+      if (folder) keep_and_warn(*folder, points, summaries, options);
+      throw raised;
     }
   }
   pool.join();
@@ -370,6 +402,29 @@ class SweepPlan {
     return out;
   }
 
+  // After a Ctrl-C, once no task writes into the output folder any more: keeps the runs that
+  // finished (`summaries` per value, None for one that did not) as the command line does.
+  // Returns what became of them, or "" without an output folder.
+  std::string keep(const std::vector<std::optional<std::string>>& summaries) {
+    if (!folder_) return "";
+    if (summaries.size() != points_.size()) {
+      throw py::value_error("keep: one summary or None per value, in order");
+    }
+    std::vector<SweepRunSummary> parsed(points_.size());
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      if (summaries[i]) parsed[i] = summary_of(*summaries[i]);
+    }
+    const ActiveCall active;
+    std::string note;
+    try {
+      note = without_gil([&] { return folder_->keep_interrupted(points_, parsed, options_); });
+    } catch (const std::exception& e) {
+      note = std::string("the finished runs could not be kept: ") + e.what();
+    }
+    without_gil([&] { folder_.reset(); });
+    return note;
+  }
+
   // Removes the staged output folder, once no task writes into it any more.
   void abandon() {
     without_gil([&] { folder_.reset(); });
@@ -465,6 +520,7 @@ void bind_sweep(py::module_& m) {
       .def("tasks", &SweepPlan::tasks)
       .def("points", &SweepPlan::points)
       .def("finish", &SweepPlan::finish, py::arg("summaries"), py::arg("plots") = true)
+      .def("keep", &SweepPlan::keep, py::arg("summaries"))
       .def("abandon", &SweepPlan::abandon);
   m.def("sweep_task", &sweep_task, py::arg("task"), py::arg("controller") = py::none(),
         py::arg("give_path") = false, py::arg("give_plant") = false);

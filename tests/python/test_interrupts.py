@@ -166,6 +166,40 @@ def test_ctrl_c_stops_a_sweep_without_waiting_for_its_runs(signals):
         assert ended - sent < 2 * WITHIN_S
 
 
+KEPT_SWEEP = """
+import concurrent.futures
+values = [-1 - i / 10 for i in range(12)]
+executor = concurrent.futures.ThreadPoolExecutor(2) if {executor} else None
+started()
+try:
+    wmr.sweep(LONG.with_set({{"duration": 100}}), "controller.k_l", values, plants="kinematic",
+              jobs=2, out={out!r}, plots=False, executor=executor)
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+@pytest.mark.parametrize("executor", [False, True], ids=["threads", "executor"])
+def test_an_interrupted_sweep_keeps_its_finished_runs_as_the_command_line_does(tmp_path,
+                                                                            executor):
+    # 12 runs of about a quarter of a second, two at a time: some are done after a second.
+    out = tmp_path / "sweep"
+    process = child(KEPT_SWEEP.format(executor=executor, out=str(out)))
+    _, stdout, err = interrupt_after_start(process, pause_s=1.0)
+    assert stdout == "interrupted\n", err
+    rows = (out / "sweep.csv").read_text().splitlines()[1:]
+    finished = [row for row in rows if not row.endswith(",interrupted")]
+    assert len(rows) == 12 and 0 < len(finished) < 12, rows
+    assert (f"wmr: interrupted: {len(finished)} of 12 sweep runs finished and were kept in "
+            f"{out}/; sweep.csv marks the rest interrupted") in err
+    folders = sorted(p.name for p in out.iterdir() if p.is_dir())
+    assert len(folders) == len(finished)
+    assert not [p for p in out.iterdir() if p.name.endswith(".partial")]
+    for folder in folders:
+        assert (out / folder / "kinematic.csv").is_file()
+
+
 def test_ctrl_c_stops_the_validation_of_a_large_sweep():
     process = child("""
         values = [-1 - i / 100000 for i in range(30000)]

@@ -341,6 +341,26 @@ def _abandon(plan, futures):
         plan.abandon()
 
 
+def _keep_finished(plan, futures, count):
+    """After a Ctrl-C: cancels the tasks not started, waits for those under way, and keeps the
+    runs that finished, as `wmr sweep` does (sweep.csv marks the rest interrupted); a second
+    Ctrl-C stops the wait and keeps nothing."""
+    for future in futures:
+        future.cancel()
+    try:
+        concurrent.futures.wait(futures)
+    except BaseException:
+        plan.abandon()
+        raise
+    summaries = [None] * count
+    for i, future in enumerate(futures):
+        if future.done() and not future.cancelled() and future.exception() is None:
+            summaries[i] = future.result()[1]
+    note = plan.keep(summaries)
+    if note:
+        warnings.warn("wmr: interrupted: " + note)
+
+
 def _sweep_on(executor, scenario, param, texts, words, threads, controller, inputs, folder,
               plots):
     """The runs of a sweep as tasks of `executor`; (value, Result) per value, in order."""
@@ -366,6 +386,9 @@ def _sweep_on(executor, scenario, param, texts, words, threads, controller, inpu
             errors[index[future]] = error
             for other in futures:
                 other.cancel()
+    except KeyboardInterrupt:
+        _keep_finished(plan, futures, len(tasks))
+        raise
     except BaseException:
         _abandon(plan, futures)
         raise
