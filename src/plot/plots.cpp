@@ -290,36 +290,35 @@ void paths_plot(FigureScript& gp, const PlotTitle& title, const std::vector<std:
          << " with lines lw 2 lc rgb '" << kReferenceColour << "' title 'reference'";
   for (std::size_t i = 0; i < plants.size(); ++i) {
     const bool ghost = ghosted && i == 0;
-    curves << ", \\\n     " << csv(plants[i]) << " skip 1 using " << x << ":" << y
-           << " with lines " << (ghost ? "lw 6" : "lw 1.5") << " lc rgb '"
-           << (ghost ? kGhostColour : solid_colour(i))
+    curves << ", \\\n     " << csv(plants[i]) << " skip 1 using " << x << ":" << y << " with lines "
+           << (ghost ? "lw 6" : "lw 1.5") << " lc rgb '" << (ghost ? kGhostColour : solid_colour(i))
            << "' title " << literal(ghost ? plants[i] + " (ghost)" : plants[i]);
   }
   // In the inset, where each plant and the reference are at the time of the largest gap (each
   // later plant a smaller dot, so that coinciding ones all show): most
   // of a corner's gap is a lag along the path, which the paths alone do not show.
   std::ostringstream at_gap;
-  at_gap << curves.str() << ", \\\n     " << csv(plants[0]) << " skip 1 every ::zoom_row::zoom_row using "
-         << column("x_ref") << ":" << column("y_ref") << " with points pt 6 ps 2 lw 2 lc rgb '"
-         << kReferenceColour << "' notitle";
+  at_gap << curves.str() << ", \\\n     " << csv(plants[0])
+         << " skip 1 every ::zoom_row::zoom_row using " << column("x_ref") << ":" << column("y_ref")
+         << " with points pt 6 ps 2 lw 2 lc rgb '" << kReferenceColour << "' notitle";
   for (std::size_t i = 0; i < plants.size(); ++i) {
     const bool ghost = ghosted && i == 0;
     at_gap << ", \\\n     " << csv(plants[i]) << " skip 1 every ::zoom_row::zoom_row using " << x
            << ":" << y << " with points pt 7 ps "
            << format_number(ghost ? 2.2 : std::max(0.6, 1.8 - 0.5 * static_cast<double>(i - 1)))
-           << " lc rgb '"
-           << (ghost ? kGhostColour : solid_colour(i)) << "' notitle";
+           << " lc rgb '" << (ghost ? kGhostColour : solid_colour(i)) << "' notitle";
   }
-  curves << ", \\\n     " << csv(last) << " skip 1 using ($0 == 0 ? column(" << x << ") : 1/0):" << y
-         << " with points pt 7 ps 1.5 lc rgb '" << kMarkColour << "' title 'start'"
+  curves << ", \\\n     " << csv(last) << " skip 1 using ($0 == 0 ? column(" << x
+         << ") : 1/0):" << y << " with points pt 7 ps 1.5 lc rgb '" << kMarkColour
+         << "' title 'start'"
          << ", \\\n     " << csv(last) << " skip 1 using ($0 == end_row ? column(" << x
          << ") : 1/0):" << y << " with points pt 5 ps 1.5 lc rgb '" << kMarkColour
          << "' title 'end'";
   if (!title.corner_times.empty()) {
-    curves << ", \\\n     " << csv(plants[0]) << " skip 1 using ((" << near_a_corner(title.corner_times)
-           << ") ? column(" << column("x_ref") << ") : 1/0):" << column("y_ref")
-           << " with points pt 4 ps 1.5 lw 2 lc rgb '" << kReferenceColour
-           << "' title 'corners (reference)'";
+    curves << ", \\\n     " << csv(plants[0]) << " skip 1 using (("
+           << near_a_corner(title.corner_times) << ") ? column(" << column("x_ref")
+           << ") : 1/0):" << column("y_ref") << " with points pt 4 ps 1.5 lw 2 lc rgb '"
+           << kReferenceColour << "' title 'corners (reference)'";
   }
   gp.output("paths");
   gp << "set key outside right top\n"
@@ -595,8 +594,8 @@ namespace {
 // metric_vs_<key>.png: the metric against the one key's values, a line per plant. Its data
 // file (name, contents) is added to `data`.
 FigureScript metric_line_plot(const std::string& scenario, const MetricGrid& grid,
-                            const PlotFormats& formats,
-                            std::vector<std::pair<std::string, std::string>>& data) {
+                              const PlotFormats& formats,
+                              std::vector<std::pair<std::string, std::string>>& data) {
   const MetricGrid::Axis& axis = grid.axes.front();
   std::vector<double> xs(axis.values.size());
   bool numeric = true;
@@ -654,8 +653,8 @@ FigureScript metric_line_plot(const std::string& scenario, const MetricGrid& gri
 // heatmap_<plant>.png: the metric over the two keys' values, one colour scale for all plants.
 // Their data files (name, contents) are added to `data`.
 FigureScript metric_heat_maps(const std::string& scenario, const MetricGrid& grid,
-                            const PlotFormats& formats,
-                            std::vector<std::pair<std::string, std::string>>& data) {
+                              const PlotFormats& formats,
+                              std::vector<std::pair<std::string, std::string>>& data) {
   const MetricGrid::Axis& rows = grid.axes[0];
   const MetricGrid::Axis& cols = grid.axes[1];
   double lo = INFINITY;
@@ -738,8 +737,9 @@ std::string write_metric_plots(const std::filesystem::path& dir, const std::stri
   if (grid.plants.empty() || grid.axes.empty() || grid.axes.size() > 2) return "";
   // The data files that the script plots: their names and contents.
   std::vector<std::pair<std::string, std::string>> data;
-  const FigureScript script = grid.axes.size() == 1 ? metric_line_plot(scenario, grid, formats, data)
-                                                  : metric_heat_maps(scenario, grid, formats, data);
+  const FigureScript script = grid.axes.size() == 1
+                                  ? metric_line_plot(scenario, grid, formats, data)
+                                  : metric_heat_maps(scenario, grid, formats, data);
   for (const auto& [name, csv] : data) write_file(dir / name, csv);
   return run_figure_script(dir, "metric_plots.gp", script, stop);
 }

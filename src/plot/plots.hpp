@@ -43,12 +43,10 @@ struct MetricGrid {
   std::vector<std::vector<double>> values;
 };
 
-
 /// A metric's axis label: its name (a RunMetrics field) in words, with symbols in gnuplot's
 /// enhanced text, and its unit ("RMS cross-track error, settled [mm]"); a name it does not know
 /// as it is written.
 std::string metric_label(const std::string& metric, const std::string& unit);
-
 
 /// Plots are drawn by gnuplot (pngcairo, pdfcairo, svg) from a script written next to the
 /// CSVs, so that a user can edit and rerun it: every figure once per format of `formats`

@@ -28,7 +28,7 @@ constexpr double kOutlineStepPx = 3.0;  // the robot outlined last; each before 
 // [m] each solid robot drawn over the one before it (draw_robot_layer): more than the few
 // millimetres that a small tilt moves a chassis' face.
 constexpr double kSolidLiftM = 0.005;
-constexpr double kAxisLabelAt = 1.15;   // [m] from the origin: where the x and y labels sit
+constexpr double kAxisLabelAt = 1.15;  // [m] from the origin: where the x and y labels sit
 
 void colour(const Eigen::Vector3f& c, float alpha = 1.0f) { glColor4f(c.x(), c.y(), c.z(), alpha); }
 

@@ -55,16 +55,18 @@ struct RenderParams {
                     .unit = "1/s",
                     .doc = "frames per second of simulated time",
                     .range = positive()});
-    v.field(s.width, {.name = "width",
-                      .unit = "px",
-                      .doc = "frame width",
-                      .range = whole(16, 4096),
-                      .default_text = "640; 1280 with an MP4 video, unless width or height is given"});
-    v.field(s.height, {.name = "height",
-                       .unit = "px",
-                       .doc = "frame height",
-                       .range = whole(16, 4096),
-                       .default_text = "480; 720 with an MP4 video, unless width or height is given"});
+    v.field(s.width,
+            {.name = "width",
+             .unit = "px",
+             .doc = "frame width",
+             .range = whole(16, 4096),
+             .default_text = "640; 1280 with an MP4 video, unless width or height is given"});
+    v.field(s.height,
+            {.name = "height",
+             .unit = "px",
+             .doc = "frame height",
+             .range = whole(16, 4096),
+             .default_text = "480; 720 with an MP4 video, unless width or height is given"});
     v.field(s.supersample, {.name = "supersample",
                             .doc = "each pixel averages supersample^2 drawn samples",
                             .range = whole(1, 4)});

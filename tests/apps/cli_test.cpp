@@ -573,9 +573,9 @@ TEST(CliRun, AVideoIs720pUnlessTheScenarioSizesItsFrames) {
   if (!find_program("ffmpeg")) GTEST_SKIP() << "no ffmpeg";
   test::TempDir tmp;
   const auto frame_size = [&](const std::string& out, std::vector<std::string> extra) {
-    std::vector<std::string> argv{"run",  scenario("line"), "--frames", "--plant", "kinematic",
-                                  "-q",   "--no-plots",     "--set",    "duration=0.1",
-                                  "--out", (tmp / out).string()};
+    std::vector<std::string> argv{
+        "run",        scenario("line"), "--frames",     "--plant", "kinematic",         "-q",
+        "--no-plots", "--set",          "duration=0.1", "--out",   (tmp / out).string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
     const CliResult r = cli(argv);
     EXPECT_EQ(r.code, 0) << r.err;

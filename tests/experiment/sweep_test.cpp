@@ -244,7 +244,7 @@ TEST(Sweep, ARunWrittenTwiceKeepsOneWholeFolderAndNoAttemptRemovesAnothers) {
   write_sweep_run(tmp.path(), point, run, {});
   const std::string first = test::read_file(tmp / point.folder / "kinematic.csv");
   EXPECT_EQ(test::read_file(dead / "kinematic.csv"), "cut short");  // not this attempt's
-  write_sweep_run(tmp.path(), point, run, {});                       // the retry
+  write_sweep_run(tmp.path(), point, run, {});                      // the retry
   EXPECT_EQ(test::read_file(tmp / point.folder / "kinematic.csv"), first);
   remove_lost_attempts(tmp.path(), points);
   std::vector<std::string> names;

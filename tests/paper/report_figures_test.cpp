@@ -1,9 +1,9 @@
 // The report's own figures in each format wmr_reproduce --plots asks for.
 #include <gtest/gtest.h>
 
-#include <utility>
 #include <regex>
 #include <stdexcept>
+#include <utility>
 
 #include "core/process.hpp"
 #include "paper/report/report.hpp"
@@ -25,7 +25,8 @@ struct Folders {
 
 // The page size [pt] of a PDF from its first MediaBox.
 std::pair<double, double> media_box(const std::string& pdf) {
-  static const std::regex kBox(R"(/MediaBox\s*\[\s*([-0-9.]+)\s+([-0-9.]+)\s+([-0-9.]+)\s+([-0-9.]+))");
+  static const std::regex kBox(
+      R"(/MediaBox\s*\[\s*([-0-9.]+)\s+([-0-9.]+)\s+([-0-9.]+)\s+([-0-9.]+))");
   std::smatch m;
   if (!std::regex_search(pdf, m, kBox)) return {0.0, 0.0};
   return {std::stod(m[3]) - std::stod(m[1]), std::stod(m[4]) - std::stod(m[2])};

@@ -1071,7 +1071,8 @@ TEST(RenderFrames, TwoSolidRobotsTiltedApartDoNotMixTheirColours) {
   // second's on one side of the chassis and below it on the other.
   RobotInScene tilted{scenario.model.get(), plant.snapshot(), false,
                       scene_colour::of_plant("mujoco")};
-  tilted.state.root.rotate(Eigen::AngleAxisd(0.5 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()));
+  tilted.state.root.rotate(
+      Eigen::AngleAxisd(0.5 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()));
   const RobotInScene flat{scenario.model.get(), plant.snapshot(), false,
                           scene_colour::of_plant("bullet")};
   SceneRenderer renderer(640, 480, 2);

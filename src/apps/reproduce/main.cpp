@@ -10,10 +10,10 @@
 #include "apps/command_args.hpp"
 #include "apps/signals.hpp"
 #include "core/error.hpp"
-#include "core/text.hpp"
 #include "core/format.hpp"
 #include "core/progress.hpp"
 #include "core/read_file.hpp"
+#include "core/text.hpp"
 #include "experiment/run.hpp"
 #include "git_commit.hpp"
 #include "output/output_dir.hpp"
@@ -211,12 +211,12 @@ Arguments parse_arguments(int argc, char** argv) {
         continue;
       }
       for (const auto& [format, wanted] : plot_formats_of(value)) {
-        (format == "png" ? args.formats.png : format == "pdf" ? args.formats.pdf
-                                                               : args.formats.svg) = wanted;
+        (format == "png"   ? args.formats.png
+         : format == "pdf" ? args.formats.pdf
+                           : args.formats.svg) = wanted;
       }
     } else if (arg.starts_with("-") || root_given) {
-      throw InputError("\"" + shown(arg) + "\" is not an argument wmr_reproduce takes; " +
-                       kUsage);
+      throw InputError("\"" + shown(arg) + "\" is not an argument wmr_reproduce takes; " + kUsage);
     } else {
       args.root = arg;
       root_given = true;

@@ -9,9 +9,8 @@ namespace fs = std::filesystem;
 namespace wmr::reproduce {
 
 void copy_figure(const ReportContext& ctx, const fs::path& from, const std::string& figure) {
-  for (const auto& [format, wanted] : {std::pair{".png", ctx.formats.png},
-                                       {".pdf", ctx.formats.pdf},
-                                       {".svg", ctx.formats.svg}}) {
+  for (const auto& [format, wanted] :
+       {std::pair{".png", ctx.formats.png}, {".pdf", ctx.formats.pdf}, {".svg", ctx.formats.svg}}) {
     if (!wanted) continue;
     fs::path file = from;
     file += format;
@@ -61,7 +60,9 @@ void sweep_figure(const ReportContext& ctx, const fs::path& data,
   ctx.stop.throw_if_stopped();
   if (!problem.empty()) throw std::runtime_error(problem);
   for (const std::string& plant : kReportPlants) {
-    copy_figure(ctx, data / ("sweep_" + plant), stem + "_" + plant);
+    std::string figure = stem;
+    figure.append("_").append(plant);
+    copy_figure(ctx, data / ("sweep_" + plant), figure);
   }
 }
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/stop.hpp"
-#include "plot/figure_script.hpp"
 #include "paper/claims.hpp"
 #include "paper/template_text.hpp"
+#include "plot/figure_script.hpp"
 #include "scenario/load.hpp"
 #include "sim/plant_run.hpp"
 
