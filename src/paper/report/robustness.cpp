@@ -102,35 +102,20 @@ std::vector<SensorSetting> sensor_settings(const PulledLoop& loop) {
   return settings;
 }
 
-// The largest abs(e_theta) [rad] over from <= t < to [s].
-double peak_e_theta(const RunLog& log, double from, double to) {
-  double peak = 0.0;
-  for (const LogRow& row : log.rows) {
-    if (row.t >= from && row.t < to) peak = std::max(peak, std::abs(row.command.errors.e_theta));
-  }
-  return peak;
-}
-
-// Stable when the response to the mixed path's last corner (at 35 s) dies out: the peak of
-// abs(e_theta) over the last 2.5 s is under half the peak of the 2.5 s before, or under
-// kNoiseFloor. A growing oscillation, or one that the wheel-speed limit and the guards hold at
-// a steady size, fails this; a large but decaying transient passes, which a fixed bound on
-// e_theta would not tell apart once latency makes the corners' peaks larger; and the floor
-// keeps encoder noise, which a loop near its limit amplifies but does not grow, from counting
-// as instability. A run stopped by a fault is unstable.
-constexpr double kNoiseFloor = 0.05;  // [rad]
+// Stable by the report's one stability reading (StabilityReading, paper/stability_limit.hpp),
+// the stability section's on the mixed path: over the run's final kSettledWindow, the
+// alternating component of e_theta and e_l does not grow from the first half to the second,
+// the wheel limit does not act in the second half, and the run does not stop. No size
+// threshold is involved.
 bool stable_at(const ReportContext& ctx, const SensorSetting& setting, double k_theta) {
   std::vector<Override> o = setting.overrides;
   o.push_back({"controller.k_theta", format_number(k_theta)});
   const Scenario s = load_scenario(ctx.scenarios / "mixed.yaml", o);
   const ScenarioRun run = run_report_scenario(ctx, s, {"kinematic"});
-  const RunLog& log = run.plants[0].log;
-  if (log.failure) return false;
-  const double end = s.timing.duration;
-  const double late = peak_e_theta(log, end - 2.5, end + 1.0);
-  return late < kNoiseFloor || late < 0.5 * peak_e_theta(log, end - 5.0, end - 2.5);
+  return !read_stability(run.plants[0].log, s.timing.duration - kSettledWindow).unstable();
 }
 
+constexpr const char* kNoReading = "no reading (encoders)";
 constexpr double kMostStable = -2.0;    // [1/s], Fig. 5's gain, far inside every bound
 constexpr double kLeastStable = -80.0;  // [1/s], twice the ideal loop's bound at dt = 0.05 s
 constexpr double kResolution = 0.1;     // [1/s]
@@ -138,14 +123,23 @@ constexpr int kMaxBisections = 12;      // (78 / 0.1) < 2^10
 constexpr int kInteriorChecks = 8;      // gains judged on each side of the bracket
 
 // The most negative k_theta that passes stable_at on the kinematic plant, found by bisection to
-// kResolution, as text: "< -80" when the whole range passes, "> -2" when none of it does, and
+// kResolution, as text: "< -80" when the whole range passes, "> -2" when none of it does,
 // "not monotone" when a gain checked inside the range reads as the other side of the bracket
-// (the criterion then has no one boundary for a bisection to find).
+// (the criterion then has no one boundary for a bisection to find), and kNoReading for a
+// setting with encoders.
 std::string stability_limit(const ReportContext& ctx, const SensorSetting& setting, double& limit) {
+  limit = std::nan("");
+  // Encoder ticks and noise keep an alternating component of e_theta alive at a steady size
+  // (a tick's, the noise's) at any gain, which grows from one half of a window to the next
+  // about as often as it shrinks: the growth reading has no verdict to give. (A twin run with
+  // the same noise, started 1 um aside, does not cancel it either: the noise's products with
+  // the twins' difference keep one alive in their difference.)
+  if (load_scenario(ctx.scenarios / "mixed.yaml", setting.overrides).sensors.encoders()) {
+    return kNoReading;
+  }
   const StabilityBracket bracket = bisect_stability_limit(
       [&](double k_theta) { return !stable_at(ctx, setting, k_theta); }, kMostStable, kLeastStable,
       kResolution, kMaxBisections, ctx.stop, kInteriorChecks);
-  limit = std::nan("");
   if (!bracket.valid) {
     return stable_at(ctx, setting, kMostStable) ? "< " + format_number(kLeastStable)
                                                 : "> " + format_number(kMostStable);
@@ -182,8 +176,8 @@ TemplateValues robustness_values(const ReportContext& ctx) {
   std::ostringstream table;
   // The error columns are read after the metrics' transient (10 s of mixed.yaml's 40 s).
   table << "| sensors | kinematic: RMS cross-track [m] | kinematic: max abs(e_theta) [rad] | "
-           "Bullet: RMS cross-track [m] | Bullet: max abs(e_theta) [rad] | most negative k_theta "
-           "whose last-corner response decays [1/s] | analytic limit at D = rho (P_n) [1/s] "
+           "Bullet: RMS cross-track [m] | Bullet: max abs(e_theta) [rad] | limit of k_theta by the "
+           "growth reading, kinematic plant [1/s] | analytic limit at D = rho (P_n) [1/s] "
            "|\n|---|---|---|---|---|---|---|\n";
   TemplateValues values;
   double ideal_limit = std::nan("");
@@ -208,7 +202,8 @@ TemplateValues robustness_values(const ReportContext& ctx) {
       }
     }
     if (std::find(kQuoted.begin(), kQuoted.end(), setting.key) != kQuoted.end()) {
-      values["robustness_limit_" + setting.key] = limit_text;
+      // The encoders' settings have no reading to quote (kNoReading).
+      if (limit_text != kNoReading) values["robustness_limit_" + setting.key] = limit_text;
       values["robustness_rms_" + setting.key] =
           fixed(100 * run.plants[0].metrics.rms_cross_track_settled, 2);
     }
