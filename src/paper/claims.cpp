@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "core/format.hpp"
+#include "paper/stability_limit.hpp"
 
 namespace wmr {
 
@@ -479,6 +480,10 @@ std::string ConvergenceReading::why_not(const ClaimThresholds& th) const {
   if (alternation >= th.convergence_window / 4) {
     reasons.push_back("e_theta alternates visibly for " + number(alternation) + " s");
   }
+  if (alternation_grows) {
+    reasons.push_back("its alternating component grows (on e_theta from " +
+                      number(earlier_alternation) + " to " + number(later_alternation) + " rad)");
+  }
   std::string text;
   for (std::size_t i = 0; i < reasons.size(); ++i) text += (i ? ", " : "") + reasons[i];
   return text;
@@ -529,6 +534,10 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
   r.saturated_share = static_cast<double>(saturated) / static_cast<double>(rows[1]);
   const double dt = log.rows.size() > 1 ? log.rows[1].t - log.rows[0].t : 0.0;
   r.alternation = dt * static_cast<double>(longest_alternation(log, from, th.visible_e_theta));
+  const StabilityReading growth = read_stability(log, from);
+  r.earlier_alternation = growth.earlier_alternation;
+  r.later_alternation = growth.later_alternation;
+  r.alternation_grows = growth.grows();
   return r;
 }
 

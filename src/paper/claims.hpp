@@ -140,10 +140,18 @@ struct ConvergenceReading {
   double e_l_trend = 0.0;        // [m], mean |e_l| over the second half minus over the first
   double e_theta_trend = 0.0;    // [rad], the same for |e_theta|
   double alternation = 0.0;      // [s], the longest visible alternation over the window
+  // The report's stability reading over the window (StabilityReading, stability_limit.hpp):
+  // the alternating component's largest size on e_theta [rad] in each half, and whether it
+  // (or e_l's) grew from the first half to the second.
+  double earlier_alternation = 0.0;
+  double later_alternation = 0.0;
+  bool alternation_grows = false;
   /// Converged: the run did not stop; in the second half neither the wheel limit nor a torque
   /// limit acted, |e_l| stayed below tracked_final_e_l and |e_theta| below settled_e_theta;
-  /// neither mean grew from the first half by more than its visible step; and no visible
-  /// alternation lasted a quarter of the window.
+  /// neither mean grew from the first half by more than its visible step; no visible
+  /// alternation lasted a quarter of the window; and the alternating component did not grow,
+  /// however small (the one stability reading of the report, so that a loop past its limit
+  /// whose alternation has not yet grown to a visible size is not taken for converged).
   bool converged(const ClaimThresholds& th) const;
   /// What kept it from converging, in words; "" when it converged.
   std::string why_not(const ClaimThresholds& th) const;

@@ -13,13 +13,15 @@
 
 namespace wmr {
 
-bool StabilityReading::unstable() const {
+bool StabilityReading::grows() const {
   const bool heading_grew =
       later_alternation > kRoundingAlternation && later_alternation > earlier_alternation;
   const bool distance_grew = later_e_l_alternation > kRoundingAlternation &&
                              later_e_l_alternation > earlier_e_l_alternation;
-  return failed || heading_grew || distance_grew || later_limited_share > 0.0;
+  return heading_grew || distance_grew;
 }
+
+bool StabilityReading::unstable() const { return failed || grows() || later_limited_share > 0.0; }
 
 StabilityReading read_stability(const RunLog& log, double from, double to) {
   StabilityReading reading;

@@ -37,6 +37,9 @@ struct StabilityReading {
   /// stable. Past the k_l limit e_l does that (d cannot go below 0), so k_l is checked from a
   /// small start (straight_carrot_run), not on the mixed path.
   bool unstable() const;
+  /// The alternating component of e_theta or of e_l grew from the first half to the second
+  /// (above kRoundingAlternation): the growth part of unstable().
+  bool grows() const;
   double later_limited_share = 0.0;  // rows of the second half where the wheel limit acted
 };
 constexpr double kRoundingAlternation = 1e-12;  // [rad] on e_theta, [m] on e_l

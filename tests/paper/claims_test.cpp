@@ -292,6 +292,30 @@ TEST(ConvergenceReading, SeesSizeTrendAndTheTorqueLimit) {
   EXPECT_FALSE(c.converged(th));
 }
 
+// A loop just past its limit: e_theta's alternation (-1)^k grows 2 % a second from 1e-6 rad,
+// far below every size bound and the visible step over the whole window, so only the growth
+// reading can see it; the same alternation shrinking 2 % a second converges.
+TEST(ConvergenceReading, SeesAnAlternationGrowTooSmallToSee) {
+  const ClaimThresholds th;
+  const auto level = [](double) { return 0.0; };
+  const auto growing = [](double t) {
+    return 1e-6 * std::exp(0.02 * (t - 70.0)) * (std::lround(t / 0.05) % 2 == 0 ? 1.0 : -1.0);
+  };
+  const auto shrinking = [](double t) {
+    return 1e-6 * std::exp(-0.02 * (t - 70.0)) * (std::lround(t / 0.05) % 2 == 0 ? 1.0 : -1.0);
+  };
+  const ConvergenceReading grows = read_convergence(synthetic_log(90.0, level, growing), th);
+  EXPECT_TRUE(grows.alternation_grows);
+  // (x[k+1] - 2 x[k] + x[k-1]) / 4 of a pure (-1)^k mode is its size: 1e-6 e^0.4 at 90 s.
+  EXPECT_NEAR(grows.later_alternation, 1e-6 * std::exp(0.4), 1e-8);
+  EXPECT_NE(grows.why_not(th).find("its alternating component grows"), std::string::npos)
+      << grows.why_not(th);
+  EXPECT_FALSE(grows.converged(th));
+  const ConvergenceReading shrinks = read_convergence(synthetic_log(90.0, level, shrinking), th);
+  EXPECT_FALSE(shrinks.alternation_grows);
+  EXPECT_TRUE(shrinks.converged(th)) << shrinks.why_not(th);
+}
+
 // Claim 9: the conclusion says e_theta gets worse with |k_theta|; Section 4 (claim 5) and the
 // law's e_theta' = k_theta e_theta say it gets better, and on the ideal plant it does at every
 // step of the sweep.
