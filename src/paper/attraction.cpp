@@ -6,6 +6,7 @@
 #include "core/stop.hpp"
 #include "experiment/parallel.hpp"
 #include "paper/claims.hpp"
+#include "paper/stability_limit.hpp"
 #include "plant/kinematic/kinematic_plant.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/analytic.hpp"
@@ -26,6 +27,10 @@ bool converges(const AttractionSetup& setup, const AttractionStart& start, const
       simulate(carrot, controller, {geometry, setup.params.rho, setup.max_wheel_speed, {}}, plant,
                pose, {setup.duration, setup.dt}, false, stop);
   if (log.failure || log.rows.empty()) return false;
+  // The report's one stability reading over the run's last third: an alternation that grows,
+  // however small, is not convergence (with a gain past the limit, a start could meet the
+  // size bounds below while it grows).
+  if (read_stability(log, 2.0 * log.rows.back().t / 3.0).grows()) return false;
   const double last_second = log.rows.back().t - 1.0;
   for (const LogRow& row : log.rows) {
     if (row.t < last_second) continue;

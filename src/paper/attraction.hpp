@@ -31,8 +31,10 @@ struct AttractionSetup {
   double duration = 15.0;                 // [s]
 };
 
-/// Converged: the run did not stop early, and over its last second |e_theta| and |phi| stay
-/// below kConvergedAngle and |e_l| below kConvergedDistance: R trails the carrot at rho.
+/// Converged: the run did not stop early, its alternating component does not grow over its
+/// last third (StabilityReading::grows, the report's one stability reading), and over its last
+/// second |e_theta| and |phi| stay below kConvergedAngle and |e_l| below kConvergedDistance: R
+/// trails the carrot at rho.
 constexpr double kConvergedAngle = 0.01;     // [rad]
 constexpr double kConvergedDistance = 1e-3;  // [m]
 bool converges(const AttractionSetup& setup, const AttractionStart& start,

@@ -35,6 +35,20 @@ TEST(Attraction, ConvergesInsideTheLimitOnly) {
   EXPECT_FALSE(converges(setup, start));
 }
 
+// Just past the limit (-35 1/s) a tiny start stays within the size bounds for the whole run
+// while its alternation grows: at -35.2 the held step's largest root is 1.0112 in magnitude, so
+// 300 steps grow 1e-5 rad about 28 times, to under 0.3 mrad. It does not converge. Just
+// inside, it does.
+TEST(Attraction, AnAlternationThatGrowsInvisiblySmallIsNotConvergence) {
+  AttractionSetup setup;
+  setup.params.k_l = -1.0;
+  const AttractionStart start{0.0, 1e-5, 0.0};
+  setup.params.k_theta = -35.2;
+  EXPECT_FALSE(converges(setup, start));
+  setup.params.k_theta = -34.8;
+  EXPECT_TRUE(converges(setup, start));
+}
+
 // In continuous time abs(e_theta) < pi/2 is invariant and phi decays while pulled; at a small
 // gain step (1 + k_theta dt = 0.9) every start facing the carrot converges, and the threads'
 // answers are the single calls'.
