@@ -181,8 +181,10 @@ add_library(wmr_paper STATIC paper/sampled_data.cpp paper/delayed_loop.cpp paper
                              paper/attraction.cpp paper/tuning.cpp paper/template_text.cpp)
 target_link_libraries(wmr_paper PUBLIC wmr_experiment PRIVATE wmr_warnings)
 
-# How the report draws its figures, in each format asked for (tested on their own).
-add_library(wmr_report_figures STATIC paper/report/figures.cpp paper/report/geometry_figure.cpp)
+# The report's runs, its common tables and how it draws its figures, in each format asked for
+# (tested on their own).
+add_library(wmr_report_figures STATIC paper/report/figures.cpp paper/report/geometry_figure.cpp
+                                      paper/report/runs.cpp paper/report/tables.cpp)
 target_link_libraries(wmr_report_figures PUBLIC wmr_paper wmr_plot PRIVATE wmr_warnings)
 
 # Regenerates docs/reproduction.md and docs/comparison.md from docs/templates/ (see
@@ -190,8 +192,6 @@ target_link_libraries(wmr_report_figures PUBLIC wmr_paper wmr_plot PRIVATE wmr_w
 if(WMR_BUILD_REPRODUCE AND WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
   add_executable(wmr_reproduce
     apps/reproduce/main.cpp
-    paper/report/runs.cpp
-    paper/report/tables.cpp
     paper/report/stability.cpp
     paper/report/attraction.cpp
     paper/report/paper_form.cpp

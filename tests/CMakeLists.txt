@@ -131,7 +131,8 @@ wmr_test_program(wmr_experiment_tests SOURCES ${wmr_experiment_test_sources}
 # The paper's analysis (src/paper/).
 wmr_test_program(wmr_paper_tests
   SOURCES paper/attraction_test.cpp paper/claims_test.cpp paper/delayed_loop_test.cpp
-          paper/report_figures_test.cpp paper/sampled_data_test.cpp
+          paper/report_figures_test.cpp paper/report_tables_test.cpp
+          paper/sampled_data_test.cpp
           paper/stability_limit_test.cpp paper/template_text_test.cpp paper/tuning_test.cpp
   LIBRARIES wmr_report_figures SHARDS 2)
 

@@ -118,6 +118,8 @@ TemplateValues reproduction_values(const ReportContext& ctx, const Progress& pro
                         {"metrics_fig5", metrics_table(exact.fig5)},
                         {"metrics_fig6", metrics_table(exact.fig6)},
                         {"metrics_fig7", metrics_table(exact.fig7)},
+                        {"fig7_corner_swing", corner_swing_table(exact.fig7.back(), corners)},
+                        {"fig7_swing_label", exact.fig7.back().label},
                         {"metrics_fig8", metrics_table(exact.fig8)},
                         {"metrics_fig7_paper", metrics_table(paper.fig7)},
                         {"metrics_fig8_paper", metrics_table(paper.fig8)}};

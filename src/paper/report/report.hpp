@@ -113,6 +113,14 @@ double channel_max(const PlantRun& run, std::string_view channel);
 /// The metrics table of a figure's runs, one row per run and plant.
 std::string metrics_table(const std::vector<Variant>& variants);
 
+/// The heading's swing after each corner of `corners` [s] in the run `v`, per plant: from
+/// kSwingDelay to kSwingDelay + kSwingWindow after the corner, e_theta's RMS about its mean,
+/// its frequency (where the swing is visible) and the share of rows with a motor at its
+/// torque limit.
+inline constexpr double kSwingDelay = 0.5;   // [s], past the corner's own step
+inline constexpr double kSwingWindow = 4.0;  // [s], before the next corner's
+std::string corner_swing_table(const Variant& v, const std::vector<double>& corners);
+
 /// The paper's claims (its seven of Section 4, eq. (11)'s and the conclusion's) with each
 /// plant's verdict and evidence.
 std::string claims_table(const FormResults& results, const ConvergenceVariants& convergence,

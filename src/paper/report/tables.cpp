@@ -48,6 +48,68 @@ std::string metrics_table(const std::vector<Variant>& variants) {
 
 namespace {
 
+// The heading's swing over [from, to) [s] of one plant's run: the RMS of e_theta about its mean
+// [rad], its frequency from the zero crossings about that mean [Hz], and the share of rows in
+// which a motor was at its torque limit (NaN without the channel).
+struct Swing {
+  double rms = 0.0;
+  double frequency = 0.0;
+  double saturated = std::nan("");
+};
+
+Swing swing_of(const RunLog& log, double from, double to) {
+  std::vector<double> e_theta;
+  std::vector<double> saturation;
+  const auto column =
+      std::find(log.extra_names.begin(), log.extra_names.end(), std::string("torque_saturation"));
+  for (std::size_t k = 0; k < log.rows.size(); ++k) {
+    if (log.rows[k].t < from || log.rows[k].t >= to) continue;
+    e_theta.push_back(log.rows[k].command.errors.e_theta);
+    if (column != log.extra_names.end()) {
+      saturation.push_back(
+          log.extras_of(k)[static_cast<std::size_t>(column - log.extra_names.begin())]);
+    }
+  }
+  Swing swing;
+  if (e_theta.size() < 2) return swing;
+  double mean = 0.0;
+  for (const double e : e_theta) mean += e / static_cast<double>(e_theta.size());
+  std::size_t crossings = 0;
+  for (std::size_t k = 0; k < e_theta.size(); ++k) {
+    swing.rms += (e_theta[k] - mean) * (e_theta[k] - mean) / static_cast<double>(e_theta.size());
+    if (k > 0 && (e_theta[k] - mean) * (e_theta[k - 1] - mean) < 0.0) ++crossings;
+  }
+  swing.rms = std::sqrt(swing.rms);
+  swing.frequency = 0.5 * static_cast<double>(crossings) / (to - from);  // two crossings a cycle
+  if (!saturation.empty()) {
+    swing.saturated = 0.0;
+    for (const double share : saturation) swing.saturated += share > 0.0 ? 1.0 : 0.0;
+    swing.saturated /= static_cast<double>(saturation.size());
+  }
+  return swing;
+}
+
+}  // namespace
+
+std::string corner_swing_table(const Variant& v, const std::vector<double>& corners) {
+  const ClaimThresholds th;
+  std::ostringstream md;
+  md << "| plant | corner [s] | RMS of e_theta about its mean [rad] | its frequency [Hz] | rows "
+        "with a motor at its torque limit |\n|---|---|---|---|---|\n";
+  for (const PlantRun& p : v.run.plants) {
+    for (const double corner : corners) {
+      const Swing s = swing_of(p.log, corner + kSwingDelay, corner + kSwingDelay + kSwingWindow);
+      // A frequency only where the swing is visible: a decaying error crosses its mean too.
+      md << "| " << p.log.plant << " | " << format_number(corner) << " | " << fixed(s.rms) << " | "
+         << (s.rms > th.visible_e_theta ? fixed(s.frequency, 2) : std::string("-")) << " | "
+         << (std::isnan(s.saturated) ? "-" : fixed(100 * s.saturated, 0) + " %") << " |\n";
+    }
+  }
+  return as_block(md.str());
+}
+
+namespace {
+
 // The statement of each claim as the report prints it, in the paper's order. (One literal a
 // line, however long: a literal split in two reads as a missing comma.)
 // clang-format off
