@@ -76,6 +76,7 @@ int command_sweep(const CommonArgs& args, SweepOptions options, const std::strin
   if (signal != 0) {
     // An interrupted sweep keeps what finished (those folders are complete, and sweep.csv
     // says which values did not run), but never in place of a previous output.
+    remove_interrupted_runs(staged.path(), outcome);
     err << "wmr: " << Interrupted(signal).what() << ": "
         << keep_interrupted_sweep(staged, shown(dir.string(), 200),
                                   points.size() - outcome.interrupted, points.size(),

@@ -365,6 +365,12 @@ void remove_lost_attempts(const fs::path& dir, const std::vector<SweepPoint>& po
   for (const fs::path& folder : lost) fs::remove_all(folder);
 }
 
+void remove_interrupted_runs(const fs::path& dir, const SweepOutcome& outcome) {
+  for (const SweepRow& row : outcome.rows) {
+    if (row.status == "interrupted") fs::remove_all(dir / row.folder);
+  }
+}
+
 SweepOutcome finish_sweep(const std::vector<SweepPoint>& points,
                           const std::vector<SweepRunSummary>& results, const SweepOptions& options,
                           const fs::path& dir) {

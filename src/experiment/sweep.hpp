@@ -134,6 +134,12 @@ struct SweepOutcome {
   std::vector<SweepRow> rows;   // in the order of the points
 };
 
+/// Removes from `dir` (a sweep's own staged folder) the folders of the runs that `outcome` marks
+/// interrupted, so that an interrupted sweep keeps a folder only for a run that sweep.csv lists
+/// as finished: a run can finish writing its folder in the instant its task is stopped (an
+/// executor's task whose result never came back).
+void remove_interrupted_runs(const std::filesystem::path& dir, const SweepOutcome& outcome);
+
 /// Runs the points on worker threads. Each writes its run files into `dir/<folder>/` once it
 /// has finished; then `dir/sweep.csv` gets one row of metrics per run and `dir/sweep.md` the
 /// table sorted by the metric. After a SIGINT or SIGTERM the workers start no new run and the

@@ -75,6 +75,7 @@ class SweepFolder {
                                const SweepOptions& options) {
     remove_lost_attempts(staged_.path(), points);
     const SweepOutcome outcome = finish_sweep(points, summaries, options, staged_.path());
+    remove_interrupted_runs(staged_.path(), outcome);
     return keep_interrupted_sweep(staged_, shown_dir_, points.size() - outcome.interrupted,
                                   points.size(), outcome.interrupted > 0);
   }
