@@ -135,7 +135,6 @@ inline void write_text(const std::filesystem::path& file, const std::string& tex
   std::ofstream(file, std::ios::binary) << text;
 }
 
-/// Lines of a text, without their newlines.
 /// A PNG's width and height [px], from its IHDR chunk (right after the 8-byte signature and the
 /// chunk's length and type); zeros for a file too short to hold one.
 inline std::pair<unsigned, unsigned> png_size(const std::filesystem::path& file) {
@@ -150,6 +149,7 @@ inline std::pair<unsigned, unsigned> png_size(const std::filesystem::path& file)
   return png.size() < 24 ? std::pair{0u, 0u} : std::pair{word(16), word(20)};
 }
 
+/// Lines of a text, without their newlines.
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

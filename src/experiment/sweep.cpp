@@ -317,6 +317,12 @@ fs::path make_attempt_folder(const fs::path& folder) {
   partial += kPartialSuffix;
   std::error_code ec;
   if (fs::create_directory(partial, ec) && !ec) return partial;
+  if (ec) {
+    // Not taken, but refused (no room, no permission, a name too long): said as the user will
+    // find the folder, not under a retry's name.
+    make_output_folder(partial);
+    return partial;
+  }
   static std::atomic<unsigned> attempts{0};
   fs::path own = folder;
   own += "." + std::to_string(::getpid()) + "-" + std::to_string(++attempts) +
@@ -341,7 +347,7 @@ void write_sweep_run(const fs::path& dir, const SweepPoint& point, const Scenari
       // Another attempt of this run got there first: its folder was renamed only when whole,
       // and a run gives the same bytes every time, so this attempt's copy goes.
       if (!fs::is_directory(folder)) fs::rename(partial, folder);  // throws with the reason
-      fs::remove_all(partial);
+      fs::remove_all(partial, ec);  // at best: the run's folder is whole either way
     }
   } catch (...) {
     std::error_code ec;
@@ -362,12 +368,16 @@ void remove_lost_attempts(const fs::path& dir, const std::vector<SweepPoint>& po
       if (name.starts_with(prefix)) lost.push_back(entry.path());
     }
   }
-  for (const fs::path& folder : lost) fs::remove_all(folder);
+  // At best: an attempt the executor gave up on may still be writing into its folder, and a
+  // removal it races must not discard the whole sweep.
+  std::error_code ec;
+  for (const fs::path& folder : lost) fs::remove_all(folder, ec);
 }
 
 void remove_interrupted_runs(const fs::path& dir, const SweepOutcome& outcome) {
   for (const SweepRow& row : outcome.rows) {
-    if (row.status == "interrupted") fs::remove_all(dir / row.folder);
+    std::error_code ec;  // at best: a folder left is one sweep.csv still marks interrupted
+    if (row.status == "interrupted") fs::remove_all(dir / row.folder, ec);
   }
 }
 

@@ -481,8 +481,13 @@ std::string ConvergenceReading::why_not(const ClaimThresholds& th) const {
     reasons.push_back("e_theta alternates visibly for " + number(alternation) + " s");
   }
   if (alternation_grows) {
-    reasons.push_back("its alternating component grows (on e_theta from " +
-                      number(earlier_alternation) + " to " + number(later_alternation) + " rad)");
+    // Named on the error it grew on (e_theta's first, when both did).
+    const bool on_heading = later_alternation > earlier_alternation;
+    reasons.push_back("its alternating component grows (on " +
+                      (on_heading ? "e_theta from " + number(earlier_alternation) + " to " +
+                                        number(later_alternation) + " rad)"
+                                  : "e_l from " + number(earlier_e_l_alternation) + " to " +
+                                        number(later_e_l_alternation) + " m)"));
   }
   std::string text;
   for (std::size_t i = 0; i < reasons.size(); ++i) text += (i ? ", " : "") + reasons[i];
@@ -537,6 +542,8 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
   const StabilityReading growth = read_stability(log, from);
   r.earlier_alternation = growth.earlier_alternation;
   r.later_alternation = growth.later_alternation;
+  r.earlier_e_l_alternation = growth.earlier_e_l_alternation;
+  r.later_e_l_alternation = growth.later_e_l_alternation;
   r.alternation_grows = growth.grows();
   return r;
 }

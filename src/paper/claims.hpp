@@ -145,6 +145,8 @@ struct ConvergenceReading {
   // (or e_l's) grew from the first half to the second.
   double earlier_alternation = 0.0;
   double later_alternation = 0.0;
+  double earlier_e_l_alternation = 0.0;  // [m], the same on e_l
+  double later_e_l_alternation = 0.0;
   bool alternation_grows = false;
   /// Converged: the run did not stop; in the second half neither the wheel limit nor a torque
   /// limit acted, |e_l| stayed below tracked_final_e_l and |e_theta| below settled_e_theta;

@@ -253,24 +253,32 @@ std::string equal_ticks_over_the_reference(const std::string& log) {
 // (the time), zoom_x and zoom_y (the plants' mean position then [m]), from the comparison CSVs.
 std::string largest_gap(const std::vector<std::string>& plants) {
   std::ostringstream gp;
-  gp << "zoom_gap = -1\nzoom_row = 0\n";
+  gp << "zoom_gap = -1\nzoom_row = 0\nzoom_file = ''\n";
   for (const auto& [file, label] : gap_files(plants)) {
     gp << "undefine STATS_*\nstats " << gnuplot_quote(file) << " skip 1 using 2 nooutput\n"
        << "if (exists(\"STATS_max\") && STATS_max > zoom_gap) { zoom_gap = STATS_max; "
-          "zoom_row = int(STATS_index_max) }\n";
+          "zoom_row = int(STATS_index_max); zoom_file = "
+       << gnuplot_quote(file) << " }\n";
   }
-  // The rows of the plants' logs are the comparison's (one per controller step).
-  gp << "zoom_x = 0\nzoom_y = 0\n";
+  // The rows of the plants' logs are the comparison's (one per controller step), but a plant
+  // whose run stopped early has fewer: each stats is guarded, and the mean is over the plants
+  // that have the row.
+  gp << "zoom_t = 0\nif (strlen(zoom_file) > 0) {\n  undefine STATS_*\n  stats zoom_file skip 1 "
+        "every ::zoom_row::zoom_row using 1 nooutput\n  if (exists(\"STATS_mean\")) { zoom_t = "
+        "STATS_mean }\n}\n"
+     << "zoom_sum_x = 0\nzoom_sum_y = 0\nzoom_count = 0\n";
   for (const std::string& plant : plants) {
     // One column at a time: two would make stats fit a line through a single point, and warn.
-    for (const char* axis : {"x", "y"}) {
-      gp << "stats " << gnuplot_quote(plant + ".csv") << " skip 1 every ::zoom_row::zoom_row using "
-         << column(axis) << " nooutput\nzoom_" << axis << " = zoom_" << axis << " + STATS_mean / "
-         << plants.size() << "\n";
-    }
+    const std::string at_row =
+        "stats " + gnuplot_quote(plant + ".csv") + " skip 1 every ::zoom_row::zoom_row using ";
+    gp << "undefine STATS_*\n"
+       << at_row << column("x") << " nooutput\n"
+       << "if (exists(\"STATS_mean\")) {\n  zoom_sum_x = zoom_sum_x + STATS_mean\n  " << at_row
+       << column("y") << " nooutput\n  zoom_sum_y = zoom_sum_y + STATS_mean\n"
+       << "  zoom_count = zoom_count + 1\n}\n";
   }
-  gp << "stats " << gnuplot_quote(plants[0] + ".csv") << " skip 1 every ::zoom_row::zoom_row using "
-     << column("t") << " nooutput\nzoom_t = STATS_mean\n";
+  gp << "zoom_x = zoom_count > 0 ? zoom_sum_x / zoom_count : 0\n"
+     << "zoom_y = zoom_count > 0 ? zoom_sum_y / zoom_count : 0\n";
   return gp.str();
 }
 

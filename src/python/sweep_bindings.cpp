@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <deque>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -97,7 +98,12 @@ void keep_and_warn(SweepFolder& folder, const std::vector<SweepPoint>& points,
     text += "the finished runs could not be kept: ";
     text += e.what();
   }
-  if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) PyErr_Clear();
+  if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) {
+    // Warnings made errors (-W error): the KeyboardInterrupt still follows, and the note is
+    // written where the user sees it.
+    PyErr_Clear();
+    std::cerr << text << std::endl;
+  }
 }
 
 // What a worker hands the thread that holds the GIL.
@@ -283,7 +289,11 @@ py::list sweep(const LoadedScenario& loaded, const std::string& param,
       py::error_already_set raised;  // held while the finished runs are kept
       interrupt.request(SIGINT);
       without_gil([&] { pool.join(); });
-      if (folder) keep_and_warn(*folder, points, summaries, options);
+      // Kept for a Ctrl-C only: a SystemExit at the interpreter's exit, or a handler's own
+      // exception, leaves nothing, as before.
+      if (folder && raised.matches(PyExc_KeyboardInterrupt)) {
+        keep_and_warn(*folder, points, summaries, options);
+      }
       throw raised;
     }
   }

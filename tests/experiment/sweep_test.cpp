@@ -1,6 +1,7 @@
 #include "experiment/sweep.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -241,12 +242,26 @@ TEST(Sweep, ARunWrittenTwiceKeepsOneWholeFolderAndNoAttemptRemovesAnothers) {
   const std::filesystem::path dead = tmp / (point.folder + ".partial");
   std::filesystem::create_directory(dead);
   test::write_text(dead / "kinematic.csv", "cut short");
+  // Another point's partial folder, and one that is no point's: the finish leaves both.
+  const std::filesystem::path neighbour = tmp / "001_k_theta=-50.partial";
+  const std::filesystem::path other = tmp / "notes.partial";
+  std::filesystem::create_directory(neighbour);
+  std::filesystem::create_directory(other);
   write_sweep_run(tmp.path(), point, run, {});
-  const std::string first = test::read_file(tmp / point.folder / "kinematic.csv");
+  const std::filesystem::path csv = tmp / point.folder / "kinematic.csv";
+  struct stat first {};
+  ASSERT_EQ(::stat(csv.c_str(), &first), 0);
   EXPECT_EQ(test::read_file(dead / "kinematic.csv"), "cut short");  // not this attempt's
   write_sweep_run(tmp.path(), point, run, {});                      // the retry
-  EXPECT_EQ(test::read_file(tmp / point.folder / "kinematic.csv"), first);
+  // The same file, not a copy put in its place.
+  struct stat after {};
+  ASSERT_EQ(::stat(csv.c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, first.st_ino);
   remove_lost_attempts(tmp.path(), points);
+  EXPECT_TRUE(std::filesystem::exists(neighbour));
+  EXPECT_TRUE(std::filesystem::exists(other));
+  std::filesystem::remove(neighbour);
+  std::filesystem::remove(other);
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(tmp.path())) {
     names.push_back(entry.path().filename().string());

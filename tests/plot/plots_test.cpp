@@ -303,6 +303,38 @@ TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
   EXPECT_NE(script.find("set object 1 rect from zoom_x - zoom_half"), std::string::npos);
 }
 
+// With three or more plants, one whose run stopped early has fewer rows than the others, and
+// the largest gap of another pair can lie past its end: the zoom's reading of that row once
+// aborted the script, and every run plot was lost. Here the third plant stops after 5 rows,
+// and the largest gap is later.
+TEST(RunPlots, APlantThatStoppedEarlyKeepsThePathsZoom) {
+  WMR_NEEDS_BULLET();
+  const Scenario s =
+      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "12"}});
+  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
+  test::TempDir dir;
+  write_run_files(dir.path(), s, run);
+  const auto first_rows = [](const std::string& text, std::size_t rows) {
+    std::string out;
+    std::size_t at = 0;
+    for (std::size_t line = 0; line <= rows && at < text.size(); ++line) {
+      const std::size_t end = text.find('\n', at);
+      out += text.substr(at, end - at + 1);
+      at = end + 1;
+    }
+    return out;
+  };
+  const std::string comparison = test::read_file(dir / "comparison.csv");
+  test::write_text(dir / "comparison_kinematic_bullet.csv", comparison);
+  test::write_text(dir / "stopped.csv", first_rows(test::read_file(dir / "kinematic.csv"), 5));
+  test::write_text(dir / "comparison_kinematic_stopped.csv", first_rows(comparison, 5));
+  test::write_text(dir / "comparison_bullet_stopped.csv", first_rows(comparison, 5));
+  EXPECT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {}},
+                            {"kinematic", "bullet", "stopped"}),
+            "");
+  EXPECT_EQ(png_file_problem(dir / "paths.png"), "");
+}
+
 // A gnuplot that could not be started (here its log cannot be made, as on a disk without a
 // free inode) was reported as "gnuplot failed (see plots.gp.log ...)", a log that is not there.
 // The plots say why they were not drawn, and the run goes on.

@@ -80,7 +80,10 @@ Swing swing_of(const RunLog& log, double from, double to) {
     if (k > 0 && (e_theta[k] - mean) * (e_theta[k - 1] - mean) < 0.0) ++crossings;
   }
   swing.rms = std::sqrt(swing.rms);
-  swing.frequency = 0.5 * static_cast<double>(crossings) / (to - from);  // two crossings a cycle
+  // Two crossings a cycle, over the rows read (a run that stopped early has fewer).
+  const double step = log.rows.size() > 1 ? log.rows[1].t - log.rows[0].t : 0.0;  // [s]
+  const double span = std::min(to - from, step * static_cast<double>(e_theta.size()));
+  swing.frequency = span > 0.0 ? 0.5 * static_cast<double>(crossings) / span : 0.0;
   if (!saturation.empty()) {
     swing.saturated = 0.0;
     for (const double share : saturation) swing.saturated += share > 0.0 ? 1.0 : 0.0;

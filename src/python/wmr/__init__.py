@@ -358,7 +358,12 @@ def _keep_finished(plan, futures, count):
             summaries[i] = future.result()[1]
     note = plan.keep(summaries)
     if note:
-        warnings.warn("wmr: interrupted: " + note)
+        try:
+            warnings.warn("wmr: interrupted: " + note)
+        except Warning:
+            # Warnings made errors (-W error): the KeyboardInterrupt still follows, and the
+            # note is written where the user sees it.
+            print("wmr: interrupted: " + note, file=sys.stderr)
 
 
 def _sweep_on(executor, scenario, param, texts, words, threads, controller, inputs, folder,
