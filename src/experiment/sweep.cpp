@@ -24,8 +24,12 @@ namespace wmr {
 
 namespace {
 
-// NAME_MAX of Linux file systems [bytes].
-constexpr std::size_t kMaxFolderName = 255;
+// A run's folder name [bytes]: NAME_MAX of Linux file systems, less the room its temporary
+// names add to it: `.partial`, and before that a retry's `.<pid>-<n>` (make_attempt_folder:
+// a pid of up to 7 digits, a count of up to 10).
+constexpr std::size_t kMaxFileName = 255;
+constexpr std::size_t kTemporaryNameRoom = kPartialSuffix.size() + 1 + 7 + 1 + 10;
+constexpr std::size_t kMaxFolderName = kMaxFileName - kTemporaryNameRoom;
 // The terminal's table stops after this many rows; sweep.md has them all.
 constexpr std::size_t kMaxPrintedRows = 20;
 
@@ -251,7 +255,8 @@ std::vector<SweepPoint> plan_sweep(const SweepOptions& options) {
       throw InputError("--values: run " + std::to_string(index + 1) + " (\"" +
                        shown(point.label(options)) + "\") is too long to name its folder (" +
                        std::to_string(point.folder.size()) + " bytes; the limit is " +
-                       std::to_string(kMaxFolderName) + ")");
+                       std::to_string(kMaxFolderName) + ", " + std::to_string(kMaxFileName) +
+                       " less room for its temporary names)");
     }
   }
   return points;

@@ -486,7 +486,15 @@ std::vector<Hostile> hostile_inputs() {
                    {"sweep", line, "--param", "controller.k_l", "--values",
                     "-1." + std::string(300, '0'), "--out", "@out/s"},
                    "--values: run 1 (\"k_l = -1." + std::string(71, '0') +
-                       "...\") is too long to name its folder (311 bytes; the limit is 255)"});
+                       "...\") is too long to name its folder (311 bytes; the limit is 228, "
+                       "255 less room for its temporary names)"});
+  // 240 bytes fit a file name, but not with the run's temporary `.partial` and a retry's
+  // `.<pid>-<n>`: refused up front, not when the run is written.
+  cases.push_back({"sweep_value_too_long_for_its_temporary_name",
+                   {"sweep", line, "--param", "controller.k_l", "--values",
+                    "-1." + std::string(229, '0'), "--out", "@out/s"},
+                   "is too long to name its folder (240 bytes; the limit is 228, "
+                   "255 less room for its temporary names)"});
   cases.push_back({"sweep_of_an_empty_value",
                    {"sweep", line, "--param", "controller.k_l", "--values", "", "--out", "@out/s"},
                    "--values of controller.k_l: value 1 is empty"});
