@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -77,14 +79,48 @@ Font::Font(const std::filesystem::path& file) : library_(std::make_unique<Librar
 
 Font::~Font() = default;
 
-const Font::Glyph& Font::glyph(char c, int pixel_size) {
-  const char shown = (c >= ' ' && c <= '~') ? c : '?';
+namespace {
+
+// The characters of UTF-8 `text`: each malformed sequence (a stray continuation byte, a
+// truncated or overlong one, a surrogate, past U+10FFFF) and each control character as '?'.
+std::vector<char32_t> characters(std::string_view text) {
+  std::vector<char32_t> out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80           ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xE  ? 3
+                               : (lead >> 3) == 0x1E ? 4
+                                                     : 0;
+    char32_t c = length == 1   ? lead
+                 : length == 2 ? lead & 0x1F
+                 : length == 3 ? lead & 0x0F
+                               : lead & 0x07;
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      valid = (next & 0xC0) == 0x80;
+      c = (c << 6) | (next & 0x3F);
+    }
+    constexpr char32_t kLeast[] = {0, 0, 0x80, 0x800, 0x10000};
+    valid = valid && c >= kLeast[length] && c <= 0x10FFFF && (c < 0xD800 || c > 0xDFFF);
+    const bool control = c < 0x20 || (c >= 0x7F && c < 0xA0);
+    out.push_back(valid && !control ? c : U'?');
+    i += valid ? length : 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+const Font::Glyph& Font::glyph(char32_t shown, int pixel_size) {
   const auto key = std::pair{pixel_size, shown};
   if (const auto found = glyphs_.find(key); found != glyphs_.end()) return found->second;
   Glyph g;
   FT_Face face = library_->face();
   if (FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(pixel_size)) == 0 &&
-      FT_Load_Char(face, static_cast<unsigned char>(shown), FT_LOAD_RENDER) == 0) {
+      FT_Load_Char(face, shown, FT_LOAD_RENDER) == 0) {
     const FT_GlyphSlot slot = face->glyph;
     const FT_Bitmap& bitmap = slot->bitmap;
     g.width = static_cast<int>(bitmap.width);
@@ -104,7 +140,7 @@ const Font::Glyph& Font::glyph(char c, int pixel_size) {
 
 int Font::width(std::string_view text, int pixel_size) {
   int advance = 0;
-  for (const char c : text) advance += glyph(c, pixel_size).advance;
+  for (const char32_t c : characters(text)) advance += glyph(c, pixel_size).advance;
   return advance;
 }
 
@@ -112,7 +148,7 @@ void Font::draw(Image& image, int x, int baseline, int pixel_size, std::string_v
                 const Eigen::Vector3f& colour) {
   const Eigen::Vector3f ink = colour * 255.0f;
   int pen = x;
-  for (const char c : text) {
+  for (const char32_t c : characters(text)) {
     const Glyph& g = glyph(c, pixel_size);
     for (int row = 0; row < g.rows; ++row) {
       const int y = baseline - g.top + row;

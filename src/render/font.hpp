@@ -30,8 +30,9 @@ class Font {
   /// The advance of `text` at `pixel_size` [px per em], in pixels.
   int width(std::string_view text, int pixel_size);
 
-  /// Draws `text` from `x` [px] with its baseline at row `baseline`, clipped to the image.
-  /// Bytes outside printable ASCII show as '?'.
+  /// Draws `text` (UTF-8) from `x` [px] with its baseline at row `baseline`, clipped to the
+  /// image. A control character, or a byte that is not UTF-8, shows as '?'; a character the
+  /// font lacks shows as the font's own missing-glyph box.
   void draw(Image& image, int x, int baseline, int pixel_size, std::string_view text,
             const Eigen::Vector3f& colour);
 
@@ -42,11 +43,11 @@ class Font {
     int advance = 0;          // [px]
     std::vector<std::uint8_t> coverage;  // rows * width, 0 to 255
   };
-  const Glyph& glyph(char c, int pixel_size);
+  const Glyph& glyph(char32_t c, int pixel_size);
 
   class Library;
   std::unique_ptr<Library> library_;
-  std::map<std::pair<int, char>, Glyph> glyphs_;
+  std::map<std::pair<int, char32_t>, Glyph> glyphs_;
 };
 
 }  // namespace wmr

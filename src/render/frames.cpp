@@ -260,7 +260,7 @@ FrameContent frame_content(const FrameJob& job, const Trajectory& trajectory, do
     const double e_l = (1.0 - s) * a.command.errors.e_l + s * b.command.errors.e_l;
     const double e_theta = (1.0 - s) * a.command.errors.e_theta + s * b.command.errors.e_theta;
     frame.labels.push_back({log.plant + (plant.ghost ? " (ghost)" : "") +
-                                format(":  e_l = %+.3f m   e_theta = %+.3f rad", e_l, e_theta),
+                                format(":  e_l = %+.3f m   e_θ = %+.3f rad", e_l, e_theta),
                             colour, plant.ghost});
   }
   return frame;

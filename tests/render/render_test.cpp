@@ -411,6 +411,28 @@ TEST(Font, DrawsDejaVuSansCapitalsAtTheirSize) {
   }
 }
 
+// Text is UTF-8: the panel's e_θ is one Greek letter, not the two '?' its bytes once drew; a
+// byte that is not UTF-8, a truncated sequence or a control character draws as '?' exactly.
+TEST(Font, DrawsUtf8AndMarksWhatIsNot) {
+  Font font(find_font());
+  constexpr int kEm = 30;
+  const auto drawn = [&](std::string_view text) {
+    Image image = blank(120, 60);
+    font.draw(image, 10, 45, kEm, text, {0.0f, 0.0f, 0.0f});
+    return image.rgb;
+  };
+  const auto theta = drawn("\xce\xb8");  // U+03B8
+  EXPECT_NE(theta, drawn("??"));
+  EXPECT_NE(theta, drawn("?"));
+  EXPECT_NE(theta, blank(120, 60).rgb);
+  EXPECT_LT(font.width("\xce\xb8", kEm), font.width("??", kEm));
+  for (const std::string_view bad : {"\xff", "\xce", "\x07", "\xc0"}) {
+    EXPECT_EQ(drawn(bad), drawn("?")) << static_cast<int>(static_cast<unsigned char>(bad[0]));
+  }
+  // An overlong '/' (0xc0 0xaf) is two bad bytes, not a slash.
+  EXPECT_EQ(drawn("\xc0\xaf"), drawn("??"));
+}
+
 // The text panel is a band below the scene: the frame's rows at the bottom, sized to the
 // frame (its em is height / 34), the time on its first row at that size.
 TEST(TextPanel, SitsBelowTheSceneAndIsReadableAtTheFrameSize) {
