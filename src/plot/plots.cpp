@@ -13,6 +13,7 @@
 #include "core/text.hpp"
 #include "output/log_csv.hpp"
 #include "output/output_dir.hpp"
+#include "plant/registry.hpp"
 #include "plot/gnuplot.hpp"
 
 namespace wmr {
@@ -65,20 +66,36 @@ std::string header(int width, int height) {
 // `&`, `~` and braces in it as markup.
 std::string literal(std::string_view text) { return gnuplot_quote(text) + " noenhanced"; }
 
+// "#rrggbb" of `r`, `g`, `b` in [0, 255], each rounded to the nearest whole value.
+std::string hex_colour(double r, double g, double b) {
+  std::string colour = "#";
+  constexpr const char* kHex = "0123456789abcdef";
+  for (const double channel : {r, g, b}) {
+    const int byte = static_cast<int>(std::lround(std::clamp(channel, 0.0, 255.0)));
+    colour += kHex[byte / 16];
+    colour += kHex[byte % 16];
+  }
+  return colour;
+}
+
+// The colour of `plant`'s robot and trail in frames (src/plant/<name>/plant.cmake), or "" for
+// a plant that declares none.
+std::string declared_colour(const std::string& plant) {
+  const PlantDeclaration* declared = find_plant_declaration(plant);
+  if (!declared) return "";
+  return hex_colour(255.0 * declared->colour[0], 255.0 * declared->colour[1],
+                    255.0 * declared->colour[2]);
+}
+
 // The viridis colour at `shade` in [0, 1], interpolated linearly.
 std::string viridis(double shade) {
   const double at = std::clamp(shade, 0.0, 1.0) * static_cast<double>(kViridis.size() - 1);
   const auto low = std::min(static_cast<std::size_t>(at), kViridis.size() - 2);
   const double share = at - static_cast<double>(low);
-  std::string colour = "#";
-  constexpr const char* kHex = "0123456789abcdef";
-  for (std::size_t c = 0; c < 3; ++c) {
-    const double value = (1 - share) * kViridis[low][c] + share * kViridis[low + 1][c];
-    const int byte = static_cast<int>(std::lround(value));
-    colour += kHex[byte / 16];
-    colour += kHex[byte % 16];
-  }
-  return colour;
+  const auto channel = [&](std::size_t c) {  // [0, 255]
+    return (1 - share) * kViridis[low][c] + share * kViridis[low + 1][c];
+  };
+  return hex_colour(channel(0), channel(1), channel(2));
 }
 
 std::string palette() {
@@ -417,7 +434,15 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   // With several plants the first (the ideal robot) is a wide light ghost under the others,
   // each of which is a solid line in its own colour.
   const bool ghosted = plants.size() >= 2;
+  // Beside others, each plant in its colour in frames (its plant.cmake), so that a plot and a
+  // frame of one run agree (Bullet blue, MuJoCo green); a plant without one, and a run of one
+  // plant, as before.
   const auto solid_colour = [&](std::size_t i) {
+    if (plants.size() >= 2) {
+      if (const std::string declared = declared_colour(plants[i]); !declared.empty()) {
+        return declared;
+      }
+    }
     return plants.size() <= 2 ? std::string(kRobotColour)
                               : sequential_colour(i - 1, plants.size() - 1);
   };

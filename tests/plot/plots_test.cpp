@@ -333,6 +333,12 @@ TEST(RunPlots, APlantThatStoppedEarlyKeepsThePathsZoom) {
                             {"kinematic", "bullet", "stopped"}),
             "");
   EXPECT_EQ(png_file_problem(dir / "paths.png"), "");
+  // Beside others, a plant is drawn in its frames' colour (bullet's plant.cmake: 0.10 0.25
+  // 0.95, so #1a40f2), and one that declares none in the sequential map's.
+  const std::string script = test::read_file(dir / "plots.gp");
+  EXPECT_NE(script.find("lc rgb '#1a40f2' title 'bullet' noenhanced"), std::string::npos);
+  EXPECT_NE(script.find("lc rgb '" + sequential_colour(1, 2) + "' title 'stopped' noenhanced"),
+            std::string::npos);
 }
 
 // A gnuplot that could not be started (here its log cannot be made, as on a disk without a
