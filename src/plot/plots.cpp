@@ -66,6 +66,19 @@ std::string header(int width, int height) {
 // `&`, `~` and braces in it as markup.
 std::string literal(std::string_view text) { return gnuplot_quote(text) + " noenhanced"; }
 
+// gnuplot's "lw W " for plant `i` of `count`: the ghost `ghost_width` wide, and each solid
+// plant drawn before another a step wider than it, so that where plants coincide (engines a
+// millimetre apart) each one's colour still shows as a band beside the next, as their trails
+// do in frames.
+std::string plant_line_width(std::size_t i, std::size_t count, bool ghost, double ghost_width) {
+  constexpr double kLastWidth = 1.5;
+  constexpr double kStep = 1.0;
+  return "lw " +
+         format_number(ghost ? ghost_width
+                             : kLastWidth + kStep * static_cast<double>(count - 1 - i)) +
+         " ";
+}
+
 // "#rrggbb" of `r`, `g`, `b` in [0, 255], each rounded to the nearest whole value.
 std::string hex_colour(double r, double g, double b) {
   std::string colour = "#";
@@ -218,9 +231,9 @@ void lag_plots(FigureScript& gp, const PlotTitle& title, const std::vector<std::
     for (std::size_t i = 0; i < plants.size(); ++i) {
       const bool ghost = ghosted && i == 0;
       gp << (i ? ", \\\n     " : "") << gnuplot_quote(plants[i] + ".csv") << " skip 1 using "
-         << column("t") << ":(" << values << ") with lines " << (ghost ? "lw 4 " : "lw 1.5 ")
-         << "lc rgb '" << (ghost ? kGhostColour : solid_colour(i)) << "' title "
-         << literal(plants[i]);
+         << column("t") << ":(" << values << ") with lines "
+         << plant_line_width(i, plants.size(), ghost, 4.0) << "lc rgb '"
+         << (ghost ? kGhostColour : solid_colour(i)) << "' title " << literal(plants[i]);
     }
     gp << "\nunset key\n";
   }
@@ -316,8 +329,9 @@ void paths_plot(FigureScript& gp, const PlotTitle& title, const std::vector<std:
   for (std::size_t i = 0; i < plants.size(); ++i) {
     const bool ghost = ghosted && i == 0;
     curves << ", \\\n     " << csv(plants[i]) << " skip 1 using " << x << ":" << y << " with lines "
-           << (ghost ? "lw 6" : "lw 1.5") << " lc rgb '" << (ghost ? kGhostColour : solid_colour(i))
-           << "' title " << literal(ghost ? plants[i] + " (ghost)" : plants[i]);
+           << plant_line_width(i, plants.size(), ghost, 6.0) << "lc rgb '"
+           << (ghost ? kGhostColour : solid_colour(i)) << "' title "
+           << literal(ghost ? plants[i] + " (ghost)" : plants[i]);
   }
   // In the inset, where each plant and the reference are at the time of the largest gap (each
   // later plant a smaller dot, so that coinciding ones all show): most
@@ -471,8 +485,8 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
       const bool ghost = ghosted && i == 0;
       const std::string colour = ghost ? kGhostColour : solid_colour(i);
       gp << (i ? ", \\\n     " : "") << csv(plants[i]) << " skip 1 using " << column("t") << ":"
-         << column(name) << " with lines " << (ghost ? "lw 4 " : "lw 1.5 ") << "lc rgb '" << colour
-         << "' title " << literal(plants[i]);
+         << column(name) << " with lines " << plant_line_width(i, plants.size(), ghost, 4.0)
+         << "lc rgb '" << colour << "' title " << literal(plants[i]);
     }
     gp << "\nunset key\n";
   }

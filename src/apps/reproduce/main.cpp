@@ -2,8 +2,12 @@
 // the current code and the templates in docs/templates/. Every number and figure in the
 // reports comes from runs made here; nothing is hand-edited.
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -152,20 +156,57 @@ std::string fill_report(const fs::path& root, const std::string& name, TemplateV
   return fill_template(read_text_file(file, kMaxTemplateBytes), values, file.string());
 }
 
-void write_report(const fs::path& root, const std::string& name, const std::string& text) {
-  const fs::path report = root / "docs" / name;
-  fs::path partial = report;
+// docs/`name` and the temporary name it is written under first.
+fs::path report_path(const fs::path& root, const std::string& name) { return root / "docs" / name; }
+fs::path partial_path(const fs::path& root, const std::string& name) {
+  fs::path partial = report_path(root, name);
   partial += ".partial";
-  write_file(partial, text);
-  fs::rename(partial, report);
-  std::cerr << "reproduce: wrote " << report.string() << "\n";
+  return partial;
+}
+
+// Refuses (InputError) what would keep the reports from being put in place after the runs: a
+// report's path that is not a file (a folder), or anything at its temporary name, which this
+// run did not write and must not replace.
+void check_report_paths(const fs::path& root) {
+  for (const char* name : {"reproduction.md", "comparison.md"}) {
+    std::error_code ec;
+    const fs::file_status report = fs::symlink_status(report_path(root, name), ec);
+    if (fs::exists(report) && !fs::is_regular_file(report)) {
+      throw InputError(report_path(root, name).string() + ": not a file; the report replaces it");
+    }
+    if (fs::exists(fs::symlink_status(partial_path(root, name), ec))) {
+      throw InputError(partial_path(root, name).string() +
+                       ": in the way of the report's temporary file; wmr_reproduce did not "
+                       "write it: move it away");
+    }
+  }
+}
+
+// The report written under its temporary name, created here (never a file or a link that was
+// there: "x" opens with O_EXCL), then renamed over docs/`name`.
+void write_report(const fs::path& root, const std::string& name, const std::string& text) {
+  const fs::path partial = partial_path(root, name);
+  std::FILE* out = std::fopen(partial.c_str(), "wx");
+  if (out == nullptr) {
+    throw std::runtime_error(partial.string() + ": cannot create it: " + std::strerror(errno));
+  }
+  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
+  if (std::fclose(out) != 0 || !written) {
+    std::remove(partial.c_str());
+    throw std::runtime_error(partial.string() + ": cannot write it: " + std::strerror(errno));
+  }
+  fs::rename(partial, report_path(root, name));
+  std::cerr << "reproduce: wrote " << report_path(root, name).string() << "\n";
 }
 
 int regenerate_reports(const fs::path& root, const PlotFormats& formats, const StopToken& stop) {
-  // Both templates are read before hours of runs, so that a broken one fails at once.
+  // Both templates are read, and the reports' paths checked, before hours of runs, so that a
+  // missing template or a report that could not be put in place fails at once (a template's
+  // placeholders are checked when it is filled, after the runs).
   for (const char* name : {"reproduction.md", "comparison.md"}) {
     read_text_file(root / "docs/templates" / name, kMaxTemplateBytes);
   }
+  check_report_paths(root);
   const ScratchFolder scratch;
   StagedDirectory figures_dir(root / "docs/figures", "reproduce");
   const ReportContext ctx{root / "scenarios", scratch.path, figures_dir.path(), stop, formats};
@@ -200,10 +241,12 @@ constexpr const char* kUsage =
 Arguments parse_arguments(int argc, char** argv) {
   Arguments args;
   bool root_given = false;
+  std::set<std::string> given;  // the options seen
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--plots" || arg == "--print-width") {
       if (i + 1 == argc) throw InputError(arg + ": give a value; " + kUsage);
+      if (!given.insert(arg).second) throw InputError(arg + " is given more than once");
       const std::string value = argv[++i];
       if (arg == "--print-width") {
         if (value != "column" && value != "page") {
@@ -220,6 +263,7 @@ Arguments parse_arguments(int argc, char** argv) {
     } else if (arg.starts_with("-") || root_given) {
       throw InputError("\"" + shown(arg) + "\" is not an argument wmr_reproduce takes; " + kUsage);
     } else {
+      if (arg.empty()) throw InputError("the repository's root is empty; " + std::string(kUsage));
       args.root = arg;
       root_given = true;
     }

@@ -222,6 +222,15 @@ def _scenario_of(scenario):
     raise TypeError("scenario: give a wmr.Scenario, a file name or a dict")
 
 
+def _plots_flag(plots):
+    """`plots` as True or False; anything else (a format list, a string) is refused, since the
+    formats are the scenario's plots.png, plots.pdf and plots.svg keys."""
+    if isinstance(plots, bool) or type(plots).__name__ == "bool_":
+        return bool(plots)
+    raise TypeError(f"plots: True or False, not {plots!r}; the formats are the scenario's "
+                    "plots.png, plots.pdf and plots.svg keys")
+
+
 def _plant_words(plants):
     return [plants] if isinstance(plants, str) else list(plants)
 
@@ -251,9 +260,10 @@ def run(scenario, plants=("all",), controller=None, interrupts_since=None, out=N
     wmr.interrupt_mark()) counts Ctrl-C from that mark instead of from the run's start."""
     scenario = _scenario_of(scenario)
     folder = None if out is None else os.fspath(out)
+    plots = _plots_flag(plots)
     give_path, give_plant = _inputs_taken(controller)
     native = _wmr.run(scenario._native, _plant_words(plants), controller, interrupts_since,
-                      folder, bool(plots), give_path, give_plant)
+                      folder, plots, give_path, give_plant)
     return Result(native, scenario)
 
 
@@ -296,9 +306,12 @@ def sweep(scenario, param, values, plants=("all",), controller=None, jobs=None, 
     executor, which loads its scenario again where it runs; a `controller` then travels with
     each task (it must pickle). With `out`, every worker writes its run's folder into the
     staged output folder, which must be on a file system they all see; the folder is put in
-    place when every run is back. On Ctrl-C or an error the tasks not started are cancelled
-    and nothing is written."""
+    place when every run is back. On an error the tasks not started are cancelled and nothing
+    is written; on Ctrl-C they are cancelled too, and with `out` the runs that finished are
+    kept, as `wmr sweep` keeps them (a warning says so), unless the Ctrl-C came while the
+    plots were drawn."""
     scenario = _scenario_of(scenario)
+    plots = _plots_flag(plots)
     values = list(values)  # a numpy array or a generator, once
     texts = [value if isinstance(value, str) else _flow(value) for value in values]
     words = _plant_words(plants)
