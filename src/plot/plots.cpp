@@ -453,7 +453,7 @@ std::string write_run_plots(const std::filesystem::path& dir, const PlotTitle& t
   // plant, as before.
   const auto solid_colour = [&](std::size_t i) {
     if (plants.size() >= 2) {
-      if (const std::string declared = declared_colour(plants[i]); !declared.empty()) {
+      if (std::string declared = declared_colour(plants[i]); !declared.empty()) {
         return declared;
       }
     }
