@@ -146,6 +146,17 @@ std::string valid_utf8(std::string_view text) {
   return out;
 }
 
+std::vector<char32_t> code_points(std::string_view text, char32_t replacement) {
+  std::vector<char32_t> out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = sequence_length(text.substr(i));
+    out.push_back(length == 0 ? replacement : code_point(text.substr(i), length));
+    i += length == 0 ? 1 : length;
+  }
+  return out;
+}
+
 std::size_t line_of(std::string_view text, std::size_t offset) {
   const std::string_view before = text.substr(0, offset);
   return 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));

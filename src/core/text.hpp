@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace wmr {
 
@@ -32,6 +33,10 @@ std::string leaf_key(std::string_view dotted);
 /// `text` as valid UTF-8: each byte that does not belong to a well-formed sequence becomes
 /// U+FFFD. Control characters are kept.
 std::string valid_utf8(std::string_view text);
+
+/// The code points of `text` as valid_utf8 reads it: each byte that does not belong to a
+/// well-formed sequence becomes one `replacement`.
+std::vector<char32_t> code_points(std::string_view text, char32_t replacement = U'\uFFFD');
 
 /// The 1-based line of `text` that holds the byte at `offset`.
 std::size_t line_of(std::string_view text, std::size_t offset);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -362,16 +363,20 @@ void write_sweep_run(const fs::path& dir, const SweepPoint& point, const Scenari
 }
 
 void remove_lost_attempts(const fs::path& dir, const std::vector<SweepPoint>& points) {
-  std::vector<std::string> prefixes;
-  prefixes.reserve(points.size());
-  for (const SweepPoint& p : points) prefixes.push_back(p.folder + ".");
+  std::set<std::string> folders;
+  for (const SweepPoint& p : points) folders.insert(p.folder);
+  // An attempt's folder is `folder`.partial or `folder`.<pid>-<n>.partial (make_attempt_folder).
+  const auto attempt_of_a_point = [&](std::string name) {
+    name.resize(name.size() - kPartialSuffix.size());
+    if (folders.contains(name)) return true;
+    const std::size_t retry = name.rfind('.');
+    return retry != std::string::npos && folders.contains(name.substr(0, retry));
+  };
   std::vector<fs::path> lost;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     if (!name.ends_with(kPartialSuffix) || !entry.is_directory()) continue;
-    for (const std::string& prefix : prefixes) {
-      if (name.starts_with(prefix)) lost.push_back(entry.path());
-    }
+    if (attempt_of_a_point(name)) lost.push_back(entry.path());
   }
   // At best: an attempt the executor gave up on may still be writing into its folder, and a
   // removal it races must not discard the whole sweep.

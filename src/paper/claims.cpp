@@ -504,9 +504,7 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
   const double end = log.rows.back().t;
   const double from = end - th.convergence_window;
   const double middle = end - th.convergence_window / 2;
-  const auto saturation =
-      std::find(log.extra_names.begin(), log.extra_names.end(), std::string("torque_saturation"));
-  const auto saturation_column = static_cast<std::size_t>(saturation - log.extra_names.begin());
+  const std::size_t saturation = log.extra_column("torque_saturation");
   double sum_e_l[2] = {0, 0}, sum_e_theta[2] = {0, 0};
   std::size_t rows[2] = {0, 0}, limited = 0, saturated = 0;
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
@@ -524,7 +522,7 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
     r.final_e_l = std::max(r.final_e_l, std::abs(row.command.errors.e_l));
     r.final_e_theta = std::max(r.final_e_theta, std::abs(row.command.errors.e_theta));
     limited += row.command.limited() ? 1 : 0;
-    if (saturation != log.extra_names.end()) saturated += log.extras_of(k)[saturation_column] > 0.0;
+    if (saturation < log.extra_names.size()) saturated += log.extras_of(k)[saturation] > 0.0;
   }
   if (rows[0] == 0 || rows[1] == 0) {
     r.failed = true;  // too short to read

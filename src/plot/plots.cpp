@@ -261,6 +261,15 @@ std::string value_tics(const char* axis, const std::vector<std::string>& values)
   return gp.str();
 }
 
+// gnuplot lines that set `name` to the round step nearest `raw` (a gnuplot expression): 1, 2 or
+// 5 times a power of ten, or the next power.
+std::string round_step(const std::string& name, const std::string& raw) {
+  return name + "_raw = " + raw + "\n" + name + "_power = 10 ** floor(log10(" + name + "_raw))\n" +
+         name + "_mantissa = " + name + "_raw / " + name + "_power\n" + name + " = " + name +
+         "_power * (" + name + "_mantissa < 1.5 ? 1 : " + name + "_mantissa < 3.5 ? 2 : " + name +
+         "_mantissa < 7.5 ? 5 : 10)\n";
+}
+
 // gnuplot commands that set one tick step on both axes, 1, 2 or 5 times a power of ten, about
 // six to the reference's longer side: an equal-aspect plot of a tall path is narrow, and
 // gnuplot's own x ticks then collide. `log` is the quoted name of a log with the reference.
@@ -270,12 +279,7 @@ std::string equal_ticks_over_the_reference(const std::string& log) {
      << " nooutput\n"
      << "span_x = STATS_max_x - STATS_min_x\nspan_y = STATS_max_y - STATS_min_y\n"
      << "span = span_x > span_y ? span_x : span_y\n"
-     << "raw_tick = span > 0 ? span / 6 : 1\n"
-     << "tick_power = 10 ** floor(log10(raw_tick))\n"
-     << "tick_mantissa = raw_tick / tick_power\n"
-     << "tick = tick_power * (tick_mantissa < 1.5 ? 1 : tick_mantissa < 3.5 ? 2 : "
-        "tick_mantissa < 7.5 ? 5 : 10)\n"
-     << "set xtics tick\nset ytics tick\n";
+     << round_step("tick", "span > 0 ? span / 6 : 1") << "set xtics tick\nset ytics tick\n";
   return gp.str();
 }
 
@@ -380,12 +384,8 @@ void paths_plot(FigureScript& gp, const PlotTitle& title, const std::vector<std:
      << "set rmargin\nset origin 0.72, 0.04\nset size 0.27, 0.5\nset size ratio -1\n"
      << "set xrange [zoom_x - zoom_half : zoom_x + zoom_half]\n"
      << "set yrange [zoom_y - zoom_half : zoom_y + zoom_half]\n"
-     // About three ticks across, at a round step (1, 2 or 5 times a power of ten).
-     << "zoom_raw_tick = zoom_half * 2 / 3\nzoom_power = 10 ** floor(log10(zoom_raw_tick))\n"
-        "zoom_mantissa = zoom_raw_tick / zoom_power\n"
-        "zoom_tick = zoom_power * (zoom_mantissa < 1.5 ? 1 : zoom_mantissa < 3.5 ? 2 : "
-        "zoom_mantissa < 7.5 ? 5 : 10)\n"
-        "set xtics zoom_tick\nset ytics zoom_tick\n"
+     // About three ticks across, at a round step.
+     << round_step("zoom_tick", "zoom_half * 2 / 3") << "set xtics zoom_tick\nset ytics zoom_tick\n"
      << "set label 1 sprintf(\"largest gap %.0f mm, at t = %.1f s\\ndots: each plant then; "
         "circle: r(t)\", 1000 * zoom_gap, zoom_t) at graph 0.5, graph 1.17 center\n"
      << "plot " << at_gap.str() << "\n"
@@ -725,9 +725,12 @@ FigureScript metric_heat_maps(const std::string& scenario, const MetricGrid& gri
   // that the rest do not all take one colour.
   const bool log_colours =
       std::isfinite(lo) && lo > 0.0 && formats.log_colours.value_or(hi > kLogColourSpan * lo);
+  // The colour scale's ends, in the script for the cells' label colours too (a scale without
+  // values still gets ends, for cell_shade to be defined).
+  const double cb_lo = std::isfinite(lo) ? lo : 0.0;
+  const double cb_hi = !std::isfinite(lo) ? 1.0 : hi > lo ? hi : lo + 1e-9;
   if (std::isfinite(lo)) {
-    gp << "set cbrange [" << format_number(lo) << ":" << format_number(hi > lo ? hi : lo + 1e-9)
-       << "]\n";
+    gp << "set cbrange [" << format_number(cb_lo) << ":" << format_number(cb_hi) << "]\n";
   }
   if (log_colours) gp << "set logscale cb\nset format cb '%g'\n";
   // Each cell's value written in it, in black or white as its colour is light or dark (the
@@ -737,9 +740,7 @@ FigureScript metric_heat_maps(const std::string& scenario, const MetricGrid& gri
   gp << "cell_shade(v) = "
      << (log_colours ? "(log(v) - log(cb_lo)) / (log(cb_hi) - log(cb_lo))"
                      : "(v - cb_lo) / (cb_hi - cb_lo)")
-     << "\ncb_lo = " << format_number(std::isfinite(lo) ? lo : 0.0) << "\ncb_hi = "
-     << format_number(std::isfinite(lo) && hi > lo ? hi : (std::isfinite(lo) ? lo + 1e-9 : 1.0))
-     << "\n";
+     << "\ncb_lo = " << format_number(cb_lo) << "\ncb_hi = " << format_number(cb_hi) << "\n";
   for (std::size_t p = 0; p < grid.plants.size(); ++p) {
     std::string csv = "row,column,value\n";
     std::size_t best = cells;

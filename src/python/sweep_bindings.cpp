@@ -37,10 +37,10 @@ ScenarioLoader loader_of(const ScenarioSource& source) {
   return [source](const std::vector<Override>& overrides) { return load_from(source, overrides); };
 }
 
-// A sweep's output folder as `wmr sweep --out DIR` makes it: staged, with the scenario every
-// run starts from, and room checked for every run's folder before any work.
 constexpr std::size_t kShownFolderLength = 200;  // as the command line shows an output folder
 
+// A sweep's output folder as `wmr sweep --out DIR` makes it: staged, with the scenario every
+// run starts from, and room checked for every run's folder before any work.
 class SweepFolder {
  public:
   SweepFolder(const fs::path& dir, const Scenario& base, const std::vector<SweepPoint>& points,
@@ -70,15 +70,19 @@ class SweepFolder {
 
   // After a Ctrl-C, once no run writes any more: sweep.csv and sweep.md of the runs that
   // finished (the rest marked interrupted), kept as the command line keeps them; what became
-  // of them, in words.
+  // of them, in words, or why they could not be kept (a full disk: the staged folder then goes).
   std::string keep_interrupted(const std::vector<SweepPoint>& points,
                                const std::vector<SweepRunSummary>& summaries,
                                const SweepOptions& options) {
-    remove_lost_attempts(staged_.path(), points);
-    const SweepOutcome outcome = finish_sweep(points, summaries, options, staged_.path());
-    remove_interrupted_runs(staged_.path(), outcome);
-    return keep_interrupted_sweep(staged_, shown_dir_, points.size() - outcome.interrupted,
-                                  points.size(), outcome.interrupted > 0);
+    try {
+      remove_lost_attempts(staged_.path(), points);
+      const SweepOutcome outcome = finish_sweep(points, summaries, options, staged_.path());
+      remove_interrupted_runs(staged_.path(), outcome);
+      return keep_interrupted_sweep(staged_, shown_dir_, points.size() - outcome.interrupted,
+                                    points.size(), outcome.interrupted > 0);
+    } catch (const std::exception& e) {
+      return std::string("the finished runs could not be kept: ") + e.what();
+    }
   }
 
  private:
@@ -88,16 +92,12 @@ class SweepFolder {
 
 // With the GIL, while no exception is set (a KeyboardInterrupt is held meanwhile and raised
 // after): keeps what an interrupted sweep finished in `folder`, and says so in a Python
-// warning; one that cannot be kept (a full disk) is said so, and the staged folder goes.
+// warning.
 void keep_and_warn(SweepFolder& folder, const std::vector<SweepPoint>& points,
                    const std::vector<SweepRunSummary>& summaries, const SweepOptions& options) {
-  std::string text = "wmr: interrupted: ";
-  try {
-    text += without_gil([&] { return folder.keep_interrupted(points, summaries, options); });
-  } catch (const std::exception& e) {
-    text += "the finished runs could not be kept: ";
-    text += e.what();
-  }
+  const std::string text = "wmr: interrupted: " + without_gil([&] {
+                             return folder.keep_interrupted(points, summaries, options);
+                           });
   if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) {
     // Warnings made errors (-W error): the KeyboardInterrupt still follows, and the note is
     // written where the user sees it.
@@ -426,12 +426,8 @@ class SweepPlan {
       if (summaries[i]) parsed[i] = summary_of(*summaries[i]);
     }
     const ActiveCall active;
-    std::string note;
-    try {
-      note = without_gil([&] { return folder_->keep_interrupted(points_, parsed, options_); });
-    } catch (const std::exception& e) {
-      note = std::string("the finished runs could not be kept: ") + e.what();
-    }
+    std::string note =
+        without_gil([&] { return folder_->keep_interrupted(points_, parsed, options_); });
     without_gil([&] { folder_.reset(); });
     return note;
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace wmr {
 
@@ -81,33 +82,11 @@ Font::~Font() = default;
 
 namespace {
 
-// The characters of UTF-8 `text`: each malformed sequence (a stray continuation byte, a
-// truncated or overlong one, a surrogate, past U+10FFFF) and each control character as '?'.
+// The characters of UTF-8 `text`, a malformed byte or a control character as '?'.
 std::vector<char32_t> characters(std::string_view text) {
-  std::vector<char32_t> out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    const std::size_t length = lead < 0x80           ? 1
-                               : (lead >> 5) == 0x6  ? 2
-                               : (lead >> 4) == 0xE  ? 3
-                               : (lead >> 3) == 0x1E ? 4
-                                                     : 0;
-    char32_t c = length == 1   ? lead
-                 : length == 2 ? lead & 0x1F
-                 : length == 3 ? lead & 0x0F
-                               : lead & 0x07;
-    bool valid = length > 0 && i + length <= text.size();
-    for (std::size_t k = 1; valid && k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      valid = (next & 0xC0) == 0x80;
-      c = (c << 6) | (next & 0x3F);
-    }
-    constexpr char32_t kLeast[] = {0, 0, 0x80, 0x800, 0x10000};
-    valid = valid && c >= kLeast[length] && c <= 0x10FFFF && (c < 0xD800 || c > 0xDFFF);
-    const bool control = c < 0x20 || (c >= 0x7F && c < 0xA0);
-    out.push_back(valid && !control ? c : U'?');
-    i += valid ? length : 1;
+  std::vector<char32_t> out = code_points(text, U'?');
+  for (char32_t& c : out) {
+    if (c < 0x20 || (c >= 0x7F && c < 0xA0)) c = U'?';
   }
   return out;
 }

@@ -12,12 +12,6 @@ namespace wmr {
 
 namespace {
 
-// The column of the extra channel `name`, or extra_names.size() when absent.
-std::size_t channel_index(const RunLog& log, const std::string& name) {
-  return static_cast<std::size_t>(std::find(log.extra_names.begin(), log.extra_names.end(), name) -
-                                  log.extra_names.begin());
-}
-
 std::string percent(double share) { return format_decimal(100 * share, 0) + " %"; }
 
 struct Slide {
@@ -90,10 +84,10 @@ std::vector<std::string> physics_warnings(const PlantRun& run,
   std::vector<std::string> warnings;
   const RunLog& log = run.log;
   const std::size_t width = log.extra_names.size();
-  const std::size_t slip_r = channel_index(log, "slip_r");
-  const std::size_t slip_l = channel_index(log, "slip_l");
-  const std::size_t speed = channel_index(log, "chassis_speed");
-  const std::size_t saturation = channel_index(log, "torque_saturation");
+  const std::size_t slip_r = log.extra_column("slip_r");
+  const std::size_t slip_l = log.extra_column("slip_l");
+  const std::size_t speed = log.extra_column("chassis_speed");
+  const std::size_t saturation = log.extra_column("torque_saturation");
   const std::size_t rows = log.rows.size();
   if (rows > 0 && slip_r < width && slip_l < width && speed < width) {
     double slip_sum = 0.0;

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "control/controller.hpp"
@@ -30,6 +32,12 @@ struct RunLog {
   // Set when the run stopped early on a fault (non-finite state, or a plant's fault()); `rows` ends
   // at the last good step.
   std::optional<std::string> failure;
+
+  /// The column of the extra channel `name`, or extra_names.size() when the plant has none.
+  std::size_t extra_column(std::string_view name) const {
+    return static_cast<std::size_t>(std::find(extra_names.begin(), extra_names.end(), name) -
+                                    extra_names.begin());
+  }
 
   std::span<const double> extras_of(std::size_t row) const {
     const std::size_t width = extra_names.size();

@@ -64,5 +64,14 @@ TEST(ValidUtf8, ReplacesEachBadByteWithTheReplacementCharacter) {
   EXPECT_EQ(valid_utf8(std::string("\n\0", 2)), std::string("\n\0", 2));
 }
 
+// The code points valid_utf8 reads: one, two, three and four bytes decoded (a, e acute, theta,
+// an arrow, an emoji), each bad byte one replacement, an overlong '/' two.
+TEST(CodePoints, DecodeEverySequenceAndReplaceEachBadByte) {
+  EXPECT_EQ(code_points("a\xc3\xa9\xce\xb8\xe2\x86\x92\xf0\x9f\x98\x80"),
+            (std::vector<char32_t>{U'a', 0xe9, 0x3b8, 0x2192, 0x1f600}));
+  EXPECT_EQ(code_points("\xff\xc3", U'?'), (std::vector<char32_t>{U'?', U'?'}));
+  EXPECT_EQ(code_points("\xc0\xaf"), (std::vector<char32_t>{0xfffd, 0xfffd}));
+}
+
 }  // namespace
 }  // namespace wmr

@@ -277,13 +277,17 @@ TEST(RunPlots, AFigureCutShortByAFullDiskIsReportedAndRemoved) {
   EXPECT_FALSE(std::filesystem::exists(disk.path() / "errors.png"));
 }
 
+// The first 12 s of the mixed path on the ideal robot and on Bullet, their files in `dir`.
+Scenario mixed_on_both(const std::filesystem::path& dir) {
+  Scenario s = load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "12"}});
+  write_run_files(dir, s, run_scenario(s, {"kinematic", "bullet"}));
+  return s;
+}
+
 TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
   WMR_NEEDS_BULLET();
-  const Scenario s =
-      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "12"}});
-  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
   test::TempDir dir;
-  write_run_files(dir.path(), s, run);
+  const Scenario s = mixed_on_both(dir.path());
   ASSERT_EQ(write_run_plots(dir.path(), {s.name, describe_controller(s.controller), {5.0, 10.0}},
                             {"kinematic", "bullet"}),
             "");
@@ -309,11 +313,8 @@ TEST(RunPlots, TwoPlantsAddTheGapOverTimeAndShareTheErrorAxes) {
 // and the largest gap is later.
 TEST(RunPlots, APlantThatStoppedEarlyKeepsThePathsZoom) {
   WMR_NEEDS_BULLET();
-  const Scenario s =
-      load_scenario(test::source_dir() / "scenarios/mixed.yaml", {{"duration", "12"}});
-  const ScenarioRun run = run_scenario(s, {"kinematic", "bullet"});
   test::TempDir dir;
-  write_run_files(dir.path(), s, run);
+  const Scenario s = mixed_on_both(dir.path());
   const auto first_rows = [](const std::string& text, std::size_t rows) {
     std::string out;
     std::size_t at = 0;

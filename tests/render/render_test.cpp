@@ -1031,30 +1031,53 @@ TEST(Camera, TopCameraKeepsMetresSquareAndFitsThePath) {
 namespace wmr {
 namespace {
 
+// The circle scenario's whole path, as the frames draw it.
+SceneBackdrop circle_backdrop(const Scenario& circle_scenario) {
+  SceneBackdrop backdrop;
+  const auto circle = make_trajectory(circle_scenario.trajectory);
+  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
+  return backdrop;
+}
+
+// The circle scenario's robot at one pose, from the top camera fitted to its path: where the
+// tests of robots drawn on one another look.
+struct RobotOnTheCircle {
+  Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
+  SceneBackdrop backdrop = circle_backdrop(scenario);
+  Camera camera = top_camera(backdrop.reference, 640, 480, 0.5);
+  Pose2 pose{1.0, -1.2, 0.3};
+
+  RobotSnapshot snapshot() const {
+    KinematicPlant plant(scenario.robot, scenario.model.get());
+    plant.reset(pose);
+    return plant.snapshot();
+  }
+  // The chassis' middle in the image [px].
+  Eigen::Vector2d centre() const {
+    return camera.project(
+        {pose.x - 0.1 * std::cos(pose.theta), pose.y - 0.1 * std::sin(pose.theta), 0.2});
+  }
+  // A metre's length in the image [px].
+  double metre_px() const { return (camera.project({1, 0, 0}) - camera.project({0, 0, 0})).norm(); }
+};
+
 // Engines that agree within millimetres put their robots on one another: the plant drawn last
 // hid the others' bodies and trails (the MuJoCo robot was in the legend, never in the scene).
 // Two plants at one pose: both plants' colours show on the robots, and on the trail.
 TEST(RenderFrames, TwoPlantsAtOnePoseBothShowOnTheRobotsAndTheTrail) {
-  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
-  SceneBackdrop backdrop;
-  const auto circle = make_trajectory(scenario.trajectory);
-  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
-  const Camera camera = top_camera(backdrop.reference, 640, 480, 0.5);
-  KinematicPlant plant(scenario.robot, scenario.model.get());
-  const Pose2 pose{1.0, -1.2, 0.3};
-  plant.reset(pose);
+  const RobotOnTheCircle scene;
+  const Camera& camera = scene.camera;
   FrameContent frame;
   const std::vector<Vec2> trail{{-1.0, -1.8}, {0.0, -1.5}, {1.0, -1.2}};
   for (const char* name : {"mujoco", "bullet"}) {
     const Eigen::Vector3f shade = scene_colour::of_plant(name);
-    frame.robots.push_back({scenario.model.get(), plant.snapshot(), false, shade});
+    frame.robots.push_back({scene.scenario.model.get(), scene.snapshot(), false, shade});
     frame.trails.push_back({trail, shade, false});
   }
   SceneRenderer renderer(640, 480, 2);
-  const Decoded image = decode(encode_png(renderer.render(backdrop, frame, camera)));
-  const Eigen::Vector2d centre = camera.project(
-      {pose.x - 0.1 * std::cos(pose.theta), pose.y - 0.1 * std::sin(pose.theta), 0.2});
-  const double metre_px = (camera.project({1, 0, 0}) - camera.project({0, 0, 0})).norm();
+  const Decoded image = decode(encode_png(renderer.render(scene.backdrop, frame, camera)));
+  const Eigen::Vector2d centre = scene.centre();
+  const double metre_px = scene.metre_px();
   std::vector<Eigen::Vector2d> trail_px;
   for (const Vec2& p : trail) trail_px.push_back(camera.project({p.x(), p.y(), 0.0}));
   for (const char* name : {"mujoco", "bullet"}) {
@@ -1081,35 +1104,27 @@ TEST(RenderFrames, TwoPlantsAtOnePoseBothShowOnTheRobotsAndTheTrail) {
 // Engines a millimetre apart tilt their robots a little apart too: where two chassis' faces
 // crossed, their colours mixed in patches. The robot drawn last covers the chassis it lies on.
 TEST(RenderFrames, TwoSolidRobotsTiltedApartDoNotMixTheirColours) {
-  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
-  SceneBackdrop backdrop;
-  const auto circle = make_trajectory(scenario.trajectory);
-  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
-  const Camera camera = top_camera(backdrop.reference, 640, 480, 0.5);
-  KinematicPlant plant(scenario.robot, scenario.model.get());
-  const Pose2 pose{1.0, -1.2, 0.3};
-  plant.reset(pose);
+  const RobotOnTheCircle scene;
   // The first robot rolled half a degree about its x axis: its top face 1.3 mm above the
   // second's on one side of the chassis and below it on the other.
-  RobotInScene tilted{scenario.model.get(), plant.snapshot(), false,
+  RobotInScene tilted{scene.scenario.model.get(), scene.snapshot(), false,
                       scene_colour::of_plant("mujoco")};
   tilted.state.root.rotate(
       Eigen::AngleAxisd(0.5 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()));
-  const RobotInScene flat{scenario.model.get(), plant.snapshot(), false,
+  const RobotInScene flat{scene.scenario.model.get(), scene.snapshot(), false,
                           scene_colour::of_plant("bullet")};
   SceneRenderer renderer(640, 480, 2);
   const auto draw = [&](std::vector<RobotInScene> robots) {
     FrameContent frame;
     frame.robots = std::move(robots);
-    return decode(encode_png(renderer.render(backdrop, frame, camera)));
+    return decode(encode_png(renderer.render(scene.backdrop, frame, scene.camera)));
   };
   const Decoded first_alone = draw({tilted});
   const Decoded last_alone = draw({flat});
   const Decoded both = draw({tilted, flat});
   // The chassis' middle, inside the outlines drawn around it.
-  const Eigen::Vector2d centre = camera.project(
-      {pose.x - 0.1 * std::cos(pose.theta), pose.y - 0.1 * std::sin(pose.theta), 0.2});
-  const double metre_px = (camera.project({1, 0, 0}) - camera.project({0, 0, 0})).norm();
+  const Eigen::Vector2d centre = scene.centre();
+  const double metre_px = scene.metre_px();
   int compared = 0;
   int first_shows = 0;
   for (int y = 0; y < both.height; ++y) {
@@ -1127,10 +1142,8 @@ TEST(RenderFrames, TwoSolidRobotsTiltedApartDoNotMixTheirColours) {
 
 // The world's axes in RViz's colours, x red and y green, each named at its tip.
 TEST(RenderFrames, TheAxesAreRedAndGreenAndNamed) {
-  const Scenario scenario = load_scenario(test::source_dir() / "scenarios/circle.yaml");
-  SceneBackdrop backdrop;
-  const auto circle = make_trajectory(scenario.trajectory);
-  backdrop.reference = Polyline::sample(*circle, 2 * std::numbers::pi / 0.15, 0.05).vertices();
+  const SceneBackdrop backdrop =
+      circle_backdrop(load_scenario(test::source_dir() / "scenarios/circle.yaml"));
   FrameContent frame;
   frame.time_text = "t = 0.00 s";
   const PanelLayout layout = panel_layout(frame, 480);

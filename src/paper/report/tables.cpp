@@ -60,15 +60,11 @@ struct Swing {
 Swing swing_of(const RunLog& log, double from, double to) {
   std::vector<double> e_theta;
   std::vector<double> saturation;
-  const auto column =
-      std::find(log.extra_names.begin(), log.extra_names.end(), std::string("torque_saturation"));
+  const std::size_t column = log.extra_column("torque_saturation");
   for (std::size_t k = 0; k < log.rows.size(); ++k) {
     if (log.rows[k].t < from || log.rows[k].t >= to) continue;
     e_theta.push_back(log.rows[k].command.errors.e_theta);
-    if (column != log.extra_names.end()) {
-      saturation.push_back(
-          log.extras_of(k)[static_cast<std::size_t>(column - log.extra_names.begin())]);
-    }
+    if (column < log.extra_names.size()) saturation.push_back(log.extras_of(k)[column]);
   }
   Swing swing;
   if (e_theta.size() < 2) return swing;

@@ -343,13 +343,18 @@ def _sweep_task(task, controller=None, inputs=(False, False)):
     return _wmr.sweep_task(task, controller, *inputs)
 
 
+def _cancel_and_wait(futures):
+    """Cancels the tasks not started and waits for those under way."""
+    for future in futures:
+        future.cancel()
+    concurrent.futures.wait(futures)
+
+
 def _abandon(plan, futures):
     """Cancels the tasks not started, waits for those under way (a second Ctrl-C stops the
     wait), and removes the staged output folder, so that no worker writes into it after."""
-    for future in futures:
-        future.cancel()
     try:
-        concurrent.futures.wait(futures)
+        _cancel_and_wait(futures)
     finally:
         plan.abandon()
 
@@ -358,10 +363,8 @@ def _keep_finished(plan, futures, count):
     """After a Ctrl-C: cancels the tasks not started, waits for those under way, and keeps the
     runs that finished, as `wmr sweep` does (sweep.csv marks the rest interrupted); a second
     Ctrl-C stops the wait and keeps nothing."""
-    for future in futures:
-        future.cancel()
     try:
-        concurrent.futures.wait(futures)
+        _cancel_and_wait(futures)
     except BaseException:
         plan.abandon()
         raise
