@@ -75,6 +75,7 @@ add_library(wmr_core STATIC
   sim/effort_metrics.cpp
   sim/simulation.cpp
   scenario/load.cpp
+  scenario/physics_steps.cpp
   scenario/keys.cpp
   scenario/samples_csv.cpp
   scenario/yaml_fields.cpp
@@ -137,8 +138,9 @@ add_custom_target(wmr_data ALL
   COMMENT "wmr: models and scenarios into share/wmr")
 
 # Runs of scenarios on the plants, sweeps and comparisons.
-add_library(wmr_experiment STATIC experiment/run.cpp experiment/scenario_checks.cpp experiment/sweep.cpp experiment/compare.cpp
-                                   experiment/parallel.cpp)
+add_library(wmr_experiment STATIC experiment/run.cpp experiment/scenario_checks.cpp
+                                   experiment/step_refinement.cpp experiment/sweep.cpp
+                                   experiment/compare.cpp experiment/parallel.cpp)
 target_link_libraries(wmr_experiment PUBLIC wmr_core ${CMAKE_DL_LIBS}
                                      PRIVATE nlohmann_json::nlohmann_json wmr_warnings)
 # Every program that runs scenarios needs the plugins of this build beside it.

@@ -118,6 +118,7 @@ set(wmr_experiment_test_sources
   apps/interrupt_test.cpp
   apps/output_safety_test.cpp
   apps/published_robot_run_test.cpp
+  apps/step_refinement_test.cpp
   plant/open_loop.cpp
   plot/gnuplot_test.cpp)
 set(wmr_experiment_test_libraries wmr_cli wmr_plot)

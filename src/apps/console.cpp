@@ -9,6 +9,7 @@
 
 #include "core/format.hpp"
 #include "core/text.hpp"
+#include "experiment/step_refinement.hpp"
 #include "sim/engine_agreement.hpp"
 
 namespace fs = std::filesystem;
@@ -112,6 +113,12 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     }
   }
   if (const auto agreement = engine_agreement(run)) print_agreement(out, *agreement);
+  for (const PlantRun& p : run.plants) {
+    if (p.refinement && p.refinement->refined()) {
+      out << "step refinement: " << p.log.plant << ": " << describe_refinement(*p.refinement)
+          << '\n';
+    }
+  }
   if (run.step_checks.empty() && run.checked_steps) {
     out << "step check: no physics plant in this run, so no step to check\n";
   }
@@ -119,8 +126,8 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
     out << "step check: " << c.plant << " " << c.half_step_setting() << " moves by "
         << format_significant(c.rms_position_gap, 3) << " m RMS, "
         << format_significant(c.max_position_gap, 3) << " m at most ("
-        << (c.rms_position_gap <= kStepCheckTolerance ? "within " : "over ")
-        << format_number(kStepCheckTolerance) << " m)\n";
+        << (c.rms_position_gap <= c.tolerance ? "within " : "over ") << format_number(c.tolerance)
+        << " m)\n";
   }
   for (const PlantRun& p : run.plants) {
     if (p.log.failure) out << p.log.plant << " FAILED: " << *p.log.failure << '\n';

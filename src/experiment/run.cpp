@@ -6,9 +6,10 @@
 #include "core/format.hpp"
 #include "core/text.hpp"
 #include "experiment/scenario_checks.hpp"
+#include "experiment/step_refinement.hpp"
 #include "plant/plant_set.hpp"
-#include "plant/plant_steps.hpp"
 #include "plant/sensed_plant.hpp"
+#include "scenario/physics_steps.hpp"
 #include "sim/physics_warnings.hpp"
 #include "sim/simulation.hpp"
 #include "trajectory/polyline.hpp"
@@ -120,31 +121,6 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
 
 namespace {
 
-// The physics step of plant `name` and its budgets' keys: its own settings' step
-// (plant/<name>/<name>_params.hpp: kStepKey, kIterationsKey), or physics.dt and
-// physics.solver_iterations.
-struct PlantStep {
-  double step = 0.0;  // [s]
-  std::string step_key;
-  int iterations = 0;  // solver iterations that every step runs
-  std::string iterations_key;
-  bool own = false;  // the plant's own step, whose default depends on the robot
-};
-
-PlantStep plant_step(const Scenario& scenario, std::string_view name) {
-  PlantStep found{scenario.physics.dt, "physics.dt", scenario.physics.solver_iterations,
-                  "physics.solver_iterations"};
-  for_each_stepped_plant(scenario.plants, [&](const auto& settings) {
-    using Settings = std::decay_t<decltype(settings)>;
-    if (Settings::kName != name) return;
-    const std::string section(Settings::kName);
-    found = {settings.step(), section + "." + std::string(Settings::kStepKey),
-             settings.iterations_per_step(), section + "." + std::string(Settings::kIterationsKey),
-             true};
-  });
-  return found;
-}
-
 // A run of `plant` that needs `steps` physics steps of `step` past the budget.
 [[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant,
                                 const PlantStep& step, double steps) {
@@ -195,9 +171,23 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   ScenarioRun run;
   run.warnings = scenario_warnings(scenario, stop);
   for (const std::string& name : plants) {
-    const auto plant = make_plant(name, scenario, stop);
-    run.plants.push_back(run_plant(scenario, *plant, record_snapshots, stop, progress, controller));
     const PlantEntry* kind = builtin_plants().find(name);
+    // Only the first run of a plant advances the progress: the checks of its step are extra.
+    const auto run_at = [&](const Scenario& s, bool first) {
+      const auto plant = make_plant(name, s, stop);
+      return run_plant(s, *plant, record_snapshots, stop, first ? progress : Progress{},
+                       controller);
+    };
+    const auto within_budget = [&](const Scenario& s) {
+      try {
+        check_run_budget(s, {name});
+        return true;
+      } catch (const InputError&) {
+        return false;
+      }
+    };
+    run.plants.push_back(kind->physics ? run_refined(scenario, name, run_at, within_budget, stop)
+                                       : run_at(scenario, true));
     run.plants.back().engine = kind->engine();
     run.plants.back().physics = kind->physics;
   }
@@ -206,16 +196,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
 }
 
 Scenario with_half_step(const Scenario& scenario, const std::string& plant) {
-  Scenario halved = scenario;
-  const PlantStep step = plant_step(scenario, plant);
-  if (!step.own) {
-    halved.physics.dt = 0.5 * step.step;
-    return halved;
-  }
-  for_each_stepped_plant(halved.plants, [&](auto& settings) {
-    if (std::decay_t<decltype(settings)>::kName == plant) settings.step() = 0.5 * step.step;
-  });
-  return halved;
+  return with_step(scenario, plant, 0.5 * plant_step(scenario, plant).step);
 }
 
 void check_step_budgets(const Scenario& scenario, const std::vector<std::string>& plants) {
@@ -231,11 +212,23 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
     if (!original.physics) continue;
     const std::string& name = original.log.plant;
     const PlantStep step = plant_step(scenario, name);
+    const std::optional<StepRefinementRecord>& refined = original.refinement;
+    if (refined) {
+      // The refinement checked the kept run at half its step already, or says in its warning
+      // why it could not (a finer run over the budget or stopped early).
+      const StepHalfCheck& last = refined->checks.back();
+      if (last.step == refined->step) {
+        run.step_checks.push_back({name, refined->step_key, last.step, last.rms_position_gap,
+                                   last.max_position_gap, refined->tolerance});
+      }
+      continue;
+    }
     const Scenario halved = with_half_step(scenario, name);
     check_run_budget(halved, {name});
     const auto plant = make_plant(name, halved, stop);
     const PlantRun finer = run_plant(halved, *plant, false, stop);
-    StepCheck check{name, step.step_key, step.step, 0.0, 0.0};
+    const double tolerance = scenario.physics.step_tolerance;
+    StepCheck check{name, step.step_key, step.step, 0.0, 0.0, tolerance};
     const std::string where = check.half_step_setting() + " the run ";
     if (finer.log.failure) {
       // Only the rows both runs have could be compared: no figure that would look like one.
@@ -247,10 +240,10 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
       if (f.name == "rms_position_gap") check.rms_position_gap = f.value;
       if (f.name == "max_position_gap") check.max_position_gap = f.value;
     }
-    if (!(check.rms_position_gap <= kStepCheckTolerance)) {
+    if (!(check.rms_position_gap <= tolerance)) {
       original.warnings.push_back(
           where + "moves by " + format_significant(check.rms_position_gap, 3) + " m RMS (over " +
-          format_number(kStepCheckTolerance) + " m): its step is not converged here; a smaller " +
+          format_number(tolerance) + " m): its step is not converged here; a smaller " +
           step.step_key + " gives a truer run");
     }
     run.step_checks.push_back(check);

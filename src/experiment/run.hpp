@@ -66,7 +66,7 @@ void check_step_budgets(const Scenario& scenario, const std::vector<std::string>
 
 /// Reruns each physics plant of `run` (run_scenario's, of `scenario`) at half its physics step
 /// and fills run.step_checks with how far each run moved; a plant that moved more than
-/// kStepCheckTolerance RMS gets a warning naming its step's key, and one whose rerun stopped
+/// physics.step_tolerance RMS gets a warning naming its step's key, and one whose rerun stopped
 /// early a warning saying so (and no figure).
 void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& stop = {});
 

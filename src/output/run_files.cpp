@@ -9,6 +9,7 @@
 #include "output/param_json.hpp"
 #include "output/resolved_scenario.hpp"
 #include "output/robot_report.hpp"
+#include "scenario/physics_steps.hpp"
 #include "sim/engine_agreement.hpp"
 #include "sim/simulation.hpp"
 #include "version.hpp"
@@ -30,6 +31,20 @@ nlohmann::json plant_json(const PlantRun& p) {
   if (p.log.failure) out["failure"] = *p.log.failure;
   out.update(metrics_json(p.metrics.fields()));
   out["warnings"] = p.warnings;
+  if (p.refinement) {
+    const StepRefinementRecord& r = *p.refinement;
+    nlohmann::json checks = nlohmann::json::array();
+    for (const StepHalfCheck& c : r.checks) {
+      checks.push_back({{"step", json_number(c.step)},
+                        {"rms_position_gap", json_number(c.rms_position_gap)},
+                        {"max_position_gap", json_number(c.max_position_gap)}});
+    }
+    out["step_refinement"] = {
+        {"step_key", r.step_key},      {"default_step", json_number(r.default_step)},
+        {"step", json_number(r.step)}, {"tolerance", json_number(r.tolerance)},
+        {"converged", r.converged},    {"checks", std::move(checks)}};
+    if (!r.stopped.empty()) out["step_refinement"]["stopped"] = r.stopped;
+  }
   if (!p.channels.empty()) {
     nlohmann::json channels = nlohmann::json::object();
     for (const ChannelSummary& c : p.channels) {
@@ -93,7 +108,9 @@ std::string comparison_file(const ScenarioRun& run, const PlantPair& pair) {
   return "comparison_" + run.pair_name(pair, '_') + ".csv";
 }
 
-std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
+std::string summary_json(const Scenario& resolved, const ScenarioRun& run) {
+  // The parameters as the plants ran them, with any step that refinement changed.
+  const Scenario scenario = with_run_steps(resolved, run.plants);
   nlohmann::json json;
   json["wmr_version"] = kWmrVersion;
   json["git_commit"] = kGitCommit;
@@ -144,7 +161,7 @@ std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
                         {"half_step", json_number(0.5 * c.step)},
                         {"rms_position_gap", json_number(c.rms_position_gap)},
                         {"max_position_gap", json_number(c.max_position_gap)},
-                        {"tolerance", json_number(kStepCheckTolerance)}});
+                        {"tolerance", json_number(c.tolerance)}});
     }
     json["step_checks"] = std::move(checks);
   }
@@ -167,7 +184,8 @@ void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
   if (run.pairs.size() > 1) {
     write_file(dir / "comparison.csv", gap_csv(run.pairs.front().gap), stop);
   }
-  write_file(dir / kResolvedScenarioName, resolved_scenario_yaml(scenario));
+  write_file(dir / kResolvedScenarioName,
+             resolved_scenario_yaml(with_run_steps(scenario, run.plants)));
   write_file(dir / "summary.json", summary_json(scenario, run));
 }
 

@@ -44,6 +44,17 @@ constexpr auto enum_names(FrictionSolve) {
                     EnumName<FrictionSolve>{FrictionSolve::kCoulomb, "coulomb"}};
 }
 
+/// Whether a physics plant whose step the scenario leaves to its default is checked against runs
+/// at half the step, and run finer until the check passes (experiment/step_refinement.hpp).
+enum class StepRefinement {
+  kAuto,  // check the default step, and halve it while a half-step run moves the run too far
+  kOff,   // run at the step as resolved, unchecked (`wmr run --check-steps` still checks)
+};
+constexpr auto enum_names(StepRefinement) {
+  return std::array{EnumName<StepRefinement>{StepRefinement::kAuto, "auto"},
+                    EnumName<StepRefinement>{StepRefinement::kOff, "off"}};
+}
+
 /// Settings of the physics plant (scenario key `physics`), and the runaway limits of every
 /// plant. The defaults are measured (docs/physics-bullet-contacts.md): wheel-frame friction rows
 /// and warm starting let 5 iterations at 1/240 s stay within millimetres of a converged 1 ms run.
@@ -59,6 +70,13 @@ struct PhysicsParams {
   // on four or more supports to the solver's order (docs/physics-bullet-contacts.md).
   double contact_sink = 1e-5;
   int solver_iterations = 5;                               // constraint solver iterations per step
+  StepRefinement step_refinement = StepRefinement::kAuto;  // of a default step
+  // [m], the RMS distance a half-step run may move a run by for its step to be kept: the same
+  // 2 mm that `--check-steps` holds a step to.
+  double step_tolerance = 0.002;
+  // How often a default step may be halved: 1/240 s becomes at most 1/3840 s, the half-step
+  // checks at most 1/7680 s, and a run costs at most 63 runs at the default step.
+  int max_step_halvings = 4;
   ContactFrame contact_frame = ContactFrame::kWheel;       // of the contacts' friction rows
   FrictionSolve friction_solve = FrictionSolve::kCoulomb;  // of each point's friction pair
   bool warm_start = true;              // solver rows start from the last step's impulses
@@ -107,6 +125,19 @@ struct PhysicsParams {
     v.field(s.solver_iterations, {.name = "solver_iterations",
                                   .doc = "constraint solver iterations per step",
                                   .range = whole(1, 10000)});
+    v.field(s.step_refinement,
+            {.name = "step_refinement",
+             .doc = "auto: a physics step left to its default is rerun at half of it, and "
+                    "halved while that moves the run by more than step_tolerance; off: "
+                    "the step as resolved, unchecked"});
+    v.field(s.step_tolerance, {.name = "step_tolerance",
+                               .unit = "m",
+                               .doc = "how far (RMS) a half-step run may move a run whose step "
+                                      "is kept",
+                               .range = positive()});
+    v.field(s.max_step_halvings, {.name = "max_step_halvings",
+                                  .doc = "how often step_refinement may halve a default step",
+                                  .range = whole(0, 8)});
     v.field(s.contact_frame,
             {.name = "contact_frame",
              .doc = "friction rows of a wheel contact: along its rolling direction "

@@ -433,7 +433,10 @@ void fit_default_steps(const YAML::Node& root, Scenario& scenario) {
     if (divides(scenario.timing.dt, preferred)) return preferred;
     return scenario.timing.dt / std::ceil(scenario.timing.dt / preferred);
   };
-  if (!given("physics", "dt")) scenario.physics.dt = fitted(scenario.physics.dt);
+  if (!given("physics", "dt")) {
+    scenario.physics.dt = fitted(scenario.physics.dt);
+    scenario.default_step_keys.emplace_back("physics.dt");
+  }
   // The servo gain that follows the robot, written out so that the resolved scenario shows it.
   MotorParams& motor = scenario.physics.motor;
   if (scenario.model && !motor.servo_gain) motor.servo_gain = servo_gain(*scenario.model, motor);
@@ -454,6 +457,8 @@ void fit_default_steps(const YAML::Node& root, Scenario& scenario) {
             if (!given(Settings::kName.data(), Settings::kStepKey.data())) {
               settings.step() =
                   fitted(settings.default_step(scenario.model.get(), scenario.physics));
+              scenario.default_step_keys.push_back(std::string(Settings::kName) + "." +
+                                                   std::string(Settings::kStepKey));
             }
           }
         };

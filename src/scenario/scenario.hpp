@@ -117,6 +117,9 @@ struct Scenario {
   MetricsParams metrics;
   RenderParams render;  // frames; enabled by a `render:` section or --render
   PlotParams plots;     // the plots' formats
+  // The physics step keys ("physics.dt", "mujoco.timestep") that the scenario leaves to their
+  // defaults: the steps physics.step_refinement may refine.
+  std::vector<std::string> default_step_keys;
 
   // From the model file.
   std::shared_ptr<const RobotDescription> model;  // the URDF robot: the one source of r and b

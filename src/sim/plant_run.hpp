@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -9,6 +10,26 @@
 #include "sim/run_log.hpp"
 
 namespace wmr {
+
+/// One check of a physics step: how far a run at half of `step` moved the run at `step`.
+struct StepHalfCheck {
+  double step = 0.0;              // [s]
+  double rms_position_gap = 0.0;  // [m], over the whole run
+  double max_position_gap = 0.0;  // [m]
+};
+
+/// What physics.step_refinement did with a plant's default step
+/// (experiment/step_refinement.hpp): the steps it tried, coarsest first, and the one it kept.
+struct StepRefinementRecord {
+  std::string step_key;               // "physics.dt", "mujoco.timestep"
+  double default_step = 0.0;          // [s], as the scenario resolved it
+  double step = 0.0;                  // [s], the kept run's: checks.back().step
+  double tolerance = 0.0;             // [m], physics.step_tolerance
+  std::vector<StepHalfCheck> checks;  // one per step tried
+  bool converged = false;             // the kept run's half-step run moved it within tolerance
+  std::string stopped;                // why refining stopped unconverged; empty when converged
+  bool refined() const { return step < default_step; }
+};
 
 /// One plant's run of a scenario, with what the outputs need.
 struct PlantRun {
@@ -19,6 +40,8 @@ struct PlantRun {
   RunMetrics metrics;
   std::vector<ChannelSummary> channels;  // the plant's extra channels
   std::vector<std::string> warnings;     // physics_warnings(): where the run left its assumptions
+  // Set where physics.step_refinement checked the plant's default step.
+  std::optional<StepRefinementRecord> refinement;
 
   /// The summary of the extra channel called `name`, or null if the plant has none.
   const ChannelSummary* channel(std::string_view name) const;
@@ -51,16 +74,12 @@ struct StepCheck {
   double step = 0.0;              // [s], the run's
   double rms_position_gap = 0.0;  // [m], between the run and the half-step run, whole run
   double max_position_gap = 0.0;  // [m]
+  double tolerance = 0.0;         // [m], physics.step_tolerance: over it, the step is not converged
 
   /// Where the half-step run was made, as the messages say it: "at half its step
   /// (mujoco.timestep = 0.00125 s)", the half step to 4 significant digits.
   std::string half_step_setting() const;
 };
-
-/// [m], the RMS a half-step run may move by before its step is said not to be converged. A half
-/// step's distance is a lower bound on the distance to a converged run; 2 mm is what MuJoCo's
-/// sliding-wheel step is held to against a 0.1 ms run (docs/physics-mujoco.md).
-inline constexpr double kStepCheckTolerance = 0.002;
 
 /// All the plants' runs of one scenario and the gap of every pair of them.
 struct ScenarioRun {

@@ -140,7 +140,9 @@ TEST(CliRun, TheVerdictAsksTheEnginesToBeCloseToEachOther) {
 // --check-steps reruns each physics plant at half its step. The second method: the same run
 // made by hand with that step set, and the RMS distance between the two logs' positions.
 // Bullet at friction 0.3 with 0.5 N m motors is not converged at its default step (it moves by
-// 4.1 mm RMS): a warning names physics.dt. MuJoCo's step is its own key, mujoco.timestep.
+// 4.1 mm RMS): a warning names physics.dt. (The check, not the refinement of a default step, is
+// what this test is about: physics.step_refinement is off for it.) MuJoCo's step is its own key,
+// mujoco.timestep.
 TEST(CliRun, CheckStepsReportsWhatAHalfStepRunMoves) {
   WMR_NEEDS_BULLET();
   WMR_NEEDS_MUJOCO();
@@ -151,8 +153,10 @@ TEST(CliRun, CheckStepsReportsWhatAHalfStepRunMoves) {
     args.insert(args.end(), extra.begin(), extra.end());
     return cli(args);
   };
-  const std::vector<std::string> sliding = {
-      "--plant", "bullet", "--set", "physics.friction=0.3", "--set", "physics.wheel_effort=0.5"};
+  const std::vector<std::string> sliding = {"--plant", "bullet",
+                                            "--set",   "physics.friction=0.3",
+                                            "--set",   "physics.wheel_effort=0.5",
+                                            "--set",   "physics.step_refinement=off"};
   const std::vector<std::string> short_run = {"--plant", "mujoco", "--set", "duration=10"};
   for (const auto& [name, settings] :
        {std::pair{"bullet", sliding}, std::pair{"mujoco", short_run}}) {

@@ -60,7 +60,9 @@ def test_a_function_is_called_once_per_period_on_every_plant(mixed):
         calls.append((t, pose, reference.x))
         return (0.0, 0.0)
 
-    scenario = mixed.with_set({"duration": 1.0})
+    # physics.step_refinement would run a physics plant again at half its step, calling the
+    # function again: once per period is per run (the next test counts the runs).
+    scenario = mixed.with_set({"duration": 1.0, "physics.step_refinement": "off"})
     result = wmr.run(scenario, plants=plants_to_check(), controller=stand_still)
     rows = int(1.0 / 0.05) + 1
     assert len(calls) == rows * len(plants_to_check())
@@ -86,8 +88,14 @@ def test_a_class_is_reset_before_each_plant(mixed):
     counting = Counting()
     result = wmr.run(mixed.with_set({"duration": 1.0}), plants=plants_to_check(),
                      controller=counting)
-    assert counting.resets == len(plants_to_check())
-    assert counting.steps == sum(len(result[p]["t"]) for p in result)
+    # Each physics plant runs once more for each check of its default step (at half the step),
+    # and each of those runs starts from a reset.
+    runs = {p: 1 + len(result.summary["plants"][p].get("step_refinement", {}).get("checks", []))
+            for p in result}
+    assert runs["kinematic"] == 1
+    assert all(runs[p] >= 2 for p in physics_plants()[:1])
+    assert counting.resets == sum(runs.values())
+    assert counting.steps == sum(len(result[p]["t"]) * runs[p] for p in result)
     # A twist of 0.1 m/s on the ideal robot: 0.1 m/s / r = 1 rad/s on each wheel.
     np.testing.assert_allclose(result["kinematic"]["omega_l"], 1.0, rtol=1e-15)
 

@@ -168,7 +168,9 @@ def test_a_controller_that_takes_plant_sees_the_channels_the_log_holds():
         return (4.0 + math.sin(t), 4.0)
 
     plants = ["kinematic", *physics_plants()]
-    result = wmr.run(wmr.load("scenarios/mixed.yaml", set=SHORT), plants=plants, controller=law)
+    # One run per plant: no reruns at half the step, whose calls would join `seen`.
+    scenario = wmr.load("scenarios/mixed.yaml", set={**SHORT, "physics.step_refinement": "off"})
+    result = wmr.run(scenario, plants=plants, controller=law)
     kinematic = result["kinematic"]
     # The ideal plant has no channels of its own; its wheels turn by the commands held.
     assert all(channels == {} for channels, _ in seen["kinematic"])
