@@ -201,6 +201,7 @@ if(WMR_BUILD_REPRODUCE AND WMR_WITH_BULLET AND WMR_WITH_MUJOCO)
     paper/report/statistics.cpp
     paper/report/robustness.cpp
     paper/report/singularity.cpp
+    paper/report/swing_lifetimes.cpp
     paper/report/internal_dynamics.cpp
     paper/report/dynamics.cpp
     paper/report/comparison.cpp)

@@ -546,6 +546,20 @@ ConvergenceReading read_convergence(const RunLog& log, const ClaimThresholds& th
   return r;
 }
 
+double swing_end(const RunLog& log, double from, double saturation_from, double visible) {
+  const std::size_t saturation = log.extra_column("torque_saturation");
+  const bool has_saturation = saturation < log.extra_names.size();
+  double end = from;
+  for (std::size_t i = 0; i < log.rows.size(); ++i) {
+    const LogRow& row = log.rows[i];
+    if (row.t < from) continue;
+    const bool saturated =
+        has_saturation && row.t >= saturation_from && log.extras_of(i)[saturation] > 0.0;
+    if (std::abs(row.command.errors.e_theta) > visible || saturated) end = row.t;
+  }
+  return end;
+}
+
 ClaimResult claim_converges_iff_negative(const ConvergenceRuns& runs, const ClaimThresholds& th) {
   const ConvergenceReading inside = read_convergence(*runs.inside.log, th);
   const ConvergenceReading outside = read_convergence(*runs.outside.log, th);

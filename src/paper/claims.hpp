@@ -173,7 +173,11 @@ struct PlantLimit {
   double gentlest = 0.0;             // [1/s], the scan's first gain
   double step = 0.0;                 // [1/s], between scanned gains
   double settled_distance = 0.0;     // [m], mean d over the last window at last_converging
-  ConvergenceReading failing_run;    // the reading at first_failing
+  double duration = 0.0;             // [s], of each scanned run
+  // [s], how long the heading swung after the last corner in the first failing run
+  // (swing_end), NaN without one.
+  double failing_swing = 0.0;
+  ConvergenceReading failing_run;  // the reading at first_failing
   // What explains the first failure: the held step's limit -2/dt + V/d at the settled d, and
   // the same with the plant's wheel lag (its servo's time constant; 0 on the ideal robot).
   double pulled_limit = 0.0;  // [1/s]
@@ -182,6 +186,12 @@ struct PlantLimit {
   /// Every gain past the first failing one fails too: the converging gains are one interval.
   bool monotone() const { return failing > 0 && steepest_converging > first_failing; }
 };
+
+/// The end [s] of the heading's swing that starts at `from` [s]: the last row from `from` on
+/// where abs(e_theta) exceeds `visible` [rad], or, from `saturation_from` on, a motor is at its
+/// torque limit (the plant's torque_saturation channel, where it has one). `from` when the
+/// heading is still from the start.
+double swing_end(const RunLog& log, double from, double saturation_from, double visible);
 
 /// What claim 8 reads: runs at a k_theta just inside and just outside the discrete-time
 /// stability limit (both negative), a run whose carrot reverses and pushes the robot, and,

@@ -292,6 +292,24 @@ TEST(ConvergenceReading, SeesSizeTrendAndTheTorqueLimit) {
   EXPECT_FALSE(c.converged(th));
 }
 
+// A swing's end: the last row from `from` on with a visible e_theta, or, from its own start,
+// a motor at its torque limit. e_theta = 0.1 exp(-t / 2) rad falls below 1 mrad after
+// 2 ln(100) = 9.21 s, so its last visible row is 9.2 s; a saturated row at 15 s counts only
+// where saturation is read from before it, and a log without the channel reads e_theta alone.
+TEST(SwingEnd, IsTheLastVisibleOrSaturatedRow) {
+  const auto decaying = [](double t) { return 0.1 * std::exp(-t / 2.0); };
+  const auto level = [](double) { return 0.0; };
+  RunLog log = synthetic_log(30.0, level, decaying);
+  const double visible = 1e-3;
+  EXPECT_NEAR(swing_end(log, 0.0, 0.0, visible), 9.2, 1e-9);
+  EXPECT_NEAR(swing_end(log, 20.0, 20.0, visible), 20.0, 1e-9);  // nothing from 20 s on
+  log.extra_names = {"torque_saturation"};
+  log.extras.assign(log.rows.size(), 0.0);
+  log.extras[300] = 0.2;  // t = 15 s
+  EXPECT_NEAR(swing_end(log, 0.0, 2.0, visible), 15.0, 1e-9);
+  EXPECT_NEAR(swing_end(log, 0.0, 16.0, visible), 9.2, 1e-9);
+}
+
 // A loop just past its limit: e_theta's alternation (-1)^k grows 2 % a second from 1e-6 rad,
 // far below every size bound and the visible step over the whole window, so only the growth
 // reading can see it; the same alternation shrinking 2 % a second converges.

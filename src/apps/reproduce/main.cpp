@@ -94,6 +94,7 @@ void add_thresholds(TemplateValues& values, const ClaimThresholds& th) {
                {"marginal_percent", format_number(100 * th.marginal_band)},
                {"convergence_window", format_number(th.convergence_window)},
                {"convergence_duration", format_number(kConvergenceDuration)},
+               {"convergence_check_duration", format_number(kConvergenceCheckDuration)},
                {"convergence_straight", format_number(kConvergenceDuration - 35.0)},
                {"scan_gentlest", format_number(kScanGentlest)},
                {"scan_steepest", format_number(kScanSteepest)},
@@ -115,7 +116,7 @@ TemplateValues reproduction_values(const ReportContext& ctx, const Progress& pro
   draw_paper_figures(ctx, exact, paper);
   draw_geometry_figure(ctx);
 
-  const ConvergenceVariants exact_convergence = run_convergence(ctx, ctx.data, "exact", th);
+  const ConvergenceVariants exact_convergence = run_convergence(ctx, ctx.data, "exact", th, true);
   const ConvergenceVariants paper_convergence = run_convergence(ctx, ctx.data, "paper", th);
   TemplateValues values{{"claims_exact", claims_table(exact, exact_convergence, corners, th)},
                         {"claims_paper", claims_table(paper, paper_convergence, corners, th)},
@@ -123,6 +124,7 @@ TemplateValues reproduction_values(const ReportContext& ctx, const Progress& pro
                         {"metrics_fig6", metrics_table(exact.fig6)},
                         {"metrics_fig7", metrics_table(exact.fig7)},
                         {"fig7_corner_swing", corner_swing_table(exact.fig7.back(), corners)},
+                        {"claim8_first_failures", first_failures_table(exact_convergence)},
                         {"fig7_swing_label", exact.fig7.back().label},
                         {"metrics_fig8", metrics_table(exact.fig8)},
                         {"metrics_fig7_paper", metrics_table(paper.fig7)},
@@ -133,6 +135,7 @@ TemplateValues reproduction_values(const ReportContext& ctx, const Progress& pro
   add(values, stability_values(ctx));
   add(values, paper_form_values(ctx));
   add(values, attraction_values(ctx));
+  add(values, swing_lifetime_values(ctx));
   progress.advance();
   std::cerr << "reproduce: sensitivity to the mixed path\n";
   add(values, sensitivity_values(ctx, corners, th));

@@ -53,14 +53,18 @@ struct FormResults {
 struct ConvergenceVariants {
   std::vector<Variant> straddling;  // inside, outside
   std::vector<Variant> pushed;
-  double limit = 0.0;              // [1/s]
-  double reversal = 0.0;           // [s]
-  std::vector<PlantLimit> limits;  // each report plant's own scan (kReportPlants' order)
+  double limit = 0.0;                     // [1/s]
+  double reversal = 0.0;                  // [s]
+  std::vector<PlantLimit> limits;         // each report plant's own scan (kReportPlants' order)
+  std::vector<PlantLimit> longer_limits;  // the same scans over kConvergenceCheckDuration
 };
 
 /// The mixed path's duration [s] in claim 8's runs: 55 s of straight after the last corner,
 /// long enough for e_l (time constant 10 s) to settle and for a slow growth to show.
 constexpr double kConvergenceDuration = 90.0;
+/// The scans again over a longer run [s]: a first failure that is a long transient, not a
+/// limit, converges there.
+constexpr double kConvergenceCheckDuration = 120.0;
 
 /// Claim 8's scan of each plant's own verdicts: k_theta from kScanGentlest (inside the held
 /// step's limit at d = rho, -35 here) to kScanSteepest (past the lagged loop's limit for any
@@ -70,9 +74,15 @@ constexpr double kScanSteepest = -50.0;
 constexpr double kScanStep = 0.25;
 
 /// Runs claim 8's experiment in `form` ("exact", "paper"), and scans each plant's own
-/// verdicts on k_theta with `th`'s convergence reading.
+/// verdicts on k_theta with `th`'s convergence reading; with `longer_scans`, over
+/// kConvergenceCheckDuration too.
 ConvergenceVariants run_convergence(const ReportContext& ctx, const std::filesystem::path& data,
-                                    const std::string& form, const ClaimThresholds& th);
+                                    const std::string& form, const ClaimThresholds& th,
+                                    bool longer_scans = false);
+
+/// {{claim8_first_failures}}: each plant's scan, its first failure and how long the heading
+/// swung after the last corner there, beside the same scan over kConvergenceCheckDuration.
+std::string first_failures_table(const ConvergenceVariants& c);
 
 /// Runs `scenario` on `plants` under the context's stop token.
 ScenarioRun run_report_scenario(const ReportContext& ctx, const Scenario& scenario,
@@ -187,6 +197,11 @@ TemplateValues robustness_values(const ReportContext& ctx);
 
 /// {{singularity_table}}: starts with the carrot abeam, under two guards and two limits.
 TemplateValues singularity_values(const ReportContext& ctx);
+
+/// {{swing_lifetime_table}} and its grid's figures: on a straight carrot, how often a heading
+/// kick starts a swing, held by the motors' torque limit, that lasts longer than claim 8's
+/// window or to the run's end, per gain and plant.
+TemplateValues swing_lifetime_values(const ReportContext& ctx);
 
 /// {{internal_dynamics_table}}: the hitch angle's rates while pulled and pushed.
 TemplateValues internal_dynamics_values(const ReportContext& ctx);

@@ -124,6 +124,7 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   PlantLimit limit;
   limit.gentlest = kScanGentlest;
   limit.step = kScanStep;
+  limit.duration = load_scenario(mixed_file, base).timing.duration;
   limit.first_failing = std::nan("");
   const RunLog gentlest = run_at(kScanGentlest);
   const ConvergenceReading gentle = read_convergence(gentlest, th);
@@ -139,13 +140,22 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   // need not read the same.
   std::vector<ConvergenceReading> readings(count);
   std::vector<double> distances(count, std::nan(""));
+  std::vector<double> swings(count, std::nan(""));
+  const Scenario s = load_scenario(mixed_file, base);
+  const MixedTrajectory path(std::get<MixedParams>(s.trajectory));
+  const double last_corner = path.corner_times().empty() ? 0.0 : path.corner_times().back();
+  const auto swing_after_last_corner = [&](const RunLog& log) {
+    return swing_end(log, last_corner, last_corner, th.visible_e_theta) - last_corner;
+  };
   readings[0] = gentle;
   const double window_from = gentlest.rows.back().t - th.convergence_window;
   distances[0] = mean_distance_from(gentlest, window_from);
+  swings[0] = swing_after_last_corner(gentlest);
   const int signal = parallel_for(count - 1, 0, [&](std::size_t i) {
     const RunLog log = run_at(gain(i + 1));
     readings[i + 1] = read_convergence(log, th);
     distances[i + 1] = mean_distance_from(log, window_from);
+    swings[i + 1] = swing_after_last_corner(log);
   });
   if (signal != 0) throw Interrupted(signal);
   limit.scanned = count;
@@ -162,8 +172,8 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   if (first == count) return limit;
   limit.first_failing = gain(first);
   limit.failing_run = readings[first];
+  limit.failing_swing = swings[first];
   limit.settled_distance = distances[first - 1];
-  const Scenario s = load_scenario(mixed_file, base);
   const double speed = std::get<MixedParams>(s.trajectory).speed;
   const double dt = s.timing.dt;
   limit.pulled_limit = held_step_gain_bounds(speed, limit.settled_distance, dt).k_theta_lower;
@@ -180,9 +190,13 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
 }  // namespace
 
 ConvergenceVariants run_convergence(const ReportContext& ctx, const fs::path& data,
-                                    const std::string& form, const ClaimThresholds& th) {
+                                    const std::string& form, const ClaimThresholds& th,
+                                    bool longer_scans) {
   const Override f{"controller.derivative_form", form};
   const Override longer{"duration", format_number(kConvergenceDuration)};
+  // The scans' runs at the default physics steps: past the first failure the verdicts interleave
+  // and a run's outcome depends on its step, which no refinement converges (the report says so).
+  const Override unrefined{"physics.step_refinement", "off"};
   const fs::path mixed_file = ctx.scenarios / "mixed.yaml";
   const Scenario mixed = load_scenario(mixed_file, {f});
   const double speed = std::get<MixedParams>(mixed.trajectory).speed;  // [m/s]
@@ -196,8 +210,12 @@ ConvergenceVariants run_convergence(const ReportContext& ctx, const fs::path& da
       run_variants(ctx, data / form / "convergence", mixed_file,
                    {{"k_theta = " + inside, {f, longer, {"controller.k_theta", inside}}},
                     {"k_theta = " + outside, {f, longer, {"controller.k_theta", outside}}}});
+  const Override longest{"duration", format_number(kConvergenceCheckDuration)};
   for (const std::string& plant : kReportPlants) {
-    c.limits.push_back(plant_limit(ctx, mixed_file, {f, longer}, plant, th));
+    c.limits.push_back(plant_limit(ctx, mixed_file, {f, longer, unrefined}, plant, th));
+    if (longer_scans) {
+      c.longer_limits.push_back(plant_limit(ctx, mixed_file, {f, longest, unrefined}, plant, th));
+    }
   }
   const fs::path reversing = ctx.scenarios / "reversing.yaml";
   c.pushed = run_variants(ctx, data / form / "convergence", reversing, {{"reversing", {f}}});

@@ -107,6 +107,34 @@ std::string corner_swing_table(const Variant& v, const std::vector<double>& corn
   return as_block(md.str());
 }
 
+std::string first_failures_table(const ConvergenceVariants& c) {
+  std::ostringstream md;
+  const double half_window = 0.5 * ClaimThresholds{}.convergence_window;  // [s]
+  md << "| plant | run [s] | first failing k_theta [1/s] | heading swings after the last corner "
+        "[s] | largest abs(e_l) over the last "
+     << format_number(half_window)
+     << " s [m] | gains failing | steepest converging [1/s] |\n|---|---|---|---|---|---|---|\n";
+  const auto row = [&](std::size_t plant, const PlantLimit& limit) {
+    md << "| " << plant_title(plant) << " | " << format_number(limit.duration) << " | ";
+    if (limit.failing == 0) {
+      md << "none | - | - | 0 of " << limit.scanned << " | "
+         << format_number(limit.steepest_converging) << " |\n";
+      return;
+    }
+    md << format_number(limit.first_failing) << " | "
+       << (std::isnan(limit.failing_swing) ? std::string("-") : fixed(limit.failing_swing, 1))
+       << " | " << fixed(limit.failing_run.final_e_l, 3) << " | " << limit.failing << " of "
+       << limit.scanned << " | "
+       << (limit.gentle_gain_fails ? std::string("-") : format_number(limit.steepest_converging))
+       << " |\n";
+  };
+  for (std::size_t plant = 0; plant < c.limits.size(); ++plant) {
+    row(plant, c.limits[plant]);
+    if (plant < c.longer_limits.size()) row(plant, c.longer_limits[plant]);
+  }
+  return as_block(md.str());
+}
+
 namespace {
 
 // The statement of each claim as the report prints it, in the paper's order. (One literal a
@@ -195,6 +223,18 @@ std::string engine_limits_line(const ConvergenceVariants& c) {
     line +=
         "; past it the verdicts interleave, so neither gain is a limit: where the loop "
         "gives way on the physics robot is not a number this reading can give";
+    std::string longer;
+    for (std::size_t plant = 0; plant < c.longer_limits.size(); ++plant) {
+      const PlantLimit& limit = c.longer_limits[plant];
+      if (kReportPlants[plant] == "kinematic") continue;
+      longer += (longer.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
+                (limit.failing == 0 ? std::string("none") : format_number(limit.first_failing));
+    }
+    if (!longer.empty()) {
+      line += "; over " + format_number(c.longer_limits.front().duration) +
+              " s the scans fail first at " + longer +
+              " (the first failures are long swings, not limits: see below)";
+    }
   } else if (gap > engines[0]->step) {
     line += ": where the limit lies is an engine effect until the difference is explained";
   }
