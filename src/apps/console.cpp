@@ -114,7 +114,8 @@ void print_summary(std::ostream& out, const Scenario& scenario, const ScenarioRu
   }
   if (const auto agreement = engine_agreement(run)) print_agreement(out, *agreement);
   for (const PlantRun& p : run.plants) {
-    if (p.refinement && p.refinement->refined()) {
+    // An unconverged refinement says the same as a warning, on stderr.
+    if (p.refinement && p.refinement->refined() && p.refinement->converged) {
       out << "step refinement: " << p.log.plant << ": " << describe_refinement(*p.refinement)
           << '\n';
     }

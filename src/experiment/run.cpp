@@ -172,11 +172,9 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
   run.warnings = scenario_warnings(scenario, stop);
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
-    // Only the first run of a plant advances the progress: the checks of its step are extra.
-    const auto run_at = [&](const Scenario& s, bool first) {
+    const auto run_at = [&](const Scenario& s) {
       const auto plant = make_plant(name, s, stop);
-      return run_plant(s, *plant, record_snapshots, stop, first ? progress : Progress{},
-                       controller);
+      return run_plant(s, *plant, record_snapshots, stop, progress, controller);
     };
     const auto within_budget = [&](const Scenario& s) {
       try {
@@ -187,7 +185,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
       }
     };
     run.plants.push_back(kind->physics ? run_refined(scenario, name, run_at, within_budget, stop)
-                                       : run_at(scenario, true));
+                                       : run_at(scenario));
     run.plants.back().engine = kind->engine();
     run.plants.back().physics = kind->physics;
   }
@@ -213,23 +211,30 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
     const std::string& name = original.log.plant;
     const PlantStep step = plant_step(scenario, name);
     const std::optional<StepRefinementRecord>& refined = original.refinement;
-    if (refined) {
-      // The refinement checked the kept run at half its step already, or says in its warning
-      // why it could not (a finer run over the budget or stopped early).
+    if (refined && refined->checked()) {
+      // The refinement checked the kept run at half its step already.
       const StepHalfCheck& last = refined->checks.back();
-      if (last.step == refined->step) {
-        run.step_checks.push_back({name, refined->step_key, last.step, last.rms_position_gap,
-                                   last.max_position_gap, refined->tolerance});
-      }
+      run.step_checks.push_back({name, refined->step_key, last.step, last.rms_position_gap,
+                                 last.max_position_gap, refined->tolerance});
       continue;
     }
-    const Scenario halved = with_half_step(scenario, name);
-    check_run_budget(halved, {name});
+    // The kept run's own step: a refinement may have stopped on a finer step it did not check.
+    const Scenario at_step = refined ? with_step(scenario, name, refined->step) : scenario;
+    const double kept_step = plant_step(at_step, name).step;
+    const Scenario halved = with_half_step(at_step, name);
+    const double tolerance = scenario.physics.step_tolerance;
+    StepCheck check{name, step.step_key, kept_step, 0.0, 0.0, tolerance};
+    const std::string where = check.half_step_setting() + " the run ";
+    try {
+      // check_step_budgets refused the default's half step before the run; a refined step's
+      // half may be past the budget, which is no reason to lose the run made.
+      check_run_budget(halved, {name});
+    } catch (const InputError&) {
+      original.warnings.push_back(where + "was not made: it would pass the run budget");
+      continue;
+    }
     const auto plant = make_plant(name, halved, stop);
     const PlantRun finer = run_plant(halved, *plant, false, stop);
-    const double tolerance = scenario.physics.step_tolerance;
-    StepCheck check{name, step.step_key, step.step, 0.0, 0.0, tolerance};
-    const std::string where = check.half_step_setting() + " the run ";
     if (finer.log.failure) {
       // Only the rows both runs have could be compared: no figure that would look like one.
       original.warnings.push_back(where + "stopped early: " + *finer.log.failure);
@@ -251,7 +256,17 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
 }
 
 std::size_t progress_units(const Scenario& scenario, const std::vector<std::string>& plants) {
-  return step_count(scenario.timing) * plants.size();
+  // A physics plant whose default step is refined runs at least twice: the run and its check.
+  // Further halvings are not known before the run; the progress stays full while they run.
+  std::size_t runs = 0;
+  for (const std::string& name : plants) {
+    const PlantEntry* kind = builtin_plants().find(name);
+    const bool refined = kind && kind->physics &&
+                         scenario.physics.step_refinement == StepRefinement::kAuto &&
+                         default_step(scenario, name);
+    runs += refined ? 2 : 1;
+  }
+  return step_count(scenario.timing) * runs;
 }
 
 }  // namespace wmr

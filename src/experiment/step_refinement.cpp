@@ -26,10 +26,10 @@ StepHalfCheck half_check(const PlantRun& run, const PlantRun& finer, double step
 }  // namespace
 
 PlantRun run_refined(const Scenario& scenario, const std::string& name,
-                     const std::function<PlantRun(const Scenario&, bool first)>& run_at,
+                     const std::function<PlantRun(const Scenario&)>& run_at,
                      const std::function<bool(const Scenario&)>& within_budget,
                      const StopToken& stop) {
-  PlantRun kept = run_at(scenario, true);
+  PlantRun kept = run_at(scenario);
   const PhysicsParams& physics = scenario.physics;
   if (physics.step_refinement != StepRefinement::kAuto || !default_step(scenario, name) ||
       kept.log.failure) {
@@ -51,7 +51,7 @@ PlantRun run_refined(const Scenario& scenario, const std::string& name,
       record.stopped = "a run at " + seconds(half) + " would pass the run budget";
       break;
     }
-    PlantRun finer = run_at(finer_scenario, false);
+    PlantRun finer = run_at(finer_scenario);
     if (finer.log.failure) {
       record.stopped = "the run at " + seconds(half) + " stopped early: " + *finer.log.failure;
       break;
@@ -77,7 +77,9 @@ PlantRun run_refined(const Scenario& scenario, const std::string& name,
     record.step = half;
   }
   if (!record.converged) {
-    kept.warnings.push_back(describe_refinement(record) + ": its step is not converged here");
+    kept.warnings.push_back(describe_refinement(record) + (record.checked()
+                                                               ? ": its step is not converged here"
+                                                               : ": its step is not checked"));
   }
   kept.refinement = std::move(record);
   return kept;
@@ -92,11 +94,15 @@ std::string describe_refinement(const StepRefinementRecord& record) {
     const auto halvings =
         static_cast<int>(std::lround(std::log2(record.default_step / record.step)));
     text += "; kept " + seconds(record.step) + " (" + std::to_string(halvings) +
-            (halvings == 1 ? " halving)" : " halvings)") + ", which its half step moves by " +
-            millimetres(record.checks.back().rms_position_gap);
+            (halvings == 1 ? " halving)" : " halvings)") +
+            (record.checked() ? ", which its half step moves by " +
+                                    millimetres(record.checks.back().rms_position_gap)
+                              : ", not checked at half its step");
   }
-  if (!record.converged)
-    text += " (over " + millimetres(record.tolerance) + "; " + record.stopped + ")";
+  if (!record.converged) {
+    text += " (" + (record.checked() ? "over " + millimetres(record.tolerance) + "; " : "") +
+            record.stopped + ")";
+  }
   return text;
 }
 

@@ -13,8 +13,9 @@ namespace wmr {
 /// and the scenario leaves the plant's step to its default, checks that step: the run is made
 /// again at half the step, and while that moves it by more than physics.step_tolerance RMS, the
 /// half-step run becomes the run and is checked in turn, at most physics.max_step_halvings
-/// times. The run kept is the coarsest that passed its check (or, where none did, the last
-/// one checked), with PlantRun::refinement saying what was tried.
+/// times. The run kept is the coarsest that passed its check (or, where none did, the finest
+/// one made: StepRefinementRecord::checked() says whether its own check was made), with
+/// PlantRun::refinement saying what was tried.
 ///
 /// Why the run decides and not the robot: on the mixed path Bullet's default 1/240 s is within
 /// a millimetre of a ten times finer step with 1 N m motors and 36 mm off with 0.5 N m, where a
@@ -25,7 +26,7 @@ namespace wmr {
 /// run's outcome is sensitive to its step, as in a chaotic band), where a finer run stops early,
 /// or where it would pass the run budget (check_run_budget, given as `within_budget`).
 PlantRun run_refined(const Scenario& scenario, const std::string& name,
-                     const std::function<PlantRun(const Scenario&, bool first)>& run_at,
+                     const std::function<PlantRun(const Scenario&)>& run_at,
                      const std::function<bool(const Scenario&)>& within_budget,
                      const StopToken& stop);
 

@@ -1,5 +1,6 @@
 #include "output/resolved_scenario.hpp"
 
+#include <algorithm>
 #include <type_traits>
 #include <variant>
 
@@ -33,10 +34,27 @@ namespace {
 // flow maps (`- { type: arc, duration: 10, turn_rate: 0.3 }`).
 class YamlText {
  public:
-  YamlText(std::string& out, int indent, bool flow) : out_(out), indent_(indent), flow_(flow) {}
+  // `commented`: the dotted keys written as comments, whose defaults a rerun derives again.
+  YamlText(std::string& out, int indent, bool flow, const std::vector<std::string>* commented = {},
+           std::string prefix = {})
+      : out_(out),
+        indent_(indent),
+        flow_(flow),
+        commented_(commented),
+        prefix_(std::move(prefix)) {}
 
   template <class T>
   void field(const T& value, const FieldInfo& info) {
+    if (!flow_ && commented_ &&
+        std::find(commented_->begin(), commented_->end(), prefix_ + std::string(info.name)) !=
+            commented_->end()) {
+      out_.append(static_cast<std::size_t>(indent_), ' ');
+      out_ += "# ";
+      out_ += info.name;
+      out_ += ": " + scalar(value) +
+              "  # the default, left to wmr: physics.step_refinement checks it on every run\n";
+      return;
+    }
     key(info.name);
     out_ += scalar(value);
     end(info.unit);
@@ -45,7 +63,7 @@ class YamlText {
   template <class Body>
   void section(const FieldInfo& info, Body&& body) {
     heading(info.name);
-    YamlText sub(out_, indent_ + 2, false);
+    YamlText sub(out_, indent_ + 2, false, commented_, prefix_ + std::string(info.name) + ".");
     body(sub);
   }
 
@@ -130,6 +148,8 @@ class YamlText {
   std::string& out_;
   int indent_;
   bool flow_;
+  const std::vector<std::string>* commented_;
+  std::string prefix_;  // the dotted path of this block's keys ("physics.")
   bool first_ = true;
 };
 
@@ -144,7 +164,9 @@ std::string resolved_scenario_yaml(const Scenario& scenario) {
   for (const Override& o : scenario.overrides) {
     out += "# " + o.origin + " " + shown(o.key, 120) + "=" + shown(o.value, 120) + "\n";
   }
-  YamlText writer(out, 0, false);
+  // A physics step left to its default stays so: spelled out, it would count as given and a
+  // rerun would not refine it as this run did (physics_steps.hpp).
+  YamlText writer(out, 0, false, &scenario.default_step_keys);
   Scenario::fields(scenario, writer);
   return out;
 }

@@ -9,7 +9,6 @@
 #include "output/param_json.hpp"
 #include "output/resolved_scenario.hpp"
 #include "output/robot_report.hpp"
-#include "scenario/physics_steps.hpp"
 #include "sim/engine_agreement.hpp"
 #include "sim/simulation.hpp"
 #include "version.hpp"
@@ -108,9 +107,7 @@ std::string comparison_file(const ScenarioRun& run, const PlantPair& pair) {
   return "comparison_" + run.pair_name(pair, '_') + ".csv";
 }
 
-std::string summary_json(const Scenario& resolved, const ScenarioRun& run) {
-  // The parameters as the plants ran them, with any step that refinement changed.
-  const Scenario scenario = with_run_steps(resolved, run.plants);
+std::string summary_json(const Scenario& scenario, const ScenarioRun& run) {
   nlohmann::json json;
   json["wmr_version"] = kWmrVersion;
   json["git_commit"] = kGitCommit;
@@ -184,8 +181,7 @@ void write_run_files(const std::filesystem::path& dir, const Scenario& scenario,
   if (run.pairs.size() > 1) {
     write_file(dir / "comparison.csv", gap_csv(run.pairs.front().gap), stop);
   }
-  write_file(dir / kResolvedScenarioName,
-             resolved_scenario_yaml(with_run_steps(scenario, run.plants)));
+  write_file(dir / kResolvedScenarioName, resolved_scenario_yaml(scenario));
   write_file(dir / "summary.json", summary_json(scenario, run));
 }
 

@@ -39,14 +39,4 @@ bool default_step(const Scenario& scenario, std::string_view name) {
          scenario.default_step_keys.end();
 }
 
-Scenario with_run_steps(const Scenario& scenario, const std::vector<PlantRun>& runs) {
-  Scenario ran = scenario;
-  for (const PlantRun& run : runs) {
-    if (run.refinement && run.refinement->refined()) {
-      ran = with_step(ran, run.log.plant, run.refinement->step);
-    }
-  }
-  return ran;
-}
-
 }  // namespace wmr

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
-#include "sim/plant_run.hpp"
 
 namespace wmr {
 
@@ -29,9 +28,5 @@ Scenario with_step(const Scenario& scenario, std::string_view name, double step)
 
 /// Whether the scenario left the step of plant `name` to its default (Scenario::default_step_keys).
 bool default_step(const Scenario& scenario, std::string_view name);
-
-/// The scenario as its plants ran: each step that physics.step_refinement refined set to the
-/// step of the run kept, so that the resolved scenario makes the same run again.
-Scenario with_run_steps(const Scenario& scenario, const std::vector<PlantRun>& runs);
 
 }  // namespace wmr

@@ -23,12 +23,15 @@ struct StepHalfCheck {
 struct StepRefinementRecord {
   std::string step_key;               // "physics.dt", "mujoco.timestep"
   double default_step = 0.0;          // [s], as the scenario resolved it
-  double step = 0.0;                  // [s], the kept run's: checks.back().step
+  double step = 0.0;                  // [s], the kept run's
   double tolerance = 0.0;             // [m], physics.step_tolerance
-  std::vector<StepHalfCheck> checks;  // one per step tried
+  std::vector<StepHalfCheck> checks;  // one per step checked, coarsest first
   bool converged = false;             // the kept run's half-step run moved it within tolerance
   std::string stopped;                // why refining stopped unconverged; empty when converged
   bool refined() const { return step < default_step; }
+  /// The kept run was checked at half its step: the last check is its own. Not so where a
+  /// finer run stopped early or would pass the budget before the kept one was checked.
+  bool checked() const { return !checks.empty() && checks.back().step == step; }
 };
 
 /// One plant's run of a scenario, with what the outputs need.

@@ -79,13 +79,23 @@ TEST(StepRefinement, KeepsAStepWithinTwoMillimetresOfATenTimesFinerRun) {
   }
   EXPECT_DOUBLE_EQ(checks.back()["step"].get<double>(), step);
 
-  // The resolved scenario names the kept step, and running it makes the same bytes: the run
-  // kept is the run at that step, made again without refinement (its step is now given).
+  // The resolved scenario leaves the step to its default (a comment shows it), so running it
+  // refines it again, to the same step and the same bytes.
+  const std::string resolved = test::read_file(runs.tmp / "refined" / "scenario.resolved.yaml");
+  EXPECT_NE(resolved.find("\n  # dt: 0.004166666666666667  # the default"), std::string::npos)
+      << resolved;
   const test::CliResult again =
       runs.run("again", {}, (runs.tmp / "refined" / "scenario.resolved.yaml").string());
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(runs.csv("again"), runs.csv("refined"));
-  EXPECT_FALSE(runs.summary("again")["plants"]["bullet"].contains("step_refinement"));
+  EXPECT_EQ(runs.summary("again")["plants"]["bullet"]["step_refinement"], r);
+
+  // The kept run is the run at that step: given, the step is not refined, and the bytes agree.
+  std::vector<std::string> at_kept = weak;
+  at_kept.push_back("physics.dt=" + format_significant(step, 17));
+  ASSERT_EQ(runs.run("at_kept", at_kept).code, 0);
+  EXPECT_EQ(runs.csv("at_kept"), runs.csv("refined"));
+  EXPECT_FALSE(runs.summary("at_kept")["plants"]["bullet"].contains("step_refinement"));
 
 #ifndef WMR_UNDER_SANITIZER
   // 1.5 million steps: the dev build takes seconds, the sanitizers minutes.

@@ -127,8 +127,10 @@ std::string drain(int fd) {
 }
 
 // A run long enough for the bar, under a real pseudo-terminal. The bar shows after half a second of
-// work: a Bullet run of 1200 s takes seconds on any machine this runs on (300 to 1000 times real
-// time), where a kinematic one of any size that keeps its CSV small is over too soon on a fast one.
+// work: a Bullet run of 600 s, with the check of its default step at half the step, takes seconds
+// on any machine this runs on (300 to 1000 times real time), where a kinematic one of any size
+// that keeps its CSV small is over too soon on a fast one. The bar counts the controller steps of
+// both runs: 2 x 12000.
 TEST(Progress, WmrRunDrawsABarUnderAPseudoTerminal) {
   WMR_NEEDS_BULLET();
   test::TempDir tmp;
@@ -139,7 +141,7 @@ TEST(Progress, WmrRunDrawsABarUnderAPseudoTerminal) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     ::execl(WMR_BINARY, "wmr", "run", scenario.c_str(), "--plant", "bullet", "--set",
-            "duration=1200", "--no-plots", "--out", out.c_str(), static_cast<char*>(nullptr));
+            "duration=600", "--no-plots", "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const std::string text = drain(master);  // EIO once the child has gone
