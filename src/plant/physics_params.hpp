@@ -93,6 +93,24 @@ struct PhysicsParams {
   std::optional<double> max_speed;
   std::optional<double> max_spin;
 
+  // The keys of physics.step_refinement, declared after solver_iterations.
+  template <class S, class V>
+  static void step_fields(S& s, V& v) {
+    v.field(s.step_refinement,
+            {.name = "step_refinement",
+             .doc = "auto: a physics step left to its default is rerun at half of it, and "
+                    "halved while that moves the run by more than step_tolerance; off: "
+                    "the step as resolved, unchecked"});
+    v.field(s.step_tolerance, {.name = "step_tolerance",
+                               .unit = "m",
+                               .doc = "how far (RMS) a half-step run may move a run whose step "
+                                      "is kept",
+                               .range = positive()});
+    v.field(s.max_step_halvings, {.name = "max_step_halvings",
+                                  .doc = "how often step_refinement may halve a default step",
+                                  .range = whole(0, 8)});
+  }
+
   template <class S, class V>
   static void fields(S& s, V& v) {
     v.field(s.dt, {.name = "dt",
@@ -125,19 +143,7 @@ struct PhysicsParams {
     v.field(s.solver_iterations, {.name = "solver_iterations",
                                   .doc = "constraint solver iterations per step",
                                   .range = whole(1, 10000)});
-    v.field(s.step_refinement,
-            {.name = "step_refinement",
-             .doc = "auto: a physics step left to its default is rerun at half of it, and "
-                    "halved while that moves the run by more than step_tolerance; off: "
-                    "the step as resolved, unchecked"});
-    v.field(s.step_tolerance, {.name = "step_tolerance",
-                               .unit = "m",
-                               .doc = "how far (RMS) a half-step run may move a run whose step "
-                                      "is kept",
-                               .range = positive()});
-    v.field(s.max_step_halvings, {.name = "max_step_halvings",
-                                  .doc = "how often step_refinement may halve a default step",
-                                  .range = whole(0, 8)});
+    step_fields(s, v);
     v.field(s.contact_frame,
             {.name = "contact_frame",
              .doc = "friction rows of a wheel contact: along its rolling direction "
