@@ -54,6 +54,11 @@ struct MixedRuns {
 // own half-step figure.
 TEST(StepRefinement, KeepsAStepWithinTwoMillimetresOfATenTimesFinerRun) {
   WMR_NEEDS_BULLET();
+#ifdef WMR_UNDER_SANITIZER
+  // 63 runs' worth of physics steps before the checks: over a minute under the sanitizers, for
+  // code paths that WarnsWhereItStopsUnconverged walks too. The dev build runs it whole.
+  GTEST_SKIP() << "the refinement's convergence is checked in the dev build";
+#endif
   MixedRuns runs;
   const std::vector<std::string> weak = {"physics.wheel_effort=0.5", "physics.friction=0.6"};
   const test::CliResult refined = runs.run("refined", weak);
@@ -97,8 +102,7 @@ TEST(StepRefinement, KeepsAStepWithinTwoMillimetresOfATenTimesFinerRun) {
   EXPECT_EQ(runs.csv("at_kept"), runs.csv("refined"));
   EXPECT_FALSE(runs.summary("at_kept")["plants"]["bullet"].contains("step_refinement"));
 
-#ifndef WMR_UNDER_SANITIZER
-  // 1.5 million steps: the dev build takes seconds, the sanitizers minutes.
+  // 1.5 million steps: seconds in the dev build.
   std::vector<std::string> finer = weak;
   finer.push_back("physics.dt=" + format_significant(step / 10.0, 17));
   ASSERT_EQ(runs.run("tenth", finer).code, 0);
@@ -115,7 +119,6 @@ TEST(StepRefinement, KeepsAStepWithinTwoMillimetresOfATenTimesFinerRun) {
   EXPECT_GT(test::rms_position_gap(runs.tmp / "default" / "bullet.csv",
                                    runs.tmp / "default_tenth" / "bullet.csv"),
             0.01);
-#endif
 }
 
 // Where the default step passes its check, the run kept is the run at the default step, byte
