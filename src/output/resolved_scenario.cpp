@@ -52,7 +52,7 @@ class YamlText {
       out_ += "# ";
       out_ += info.name;
       out_ += ": " + scalar(value) +
-              "  # the default, left to wmr: physics.step_refinement checks it on every run\n";
+              "  # the default, left for a rerun to derive again (physics.step_refinement)\n";
       return;
     }
     key(info.name);
@@ -158,7 +158,8 @@ class YamlText {
 std::string resolved_scenario_yaml(const Scenario& scenario) {
   std::string out =
       "# The scenario as wmr ran it: every key, with the --set overrides applied and every\n"
-      "# default spelled out. `wmr run` on this file makes the same run again.\n"
+      "# default spelled out (a physics step left to its default as a comment). `wmr run` on\n"
+      "# this file makes the same run again.\n"
       "# Source: " +
       shown(scenario.source.string(), 200) + "\n";
   for (const Override& o : scenario.overrides) {

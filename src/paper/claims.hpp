@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -176,7 +177,7 @@ struct PlantLimit {
   double duration = 0.0;             // [s], of each scanned run
   // [s], how long the heading swung after the last corner in the first failing run
   // (swing_end), NaN without one.
-  double failing_swing = 0.0;
+  double failing_swing = std::numeric_limits<double>::quiet_NaN();
   ConvergenceReading failing_run;  // the reading at first_failing
   // What explains the first failure: the held step's limit -2/dt + V/d at the settled d, and
   // the same with the plant's wheel lag (its servo's time constant; 0 on the ideal robot).

@@ -22,10 +22,11 @@ ScenarioRun run_report_scenario(const ReportContext& ctx, const Scenario& scenar
 
 std::vector<Variant> run_variants(const ReportContext& ctx, const fs::path& data,
                                   const fs::path& file, const OverrideSets& sets) {
-  std::vector<Variant> out;
-  out.reserve(sets.size());
-  for (const auto& [label, overrides] : sets) {
-    Variant v;
+  // Each set is a run of its own, into a folder of its own: on every core, in the sets' order.
+  std::vector<Variant> out(sets.size());
+  const int signal = parallel_for(sets.size(), 0, [&](std::size_t i) {
+    const auto& [label, overrides] = sets[i];
+    Variant& v = out[i];
     v.label = label;
     v.scenario = load_scenario(file, overrides);
     v.folder = v.scenario.name;
@@ -33,8 +34,8 @@ std::vector<Variant> run_variants(const ReportContext& ctx, const fs::path& data
     v.run = run_report_scenario(ctx, v.scenario);
     fs::create_directories(data / v.folder);
     write_run_files(data / v.folder, v.scenario, v.run, ctx.stop);
-    out.push_back(std::move(v));
-  }
+  });
+  if (signal != 0) throw Interrupted(signal);
   return out;
 }
 

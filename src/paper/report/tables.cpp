@@ -122,7 +122,9 @@ std::string first_failures_table(const ConvergenceVariants& c) {
       return;
     }
     md << format_number(limit.first_failing) << " | "
-       << (std::isnan(limit.failing_swing) ? std::string("-") : fixed(limit.failing_swing, 1))
+       << (limit.failing_run.failed          ? std::string("stopped")
+           : std::isnan(limit.failing_swing) ? std::string("-")
+                                             : fixed(limit.failing_swing, 1))
        << " | " << fixed(limit.failing_run.final_e_l, 3) << " | " << limit.failing << " of "
        << limit.scanned << " | "
        << (limit.gentle_gain_fails ? std::string("-") : format_number(limit.steepest_converging))

@@ -198,7 +198,8 @@ class Scenario:
         return self._native.path()
 
     def resolved_yaml(self):
-        """The whole scenario with every default spelled out (scenario.resolved.yaml)."""
+        """The whole scenario with every default spelled out (scenario.resolved.yaml), a physics
+        step left to its default written as a comment."""
         return self._native.resolved_yaml()
 
     def __repr__(self):
