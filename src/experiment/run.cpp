@@ -121,6 +121,16 @@ PlantRun run_plant(const Scenario& scenario, Plant& plant, bool record_snapshots
 
 namespace {
 
+// check_run_budget as a question: whether a run of `plant` stays within the budget.
+bool within_run_budget(const Scenario& scenario, const std::string& plant) {
+  try {
+    check_run_budget(scenario, {plant});
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 // A run of `plant` that needs `steps` physics steps of `step` past the budget.
 [[noreturn]] void refuse_budget(const Scenario& scenario, const std::string& plant,
                                 const PlantStep& step, double steps) {
@@ -176,14 +186,7 @@ ScenarioRun run_scenario(const Scenario& scenario, const std::vector<std::string
       const auto plant = make_plant(name, s, stop);
       return run_plant(s, *plant, record_snapshots, stop, progress, controller);
     };
-    const auto within_budget = [&](const Scenario& s) {
-      try {
-        check_run_budget(s, {name});
-        return true;
-      } catch (const InputError&) {
-        return false;
-      }
-    };
+    const auto within_budget = [&](const Scenario& s) { return within_run_budget(s, name); };
     run.plants.push_back(kind->physics ? run_refined(scenario, name, run_at, within_budget, stop)
                                        : run_at(scenario));
     run.plants.back().engine = kind->engine();
@@ -225,11 +228,9 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
     const double tolerance = scenario.physics.step_tolerance;
     StepCheck check{name, step.step_key, kept_step, 0.0, 0.0, tolerance};
     const std::string where = check.half_step_setting() + " the run ";
-    try {
-      // check_step_budgets refused the default's half step before the run; a refined step's
-      // half may be past the budget, which is no reason to lose the run made.
-      check_run_budget(halved, {name});
-    } catch (const InputError&) {
+    // check_step_budgets refused the default's half step before the run; a refined step's
+    // half may be past the budget, which is no reason to lose the run made.
+    if (!within_run_budget(halved, name)) {
       original.warnings.push_back(where + "was not made: it would pass the run budget");
       continue;
     }
@@ -240,11 +241,9 @@ void check_steps(const Scenario& scenario, ScenarioRun& run, const StopToken& st
       original.warnings.push_back(where + "stopped early: " + *finer.log.failure);
       continue;
     }
-    const PlantGap gap = compare_runs(original, finer, original.metrics.transient);
-    for (const MetricField& f : gap.fields()) {
-      if (f.name == "rms_position_gap") check.rms_position_gap = f.value;
-      if (f.name == "max_position_gap") check.max_position_gap = f.value;
-    }
+    const StepHalfCheck moved = half_step_check(original, finer, kept_step);
+    check.rms_position_gap = moved.rms_position_gap;
+    check.max_position_gap = moved.max_position_gap;
     if (!(check.rms_position_gap <= tolerance)) {
       original.warnings.push_back(
           where + "moves by " + format_significant(check.rms_position_gap, 3) + " m RMS (over " +
@@ -261,10 +260,7 @@ std::size_t progress_units(const Scenario& scenario, const std::vector<std::stri
   std::size_t runs = 0;
   for (const std::string& name : plants) {
     const PlantEntry* kind = builtin_plants().find(name);
-    const bool refined = kind && kind->physics &&
-                         scenario.physics.step_refinement == StepRefinement::kAuto &&
-                         default_step(scenario, name);
-    runs += refined ? 2 : 1;
+    runs += kind && kind->physics && refines_step(scenario, name) ? 2 : 1;
   }
   return step_count(scenario.timing) * runs;
 }

@@ -14,7 +14,13 @@ std::string millimetres(double metres) { return format_significant(1000.0 * metr
 
 std::string seconds(double step) { return format_significant(step, 4) + " s"; }
 
-StepHalfCheck half_check(const PlantRun& run, const PlantRun& finer, double step) {
+}  // namespace
+
+bool refines_step(const Scenario& scenario, std::string_view name) {
+  return scenario.physics.step_refinement == StepRefinement::kAuto && default_step(scenario, name);
+}
+
+StepHalfCheck half_step_check(const PlantRun& run, const PlantRun& finer, double step) {
   StepHalfCheck check{step, 0.0, 0.0};
   for (const MetricField& f : compare_runs(run, finer, run.metrics.transient).fields()) {
     if (f.name == "rms_position_gap") check.rms_position_gap = f.value;
@@ -23,18 +29,13 @@ StepHalfCheck half_check(const PlantRun& run, const PlantRun& finer, double step
   return check;
 }
 
-}  // namespace
-
 PlantRun run_refined(const Scenario& scenario, const std::string& name,
                      const std::function<PlantRun(const Scenario&)>& run_at,
                      const std::function<bool(const Scenario&)>& within_budget,
                      const StopToken& stop) {
   PlantRun kept = run_at(scenario);
   const PhysicsParams& physics = scenario.physics;
-  if (physics.step_refinement != StepRefinement::kAuto || !default_step(scenario, name) ||
-      kept.log.failure) {
-    return kept;
-  }
+  if (!refines_step(scenario, name) || kept.log.failure) return kept;
   const PlantStep resolved = plant_step(scenario, name);
   StepRefinementRecord record;
   record.step_key = resolved.step_key;
@@ -56,7 +57,7 @@ PlantRun run_refined(const Scenario& scenario, const std::string& name,
       record.stopped = "the run at " + seconds(half) + " stopped early: " + *finer.log.failure;
       break;
     }
-    const StepHalfCheck check = half_check(kept, finer, record.step);
+    const StepHalfCheck check = half_step_check(kept, finer, record.step);
     record.checks.push_back(check);
     if (check.rms_position_gap <= physics.step_tolerance) {
       record.converged = true;

@@ -2,12 +2,20 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "core/stop.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/plant_run.hpp"
 
 namespace wmr {
+
+/// Whether run_refined checks the step of physics plant `name`: physics.step_refinement is auto
+/// and the scenario leaves the plant's step to its default.
+bool refines_step(const Scenario& scenario, std::string_view name);
+
+/// How far `finer`, the run at half of `step` [s], is from `run` over the whole run.
+StepHalfCheck half_step_check(const PlantRun& run, const PlantRun& finer, double step);
 
 /// Runs plant `name` of `scenario` through `run_at` and, where physics.step_refinement is auto
 /// and the scenario leaves the plant's step to its default, checks that step: the run is made

@@ -46,6 +46,12 @@ struct MixedRuns {
   }
 };
 
+// `settings` with physics.dt set to `step` [s], to the last bit.
+std::vector<std::string> at_step(std::vector<std::string> settings, double step) {
+  settings.push_back("physics.dt=" + format_significant(step, 17));
+  return settings;
+}
+
 // 0.5 N m motors on the mixed path at friction 0.6: the motors are at their limit through the
 // last corner, where Bullet's default 1/240 s damps a heading swing that a finer step lets
 // grow; the run at 1/240 s is 36 mm RMS off one at a tenth of the step (docs/physics.md). The
@@ -96,16 +102,12 @@ TEST(StepRefinement, KeepsAStepWithinTwoMillimetresOfATenTimesFinerRun) {
   EXPECT_EQ(runs.summary("again")["plants"]["bullet"]["step_refinement"], r);
 
   // The kept run is the run at that step: given, the step is not refined, and the bytes agree.
-  std::vector<std::string> at_kept = weak;
-  at_kept.push_back("physics.dt=" + format_significant(step, 17));
-  ASSERT_EQ(runs.run("at_kept", at_kept).code, 0);
+  ASSERT_EQ(runs.run("at_kept", at_step(weak, step)).code, 0);
   EXPECT_EQ(runs.csv("at_kept"), runs.csv("refined"));
   EXPECT_FALSE(runs.summary("at_kept")["plants"]["bullet"].contains("step_refinement"));
 
   // 1.5 million steps: seconds in the dev build.
-  std::vector<std::string> finer = weak;
-  finer.push_back("physics.dt=" + format_significant(step / 10.0, 17));
-  ASSERT_EQ(runs.run("tenth", finer).code, 0);
+  ASSERT_EQ(runs.run("tenth", at_step(weak, step / 10.0)).code, 0);
   EXPECT_LT(test::rms_position_gap(runs.tmp / "refined" / "bullet.csv",
                                    runs.tmp / "tenth" / "bullet.csv"),
             0.002);
@@ -113,9 +115,7 @@ TEST(StepRefinement, KeepsAStepWithinTwoMillimetresOfATenTimesFinerRun) {
   std::vector<std::string> unrefined = weak;
   unrefined.push_back("physics.step_refinement=off");
   ASSERT_EQ(runs.run("default", unrefined).code, 0);
-  std::vector<std::string> default_tenth = unrefined;
-  default_tenth.push_back("physics.dt=" + format_significant(default_step / 10.0, 17));
-  ASSERT_EQ(runs.run("default_tenth", default_tenth).code, 0);
+  ASSERT_EQ(runs.run("default_tenth", at_step(unrefined, default_step / 10.0)).code, 0);
   EXPECT_GT(test::rms_position_gap(runs.tmp / "default" / "bullet.csv",
                                    runs.tmp / "default_tenth" / "bullet.csv"),
             0.01);

@@ -125,8 +125,9 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   PlantLimit limit;
   limit.gentlest = kScanGentlest;
   limit.step = kScanStep;
-  limit.duration = load_scenario(mixed_file, base).timing.duration;
   limit.first_failing = std::nan("");
+  const Scenario s = load_scenario(mixed_file, base);
+  limit.duration = s.timing.duration;
   const RunLog gentlest = run_at(kScanGentlest);
   const ConvergenceReading gentle = read_convergence(gentlest, th);
   if (!gentle.converged(th)) {
@@ -142,7 +143,6 @@ PlantLimit plant_limit(const ReportContext& ctx, const fs::path& mixed_file,
   std::vector<ConvergenceReading> readings(count);
   std::vector<double> distances(count, std::nan(""));
   std::vector<double> swings(count, std::nan(""));
-  const Scenario s = load_scenario(mixed_file, base);
   const MixedTrajectory path(std::get<MixedParams>(s.trajectory));
   const double last_corner = path.corner_times().empty() ? 0.0 : path.corner_times().back();
   const auto swing_after_last_corner = [&](const RunLog& log) {

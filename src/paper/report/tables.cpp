@@ -202,9 +202,21 @@ std::string engines_line(const std::vector<Verdict>& verdicts) {
 
 // Whether the engines' scans fail first at the same gain: a verdict both share can still
 // rest on limits an engine moves.
+// "Bullet -36.75, MuJoCo -33.75": each engine's first failing gain in `limits`, "none" where
+// every gain converged.
+std::string engines_first_failing(const std::vector<PlantLimit>& limits) {
+  std::string text;
+  for (std::size_t plant = 0; plant < kReportPlants.size() && plant < limits.size(); ++plant) {
+    if (kReportPlants[plant] == "kinematic") continue;
+    const PlantLimit& limit = limits[plant];
+    text += (text.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
+            (limit.failing == 0 ? std::string("none") : format_number(limit.first_failing));
+  }
+  return text;
+}
+
 std::string engine_limits_line(const ConvergenceVariants& c) {
   std::vector<const PlantLimit*> engines;
-  std::string text;
   bool chaotic = false;
   for (std::size_t plant = 0; plant < kReportPlants.size() && plant < c.limits.size(); ++plant) {
     if (kReportPlants[plant] == "kinematic") continue;
@@ -212,10 +224,9 @@ std::string engine_limits_line(const ConvergenceVariants& c) {
     if (limit.gentle_gain_fails || limit.failing == 0) return "";
     engines.push_back(&limit);
     chaotic = chaotic || !limit.monotone();
-    text += (text.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
-            format_number(limit.first_failing);
   }
   if (engines.size() != 2) return "";
+  const std::string text = engines_first_failing(c.limits);
   const double gap = std::abs(engines[0]->first_failing - engines[1]->first_failing);
   std::string line = gap <= engines[0]->step
                          ? "- the engines' scans fail first at the same gain (" + text + ")"
@@ -225,13 +236,7 @@ std::string engine_limits_line(const ConvergenceVariants& c) {
     line +=
         "; past it the verdicts interleave, so neither gain is a limit: where the loop "
         "gives way on the physics robot is not a number this reading can give";
-    std::string longer;
-    for (std::size_t plant = 0; plant < c.longer_limits.size(); ++plant) {
-      const PlantLimit& limit = c.longer_limits[plant];
-      if (kReportPlants[plant] == "kinematic") continue;
-      longer += (longer.empty() ? "" : ", ") + std::string(plant_title(plant)) + " " +
-                (limit.failing == 0 ? std::string("none") : format_number(limit.first_failing));
-    }
+    const std::string longer = engines_first_failing(c.longer_limits);
     if (!longer.empty()) {
       line += "; over " + format_number(c.longer_limits.front().duration) +
               " s the scans fail first at " + longer +
